@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(pso_swarm VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build for the whole system. Every executable lands in <build>/bin and is named swarm-<name>.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SWARM_BUILD_TESTS "Build the tests" ON)
+option(SWARM_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; pagmo2 baseline if found)" ON)
+option(SWARM_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+# Warnings for the project's own code only (generated code is compiled with its own flags).
+add_library(swarm_warnings INTERFACE)
+target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+
+if(SWARM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(SWARM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Where the shared data (surveys, paper) of the workplace lives: tests read surveys from here.
+set(SWARM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Folder holding data/surveys")
+
+add_subdirectory(idl)
+
+# Libraries, services and tests each live in a folder of their own with a CMakeLists.txt;
+# new folders are picked up without editing this file.
+foreach(area libs services)
+  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)
+  list(SORT dirs)
+  foreach(dir ${dirs})
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endforeach()
+
+if(SWARM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's own packages, whatever this project needs and the machine lacks.
+# Does nothing (and needs no network) when everything is already there.
+# Usage: deploy/scripts/install-deps.sh [--with-extras]
+#   --with-extras  also the tools only benchmarks, fuzzing and device tests use
+#                  (pagmo2, clang's libFuzzer runtime, socat, docker-compose, Arduino toolchain)
+set -euo pipefail
+
+core=(
+  build-essential cmake ninja-build pkg-config git
+  libfastrtps-dev fastddsgen fastdds-tools
+  libeigen3-dev libboost-dev libboost-graph-dev
+  nlohmann-json3-dev libspdlog-dev libfmt-dev
+  libsqlite3-dev sqlite3 libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  openssl iproute2 procps
+)
+extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk)
+
+want=("${core[@]}")
+[[ "${1:-}" == "--with-extras" ]] && want+=("${extras[@]}")
+
+missing=()
+for pkg in "${want[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#want[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[[ $(id -u) -ne 0 ]] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
