@@ -42,9 +42,7 @@ set(SWARM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Where the shared data (surveys, paper) of the workplace lives: tests read surveys from here.
 set(SWARM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Folder holding data/surveys")
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
-  add_subdirectory(idl)
-endif()
+add_subdirectory(idl)
 
 # Libraries, services and tests each live in a folder of their own with a CMakeLists.txt;
 # new folders are picked up without editing this file.

@@ -1,0 +1,34 @@
+#include "swarm/dds/log_bridge.hpp"
+
+#include <fastdds/dds/log/Log.hpp>
+
+namespace swarm::dds {
+namespace {
+
+class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
+ public:
+  explicit SpdlogConsumer(std::shared_ptr<spdlog::logger> logger) : logger_(std::move(logger)) {}
+  void Consume(const eprosima::fastdds::dds::Log::Entry& entry) override {
+    using eprosima::fastdds::dds::Log;
+    const char* category = entry.context.category ? entry.context.category : "fastdds";
+    switch (entry.kind) {
+      case Log::Kind::Error: logger_->error("[fastdds {}] {}", category, entry.message); break;
+      case Log::Kind::Warning: logger_->warn("[fastdds {}] {}", category, entry.message); break;
+      default: logger_->debug("[fastdds {}] {}", category, entry.message); break;
+    }
+  }
+
+ private:
+  std::shared_ptr<spdlog::logger> logger_;
+};
+
+}  // namespace
+
+void forward_fastdds_log(std::shared_ptr<spdlog::logger> logger) {
+  using eprosima::fastdds::dds::Log;
+  Log::ClearConsumers();
+  Log::RegisterConsumer(std::make_unique<SpdlogConsumer>(std::move(logger)));
+  Log::SetVerbosity(Log::Kind::Warning);
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,66 @@
+#include "swarm/dds/topics.hpp"
+
+namespace swarm::dds {
+
+const char* writer_profile(QosKind kind) {
+  switch (kind) {
+    case QosKind::Sensor: return "sensor_writer";
+    case QosKind::Command: return "command_writer";
+    case QosKind::State: return "state_writer";
+  }
+  return "command_writer";
+}
+
+const char* reader_profile(QosKind kind) {
+  switch (kind) {
+    case QosKind::Sensor: return "sensor_reader";
+    case QosKind::Command: return "command_reader";
+    case QosKind::State: return "state_reader";
+  }
+  return "command_reader";
+}
+
+namespace topics {
+const TopicSpec kPoses{"rt/swarm/poses", "swarm::msg::dds_::RobotPose_", QosKind::Sensor,
+                       "robot poses from localization (mm, rad), ~100 Hz per robot"};
+const TopicSpec kGroundTruth{"rt/swarm/sim/ground_truth", "swarm::msg::dds_::RobotPose_",
+                             QosKind::Sensor, "simulated robots' true poses (sim gateway)"};
+const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::Command,
+                      "RSSI samples (dBm) at executed positions, one per robot per iteration"};
+const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_",
+                         QosKind::Command, "per-iteration PSO targets from the optimizer"};
+const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::Command,
+                       "collision-free plans from the planner"};
+const TopicSpec kRobotStatus{"rt/swarm/robot_status", "swarm::msg::dds_::RobotStatus_",
+                             QosKind::State, "robot status from the gateway (arrived, faults)"};
+const TopicSpec kSwarmState{"rt/swarm/swarm_state", "swarm::msg::dds_::SwarmState_",
+                            QosKind::State, "optimizer state: iteration, pbest, gbest, termination"};
+const TopicSpec kRunConfig{"rt/swarm/run_config", "swarm::msg::dds_::RunConfig_", QosKind::State,
+                           "the run's configuration, seed and software version"};
+const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", QosKind::State,
+                        "service health, one instance per service"};
+const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind::Sensor,
+                       "simulation clock"};
+}  // namespace topics
+
+const std::vector<TopicSpec>& all_topics() {
+  static const std::vector<TopicSpec> all{topics::kPoses,      topics::kGroundTruth,
+                                          topics::kRssi,       topics::kTargets,
+                                          topics::kPlans,      topics::kRobotStatus,
+                                          topics::kSwarmState, topics::kRunConfig,
+                                          topics::kHealth,     topics::kClock};
+  return all;
+}
+
+const TopicSpec* find_topic(const std::string& name) {
+  for (const auto& t : all_topics()) {
+    const std::string full = t.name;
+    if (full == name || full == "rt/swarm/" + name || full == "rt/" + name ||
+        full == "rt" + name) {
+      return &t;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,208 @@
+// In-process DDS tests, isolated by a domain id derived from the process id (Fast DDS blackbox
+// style), on the loopback profile.
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+
+#include <gtest/gtest.h>
+
+#include "swarm/core/error.hpp"
+#include "swarm/dds/dynamic.hpp"
+#include "swarm/dds/endpoints.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using swarm::dds::Participant;
+using swarm::dds::ParticipantOptions;
+
+int test_domain() { return 100 + static_cast<int>(getpid() % 100); }
+
+ParticipantOptions options(const char* name) {
+  ParticipantOptions o;
+  o.domain_id = test_domain();
+  o.name = name;
+  return o;
+}
+
+swarm::msg::RobotPose make_pose(uint32_t id, double x, const char* source = "sim") {
+  swarm::msg::RobotPose p;
+  p.header().stamp_ns(123456789);
+  p.header().run_id("test-run");
+  p.robot_id(id);
+  p.source_stamp_ns(42);
+  p.frame_number(7);
+  p.x_mm(x);
+  p.y_mm(2000.0);
+  p.heading_rad(0.5);
+  p.quality(swarm::msg::POSE_STALE);
+  p.source(source);
+  return p;
+}
+
+TEST(TopicTable, FindsTopicsByFullAndShortName) {
+  ASSERT_NE(swarm::dds::find_topic("poses"), nullptr);
+  EXPECT_STREQ(swarm::dds::find_topic("poses")->name, "rt/swarm/poses");
+  EXPECT_EQ(swarm::dds::find_topic("rt/swarm/plans"), &swarm::dds::topics::kPlans == nullptr
+                                                          ? nullptr
+                                                          : swarm::dds::find_topic("plans"));
+  EXPECT_EQ(swarm::dds::find_topic("no-such-topic"), nullptr);
+}
+
+TEST(TypeNames, Ros2NamesMapToIdlNames) {
+  EXPECT_EQ(swarm::dds::idl_type_name("swarm::msg::dds_::RobotPose_"), "swarm::msg::RobotPose");
+  EXPECT_EQ(swarm::dds::idl_type_name("plain::Name"), "plain::Name");
+}
+
+TEST(TypeObjects, EveryTopicTypeHasADynamicType) {
+  for (const auto& spec : swarm::dds::all_topics()) {
+    auto type = swarm::dds::dynamic_type_for(spec.type_name);
+    ASSERT_TRUE(type) << spec.type_name;
+    EXPECT_EQ(type->get_name(), swarm::dds::idl_type_name(spec.type_name));
+  }
+}
+
+TEST(Participant, MissingProfilesFileIsAnInputError) {
+  ParticipantOptions o = options("bad");
+  o.profiles_file = "/nonexistent/profiles.xml";
+  EXPECT_THROW(Participant p(o), swarm::InputError);
+}
+
+TEST(Participant, UnknownProfileIsAnInputError) {
+  ParticipantOptions o = options("bad-profile");
+  o.profile = "no_such_profile";
+  EXPECT_THROW(Participant p(o), swarm::InputError);
+}
+
+TEST(TypedEndpoints, ReaderReceivesWhatWriterWrites) {
+  Participant pub(options("pub"));
+  Participant sub(options("sub"));
+  std::mutex m;
+  std::vector<swarm::msg::RobotPose> got;
+  swarm::dds::Reader<swarm::msg::RobotPose> reader(
+      sub, swarm::dds::topics::kPoses,
+      [&](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        got.push_back(p);
+      });
+  swarm::dds::Writer<swarm::msg::RobotPose> writer(pub, swarm::dds::topics::kPoses);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  for (uint32_t i = 1; i <= 5; ++i) ASSERT_TRUE(writer.write(make_pose(i, 100.0 * i)));
+  ASSERT_TRUE(swarm::dds::wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(m);
+        return got.size() >= 5;
+      },
+      5s));
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_EQ(got[2].robot_id(), 3u);
+  EXPECT_DOUBLE_EQ(got[2].x_mm(), 300.0);
+  EXPECT_EQ(got[2].header().run_id(), "test-run");
+}
+
+TEST(Discovery, RemoteWriterIsListedWithTopicAndType) {
+  Participant pub(options("pub"));
+  Participant watcher(options("watcher"));
+  swarm::dds::Writer<swarm::msg::SwarmState> writer(pub, swarm::dds::topics::kSwarmState);
+  ASSERT_TRUE(swarm::dds::wait_until(
+      [&] {
+        for (const auto& e : watcher.discovered()) {
+          if (e.is_writer && e.topic == "rt/swarm/swarm_state") return true;
+        }
+        return false;
+      },
+      5s));
+  for (const auto& e : watcher.discovered()) {
+    if (e.is_writer && e.topic == "rt/swarm/swarm_state") {
+      EXPECT_EQ(e.type_name, "swarm::msg::dds_::SwarmState_");
+    }
+  }
+}
+
+TEST(DynamicEndpoints, DynamicReaderTurnsSamplesIntoJsonAndCdr) {
+  Participant pub(options("pub"));
+  Participant sub(options("sub"));
+  std::mutex m;
+  std::vector<swarm::dds::DynamicSample> got;
+  swarm::dds::DynamicReader reader(sub, swarm::dds::topics::kPoses,
+                                   [&](const swarm::dds::DynamicSample& s) {
+                                     std::lock_guard<std::mutex> lock(m);
+                                     got.push_back(s);
+                                   });
+  swarm::dds::Writer<swarm::msg::RobotPose> writer(pub, swarm::dds::topics::kPoses);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  // Best effort: both sides must have matched before a sample is sure to arrive.
+  ASSERT_TRUE(swarm::dds::wait_until([&] { return reader.matched() >= 1; }, 5s));
+  ASSERT_TRUE(writer.write(make_pose(4, 1234.5, "")));
+  ASSERT_TRUE(writer.write(make_pose(5, 1234.5, "sim")));
+  ASSERT_TRUE(swarm::dds::wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(m);
+        return got.size() >= 2;
+      },
+      5s));
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_EQ(got[0].json["source"], "");
+  const auto& j = got[1].json;
+  EXPECT_EQ(j["robot_id"], 5);
+  EXPECT_DOUBLE_EQ(j["x_mm"].get<double>(), 1234.5);
+  EXPECT_EQ(j["quality"], "POSE_STALE");
+  EXPECT_EQ(j["header"]["run_id"], "test-run");
+  EXPECT_EQ(j["header"]["stamp_ns"], 123456789);
+  EXPECT_EQ(j["source"], "sim");
+  EXPECT_FALSE(got[0].cdr.empty());
+  EXPECT_GT(got[0].receive_stamp_ns, 0);
+}
+
+TEST(DynamicEndpoints, RecordedCdrWrittenBackArrivesAsTheSameTypedSample) {
+  // Round trip: typed write -> dynamic read (CDR) -> dynamic write of those bytes -> typed read.
+  Participant a(options("a"));
+  Participant b(options("b"));
+  std::vector<std::uint8_t> cdr;
+  std::mutex m;
+  {
+    swarm::dds::DynamicReader reader(b, swarm::dds::topics::kRssi,
+                                     [&](const swarm::dds::DynamicSample& s) {
+                                       std::lock_guard<std::mutex> lock(m);
+                                       cdr = s.cdr;
+                                     });
+    swarm::dds::Writer<swarm::msg::RssiSample> writer(a, swarm::dds::topics::kRssi);
+    ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+    swarm::msg::RssiSample s;
+    s.robot_id(9);
+    s.iteration(3);
+    s.rssi_dbm(-41.5);
+    s.position().x_mm(10.0);
+    writer.write(s);
+    ASSERT_TRUE(swarm::dds::wait_until(
+        [&] {
+          std::lock_guard<std::mutex> lock(m);
+          return !cdr.empty();
+        },
+        5s));
+  }
+  Participant c(options("c"));
+  Participant d(options("d"));
+  std::atomic<int> seen{0};
+  swarm::msg::RssiSample back;
+  swarm::dds::Reader<swarm::msg::RssiSample> typed(
+      d, swarm::dds::topics::kRssi,
+      [&](const swarm::msg::RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) {
+        back = s;
+        ++seen;
+      });
+  swarm::dds::DynamicWriter replay(c, swarm::dds::topics::kRssi);
+  ASSERT_TRUE(swarm::dds::wait_until([&] { return replay.matched() >= 1; }, 5s));
+  EXPECT_FALSE(replay.write_cdr({1, 2, 3}));  // garbage is refused, not sent
+  ASSERT_TRUE(replay.write_cdr(cdr));
+  ASSERT_TRUE(swarm::dds::wait_until([&] { return seen.load() >= 1; }, 5s));
+  EXPECT_EQ(back.robot_id(), 9u);
+  EXPECT_EQ(back.iteration(), 3u);
+  EXPECT_DOUBLE_EQ(back.rssi_dbm(), -41.5);
+  EXPECT_DOUBLE_EQ(back.position().x_mm(), 10.0);
+}
+
+}  // namespace
