@@ -48,7 +48,7 @@ ConfigNode ConfigNode::parse(std::string_view text, std::string source) {
   try {
     // Comments are allowed so that example configurations can explain themselves.
     root = nlohmann::json::parse(text.begin(), text.end(), nullptr, true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     std::string what = e.what();
     // nlohmann's message starts with "[json.exception.parse_error.101] "; keep the useful part.
     if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);

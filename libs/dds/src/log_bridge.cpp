@@ -13,7 +13,16 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
     const char* category = entry.context.category ? entry.context.category : "fastdds";
     switch (entry.kind) {
       case Log::Kind::Error: logger_->error("[fastdds {}] {}", category, entry.message); break;
-      case Log::Kind::Warning: logger_->warn("[fastdds {}] {}", category, entry.message); break;
+      case Log::Kind::Warning:
+        // Unmatching a writer that went away is routine at shutdown, not worth a warning.
+        // So is data from a writer whose reader this process has just deleted.
+        if (entry.message.find("Automatically unmatching") != std::string::npos ||
+            entry.message.find("NO readers are listening") != std::string::npos) {
+          logger_->debug("[fastdds {}] {}", category, entry.message);
+        } else {
+          logger_->warn("[fastdds {}] {}", category, entry.message);
+        }
+        break;
       default: logger_->debug("[fastdds {}] {}", category, entry.message); break;
     }
   }

@@ -1,6 +1,7 @@
 #include "swarm/dds/participant.hpp"
 
 #include <cstdlib>
+#include <typeinfo>
 #include <set>
 #include <sstream>
 
@@ -139,7 +140,16 @@ Participant::~Participant() {
 eprosima::fastdds::dds::Topic* Participant::topic(const TopicSpec& spec,
                                                   eprosima::fastdds::dds::TypeSupport type) {
   std::lock_guard<std::mutex> lock(topics_mutex_);
-  if (auto it = topics_.find(spec.name); it != topics_.end()) return it->second;
+  if (auto it = topics_.find(spec.name); it != topics_.end()) {
+    // One topic, one type support per participant: a typed writer on a topic this participant
+    // reads dynamically would hand a generated struct to the dynamic serializer.
+    auto registered = participant_->find_type(spec.type_name);
+    if (registered.get() && type.get() && typeid(*registered.get()) != typeid(*type.get())) {
+      throw DdsError(std::string("topic ") + spec.name +
+                     " is already used with another type support in this participant");
+    }
+    return it->second;
+  }
   // Register under the system-wide type name, whatever name the type support carries.
   if (type.register_type(participant_, spec.type_name) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(std::string("cannot register type ") + spec.type_name);

@@ -1,0 +1,84 @@
+#pragma once
+// A recording: one SQLite file (WAL mode) holding runs, topics and every message with its source
+// and receive stamps, the payload as JSON (queryable with sqlite3's json functions) and as CDR
+// (byte-exact replay). Schema in docs/recording.md.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace swarm::recording {
+
+/// Thrown on SQLite failures (disk full, corrupt file); bad paths are InputErrors.
+class RecordingError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct MessageRow {
+  std::int64_t id = 0;
+  std::string topic;
+  std::string type_name;
+  std::string run_id;
+  std::optional<std::int64_t> robot_id;
+  std::int64_t source_stamp_ns = 0;
+  std::int64_t receive_stamp_ns = 0;
+  std::string writer_guid;
+  std::string payload_json;
+  std::vector<std::uint8_t> payload_cdr;
+};
+
+struct RunRow {
+  std::string run_id;
+  std::int64_t started_ns = 0;
+  std::optional<std::int64_t> ended_ns;
+  std::optional<std::uint64_t> seed;
+  std::string software_version;
+  std::string git_commit;
+  std::string host;
+  std::string config_json;
+};
+
+class Recording {
+ public:
+  enum class Mode { Create, Append, ReadOnly };
+  /// Create: a new file (an existing file is an InputError, nothing is overwritten);
+  /// Append: open or create; ReadOnly: an existing file.
+  Recording(const std::filesystem::path& file, Mode mode);
+  ~Recording();
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+
+  /// The id of a topic, inserted on first use.
+  std::int64_t topic_id(const std::string& name, const std::string& type_name);
+  /// Inserts or updates a run (fields that are empty/nullopt in `run` are kept as stored).
+  void upsert_run(const RunRow& run);
+  void end_run(const std::string& run_id, std::int64_t ended_ns);
+  /// Writes messages in one transaction (the recorder batches: a crash loses at most one batch).
+  void insert(const std::vector<MessageRow>& rows);
+
+  std::vector<RunRow> runs() const;
+  std::map<std::string, std::int64_t> counts_by_topic(const std::string& run_id = "") const;
+  /// Visits messages in receive order; empty filters match all.
+  void for_each_message(const std::string& run_id, const std::vector<std::string>& topics,
+                        const std::function<void(const MessageRow&)>& visit) const;
+  std::int64_t message_count() const;
+  /// Result of PRAGMA integrity_check ("ok" when the file is sound).
+  std::string integrity_check() const;
+
+ private:
+  void exec(const char* sql) const;
+  std::filesystem::path path_;
+  sqlite3* db_ = nullptr;
+  std::map<std::string, std::int64_t> topic_ids_;
+};
+
+}  // namespace swarm::recording

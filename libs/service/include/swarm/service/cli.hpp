@@ -1,0 +1,39 @@
+#pragma once
+// What every swarm-* program shares at its edge: the common options, and the first tier of the
+// error rules (bad input -> one line on stderr, exit 2; run-time failure -> exit 1).
+#include <functional>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace swarm::service {
+
+struct CommonOptions {
+  std::string config_file;          ///< --config FILE ("" = built-in defaults)
+  std::optional<double> duration_s; ///< --duration SECONDS (none = until SIGINT/SIGTERM)
+  std::optional<int> domain;        ///< --domain ID (else $SWARM_DOMAIN, else the config, else 0)
+  std::string log_level = "info";   ///< --log-level
+  std::string dds_profiles;         ///< --dds-profiles FILE (else $FASTRTPS_DEFAULT_PROFILES_FILE, else loopback)
+  std::string run_id;               ///< --run-id (else the config's, else generated)
+};
+
+/// Adds --config, --duration, --domain, --log-level, --dds-profiles, --run-id to `app`.
+void add_common_options(CLI::App& app, CommonOptions& options);
+
+/// The domain to use: --domain, then $SWARM_DOMAIN, then `configured`.
+int resolve_domain(const CommonOptions& options, int configured);
+
+/// Runs `parse_and_run` and turns what escapes it into the exit code and one line on stderr:
+/// CLI11 help -> 0; CLI11 parse errors and InputError -> 2; anything else -> 1.
+/// `parse_and_run` should call app.parse(argc, argv) itself.
+int guarded_main(const std::string& program, CLI::App& app, const std::function<int()>& parse_and_run);
+
+/// A run id for this moment: "YYYYmmdd-HHMMSS-<suffix>".
+std::string make_run_id(const std::string& suffix);
+
+/// Project version and the git revision the binary was built from.
+const char* software_version();
+const char* git_revision();
+
+}  // namespace swarm::service

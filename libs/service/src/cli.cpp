@@ -1,0 +1,78 @@
+#include "swarm/service/cli.hpp"
+
+#include <ctime>
+#include <iostream>
+
+#include "swarm/core/error.hpp"
+#include "swarm/dds/participant.hpp"
+
+#ifndef SWARM_VERSION
+#define SWARM_VERSION "0.0.0"
+#endif
+#ifndef SWARM_GIT_REVISION
+#define SWARM_GIT_REVISION "unknown"
+#endif
+
+namespace swarm::service {
+
+void add_common_options(CLI::App& app, CommonOptions& options) {
+  app.add_option("--config", options.config_file, "JSON configuration file (default: built-in)")
+      ->option_text("FILE");
+  app.add_option("--duration", options.duration_s,
+                 "stop cleanly after this many seconds (default: run until SIGINT/SIGTERM)")
+      ->option_text("SECONDS")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--domain", options.domain,
+                 "DDS domain id (default: $SWARM_DOMAIN, else the configuration's, else 0)")
+      ->option_text("ID")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
+      ->capture_default_str();
+  app.add_option("--dds-profiles", options.dds_profiles,
+                 "Fast DDS XML profiles (default: $FASTRTPS_DEFAULT_PROFILES_FILE, else the "
+                 "loopback profile deploy/dds/loopback.xml)")
+      ->option_text("FILE");
+  app.add_option("--run-id", options.run_id, "run identifier stamped on every message")
+      ->option_text("ID");
+}
+
+int resolve_domain(const CommonOptions& options, int configured) {
+  if (options.domain) return *options.domain;
+  return swarm::dds::domain_from_env(configured);
+}
+
+int guarded_main(const std::string& program, CLI::App& app,
+                 const std::function<int()>& parse_and_run) {
+  try {
+    return parse_and_run();
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << program << ": error: " << e.what() << " (see " << program << " --help)\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << program << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": fatal: " << e.what() << "\n";
+    return kExitRuntime;
+  }
+}
+
+std::string make_run_id(const std::string& suffix) {
+  std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
+  return suffix.empty() ? std::string(buf) : std::string(buf) + "-" + suffix;
+}
+
+const char* software_version() { return SWARM_VERSION; }
+const char* git_revision() { return SWARM_GIT_REVISION; }
+
+}  // namespace swarm::service

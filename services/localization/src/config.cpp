@@ -1,0 +1,92 @@
+#include "swarm/localization/config.hpp"
+
+#include <cmath>
+#include <set>
+
+namespace swarm::localization {
+
+const std::vector<std::string>& known_backends() {
+  static const std::vector<std::string> names{"sim"};
+  return names;
+}
+
+namespace {
+
+std::vector<RobotStart> robots_in_a_row(int count, const Arena& arena) {
+  std::vector<RobotStart> robots;
+  const double step = (arena.max_x_mm - arena.min_x_mm) / (count + 1);
+  for (int i = 0; i < count; ++i) {
+    robots.push_back({static_cast<std::uint32_t>(i + 1), arena.min_x_mm + step * (i + 1),
+                      arena.min_y_mm + 0.1 * (arena.max_y_mm - arena.min_y_mm), M_PI / 2});
+  }
+  return robots;
+}
+
+Arena parse_arena(const swarm::ConfigNode& node) {
+  node.reject_unknown_keys({"min_x_mm", "min_y_mm", "max_x_mm", "max_y_mm"});
+  Arena a;
+  a.min_x_mm = node.number("min_x_mm", 0.0, -1e6, 1e6);
+  a.min_y_mm = node.number("min_y_mm", 0.0, -1e6, 1e6);
+  a.max_x_mm = node.number("max_x_mm", 5000.0, -1e6, 1e6);
+  a.max_y_mm = node.number("max_y_mm", 5000.0, -1e6, 1e6);
+  if (a.max_x_mm <= a.min_x_mm) node.fail("max_x_mm", "must be greater than min_x_mm");
+  if (a.max_y_mm <= a.min_y_mm) node.fail("max_y_mm", "must be greater than min_y_mm");
+  return a;
+}
+
+SimBackendConfig parse_sim(const swarm::ConfigNode& node) {
+  node.reject_unknown_keys({"robots", "robot_count", "arena", "noise_mm", "heading_noise_rad",
+                            "dropout_probability", "seed", "follow_ground_truth"});
+  SimBackendConfig sim;
+  if (node.has("arena")) sim.arena = parse_arena(node.child("arena"));
+  sim.noise_mm = node.number("noise_mm", 0.0, 0.0, 1000.0);
+  sim.heading_noise_rad = node.number("heading_noise_rad", 0.0, 0.0, M_PI);
+  sim.dropout_probability = node.number("dropout_probability", 0.0, 0.0, 1.0);
+  sim.seed = static_cast<std::uint64_t>(node.integer("seed", 1, 0, INT64_MAX));
+  sim.follow_ground_truth = node.boolean("follow_ground_truth", true);
+  if (node.has("robots") && node.has("robot_count")) {
+    node.fail("robot_count", "give either robots or robot_count, not both");
+  }
+  if (node.has("robots")) {
+    std::set<std::uint32_t> ids;
+    for (const auto& r : node.elements("robots")) {
+      r.reject_unknown_keys({"id", "x_mm", "y_mm", "heading_rad"});
+      RobotStart s;
+      s.id = static_cast<std::uint32_t>(r.integer("id", std::nullopt, 1, 65535));
+      s.x_mm = r.number("x_mm", std::nullopt, sim.arena.min_x_mm, sim.arena.max_x_mm);
+      s.y_mm = r.number("y_mm", std::nullopt, sim.arena.min_y_mm, sim.arena.max_y_mm);
+      s.heading_rad = r.number("heading_rad", 0.0, -2 * M_PI, 2 * M_PI);
+      if (!ids.insert(s.id).second) r.fail("id", "robot id used twice");
+      sim.robots.push_back(s);
+    }
+    if (sim.robots.empty()) node.fail("robots", "must list at least one robot");
+  } else {
+    sim.robots = robots_in_a_row(static_cast<int>(node.integer("robot_count", 5, 1, 1000)), sim.arena);
+  }
+  return sim;
+}
+
+}  // namespace
+
+LocalizationConfig default_config() {
+  LocalizationConfig c;
+  c.sim.robots = robots_in_a_row(5, c.sim.arena);
+  return c;
+}
+
+LocalizationConfig parse_config(const swarm::ConfigNode& root) {
+  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim"});
+  LocalizationConfig c = default_config();
+  std::string backend = root.string("backend", std::string("sim"));
+  bool known = false;
+  for (const auto& b : known_backends()) known = known || b == backend;
+  if (!known) root.fail("backend", "unknown backend (known: sim)");
+  c.backend = backend;
+  c.rate_hz = root.number("rate_hz", 100.0, 0.1, 1000.0);
+  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
+  c.run_id = root.string("run_id", std::string());
+  if (root.has("sim")) c.sim = parse_sim(root.child("sim"));
+  return c;
+}
+
+}  // namespace swarm::localization

@@ -1,0 +1,100 @@
+// The sim backend: mocap-like poses of simulated robots. Until the sim gateway publishes ground
+// truth, robots stand where the configuration puts them; afterwards their poses follow the ground
+// truth, with optional Gaussian noise and dropouts like a real tracker's.
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <random>
+
+#include "swarm/core/error.hpp"
+#include "swarm/dds/endpoints.hpp"
+#include "swarm/localization/pose_source.hpp"
+
+namespace swarm::localization {
+namespace {
+
+class SimPoseSource : public PoseSource {
+ public:
+  SimPoseSource(const SimBackendConfig& config, swarm::dds::Participant& participant)
+      : config_(config), rng_(config.seed) {
+    for (const auto& r : config.robots) {
+      poses_[r.id] = {r.x_mm, r.y_mm, r.heading_rad};
+    }
+    if (config.follow_ground_truth) {
+      truth_ = std::make_unique<swarm::dds::Reader<swarm::msg::RobotPose>>(
+          participant, swarm::dds::topics::kGroundTruth,
+          [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
+            on_ground_truth(p);
+          });
+    }
+  }
+
+  std::vector<swarm::msg::RobotPose> poll(std::int64_t now_ns) override {
+    std::vector<swarm::msg::RobotPose> out;
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++frame_;
+    for (const auto& [id, truth] : poses_) {
+      if (config_.dropout_probability > 0 && uniform() < config_.dropout_probability) continue;
+      swarm::msg::RobotPose p;
+      p.robot_id(id);
+      p.source_stamp_ns(now_ns);
+      p.frame_number(frame_);
+      p.x_mm(truth.x + gaussian(config_.noise_mm));
+      p.y_mm(truth.y + gaussian(config_.noise_mm));
+      p.heading_rad(std::remainder(truth.heading + gaussian(config_.heading_noise_rad), 2 * M_PI));
+      p.quality(swarm::msg::POSE_OK);
+      p.source("sim");
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+
+  std::string name() const override { return "sim"; }
+  std::uint64_t rejected() const override { return rejected_.load(); }
+
+ private:
+  struct Truth {
+    double x, y, heading;
+  };
+
+  void on_ground_truth(const swarm::msg::RobotPose& p) {
+    const auto& a = config_.arena;
+    // A ground truth far outside the arena or not finite is a bug upstream: count and drop it.
+    const double margin = 1000.0;
+    if (!std::isfinite(p.x_mm()) || !std::isfinite(p.y_mm()) || !std::isfinite(p.heading_rad()) ||
+        p.x_mm() < a.min_x_mm - margin || p.x_mm() > a.max_x_mm + margin ||
+        p.y_mm() < a.min_y_mm - margin || p.y_mm() > a.max_y_mm + margin) {
+      ++rejected_;
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    poses_[p.robot_id()] = {p.x_mm(), p.y_mm(), p.heading_rad()};
+  }
+
+  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+  double gaussian(double sigma) {
+    if (sigma <= 0) return 0.0;
+    // Box-Muller on the project's own uniform draws: defined by the project, not the library.
+    const double u1 = std::max(uniform(), 1e-300), u2 = uniform();
+    return sigma * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+
+  SimBackendConfig config_;
+  std::mt19937_64 rng_;
+  std::mutex mutex_;
+  std::map<std::uint32_t, Truth> poses_;
+  std::uint32_t frame_ = 0;
+  std::atomic<std::uint64_t> rejected_{0};
+  std::unique_ptr<swarm::dds::Reader<swarm::msg::RobotPose>> truth_;
+};
+
+}  // namespace
+
+std::unique_ptr<PoseSource> make_pose_source(const LocalizationConfig& config,
+                                             swarm::dds::Participant& participant) {
+  if (config.backend == "sim") return std::make_unique<SimPoseSource>(config.sim, participant);
+  throw_input_error("backend", "", "unknown localization backend (known: sim)", config.backend);
+}
+
+}  // namespace swarm::localization

@@ -1,0 +1,129 @@
+#include "swarm/monitor/monitor.hpp"
+
+#include <atomic>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "swarm/core/error.hpp"
+#include "swarm/core/shutdown.hpp"
+#include "swarm/dds/dynamic.hpp"
+#include "swarm/service/health.hpp"
+
+namespace swarm::monitor {
+namespace {
+
+swarm::dds::ParticipantOptions participant_options(const swarm::service::CommonOptions& common) {
+  swarm::dds::ParticipantOptions po;
+  po.domain_id = swarm::service::resolve_domain(common, 0);
+  po.name = "swarm-monitor";
+  po.profiles_file = common.dds_profiles;
+  return po;
+}
+
+const swarm::dds::TopicSpec& topic_or_fail(const std::string& name) {
+  const auto* spec = swarm::dds::find_topic(name);
+  if (!spec) {
+    std::string known;
+    for (const auto& t : swarm::dds::all_topics()) {
+      known += known.empty() ? "" : ", ";
+      known += t.name;
+    }
+    throw_input_error("topic", "", "unknown topic (known: " + known + ")", name);
+  }
+  return *spec;
+}
+
+}  // namespace
+
+void print_topic_table(std::ostream& out) {
+  for (const auto& t : swarm::dds::all_topics()) {
+    out << std::left << std::setw(28) << t.name << std::setw(40) << t.type_name
+        << swarm::dds::writer_profile(t.qos) << "  " << t.summary << '\n';
+  }
+}
+
+int list_topics(const swarm::service::CommonOptions& common, double wait_s, std::ostream& out) {
+  swarm::dds::Participant participant(participant_options(common));
+  swarm::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(wait_s)));
+  struct Counts {
+    std::string type;
+    int writers = 0, readers = 0;
+  };
+  std::map<std::string, Counts> topics;
+  for (const auto& e : participant.discovered()) {
+    if (!e.alive) continue;
+    auto& c = topics[e.topic];
+    c.type = e.type_name;
+    (e.is_writer ? c.writers : c.readers)++;
+  }
+  out << std::left << std::setw(28) << "TOPIC" << std::setw(40) << "TYPE" << "WRITERS READERS\n";
+  for (const auto& [name, c] : topics) {
+    out << std::left << std::setw(28) << name << std::setw(40) << c.type << std::setw(8)
+        << c.writers << c.readers << '\n';
+  }
+  return static_cast<int>(topics.size());
+}
+
+std::uint64_t echo(const swarm::service::CommonOptions& common, const std::string& topic,
+                   std::optional<std::uint64_t> count, std::ostream& out) {
+  const auto& spec = topic_or_fail(topic);
+  swarm::dds::Participant participant(participant_options(common));
+  std::mutex mutex;
+  std::atomic<std::uint64_t> printed{0};
+  swarm::dds::DynamicReader reader(participant, spec, [&](const swarm::dds::DynamicSample& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (count && printed.load() >= *count) return;
+    out << s.json.dump() << '\n' << std::flush;
+    if (count && ++printed >= *count) swarm::Shutdown::request();
+    if (!count) ++printed;
+  });
+  swarm::Deadline deadline(common.duration_s);
+  while (!swarm::Shutdown::requested() && !deadline.expired()) {
+    swarm::Shutdown::wait_for(deadline.remaining(std::chrono::milliseconds(100)));
+  }
+  return printed.load();
+}
+
+double rate(const swarm::service::CommonOptions& common, const std::string& topic, double window_s,
+            std::ostream& out) {
+  const auto& spec = topic_or_fail(topic);
+  if (!(window_s > 0)) throw_input_error("--window", "", "must be > 0", std::to_string(window_s));
+  swarm::dds::Participant participant(participant_options(common));
+  std::mutex mutex;
+  std::map<std::int64_t, std::uint64_t> per_robot;  // -1: messages without robot_id
+  std::uint64_t window_total = 0, total = 0;
+  swarm::dds::DynamicReader reader(participant, spec, [&](const swarm::dds::DynamicSample& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto id = s.json.find("robot_id");
+    per_robot[id != s.json.end() && id->is_number_integer() ? id->get<std::int64_t>() : -1]++;
+    ++window_total;
+    ++total;
+  });
+  swarm::Deadline deadline(common.duration_s);
+  const auto start = std::chrono::steady_clock::now();
+  const auto window = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(window_s));
+  while (!swarm::Shutdown::requested() && !deadline.expired()) {
+    const auto begin = std::chrono::steady_clock::now();
+    swarm::Shutdown::wait_for(deadline.remaining(window));
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    std::lock_guard<std::mutex> lock(mutex);
+    nlohmann::json line{{"topic", spec.name}, {"window_s", secs},
+                        {"rate_hz", secs > 0 ? static_cast<double>(window_total) / secs : 0.0}};
+    nlohmann::json robots = nlohmann::json::object();
+    for (const auto& [id, n] : per_robot) {
+      if (id >= 0) robots[std::to_string(id)] = secs > 0 ? static_cast<double>(n) / secs : 0.0;
+    }
+    if (!robots.empty()) line["per_robot_hz"] = robots;
+    out << line.dump() << '\n' << std::flush;
+    per_robot.clear();
+    window_total = 0;
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return elapsed > 0 ? static_cast<double>(total) / elapsed : 0.0;
+}
+
+}  // namespace swarm::monitor

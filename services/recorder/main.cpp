@@ -1,0 +1,63 @@
+// swarm-recorder: record every topic into SQLite; export or replay a recording.
+#include <iostream>
+
+#include "swarm/core/logging.hpp"
+#include "swarm/core/shutdown.hpp"
+#include "swarm/dds/log_bridge.hpp"
+#include "swarm/recorder/recorder.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "swarm-recorder: records every topic of the system into a SQLite file (WAL mode: a killed "
+      "recorder leaves a sound file holding every committed batch).\n"
+      "Without a subcommand it records; `export` and `replay` read a recording."};
+  app.fallthrough();  // common options may follow the subcommand
+  swarm::service::CommonOptions options;
+  swarm::service::add_common_options(app, options);
+  std::string output;
+  app.add_option("-o,--output", output,
+                 "recording to create (default: the configuration's, else recordings/<run-id>.sqlite); "
+                 "an existing file is never overwritten")
+      ->option_text("FILE");
+
+  swarm::recorder::ExportOptions ex;
+  auto* export_cmd = app.add_subcommand("export", "write a recording (or one run of it) as JSON lines or CSV");
+  export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
+  export_cmd->add_option("--run", ex.run_id, "only this run id");
+  export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
+  export_cmd->add_option("--format", ex.format, "json (JSON lines) or csv")->capture_default_str();
+  export_cmd->add_option("--out", ex.out, "output file (default: stdout)");
+
+  swarm::recorder::ReplayOptions rp;
+  auto* replay_cmd = app.add_subcommand("replay", "play a recording back onto the topics");
+  replay_cmd->add_option("recording", rp.recording, "the SQLite recording")->required();
+  replay_cmd->add_option("--run", rp.run_id, "only this run id");
+  replay_cmd->add_option("--topic", rp.topics, "only these topics (repeatable)");
+  replay_cmd->add_option("--speed", rp.speed, "1 = recorded timing, 2 = twice as fast, 0 = no pauses")
+      ->capture_default_str();
+
+  return swarm::service::guarded_main("swarm-recorder", app, [&] {
+    app.parse(argc, argv);
+    auto log = swarm::make_logger("recorder", options.log_level);
+    swarm::dds::forward_fastdds_log(log);
+    swarm::Shutdown::install_signal_handlers();
+    if (*export_cmd) {
+      const auto n = swarm::recorder::export_run(ex);
+      log->info("exported {} message(s)", n);
+      return 0;
+    }
+    if (*replay_cmd) {
+      const auto n = swarm::recorder::replay(rp, options);
+      log->info("replayed {} message(s)", n);
+      return 0;
+    }
+    auto config = options.config_file.empty()
+                      ? swarm::recorder::RecorderConfig{}
+                      : swarm::recorder::parse_config(swarm::ConfigNode::load_file(options.config_file));
+    if (!output.empty()) config.output = output;
+    const auto summary = swarm::recorder::record(config, options);
+    for (const auto& [topic, n] : summary.counts) std::cout << topic << '\t' << n << '\n';
+    std::cout << "recording\t" << summary.file.string() << '\n';
+    return 0;
+  });
+}

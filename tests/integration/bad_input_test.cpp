@@ -1,0 +1,117 @@
+// Bad input at the edge of every program: one line naming the problem, exit code 2, no core dump,
+// nothing half-created (no recording file, no shared-memory segments).
+#include <dirent.h>
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "support/process.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using swarm::test::bin;
+using swarm::test::ChildProcess;
+
+std::set<std::string> shm_entries() {
+  std::set<std::string> names;
+  if (DIR* d = opendir("/dev/shm")) {
+    while (dirent* e = readdir(d)) names.insert(e->d_name);
+    closedir(d);
+  }
+  return names;
+}
+
+struct Case {
+  std::string name;
+  std::string program;
+  std::string config_text;  // "" = no file written; the args name what they need
+  std::vector<std::string> args;
+  std::string expected_in_error;
+};
+
+// Shown instead of a byte dump when a case fails.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.program << " " << c.name; }
+
+class BadInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, OneLineErrorExitTwoNothingLeftBehind) {
+  const Case& c = GetParam();
+  swarm::test::TempDir dir;
+  std::vector<std::string> argv{bin(c.program)};
+  if (!c.config_text.empty()) {
+    argv.push_back("--config");
+    argv.push_back(dir.write("config.json", c.config_text));
+  }
+  for (const auto& a : c.args) argv.push_back(a == "@DIR" ? dir.path() : a);
+  const auto db = dir.file("out.sqlite");
+  if (c.program == "swarm-recorder") {
+    argv.push_back("--output");
+    argv.push_back(db);
+  }
+  const auto shm_before = shm_entries();
+  ChildProcess p(argv, {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(60))},
+                 dir.file("p"));
+  ASSERT_EQ(p.wait(10s), 2) << p.err();
+  const std::string err = p.err();
+  EXPECT_NE(err.find(c.expected_in_error), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "exactly one line: " << err;
+  EXPECT_EQ(err.rfind(c.program + ": error: ", 0), 0u) << err;
+  EXPECT_FALSE(std::ifstream(db).good()) << "a recording was left behind";
+  for (const auto& name : shm_entries()) {
+    if (!shm_before.count(name)) {
+      // Another process of this machine may have created segments meanwhile; ours carry our pid.
+      EXPECT_EQ(name.find(std::to_string(p.pid())), std::string::npos) << name;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Programs, BadInput,
+    ::testing::Values(
+        Case{"UnknownBackend", "swarm-localization", R"({"backend": "gps"})", {},
+             "backend: unknown backend (known: sim) (got \"gps\")"},
+        Case{"NegativeRate", "swarm-localization", R"({"rate_hz": -5})", {},
+             "rate_hz: must be in [0.1, 1000] (got -5)"},
+        Case{"InvalidJson", "swarm-localization", "{\"rate_hz\": 5,", {}, "invalid JSON"},
+        Case{"UnknownField", "swarm-localization", R"({"rate": 5})", {}, "rate: unknown field"},
+        Case{"BadRobotPosition", "swarm-localization",
+             R"({"sim": {"robots": [{"id": 1, "x_mm": 9000, "y_mm": 10}]}})", {},
+             "sim.robots[0].x_mm: must be in [0, 5000] (got 9000)"},
+        Case{"MissingConfig", "swarm-localization", "", {"--config", "/nonexistent/loc.json"},
+             "/nonexistent/loc.json: configuration file does not exist"},
+        Case{"ConfigIsADirectory", "swarm-localization", "", {"--config", "@DIR"},
+             "is a directory"},
+        Case{"UnknownFlag", "swarm-localization", "", {"--bogus"}, "--bogus"},
+        Case{"NegativeDuration", "swarm-localization", "", {"--duration", "-1"}, "--duration"},
+        Case{"RecorderUnknownTopic", "swarm-recorder", R"({"topics": ["nope"]})", {},
+             "topics[0]: unknown topic"},
+        Case{"RecorderBadBatch", "swarm-recorder", R"({"batch_ms": 0})", {},
+             "batch_ms: must be in [1, 10000] (got 0)"},
+        Case{"MonitorUnknownTopic", "swarm-monitor", "", {"echo", "nope"}, "unknown topic"},
+        Case{"MonitorNoSubcommand", "swarm-monitor", "", {}, "subcommand"}),
+    [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
+
+TEST(BadInput, RecorderNeverOverwritesAnExistingRecording) {
+  swarm::test::TempDir dir;
+  const auto db = dir.write("exists.sqlite", "precious");
+  ChildProcess p({bin("swarm-recorder"), "--output", db, "--duration", "1"},
+                 {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(60))}, dir.file("p"));
+  ASSERT_EQ(p.wait(10s), 2) << p.err();
+  EXPECT_NE(p.err().find("already exists"), std::string::npos) << p.err();
+  EXPECT_EQ(swarm::test::read_file(db), "precious");
+}
+
+TEST(BadInput, HelpTellsTheTruthAndExitsZero) {
+  swarm::test::TempDir dir;
+  for (const std::string program : {"swarm-localization", "swarm-recorder", "swarm-monitor"}) {
+    ChildProcess p({bin(program), "--help"}, {}, dir.file(program));
+    ASSERT_EQ(p.wait(10s), 0) << program;
+    const std::string out = p.out();
+    EXPECT_NE(out.find("--duration"), std::string::npos) << program;
+    EXPECT_NE(out.find("--config"), std::string::npos) << program;
+  }
+}
+
+}  // namespace
