@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Configures and builds the whole project into build/ (or $SWARM_BUILD_DIR).
+# Usage: deploy/scripts/build.sh [extra cmake -D options]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=${SWARM_BUILD_DIR:-$root/build}
+shared=${SWARM_SHARED_DIR:-$root/../shared}
+jobs=${SWARM_JOBS:-$(nproc)}
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSWARM_SHARED_DIR="$shared" "$@" > "$build.configure.log" 2>&1 || {
+  cat "$build.configure.log"; exit 1; }
+cmake --build "$build" -j "$jobs"

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing (Debian 12), builds, and runs every test.
+# Usage: deploy/scripts/test.sh        (CI: .ci/run calls exactly this)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$root"
+"$root/deploy/scripts/install-deps.sh" --with-extras
+"$root/deploy/scripts/build.sh"
+build=${SWARM_BUILD_DIR:-$root/build}
+# Parallel ctest is safe: every DDS test runs on a domain of its own (derived from its pid).
+ctest --test-dir "$build" --output-on-failure -j 2 --timeout 600
+# Extra checks that live outside ctest (each script exists once its part of the system does).
+for extra in deploy/firmware/build.sh tests/fuzz/run-fuzzers.sh; do
+  if [[ -x "$root/$extra" ]]; then
+    echo "== $extra"
+    "$root/$extra"
+  fi
+done
