@@ -1,0 +1,46 @@
+#pragma once
+// Synthetic "measured-like" RSSI maps: what an XBee survey of a lab floor looks like (the paper's
+// Fig. 1), generated from a seed. Per grid node:
+//   rssi = source_dbm - 10 n log10(1 + d / reference_distance)     log-distance trend
+//        + S(x, y)    shadowing: Gaussian, sigma shadowing_sigma_db, correlation length L_s
+//        + F(x, y)    small-scale fading: Gaussian in dB, sigma fading_sigma_db, length L_f
+// then rounded to whole dBm (XBee reports integer RSSI), every node other than the source's capped
+// at source_dbm - source_margin_db, and the source's node set to source_dbm: the source is the
+// unique strongest point. The field between nodes is bilinear (GridField), so a search's Gbest is
+// continuous although the map's node values are integers.
+// A correlation length is the distance at which the correlation has fallen to 1/e; the correlated
+// fields are white noise convolved with a Gaussian kernel and scaled back to the stated sigma.
+#include <cstdint>
+
+#include "swarm/field/field.hpp"
+#include "swarm/field/local_maxima.hpp"
+
+namespace swarm::field {
+
+struct SyntheticMapParams {
+  Bounds bounds{0.0, 0.0, 5000.0, 5000.0};
+  /// Snapped to the nearest grid node (the source is read at a node so it stays the maximum).
+  Eigen::Vector2d source_mm{2500.0, 2500.0};
+  double source_dbm = -28.0;
+  double path_loss_exponent = 4.0;        ///< n of the log-distance trend
+  double reference_distance_mm = 1000.0;  ///< d0 in 10 n log10(1 + d/d0)
+  double shadowing_sigma_db = 3.0;
+  double shadowing_correlation_mm = 500.0;
+  double fading_sigma_db = 2.0;
+  double fading_correlation_mm = 150.0;  ///< 0: independent per node
+  double grid_step_mm = 50.0;
+  bool quantize_to_whole_dbm = true;
+  double source_margin_db = 1.0;  ///< every other node at least this much below the source
+  std::uint64_t seed = 1;
+};
+
+/// Throws InputError naming a bad parameter (empty bounds, source outside, negative sigma, ...).
+FieldPtr make_synthetic(const SyntheticMapParams& params);
+
+/// The parameters of default_map(): 5 m x 5 m, source in the centre at -28 dBm, the roughness
+/// documented in docs/field.md, a fixed seed.
+SyntheticMapParams default_map_params();
+/// make_synthetic(default_map_params()), built once and shared (thread-safe).
+FieldPtr default_map();
+
+}  // namespace swarm::field
