@@ -1,0 +1,134 @@
+#pragma once
+// The PSO engine with an ask/tell interface, for robots: each iteration it hands out one target
+// per live particle, and takes back, per particle, the position the robot actually reached and
+// the cost measured there (the paper minimizes cost = -RSSI). The in-process experiment runner
+// and the optimizer service drive the same engine, so all per-iteration math lives here.
+//
+// Order of one iteration (synchronous, because robots move together and an iteration's samples
+// arrive together):
+//   1. targets() of iteration i are fixed (iteration 0: the random initial positions);
+//   2. tell() per particle: x <- executed position, Pbest updated from that sample;
+//   3. when every live particle has reported (or the rest were marked lost), Gbest is updated
+//      from all Pbests at once, the stall counter and termination are checked, the adaptive
+//      random topology is redrawn after an iteration without Gbest improvement, and the targets
+//      of iteration i + 1 are computed (velocity update, Constraint 2, confinement, w damping).
+// Same parameters and seed, same calls: same results, bit for bit.
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <vector>
+
+#include "swarm/pso/params.hpp"
+#include "swarm/pso/random.hpp"
+#include "swarm/pso/topology.hpp"
+
+namespace swarm::pso {
+
+enum class StopReason {
+  running,
+  stalled,        ///< Gbest unchanged for stall_iterations iterations
+  iteration_cap,  ///< max_iterations iterations done
+  no_particles,   ///< every particle was marked lost
+};
+
+enum class TellStatus {
+  accepted,
+  unknown_particle,  ///< index out of range
+  particle_lost,     ///< the particle was marked lost
+  already_reported,  ///< a second report for this iteration
+  not_finite,        ///< NaN or infinite position or cost
+  run_finished,      ///< the run has terminated
+};
+
+std::string_view to_string(StopReason r);
+std::string_view to_string(TellStatus s);
+
+class Engine {
+ public:
+  /// Validates params (InputError naming the parameter) and draws the initial swarm from seed.
+  Engine(const Params& params, const Box& box, std::uint64_t seed);
+
+  /// A new run with the same parameters and another seed, reusing the memory (for Monte Carlo).
+  void restart(std::uint64_t seed);
+
+  // --- ask -------------------------------------------------------------------------------
+  /// The iteration whose targets are out: 0 is the initial placement, then one per move.
+  int iteration() const { return iteration_; }
+  bool finished() const { return stop_ != StopReason::running; }
+  StopReason stop_reason() const { return stop_; }
+  int size() const { return n_; }
+  /// Target of particle k in this iteration (meaningful while awaiting(k)).
+  const Eigen::Vector2d& target(int k) const { return target_[k]; }
+  bool live(int k) const { return (lost_mask_ >> k & 1u) == 0; }
+  /// True while particle k is live and has not reported in this iteration.
+  bool awaiting(int k) const { return (awaiting_mask_ >> k & 1u) != 0; }
+  int awaiting_count() const;
+
+  // --- tell ------------------------------------------------------------------------------
+  /// Particle k reached `executed` (maybe short of its target) and measured `cost` there.
+  /// The iteration completes when the last live particle reports. Never throws: a report that
+  /// cannot be used is refused with the reason.
+  TellStatus tell(int k, const Eigen::Vector2d& executed, double cost);
+  /// The robot of particle k is gone: it is no longer asked and no longer blocks an iteration;
+  /// its Pbest stays in the swarm's memory. Completes the iteration if k was the last awaited.
+  void mark_lost(int k);
+
+  // --- state -----------------------------------------------------------------------------
+  /// Number of move iterations whose samples are all in (the paper's I once finished); -1
+  /// before the initial samples are in.
+  int completed_iterations() const { return completed_; }
+  double gbest_cost() const { return gbest_cost_; }
+  const Eigen::Vector2d& gbest_position() const { return gbest_pos_; }
+  /// Particle whose Pbest is the Gbest (-1 before the initial samples).
+  int gbest_particle() const { return gbest_index_; }
+  int stall_count() const { return stall_; }
+  /// The inertia weight the next velocity update uses (inertia; the fixed w of SPSO).
+  double inertia() const { return w_; }
+  const Eigen::Vector2d& position(int k) const { return x_[k]; }
+  const Eigen::Vector2d& velocity(int k) const { return v_[k]; }
+  const Eigen::Vector2d& pbest_position(int k) const { return p_[k]; }
+  double pbest_cost(int k) const { return pcost_[k]; }
+  /// Particles that inform k (bit i set: i informs k).
+  Mask informants_of(int k) const { return links_.informants_of[k]; }
+  const Params& params() const { return params_; }
+  const Box& box() const { return box_; }
+
+  /// The complete state as JSON (parameters, box, particles, Gbest, w, stall counter, links,
+  /// iteration, RNG state); restore() continues from it bit-identically.
+  nlohmann::json snapshot() const;
+  /// Throws InputError naming the field when `state` is not a valid snapshot.
+  static Engine restore(const nlohmann::json& state);
+
+ private:
+  Engine() = default;
+  void initialise();
+  void complete_iteration();
+  void compute_targets();
+  int lbest_index(int k) const;
+
+  Params params_;
+  Box box_;
+  int n_ = 0;
+  double k_factor_ = 1.0;  // constriction K
+  Rng rng_;
+
+  std::vector<Eigen::Vector2d> x_, v_, p_, target_;
+  std::vector<double> pcost_;
+  Links links_;
+
+  Mask lost_mask_ = 0;
+  Mask awaiting_mask_ = 0;
+  Mask all_mask_ = 0;
+  Eigen::Vector2d gbest_pos_ = Eigen::Vector2d::Zero();
+  double gbest_cost_ = 0.0;
+  int gbest_index_ = -1;
+  double w_ = 1.0;
+  int stall_ = 0;
+  int iteration_ = 0;
+  int completed_ = -1;
+  StopReason stop_ = StopReason::running;
+
+  friend struct SnapshotAccess;
+};
+
+}  // namespace swarm::pso

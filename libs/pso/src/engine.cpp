@@ -1,0 +1,240 @@
+#include "swarm/pso/engine.hpp"
+
+#include <limits>
+
+#include "swarm/pso/update.hpp"
+
+namespace swarm::pso {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+Mask bit(int i) { return Mask{1} << i; }
+
+int popcount(Mask m) { return __builtin_popcountll(m); }
+
+}  // namespace
+
+std::string_view to_string(StopReason r) {
+  switch (r) {
+    case StopReason::running:
+      return "running";
+    case StopReason::stalled:
+      return "stalled";
+    case StopReason::iteration_cap:
+      return "iteration_cap";
+    case StopReason::no_particles:
+      return "no_particles";
+  }
+  return "?";
+}
+
+std::string_view to_string(TellStatus s) {
+  switch (s) {
+    case TellStatus::accepted:
+      return "accepted";
+    case TellStatus::unknown_particle:
+      return "unknown particle";
+    case TellStatus::particle_lost:
+      return "particle lost";
+    case TellStatus::already_reported:
+      return "already reported in this iteration";
+    case TellStatus::not_finite:
+      return "position or cost not finite";
+    case TellStatus::run_finished:
+      return "run finished";
+  }
+  return "?";
+}
+
+Engine::Engine(const Params& params, const Box& box, std::uint64_t seed)
+    : params_(params), box_(box) {
+  validate(params_, box_);
+  n_ = params_.swarm_size;
+  if (params_.variant == Variant::constriction) k_factor_ = constriction_k(params_.c1 + params_.c2);
+  x_.resize(n_);
+  v_.resize(n_);
+  p_.resize(n_);
+  target_.resize(n_);
+  pcost_.resize(n_);
+  all_mask_ = n_ >= 64 ? ~Mask{0} : bit(n_) - 1;
+  restart(seed);
+}
+
+void Engine::restart(std::uint64_t seed) {
+  rng_.seed(seed);
+  initialise();
+}
+
+void Engine::initialise() {
+  // Draw order (part of the definition of a seeded run): per particle, x then y of the
+  // position, then x and y of the velocity; then the adaptive random links.
+  const double v_max = params_.v_max_mm;
+  for (int k = 0; k < n_; ++k) {
+    Eigen::Vector2d x;
+    for (int d = 0; d < 2; ++d) x[d] = rng_.uniform(box_.lo[d], box_.hi[d]);
+    Eigen::Vector2d v;
+    switch (params_.variant) {
+      case Variant::spso2011:  // v_d ~ U(min_d - x_d, max_d - x_d)
+        for (int d = 0; d < 2; ++d) v[d] = rng_.uniform(box_.lo[d] - x[d], box_.hi[d] - x[d]);
+        break;
+      case Variant::spso2006:  // v = (U(min, max) - x) / 2
+        for (int d = 0; d < 2; ++d) v[d] = (rng_.uniform(box_.lo[d], box_.hi[d]) - x[d]) / 2.0;
+        break;
+      default:  // the paper: "within given bound"; we use v_d ~ U(-v_max, v_max)
+        for (int d = 0; d < 2; ++d) v[d] = rng_.uniform(-v_max, v_max);
+        break;
+    }
+    x_[k] = x;
+    v_[k] = limit_speed(v, v_max);
+    p_[k] = x;
+    pcost_[k] = kInf;
+    target_[k] = x;
+  }
+  links_ = make_links(params_.topology, n_, params_.informants, rng_);
+  lost_mask_ = 0;
+  awaiting_mask_ = all_mask_;
+  gbest_pos_ = box_.lo;
+  gbest_cost_ = kInf;
+  gbest_index_ = -1;
+  w_ = params_.variant == Variant::original || params_.variant == Variant::constriction ? 1.0
+                                                                                        : params_.w;
+  stall_ = 0;
+  iteration_ = 0;
+  completed_ = -1;
+  stop_ = StopReason::running;
+}
+
+int Engine::awaiting_count() const { return popcount(awaiting_mask_); }
+
+TellStatus Engine::tell(int k, const Eigen::Vector2d& executed, double cost) {
+  if (stop_ != StopReason::running) return TellStatus::run_finished;
+  if (k < 0 || k >= n_) return TellStatus::unknown_particle;
+  if (!live(k)) return TellStatus::particle_lost;
+  if (!awaiting(k)) return TellStatus::already_reported;
+  if (!std::isfinite(executed.x()) || !std::isfinite(executed.y()) || !std::isfinite(cost)) {
+    return TellStatus::not_finite;
+  }
+  // A robot that stopped short (or was diverted) took a different step: that step becomes its
+  // velocity, as Constraint 1 does for a step cut at the boundary. Not on the initial placement.
+  if (iteration_ > 0 && (executed.x() != target_[k].x() || executed.y() != target_[k].y())) {
+    v_[k] = executed - x_[k];
+  }
+  x_[k] = executed;
+  // Pbest depends on the particle's own samples only, so updating it now is the same as at the
+  // end of the iteration; Gbest waits for the whole iteration.
+  if (cost < pcost_[k]) {
+    pcost_[k] = cost;
+    p_[k] = executed;
+  }
+  awaiting_mask_ &= ~bit(k);
+  if (awaiting_mask_ == 0) complete_iteration();
+  return TellStatus::accepted;
+}
+
+void Engine::mark_lost(int k) {
+  if (k < 0 || k >= n_ || !live(k)) return;
+  lost_mask_ |= bit(k);
+  const bool was_awaited = awaiting(k);
+  awaiting_mask_ &= ~bit(k);
+  if (stop_ != StopReason::running) return;
+  if (lost_mask_ == all_mask_) {
+    stop_ = StopReason::no_particles;
+    if (completed_ < iteration_ - 1) completed_ = iteration_ - 1;
+    return;
+  }
+  if (was_awaited && awaiting_mask_ == 0) complete_iteration();
+}
+
+void Engine::complete_iteration() {
+  // Gbest from all Pbests at once (lost particles' memory included); ties go to the lower index.
+  int best = -1;
+  double best_cost = gbest_cost_;
+  for (int k = 0; k < n_; ++k) {
+    if (pcost_[k] < best_cost) {
+      best_cost = pcost_[k];
+      best = k;
+    }
+  }
+  const bool improved = best >= 0;
+  if (improved) {
+    gbest_cost_ = best_cost;
+    gbest_pos_ = p_[best];
+    gbest_index_ = best;
+  }
+  completed_ = iteration_;
+  if (iteration_ > 0) stall_ = improved ? 0 : stall_ + 1;
+  if (stall_ >= params_.stall_iterations) {
+    stop_ = StopReason::stalled;
+    return;
+  }
+  if (iteration_ >= params_.max_iterations) {
+    stop_ = StopReason::iteration_cap;
+    return;
+  }
+  if (!improved && params_.topology == Topology::adaptive_random) {
+    links_ = random_links(n_, params_.informants, rng_);
+  }
+  ++iteration_;
+  compute_targets();
+  awaiting_mask_ = all_mask_ & ~lost_mask_;
+}
+
+int Engine::lbest_index(int k) const {
+  if (params_.topology == Topology::full) return gbest_index_;
+  int best = k;
+  double best_cost = pcost_[k];
+  for (Mask m = links_.informants_of[k]; m != 0; m &= m - 1) {
+    const int i = __builtin_ctzll(m);
+    if (pcost_[i] < best_cost) {
+      best_cost = pcost_[i];
+      best = i;
+    }
+  }
+  return best;
+}
+
+void Engine::compute_targets() {
+  // Draw order: particles in index order (lost ones skipped); per particle r1.x, r1.y, r2.x,
+  // r2.y for the classic variants and SPSO 2006, the unit-disc point for SPSO 2011.
+  const double v_max = params_.v_max_mm;
+  for (int k = 0; k < n_; ++k) {
+    if (!live(k)) continue;
+    const int l = lbest_index(k);
+    const Eigen::Vector2d& x = x_[k];
+    const Eigen::Vector2d& p = p_[k];
+    const Eigen::Vector2d& lb = p_[l];
+    Eigen::Vector2d v;
+    if (params_.variant == Variant::spso2011) {
+      const Eigen::Vector2d g = spso2011_centre(x, p, lb, params_.c, l == k);
+      v = velocity_spso2011(v_[k], x, g, w_, rng_.unit_disc());
+    } else {
+      Draws r;
+      r.r1.x() = rng_.u01();
+      r.r1.y() = rng_.u01();
+      r.r2.x() = rng_.u01();
+      r.r2.y() = rng_.u01();
+      switch (params_.variant) {
+        case Variant::constriction:
+          v = velocity_constriction(v_[k], x, p, lb, k_factor_, params_.c1, params_.c2, r);
+          break;
+        case Variant::spso2006:
+          v = velocity_spso2006(v_[k], x, p, lb, w_, params_.c, r);
+          break;
+        default:  // original (w = 1) and inertia
+          v = velocity_inertia(v_[k], x, p, lb, w_, params_.c1, params_.c2, r);
+          break;
+      }
+    }
+    v = limit_speed(v, v_max);
+    if (params_.confinement == Confinement::paper) {
+      target_[k] = confine_along_ray(x, v, box_);
+    } else {
+      target_[k] = confine_clamp(x, v, box_, params_.variant == Variant::spso2006 ? 0.0 : -0.5);
+    }
+    v_[k] = v;
+  }
+  // Eq. (6): the damping is applied once per iteration, after the velocity update.
+  if (params_.variant == Variant::inertia) w_ *= params_.w_damping;
+}
+
+}  // namespace swarm::pso

@@ -1,0 +1,207 @@
+#include "swarm/pso/params.hpp"
+
+#include <sstream>
+
+#include "swarm/core/error.hpp"
+
+namespace swarm::pso {
+namespace {
+
+std::string number_text(double x) {
+  std::ostringstream out;
+  out.precision(10);
+  out << x;
+  return out.str();
+}
+
+std::optional<ParamProblem> check_range(std::string_view field, double value, double lo,
+                                        double hi) {
+  if (std::isfinite(value) && value >= lo && value <= hi) return std::nullopt;
+  return ParamProblem{std::string(field),
+                      "must be in [" + number_text(lo) + ", " + number_text(hi) + "]",
+                      number_text(value)};
+}
+
+}  // namespace
+
+Params Params::inertia_weight(double w1, double v_max_mm) {
+  Params p;
+  p.variant = Variant::inertia;
+  p.w = w1;
+  p.v_max_mm = v_max_mm;
+  return p;
+}
+
+Params Params::constriction_factor(double phi, double v_max_mm) {
+  Params p;
+  p.variant = Variant::constriction;
+  p.c1 = phi / 2.0;
+  p.c2 = phi / 2.0;
+  p.v_max_mm = v_max_mm;
+  return p;
+}
+
+Params Params::spso(Variant v, Topology t) {
+  Params p;
+  p.variant = v;
+  p.swarm_size = 12;
+  p.w = kSpsoInertia;
+  p.c = kSpsoAcceleration;
+  p.topology = t;
+  return p;
+}
+
+double constriction_k(double phi) {
+  return 2.0 / std::fabs(2.0 - phi - std::sqrt(phi * phi - 4.0 * phi));
+}
+
+std::optional<ParamProblem> find_problem(const Params& p, const Box& box) {
+  for (int d = 0; d < 2; ++d) {
+    if (!std::isfinite(box.lo[d]) || !std::isfinite(box.hi[d]) || !(box.lo[d] < box.hi[d])) {
+      return ParamProblem{d == 0 ? "box.x" : "box.y", "must be a finite range with min < max",
+                          "[" + number_text(box.lo[d]) + ", " + number_text(box.hi[d]) + "]"};
+    }
+  }
+  if (p.swarm_size < 1 || p.swarm_size > kMaxSwarmSize) {
+    return ParamProblem{"swarm_size", "must be in [1, " + std::to_string(kMaxSwarmSize) + "]",
+                        std::to_string(p.swarm_size)};
+  }
+  if (!std::isfinite(p.v_max_mm) || p.v_max_mm <= 0.0) {
+    return ParamProblem{"v_max", "must be a positive number of mm per iteration",
+                        number_text(p.v_max_mm)};
+  }
+  if (p.stall_iterations < 1 || p.stall_iterations > 1000000) {
+    return ParamProblem{"stall_iterations", "must be in [1, 1000000]",
+                        std::to_string(p.stall_iterations)};
+  }
+  if (p.max_iterations < 1 || p.max_iterations > 10000000) {
+    return ParamProblem{"max_iterations", "must be in [1, 10000000]",
+                        std::to_string(p.max_iterations)};
+  }
+  if (p.topology == Topology::adaptive_random &&
+      (p.informants < 1 || p.informants > kMaxSwarmSize)) {
+    return ParamProblem{"informants", "must be in [1, " + std::to_string(kMaxSwarmSize) + "]",
+                        std::to_string(p.informants)};
+  }
+  switch (p.variant) {
+    case Variant::original:
+    case Variant::inertia:
+    case Variant::constriction:
+      if (auto bad = check_range("c1", p.c1, 0.0, 10.0)) return bad;
+      if (auto bad = check_range("c2", p.c2, 0.0, 10.0)) return bad;
+      break;
+    case Variant::spso2006:
+    case Variant::spso2011:
+      if (auto bad = check_range("c", p.c, 0.0, 10.0)) return bad;
+      if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
+      break;
+  }
+  if (p.variant == Variant::inertia) {
+    if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
+    if (!std::isfinite(p.w_damping) || p.w_damping <= 0.0 || p.w_damping > 1.0) {
+      return ParamProblem{"w_damping", "must be in (0, 1]", number_text(p.w_damping)};
+    }
+  }
+  if (p.confinement == Confinement::spso && p.variant != Variant::spso2006 &&
+      p.variant != Variant::spso2011) {
+    return ParamProblem{"confinement", "\"spso\" is the SPSO variants' own rule; use \"paper\"",
+                        std::string(to_string(p.variant))};
+  }
+  if (p.variant == Variant::constriction && !(p.c1 + p.c2 > 4.0)) {
+    return ParamProblem{"phi", "phi = c1 + c2 must be > 4 for the constriction factor",
+                        number_text(p.c1 + p.c2)};
+  }
+  return std::nullopt;
+}
+
+void validate(const Params& p, const Box& box) {
+  if (auto bad = find_problem(p, box)) {
+    throw_input_error("pso parameters", bad->field, bad->problem, bad->value);
+  }
+}
+
+std::string_view to_string(Variant v) {
+  switch (v) {
+    case Variant::original:
+      return "original";
+    case Variant::inertia:
+      return "inertia";
+    case Variant::constriction:
+      return "constriction";
+    case Variant::spso2006:
+      return "spso2006";
+    case Variant::spso2011:
+      return "spso2011";
+  }
+  return "?";
+}
+
+std::string_view to_string(Topology t) {
+  switch (t) {
+    case Topology::full:
+      return "full";
+    case Topology::ring:
+      return "ring";
+    case Topology::adaptive_random:
+      return "adaptive_random";
+  }
+  return "?";
+}
+
+std::string_view to_string(Confinement c) {
+  switch (c) {
+    case Confinement::paper:
+      return "paper";
+    case Confinement::spso:
+      return "spso";
+  }
+  return "?";
+}
+
+std::optional<Variant> parse_variant(std::string_view name) {
+  for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
+                    Variant::spso2011}) {
+    if (to_string(v) == name) return v;
+  }
+  return std::nullopt;
+}
+
+std::optional<Topology> parse_topology(std::string_view name) {
+  for (Topology t : {Topology::full, Topology::ring, Topology::adaptive_random}) {
+    if (to_string(t) == name) return t;
+  }
+  return std::nullopt;
+}
+
+std::optional<Confinement> parse_confinement(std::string_view name) {
+  for (Confinement c : {Confinement::paper, Confinement::spso}) {
+    if (to_string(c) == name) return c;
+  }
+  return std::nullopt;
+}
+
+std::string describe(const Params& p) {
+  std::ostringstream out;
+  out.precision(4);
+  out << to_string(p.variant);
+  switch (p.variant) {
+    case Variant::original:
+      out << " c1=" << p.c1 << " c2=" << p.c2;
+      break;
+    case Variant::inertia:
+      out << " w1=" << p.w << " lambda=" << p.w_damping;
+      break;
+    case Variant::constriction:
+      out << " phi=" << p.c1 + p.c2 << " K=" << constriction_k(p.c1 + p.c2);
+      break;
+    case Variant::spso2006:
+    case Variant::spso2011:
+      out << " w=" << p.w << " c=" << p.c;
+      break;
+  }
+  out << " n=" << p.swarm_size << " vmax=" << p.v_max_mm << " " << to_string(p.topology);
+  if (p.topology == Topology::adaptive_random) out << " K=" << p.informants;
+  return out.str();
+}
+
+}  // namespace swarm::pso

@@ -1,0 +1,212 @@
+// Engine::snapshot() and Engine::restore(): the complete state as JSON, so that an optimizer
+// that is killed and restarted continues bit-identically. Doubles survive the round trip exactly
+// (nlohmann::json prints the shortest text that reads back to the same double); infinite costs
+// (no sample yet) are written as null.
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "swarm/core/error.hpp"
+#include "swarm/pso/engine.hpp"
+
+namespace swarm::pso {
+namespace {
+
+constexpr const char* kFormat = "swarm-pso-engine/1";
+constexpr const char* kWhere = "engine snapshot";
+
+nlohmann::json vec(const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(), v.y()}); }
+nlohmann::json cost(double c) { return std::isfinite(c) ? nlohmann::json(c) : nlohmann::json(); }
+
+[[noreturn]] void bad(const std::string& field, const std::string& problem) {
+  throw_input_error(kWhere, field, problem);
+}
+
+const nlohmann::json& member(const nlohmann::json& obj, const std::string& key,
+                             const std::string& path) {
+  if (!obj.is_object() || !obj.contains(key)) bad(path + key, "is required");
+  return obj.at(key);
+}
+
+double read_double(const nlohmann::json& obj, const std::string& key, const std::string& path) {
+  const auto& j = member(obj, key, path);
+  if (!j.is_number()) bad(path + key, "must be a number");
+  return j.get<double>();
+}
+
+double read_cost(const nlohmann::json& obj, const std::string& key, const std::string& path) {
+  const auto& j = member(obj, key, path);
+  if (j.is_null()) return std::numeric_limits<double>::infinity();
+  if (!j.is_number()) bad(path + key, "must be a number or null");
+  return j.get<double>();
+}
+
+long long read_int(const nlohmann::json& obj, const std::string& key, const std::string& path) {
+  const auto& j = member(obj, key, path);
+  if (!j.is_number_integer()) bad(path + key, "must be a whole number");
+  return j.get<long long>();
+}
+
+Eigen::Vector2d read_vec(const nlohmann::json& obj, const std::string& key,
+                         const std::string& path) {
+  const auto& j = member(obj, key, path);
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
+    bad(path + key, "must be [x, y]");
+  }
+  return {j[0].get<double>(), j[1].get<double>()};
+}
+
+std::string read_string(const nlohmann::json& obj, const std::string& key,
+                        const std::string& path) {
+  const auto& j = member(obj, key, path);
+  if (!j.is_string()) bad(path + key, "must be a string");
+  return j.get<std::string>();
+}
+
+nlohmann::json params_json(const Params& p) {
+  return {{"variant", to_string(p.variant)},
+          {"swarm_size", p.swarm_size},
+          {"c1", p.c1},
+          {"c2", p.c2},
+          {"w", p.w},
+          {"w_damping", p.w_damping},
+          {"c", p.c},
+          {"topology", to_string(p.topology)},
+          {"informants", p.informants},
+          {"v_max", p.v_max_mm},
+          {"confinement", to_string(p.confinement)},
+          {"stall_iterations", p.stall_iterations},
+          {"max_iterations", p.max_iterations}};
+}
+
+Params params_from(const nlohmann::json& j) {
+  const std::string path = "params.";
+  Params p;
+  const auto variant = parse_variant(read_string(j, "variant", path));
+  if (!variant) bad(path + "variant", "unknown variant");
+  p.variant = *variant;
+  p.swarm_size = static_cast<int>(read_int(j, "swarm_size", path));
+  p.c1 = read_double(j, "c1", path);
+  p.c2 = read_double(j, "c2", path);
+  p.w = read_double(j, "w", path);
+  p.w_damping = read_double(j, "w_damping", path);
+  p.c = read_double(j, "c", path);
+  const auto topology = parse_topology(read_string(j, "topology", path));
+  if (!topology) bad(path + "topology", "unknown topology");
+  p.topology = *topology;
+  p.informants = static_cast<int>(read_int(j, "informants", path));
+  p.v_max_mm = read_double(j, "v_max", path);
+  const auto confinement = parse_confinement(read_string(j, "confinement", path));
+  if (!confinement) bad(path + "confinement", "unknown confinement");
+  p.confinement = *confinement;
+  p.stall_iterations = static_cast<int>(read_int(j, "stall_iterations", path));
+  p.max_iterations = static_cast<int>(read_int(j, "max_iterations", path));
+  return p;
+}
+
+std::optional<StopReason> parse_stop(const std::string& s) {
+  for (StopReason r : {StopReason::running, StopReason::stalled, StopReason::iteration_cap,
+                       StopReason::no_particles}) {
+    if (to_string(r) == s) return r;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+struct SnapshotAccess {
+  static Engine blank() { return Engine(); }
+};
+
+nlohmann::json Engine::snapshot() const {
+  nlohmann::json particles = nlohmann::json::array();
+  for (int k = 0; k < n_; ++k) {
+    particles.push_back({{"x", vec(x_[k])},
+                         {"v", vec(v_[k])},
+                         {"pbest", vec(p_[k])},
+                         {"pbest_cost", cost(pcost_[k])},
+                         {"target", vec(target_[k])},
+                         {"lost", !live(k)},
+                         {"awaiting", awaiting(k)},
+                         {"informants", links_.informants_of[k]}});
+  }
+  return {
+      {"format", kFormat},
+      {"params", params_json(params_)},
+      {"box", {{"lo", vec(box_.lo)}, {"hi", vec(box_.hi)}}},
+      {"iteration", iteration_},
+      {"completed_iterations", completed_},
+      {"stall", stall_},
+      {"w", w_},
+      {"stop", to_string(stop_)},
+      {"gbest",
+       {{"cost", cost(gbest_cost_)}, {"position", vec(gbest_pos_)}, {"particle", gbest_index_}}},
+      {"particles", std::move(particles)},
+      {"rng", rng_.state()}};
+}
+
+Engine Engine::restore(const nlohmann::json& state) {
+  if (!state.is_object()) bad("(top level)", "must be an object");
+  if (read_string(state, "format", "") != kFormat) {
+    bad("format", std::string("must be \"") + kFormat + "\"");
+  }
+  Engine e = SnapshotAccess::blank();
+  e.params_ = params_from(member(state, "params", ""));
+  const auto& box = member(state, "box", "");
+  e.box_.lo = read_vec(box, "lo", "box.");
+  e.box_.hi = read_vec(box, "hi", "box.");
+  validate(e.params_, e.box_);
+  e.n_ = e.params_.swarm_size;
+  if (e.params_.variant == Variant::constriction) {
+    e.k_factor_ = constriction_k(e.params_.c1 + e.params_.c2);
+  }
+  e.all_mask_ = e.n_ >= 64 ? ~Mask{0} : (Mask{1} << e.n_) - 1;
+
+  const auto& particles = member(state, "particles", "");
+  if (!particles.is_array() || particles.size() != static_cast<std::size_t>(e.n_)) {
+    bad("particles", "must be an array of swarm_size particles");
+  }
+  e.x_.resize(e.n_);
+  e.v_.resize(e.n_);
+  e.p_.resize(e.n_);
+  e.target_.resize(e.n_);
+  e.pcost_.resize(e.n_);
+  for (int k = 0; k < e.n_; ++k) {
+    const std::string path = "particles[" + std::to_string(k) + "].";
+    const auto& pj = particles[static_cast<std::size_t>(k)];
+    e.x_[k] = read_vec(pj, "x", path);
+    e.v_[k] = read_vec(pj, "v", path);
+    e.p_[k] = read_vec(pj, "pbest", path);
+    e.pcost_[k] = read_cost(pj, "pbest_cost", path);
+    e.target_[k] = read_vec(pj, "target", path);
+    const auto& lost = member(pj, "lost", path);
+    const auto& awaiting = member(pj, "awaiting", path);
+    if (!lost.is_boolean()) bad(path + "lost", "must be true or false");
+    if (!awaiting.is_boolean()) bad(path + "awaiting", "must be true or false");
+    if (lost.get<bool>()) e.lost_mask_ |= Mask{1} << k;
+    if (awaiting.get<bool>()) e.awaiting_mask_ |= Mask{1} << k;
+    const auto& links = member(pj, "informants", path);
+    if (!links.is_number_unsigned()) bad(path + "informants", "must be an unsigned bit mask");
+    e.links_.informants_of[k] = links.get<std::uint64_t>() & e.all_mask_;
+  }
+  e.iteration_ = static_cast<int>(read_int(state, "iteration", ""));
+  e.completed_ = static_cast<int>(read_int(state, "completed_iterations", ""));
+  e.stall_ = static_cast<int>(read_int(state, "stall", ""));
+  e.w_ = read_double(state, "w", "");
+  const auto stop = parse_stop(read_string(state, "stop", ""));
+  if (!stop) bad("stop", "unknown stop reason");
+  e.stop_ = *stop;
+  const auto& gbest = member(state, "gbest", "");
+  e.gbest_cost_ = read_cost(gbest, "cost", "gbest.");
+  e.gbest_pos_ = read_vec(gbest, "position", "gbest.");
+  e.gbest_index_ = static_cast<int>(read_int(gbest, "particle", "gbest."));
+  if (e.gbest_index_ < -1 || e.gbest_index_ >= e.n_) bad("gbest.particle", "out of range");
+  if (e.iteration_ < 0 || e.completed_ < -1 || e.stall_ < 0) {
+    bad("iteration", "iteration, completed_iterations and stall must not be negative");
+  }
+  if ((e.awaiting_mask_ & e.lost_mask_) != 0) bad("particles", "a lost particle cannot be awaited");
+  if (!e.rng_.set_state(read_string(state, "rng", ""))) bad("rng", "is not a generator state");
+  return e;
+}
+
+}  // namespace swarm::pso
