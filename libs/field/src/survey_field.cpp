@@ -67,9 +67,9 @@ double SpotInterpolator::estimate(const Eigen::Vector2d& p, const Eigen::Vector2
   const int k = opt.method == Interpolation::nearest ? 1 : opt.neighbours;
   impl_->index.k_nearest(p, k, excluded_centre, exclusion_radius_mm, near);
   if (near.empty()) return std::nan("");
-  if (opt.method == Interpolation::nearest || near.front().first < 1e-12) {
-    return values[near.front().second];
-  }
+  if (opt.method == Interpolation::nearest) return values[near.front().second];
+  // IDW's weight is infinite on a spot: it passes through it exactly.
+  if (opt.method == Interpolation::idw && near.front().first < 1e-12) return values[near.front().second];
   double weight_sum = 0.0, value_sum = 0.0;
   if (opt.method == Interpolation::idw) {
     for (const auto& [d2, i] : near) {
