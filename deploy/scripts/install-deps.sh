@@ -3,7 +3,8 @@
 # Does nothing (and needs no network) when everything is already there.
 # Usage: deploy/scripts/install-deps.sh [--with-extras]
 #   --with-extras  also the tools only benchmarks, fuzzing and device tests use
-#                  (pagmo2, clang's libFuzzer runtime, socat, docker-compose, Arduino toolchain)
+#                  (pagmo2, clang's libFuzzer runtime, socat, docker-compose, Arduino toolchain,
+#                  rsvg-convert to render the docs' SVG pictures as PNG)
 set -euo pipefail
 
 core=(
@@ -15,7 +16,7 @@ core=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl iproute2 procps
 )
-extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk)
+extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin)
 
 want=("${core[@]}")
 [[ "${1:-}" == "--with-extras" ]] && want+=("${extras[@]}")

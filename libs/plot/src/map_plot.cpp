@@ -40,8 +40,30 @@ void MapPlot::heatmap(const ScalarGrid& grid, double lo, double hi) {
     hi = *mx > *mn ? *mx : *mn + 1.0;
   }
   auto colour_of = [&](double v) { return sequential_colour((v - lo) / (hi - lo)).hex(); };
-  // Cells in grid units: the group's transform maps node (ix, iy) to its pixel, y flipped.
-  const Eigen::Vector2d o = to_pixels({grid.origin_x_mm, grid.origin_y_mm});
+  // Cells in grid units: the group's transform maps cell corner (ix - 0.5, iy - 0.5) to its pixel
+  // position, y flipped, so the runs below are written in small integers.
+  const Eigen::Vector2d o = to_pixels({grid.origin_x_mm - 0.5 * grid.step_x_mm, grid.origin_y_mm - 0.5 * grid.step_y_mm});
+  // One path per colour, one subpath per run of equal colour along a row: a quantized map has a
+  // few dozen colours and long runs, so the picture stays small (~15 bytes per run).
+  std::vector<std::pair<std::string, std::string>> paths;  // (colour, path data), first-seen order
+  auto path_of = [&paths](const std::string& colour) -> std::string& {
+    for (auto& [c, d] : paths) {
+      if (c == colour) return d;
+    }
+    return paths.emplace_back(colour, std::string()).second;
+  };
+  for (int iy = 0; iy < grid.ny; ++iy) {
+    int run_start = 0;
+    std::string run_colour = colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx]);
+    for (int ix = 1; ix <= grid.nx; ++ix) {
+      std::string c = ix < grid.nx ? colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx + ix]) : "";
+      if (c == run_colour) continue;
+      path_of(run_colour) += "M" + std::to_string(run_start) + " " + std::to_string(iy) + "h" +
+                             std::to_string(ix - run_start) + "v1h-" + std::to_string(ix - run_start) + "z";
+      run_start = ix;
+      run_colour = std::move(c);
+    }
+  }
   std::string g = "<clipPath id=\"map-area\"><rect x=\"" + number_text(left_) + "\" y=\"" +
                   number_text(top_) + "\" width=\"" + number_text(plot_w_) + "\" height=\"" +
                   number_text(plot_h_) + "\"/></clipPath>\n<g clip-path=\"url(#map-area)\">"
@@ -49,19 +71,7 @@ void MapPlot::heatmap(const ScalarGrid& grid, double lo, double hi) {
                   number_text(o.x(), 3) + " " + number_text(o.y(), 3) + ") scale(" +
                   number_text(grid.step_x_mm * scale_, 5) + " " + number_text(-grid.step_y_mm * scale_, 5) +
                   ")\">\n";
-  for (int iy = 0; iy < grid.ny; ++iy) {
-    int run_start = 0;
-    // One rect per run of equal colour along a row: quantized maps compress several-fold.
-    for (int ix = 1; ix <= grid.nx; ++ix) {
-      const std::string c = colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx + run_start]);
-      if (ix < grid.nx && colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx + ix]) == c) continue;
-      // A hair of overlap hides anti-aliasing seams in renderers that ignore crispEdges.
-      g += "<rect x=\"" + number_text(run_start - 0.5) + "\" y=\"" + number_text(iy - 0.5) + "\" width=\"" +
-           number_text(ix - run_start + 0.02) + "\" height=\"1.02\" fill=\"" + c + "\"/>";
-      run_start = ix;
-    }
-    g += "\n";
-  }
+  for (const auto& [colour, d] : paths) g += "<path fill=\"" + colour + "\" d=\"" + d + "\"/>\n";
   g += "</g></g>\n";
   layers_ += g;
 
