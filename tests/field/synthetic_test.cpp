@@ -15,7 +15,7 @@ namespace {
 const GridField& as_grid(const FieldPtr& f) { return dynamic_cast<const GridField&>(*f); }
 
 // The documented range (docs/field.md) for the default roughness, sampled at the 50 mm grid.
-constexpr int kMinMaxima = 60;
+constexpr int kMinMaxima = 80;  // seeds 1..300 give 97..138
 constexpr int kMaxMaxima = 160;
 
 TEST(Synthetic, SameSeedSameMapBitForBit) {
@@ -42,16 +42,40 @@ TEST(Synthetic, SourceIsTheUniqueMaximumAtTheCentre) {
     SyntheticMapParams p = default_map_params();
     p.seed = seed;
     const auto f = make_synthetic(p);
+    const auto& g = as_grid(f);
     EXPECT_DOUBLE_EQ(f->max_dbm(), -28.0);
     EXPECT_EQ(f->argmax_mm(), Eigen::Vector2d(2500, 2500));
     EXPECT_DOUBLE_EQ(f->rssi_dbm({2500, 2500}), -28.0);
-    int at_max = 0;
-    for (double v : as_grid(f).values()) at_max += v >= -28.0;
-    EXPECT_EQ(at_max, 1) << "seed " << seed;
-    // Off the node, strictly below.
-    EXPECT_LT(f->rssi_dbm({2510, 2500}), -28.0);
-    EXPECT_LT(f->rssi_dbm({2500, 2499}), -28.0);
+    // The -28 dBm nodes are exactly the source plateau (within 100 mm of the source), and every
+    // other node is at least 1 dB weaker.
+    for (int iy = 0; iy < g.geometry().ny; ++iy) {
+      for (int ix = 0; ix < g.geometry().nx; ++ix) {
+        const double d = (g.geometry().node_mm(ix, iy) - Eigen::Vector2d(2500, 2500)).norm();
+        if (d <= p.source_plateau_radius_mm) {
+          ASSERT_EQ(g.node_value(ix, iy), -28.0);
+        } else {
+          ASSERT_LE(g.node_value(ix, iy), -29.0) << "seed " << seed << " node " << ix << "," << iy;
+        }
+      }
+    }
+    // So there is exactly one local maximum at -28: the plateau, centred on the source.
+    const auto maxima = find_local_maxima(*f, 50.0);
+    EXPECT_EQ(maxima[0].position_mm, Eigen::Vector2d(2500, 2500));
+    EXPECT_EQ(maxima[0].plateau_nodes, 13);  // nodes within 100 mm on a 50 mm grid
+    EXPECT_LT(maxima[1].value_dbm, -28.0);
+    EXPECT_LT(f->rssi_dbm({2500, 2640}), -28.0);  // off the plateau: weaker
   }
+}
+
+TEST(Synthetic, WithoutPlateauTheSourceIsASingleNode) {
+  SyntheticMapParams p = default_map_params();
+  p.source_plateau_radius_mm = 0;
+  const auto f = make_synthetic(p);
+  int at_max = 0;
+  for (double v : as_grid(f).values()) at_max += v >= -28.0;
+  EXPECT_EQ(at_max, 1);
+  EXPECT_EQ(f->argmax_mm(), Eigen::Vector2d(2500, 2500));
+  EXPECT_LT(f->rssi_dbm({2510, 2500}), -28.0);
 }
 
 TEST(Synthetic, NodeValuesAreWholeDbmAndBetweenNodesBilinear) {
@@ -72,6 +96,7 @@ TEST(Synthetic, DefaultMapHasManyLocalMaximaInTheDocumentedRange) {
   for (const auto& m : maxima) traps += m.value_dbm < -28.0 && m.value_dbm >= -31.0;
   EXPECT_GE(traps, 2);
   EXPECT_EQ(maxima.front().position_mm, Eigen::Vector2d(2500, 2500));
+  EXPECT_DOUBLE_EQ(maxima.front().value_dbm, -28.0);
 }
 
 TEST(Synthetic, OtherSeedsAreAsRough) {

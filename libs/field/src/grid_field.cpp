@@ -47,10 +47,25 @@ GridField::GridField(GridGeometry geometry, std::vector<double> values, std::str
     }
     if (values_[i] > values_[best]) best = i;
   }
-  // Bilinear interpolation never exceeds its corner values, so the best node is the field's max
-  // (the first one in row-major order if several nodes share it).
+  // Bilinear interpolation never exceeds its corner values, so the best node is the field's max.
+  // If several nodes share it (a saturated plateau around a source), the argmax is the tied node
+  // nearest to their centroid: the middle of the plateau, not its first row.
   max_dbm_ = values_[best];
-  argmax_mm_ = geo_.node_mm(static_cast<int>(best % geo_.nx), static_cast<int>(best / geo_.nx));
+  auto node_of = [this](std::size_t i) {
+    return geo_.node_mm(static_cast<int>(i % geo_.nx), static_cast<int>(i / geo_.nx));
+  };
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  int tied = 0;
+  for (std::size_t i = best; i < values_.size(); ++i) {
+    if (values_[i] == max_dbm_) centroid += node_of(i), ++tied;
+  }
+  centroid /= tied;
+  argmax_mm_ = node_of(best);
+  for (std::size_t i = best; i < values_.size(); ++i) {
+    if (values_[i] == max_dbm_ && (node_of(i) - centroid).squaredNorm() < (argmax_mm_ - centroid).squaredNorm()) {
+      argmax_mm_ = node_of(i);
+    }
+  }
 }
 
 }  // namespace swarm::field

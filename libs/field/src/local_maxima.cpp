@@ -14,20 +14,20 @@ std::vector<LocalMaximum> find_local_maxima(const Field& field, double step_mm) 
     for (int ix = 0; ix < nx; ++ix) v[static_cast<std::size_t>(iy) * nx + ix] = field.rssi_dbm(g.node_mm(ix, iy));
   }
   std::vector<char> seen(v.size(), 0);
-  std::vector<int> stack;
+  std::vector<int> stack, plateau;
   std::vector<LocalMaximum> maxima;
   for (std::size_t start = 0; start < v.size(); ++start) {
     if (seen[start]) continue;
     // Flood the plateau of equal values around `start`, noting whether any neighbour is higher.
     const double level = v[start];
     bool is_max = true;
-    int nodes = 0;
+    plateau.clear();
     stack.assign(1, static_cast<int>(start));
     seen[start] = 1;
     while (!stack.empty()) {
       const int c = stack.back();
       stack.pop_back();
-      ++nodes;
+      plateau.push_back(c);
       const int cx = c % nx, cy = c / nx;
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
@@ -44,8 +44,16 @@ std::vector<LocalMaximum> find_local_maxima(const Field& field, double step_mm) 
       }
     }
     if (is_max) {
-      maxima.push_back({g.node_mm(static_cast<int>(start % nx), static_cast<int>(start / nx)),
-                        level, nodes});
+      // Report the plateau's node nearest to its centroid (as GridField::argmax_mm() does).
+      auto node = [&](int c) { return g.node_mm(c % nx, c / nx); };
+      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+      for (int c : plateau) centroid += node(c);
+      centroid /= static_cast<double>(plateau.size());
+      int middle = plateau.front();
+      for (int c : plateau) {
+        if ((node(c) - centroid).squaredNorm() < (node(middle) - centroid).squaredNorm()) middle = c;
+      }
+      maxima.push_back({node(middle), level, static_cast<int>(plateau.size())});
     }
   }
   std::stable_sort(maxima.begin(), maxima.end(),

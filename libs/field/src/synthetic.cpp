@@ -101,6 +101,10 @@ FieldPtr make_synthetic(const SyntheticMapParams& p) {
   const double max_nodes = (b.width_mm() / p.grid_step_mm + 2) * (b.height_mm() / p.grid_step_mm + 2);
   check(max_nodes <= 2.5e7, "grid_step_mm", "gives more than 25 million grid nodes", p.grid_step_mm);
   check(p.source_margin_db > 0.0, "source_margin_db", "must be positive", p.source_margin_db);
+  check(p.source_plateau_radius_mm >= 0.0 &&
+            p.source_plateau_radius_mm <= 0.25 * std::min(b.width_mm(), b.height_mm()),
+        "source_plateau_radius_mm", "must be in [0, a quarter of the shorter side]",
+        p.source_plateau_radius_mm);
   const double longest = std::max(p.shadowing_correlation_mm, p.fading_correlation_mm);
   check(longest / p.grid_step_mm <= 2000.0, "shadowing_correlation_mm",
         "must be at most 2000 grid steps", longest);
@@ -124,23 +128,24 @@ FieldPtr make_synthetic(const SyntheticMapParams& p) {
       double v = p.source_dbm - 10.0 * p.path_loss_exponent * std::log10(1.0 + d / p.reference_distance_mm) +
                  p.shadowing_sigma_db * shadow[i] + p.fading_sigma_db * fade[i];
       if (p.quantize_to_whole_dbm) v = std::round(v);
-      values[i] = std::min(v, cap);
+      values[i] = d <= p.source_plateau_radius_mm ? p.source_dbm : std::min(v, cap);
     }
   }
-  values[static_cast<std::size_t>(sy) * g.nx + sx] = p.source_dbm;
+  values[static_cast<std::size_t>(sy) * g.nx + sx] = p.source_dbm;  // also with radius 0
 
   std::ostringstream d;
   d << "synthetic map seed " << p.seed << ": " << b.width_mm() << " x " << b.height_mm() << " mm, source "
     << p.source_dbm << " dBm at (" << source.x() << ", " << source.y() << ") mm, n " << p.path_loss_exponent
     << ", shadowing " << p.shadowing_sigma_db << " dB/" << p.shadowing_correlation_mm << " mm, fading "
     << p.fading_sigma_db << " dB/" << p.fading_correlation_mm << " mm, grid " << p.grid_step_mm << " mm"
-    << (p.quantize_to_whole_dbm ? ", whole dBm" : "");
+    << (p.quantize_to_whole_dbm ? ", whole dBm" : "") << ", source plateau " << p.source_plateau_radius_mm
+    << " mm";
   return std::make_shared<GridField>(g, std::move(values), d.str());
 }
 
 SyntheticMapParams default_map_params() {
   SyntheticMapParams p;  // the struct's defaults are the default map's roughness
-  p.seed = 20140604;
+  p.seed = 4;
   return p;
 }
 

@@ -8,7 +8,7 @@
 namespace swarm::field {
 
 struct LocalMaximum {
-  Eigen::Vector2d position_mm;  ///< one node of the plateau (the first in row-major order)
+  Eigen::Vector2d position_mm;  ///< the plateau's node nearest to its centroid
   double value_dbm = 0.0;
   int plateau_nodes = 1;        ///< nodes sharing the value (quantized maps have plateaus)
 };

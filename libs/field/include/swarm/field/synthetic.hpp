@@ -4,9 +4,9 @@
 //   rssi = source_dbm - 10 n log10(1 + d / reference_distance)     log-distance trend
 //        + S(x, y)    shadowing: Gaussian, sigma shadowing_sigma_db, correlation length L_s
 //        + F(x, y)    small-scale fading: Gaussian in dB, sigma fading_sigma_db, length L_f
-// then rounded to whole dBm (XBee reports integer RSSI), every node other than the source's capped
-// at source_dbm - source_margin_db, and the source's node set to source_dbm: the source is the
-// unique strongest point. The field between nodes is bilinear (GridField), so a search's Gbest is
+// then rounded to whole dBm (XBee reports integer RSSI), every node farther than
+// source_plateau_radius_mm from the source capped at source_dbm - source_margin_db, and the nodes
+// within it set to source_dbm: the source area is the unique strongest region (one plateau). The field between nodes is bilinear (GridField), so a search's Gbest is
 // continuous although the map's node values are integers.
 // A correlation length is the distance at which the correlation has fallen to 1/e; the correlated
 // fields are white noise convolved with a Gaussian kernel and scaled back to the stated sigma.
@@ -24,13 +24,17 @@ struct SyntheticMapParams {
   double source_dbm = -28.0;
   double path_loss_exponent = 4.0;        ///< n of the log-distance trend
   double reference_distance_mm = 1000.0;  ///< d0 in 10 n log10(1 + d/d0)
-  double shadowing_sigma_db = 3.0;
+  double shadowing_sigma_db = 2.0;
   double shadowing_correlation_mm = 500.0;
   double fading_sigma_db = 2.0;
   double fading_correlation_mm = 150.0;  ///< 0: independent per node
   double grid_step_mm = 50.0;
   bool quantize_to_whole_dbm = true;
-  double source_margin_db = 1.0;  ///< every other node at least this much below the source
+  double source_margin_db = 1.0;  ///< every node off the source plateau at least this much below
+  /// Nodes within this distance of the source all read source_dbm: the reading saturates within
+  /// a robot's footprint of the source, so a swarm that reaches the source area gets exactly the
+  /// source value (the paper's avgGbest 28.000). 0: the source is a single node.
+  double source_plateau_radius_mm = 100.0;
   std::uint64_t seed = 1;
 };
 
