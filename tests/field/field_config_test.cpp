@@ -43,6 +43,10 @@ TEST(FieldConfig, SyntheticWithOnlyASeedHasTheDefaultRoughness) {
   EXPECT_DOUBLE_EQ(g->bounds().max_x_mm, 3000);
   EXPECT_DOUBLE_EQ(g->max_dbm(), -35);
   EXPECT_EQ(g->argmax_mm(), Eigen::Vector2d(1500, 1000));
+  const auto single = from(R"({"type":"synthetic","source_plateau_radius_mm":0,"quantize":false})");
+  int at_max = 0;
+  for (double v : dynamic_cast<const GridField&>(*single).values()) at_max += v == single->max_dbm();
+  EXPECT_EQ(at_max, 1);
 }
 
 TEST(FieldConfig, Theoretical) {
@@ -57,6 +61,8 @@ TEST(FieldConfig, ErrorsNameTheKeyAndValue) {
   EXPECT_NE(error_of(R"({"type":"flat"})").find("type"), std::string::npos);
   EXPECT_NE(error_of(R"({"type":"synthetic","fading_sigma_db":-2})").find("fading_sigma_db"), std::string::npos);
   EXPECT_NE(error_of(R"({"type":"survey"})").find("file"), std::string::npos);
+  EXPECT_NE(error_of(R"({"type":"synthetic","source_plateau_radius_mm":4000})").find("source_plateau_radius_mm"),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"type":"survey","file":"missing.csv"})").find("missing.csv"), std::string::npos);
   EXPECT_NE(error_of(R"([1,2])").find("test.json"), std::string::npos);
 }

@@ -1,5 +1,6 @@
 #include "swarm/field/field_config.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "swarm/field/survey.hpp"
@@ -30,7 +31,8 @@ FieldPtr synthetic_from(const ConfigNode& n) {
   n.reject_unknown_keys({"type", "seed", "width_mm", "height_mm", "source_x_mm", "source_y_mm",
                          "source_dbm", "path_loss_exponent", "reference_distance_mm",
                          "shadowing_sigma_db", "shadowing_correlation_mm", "fading_sigma_db",
-                         "fading_correlation_mm", "grid_step_mm", "quantize", "source_margin_db"});
+                         "fading_correlation_mm", "grid_step_mm", "quantize", "source_margin_db",
+                         "source_plateau_radius_mm"});
   SyntheticMapParams p = default_map_params();
   p.seed = static_cast<std::uint64_t>(n.integer("seed", static_cast<std::int64_t>(p.seed), 0,
                                                 std::numeric_limits<std::int64_t>::max()));
@@ -48,6 +50,8 @@ FieldPtr synthetic_from(const ConfigNode& n) {
   p.grid_step_mm = n.number("grid_step_mm", p.grid_step_mm, 1.0, 1000.0);
   p.quantize_to_whole_dbm = n.boolean("quantize", p.quantize_to_whole_dbm);
   p.source_margin_db = n.number("source_margin_db", p.source_margin_db, 0.01, 100.0);
+  p.source_plateau_radius_mm = n.number("source_plateau_radius_mm", p.source_plateau_radius_mm, 0.0,
+                                        0.25 * std::min(p.bounds.max_x_mm, p.bounds.max_y_mm));
   return make_synthetic(p);
 }
 
