@@ -1,0 +1,69 @@
+#pragma once
+// Experiment files: JSON (comments allowed) describing any number of sets of Monte-Carlo runs.
+//   {
+//     "title": "Table I ...",                 optional
+//     "field": {"type": "default"},           optional (see swarm/field/field_config.hpp);
+//                                             a survey "file" is relative to this file
+//     "runs": 1000, "seed": 1,                optional; defaults 1000 and 1; a set may override
+//     "success_tolerance_db": 0.5,            optional; success: Gbest within this of the max
+//     "rssi_resolution_db": 0,                optional; > 0 rounds each reading to a multiple of
+//                                             it (1 = whole dBm as an XBee reports); a set may
+//                                             override this and success_tolerance_db
+//     "defaults": { PSO parameters },         optional; every set starts from these
+//     "sets": [ { "set": 1, "label": "...", PSO parameters, "runs", "seed",
+//                 "paper": {"avg_gbest": 28.1095, "std_gbest": 0.8095, "avg_iterations": 45.639,
+//                           "avg_total_distance_mm": 52017} }, ... ]
+//   }
+// PSO parameters are the keys of swarm/pso/params_config.hpp (variant, swarm_size, w, phi,
+// topology, informants, v_max, stall_iterations, max_iterations, ...).
+// Every problem is an InputError naming the file, the JSON path and the value.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/core/config.hpp"
+#include "swarm/field/field.hpp"
+#include "swarm/pso/params.hpp"
+
+namespace swarm::experiment {
+
+/// The paper's published row for a set, printed beside ours.
+struct PaperRow {
+  double avg_gbest = 0.0;
+  double std_gbest = 0.0;
+  double avg_iterations = 0.0;
+  double avg_total_distance_mm = 0.0;
+};
+
+struct ExperimentSet {
+  int id = 0;         ///< the paper's set number (or the position in the file)
+  std::string label;  ///< what distinguishes the set, e.g. "w1=2 vmax=500"
+  pso::Params params;
+  int runs = 1000;
+  std::uint64_t seed = 1;
+  double success_tolerance_db = 0.5;
+  double rssi_resolution_db = 0.0;  ///< readings rounded to multiples of this (0: exact)
+  std::optional<PaperRow> paper;
+};
+
+struct ExperimentFile {
+  std::filesystem::path path;
+  std::string title;
+  field::FieldPtr field;
+  std::vector<ExperimentSet> sets;
+};
+
+/// Reads and checks a file. `field_override`, when given, replaces the file's field (the
+/// command line's --field).
+ExperimentFile load_experiment(const std::filesystem::path& file,
+                               const field::FieldPtr& field_override = nullptr);
+ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::path& file,
+                                const field::FieldPtr& field_override = nullptr);
+
+/// A field named on the command line: "default", a survey CSV, or a JSON file holding a field
+/// configuration ({"type": ...}).
+field::FieldPtr field_from_argument(const std::string& argument);
+
+}  // namespace swarm::experiment

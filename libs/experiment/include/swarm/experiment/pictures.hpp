@@ -1,0 +1,21 @@
+#pragma once
+// Pictures of one run, like the paper's Figs. 3-5: the robots' trajectories over the RSSI field,
+// and Gbest per iteration.
+#include <filesystem>
+#include <string>
+
+#include "swarm/experiment/runner.hpp"
+#include "swarm/field/field.hpp"
+
+namespace swarm::experiment {
+
+/// Heatmap of the field, one coloured path per robot (circle: start, square: end), the field's
+/// maximum as a star. Throws std::runtime_error naming the file if it cannot be written.
+void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
+                           const std::string& title, const std::filesystem::path& file);
+
+/// Gbest (positive dB) against iteration, with the field's maximum as a reference line.
+void save_gbest_svg(const field::Field& field, const RunTrace& trace, const std::string& title,
+                    const std::filesystem::path& file);
+
+}  // namespace swarm::experiment

@@ -1,0 +1,87 @@
+#pragma once
+// Monte-Carlo runs of the PSO engine on an RSSI field, in process: per run the loop is
+// ask -> move (a Mover) -> sample the field at the executed position -> tell, until the engine
+// terminates. Runs are seeded from (set seed, run index), so the results do not depend on how
+// many threads run them or in which order.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "swarm/experiment/mover.hpp"
+#include "swarm/field/field.hpp"
+#include "swarm/pso/engine.hpp"
+
+namespace swarm::experiment {
+
+/// The search space of a run on `f`: the field's bounds.
+pso::Box search_box(const field::Field& f);
+
+struct RunResult {
+  double gbest_db = 0.0;  ///< final Gbest as positive dB (the cost -RSSI): 28.1 is -28.1 dBm
+  Eigen::Vector2d gbest_mm = Eigen::Vector2d::Zero();
+  int iterations = 0;              ///< the paper's I: move iterations until termination
+  double total_distance_mm = 0.0;  ///< the paper's TotalD: all robots' paths added up
+  int samples = 0;                 ///< RSSI readings (one per robot per iteration + extra)
+  pso::StopReason stop = pso::StopReason::running;
+};
+
+/// One run recorded for pictures: every robot's executed positions, and Gbest per iteration.
+struct RunTrace {
+  std::vector<std::vector<Eigen::Vector2d>> paths;  ///< paths[robot][iteration]
+  std::vector<double> gbest_db;                     ///< gbest_db[iteration], from iteration 0
+};
+
+/// Reusable state of one worker: the engine and the loop's buffers (no allocation per run).
+class RunWorkspace {
+ public:
+  /// rssi_resolution_db > 0 rounds every reading to a multiple of it (an XBee reports whole
+  /// dBm: 1); 0 reads the field exactly. mover == nullptr: ideal robots.
+  RunWorkspace(const pso::Params& params, const field::Field& field, std::unique_ptr<Mover> mover,
+               double rssi_resolution_db = 0.0);
+  /// One complete run; fills `trace` when given.
+  RunResult run(std::uint64_t seed, RunTrace* trace = nullptr);
+  const pso::Engine& engine() const { return engine_; }
+
+ private:
+  const field::Field& field_;
+  double resolution_db_ = 0.0;
+  pso::Engine engine_;
+  std::unique_ptr<Mover> mover_;
+  std::vector<Eigen::Vector2d> from_, targets_;
+  MoveOutcome outcome_;
+};
+
+using MoverFactory = std::function<std::unique_ptr<Mover>()>;
+/// Makes IdealMovers.
+MoverFactory ideal_movers();
+
+struct SetSummary {
+  int runs = 0;
+  double avg_gbest_db = 0.0;
+  double std_gbest_db = 0.0;  ///< sample standard deviation (n - 1)
+  double avg_iterations = 0.0;
+  double avg_total_distance_mm = 0.0;
+  double success_rate = 0.0;  ///< fraction of runs whose Gbest is within the tolerance of the max
+  double avg_samples = 0.0;
+  double seconds = 0.0;  ///< wall time of the set
+};
+
+struct RunOptions {
+  int threads = 0;  ///< 0: std::thread::hardware_concurrency()
+  /// Called from the calling thread now and then with (runs done, runs in total).
+  std::function<void(int, int)> progress;
+  MoverFactory movers;              ///< empty: ideal movers
+  double rssi_resolution_db = 0.0;  ///< see RunWorkspace
+};
+
+/// `runs` runs of `params` on `field`, run r seeded with pso::run_seed(seed, r). The per-run
+/// results are returned in run order (results.size() == runs).
+std::vector<RunResult> run_many(const pso::Params& params, const field::Field& field,
+                                std::uint64_t seed, int runs, const RunOptions& options = {});
+
+/// Statistics over runs; success means gbest_db <= -field.max_dbm() + tolerance_db.
+SetSummary summarise(const std::vector<RunResult>& results, const field::Field& field,
+                     double tolerance_db, double seconds);
+
+}  // namespace swarm::experiment

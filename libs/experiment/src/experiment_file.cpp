@@ -1,0 +1,117 @@
+#include "swarm/experiment/experiment_file.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "swarm/core/error.hpp"
+#include "swarm/field/field_config.hpp"
+#include "swarm/field/survey.hpp"
+#include "swarm/field/synthetic.hpp"
+#include "swarm/pso/params_config.hpp"
+
+namespace swarm::experiment {
+namespace {
+
+std::vector<std::string_view> with_params(std::initializer_list<std::string_view> own) {
+  std::vector<std::string_view> keys(own);
+  const auto& params = pso::param_keys();
+  keys.insert(keys.end(), params.begin(), params.end());
+  return keys;
+}
+
+// ConfigNode::reject_unknown_keys takes an initializer_list; this checks against a vector.
+void reject_unknown(const ConfigNode& node, const std::vector<std::string_view>& known) {
+  if (!node.is_object()) node.fail("", "must be an object");
+  for (const auto& item : node.json().items()) {
+    if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
+    std::string choices;
+    for (auto k : known) {
+      if (!choices.empty()) choices += ", ";
+      choices += k;
+    }
+    throw_input_error(node.source(),
+                      node.path().empty() ? item.key() : node.path() + "." + item.key(),
+                      "unknown field (known: " + choices + ")");
+  }
+}
+
+PaperRow read_paper(const ConfigNode& node) {
+  node.reject_unknown_keys({"avg_gbest", "std_gbest", "avg_iterations", "avg_total_distance_mm"});
+  PaperRow row;
+  row.avg_gbest = node.number("avg_gbest", std::nullopt, 0.0, 1000.0);
+  row.std_gbest = node.number("std_gbest", std::nullopt, 0.0, 1000.0);
+  row.avg_iterations = node.number("avg_iterations", std::nullopt, 0.0, 1e9);
+  row.avg_total_distance_mm = node.number("avg_total_distance_mm", std::nullopt, 0.0, 1e12);
+  return row;
+}
+
+}  // namespace
+
+field::FieldPtr field_from_argument(const std::string& argument) {
+  if (argument == "default") return field::default_map();
+  const std::filesystem::path path(argument);
+  if (path.extension() == ".json") {
+    const ConfigNode node = ConfigNode::load_file(path);
+    return field::field_from_config(node, path.parent_path());
+  }
+  return field::load_survey(path);
+}
+
+ExperimentFile load_experiment(const std::filesystem::path& file,
+                               const field::FieldPtr& field_override) {
+  return parse_experiment(ConfigNode::load_file(file), file, field_override);
+}
+
+ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::path& file,
+                                const field::FieldPtr& field_override) {
+  root.reject_unknown_keys({"title", "field", "runs", "seed", "success_tolerance_db",
+                            "rssi_resolution_db", "defaults", "sets"});
+  ExperimentFile out;
+  out.path = file;
+  out.title = root.string("title", file.filename().string());
+  if (field_override) {
+    out.field = field_override;
+  } else if (root.has("field")) {
+    out.field = field::field_from_config(root.child("field"), file.parent_path());
+  } else {
+    out.field = field::default_map();
+  }
+  const int runs = static_cast<int>(root.integer("runs", 1000, 1, 100000000));
+  const auto seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, INT64_MAX));
+  const double tolerance = root.number("success_tolerance_db", 0.5, 0.0, 1000.0);
+  const double resolution = root.number("rssi_resolution_db", 0.0, 0.0, 100.0);
+
+  std::vector<ConfigNode> layers_tail;
+  if (root.has("defaults")) {
+    const ConfigNode defaults = root.child("defaults");
+    reject_unknown(defaults, with_params({}));
+    layers_tail.push_back(defaults);
+  }
+  const auto sets = root.elements("sets");
+  if (sets.empty()) root.fail("sets", "must list at least one set");
+  const pso::Box box{{out.field->bounds().min_x_mm, out.field->bounds().min_y_mm},
+                     {out.field->bounds().max_x_mm, out.field->bounds().max_y_mm}};
+  std::set<int> ids;
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const ConfigNode& node = sets[i];
+    reject_unknown(node, with_params({"set", "label", "runs", "seed", "success_tolerance_db",
+                                      "rssi_resolution_db", "paper"}));
+    ExperimentSet set;
+    set.id = static_cast<int>(node.integer("set", static_cast<std::int64_t>(i + 1), 0, 1000000));
+    if (!ids.insert(set.id).second) node.fail("set", "set number used twice in this file");
+    std::vector<ConfigNode> layers{node};
+    layers.insert(layers.end(), layers_tail.begin(), layers_tail.end());
+    set.params = pso::params_from_config(layers, box);
+    set.label = node.string("label", pso::describe(set.params));
+    set.runs = static_cast<int>(node.integer("runs", runs, 1, 100000000));
+    set.seed = static_cast<std::uint64_t>(
+        node.integer("seed", static_cast<std::int64_t>(seed), 0, INT64_MAX));
+    set.success_tolerance_db = node.number("success_tolerance_db", tolerance, 0.0, 1000.0);
+    set.rssi_resolution_db = node.number("rssi_resolution_db", resolution, 0.0, 100.0);
+    if (node.has("paper")) set.paper = read_paper(node.child("paper"));
+    out.sets.push_back(std::move(set));
+  }
+  return out;
+}
+
+}  // namespace swarm::experiment

@@ -1,0 +1,35 @@
+#include "swarm/experiment/pictures.hpp"
+
+#include "swarm/plot/svg.hpp"
+
+namespace swarm::experiment {
+
+void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
+                           const std::string& title, const std::filesystem::path& file) {
+  const field::Bounds b = field.bounds();
+  plot::MapOptions options;
+  options.title = title;
+  plot::MapPlot map(b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, options);
+  map.heatmap(plot::sample_grid([&field](const Eigen::Vector2d& p) { return field.rssi_dbm(p); },
+                                b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, 50.0));
+  for (std::size_t robot = 0; robot < trace.paths.size(); ++robot) {
+    map.trajectory(trace.paths[robot], robot, "robot " + std::to_string(robot + 1));
+  }
+  map.star(field.argmax_mm(), "maximum");
+  map.save(file);
+}
+
+void save_gbest_svg(const field::Field& field, const RunTrace& trace, const std::string& title,
+                    const std::filesystem::path& file) {
+  plot::LineChart chart(title, "iteration", "Gbest (dB, i.e. -dBm)");
+  std::vector<double> x, y;
+  for (std::size_t i = 0; i < trace.gbest_db.size(); ++i) {
+    x.push_back(static_cast<double>(i));
+    y.push_back(trace.gbest_db[i]);
+  }
+  chart.add_series("Gbest", x, y);
+  chart.add_series("field maximum", x, std::vector<double>(x.size(), -field.max_dbm()));
+  chart.save(file);
+}
+
+}  // namespace swarm::experiment

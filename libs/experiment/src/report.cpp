@@ -1,0 +1,74 @@
+#include "swarm/experiment/report.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+namespace swarm::experiment {
+namespace {
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+  char buffer[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buffer, sizeof buffer, fmt, args);
+  va_end(args);
+  return buffer;
+}
+
+}  // namespace
+
+void print_table(std::ostream& out, const FileOutcome& outcome) {
+  const ExperimentFile& file = *outcome.file;
+  bool any_paper = false;
+  for (const auto& s : outcome.sets) any_paper = any_paper || s.set->paper.has_value();
+  out << file.title << "  [" << file.path.string() << "]\n";
+  out << "field: " << file.field->describe() << " (max " << format("%.2f", file.field->max_dbm())
+      << " dBm)\n";
+  std::string header =
+      format("%4s  %-44s %6s %9s %9s %7s %10s %8s %8s", "set", "parameters", "runs", "avgGbest",
+             "stdGbest", "avgI", "avgTotalD", "success", "seconds");
+  if (any_paper) {
+    header += format("  | %9s %9s %7s %10s", "paper:Gb", "stdGb", "avgI", "avgTotalD");
+  }
+  out << header << "\n" << std::string(header.size(), '-') << "\n";
+  for (const auto& s : outcome.sets) {
+    const SetSummary& m = s.summary;
+    std::string label = s.set->label;
+    if (label.size() > 44) label = label.substr(0, 41) + "...";
+    out << format("%4d  %-44s %6d %9.4f %9.4f %7.3f %10.0f %7.1f%% %8.3f", s.set->id, label.c_str(),
+                  m.runs, m.avg_gbest_db, m.std_gbest_db, m.avg_iterations, m.avg_total_distance_mm,
+                  100.0 * m.success_rate, m.seconds);
+    if (s.set->paper) {
+      const PaperRow& p = *s.set->paper;
+      out << format("  | %9.4f %9.4g %7.3f %10.0f", p.avg_gbest, p.std_gbest, p.avg_iterations,
+                    p.avg_total_distance_mm);
+    }
+    out << "\n";
+  }
+  out << "\n";
+}
+
+nlohmann::json to_json(const SetOutcome& outcome) {
+  const SetSummary& m = outcome.summary;
+  return {{"set", outcome.set->id},
+          {"runs", m.runs},
+          {"avg_gbest", m.avg_gbest_db},
+          {"std_gbest", m.std_gbest_db},
+          {"avg_iterations", m.avg_iterations},
+          {"avg_total_distance_mm", m.avg_total_distance_mm},
+          {"success_rate", m.success_rate},
+          {"seconds", m.seconds}};
+}
+
+nlohmann::json to_json(const std::vector<FileOutcome>& outcomes) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const auto& f : outcomes) {
+    for (const auto& s : f.sets) all.push_back(to_json(s));
+  }
+  return all;
+}
+
+}  // namespace swarm::experiment

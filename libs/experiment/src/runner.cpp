@@ -1,0 +1,184 @@
+#include "swarm/experiment/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "swarm/field/grid_field.hpp"
+
+namespace swarm::experiment {
+namespace {
+
+// Salt for the mover's seed, so it never shares a random stream with the engine.
+constexpr std::uint64_t kMoverSalt = 0x6d6f766572ull;  // "mover"
+
+}  // namespace
+
+pso::Box search_box(const field::Field& f) {
+  const field::Bounds b = f.bounds();
+  return pso::Box{{b.min_x_mm, b.min_y_mm}, {b.max_x_mm, b.max_y_mm}};
+}
+
+RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
+                           std::unique_ptr<Mover> mover, double rssi_resolution_db)
+    : field_(field),
+      resolution_db_(rssi_resolution_db),
+      engine_(params, search_box(field), 0),
+      mover_(mover ? std::move(mover) : std::make_unique<IdealMover>()) {
+  const auto n = static_cast<std::size_t>(params.swarm_size);
+  from_.resize(n);
+  targets_.resize(n);
+  outcome_.executed.resize(n);
+  outcome_.distance_mm.resize(n);
+}
+
+RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
+  // Surveys and synthetic maps are grids: call their interpolation without the virtual hop.
+  const auto* grid = dynamic_cast<const field::GridField*>(&field_);
+  const double q = resolution_db_;
+  const auto rssi = [&](const Eigen::Vector2d& p) {
+    const double v = grid ? grid->interpolate(p) : field_.rssi_dbm(p);
+    return q > 0.0 ? std::round(v / q) * q : v;
+  };
+  engine_.restart(seed);
+  const int n = engine_.size();
+  RunResult result;
+  if (trace) {
+    trace->paths.assign(static_cast<std::size_t>(n), {});
+    trace->gbest_db.clear();
+  }
+
+  // Iteration 0: the robots are placed at the initial positions and sample there.
+  for (int k = 0; k < n; ++k) targets_[k] = engine_.target(k);
+  mover_->begin_run(pso::run_seed(seed, kMoverSalt), targets_);
+  for (int k = 0; k < n; ++k) {
+    if (trace) trace->paths[k].push_back(targets_[k]);
+    engine_.tell(k, targets_[k], -rssi(targets_[k]));
+  }
+  result.samples = n;
+  if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
+
+  while (!engine_.finished()) {
+    pso::Mask active = 0;
+    for (int k = 0; k < n; ++k) {
+      if (!engine_.awaiting(k)) continue;
+      active |= pso::Mask{1} << k;
+      from_[k] = engine_.position(k);
+      targets_[k] = engine_.target(k);
+    }
+    outcome_.extra_samples = 0;
+    mover_->move(MoveRequest{engine_.iteration(), &from_, &targets_, active}, field_, outcome_);
+    result.samples += outcome_.extra_samples;
+    for (pso::Mask m = active; m != 0; m &= m - 1) {
+      const int k = __builtin_ctzll(m);
+      const Eigen::Vector2d& at = outcome_.executed[k];
+      result.total_distance_mm += outcome_.distance_mm[k];
+      ++result.samples;
+      if (trace) trace->paths[k].push_back(at);
+      engine_.tell(k, at, -rssi(at));
+    }
+    if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
+  }
+  result.gbest_db = engine_.gbest_cost();
+  result.gbest_mm = engine_.gbest_position();
+  result.iterations = engine_.completed_iterations();
+  result.stop = engine_.stop_reason();
+  return result;
+}
+
+MoverFactory ideal_movers() {
+  return [] { return std::make_unique<IdealMover>(); };
+}
+
+std::vector<RunResult> run_many(const pso::Params& params, const field::Field& field,
+                                std::uint64_t seed, int runs, const RunOptions& options) {
+  std::vector<RunResult> results(static_cast<std::size_t>(std::max(runs, 0)));
+  if (runs <= 0) return results;
+  const MoverFactory movers = options.movers ? options.movers : ideal_movers();
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, runs);
+  pso::validate(params, search_box(field));  // throw here, not inside a worker
+
+  // Runs are handed out in small chunks; each result lands at its run index, so the outcome is
+  // the same for any number of threads.
+  constexpr int kChunk = 8;
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex mutex;
+  std::condition_variable finished;
+  int workers_left = threads;
+  const auto work = [&] {
+    RunWorkspace ws(params, field, movers(), options.rssi_resolution_db);
+    for (;;) {
+      const int begin = next.fetch_add(kChunk);
+      if (begin >= runs) break;
+      const int end = std::min(begin + kChunk, runs);
+      for (int r = begin; r < end; ++r) {
+        results[static_cast<std::size_t>(r)] =
+            ws.run(pso::run_seed(seed, static_cast<std::uint64_t>(r)));
+      }
+      done.fetch_add(end - begin, std::memory_order_relaxed);
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    --workers_left;
+    finished.notify_all();
+  };
+
+  if (threads == 1 && !options.progress) {
+    work();
+    return results;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(100),
+                              [&] { return workers_left == 0; })) {
+      if (options.progress) {
+        lock.unlock();
+        options.progress(done.load(std::memory_order_relaxed), runs);
+        lock.lock();
+      }
+    }
+  }
+  for (auto& t : pool) t.join();
+  if (options.progress) options.progress(runs, runs);
+  return results;
+}
+
+SetSummary summarise(const std::vector<RunResult>& results, const field::Field& field,
+                     double tolerance_db, double seconds) {
+  SetSummary s;
+  s.runs = static_cast<int>(results.size());
+  s.seconds = seconds;
+  if (results.empty()) return s;
+  const double n = static_cast<double>(results.size());
+  const double reference_db = -field.max_dbm();
+  double gbest = 0.0, iterations = 0.0, distance = 0.0, samples = 0.0;
+  int successes = 0;
+  for (const auto& r : results) {
+    gbest += r.gbest_db;
+    iterations += r.iterations;
+    distance += r.total_distance_mm;
+    samples += r.samples;
+    if (r.gbest_db <= reference_db + tolerance_db) ++successes;
+  }
+  s.avg_gbest_db = gbest / n;
+  s.avg_iterations = iterations / n;
+  s.avg_total_distance_mm = distance / n;
+  s.avg_samples = samples / n;
+  s.success_rate = successes / n;
+  double squares = 0.0;
+  for (const auto& r : results)
+    squares += (r.gbest_db - s.avg_gbest_db) * (r.gbest_db - s.avg_gbest_db);
+  s.std_gbest_db = results.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0;
+  return s;
+}
+
+}  // namespace swarm::experiment

@@ -1,0 +1,3 @@
+add_executable(swarm_experiment_tool main.cpp)
+target_link_libraries(swarm_experiment_tool PRIVATE swarm_experiment swarm_warnings)
+set_target_properties(swarm_experiment_tool PROPERTIES OUTPUT_NAME swarm-experiment)

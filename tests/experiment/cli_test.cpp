@@ -1,0 +1,144 @@
+// The swarm-experiment executable: exit codes, one-line errors, JSON output identical for any
+// thread count, field export and pictures.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+const std::string kTool = std::string(SWARM_BIN_DIR) + "/swarm-experiment";
+const std::string kPaper = std::string(SWARM_SOURCE_DIR) + "/deploy/experiments/";
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+std::filesystem::path temp_dir() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() /
+             ("swarm-experiment-test-" + std::to_string(getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Outcome run(const std::string& args) {
+  const auto out = temp_dir() / "stdout.txt";
+  const auto err = temp_dir() / "stderr.txt";
+  const std::string cmd = kTool + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::filesystem::path write(const std::string& name, const std::string& text) {
+  const auto p = temp_dir() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+nlohmann::json without_seconds(nlohmann::json j) {
+  for (auto& set : j) set.erase("seconds");
+  return j;
+}
+
+TEST(Cli, OneAndTwoThreadsWriteIdenticalJson) {
+  const auto j1 = temp_dir() / "one.json";
+  const auto j2 = temp_dir() / "two.json";
+  const std::string files = kPaper + "paper-table1.json " + kPaper + "paper-table3.json";
+  ASSERT_EQ(run(files + " --runs 60 --seed 5 --threads 1 --json " + j1.string()).code, 0);
+  ASSERT_EQ(run(files + " --runs 60 --seed 5 --threads 2 --json " + j2.string()).code, 0);
+  const auto a = nlohmann::json::parse(slurp(j1));
+  const auto b = nlohmann::json::parse(slurp(j2));
+  ASSERT_EQ(a.size(), 11u);
+  EXPECT_EQ(without_seconds(a), without_seconds(b));
+  for (const char* key : {"set", "runs", "avg_gbest", "std_gbest", "avg_iterations",
+                          "avg_total_distance_mm", "success_rate", "seconds"}) {
+    EXPECT_TRUE(a[0].contains(key)) << key;
+  }
+  EXPECT_EQ(a[0].size(), 8u);
+  EXPECT_EQ(a[0]["set"], 1);
+  EXPECT_EQ(a[0]["runs"], 60);
+  EXPECT_GT(a[0]["avg_gbest"].get<double>(), 27.9);  // positive dB, as the paper prints it
+}
+
+TEST(Cli, PrintsThePapersValuesBesideOurs) {
+  const Outcome o = run(kPaper + "paper-table2.json --runs 20 --set 7 --set 8");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("avgGbest"), std::string::npos);
+  EXPECT_NE(o.out.find("29.2826"), std::string::npos);  // set 7's published avgGbest
+  EXPECT_NE(o.out.find("28.6432"), std::string::npos);
+  EXPECT_EQ(o.out.find("28.5366"), std::string::npos);  // set 9 was not selected
+}
+
+TEST(Cli, BadExperimentFileIsOneLineAndExitCode2) {
+  struct Case {
+    std::string text, expect;
+  };
+  const std::vector<Case> cases = {
+      {R"({"sets": [{"variant": "warp"}]})", "sets[0].variant"},
+      {R"({"sets": [{"variant": "inertia", "topology": "star"}]})", "sets[0].topology"},
+      {R"({"sets": [{"variant": "constriction", "phi": 4}]})", "sets[0].phi: must be > 4"},
+      {R"({"sets": [{"variant": "inertia", "v_max": -1}]})", "sets[0].v_max: must be > 0"},
+      {R"({"sets": [{"variant": "inertia", "swarm_size": 0}]})", "sets[0].swarm_size"},
+      {R"({"sets": [{"variant": "inertia",}]})", "invalid JSON"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto file = write("bad" + std::to_string(i) + ".json", cases[i].text);
+    const Outcome o = run(file.string());
+    EXPECT_EQ(o.code, 2) << cases[i].text;
+    EXPECT_EQ(o.err.rfind("swarm-experiment: error: " + file.string(), 0), 0u) << o.err;
+    EXPECT_NE(o.err.find(cases[i].expect), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+  }
+  EXPECT_EQ(run("/nonexistent/experiment.json").code, 2);
+  EXPECT_EQ(run("--threads 0 " + kPaper + "paper-table1.json").code, 2);
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("--help").code, 0);
+}
+
+TEST(Cli, ExportsTheDefaultMapAndASurvey) {
+  const auto csv = temp_dir() / "default.csv";
+  ASSERT_EQ(run("--export-field " + csv.string() + " --step 100").code, 0);
+  const std::string text = slurp(csv);
+  EXPECT_NE(text.find("x_mm"), std::string::npos);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n') - std::count(text.begin(), text.end(), '#'),
+            51 * 51 + 1);  // nodes and the header line (comment lines are '#' lines of one each)
+  const auto survey_csv = temp_dir() / "survey.csv";
+  const Outcome o = run("--export-field " + survey_csv.string() + " --field " +
+                        std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv");
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(std::filesystem::exists(survey_csv));
+  EXPECT_EQ(run("--export-field " + csv.string() + " --step -5").code, 2);
+}
+
+TEST(Cli, DrawsTrajectoriesAndGbestOfOneRun) {
+  const auto traj = temp_dir() / "traj.svg";
+  const auto gbest = temp_dir() / "gbest.svg";
+  const Outcome o =
+      run(kPaper + "paper-table1.json --runs 5 --set 2 --picture-set 2 --trajectories " +
+          traj.string() + " --gbest-plot " + gbest.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string t = slurp(traj), g = slurp(gbest);
+  EXPECT_NE(t.find("<svg"), std::string::npos);
+  EXPECT_NE(t.find("polyline"), std::string::npos);
+  EXPECT_NE(g.find("<svg"), std::string::npos);
+  EXPECT_EQ(
+      run(kPaper + "paper-table1.json --runs 5 --picture-set 99 --trajectories " + traj.string())
+          .code,
+      2);
+}
+
+}  // namespace
