@@ -16,7 +16,7 @@ TEST(Survey, LoadsBothSharedSurveys) {
   for (const char* name : {"flat-ble-a1.csv", "flat-ble-a2.csv"}) {
     SCOPED_TRACE(name);
     const auto samples = read_survey_csv(shared_survey(name));
-    // The README's counts are rows; the files hold exactly those rows after the header.
+    // About 3.9 thousand rows each (3942 and 3837 measurements).
     EXPECT_GT(samples.rssi_dbm.size(), 3800u);
     EXPECT_EQ(samples.positions_mm.size(), samples.rssi_dbm.size());
     const auto field = load_survey(shared_survey(name));

@@ -6,6 +6,7 @@
 // is the header naming the columns x_mm, y_mm, rssi_dbm (any order, extra columns ignored); every
 // following line is one measurement with as many columns as the header.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
