@@ -1,0 +1,63 @@
+#pragma once
+// JSON formats (docs/planning.md): the obstacle map, the scenario swarm-plan reads, and the plan it
+// writes; the planner service uses the same functions. Parsing goes through swarm::ConfigNode, so
+// errors name the file, the JSON path and the value.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "swarm/core/config.hpp"
+#include "swarm/planning/plan.hpp"
+
+namespace swarm::planning {
+
+/// The built-in RSSI model swarm-plan samples for Strategy 2: the paper's eq. (1) in dB,
+/// value = p0_dbm - 10 * exponent * log10(1 + d_m), d_m the distance to the source in metres.
+struct FieldModel {
+  Eigen::Vector2d source_mm{2500.0, 2500.0};
+  double p0_dbm = -30.0;
+  double exponent = 2.0;
+  double rssi_dbm(const Eigen::Vector2d& p_mm) const;
+};
+
+struct RobotState {
+  int id = 0;
+  Eigen::Vector2d position_mm = Eigen::Vector2d::Zero();
+  Eigen::Vector2d target_mm = Eigen::Vector2d::Zero();
+};
+
+struct Scenario {
+  ObstacleMap map;
+  PlanningOptions options;
+  std::uint64_t seed = 1;
+  std::optional<FieldModel> field;
+  std::vector<RobotState> robots;  ///< ids unique
+};
+
+/// Reads {"arena": ..., "obstacles": [...]} from a node (a map file or a scenario's top level).
+ObstacleMap parse_obstacle_map(const ConfigNode& node);
+ObstacleMap load_obstacle_map(const std::filesystem::path& file);
+nlohmann::json obstacle_map_to_json(const ObstacleMap& map);
+
+/// A scenario file; "map_file" (instead of "arena"/"obstacles") is resolved relative to the file.
+Scenario load_scenario(const std::filesystem::path& file);
+Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& base_dir);
+nlohmann::json scenario_to_json(const Scenario& scenario);
+
+/// The plan as JSON, robots named by id (ids[i] for robot i).
+nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& ids);
+/// Reads a plan written by plan_to_json (ids returned in `ids`); InputError on malformed input.
+IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids);
+
+/// Runs one scenario: plan_iteration with the scenario's seed and field.
+IterationPlan plan_scenario(const Scenario& scenario);
+
+/// An SVG picture of a map, optionally with robots and a plan (paths, samples, end points).
+std::string render_svg(const PlanningProblem& problem, const Scenario* scenario = nullptr,
+                       const IterationPlan* plan = nullptr);
+
+}  // namespace swarm::planning

@@ -1,0 +1,57 @@
+#pragma once
+// Boost.Geometry types used inside the library (callers only ever see Eigen vectors and Polygon).
+// Boost.Geometry 1.74 trips GCC 12's -Wmaybe-uninitialized inside its envelope code (a false
+// positive in the library's headers); silence it there only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/linestring.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+#pragma GCC diagnostic pop
+
+#include <Eigen/Core>
+
+#include "swarm/planning/obstacle_map.hpp"
+
+namespace swarm::planning::detail {
+
+namespace bg = boost::geometry;
+using Vec2 = Eigen::Vector2d;
+using BgPoint = bg::model::d2::point_xy<double>;
+using BgPolygon = bg::model::polygon<BgPoint>;  // clockwise, closed: interior on the right
+using BgMulti = bg::model::multi_polygon<BgPolygon>;
+using BgBox = bg::model::box<BgPoint>;
+using BgSegment = bg::model::segment<BgPoint>;
+using BgLine = bg::model::linestring<BgPoint>;
+using BgRing = BgPolygon::ring_type;
+
+inline BgPoint to_bg(const Vec2& v) { return BgPoint(v.x(), v.y()); }
+inline Vec2 to_vec(const BgPoint& p) { return Vec2(p.x(), p.y()); }
+
+/// A Polygon (already validated) as a corrected Boost polygon.
+BgPolygon to_bg_polygon(const Polygon& polygon);
+
+/// Cross product z of (b - a) x (c - a): > 0 when c is left of a->b.
+inline double cross(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+/// Closest point to p on segment a-b.
+inline Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  if (len2 <= 0.0) return a;
+  double s = (p - a).dot(d) / len2;
+  s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+  return a + s * d;
+}
+
+inline double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  return (p - closest_on_segment(p, a, b)).norm();
+}
+
+}  // namespace swarm::planning::detail

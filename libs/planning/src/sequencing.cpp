@@ -1,0 +1,202 @@
+// Dynamic obstacles, second step (paper section IV-B): if the planned paths keep 2R apart the
+// robots move at once; otherwise one robot moves at a time while the others stand still as
+// obstacles, each along the shortest path over the reduced visibility graph.
+//
+// Order: robot q goes before p when p's path passes within 2R of q's start (q must get out of the
+// way), and after p when it passes within 2R of q's end (q would be in the way). Kahn's algorithm
+// with the lowest index first; a cycle is broken at the robot with fewest unmet predecessors.
+// A robot whose target is still blocked by robots in its turn goes to the nearest reachable point
+// and gets a second turn after everyone else has moved (e.g. two robots swapping places).
+#include <algorithm>
+#include <queue>
+
+#include "stages.hpp"
+#include "visibility.hpp"
+
+namespace swarm::planning::detail {
+namespace {
+
+constexpr double kTol = Workspace::kToleranceMm;
+
+struct Box {
+  double lo_x, lo_y, hi_x, hi_y;
+};
+
+Box bounds(const std::vector<Vec2>& pts, double grow) {
+  Box b{1e300, 1e300, -1e300, -1e300};
+  for (const auto& p : pts) {
+    b.lo_x = std::min(b.lo_x, p.x());
+    b.lo_y = std::min(b.lo_y, p.y());
+    b.hi_x = std::max(b.hi_x, p.x());
+    b.hi_y = std::max(b.hi_y, p.y());
+  }
+  b.lo_x -= grow;
+  b.lo_y -= grow;
+  b.hi_x += grow;
+  b.hi_y += grow;
+  return b;
+}
+
+bool overlap(const Box& a, const Box& b) {
+  return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
+}
+
+BgLine as_line(const std::vector<Vec2>& pts) {
+  BgLine line;
+  for (const auto& p : pts) line.push_back(to_bg(p));
+  if (line.size() == 1) line.push_back(line.front());  // a robot that stays: a degenerate line
+  return line;
+}
+
+bool near_point(const std::vector<Vec2>& path, const Vec2& c, double limit) {
+  if (path.size() == 1) return (path.front() - c).norm() < limit;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    if (point_segment_distance(c, path[i], path[i + 1]) < limit) return true;
+  }
+  return false;
+}
+
+std::vector<std::size_t> move_order(const std::vector<std::vector<Vec2>>& paths, double limit) {
+  const std::size_t n = paths.size();
+  std::vector<std::vector<std::size_t>> after(n);  // after[q]: robots that must wait for q
+  std::vector<int> waiting(n, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    for (std::size_t q = 0; q < n; ++q) {
+      if (p == q) continue;
+      if (near_point(paths[p], paths[q].front(), limit)) {  // q's start is in p's way
+        after[q].push_back(p);
+        ++waiting[p];
+      }
+      if (near_point(paths[p], paths[q].back(), limit)) {  // q's end would be in p's way
+        after[p].push_back(q);
+        ++waiting[q];
+      }
+    }
+  }
+  std::vector<char> done(n, 0);
+  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (waiting[p] == 0) ready.push(p);
+  }
+  std::vector<std::size_t> order;
+  while (order.size() < n) {
+    if (ready.empty()) {  // a cycle: release the robot waiting for the fewest others
+      std::size_t pick = n;
+      for (std::size_t p = 0; p < n; ++p) {
+        if (!done[p] && (pick == n || waiting[p] < waiting[pick])) pick = p;
+      }
+      waiting[pick] = 0;
+      ready.push(pick);
+    }
+    const std::size_t p = ready.top();
+    ready.pop();
+    if (done[p]) continue;
+    done[p] = 1;
+    order.push_back(p);
+    for (std::size_t q : after[p]) {
+      if (!done[q] && --waiting[q] <= 0) ready.push(q);
+    }
+  }
+  return order;
+}
+
+/// One turn of robot p: drive its intended polyline from its current position, detouring around
+/// the stationary robots; returns true if it reached the polyline's end.
+bool drive_turn(const Workspace& ws, const Router& router, const std::vector<Vec2>& intended,
+                bool escape_first, std::vector<Vec2>& path) {
+  for (std::size_t i = 1; i < intended.size(); ++i) {
+    const Vec2& v = intended[i];
+    const bool last = i + 1 == intended.size();
+    const Vec2 cur = path.back();
+    if (i == 1 && escape_first) {  // leaving the clearance zone: only robots can block it
+      if (router.blocking_disc(cur, v) < 0) append_path(path, {v});
+      continue;
+    }
+    if (router.segment_free(cur, v)) {
+      append_path(path, {v});
+      continue;
+    }
+    if (!last) {
+      if (!router.point_free(v)) continue;  // a boundary point occupied by a robot: bypass it
+      if (auto detour = router.shortest_path(cur, v)) append_path(path, *detour);
+      continue;
+    }
+    const Router::Reach reach = router.path_or_nearest(cur, v);
+    append_path(path, reach.path);
+    return reach.reached;
+  }
+  (void)ws;
+  return intended.size() < 2 || (path.back() - intended.back()).norm() < 1e-9;
+}
+
+}  // namespace
+
+void sequence_moves(const Workspace& ws, double robot_radius, const std::vector<char>& escape,
+                    IterationPlan& plan) {
+  const std::size_t n = plan.robots.size();
+  const double two_r = 2.0 * robot_radius;
+  const double limit = two_r - kTol;
+  std::vector<std::vector<Vec2>> intended(n);
+  std::vector<Box> boxes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    intended[i] = plan.robots[i].waypoints_mm;
+    boxes[i] = bounds(intended[i], two_r);
+  }
+
+  bool conflict = false;
+  for (std::size_t p = 0; p < n && !conflict; ++p) {
+    for (std::size_t q = p + 1; q < n && !conflict; ++q) {
+      if (!overlap(boxes[p], boxes[q])) continue;
+      conflict = bg::distance(as_line(intended[p]), as_line(intended[q])) < limit;
+    }
+  }
+  plan.turn_order.clear();
+  if (!conflict) {
+    plan.mode = MoveMode::kSimultaneous;
+    for (std::size_t i = 0; i < n; ++i) {
+      plan.turn_order.push_back(i);
+      plan.robots[i].turn_ends = {plan.robots[i].waypoints_mm.size() - 1};
+    }
+    return;
+  }
+
+  plan.mode = MoveMode::kSequential;
+  const std::vector<std::size_t> order = move_order(intended, limit);
+  std::vector<Vec2> position(n);
+  for (std::size_t i = 0; i < n; ++i) position[i] = intended[i].front();
+  std::vector<char> blocked(n, 0);
+
+  auto take_turn = [&](std::size_t p, const std::vector<Vec2>& goal_path, bool escape_first) {
+    std::vector<Vec2> others;
+    for (std::size_t q = 0; q < n; ++q) {
+      if (q != p) others.push_back(position[q]);
+    }
+    const Router router(ws, others, two_r);
+    std::vector<Vec2>& path = plan.robots[p].waypoints_mm;
+    const bool reached = drive_turn(ws, router, goal_path, escape_first, path);
+    plan.robots[p].turn_ends.push_back(path.size() - 1);
+    plan.turn_order.push_back(p);
+    position[p] = path.back();
+    return reached;
+  };
+
+  for (std::size_t p : order) {
+    plan.robots[p].waypoints_mm = {intended[p].front()};
+    plan.robots[p].turn_ends.clear();
+    blocked[p] = take_turn(p, intended[p], escape[p] != 0) ? 0 : 1;
+  }
+  for (std::size_t p : order) {
+    if (!blocked[p]) continue;
+    const std::vector<Vec2> rest = {position[p], intended[p].back()};
+    blocked[p] = take_turn(p, rest, false) ? 0 : 1;
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!blocked[p]) continue;
+    plan.robots[p].changes.push_back(
+        {ChangeReason::kUnreachable, "end point " + point_text(intended[p].back()) +
+                                         " blocked by other robots in both turns: stopped at " +
+                                         point_text(position[p])});
+  }
+}
+
+}  // namespace swarm::planning::detail

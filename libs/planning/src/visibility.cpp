@@ -1,0 +1,252 @@
+#include "visibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
+
+namespace swarm::planning::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kDiscCorners = 8;
+
+using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
+                                    boost::no_property,
+                                    boost::property<boost::edge_weight_t, double>>;
+
+struct Node {
+  Vec2 p;
+  Vec2 prev;
+  Vec2 next;
+  bool tangent_test = false;  ///< start and goal connect in every direction
+};
+
+/// The line u->w is tangent to u's boundary at u: both ring neighbours lie on one side of it.
+bool tangent_at(const Node& u, const Vec2& w) {
+  if (!u.tangent_test) return true;
+  const double s1 = cross(u.p, w, u.prev);
+  const double s2 = cross(u.p, w, u.next);
+  const double scale = (w - u.p).norm() * ((u.prev - u.p).norm() + (u.next - u.p).norm());
+  return s1 * s2 >= -1e-12 * scale * scale;
+}
+
+}  // namespace
+
+Router::Router(const Workspace& workspace, const std::vector<Vec2>& discs, double disc_radius)
+    : ws_(workspace), discs_(discs), disc_radius_(disc_radius) {
+  // A circumscribed octagon around the disc (plus the node margin): its edges never cut the disc.
+  const double rho = (disc_radius + Workspace::kNodeMarginMm) / std::cos(kPi / kDiscCorners);
+  std::vector<Vec2> corners;
+  for (int k = 0; k < kDiscCorners; ++k) {
+    const double angle = 2.0 * kPi * k / kDiscCorners;
+    corners.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
+  }
+  for (int k = 0; k < kDiscCorners; ++k) {
+    disc_template_.push_back(GraphNode{corners[static_cast<std::size_t>(k)],
+                                       corners[static_cast<std::size_t>((k + kDiscCorners - 1) %
+                                                                        kDiscCorners)],
+                                       corners[static_cast<std::size_t>((k + 1) % kDiscCorners)]});
+  }
+}
+
+int Router::blocking_disc(const Vec2& a, const Vec2& b) const {
+  const double limit = disc_radius_ - Workspace::kToleranceMm;
+  for (std::size_t k = 0; k < discs_.size(); ++k) {
+    const Vec2& c = discs_[k];
+    // Quick reject on the bounding box before the distance.
+    if (c.x() < std::min(a.x(), b.x()) - limit || c.x() > std::max(a.x(), b.x()) + limit ||
+        c.y() < std::min(a.y(), b.y()) - limit || c.y() > std::max(a.y(), b.y()) + limit) {
+      continue;
+    }
+    if (point_segment_distance(c, a, b) < limit) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+bool Router::point_free(const Vec2& p) const {
+  return ws_.point_free(p) && blocking_disc(p, p) < 0;
+}
+
+bool Router::segment_free(const Vec2& a, const Vec2& b) const {
+  return ws_.segment_free(a, b) && blocking_disc(a, b) < 0;
+}
+
+Router::Search Router::search(const Vec2& a, const Vec2& b) const {
+  const double limit = disc_radius_ - Workspace::kToleranceMm;
+  std::vector<char> use_obstacle(ws_.obstacle_count(), 0);
+  std::vector<char> use_disc(discs_.size(), 0);
+  auto include_blockers = [&](const Vec2& p, const Vec2& q) {
+    bool added = false;
+    for (std::size_t j : ws_.blockers(p, q)) {
+      if (!use_obstacle[j]) {
+        use_obstacle[j] = 1;
+        added = true;
+      }
+    }
+    for (std::size_t k = 0; k < discs_.size(); ++k) {
+      if (!use_disc[k] && point_segment_distance(discs_[k], p, q) < limit) {
+        use_disc[k] = 1;
+        added = true;
+      }
+    }
+    return added;
+  };
+  include_blockers(a, b);
+
+  Search result;
+  const std::size_t max_rounds = ws_.obstacle_count() + discs_.size() + 2;
+  for (std::size_t round = 0; round < max_rounds; ++round) {
+    std::vector<Node> nodes;
+    nodes.push_back(Node{a, a, a, false});
+    nodes.push_back(Node{b, b, b, false});
+    auto free_of_used_discs = [&](const Vec2& p) {
+      for (std::size_t k = 0; k < discs_.size(); ++k) {
+        if (use_disc[k] && (discs_[k] - p).norm() < limit) return false;
+      }
+      return true;
+    };
+    for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
+      if (!use_obstacle[j]) continue;
+      for (const auto& n : ws_.obstacle(j).nodes) {
+        if (free_of_used_discs(n.p)) nodes.push_back(Node{n.p, n.prev, n.next, true});
+      }
+    }
+    for (std::size_t k = 0; k < discs_.size(); ++k) {
+      if (!use_disc[k]) continue;
+      for (const auto& t : disc_template_) {
+        const Vec2 p = discs_[k] + t.p;
+        if (!free_of_used_discs(p) || !ws_.point_free(p)) continue;
+        nodes.push_back(Node{p, discs_[k] + t.prev, discs_[k] + t.next, true});
+      }
+    }
+
+    auto edge_free = [&](const Vec2& p, const Vec2& q) {
+      if (!ws_.segment_in_arena_free(p, q)) return false;
+      for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
+        if (use_obstacle[j] && !ws_.segment_clear_of(p, q, j)) return false;
+      }
+      for (std::size_t k = 0; k < discs_.size(); ++k) {
+        if (use_disc[k] && point_segment_distance(discs_[k], p, q) < limit) return false;
+      }
+      return true;
+    };
+    Graph graph(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      for (std::size_t j = i + 1; j < nodes.size(); ++j) {
+        if (!tangent_at(nodes[i], nodes[j].p) || !tangent_at(nodes[j], nodes[i].p)) continue;
+        if (!edge_free(nodes[i].p, nodes[j].p)) continue;
+        boost::add_edge(i, j, (nodes[i].p - nodes[j].p).norm(), graph);
+      }
+    }
+    std::vector<std::size_t> pred(nodes.size());
+    std::vector<double> dist(nodes.size());
+    boost::dijkstra_shortest_paths(
+        graph, std::size_t{0},
+        boost::predecessor_map(boost::make_iterator_property_map(
+                                   pred.begin(), boost::get(boost::vertex_index, graph)))
+            .distance_map(boost::make_iterator_property_map(
+                dist.begin(), boost::get(boost::vertex_index, graph))));
+    const double inf = std::numeric_limits<double>::max();
+    if (dist[1] >= inf) {
+      result.reached = false;
+      result.reachable.clear();
+      for (std::size_t i = 2; i < nodes.size(); ++i) {
+        if (dist[i] < inf) result.reachable.push_back(nodes[i].p);
+      }
+      return result;
+    }
+    std::vector<Vec2> path;
+    for (std::size_t v = 1;; v = pred[v]) {
+      path.push_back(nodes[v].p);
+      if (v == 0 || pred[v] == v) break;
+    }
+    std::reverse(path.begin(), path.end());
+    bool grew = false;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) grew = include_blockers(path[i], path[i + 1]) || grew;
+    if (!grew) {
+      result.reached = true;
+      result.path = std::move(path);
+      return result;
+    }
+  }
+  // Every obstacle and robot is in the graph by now, so this is not reached; be safe anyway.
+  result.reached = false;
+  return result;
+}
+
+std::optional<std::vector<Vec2>> Router::shortest_path(const Vec2& a, const Vec2& b) const {
+  if (segment_free(a, b)) return std::vector<Vec2>{a, b};
+  Search s = search(a, b);
+  if (!s.reached) return std::nullopt;
+  return s.path;
+}
+
+Vec2 Router::advance(const Vec2& a, const Vec2& b) const {
+  if (segment_free(a, b)) return b;
+  if (!point_free(a)) return a;
+  // A prefix of a free prefix is free, so the free length is found by bisection.
+  double lo = 0.0;
+  double hi = 1.0;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (segment_free(a, a + mid * (b - a))) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return a + lo * (b - a);
+}
+
+Router::Reach Router::path_or_nearest(const Vec2& a, const Vec2& b) const {
+  Reach out;
+  if (segment_free(a, b)) {
+    out.path = {a, b};
+    out.reached = true;
+    return out;
+  }
+  Search s = search(a, b);
+  if (s.reached) {
+    out.path = std::move(s.path);
+    out.reached = true;
+    return out;
+  }
+  // Candidates: the start and the reachable nodes nearest to the goal.
+  std::vector<Vec2> candidates = s.reachable;
+  std::stable_sort(candidates.begin(), candidates.end(), [&b](const Vec2& p, const Vec2& q) {
+    return (p - b).squaredNorm() < (q - b).squaredNorm();
+  });
+  constexpr std::size_t kMaxCandidates = 6;
+  if (candidates.size() > kMaxCandidates) candidates.resize(kMaxCandidates);
+
+  out.path = {a};
+  Vec2 best_end = advance(a, b);
+  if ((best_end - a).norm() > 0.0) out.path.push_back(best_end);
+  double best_gap = (best_end - b).norm();
+  double best_length = (best_end - a).norm();
+  for (const Vec2& c : candidates) {
+    Search to_c = search(a, c);
+    if (!to_c.reached && !segment_free(a, c)) continue;
+    std::vector<Vec2> path = to_c.reached ? to_c.path : std::vector<Vec2>{a, c};
+    const Vec2 end = advance(c, b);
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) length += (path[i + 1] - path[i]).norm();
+    length += (end - c).norm();
+    const double gap = (end - b).norm();
+    // Prefer the closest end; among ends equally close (1 mm), the shorter drive.
+    if (gap < best_gap - 1.0 || (gap < best_gap + 1.0 && length < best_length)) {
+      if (end != c) path.push_back(end);
+      out.path = std::move(path);
+      best_gap = gap;
+      best_length = length;
+    }
+  }
+  out.reached = false;
+  return out;
+}
+
+}  // namespace swarm::planning::detail

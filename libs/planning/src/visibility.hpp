@@ -1,0 +1,57 @@
+#pragma once
+// Shortest paths for one moving robot among the static obstacles and (optionally) stationary
+// robots, over a reduced visibility graph (nodes: convex vertices of the expanded boundaries;
+// edges: collision-free segments tangent at both ends) searched with Boost.Graph's Dijkstra.
+//
+// The graph is built lazily: only the obstacles and robots the straight segment hits are in it
+// at first; the shortest path found is checked against everything, and whatever it hits is added
+// before searching again. A path that is shortest among a subset of the obstacles and collides
+// with none of the others is shortest among all of them, so the result is the same as with the
+// full graph at a fraction of the cost.
+#include <optional>
+#include <vector>
+
+#include "workspace.hpp"
+
+namespace swarm::planning::detail {
+
+class Router {
+ public:
+  /// discs: centres of stationary robots; a moving centre keeps disc_radius (2R) from each.
+  Router(const Workspace& workspace, const std::vector<Vec2>& discs, double disc_radius);
+
+  bool point_free(const Vec2& p) const;
+  bool segment_free(const Vec2& a, const Vec2& b) const;
+  /// Index of a disc the segment comes closer to than disc_radius, or -1.
+  int blocking_disc(const Vec2& a, const Vec2& b) const;
+
+  /// Shortest collision-free path a..b (both included), or nullopt when b is not reachable.
+  std::optional<std::vector<Vec2>> shortest_path(const Vec2& a, const Vec2& b) const;
+
+  struct Reach {
+    std::vector<Vec2> path;  ///< from a; ends at b when reached
+    bool reached = false;
+  };
+  /// shortest_path, or when b is unreachable a path to an approximately nearest reachable point:
+  /// the best of the reachable graph nodes closest to b, each advanced straight toward b as far
+  /// as it stays free.
+  Reach path_or_nearest(const Vec2& a, const Vec2& b) const;
+
+  /// The farthest point of segment a-b reachable from a along it (a itself if a is not free).
+  Vec2 advance(const Vec2& a, const Vec2& b) const;
+
+ private:
+  struct Search {
+    bool reached = false;
+    std::vector<Vec2> path;
+    std::vector<Vec2> reachable;  ///< graph nodes reachable from a (last round)
+  };
+  Search search(const Vec2& a, const Vec2& b) const;
+
+  const Workspace& ws_;
+  const std::vector<Vec2>& discs_;
+  double disc_radius_;
+  std::vector<GraphNode> disc_template_;  ///< node offsets around a disc centre
+};
+
+}  // namespace swarm::planning::detail

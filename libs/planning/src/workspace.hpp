@@ -1,0 +1,94 @@
+#pragma once
+// The pre-processed static geometry of a planning problem: obstacles with their reach boxes and
+// Minkowski expansions, graph nodes on the expanded boundaries, the free region (arena eroded by
+// the clearance, minus the expanded obstacles) and its boundary rings for Bug 1 and projections.
+//
+// Two notions of "free", on purpose:
+//  - exact: a point or segment is free when its distance to every obstacle polygon (and to the
+//    arena boundary) is at least the clearance. This is the test every path is checked with.
+//  - polygonal: the expanded polygons (round joins approximated by a circumscribed polygon, plus a
+//    small margin) and the free region built from them are supersets resp. subsets of the exact
+//    sets, so their vertices and boundary edges are always exactly free.
+#include <vector>
+
+#include "bg.hpp"
+
+namespace swarm::planning::detail {
+
+/// A vertex of an expanded boundary used as a visibility-graph node, with its ring neighbours for
+/// the tangency test of the reduced graph.
+struct GraphNode {
+  Vec2 p;
+  Vec2 prev;
+  Vec2 next;
+};
+
+struct StaticObstacle {
+  BgPolygon polygon;  ///< as given (corrected)
+  BgBox reach_box;    ///< bounding box grown by the clearance: a quick reject for distance tests
+  BgMulti expanded;   ///< polygonal Minkowski expansion (superset), for nodes and plots
+  double diameter = 0.0;         ///< of the expansion: D_j for Strategy 1
+  std::vector<GraphNode> nodes;  ///< convex vertices of the expansion that are exactly free
+};
+
+/// A boundary ring of the free region with its arc-length parametrisation (driving order).
+struct FreeRing {
+  std::vector<Vec2> pts;    ///< distinct vertices, implicitly closed
+  std::vector<double> cum;  ///< cum[k]: arc length from pts[0] to pts[k]; cum[n] = perimeter
+  double perimeter() const { return cum.back(); }
+  Vec2 point_at(double arc) const;
+  std::size_t edge_at(double arc) const;  ///< edge k runs from pts[k] to pts[k+1 mod n]
+};
+
+class Workspace {
+ public:
+  /// Number of points per full circle of the round joins, and the margin added to the expansion.
+  static constexpr int kCirclePoints = 8;
+  static constexpr double kNodeMarginMm = 0.5;
+  /// Distances within this of the clearance count as free (rounding of computed points).
+  static constexpr double kToleranceMm = 1e-7;
+
+  Workspace(const ObstacleMap& map, double clearance_mm);
+
+  double clearance() const { return clearance_; }
+  std::size_t obstacle_count() const { return obstacles_.size(); }
+  const StaticObstacle& obstacle(std::size_t j) const { return obstacles_[j]; }
+
+  bool point_in_arena_free(const Vec2& p) const;
+  bool segment_in_arena_free(const Vec2& a, const Vec2& b) const;
+  bool point_clear_of(const Vec2& p, std::size_t j) const;
+  bool segment_clear_of(const Vec2& a, const Vec2& b, std::size_t j) const;
+  bool point_free(const Vec2& p) const;
+  bool segment_free(const Vec2& a, const Vec2& b) const;
+  /// Obstacles the segment comes closer to than the clearance, in index order.
+  std::vector<std::size_t> blockers(const Vec2& a, const Vec2& b) const;
+  /// Of the blockers, the one closest to a (ties: lowest index); -1 if none.
+  int first_blocker(const Vec2& a, const Vec2& b) const;
+
+  /// p strictly inside obstacle polygon j (un-expanded), or -1.
+  int obstacle_containing(const Vec2& p) const;
+  bool inside_arena(const Vec2& p) const;
+
+  /// Nearest point of the free region's boundary to p (used for points that are not free).
+  Vec2 project_to_free(const Vec2& p) const;
+  /// p lies in the polygonal free region (closed).
+  bool in_free_region(const Vec2& p) const;
+  const std::vector<FreeRing>& free_rings() const { return rings_; }
+  double free_area() const { return free_area_; }
+
+ private:
+  double clearance_;
+  BgPolygon arena_;
+  BgLine arena_boundary_;
+  bool arena_is_box_ = false;
+  BgBox arena_free_box_;  ///< arena shrunk by the clearance (rectangle arenas only)
+  std::vector<StaticObstacle> obstacles_;
+  BgMulti free_region_;
+  std::vector<FreeRing> rings_;
+  double free_area_ = 0.0;
+};
+
+/// Convex vertices of a polygonal set as graph nodes (interior on the right of each ring).
+std::vector<GraphNode> convex_nodes(const BgMulti& shape);
+
+}  // namespace swarm::planning::detail
