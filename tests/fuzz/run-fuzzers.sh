@@ -16,14 +16,15 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${SWARM_FUZZ_BUILD_DIR:-$repo/build-fuzz}"
 jobs="${SWARM_FUZZ_JOBS:-2}"
 
+mkdir -p "$build"
 command -v clang++ >/dev/null || { echo "run-fuzzers: clang++ not found" >&2; exit 2; }
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
 
 CC=clang CXX=clang++ cmake -S "$repo" -B "$build" "${generator[@]}" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARM_BUILD_FUZZERS=ON -DSWARM_BUILD_BENCHMARKS=OFF \
-  ${SWARM_SHARED_DIR:+-DSWARM_SHARED_DIR="$SWARM_SHARED_DIR"} >"$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log" >&2; exit 1; }
+  ${SWARM_SHARED_DIR:+-DSWARM_SHARED_DIR="$SWARM_SHARED_DIR"} >"$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j"$jobs" --target swarm_fuzzers
 
 # Seed corpus: hex strings -> files. xbee inputs start with a control byte: bit 0 = API mode 2,
