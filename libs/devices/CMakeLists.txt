@@ -1,0 +1,11 @@
+# swarm_devices: device layer without DDS. Vicon UDP receiver and emulator, XBee serial link,
+# RSSI sampling, the robot command link (gateway side), the waypoint controller, the pose-stale
+# guard and pseudo-terminal XBee emulators. drive_law.hpp and robot_behaviour.hpp are header-only
+# and shared with the Shield-Bot firmware (deploy/firmware/).
+add_library(swarm_devices STATIC
+  src/log.cpp
+  src/vicon_tracker.cpp src/vicon_config.cpp src/vicon_receiver.cpp
+  src/vicon_emulator.cpp src/vicon_recording.cpp)
+target_include_directories(swarm_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarm_devices PUBLIC swarm_codecs swarm_core Boost::headers Threads::Threads
+  PRIVATE swarm_warnings)
