@@ -8,9 +8,11 @@
   Tests, demos and CI use this file. Lab networks opt into a profile of their own (deploy/dds/lab-*.xml).
   QoS families (see libs/dds/include/swarm/dds/topics.hpp):
     sensor_*  best effort, keep last: high-rate streams where the newest value is what counts
-    command_* reliable with a 20 ms heartbeat: targets, plans, samples (the default 3 s heartbeat
-              would stall an iteration for seconds after a lost packet)
-    state_*   reliable, transient local, keep last 1 per key: late joiners get the current state
+    command_* reliable with a 20 ms heartbeat (the default 3 s heartbeat would stall an iteration
+              for seconds after a lost packet)
+    state_*   reliable, transient local, keep last 1 per key, 20 ms heartbeat: targets, plans,
+              samples, robot status, swarm state, health; a late joiner or a restarted service gets
+              the current state at once
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -102,7 +104,8 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
       </times>
     </data_writer>
     <data_reader profile_name="state_reader">
@@ -111,6 +114,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>1000000</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
   </profiles>
 </dds>

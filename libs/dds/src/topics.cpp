@@ -25,11 +25,13 @@ const TopicSpec kPoses{"rt/swarm/poses", "swarm::msg::dds_::RobotPose_", QosKind
                        "robot poses from localization (mm, rad), ~100 Hz per robot"};
 const TopicSpec kGroundTruth{"rt/swarm/sim/ground_truth", "swarm::msg::dds_::RobotPose_",
                              QosKind::Sensor, "simulated robots' true poses (sim gateway)"};
-const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::Command,
+// Targets, plans and samples are state, not commands: transient local with the latest per instance,
+// so a service restarted mid-run receives where the run is at once (docs/protocol.md, Restarts).
+const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::State,
                       "RSSI samples (dBm) at executed positions, one per robot per iteration"};
 const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_",
-                         QosKind::Command, "per-iteration PSO targets from the optimizer"};
-const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::Command,
+                         QosKind::State, "per-iteration PSO targets from the optimizer"};
+const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::State,
                        "collision-free plans from the planner"};
 const TopicSpec kRobotStatus{"rt/swarm/robot_status", "swarm::msg::dds_::RobotStatus_",
                              QosKind::State, "robot status from the gateway (arrived, faults)"};

@@ -1,7 +1,10 @@
 #include "swarm/localization/config.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <set>
+
+#include "swarm/world/world.hpp"
 
 namespace swarm::localization {
 
@@ -34,10 +37,11 @@ Arena parse_arena(const swarm::ConfigNode& node) {
   return a;
 }
 
-SimBackendConfig parse_sim(const swarm::ConfigNode& node) {
+SimBackendConfig parse_sim(const swarm::ConfigNode& node, const Arena* world_arena) {
   node.reject_unknown_keys({"robots", "robot_count", "arena", "noise_mm", "heading_noise_rad",
                             "dropout_probability", "seed", "follow_ground_truth"});
   SimBackendConfig sim;
+  if (world_arena) sim.arena = *world_arena;
   if (node.has("arena")) sim.arena = parse_arena(node.child("arena"));
   sim.noise_mm = node.number("noise_mm", 0.0, 0.0, 1000.0);
   sim.heading_noise_rad = node.number("heading_noise_rad", 0.0, 0.0, M_PI);
@@ -75,8 +79,19 @@ LocalizationConfig default_config() {
 }
 
 LocalizationConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim"});
+  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim", "world"});
   LocalizationConfig c = default_config();
+  if (root.has("world")) {
+    // Launched as part of a run: the robots and the arena are the run's world.
+    const auto base = std::filesystem::path(root.source()).parent_path();
+    const auto world = swarm::world::parse_world(root.child("world"), base);
+    c.sim.arena = {world.arena.min_x_mm, world.arena.min_y_mm, world.arena.max_x_mm, world.arena.max_y_mm};
+    c.sim.robots.clear();
+    for (const auto& r : world.robots) {
+      c.sim.robots.push_back({r.id, r.start_mm.x(), r.start_mm.y(), r.heading_rad});
+    }
+    c.sim.seed = world.seed;
+  }
   std::string backend = root.string("backend", std::string("sim"));
   bool known = false;
   for (const auto& b : known_backends()) known = known || b == backend;
@@ -85,7 +100,20 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
   c.rate_hz = root.number("rate_hz", 100.0, 0.1, 1000.0);
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());
-  if (root.has("sim")) c.sim = parse_sim(root.child("sim"));
+  if (root.has("sim")) {
+    const auto world_robots = c.sim.robots;
+    const auto world_arena = c.sim.arena;
+    const bool from_world = root.has("world");
+    if (from_world && (root.child("sim").has("robots") || root.child("sim").has("robot_count") ||
+                       root.child("sim").has("arena"))) {
+      root.child("sim").fail("robots", "robots and arena come from the world when a world is given");
+    }
+    c.sim = parse_sim(root.child("sim"), from_world ? &world_arena : nullptr);
+    if (from_world) {
+      c.sim.robots = world_robots;
+      c.sim.arena = world_arena;
+    }
+  }
   return c;
 }
 

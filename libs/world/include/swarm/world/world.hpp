@@ -1,0 +1,74 @@
+#pragma once
+// The world of a run, shared by every service of it: the field (and so the arena), the robots and
+// where they start, the obstacles, the clock, the seed. swarm-launch writes one "world" object into
+// every service's configuration, so all of them agree; a service started by hand reads the same
+// object from its own --config (defaults: the default map, five robots in a row, no obstacles,
+// wall clock).
+//
+//   "world": {
+//     "field": {"type": "default"},          see swarm/field/field_config.hpp
+//     "robots": {"count": 5, "radius_mm": 80, "start": "row"} or
+//               {"radius_mm": 80, "start": [{"id": 1, "x_mm": 500, "y_mm": 300, "heading_rad": 0}, ...]}
+//     "obstacles": null | "deploy/maps/default-obstacles.json" | {obstacle map object},
+//     "clock": {"mode": "wall" | "scaled" | "afap", "scale": 10},
+//     "seed": 1
+//   }
+// The arena is the field's bounds.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "swarm/core/config.hpp"
+#include "swarm/field/field.hpp"
+#include "swarm/planning/obstacle_map.hpp"
+
+namespace swarm::world {
+
+enum class ClockMode { Wall, Scaled, Afap };
+std::string to_string(ClockMode m);
+
+struct ClockSettings {
+  ClockMode mode = ClockMode::Wall;
+  double scale = 1.0;  ///< sim seconds per wall second (Scaled)
+};
+
+struct RobotSpec {
+  std::uint32_t id = 0;
+  Eigen::Vector2d start_mm = Eigen::Vector2d::Zero();
+  double heading_rad = 0.0;
+};
+
+struct World {
+  nlohmann::json field_config;       ///< as given, survey paths made absolute
+  field::FieldPtr field;
+  field::Bounds arena;               ///< = field->bounds()
+  std::vector<RobotSpec> robots;
+  double robot_radius_mm = 80.0;
+  nlohmann::json obstacles_config;   ///< null when there are none; else the map object (inline)
+  std::shared_ptr<const planning::ObstacleMap> obstacles;  ///< arena + obstacles (never null)
+  ClockSettings clock;
+  std::uint64_t seed = 1;
+
+  /// Index of robot `id` in robots, or -1.
+  int index_of(std::uint32_t id) const;
+  bool in_arena(const Eigen::Vector2d& p_mm) const { return arena.contains(p_mm); }
+};
+
+/// Parses a "world" object; relative paths are relative to base_dir. Every problem is an
+/// InputError naming file, JSON path and value (robots outside the arena, inside obstacles or
+/// overlapping each other among them).
+World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir);
+/// The world of `config["world"]`, or the default world when the key is absent.
+World world_of(const ConfigNode& config, const std::filesystem::path& base_dir);
+World default_world();
+/// The world as a self-contained JSON object (paths absolute, obstacles inline, starts listed),
+/// which parse_world() reads back to the same world.
+nlohmann::json world_to_json(const World& world);
+
+}  // namespace swarm::world

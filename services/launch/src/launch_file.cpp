@@ -1,0 +1,111 @@
+#include "swarm/launch/launch_file.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "swarm/core/config.hpp"
+#include "swarm/core/error.hpp"
+
+namespace swarm::launch {
+
+const std::vector<std::pair<std::string, std::vector<std::string>>>& known_roles() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> roles{
+      {"recorder", {}},           {"localization", {"sim"}}, {"rssi", {"sim"}},
+      {"optimizer", {}},          {"planner", {}},           {"gateway", {"sim"}},
+  };
+  return roles;
+}
+
+const ServiceEntry* LaunchFile::find(const std::string& role) const {
+  for (const auto& s : services) {
+    if (s.role == role) return &s;
+  }
+  return nullptr;
+}
+
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+  return out;
+}
+
+}  // namespace
+
+LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverrides& overrides) {
+  const ConfigNode root = ConfigNode::load_file(file);
+  root.reject_unknown_keys({"name", "world", "output_dir", "timeout_s", "services", "description"});
+  const auto base_dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  LaunchFile launch;
+  launch.path = file;
+  launch.raw = root.json();
+  launch.name = root.string("name", std::string("run"));
+  launch.output_dir = root.string("output_dir", std::string("out"));
+  launch.timeout_s = root.number("timeout_s", 600.0, 1.0, 86400.0);
+
+  nlohmann::json world = root.has("world") ? root.child("world").json() : nlohmann::json::object();
+  if (overrides.survey) {
+    // A measured survey replaces the field; the arena becomes the survey's bounds and the robots
+    // line up along its lower edge (the world's listed starts would belong to the other arena).
+    world["field"] = {{"type", "survey"},
+                      {"file", std::filesystem::absolute(*overrides.survey).string()}};
+    if (world.contains("robots") && world["robots"].contains("start") &&
+        world["robots"]["start"].is_array()) {
+      const auto n = world["robots"]["start"].size();
+      world["robots"].erase("start");
+      world["robots"]["count"] = n;
+    }
+  }
+  if (overrides.seed) world["seed"] = *overrides.seed;
+  // Wrapped so that errors name the path as it stands in the file ("world.robots.count").
+  const ConfigNode world_node =
+      ConfigNode::from_json(nlohmann::json{{"world", world}}, file.string()).child("world");
+  launch.world = swarm::world::parse_world(world_node, base_dir);
+  launch.world_json = swarm::world::world_to_json(launch.world);
+
+  std::set<std::string> roles_seen;
+  for (const auto& s : root.elements("services")) {
+    s.reject_unknown_keys({"role", "backend", "restart", "max_restarts", "config"});
+    ServiceEntry e;
+    std::vector<std::string> role_names;
+    for (const auto& [role, backends] : known_roles()) role_names.push_back(role);
+    e.role = s.string("role", std::nullopt);
+    const auto known = std::find_if(known_roles().begin(), known_roles().end(),
+                                    [&](const auto& r) { return r.first == e.role; });
+    if (known == known_roles().end()) s.fail("role", "unknown service (known: " + join(role_names) + ")");
+    if (!roles_seen.insert(e.role).second) s.fail("role", "this role is claimed by two services");
+    if (known->second.empty()) {
+      if (s.has("backend")) s.fail("backend", "this service has no backends");
+    } else {
+      e.backend = s.string("backend", known->second.front());
+      if (std::find(known->second.begin(), known->second.end(), e.backend) == known->second.end()) {
+        s.fail("backend", "unknown backend for " + e.role + " (known: " + join(known->second) + ")");
+      }
+    }
+    e.restart = s.boolean("restart", false);
+    e.max_restarts = static_cast<int>(s.integer("max_restarts", 3, 0, 100));
+    e.config = s.has("config") ? s.child("config").json() : nlohmann::json::object();
+    if (!e.config.is_object()) s.fail("config", "must be an object");
+    for (const char* reserved : {"world", "run_id", "domain", "backend"}) {
+      if (e.config.contains(reserved)) {
+        s.fail("config", std::string("must not set \"") + reserved + "\" (the launcher sets it)");
+      }
+    }
+    launch.services.push_back(std::move(e));
+  }
+  if (launch.services.empty()) root.fail("services", "must list at least one service");
+  return launch;
+}
+
+nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& service,
+                              const std::string& run_id, int domain) {
+  nlohmann::json c = service.config;
+  c["world"] = launch.world_json;
+  c["run_id"] = run_id;
+  c["domain"] = domain;
+  if (!service.backend.empty()) c["backend"] = service.backend;
+  return c;
+}
+
+}  // namespace swarm::launch
