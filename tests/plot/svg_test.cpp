@@ -1,7 +1,7 @@
 // The SVG writer: documents are well-formed XML (balanced tags, quoted attributes, escaped text)
 // and hold the elements each drawing call promises.
 #include <cmath>
-#include <regex>
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -12,18 +12,45 @@
 namespace swarm::plot {
 namespace {
 
-/// A small XML well-formedness check: every tag closed in order, attributes quoted, no stray '<'
-/// or '&' in text. Returns "" when fine, else what is wrong.
+bool is_entity_at(const std::string& s, std::size_t i) {
+  for (const char* e : {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"}) {
+    if (s.compare(i, std::char_traits<char>::length(e), e) == 0) return true;
+  }
+  return false;
+}
+
+/// "" if `attrs` is a sequence of name="value" pairs with escaped values, else the problem.
+std::string attribute_problem(const std::string& attrs) {
+  std::size_t i = 0;
+  auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.'; };
+  while (true) {
+    while (i < attrs.size() && std::isspace(static_cast<unsigned char>(attrs[i]))) ++i;
+    if (i == attrs.size()) return "";
+    const std::size_t name_start = i;
+    while (i < attrs.size() && name_char(attrs[i])) ++i;
+    if (i == name_start) return "bad attribute name at " + attrs.substr(i, 20);
+    if (i + 1 >= attrs.size() || attrs[i] != '=' || attrs[i + 1] != '"') return "unquoted attribute " + attrs.substr(name_start, 20);
+    i += 2;
+    while (i < attrs.size() && attrs[i] != '"') {
+      if (attrs[i] == '<') return "'<' in attribute";
+      if (attrs[i] == '&' && !is_entity_at(attrs, i)) return "bad entity in attribute";
+      ++i;
+    }
+    if (i == attrs.size()) return "unterminated attribute value";
+    ++i;
+    if (i < attrs.size() && !std::isspace(static_cast<unsigned char>(attrs[i]))) return "no space between attributes";
+  }
+}
+
+/// A small XML well-formedness check: every tag closed in order, attributes quoted, no stray '<',
+/// '>' or '&' in text. Returns "" when fine, else what is wrong.
 std::string xml_problem(const std::string& doc) {
   std::vector<std::string> open;
   std::size_t i = 0;
-  const std::regex attr_list(R"((\s+[A-Za-z_:][-A-Za-z0-9_:.]*="[^"<&]*(&[a-z]+;[^"<&]*)*")*\s*)");
   while (i < doc.size()) {
     if (doc[i] == '&') {
-      const auto semi = doc.find(';', i);
-      const std::string entity = doc.substr(i, semi == std::string::npos ? 8 : semi - i + 1);
-      if (!std::regex_match(entity, std::regex("&(amp|lt|gt|quot|apos);"))) return "bad entity " + entity;
-      i += entity.size();
+      if (!is_entity_at(doc, i)) return "bad entity at " + doc.substr(i, 8);
+      ++i;
       continue;
     }
     if (doc[i] != '<') {
@@ -47,8 +74,9 @@ std::string xml_problem(const std::string& doc) {
     const auto name_end = tag.find_first_of(" \t\n");
     const std::string name = tag.substr(0, name_end);
     if (name.empty()) return "empty tag name";
-    if (name_end != std::string::npos && !std::regex_match(tag.substr(name_end), attr_list)) {
-      return "bad attributes in <" + name + ">: " + tag.substr(name_end, 80);
+    if (name_end != std::string::npos) {
+      const std::string problem = attribute_problem(tag.substr(name_end));
+      if (!problem.empty()) return "<" + name + ">: " + problem;
     }
     if (!self_closing) open.push_back(name);
   }
