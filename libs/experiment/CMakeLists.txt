@@ -13,3 +13,6 @@ target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_core T
 # --paper finds the shipped experiment files here (a source checkout; installs pass their path).
 target_compile_definitions(swarm_experiment PRIVATE
   SWARM_EXPERIMENTS_DIR="${SWARM_SOURCE_DIR}/deploy/experiments")
+# The run loop is hot (see libs/pso/CMakeLists.txt for the reasons).
+set_source_files_properties(src/runner.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;$<$<NOT:$<CONFIG:Debug>>:-O3>")

@@ -229,6 +229,8 @@ TEST(Engine, ShortMoveBecomesTheVelocity) {
 TEST(Engine, SameSeedSameRunDifferentSeedDifferentRun) {
   const Params p = Params::spso(Variant::spso2011, Topology::adaptive_random);
   Engine a(p, kBox, 123), b(p, kBox, 123), c(p, kBox, 124);
+  EXPECT_NE(a.target(0), c.target(0));  // another seed, another swarm
+  const Eigen::Vector2d c_start = c.target(0);
   run_to_end(a, cone);
   run_to_end(b, cone);
   run_to_end(c, cone);
@@ -236,9 +238,9 @@ TEST(Engine, SameSeedSameRunDifferentSeedDifferentRun) {
   EXPECT_EQ(a.gbest_cost(), b.gbest_cost());
   EXPECT_EQ(a.gbest_position(), b.gbest_position());
   for (int k = 0; k < p.swarm_size; ++k) EXPECT_EQ(a.position(k), b.position(k));
-  EXPECT_NE(a.gbest_position(), c.gbest_position());
   // restart() reproduces a fresh engine exactly.
   a.restart(124);
+  EXPECT_EQ(a.target(0), c_start);
   run_to_end(a, cone);
   EXPECT_EQ(a.gbest_position(), c.gbest_position());
   EXPECT_EQ(a.completed_iterations(), c.completed_iterations());

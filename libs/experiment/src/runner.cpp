@@ -30,7 +30,6 @@ RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
       engine_(params, search_box(field), 0),
       mover_(mover ? std::move(mover) : std::make_unique<IdealMover>()) {
   const auto n = static_cast<std::size_t>(params.swarm_size);
-  from_.resize(n);
   targets_.resize(n);
   outcome_.executed.resize(n);
   outcome_.distance_mm.resize(n);
@@ -63,15 +62,11 @@ RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
   if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
 
   while (!engine_.finished()) {
-    pso::Mask active = 0;
-    for (int k = 0; k < n; ++k) {
-      if (!engine_.awaiting(k)) continue;
-      active |= pso::Mask{1} << k;
-      from_[k] = engine_.position(k);
-      targets_[k] = engine_.target(k);
-    }
+    // The mover reads the engine's own arrays; they change only when the last report is told.
+    const pso::Mask active = engine_.awaiting_mask();
     outcome_.extra_samples = 0;
-    mover_->move(MoveRequest{engine_.iteration(), &from_, &targets_, active}, field_, outcome_);
+    mover_->move(MoveRequest{engine_.iteration(), &engine_.positions(), &engine_.targets(), active},
+                 field_, outcome_);
     result.samples += outcome_.extra_samples;
     for (pso::Mask m = active; m != 0; m &= m - 1) {
       const int k = __builtin_ctzll(m);

@@ -90,7 +90,11 @@ void Engine::initialise() {
     pcost_[k] = kInf;
     target_[k] = x;
   }
-  links_ = make_links(params_.topology, n_, params_.informants, rng_);
+  if (params_.topology == Topology::adaptive_random) {
+    draw_random_links(n_, params_.informants, rng_, links_);
+  } else {
+    links_ = make_links(params_.topology, n_, params_.informants, rng_);
+  }
   lost_mask_ = 0;
   awaiting_mask_ = all_mask_;
   gbest_pos_ = box_.lo;
@@ -105,31 +109,6 @@ void Engine::initialise() {
 }
 
 int Engine::awaiting_count() const { return popcount(awaiting_mask_); }
-
-TellStatus Engine::tell(int k, const Eigen::Vector2d& executed, double cost) {
-  if (stop_ != StopReason::running) return TellStatus::run_finished;
-  if (k < 0 || k >= n_) return TellStatus::unknown_particle;
-  if (!live(k)) return TellStatus::particle_lost;
-  if (!awaiting(k)) return TellStatus::already_reported;
-  if (!std::isfinite(executed.x()) || !std::isfinite(executed.y()) || !std::isfinite(cost)) {
-    return TellStatus::not_finite;
-  }
-  // A robot that stopped short (or was diverted) took a different step: that step becomes its
-  // velocity, as Constraint 1 does for a step cut at the boundary. Not on the initial placement.
-  if (iteration_ > 0 && (executed.x() != target_[k].x() || executed.y() != target_[k].y())) {
-    v_[k] = executed - x_[k];
-  }
-  x_[k] = executed;
-  // Pbest depends on the particle's own samples only, so updating it now is the same as at the
-  // end of the iteration; Gbest waits for the whole iteration.
-  if (cost < pcost_[k]) {
-    pcost_[k] = cost;
-    p_[k] = executed;
-  }
-  awaiting_mask_ &= ~bit(k);
-  if (awaiting_mask_ == 0) complete_iteration();
-  return TellStatus::accepted;
-}
 
 void Engine::mark_lost(int k) {
   if (k < 0 || k >= n_ || !live(k)) return;
@@ -172,7 +151,7 @@ void Engine::complete_iteration() {
     return;
   }
   if (!improved && params_.topology == Topology::adaptive_random) {
-    links_ = random_links(n_, params_.informants, rng_);
+    draw_random_links(n_, params_.informants, rng_, links_);
   }
   ++iteration_;
   compute_targets();
@@ -194,17 +173,44 @@ int Engine::lbest_index(int k) const {
 }
 
 void Engine::compute_targets() {
+  // One loop per (variant, confinement), so the per-particle code has no branches on either.
+  const bool clamp = params_.confinement == Confinement::spso;
+  switch (params_.variant) {
+    case Variant::original:
+    case Variant::inertia:
+      update_swarm<Variant::inertia, Confinement::paper>();
+      break;
+    case Variant::constriction:
+      update_swarm<Variant::constriction, Confinement::paper>();
+      break;
+    case Variant::spso2006:
+      clamp ? update_swarm<Variant::spso2006, Confinement::spso>()
+            : update_swarm<Variant::spso2006, Confinement::paper>();
+      break;
+    case Variant::spso2011:
+      clamp ? update_swarm<Variant::spso2011, Confinement::spso>()
+            : update_swarm<Variant::spso2011, Confinement::paper>();
+      break;
+  }
+  // Eq. (6): the damping is applied once per iteration, after the velocity update.
+  if (params_.variant == Variant::inertia) w_ *= params_.w_damping;
+}
+
+template <Variant V, Confinement C>
+void Engine::update_swarm() {
   // Draw order: particles in index order (lost ones skipped); per particle r1.x, r1.y, r2.x,
   // r2.y for the classic variants and SPSO 2006, the unit-disc point for SPSO 2011.
+  // (original runs as inertia with w = 1, which initialise() set.)
   const double v_max = params_.v_max_mm;
+  const bool full = params_.topology == Topology::full;
   for (int k = 0; k < n_; ++k) {
-    if (!live(k)) continue;
-    const int l = lbest_index(k);
+    if (lost_mask_ >> k & 1u) continue;
+    const int l = full ? gbest_index_ : lbest_index(k);
     const Eigen::Vector2d& x = x_[k];
     const Eigen::Vector2d& p = p_[k];
     const Eigen::Vector2d& lb = p_[l];
     Eigen::Vector2d v;
-    if (params_.variant == Variant::spso2011) {
+    if constexpr (V == Variant::spso2011) {
       const Eigen::Vector2d g = spso2011_centre(x, p, lb, params_.c, l == k);
       v = velocity_spso2011(v_[k], x, g, w_, rng_.unit_disc());
     } else {
@@ -213,28 +219,22 @@ void Engine::compute_targets() {
       r.r1.y() = rng_.u01();
       r.r2.x() = rng_.u01();
       r.r2.y() = rng_.u01();
-      switch (params_.variant) {
-        case Variant::constriction:
-          v = velocity_constriction(v_[k], x, p, lb, k_factor_, params_.c1, params_.c2, r);
-          break;
-        case Variant::spso2006:
-          v = velocity_spso2006(v_[k], x, p, lb, w_, params_.c, r);
-          break;
-        default:  // original (w = 1) and inertia
-          v = velocity_inertia(v_[k], x, p, lb, w_, params_.c1, params_.c2, r);
-          break;
+      if constexpr (V == Variant::constriction) {
+        v = velocity_constriction(v_[k], x, p, lb, k_factor_, params_.c1, params_.c2, r);
+      } else if constexpr (V == Variant::spso2006) {
+        v = velocity_spso2006(v_[k], x, p, lb, w_, params_.c, r);
+      } else {
+        v = velocity_inertia(v_[k], x, p, lb, w_, params_.c1, params_.c2, r);
       }
     }
     v = limit_speed(v, v_max);
-    if (params_.confinement == Confinement::paper) {
+    if constexpr (C == Confinement::paper) {
       target_[k] = confine_along_ray(x, v, box_);
     } else {
-      target_[k] = confine_clamp(x, v, box_, params_.variant == Variant::spso2006 ? 0.0 : -0.5);
+      target_[k] = confine_clamp(x, v, box_, V == Variant::spso2006 ? 0.0 : -0.5);
     }
     v_[k] = v;
   }
-  // Eq. (6): the damping is applied once per iteration, after the velocity update.
-  if (params_.variant == Variant::inertia) w_ *= params_.w_damping;
 }
 
 }  // namespace swarm::pso

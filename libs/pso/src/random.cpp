@@ -1,23 +1,38 @@
 #include "swarm/pso/random.hpp"
 
-#include <sstream>
+#include <cstdio>
 
 namespace swarm::pso {
 
+namespace {
+constexpr const char* kStatePrefix = "wyrand ";
+}  // namespace
+
 std::string Rng::state() const {
-  std::ostringstream out;
-  out << gen_;
-  return out.str();
+  char word[17];
+  std::snprintf(word, sizeof word, "%016llx", static_cast<unsigned long long>(state_));
+  return kStatePrefix + std::string(word);
 }
 
 bool Rng::set_state(const std::string& text) {
-  std::istringstream in(text);
-  std::mt19937_64 candidate;
-  in >> candidate;
-  if (in.fail()) return false;
-  in >> std::ws;
-  if (!in.eof()) return false;  // trailing garbage: not a state we wrote
-  gen_ = candidate;
+  const std::string prefix = kStatePrefix;
+  if (text.size() != prefix.size() + 16 || text.compare(0, prefix.size(), prefix) != 0) {
+    return false;
+  }
+  std::uint64_t w = 0;
+  for (std::size_t j = prefix.size(); j < text.size(); ++j) {
+    const char c = text[j];
+    int digit;
+    if (c >= '0' && c <= '9') {
+      digit = c - '0';
+    } else if (c >= 'a' && c <= 'f') {
+      digit = c - 'a' + 10;
+    } else {
+      return false;
+    }
+    w = (w << 4) | static_cast<std::uint64_t>(digit);
+  }
+  state_ = w;
   return true;
 }
 

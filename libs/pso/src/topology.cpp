@@ -22,11 +22,16 @@ Links ring_links(int n) {
 
 Links random_links(int n, int k, Rng& rng) {
   Links links;
+  draw_random_links(n, k, rng, links);
+  return links;
+}
+
+void draw_random_links(int n, int k, Rng& rng, Links& links) {
+  for (int i = 0; i < n; ++i) links.informants_of[i] = 0;
   for (int i = 0; i < n; ++i) {
     links.informants_of[i] |= bit(i);
     for (int draw = 0; draw < k; ++draw) links.informants_of[rng.below(n)] |= bit(i);
   }
-  return links;
 }
 
 Links make_links(Topology t, int n, int k, Rng& rng) {

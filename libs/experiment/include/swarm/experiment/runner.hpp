@@ -48,7 +48,7 @@ class RunWorkspace {
   double resolution_db_ = 0.0;
   pso::Engine engine_;
   std::unique_ptr<Mover> mover_;
-  std::vector<Eigen::Vector2d> from_, targets_;
+  std::vector<Eigen::Vector2d> targets_;  // the placement handed to Mover::begin_run
   MoveOutcome outcome_;
 };
 

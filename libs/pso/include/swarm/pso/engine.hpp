@@ -59,6 +59,11 @@ class Engine {
   int size() const { return n_; }
   /// Target of particle k in this iteration (meaningful while awaiting(k)).
   const Eigen::Vector2d& target(int k) const { return target_[k]; }
+  /// All targets and all current positions, indexed by particle (for movers, without copies).
+  const std::vector<Eigen::Vector2d>& targets() const { return target_; }
+  const std::vector<Eigen::Vector2d>& positions() const { return x_; }
+  /// Bit k set: particle k is awaited in this iteration.
+  Mask awaiting_mask() const { return awaiting_mask_; }
   bool live(int k) const { return (lost_mask_ >> k & 1u) == 0; }
   /// True while particle k is live and has not reported in this iteration.
   bool awaiting(int k) const { return (awaiting_mask_ >> k & 1u) != 0; }
@@ -68,7 +73,30 @@ class Engine {
   /// Particle k reached `executed` (maybe short of its target) and measured `cost` there.
   /// The iteration completes when the last live particle reports. Never throws: a report that
   /// cannot be used is refused with the reason.
-  TellStatus tell(int k, const Eigen::Vector2d& executed, double cost);
+  TellStatus tell(int k, const Eigen::Vector2d& executed, double cost) {
+    if (stop_ != StopReason::running) return TellStatus::run_finished;
+    if (k < 0 || k >= n_) return TellStatus::unknown_particle;
+    if (!live(k)) return TellStatus::particle_lost;
+    if (!awaiting(k)) return TellStatus::already_reported;
+    if (!std::isfinite(executed.x()) || !std::isfinite(executed.y()) || !std::isfinite(cost)) {
+      return TellStatus::not_finite;
+    }
+    // A robot that stopped short (or was diverted) took a different step: that step becomes its
+    // velocity, as Constraint 1 does for a step cut at the boundary. Not on the placement.
+    if (iteration_ > 0 && (executed.x() != target_[k].x() || executed.y() != target_[k].y())) {
+      v_[k] = executed - x_[k];
+    }
+    x_[k] = executed;
+    // Pbest depends on the particle's own samples only, so updating it now is the same as at
+    // the end of the iteration; Gbest waits for the whole iteration.
+    if (cost < pcost_[k]) {
+      pcost_[k] = cost;
+      p_[k] = executed;
+    }
+    awaiting_mask_ &= ~(Mask{1} << k);
+    if (awaiting_mask_ == 0) complete_iteration();
+    return TellStatus::accepted;
+  }
   /// The robot of particle k is gone: it is no longer asked and no longer blocks an iteration;
   /// its Pbest stays in the swarm's memory. Completes the iteration if k was the last awaited.
   void mark_lost(int k);
@@ -104,6 +132,8 @@ class Engine {
   void initialise();
   void complete_iteration();
   void compute_targets();
+  template <Variant V, Confinement C>
+  void update_swarm();
   int lbest_index(int k) const;
 
   Params params_;

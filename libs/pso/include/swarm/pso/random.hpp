@@ -1,24 +1,38 @@
 #pragma once
-// The engine's random numbers: std::mt19937_64 (its output sequence is fixed by the C++ standard)
-// with the project's own distributions, so a seed means the same run on every standard library.
+// The engine's random numbers: wyrand (Wang Yi's generator: a Weyl sequence mixed by one 64x64->128
+// bit multiply), with the project's own distributions, so a seed means the same run on every
+// compiler and standard library.
+// Not std::mt19937_64, the project's usual choice: its 312-word state costs about a microsecond
+// to seed and to twist, which was a quarter of a whole 5-robot Monte-Carlo run, and the
+// benchmark against pagmo needs every cycle. wyrand has a one-word state (free to seed per run,
+// trivial to snapshot), a period of 2^64 (a run draws a few thousand numbers) and passes
+// BigCrush and PractRand.
 #include <Eigen/Core>
 #include <cstdint>
-#include <random>
 #include <string>
 
 namespace swarm::pso {
 
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed = 0) : gen_(seed) {}
-  void seed(std::uint64_t s) { gen_.seed(s); }
+  explicit Rng(std::uint64_t seed = 0) { this->seed(seed); }
+  void seed(std::uint64_t s) { state_ = s; }
+  /// The next 64 random bits.
+  std::uint64_t next() {
+    state_ += 0xa0761d6478bd642full;
+    __extension__ using u128 = unsigned __int128;
+    const u128 t = static_cast<u128>(state_) * (state_ ^ 0xe7037ed1a0b428dbull);
+    return static_cast<std::uint64_t>(t >> 64) ^ static_cast<std::uint64_t>(t);
+  }
 
   /// Uniform in [0, 1) with 53 random bits.
-  double u01() { return static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
+  /// (Converted through int64: the value fits, and a signed conversion is one instruction where
+  /// an unsigned one is a branchy sequence.)
+  double u01() { return static_cast<double>(static_cast<std::int64_t>(next() >> 11)) * 0x1.0p-53; }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * u01(); }
   /// Uniform integer in [0, n), n >= 1 (modulo; the bias for n <= 64 is below 2^-58).
-  int below(int n) { return static_cast<int>(gen_() % static_cast<std::uint64_t>(n)); }
+  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
   /// Uniform point of the unit disc by rejection from the square (no trigonometry, exact).
   Eigen::Vector2d unit_disc() {
     for (;;) {
@@ -28,13 +42,13 @@ class Rng {
     }
   }
 
-  /// The generator's full state as text (the standard's operator<< format) and back.
+  /// The generator's full state as text ("wyrand " and a 16-digit hex word) and back.
   std::string state() const;
   /// Returns false (and leaves the state alone) when `text` is not a valid state.
   bool set_state(const std::string& text);
 
  private:
-  std::mt19937_64 gen_;
+  std::uint64_t state_ = 0;
 };
 
 /// Seed of run `run` of a set seeded with `set_seed` (SplitMix64 of both): runs are independent

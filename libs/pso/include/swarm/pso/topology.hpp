@@ -24,6 +24,8 @@ Links ring_links(int n);
 /// uniformly with replacement (so at most k + 1 distinct particles, at least itself); the
 /// random numbers are drawn particle by particle, k draws each.
 Links random_links(int n, int k, Rng& rng);
+/// The same draw into `links` (only the first n entries are touched), for the hot loop.
+void draw_random_links(int n, int k, Rng& rng, Links& links);
 /// The links of a fixed topology, or a fresh draw of the adaptive random one.
 Links make_links(Topology t, int n, int k, Rng& rng);
 
