@@ -67,14 +67,20 @@ void normalise_and_check(Polygon& polygon, const std::string& source, const std:
   v = std::move(kept);
 
   BgPolygon shape = detail::to_bg_polygon(polygon);
-  const double area = std::abs(bg::area(shape));
-  if (!(area > 1e-6)) {
-    throw_input_error(source, label + ".vertices_mm", "polygon has zero area (collinear vertices)");
-  }
-  std::string why;
-  if (!bg::is_valid(shape, why)) {
+  bg::validity_failure_type failure = bg::no_failure;
+  const bool valid = bg::is_valid(shape, failure);
+  // A symmetric bowtie has zero signed area too: report the crossing, the more useful finding.
+  const bool crossing = failure == bg::failure_self_intersections || bg::intersects(shape);
+  if (!crossing && (failure == bg::failure_wrong_topological_dimension ||
+                    failure == bg::failure_spikes || std::abs(bg::area(shape)) <= 1e-6)) {
     throw_input_error(source, label + ".vertices_mm",
-                      "not a simple polygon (self-intersecting or with spikes): " + why);
+                      "polygon has zero area or a spike (collinear vertices)");
+  }
+  if (!valid || crossing) {
+    std::string why;
+    bg::is_valid(shape, why);
+    throw_input_error(source, label + ".vertices_mm",
+                      "not a simple polygon (self-intersecting): " + why);
   }
 }
 

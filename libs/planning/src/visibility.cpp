@@ -115,8 +115,20 @@ Router::Search Router::search(const Vec2& a, const Vec2& b) const {
         if (free_of_used_discs(n.p)) nodes.push_back(Node{n.p, n.prev, n.next, true});
       }
     }
+    const double rho = disc_template_.front().p.norm();
     for (std::size_t k = 0; k < discs_.size(); ++k) {
       if (!use_disc[k]) continue;
+      // A start or goal between the disc and its octagon (a robot parked exactly 2R away) would
+      // see no octagon corner; the point pushed radially out onto the corner circle sees the two
+      // nearest corners along chords that stay clear of the disc.
+      for (const Vec2* end : {&a, &b}) {
+        const Vec2 off = *end - discs_[k];
+        const double r = off.norm();
+        if (r >= limit && r < rho) {
+          const Vec2 p = discs_[k] + off * (rho * (1.0 + 1e-9) / r);
+          if (free_of_used_discs(p) && ws_.point_free(p)) nodes.push_back(Node{p, p, p, false});
+        }
+      }
       for (const auto& t : disc_template_) {
         const Vec2 p = discs_[k] + t.p;
         if (!free_of_used_discs(p) || !ws_.point_free(p)) continue;

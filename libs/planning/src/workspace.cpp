@@ -10,19 +10,33 @@ namespace swarm::planning::detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kRoundPoints = 16;
 
-/// Buffer distance whose circumscribed round joins keep every edge at least `distance` away.
-double circumscribed(double distance) {
-  return distance / std::cos(kPi / Workspace::kCirclePoints);
-}
-
-BgMulti buffer(const BgPolygon& shape, double distance) {
+/// Polygonal offset by `distance` (negative: inwards). Mitred corners first: edges exactly
+/// `distance` out and one graph node per corner. Boost cuts corners sharper than the miter limit
+/// with chords that dip inside the true offset, so the result is checked with `clear`, and where
+/// it fails, round joins on a circle whose inscribed polygon keeps `distance` are used instead.
+template <typename Clear>
+BgMulti offset(const BgPolygon& shape, double distance, const Clear& clear) {
   namespace sb = bg::strategy::buffer;
-  BgMulti out;
-  bg::buffer(shape, out, sb::distance_symmetric<double>(distance), sb::side_straight(),
-             sb::join_round(Workspace::kCirclePoints), sb::end_round(Workspace::kCirclePoints),
-             sb::point_circle(Workspace::kCirclePoints));
-  return out;
+  BgMulti mitred;
+  bg::buffer(shape, mitred, sb::distance_symmetric<double>(distance), sb::side_straight(),
+             sb::join_miter(Workspace::kMiterLimit), sb::end_flat(), sb::point_square());
+  bool ok = true;
+  auto check = [&](const BgRing& ring) {
+    for (std::size_t k = 0; ok && k + 1 < ring.size(); ++k) ok = clear(ring[k], ring[k + 1]);
+  };
+  for (const auto& poly : mitred) {
+    check(poly.outer());
+    for (const auto& inner : poly.inners()) check(inner);
+  }
+  if (ok) return mitred;
+  BgMulti round;
+  const double circumscribed = distance / std::cos(kPi / kRoundPoints);
+  bg::buffer(shape, round, sb::distance_symmetric<double>(circumscribed), sb::side_straight(),
+             sb::join_round(kRoundPoints), sb::end_round(kRoundPoints),
+             sb::point_circle(kRoundPoints));
+  return round;
 }
 
 std::vector<Vec2> distinct_points(const BgRing& ring) {
@@ -121,7 +135,7 @@ Workspace::Workspace(const ObstacleMap& map, double clearance_mm) : clearance_(c
   const std::string& source = map.source();
   arena_ = to_bg_polygon(map.arena());
   for (const auto& p : arena_.outer()) arena_boundary_.push_back(p);
-  const double d = circumscribed(clearance_ + kNodeMarginMm);
+  const double d = clearance_ + kNodeMarginMm;
 
   BgMulti eroded;
   const BgBox arena_box = envelope_of(arena_);
@@ -136,7 +150,9 @@ Workspace::Workspace(const ObstacleMap& map, double clearance_mm) : clearance_(c
       eroded.push_back(p);
     }
   } else {
-    eroded = buffer(arena_, -d);
+    eroded = offset(arena_, -d, [this](const BgPoint& p, const BgPoint& q) {
+      return bg::distance(BgSegment(p, q), arena_boundary_) >= clearance_;
+    });
   }
   if (bg::area(eroded) <= 0.0) {
     throw_input_error(source, "arena", "too small for the clearance of " +
@@ -148,7 +164,9 @@ Workspace::Workspace(const ObstacleMap& map, double clearance_mm) : clearance_(c
     StaticObstacle ob;
     ob.polygon = to_bg_polygon(map.obstacles()[j]);
     ob.reach_box = grown(envelope_of(ob.polygon), clearance_ + kToleranceMm);
-    ob.expanded = buffer(ob.polygon, d);
+    ob.expanded = offset(ob.polygon, d, [this, &ob](const BgPoint& p, const BgPoint& q) {
+      return bg::distance(BgSegment(p, q), ob.polygon) >= clearance_;
+    });
     for (const auto& poly : ob.expanded) {
       for (const auto& p : poly.outer()) {
         for (const auto& q : poly.outer()) {

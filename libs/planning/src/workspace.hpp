@@ -6,9 +6,9 @@
 // Two notions of "free", on purpose:
 //  - exact: a point or segment is free when its distance to every obstacle polygon (and to the
 //    arena boundary) is at least the clearance. This is the test every path is checked with.
-//  - polygonal: the expanded polygons (round joins approximated by a circumscribed polygon, plus a
-//    small margin) and the free region built from them are supersets resp. subsets of the exact
-//    sets, so their vertices and boundary edges are always exactly free.
+//  - polygonal: the expanded polygons (offset by the clearance plus a small margin, with mitred
+//    corners) and the free region built from them are supersets resp. subsets of the exact sets,
+//    so their vertices and boundary edges are always exactly free.
 #include <vector>
 
 #include "bg.hpp"
@@ -42,8 +42,9 @@ struct FreeRing {
 
 class Workspace {
  public:
-  /// Number of points per full circle of the round joins, and the margin added to the expansion.
-  static constexpr int kCirclePoints = 8;
+  /// Miter limit of the polygonal expansion (corners sharper than ~60 degrees are cut flat) and the
+  /// margin added to it so that its edges are strictly clear.
+  static constexpr double kMiterLimit = 2.0;
   static constexpr double kNodeMarginMm = 0.5;
   /// Distances within this of the clearance count as free (rounding of computed points).
   static constexpr double kToleranceMm = 1e-7;
