@@ -1,0 +1,126 @@
+// Speed of one PSO iteration's planning (issue 4, section 5): 5, 12, 50 and 100 robots among 10
+// obstacles in the 5 m x 5 m arena, robots of radius 80 mm, collision avoidance on. Targets are
+// PSO-like steps (up to 600 mm in a random direction) from random collision-free starts; each
+// sample is a fresh seeded scenario, timed as the best of three identical runs. Prints mean / median / p95 / max per robot count and how the
+// cost grows; the targets (< 1 ms at 12 robots, < 20 ms at 100) are printed, never enforced.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "swarm/planning/plan.hpp"
+
+namespace {
+
+using swarm::planning::IterationPlan;
+using swarm::planning::MoveMode;
+using swarm::planning::ObstacleMap;
+using swarm::planning::PlanningOptions;
+using swarm::planning::PlanningProblem;
+using swarm::planning::Polygon;
+using swarm::planning::StaticStrategy;
+using V = Eigen::Vector2d;
+constexpr double kPi = 3.14159265358979323846;
+
+double u01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+/// Ten obstacles: boxes, walls, an L, a U, a triangle and a hexagon spread around the arena.
+std::vector<Polygon> ten_obstacles() {
+  auto box = [](double x0, double y0, double x1, double y1, const char* name) {
+    return swarm::planning::rectangle(x0, y0, x1, y1, name);
+  };
+  std::vector<Polygon> out = {
+      box(600, 600, 1000, 1000, "box sw"),
+      box(4000, 600, 4400, 900, "box se"),
+      box(700, 3900, 1500, 4050, "wall nw"),
+      box(3900, 3700, 4050, 4500, "wall ne"),
+      box(2300, 700, 2700, 800, "wall s"),
+      Polygon{"L", {{1500, 1800}, {2000, 1800}, {2000, 1950}, {1650, 1950}, {1650, 2400}, {1500, 2400}}},
+      Polygon{"U", {{3000, 2800}, {3600, 2800}, {3600, 3300}, {3450, 3300}, {3450, 2950}, {3150, 2950},
+                    {3150, 3300}, {3000, 3300}}},
+      Polygon{"triangle", {{1000, 2900}, {1500, 2900}, {1250, 3300}}},
+      Polygon{"hexagon", {}},
+      box(3300, 1500, 3700, 1700, "box e"),
+  };
+  for (int k = 0; k < 6; ++k) {
+    const double a = kPi * k / 3.0;
+    out[8].vertices_mm.push_back(V(2300, 3900) + 220.0 * V(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
+struct Figures {
+  double mean_ms, median_ms, p95_ms, max_ms, sequential_share;
+};
+
+Figures measure(const PlanningProblem& problem, int robots, int samples) {
+  std::vector<double> ms;
+  int sequential = 0;
+  const auto sample = [](const V& p) { return -30.0 - 20.0 * std::log10(1.0 + (p - V(2500, 2500)).norm() / 1000.0); };
+  for (int s = 0; s < samples; ++s) {
+    std::mt19937_64 setup(1000003ull * static_cast<std::uint64_t>(robots) + static_cast<std::uint64_t>(s));
+    std::vector<V> starts;
+    while (static_cast<int>(starts.size()) < robots) {
+      const V p(5000 * u01(setup), 5000 * u01(setup));
+      if (!problem.point_is_free(p)) continue;
+      bool ok = true;
+      for (const auto& q : starts) ok = ok && (p - q).norm() >= 161.0;
+      if (ok) starts.push_back(p);
+    }
+    std::vector<V> targets;
+    for (const auto& p : starts) {
+      const double a = 2 * kPi * u01(setup);
+      targets.push_back(p + 600.0 * u01(setup) * V(std::cos(a), std::sin(a)));
+    }
+    // Best of three identical runs (same seed, same plan): the machine is shared, and a run the
+    // scheduler preempted says nothing about the planner.
+    double best = 1e300;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      swarm::planning::Rng rng(static_cast<std::uint64_t>(s));
+      const auto t0 = std::chrono::steady_clock::now();
+      const IterationPlan plan = swarm::planning::plan_iteration(problem, starts, targets, sample, rng);
+      const auto t1 = std::chrono::steady_clock::now();
+      best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+      if (repeat == 0) sequential += plan.mode == MoveMode::kSequential;
+    }
+    ms.push_back(best);
+  }
+  std::sort(ms.begin(), ms.end());
+  double sum = 0;
+  for (double x : ms) sum += x;
+  const auto at = [&ms](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
+  return {sum / static_cast<double>(ms.size()), at(0.5), at(0.95), ms.back(),
+          static_cast<double>(sequential) / samples};
+}
+
+}  // namespace
+
+int main() {
+  const ObstacleMap map(swarm::planning::rectangle(0, 0, 5000, 5000), ten_obstacles(), "bench");
+  std::printf("swarm-bench-planning: one iteration's planning, 10 obstacles, R = 80 mm, 5 m x 5 m\n");
+  std::printf("targets: < 1 ms at 12 robots, < 20 ms at 100 (strategy 1, collision avoidance on)\n\n");
+  for (StaticStrategy strategy : {StaticStrategy::kRandomStep, StaticStrategy::kBug1, StaticStrategy::kNone}) {
+    PlanningOptions o;
+    o.strategy = strategy;
+    const PlanningProblem problem(map, o);
+    std::printf("strategy %s\n", swarm::planning::to_string(strategy).c_str());
+    std::printf("  robots  samples   mean ms  median ms   p95 ms    max ms  sequential  mean/mean(5)\n");
+    double base = 0;
+    double mean12 = 0;
+    double mean100 = 0;
+    for (int robots : {5, 12, 50, 100}) {
+      const int samples = robots <= 12 ? 400 : 100;
+      const Figures f = measure(problem, robots, samples);
+      if (robots == 5) base = f.mean_ms;
+      if (robots == 12) mean12 = f.mean_ms;
+      if (robots == 100) mean100 = f.mean_ms;
+      std::printf("  %6d  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %12.1f\n", robots, samples, f.mean_ms,
+                  f.median_ms, f.p95_ms, f.max_ms, 100.0 * f.sequential_share, f.mean_ms / base);
+    }
+    std::printf("  growth 12 -> 100 robots: x%.1f in time for x%.1f robots (exponent %.2f)\n\n", mean100 / mean12,
+                100.0 / 12.0, std::log(mean100 / mean12) / std::log(100.0 / 12.0));
+  }
+  return 0;
+}
