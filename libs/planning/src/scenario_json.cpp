@@ -1,1 +1,209 @@
-// placeholder
+// Reading and writing the obstacle map and scenario formats (docs/planning.md).
+#include <cmath>
+#include <sstream>
+
+#include "swarm/core/error.hpp"
+#include "swarm/planning/scenario.hpp"
+
+namespace swarm::planning {
+namespace {
+
+Eigen::Vector2d read_point(const ConfigNode& parent, std::string_view key) {
+  const std::vector<double> xy = parent.numbers(key, -1e9, 1e9);
+  if (xy.size() != 2) parent.fail(key, "must be [x, y] in mm");
+  return {xy[0], xy[1]};
+}
+
+std::vector<Eigen::Vector2d> read_vertices(const ConfigNode& parent, std::string_view key) {
+  std::vector<Eigen::Vector2d> out;
+  for (const ConfigNode& v : parent.elements(key)) {
+    const nlohmann::json& j = v.json();
+    if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
+      throw_input_error(v.source(), v.path(), "a vertex must be [x, y] in mm", j.dump());
+    }
+    const Eigen::Vector2d p(j[0].get<double>(), j[1].get<double>());
+    if (!p.allFinite() || std::abs(p.x()) > 1e9 || std::abs(p.y()) > 1e9) {
+      throw_input_error(v.source(), v.path(), "coordinates must be finite, |x|,|y| <= 1e9 mm", j.dump());
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+nlohmann::json point_json(const Eigen::Vector2d& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+nlohmann::json polygon_json(const Polygon& p) {
+  nlohmann::json vertices = nlohmann::json::array();
+  for (const auto& v : p.vertices_mm) vertices.push_back(point_json(v));
+  nlohmann::json out = nlohmann::json::object();
+  if (!p.name.empty()) out["name"] = p.name;
+  out["vertices_mm"] = vertices;
+  return out;
+}
+
+StaticStrategy parse_strategy(const std::string& s) {
+  if (s == "strategy1") return StaticStrategy::kRandomStep;
+  if (s == "strategy2") return StaticStrategy::kBug1;
+  return StaticStrategy::kNone;
+}
+
+}  // namespace
+
+double FieldModel::rssi_dbm(const Eigen::Vector2d& p_mm) const {
+  return p0_dbm - 10.0 * exponent * std::log10(1.0 + (p_mm - source_mm).norm() / 1000.0);
+}
+
+ObstacleMap parse_obstacle_map(const ConfigNode& node) {
+  const ConfigNode arena_node = node.child("arena");
+  arena_node.reject_unknown_keys({"min_mm", "max_mm", "vertices_mm", "name"});
+  Polygon arena;
+  arena.name = arena_node.string("name", std::string("arena"));
+  if (arena_node.has("vertices_mm")) {
+    if (arena_node.has("min_mm") || arena_node.has("max_mm")) {
+      arena_node.fail("vertices_mm", "give either vertices_mm or min_mm/max_mm, not both");
+    }
+    arena.vertices_mm = read_vertices(arena_node, "vertices_mm");
+  } else {
+    const Eigen::Vector2d lo = read_point(arena_node, "min_mm");
+    const Eigen::Vector2d hi = read_point(arena_node, "max_mm");
+    if (!(hi.x() > lo.x() && hi.y() > lo.y())) arena_node.fail("max_mm", "must exceed min_mm in x and y");
+    arena = rectangle(lo.x(), lo.y(), hi.x(), hi.y(), arena.name);
+  }
+  std::vector<Polygon> obstacles;
+  if (node.has("obstacles")) {
+    for (const ConfigNode& o : node.elements("obstacles")) {
+      o.reject_unknown_keys({"name", "vertices_mm"});
+      obstacles.push_back(Polygon{o.string("name", std::string()), read_vertices(o, "vertices_mm")});
+    }
+  }
+  return ObstacleMap(std::move(arena), std::move(obstacles), node.source());
+}
+
+ObstacleMap load_obstacle_map(const std::filesystem::path& file) {
+  const ConfigNode root = ConfigNode::load_file(file);
+  root.reject_unknown_keys({"description", "arena", "obstacles"});
+  return parse_obstacle_map(root);
+}
+
+nlohmann::json obstacle_map_to_json(const ObstacleMap& map) {
+  nlohmann::json out = nlohmann::json::object();
+  nlohmann::json arena = polygon_json(map.arena());
+  arena.erase("name");
+  out["arena"] = arena;
+  out["obstacles"] = nlohmann::json::array();
+  for (const auto& o : map.obstacles()) out["obstacles"].push_back(polygon_json(o));
+  return out;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  return parse_scenario(ConfigNode::load_file(file), file.parent_path());
+}
+
+Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& base_dir) {
+  root.reject_unknown_keys({"description", "map_file", "arena", "obstacles", "robot_radius_mm",
+                            "strategy", "collision_avoidance", "repulsion_scale", "seed",
+                            "point_clearance_mm", "arrangement_slack_mm", "arrangement_max_sweeps",
+                            "strategy1_max_tries", "boundary_sample_spacing_mm",
+                            "boundary_max_samples", "field", "robots"});
+  std::optional<ObstacleMap> map;
+  if (root.has("map_file")) {
+    if (root.has("arena") || root.has("obstacles")) {
+      root.fail("map_file", "give either map_file or arena/obstacles, not both");
+    }
+    std::filesystem::path file = root.string("map_file", std::nullopt);
+    if (file.is_relative()) file = base_dir / file;
+    map = load_obstacle_map(file);
+  } else {
+    map = parse_obstacle_map(root);
+  }
+  PlanningOptions o;
+  o.robot_radius_mm = root.number("robot_radius_mm", o.robot_radius_mm, 1.0, 10000.0);
+  o.strategy = parse_strategy(root.string("strategy", std::string("strategy1"),
+                                          {"strategy1", "strategy2", "none"}));
+  o.collision_avoidance = root.boolean("collision_avoidance", o.collision_avoidance);
+  o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
+  o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 1e-3, 1000.0);
+  o.arrangement_slack_mm = root.number("arrangement_slack_mm", o.arrangement_slack_mm, 1e-3, o.robot_radius_mm);
+  o.arrangement_max_sweeps = static_cast<int>(root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1000000));
+  o.strategy1_max_tries = static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
+  o.boundary_sample_spacing_mm = root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
+  o.boundary_max_samples = static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 3, 1000000));
+
+  Scenario scenario{root.source(), std::move(*map), o, 1, std::nullopt, {}};
+  scenario.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  if (root.has("field")) {
+    const ConfigNode f = root.child("field");
+    f.reject_unknown_keys({"source_mm", "p0_dbm", "exponent"});
+    FieldModel model;
+    model.source_mm = read_point(f, "source_mm");
+    model.p0_dbm = f.number("p0_dbm", model.p0_dbm, -200.0, 100.0);
+    model.exponent = f.number("exponent", model.exponent, 0.0, 10.0);
+    scenario.field = model;
+  }
+  if (o.strategy == StaticStrategy::kBug1 && !scenario.field) {
+    root.fail("field", "strategy2 samples the field along obstacle boundaries: a field is required");
+  }
+  for (const ConfigNode& r : root.elements("robots")) {
+    r.reject_unknown_keys({"id", "position_mm", "target_mm"});
+    RobotState robot;
+    robot.id = static_cast<int>(r.integer("id", std::nullopt, 0, std::numeric_limits<int>::max()));
+    for (const auto& other : scenario.robots) {
+      if (other.id == robot.id) r.fail("id", "duplicate robot id");
+    }
+    robot.position_mm = read_point(r, "position_mm");
+    robot.target_mm = read_point(r, "target_mm");
+    scenario.robots.push_back(robot);
+  }
+  return scenario;
+}
+
+nlohmann::json scenario_to_json(const Scenario& s) {
+  nlohmann::json out = obstacle_map_to_json(s.map);
+  const PlanningOptions& o = s.options;
+  out["robot_radius_mm"] = o.robot_radius_mm;
+  out["strategy"] = to_string(o.strategy);
+  out["collision_avoidance"] = o.collision_avoidance;
+  out["repulsion_scale"] = o.repulsion_scale;
+  out["point_clearance_mm"] = o.point_clearance_mm;
+  out["arrangement_slack_mm"] = o.arrangement_slack_mm;
+  out["arrangement_max_sweeps"] = o.arrangement_max_sweeps;
+  out["strategy1_max_tries"] = o.strategy1_max_tries;
+  out["boundary_sample_spacing_mm"] = o.boundary_sample_spacing_mm;
+  out["boundary_max_samples"] = o.boundary_max_samples;
+  out["seed"] = s.seed;
+  if (s.field) {
+    out["field"] = {{"source_mm", point_json(s.field->source_mm)},
+                    {"p0_dbm", s.field->p0_dbm},
+                    {"exponent", s.field->exponent}};
+  }
+  out["robots"] = nlohmann::json::array();
+  for (const auto& r : s.robots) {
+    out["robots"].push_back({{"id", r.id}, {"position_mm", point_json(r.position_mm)},
+                             {"target_mm", point_json(r.target_mm)}});
+  }
+  return out;
+}
+
+IterationPlan plan_scenario(const Scenario& scenario) {
+  const PlanningProblem problem(scenario.map, scenario.options);
+  std::vector<Eigen::Vector2d> current;
+  std::vector<Eigen::Vector2d> targets;
+  for (const auto& r : scenario.robots) {
+    current.push_back(r.position_mm);
+    targets.push_back(r.target_mm);
+  }
+  const FieldModel field = scenario.field.value_or(FieldModel{});
+  const Sampler sample = [&field](const Eigen::Vector2d& p) { return field.rssi_dbm(p); };
+  Rng rng(scenario.seed);
+  try {
+    return plan_iteration(problem, current, targets, sample, rng);
+  } catch (const InputError& e) {
+    // plan_iteration names robots by index, which is their place in the scenario's robots array.
+    std::string what = e.what();
+    const std::string prefix = "plan_iteration: ";
+    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+    throw InputError(scenario.source + ": " + what);
+  }
+}
+
+}  // namespace swarm::planning

@@ -3,6 +3,7 @@
 // writes; the planner service uses the same functions. Parsing goes through swarm::ConfigNode, so
 // errors name the file, the JSON path and the value.
 #include <filesystem>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct RobotState {
 };
 
 struct Scenario {
+  std::string source;  ///< file name, for messages
   ObstacleMap map;
   PlanningOptions options;
   std::uint64_t seed = 1;
@@ -53,8 +55,22 @@ nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& i
 /// Reads a plan written by plan_to_json (ids returned in `ids`); InputError on malformed input.
 IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids);
 
-/// Runs one scenario: plan_iteration with the scenario's seed and field.
+/// Runs one scenario: plan_iteration with the scenario's seed and field (InputError messages name
+/// the scenario file and the robots[i] entry).
 IterationPlan plan_scenario(const Scenario& scenario);
+
+/// swarm-plan's work, without the command line: read the scenario (or only a map), plan, write
+/// the plan JSON and optionally an SVG. Throws InputError for bad input, std::runtime_error when an
+/// output cannot be written.
+struct PlanCommand {
+  std::filesystem::path scenario;  ///< empty when only a map is rendered
+  std::filesystem::path map;       ///< --map: render this map (needs svg)
+  std::filesystem::path out;       ///< plan JSON; empty: standard output
+  std::filesystem::path svg;       ///< optional picture
+  std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
+  bool compact = false;            ///< one-line JSON
+};
+void run_plan_command(const PlanCommand& command, std::ostream& stdout_stream);
 
 /// An SVG picture of a map, optionally with robots and a plan (paths, samples, end points).
 std::string render_svg(const PlanningProblem& problem, const Scenario* scenario = nullptr,
