@@ -70,11 +70,11 @@ void run_properties(bool collision_avoidance, int maps, int per_map, int max_rob
 
 TEST(PlanningProperties, RealRobotsThousandsOfRandomScenarios) {
   Counts counts;
-  run_properties(true, 30, 25, 14, counts);
+  run_properties(true, 40, 35, 14, counts);
   std::cout << counts.scenarios << " scenarios, " << counts.sequential << " sequential, "
             << counts.arranged << " arranged, " << counts.strategy_used << " robots with a strategy, "
             << counts.changed << " targets changed\n";
-  EXPECT_EQ(counts.scenarios, 30 * 3 * 25);
+  EXPECT_EQ(counts.scenarios, 40 * 3 * 35);
   // The generator must actually exercise the interesting stages, or the test proves little.
   EXPECT_GT(counts.sequential, counts.scenarios / 20);
   EXPECT_GT(counts.arranged, counts.scenarios / 50);
@@ -83,8 +83,8 @@ TEST(PlanningProperties, RealRobotsThousandsOfRandomScenarios) {
 
 TEST(PlanningProperties, PointRobotsRandomScenarios) {
   Counts counts;
-  run_properties(false, 20, 15, 12, counts);
-  EXPECT_EQ(counts.scenarios, 20 * 3 * 15);
+  run_properties(false, 30, 15, 12, counts);
+  EXPECT_EQ(counts.scenarios, 30 * 3 * 15);
   EXPECT_GT(counts.strategy_used, counts.scenarios / 10);
 }
 
