@@ -214,7 +214,8 @@ TEST_P(StreamTest, ReaderRejectsOversizedAndEmpty) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, StreamTest,
-                         ::testing::Values(ApiMode::kUnescaped, ApiMode::kEscaped));
+                         ::testing::Values(ApiMode::kUnescaped, ApiMode::kEscaped),
+                         [](const auto& param_info) { return param_info.param == ApiMode::kEscaped ? "AP2" : "AP1"; });
 
 TEST(XbeeStream, Ap2TruncatedFrameIsCountedAndNextFrameStillArrives) {
   Bytes stream(kHi.begin(), kHi.begin() + 9);  // a cut-off transmit request

@@ -70,7 +70,8 @@ TEST_P(RssiPty, MeasuresNReadingsFromTheEmulatedRadio) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, RssiPty,
-                         ::testing::Values(codecs::ApiMode::kUnescaped, codecs::ApiMode::kEscaped));
+                         ::testing::Values(codecs::ApiMode::kUnescaped, codecs::ApiMode::kEscaped),
+                         [](const auto& param_info) { return param_info.param == codecs::ApiMode::kEscaped ? "AP2" : "AP1"; });
 
 TEST(RssiPtyTraffic, ForeignPacketsBeforeTheReplyAreNotTakenAsSourceReadings) {
   asio::io_context io;
@@ -209,7 +210,8 @@ TEST_P(RobotPty, CommandsReachTheRightRobotAndRepliesComeBack) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothModes, RobotPty,
-                         ::testing::Values(codecs::ApiMode::kUnescaped, codecs::ApiMode::kEscaped));
+                         ::testing::Values(codecs::ApiMode::kUnescaped, codecs::ApiMode::kEscaped),
+                         [](const auto& param_info) { return param_info.param == codecs::ApiMode::kEscaped ? "AP2" : "AP1"; });
 
 TEST(RobotPtyFailures, InjectedFailuresAreRetriedThenTheRobotIsMarkedFaulty) {
   RobotRig rig(codecs::ApiMode::kEscaped, link_config());
