@@ -1,0 +1,42 @@
+#pragma once
+// One run of a launch file: start the services in order, watch their health and the swarm state,
+// stop them all when the search ends (or when one dies and may not be restarted), then report.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include "swarm/launch/launch_file.hpp"
+
+namespace swarm::launch {
+
+struct RunOptions {
+  int domain = 0;
+  std::string log_level = "info";
+  double startup_timeout_s = 15.0;
+};
+
+struct RunResult {
+  std::string run_id;
+  bool completed = false;            ///< the optimizer reported a termination
+  std::string termination;           ///< "TERMINATION_STALLED", ... or "aborted: <why>"
+  std::string termination_detail;
+  double gbest_dbm = 0.0;
+  Eigen::Vector2d source_estimate_mm = Eigen::Vector2d::Zero();
+  int iterations = 0;
+  double distance_mm = 0.0;          ///< all robots, as reported by the gateway
+  double wall_s = 0.0;
+  double field_max_dbm = 0.0;        ///< the field's strongest reading (the score reference)
+  std::vector<std::uint32_t> lost_robots;
+  std::filesystem::path run_dir, recording, trajectories_svg, gbest_svg;
+
+  nlohmann::json to_json() const;
+};
+
+RunResult run_launch(const LaunchFile& launch, const RunOptions& options);
+
+}  // namespace swarm::launch

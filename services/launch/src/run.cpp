@@ -1,0 +1,300 @@
+#include "swarm/launch/run.hpp"
+
+#include <fstream>
+#include <map>
+#include <mutex>
+
+#include <spdlog/spdlog.h>
+
+#include "swarm/core/error.hpp"
+#include <unistd.h>
+#include "swarm/core/shutdown.hpp"
+#include "swarm/dds/endpoints.hpp"
+#include "swarm/launch/pictures.hpp"
+#include "swarm/launch/supervisor.hpp"
+#include "swarm/service/cli.hpp"
+#include "swarm/service/health.hpp"
+
+namespace swarm::launch {
+namespace {
+
+using namespace std::chrono_literals;
+
+/// What the launcher hears on the bus, filled in by DDS threads.
+struct Observed {
+  std::mutex mutex;
+  std::map<std::string, swarm::msg::ServiceHealth> health;  // by service name
+  std::optional<swarm::msg::SwarmState> state;
+  std::map<std::uint32_t, swarm::msg::RobotStatus> robots;
+};
+
+std::string level_name(swarm::msg::HealthLevel l) {
+  switch (l) {
+    case swarm::msg::HEALTH_OK: return "ok";
+    case swarm::msg::HEALTH_WARN: return "WARN";
+    case swarm::msg::HEALTH_ERROR: return "ERROR";
+    case swarm::msg::HEALTH_STOPPING: return "stopping";
+  }
+  return "?";
+}
+
+std::string termination_name(swarm::msg::TerminationReason t) {
+  switch (t) {
+    case swarm::msg::TERMINATION_RUNNING: return "running";
+    case swarm::msg::TERMINATION_STALLED: return "stalled";
+    case swarm::msg::TERMINATION_MAX_ITERATIONS: return "max_iterations";
+    case swarm::msg::TERMINATION_NO_ROBOTS: return "no_robots";
+    case swarm::msg::TERMINATION_ABORTED: return "aborted";
+  }
+  return "?";
+}
+
+std::string tail_of(const std::filesystem::path& file, std::size_t lines) {
+  std::ifstream in(file);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  std::string out;
+  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) {
+    out += "    " + all[i] + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json RunResult::to_json() const {
+  nlohmann::json lost = nlohmann::json::array();
+  for (auto id : lost_robots) lost.push_back(id);
+  return {{"run_id", run_id},
+          {"completed", completed},
+          {"termination", termination},
+          {"termination_detail", termination_detail},
+          {"gbest_dbm", gbest_dbm},
+          {"source_estimate_mm", {source_estimate_mm.x(), source_estimate_mm.y()}},
+          {"iterations", iterations},
+          {"distance_mm", distance_mm},
+          {"wall_s", wall_s},
+          {"field_max_dbm", field_max_dbm},
+          {"lost_robots", lost},
+          {"recording", recording.string()},
+          {"trajectories_svg", trajectories_svg.string()},
+          {"gbest_svg", gbest_svg.string()}};
+}
+
+RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
+  auto log = spdlog::default_logger();
+  const auto started = std::chrono::steady_clock::now();
+  RunResult result;
+  result.run_id = swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed));
+  result.run_dir = launch.output_dir / result.run_id;
+  result.field_max_dbm = launch.world.field->max_dbm();
+  std::filesystem::create_directories(result.run_dir / "config");
+  std::filesystem::create_directories(result.run_dir / "logs");
+  result.recording = result.run_dir / "recording.sqlite";
+
+  // The launcher's own view of the bus.
+  swarm::dds::ParticipantOptions po;
+  po.domain_id = options.domain;
+  po.name = "swarm-launch";
+  swarm::dds::Participant participant(po);
+  Observed seen;
+  swarm::dds::Reader<swarm::msg::ServiceHealth> health_reader(
+      participant, swarm::dds::topics::kHealth,
+      [&](const swarm::msg::ServiceHealth& h, const eprosima::fastdds::dds::SampleInfo&) {
+        if (h.header().run_id().to_string() != result.run_id) return;
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        seen.health[h.service().to_string()] = h;
+      });
+  swarm::dds::Reader<swarm::msg::SwarmState> state_reader(
+      participant, swarm::dds::topics::kSwarmState,
+      [&](const swarm::msg::SwarmState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.header().run_id().to_string() != result.run_id) return;
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        seen.state = s;
+      });
+  swarm::dds::Reader<swarm::msg::RobotStatus> status_reader(
+      participant, swarm::dds::topics::kRobotStatus,
+      [&](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.header().run_id().to_string() != result.run_id) return;
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        seen.robots[s.robot_id()] = s;
+      });
+  swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer(participant, swarm::dds::topics::kRunConfig);
+
+  Supervisor supervisor({"SWARM_DOMAIN=" + std::to_string(options.domain)});
+  const auto bin = own_bin_dir();
+  auto spec_for = [&](const ServiceEntry& s) {
+    const auto config_file = result.run_dir / "config" / (s.role + ".json");
+    std::ofstream(config_file) << service_config(launch, s, result.run_id, options.domain).dump(2) << '\n';
+    ChildSpec spec;
+    spec.role = s.role;
+    spec.program = bin / s.program();
+    spec.args = {"--config", config_file.string(), "--run-id", result.run_id, "--domain",
+                 std::to_string(options.domain), "--log-level", options.log_level};
+    if (s.role == "recorder") {
+      spec.args.push_back("--output");
+      spec.args.push_back(result.recording.string());
+    }
+    spec.log_file = result.run_dir / "logs" / (s.role + ".log");
+    spec.restart = s.restart;
+    spec.max_restarts = s.max_restarts;
+    if (!std::filesystem::exists(spec.program)) {
+      throw swarm::dds::DdsError("program not found: " + spec.program.string());
+    }
+    return spec;
+  };
+
+  auto abort_with = [&](const std::string& why) {
+    result.termination = "aborted: " + why;
+    log->error("{}", why);
+  };
+  // Waits until every role in `roles` has published health for this run; false (and the reason in
+  // the result) when one dies or the timeout passes.
+  auto wait_ready = [&](const std::vector<std::string>& roles) {
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::nanoseconds>(
+                         std::chrono::duration<double>(options.startup_timeout_s));
+    while (std::chrono::steady_clock::now() < end && !swarm::Shutdown::requested()) {
+      for (const auto& e : supervisor.poll()) {
+        if (e.gave_up) {
+          abort_with(e.role + " exited with code " + std::to_string(e.exit_code) +
+                     " during start-up; its log:\n" +
+                     tail_of(result.run_dir / "logs" / (e.role + ".log"), 8));
+          return false;
+        }
+      }
+      bool all = true;
+      {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        for (const auto& r : roles) all = all && seen.health.count(r);
+      }
+      if (all) return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    if (!swarm::Shutdown::requested()) abort_with("services did not report healthy within the start-up timeout");
+    return false;
+  };
+
+  // Start order: the recorder first (so nothing is missed), then the devices and the planner, then
+  // the optimizer, whose first targets start the search.
+  bool ok = true;
+  std::vector<std::string> devices;
+  if (const auto* rec = launch.find("recorder")) {
+    supervisor.start(spec_for(*rec));
+    ok = wait_ready({"recorder"});
+  }
+  for (const char* role : {"localization", "gateway", "rssi", "planner"}) {
+    if (!ok) break;
+    if (const auto* s = launch.find(role)) {
+      supervisor.start(spec_for(*s));
+      devices.push_back(role);
+    }
+  }
+  if (ok && !devices.empty()) ok = wait_ready(devices);
+  if (ok) {
+    swarm::msg::RunConfig rc;
+    rc.header().stamp_ns(swarm::service::wall_ns());
+    rc.header().run_id(result.run_id);
+    rc.seed(launch.world.seed);
+    rc.software_version(swarm::service::software_version());
+    rc.git_commit(swarm::service::git_revision());
+    char host[64] = {0};
+    gethostname(host, sizeof host - 1);
+    rc.host(host);
+    nlohmann::json provenance = launch.raw;
+    provenance["resolved_world"] = launch.world_json;
+    rc.config_json(provenance.dump());
+    run_config_writer.write(rc);
+    if (const auto* opt = launch.find("optimizer")) {
+      supervisor.start(spec_for(*opt));
+    }
+    log->info("run {} started on domain {}: {} service(s), {} robot(s)", result.run_id,
+              options.domain, launch.services.size(), launch.world.robots.size());
+  }
+
+  // Watch until the optimizer reports the end of the search.
+  std::uint32_t last_iteration = UINT32_MAX;
+  std::map<std::string, swarm::msg::HealthLevel> last_level;
+  const auto deadline = started + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      std::chrono::duration<double>(launch.timeout_s));
+  while (ok && !swarm::Shutdown::requested()) {
+    for (const auto& e : supervisor.poll()) {
+      if (e.restarted) {
+        log->warn("{} exited (code {}); restarted as the launch file allows", e.role, e.exit_code);
+      } else if (e.gave_up && !(e.role == "optimizer" && e.exit_code == 0)) {
+        abort_with(e.role + " exited with code " + std::to_string(e.exit_code) +
+                   "; stopping the run. Its log:\n" +
+                   tail_of(result.run_dir / "logs" / (e.role + ".log"), 8));
+        ok = false;
+      }
+    }
+    if (!ok) break;
+    std::optional<swarm::msg::SwarmState> state;
+    {
+      std::lock_guard<std::mutex> lock(seen.mutex);
+      state = seen.state;
+      for (const auto& [name, h] : seen.health) {
+        auto it = last_level.find(name);
+        if (it == last_level.end() || it->second != h.level()) {
+          if (it != last_level.end() || h.level() != swarm::msg::HEALTH_OK) {
+            log->info("health: {} {} ({})", name, level_name(h.level()), h.message());
+          }
+          last_level[name] = h.level();
+        }
+      }
+    }
+    if (state && state->iteration() != last_iteration) {
+      last_iteration = state->iteration();
+      int live = 0;
+      for (const auto& p : state->particles()) live += p.alive() ? 1 : 0;
+      log->info("iteration {:3d}  gbest {:7.2f} dBm at ({:6.0f}, {:6.0f}) mm  stall {:2d}  robots {}/{}",
+                state->iteration(), state->gbest_dbm(), state->gbest().x_mm(), state->gbest().y_mm(),
+                state->stall_count(), live, state->particles().size());
+    }
+    if (state && state->termination() != swarm::msg::TERMINATION_RUNNING) {
+      result.completed = true;
+      result.termination = termination_name(state->termination());
+      result.termination_detail = state->termination_detail();
+      break;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      abort_with("the run did not finish within timeout_s = " + std::to_string(launch.timeout_s) + " s");
+      break;
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  if (swarm::Shutdown::requested() && result.termination.empty()) abort_with("stopped by a signal");
+
+  // Stop in reverse order; the recorder last, after the final messages have reached it.
+  for (const char* role : {"optimizer", "planner", "rssi", "gateway", "localization"}) {
+    supervisor.stop(role, 3s);
+  }
+  std::this_thread::sleep_for(300ms);
+  supervisor.stop("recorder", 5s);
+
+  {
+    std::lock_guard<std::mutex> lock(seen.mutex);
+    if (seen.state) {
+      result.gbest_dbm = seen.state->gbest_dbm();
+      result.source_estimate_mm = {seen.state->gbest().x_mm(), seen.state->gbest().y_mm()};
+      result.iterations = static_cast<int>(seen.state->iteration());
+      for (const auto& p : seen.state->particles()) {
+        if (!p.alive()) result.lost_robots.push_back(p.robot_id());
+      }
+    }
+    for (const auto& [id, s] : seen.robots) result.distance_mm += s.total_distance_mm();
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (std::filesystem::exists(result.recording)) {
+    try {
+      const auto pictures = draw_run_pictures(launch.world, result.recording, result.run_id, result.run_dir);
+      result.trajectories_svg = pictures.trajectories;
+      result.gbest_svg = pictures.gbest;
+    } catch (const std::exception& e) {
+      log->warn("pictures not drawn: {}", e.what());
+    }
+  }
+  return result;
+}
+
+}  // namespace swarm::launch

@@ -1,0 +1,125 @@
+#include "swarm/launch/supervisor.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace swarm::launch {
+
+std::filesystem::path own_bin_dir() {
+  std::error_code ec;
+  auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path(".") : self.parent_path();
+}
+
+Supervisor::~Supervisor() { stop_all(std::chrono::milliseconds(3000)); }
+
+pid_t Supervisor::spawn(const ChildSpec& spec) const {
+  std::vector<std::string> argv{spec.program.string()};
+  argv.insert(argv.end(), spec.args.begin(), spec.args.end());
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
+  env_strings.insert(env_strings.end(), extra_env_.begin(), extra_env_.end());
+  std::vector<char*> env;
+  for (auto& e : env_strings) env.push_back(e.data());
+  env.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, spec.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  // Children get their own process group, so a Ctrl-C at the terminal reaches the launcher only,
+  // and the launcher stops them in order.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, args[0], &actions, &attr, args.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) throw std::runtime_error("cannot start " + spec.program.string());
+  return pid;
+}
+
+void Supervisor::start(const ChildSpec& spec) {
+  Child c;
+  c.spec = spec;
+  c.pid = spawn(spec);
+  c.alive = true;
+  children_.push_back(std::move(c));
+}
+
+std::vector<Supervisor::Event> Supervisor::poll() {
+  std::vector<Event> events;
+  for (auto& c : children_) {
+    if (!c.alive) continue;
+    int status = 0;
+    if (waitpid(c.pid, &status, WNOHANG) != c.pid) continue;
+    c.alive = false;
+    Event e{c.spec.role, WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status), false, false};
+    if (c.spec.restart && c.restarts < c.spec.max_restarts) {
+      ++c.restarts;
+      c.pid = spawn(c.spec);
+      c.alive = true;
+      e.restarted = true;
+    } else {
+      e.gave_up = true;
+    }
+    events.push_back(e);
+  }
+  return events;
+}
+
+bool Supervisor::running(const std::string& role) const {
+  for (const auto& c : children_) {
+    if (c.spec.role == role) return c.alive;
+  }
+  return false;
+}
+
+pid_t Supervisor::pid(const std::string& role) const {
+  for (const auto& c : children_) {
+    if (c.spec.role == role && c.alive) return c.pid;
+  }
+  return -1;
+}
+
+int Supervisor::stop(const std::string& role, std::chrono::milliseconds grace) {
+  for (auto& c : children_) {
+    if (c.spec.role != role || !c.alive) continue;
+    ::kill(c.pid, SIGTERM);
+    const auto end = std::chrono::steady_clock::now() + grace;
+    int status = 0;
+    while (waitpid(c.pid, &status, WNOHANG) != c.pid) {
+      if (std::chrono::steady_clock::now() >= end) {
+        ::kill(c.pid, SIGKILL);
+        waitpid(c.pid, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    c.alive = false;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+  return 0;
+}
+
+void Supervisor::stop_all(std::chrono::milliseconds grace) {
+  for (auto it = children_.rbegin(); it != children_.rend(); ++it) {
+    if (it->alive) stop(it->spec.role, grace);
+  }
+}
+
+}  // namespace swarm::launch
