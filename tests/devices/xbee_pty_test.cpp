@@ -61,10 +61,21 @@ TEST_P(RssiPty, MeasuresNReadingsFromTheEmulatedRadio) {
   radio.measure(0, [&](const RssiResult& r) { result = r; });
   ASSERT_TRUE(run_until(io, [&] { return result.has_value(); }));
   EXPECT_EQ(result->status, RssiStatus::kOk);
-  EXPECT_EQ(result->readings_dbm.size(), 6u);
-  EXPECT_EQ(result->sample_count, 5);  // -125 rejected as an outlier
-  EXPECT_EQ(result->outliers, 1);
-  EXPECT_NEAR(result->dbm, -18.0, 1e-9);
+  ASSERT_EQ(result->readings_dbm.size(), 6u);
+  // Under load a reading can be discarded by the overwrite guard (a source packet between query
+  // and reply), which shifts the emulator's cycle: count what was actually read.
+  int outliers = 0;
+  double sum = 0;
+  for (double r : result->readings_dbm) {
+    if (r == -125) {
+      ++outliers;
+    } else {
+      sum += r;
+    }
+  }
+  EXPECT_EQ(result->outliers, outliers);  // every -125 rejected as an outlier, nothing else
+  EXPECT_EQ(result->sample_count, 6 - outliers);
+  EXPECT_NEAR(result->dbm, sum / (6 - outliers), 1e-9);
   EXPECT_GE(emulator.db_queries(), 6u);
   EXPECT_EQ(radio.link_stats().rejected(), 0u);
 }

@@ -1,0 +1,71 @@
+// The README's main job: a full simulated search on the default map through swarm-launch.
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "system/system_support.hpp"
+
+namespace {
+
+using namespace swarm::test;
+
+TEST(Search, DefaultLaunchFileFindsTheSourceAndRecordsTheRun) {
+  TempDir dir;
+  auto run = run_launch(dir, default_launch(), 10);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_TRUE(run.result.is_object()) << run.out;
+  EXPECT_TRUE(run.result["completed"].get<bool>());
+  EXPECT_EQ(run.result["termination"], "stalled");
+  // The default map's strongest reading is -28 dBm at the centre; the swarm should end near it
+  // (this is one seeded run, not a statistic: the paper's set 2 is ~28.06 on average).
+  EXPECT_GE(run.result["gbest_dbm"].get<double>(), -31.0);
+  EXPECT_GT(run.result["iterations"].get<int>(), 20);
+  EXPECT_GT(run.result["distance_mm"].get<double>(), 1000.0);
+  for (const char* key : {"source_estimate_mm", "wall_s", "recording", "trajectories_svg", "gbest_svg"}) {
+    EXPECT_TRUE(run.result.contains(key)) << key;
+  }
+  EXPECT_TRUE(std::ifstream(run.result["trajectories_svg"].get<std::string>()).good());
+  EXPECT_NE(run.out.find("source estimate:"), std::string::npos) << run.out;
+
+  swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
+                                  swarm::recording::Recording::Mode::ReadOnly);
+  EXPECT_EQ(rec.integrity_check(), "ok");
+  const auto counts = rec.counts_by_topic();
+  for (const char* topic : {"rt/swarm/targets", "rt/swarm/plans", "rt/swarm/robot_status",
+                            "rt/swarm/rssi", "rt/swarm/swarm_state", "rt/swarm/poses",
+                            "rt/swarm/run_config", "rt/swarm/health"}) {
+    EXPECT_GT(counts.count(topic) ? counts.at(topic) : 0, 0) << topic;
+  }
+  // The run's provenance: configuration, seed and software version.
+  const auto runs = rec.runs();
+  bool found = false;
+  for (const auto& r : runs) {
+    if (r.run_id != run.result["run_id"]) continue;
+    found = true;
+    EXPECT_EQ(r.seed.value_or(0), 1u);
+    EXPECT_FALSE(r.software_version.empty());
+    EXPECT_NE(r.config_json.find("resolved_world"), std::string::npos);
+  }
+  EXPECT_TRUE(found);
+  // Every robot's samples come one per iteration, and every sampled position is in the arena.
+  std::map<std::int64_t, std::set<int>> iterations_by_robot;
+  rec.for_each_message(run.result["run_id"], {"rt/swarm/rssi"}, [&](const swarm::recording::MessageRow& r) {
+    auto j = nlohmann::json::parse(r.payload_json);
+    iterations_by_robot[j["robot_id"].get<std::int64_t>()].insert(j["iteration"].get<int>());
+    const double x = j["position"]["x_mm"], y = j["position"]["y_mm"];
+    EXPECT_TRUE(x >= 0 && x <= 5000 && y >= 0 && y <= 5000) << x << "," << y;
+  });
+  EXPECT_EQ(iterations_by_robot.size(), 5u);
+}
+
+TEST(Search, BadLaunchFileIsRefusedBeforeAnythingStarts) {
+  TempDir dir;
+  auto launch = default_launch();
+  service(launch, "gateway")["backend"] = "hovercraft";
+  auto run = run_launch(dir, launch, 20, std::chrono::seconds(20));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("services[2].backend: unknown backend for gateway"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+}  // namespace

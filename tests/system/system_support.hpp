@@ -1,0 +1,95 @@
+#pragma once
+// Helpers for whole-system tests: write a launch file into a temporary folder, run swarm-launch,
+// read its result and recording.
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/process.hpp"
+#include "swarm/recording/recording.hpp"
+
+namespace swarm::test {
+
+/// The default launch file with its comments stripped, as JSON to modify.
+inline nlohmann::json default_launch() {
+  return nlohmann::json::parse(read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"),
+                               nullptr, true, /*ignore_comments=*/true);
+}
+
+inline nlohmann::json& service(nlohmann::json& launch, const std::string& role) {
+  for (auto& s : launch["services"]) {
+    if (s["role"] == role) {
+      if (!s.contains("config")) s["config"] = nlohmann::json::object();
+      return s;
+    }
+  }
+  throw std::runtime_error("no service " + role);
+}
+
+struct LaunchRun {
+  int exit_code = 0;
+  nlohmann::json result;
+  std::string out, err;
+};
+
+/// Runs swarm-launch on `launch` (output into dir) on a domain of its own; waits at most timeout.
+inline LaunchRun run_launch(const TempDir& dir, nlohmann::json launch, int domain_base,
+                            std::chrono::seconds timeout = std::chrono::seconds(240),
+                            const std::function<void(ChildProcess&)>& while_running = {}) {
+  launch["output_dir"] = dir.file("out");
+  const auto file = dir.write("launch.json", launch.dump(2));
+  const auto json = dir.file("result.json");
+  ChildProcess p({bin("swarm-launch"), file, "--json", json, "--domain",
+                  std::to_string(own_domain(domain_base))},
+                 {}, dir.file("launch"));
+  if (while_running) while_running(p);
+  LaunchRun r;
+  r.exit_code = p.wait(timeout);
+  r.out = p.out();
+  r.err = p.err();
+  if (std::ifstream(json).good()) r.result = nlohmann::json::parse(read_file(json));
+  return r;
+}
+
+/// The run folder of the (only) run in dir/out.
+inline std::string run_dir(const TempDir& dir) {
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("out"))) return e.path().string();
+  return {};
+}
+
+/// Waits until a file whose path contains `needle` appears under dir (bounded).
+inline bool wait_for_file(const std::string& path, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (std::ifstream(path).good()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+/// pid of the process whose command line contains `needle` (the run's config file path), or -1.
+inline pid_t find_process(const std::string& needle) {
+  for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_file(e.path().string() + "/cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(needle) != std::string::npos && cmdline.find("swarm-launch") == std::string::npos) {
+      return static_cast<pid_t>(std::stol(name));
+    }
+  }
+  return -1;
+}
+
+/// Swarm states of a recording, by iteration (the latest per iteration).
+inline std::map<int, nlohmann::json> swarm_states(const swarm::recording::Recording& rec) {
+  std::map<int, nlohmann::json> states;
+  rec.for_each_message("", {"rt/swarm/swarm_state"}, [&](const swarm::recording::MessageRow& r) {
+    auto j = nlohmann::json::parse(r.payload_json);
+    states[j["iteration"].get<int>()] = j;
+  });
+  return states;
+}
+
+}  // namespace swarm::test
