@@ -1,0 +1,28 @@
+#pragma once
+// The DDS shell of swarm-gateway: reads rt/swarm/plans and rt/swarm/poses, drives the backend
+// through the PlanExecutor, publishes rt/swarm/robot_status, and with the sim backend
+// rt/swarm/sim/ground_truth and (clock modes scaled/afap) rt/swarm/clock.
+#include <atomic>
+#include <cstdint>
+
+#include "swarm/gateway/config.hpp"
+#include "swarm/service/cli.hpp"
+
+namespace swarm::gateway {
+
+struct RunSummary {
+  std::uint64_t plans_started = 0;
+  std::uint64_t plans_ignored = 0;        ///< not newer than the newest iteration started
+  std::uint64_t robot_plans_rejected = 0; ///< per robot: unknown, outside the arena, not finite
+  std::uint64_t statuses = 0;
+  std::uint64_t clock_ticks = 0;
+  std::uint64_t ground_truth = 0;
+  std::uint64_t safety_stops = 0;         ///< times every robot was stopped for stale poses
+  std::int64_t sim_time_ns = 0;           ///< the clock at the end
+};
+
+/// Runs until SIGINT/SIGTERM, the --duration deadline or `*stop` turning true.
+RunSummary run(const GatewayConfig& config, const swarm::service::CommonOptions& options,
+               const std::atomic<bool>* stop = nullptr);
+
+}  // namespace swarm::gateway

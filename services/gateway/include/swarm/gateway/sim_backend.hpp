@@ -1,0 +1,50 @@
+#pragma once
+// The sim backend: one UnicycleRobot per robot of the world, starting at the world's starts, and
+// fault injection: a robot listed in `faults` with die_at_iteration i stops moving and reporting
+// (alive = false) when the plan of iteration i begins, as if its battery died.
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "swarm/gateway/backend.hpp"
+#include "swarm/gateway/kinematics.hpp"
+
+namespace swarm::gateway {
+
+struct InjectedFault {
+  std::uint32_t robot_id = 0;
+  std::uint32_t die_at_iteration = 0;
+};
+
+struct SimRobotStart {
+  std::uint32_t id = 0;
+  Pose2d pose;
+};
+
+class SimBackend final : public RobotBackend {
+ public:
+  /// Throws InputError for bad limits, duplicate ids or a fault naming an unknown robot.
+  SimBackend(const std::vector<SimRobotStart>& robots, KinematicLimits limits,
+             std::vector<InjectedFault> faults = {});
+
+  std::string name() const override { return "sim"; }
+  std::vector<std::uint32_t> robot_ids() const override;
+  void begin_iteration(std::uint32_t iteration) override;
+  void drive(std::uint32_t robot_id, const std::vector<Eigen::Vector2d>& path) override;
+  void cancel(std::uint32_t robot_id) override;
+  void set_halted(bool halted) override { halted_ = halted; }
+  void step(std::int64_t now_ns, double dt_s) override;
+  RobotReport report(std::uint32_t robot_id) const override;
+  bool simulated() const override { return true; }
+
+ private:
+  struct Robot {
+    UnicycleRobot body;
+    bool alive = true;
+  };
+  std::map<std::uint32_t, Robot> robots_;
+  std::vector<InjectedFault> faults_;
+  bool halted_ = false;
+};
+
+}  // namespace swarm::gateway

@@ -1,0 +1,75 @@
+#include "swarm/gateway/config.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "swarm/gateway/backend.hpp"
+
+namespace swarm::gateway {
+namespace {
+
+std::int64_t ms_to_ns(double ms) { return static_cast<std::int64_t>(std::llround(ms * 1e6)); }
+
+ClockTiming parse_timing(const swarm::ConfigNode& node) {
+  node.reject_unknown_keys({"substep_ms", "tick_ms", "afap_moving_ms", "idle_quantum_ms", "idle_wall_ms"});
+  ClockTiming t;
+  t.substep_ns = ms_to_ns(node.number("substep_ms", 10.0, 0.1, 100.0));
+  t.tick_wall_ns = ms_to_ns(node.number("tick_ms", 5.0, 0.5, 100.0));
+  t.afap_moving_ns = ms_to_ns(node.number("afap_moving_ms", 50.0, 1.0, 1000.0));
+  t.idle_quantum_ns = ms_to_ns(node.number("idle_quantum_ms", 100.0, 1.0, 10000.0));
+  t.idle_wall_ns = ms_to_ns(node.number("idle_wall_ms", 2.0, 0.1, 1000.0));
+  return t;
+}
+
+SimBackendConfig parse_sim(const swarm::ConfigNode& node, const swarm::world::World& world) {
+  node.reject_unknown_keys({"max_speed_mm_s", "max_turn_rate_rad_s", "arrival_tolerance_mm", "ideal",
+                            "faults"});
+  SimBackendConfig sim;
+  sim.limits.max_speed_mm_s = node.number("max_speed_mm_s", 200.0, 1.0, 5000.0);
+  sim.limits.max_turn_rate_rad_s = node.number("max_turn_rate_rad_s", 3.0, 0.01, 100.0);
+  sim.limits.arrival_tolerance_mm = node.number("arrival_tolerance_mm", 5.0, 0.0, 500.0);
+  sim.limits.ideal = node.boolean("ideal", false);
+  if (node.has("faults")) {
+    for (const auto& f : node.elements("faults")) {
+      f.reject_unknown_keys({"robot", "die_at_iteration"});
+      InjectedFault fault;
+      fault.robot_id = static_cast<std::uint32_t>(f.integer("robot", std::nullopt, 0, UINT32_MAX));
+      if (world.index_of(fault.robot_id) < 0) f.fail("robot", "not a robot of the world");
+      fault.die_at_iteration =
+          static_cast<std::uint32_t>(f.integer("die_at_iteration", std::nullopt, 0, UINT32_MAX));
+      sim.faults.push_back(fault);
+    }
+  }
+  return sim;
+}
+
+}  // namespace
+
+GatewayConfig default_config() {
+  GatewayConfig c;
+  c.world = swarm::world::default_world();
+  return c;
+}
+
+GatewayConfig parse_config(const swarm::ConfigNode& root) {
+  root.reject_unknown_keys({"backend", "domain", "run_id", "world", "stale_pose_ms", "require_poses",
+                            "ground_truth_rate_hz", "status_rate_hz", "clock_master", "sim"});
+  GatewayConfig c;
+  const auto base = std::filesystem::path(root.source()).parent_path();
+  c.world = swarm::world::world_of(root, base);
+  c.backend = root.string("backend", std::string("sim"));
+  bool known = false;
+  for (const auto& b : known_backends()) known = known || b == c.backend;
+  if (!known) root.fail("backend", "unknown backend (known: sim)");
+  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
+  c.run_id = root.string("run_id", std::string());
+  c.stale_pose_ms = root.number("stale_pose_ms", 300.0, 10.0, 60000.0);
+  c.require_poses = root.boolean("require_poses", true);
+  c.ground_truth_rate_hz = root.number("ground_truth_rate_hz", 100.0, 0.1, 1000.0);
+  c.status_rate_hz = root.number("status_rate_hz", 5.0, 0.1, 100.0);
+  if (root.has("clock_master")) c.timing = parse_timing(root.child("clock_master"));
+  if (root.has("sim")) c.sim = parse_sim(root.child("sim"), c.world);
+  return c;
+}
+
+}  // namespace swarm::gateway

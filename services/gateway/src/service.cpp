@@ -1,0 +1,350 @@
+#include "swarm/gateway/service.hpp"
+
+#include <chrono>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "swarm/core/shutdown.hpp"
+#include "swarm/dds/endpoints.hpp"
+#include "swarm/gateway/backend.hpp"
+#include "swarm/gateway/plan_executor.hpp"
+#include "swarm/gateway/pose_safety.hpp"
+#include "swarm/service/health.hpp"
+
+namespace swarm::gateway {
+namespace {
+
+std::int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+PlanInput to_input(const swarm::msg::IterationPlan& msg) {
+  PlanInput in;
+  in.iteration = msg.iteration();
+  for (const auto& p : msg.plans()) {
+    RobotPlanInput r;
+    r.robot_id = p.robot_id();
+    r.goal = {p.goal().x_mm(), p.goal().y_mm()};
+    r.move_slot = p.move_slot();
+    for (const auto& w : p.waypoints()) r.waypoints.emplace_back(w.x_mm(), w.y_mm());
+    in.plans.push_back(std::move(r));
+  }
+  return in;
+}
+
+swarm::msg::RobotState to_msg(RobotState s) {
+  switch (s) {
+    case RobotState::Idle: return swarm::msg::ROBOT_IDLE;
+    case RobotState::Waiting: return swarm::msg::ROBOT_WAITING;
+    case RobotState::Moving: return swarm::msg::ROBOT_MOVING;
+    case RobotState::Arrived: return swarm::msg::ROBOT_ARRIVED;
+    case RobotState::Stopped: return swarm::msg::ROBOT_STOPPED;
+    case RobotState::Fault: return swarm::msg::ROBOT_FAULT;
+  }
+  return swarm::msg::ROBOT_FAULT;
+}
+
+// Inputs arrive on DDS threads; the loop takes them under one lock.
+struct Inbox {
+  std::mutex mutex;
+  std::deque<PlanInput> plans;
+  std::map<std::uint32_t, Pose2d> latest_poses;  // for backends that steer on poses
+};
+
+class Gateway {
+ public:
+  Gateway(const GatewayConfig& config, const swarm::service::CommonOptions& options)
+      : config_(config),
+        participant_(participant_options(config, options)),
+        run_id_(!options.run_id.empty() ? options.run_id : config.run_id),
+        backend_(make_backend(config)),
+        executor_(*backend_, config.world.arena),
+        safety_(backend_->robot_ids(), static_cast<std::int64_t>(config.stale_pose_ms * 1e6),
+                config.require_poses),
+        stepper_(backend_->simulated() ? config.world.clock : swarm::world::ClockSettings{},
+                 config.timing,
+                 backend_->simulated() && config.world.clock.mode != swarm::world::ClockMode::Wall
+                     ? 0
+                     : swarm::service::wall_ns()),
+        status_writer_(participant_, swarm::dds::topics::kRobotStatus),
+        health_(participant_, "gateway", backend_->name(), run_id_) {
+    if (backend_->simulated()) {
+      truth_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::RobotPose>>(
+          participant_, swarm::dds::topics::kGroundTruth);
+      if (stepper_.publishes_ticks()) {
+        clock_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::ClockTick>>(
+            participant_, swarm::dds::topics::kClock);
+      }
+    }
+    plan_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::IterationPlan>>(
+        participant_, swarm::dds::topics::kPlans,
+        [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
+          health_.count_in();
+          std::lock_guard<std::mutex> lock(inbox_.mutex);
+          inbox_.plans.push_back(to_input(p));
+        });
+    pose_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::RobotPose>>(
+        participant_, swarm::dds::topics::kPoses,
+        [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
+          on_pose(p);
+        });
+    spdlog::info("gateway: {} robot(s), {} backend, clock {}{}, domain {}, stale_pose_ms {}, "
+                 "require_poses {}",
+                 backend_->robot_ids().size(), backend_->name(),
+                 swarm::world::to_string(config.world.clock.mode),
+                 config.world.clock.mode == swarm::world::ClockMode::Scaled
+                     ? " x" + std::to_string(config.world.clock.scale)
+                     : std::string(),
+                 participant_.domain_id(), config.stale_pose_ms, config.require_poses);
+  }
+
+  RunSummary run(const swarm::service::CommonOptions& options, const std::atomic<bool>* stop) {
+    swarm::Deadline deadline(options.duration_s);
+    publish_updates();  // the first IDLE of every robot
+    publish_ground_truth();
+    std::int64_t last = steady_ns();
+    while (!swarm::Shutdown::requested() && !deadline.expired() && !(stop && stop->load())) {
+      const std::int64_t now = steady_ns();
+      const ClockAdvance advance = pass(now - last, now);
+      last = now;
+      if (advance.sleep_ns > 0) {
+        swarm::Shutdown::wait_for(deadline.remaining(std::chrono::nanoseconds(advance.sleep_ns)));
+      } else {
+        std::this_thread::yield();
+      }
+    }
+    summary_.sim_time_ns = stepper_.now_ns();
+    spdlog::info("gateway: stopping at sim time {:.3f} s: {} plan(s) executed, {} ignored, {} robot "
+                 "plan(s) rejected, {} status(es), {} clock tick(s)",
+                 static_cast<double>(summary_.sim_time_ns - start_ns()) * 1e-9, summary_.plans_started,
+                 summary_.plans_ignored, summary_.robot_plans_rejected, summary_.statuses,
+                 summary_.clock_ticks);
+    return summary_;
+  }
+
+ private:
+  static swarm::dds::ParticipantOptions participant_options(const GatewayConfig& config,
+                                                            const swarm::service::CommonOptions& o) {
+    swarm::dds::ParticipantOptions po;
+    po.domain_id = swarm::service::resolve_domain(o, config.domain);
+    po.name = "swarm-gateway";
+    po.profiles_file = o.dds_profiles;
+    return po;
+  }
+
+  std::int64_t start_ns() const {
+    return stepper_.publishes_ticks() ? 0 : start_wall_ns_;
+  }
+
+  void on_pose(const swarm::msg::RobotPose& p) {
+    health_.count_in();
+    if (p.quality() == swarm::msg::POSE_LOST) return;  // the tracker does not see it: not fresh
+    if (!std::isfinite(p.x_mm()) || !std::isfinite(p.y_mm()) || !std::isfinite(p.heading_rad())) {
+      health_.count_rejected();
+      return;
+    }
+    std::lock_guard<std::mutex> lock(inbox_.mutex);
+    if (!safety_.on_pose(p.robot_id(), steady_ns())) return;  // a robot this gateway does not drive
+    inbox_.latest_poses[p.robot_id()] = Pose2d{p.x_mm(), p.y_mm(), p.heading_rad()};
+  }
+
+  ClockAdvance pass(std::int64_t wall_elapsed_ns, std::int64_t now_steady) {
+    take_inputs();
+    watch_safety(now_steady);
+    const ClockAdvance advance = stepper_.next(wall_elapsed_ns, executor_.any_moving());
+    const std::int64_t substep = stepper_.timing().substep_ns;
+    for (std::int64_t done = 0; done < advance.advance_ns;) {
+      const std::int64_t step = std::min(substep, advance.advance_ns - done);
+      done += step;
+      sim_now_ = advance.from_ns + done;
+      backend_->step(sim_now_, static_cast<double>(step) * 1e-9);
+      executor_.update();
+      if (publish_updates()) publish_ground_truth();  // an arrival: the new pose at once
+    }
+    sim_now_ = stepper_.now_ns();
+    ++passes_;
+    if (advance.publish_tick && clock_writer_) publish_tick();
+    if (truth_writer_ && now_steady - last_truth_ns_ >= static_cast<std::int64_t>(1e9 / config_.ground_truth_rate_hz)) {
+      publish_ground_truth();
+      last_truth_ns_ = now_steady;
+    }
+    if (now_steady - last_progress_ns_ >= static_cast<std::int64_t>(1e9 / config_.status_rate_hz)) {
+      for (const auto& s : executor_.snapshot(true)) publish_status(s);
+      last_progress_ns_ = now_steady;
+    }
+    update_health();
+    return advance;
+  }
+
+  void take_inputs() {
+    std::deque<PlanInput> plans;
+    std::map<std::uint32_t, Pose2d> poses;
+    {
+      std::lock_guard<std::mutex> lock(inbox_.mutex);
+      plans.swap(inbox_.plans);
+      poses.swap(inbox_.latest_poses);
+    }
+    const std::int64_t wall = swarm::service::wall_ns();
+    for (const auto& [id, pose] : poses) backend_->on_pose(id, pose, wall);
+    for (const auto& plan : plans) {
+      const AcceptOutcome outcome = executor_.accept(plan);
+      if (!outcome.started) {
+        ++summary_.plans_ignored;
+        spdlog::debug("plan of iteration {} ignored: iteration {} already started", plan.iteration,
+                      executor_.newest_iteration().value_or(0));
+        continue;
+      }
+      ++summary_.plans_started;
+      spdlog::info("iteration {}: executing the plan of {} robot(s)", plan.iteration, plan.plans.size());
+      for (const auto& r : outcome.rejected) {
+        ++summary_.robot_plans_rejected;
+        health_.count_rejected();
+        // Rate-limited: the first few, then every hundredth.
+        if (summary_.robot_plans_rejected <= 20 || summary_.robot_plans_rejected % 100 == 0) {
+          spdlog::warn("iteration {}: plan of robot {} rejected: {} ({} so far)", plan.iteration,
+                       r.robot_id, r.reason, summary_.robot_plans_rejected);
+        }
+      }
+    }
+    publish_updates();
+  }
+
+  void watch_safety(std::int64_t now_steady) {
+    SafetyVerdict verdict;
+    {
+      std::lock_guard<std::mutex> lock(inbox_.mutex);
+      for (const auto id : executor_.lost_robots()) safety_.ignore(id);
+      verdict = safety_.check(now_steady);
+    }
+    const bool was_halted = executor_.halted();
+    executor_.set_halted(!verdict.safe, verdict.reason);
+    if (!verdict.safe && (!was_halted || verdict.waiting_for_first_poses != halt_waiting_)) {
+      halt_waiting_ = verdict.waiting_for_first_poses;
+      halt_message_ = verdict.reason;
+      if (!halt_waiting_) {
+        ++summary_.safety_stops;
+        spdlog::warn("every robot stopped: {}", verdict.reason);
+      } else {
+        spdlog::info("robots held: {}", verdict.reason);
+      }
+    } else if (verdict.safe && was_halted) {
+      spdlog::info("poses fresh again: robots released");
+    }
+    publish_updates();
+  }
+
+  void update_health() {
+    using swarm::service::HealthLevel;
+    if (executor_.halted()) {
+      health_.set(halt_waiting_ ? HealthLevel::Warn : HealthLevel::Error,
+                  (halt_waiting_ ? "robots held: " : "robots stopped: ") + halt_message_);
+      return;
+    }
+    const auto it = executor_.newest_iteration();
+    if (!it) {
+      health_.set(HealthLevel::Ok, "ready, no plan yet");
+    } else {
+      health_.set(HealthLevel::Ok, "iteration " + std::to_string(*it) +
+                                       (executor_.any_moving() ? ": moving" : ": robots at rest"));
+    }
+  }
+
+  /// Publishes queued status changes; true if one of them is an arrival.
+  bool publish_updates() {
+    bool arrival = false;
+    for (const auto& s : executor_.take_updates()) {
+      arrival = arrival || s.state == RobotState::Arrived;
+      spdlog::debug("robot {} iteration {}: {} at ({:.1f}, {:.1f}) {}", s.robot_id, s.iteration,
+                    to_string(s.state), s.position.x(), s.position.y(), s.detail);
+      publish_status(s);
+    }
+    return arrival;
+  }
+
+  void publish_status(const StatusUpdate& s) {
+    swarm::msg::RobotStatus msg;
+    msg.header().stamp_ns(sim_now_);
+    msg.header().run_id(run_id_);
+    msg.robot_id(s.robot_id);
+    msg.iteration(s.iteration);
+    msg.state(to_msg(s.state));
+    msg.position().x_mm(s.position.x());
+    msg.position().y_mm(s.position.y());
+    msg.heading_rad(s.heading_rad);
+    msg.distance_mm(s.distance_mm);
+    msg.total_distance_mm(s.total_distance_mm);
+    msg.backend(backend_->name());
+    msg.detail(s.detail.substr(0, 255));
+    if (status_writer_.write(msg)) {
+      ++summary_.statuses;
+      health_.count_out();
+    }
+  }
+
+  void publish_ground_truth() {
+    if (!truth_writer_) return;
+    for (const auto id : backend_->robot_ids()) {
+      const RobotReport r = backend_->report(id);
+      swarm::msg::RobotPose p;
+      p.header().stamp_ns(sim_now_);
+      p.header().run_id(run_id_);
+      p.robot_id(id);
+      p.source_stamp_ns(sim_now_);
+      p.frame_number(static_cast<std::uint32_t>(passes_));
+      p.x_mm(r.pose.x_mm);
+      p.y_mm(r.pose.y_mm);
+      p.heading_rad(r.pose.heading_rad);
+      p.quality(swarm::msg::POSE_OK);
+      p.source(backend_->name());
+      if (truth_writer_->write(p)) ++summary_.ground_truth;
+    }
+  }
+
+  void publish_tick() {
+    swarm::msg::ClockTick tick;
+    tick.header().stamp_ns(swarm::service::wall_ns());  // ClockTick's header is wall time (Run.idl)
+    tick.header().run_id(run_id_);
+    tick.sim_time_ns(stepper_.now_ns());
+    tick.time_scale(stepper_.time_scale());
+    if (clock_writer_->write(tick)) ++summary_.clock_ticks;
+  }
+
+  const GatewayConfig& config_;
+  swarm::dds::Participant participant_;
+  std::string run_id_;
+  std::unique_ptr<RobotBackend> backend_;
+  PlanExecutor executor_;
+  PoseSafety safety_;  // guarded by inbox_.mutex (poses come in on a DDS thread)
+  ClockStepper stepper_;
+  std::int64_t start_wall_ns_ = stepper_.now_ns();
+  std::int64_t sim_now_ = stepper_.now_ns();
+  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer_;
+  std::unique_ptr<swarm::dds::Writer<swarm::msg::RobotPose>> truth_writer_;
+  std::unique_ptr<swarm::dds::Writer<swarm::msg::ClockTick>> clock_writer_;
+  swarm::service::HealthReporter health_;
+  Inbox inbox_;
+  std::unique_ptr<swarm::dds::Reader<swarm::msg::IterationPlan>> plan_reader_;
+  std::unique_ptr<swarm::dds::Reader<swarm::msg::RobotPose>> pose_reader_;
+  RunSummary summary_;
+  std::uint64_t passes_ = 0;
+  std::int64_t last_truth_ns_ = 0;
+  std::int64_t last_progress_ns_ = 0;
+  bool halt_waiting_ = false;
+  std::string halt_message_;
+};
+
+}  // namespace
+
+RunSummary run(const GatewayConfig& config, const swarm::service::CommonOptions& options,
+               const std::atomic<bool>* stop) {
+  Gateway gateway(config, options);
+  return gateway.run(options, stop);
+}
+
+}  // namespace swarm::gateway

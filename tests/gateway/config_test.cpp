@@ -1,0 +1,71 @@
+// Configuration: the example parses, typos and bad values are InputErrors naming the field.
+#include <gtest/gtest.h>
+
+#include "swarm/core/error.hpp"
+#include "swarm/gateway/backend.hpp"
+#include "swarm/gateway/config.hpp"
+
+namespace {
+
+using swarm::ConfigNode;
+using swarm::gateway::parse_config;
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_config(ConfigNode::parse(text, "gw.json"));
+  } catch (const swarm::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GatewayConfig, TheExampleParses) {
+  const auto c = parse_config(
+      ConfigNode::load_file(std::string(SWARM_SOURCE_DIR) + "/services/gateway/gateway.example.json"));
+  EXPECT_EQ(c.backend, "sim");
+  EXPECT_EQ(c.stale_pose_ms, 300);
+  EXPECT_TRUE(c.require_poses);
+  EXPECT_EQ(c.world.robots.size(), 5u);
+  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::Scaled);
+  ASSERT_EQ(c.sim.faults.size(), 1u);
+  EXPECT_EQ(c.sim.faults[0].robot_id, 3u);
+  EXPECT_EQ(c.sim.faults[0].die_at_iteration, 5u);
+  EXPECT_EQ(c.timing.afap_moving_ns, 50'000'000);
+  auto backend = swarm::gateway::make_backend(c);
+  EXPECT_EQ(backend->robot_ids().size(), 5u);
+  EXPECT_TRUE(backend->simulated());
+}
+
+TEST(GatewayConfig, DefaultsWithoutAFile) {
+  const auto c = swarm::gateway::default_config();
+  EXPECT_EQ(c.sim.limits.max_speed_mm_s, 200);
+  EXPECT_EQ(c.sim.limits.max_turn_rate_rad_s, 3);
+  EXPECT_FALSE(c.sim.limits.ideal);
+  EXPECT_EQ(c.ground_truth_rate_hz, 100);
+  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::Wall);
+  EXPECT_FALSE(c.world.robots.empty());
+}
+
+TEST(GatewayConfig, LauncherKeysAreAccepted) {
+  const auto c = parse_config(ConfigNode::parse(
+      R"({"backend": "sim", "run_id": "r1", "domain": 7, "require_poses": false,
+          "sim": {"ideal": true}, "world": {"clock": {"mode": "afap"}}})",
+      "gw.json"));
+  EXPECT_EQ(c.run_id, "r1");
+  EXPECT_EQ(c.domain, 7);
+  EXPECT_FALSE(c.require_poses);
+  EXPECT_TRUE(c.sim.limits.ideal);
+  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::Afap);
+}
+
+TEST(GatewayConfig, BadInputNamesTheField) {
+  EXPECT_NE(error_of(R"({"stale_pose_msec": 300})").find("stale_pose_msec"), std::string::npos);
+  EXPECT_NE(error_of(R"({"backend": "lego"})").find("backend"), std::string::npos);
+  EXPECT_NE(error_of(R"({"sim": {"max_speed_mm_s": -1}})").find("sim.max_speed_mm_s"), std::string::npos);
+  EXPECT_NE(error_of(R"({"sim": {"faults": [{"robot": 42, "die_at_iteration": 1}]}})").find("robot"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"sim": {"faults": [{"robot": 1}]}})").find("die_at_iteration"), std::string::npos);
+  EXPECT_NE(error_of(R"({"clock_master": {"tick_ms": 0}})").find("clock_master.tick_ms"), std::string::npos);
+}
+
+}  // namespace
