@@ -61,8 +61,8 @@ struct Rig {
     return out;
   }
   /// Index in the log of the first update of robot id in state s (iteration it), or -1.
-  int first(std::uint32_t id, RobotState s, std::uint32_t it) const {
-    for (std::size_t k = 0; k < log.size(); ++k) {
+  int first(std::uint32_t id, RobotState s, std::uint32_t it, std::size_t from = 0) const {
+    for (std::size_t k = from; k < log.size(); ++k) {
       if (log[k].robot_id == id && log[k].state == s && log[k].iteration == it) return static_cast<int>(k);
     }
     return -1;
@@ -230,8 +230,8 @@ TEST(PlanExecutor, HaltStopsEveryMovingOrWaitingRobotAndReleaseResumes) {
   EXPECT_LT(rig.first(1, RobotState::Arrived, 0), 0);
   rig.executor.set_halted(false, "");
   rig.record(rig.executor.take_updates());
-  const int resumed = rig.first(1, RobotState::Moving, 0);
-  EXPECT_GT(resumed, rig.first(1, RobotState::Stopped, 0));
+  const int stopped = rig.first(1, RobotState::Stopped, 0);
+  EXPECT_GT(rig.first(1, RobotState::Moving, 0, static_cast<std::size_t>(stopped)), stopped);
   rig.run();
   EXPECT_GE(rig.first(1, RobotState::Arrived, 0), 0);
   EXPECT_GE(rig.first(2, RobotState::Arrived, 0), 0);

@@ -54,7 +54,7 @@ TEST(PoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
   executor.accept(PlanInput{0, {p1, p2}});
 
   const std::int64_t poses_stop = 2000 * kMs, poses_return = 4000 * kMs;
-  std::int64_t stopped_at = -1, resumed_at = -1;
+  std::int64_t stopped_at = -1, resumed_at = -1, last_pose = -1;
   double y_at_stop = 0;
   bool moved_while_stopped = false;
   for (std::int64_t now = 0; now < 30000 * kMs; now += 5 * kMs) {  // the loop's 5 ms pass
@@ -62,6 +62,7 @@ TEST(PoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
     if (localization_up && now % (10 * kMs) == 0) {  // 100 Hz poses
       safety.on_pose(1, now);
       safety.on_pose(2, now);
+      if (now < poses_stop) last_pose = now;
     }
     const auto verdict = safety.check(now);
     executor.set_halted(!verdict.safe, verdict.reason);
@@ -81,8 +82,8 @@ TEST(PoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
     }
   }
   ASSERT_GE(stopped_at, 0);
-  EXPECT_LE(stopped_at - poses_stop, 500 * kMs);
-  EXPECT_GE(stopped_at - poses_stop, 300 * kMs);  // not before the poses are stale
+  EXPECT_LE(stopped_at - last_pose, 500 * kMs);
+  EXPECT_GT(stopped_at - last_pose, 300 * kMs);  // not before the poses are stale
   EXPECT_FALSE(moved_while_stopped);
   ASSERT_GE(resumed_at, 0);
   EXPECT_LE(resumed_at - poses_return, 10 * kMs);
