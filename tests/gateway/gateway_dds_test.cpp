@@ -188,8 +188,8 @@ TEST(GatewayDds, ExecutesAPlanAndIsTheClockMasterInAfap) {
   EXPECT_EQ(a.iteration(), 0u);
   EXPECT_EQ(a.position().x_mm(), goal.x());  // ideal: bit for bit
   EXPECT_EQ(a.position().y_mm(), goal.y());
-  EXPECT_EQ(a.backend(), "sim");
-  EXPECT_EQ(a.header().run_id(), "gateway-test");
+  EXPECT_EQ(a.backend().to_string(), "sim");
+  EXPECT_EQ(a.header().run_id().to_string(), "gateway-test");
   EXPECT_GE(a.distance_mm(), (goal - robot.start_mm).norm() - 1e-6);
   EXPECT_GT(a.header().stamp_ns(), observer.status(moving).status.header().stamp_ns());
   // A 500 mm drive at 200 mm/s takes 2.5 s of sim time: afap does it in far less wall time.
@@ -261,7 +261,7 @@ TEST(GatewayDds, StalePosesStopEveryRobotWithin500msAndFreshPosesResume) {
   ASSERT_GE(stopped, 0);
   const auto stop_seen = observer.status(stopped);
   EXPECT_LE(stop_seen.steady_ns - stopped_poses, 500'000'000);
-  EXPECT_NE(stop_seen.status.detail().find("stale poses"), std::string::npos);
+  EXPECT_NE(stop_seen.status.detail().to_string().find("stale poses"), std::string::npos);
   std::this_thread::sleep_for(400ms);
   // Halted: no progress while stopped.
   const auto all = observer.statuses_of(robot.id);
