@@ -1,0 +1,8 @@
+add_library(swarm_planner_service STATIC src/config.cpp src/iteration_planner.cpp src/service.cpp)
+target_include_directories(swarm_planner_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarm_planner_service PUBLIC swarm_service swarm_world swarm_planning swarm_dds
+  swarm_core PRIVATE swarm_warnings)
+
+add_executable(swarm-planner main.cpp)
+set_target_properties(swarm-planner PROPERTIES OUTPUT_NAME swarm-planner)
+target_link_libraries(swarm-planner PRIVATE swarm_planner_service swarm_warnings)

@@ -1,0 +1,36 @@
+#pragma once
+// Configuration of swarm-planner (documented in planner.example.json beside this service).
+#include <cstdint>
+#include <string>
+
+#include "swarm/core/config.hpp"
+#include "swarm/planning/problem.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::planner {
+
+struct PlannerConfig {
+  /// strategy, collision_avoidance and the caps of docs/planning.md; robot_radius_mm is always the
+  /// world's robots.radius_mm.
+  planning::PlanningOptions options;
+  /// Strategy 2 samples the field along obstacle boundaries while planning. In sim runs that is the
+  /// world's field model; on real robots it would need sampling on the robot, which this service
+  /// does not do, so strategy 2 is refused at start unless this is true (default true).
+  bool strategy2_field_model = true;
+  int pose_wait_ms = 1000;  ///< how long to wait for a robot's first pose before using its start
+  std::uint64_t seed = 0;   ///< offset mixed into the per-iteration seed (with world.seed)
+  int domain = 0;
+  std::string run_id;
+  world::World world;
+};
+
+/// Parses and validates; every bad field is an InputError naming file, field and value.
+/// `config` may carry "world" (else the default world).
+PlannerConfig parse_config(const ConfigNode& config);
+/// Defaults without a file: the default world (no obstacles), strategy 1, collision avoidance.
+PlannerConfig default_config();
+
+/// Throws InputError when the configuration cannot run (strategy 2 without a field model).
+void check_runnable(const PlannerConfig& config, const std::string& source);
+
+}  // namespace swarm::planner

@@ -1,0 +1,62 @@
+#include "swarm/planner/config.hpp"
+
+#include <filesystem>
+
+#include "swarm/core/error.hpp"
+
+namespace swarm::planner {
+
+PlannerConfig default_config() {
+  PlannerConfig c;
+  c.world = world::default_world();
+  c.options.robot_radius_mm = c.world.robot_radius_mm;
+  return c;
+}
+
+PlannerConfig parse_config(const ConfigNode& root) {
+  root.reject_unknown_keys({"strategy", "collision_avoidance", "point_clearance_mm",
+                            "repulsion_scale", "arrangement_slack_mm", "arrangement_max_sweeps",
+                            "strategy1_max_tries", "boundary_sample_spacing_mm",
+                            "boundary_max_samples", "strategy2_field_model", "pose_wait_ms",
+                            "seed", "world", "run_id", "domain"});
+  PlannerConfig c;
+  c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
+  auto& o = c.options;
+  const std::string strategy =
+      root.string("strategy", std::string("strategy1"), {"none", "strategy1", "strategy2"});
+  o.strategy = strategy == "none"        ? planning::StaticStrategy::kNone
+               : strategy == "strategy2" ? planning::StaticStrategy::kBug1
+                                         : planning::StaticStrategy::kRandomStep;
+  o.collision_avoidance = root.boolean("collision_avoidance", true);
+  o.robot_radius_mm = c.world.robot_radius_mm;
+  o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 0.0, 1000.0);
+  o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
+  o.arrangement_slack_mm = root.number("arrangement_slack_mm", o.arrangement_slack_mm, 0.0, 1000.0);
+  o.arrangement_max_sweeps =
+      static_cast<int>(root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 100000));
+  o.strategy1_max_tries =
+      static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 100000));
+  o.boundary_sample_spacing_mm =
+      root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 100000.0);
+  o.boundary_max_samples =
+      static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 1, 1000000));
+  c.strategy2_field_model = root.boolean("strategy2_field_model", true);
+  c.pose_wait_ms = static_cast<int>(root.integer("pose_wait_ms", 1000, 0, 600000));
+  c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
+  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
+  c.run_id = root.string("run_id", std::string());
+  check_runnable(c, root.source());
+  return c;
+}
+
+void check_runnable(const PlannerConfig& config, const std::string& source) {
+  if (config.options.strategy == planning::StaticStrategy::kBug1 && !config.strategy2_field_model) {
+    throw_input_error(source, "strategy",
+                      "strategy2 needs RSSI samples along obstacle boundaries while planning; this "
+                      "service only has the world's field model (set strategy2_field_model: true "
+                      "in sim runs); on-robot boundary sampling is not supported yet",
+                      "strategy2");
+  }
+}
+
+}  // namespace swarm::planner

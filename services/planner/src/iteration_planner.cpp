@@ -1,0 +1,335 @@
+#include "swarm/planner/iteration_planner.hpp"
+
+#include <cmath>
+#include <exception>
+
+#include <spdlog/fmt/fmt.h>
+
+#include "swarm/core/error.hpp"
+
+namespace swarm::planner {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+swarm::msg::Point2 point(const Vec2& p) {
+  swarm::msg::Point2 q;
+  q.x_mm(p.x());
+  q.y_mm(p.y());
+  return q;
+}
+
+std::string text(const Vec2& p) { return fmt::format("({:.1f}, {:.1f})", p.x(), p.y()); }
+
+std::string fit_reason(std::string s) {
+  constexpr std::size_t kMax = 255;  // string<256> in the IDL
+  if (s.size() > kMax) s = s.substr(0, kMax - 3) + "...";
+  return s;
+}
+
+double polyline_length(const std::vector<Vec2>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+double segment_point_distance(const Vec2& a, const Vec2& b, const Vec2& p) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+double polyline_point_distance(const std::vector<Vec2>& line, const Vec2& p) {
+  if (line.size() == 1) return (line[0] - p).norm();
+  double d = INFINITY;
+  for (std::size_t i = 1; i < line.size(); ++i) d = std::min(d, segment_point_distance(line[i - 1], line[i], p));
+  return d;
+}
+
+Vec2 clamp_to(const field::Bounds& b, const Vec2& p) {
+  return {std::clamp(p.x(), b.min_x_mm, b.max_x_mm), std::clamp(p.y(), b.min_y_mm, b.max_y_mm)};
+}
+
+/// One robot's row while planning: what was asked, where it is, and what it gets.
+struct Entry {
+  std::uint32_t robot_id = 0;
+  Vec2 requested = Vec2::Zero();
+  Vec2 current = Vec2::Zero();
+  bool held = false;          // rejected: keeps its position
+  std::string held_reason;    // "rejected: ..."
+  std::size_t plan_index = 0; // index into the plan_iteration inputs
+};
+
+swarm::msg::RobotPlan hold_plan(const Entry& e, const std::string& reason) {
+  swarm::msg::RobotPlan p;
+  p.robot_id(e.robot_id);
+  p.requested(point(e.requested));
+  p.goal(point(e.current));
+  p.waypoints({point(e.current)});
+  p.move_slot(0);
+  p.decision(swarm::msg::DECISION_DIRECT);
+  p.reason(fit_reason(reason));
+  p.path_length_mm(0.0);
+  return p;
+}
+
+swarm::msg::RobotPlan moving_plan(const Entry& e, const std::vector<Vec2>& waypoints,
+                                  swarm::msg::PlanDecision decision, const std::string& reason) {
+  swarm::msg::RobotPlan p;
+  p.robot_id(e.robot_id);
+  p.requested(point(e.requested));
+  p.goal(point(waypoints.back()));
+  std::vector<swarm::msg::Point2> w;
+  for (const auto& q : waypoints) w.push_back(point(q));
+  p.waypoints(std::move(w));
+  p.move_slot(0);
+  p.decision(decision);
+  p.reason(fit_reason(reason));
+  p.path_length_mm(polyline_length(waypoints));
+  return p;
+}
+
+}  // namespace
+
+swarm::msg::PlanDecision decision_of(const planning::RobotPlan& plan, bool sequential) {
+  using planning::ChangeReason;
+  auto has = [&](ChangeReason r) {
+    for (const auto& c : plan.changes) {
+      if (c.reason == r) return true;
+    }
+    return false;
+  };
+  if (has(ChangeReason::kUnreachable)) return swarm::msg::DECISION_UNREACHABLE;
+  if (plan.decision == planning::StaticDecision::kRandomStep) return swarm::msg::DECISION_RANDOM_STEP;
+  if (plan.decision == planning::StaticDecision::kBug1) return swarm::msg::DECISION_CIRCUMNAVIGATE;
+  if (has(ChangeReason::kEndPointArranged) || has(ChangeReason::kArrangementFallback)) {
+    return swarm::msg::DECISION_REPELLED;
+  }
+  if (plan.decision == planning::StaticDecision::kRouted) return swarm::msg::DECISION_DETOUR;
+  // A sequential mover whose path bends went round a stationary robot.
+  const std::size_t straight = has(ChangeReason::kStartRepaired) ? 3 : 2;
+  if (sequential && plan.waypoints_mm.size() > straight) return swarm::msg::DECISION_DETOUR;
+  return swarm::msg::DECISION_DIRECT;
+}
+
+std::string reason_of(const planning::RobotPlan& plan) {
+  std::string s;
+  for (const auto& c : plan.changes) {
+    if (!s.empty()) s += "; ";
+    s += planning::to_string(c.reason) + ": " + c.text;
+  }
+  return fit_reason(s);
+}
+
+IterationPlanner::IterationPlanner(PlannerConfig config)
+    : config_((check_runnable(config, "planner config"), std::move(config))),
+      problem_(*config_.world.obstacles, config_.options) {
+  pass_through_ = !config_.options.collision_avoidance && config_.world.obstacles->obstacles().empty();
+}
+
+std::uint64_t IterationPlanner::iteration_seed(std::uint32_t iteration) const {
+  return splitmix64(splitmix64(config_.world.seed ^ splitmix64(config_.seed)) ^ iteration);
+}
+
+PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
+                                   const Positions& poses) const {
+  const world::World& w = config_.world;
+  PlanOutcome out;
+  out.message.iteration(targets.iteration());
+  auto reject = [&](std::string line) {
+    ++out.rejected;
+    out.problems.push_back(fmt::format("iteration {}: {}", targets.iteration(), line));
+  };
+  auto current_of = [&](std::uint32_t id, const Vec2* start) -> std::optional<Vec2> {
+    const auto it = poses.find(id);
+    if (it != poses.end() && it->second.allFinite()) return clamp_to(w.arena, it->second);
+    if (start) return *start;
+    return std::nullopt;
+  };
+
+  // 1. Sort the targets into planned and held rows.
+  std::vector<Entry> entries;
+  std::set<std::uint32_t> seen;
+  for (const auto& t : targets.targets()) {
+    Entry e;
+    e.robot_id = t.robot_id();
+    e.requested = {t.target().x_mm(), t.target().y_mm()};
+    if (!seen.insert(e.robot_id).second) {
+      reject(fmt::format("robot {}: second target in one iteration dropped", e.robot_id));
+      continue;
+    }
+    const int index = w.index_of(e.robot_id);
+    const auto current = current_of(e.robot_id, index >= 0 ? &w.robots[index].start_mm : nullptr);
+    if (!current) {
+      reject(fmt::format("robot {}: not in the world and never seen: target dropped", e.robot_id));
+      continue;
+    }
+    e.current = *current;
+    if (index < 0) {
+      e.held = true;
+      e.held_reason = fmt::format("rejected: robot {} is not in the world", e.robot_id);
+    } else if (!e.requested.allFinite()) {
+      e.held = true;
+      e.held_reason = "rejected: target is not finite";
+    } else if (!w.in_arena(e.requested)) {
+      e.held = true;
+      e.held_reason = "rejected: target " + text(e.requested) + " is outside the arena";
+    }
+    if (e.held) reject(fmt::format("robot {}: {}", e.robot_id, e.held_reason));
+    entries.push_back(std::move(e));
+  }
+
+  auto publish_all_held = [&](const std::string& reason) {
+    out.message.sequential(false);
+    std::vector<swarm::msg::RobotPlan> plans;
+    for (const auto& e : entries) plans.push_back(hold_plan(e, e.held ? e.held_reason : reason));
+    out.message.plans(std::move(plans));
+  };
+
+  // 2. The paper's simulations: point robots on an empty floor go straight to their targets.
+  if (pass_through_) {
+    std::vector<swarm::msg::RobotPlan> plans;
+    for (const auto& e : entries) {
+      plans.push_back(e.held ? hold_plan(e, e.held_reason)
+                             : moving_plan(e, {e.current, e.requested}, swarm::msg::DECISION_DIRECT, ""));
+    }
+    out.message.sequential(false);
+    out.message.plans(std::move(plans));
+    return out;
+  }
+
+  // 3. plan_iteration over the world's robots in the targets (within the world), plus, with
+  // collision avoidance, the world's robots without a target standing still: they are obstacles.
+  std::vector<Vec2> current, goal;
+  std::vector<int> entry_of;  // plan input index -> entry index, -1 for a standing robot
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    Entry& e = entries[i];
+    if (w.index_of(e.robot_id) < 0) continue;  // not in the world: held outside planning
+    e.plan_index = current.size();
+    current.push_back(e.current);
+    goal.push_back(e.held ? e.current : e.requested);
+    entry_of.push_back(static_cast<int>(i));
+  }
+  if (config_.options.collision_avoidance) {
+    for (const auto& r : w.robots) {
+      if (seen.count(r.id)) continue;
+      current.push_back(*current_of(r.id, &r.start_mm));
+      goal.push_back(current.back());
+      entry_of.push_back(-1);
+    }
+  }
+
+  planning::IterationPlan plan;
+  try {
+    planning::Rng rng(iteration_seed(targets.iteration()));
+    const field::FieldPtr field = w.field;
+    plan = planning::plan_iteration(problem_, current, goal,
+                                    [field](const Vec2& p) { return field->rssi_dbm(p); }, rng);
+  } catch (const std::exception& e) {
+    out.fallback = true;
+    reject(std::string("planning failed, every robot holds: ") + e.what());
+    publish_all_held(std::string("rejected: planning failed: ") + e.what());
+    return out;
+  }
+  const bool sequential = plan.mode == planning::MoveMode::kSequential;
+
+  // 4. Per robot: the polyline it drives in its (first) turn. The message has one move slot per
+  // robot, so a robot the planner gave a second turn stops where its first turn ends.
+  std::vector<std::vector<Vec2>> drive(current.size());
+  std::vector<std::string> extra(current.size());
+  for (std::size_t k = 0; k < current.size(); ++k) {
+    const auto& rp = plan.robots[k];
+    drive[k] = rp.waypoints_mm;
+    if (sequential && rp.turn_ends.size() > 1) {
+      drive[k].resize(rp.turn_ends.front() + 1);
+      extra[k] = "second turn dropped (one move slot per robot): stops at " + text(drive[k].back());
+    }
+  }
+  std::vector<std::uint32_t> slot(current.size(), 0);
+  if (sequential) {
+    std::uint32_t next = 1;
+    std::vector<std::size_t> first_turn;
+    for (const std::size_t k : plan.turn_order) {
+      const bool moves = entry_of[k] >= 0 && !entries[static_cast<std::size_t>(entry_of[k])].held;
+      if (!moves || slot[k] != 0) continue;
+      slot[k] = next++;
+      first_turn.push_back(k);
+    }
+    // A dropped second turn leaves its robot where later movers were planned to pass: check every
+    // later mover keeps 2R from it, else nobody moves this iteration.
+    const double two_r = 2.0 * config_.options.robot_radius_mm - 1e-6;
+    for (std::size_t a = 0; a < first_turn.size(); ++a) {
+      const std::size_t r = first_turn[a];
+      if (extra[r].empty()) continue;
+      for (std::size_t b = a + 1; b < first_turn.size(); ++b) {
+        const std::size_t q = first_turn[b];
+        if (polyline_point_distance(drive[q], drive[r].back()) < two_r) {
+          out.fallback = true;
+          reject(fmt::format("sequential plan needs a second turn of robot {} that a plan message "
+                             "cannot express: every robot holds",
+                             entries[static_cast<std::size_t>(entry_of[r])].robot_id));
+          publish_all_held("rejected: sequential plan needs a second turn (one move slot per robot)");
+          return out;
+        }
+      }
+    }
+  }
+
+  std::vector<swarm::msg::RobotPlan> plans;
+  for (const auto& e : entries) {
+    if (e.held) {
+      if (w.index_of(e.robot_id) >= 0 && (plan.robots[e.plan_index].final_target_mm - e.current).norm() > 1.0) {
+        out.notes.push_back(fmt::format(
+            "iteration {}: robot {} holds although the arrangement moved its end point to {}",
+            targets.iteration(), e.robot_id, text(plan.robots[e.plan_index].final_target_mm)));
+      }
+      plans.push_back(hold_plan(e, e.held_reason));
+      continue;
+    }
+    const std::size_t k = e.plan_index;
+    const auto& rp = plan.robots[k];
+    bool inside = true;
+    for (const auto& p : drive[k]) inside = inside && w.in_arena(p);
+    if (!inside) {  // a map whose arena is larger than the field's: never leave the field
+      reject(fmt::format("robot {}: plan leaves the arena: holds", e.robot_id));
+      plans.push_back(hold_plan(e, "rejected: plan leaves the arena"));
+      continue;
+    }
+    std::string reason = reason_of(rp);
+    if (!extra[k].empty()) reason = reason.empty() ? extra[k] : reason + "; " + extra[k];
+    auto msg = moving_plan(e, drive[k], decision_of(rp, sequential), reason);
+    msg.move_slot(slot[k]);
+    if (extra[k].empty()) {
+      std::vector<swarm::msg::Point2> samples;
+      for (const auto& s : rp.boundary_samples) samples.push_back(point(s.position_mm));
+      msg.sample_points(std::move(samples));
+    }
+    plans.push_back(std::move(msg));
+  }
+  for (const auto& note : plan.notes) {
+    out.notes.push_back(fmt::format("iteration {}: {}", targets.iteration(), note));
+  }
+  out.message.sequential(sequential);
+  out.message.plans(std::move(plans));
+  return out;
+}
+
+IterationGate::Verdict IterationGate::check(const std::string& run_id, std::uint32_t iteration) const {
+  const auto it = latest_.find(run_id);
+  if (it == latest_.end() || iteration > it->second) return Verdict::kPlan;
+  return iteration == it->second ? Verdict::kAlreadyPlanned : Verdict::kStale;
+}
+
+void IterationGate::mark_planned(const std::string& run_id, std::uint32_t iteration) {
+  latest_[run_id] = iteration;
+}
+
+}  // namespace swarm::planner

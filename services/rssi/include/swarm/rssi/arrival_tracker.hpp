@@ -1,0 +1,45 @@
+#pragma once
+// Which arrivals to sample, without DDS: RobotStatus in, a MeasureRequest out for each
+// ROBOT_ARRIVED (robot, iteration) not sampled yet (docs/protocol.md step 4). Idempotent by
+// (robot, iteration): a status repeated by the transient-local history, or an arrival the service
+// already published before a restart (seen on rt/swarm/rssi), is not sampled again.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "swarm/msg/types.hpp"
+#include "swarm/rssi/rssi_source.hpp"
+#include "swarm/world/world.hpp"
+
+namespace swarm::rssi {
+
+class ArrivalTracker {
+ public:
+  enum class Verdict {
+    kSample,      ///< a new arrival: measure it
+    kNotArrival,  ///< another state (moving, waiting, ...): nothing to do
+    kDone,        ///< this robot's arrival of this or a later iteration was sampled already
+    kRejected,    ///< bad input: unknown robot or non-finite position (count it)
+  };
+  struct Result {
+    Verdict verdict = Verdict::kNotArrival;
+    MeasureRequest request;  ///< valid for kSample
+    std::string problem;     ///< for kRejected
+  };
+
+  explicit ArrivalTracker(const world::World& world) : world_(world) {}
+
+  /// Looks at one status; a kSample marks the (robot, iteration) as taken.
+  Result on_status(const swarm::msg::RobotStatus& status);
+  /// A sample already on rt/swarm/rssi (ours before a restart): do not sample it again.
+  void mark_published(std::uint32_t robot_id, std::uint32_t iteration);
+  /// Forget a taken arrival whose measurement failed, so a repeated status can try again.
+  void release(std::uint32_t robot_id, std::uint32_t iteration);
+
+ private:
+  const world::World& world_;
+  std::map<std::uint32_t, std::uint32_t> sampled_;  // robot -> latest iteration sampled
+};
+
+}  // namespace swarm::rssi

@@ -1,0 +1,48 @@
+#pragma once
+// Where RSSI readings come from: one interface, backends picked by name. The sim backend samples
+// the world's field; the xbee backend (later) will wrap swarm::devices::XbeeRssiRadio, whose
+// measure() is asynchronous, which is why measure() reports through a callback.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "swarm/rssi/config.hpp"
+
+namespace swarm::rssi {
+
+struct MeasureRequest {
+  std::uint32_t robot_id = 0;
+  std::uint32_t iteration = 0;
+  Eigen::Vector2d position_mm = Eigen::Vector2d::Zero();  ///< the executed position
+};
+
+struct Measurement {
+  bool ok = false;             ///< false: no reading (timeout, device gone); nothing is published
+  double rssi_dbm = 0.0;       ///< mean of the accepted raw readings
+  std::uint16_t sample_count = 0;    ///< raw readings averaged
+  std::uint16_t rejected_count = 0;  ///< raw readings rejected as outliers
+  double spread_db = 0.0;      ///< standard deviation of the accepted raw readings
+  std::string detail;          ///< why not ok, for the log
+};
+
+class RssiSource {
+ public:
+  using Done = std::function<void(const Measurement&)>;
+  virtual ~RssiSource() = default;
+  virtual std::string name() const = 0;
+  /// Measures for `request`. `done` runs exactly once: before measure() returns (sim) or later on
+  /// the backend's thread (xbee). Must not throw.
+  virtual void measure(const MeasureRequest& request, Done done) = 0;
+};
+
+/// Builds the backend named in `config.backend`; an unknown name is an InputError.
+std::unique_ptr<RssiSource> make_rssi_source(const RssiServiceConfig& config);
+
+/// The sim backend's measurement, exposed for tests: deterministic in (world.seed, config.seed,
+/// robot, iteration), so a restarted service reproduces the same sample.
+Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureRequest& request);
+
+}  // namespace swarm::rssi

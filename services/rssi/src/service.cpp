@@ -1,0 +1,142 @@
+#include "swarm/rssi/service.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+
+#include "swarm/core/logging.hpp"
+#include "swarm/core/shutdown.hpp"
+#include "swarm/dds/endpoints.hpp"
+#include "swarm/rssi/arrival_tracker.hpp"
+#include "swarm/rssi/rssi_source.hpp"
+#include "swarm/service/clock.hpp"
+#include "swarm/service/health.hpp"
+
+namespace swarm::rssi {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+/// Before sampling, give the transient-local history of rt/swarm/rssi this long to arrive, so a
+/// restarted service skips the arrivals it already sampled (a duplicate would only be refused by
+/// the optimizer, so this is an economy, not a correctness condition).
+constexpr auto kHistoryGrace = std::chrono::milliseconds(250);
+
+/// Logs the first few of a kind of problem, then every hundredth: bad input cannot flood the log.
+bool worth_logging(std::uint64_t count) { return count <= 10 || count % 100 == 0; }
+
+}  // namespace
+
+RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOptions& options) {
+  auto log = spdlog::default_logger();
+  swarm::dds::ParticipantOptions po;
+  po.domain_id = swarm::service::resolve_domain(options, config.domain);
+  po.name = "swarm-rssi";
+  po.profiles_file = options.dds_profiles;
+  swarm::dds::Participant participant(po);
+  const std::string run_id = !options.run_id.empty() ? options.run_id : config.run_id;
+  auto clock = swarm::service::make_clock(config.world.clock, participant);
+  swarm::service::HealthReporter health(participant, "rssi", config.backend, run_id);
+
+  std::mutex mutex;  // guards tracker and arrivals
+  std::condition_variable wake;
+  ArrivalTracker tracker(config.world);
+  std::deque<swarm::msg::RobotStatus> arrivals;
+  std::atomic<std::uint64_t> published{0}, failed{0};
+  std::uint64_t rejected = 0;
+
+  swarm::dds::Writer<swarm::msg::RssiSample> writer(participant, swarm::dds::topics::kRssi);
+  // Made after the writer so that it is destroyed first: an asynchronous backend's last callbacks
+  // still find the writer.
+  auto source = make_rssi_source(config);
+  swarm::dds::Reader<swarm::msg::RssiSample> history(
+      participant, swarm::dds::topics::kRssi,
+      [&](const swarm::msg::RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        tracker.mark_published(s.robot_id(), s.iteration());
+      });
+  swarm::dds::Reader<swarm::msg::RobotStatus> status(
+      participant, swarm::dds::topics::kRobotStatus,
+      [&](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
+        health.count_in();
+        if (s.state() != swarm::msg::ROBOT_ARRIVED) return;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          arrivals.push_back(s);
+        }
+        wake.notify_one();
+      });
+
+  log->info("sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
+            "{} dB{}) on domain {}",
+            config.world.robots.size(), config.world.field->describe(), source->name(),
+            config.samples, config.noise_db, config.quantize_dbm ? ", whole dBm" : "", po.domain_id);
+  health.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
+
+  const auto started = SteadyClock::now();
+  swarm::Deadline deadline(options.duration_s);
+  while (!swarm::Shutdown::requested() && !deadline.expired()) {
+    std::vector<MeasureRequest> requests;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      wake.wait_for(lock, std::chrono::milliseconds(20));
+      if (SteadyClock::now() - started < kHistoryGrace) continue;
+      while (!arrivals.empty()) {
+        const auto s = std::move(arrivals.front());
+        arrivals.pop_front();
+        const auto r = tracker.on_status(s);
+        if (r.verdict == ArrivalTracker::Verdict::kRejected) {
+          ++rejected;
+          health.count_rejected();
+          if (worth_logging(rejected)) log->warn("dropped: {} ({} rejected so far)", r.problem, rejected);
+        } else if (r.verdict == ArrivalTracker::Verdict::kSample) {
+          requests.push_back(r.request);
+        }
+      }
+    }
+    for (const auto& request : requests) {
+      source->measure(request, [&, request](const Measurement& m) {
+        if (!m.ok) {
+          const auto n = ++failed;
+          if (worth_logging(n)) {
+            log->warn("robot {} iteration {}: no reading: {}", request.robot_id, request.iteration, m.detail);
+          }
+          std::lock_guard<std::mutex> lock(mutex);
+          tracker.release(request.robot_id, request.iteration);
+          return;
+        }
+        swarm::msg::RssiSample sample;
+        sample.header().stamp_ns(clock->now_ns());
+        sample.header().run_id(run_id);
+        sample.robot_id(request.robot_id);
+        sample.iteration(request.iteration);
+        sample.position().x_mm(request.position_mm.x());
+        sample.position().y_mm(request.position_mm.y());
+        sample.rssi_dbm(m.rssi_dbm);
+        sample.sample_count(m.sample_count);
+        sample.rejected_count(m.rejected_count);
+        sample.spread_db(m.spread_db);
+        sample.source(source->name());
+        if (!writer.write(sample)) {
+          log->error("robot {} iteration {}: the sample could not be published", request.robot_id,
+                     request.iteration);
+          std::lock_guard<std::mutex> lock(mutex);
+          tracker.release(request.robot_id, request.iteration);
+          return;
+        }
+        ++published;
+        health.count_out();
+        log->info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f})", request.robot_id,
+                  request.iteration, m.rssi_dbm, request.position_mm.x(), request.position_mm.y());
+      });
+    }
+  }
+  RunSummary summary{published.load(), rejected, failed.load()};
+  log->info("stopping: {} sample(s) published, {} status(es) rejected, {} measurement(s) failed",
+            summary.samples, summary.rejected, summary.failed);
+  return summary;
+}
+
+}  // namespace swarm::rssi

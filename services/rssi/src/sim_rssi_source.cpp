@@ -1,0 +1,71 @@
+// The sim backend: the world's field at the executed position, with optional Gaussian noise per
+// raw reading and XBee-like rounding to whole dBm. The noise rng is seeded per (robot, iteration),
+// so the sample does not depend on the order arrivals come in or on restarts.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "swarm/core/error.hpp"
+#include "swarm/rssi/rssi_source.hpp"
+
+namespace swarm::rssi {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+/// Box-Muller on the project's own uniforms: defined by the project, not the standard library.
+double gaussian(std::mt19937_64& rng) {
+  const double u1 = std::max(uniform01(rng), 1e-300), u2 = uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+}
+
+class SimRssiSource : public RssiSource {
+ public:
+  explicit SimRssiSource(RssiServiceConfig config) : config_(std::move(config)) {}
+  std::string name() const override { return "sim"; }
+  void measure(const MeasureRequest& request, Done done) override {
+    done(simulate_measurement(config_, request));
+  }
+
+ private:
+  RssiServiceConfig config_;
+};
+
+}  // namespace
+
+Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureRequest& request) {
+  std::mt19937_64 rng(splitmix64(splitmix64(splitmix64(config.world.seed ^ splitmix64(config.seed)) ^
+                                            request.robot_id) ^
+                                 request.iteration));
+  const double truth = config.world.field->rssi_dbm(request.position_mm);
+  std::vector<double> readings(static_cast<std::size_t>(config.samples));
+  double sum = 0.0;
+  for (auto& reading : readings) {
+    reading = config.noise_db > 0 ? truth + config.noise_db * gaussian(rng) : truth;
+    if (config.quantize_dbm) reading = std::round(reading);
+    sum += reading;
+  }
+  Measurement m;
+  m.ok = true;
+  m.rssi_dbm = sum / static_cast<double>(readings.size());
+  double squares = 0.0;
+  for (const double r : readings) squares += (r - m.rssi_dbm) * (r - m.rssi_dbm);
+  m.sample_count = static_cast<std::uint16_t>(readings.size());
+  m.rejected_count = 0;
+  m.spread_db = std::sqrt(squares / static_cast<double>(readings.size()));
+  return m;
+}
+
+std::unique_ptr<RssiSource> make_rssi_source(const RssiServiceConfig& config) {
+  if (config.backend == "sim") return std::make_unique<SimRssiSource>(config);
+  throw_input_error("backend", "", "unknown rssi backend (known: sim)", config.backend);
+}
+
+}  // namespace swarm::rssi

@@ -1,0 +1,63 @@
+// swarm-planner configuration: defaults, the keys of the launcher's contract, bad fields.
+#include <gtest/gtest.h>
+
+#include "planner_test_support.hpp"
+#include "swarm/core/error.hpp"
+
+namespace swarm::planner {
+namespace {
+
+using test::config_from;
+
+TEST(PlannerConfig, DefaultsAreStrategy1WithCollisionAvoidanceOnTheDefaultWorld) {
+  const PlannerConfig c = config_from("{}");
+  EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kRandomStep);
+  EXPECT_TRUE(c.options.collision_avoidance);
+  EXPECT_TRUE(c.strategy2_field_model);
+  EXPECT_EQ(c.pose_wait_ms, 1000);
+  EXPECT_EQ(c.world.robots.size(), 5u);
+  EXPECT_TRUE(c.world.obstacles->obstacles().empty());
+}
+
+TEST(PlannerConfig, AcceptsTheLauncherKeysAndTakesTheRadiusFromTheWorld) {
+  const PlannerConfig c = config_from(R"({"strategy": "strategy2", "collision_avoidance": false,
+      "repulsion_scale": 0.25, "pose_wait_ms": 50, "seed": 3, "run_id": "r1", "domain": 7,
+      "world": {"robots": {"count": 3, "radius_mm": 120},
+                "obstacles": "deploy/maps/default-obstacles.json"}})");
+  EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kBug1);
+  EXPECT_FALSE(c.options.collision_avoidance);
+  EXPECT_DOUBLE_EQ(c.options.repulsion_scale, 0.25);
+  EXPECT_DOUBLE_EQ(c.options.robot_radius_mm, 120.0);
+  EXPECT_EQ(c.pose_wait_ms, 50);
+  EXPECT_EQ(c.seed, 3u);
+  EXPECT_EQ(c.run_id, "r1");
+  EXPECT_EQ(c.domain, 7);
+  EXPECT_EQ(c.world.obstacles->obstacles().size(), 7u);
+}
+
+TEST(PlannerConfig, BadFieldsAreInputErrorsNamingTheField) {
+  try {
+    config_from(R"({"strategy": "bug2"})");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("strategy"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bug2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(config_from(R"({"stratgy": "none"})"), InputError);
+  EXPECT_THROW(config_from(R"({"pose_wait_ms": -1})"), InputError);
+  EXPECT_THROW(config_from(R"({"repulsion_scale": 2})"), InputError);
+  EXPECT_THROW(config_from(R"({"backend": "sim"})"), InputError);  // the planner has no backend
+}
+
+TEST(PlannerConfig, Strategy2WithoutAFieldModelIsRefusedAtStart) {
+  try {
+    config_from(R"({"strategy": "strategy2", "strategy2_field_model": false})");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("on-robot"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(config_from(R"({"strategy": "strategy1", "strategy2_field_model": false})"));
+}
+
+}  // namespace
+}  // namespace swarm::planner

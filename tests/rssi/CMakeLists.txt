@@ -1,0 +1,1 @@
+swarm_add_unit_test(test_rssi SOURCES rssi_core_test.cpp rssi_dds_test.cpp LIBS swarm_rssi_service)
