@@ -3,12 +3,14 @@
 # and JSON report, pictures of a run, and the swarm-experiment command line.
 add_library(swarm_experiment STATIC
   src/runner.cpp
+  src/obstacle_mover.cpp
   src/experiment_file.cpp
   src/report.cpp
   src/pictures.cpp
   src/cli.cpp)
 target_include_directories(swarm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_core Threads::Threads
+target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_planning swarm_core
+  Threads::Threads
   PRIVATE swarm_plot CLI11::CLI11 swarm_warnings)
 # --paper finds the shipped experiment files here (a source checkout; installs pass their path).
 target_compile_definitions(swarm_experiment PRIVATE

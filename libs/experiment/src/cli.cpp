@@ -49,7 +49,8 @@ struct Options {
 
 std::vector<std::string> paper_files() {
   std::vector<std::string> out;
-  for (const char* name : {"paper-table1.json", "paper-table2.json", "paper-table3.json"}) {
+  for (const char* name :
+       {"paper-table1.json", "paper-table2.json", "paper-table3.json", "paper-table4.json"}) {
     std::filesystem::path built_in = std::filesystem::path(SWARM_EXPERIMENTS_DIR) / name;
     std::filesystem::path local = std::filesystem::path("deploy/experiments") / name;
     out.push_back(std::filesystem::exists(built_in) ? built_in.string() : local.string());
@@ -102,7 +103,8 @@ void draw_pictures(const Options& o, const std::vector<ExperimentFile>& files) {
   }
   const field::Field& field = *in_file->field;
   // The same seed as run `picture_run` of the Monte Carlo: the picture shows one of the runs.
-  RunWorkspace ws(chosen->params, field, nullptr, chosen->rssi_resolution_db);
+  const MoverFactory movers = movers_for(*chosen);
+  RunWorkspace ws(chosen->params, field, movers ? movers() : nullptr, chosen->rssi_resolution_db);
   RunTrace trace;
   const RunResult r =
       ws.run(pso::run_seed(chosen->seed, static_cast<std::uint64_t>(o.picture_run)), &trace);
@@ -110,7 +112,7 @@ void draw_pictures(const Options& o, const std::vector<ExperimentFile>& files) {
   std::snprintf(title, sizeof title, "Set %d run %d: %s (Gbest %.2f dB, I = %d)", chosen->id,
                 o.picture_run, chosen->label.c_str(), r.gbest_db, r.iterations);
   if (!o.trajectories_svg.empty()) {
-    save_trajectories_svg(field, trace, title, o.trajectories_svg);
+    save_trajectories_svg(field, trace, title, o.trajectories_svg, in_file->obstacles.get());
     std::cout << "wrote " << o.trajectories_svg << "\n";
   }
   if (!o.gbest_svg.empty()) {
@@ -156,6 +158,7 @@ int run(const Options& o) {
       ro.threads = o.threads;
       ro.progress = bar.for_set(s.id);
       ro.rssi_resolution_db = s.rssi_resolution_db;
+      ro.movers = movers_for(s);
       const auto t0 = std::chrono::steady_clock::now();
       const auto results = run_many(s.params, *f.field, s.seed, s.runs, ro);
       const double seconds =
@@ -189,15 +192,15 @@ int run(const Options& o) {
 
 int run_cli(int argc, char** argv) {
   CLI::App app{
-      "Runs PSO source-seeking experiments (the paper's Tables I-III and your own) in process on "
-      "an RSSI field and prints avgGbest, stdGbest, avgI, avgTotalD, success rate and wall time "
-      "per set.",
+      "Runs PSO source-seeking experiments (the paper's Tables I-IV and your own, with or "
+      "without obstacles) in process on an RSSI field and prints avgGbest, stdGbest, avgI, "
+      "avgTotalD, success rate and wall time per set.",
       kName};
   Options o;
   app.add_option("files", o.files, "Experiment files (JSON) to run, in order");
   app.add_flag("--paper", o.paper,
-               "Run the paper's sets 1-17 (deploy/experiments/paper-table{1,2,3}.json) and print "
-               "the paper's values beside ours");
+               "Run the paper's sets 1-21 (deploy/experiments/paper-table{1,2,3,4}.json; Table "
+               "IV on the default obstacle map) and print the paper's values beside ours");
   app.add_option("--runs", o.runs, "Runs per set, overriding the files")
       ->check(CLI::Range(1, 100000000));
   app.add_option("--seed", o.seed, "Seed of every set, overriding the files");
@@ -215,7 +218,8 @@ int run_cli(int argc, char** argv) {
   app.add_option("--step", o.step_mm, "Grid spacing of --export-field in mm (default 50)")
       ->check(CLI::PositiveNumber);
   app.add_option("--trajectories", o.trajectories_svg,
-                 "Write an SVG of one run's trajectories over the field (like Figs. 3-5)");
+                 "Write an SVG of one run's trajectories over the field (like Figs. 3-5; with "
+                 "the file's obstacles and the detours driven around them)");
   app.add_option("--gbest-plot", o.gbest_svg, "Write an SVG plot of one run's Gbest per iteration");
   app.add_option("--picture-set", o.picture_set,
                  "Set drawn by --trajectories/--gbest-plot (default: the first)");

@@ -7,6 +7,8 @@
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
+#include "swarm/experiment/obstacle_mover.hpp"
+#include "swarm/planning/scenario.hpp"
 #include "swarm/pso/params_config.hpp"
 
 namespace swarm::experiment {
@@ -45,7 +47,66 @@ PaperRow read_paper(const ConfigNode& node) {
   return row;
 }
 
+// Planning options an experiment may set; the rest are fixed by the paper's simulations
+// (point robots: no radius, no Algorithm 2).
+void read_planning(const ConfigNode& node, planning::PlanningOptions& o) {
+  node.reject_unknown_keys({"point_clearance_mm", "strategy1_max_tries",
+                            "boundary_sample_spacing_mm", "boundary_max_samples"});
+  o.point_clearance_mm = node.number("point_clearance_mm", o.point_clearance_mm, 1e-3, 1000.0);
+  o.strategy1_max_tries =
+      static_cast<int>(node.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
+  o.boundary_sample_spacing_mm =
+      node.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
+  o.boundary_max_samples =
+      static_cast<int>(node.integer("boundary_max_samples", o.boundary_max_samples, 3, 1000000));
+}
+
+std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& root,
+                                                            const std::filesystem::path& file,
+                                                            const field::Field& field) {
+  const nlohmann::json& j = root.json().at("obstacles");
+  std::shared_ptr<const planning::ObstacleMap> map;
+  if (j.is_string()) {
+    std::filesystem::path map_file = j.get<std::string>();
+    if (map_file.is_relative()) map_file = file.parent_path() / map_file;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(map_file, ec)) {
+      throw_input_error(root.source(), "obstacles", "obstacle map file not found",
+                        map_file.string());
+    }
+    map = std::make_shared<const planning::ObstacleMap>(planning::load_obstacle_map(map_file));
+  } else if (j.is_object()) {
+    const ConfigNode node = root.child("obstacles");
+    node.reject_unknown_keys({"description", "arena", "obstacles"});
+    map = std::make_shared<const planning::ObstacleMap>(planning::parse_obstacle_map(node));
+  } else {
+    throw_input_error(root.source(), "obstacles",
+                      "must be an obstacle map file name or an inline obstacle map object",
+                      j.dump());
+  }
+  // The engine searches the field's bounds; the planner keeps robots in the arena. An arena
+  // beyond the field would send robots where the field is not defined.
+  const field::Bounds b = field.bounds();
+  constexpr double kToleranceMm = 1e-6;
+  for (const auto& v : map->arena().vertices_mm) {
+    if (v.x() < b.min_x_mm - kToleranceMm || v.x() > b.max_x_mm + kToleranceMm ||
+        v.y() < b.min_y_mm - kToleranceMm || v.y() > b.max_y_mm + kToleranceMm) {
+      throw_input_error(root.source(), "obstacles",
+                        "the obstacle map's arena must lie within the field's bounds (" +
+                            field.describe() + ")",
+                        "arena vertex [" + std::to_string(v.x()) + ", " + std::to_string(v.y()) +
+                            "]");
+    }
+  }
+  return map;
+}
+
 }  // namespace
+
+MoverFactory movers_for(const ExperimentSet& set) {
+  if (!set.planning) return {};
+  return obstacle_movers(set.planning, set.rssi_resolution_db);
+}
 
 field::FieldPtr field_from_argument(const std::string& argument) {
   if (argument == "default") return field::default_map();
@@ -65,7 +126,7 @@ ExperimentFile load_experiment(const std::filesystem::path& file,
 ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::path& file,
                                 const field::FieldPtr& field_override) {
   root.reject_unknown_keys({"title", "field", "runs", "seed", "success_tolerance_db",
-                            "rssi_resolution_db", "defaults", "sets"});
+                            "rssi_resolution_db", "defaults", "obstacles", "planning", "sets"});
   ExperimentFile out;
   out.path = file;
   out.title = root.string("title", file.filename().string());
@@ -75,6 +136,13 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
     out.field = field::field_from_config(root.child("field"), file.parent_path());
   } else {
     out.field = field::default_map();
+  }
+  if (root.has("obstacles")) out.obstacles = read_obstacles(root, file, *out.field);
+  planning::PlanningOptions file_planning;
+  file_planning.collision_avoidance = false;  // point robots, as in the paper's simulations
+  if (root.has("planning")) {
+    if (!out.obstacles) root.fail("planning", "planning options need the file's \"obstacles\"");
+    read_planning(root.child("planning"), file_planning);
   }
   const int runs = static_cast<int>(root.integer("runs", 1000, 1, 100000000));
   const auto seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, INT64_MAX));
@@ -95,7 +163,8 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const ConfigNode& node = sets[i];
     reject_unknown(node, with_params({"set", "label", "runs", "seed", "success_tolerance_db",
-                                      "rssi_resolution_db", "paper"}));
+                                      "rssi_resolution_db", "paper", "obstacle_strategy",
+                                      "planning"}));
     ExperimentSet set;
     set.id = static_cast<int>(node.integer("set", static_cast<std::int64_t>(i + 1), 0, 1000000));
     if (!ids.insert(set.id).second) node.fail("set", "set number used twice in this file");
@@ -109,6 +178,21 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
     set.success_tolerance_db = node.number("success_tolerance_db", tolerance, 0.0, 1000.0);
     set.rssi_resolution_db = node.number("rssi_resolution_db", resolution, 0.0, 100.0);
     if (node.has("paper")) set.paper = read_paper(node.child("paper"));
+    if (!out.obstacles) {
+      for (const char* key : {"obstacle_strategy", "planning"}) {
+        if (node.has(key)) node.fail(key, "needs obstacles: the file has no \"obstacles\"");
+      }
+    } else {
+      if (!node.has("obstacle_strategy")) {
+        node.fail("obstacle_strategy", "required when the file has obstacles (1 or 2)");
+      }
+      set.obstacle_strategy = static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
+      planning::PlanningOptions options = file_planning;
+      if (node.has("planning")) read_planning(node.child("planning"), options);
+      options.strategy = set.obstacle_strategy == 1 ? planning::StaticStrategy::kRandomStep
+                                                    : planning::StaticStrategy::kBug1;
+      set.planning = std::make_shared<const planning::PlanningProblem>(*out.obstacles, options);
+    }
     out.sets.push_back(std::move(set));
   }
   return out;

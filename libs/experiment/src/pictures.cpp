@@ -5,15 +5,28 @@
 namespace swarm::experiment {
 
 void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
-                           const std::string& title, const std::filesystem::path& file) {
+                           const std::string& title, const std::filesystem::path& file,
+                           const planning::ObstacleMap* obstacles) {
   const field::Bounds b = field.bounds();
   plot::MapOptions options;
   options.title = title;
   plot::MapPlot map(b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, options);
   map.heatmap(plot::sample_grid([&field](const Eigen::Vector2d& p) { return field.rssi_dbm(p); },
                                 b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, 50.0));
-  for (std::size_t robot = 0; robot < trace.paths.size(); ++robot) {
-    map.trajectory(trace.paths[robot], robot, "robot " + std::to_string(robot + 1));
+  if (!obstacles) {
+    for (std::size_t robot = 0; robot < trace.paths.size(); ++robot) {
+      map.trajectory(trace.paths[robot], robot, "robot " + std::to_string(robot + 1));
+    }
+  } else {
+    for (const auto& o : obstacles->obstacles()) map.polygon(o.vertices_mm, "#505050", 0.85);
+    for (std::size_t robot = 0; robot < trace.paths.size(); ++robot) {
+      const bool has_route = robot < trace.routes.size() && !trace.routes[robot].empty();
+      map.trajectory(has_route ? trace.routes[robot] : trace.paths[robot], robot,
+                     "robot " + std::to_string(robot + 1));
+      for (std::size_t i = 1; i < trace.paths[robot].size(); ++i) {
+        map.point(trace.paths[robot][i], plot::series_colour(robot), 3.0);
+      }
+    }
   }
   map.star(field.argmax_mm(), "maximum");
   map.save(file);

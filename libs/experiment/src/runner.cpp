@@ -46,16 +46,24 @@ RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
   engine_.restart(seed);
   const int n = engine_.size();
   RunResult result;
+  outcome_.record_waypoints = trace != nullptr;
   if (trace) {
     trace->paths.assign(static_cast<std::size_t>(n), {});
+    trace->routes.assign(static_cast<std::size_t>(n), {});
     trace->gbest_db.clear();
+    outcome_.waypoints.assign(static_cast<std::size_t>(n), {});
   }
 
-  // Iteration 0: the robots are placed at the initial positions and sample there.
+  // Iteration 0: the robots are placed at the initial positions (where the mover allows) and
+  // sample there.
   for (int k = 0; k < n; ++k) targets_[k] = engine_.target(k);
+  mover_->place(targets_);
   mover_->begin_run(pso::run_seed(seed, kMoverSalt), targets_);
   for (int k = 0; k < n; ++k) {
-    if (trace) trace->paths[k].push_back(targets_[k]);
+    if (trace) {
+      trace->paths[k].push_back(targets_[k]);
+      trace->routes[k].push_back(targets_[k]);
+    }
     engine_.tell(k, targets_[k], -rssi(targets_[k]));
   }
   result.samples = n;
@@ -65,6 +73,9 @@ RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
     // The mover reads the engine's own arrays; they change only when the last report is told.
     const pso::Mask active = engine_.awaiting_mask();
     outcome_.extra_samples = 0;
+    if (trace) {
+      for (pso::Mask m = active; m != 0; m &= m - 1) outcome_.waypoints[__builtin_ctzll(m)].clear();
+    }
     mover_->move(MoveRequest{engine_.iteration(), &engine_.positions(), &engine_.targets(), active},
                  field_, outcome_);
     result.samples += outcome_.extra_samples;
@@ -73,7 +84,16 @@ RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
       const Eigen::Vector2d& at = outcome_.executed[k];
       result.total_distance_mm += outcome_.distance_mm[k];
       ++result.samples;
-      if (trace) trace->paths[k].push_back(at);
+      if (trace) {
+        trace->paths[k].push_back(at);
+        const auto& way = outcome_.waypoints[k];
+        auto& route = trace->routes[k];
+        if (way.size() >= 2) {
+          route.insert(route.end(), way.begin() + 1, way.end());
+        } else {
+          route.push_back(at);
+        }
+      }
       engine_.tell(k, at, -rssi(at));
     }
     if (trace) trace->gbest_db.push_back(engine_.gbest_cost());

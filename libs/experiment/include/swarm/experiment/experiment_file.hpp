@@ -16,15 +16,30 @@
 //   }
 // PSO parameters are the keys of swarm/pso/params_config.hpp (variant, swarm_size, w, phi,
 // topology, informants, v_max, stall_iterations, max_iterations, ...).
-// Every problem is an InputError naming the file, the JSON path and the value.
+// Obstacles (the paper's Table IV), all optional; without "obstacles" nothing changes:
+//     "obstacles": "../maps/default-obstacles.json"   a map file, relative to this file, or an
+//                                             inline map {"arena": ..., "obstacles": [...]}
+//                                             (swarm/planning/scenario.hpp parse_obstacle_map);
+//                                             the arena must lie within the field's bounds
+//     "planning": { planning options },       optional, for every set; a set may override keys
+//     sets[i]: "obstacle_strategy": 1 | 2     required when the file has obstacles (1: random
+//                                             step, Algorithm 1; 2: Bug 1), an error without
+//              "planning": { ... }            point_clearance_mm, strategy1_max_tries,
+//                                             boundary_sample_spacing_mm, boundary_max_samples
+// Robots are points (PlanningOptions::collision_avoidance = false), as in the paper's
+// simulations. Every problem is an InputError naming the file, the JSON path and the value.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "swarm/core/config.hpp"
+#include "swarm/experiment/runner.hpp"
 #include "swarm/field/field.hpp"
+#include "swarm/planning/obstacle_map.hpp"
+#include "swarm/planning/problem.hpp"
 #include "swarm/pso/params.hpp"
 
 namespace swarm::experiment {
@@ -46,14 +61,23 @@ struct ExperimentSet {
   double success_tolerance_db = 0.5;
   double rssi_resolution_db = 0.0;  ///< readings rounded to multiples of this (0: exact)
   std::optional<PaperRow> paper;
+  /// 0: no obstacles (ideal robots); 1 or 2: the paper's static obstacle strategy.
+  int obstacle_strategy = 0;
+  /// The file's obstacle map with this set's options, validated and pre-processed once;
+  /// null without obstacles.
+  std::shared_ptr<const planning::PlanningProblem> planning;
 };
 
 struct ExperimentFile {
   std::filesystem::path path;
   std::string title;
   field::FieldPtr field;
+  std::shared_ptr<const planning::ObstacleMap> obstacles;  ///< null: an empty floor
   std::vector<ExperimentSet> sets;
 };
+
+/// The movers of a set's runs: empty (ideal robots) without obstacles, ObstacleMovers with.
+MoverFactory movers_for(const ExperimentSet& set);
 
 /// Reads and checks a file. `field_override`, when given, replaces the file's field (the
 /// command line's --field).

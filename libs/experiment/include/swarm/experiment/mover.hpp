@@ -27,6 +27,12 @@ struct MoveOutcome {
   std::vector<Eigen::Vector2d> executed;  ///< where each robot ended (sampled and told there)
   std::vector<double> distance_mm;        ///< path length each robot drove in this iteration
   int extra_samples = 0;                  ///< RSSI readings taken on the way (e.g. Bug-1 sweeps)
+  /// Set by the runner when it records a trace (pictures): a mover that drives more than a
+  /// straight line may then put each active robot's polyline (from its position to the executed
+  /// one) in `waypoints[k]`; the runner clears the entries before each move and sizes the vector
+  /// to the swarm. Left empty: the robot drove straight.
+  bool record_waypoints = false;
+  std::vector<std::vector<Eigen::Vector2d>> waypoints;
 };
 
 class Mover {
@@ -38,6 +44,11 @@ class Mover {
     (void)seed;
     (void)initial;
   }
+  /// Called before begin_run with the engine's initial draw: a mover may put a robot down
+  /// elsewhere when the drawn spot is not allowed (inside an obstacle); the engine is told the
+  /// adjusted positions. The placement is not a move: nothing is driven or counted. Default: as
+  /// drawn.
+  virtual void place(std::vector<Eigen::Vector2d>& initial) { (void)initial; }
   /// Moves the active robots. `field` is there for movers that sample on the way.
   virtual void move(const MoveRequest& request, const field::Field& field, MoveOutcome& out) = 0;
 };

@@ -6,13 +6,18 @@
 
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/field.hpp"
+#include "swarm/planning/obstacle_map.hpp"
 
 namespace swarm::experiment {
 
 /// Heatmap of the field, one coloured path per robot (circle: start, square: end), the field's
-/// maximum as a star. Throws std::runtime_error naming the file if it cannot be written.
+/// maximum as a star. With `obstacles`: the obstacle polygons in grey, each robot's real route
+/// (RunTrace::routes: detours and circumnavigations as driven) and its executed position per
+/// iteration as a dot outlined in black (small plain dots are waypoints of a detour). Throws
+/// std::runtime_error naming the file if it cannot be written.
 void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
-                           const std::string& title, const std::filesystem::path& file);
+                           const std::string& title, const std::filesystem::path& file,
+                           const planning::ObstacleMap* obstacles = nullptr);
 
 /// Gbest (positive dB) against iteration, with the field's maximum as a reference line.
 void save_gbest_svg(const field::Field& field, const RunTrace& trace, const std::string& title,

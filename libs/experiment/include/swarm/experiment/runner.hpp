@@ -30,6 +30,10 @@ struct RunResult {
 struct RunTrace {
   std::vector<std::vector<Eigen::Vector2d>> paths;  ///< paths[robot][iteration]
   std::vector<double> gbest_db;                     ///< gbest_db[iteration], from iteration 0
+  /// routes[robot]: the polyline the robot really drove over the whole run, from its placement
+  /// through every waypoint of every move (detours included); equal to paths[robot] when the
+  /// mover drives straight lines.
+  std::vector<std::vector<Eigen::Vector2d>> routes;
 };
 
 /// Reusable state of one worker: the engine and the loop's buffers (no allocation per run).
