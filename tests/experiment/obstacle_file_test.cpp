@@ -4,9 +4,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "swarm/core/error.hpp"
@@ -183,6 +184,18 @@ TEST(ObstacleCli, Table4PrintsOursBesideThePapers) {
     EXPECT_NE(o.out.find(v), std::string::npos) << v << "\n" << o.out;
   }
   EXPECT_NE(o.out.find("4 sets, 16 runs"), std::string::npos) << o.out;
+}
+
+TEST(ObstacleCli, JsonNamesTheStrategyOnlyWithObstacles) {
+  const auto json = temp_dir() / "strategies.json";
+  const Outcome o = run(kTable4 + " " + (kSource / "deploy/experiments/paper-table1.json").string() +
+                        " --runs 3 --set 18 --set 19 --set 1 --no-progress --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto j = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0]["obstacle_strategy"], 1);
+  EXPECT_EQ(j[1]["obstacle_strategy"], 2);
+  EXPECT_FALSE(j[2].contains("obstacle_strategy"));
 }
 
 TEST(ObstacleCli, TrajectoriesShowObstaclesAndDetours) {

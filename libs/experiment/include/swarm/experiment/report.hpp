@@ -26,7 +26,8 @@ struct FileOutcome {
 void print_table(std::ostream& out, const FileOutcome& outcome);
 
 /// {"set", "runs", "avg_gbest", "std_gbest", "avg_iterations", "avg_total_distance_mm",
-///  "success_rate", "seconds"} (Gbest in positive dB, success_rate a fraction in [0, 1]).
+///  "success_rate", "seconds"} (Gbest in positive dB, success_rate a fraction in [0, 1]), plus
+///  "obstacle_strategy" (1 or 2) for sets run with obstacles.
 nlohmann::json to_json(const SetOutcome& outcome);
 /// All sets of all files, in order, as one array.
 nlohmann::json to_json(const std::vector<FileOutcome>& outcomes);
