@@ -11,6 +11,7 @@
 #include "swarm/core/error.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include <fastrtps/types/DynamicDataFactory.h>
 
 namespace {
 
@@ -203,6 +204,37 @@ TEST(DynamicEndpoints, RecordedCdrWrittenBackArrivesAsTheSameTypedSample) {
   EXPECT_EQ(back.iteration(), 3u);
   EXPECT_DOUBLE_EQ(back.rssi_dbm(), -41.5);
   EXPECT_DOUBLE_EQ(back.position().x_mm(), 10.0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(DynamicJson, SequencesOfStructsAreArraysOfObjects) {
+  swarm::msg::IterationTargets t;
+  t.iteration(4);
+  for (uint32_t id : {1u, 2u}) {
+    swarm::msg::RobotTarget rt;
+    rt.robot_id(id);
+    rt.target().x_mm(100.0 * id);
+    rt.target().y_mm(7.5);
+    t.targets().push_back(rt);
+  }
+  // Serialize with the generated type, read back through the dynamic type: what the recorder does.
+  swarm::msg::IterationTargetsPubSubType generated;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(generated.getSerializedSizeProvider(&t)());
+  ASSERT_TRUE(generated.serialize(&t, &payload));
+  auto type = swarm::dds::dynamic_type_for(swarm::dds::topics::kTargets.type_name);
+  ASSERT_TRUE(type);
+  eprosima::fastrtps::types::DynamicPubSubType dynamic(type);
+  eprosima::fastrtps::types::DynamicData_ptr data(
+      eprosima::fastrtps::types::DynamicDataFactory::get_instance()->create_data(type));
+  ASSERT_TRUE(dynamic.deserialize(&payload, data.get()));
+  const auto j = swarm::dds::to_json(data.get(), type);
+  ASSERT_EQ(j["targets"].size(), 2u);
+  EXPECT_EQ(j["targets"][1]["robot_id"], 2);
+  EXPECT_DOUBLE_EQ(j["targets"][1]["target"]["x_mm"].get<double>(), 200.0);
+  EXPECT_EQ(j["iteration"], 4);
 }
 
 }  // namespace

@@ -79,9 +79,8 @@ nlohmann::json member_to_json(t::DynamicData* data, t::MemberId id, t::DynamicTy
       nlohmann::json arr = nlohmann::json::array();
       const auto element = type->get_descriptor()->get_element_type();
       const uint32_t n = seq->get_item_count();
-      for (uint32_t i = 0; i < n; ++i) {
-        arr.push_back(member_to_json(seq, seq->get_member_id_at_index(i), element));
-      }
+      // Elements of a collection are addressed by their index.
+      for (uint32_t i = 0; i < n; ++i) arr.push_back(member_to_json(seq, i, element));
       data->return_loaned_value(seq);
       return arr;
     }

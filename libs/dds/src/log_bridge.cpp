@@ -17,7 +17,13 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
         // Unmatching a writer that went away is routine at shutdown, not worth a warning.
         // So is data from a writer whose reader this process has just deleted.
         if (entry.message.find("Automatically unmatching") != std::string::npos ||
-            entry.message.find("NO readers are listening") != std::string::npos) {
+            entry.message.find("NO readers are listening") != std::string::npos ||
+            // Best-effort streams (poses, clock) may skip samples a slow reader did not take:
+            // that is what best effort means, not a fault.
+            entry.message.find("overtook reader in datasharing pool") != std::string::npos ||
+            entry.message.find("is overidden") != std::string::npos ||
+            entry.message.find("detected on datasharing writer") != std::string::npos ||
+            entry.message.find("was configured to have a large history") != std::string::npos) {
           logger_->debug("[fastdds {}] {}", category, entry.message);
         } else {
           logger_->warn("[fastdds {}] {}", category, entry.message);

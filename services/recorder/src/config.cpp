@@ -4,7 +4,8 @@
 namespace swarm::recorder {
 
 RecorderConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"output", "topics", "batch_ms", "domain", "run_id"});
+  // "world" is accepted (the launcher gives every service the run's world) and not needed here.
+  root.reject_unknown_keys({"output", "topics", "batch_ms", "domain", "run_id", "world"});
   RecorderConfig c;
   c.output = root.string("output", std::string());
   c.batch_ms = static_cast<int>(root.integer("batch_ms", 50, 1, 10000));
