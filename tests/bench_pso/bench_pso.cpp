@@ -3,6 +3,9 @@
 //     size and the same number of evaluations per run: constriction PSO (pagmo variant 5, the
 //     canonical constriction factor, gbest topology; ours phi = 4.1, full topology), v_max 10 % of
 //     the side in both, no stall termination in ours so both do exactly gen + 1 swarm evaluations.
+//     Ours twice: the engine's ask/tell loop with the field read through the Field interface
+//     (what pagmo's problem does: the same virtual call per evaluation), and the experiment
+//     tool's RunWorkspace (which adds the Mover and the TotalD bookkeeping of a Monte-Carlo run).
 //  2. The paper's 17 sets x 1000 runs (deploy/experiments/paper-table*.json), wall time with all
 //     cores and with one.
 #include <algorithm>
@@ -74,9 +77,11 @@ int main(int argc, char** argv) {
   params.stall_iterations = static_cast<int>(generations) + 1;  // never: fixed evaluations
   swarm::experiment::RunWorkspace ws(params, *field, nullptr);
 
-  Timing pagmo_t, ours_t;
-  double pagmo_best = 0.0, ours_best = 0.0;
-  long long ours_evals = 0;
+  swarm::pso::Engine engine(params, swarm::experiment::search_box(*field), 0);
+
+  Timing pagmo_t, ours_t, engine_t;
+  double pagmo_best = 0.0, ours_best = 0.0, engine_best = 0.0;
+  long long ours_evals = 0, engine_evals = 0;
   for (int round = 0; round < rounds; ++round) {
     // pagmo: a population of S (S evaluations) evolved for `generations` (S each).
     pagmo_best = 0.0;
@@ -104,6 +109,26 @@ int main(int argc, char** argv) {
     }
     ours_t.best_cpu = std::min(ours_t.best_cpu, thread_cpu_seconds() - c0);
     ours_t.best_wall = std::min(ours_t.best_wall, since(t0));
+
+    // The engine alone: ask the targets, read the field there, tell.
+    engine_best = 0.0;
+    engine_evals = 0;
+    t0 = Clock::now();
+    c0 = thread_cpu_seconds();
+    for (int r = 0; r < runs; ++r) {
+      engine.restart(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
+      while (!engine.finished()) {
+        for (swarm::pso::Mask m = engine.awaiting_mask(); m != 0; m &= m - 1) {
+          const int robot = __builtin_ctzll(m);
+          const Eigen::Vector2d& at = engine.target(robot);
+          engine.tell(robot, at, -field->rssi_dbm(at));
+          ++engine_evals;
+        }
+      }
+      engine_best += engine.gbest_cost();
+    }
+    engine_t.best_cpu = std::min(engine_t.best_cpu, thread_cpu_seconds() - c0);
+    engine_t.best_wall = std::min(engine_t.best_wall, since(t0));
   }
 
   std::printf(
@@ -113,12 +138,18 @@ int main(int argc, char** argv) {
       swarm_size * (static_cast<int>(generations) + 1), pagmo_best / runs);
   std::printf(
       "swarm_pso  : %9.0f runs/s CPU, %9.0f runs/s wall  (%lld evaluations/run, mean Gbest %.3f "
-      "dB)\n",
-      runs / ours_t.best_cpu, runs / ours_t.best_wall, ours_evals / runs, ours_best / runs);
+      "dB; Engine ask/tell loop)\n",
+      runs / engine_t.best_cpu, runs / engine_t.best_wall, engine_evals / runs, engine_best / runs);
   std::printf(
       "ratio      : %9.1fx pagmo's runs per second by CPU time, %.1fx by wall time "
       "(target >= 10x)\n",
-      pagmo_t.best_cpu / ours_t.best_cpu, pagmo_t.best_wall / ours_t.best_wall);
+      pagmo_t.best_cpu / engine_t.best_cpu, pagmo_t.best_wall / engine_t.best_wall);
+  std::printf(
+      "RunWorkspace: %8.0f runs/s CPU, %9.0f runs/s wall  (%lld evaluations/run, mean Gbest %.3f "
+      "dB; the experiment tool's loop, + Mover and TotalD)\n",
+      runs / ours_t.best_cpu, runs / ours_t.best_wall, ours_evals / runs, ours_best / runs);
+  std::printf("ratio      : %9.1fx pagmo's runs per second by CPU time, %.1fx by wall time\n",
+              pagmo_t.best_cpu / ours_t.best_cpu, pagmo_t.best_wall / ours_t.best_wall);
 
   // The paper's sets 1-17.
   const std::string dir = std::string(SWARM_SOURCE_DIR) + "/deploy/experiments/";

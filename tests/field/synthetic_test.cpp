@@ -46,7 +46,7 @@ TEST(Synthetic, SourceIsTheUniqueMaximumAtTheCentre) {
     EXPECT_DOUBLE_EQ(f->max_dbm(), -28.0);
     EXPECT_EQ(f->argmax_mm(), Eigen::Vector2d(2500, 2500));
     EXPECT_DOUBLE_EQ(f->rssi_dbm({2500, 2500}), -28.0);
-    // The -28 dBm nodes are exactly the source plateau (within 100 mm of the source), and every
+    // The -28 dBm nodes are exactly the source plateau (within 150 mm of the source), and every
     // other node is at least 1 dB weaker.
     for (int iy = 0; iy < g.geometry().ny; ++iy) {
       for (int ix = 0; ix < g.geometry().nx; ++ix) {
@@ -61,9 +61,10 @@ TEST(Synthetic, SourceIsTheUniqueMaximumAtTheCentre) {
     // So there is exactly one local maximum at -28: the plateau, centred on the source.
     const auto maxima = find_local_maxima(*f, 50.0);
     EXPECT_EQ(maxima[0].position_mm, Eigen::Vector2d(2500, 2500));
-    EXPECT_EQ(maxima[0].plateau_nodes, 13);  // nodes within 100 mm on a 50 mm grid
+    EXPECT_EQ(maxima[0].plateau_nodes, 29);  // nodes within 150 mm on a 50 mm grid
     EXPECT_LT(maxima[1].value_dbm, -28.0);
-    EXPECT_LT(f->rssi_dbm({2500, 2640}), -28.0);  // off the plateau: weaker
+    EXPECT_DOUBLE_EQ(f->rssi_dbm({2500, 2640}), -28.0);  // between plateau nodes
+    EXPECT_LT(f->rssi_dbm({2500, 2690}), -28.0);         // past the plateau's edge: weaker
   }
 }
 

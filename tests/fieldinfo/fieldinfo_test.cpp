@@ -17,7 +17,7 @@
 namespace swarm::fieldinfo {
 namespace {
 
-const char* kDefaultMapTitle = "Default map: 5 m x 5 m, source -28 dBm (seed 4)";
+const char* kDefaultMapTitle = "Default map: 5 m x 5 m, source -28 dBm (seed 17)";
 
 std::string read_all(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -108,6 +108,13 @@ void Engine::initialise() {
   stop_ = StopReason::running;
 }
 
+TellStatus Engine::refuse_tell(int k) const {
+  if (stop_ != StopReason::running) return TellStatus::run_finished;
+  if (k < 0 || k >= n_) return TellStatus::unknown_particle;
+  if (!live(k)) return TellStatus::particle_lost;
+  return TellStatus::already_reported;
+}
+
 int Engine::awaiting_count() const { return popcount(awaiting_mask_); }
 
 void Engine::mark_lost(int k) {
@@ -201,40 +208,53 @@ void Engine::update_swarm() {
   // Draw order: particles in index order (lost ones skipped); per particle r1.x, r1.y, r2.x,
   // r2.y for the classic variants and SPSO 2006, the unit-disc point for SPSO 2011.
   // (original runs as inertia with w = 1, which initialise() set.)
+  // Speed (this loop is most of a Monte-Carlo run): the generator is copied to a local so its
+  // state stays in a register, the draws are plain scalars taken one statement at a time (packed
+  // into vectors, GCC kept four 128-bit products alive at once and spilled them to the stack),
+  // and the coefficients are read once, before the loop.
+  Rng rng = rng_;
   const double v_max = params_.v_max_mm;
   const bool full = params_.topology == Topology::full;
+  const double w = w_, k_factor = k_factor_, c1 = params_.c1, c2 = params_.c2, c = params_.c;
+  const Box box = box_;
+  const Mask lost = lost_mask_;
+  Eigen::Vector2d* const xs = x_.data();
+  Eigen::Vector2d* const vs = v_.data();
+  const Eigen::Vector2d* const ps = p_.data();
+  Eigen::Vector2d* const targets = target_.data();
   for (int k = 0; k < n_; ++k) {
-    if (lost_mask_ >> k & 1u) continue;
+    if (lost >> k & 1u) continue;
     const int l = full ? gbest_index_ : lbest_index(k);
-    const Eigen::Vector2d& x = x_[k];
-    const Eigen::Vector2d& p = p_[k];
-    const Eigen::Vector2d& lb = p_[l];
+    const Eigen::Vector2d x = xs[k];
+    const Eigen::Vector2d& p = ps[k];
+    const Eigen::Vector2d& lb = ps[l];
     Eigen::Vector2d v;
     if constexpr (V == Variant::spso2011) {
-      const Eigen::Vector2d g = spso2011_centre(x, p, lb, params_.c, l == k);
-      v = velocity_spso2011(v_[k], x, g, w_, rng_.unit_disc());
+      const Eigen::Vector2d g = spso2011_centre(x, p, lb, c, l == k);
+      v = velocity_spso2011(vs[k], x, g, w, rng.unit_disc());
     } else {
       Draws r;
-      r.r1.x() = rng_.u01();
-      r.r1.y() = rng_.u01();
-      r.r2.x() = rng_.u01();
-      r.r2.y() = rng_.u01();
+      r.r1.x() = rng.u01();
+      r.r1.y() = rng.u01();
+      r.r2.x() = rng.u01();
+      r.r2.y() = rng.u01();
       if constexpr (V == Variant::constriction) {
-        v = velocity_constriction(v_[k], x, p, lb, k_factor_, params_.c1, params_.c2, r);
+        v = velocity_constriction(vs[k], x, p, lb, k_factor, c1, c2, r);
       } else if constexpr (V == Variant::spso2006) {
-        v = velocity_spso2006(v_[k], x, p, lb, w_, params_.c, r);
+        v = velocity_spso2006(vs[k], x, p, lb, w, c, r);
       } else {
-        v = velocity_inertia(v_[k], x, p, lb, w_, params_.c1, params_.c2, r);
+        v = velocity_inertia(vs[k], x, p, lb, w, c1, c2, r);
       }
     }
     v = limit_speed(v, v_max);
     if constexpr (C == Confinement::paper) {
-      target_[k] = confine_along_ray(x, v, box_);
+      targets[k] = confine_along_ray(x, v, box);
     } else {
-      target_[k] = confine_clamp(x, v, box_, V == Variant::spso2006 ? 0.0 : -0.5);
+      targets[k] = confine_clamp(x, v, box, V == Variant::spso2006 ? 0.0 : -0.5);
     }
-    v_[k] = v;
+    vs[k] = v;
   }
+  rng_ = rng;
 }
 
 }  // namespace swarm::pso

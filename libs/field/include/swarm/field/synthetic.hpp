@@ -31,10 +31,12 @@ struct SyntheticMapParams {
   double grid_step_mm = 50.0;
   bool quantize_to_whole_dbm = true;
   double source_margin_db = 1.0;  ///< every node off the source plateau at least this much below
-  /// Nodes within this distance of the source all read source_dbm: the reading saturates within
-  /// a robot's footprint of the source, so a swarm that reaches the source area gets exactly the
-  /// source value (the paper's avgGbest 28.000). 0: the source is a single node.
-  double source_plateau_radius_mm = 100.0;
+  /// Nodes within this distance of the source all read source_dbm: the reading saturates near
+  /// the source (in the paper's testbed the source hangs 20 cm above the floor, so within 150 mm
+  /// of its foot point the trend falls by less than 1 dB, the XBee's resolution), and a swarm
+  /// that reaches the source area gets exactly the source value (the paper's avgGbest 28.000).
+  /// 0: the source is a single node.
+  double source_plateau_radius_mm = 150.0;
   std::uint64_t seed = 1;
 };
 

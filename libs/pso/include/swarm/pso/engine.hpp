@@ -74,11 +74,11 @@ class Engine {
   /// The iteration completes when the last live particle reports. Never throws: a report that
   /// cannot be used is refused with the reason.
   TellStatus tell(int k, const Eigen::Vector2d& executed, double cost) {
-    if (stop_ != StopReason::running) return TellStatus::run_finished;
-    if (k < 0 || k >= n_) return TellStatus::unknown_particle;
-    if (!live(k)) return TellStatus::particle_lost;
-    if (!awaiting(k)) return TellStatus::already_reported;
-    if (!std::isfinite(executed.x()) || !std::isfinite(executed.y()) || !std::isfinite(cost)) {
+    // The common case first, in two tests: the run goes on and k is awaited (which implies a
+    // valid, live index); refuse_tell() sorts out which rule a refused report broke.
+    if (stop_ != StopReason::running || k < 0 || k >= n_ || !awaiting(k)) return refuse_tell(k);
+    // x - x is 0 for every finite x and NaN for infinities and NaN: one test for all three.
+    if (!((executed.x() - executed.x()) + (executed.y() - executed.y()) + (cost - cost) == 0.0)) {
       return TellStatus::not_finite;
     }
     // A robot that stopped short (or was diverted) took a different step: that step becomes its
@@ -131,6 +131,7 @@ class Engine {
   Engine() = default;
   void initialise();
   void complete_iteration();
+  TellStatus refuse_tell(int k) const;
   void compute_targets();
   template <Variant V, Confinement C>
   void update_swarm();

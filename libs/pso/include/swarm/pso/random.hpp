@@ -20,9 +20,7 @@ class Rng {
   /// The next 64 random bits.
   std::uint64_t next() {
     state_ += 0xa0761d6478bd642full;
-    __extension__ using u128 = unsigned __int128;
-    const u128 t = static_cast<u128>(state_) * (state_ ^ 0xe7037ed1a0b428dbull);
-    return static_cast<std::uint64_t>(t >> 64) ^ static_cast<std::uint64_t>(t);
+    return mix(state_, state_ ^ 0xe7037ed1a0b428dbull);
   }
 
   /// Uniform in [0, 1) with 53 random bits.
@@ -48,6 +46,22 @@ class Rng {
   bool set_state(const std::string& text);
 
  private:
+  /// High word xor low word of the 128-bit product a * b.
+  static std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    // One mulq. Written as unsigned __int128, GCC 12 passes both halves of the product through
+    // the stack when several draws are in flight (as in the velocity update): a store and a load
+    // per half and draw, about a fifth of the engine's instructions. Same value.
+    std::uint64_t lo = a, hi;
+    __asm__("mulq %2" : "+a"(lo), "=d"(hi) : "r"(b) : "cc");
+    return hi ^ lo;
+#else
+    __extension__ using u128 = unsigned __int128;
+    const u128 t = static_cast<u128>(a) * b;
+    return static_cast<std::uint64_t>(t >> 64) ^ static_cast<std::uint64_t>(t);
+#endif
+  }
+
   std::uint64_t state_ = 0;
 };
 
