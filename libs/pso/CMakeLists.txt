@@ -11,5 +11,7 @@ add_library(swarm_pso STATIC
 target_include_directories(swarm_pso PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_pso PUBLIC swarm_core Eigen3::Eigen PRIVATE swarm_warnings)
 # Hot numeric code: -fno-math-errno lets sqrt compile to one instruction (results are unchanged:
-# only errno would differ, and nothing here reads it); -O3 for the update loops.
+# only errno would differ, and nothing here reads it); -O3 for the update loops, without SLP
+# vectorization (it packs the per-dimension draws and updates into 2-wide vectors, which costs
+# more shuffles than it saves here: about 1 % more instructions per run, measured with callgrind).
 target_compile_options(swarm_pso PRIVATE -fno-math-errno $<$<NOT:$<CONFIG:Debug>>:-O3 -fno-tree-slp-vectorize>)
