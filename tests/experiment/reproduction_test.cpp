@@ -1,6 +1,6 @@
 // The paper's findings on the default map, each asserted, for the experiment files' seed (1) and
-// two more (2, 3): docs/experiments.md has the side-by-side table. 3 x 17 x 1000 runs: about a
-// second on two cores.
+// two more (2, 3): docs/experiments.md has the side-by-side table. 3 x 17 x 1000 runs: about
+// 0.6 s of CPU time.
 #include <gtest/gtest.h>
 
 #include <map>
