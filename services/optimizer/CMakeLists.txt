@@ -1,0 +1,7 @@
+add_library(swarm_optimizer_service STATIC src/config.cpp src/core.cpp src/state_file.cpp src/service.cpp)
+target_include_directories(swarm_optimizer_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarm_optimizer_service PUBLIC swarm_pso swarm_service swarm_world swarm_dds
+  swarm_core PRIVATE swarm_warnings)
+
+add_executable(swarm-optimizer main.cpp)
+target_link_libraries(swarm-optimizer PRIVATE swarm_optimizer_service swarm_warnings)

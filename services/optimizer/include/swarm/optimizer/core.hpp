@@ -1,0 +1,121 @@
+#pragma once
+// The optimizer without DDS: owns the PSO engine and runs the iteration protocol of
+// docs/protocol.md on messages. Feed it samples, robot status and the run's clock; it answers with
+// the messages to publish (swarm state, then the next targets). Single-threaded: the DDS shell
+// queues what its readers receive and calls the core from one thread.
+//
+// Bit-exactness with swarm-experiment: the samples of an iteration are buffered and told to the
+// engine in particle order once every live robot has reported (the order runner.cpp uses), with
+// cost = -rssi_dbm and the sample's position as the executed one.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/msg/types.hpp"
+#include "swarm/pso/engine.hpp"
+
+namespace swarm::optimizer {
+
+/// The run's clock now, or nothing while it does not run yet (a SimClock before the first tick):
+/// the barrier only counts time the clock has shown.
+using ClockReading = std::optional<std::int64_t>;
+
+struct CoreOptions {
+  pso::Params params;
+  pso::Box box;
+  std::uint64_t seed = 0;               ///< the engine's seed (pso::run_seed(world seed, run index))
+  std::vector<std::uint32_t> robot_ids;  ///< particle k is robot_ids[k]
+  std::int64_t barrier_timeout_ns = 30'000'000'000;
+  std::string run_id;
+  /// A sample this far outside the arena (mm) is rejected; closer ones (localization noise at a
+  /// wall) are clamped onto the arena's edge.
+  double arena_slack_mm = 100.0;
+};
+
+/// What happened to one input.
+enum class Verdict {
+  accepted,
+  unknown_robot,    ///< robot id not in the world
+  wrong_iteration,  ///< not the iteration whose targets are out
+  not_finite,       ///< NaN or infinite position or RSSI
+  duplicate,        ///< a second sample of the same robot in this iteration
+  robot_lost,       ///< the robot was marked lost
+  outside_arena,    ///< position farther than arena_slack_mm outside the arena
+  other_run,        ///< header.run_id names another run
+  run_finished,     ///< the run is over
+};
+std::string_view to_string(Verdict v);
+/// Rejections are counted in health; accepted and run_finished are not rejections.
+bool is_rejection(Verdict v);
+
+/// Messages to publish, in this order (state before the targets it leads to), and what to log.
+struct Output {
+  std::optional<swarm::msg::SwarmState> state;
+  std::optional<swarm::msg::IterationTargets> targets;
+  std::vector<std::string> events;  ///< human-readable: robots lost, iteration done, run over
+  bool empty() const { return !state && !targets && events.empty(); }
+};
+
+class OptimizerCore {
+ public:
+  /// Validates (InputError) and draws the initial swarm; nothing is published yet.
+  explicit OptimizerCore(CoreOptions options);
+
+  /// Continues the run of `state` instead of starting over, when it is this run's (same run id)
+  /// and its engine matches this configuration (parameters, swarm size, robots). Returns why it
+  /// cannot be used, or nothing when the core now holds that state. A finished state is adopted
+  /// too (the run is over: finished() is true and final_state() re-issues it).
+  std::optional<std::string> resume(const swarm::msg::SwarmState& state);
+  bool resumed() const { return resumed_; }
+
+  /// The targets of the current iteration (for the first publication and after a resume); starts
+  /// the barrier at `now`.
+  swarm::msg::IterationTargets issue_targets(ClockReading now);
+
+  Verdict on_sample(const swarm::msg::RssiSample& sample, ClockReading now, Output& out);
+  /// ROBOT_FAULT marks the robot lost at once; other states are ignored.
+  Verdict on_status(const swarm::msg::RobotStatus& status, ClockReading now, Output& out);
+  /// Checks the barrier: robots not reported barrier_timeout_ns after the targets are marked lost.
+  void on_time(ClockReading now, Output& out);
+
+  bool finished() const { return engine_.finished(); }
+  int iteration() const { return engine_.iteration(); }
+  const pso::Engine& engine() const { return engine_; }
+  int live_count() const;
+  /// Samples in hand for the current iteration.
+  int reported_count() const;
+  /// The state as it is now (termination filled in once finished), stamped `now`.
+  swarm::msg::SwarmState state(ClockReading now) const;
+  const std::vector<std::uint32_t>& robot_ids() const { return options_.robot_ids; }
+  int index_of(std::uint32_t robot_id) const;
+
+ private:
+  struct Pending {
+    Eigen::Vector2d position;
+    double cost;
+  };
+  bool foreign_run(const std::string& run_id) const;
+  void lose(int k, const std::string& why, Output& out);
+  /// Tells the buffered samples when every live robot has reported; then emits state + targets.
+  void try_complete(ClockReading now, Output& out);
+  void after_iteration(ClockReading now, Output& out);
+  void start_barrier(ClockReading now);
+
+  CoreOptions options_;
+  pso::Engine engine_;
+  std::vector<std::optional<Pending>> pending_;  // by particle, for the current iteration
+  std::vector<int> lost_at_;                     // iteration a particle was lost at, -1 if live
+  std::optional<std::int64_t> barrier_start_ns_;
+  bool barrier_armed_ = false;  // targets are out and the barrier waits for the clock
+  bool resumed_ = false;
+  std::string termination_detail_;
+};
+
+/// The IDL enum of an engine stop reason.
+swarm::msg::TerminationReason termination_of(pso::StopReason r);
+
+}  // namespace swarm::optimizer
