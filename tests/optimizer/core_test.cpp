@@ -123,8 +123,9 @@ TEST(OptimizerCore, BarrierTimeoutMarksTheMissingRobotLostAndTheRunGoesOn) {
   core.on_time(129 * kSecond, out);
   EXPECT_TRUE(out.empty());
   core.on_time(130 * kSecond, out);
-  ASSERT_EQ(out.events.size(), 1u);
-  EXPECT_NE(out.events[0].find("robot 5 lost at iteration 0"), std::string::npos) << out.events[0];
+  ASSERT_EQ(out.losses.size(), 1u);
+  EXPECT_TRUE(out.events.empty());
+  EXPECT_NE(out.losses[0].find("robot 5 lost at iteration 0"), std::string::npos) << out.losses[0];
   ASSERT_TRUE(out.state);
   const auto& lost = out.state->particles()[4];
   EXPECT_FALSE(lost.alive());
@@ -156,8 +157,10 @@ TEST(OptimizerCore, BarrierCountsOnlyTimeTheClockHasShown) {
   EXPECT_TRUE(out.empty());
   core.on_time(1030 * kSecond, out);
   int lost = 0;
-  for (const auto& e : out.events) lost += e.find("lost at iteration 0") != std::string::npos;
+  for (const auto& e : out.losses) lost += e.find("lost at iteration 0") != std::string::npos;
   EXPECT_EQ(lost, 5);
+  ASSERT_EQ(out.events.size(), 1u);
+  EXPECT_NE(out.events[0].find("run over: every robot lost"), std::string::npos) << out.events[0];
   ASSERT_TRUE(out.state);
   EXPECT_EQ(out.state->termination(), swarm::msg::TERMINATION_NO_ROBOTS);
   EXPECT_TRUE(core.finished());
@@ -181,8 +184,8 @@ TEST(OptimizerCore, FaultStatusMarksTheRobotLostAtOnce) {
   status.detail("no ack after 3 retries");
   EXPECT_EQ(core.on_status(status, 2, out), Verdict::accepted);
   EXPECT_EQ(core.live_count(), 4);
-  ASSERT_EQ(out.events.size(), 1u);
-  EXPECT_NE(out.events[0].find("no ack after 3 retries"), std::string::npos);
+  ASSERT_EQ(out.losses.size(), 1u);
+  EXPECT_NE(out.losses[0].find("no ack after 3 retries"), std::string::npos);
   EXPECT_FALSE(out.state);  // the others have not reported yet
   Output done;
   for (const auto& s : ideal_samples(config.world, t0)) {

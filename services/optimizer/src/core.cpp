@@ -231,7 +231,7 @@ void OptimizerCore::lose(int k, const std::string& why, Output& out) {
   lost_at_[k] = engine_.iteration();
   pending_[k].reset();
   engine_.mark_lost(k);
-  out.events.push_back(why);
+  out.losses.push_back(why);
 }
 
 void OptimizerCore::try_complete(ClockReading now, Output& out) {

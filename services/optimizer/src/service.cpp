@@ -305,12 +305,14 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
       }
     }
     core.on_time(t, out);
+    for (const auto& e : out.losses) log->warn("{}", e);
     for (const auto& e : out.events) log->info("{}", e);
     if (out.state) publish_state(*out.state);
     if (out.targets) publish_targets(*out.targets);
-    if (out.state) {
-      log->info("iteration {} done: Gbest {:.2f} dBm, stall {}", out.state->iteration(),
-                 out.state->gbest_dbm(), out.state->stall_count());
+    if (out.state && out.state->termination() == swarm::msg::TERMINATION_RUNNING) {
+      log->info("iteration {} done: Gbest {:.2f} dBm, stall {}, {} robot(s) live",
+                out.state->iteration(), out.state->gbest_dbm(), out.state->stall_count(),
+                core.live_count());
       update_health();
     }
     if (core.finished()) {

@@ -56,8 +56,9 @@ bool is_rejection(Verdict v);
 struct Output {
   std::optional<swarm::msg::SwarmState> state;
   std::optional<swarm::msg::IterationTargets> targets;
-  std::vector<std::string> events;  ///< human-readable: robots lost, iteration done, run over
-  bool empty() const { return !state && !targets && events.empty(); }
+  std::vector<std::string> losses;  ///< human-readable: which robot was lost, when and why (warn)
+  std::vector<std::string> events;  ///< human-readable: run over, engine refusals (info)
+  bool empty() const { return !state && !targets && losses.empty() && events.empty(); }
 };
 
 class OptimizerCore {
