@@ -99,7 +99,7 @@ class Gateway {
                  backend_->robot_ids().size(), backend_->name(),
                  swarm::world::to_string(config.world.clock.mode),
                  config.world.clock.mode == swarm::world::ClockMode::Scaled
-                     ? " x" + std::to_string(config.world.clock.scale)
+                     ? fmt::format(" x{:g}", config.world.clock.scale)
                      : std::string(),
                  participant_.domain_id(), config.stale_pose_ms, config.require_poses);
   }
@@ -234,7 +234,8 @@ class Gateway {
         spdlog::info("robots held: {}", verdict.reason);
       }
     } else if (verdict.safe && was_halted) {
-      spdlog::info("poses fresh again: robots released");
+      spdlog::info(halt_waiting_ ? "poses of every robot seen: robots may move"
+                                 : "poses fresh again: robots released");
     }
     publish_updates();
   }
