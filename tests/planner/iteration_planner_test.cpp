@@ -179,6 +179,18 @@ TEST(IterationPlanner, RobotsWithoutATargetAreObstaclesForTheOthers) {
   const auto out = planner.plan(targets(1, {{1, {2500, 300}}}), {});
   ASSERT_EQ(out.message.plans().size(), 1u);
   EXPECT_GE((goal(out.message.plans()[0]) - Eigen::Vector2d(2500, 300)).norm(), 160.0 - 1e-6);
+  EXPECT_NE(out.message.plans()[0].decision(), swarm::msg::DECISION_DIRECT);
+  EXPECT_NE(reason(out.message.plans()[0]).find("standing robot"), std::string::npos) << reason(out.message.plans()[0]);
+}
+
+TEST(IterationPlanner, RobotsHeldForABadTargetAreObstaclesToo) {
+  const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
+  // Robot 2's target is bad, so it holds at (2500, 300); robot 3 aims 50 mm from it.
+  const auto out = planner.plan(targets(1, {{2, {NAN, 0}}, {3, {2550, 300}}}), {});
+  ASSERT_EQ(out.message.plans().size(), 2u);
+  EXPECT_EQ(goal(out.message.plans()[0]), Eigen::Vector2d(2500, 300));
+  EXPECT_GE((goal(out.message.plans()[1]) - Eigen::Vector2d(2500, 300)).norm(), 160.0 - 1e-6);
+  EXPECT_FALSE(out.fallback);
 }
 
 TEST(IterationPlanner, OverlappingStartsHoldEveryRobot) {

@@ -227,17 +227,61 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
     }
   }
 
+  // Standing robots (held for a bad target, or without a target) do not move, but
+  // plan_iteration's Algorithm 2 may move their end points like anyone's. So a mover whose goal
+  // comes within 2R of a standing robot's real position has its target pushed out to 2R and the
+  // iteration is planned again (same seed); a path through a standing robot, or no fix within
+  // kPasses, holds every robot.
+  std::vector<char> standing(current.size(), 0);
+  for (std::size_t k = 0; k < current.size(); ++k) {
+    standing[k] = entry_of[k] < 0 || entries[static_cast<std::size_t>(entry_of[k])].held;
+  }
+  std::vector<std::string> pushed(current.size());
+  const double two_r = 2.0 * config_.options.robot_radius_mm - 1e-6;
+  const double keep = 2.0 * config_.options.robot_radius_mm + config_.options.arrangement_slack_mm + 2.0;
+  constexpr int kPasses = 3;
   planning::IterationPlan plan;
-  try {
-    planning::Rng rng(iteration_seed(targets.iteration()));
-    const field::FieldPtr field = w.field;
-    plan = planning::plan_iteration(problem_, current, goal,
-                                    [field](const Vec2& p) { return field->rssi_dbm(p); }, rng);
-  } catch (const std::exception& e) {
-    out.fallback = true;
-    reject(std::string("planning failed, every robot holds: ") + e.what());
-    publish_all_held(std::string("rejected: planning failed: ") + e.what());
-    return out;
+  for (int pass = 0;; ++pass) {
+    try {
+      planning::Rng rng(iteration_seed(targets.iteration()));
+      const field::FieldPtr field = w.field;
+      plan = planning::plan_iteration(problem_, current, goal,
+                                      [field](const Vec2& p) { return field->rssi_dbm(p); }, rng);
+    } catch (const std::exception& e) {
+      out.fallback = true;
+      reject(std::string("planning failed, every robot holds: ") + e.what());
+      publish_all_held(std::string("rejected: planning failed: ") + e.what());
+      return out;
+    }
+    if (!config_.options.collision_avoidance) break;
+    bool violated = false, pushed_now = false;
+    std::string what;
+    for (std::size_t m = 0; m < current.size(); ++m) {
+      if (standing[m]) continue;
+      for (std::size_t s = 0; s < current.size(); ++s) {
+        if (!standing[s]) continue;
+        const Vec2 end = plan.robots[m].final_target_mm;
+        if ((end - current[s]).norm() < two_r) {
+          Vec2 away = end - current[s];
+          if (away.norm() < 1e-9) away = current[m] - current[s];
+          if (away.norm() < 1e-9) away = Vec2(1.0, 0.0);
+          goal[m] = current[s] + away.normalized() * keep;
+          pushed[m] = "kept 2R from a standing robot at " + text(current[s]);
+          violated = pushed_now = true;
+        } else if (polyline_point_distance(plan.robots[m].waypoints_mm, current[s]) < two_r) {
+          violated = true;
+          what = "a path passes a standing robot at " + text(current[s]);
+        }
+      }
+    }
+    if (!violated) break;
+    if (!pushed_now || pass + 1 == kPasses) {
+      if (what.empty()) what = "goals still within 2R of a standing robot";
+      out.fallback = true;
+      reject("no plan keeps clear of the standing robots (" + what + "): every robot holds");
+      publish_all_held("rejected: no plan keeps clear of the standing robots");
+      return out;
+    }
   }
   const bool sequential = plan.mode == planning::MoveMode::kSequential;
 
@@ -265,7 +309,6 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
     }
     // A dropped second turn leaves its robot where later movers were planned to pass: check every
     // later mover keeps 2R from it, else nobody moves this iteration.
-    const double two_r = 2.0 * config_.options.robot_radius_mm - 1e-6;
     for (std::size_t a = 0; a < first_turn.size(); ++a) {
       const std::size_t r = first_turn[a];
       if (extra[r].empty()) continue;
@@ -304,8 +347,12 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
       continue;
     }
     std::string reason = reason_of(rp);
-    if (!extra[k].empty()) reason = reason.empty() ? extra[k] : reason + "; " + extra[k];
-    auto msg = moving_plan(e, drive[k], decision_of(rp, sequential), reason);
+    for (const auto* more : {&pushed[k], &extra[k]}) {
+      if (!more->empty()) reason = reason.empty() ? *more : reason + "; " + *more;
+    }
+    auto decision = decision_of(rp, sequential);
+    if (!pushed[k].empty() && decision == swarm::msg::DECISION_DIRECT) decision = swarm::msg::DECISION_REPELLED;
+    auto msg = moving_plan(e, drive[k], decision, reason);
     msg.move_slot(slot[k]);
     if (extra[k].empty()) {
       std::vector<swarm::msg::Point2> samples;

@@ -70,7 +70,7 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
         inbox.wake.notify_one();
       });
 
-  log->info("planning with {} for {} robot(s) among {} obstacle(s), collision avoidance {}{} on "
+  log->info("planning with {} for {} robot(s) among {} obstacle(s) (collision avoidance {}{}) on "
             "domain {}",
             planning::to_string(config.options.strategy), config.world.robots.size(),
             config.world.obstacles->obstacles().size(), config.options.collision_avoidance ? "on" : "off",
