@@ -74,7 +74,7 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
             "domain {}",
             planning::to_string(config.options.strategy), config.world.robots.size(),
             config.world.obstacles->obstacles().size(), config.options.collision_avoidance ? "on" : "off",
-            planner.pass_through() ? " (targets pass through unchanged)" : "", po.domain_id);
+            planner.pass_through() ? ": targets pass through unchanged" : "", po.domain_id);
   health.set(swarm::service::HealthLevel::Ok, "waiting for targets");
 
   const auto started = SteadyClock::now();
