@@ -1,4 +1,4 @@
-// swarm-localization: publishes robot poses on rt/swarm/poses from a backend (sim).
+// swarm-localization: publishes robot poses on rt/swarm/poses from a backend (sim or vicon).
 #include "swarm/core/config.hpp"
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
@@ -8,8 +8,10 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "swarm-localization: publishes robot poses (mm, rad) on rt/swarm/poses.\n"
-      "Backends: sim (simulated mocap: follows the sim gateway's ground truth, with optional noise "
-      "and dropouts)."};
+      "Backends (\"backend\" in --config): sim (simulated mocap: follows the sim gateway's ground "
+      "truth, with optional noise and dropouts, rate_hz poses per robot per second); vicon (Vicon "
+      "Tracker's UDP object stream: each frame's poses are published as it arrives, rate_hz is "
+      "only the health cadence). See localization.example.json and localization.vicon.example.json."};
   swarm::service::CommonOptions options;
   swarm::service::add_common_options(app, options);
   return swarm::service::guarded_main("swarm-localization", app, [&] {

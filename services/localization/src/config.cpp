@@ -2,14 +2,18 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
+#include <boost/asio/ip/address.hpp>
+
+#include "swarm/core/error.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::localization {
 
 const std::vector<std::string>& known_backends() {
-  static const std::vector<std::string> names{"sim"};
+  static const std::vector<std::string> names{"sim", "vicon"};
   return names;
 }
 
@@ -70,6 +74,43 @@ SimBackendConfig parse_sim(const swarm::ConfigNode& node, const Arena* world_are
   return sim;
 }
 
+ViconBackendConfig parse_vicon(const swarm::ConfigNode& node, const swarm::world::World* world) {
+  ViconBackendConfig v;
+  v.configured = true;
+  v.device = swarm::devices::parse_vicon_config(node);  // unknown keys, ranges, duplicates
+  // Listen on loopback unless the lab names the interface the Tracker sends to.
+  if (!node.has("bind_address")) v.device.bind_address = "127.0.0.1";
+  boost::system::error_code ec;
+  boost::asio::ip::make_address(v.device.bind_address, ec);
+  if (ec) node.fail("bind_address", "must be an IPv4 or IPv6 address");
+  if (v.device.robots.empty()) node.fail("robots", "must map at least one Vicon object to a robot id");
+  std::set<std::uint32_t> mapped;
+  for (std::size_t i = 0; i < v.device.robots.size(); ++i) {
+    const auto& r = v.device.robots[i];
+    const auto robot = node.child("robots").at(i);
+    if (r.robot_id < 1) robot.fail("id", "robot ids start at 1");
+    if (world && world->index_of(static_cast<std::uint32_t>(r.robot_id)) < 0) {
+      robot.fail("id", "is not a robot of the world");
+    }
+    mapped.insert(static_cast<std::uint32_t>(r.robot_id));
+  }
+  if (world) {
+    for (const auto& r : world->robots) {
+      if (!mapped.count(r.id)) {
+        throw_input_error(node.source(), node.path() + ".robots",
+                          "world robot " + std::to_string(r.id) + " has no Vicon object");
+      }
+    }
+  }
+  return v;
+}
+
+std::string backend_list() {
+  std::string out;
+  for (const auto& b : known_backends()) out += (out.empty() ? "" : ", ") + b;
+  return out;
+}
+
 }  // namespace
 
 LocalizationConfig default_config() {
@@ -79,23 +120,25 @@ LocalizationConfig default_config() {
 }
 
 LocalizationConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim", "world"});
+  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim", "vicon", "world"});
   LocalizationConfig c = default_config();
+  std::optional<swarm::world::World> world;
   if (root.has("world")) {
     // Launched as part of a run: the robots and the arena are the run's world.
     const auto base = std::filesystem::path(root.source()).parent_path();
-    const auto world = swarm::world::parse_world(root.child("world"), base);
-    c.sim.arena = {world.arena.min_x_mm, world.arena.min_y_mm, world.arena.max_x_mm, world.arena.max_y_mm};
+    world = swarm::world::parse_world(root.child("world"), base);
+    c.sim.arena = {world->arena.min_x_mm, world->arena.min_y_mm, world->arena.max_x_mm,
+                   world->arena.max_y_mm};
     c.sim.robots.clear();
-    for (const auto& r : world.robots) {
+    for (const auto& r : world->robots) {
       c.sim.robots.push_back({r.id, r.start_mm.x(), r.start_mm.y(), r.heading_rad});
     }
-    c.sim.seed = world.seed;
+    c.sim.seed = world->seed;
   }
   std::string backend = root.string("backend", std::string("sim"));
   bool known = false;
   for (const auto& b : known_backends()) known = known || b == backend;
-  if (!known) root.fail("backend", "unknown backend (known: sim)");
+  if (!known) root.fail("backend", "unknown backend (known: " + backend_list() + ")");
   c.backend = backend;
   c.rate_hz = root.number("rate_hz", 100.0, 0.1, 1000.0);
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
@@ -113,6 +156,10 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
       c.sim.robots = world_robots;
       c.sim.arena = world_arena;
     }
+  }
+  if (root.has("vicon")) c.vicon = parse_vicon(root.child("vicon"), world ? &*world : nullptr);
+  if (c.backend == "vicon" && !c.vicon.configured) {
+    root.fail("vicon", "is required with backend \"vicon\" (at least the object -> robot id map)");
   }
   return c;
 }

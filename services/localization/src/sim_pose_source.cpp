@@ -9,7 +9,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/dds/endpoints.hpp"
-#include "swarm/localization/pose_source.hpp"
+#include "backends.hpp"
 
 namespace swarm::localization {
 namespace {
@@ -51,6 +51,10 @@ class SimPoseSource : public PoseSource {
   }
 
   std::string name() const override { return "sim"; }
+  std::string describe() const override {
+    return std::to_string(config_.robots.size()) + " simulated robot(s)" +
+           (config_.follow_ground_truth ? " following rt/swarm/sim/ground_truth" : " standing still");
+  }
   std::uint64_t rejected() const override { return rejected_.load(); }
 
  private:
@@ -91,10 +95,9 @@ class SimPoseSource : public PoseSource {
 
 }  // namespace
 
-std::unique_ptr<PoseSource> make_pose_source(const LocalizationConfig& config,
-                                             swarm::dds::Participant& participant) {
-  if (config.backend == "sim") return std::make_unique<SimPoseSource>(config.sim, participant);
-  throw_input_error("backend", "", "unknown localization backend (known: sim)", config.backend);
+std::unique_ptr<PoseSource> make_sim_pose_source(const SimBackendConfig& config,
+                                                 swarm::dds::Participant& participant) {
+  return std::make_unique<SimPoseSource>(config, participant);
 }
 
 }  // namespace swarm::localization

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "swarm/core/config.hpp"
+#include "swarm/devices/vicon_tracker.hpp"
 
 namespace swarm::localization {
 
@@ -27,12 +28,24 @@ struct SimBackendConfig {
   bool follow_ground_truth = true;   ///< track rt/swarm/sim/ground_truth from the sim gateway
 };
 
+/// The "vicon" section: the device library's ViconConfig (swarm/devices/vicon_tracker.hpp), read by
+/// swarm::devices::parse_vicon_config, with the service's rules on top: bind_address defaults to
+/// 127.0.0.1 (a lab sets the interface the Tracker sends to), robot ids are >= 1, at least one
+/// robot, and with a world every world robot has exactly one object and no other id appears.
+struct ViconBackendConfig {
+  swarm::devices::ViconConfig device;
+  bool configured = false;  ///< a "vicon" section was given (required when backend is "vicon")
+};
+
 struct LocalizationConfig {
-  std::string backend = "sim";  ///< "sim" (vicon: a later backend)
-  double rate_hz = 100.0;       ///< poses per robot per second
+  std::string backend = "sim";  ///< "sim" or "vicon"
+  /// sim: poses per robot per second. vicon: poses go out as datagrams arrive; rate_hz is only
+  /// how often health (rate band, stale/lost robots, rejected count) is re-evaluated.
+  double rate_hz = 100.0;
   int domain = 0;
   std::string run_id;
   SimBackendConfig sim;
+  ViconBackendConfig vicon;
 };
 
 /// The backends this build knows, for errors and --help.
