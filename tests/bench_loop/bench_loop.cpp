@@ -136,7 +136,7 @@ void loop_overhead(int domain, int robots, int iterations, bool measure_idle) {
     return std::make_unique<swarm::test::ChildProcess>(argv, std::vector<std::string>{env}, dir.file(role));
   };
   auto planner = start("planner", config({{"strategy", "none"}, {"collision_avoidance", false}}));
-  auto gateway = start("gateway", config({{"backend", "sim"}, {"ideal", true}, {"require_poses", false}}));
+  auto gateway = start("gateway", config({{"backend", "sim"}, {"sim", {{"ideal", true}}}, {"require_poses", false}}));
   auto rssi = start("rssi", config({{"backend", "sim"}}));
   std::unique_ptr<swarm::test::ChildProcess> localization, recorder;
   if (measure_idle) {

@@ -28,7 +28,7 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
   auto launch = default_launch();
   launch["world"]["seed"] = seed;
   launch["world"]["robots"] = {{"count", v.robots}, {"radius_mm", 80}};
-  service(launch, "gateway")["config"]["ideal"] = true;
+  service(launch, "gateway")["config"]["sim"]["ideal"] = true;
   service(launch, "planner")["config"] = {{"strategy", "none"}, {"collision_avoidance", false}};
   service(launch, "optimizer")["config"]["pso"] = v.pso;
   auto run = run_launch(dir, launch, 30);

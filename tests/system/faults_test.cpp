@@ -19,7 +19,7 @@ using namespace std::chrono_literals;
 nlohmann::json ideal_launch(std::uint64_t seed) {
   auto launch = default_launch();
   launch["world"]["seed"] = seed;
-  service(launch, "gateway")["config"]["ideal"] = true;
+  service(launch, "gateway")["config"]["sim"]["ideal"] = true;
   service(launch, "planner")["config"] = {{"strategy", "none"}, {"collision_avoidance", false}};
   return launch;
 }
@@ -56,7 +56,7 @@ bool wait_for_iteration(const TempDir& dir, int iteration, std::chrono::seconds 
 TEST(Faults, ARobotThatDiesIsMarkedLostAndTheSearchFinishesWithTheOthers) {
   TempDir dir;
   auto launch = default_launch();
-  service(launch, "gateway")["config"]["faults"] = {{{"robot", 3}, {"die_at_iteration", 5}}};
+  service(launch, "gateway")["config"]["sim"]["faults"] = {{{"robot", 3}, {"die_at_iteration", 5}}};
   service(launch, "optimizer")["config"]["barrier_timeout_s"] = 5;
   auto run = run_launch(dir, launch, 40);
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -69,3 +69,38 @@ TEST(Search, BadLaunchFileIsRefusedBeforeAnythingStarts) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace swarm::test;
+
+// Closed-loop searches on a measured survey (arena = the survey's bounds): how many end within 1 dB
+// of the survey field's strongest reading. The figure is printed (and quoted in the README).
+TEST(Search, ClosedLoopOnTheMeasuredFlatSurvey) {
+  const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
+  const int runs = 4;
+  int within_1db = 0, completed = 0;
+  double field_max = 0;
+  for (int seed = 1; seed <= runs; ++seed) {
+    TempDir dir;
+    auto launch = default_launch();
+    launch["output_dir"] = dir.file("out");
+    const auto file = dir.write("launch.json", launch.dump(2));
+    ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", std::to_string(seed),
+                    "--json", dir.file("r.json"), "--domain", std::to_string(own_domain(80 + seed))},
+                   {}, dir.file("launch"));
+    ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
+    const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
+    completed += r["completed"].get<bool>() ? 1 : 0;
+    field_max = r["field_max_dbm"].get<double>();
+    const double gbest = r["gbest_dbm"].get<double>();
+    EXPECT_LE(gbest, field_max + 1e-9) << "no reading above the field's maximum";
+    if (gbest >= field_max - 1.0) ++within_1db;
+  }
+  EXPECT_EQ(completed, runs);
+  std::printf("flat-ble-a1 closed loop: %d of %d searches ended within 1 dB of the strongest reading (%.2f dBm)\n",
+              within_1db, runs, field_max);
+  RecordProperty("within_1db", within_1db);
+}
+
+}  // namespace

@@ -105,6 +105,10 @@ nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& serv
   c["run_id"] = run_id;
   c["domain"] = domain;
   if (!service.backend.empty()) c["backend"] = service.backend;
+  // Transient-local state lives in its writer: after a kill -9 the optimizer's swarm state is gone
+  // from the bus, so a restarted optimizer resumes from the state file it keeps in the run folder
+  // (relative to its configuration file, which the launcher writes into <run>/config/).
+  if (service.role == "optimizer" && !c.contains("state_file")) c["state_file"] = "../optimizer-state.json";
   return c;
 }
 
