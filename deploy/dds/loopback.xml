@@ -97,8 +97,12 @@
       </times>
     </data_reader>
 
+    <!-- Depth 16 per instance, not 1: with keep-last-1 a reliable writer replaces a sample that a
+         slow reader (the recorder) has not acknowledged yet, and the recording would miss it.
+         Late joiners receive up to 16 past samples per instance; every consumer keeps the newest
+         of its run and refuses older iterations. -->
     <data_writer profile_name="state_writer">
-      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>

@@ -57,7 +57,9 @@ TEST(Faults, ARobotThatDiesIsMarkedLostAndTheSearchFinishesWithTheOthers) {
   TempDir dir;
   auto launch = default_launch();
   service(launch, "gateway")["config"]["sim"]["faults"] = {{{"robot", 3}, {"die_at_iteration", 5}}};
-  service(launch, "optimizer")["config"]["barrier_timeout_s"] = 5;
+  // Long enough for iteration 0 (the robots drive one by one to their initial positions), short
+  // on the as-fast-as-possible clock (a few seconds of wall time while the others wait).
+  service(launch, "optimizer")["config"]["barrier_timeout_s"] = 150;
   auto run = run_launch(dir, launch, 40);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(run.result["completed"].get<bool>());
