@@ -71,7 +71,7 @@ INSTANTIATE_TEST_SUITE_P(
     Programs, BadInput,
     ::testing::Values(
         Case{"UnknownBackend", "swarm-localization", R"({"backend": "gps"})", {},
-             "backend: unknown backend (known: sim) (got \"gps\")"},
+             "backend: unknown backend (known: sim, vicon) (got \"gps\")"},
         Case{"NegativeRate", "swarm-localization", R"({"rate_hz": -5})", {},
              "rate_hz: must be in [0.1, 1000] (got -5)"},
         Case{"InvalidJson", "swarm-localization", "{\"rate_hz\": 5,", {}, "invalid JSON"},
