@@ -97,7 +97,7 @@ TEST(LocalizationConfig, ViconErrorsNameFileFieldAndValue) {
       {R"({"robots": []})", "loc.json: vicon.robots: must map at least one Vicon object"},
       {R"({})", "loc.json: vicon.robots: is required"},
       {R"({"robots": [{"id": 0, "object": "r"}]})", "loc.json: vicon.robots[0].id: robot ids start at 1 (got 0)"},
-      {R"({"robots": [{"id": 1, "object": "a"}, {"id": 1, "object": "b"}]})", "robots[1].id: duplicate robot id (got \"1\")"},
+      {R"({"robots": [{"id": 1, "object": "a"}, {"id": 1, "object": "b"}]})", "loc.json: vicon: robots[1].id: duplicate robot id (got 1)"},
       {R"({"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "a"}]})", "robots[1].object: duplicate object name"},
       {R"({"robots": [{"id": 1, "object": "r"}], "rate_band_hz": [150, 50]})", "vicon.rate_band_hz: must be [min_hz, max_hz]"},
       {R"({"robots": [{"id": 1, "object": "r"}], "stale": {"max_age": 1}})", "vicon.stale.max_age: unknown field"},

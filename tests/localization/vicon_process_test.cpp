@@ -100,6 +100,10 @@ struct ViconProcess : ::testing::Test {
     }
     return true;
   }
+  bool latest_health_is(swarm::msg::HealthLevel level, const std::string& message_part) {
+    return !health.empty() && health.back().level() == level &&
+           health.back().message().to_string().find(message_part) != std::string::npos;
+  }
   void stop_localization() {
     localization->signal(SIGTERM);
     EXPECT_EQ(localization->wait(10s), 0) << localization->err();
@@ -112,7 +116,7 @@ TEST_F(ViconProcess, ReplayedRobotsArriveAsViconPosesWithIncreasingFrames) {
   ASSERT_TRUE(wait_for([&] { return each_robot_has(100, swarm::msg::POSE_OK); }, 15s))
       << localization->err();
   ASSERT_TRUE(wait_for(
-      [&] { return !health.empty() && health.back().level() == swarm::msg::HEALTH_OK; }, 5s));
+      [&] { return latest_health_is(swarm::msg::HEALTH_OK, "tracking 3 robot(s)"); }, 5s));
   replay->signal(SIGTERM);
   EXPECT_EQ(replay->wait(10s), 0) << replay->err();
   stop_localization();
@@ -133,14 +137,17 @@ TEST_F(ViconProcess, ReplayedRobotsArriveAsViconPosesWithIncreasingFrames) {
       EXPECT_LE(std::abs(p.heading_rad()), M_PI);
     }
   }
-  // Health: OK once all three were tracked, counting datagrams in and poses out.
-  const auto ok = std::find_if(health.begin(), health.end(),
-                               [](const auto& h) { return h.level() == swarm::msg::HEALTH_OK; });
-  ASSERT_NE(ok, health.end());
-  EXPECT_EQ(ok->message(), "tracking 3 robot(s)");
+  // Health: WARN before the first datagram, OK once all three were tracked, counting datagrams
+  // in and poses out.
+  const auto warn = std::find_if(health.begin(), health.end(), [](const auto& h) {
+    return h.level() == swarm::msg::HEALTH_WARN;
+  });
+  ASSERT_NE(warn, health.end());
+  EXPECT_EQ(warn->message(), "no Vicon datagrams received yet");
   EXPECT_EQ(health.back().level(), swarm::msg::HEALTH_STOPPING);
-  EXPECT_GT(health.back().messages_in(), 90u);
-  EXPECT_GT(health.back().messages_out(), 270u);
+  // Each robot had >= 100 OK poses, each from a datagram of its own.
+  EXPECT_GE(health.back().messages_in(), 100u);
+  EXPECT_GE(health.back().messages_out(), 300u);
   EXPECT_EQ(health.back().rejected(), 0u);
 }
 
@@ -193,18 +200,16 @@ TEST_F(ViconProcess, StoppingTheReplayMakesPosesLostAndHealthWarn) {
   ASSERT_TRUE(wait_for([&] { return each_robot_has(20, swarm::msg::POSE_OK); }, 15s))
       << localization->err();
   ASSERT_TRUE(wait_for(
-      [&] { return !health.empty() && health.back().level() == swarm::msg::HEALTH_OK; }, 5s));
+      [&] { return latest_health_is(swarm::msg::HEALTH_OK, "tracking 3 robot(s)"); }, 5s));
   replay->signal(SIGTERM);
   ASSERT_EQ(replay->wait(10s), 0);
   // stale.max_age_s is 0.2 s: every robot must go POSE_LOST, the health WARN, within seconds.
   ASSERT_TRUE(wait_for([&] { return each_robot_has(1, swarm::msg::POSE_LOST); }, 5s))
       << localization->err();
-  ASSERT_TRUE(wait_for(
-      [&] { return !health.empty() && health.back().level() == swarm::msg::HEALTH_WARN; }, 5s));
+  ASSERT_TRUE(wait_for([&] { return latest_health_is(swarm::msg::HEALTH_WARN, "lost: 1 (robot1"); }, 5s))
+      << (health.empty() ? std::string() : health.back().message().to_string());
   {
     std::lock_guard<std::mutex> lock(mutex);
-    EXPECT_NE(health.back().message().find("lost: 1 (robot1"), std::string::npos)
-        << health.back().message();
     for (const auto& [id, list] : poses) {
       // Everything after the last OK pose is LOST (a hiccup of the loaded machine may have made
       // a robot lost for a moment earlier), starting with the last known position and frame.

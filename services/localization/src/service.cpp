@@ -37,7 +37,7 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
   swarm::dds::Writer<swarm::msg::RobotPose> writer(participant, swarm::dds::topics::kPoses);
   swarm::service::HealthReporter health(participant, "localization", source->name(), run_id);
   if (event_driven) {
-    log->info("publishing poses of {} on domain {} ({} backend, health every {} s)",
+    log->info("publishing poses of {} as datagrams arrive, on domain {} ({} backend, health every {} s)",
               source->describe(), po.domain_id, source->name(), 1.0 / config.rate_hz);
   } else {
     log->info("publishing poses of {} at {} Hz on domain {} ({} backend)", source->describe(),
@@ -71,6 +71,12 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
     if (status.level != last_level ||
         (status.message != last_message && now - last_set >= kMessageRefresh)) {
       health.set(status.level, status.message);
+      if (status.level != last_level && last_level != swarm::service::HealthLevel::Stopping) {
+        const bool ok = status.level == swarm::service::HealthLevel::Ok;
+        log->log(ok ? spdlog::level::info : spdlog::level::warn, "health {}: {}",
+                 ok ? "OK" : status.level == swarm::service::HealthLevel::Warn ? "WARN" : "ERROR",
+                 status.message);
+      }
       last_level = status.level;
       last_message = status.message;
       last_set = now;
@@ -102,6 +108,7 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
   }
   summary.rejected = source->rejected();
   health.count_rejected(summary.rejected - rejected_counted);
+  health.count_in(source->received() - received_counted);  // the STOPPING report has the totals
   log->info("stopping: {} poses published, {} inputs rejected", summary.published, summary.rejected);
   return summary;
 }

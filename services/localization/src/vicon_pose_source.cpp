@@ -211,7 +211,7 @@ void ViconPoseSource::log_rejected(std::int64_t now_ns) {
 
 std::string ViconPoseSource::describe() const {
   return std::to_string(robots_.size()) + " robot(s) from Vicon UDP " + config_.bind_address + ":" +
-         std::to_string(local_port()) + ", published as datagrams arrive";
+         std::to_string(local_port());
 }
 
 std::uint64_t ViconPoseSource::rejected() const { return stats().rejected + stats().non_finite; }
