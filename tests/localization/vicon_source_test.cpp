@@ -200,6 +200,33 @@ TEST_F(SourceFixture, SilenceMakesSeenRobotsLostWithTheirLastPoseThenFreshAgain)
   for (const auto& r : source.robots()) EXPECT_FALSE(r.lost) << r.robot_id;
 }
 
+TEST_F(SourceFixture, AnObjectMissingFromTheFramesIsLostWhileTheOthersStayOk) {
+  send_frame(10);
+  ASSERT_EQ(collect(3).size(), 3u);
+  std::vector<swarm::msg::RobotPose> later;
+  for (int i = 1; i <= 10; ++i) {  // stale.missing_frames = 10 frames without robot3
+    ASSERT_TRUE(emulator.send_poses({{"robot1", 10.0 + i, 100, 0.1}, {"robot2", 10.0 + i, 200, 0.2}}));
+    const bool last = i == 10;
+    for (auto& p : collect(last ? 3 : 2)) later.push_back(std::move(p));
+  }
+  ASSERT_EQ(later.size(), 21u);
+  std::vector<swarm::msg::RobotPose> lost;
+  for (const auto& p : later) {
+    if (p.quality() == swarm::msg::POSE_LOST) {
+      lost.push_back(p);
+    } else {
+      EXPECT_EQ(p.quality(), swarm::msg::POSE_OK);
+      EXPECT_NE(p.robot_id(), 3u);
+    }
+  }
+  ASSERT_EQ(lost.size(), 1u);
+  EXPECT_EQ(lost[0].robot_id(), 3u);
+  EXPECT_EQ(lost[0].frame_number(), 1u);  // its last measurement
+  EXPECT_EQ(lost[0].x_mm(), 10.0);
+  EXPECT_NE(source.status(0).message.find("lost: 3 (robot3: missing)"), std::string::npos)
+      << source.status(0).message;
+}
+
 TEST_F(SourceFixture, ExactRepeatsBecomeStale) {
   std::vector<swarm::msg::RobotPose> all;
   for (int i = 0; i < 12; ++i) {
