@@ -94,7 +94,7 @@ TEST_P(KilledService, SigkillMidRunAndRestartContinuesTheSameRun) {
   bool killed = false;
   auto run = run_launch(dir, launch, 50, 240s, [&](ChildProcess&) {
     if (!wait_for_iteration(dir, 5, 60s)) return;
-    const pid_t pid = find_process("config/" + role + ".json");
+    const pid_t pid = find_process(run_dir(dir) + "/config/" + role + ".json");
     if (pid > 0) killed = ::kill(pid, SIGKILL) == 0;
   });
   ASSERT_TRUE(killed) << "could not kill " << role;
@@ -117,7 +117,7 @@ TEST(Faults, StoppedLocalizationStopsEveryRobotWithin500msAndTheyResume) {
   std::int64_t frozen_at_ns = 0, resumed_at_ns = 0;
   auto run = run_launch(dir, launch, 60, 240s, [&](ChildProcess&) {
     if (!wait_for_iteration(dir, 3, 60s)) return;
-    const pid_t pid = find_process("config/localization.json");
+    const pid_t pid = find_process(run_dir(dir) + "/config/localization.json");
     if (pid <= 0) return;
     ::kill(pid, SIGSTOP);  // localization freezes: no more poses
     frozen_at_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -167,7 +167,7 @@ TEST(Faults, KilledRecorderLeavesASoundFileWithEverythingUpToTheKill) {
       swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
       iteration_seen = swarm_states(rec).rbegin()->first;
     }
-    const pid_t pid = find_process("config/recorder.json");
+    const pid_t pid = find_process(run_dir(dir) + "/config/recorder.json");
     if (pid > 0) ::kill(pid, SIGKILL);
   });
   ASSERT_GE(iteration_seen, 3);

@@ -68,7 +68,8 @@ inline bool wait_for_file(const std::string& path, std::chrono::milliseconds tim
   return false;
 }
 
-/// pid of the process whose command line contains `needle` (the run's config file path), or -1.
+/// pid of the process whose command line contains `needle`, or -1. Tests run in parallel: the needle
+/// must be this test's own run folder, or another test's service would be found.
 inline pid_t find_process(const std::string& needle) {
   for (const auto& e : std::filesystem::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
