@@ -1,10 +1,10 @@
-// swarm-bench-loop [--iterations N] [--robots 5,12,50] [--quick]
+// swarm-bench-loop [--iterations N] [--robots 5,12,50] [--idle-seconds S] [--quick]
 // 1. A raw Fast DDS round trip between two processes (ping -> pong), on the loopback profile.
 // 2. The DDS loop with instant robots: this program plays the optimizer, publishing targets, and
 //    waits until every robot's sample of that iteration is back, through the real swarm-planner,
-//    swarm-gateway (sim, ideal, as fast as possible) and swarm-rssi (sim) processes.
-// 3. Idle CPU and resident memory of those services (and of swarm-localization and
-//    swarm-recorder) over a few seconds with nothing to do.
+//    swarm-gateway (sim, instant robots) and swarm-rssi (sim) processes: three hops, five topics.
+// 3. Idle CPU and resident memory of all six services after a finished search (wall clock: the
+//    simulated devices keep publishing poses and ground truth, the recorder keeps recording them).
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +20,7 @@
 #include <sstream>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
@@ -29,6 +30,8 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
+
+std::string g_service_log_level = "warn";  // --service-log-level
 
 const swarm::dds::TopicSpec kPing{"rt/bench/ping", "swarm::msg::dds_::RobotPose_",
                                   swarm::dds::QosKind::Command, "benchmark ping"};
@@ -118,31 +121,65 @@ void raw_round_trip(int domain, int n) {
               percentile(ms, 0.5), percentile(ms, 0.99), n);
 }
 
-void loop_overhead(int domain, int robots, int iterations, bool measure_idle) {
+
+/// Writes each service's configuration and starts it, logs in `dir`.
+class ServiceSet {
+ public:
+  ServiceSet(const swarm::test::TempDir& dir, nlohmann::json world, std::string run_id, int domain)
+      : dir_(dir), world_(std::move(world)), run_id_(std::move(run_id)), domain_(domain) {}
+
+  void start(const std::string& role, nlohmann::json config, std::vector<std::string> extra = {}) {
+    config["world"] = world_;
+    config["run_id"] = run_id_;
+    config["domain"] = domain_;
+    std::vector<std::string> argv{swarm::test::bin("swarm-" + role), "--config",
+                                  dir_.write(role + ".json", config.dump()), "--log-level", g_service_log_level};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    procs_.emplace_back(role, std::make_unique<swarm::test::ChildProcess>(
+                                  argv, std::vector<std::string>{"SWARM_DOMAIN=" + std::to_string(domain_)},
+                                  dir_.file(role)));
+  }
+
+  /// The last lines each service wrote to stderr: why a loop stalled.
+  void print_logs() const {
+    for (const auto& [role, proc] : procs_) {
+      const auto err = proc->err();
+      std::printf("  --- swarm-%s stderr (last 600 bytes):\n%s\n", role.c_str(),
+                  err.substr(err.size() > 600 ? err.size() - 600 : 0).c_str());
+    }
+  }
+
+  const std::vector<std::pair<std::string, std::unique_ptr<swarm::test::ChildProcess>>>& procs() const {
+    return procs_;
+  }
+
+  ~ServiceSet() {
+    for (auto& [role, proc] : procs_) proc->signal(SIGTERM);
+    for (auto& [role, proc] : procs_) proc->wait(10s);
+  }
+
+ private:
+  const swarm::test::TempDir& dir_;
+  nlohmann::json world_;
+  std::string run_id_;
+  int domain_;
+  std::vector<std::pair<std::string, std::unique_ptr<swarm::test::ChildProcess>>> procs_;
+};
+
+nlohmann::json bench_world(int robots, const char* clock) {
+  return {{"robots", {{"count", robots}, {"radius_mm", 20}}}, {"clock", {{"mode", clock}}}, {"seed", 1}};
+}
+
+const nlohmann::json kInstantGateway = {
+    {"backend", "sim"}, {"sim", {{"ideal", true}, {"instant", true}}}, {"require_poses", false}};
+
+void loop_overhead(int domain, int robots, int iterations) {
   swarm::test::TempDir dir;
   const std::string run_id = "bench-" + std::to_string(robots);
-  nlohmann::json world = {{"robots", {{"count", robots}, {"radius_mm", 20}}}, {"clock", {{"mode", "afap"}}}, {"seed", 1}};
-  auto config = [&](nlohmann::json c) {
-    c["world"] = world;
-    c["run_id"] = run_id;
-    c["domain"] = domain;
-    return c.dump();
-  };
-  const std::string env = "SWARM_DOMAIN=" + std::to_string(domain);
-  auto start = [&](const std::string& role, const std::string& text, std::vector<std::string> extra = {}) {
-    std::vector<std::string> argv{swarm::test::bin("swarm-" + role), "--config", dir.write(role + ".json", text),
-                                  "--log-level", "warn"};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    return std::make_unique<swarm::test::ChildProcess>(argv, std::vector<std::string>{env}, dir.file(role));
-  };
-  auto planner = start("planner", config({{"strategy", "none"}, {"collision_avoidance", false}}));
-  auto gateway = start("gateway", config({{"backend", "sim"}, {"sim", {{"ideal", true}}}, {"require_poses", false}}));
-  auto rssi = start("rssi", config({{"backend", "sim"}}));
-  std::unique_ptr<swarm::test::ChildProcess> localization, recorder;
-  if (measure_idle) {
-    localization = start("localization", config({{"backend", "sim"}}));
-    recorder = start("recorder", "{}", {"--output", dir.file("idle.sqlite")});
-  }
+  ServiceSet services(dir, bench_world(robots, "afap"), run_id, domain);
+  services.start("planner", {{"strategy", "none"}, {"collision_avoidance", false}, {"pose_wait_ms", 0}});
+  services.start("gateway", kInstantGateway);
+  services.start("rssi", {{"backend", "sim"}});
 
   swarm::dds::ParticipantOptions po;
   po.domain_id = domain;
@@ -160,14 +197,15 @@ void loop_overhead(int domain, int robots, int iterations, bool measure_idle) {
       });
   swarm::dds::Writer<swarm::msg::IterationTargets> targets(p, swarm::dds::topics::kTargets);
   if (!targets.wait_for_readers(1, 15s) || !samples.wait_for_writers(1, 15s)) {
-    std::printf("robots %3d: services did not come up\n", robots);
+    std::printf("DDS loop, %3d robots: the services did not come up\n", robots);
+    services.print_logs();
     return;
   }
-  std::this_thread::sleep_for(500ms);  // let the services' own endpoints match each other
   std::mt19937_64 rng(7);
   std::vector<double> ms;
   int missed = 0;
-  for (int it = 0; it < iterations + 5; ++it) {
+  const int warmup = 5;  // the first iterations also wait for the services' endpoints to match
+  for (int it = 0; it < iterations + warmup; ++it) {
     swarm::msg::IterationTargets t;
     t.header().run_id(run_id);
     t.iteration(static_cast<uint32_t>(it));
@@ -181,33 +219,60 @@ void loop_overhead(int domain, int robots, int iterations, bool measure_idle) {
     const auto t0 = Clock::now();
     targets.write(t);
     std::unique_lock<std::mutex> lock(m);
-    const bool ok = cv.wait_for(lock, 5s, [&] { return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots); });
+    const bool ok = cv.wait_for(lock, it < warmup ? 15s : 5s,
+                                [&] { return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots); });
     if (!ok) ++missed;
-    if (it >= 5 && ok) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (it >= warmup && ok) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (!ok && missed >= 3) break;  // stalled: say why instead of waiting out every iteration
   }
   std::printf("DDS loop, %3d robots: median %.3f ms  p99 %.3f ms  per iteration (%zu iterations, %d timed out)\n",
               robots, percentile(ms, 0.5), percentile(ms, 0.99), ms.size(), missed);
-  if (measure_idle) {
-    std::this_thread::sleep_for(1s);
-    std::vector<std::pair<std::string, swarm::test::ChildProcess*>> procs{
-        {"planner", planner.get()}, {"gateway", gateway.get()}, {"rssi", rssi.get()},
-        {"localization", localization.get()}, {"recorder", recorder.get()}};
-    std::map<std::string, ProcStat> before;
-    for (auto& [name, proc] : procs) before[name] = proc_stat(proc->pid());
-    const double seconds = 5.0;
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    std::printf("idle over %.0f s (after the loop; localization keeps publishing 100 Hz poses):\n", seconds);
-    for (auto& [name, proc] : procs) {
-      const auto after = proc_stat(proc->pid());
-      std::printf("  swarm-%-13s CPU %5.2f %%   RSS %6.1f MB\n", name.c_str(),
-                  100.0 * (after.cpu_s - before[name].cpu_s) / seconds, after.rss_mb);
+  if (missed > 0) services.print_logs();
+}
+
+/// All six services after a finished search on the wall clock, measured over `seconds`.
+void idle_services(int domain, double seconds) {
+  swarm::test::TempDir dir;
+  ServiceSet services(dir, bench_world(5, "wall"), "bench-idle", domain);
+  services.start("recorder", {}, {"--output", dir.file("idle.sqlite")});
+  services.start("localization", {{"backend", "sim"}});
+  services.start("gateway", kInstantGateway);
+  services.start("rssi", {{"backend", "sim"}});
+  services.start("planner", {{"strategy", "none"}, {"collision_avoidance", false}});
+  services.start("optimizer", {{"exit_when_done", false}});
+
+  swarm::dds::ParticipantOptions po;
+  po.domain_id = domain;
+  po.name = "bench-idle";
+  swarm::dds::Participant p(po);
+  std::mutex m;
+  std::condition_variable cv;
+  bool over = false;
+  swarm::dds::Reader<swarm::msg::SwarmState> states(
+      p, swarm::dds::topics::kSwarmState,
+      [&](const swarm::msg::SwarmState& s, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        over = over || s.termination() != swarm::msg::TERMINATION_RUNNING;
+        cv.notify_all();
+      });
+  {
+    std::unique_lock<std::mutex> lock(m);
+    if (!cv.wait_for(lock, 120s, [&] { return over; })) {
+      std::printf("idle: the search did not finish within 120 s\n");
+      services.print_logs();
+      return;
     }
   }
-  for (auto* proc : {planner.get(), gateway.get(), rssi.get(), localization.get(), recorder.get()}) {
-    if (proc) proc->signal(SIGTERM);
-  }
-  for (auto* proc : {planner.get(), gateway.get(), rssi.get(), localization.get(), recorder.get()}) {
-    if (proc) proc->wait(10s);
+  std::this_thread::sleep_for(1s);  // the final state is delivered; nothing left to do
+  std::map<std::string, ProcStat> before;
+  for (const auto& [name, proc] : services.procs()) before[name] = proc_stat(proc->pid());
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  std::printf("idle services over %.0f s after a finished search (targets: < 2 %% CPU, < 30 MB RSS each):\n",
+              seconds);
+  for (const auto& [name, proc] : services.procs()) {
+    const auto after = proc_stat(proc->pid());
+    std::printf("  swarm-%-13s CPU %5.2f %%   RSS %6.1f MB\n", name.c_str(),
+                100.0 * (after.cpu_s - before[name].cpu_s) / seconds, after.rss_mb);
   }
 }
 
@@ -215,12 +280,32 @@ void loop_overhead(int domain, int robots, int iterations, bool measure_idle) {
 
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--echo") return run_echo(std::atoi(argv[2]));
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured, also in a pipe
+  CLI::App app{"Per-iteration overhead of the DDS loop (targets -> plans -> arrival -> samples) with "
+               "instant robots through the real planner, gateway and rssi processes, beside a raw Fast "
+               "DDS round trip, and idle CPU/RSS of the six services. Prints figures; asserts nothing."};
+  std::vector<int> robot_counts{5, 12, 50};
+  int iterations = 200;
+  int round_trips = 500;
+  double idle_seconds = 5.0;
   bool quick = false;
-  for (int i = 1; i < argc; ++i) quick = quick || std::string(argv[i]) == "--quick";
+  app.add_option("--robots", robot_counts, "swarm sizes of the loop measurement")->delimiter(',');
+  app.add_option("--iterations", iterations, "timed iterations per swarm size")->check(CLI::Range(1, 100000));
+  app.add_option("--round-trips", round_trips, "raw Fast DDS round trips")->check(CLI::Range(1, 1000000));
+  app.add_option("--idle-seconds", idle_seconds, "idle measurement window (0: skip)")->check(CLI::Range(0.0, 600.0));
+  app.add_option("--service-log-level", g_service_log_level, "log level of the services (their stderr is shown when a loop stalls)");
+  app.add_flag("--quick", quick, "30 iterations, 100 round trips, 3 s idle window");
+  CLI11_PARSE(app, argc, argv);
+  if (quick) {
+    iterations = 30;
+    round_trips = 100;
+    idle_seconds = std::min(idle_seconds, 3.0);
+  }
   const int domain = 200 + static_cast<int>(getpid() % 30);
-  const int n = quick ? 50 : 500;
-  std::printf("swarm-bench-loop on domain %d (%s)\n", domain, quick ? "quick" : "full");
-  raw_round_trip(domain, n);
-  for (int robots : {5, 12, 50}) loop_overhead(domain, robots, quick ? 20 : 200, robots == 12);
+  std::printf("swarm-bench-loop on domain %d: %d round trips, %d iterations per swarm size\n", domain,
+              round_trips, iterations);
+  raw_round_trip(domain, round_trips);
+  for (int robots : robot_counts) loop_overhead(domain, robots, iterations);
+  if (idle_seconds > 0) idle_services(domain, idle_seconds);
   return 0;
 }

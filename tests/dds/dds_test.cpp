@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <mutex>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -102,6 +103,65 @@ TEST(TypedEndpoints, ReaderReceivesWhatWriterWrites) {
   EXPECT_EQ(got[2].robot_id(), 3u);
   EXPECT_DOUBLE_EQ(got[2].x_mm(), 300.0);
   EXPECT_EQ(got[2].header().run_id(), "test-run");
+}
+
+// Fast DDS keeps 10 instances per endpoint by default: every keyed topic of a swarm of 100 robots
+// must deliver the sample of every robot (the profile raises the limit), reliable and best effort.
+TEST(TypedEndpoints, EveryRobotOfALargeSwarmIsDelivered) {
+  Participant pub(options("pub-many"));
+  Participant sub(options("sub-many"));
+  {
+    std::mutex m;
+    std::set<uint32_t> robots;
+    swarm::dds::Reader<swarm::msg::RssiSample> reader(
+        sub, swarm::dds::topics::kRssi,
+        [&](const swarm::msg::RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) {
+          std::lock_guard<std::mutex> lock(m);
+          robots.insert(s.robot_id());
+        });
+    swarm::dds::Writer<swarm::msg::RssiSample> writer(pub, swarm::dds::topics::kRssi);
+    ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+    ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+    for (uint32_t id = 1; id <= 100; ++id) {
+      swarm::msg::RssiSample s;
+      s.robot_id(id);
+      s.rssi_dbm(-40.0);
+      ASSERT_TRUE(writer.write(s)) << "robot " << id;
+    }
+    swarm::dds::wait_until(
+        [&] {
+          std::lock_guard<std::mutex> lock(m);
+          return robots.size() == 100;
+        },
+        10s);
+    std::lock_guard<std::mutex> lock(m);
+    EXPECT_EQ(robots.size(), 100u) << "reliable keyed topic " << swarm::dds::topics::kRssi.name;
+  }
+  std::mutex m;
+  std::set<uint32_t> robots;
+  swarm::dds::Reader<swarm::msg::RobotPose> reader(
+      sub, swarm::dds::topics::kPoses,
+      [&](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        robots.insert(p.robot_id());
+      });
+  swarm::dds::Writer<swarm::msg::RobotPose> writer(pub, swarm::dds::topics::kPoses);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  // Best effort may drop a sample; robots are sent again until each was seen once (bounded).
+  for (int round = 0; round < 50; ++round) {
+    for (uint32_t id = 1; id <= 100; ++id) ASSERT_TRUE(writer.write(make_pose(id, 100.0)));
+    if (swarm::dds::wait_until(
+            [&] {
+              std::lock_guard<std::mutex> lock(m);
+              return robots.size() == 100;
+            },
+            200ms)) {
+      break;
+    }
+  }
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_EQ(robots.size(), 100u) << "best-effort keyed topic " << swarm::dds::topics::kPoses.name;
 }
 
 TEST(Discovery, RemoteWriterIsListedWithTopicAndType) {

@@ -96,6 +96,20 @@ TEST(Kinematics, IdealArrivalIsExactlyTheGoal) {
   EXPECT_NEAR(robot.odometer_mm(), path_length({111.1, 222.2}, {{600.25, 700.125}, goal}), 1e-6);
 }
 
+TEST(Kinematics, InstantRobotsAreOnTheGoalAfterOneStepAndCountThePath) {
+  KinematicLimits limits;
+  limits.instant = true;
+  UnicycleRobot robot(Pose2d{1000, 1000, 0}, limits);
+  const std::vector<Eigen::Vector2d> path{{1500, 1000}, {1500, 1800.25}};
+  robot.follow(path);
+  ASSERT_TRUE(robot.has_path());
+  robot.step(0.001);
+  EXPECT_FALSE(robot.has_path());
+  EXPECT_EQ(robot.pose().x_mm, 1500.0);
+  EXPECT_EQ(robot.pose().y_mm, 1800.25);
+  EXPECT_DOUBLE_EQ(robot.odometer_mm(), path_length({1000, 1000}, path));
+}
+
 TEST(Kinematics, CancelStopsWhereTheRobotStands) {
   UnicycleRobot robot(Pose2d{0, 0, 0}, KinematicLimits{});
   robot.follow({{1000, 0}});

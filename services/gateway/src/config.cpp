@@ -23,12 +23,13 @@ ClockTiming parse_timing(const swarm::ConfigNode& node) {
 
 SimBackendConfig parse_sim(const swarm::ConfigNode& node, const swarm::world::World& world) {
   node.reject_unknown_keys({"max_speed_mm_s", "max_turn_rate_rad_s", "arrival_tolerance_mm", "ideal",
-                            "faults"});
+                            "instant", "faults"});
   SimBackendConfig sim;
   sim.limits.max_speed_mm_s = node.number("max_speed_mm_s", 200.0, 1.0, 5000.0);
   sim.limits.max_turn_rate_rad_s = node.number("max_turn_rate_rad_s", 3.0, 0.01, 100.0);
   sim.limits.arrival_tolerance_mm = node.number("arrival_tolerance_mm", 5.0, 0.0, 500.0);
   sim.limits.ideal = node.boolean("ideal", false);
+  sim.limits.instant = node.boolean("instant", false);
   if (node.has("faults")) {
     for (const auto& f : node.elements("faults")) {
       f.reject_unknown_keys({"robot", "die_at_iteration"});

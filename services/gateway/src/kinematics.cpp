@@ -46,6 +46,15 @@ void UnicycleRobot::cancel() {
 }
 
 void UnicycleRobot::step(double dt_s) {
+  if (limits_.instant && has_path()) {
+    for (; next_ < path_.size(); ++next_) {
+      odometer_mm_ += (path_[next_] - pose_.position()).norm();
+      pose_.x_mm = path_[next_].x();  // copied, not computed: bit for bit the plan's goal
+      pose_.y_mm = path_[next_].y();
+    }
+    cancel();
+    return;
+  }
   double budget = dt_s;  // seconds of this step still to spend
   while (has_path()) {
     const Eigen::Vector2d target = path_[next_];

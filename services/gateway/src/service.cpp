@@ -1,6 +1,7 @@
 #include "swarm/gateway/service.hpp"
 
 #include <chrono>
+#include <condition_variable>
 #include <deque>
 #include <map>
 #include <mutex>
@@ -53,6 +54,7 @@ swarm::msg::RobotState to_msg(RobotState s) {
 // Inputs arrive on DDS threads; the loop takes them under one lock.
 struct Inbox {
   std::mutex mutex;
+  std::condition_variable plan_arrived;  // ends the loop's idle wait: a plan is acted on at once
   std::deque<PlanInput> plans;
   std::map<std::uint32_t, Pose2d> latest_poses;  // for backends that steer on poses
 };
@@ -86,8 +88,11 @@ class Gateway {
         participant_, swarm::dds::topics::kPlans,
         [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
           health_.count_in();
-          std::lock_guard<std::mutex> lock(inbox_.mutex);
-          inbox_.plans.push_back(to_input(p));
+          {
+            std::lock_guard<std::mutex> lock(inbox_.mutex);
+            inbox_.plans.push_back(to_input(p));
+          }
+          inbox_.plan_arrived.notify_one();
         });
     pose_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::RobotPose>>(
         participant_, swarm::dds::topics::kPoses,
@@ -114,7 +119,11 @@ class Gateway {
       const ClockAdvance advance = pass(now - last, now);
       last = now;
       if (advance.sleep_ns > 0) {
-        swarm::Shutdown::wait_for(deadline.remaining(std::chrono::nanoseconds(advance.sleep_ns)));
+        // Sleep until the next tick or a plan arrives (whichever is first); ticks are short, so a
+        // shutdown is noticed within one.
+        std::unique_lock<std::mutex> lock(inbox_.mutex);
+        inbox_.plan_arrived.wait_for(lock, deadline.remaining(std::chrono::nanoseconds(advance.sleep_ns)),
+                                     [this] { return !inbox_.plans.empty() || swarm::Shutdown::requested(); });
       } else {
         std::this_thread::yield();
       }

@@ -26,6 +26,7 @@ struct Inbox {
   Positions poses;
   std::optional<swarm::msg::IterationTargets> targets;  // the latest, not yet planned
   SteadyClock::time_point targets_at;
+  std::uint64_t targets_received = 0;  // counts arrivals, so the loop never sleeps on unseen targets
   std::uint64_t bad_poses = 0;
 };
 
@@ -66,6 +67,7 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
           std::lock_guard<std::mutex> lock(inbox.mutex);
           inbox.targets = t;
           inbox.targets_at = SteadyClock::now();
+          ++inbox.targets_received;
         }
         inbox.wake.notify_one();
       });
@@ -83,13 +85,18 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
   IterationGate gate;
   RunSummary summary;
   std::uint64_t bad_poses_counted = 0;
+  std::uint64_t targets_seen = 0;
   swarm::Deadline deadline(options.duration_s);
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
     std::optional<swarm::msg::IterationTargets> job;
     Positions positions;
     {
       std::unique_lock<std::mutex> lock(inbox.mutex);
-      inbox.wake.wait_for(lock, std::chrono::milliseconds(20));
+      // New targets wake the loop at once (also when they came while it was planning); otherwise
+      // it looks every 20 ms (shutdown, the pose wait of targets already seen).
+      inbox.wake.wait_for(lock, std::chrono::milliseconds(20),
+                          [&] { return inbox.targets_received != targets_seen; });
+      targets_seen = inbox.targets_received;
       if (inbox.bad_poses > bad_poses_counted) {
         health.count_rejected(inbox.bad_poses - bad_poses_counted);
         summary.rejected += inbox.bad_poses - bad_poses_counted;

@@ -44,6 +44,7 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
   std::condition_variable wake;
   ArrivalTracker tracker(config.world);
   std::deque<swarm::msg::RobotStatus> arrivals;
+  std::uint64_t arrivals_received = 0, arrivals_seen = 0;  // guarded by mutex
   std::atomic<std::uint64_t> published{0}, failed{0};
   std::uint64_t rejected = 0;
 
@@ -65,6 +66,7 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         {
           std::lock_guard<std::mutex> lock(mutex);
           arrivals.push_back(s);
+          ++arrivals_received;
         }
         wake.notify_one();
       });
@@ -81,7 +83,9 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
     std::vector<MeasureRequest> requests;
     {
       std::unique_lock<std::mutex> lock(mutex);
-      wake.wait_for(lock, std::chrono::milliseconds(20));
+      // An arrival wakes the loop at once, also one that came while it was measuring.
+      wake.wait_for(lock, std::chrono::milliseconds(20), [&] { return arrivals_received != arrivals_seen; });
+      arrivals_seen = arrivals_received;
       if (SteadyClock::now() - started < kHistoryGrace) continue;
       while (!arrivals.empty()) {
         const auto s = std::move(arrivals.front());

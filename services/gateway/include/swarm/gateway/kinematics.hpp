@@ -7,6 +7,8 @@
 // controller's acceptance radius), where it stops. With `ideal` the robot is then put exactly on
 // the last waypoint (bit for bit), which the consistency test against swarm-experiment needs.
 // The odometer adds up the length of the path really driven (including the ideal snap).
+// With `instant` the robot is on its goal (bit for bit) at the first step after `follow`, its
+// odometer counting the whole path: benchmarks use it to measure the DDS loop without motion.
 #include <cstddef>
 #include <vector>
 
@@ -21,6 +23,7 @@ struct KinematicLimits {
   double max_turn_rate_rad_s = 3.0;
   double arrival_tolerance_mm = 5.0;
   bool ideal = false;
+  bool instant = false;
 };
 /// Throws InputError naming the first bad limit.
 void validate(const KinematicLimits& limits);
