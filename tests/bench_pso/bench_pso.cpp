@@ -1,11 +1,18 @@
 // swarm-bench-pso: speed of the PSO engine, printed, never asserted.
-//  1. Against pagmo2's pso, single-threaded, on the same field (the default map), the same swarm
-//     size and the same number of evaluations per run: constriction PSO (pagmo variant 5, the
-//     canonical constriction factor, gbest topology; ours phi = 4.1, full topology), v_max 10 % of
-//     the side in both, no stall termination in ours so both do exactly gen + 1 swarm evaluations.
-//     Ours twice: the engine's ask/tell loop with the field read through the Field interface
-//     (what pagmo's problem does: the same virtual call per evaluation), and the experiment
-//     tool's RunWorkspace (which adds the Mover and the TotalD bookkeeping of a Monte-Carlo run).
+//  1. Against pagmo2's pso, single-threaded, in the same process, alternating rounds: the same
+//     field object (the default map), the same swarm size (5) and the same number of evaluations
+//     per run (255): constriction PSO (pagmo variant 5, the canonical constriction factor, gbest
+//     topology; ours phi = 4.1, full topology), v_max 10 % of the side in both, no stall
+//     termination in ours so both do exactly gen + 1 swarm evaluations. The field costs the same
+//     in both: pagmo's problem and our runner call the same inlined GridLookup of that field (no
+//     virtual call on either side; pagmo adds only what its problem interface needs, a
+//     vector_double in and out per evaluation).
+//     Ours twice: the experiment tool's RunWorkspace (ideal robots: the engine's fast path, with
+//     TotalD), and the engine's public ask/tell loop with the field read through the virtual
+//     Field interface (what the optimizer service's per-sample path is like).
+//     Each measured loop is its own function, so callgrind can count it alone:
+//       valgrind --tool=callgrind --toggle-collect='*time_workspace*' swarm-bench-pso --quick
+//     (likewise *time_pagmo*, *time_engine*; --quick does 50 runs per loop).
 //  2. The paper's 17 sets x 1000 runs (deploy/experiments/paper-table*.json), wall time with all
 //     cores and with one.
 #include <algorithm>
@@ -20,6 +27,7 @@
 
 #include "swarm/experiment/experiment_file.hpp"
 #include "swarm/experiment/runner.hpp"
+#include "swarm/field/grid_field.hpp"
 #include "swarm/field/synthetic.hpp"
 
 namespace {
@@ -29,19 +37,18 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// The RSSI field as a pagmo problem: minimise -RSSI over the field's bounds.
+// The RSSI field as a pagmo problem: minimise -RSSI over the field's bounds. The default map is a
+// GridField: its lookup is called inline, the very code our runner calls.
 struct RssiProblem {
-  const swarm::field::Field* field = nullptr;
+  swarm::field::GridLookup lookup{};
+  swarm::field::Bounds bounds{};
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    return {-field->rssi_dbm(Eigen::Vector2d(x[0], x[1]))};
+    return {-lookup(Eigen::Vector2d(x[0], x[1]))};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    const auto b = field->bounds();
-    return {{b.min_x_mm, b.min_y_mm}, {b.max_x_mm, b.max_y_mm}};
+    return {{bounds.min_x_mm, bounds.min_y_mm}, {bounds.max_x_mm, bounds.max_y_mm}};
   }
 };
-
-}  // namespace
 
 // CPU time of this thread: on a shared machine a descheduled benchmark does not count as slow.
 double thread_cpu_seconds() {
@@ -50,106 +57,148 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-struct Timing {
-  double best_cpu = 1e300;  // fastest round, CPU seconds
-  double best_wall = 1e300;
+// One round of one contender: `runs` runs; returns the sum of the final Gbests (cost, dB) and
+// counts the evaluations. noinline: each is a function of its own for callgrind.
+struct RoundResult {
+  double gbest_sum = 0.0;
+  long long evaluations = 0;
 };
+
+__attribute__((noinline)) RoundResult time_pagmo(const pagmo::problem& prob, int swarm_size,
+                                                 unsigned generations, double k, double phi,
+                                                 int runs) {
+  // A population of S (S evaluations) evolved for `generations` (S each).
+  RoundResult out;
+  for (int r = 0; r < runs; ++r) {
+    pagmo::population pop(prob, static_cast<pagmo::population::size_type>(swarm_size),
+                          static_cast<unsigned>(r + 1));
+    pagmo::pso algo(generations, k, phi / 2, phi / 2, 0.1, 5u, 1u, 4u, false,
+                    static_cast<unsigned>(r + 1));
+    pop = algo.evolve(pop);
+    out.gbest_sum += pop.champion_f()[0];
+    out.evaluations += static_cast<long long>(pop.get_problem().get_fevals());
+  }
+  return out;
+}
+
+__attribute__((noinline)) RoundResult time_workspace(swarm::experiment::RunWorkspace& ws, int runs) {
+  RoundResult out;
+  for (int r = 0; r < runs; ++r) {
+    const auto result = ws.run(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
+    out.gbest_sum += result.gbest_db;
+    out.evaluations += result.samples;
+  }
+  return out;
+}
+
+__attribute__((noinline)) RoundResult time_engine(swarm::pso::Engine& engine,
+                                                  const swarm::field::Field& field, int runs) {
+  // The engine's public interface: ask the targets, read the field there (virtual call), tell.
+  RoundResult out;
+  for (int r = 0; r < runs; ++r) {
+    engine.restart(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
+    while (!engine.finished()) {
+      for (swarm::pso::Mask m = engine.awaiting_mask(); m != 0; m &= m - 1) {
+        const int robot = __builtin_ctzll(m);
+        const Eigen::Vector2d& at = engine.target(robot);
+        engine.tell(robot, at, -field.rssi_dbm(at));
+        ++out.evaluations;
+      }
+    }
+    out.gbest_sum += engine.gbest_cost();
+  }
+  return out;
+}
+
+// CPU and wall seconds of every round of one contender.
+struct Timings {
+  std::vector<double> cpu, wall;
+  RoundResult last;
+  template <class F>
+  void measure(F&& round) {
+    const auto t0 = Clock::now();
+    const double c0 = thread_cpu_seconds();
+    last = round();
+    cpu.push_back(thread_cpu_seconds() - c0);
+    wall.push_back(since(t0));
+  }
+};
+
+double min_of(std::vector<double> v) { return *std::min_element(v.begin(), v.end()); }
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+/// Per round, pagmo's time over ours (rounds alternate, so round i of both ran under about the
+/// same load): the ratio of runs per second.
+std::vector<double> ratios(const std::vector<double>& pagmo, const std::vector<double>& ours) {
+  std::vector<double> r;
+  for (std::size_t i = 0; i < pagmo.size(); ++i) r.push_back(pagmo[i] / ours[i]);
+  return r;
+}
+
+void print_contender(const char* name, const Timings& t, int runs, const char* what) {
+  std::printf("%-13s: %9.0f runs/s CPU, %9.0f runs/s wall, best round  (%lld evaluations/run, "
+              "mean Gbest %.3f dB; %s)\n",
+              name, runs / min_of(t.cpu), runs / min_of(t.wall), t.last.evaluations / runs,
+              t.last.gbest_sum / runs, what);
+}
+
+void print_ratio(const Timings& pagmo, const Timings& ours, const char* what, bool target) {
+  const auto cpu = ratios(pagmo.cpu, ours.cpu);
+  const auto wall = ratios(pagmo.wall, ours.wall);
+  std::printf("ratio %-7s: %5.1fx pagmo's runs/s by CPU time (per round min %.1fx, median "
+              "%.1fx), %.1fx by wall time (median)%s\n",
+              what, min_of(pagmo.cpu) / min_of(ours.cpu), min_of(cpu), median_of(cpu),
+              median_of(wall), target ? "  (target >= 10x)" : "");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const swarm::field::FieldPtr field = swarm::field::default_map();
+  const auto* grid = dynamic_cast<const swarm::field::GridField*>(field.get());
+  if (grid == nullptr) {
+    std::fprintf(stderr, "swarm-bench-pso: error: the default map is not a grid field\n");
+    return 1;
+  }
   const int swarm_size = 5;
   const unsigned generations = 50;
   const int runs = quick ? 50 : 1000;  // per round
-  const int rounds = quick ? 1 : 7;    // alternating; the fastest round of each counts
+  const int rounds = quick ? 1 : 7;    // alternating
   const double phi = 4.1;
   const double k = swarm::pso::constriction_k(phi);
   std::printf("field: %s\n", field->describe().c_str());
   std::printf(
       "per run: %d particles, %u iterations, %d evaluations; %d rounds of %d runs each, "
-      "1 thread, best round counts\n",
+      "alternating, 1 thread\n",
       swarm_size, generations, swarm_size * (static_cast<int>(generations) + 1), rounds, runs);
+  std::printf(
+      "fair: the same field object for all (pagmo's problem and our runner both call its "
+      "GridLookup inline), same swarm size, same evaluations per run, same process and rounds\n");
 
-  const pagmo::problem prob{RssiProblem{field.get()}};
   swarm::pso::Params params = swarm::pso::Params::constriction_factor(phi, 500.0);
   params.swarm_size = swarm_size;
   params.max_iterations = static_cast<int>(generations);
   params.stall_iterations = static_cast<int>(generations) + 1;  // never: fixed evaluations
   swarm::experiment::RunWorkspace ws(params, *field, nullptr);
-
   swarm::pso::Engine engine(params, swarm::experiment::search_box(*field), 0);
 
-  Timing pagmo_t, ours_t, engine_t;
-  double pagmo_best = 0.0, ours_best = 0.0, engine_best = 0.0;
-  long long ours_evals = 0, engine_evals = 0;
+  Timings pagmo_t, ours_t, engine_t;
   for (int round = 0; round < rounds; ++round) {
-    // pagmo: a population of S (S evaluations) evolved for `generations` (S each).
-    pagmo_best = 0.0;
-    auto t0 = Clock::now();
-    double c0 = thread_cpu_seconds();
-    for (int r = 0; r < runs; ++r) {
-      pagmo::population pop(prob, static_cast<pagmo::population::size_type>(swarm_size),
-                            static_cast<unsigned>(r + 1));
-      pagmo::pso algo(generations, k, phi / 2, phi / 2, 0.1, 5u, 1u, 4u, false,
-                      static_cast<unsigned>(r + 1));
-      pop = algo.evolve(pop);
-      pagmo_best += pop.champion_f()[0];
-    }
-    pagmo_t.best_cpu = std::min(pagmo_t.best_cpu, thread_cpu_seconds() - c0);
-    pagmo_t.best_wall = std::min(pagmo_t.best_wall, since(t0));
-
-    ours_best = 0.0;
-    ours_evals = 0;
-    t0 = Clock::now();
-    c0 = thread_cpu_seconds();
-    for (int r = 0; r < runs; ++r) {
-      const auto result = ws.run(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
-      ours_best += result.gbest_db;
-      ours_evals += result.samples;
-    }
-    ours_t.best_cpu = std::min(ours_t.best_cpu, thread_cpu_seconds() - c0);
-    ours_t.best_wall = std::min(ours_t.best_wall, since(t0));
-
-    // The engine alone: ask the targets, read the field there, tell.
-    engine_best = 0.0;
-    engine_evals = 0;
-    t0 = Clock::now();
-    c0 = thread_cpu_seconds();
-    for (int r = 0; r < runs; ++r) {
-      engine.restart(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
-      while (!engine.finished()) {
-        for (swarm::pso::Mask m = engine.awaiting_mask(); m != 0; m &= m - 1) {
-          const int robot = __builtin_ctzll(m);
-          const Eigen::Vector2d& at = engine.target(robot);
-          engine.tell(robot, at, -field->rssi_dbm(at));
-          ++engine_evals;
-        }
-      }
-      engine_best += engine.gbest_cost();
-    }
-    engine_t.best_cpu = std::min(engine_t.best_cpu, thread_cpu_seconds() - c0);
-    engine_t.best_wall = std::min(engine_t.best_wall, since(t0));
+    const pagmo::problem prob{RssiProblem{grid->lookup(), field->bounds()}};
+    pagmo_t.measure([&] { return time_pagmo(prob, swarm_size, generations, k, phi, runs); });
+    ours_t.measure([&] { return time_workspace(ws, runs); });
+    engine_t.measure([&] { return time_engine(engine, *field, runs); });
   }
 
-  std::printf(
-      "pagmo2 pso : %9.0f runs/s CPU, %9.0f runs/s wall  (%d evaluations/run, mean Gbest %.3f "
-      "dB)\n",
-      runs / pagmo_t.best_cpu, runs / pagmo_t.best_wall,
-      swarm_size * (static_cast<int>(generations) + 1), pagmo_best / runs);
-  std::printf(
-      "swarm_pso  : %9.0f runs/s CPU, %9.0f runs/s wall  (%lld evaluations/run, mean Gbest %.3f "
-      "dB; Engine ask/tell loop)\n",
-      runs / engine_t.best_cpu, runs / engine_t.best_wall, engine_evals / runs, engine_best / runs);
-  std::printf(
-      "ratio      : %9.1fx pagmo's runs per second by CPU time, %.1fx by wall time "
-      "(target >= 10x)\n",
-      pagmo_t.best_cpu / engine_t.best_cpu, pagmo_t.best_wall / engine_t.best_wall);
-  std::printf(
-      "RunWorkspace: %8.0f runs/s CPU, %9.0f runs/s wall  (%lld evaluations/run, mean Gbest %.3f "
-      "dB; the experiment tool's loop, + Mover and TotalD)\n",
-      runs / ours_t.best_cpu, runs / ours_t.best_wall, ours_evals / runs, ours_best / runs);
-  std::printf("ratio      : %9.1fx pagmo's runs per second by CPU time, %.1fx by wall time\n",
-              pagmo_t.best_cpu / ours_t.best_cpu, pagmo_t.best_wall / ours_t.best_wall);
+  print_contender("pagmo2 pso", pagmo_t, runs, "variant 5, gbest");
+  print_contender("RunWorkspace", ours_t, runs, "the experiment tool's runner, ideal robots, + TotalD");
+  print_contender("Engine loop", engine_t, runs, "public ask/tell, field through the virtual Field");
+  print_ratio(pagmo_t, ours_t, "runner", true);
+  print_ratio(pagmo_t, engine_t, "engine", false);
 
   // The paper's sets 1-17.
   const std::string dir = std::string(SWARM_SOURCE_DIR) + "/deploy/experiments/";

@@ -26,26 +26,58 @@ pso::Box search_box(const field::Field& f) {
 RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
                            std::unique_ptr<Mover> mover, double rssi_resolution_db)
     : field_(field),
+      grid_(dynamic_cast<const field::GridField*>(&field)),
       resolution_db_(rssi_resolution_db),
       engine_(params, search_box(field), 0),
-      mover_(mover ? std::move(mover) : std::make_unique<IdealMover>()) {
+      mover_(mover ? std::move(mover) : std::make_unique<IdealMover>()),
+      ideal_(dynamic_cast<const IdealMover*>(mover_.get()) != nullptr) {
   const auto n = static_cast<std::size_t>(params.swarm_size);
   targets_.resize(n);
   outcome_.executed.resize(n);
   outcome_.distance_mm.resize(n);
 }
 
-RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
+double RunWorkspace::reading(const Eigen::Vector2d& p) const {
   // Surveys and synthetic maps are grids: call their interpolation without the virtual hop.
-  const auto* grid = dynamic_cast<const field::GridField*>(&field_);
-  const double q = resolution_db_;
-  const auto rssi = [&](const Eigen::Vector2d& p) {
-    const double v = grid ? grid->interpolate(p) : field_.rssi_dbm(p);
-    return q > 0.0 ? std::round(v / q) * q : v;
-  };
+  const double v = grid_ ? grid_->interpolate(p) : field_.rssi_dbm(p);
+  return resolution_db_ > 0.0 ? std::round(v / resolution_db_) * resolution_db_ : v;
+}
+
+RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
   engine_.restart(seed);
-  const int n = engine_.size();
   RunResult result;
+  // Ideal robots and no pictures: the engine's fast path, the same numbers as the loop below
+  // (tests/experiment/fast_path_test.cpp checks every variant and topology). It hands over
+  // to the loop only on a non-finite reading, with the placement done.
+  bool placed = false;
+  if (ideal_ && trace == nullptr) {
+    placed = true;
+    if (run_ideal(result)) return finish(result);
+  }
+  run_with_mover(seed, trace, placed, result);
+  return finish(result);
+}
+
+bool RunWorkspace::run_ideal(RunResult& result) {
+  const double q = resolution_db_;
+  if (grid_) {
+    // A local copy of the lookup, so its numbers stay in registers through the loop.
+    const field::GridLookup lookup = grid_->lookup();
+    if (q > 0.0) {
+      return engine_.run_ideal(
+          [lookup, q](const Eigen::Vector2d& p) { return -(std::round(lookup(p) / q) * q); },
+          result.total_distance_mm, result.samples);
+    }
+    return engine_.run_ideal([lookup](const Eigen::Vector2d& p) { return -lookup(p); },
+                             result.total_distance_mm, result.samples);
+  }
+  return engine_.run_ideal([this](const Eigen::Vector2d& p) { return -reading(p); },
+                           result.total_distance_mm, result.samples);
+}
+
+void RunWorkspace::run_with_mover(std::uint64_t seed, RunTrace* trace, bool placed,
+                                  RunResult& result) {
+  const int n = engine_.size();
   outcome_.record_waypoints = trace != nullptr;
   if (trace) {
     trace->paths.assign(static_cast<std::size_t>(n), {});
@@ -56,18 +88,20 @@ RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
 
   // Iteration 0: the robots are placed at the initial positions (where the mover allows) and
   // sample there.
-  for (int k = 0; k < n; ++k) targets_[k] = engine_.target(k);
-  mover_->place(targets_);
-  mover_->begin_run(pso::run_seed(seed, kMoverSalt), targets_);
-  for (int k = 0; k < n; ++k) {
-    if (trace) {
-      trace->paths[k].push_back(targets_[k]);
-      trace->routes[k].push_back(targets_[k]);
+  if (!placed) {
+    for (int k = 0; k < n; ++k) targets_[k] = engine_.target(k);
+    mover_->place(targets_);
+    mover_->begin_run(pso::run_seed(seed, kMoverSalt), targets_);
+    for (int k = 0; k < n; ++k) {
+      if (trace) {
+        trace->paths[k].push_back(targets_[k]);
+        trace->routes[k].push_back(targets_[k]);
+      }
+      engine_.tell(k, targets_[k], -reading(targets_[k]));
     }
-    engine_.tell(k, targets_[k], -rssi(targets_[k]));
+    result.samples = n;
+    if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
   }
-  result.samples = n;
-  if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
 
   while (!engine_.finished()) {
     // The mover reads the engine's own arrays; they change only when the last report is told.
@@ -94,10 +128,13 @@ RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
           route.push_back(at);
         }
       }
-      engine_.tell(k, at, -rssi(at));
+      engine_.tell(k, at, -reading(at));
     }
     if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
   }
+}
+
+RunResult RunWorkspace::finish(RunResult& result) const {
   result.gbest_db = engine_.gbest_cost();
   result.gbest_mm = engine_.gbest_position();
   result.iterations = engine_.completed_iterations();

@@ -10,6 +10,7 @@
 
 #include "swarm/experiment/mover.hpp"
 #include "swarm/field/field.hpp"
+#include "swarm/field/grid_field.hpp"
 #include "swarm/pso/engine.hpp"
 
 namespace swarm::experiment {
@@ -48,10 +49,20 @@ class RunWorkspace {
   const pso::Engine& engine() const { return engine_; }
 
  private:
+  /// The engine's fast path (ideal robots, no trace); false: it stopped on a non-finite reading.
+  bool run_ideal(RunResult& result);
+  /// The general loop with the mover; `placed`: the placement (iteration 0) was already told.
+  void run_with_mover(std::uint64_t seed, RunTrace* trace, bool placed, RunResult& result);
+  /// The field's reading at p, rounded to the resolution.
+  double reading(const Eigen::Vector2d& p) const;
+  RunResult finish(RunResult& result) const;
+
   const field::Field& field_;
+  const field::GridField* grid_;  // field_ when it is a grid (no virtual call), else nullptr
   double resolution_db_ = 0.0;
   pso::Engine engine_;
   std::unique_ptr<Mover> mover_;
+  bool ideal_;                            // mover_ is an IdealMover: the fast path applies
   std::vector<Eigen::Vector2d> targets_;  // the placement handed to Mover::begin_run
   MoveOutcome outcome_;
 };

@@ -2,6 +2,7 @@
 // A field stored as values on a regular grid and evaluated by bilinear interpolation. Every field
 // that has to be fast (surveys, synthetic maps) is one of these: rssi_dbm() is a clamp, two
 // floors and four loads, with no allocation and no virtual call inside.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,39 @@ struct GridGeometry {
   static GridGeometry spanning(const Bounds& b, double step_mm);
 };
 
+/// GridField's bilinear interpolation over plain values: a pointer to the nodes and the numbers
+/// the arithmetic needs. GridField::interpolate() is this very code; a hot loop copies one into a
+/// local so that all of it stays in registers (through the field object every call reloads the
+/// geometry, about 40 % of the lookup's instructions in a Monte-Carlo run).
+struct GridLookup {
+  const double* values;  ///< row-major nodes, values[iy * nx + ix]
+  double origin_x_mm, origin_y_mm;
+  double inv_step_x, inv_step_y;  ///< 1 / step
+  double max_fx, max_fy;          ///< nx - 1, ny - 1
+  int nx;
+  int last_ix, last_iy;  ///< nx - 2, ny - 2: the last cell, which owns the far edge
+
+  double operator()(const Eigen::Vector2d& p_mm) const {
+    double fx = (p_mm.x() - origin_x_mm) * inv_step_x;
+    double fy = (p_mm.y() - origin_y_mm) * inv_step_y;
+    // Clamp to the bounds: outside, the nearest boundary point's value (fx != fx catches NaN).
+    fx = fx > 0.0 ? (fx < max_fx ? fx : max_fx) : 0.0;
+    fy = fy > 0.0 ? (fy < max_fy ? fy : max_fy) : 0.0;
+    int ix = static_cast<int>(fx);
+    int iy = static_cast<int>(fy);
+    // The last cell owns the far edge.
+    if (ix > last_ix) ix = last_ix;
+    if (iy > last_iy) iy = last_iy;
+    const double tx = fx - ix;
+    const double ty = fy - iy;
+    const double* row0 = values + static_cast<std::ptrdiff_t>(iy) * nx + ix;
+    const double* row1 = row0 + nx;
+    const double bottom = row0[0] + tx * (row0[1] - row0[0]);
+    const double top = row1[0] + tx * (row1[1] - row1[0]);
+    return bottom + ty * (top - bottom);
+  }
+};
+
 class GridField final : public Field {
  public:
   /// values are row-major: values[iy * nx + ix]. Throws InputError on a size mismatch, fewer than
@@ -43,24 +77,11 @@ class GridField final : public Field {
   std::string describe() const override { return description_; }
 
   /// The same as rssi_dbm() but not virtual, for callers that hold a GridField.
-  double interpolate(const Eigen::Vector2d& p_mm) const {
-    double fx = (p_mm.x() - geo_.origin_x_mm) * inv_step_x_;
-    double fy = (p_mm.y() - geo_.origin_y_mm) * inv_step_y_;
-    // Clamp to the bounds: outside, the nearest boundary point's value (fx != fx catches NaN).
-    fx = fx > 0.0 ? (fx < max_fx_ ? fx : max_fx_) : 0.0;
-    fy = fy > 0.0 ? (fy < max_fy_ ? fy : max_fy_) : 0.0;
-    int ix = static_cast<int>(fx);
-    int iy = static_cast<int>(fy);
-    // The last cell owns the far edge.
-    if (ix > geo_.nx - 2) ix = geo_.nx - 2;
-    if (iy > geo_.ny - 2) iy = geo_.ny - 2;
-    const double tx = fx - ix;
-    const double ty = fy - iy;
-    const double* row0 = values_.data() + static_cast<std::size_t>(iy) * geo_.nx + ix;
-    const double* row1 = row0 + geo_.nx;
-    const double bottom = row0[0] + tx * (row0[1] - row0[0]);
-    const double top = row1[0] + tx * (row1[1] - row1[0]);
-    return bottom + ty * (top - bottom);
+  double interpolate(const Eigen::Vector2d& p_mm) const { return lookup()(p_mm); }
+  /// The interpolation as a small value (see GridLookup), valid while this field lives.
+  GridLookup lookup() const {
+    return {values_.data(), geo_.origin_x_mm, geo_.origin_y_mm, inv_step_x_, inv_step_y_,
+            max_fx_,        max_fy_,          geo_.nx,          geo_.nx - 2, geo_.ny - 2};
   }
 
   const GridGeometry& geometry() const { return geo_; }

@@ -97,6 +97,17 @@ class Engine {
     if (awaiting_mask_ == 0) complete_iteration();
     return TellStatus::accepted;
   }
+  /// The in-process fast path for ideal robots (each reaches its target and samples there):
+  /// the same state, bit for bit, as calling, until finished(), for each awaited k in index
+  /// order, `tell(k, target(k), cost_at(target(k)))`, without the checks and calls that cannot
+  /// fail on that path. Adds each move's |target - position| (not the placement's) to
+  /// `distance_mm` and each sample to `samples`, in that order, as the experiment runner does.
+  /// A non-finite reading is refused as tell() refuses it: the particle stays awaited, the
+  /// others of the iteration are still told, and false is returned (the caller goes on with
+  /// tell()); true once finished().
+  template <class CostAt>
+  bool run_ideal(CostAt&& cost_at, double& distance_mm, int& samples);
+
   /// The robot of particle k is gone: it is no longer asked and no longer blocks an iteration;
   /// its Pbest stays in the swarm's memory. Completes the iteration if k was the last awaited.
   void mark_lost(int k);
@@ -161,5 +172,41 @@ class Engine {
 
   friend struct SnapshotAccess;
 };
+
+template <class CostAt>
+bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
+  // tell() with executed == target(k): the velocity is left alone (the robot took the step it
+  // was given) and only Pbest and the awaited mask change; the iteration completes, as in
+  // tell(), when the last awaited particle is in. The arrays are read through local pointers:
+  // stores to x_ could alias the engine's members as far as the compiler knows.
+  while (stop_ == StopReason::running) {
+    const bool move = iteration_ > 0;
+    const Eigen::Vector2d* const targets = target_.data();
+    Eigen::Vector2d* const xs = x_.data();
+    Eigen::Vector2d* const ps = p_.data();
+    double* const pcosts = pcost_.data();
+    Mask refused = 0;
+    for (Mask m = awaiting_mask_; m != 0; m &= m - 1) {
+      const int k = __builtin_ctzll(m);
+      const Eigen::Vector2d at = targets[k];
+      if (move) distance_mm += (at - xs[k]).norm();
+      ++samples;
+      const double cost = cost_at(at);
+      if (!((at.x() - at.x()) + (at.y() - at.y()) + (cost - cost) == 0.0)) {
+        refused |= Mask{1} << k;
+        continue;
+      }
+      xs[k] = at;
+      if (cost < pcosts[k]) {
+        pcosts[k] = cost;
+        ps[k] = at;
+      }
+    }
+    awaiting_mask_ = refused;
+    if (refused != 0) return false;
+    complete_iteration();
+  }
+  return true;
+}
 
 }  // namespace swarm::pso
