@@ -46,9 +46,13 @@ struct GridLookup {
   double operator()(const Eigen::Vector2d& p_mm) const {
     double fx = (p_mm.x() - origin_x_mm) * inv_step_x;
     double fy = (p_mm.y() - origin_y_mm) * inv_step_y;
-    // Clamp to the bounds: outside, the nearest boundary point's value (fx != fx catches NaN).
-    fx = fx > 0.0 ? (fx < max_fx ? fx : max_fx) : 0.0;
-    fy = fy > 0.0 ? (fy < max_fy ? fy : max_fy) : 0.0;
+    // Clamp to the bounds: outside, the nearest boundary point's value; NaN goes to 0 (it fails
+    // the first test). Two steps, each one maxsd/minsd with no branch; the same values as
+    // fx > 0 ? min(fx, max_fx) : 0, since 0 < max_fx.
+    fx = fx > 0.0 ? fx : 0.0;
+    fy = fy > 0.0 ? fy : 0.0;
+    fx = fx < max_fx ? fx : max_fx;
+    fy = fy < max_fy ? fy : max_fy;
     int ix = static_cast<int>(fx);
     int iy = static_cast<int>(fy);
     // The last cell owns the far edge.
