@@ -77,7 +77,9 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
 INSTANTIATE_TEST_SUITE_P(
     Variants, Consistency,
     ::testing::Values(Variant{"InertiaSet2", {{"variant", "inertia"}, {"w", 3}, {"v_max", 500}}, 5},
-                      Variant{"ConstrictionK073", {{"variant", "constriction"}, {"phi", 4.1}, {"v_max", 500}}, 5}),
+                      Variant{"ConstrictionK073", {{"variant", "constriction"}, {"phi", 4.1}, {"v_max", 500}}, 5},
+                      // Table III's swarm: more robots than Fast DDS's default 10 instances per topic.
+                      Variant{"Spso2011Ring12", {{"variant", "spso2011"}, {"topology", "ring"}, {"v_max", 500}}, 12}),
     [](const ::testing::TestParamInfo<Variant>& param) { return param.param.name; });
 
 }  // namespace

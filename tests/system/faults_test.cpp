@@ -151,7 +151,7 @@ TEST(Faults, StoppedLocalizationStopsEveryRobotWithin500msAndTheyResume) {
   });
   ASSERT_EQ(stopped_at.size(), 5u) << "every robot is stopped";
   for (const auto& [id, t] : stopped_at) {
-    EXPECT_LE(t - last_pose_ns, 500'000'000) << "robot " << id << " stopped after " << (t - last_pose_ns) / 1e6 << " ms";
+    EXPECT_LE(t - last_pose_ns, 500'000'000) << "robot " << id << " stopped after " << static_cast<double>(t - last_pose_ns) / 1e6 << " ms";
   }
   EXPECT_FALSE(moved_after.empty()) << "robots resumed when poses returned";
 }
