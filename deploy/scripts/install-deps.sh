@@ -4,7 +4,8 @@
 # Usage: deploy/scripts/install-deps.sh [--with-extras]
 #   --with-extras  also the tools only benchmarks, fuzzing and device tests use
 #                  (pagmo2, clang's libFuzzer runtime, socat, docker-compose, Arduino toolchain,
-#                  rsvg-convert to render the docs' SVG pictures as PNG)
+#                  rsvg-convert to render the docs' SVG pictures as PNG, tcpdump and nftables
+#                  for the lab tests on simulated hosts: captures, packet loss)
 set -euo pipefail
 
 core=(
@@ -16,7 +17,8 @@ core=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl iproute2 procps
 )
-extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin)
+extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin
+        tcpdump nftables python3-yaml)
 
 want=("${core[@]}")
 [[ "${1:-}" == "--with-extras" ]] && want+=("${extras[@]}")

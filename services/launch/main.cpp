@@ -9,6 +9,7 @@
 #include "swarm/dds/log_bridge.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/launch/lab_run.hpp"
 #include "swarm/launch/run.hpp"
 #include "swarm/service/cli.hpp"
 
@@ -19,7 +20,19 @@ int main(int argc, char** argv) {
       "not be restarted), and prints the result: source estimate, Gbest, iterations, distance "
       "driven, wall time, and where the recording and pictures are."};
   std::string file;
-  app.add_option("launch_file", file, "launch file, e.g. deploy/launch/sim.json")->required();
+  auto* file_opt = app.add_option("launch_file", file, "launch file, e.g. deploy/launch/sim.json");
+  std::string manifest_file, host, run_id, secure_dir;
+  auto* manifest_opt = app.add_option(
+      "--manifest", manifest_file,
+      "lab manifest (deploy/lab/*.json): start only --host's part of its launch file; the "
+      "optimizer's host starts the search once every other host's services are up");
+  manifest_opt->check(CLI::ExistingFile)->excludes(file_opt);
+  app.add_option("--host", host, "this host's name in the --manifest")->needs(manifest_opt);
+  app.add_option("--run-id", run_id,
+                 "the run id (with --manifest: the same on every host; default <manifest name>-s<seed>)");
+  app.add_option("--secure", secure_dir,
+                 "secure the whole run with this swarm-security folder (overrides the manifest's "
+                 "\"security\"); refused, never run unsecured, when a certificate or policy is bad");
   std::string survey;
   app.add_option("--survey", survey,
                  "search this measured survey (CSV) instead of the world's field; the arena becomes "
@@ -41,12 +54,29 @@ int main(int argc, char** argv) {
     swarm::launch::LaunchOverrides overrides;
     if (!survey.empty()) overrides.survey = survey;
     overrides.seed = seed;
-    const auto launch = swarm::launch::load_launch_file(file, overrides);
-    swarm::Shutdown::install_signal_handlers();
+    if (file.empty() && manifest_file.empty()) swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
+    if (!manifest_file.empty() && host.empty()) swarm::throw_input_error("command line", "--host", "is required with --manifest");
     swarm::launch::RunOptions options;
     // A domain of its own unless told: two searches on one host must not mix.
     options.domain = domain ? *domain : swarm::dds::domain_from_env(100 + getpid() % 100);
     options.log_level = log_level;
+    options.run_id = run_id;
+    swarm::launch::LaunchFile launch;
+    if (manifest_file.empty()) {
+      launch = swarm::launch::load_launch_file(file, overrides);
+    } else {
+      const auto manifest = swarm::launch::load_manifest(manifest_file, overrides);
+      auto setup = swarm::launch::lab_setup(manifest, host, options);
+      for (const auto& [name, value] : setup.env) setenv(name.c_str(), value.c_str(), 1);
+      launch = std::move(setup.launch);
+      options = std::move(setup.options);
+      if (secure_dir.empty()) secure_dir = manifest.security_dir.string();
+    }
+    if (!secure_dir.empty()) {
+      options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
+      log->info("secured run: every participant with its role's certificate from {}", secure_dir);
+    }
+    swarm::Shutdown::install_signal_handlers();
     const auto result = swarm::launch::run_launch(launch, options);
 
     std::cout << "run:              " << result.run_id << "\n"

@@ -23,7 +23,9 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
             entry.message.find("overtook reader in datasharing pool") != std::string::npos ||
             entry.message.find("is overidden") != std::string::npos ||
             entry.message.find("detected on datasharing writer") != std::string::npos ||
-            entry.message.find("was configured to have a large history") != std::string::npos) {
+            entry.message.find("was configured to have a large history") != std::string::npos ||
+            // DDS Security: samples that arrive while two participants still exchange keys.
+            entry.message.find("No key material yet") != std::string::npos) {
           logger_->debug("[fastdds {}] {}", category, entry.message);
         } else {
           logger_->warn("[fastdds {}] {}", category, entry.message);

@@ -85,7 +85,9 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   auto log = spdlog::default_logger();
   const auto started = std::chrono::steady_clock::now();
   RunResult result;
-  result.run_id = swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed));
+  result.run_id = options.run_id.empty()
+                      ? swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed))
+                      : options.run_id;
   result.run_dir = launch.output_dir / result.run_id;
   result.field_max_dbm = launch.world.field->max_dbm();
   std::filesystem::create_directories(result.run_dir / "config");
@@ -96,6 +98,9 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   swarm::dds::ParticipantOptions po;
   po.domain_id = options.domain;
   po.name = "swarm-launch";
+  if (const auto it = options.dds_profiles.find("launch"); it != options.dds_profiles.end()) {
+    po.profiles_file = it->second;
+  }
   swarm::dds::Participant participant(po);
   Observed seen;
   swarm::dds::Reader<swarm::msg::ServiceHealth> health_reader(
@@ -123,6 +128,7 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
 
   Supervisor supervisor({"SWARM_DOMAIN=" + std::to_string(options.domain)});
   const auto bin = own_bin_dir();
+  for (const auto& helper : options.helpers) supervisor.start(helper);
   auto spec_for = [&](const ServiceEntry& s) {
     const auto config_file = result.run_dir / "config" / (s.role + ".json");
     std::ofstream(config_file) << service_config(launch, s, result.run_id, options.domain).dump(2) << '\n';
@@ -131,6 +137,10 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
     spec.program = bin / s.program();
     spec.args = {"--config", config_file.string(), "--run-id", result.run_id, "--domain",
                  std::to_string(options.domain), "--log-level", options.log_level};
+    if (const auto it = options.dds_profiles.find(s.role); it != options.dds_profiles.end()) {
+      spec.args.push_back("--dds-profiles");
+      spec.args.push_back(it->second.string());
+    }
     if (s.role == "recorder") {
       spec.args.push_back("--output");
       spec.args.push_back(result.recording.string());
@@ -150,10 +160,10 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   };
   // Waits until every role in `roles` has published health for this run; false (and the reason in
   // the result) when one dies or the timeout passes.
-  auto wait_ready = [&](const std::vector<std::string>& roles) {
+  auto wait_ready = [&](const std::vector<std::string>& roles, double timeout_s) {
     const auto end = std::chrono::steady_clock::now() +
                      std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::duration<double>(options.startup_timeout_s));
+                         std::chrono::duration<double>(timeout_s));
     while (std::chrono::steady_clock::now() < end && !swarm::Shutdown::requested()) {
       for (const auto& e : supervisor.poll()) {
         if (e.gave_up) {
@@ -171,7 +181,14 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
       if (all) return true;
       std::this_thread::sleep_for(10ms);
     }
-    if (!swarm::Shutdown::requested()) abort_with("services did not report healthy within the start-up timeout");
+    if (!swarm::Shutdown::requested()) {
+      std::string missing;
+      {
+        std::lock_guard<std::mutex> lock(seen.mutex);
+        for (const auto& r : roles) missing += seen.health.count(r) ? "" : " " + r;
+      }
+      abort_with("services did not report healthy within the start-up timeout:" + missing);
+    }
     return false;
   };
 
@@ -181,7 +198,7 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   std::vector<std::string> devices;
   if (const auto* rec = launch.find("recorder")) {
     supervisor.start(spec_for(*rec));
-    ok = wait_ready({"recorder"});
+    ok = wait_ready({"recorder"}, options.startup_timeout_s);
   }
   for (const char* role : {"localization", "gateway", "rssi", "planner"}) {
     if (!ok) break;
@@ -190,8 +207,24 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
       devices.push_back(role);
     }
   }
-  if (ok && !devices.empty()) ok = wait_ready(devices);
-  if (ok) {
+  if (ok && !devices.empty()) ok = wait_ready(devices, options.startup_timeout_s);
+  // A host's part of a manifest: the optimizer starts the search once the other hosts' services
+  // are up; the hosts without it only run their services until the search ends.
+  const bool starts_search = launch.find("optimizer") || options.remote_roles.empty();
+  std::vector<std::string> remote;
+  for (const auto& r : options.remote_roles) {
+    if (r != "optimizer") remote.push_back(r);
+  }
+  if (ok && starts_search && !remote.empty()) {
+    log->info("waiting up to {:.0f} s for the other hosts' services:{}", options.remote_timeout_s,
+              [&] { std::string l; for (const auto& r : remote) l += " " + r; return l; }());
+    ok = wait_ready(remote, options.remote_timeout_s);
+  }
+  if (ok && !starts_search) {
+    log->info("run {} on domain {}: {} service(s) of this host started; the optimizer's host starts the search",
+              result.run_id, options.domain, launch.services.size());
+  }
+  if (ok && starts_search) {
     swarm::msg::RunConfig rc;
     rc.header().stamp_ns(swarm::service::wall_ns());
     rc.header().run_id(result.run_id);

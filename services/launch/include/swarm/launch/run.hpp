@@ -3,6 +3,7 @@
 // stop them all when the search ends (or when one dies and may not be restarted), then report.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "swarm/launch/launch_file.hpp"
+#include "swarm/launch/supervisor.hpp"
 
 namespace swarm::launch {
 
@@ -18,6 +20,13 @@ struct RunOptions {
   int domain = 0;
   std::string log_level = "info";
   double startup_timeout_s = 15.0;
+  // One host's part of a lab manifest (swarm/launch/manifest.hpp); defaults: the whole run here.
+  std::string run_id;                     ///< empty: generated (every host of a manifest passes one)
+  std::vector<std::string> remote_roles;  ///< run by other hosts; the optimizer waits for them
+  double remote_timeout_s = 300.0;        ///< how long to wait for the other hosts' services
+  std::vector<ChildSpec> helpers;         ///< started first, stopped last (fastdds discovery)
+  /// DDS profiles file per role ("launch" for the launcher's own participant); empty: the default.
+  std::map<std::string, std::filesystem::path> dds_profiles;
 };
 
 struct RunResult {

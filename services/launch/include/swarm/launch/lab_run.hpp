@@ -1,0 +1,35 @@
+#pragma once
+// What swarm-launch needs to run one host's part of a lab manifest, and to secure a run: the run
+// options (run id, the other hosts' roles, the discovery server as a helper process), the process
+// environment every DDS participant of the host must see, and the per-role secure profiles.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "swarm/launch/manifest.hpp"
+#include "swarm/launch/run.hpp"
+
+namespace swarm::launch {
+
+struct LabSetup {
+  LaunchFile launch;                                      ///< this host's services only
+  RunOptions options;
+  std::vector<std::pair<std::string, std::string>> env;  ///< set before any participant exists
+};
+
+/// The setup for `host` of `manifest`; `base` carries domain, log level, run id. InputError (naming
+/// the manifest) for an unknown host, a Discovery Server profile without a discovery_server.
+LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base);
+
+/// The run id every host of a manifest agrees on when none is given: "<name>-s<seed>".
+std::string default_lab_run_id(const Manifest& manifest);
+
+/// The secure profile of every role of a swarm-security folder ("launch" included), after
+/// `swarm-security check DIR --domain D` accepted it. Any problem (missing file, expired or wrongly
+/// signed certificate, permissions that do not match the governance) is an InputError carrying the
+/// checker's message, which names the file: a run is never silently started unsecured.
+std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir, int domain);
+
+}  // namespace swarm::launch

@@ -1,0 +1,105 @@
+#include "swarm/launch/lab_run.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+
+#include "swarm/core/error.hpp"
+
+namespace swarm::launch {
+namespace {
+
+/// The first `name` on $PATH, or empty.
+std::filesystem::path find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const auto end = std::min(dirs.find(':', start), dirs.size());
+    const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / name;
+    if (!dirs.substr(start, end - start).empty() && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return {};
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::string default_lab_run_id(const Manifest& manifest) {
+  return manifest.name + "-s" + std::to_string(manifest.launch.world.seed);
+}
+
+LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base) {
+  const HostPart part = host_part(manifest, host);
+  LabSetup setup;
+  setup.launch = part.launch;
+  setup.options = std::move(base);
+  if (setup.options.run_id.empty()) setup.options.run_id = default_lab_run_id(manifest);
+  setup.options.remote_roles = part.remote_roles;
+  if (!manifest.dds_profiles.empty()) {
+    setup.env.emplace_back("FASTRTPS_DEFAULT_PROFILES_FILE",
+                           std::filesystem::absolute(manifest.dds_profiles).string());
+  }
+  const bool ds_profile = manifest.dds_profiles.filename().string().find("discovery-server") != std::string::npos;
+  if (ds_profile && !manifest.discovery_server_host) {
+    throw_input_error(manifest.path.string(), "discovery_server",
+                      "is required with the Discovery Server profile (else discovery would silently "
+                      "fall back to multicast)", manifest.dds_profiles.string());
+  }
+  if (manifest.discovery_server_host) {
+    setup.env.emplace_back("ROS_DISCOVERY_SERVER", manifest.discovery_server_locator());
+  }
+  if (part.runs_discovery_server) {
+    // fast-discovery-server is what `fastdds discovery` runs; started directly so that SIGTERM
+    // reaches the server itself and not a Python wrapper that would leave it behind.
+    const auto program = find_on_path("fast-discovery-server");
+    if (program.empty()) {
+      throw_input_error(manifest.path.string(), "discovery_server",
+                        "this host runs the Discovery Server but fast-discovery-server (package "
+                        "fastdds-tools) is not installed");
+    }
+    ChildSpec ds;
+    ds.role = "discovery-server";
+    ds.program = program;
+    const auto* h = manifest.find_host(host);
+    ds.args = {"-i", "0", "-l", h->address, "-p", std::to_string(manifest.discovery_server_port)};
+    ds.log_file = setup.launch.output_dir / setup.options.run_id / "logs" / "discovery-server.log";
+    setup.options.helpers.push_back(ds);
+  }
+  return setup;
+}
+
+std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir, int domain) {
+  // The checker is swarm-security beside this program; it prints one line naming the bad file.
+  const auto checker = own_bin_dir() / "swarm-security";
+  const std::string command = quoted(checker.string()) + " check " + quoted(dir.string()) +
+                              " --domain " + std::to_string(domain) + " 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) throw_input_error(dir.string(), "", "cannot run " + checker.string());
+  std::array<char, 512> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = ::pclose(pipe);
+  if (status != 0) {
+    while (!output.empty() && output.back() == '\n') output.pop_back();
+    const auto last = output.rfind('\n');
+    throw swarm::InputError("secured run refused: " + (last == std::string::npos ? output : output.substr(last + 1)));
+  }
+  std::map<std::string, std::filesystem::path> profiles;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "profiles")) {
+    if (e.path().extension() == ".xml") profiles[e.path().stem().string()] = std::filesystem::absolute(e.path());
+  }
+  return profiles;
+}
+
+}  // namespace swarm::launch

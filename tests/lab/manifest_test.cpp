@@ -1,0 +1,154 @@
+// Lab manifests: which host runs which service; one host's part; bad manifests refused with the
+// manifest's name, the field and the value.
+#include <gtest/gtest.h>
+
+#include "support/process.hpp"
+#include "swarm/core/error.hpp"
+#include "swarm/launch/lab_run.hpp"
+#include "swarm/launch/manifest.hpp"
+
+namespace {
+
+using namespace swarm::test;
+using swarm::launch::load_manifest;
+
+struct ManifestFiles {
+  TempDir dir;
+  ManifestFiles() {
+    dir.write("launch.json", read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"));
+  }
+  nlohmann::json good() const {
+    return {{"name", "lab3"},
+            {"launch", "launch.json"},
+            {"dds_profiles", std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-multicast.xml"},
+            {"hosts",
+             {{"pc1", {{"address", "192.168.10.1"}, {"services", {"recorder", "optimizer", "planner"}}}},
+              {"pc2", {{"address", "192.168.10.2"}, {"services", {"localization", "gateway"}}}},
+              {"pc3", {{"address", "192.168.10.3"}, {"services", {"rssi"}}}}}}};
+  }
+  std::string write(const nlohmann::json& m) const { return dir.write("manifest.json", m.dump(2)); }
+};
+
+std::string error_of(const std::string& file, const std::string& host = "") {
+  try {
+    const auto m = load_manifest(file, {});
+    if (!host.empty()) swarm::launch::lab_setup(m, host, {});
+  } catch (const swarm::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
+  ManifestFiles f;
+  const auto m = load_manifest(f.write(f.good()), {});
+  ASSERT_EQ(m.hosts.size(), 3u);
+  const auto pc2 = swarm::launch::host_part(m, "pc2");
+  ASSERT_EQ(pc2.launch.services.size(), 2u);
+  EXPECT_EQ(pc2.launch.services[0].role, "localization");
+  EXPECT_EQ(pc2.launch.services[1].role, "gateway");
+  EXPECT_EQ(pc2.remote_roles, (std::vector<std::string>{"recorder", "rssi", "planner", "optimizer"}));
+  EXPECT_FALSE(pc2.runs_discovery_server);
+  // The world stays the whole run's: every host simulates the same field and robots.
+  EXPECT_EQ(pc2.launch.world.robots.size(), m.launch.world.robots.size());
+
+  const auto setup = swarm::launch::lab_setup(m, "pc1", {});
+  EXPECT_EQ(setup.options.run_id, "lab3-s1");
+  EXPECT_TRUE(setup.options.helpers.empty());
+  ASSERT_EQ(setup.env.size(), 1u);
+  EXPECT_EQ(setup.env[0].first, "FASTRTPS_DEFAULT_PROFILES_FILE");
+  EXPECT_NE(setup.env[0].second.find("lab-multicast.xml"), std::string::npos);
+}
+
+TEST(Manifest, DiscoveryServerHostRunsTheServerAndEveryHostIsItsClient) {
+  ManifestFiles f;
+  auto j = f.good();
+  j["dds_profiles"] = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-discovery-server.xml";
+  j["discovery_server"] = {{"host", "pc2"}, {"port", 11900}};
+  const auto m = load_manifest(f.write(j), {});
+  EXPECT_EQ(m.discovery_server_locator(), "192.168.10.2:11900");
+  swarm::launch::RunOptions base;
+  base.run_id = "given";
+  const auto pc2 = swarm::launch::lab_setup(m, "pc2", base);
+  EXPECT_EQ(pc2.options.run_id, "given");
+  ASSERT_EQ(pc2.options.helpers.size(), 1u);
+  EXPECT_EQ(pc2.options.helpers[0].program.filename(), "fast-discovery-server");
+  EXPECT_EQ(pc2.options.helpers[0].args,
+            (std::vector<std::string>{"-i", "0", "-l", "192.168.10.2", "-p", "11900"}));
+  const auto pc3 = swarm::launch::lab_setup(m, "pc3", base);
+  EXPECT_TRUE(pc3.options.helpers.empty());
+  bool client = false;
+  for (const auto& [k, v] : pc3.env) client = client || (k == "ROS_DISCOVERY_SERVER" && v == "192.168.10.2:11900");
+  EXPECT_TRUE(client);
+}
+
+TEST(Manifest, BadManifestsNameTheFileFieldAndValue) {
+  ManifestFiles f;
+  auto unknown_service = f.good();
+  unknown_service["hosts"]["pc3"]["services"] = {"rssi", "vicon"};
+  auto e = error_of(f.write(unknown_service));
+  EXPECT_NE(e.find("manifest.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("hosts.pc3.services[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("vicon"), std::string::npos) << e;
+
+  auto twice = f.good();
+  twice["hosts"]["pc3"]["services"] = {"rssi", "gateway"};
+  e = error_of(f.write(twice));
+  EXPECT_NE(e.find("already on host pc2"), std::string::npos) << e;
+
+  auto missing = f.good();
+  missing["hosts"]["pc3"]["services"] = nlohmann::json::array();
+  e = error_of(f.write(missing));
+  EXPECT_NE(e.find("no host runs rssi"), std::string::npos) << e;
+
+  auto address = f.good();
+  address["hosts"]["pc3"]["address"] = "pc3.lab";
+  e = error_of(f.write(address));
+  EXPECT_NE(e.find("hosts.pc3.address"), std::string::npos) << e;
+
+  auto ds_host = f.good();
+  ds_host["discovery_server"] = {{"host", "pc9"}};
+  e = error_of(f.write(ds_host));
+  EXPECT_NE(e.find("discovery_server.host"), std::string::npos) << e;
+
+  auto ds_missing = f.good();
+  ds_missing["dds_profiles"] = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-discovery-server.xml";
+  e = error_of(f.write(ds_missing), "pc1");
+  EXPECT_NE(e.find("discovery_server"), std::string::npos) << e;
+  EXPECT_NE(e.find("fall back to multicast"), std::string::npos) << e;
+
+  e = error_of(f.write(f.good()), "pc7");
+  EXPECT_NE(e.find("manifest.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("pc7"), std::string::npos) << e;
+  EXPECT_NE(e.find("pc1, pc2, pc3"), std::string::npos) << e;
+}
+
+TEST(Manifest, LauncherRefusesAnUnknownHostWithOneLineAndExitTwo) {
+  ManifestFiles f;
+  const auto file = f.write(f.good());
+  ChildProcess p({bin("swarm-launch"), "--manifest", file, "--host", "pc7", "--domain", "3"}, {},
+                 f.dir.file("launch"));
+  EXPECT_EQ(p.wait(std::chrono::seconds(30)), 2);
+  const auto err = p.err();
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_EQ(err.rfind("swarm-launch: error: ", 0), 0u) << err;
+  EXPECT_NE(err.find("manifest.json"), std::string::npos) << err;
+  EXPECT_NE(err.find("pc7"), std::string::npos) << err;
+  // Nothing was started: no run folder.
+  EXPECT_FALSE(std::filesystem::exists(f.dir.file("out")));
+}
+
+TEST(Manifest, LabProfilesKeepTheLoopbackQosFamilies) {
+  // The lab profiles differ from loopback.xml in transports and discovery only.
+  const auto qos_of = [](const std::string& name) {
+    const auto text = read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/dds/" + name);
+    const auto at = text.find("<data_writer profile_name=\"sensor_writer\">");
+    return at == std::string::npos ? std::string() : text.substr(at);
+  };
+  const auto loopback = qos_of("loopback.xml");
+  ASSERT_FALSE(loopback.empty());
+  EXPECT_EQ(qos_of("lab-multicast.xml"), loopback);
+  EXPECT_EQ(qos_of("lab-discovery-server.xml"), loopback);
+}
+
+}  // namespace

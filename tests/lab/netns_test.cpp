@@ -1,0 +1,80 @@
+// The services split across simulated lab hosts (network namespaces of the test's own, joined by a
+// bridge): a full simulated search completes over the lab profiles, also with 10 % of the frames
+// between hosts lost.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "lab/lab_support.hpp"
+
+namespace {
+
+using namespace swarm::test;
+
+const std::vector<std::vector<std::string>> kThreeHosts = {
+    {"recorder", "optimizer"}, {"planner", "localization"}, {"gateway", "rssi"}};
+
+std::string profile(const char* name) { return std::string(SWARM_SOURCE_DIR) + "/deploy/dds/" + name; }
+
+void expect_completed(const LabRun& run) {
+  for (std::size_t i = 0; i < run.hosts.size(); ++i) {
+    const auto& h = run.hosts[i];
+    EXPECT_EQ(h.exit_code, 0) << "host h" << i << ":\n" << h.out << h.err;
+    ASSERT_TRUE(h.result.is_object()) << "host h" << i << ":\n" << h.out << h.err;
+    EXPECT_TRUE(h.result["completed"].get<bool>()) << "host h" << i;
+    EXPECT_EQ(h.result["run_id"], run.run_id);
+  }
+  const auto& coordinator = run.hosts[0].result;
+  EXPECT_EQ(coordinator["termination"], "stalled");
+  EXPECT_GE(coordinator["gbest_dbm"].get<double>(), -31.0);
+  EXPECT_GT(coordinator["iterations"].get<int>(), 20);
+  EXPECT_GT(coordinator["distance_mm"].get<double>(), 1000.0);
+}
+
+void print_times(const char* what, const IterationTimes& t) {
+  std::printf("%s: %zu iterations, mean %.3f s, median %.3f s, max %.3f s per iteration\n", what,
+              t.seconds.size(), t.mean(), t.median(), t.max());
+}
+
+TEST(LabNetns, SearchSplitOverThreeHostsWithMulticastDiscovery) {
+  TempDir dir;
+  LabNetwork net(3);
+  const auto manifest = write_manifest(dir, net, kThreeHosts, {{"dds_profiles", profile("lab-multicast.xml")}});
+  const auto run = run_lab(dir, net, manifest, 3);
+  expect_completed(run);
+  const auto times = iteration_times(run.recording, run.run_id);
+  print_times("multicast, no loss", times);
+  EXPECT_GT(times.seconds.size(), 19u);
+}
+
+TEST(LabNetns, SearchCompletesWithTenPercentLossAndNoIterationStalls) {
+  TempDir dir;
+  LabNetwork net(3);
+  const auto manifest = write_manifest(dir, net, kThreeHosts, {{"dds_profiles", profile("lab-multicast.xml")}});
+  net.set_loss(10);
+  const auto run = run_lab(dir, net, manifest, 3);
+  expect_completed(run);
+  EXPECT_GT(net.dropped_frames(), 100) << "the loss rule dropped nothing";
+  std::printf("frames dropped between hosts: %ld\n", net.dropped_frames());
+  const auto times = iteration_times(run.recording, run.run_id);
+  print_times("multicast, 10 % loss", times);
+  EXPECT_GT(times.seconds.size(), 19u);
+  // Fast DDS's default heartbeat (3 s) would hold an iteration for seconds after a lost frame;
+  // the profiles' 20 ms heartbeats repair it within a fraction of one.
+  EXPECT_LT(times.max(), 3.0);
+}
+
+TEST(LabNetns, SearchSplitOverTwoHostsWithADiscoveryServer) {
+  TempDir dir;
+  // No multicast route: discovery can only go through the server on h0.
+  LabNetwork net(2, /*multicast_route=*/false);
+  const auto manifest = write_manifest(
+      dir, net, {{"recorder", "optimizer", "planner"}, {"localization", "gateway", "rssi"}},
+      {{"dds_profiles", profile("lab-discovery-server.xml")}, {"discovery_server", {{"host", "h0"}}}});
+  const auto run = run_lab(dir, net, manifest, 2);
+  expect_completed(run);
+  EXPECT_TRUE(std::ifstream(dir.file("out") + "/" + run.run_id + "/logs/discovery-server.log").good());
+  print_times("discovery server, no loss", iteration_times(run.recording, run.run_id));
+}
+
+}  // namespace
