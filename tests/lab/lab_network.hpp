@@ -63,8 +63,8 @@ class LabNetwork {
     if (percent <= 0) return;
     run_or_throw("ip netns exec " + switch_ + " nft add table bridge swarmloss");
     run_or_throw("ip netns exec " + switch_ +
-                 " nft add chain bridge swarmloss fwd '{ type filter hook forward priority 0; }'");
-    run_or_throw("ip netns exec " + switch_ + " nft add rule bridge swarmloss fwd meta l4proto udp numgen random mod 100 '<' " +
+                 " nft add chain bridge swarmloss lossy '{ type filter hook forward priority 0; }'");
+    run_or_throw("ip netns exec " + switch_ + " nft add rule bridge swarmloss lossy meta l4proto udp numgen random mod 100 '<' " +
                  std::to_string(percent) + " counter drop");
   }
   /// Frames dropped so far by the loss rule (proves the loss happened).

@@ -82,7 +82,7 @@ struct IterationTimes {
   double mean() const {
     double s = 0;
     for (double v : seconds) s += v;
-    return seconds.empty() ? 0 : s / seconds.size();
+    return seconds.empty() ? 0 : s / static_cast<double>(seconds.size());
   }
   double max() const { return seconds.empty() ? 0 : *std::max_element(seconds.begin(), seconds.end()); }
   double median() const {
@@ -105,7 +105,7 @@ inline IterationTimes iteration_times(const std::string& recording, const std::s
   for (auto it = first_seen.begin(); it != first_seen.end(); ++it) {
     const auto next = std::next(it);
     if (next == first_seen.end() || it->first < 1) continue;
-    t.seconds.push_back((next->second - it->second) * 1e-9);
+    t.seconds.push_back(static_cast<double>(next->second - it->second) * 1e-9);
   }
   return t;
 }

@@ -40,8 +40,17 @@ std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork
   return p;
 }
 
-/// Stops tcpdump (it flushes on SIGINT) and returns the capture file.
-std::string stop_capture(const TempDir& dir, ChildProcess& p, const std::string& name) {
+/// Stops tcpdump and returns the capture file. tcpdump drops what it has not written yet when
+/// stopped, so first a marker datagram is sent inside the host until it is in the file: every
+/// packet before it has been written too.
+std::string stop_capture(const TempDir& dir, const LabNetwork& net, ChildProcess& p, const std::string& name) {
+  const std::string marker = "capture-end-" + std::to_string(getpid());
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!contains_bytes(dir.file(name + ".pcap"), marker) && std::chrono::steady_clock::now() < end) {
+    std::system(("ip netns exec " + net.ns(0) + " bash -c 'echo " + marker + " > /dev/udp/127.0.0.1/9' 2>/dev/null").c_str());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_TRUE(contains_bytes(dir.file(name + ".pcap"), marker)) << "the capture never caught up";
   p.signal(SIGINT);
   p.wait(std::chrono::seconds(10));
   return dir.file(name + ".pcap");
@@ -95,7 +104,7 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   EXPECT_NE(insider.find("rt/swarm/plans"), std::string::npos) << insider;
 
   const int code = launcher.wait(std::chrono::seconds(150));
-  const auto pcap = stop_capture(dir, *capture, "secured");
+  const auto pcap = stop_capture(dir, net, *capture, "secured");
   ASSERT_EQ(code, 0) << launcher.out() << launcher.err();
   const auto result = nlohmann::json::parse(read_file(dir.file("result.json")));
   EXPECT_TRUE(result["completed"].get<bool>());
@@ -104,13 +113,15 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   EXPECT_NE(launcher.err().find("secured run: every participant with its role's certificate"), std::string::npos)
       << launcher.err();
 
-  // The capture: plenty of traffic, none of it readable. Every message header carries the run id,
-  // and the topic and type names would be in discovery; none of them may appear.
+  // The capture: plenty of traffic, none of its payload readable. Every message header carries the
+  // run id, the run configuration carries the resolved world, discovery carries the type names;
+  // none of them may appear. (Topic names do appear: the DDS Security handshake sends each
+  // participant's permissions document, which lists the topics it may publish, in plaintext.)
   const auto size = std::filesystem::file_size(pcap);
   std::printf("secured run: %ju bytes captured\n", static_cast<std::uintmax_t>(size));
   EXPECT_GT(size, 100000u);
-  for (const std::string& plain : {run_id, std::string("rt/swarm/plans"), std::string("IterationPlan_"),
-                                   std::string("rt/swarm/poses")}) {
+  for (const std::string& plain : {run_id, std::string("resolved_world"), std::string("IterationPlan_"),
+                                   std::string("RobotPose_")}) {
     EXPECT_FALSE(contains_bytes(pcap, plain)) << plain << " in the capture of a secured run";
   }
 }
@@ -138,7 +149,7 @@ TEST(LabSecurity, CaptureOfAnUnsecuredRunShowsItsPayload) {
   EXPECT_EQ(reader.wait(std::chrono::seconds(30)), 0) << reader.err();
   writer.signal(SIGTERM);
   writer.wait(std::chrono::seconds(10));
-  const auto pcap = stop_capture(dir, *capture, "plain");
+  const auto pcap = stop_capture(dir, net, *capture, "plain");
   EXPECT_NE(reader.out().find(marker), std::string::npos) << reader.out();
   EXPECT_TRUE(contains_bytes(pcap, marker));
   EXPECT_TRUE(contains_bytes(pcap, "rt/swarm/health"));
@@ -194,7 +205,7 @@ TEST(LabSecurity, ExpiredCertificateIsRefusedNamingTheFile) {
   run_or_throw("openssl ca -batch -config " + cnf + " -cert " + security + "/ca/ca.pem -keyfile " + security +
                "/ca/ca.key -startdate 20250101000000Z -enddate 20250201000000Z -in " + dir.file("planner.csr") +
                " -out " + security + "/certs/planner.pem -notext");
-  expect_refused(dir, security, "certs/planner.pem", "expired");
+  expect_refused(dir, security, "certs/planner.pem", "certificate has expired");
 }
 
 TEST(LabSecurity, CertificateOfAnotherCaIsRefusedNamingTheFile) {
@@ -203,7 +214,8 @@ TEST(LabSecurity, CertificateOfAnotherCaIsRefusedNamingTheFile) {
   const auto stranger = make_security(dir, "stranger");
   run_or_throw("cp " + stranger + "/certs/gateway.pem " + security + "/certs/gateway.pem");
   run_or_throw("cp " + stranger + "/keys/gateway.key " + security + "/keys/gateway.key");
-  expect_refused(dir, security, "certs/gateway.pem", "unable to get local issuer certificate");
+  // Both CAs carry the same name, so openssl finds the issuer and the signature fails.
+  expect_refused(dir, security, "certs/gateway.pem", "not a valid certificate of the lab CA");
 }
 
 TEST(LabSecurity, PermissionsOutsideTheGovernanceDomainsAreRefusedNamingTheFile) {
