@@ -39,9 +39,11 @@ inline void run_or_throw(const std::string& command) {
 
 class LabNetwork {
  public:
-  explicit LabNetwork(int hosts, bool multicast_route = true) : prefix_("swl" + std::to_string(getpid())) {
+  /// `block_multicast`: the switch drops every IPv4 multicast frame (a network without multicast,
+  /// where only a Discovery Server can introduce the hosts to each other).
+  explicit LabNetwork(int hosts, bool block_multicast = false) : prefix_("swl" + std::to_string(getpid())) {
     try {
-      make(hosts, multicast_route);
+      make(hosts, block_multicast);
     } catch (...) {
       remove();
       throw;
@@ -68,8 +70,13 @@ class LabNetwork {
                  std::to_string(percent) + " counter drop");
   }
   /// Frames dropped so far by the loss rule (proves the loss happened).
-  long dropped_frames() const {
-    FILE* pipe = ::popen(("ip netns exec " + switch_ + " nft list table bridge swarmloss 2>/dev/null").c_str(), "r");
+  long dropped_frames() const { return counted("swarmloss"); }
+  /// Multicast frames the switch dropped (with block_multicast).
+  long blocked_multicast_frames() const { return counted("swarmnomc"); }
+
+ private:
+  long counted(const std::string& table) const {
+    FILE* pipe = ::popen(("ip netns exec " + switch_ + " nft list table bridge " + table + " 2>/dev/null").c_str(), "r");
     if (!pipe) return -1;
     std::string text;
     char buffer[256];
@@ -78,14 +85,18 @@ class LabNetwork {
     const auto at = text.find("packets ");
     return at == std::string::npos ? -1 : std::stol(text.substr(at + 8));
   }
-
- private:
-  void make(int hosts, bool multicast_route) {
+  void make(int hosts, bool block_multicast) {
     switch_ = prefix_ + "s";
     run_or_throw("ip netns add " + switch_);
     created_.push_back(switch_);
     run_or_throw("ip -n " + switch_ + " link add br0 type bridge mcast_snooping 0");
     run_or_throw("ip -n " + switch_ + " link set br0 up");
+    if (block_multicast) {
+      run_or_throw("ip netns exec " + switch_ + " nft add table bridge swarmnomc");
+      run_or_throw("ip netns exec " + switch_ +
+                   " nft add chain bridge swarmnomc block '{ type filter hook forward priority 0; }'");
+      run_or_throw("ip netns exec " + switch_ + " nft add rule bridge swarmnomc block ip daddr 224.0.0.0/4 counter drop");
+    }
     for (int i = 0; i < hosts; ++i) {
       const std::string h = prefix_ + "h" + std::to_string(i);
       run_or_throw("ip netns add " + h);
@@ -99,7 +110,6 @@ class LabNetwork {
       run_or_throw("ip -n " + h + " link set lo up");
       run_or_throw("ip -n " + h + " addr add " + address(i) + "/24 dev eth0");
       run_or_throw("ip -n " + h + " link set eth0 up");
-      if (multicast_route) run_or_throw("ip -n " + h + " route add 224.0.0.0/4 dev eth0");
     }
   }
   void remove() {

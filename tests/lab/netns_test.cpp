@@ -66,15 +66,34 @@ TEST(LabNetns, SearchCompletesWithTenPercentLossAndNoIterationStalls) {
 
 TEST(LabNetns, SearchSplitOverTwoHostsWithADiscoveryServer) {
   TempDir dir;
-  // No multicast route: discovery can only go through the server on h0.
-  LabNetwork net(2, /*multicast_route=*/false);
+  // The switch drops multicast: the hosts can only find each other through the server on h0.
+  LabNetwork net(2, /*block_multicast=*/true);
   const auto manifest = write_manifest(
       dir, net, {{"recorder", "optimizer", "planner"}, {"localization", "gateway", "rssi"}},
       {{"dds_profiles", profile("lab-discovery-server.xml")}, {"discovery_server", {{"host", "h0"}}}});
   const auto run = run_lab(dir, net, manifest, 2);
   expect_completed(run);
   EXPECT_TRUE(std::ifstream(dir.file("out") + "/" + run.run_id + "/logs/discovery-server.log").good());
+  // Something did try multicast (the kernel's IGMP reports at least): the block was real.
+  EXPECT_GT(net.blocked_multicast_frames(), 0);
   print_times("discovery server, no loss", iteration_times(run.recording, run.run_id));
+}
+
+TEST(LabNetns, SecuredSearchSplitOverThreeHosts) {
+  TempDir dir;
+  LabNetwork net(3);
+  // One security folder for the lab (every host reads the same path here), profiles over the
+  // multicast lab profile.
+  run_or_throw(bin("swarm-security") + " init " + dir.file("security") + " --days 30 --base " +
+               profile("lab-multicast.xml") + " > /dev/null");
+  const auto manifest = write_manifest(dir, net, kThreeHosts,
+                                       {{"dds_profiles", profile("lab-multicast.xml")}, {"security", dir.file("security")}});
+  const auto run = run_lab(dir, net, manifest, 3);
+  expect_completed(run);
+  for (const auto& h : run.hosts) {
+    EXPECT_NE(h.err.find("secured run: every participant with its role's certificate"), std::string::npos) << h.err;
+  }
+  print_times("multicast, secured, no loss", iteration_times(run.recording, run.run_id));
 }
 
 }  // namespace
