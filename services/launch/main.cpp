@@ -71,9 +71,13 @@ int main(int argc, char** argv) {
       launch = std::move(setup.launch);
       options = std::move(setup.options);
       if (secure_dir.empty()) secure_dir = manifest.security_dir.string();
+      if (!secure_dir.empty()) {
+        options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
+        swarm::launch::check_secure_manifest(manifest, secure_dir);
+      }
     }
     if (!secure_dir.empty()) {
-      options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
+      if (options.dds_profiles.empty()) options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
       log->info("secured run: every participant with its role's certificate from {}", secure_dir);
     }
     swarm::Shutdown::install_signal_handlers();

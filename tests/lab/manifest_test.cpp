@@ -138,6 +138,38 @@ TEST(Manifest, LauncherRefusesAnUnknownHostWithOneLineAndExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(f.dir.file("out")));
 }
 
+TEST(Manifest, SecurityMustBeMadeOverTheManifestsProfileAndNotWithADiscoveryServer) {
+  ManifestFiles f;
+  const auto security = f.dir.file("security");
+  ASSERT_EQ(std::system((bin("swarm-security") + " init " + security + " --days 2 > /dev/null").c_str()), 0);
+  // Made over loopback.xml (the default), but the manifest runs on lab-multicast.xml.
+  const auto m = load_manifest(f.write(f.good()), {});
+  std::string e;
+  try {
+    swarm::launch::check_secure_manifest(m, security);
+  } catch (const swarm::InputError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("profiles/launch.xml"), std::string::npos) << e;
+  EXPECT_NE(e.find("loopback.xml"), std::string::npos) << e;
+  EXPECT_NE(e.find("lab-multicast.xml"), std::string::npos) << e;
+  // Made over the manifest's profile: accepted.
+  ASSERT_EQ(std::system((bin("swarm-security") + " profiles " + security + " --base " + SWARM_SOURCE_DIR +
+                         "/deploy/dds/lab-multicast.xml").c_str()), 0);
+  EXPECT_NO_THROW(swarm::launch::check_secure_manifest(m, security));
+  auto ds = f.good();
+  ds["dds_profiles"] = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-discovery-server.xml";
+  ds["discovery_server"] = {{"host", "pc1"}};
+  const auto with_server = load_manifest(f.write(ds), {});
+  e.clear();
+  try {
+    swarm::launch::check_secure_manifest(with_server, security);
+  } catch (const swarm::InputError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("not supported"), std::string::npos) << e;
+}
+
 TEST(Manifest, LabProfilesKeepTheLoopbackQosFamilies) {
   // The lab profiles differ from loopback.xml in transports and discovery only.
   const auto qos_of = [](const std::string& name) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 #include "swarm/core/error.hpp"
 
@@ -77,6 +78,33 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
     setup.options.helpers.push_back(ds);
   }
   return setup;
+}
+
+void check_secure_manifest(const Manifest& manifest, const std::filesystem::path& security_dir) {
+  if (manifest.discovery_server_host) {
+    throw_input_error(manifest.path.string(), "discovery_server",
+                      "a secured run with a Discovery Server is not supported (fast-discovery-server "
+                      "has no certificate); use lab-multicast.xml or drop the security");
+  }
+  // swarm-security writes "made by swarm-security from <base profile>" into every profile.
+  const auto launch_profile = security_dir / "profiles" / "launch.xml";
+  std::ifstream in(launch_profile);
+  std::string line, base;
+  while (std::getline(in, line) && base.empty()) {
+    const auto at = line.find("made by swarm-security from ");
+    if (at != std::string::npos) {
+      base = line.substr(at + 28);
+      base = base.substr(0, base.find(" -->"));
+    }
+  }
+  const auto wanted = manifest.dds_profiles.empty() ? std::string("loopback.xml")
+                                                    : manifest.dds_profiles.filename().string();
+  if (std::filesystem::path(base).filename() != wanted) {
+    throw_input_error(launch_profile.string(), "",
+                      "secure profiles made over " + (base.empty() ? std::string("an unknown profile") : base) +
+                          ", but " + manifest.path.string() + " runs on " + wanted +
+                          " (run: swarm-security profiles DIR --base <that profile>)");
+  }
 }
 
 std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir, int domain) {

@@ -26,6 +26,11 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
 /// The run id every host of a manifest agrees on when none is given: "<name>-s<seed>".
 std::string default_lab_run_id(const Manifest& manifest);
 
+/// A manifest's run secured with `security_dir`: its profiles must be made over the manifest's DDS
+/// profile (else the hosts would not find each other), and a Discovery Server cannot be secured
+/// yet. InputError naming the manifest and the profile otherwise.
+void check_secure_manifest(const Manifest& manifest, const std::filesystem::path& security_dir);
+
 /// The secure profile of every role of a swarm-security folder ("launch" included), after
 /// `swarm-security check DIR --domain D` accepted it. Any problem (missing file, expired or wrongly
 /// signed certificate, permissions that do not match the governance) is an InputError carrying the
