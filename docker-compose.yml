@@ -13,8 +13,8 @@
 #            containers of one run must agree), SWARM_DDS_PROFILES (Fast DDS XML inside the image:
 #            the loopback default keeps DDS on this host; a lab sets deploy/dds/lab-multicast.xml or
 #            deploy/dds/lab-discovery-server.xml), SWARM_SECURITY_DIR (a folder made by swarm-security,
-#            mounted read-only at /opt/swarm/security: set SWARM_DDS_PROFILES to one of its
-#            profiles/<role>.xml per container to run secured; see README.md, Lab deployment).
+#            mounted read-only at /opt/swarm/security; add -f docker-compose.secure.yml to give
+#            every container its role's secure profile; see README.md, Lab deployment).
 x-service: &service
   image: pso-swarm:latest
   build:

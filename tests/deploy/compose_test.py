@@ -80,6 +80,26 @@ for profile, services in expected.items():
         check(os.path.isfile(os.path.join(source, os.path.relpath(profiles_file, "/opt/swarm"))),
               f"{profile}/{name}: DDS profiles {profiles_file} exist in the image")
 
+# The secured override: every container of every profile gets its role's secure profile.
+role_of = lambda name: name.split("-")[0]
+for profile, services in expected.items():
+    run = subprocess.run(["docker-compose", "--project-directory", source, "-f",
+                          os.path.join(source, "docker-compose.yml"), "-f",
+                          os.path.join(source, "docker-compose.secure.yml"), "--profile", profile, "config"],
+                         capture_output=True, text=True)
+    check(run.returncode == 0, f"secured {profile}: config exits 0 ({run.stderr.strip()[:200]})")
+    if run.returncode != 0:
+        continue
+    resolved = yaml.safe_load(run.stdout)
+    for name in sorted(services):
+        env = resolved["services"][name]["environment"]
+        want = f"/opt/swarm/security/profiles/{role_of(name)}.xml"
+        check(env.get("FASTRTPS_DEFAULT_PROFILES_FILE") == want, f"secured {profile}/{name}: profiles {want}")
+        check(env.get("SWARM_DOMAIN") is not None, f"secured {profile}/{name}: keeps the base environment")
+        mounts = resolved["services"][name].get("volumes", [])
+        check(any(str(v).endswith("/opt/swarm/security:ro") or (isinstance(v, dict) and v.get("target") == "/opt/swarm/security")
+                  for v in mounts), f"secured {profile}/{name}: the security folder is mounted")
+
 # A profile that does not exist starts nothing (a typo must not look like a run).
 run = subprocess.run(["docker-compose", "--project-directory", source, "-f",
                       os.path.join(source, "docker-compose.yml"), "--profile", "nosuch", "config"],
