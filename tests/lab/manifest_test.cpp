@@ -60,6 +60,14 @@ TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
   EXPECT_NE(setup.env[0].second.find("lab-multicast.xml"), std::string::npos);
 }
 
+TEST(Manifest, TheExampleLabManifestLoads) {
+  const auto m = load_manifest(std::string(SWARM_SOURCE_DIR) + "/deploy/lab/three-hosts.json", {});
+  ASSERT_EQ(m.hosts.size(), 3u);
+  EXPECT_EQ(m.find_host("pc3")->services, (std::vector<std::string>{"rssi"}));
+  EXPECT_EQ(m.dds_profiles.filename(), "lab-multicast.xml");
+  EXPECT_FALSE(m.discovery_server_host.has_value());
+}
+
 TEST(Manifest, DiscoveryServerHostRunsTheServerAndEveryHostIsItsClient) {
   ManifestFiles f;
   auto j = f.good();
