@@ -48,14 +48,19 @@ def strip_comments(text):
         i += 1
     return "".join(out)
 
+def compose_config(profile, files, what):
+    """`docker-compose config` of these files for one profile, as a dict (None when it fails)."""
+    argv = ["docker-compose", "--project-directory", source]
+    for f in files:
+        argv += ["-f", os.path.join(source, f)]
+    run = subprocess.run(argv + ["--profile", profile, "config"], capture_output=True, text=True)
+    check(run.returncode == 0, f"{what}: docker-compose --profile {profile} config exits 0 ({run.stderr.strip()[:200]})")
+    return yaml.safe_load(run.stdout) if run.returncode == 0 else None
+
 for profile, services in expected.items():
-    run = subprocess.run(["docker-compose", "--project-directory", source, "-f",
-                          os.path.join(source, "docker-compose.yml"), "--profile", profile, "config"],
-                         capture_output=True, text=True)
-    check(run.returncode == 0, f"docker-compose --profile {profile} config exits 0 ({run.stderr.strip()[:200]})")
-    if run.returncode != 0:
+    resolved = compose_config(profile, ["docker-compose.yml"], profile)
+    if resolved is None:
         continue
-    resolved = yaml.safe_load(run.stdout)
     in_profile = {name for name, s in resolved["services"].items() if profile in s.get("profiles", [])}
     check(in_profile == services, f"profile {profile} has exactly {sorted(services)} (has {sorted(in_profile)})")
     for name in sorted(in_profile):
@@ -83,14 +88,9 @@ for profile, services in expected.items():
 # The secured override: every container of every profile gets its role's secure profile.
 role_of = lambda name: name.split("-")[0]
 for profile, services in expected.items():
-    run = subprocess.run(["docker-compose", "--project-directory", source, "-f",
-                          os.path.join(source, "docker-compose.yml"), "-f",
-                          os.path.join(source, "docker-compose.secure.yml"), "--profile", profile, "config"],
-                         capture_output=True, text=True)
-    check(run.returncode == 0, f"secured {profile}: config exits 0 ({run.stderr.strip()[:200]})")
-    if run.returncode != 0:
+    resolved = compose_config(profile, ["docker-compose.yml", "docker-compose.secure.yml"], "secured " + profile)
+    if resolved is None:
         continue
-    resolved = yaml.safe_load(run.stdout)
     for name in sorted(services):
         env = resolved["services"][name]["environment"]
         want = f"/opt/swarm/security/profiles/{role_of(name)}.xml"

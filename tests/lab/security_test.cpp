@@ -175,6 +175,18 @@ TEST(LabSecurity, OnlyThePlannerRoleMayWritePlans) {
   EXPECT_NE(planner.second.find("created"), std::string::npos);
 }
 
+/// A lab folder, and a stranger's made by another swarm-security run (another CA of the same name),
+/// whose `files` (relative paths, "from:to") replace the lab's.
+std::string lab_with_files_of_a_stranger(const TempDir& dir, const std::vector<std::string>& files) {
+  const auto security = make_security(dir);
+  const auto stranger = make_security(dir, "stranger");
+  for (const auto& f : files) {
+    const auto colon = f.find(':');
+    run_or_throw("cp " + stranger + "/" + f.substr(0, colon) + " " + security + "/" + f.substr(colon + 1));
+  }
+  return security;
+}
+
 /// swarm-launch --secure on a damaged folder: exit 2, one line naming `file`, nothing started.
 void expect_refused(const TempDir& dir, const std::string& security, const std::string& file,
                     const std::string& why) {
@@ -210,10 +222,8 @@ TEST(LabSecurity, ExpiredCertificateIsRefusedNamingTheFile) {
 
 TEST(LabSecurity, CertificateOfAnotherCaIsRefusedNamingTheFile) {
   TempDir dir;
-  const auto security = make_security(dir);
-  const auto stranger = make_security(dir, "stranger");
-  run_or_throw("cp " + stranger + "/certs/gateway.pem " + security + "/certs/gateway.pem");
-  run_or_throw("cp " + stranger + "/keys/gateway.key " + security + "/keys/gateway.key");
+  const auto security =
+      lab_with_files_of_a_stranger(dir, {"certs/gateway.pem:certs/gateway.pem", "keys/gateway.key:keys/gateway.key"});
   // Both CAs carry the same name, so openssl finds the issuer and the signature fails.
   expect_refused(dir, security, "certs/gateway.pem", "not a valid certificate of the lab CA");
 }
@@ -231,9 +241,7 @@ TEST(LabSecurity, PermissionsOutsideTheGovernanceDomainsAreRefusedNamingTheFile)
 
 TEST(LabSecurity, PermissionsSignedByAnotherCaAreRefusedNamingTheFile) {
   TempDir dir;
-  const auto security = make_security(dir);
-  const auto stranger = make_security(dir, "stranger");
-  run_or_throw("cp " + stranger + "/permissions/monitor.p7s " + security + "/permissions/optimizer.p7s");
+  const auto security = lab_with_files_of_a_stranger(dir, {"permissions/monitor.p7s:permissions/optimizer.p7s"});
   expect_refused(dir, security, "permissions/optimizer.p7s", "not signed by the lab CA");
 }
 
