@@ -3,7 +3,7 @@
 # guard and pseudo-terminal XBee emulators. drive_law.hpp and robot_behaviour.hpp are header-only
 # and shared with the Shield-Bot firmware (deploy/firmware/).
 add_library(swarm_devices STATIC
-  src/log.cpp
+  src/log.cpp src/spdlog_sink.cpp
   src/vicon_tracker.cpp src/vicon_config.cpp src/vicon_receiver.cpp
   src/vicon_emulator.cpp src/vicon_recording.cpp
   src/pty.cpp src/xbee_serial.cpp src/rssi_sampler.cpp src/xbee_rssi_radio.cpp src/xbee_emulators.cpp

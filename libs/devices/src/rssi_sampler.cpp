@@ -73,6 +73,11 @@ RssiSummary summarize_rssi(const std::vector<double>& readings, double mad_k, do
     }
   }
   s.mean_dbm = sum / s.kept;  // the median itself is always kept, so kept >= 1
+  double squares = 0.0;
+  for (double r : readings) {
+    if (std::fabs(r - s.median_dbm) <= limit) squares += (r - s.mean_dbm) * (r - s.mean_dbm);
+  }
+  s.spread_db = std::sqrt(squares / s.kept);
   return s;
 }
 
@@ -116,6 +121,7 @@ void RssiSampler::finish(RssiStatus status, long long now_ns) {
     const auto s = summarize_rssi(r.readings_dbm, config_.outlier_mad_k, config_.outlier_min_db);
     r.dbm = s.mean_dbm;
     r.median_dbm = s.median_dbm;
+    r.spread_db = s.spread_db;
     r.sample_count = s.kept;
     r.outliers = s.rejected;
   }

@@ -5,23 +5,12 @@
 
 #include "backends.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/devices/spdlog_sink.hpp"
 #include "swarm/localization/vicon_pose_source.hpp"
 
 namespace swarm::localization {
 
-namespace {
-swarm::devices::LogFn spdlog_sink() {
-  auto log = spdlog::default_logger();
-  return [log](swarm::devices::LogLevel level, const std::string& message) {
-    switch (level) {
-      case swarm::devices::LogLevel::kDebug: log->debug("{}", message); break;
-      case swarm::devices::LogLevel::kInfo: log->info("{}", message); break;
-      case swarm::devices::LogLevel::kWarn: log->warn("{}", message); break;
-      case swarm::devices::LogLevel::kError: log->error("{}", message); break;
-    }
-  };
-}
-}  // namespace
+using swarm::devices::spdlog_sink;
 
 std::unique_ptr<PoseSource> make_pose_source(const LocalizationConfig& config,
                                              swarm::dds::Participant& participant) {

@@ -5,9 +5,36 @@
 namespace swarm::rssi {
 
 const std::vector<std::string>& known_backends() {
-  static const std::vector<std::string> names{"sim"};
+  static const std::vector<std::string> names{"sim", "xbee"};
   return names;
 }
+
+const std::string& XbeeRssiSettings::device_of(std::uint32_t id) const {
+  const auto it = robot_devices.find(id);
+  return it != robot_devices.end() ? it->second : serial.device;
+}
+
+namespace {
+
+XbeeRssiSettings parse_xbee(const ConfigNode& node, const world::World& world) {
+  node.reject_unknown_keys({"serial", "rssi", "robots"});
+  XbeeRssiSettings x;
+  x.serial = devices::parse_serial_config(node.child("serial"));
+  if (node.has("rssi")) x.rssi = devices::parse_rssi_config(node.child("rssi"));
+  if (node.has("robots")) {
+    for (const auto& r : node.elements("robots")) {
+      r.reject_unknown_keys({"id", "device"});
+      const auto id = static_cast<std::uint32_t>(r.integer("id", std::nullopt, 1, UINT32_MAX));
+      if (world.index_of(id) < 0) r.fail("id", "not a robot of the world");
+      if (!x.robot_devices.emplace(id, r.string("device", std::nullopt)).second) {
+        r.fail("id", "robot listed twice");
+      }
+    }
+  }
+  return x;
+}
+
+}  // namespace
 
 RssiServiceConfig default_config() {
   RssiServiceConfig c;
@@ -16,20 +43,26 @@ RssiServiceConfig default_config() {
 }
 
 RssiServiceConfig parse_config(const ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "noise_db", "samples", "quantize_dbm", "seed", "world",
-                            "run_id", "domain"});
+  root.reject_unknown_keys({"backend", "noise_db", "samples", "quantize_dbm", "seed", "xbee",
+                            "world", "run_id", "domain"});
   RssiServiceConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   c.backend = root.string("backend", std::string("sim"));
   bool known = false;
   for (const auto& b : known_backends()) known = known || b == c.backend;
-  if (!known) root.fail("backend", "unknown backend (known: sim)");
+  if (!known) root.fail("backend", "unknown backend (known: sim, xbee)");
   c.noise_db = root.number("noise_db", 0.0, 0.0, 100.0);
   c.samples = static_cast<int>(root.integer("samples", 1, 1, 1000));
   c.quantize_dbm = root.boolean("quantize_dbm", false);
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());
+  if (c.backend == "xbee") {
+    if (!root.has("xbee")) root.fail("xbee", "required with backend xbee (serial.device at least)");
+    c.xbee = parse_xbee(root.child("xbee"), c.world);
+  } else if (root.has("xbee")) {
+    parse_xbee(root.child("xbee"), c.world);  // checked even when unused: a typo is still an error
+  }
   return c;
 }
 

@@ -69,15 +69,42 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         wake.notify_one();
       });
 
-  log->info("sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
-            "{} dB{}) on domain {}",
-            config.world.robots.size(), config.world.field->describe(), source->name(),
-            config.samples, config.noise_db, config.quantize_dbm ? ", whole dBm" : "", po.domain_id);
+  if (config.backend == "xbee") {
+    log->info("sampling arrivals of {} robot(s) (xbee backend on {}{}, {} reading(s) per sample, "
+              "source {:016X}) on domain {}",
+              config.world.robots.size(), config.xbee.serial.device,
+              config.xbee.robot_devices.empty()
+                  ? std::string()
+                  : " and " + std::to_string(config.xbee.robot_devices.size()) + " robot radio(s)",
+              config.xbee.rssi.samples_per_request, config.xbee.rssi.source_address64, po.domain_id);
+  } else {
+    log->info("sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
+              "{} dB{}) on domain {}",
+              config.world.robots.size(), config.world.field->describe(), source->name(),
+              config.samples, config.noise_db, config.quantize_dbm ? ", whole dBm" : "", po.domain_id);
+  }
   health.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
 
   const auto started = SteadyClock::now();
+  auto last_status = started;
+  std::uint64_t dropped_reported = 0;
+  bool degraded = false;
   swarm::Deadline deadline(options.duration_s);
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
+    if (SteadyClock::now() - last_status >= std::chrono::milliseconds(500)) {
+      // The backend's own trouble (timeouts, partial samples, line garbage) goes into health.
+      last_status = SteadyClock::now();
+      const SourceStatus s = source->status();
+      if (s.dropped > dropped_reported) {
+        health.count_rejected(s.dropped - dropped_reported);
+        dropped_reported = s.dropped;
+      }
+      if (s.degraded && !degraded) log->warn("{}", s.text);
+      degraded = s.degraded;
+      if (!s.text.empty()) {
+        health.set(degraded ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok, s.text);
+      }
+    }
     std::vector<MeasureRequest> requests;
     {
       std::unique_lock<std::mutex> lock(mutex);
@@ -128,14 +155,16 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         }
         ++published;
         health.count_out();
-        log->info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f})", request.robot_id,
-                  request.iteration, m.rssi_dbm, request.position_mm.x(), request.position_mm.y());
+        log->info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
+                  request.robot_id, request.iteration, m.rssi_dbm, request.position_mm.x(),
+                  request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "", m.detail);
       });
     }
   }
   RunSummary summary{published.load(), rejected, failed.load()};
   log->info("stopping: {} sample(s) published, {} status(es) rejected, {} measurement(s) failed",
             summary.samples, summary.rejected, summary.failed);
+  if (const SourceStatus s = source->status(); !s.text.empty()) log->info("{}", s.text);
   return summary;
 }
 

@@ -7,6 +7,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/rssi/rssi_source.hpp"
+#include "swarm/rssi/xbee_rssi_source.hpp"
 
 namespace swarm::rssi {
 namespace {
@@ -65,7 +66,8 @@ Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureR
 
 std::unique_ptr<RssiSource> make_rssi_source(const RssiServiceConfig& config) {
   if (config.backend == "sim") return std::make_unique<SimRssiSource>(config);
-  throw_input_error("backend", "", "unknown rssi backend (known: sim)", config.backend);
+  if (config.backend == "xbee") return make_xbee_rssi_source(config);
+  throw_input_error("backend", "", "unknown rssi backend (known: sim, xbee)", config.backend);
 }
 
 }  // namespace swarm::rssi

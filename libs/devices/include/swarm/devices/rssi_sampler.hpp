@@ -39,6 +39,7 @@ RssiConfig parse_rssi_config(const ConfigNode& node);
 struct RssiSummary {
   double mean_dbm = 0.0;    // mean of the kept readings
   double median_dbm = 0.0;  // median of all readings
+  double spread_db = 0.0;   // standard deviation of the kept readings
   int kept = 0;
   int rejected = 0;
 };
@@ -57,6 +58,7 @@ struct RssiResult {
   RssiStatus status = RssiStatus::kTimeout;
   double dbm = 0.0;          // mean of kept readings (valid when sample_count > 0)
   double median_dbm = 0.0;
+  double spread_db = 0.0;    // standard deviation of the kept readings
   int requested = 0;
   int sample_count = 0;      // readings kept after outlier rejection
   int outliers = 0;

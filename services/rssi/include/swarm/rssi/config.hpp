@@ -1,20 +1,37 @@
 #pragma once
 // Configuration of swarm-rssi (documented in rssi.example.json beside this service).
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "swarm/core/config.hpp"
+#include "swarm/devices/rssi_sampler.hpp"
+#include "swarm/devices/xbee_serial.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::rssi {
 
+/// The "xbee" section: the radio(s) that sense the source (docs/devices.md, RSSI).
+///   {"serial": {"device": "/dev/ttyUSB0", "baud": 9600, "api_mode": 2},
+///    "rssi": {"source_address": "0013A20040AD142E", "samples": 5, ...},
+///    "robots": [{"id": 1, "device": "/dev/ttyUSB1"}]}      optional: a radio per robot
+/// Robots not listed in "robots" are measured on serial.device; one request at a time per radio.
+struct XbeeRssiSettings {
+  devices::SerialConfig serial;
+  devices::RssiConfig rssi;
+  std::map<std::uint32_t, std::string> robot_devices;  ///< robot id -> its own radio's device
+  /// The device that measures robot `id`.
+  const std::string& device_of(std::uint32_t id) const;
+};
+
 struct RssiServiceConfig {
-  std::string backend = "sim";  ///< "sim" (the xbee backend comes with the device layer)
+  std::string backend = "sim";  ///< "sim" or "xbee"
   double noise_db = 0.0;        ///< sim: std dev of Gaussian noise on each raw reading, dB
   int samples = 1;              ///< raw readings averaged into one sample
   bool quantize_dbm = false;    ///< sim: round each raw reading to whole dBm, like an XBee's DB
   std::uint64_t seed = 0;       ///< mixed with world.seed, robot and iteration into the noise seed
+  XbeeRssiSettings xbee;        ///< xbee backend (required section when backend is "xbee")
   int domain = 0;
   std::string run_id;
   world::World world;
