@@ -7,6 +7,7 @@ add_library(swarm_devices STATIC
   src/vicon_tracker.cpp src/vicon_config.cpp src/vicon_receiver.cpp
   src/vicon_emulator.cpp src/vicon_recording.cpp
   src/pty.cpp src/xbee_serial.cpp src/rssi_sampler.cpp src/xbee_rssi_radio.cpp src/xbee_emulators.cpp
+  src/shieldbot_fleet_emulator.cpp
   src/robot_commander.cpp src/pose_stale_guard.cpp src/waypoint_controller.cpp)
 target_include_directories(swarm_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_devices PUBLIC swarm_codecs swarm_core Boost::headers Threads::Threads

@@ -69,3 +69,58 @@ TEST(GatewayConfig, BadInputNamesTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+const char* kLink = R"("link": {"robots": [{"id": 1, "address": "0013A20040AD1001"}]})";
+
+std::string xbee_config(const std::string& xbee_body, const std::string& extra = "") {
+  return std::string(R"({"backend": "xbee", "world": {"robots": {"count": 3}, "clock": {"mode": "wall"}})") + extra +
+         R"(, "xbee": {)" + xbee_body + "}}";
+}
+
+TEST(GatewayConfig, XbeeSectionParsesAndBadKeysAreNamed) {
+  const auto c = parse_config(ConfigNode::parse(
+      xbee_config(std::string(R"("serial": {"device": "/dev/ttyUSB0", "baud": 57600, "api_mode": 2}, )") + kLink +
+                  R"(, "controller": {"max_speed_mm_s": 100}, "control_rate_hz": 8)"),
+      "gw.json"));
+  EXPECT_EQ(c.backend, "xbee");
+  EXPECT_EQ(c.xbee.serial.baud, 57600u);
+  EXPECT_EQ(c.xbee.link.robots.size(), 1u);
+  EXPECT_EQ(c.xbee.limits.max_speed_mm_s, 100.0);
+  EXPECT_EQ(c.xbee.limits.goal_tolerance_mm, 10.0);
+  EXPECT_EQ(c.xbee.control_rate_hz, 8.0);
+
+  const std::string serial = R"("serial": {"device": "/dev/ttyUSB0"}, )";
+  EXPECT_NE(error_of(R"({"backend": "xbee", "world": {"clock": {"mode": "wall"}}})").find("xbee: required"), std::string::npos);
+  EXPECT_NE(error_of(xbee_config(kLink)).find("xbee.serial"), std::string::npos);
+  EXPECT_NE(error_of(xbee_config(R"("serial": {"device": "/dev/ttyUSB0", "baud": 1000}, )" + std::string(kLink)))
+                .find("xbee.serial.baud"), std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": [{"id": 9, "address": "01"}]})")).find("xbee.link.robots[0].id"),
+            std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": [{"id": 1, "address": "zz"}]})")).find("xbee.link.robots[0].address"),
+            std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": []})")).find("xbee.link.robots"), std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "controller": {"max_speed_mm_s": 0})")).find("xbee.controller.max_speed_mm_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "heartbeat_period_s": 2)")).find("xbee.heartbeat_period_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "contrl_rate_hz": 2)")).find("contrl_rate_hz"), std::string::npos);
+  // Real robots run in real time.
+  EXPECT_NE(error_of(R"({"backend": "xbee", "world": {"clock": {"mode": "afap"}}, "xbee": {)" + serial + kLink + "}}")
+                .find("world.clock.mode"), std::string::npos);
+}
+
+TEST(GatewayConfig, AnXbeePortThatCannotBeOpenedNamesTheDevice) {
+  const auto c = parse_config(ConfigNode::parse(
+      xbee_config(std::string(R"("serial": {"device": "/nonexistent/ttyUSB7"}, )") + kLink), "gw.json"));
+  try {
+    swarm::gateway::make_backend(c);
+    FAIL() << "opened a port that does not exist";
+  } catch (const swarm::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("xbee.serial.device"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/ttyUSB7"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace

@@ -43,6 +43,45 @@ SimBackendConfig parse_sim(const swarm::ConfigNode& node, const swarm::world::Wo
   return sim;
 }
 
+XbeeBackendConfig parse_xbee(const swarm::ConfigNode& node, const swarm::world::World& world) {
+  node.reject_unknown_keys({"serial", "link", "controller", "control_rate_hz", "heartbeat_period_s",
+                            "pose_timeout_s"});
+  XbeeBackendConfig x;
+  x.serial = devices::parse_serial_config(node.child("serial"));
+  const auto link = node.child("link");
+  x.link = devices::parse_robot_link_config(link);
+  if (x.link.robots.empty()) link.fail("robots", "lists no robot");
+  for (std::size_t i = 0; i < x.link.robots.size(); ++i) {
+    if (world.index_of(static_cast<std::uint32_t>(x.link.robots[i].robot_id)) < 0) {
+      link.child("robots").at(i).fail("id", "not a robot of the world");
+    }
+  }
+  x.limits.goal_tolerance_mm = 10.0;
+  if (node.has("controller")) {
+    const auto c = node.child("controller");
+    c.reject_unknown_keys({"max_speed_mm_s", "max_turn_rate_rad_s", "max_wheel_mm_s", "track_width_mm",
+                           "heading_gain_per_s", "slow_radius_mm", "turn_in_place_rad",
+                           "waypoint_tolerance_mm", "goal_tolerance_mm"});
+    auto& l = x.limits;
+    l.max_speed_mm_s = c.number("max_speed_mm_s", l.max_speed_mm_s, 1.0, 1000.0);
+    l.max_turn_rate_rad_s = c.number("max_turn_rate_rad_s", l.max_turn_rate_rad_s, 0.01, 20.0);
+    l.max_wheel_mm_s = c.number("max_wheel_mm_s", l.max_wheel_mm_s, 1.0, 1000.0);
+    l.track_width_mm = c.number("track_width_mm", l.track_width_mm, 10.0, 1000.0);
+    l.heading_gain_per_s = c.number("heading_gain_per_s", l.heading_gain_per_s, 0.01, 100.0);
+    l.slow_radius_mm = c.number("slow_radius_mm", l.slow_radius_mm, 0.0, 5000.0);
+    l.turn_in_place_rad = c.number("turn_in_place_rad", l.turn_in_place_rad, 0.0, 3.2);
+    l.waypoint_tolerance_mm = c.number("waypoint_tolerance_mm", l.waypoint_tolerance_mm, 1.0, 1000.0);
+    l.goal_tolerance_mm = c.number("goal_tolerance_mm", l.goal_tolerance_mm, 1.0, 500.0);
+  }
+  x.control_rate_hz = node.number("control_rate_hz", x.control_rate_hz, 0.5, 50.0);
+  x.heartbeat_period_s = node.number("heartbeat_period_s", x.heartbeat_period_s, 0.02, 10.0);
+  x.pose_timeout_s = node.number("pose_timeout_s", x.pose_timeout_s, 0.01, 10.0);
+  if (x.heartbeat_period_s * 1000.0 >= x.link.deadman_ms) {
+    node.fail("heartbeat_period_s", "must be shorter than link.deadman_ms, or resting robots trip their deadman");
+  }
+  return x;
+}
+
 }  // namespace
 
 GatewayConfig default_config() {
@@ -53,14 +92,15 @@ GatewayConfig default_config() {
 
 GatewayConfig parse_config(const swarm::ConfigNode& root) {
   root.reject_unknown_keys({"backend", "domain", "run_id", "world", "stale_pose_ms", "require_poses",
-                            "ground_truth_rate_hz", "status_rate_hz", "clock_master", "sim"});
+                            "ground_truth_rate_hz", "status_rate_hz", "clock_master", "sim", "xbee",
+                            "sim_pose_rate_hz"});
   GatewayConfig c;
   const auto base = std::filesystem::path(root.source()).parent_path();
   c.world = swarm::world::world_of(root, base);
   c.backend = root.string("backend", std::string("sim"));
   bool known = false;
   for (const auto& b : known_backends()) known = known || b == c.backend;
-  if (!known) root.fail("backend", "unknown backend (known: sim)");
+  if (!known) root.fail("backend", "unknown backend (known: sim, xbee)");
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());
   c.stale_pose_ms = root.number("stale_pose_ms", 300.0, 10.0, 60000.0);
@@ -69,6 +109,16 @@ GatewayConfig parse_config(const swarm::ConfigNode& root) {
   c.status_rate_hz = root.number("status_rate_hz", 5.0, 0.1, 100.0);
   if (root.has("clock_master")) c.timing = parse_timing(root.child("clock_master"));
   if (root.has("sim")) c.sim = parse_sim(root.child("sim"), c.world);
+  c.sim_pose_rate_hz = root.number("sim_pose_rate_hz", 50.0, 1.0, 1000.0);
+  if (c.backend == "xbee") {
+    if (!root.has("xbee")) root.fail("xbee", "required with backend xbee (serial and link.robots at least)");
+    c.xbee = parse_xbee(root.child("xbee"), c.world);
+    if (c.world.clock.mode != swarm::world::ClockMode::Wall) {
+      root.fail("world.clock.mode", "must be \"wall\" with backend xbee: real robots run in real time");
+    }
+  } else if (root.has("xbee")) {
+    parse_xbee(root.child("xbee"), c.world);  // checked even when unused: a typo is still an error
+  }
   return c;
 }
 

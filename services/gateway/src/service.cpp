@@ -82,6 +82,10 @@ class Gateway {
             participant_, swarm::dds::topics::kClock);
       }
     }
+    if (!backend_->simulated() && !backend_->simulated_robot_ids().empty()) {
+      sim_pose_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::RobotPose>>(
+          participant_, swarm::dds::topics::kPoses);
+    }
     plan_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::IterationPlan>>(
         participant_, swarm::dds::topics::kPlans,
         [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
@@ -173,6 +177,10 @@ class Gateway {
     if (truth_writer_ && now_steady - last_truth_ns_ >= static_cast<std::int64_t>(1e9 / config_.ground_truth_rate_hz)) {
       publish_ground_truth();
       last_truth_ns_ = now_steady;
+    }
+    if (sim_pose_writer_ && now_steady - last_sim_pose_ns_ >= static_cast<std::int64_t>(1e9 / config_.sim_pose_rate_hz)) {
+      publish_sim_poses();
+      last_sim_pose_ns_ = now_steady;
     }
     if (now_steady - last_progress_ns_ >= static_cast<std::int64_t>(1e9 / config_.status_rate_hz)) {
       for (const auto& s : executor_.snapshot(true)) publish_status(s);
@@ -280,7 +288,7 @@ class Gateway {
     msg.heading_rad(s.heading_rad);
     msg.distance_mm(s.distance_mm);
     msg.total_distance_mm(s.total_distance_mm);
-    msg.backend(backend_->name());
+    msg.backend(backend_->robot_backend(s.robot_id));
     msg.detail(s.detail.substr(0, 255));
     if (status_writer_.write(msg)) {
       ++summary_.statuses;
@@ -288,22 +296,33 @@ class Gateway {
     }
   }
 
+  swarm::msg::RobotPose pose_message(std::uint32_t id, const RobotReport& r, const std::string& source) const {
+    swarm::msg::RobotPose p;
+    p.header().stamp_ns(sim_now_);
+    p.header().run_id(run_id_);
+    p.robot_id(id);
+    p.source_stamp_ns(sim_now_);
+    p.frame_number(static_cast<std::uint32_t>(passes_));
+    p.x_mm(r.pose.x_mm);
+    p.y_mm(r.pose.y_mm);
+    p.heading_rad(r.pose.heading_rad);
+    p.quality(swarm::msg::POSE_OK);
+    p.source(source);
+    return p;
+  }
+
   void publish_ground_truth() {
     if (!truth_writer_) return;
     for (const auto id : backend_->robot_ids()) {
+      if (truth_writer_->write(pose_message(id, backend_->report(id), backend_->name()))) ++summary_.ground_truth;
+    }
+  }
+
+  /// Mixed swarm: the simulated robots' poses, exact, on rt/swarm/poses (nothing else tracks them).
+  void publish_sim_poses() {
+    for (const auto id : backend_->simulated_robot_ids()) {
       const RobotReport r = backend_->report(id);
-      swarm::msg::RobotPose p;
-      p.header().stamp_ns(sim_now_);
-      p.header().run_id(run_id_);
-      p.robot_id(id);
-      p.source_stamp_ns(sim_now_);
-      p.frame_number(static_cast<std::uint32_t>(passes_));
-      p.x_mm(r.pose.x_mm);
-      p.y_mm(r.pose.y_mm);
-      p.heading_rad(r.pose.heading_rad);
-      p.quality(swarm::msg::POSE_OK);
-      p.source(backend_->name());
-      if (truth_writer_->write(p)) ++summary_.ground_truth;
+      if (r.alive) sim_pose_writer_->write(pose_message(id, r, "sim"));
     }
   }
 
@@ -328,6 +347,7 @@ class Gateway {
   swarm::dds::Writer<swarm::msg::RobotStatus> status_writer_;
   std::unique_ptr<swarm::dds::Writer<swarm::msg::RobotPose>> truth_writer_;
   std::unique_ptr<swarm::dds::Writer<swarm::msg::ClockTick>> clock_writer_;
+  std::unique_ptr<swarm::dds::Writer<swarm::msg::RobotPose>> sim_pose_writer_;
   swarm::service::HealthReporter health_;
   Inbox inbox_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::IterationPlan>> plan_reader_;
@@ -336,6 +356,7 @@ class Gateway {
   std::uint64_t passes_ = 0;
   std::int64_t last_truth_ns_ = 0;
   std::int64_t last_progress_ns_ = 0;
+  std::int64_t last_sim_pose_ns_ = 0;
   bool halt_waiting_ = false;
   std::string halt_message_;
 };

@@ -3,9 +3,8 @@
 // executor (plan_executor.hpp) decides what to drive and when (slots, safety, idempotence), the same
 // for every backend. Backends are picked by name from the configuration:
 //   "sim"   simulated unicycle robots (sim_backend.hpp): ground truth and the clock come from it;
-//   "xbee"  real Shield-Bots over the XBee robot link (to come: it would drive each path with
-//           swarm::devices::control_step on the poses it receives through on_pose(), send the wheel
-//           speeds through swarm::devices::RobotCommander, and report a commander give-up as fault).
+//   "xbee"  real Shield-Bots over the XBee robot link (xbee_backend.hpp); world robots not on the
+//           link are simulated beside them (mixed_backend.hpp).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -54,6 +53,14 @@ class RobotBackend {
   }
   /// True for a simulator: it publishes ground truth and is the clock master.
   virtual bool simulated() const { return false; }
+  /// The backend that drives this robot, as recorded in its RobotStatus ("sim", "xbee").
+  virtual std::string robot_backend(std::uint32_t robot_id) const {
+    (void)robot_id;
+    return name();
+  }
+  /// Simulated robots of a backend that is not itself a simulator (a mixed swarm): nothing tracks
+  /// them, so the gateway publishes their poses on rt/swarm/poses.
+  virtual std::vector<std::uint32_t> simulated_robot_ids() const { return {}; }
 };
 
 /// The backends this build knows (for errors and --help).

@@ -7,6 +7,7 @@
 #include "swarm/gateway/clock_stepper.hpp"
 #include "swarm/gateway/kinematics.hpp"
 #include "swarm/gateway/sim_backend.hpp"
+#include "swarm/gateway/xbee_backend.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::gateway {
@@ -27,6 +28,8 @@ struct GatewayConfig {
   double status_rate_hz = 5.0;         ///< progress RobotStatus of moving robots per wall second
   ClockTiming timing;                  ///< clock master stepping (sim backend)
   SimBackendConfig sim;
+  XbeeBackendConfig xbee;              ///< backend "xbee": the "xbee" section (required then)
+  double sim_pose_rate_hz = 50.0;      ///< mixed swarm: poses of the simulated robots per second
 };
 
 /// Parses and validates; every bad field is an InputError naming file, field and value.
