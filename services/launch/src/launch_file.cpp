@@ -10,8 +10,8 @@ namespace swarm::launch {
 
 const std::vector<std::pair<std::string, std::vector<std::string>>>& known_roles() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> roles{
-      {"recorder", {}},           {"localization", {"sim"}}, {"rssi", {"sim"}},
-      {"optimizer", {}},          {"planner", {}},           {"gateway", {"sim"}},
+      {"recorder", {}},  {"localization", {"sim", "vicon"}}, {"rssi", {"sim", "xbee"}},
+      {"optimizer", {}}, {"planner", {}},                   {"gateway", {"sim", "xbee"}},
   };
   return roles;
 }

@@ -1,0 +1,101 @@
+// End to end through the real device code paths: swarm-device-emulator plays three Shield-Bots
+// behind an XBee, a Vicon Tracker and the robots' RSSI radios; swarm-launch runs a short search on
+// deploy/launch/emulated.json with localization vicon, gateway xbee and rssi xbee talking to it.
+#include <unistd.h>
+
+#include <csignal>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "system/system_support.hpp"
+
+namespace {
+
+using namespace swarm::test;
+using namespace std::chrono_literals;
+
+/// emulated.json with device paths in `dir` and a UDP port of this test's own.
+nlohmann::json emulated_launch(const TempDir& dir, int vicon_port) {
+  auto launch = nlohmann::json::parse(read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/emulated.json"),
+                                      nullptr, true, /*ignore_comments=*/true);
+  service(launch, "localization")["config"]["vicon"]["port"] = vicon_port;
+  auto& gw = service(launch, "gateway")["config"]["xbee"];
+  gw["serial"]["device"] = dir.file("dev/robots.tty");
+  auto& rs = service(launch, "rssi")["config"]["xbee"];
+  rs["serial"]["device"] = dir.file("dev/rssi1.tty");
+  rs["robots"][0]["device"] = dir.file("dev/rssi2.tty");
+  rs["robots"][1]["device"] = dir.file("dev/rssi3.tty");
+  launch["output_dir"] = dir.file("out");
+  return launch;
+}
+
+bool wait_for_text(const ChildProcess& p, const std::string& text, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (p.err().find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+TEST(Emulated, AShortSearchThroughTheRealDeviceBackendsIsRecorded) {
+  TempDir dir;
+  const int vicon_port = 42000 + static_cast<int>(getpid() % 20000);
+  const auto launch = emulated_launch(dir, vicon_port);
+  const auto launch_file = dir.write("emulated.json", launch.dump(2));
+  ChildProcess emulator({bin("swarm-device-emulator"), launch_file}, {}, dir.file("emulator"));
+  ASSERT_TRUE(wait_for_text(emulator, "ready: Vicon object stream", 20s)) << emulator.err();
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.file("dev/robots.tty")));
+
+  auto run = run_launch(dir, launch, 70, std::chrono::seconds(110));
+  emulator.signal(SIGTERM);
+  EXPECT_EQ(emulator.wait(20s), 0) << emulator.err();
+  EXPECT_FALSE(std::filesystem::exists(dir.file("dev/robots.tty")));  // the emulator cleans up
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  ASSERT_TRUE(run.result.is_object()) << run.out;
+  EXPECT_TRUE(run.result["completed"].get<bool>()) << run.out;
+  EXPECT_EQ(run.result["iterations"].get<int>(), 5) << run.out;
+  EXPECT_TRUE(run.result["lost_robots"].empty()) << run.out;
+  EXPECT_NE(emulator.err().find("robot command(s) delivered"), std::string::npos) << emulator.err();
+
+  swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
+                                  swarm::recording::Recording::Mode::ReadOnly);
+  const std::string run_id = run.result["run_id"];
+  // Iterations advanced.
+  const auto states = swarm_states(rec);
+  ASSERT_FALSE(states.empty());
+  EXPECT_GE(states.rbegin()->first, 4);
+  // Samples from every robot, from the XBee radios, with the configured 5 readings each.
+  std::map<int, std::set<int>> sampled;
+  rec.for_each_message(run_id, {"rt/swarm/rssi"}, [&](const swarm::recording::MessageRow& r) {
+    auto j = nlohmann::json::parse(r.payload_json);
+    sampled[j["robot_id"].get<int>()].insert(j["iteration"].get<int>());
+    EXPECT_EQ(j["source"], "xbee");
+    EXPECT_EQ(j["sample_count"].get<int>(), 5);
+    EXPECT_LE(j["rssi_dbm"].get<double>(), -30.0);
+    const double x = j["position"]["x_mm"], y = j["position"]["y_mm"];
+    EXPECT_TRUE(x >= 0 && x <= 1500 && y >= 0 && y <= 1500) << x << "," << y;
+  });
+  ASSERT_EQ(sampled.size(), 3u);
+  for (const auto& [robot, iterations] : sampled) EXPECT_GE(iterations.size(), 5u) << "robot " << robot;
+  // Which backend drove and tracked each robot: every status says xbee, every pose vicon.
+  std::set<std::string> status_backends, pose_sources;
+  rec.for_each_message(run_id, {"rt/swarm/robot_status"}, [&](const swarm::recording::MessageRow& r) {
+    status_backends.insert(nlohmann::json::parse(r.payload_json)["backend"].get<std::string>());
+  });
+  rec.for_each_message(run_id, {"rt/swarm/poses"}, [&](const swarm::recording::MessageRow& r) {
+    pose_sources.insert(nlohmann::json::parse(r.payload_json)["source"].get<std::string>());
+  });
+  EXPECT_EQ(status_backends, std::set<std::string>{"xbee"});
+  EXPECT_EQ(pose_sources, std::set<std::string>{"vicon"});
+  bool found = false;
+  for (const auto& r : rec.runs()) {
+    if (r.run_id != run_id) continue;
+    found = true;
+    EXPECT_NE(r.config_json.find("\"backend\":\"xbee\""), std::string::npos) << r.config_json.substr(0, 400);
+  }
+  EXPECT_TRUE(found);
+}
+
+}  // namespace
