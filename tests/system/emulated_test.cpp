@@ -98,4 +98,57 @@ TEST(Emulated, AShortSearchThroughTheRealDeviceBackendsIsRecorded) {
   EXPECT_TRUE(found);
 }
 
+// A mixed swarm: robots 1 and 2 are emulated Shield-Bots on the XBee link, tracked by Vicon and
+// sensed by their radios; robot 3 is simulated in the gateway, which publishes its poses, and
+// sampled by the sim backend. The recording says which robot was which.
+TEST(Emulated, AMixedSwarmRecordsWhichRobotWasRealAndWhichSimulated) {
+  TempDir dir;
+  const int vicon_port = 42000 + static_cast<int>((getpid() + 7) % 20000);
+  auto launch = emulated_launch(dir, vicon_port);
+  auto& loc = service(launch, "localization")["config"];
+  loc["untracked_robots"] = {3};
+  loc["vicon"]["robots"].erase(2);
+  auto& link = service(launch, "gateway")["config"]["xbee"]["link"]["robots"];
+  link.erase(2);
+  auto& rs = service(launch, "rssi")["config"]["xbee"];
+  rs["robots"].erase(1);
+  rs["simulated_robots"] = {3};
+  service(launch, "optimizer")["config"]["pso"]["max_iterations"] = 3;
+  const auto launch_file = dir.write("mixed.json", launch.dump(2));
+  ChildProcess emulator({bin("swarm-device-emulator"), launch_file}, {}, dir.file("emulator"));
+  ASSERT_TRUE(wait_for_text(emulator, "ready: Vicon object stream", 20s)) << emulator.err();
+  EXPECT_NE(emulator.err().find("ready: 2 robot(s) behind the XBee"), std::string::npos) << emulator.err();
+
+  auto run = run_launch(dir, launch, 70, std::chrono::seconds(110));
+  emulator.signal(SIGTERM);
+  EXPECT_EQ(emulator.wait(20s), 0) << emulator.err();
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  EXPECT_TRUE(run.result["completed"].get<bool>()) << run.out;
+  EXPECT_EQ(run.result["iterations"].get<int>(), 3) << run.out;
+
+  swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
+                                  swarm::recording::Recording::Mode::ReadOnly);
+  const std::string run_id = run.result["run_id"];
+  std::map<int, std::set<std::string>> status_backend, pose_source, rssi_source;
+  auto collect = [&](const char* topic, const char* field, std::map<int, std::set<std::string>>& into) {
+    rec.for_each_message(run_id, {topic}, [&](const swarm::recording::MessageRow& r) {
+      auto j = nlohmann::json::parse(r.payload_json);
+      into[j["robot_id"].get<int>()].insert(j[field].get<std::string>());
+    });
+  };
+  collect("rt/swarm/robot_status", "backend", status_backend);
+  collect("rt/swarm/poses", "source", pose_source);
+  collect("rt/swarm/rssi", "source", rssi_source);
+  const std::set<std::string> xbee{"xbee"}, sim{"sim"}, vicon{"vicon"};
+  EXPECT_EQ(status_backend[1], xbee);
+  EXPECT_EQ(status_backend[2], xbee);
+  EXPECT_EQ(status_backend[3], sim);
+  EXPECT_EQ(pose_source[1], vicon);
+  EXPECT_EQ(pose_source[2], vicon);
+  EXPECT_EQ(pose_source[3], sim);
+  EXPECT_EQ(rssi_source[1], xbee);
+  EXPECT_EQ(rssi_source[2], xbee);
+  EXPECT_EQ(rssi_source[3], sim);
+}
+
 }  // namespace

@@ -74,7 +74,8 @@ SimBackendConfig parse_sim(const swarm::ConfigNode& node, const Arena* world_are
   return sim;
 }
 
-ViconBackendConfig parse_vicon(const swarm::ConfigNode& node, const swarm::world::World* world) {
+ViconBackendConfig parse_vicon(const swarm::ConfigNode& node, const swarm::world::World* world,
+                               const std::set<std::uint32_t>& untracked) {
   ViconBackendConfig v;
   v.configured = true;
   v.device = swarm::devices::parse_vicon_config(node);  // unknown keys, ranges, duplicates
@@ -92,13 +93,17 @@ ViconBackendConfig parse_vicon(const swarm::ConfigNode& node, const swarm::world
     if (world && world->index_of(static_cast<std::uint32_t>(r.robot_id)) < 0) {
       robot.fail("id", "is not a robot of the world");
     }
+    if (untracked.count(static_cast<std::uint32_t>(r.robot_id))) {
+      robot.fail("id", "is listed in untracked_robots");
+    }
     mapped.insert(static_cast<std::uint32_t>(r.robot_id));
   }
   if (world) {
     for (const auto& r : world->robots) {
-      if (!mapped.count(r.id)) {
+      if (!mapped.count(r.id) && !untracked.count(r.id)) {
         throw_input_error(node.source(), node.path() + ".robots",
-                          "world robot " + std::to_string(r.id) + " has no Vicon object");
+                          "world robot " + std::to_string(r.id) +
+                              " has no Vicon object (simulated robots of a mixed swarm go in untracked_robots)");
       }
     }
   }
@@ -120,7 +125,8 @@ LocalizationConfig default_config() {
 }
 
 LocalizationConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim", "vicon", "world"});
+  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim", "vicon", "world",
+                            "untracked_robots"});
   LocalizationConfig c = default_config();
   std::optional<swarm::world::World> world;
   if (root.has("world")) {
@@ -157,7 +163,21 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
       c.sim.arena = world_arena;
     }
   }
-  if (root.has("vicon")) c.vicon = parse_vicon(root.child("vicon"), world ? &*world : nullptr);
+  std::set<std::uint32_t> untracked;
+  if (root.has("untracked_robots")) {
+    const auto list = root.child("untracked_robots");
+    if (!list.is_array()) root.fail("untracked_robots", "must be an array of robot ids");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto& v = list.at(i).json();
+      if (!v.is_number_integer() || (world && world->index_of(v.get<std::uint32_t>()) < 0)) {
+        root.fail("untracked_robots", "entry " + std::to_string(i) + " is not a robot id of the world");
+      }
+      untracked.insert(v.get<std::uint32_t>());
+    }
+    if (c.backend != "vicon") root.fail("untracked_robots", "only the vicon backend leaves robots untracked");
+    c.untracked_robots.assign(untracked.begin(), untracked.end());
+  }
+  if (root.has("vicon")) c.vicon = parse_vicon(root.child("vicon"), world ? &*world : nullptr, untracked);
   if (c.backend == "vicon" && !c.vicon.configured) {
     root.fail("vicon", "is required with backend \"vicon\" (at least the object -> robot id map)");
   }

@@ -17,7 +17,7 @@ const std::string& XbeeRssiSettings::device_of(std::uint32_t id) const {
 namespace {
 
 XbeeRssiSettings parse_xbee(const ConfigNode& node, const world::World& world) {
-  node.reject_unknown_keys({"serial", "rssi", "robots"});
+  node.reject_unknown_keys({"serial", "rssi", "robots", "simulated_robots"});
   XbeeRssiSettings x;
   x.serial = devices::parse_serial_config(node.child("serial"));
   if (node.has("rssi")) x.rssi = devices::parse_rssi_config(node.child("rssi"));
@@ -29,6 +29,19 @@ XbeeRssiSettings parse_xbee(const ConfigNode& node, const world::World& world) {
       if (!x.robot_devices.emplace(id, r.string("device", std::nullopt)).second) {
         r.fail("id", "robot listed twice");
       }
+    }
+  }
+  if (node.has("simulated_robots")) {
+    const auto list = node.child("simulated_robots");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto& v = list.at(i).json();
+      if (!v.is_number_integer() || world.index_of(v.get<std::uint32_t>()) < 0) {
+        node.fail("simulated_robots", "entry " + std::to_string(i) + " is not a robot id of the world");
+      }
+      if (x.robot_devices.count(v.get<std::uint32_t>())) {
+        node.fail("simulated_robots", "robot " + std::to_string(v.get<std::uint32_t>()) + " also has a radio in robots");
+      }
+      x.simulated_robots.push_back(v.get<std::uint32_t>());
     }
   }
   return x;

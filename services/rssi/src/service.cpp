@@ -145,7 +145,7 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         sample.sample_count(m.sample_count);
         sample.rejected_count(m.rejected_count);
         sample.spread_db(m.spread_db);
-        sample.source(source->name());
+        sample.source(source->source_of(request.robot_id));
         if (!writer.write(sample)) {
           log->error("robot {} iteration {}: the sample could not be published", request.robot_id,
                      request.iteration);

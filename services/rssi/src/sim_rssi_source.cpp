@@ -1,6 +1,7 @@
 // The sim backend: the world's field at the executed position, with optional Gaussian noise per
 // raw reading and XBee-like rounding to whole dBm. The noise rng is seeded per (robot, iteration),
 // so the sample does not depend on the order arrivals come in or on restarts.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -39,6 +40,29 @@ class SimRssiSource : public RssiSource {
   RssiServiceConfig config_;
 };
 
+/// Mixed swarm: the simulated robots on the sim backend, the others on the xbee radios.
+class MixedRssiSource : public RssiSource {
+ public:
+  MixedRssiSource(std::unique_ptr<RssiSource> real, std::unique_ptr<RssiSource> sim,
+                  std::vector<std::uint32_t> simulated)
+      : real_(std::move(real)), sim_(std::move(sim)), simulated_(std::move(simulated)) {}
+  std::string name() const override { return "xbee+sim"; }
+  void measure(const MeasureRequest& request, Done done) override {
+    (is_simulated(request.robot_id) ? *sim_ : *real_).measure(request, std::move(done));
+  }
+  SourceStatus status() const override { return real_->status(); }
+  std::string source_of(std::uint32_t robot_id) const override {
+    return is_simulated(robot_id) ? sim_->name() : real_->name();
+  }
+
+ private:
+  bool is_simulated(std::uint32_t id) const {
+    return std::find(simulated_.begin(), simulated_.end(), id) != simulated_.end();
+  }
+  std::unique_ptr<RssiSource> real_, sim_;
+  std::vector<std::uint32_t> simulated_;
+};
+
 }  // namespace
 
 Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureRequest& request) {
@@ -66,7 +90,11 @@ Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureR
 
 std::unique_ptr<RssiSource> make_rssi_source(const RssiServiceConfig& config) {
   if (config.backend == "sim") return std::make_unique<SimRssiSource>(config);
-  if (config.backend == "xbee") return make_xbee_rssi_source(config);
+  if (config.backend == "xbee") {
+    if (config.xbee.simulated_robots.empty()) return make_xbee_rssi_source(config);
+    return std::make_unique<MixedRssiSource>(make_xbee_rssi_source(config), std::make_unique<SimRssiSource>(config),
+                                             config.xbee.simulated_robots);
+  }
   throw_input_error("backend", "", "unknown rssi backend (known: sim, xbee)", config.backend);
 }
 

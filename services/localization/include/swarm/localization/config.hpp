@@ -46,6 +46,9 @@ struct LocalizationConfig {
   std::string run_id;
   SimBackendConfig sim;
   ViconBackendConfig vicon;
+  /// vicon, mixed swarm: world robots this service does not track (simulated robots, whose
+  /// poses the xbee gateway publishes itself); they need no Vicon object.
+  std::vector<std::uint32_t> untracked_robots;
 };
 
 /// The backends this build knows, for errors and --help.

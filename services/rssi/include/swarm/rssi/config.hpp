@@ -15,12 +15,15 @@ namespace swarm::rssi {
 /// The "xbee" section: the radio(s) that sense the source (docs/devices.md, RSSI).
 ///   {"serial": {"device": "/dev/ttyUSB0", "baud": 9600, "api_mode": 2},
 ///    "rssi": {"source_address": "0013A20040AD142E", "samples": 5, ...},
-///    "robots": [{"id": 1, "device": "/dev/ttyUSB1"}]}      optional: a radio per robot
+///    "robots": [{"id": 1, "device": "/dev/ttyUSB1"}],      optional: a radio per robot
+///    "simulated_robots": [3]}                              optional: mixed swarm, sampled as sim
 /// Robots not listed in "robots" are measured on serial.device; one request at a time per radio.
 struct XbeeRssiSettings {
   devices::SerialConfig serial;
   devices::RssiConfig rssi;
   std::map<std::uint32_t, std::string> robot_devices;  ///< robot id -> its own radio's device
+  /// Mixed swarm: simulated robots, sampled by the sim backend (the field at their position).
+  std::vector<std::uint32_t> simulated_robots;
   /// The device that measures robot `id`.
   const std::string& device_of(std::uint32_t id) const;
 };

@@ -46,6 +46,11 @@ class RssiSource {
   virtual void measure(const MeasureRequest& request, Done done) = 0;
   /// Thread-safe; the sim backend has nothing to report.
   virtual SourceStatus status() const { return {}; }
+  /// The backend that measures this robot, as recorded in RssiSample.source.
+  virtual std::string source_of(std::uint32_t robot_id) const {
+    (void)robot_id;
+    return name();
+  }
 };
 
 /// Builds the backend named in `config.backend`; an unknown name is an InputError.
