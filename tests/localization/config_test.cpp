@@ -126,3 +126,30 @@ TEST(LocalizationConfig, WithAWorldTheViconMapMustCoverExactlyTheWorldRobots) {
 
 }  // namespace
 }  // namespace swarm::localization
+
+namespace swarm::localization {
+namespace {
+
+const char* kWorld3 = R"("world": {"robots": {"count": 3}, "clock": {"mode": "wall"}})";
+
+TEST(LocalizationConfig, AMixedSwarmLeavesItsSimulatedRobotsUntracked) {
+  const auto c = parse(std::string(R"({"backend": "vicon", )") + kWorld3 +
+                       R"(, "untracked_robots": [3], "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})");
+  EXPECT_EQ(c.untracked_robots, std::vector<std::uint32_t>{3});
+  EXPECT_EQ(c.vicon.device.robots.size(), 2u);
+  // Without untracked_robots the same mapping misses robot 3, and the error says what to do.
+  EXPECT_NE(error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
+                     R"(, "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})")
+                .find("untracked_robots"), std::string::npos);
+  EXPECT_NE(error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
+                     R"(, "untracked_robots": [2, 3], "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})")
+                .find("vicon.robots[1].id: is listed in untracked_robots"), std::string::npos);
+  EXPECT_NE(error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
+                     R"(, "untracked_robots": [9], "vicon": {"robots": [{"id": 1, "object": "a"}]}})")
+                .find("untracked_robots"), std::string::npos);
+  EXPECT_NE(error_of(std::string(R"({"backend": "sim", )") + kWorld3 + R"(, "untracked_robots": [3]})")
+                .find("only the vicon backend"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace swarm::localization

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "swarm/dds/endpoints.hpp"
-#include "swarm/core/shutdown.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/devices/xbee_emulators.hpp"
 #include "swarm/rssi/service.hpp"
 #include "swarm/rssi/xbee_rssi_source.hpp"
@@ -238,6 +238,32 @@ TEST(RssiXbee, TheServicePublishesTheSampleCountOverDds) {
   EXPECT_EQ(s.sample_count(), 5);
   EXPECT_EQ(s.source().to_string(), "xbee");
   EXPECT_EQ(summary.samples, 1u);
+}
+
+TEST(RssiXbee, AMixedSwarmSamplesItsSimulatedRobotsFromTheField) {
+  EmulatedRadio radio([](devices::RssiRadioEmulator&) { return -52.0; });
+  auto config = parse_config(ConfigNode::parse(
+      R"({"backend": "xbee", "world": {"robots": {"count": 3}}, "xbee": {"serial": {"device": ")" + radio.device() +
+          R"("}, "rssi": {"source_address": "0013A20040AD142E", "samples": 3}, "simulated_robots": [3]}})",
+      "mixed.json"));
+  EXPECT_EQ(config.xbee.simulated_robots, std::vector<std::uint32_t>{3});
+  auto source = make_rssi_source(config);
+  EXPECT_EQ(source->source_of(1), "xbee");
+  EXPECT_EQ(source->source_of(3), "sim");
+  auto measure = [&](std::uint32_t robot) {
+    auto promise = std::make_shared<std::promise<Measurement>>();
+    auto future = promise->get_future();
+    source->measure({robot, 0, {2500.0, 2500.0}}, [promise](const Measurement& m) { promise->set_value(m); });
+    EXPECT_EQ(future.wait_for(20s), std::future_status::ready);
+    return future.get();
+  };
+  EXPECT_EQ(measure(1).rssi_dbm, -52.0);                      // the radio
+  EXPECT_NEAR(measure(3).rssi_dbm, -28.0, 1e-9);              // the default map at its source
+  // A simulated robot cannot also have a radio.
+  EXPECT_THROW(parse_config(ConfigNode::parse(
+                   R"({"backend": "xbee", "world": {"robots": {"count": 3}}, "xbee": {"serial": {"device": "/dev/null"},
+                       "robots": [{"id": 3, "device": "/dev/null"}], "simulated_robots": [3]}})", "bad.json")),
+               InputError);
 }
 
 }  // namespace
