@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
       "Backends (\"backend\" in --config): sim (simulated mocap: follows the sim gateway's ground "
       "truth, with optional noise and dropouts, rate_hz poses per robot per second); vicon (Vicon "
       "Tracker's UDP object stream: each frame's poses are published as it arrives, rate_hz is "
-      "only the health cadence). See localization.example.json and localization.vicon.example.json."};
+      "only the health cadence; untracked_robots: simulated robots of a mixed swarm). See localization.example.json and localization.vicon.example.json."};
   swarm::service::CommonOptions options;
   swarm::service::add_common_options(app, options);
   return swarm::service::guarded_main("swarm-localization", app, [&] {

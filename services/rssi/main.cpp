@@ -10,7 +10,9 @@ int main(int argc, char** argv) {
       "swarm-rssi: for each ROBOT_ARRIVED (robot, iteration) on rt/swarm/robot_status not sampled "
       "yet, measures RSSI (dBm) at the executed position and publishes an RssiSample on "
       "rt/swarm/rssi.\nBackends: sim (the world's field, optional noise, averaging and whole-dBm "
-      "rounding)."};
+      "rounding); xbee (an XBee on a serial port, or one per robot: a DB query after each packet "
+      "from the source, N readings with outlier rejection, the count in the sample; timeouts in "
+      "health). See README.md."};
   swarm::service::CommonOptions options;
   swarm::service::add_common_options(app, options);
   return swarm::service::guarded_main("swarm-rssi", app, [&] {
