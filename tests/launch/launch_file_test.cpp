@@ -37,7 +37,7 @@ TEST(LaunchFile, UnknownRoleIsNamed) {
 
 TEST(LaunchFile, UnknownBackendIsNamed) {
   EXPECT_EQ(error_of(R"({"services": [{"role": "gateway", "backend": "warp"}]})"),
-            "launch.json: services[0].backend: unknown backend for gateway (known: sim) (got \"warp\")");
+            "launch.json: services[0].backend: unknown backend for gateway (known: sim, xbee) (got \"warp\")");
 }
 
 TEST(LaunchFile, TwoServicesClaimingOneRole) {
