@@ -58,6 +58,9 @@ class Robots {
   void fail_next(int id, int n) {
     asio::post(io_, [this, id, n] { fleet_->fail_next(id, n); });
   }
+  void send_raw(codecs::Bytes bytes) {
+    asio::post(io_, [this, bytes] { fleet_->send_raw(bytes); });
+  }
 
  private:
   asio::io_context io_;
@@ -120,6 +123,22 @@ TEST(XbeeBackend, DrivesEachRobotAlongItsPathToTheGoalWithinTheLimits) {
   // Stopped on arrival: the wheels are at zero after the stop was delivered.
   ASSERT_TRUE(run_loop(backend, robots, [&] { return robots.robot(1).left_mm_s == 0 && robots.robot(2).right_mm_s == 0; }, 5s));
   EXPECT_GT(backend.fleet().commander().state(1).delivered, 5u);
+}
+
+TEST(XbeeBackend, GarbageOnTheLineIsCountedAndDroppedAndDrivesNothing) {
+  Robots robots;
+  XbeeBackend backend(config(robots.device()), kStarts, kArena, {});
+  // Bytes outside frames, a frame with a bad checksum, a truncated frame cut by a new start byte.
+  robots.send_raw({0x00, 0x13, 0xFF, 0x7E, 0x00, 0x02, 0x8B, 0x01, 0x00, 0x7E, 0x00, 0x05, 0x90});
+  ASSERT_TRUE(run_loop(backend, robots, [&] {
+    return backend.line_stats().garbage_bytes > 0 && backend.line_stats().rejected() > 0;
+  }, 10s));
+  EXPECT_EQ(robots.robot(1).max_wheel_commanded, 0.0);
+  EXPECT_FALSE(backend.report(1).fault);
+  // The link still works afterwards.
+  backend.drive(1, {{650, 500}});
+  ASSERT_TRUE(run_loop(backend, robots, [&] { return !backend.report(1).has_path; }, 20s));
+  EXPECT_NE(backend.summary().find("garbage byte(s)"), std::string::npos) << backend.summary();
 }
 
 TEST(XbeeBackend, APathLeavingTheArenaIsRefusedAndTheRobotStaysPut) {

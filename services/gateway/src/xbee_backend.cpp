@@ -170,7 +170,8 @@ RobotReport XbeeFleet::report(std::uint32_t id) const {
 
 XbeeBackend::XbeeBackend(const XbeeBackendConfig& config, const std::vector<XbeeRobotStart>& robots,
                          field::Bounds arena, devices::LogFn log)
-    : link_(std::make_unique<devices::XbeeSerialLink>(io_, config.serial, log)),
+    : log_(log),
+      link_(std::make_unique<devices::XbeeSerialLink>(io_, config.serial, log)),
       fleet_(std::make_unique<XbeeFleet>(config, robots, arena, *link_, log)) {
   link_->start([this](const codecs::Bytes& fd) { fleet_->on_frame(fd, now_ns_); });
 }
@@ -180,7 +181,27 @@ XbeeBackend::~XbeeBackend() {
   fleet_->set_halted(true, now_ns_);
   io_.restart();
   io_.run_for(std::chrono::milliseconds(100));
+  log_to(log_, devices::LogLevel::kInfo, summary());
   link_->close();
+}
+
+std::string XbeeBackend::config_device() const { return link_->config().device; }
+
+std::string XbeeBackend::summary() const {
+  const auto& line = link_->stats();
+  std::uint64_t sent = 0, delivered = 0, retries = 0, gave_up = 0;
+  for (const auto id : fleet_->robot_ids()) {
+    const auto s = fleet_->commander().state(static_cast<int>(id));
+    sent += s.sent;
+    delivered += s.delivered;
+    retries += s.retries;
+    gave_up += s.gave_up;
+  }
+  return "xbee link " + config_device() + ": " + std::to_string(line.frames) + " frame(s) in, " +
+         std::to_string(line.garbage_bytes) + " garbage byte(s) and " + std::to_string(line.rejected()) +
+         " bad frame(s) dropped; " + std::to_string(sent) + " transmission(s), " + std::to_string(delivered) +
+         " delivered, " + std::to_string(retries) + " retried, " + std::to_string(gave_up) + " given up; " +
+         std::to_string(fleet_->refused_paths()) + " path(s) refused";
 }
 
 void XbeeBackend::drive(std::uint32_t id, const std::vector<Eigen::Vector2d>& path) {

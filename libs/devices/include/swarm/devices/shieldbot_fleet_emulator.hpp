@@ -43,6 +43,8 @@ class ShieldBotFleetEmulator {
   std::vector<FleetSnapshot> snapshot() const;
   /// Io thread only (boost::asio::post it): the next n transmissions to the robot fail.
   void fail_next(int robot_id, int n);
+  /// Io thread only: raw bytes onto the host's line (garbage, broken frames).
+  void send_raw(const codecs::Bytes& bytes) { radio_.port().send_raw(bytes); }
   void stop();
   const RobotRadioEmulator::Stats& radio_stats() const { return radio_.stats(); }
 

@@ -103,8 +103,14 @@ class XbeeBackend final : public RobotBackend {
   void on_pose(std::uint32_t id, const Pose2d& pose, std::int64_t wall_ns) override;
 
   const XbeeFleet& fleet() const { return *fleet_; }
+  /// Frames and garbage on the serial line (garbage is counted and dropped).
+  const codecs::xbee::ParserStats& line_stats() const { return link_->stats(); }
+  /// One line: line and delivery counters, for the log.
+  std::string summary() const;
 
  private:
+  std::string config_device() const;
+  devices::LogFn log_;
   boost::asio::io_context io_;
   std::unique_ptr<devices::XbeeSerialLink> link_;
   std::unique_ptr<XbeeFleet> fleet_;
