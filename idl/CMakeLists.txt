@@ -15,12 +15,15 @@ foreach(name ${idl_names})
   endforeach()
 endforeach()
 
+string(REPLACE ";" "," idl_names_csv "${idl_names}")
 add_custom_command(
   OUTPUT ${gen_sources}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
   COMMAND ${FASTDDSGEN} -typeros2 -typeobject -replace -d ${gen_dir}
           -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_files} > ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen.log
-  DEPENDS ${idl_files}
+  COMMAND ${CMAKE_COMMAND} -DGEN_DIR=${gen_dir} -DNAMES=${idl_names_csv}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/strip_constructor_registration.cmake
+  DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/strip_constructor_registration.cmake
   COMMENT "fastddsgen: generating topic types from idl/*.idl"
   VERBATIM)
 

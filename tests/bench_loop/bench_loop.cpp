@@ -16,11 +16,13 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/fmt/fmt.h>
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
@@ -173,7 +175,7 @@ nlohmann::json bench_world(int robots, const char* clock) {
 const nlohmann::json kInstantGateway = {
     {"backend", "sim"}, {"sim", {{"ideal", true}, {"instant", true}}}, {"require_poses", false}};
 
-void loop_overhead(int domain, int robots, int iterations) {
+void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   swarm::test::TempDir dir;
   const std::string run_id = "bench-" + std::to_string(robots);
   ServiceSet services(dir, bench_world(robots, "afap"), run_id, domain);
@@ -188,6 +190,25 @@ void loop_overhead(int domain, int robots, int iterations) {
   std::mutex m;
   std::condition_variable cv;
   std::map<std::uint32_t, std::uint32_t> got;  // iteration -> samples
+  // Where the time goes: when the plan and the last arrival of each iteration were seen here.
+  std::map<std::uint32_t, Clock::time_point> plan_at, arrived_at;
+  std::map<std::uint32_t, std::uint32_t> arrivals;
+  // Extra readers cost the writers a delivery each: only with --breakdown.
+  std::optional<swarm::dds::Reader<swarm::msg::IterationPlan>> plans;
+  std::optional<swarm::dds::Reader<swarm::msg::RobotStatus>> statuses;
+  if (breakdown) plans.emplace(
+      p, swarm::dds::topics::kPlans,
+      [&](const swarm::msg::IterationPlan& plan, const eprosima::fastdds::dds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(m);
+        plan_at.emplace(plan.iteration(), Clock::now());
+      });
+  if (breakdown) statuses.emplace(
+      p, swarm::dds::topics::kRobotStatus,
+      [&](const swarm::msg::RobotStatus& st, const eprosima::fastdds::dds::SampleInfo&) {
+        if (st.state() != swarm::msg::ROBOT_ARRIVED) return;
+        std::lock_guard<std::mutex> lock(m);
+        if (++arrivals[st.iteration()] == static_cast<std::uint32_t>(robots)) arrived_at[st.iteration()] = Clock::now();
+      });
   swarm::dds::Reader<swarm::msg::RssiSample> samples(
       p, swarm::dds::topics::kRssi,
       [&](const swarm::msg::RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) {
@@ -202,7 +223,10 @@ void loop_overhead(int domain, int robots, int iterations) {
     return;
   }
   std::mt19937_64 rng(7);
-  std::vector<double> ms;
+  std::map<std::string, ProcStat> cpu_before;
+  for (const auto& [name, proc] : services.procs()) cpu_before[name] = proc_stat(proc->pid());
+  const double self_before = proc_stat(getpid()).cpu_s;
+  std::vector<double> ms, to_plan, to_arrival;
   int missed = 0;
   const int warmup = 5;  // the first iterations also wait for the services' endpoints to match
   for (int it = 0; it < iterations + warmup; ++it) {
@@ -222,11 +246,27 @@ void loop_overhead(int domain, int robots, int iterations) {
     const bool ok = cv.wait_for(lock, it < warmup ? 15s : 5s,
                                 [&] { return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots); });
     if (!ok) ++missed;
-    if (it >= warmup && ok) ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (it >= warmup && ok) {
+      const auto since = [&](Clock::time_point at) { return std::chrono::duration<double, std::milli>(at - t0).count(); };
+      ms.push_back(since(Clock::now()));
+      const auto i = static_cast<std::uint32_t>(it);
+      if (plan_at.count(i)) to_plan.push_back(since(plan_at[i]));
+      if (arrived_at.count(i)) to_arrival.push_back(since(arrived_at[i]));
+    }
     if (!ok && missed >= 3) break;  // stalled: say why instead of waiting out every iteration
   }
   std::printf("DDS loop, %3d robots: median %.3f ms  p99 %.3f ms  per iteration (%zu iterations, %d timed out)\n",
               robots, percentile(ms, 0.5), percentile(ms, 0.99), ms.size(), missed);
+  std::string cpu = "          CPU per iteration:";
+  for (const auto& [name, proc] : services.procs()) {
+    cpu += fmt::format(" {} {:.3f} ms,", name, 1e3 * (proc_stat(proc->pid()).cpu_s - cpu_before[name].cpu_s) /
+                                                    static_cast<double>(iterations + warmup));
+  }
+  cpu += fmt::format(" this program {:.3f} ms", 1e3 * (proc_stat(getpid()).cpu_s - self_before) /
+                                                    static_cast<double>(iterations + warmup));
+  std::printf("%s\n", cpu.c_str());
+  if (breakdown) std::printf("          medians from targets: plans %.3f ms, every robot arrived %.3f ms, every sample %.3f ms\n",
+              percentile(to_plan, 0.5), percentile(to_arrival, 0.5), percentile(ms, 0.5));
   if (missed > 0) services.print_logs();
 }
 
@@ -289,11 +329,13 @@ int main(int argc, char** argv) {
   int round_trips = 500;
   double idle_seconds = 5.0;
   bool quick = false;
+  bool breakdown = false;
   app.add_option("--robots", robot_counts, "swarm sizes of the loop measurement")->delimiter(',');
   app.add_option("--iterations", iterations, "timed iterations per swarm size")->check(CLI::Range(1, 100000));
   app.add_option("--round-trips", round_trips, "raw Fast DDS round trips")->check(CLI::Range(1, 1000000));
   app.add_option("--idle-seconds", idle_seconds, "idle measurement window (0: skip)")->check(CLI::Range(0.0, 600.0));
   app.add_option("--service-log-level", g_service_log_level, "log level of the services (their stderr is shown when a loop stalls)");
+  app.add_flag("--breakdown", breakdown, "also time the plans and arrivals (two more readers: slower)");
   app.add_flag("--quick", quick, "30 iterations, 100 round trips, 3 s idle window");
   CLI11_PARSE(app, argc, argv);
   if (quick) {
@@ -305,7 +347,7 @@ int main(int argc, char** argv) {
   std::printf("swarm-bench-loop on domain %d: %d round trips, %d iterations per swarm size\n", domain,
               round_trips, iterations);
   raw_round_trip(domain, round_trips);
-  for (int robots : robot_counts) loop_overhead(domain, robots, iterations);
+  for (int robots : robot_counts) loop_overhead(domain, robots, iterations, breakdown);
   if (idle_seconds > 0) idle_services(domain, idle_seconds);
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "swarm/core/error.hpp"
+#include "swarm/msg/types.hpp"
 
 #ifndef SWARM_DEFAULT_PROFILES_FILE
 #define SWARM_DEFAULT_PROFILES_FILE "deploy/dds/loopback.xml"
@@ -102,6 +103,9 @@ Participant::Participant(const ParticipantOptions& options)
     throw_input_error("domain", "", "must be a DDS domain id in [0, 232]",
                       std::to_string(options.domain_id));
   }
+  // TypeObjects before any type is registered: discovery announces them (generated constructors
+  // no longer register them; see idl/strip_constructor_registration.cmake).
+  swarm::msg::register_all_type_objects();
   load_profiles(resolve_profiles_file(options.profiles_file));
   auto* factory = DomainParticipantFactory::get_instance();
   eprosima::fastdds::dds::DomainParticipantQos qos;

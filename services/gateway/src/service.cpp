@@ -180,6 +180,7 @@ class Gateway {
       executor_.update();
       if (publish_updates()) publish_ground_truth();  // an arrival: the new pose at once
     }
+    publish_updates();  // plans started, safety stops and releases of this pass
     sim_now_ = stepper_.now_ns();
     ++passes_;
     if (advance.publish_tick && clock_writer_) publish_tick();
@@ -229,7 +230,6 @@ class Gateway {
         }
       }
     }
-    publish_updates();
   }
 
   void watch_safety(std::int64_t now_steady) {
@@ -254,7 +254,6 @@ class Gateway {
       spdlog::info(halt_waiting_ ? "poses of every robot seen: robots may move"
                                  : "poses fresh again: robots released");
     }
-    publish_updates();
   }
 
   void update_health() {
@@ -273,10 +272,17 @@ class Gateway {
     }
   }
 
-  /// Publishes queued status changes; true if one of them is an arrival.
+  /// Publishes queued status changes, the newest per robot (robot_status keeps the last state of
+  /// each robot; a robot that started and arrived within one pass is seen arriving, not moving);
+  /// true if one of them is an arrival.
   bool publish_updates() {
     bool arrival = false;
-    for (const auto& s : executor_.take_updates()) {
+    auto updates = executor_.take_updates();
+    std::map<std::uint32_t, std::size_t> newest;  // robot -> index of its last update
+    for (std::size_t i = 0; i < updates.size(); ++i) newest[updates[i].robot_id] = i;
+    for (std::size_t i = 0; i < updates.size(); ++i) {
+      const auto& s = updates[i];
+      if (newest[s.robot_id] != i) continue;
       arrival = arrival || s.state == RobotState::Arrived;
       spdlog::debug("robot {} iteration {}: {} at ({:.1f}, {:.1f}) {}", s.robot_id, s.iteration,
                     to_string(s.state), s.position.x(), s.position.y(), s.detail);
