@@ -1,6 +1,7 @@
 // DDS Security (swarm-security): a secured search completes; a participant without a certificate
 // discovers nothing of it; a monitor-role participant may not write plans; a capture of the secured
 // run shows none of its payload; bad certificates and policies stop the launcher before anything runs.
+#include <memory>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -71,6 +72,9 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   const auto security = make_security(dir);
   auto launch = default_launch();
   launch["output_dir"] = dir.file("out");
+  // Scaled time, not as fast as possible: the search must still run while the two monitors look
+  // (an afap search can end within their discovery window on an idle machine).
+  launch["world"]["clock"] = {{"mode", "scaled"}, {"scale", 30}};
   const auto file = dir.write("launch.json", launch.dump(2));
   const int domain = own_domain(190);
   const std::string run_id = "secured-" + std::to_string(getpid());
@@ -92,14 +96,16 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
     m.push_back("list");
     m.push_back("--wait");
     m.push_back("3");
-    ChildProcess p(m, {}, dir.file(name));
-    p.wait(std::chrono::seconds(30));
-    return p.out();
+    return std::make_unique<ChildProcess>(m, std::vector<std::string>{}, dir.file(name));
   };
   // The outsider uses the profile the secured ones are made from (UDP to 127.0.0.1), so without
-  // security it would find them.
-  const auto outsider = monitor({"--dds-profiles", std::string(SWARM_SOURCE_DIR) + "/deploy/dds/loopback.xml"}, "outsider");
-  const auto insider = monitor({"--dds-profiles", security + "/profiles/monitor.xml"}, "insider");
+  // security it would find them. Both look at the same time, while the search runs.
+  auto outsider_run = monitor({"--dds-profiles", std::string(SWARM_SOURCE_DIR) + "/deploy/dds/loopback.xml"}, "outsider");
+  auto insider_run = monitor({"--dds-profiles", security + "/profiles/monitor.xml"}, "insider");
+  outsider_run->wait(std::chrono::seconds(30));
+  insider_run->wait(std::chrono::seconds(30));
+  const auto outsider = outsider_run->out();
+  const auto insider = insider_run->out();
   EXPECT_EQ(outsider.find("rt/swarm/"), std::string::npos) << outsider;
   EXPECT_NE(insider.find("rt/swarm/plans"), std::string::npos) << insider;
 

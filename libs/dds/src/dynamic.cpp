@@ -170,7 +170,8 @@ DynamicReader::DynamicReader(Participant& participant, const TopicSpec& spec, Ca
   impl_->callback = std::move(callback);
   impl_->support = make_support(spec, impl_->type);
   auto* topic = participant.topic(spec, impl_->support);
-  impl_->reader = create_reader(participant, topic, spec, impl_.get());
+  // Dynamic readers serve the recorder and the monitor: observers that must not lose a sample.
+  impl_->reader = create_reader(participant, topic, spec, impl_.get(), /*observer=*/true);
 }
 
 DynamicReader::~DynamicReader() {
@@ -188,6 +189,7 @@ std::size_t DynamicReader::matched() const {
 
 struct DynamicWriter::Impl {
   Participant* participant = nullptr;
+  const TopicSpec* spec = nullptr;
   t::DynamicType_ptr type;
   eprosima::fastdds::dds::TypeSupport support;
   eprosima::fastdds::dds::DataWriter* writer = nullptr;
@@ -196,6 +198,7 @@ struct DynamicWriter::Impl {
 DynamicWriter::DynamicWriter(Participant& participant, const TopicSpec& spec)
     : impl_(std::make_unique<Impl>()) {
   impl_->participant = &participant;
+  impl_->spec = &spec;
   impl_->support = make_support(spec, impl_->type);
   auto* topic = participant.topic(spec, impl_->support);
   impl_->writer = create_writer(participant, topic, spec);
@@ -214,7 +217,12 @@ bool DynamicWriter::write_cdr(const std::vector<std::uint8_t>& cdr) {
   } catch (const std::exception&) {
     return false;  // truncated or foreign bytes: fastcdr throws NotEnoughMemoryException
   }
-  return impl_->writer->write(data.get());
+  try {
+    return impl_->writer->write(data.get());
+  } catch (const std::exception& e) {  // see Writer::write: a killed reader's shared-memory lock
+    note_write_failure(*impl_->spec, e);
+    return false;
+  }
 }
 
 std::size_t DynamicWriter::matched() const {

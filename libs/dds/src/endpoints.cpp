@@ -1,7 +1,11 @@
 #include "swarm/dds/endpoints.hpp"
 
+#include <atomic>
+
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include <spdlog/spdlog.h>
 
 namespace swarm::dds {
 
@@ -22,14 +26,22 @@ eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,
 eprosima::fastdds::dds::DataReader* create_reader(Participant& participant,
                                                   eprosima::fastdds::dds::Topic* topic,
                                                   const TopicSpec& spec,
-                                                  eprosima::fastdds::dds::DataReaderListener* listener) {
-  auto* reader = participant.subscriber()->create_datareader_with_profile(
-      topic, reader_profile(spec.qos), listener);
+                                                  eprosima::fastdds::dds::DataReaderListener* listener,
+                                                  bool observer) {
+  const char* profile = observer ? observer_reader_profile(spec.qos) : reader_profile(spec.qos);
+  auto* reader = participant.subscriber()->create_datareader_with_profile(topic, profile, listener);
   if (!reader) {
-    throw DdsError(std::string("cannot create reader for ") + spec.name + " with profile " +
-                   reader_profile(spec.qos));
+    throw DdsError(std::string("cannot create reader for ") + spec.name + " with profile " + profile);
   }
   return reader;
+}
+
+void note_write_failure(const TopicSpec& spec, const std::exception& e) {
+  static std::atomic<std::uint64_t> failures{0};
+  const auto n = ++failures;
+  if (n == 1 || n % 100 == 0) {
+    spdlog::error("{}: write failed inside Fast DDS ({} so far): {}", spec.name, n, e.what());
+  }
 }
 
 bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds timeout) {

@@ -20,6 +20,15 @@ const char* reader_profile(QosKind kind) {
   return "command_reader";
 }
 
+const char* observer_reader_profile(QosKind kind) {
+  switch (kind) {
+    case QosKind::Sensor: return "observer_sensor_reader";
+    case QosKind::Command: return "observer_command_reader";
+    case QosKind::State: return "observer_state_reader";
+  }
+  return "observer_command_reader";
+}
+
 namespace topics {
 const TopicSpec kPoses{"rt/swarm/poses", "swarm::msg::dds_::RobotPose_", QosKind::Sensor,
                        "robot poses from localization (mm, rad), ~100 Hz per robot"};

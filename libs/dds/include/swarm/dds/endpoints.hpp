@@ -44,11 +44,15 @@ eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,
 eprosima::fastdds::dds::DataReader* create_reader(Participant& participant,
                                                   eprosima::fastdds::dds::Topic* topic,
                                                   const TopicSpec& spec,
-                                                  eprosima::fastdds::dds::DataReaderListener* listener);
+                                                  eprosima::fastdds::dds::DataReaderListener* listener,
+                                                  bool observer = false);
 
 /// Polls `done` until it returns true or `timeout` passes (discovery has no blocking wait in 2.9
 /// that covers every case). Returns done().
 bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds timeout);
+
+/// Logs (rate-limited: the first, then every 100th) a write that threw inside Fast DDS.
+void note_write_failure(const TopicSpec& spec, const std::exception& e);
 
 template <typename Msg>
 class Writer {
@@ -63,8 +67,18 @@ class Writer {
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
-  /// Publishes a sample; false (and nothing thrown) when DDS refuses it.
-  bool write(const Msg& msg) { return writer_->write(const_cast<Msg*>(&msg)); }
+  /// Publishes a sample; false (and nothing thrown) when DDS refuses it. Fast DDS's shared-memory
+  /// transport throws boost::interprocess exceptions when a reader process was killed while it
+  /// held a lock of its port ("owner died"): that reader is gone, not this service, so the write
+  /// is counted as failed and the service goes on (the dead reader is dropped at its lease end).
+  bool write(const Msg& msg) {
+    try {
+      return writer_->write(const_cast<Msg*>(&msg));
+    } catch (const std::exception& e) {
+      note_write_failure(spec_, e);
+      return false;
+    }
+  }
 
   /// Number of matched remote readers.
   std::size_t matched() const {

@@ -23,6 +23,9 @@ struct TopicSpec {
 
 const char* writer_profile(QosKind kind);
 const char* reader_profile(QosKind kind);
+/// Readers of observers that must see every sample (recorder, monitor): keep all, not keep last,
+/// so a burst that arrives while the observer is busy is queued, not overwritten.
+const char* observer_reader_profile(QosKind kind);
 
 namespace topics {
 extern const TopicSpec kPoses;
