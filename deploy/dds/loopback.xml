@@ -149,7 +149,7 @@
     <data_reader profile_name="observer_sensor_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>262144</max_samples><max_instances>1024</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>262144</max_samples><max_instances>1024</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
@@ -159,7 +159,7 @@
     <data_reader profile_name="observer_command_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>262144</max_samples><max_instances>1024</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>262144</max_samples><max_instances>1024</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
@@ -172,7 +172,7 @@
     <data_reader profile_name="observer_state_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>262144</max_samples><max_instances>1024</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>256</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>262144</max_samples><max_instances>1024</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>

@@ -16,3 +16,6 @@ for extra in deploy/firmware/build.sh tests/fuzz/run-fuzzers.sh; do
     "$root/$extra"
   fi
 done
+# Benchmark figures for the log (they print, they do not pass or fail the run).
+echo "== swarm-bench-loop --quick"
+timeout 300 "$build/bin/swarm-bench-loop" --quick || echo "swarm-bench-loop did not finish (figures only)"

@@ -1,5 +1,6 @@
 #include "swarm/gateway/service.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -50,6 +51,9 @@ swarm::msg::RobotState to_msg(RobotState s) {
   }
   return swarm::msg::ROBOT_FAULT;
 }
+
+constexpr double kRestTruthHz = 5.0;  // ground truth per wall second while no robot moves
+constexpr std::int64_t kRestTickNs = 50'000'000;  // wall-clock sim: loop period while none moves
 
 // Inputs arrive on DDS threads; the loop takes them under one lock.
 struct Inbox {
@@ -124,9 +128,14 @@ class Gateway {
       last = now;
       if (advance.sleep_ns > 0) {
         // Sleep until the next tick or a plan arrives (whichever is first); ticks are short, so a
-        // shutdown is noticed within one.
+        // shutdown is noticed within one. Simulated robots at rest on the wall clock need no
+        // ticks at all (no ClockTick, nothing to integrate): a longer sleep keeps idle CPU low.
+        std::int64_t sleep_ns = advance.sleep_ns;
+        if (backend_->simulated() && !stepper_.publishes_ticks() && !executor_.any_moving()) {
+          sleep_ns = std::max(sleep_ns, kRestTickNs);
+        }
         std::unique_lock<std::mutex> lock(inbox_.mutex);
-        inbox_.plan_arrived.wait_for(lock, deadline.remaining(std::chrono::nanoseconds(advance.sleep_ns)),
+        inbox_.plan_arrived.wait_for(lock, deadline.remaining(std::chrono::nanoseconds(sleep_ns)),
                                      [this] { return !inbox_.plans.empty() || swarm::Shutdown::requested(); });
       } else {
         std::this_thread::yield();
@@ -184,7 +193,11 @@ class Gateway {
     sim_now_ = stepper_.now_ns();
     ++passes_;
     if (advance.publish_tick && clock_writer_) publish_tick();
-    if (truth_writer_ && now_steady - last_truth_ns_ >= static_cast<std::int64_t>(1e9 / config_.ground_truth_rate_hz)) {
+    // Robots at rest do not change their ground truth: then a keep-alive at kRestTruthHz is enough
+    // (an arrival publishes at once), and an idle simulation costs its readers almost nothing.
+    const double truth_hz = executor_.any_moving() ? config_.ground_truth_rate_hz
+                                                   : std::min(config_.ground_truth_rate_hz, kRestTruthHz);
+    if (truth_writer_ && now_steady - last_truth_ns_ >= static_cast<std::int64_t>(1e9 / truth_hz)) {
       publish_ground_truth();
       last_truth_ns_ = now_steady;
     }
