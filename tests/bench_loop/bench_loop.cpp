@@ -142,6 +142,16 @@ class ServiceSet {
                                   dir_.file(role)));
   }
 
+  /// Stops one service (SIGTERM, bounded wait).
+  void stop(const std::string& role) {
+    for (auto& [name, proc] : procs_) {
+      if (name == role) {
+        proc->signal(SIGTERM);
+        proc->wait(10s);
+      }
+    }
+  }
+
   /// The last lines each service wrote to stderr: why a loop stalled.
   void print_logs() const {
     for (const auto& [role, proc] : procs_) {
@@ -304,16 +314,26 @@ void idle_services(int domain, double seconds) {
     }
   }
   std::this_thread::sleep_for(1s);  // the final state is delivered; nothing left to do
-  std::map<std::string, ProcStat> before;
-  for (const auto& [name, proc] : services.procs()) before[name] = proc_stat(proc->pid());
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  std::printf("idle services over %.0f s after a finished search (targets: < 2 %% CPU, < 30 MB RSS each):\n",
-              seconds);
-  for (const auto& [name, proc] : services.procs()) {
-    const auto after = proc_stat(proc->pid());
-    std::printf("  swarm-%-13s CPU %5.2f %%   RSS %6.1f MB\n", name.c_str(),
-                100.0 * (after.cpu_s - before[name].cpu_s) / seconds, after.rss_mb);
-  }
+  const auto measure = [&](const char* title) {
+    std::map<std::string, ProcStat> before;
+    for (const auto& [name, proc] : services.procs()) {
+      if (proc->running()) before[name] = proc_stat(proc->pid());
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    std::printf("idle services over %.0f s after a finished search, %s (targets: < 2 %% CPU, < 30 MB RSS each):\n",
+                seconds, title);
+    for (const auto& [name, proc] : services.procs()) {
+      if (!before.count(name)) continue;
+      const auto after = proc_stat(proc->pid());
+      std::printf("  swarm-%-13s CPU %5.2f %%   RSS %6.1f MB\n", name.c_str(),
+                  100.0 * (after.cpu_s - before[name].cpu_s) / seconds, after.rss_mb);
+    }
+  };
+  measure("the simulated mocap streaming 5 robots x 50 Hz (recorded)");
+  // Without the pose stream: what the services cost by themselves with nothing to do.
+  services.stop("localization");
+  std::this_thread::sleep_for(1s);
+  measure("localization stopped (no pose stream)");
 }
 
 }  // namespace

@@ -67,6 +67,7 @@ class ChildProcess {
   ChildProcess& operator=(const ChildProcess&) = delete;
 
   pid_t pid() const { return pid_; }
+  bool running() const { return !exited_; }  ///< false once wait() has seen it exit
   void signal(int sig) { ::kill(pid_, sig); }
 
   /// The exit code, -signal if killed by one, or nullopt-like INT_MIN on timeout.
