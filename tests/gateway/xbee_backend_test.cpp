@@ -135,6 +135,10 @@ TEST(XbeeBackend, GarbageOnTheLineIsCountedAndDroppedAndDrivesNothing) {
   }, 10s));
   EXPECT_EQ(robots.robot(1).max_wheel_commanded, 0.0);
   EXPECT_FALSE(backend.report(1).fault);
+  // What the gateway adds to its health's rejected count.
+  EXPECT_EQ(backend.rejected_input(),
+            std::uint64_t{backend.line_stats().garbage_bytes} + backend.line_stats().rejected());
+  EXPECT_GE(backend.rejected_input(), 2u);
   // The link still works afterwards.
   backend.drive(1, {{650, 500}});
   ASSERT_TRUE(run_loop(backend, robots, [&] { return !backend.report(1).has_path; }, 20s));

@@ -271,6 +271,10 @@ class Gateway {
 
   void update_health() {
     using swarm::service::HealthLevel;
+    if (const auto dropped = backend_->rejected_input(); dropped > rejected_input_counted_) {
+      health_.count_rejected(dropped - rejected_input_counted_);
+      rejected_input_counted_ = dropped;
+    }
     if (executor_.halted()) {
       health_.set(halt_waiting_ ? HealthLevel::Warn : HealthLevel::Error,
                   (halt_waiting_ ? "robots held: " : "robots stopped: ") + halt_message_);
@@ -363,6 +367,7 @@ class Gateway {
     if (clock_writer_->write(tick)) ++summary_.clock_ticks;
   }
 
+  std::uint64_t rejected_input_counted_ = 0;  // of backend_->rejected_input(), in health already
   const GatewayConfig& config_;
   swarm::dds::Participant participant_;
   std::string run_id_;

@@ -61,6 +61,9 @@ class RobotBackend {
   /// Simulated robots of a backend that is not itself a simulator (a mixed swarm): nothing tracks
   /// them, so the gateway publishes their poses on rt/swarm/poses.
   virtual std::vector<std::uint32_t> simulated_robot_ids() const { return {}; }
+  /// Input the backend dropped so far (garbage bytes and bad frames on a serial line): the
+  /// gateway adds it to its health's rejected count.
+  virtual std::uint64_t rejected_input() const { return 0; }
 };
 
 /// The backends this build knows (for errors and --help).

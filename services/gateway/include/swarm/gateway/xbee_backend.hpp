@@ -103,6 +103,9 @@ class XbeeBackend final : public RobotBackend {
   void on_pose(std::uint32_t id, const Pose2d& pose, std::int64_t wall_ns) override;
 
   const XbeeFleet& fleet() const { return *fleet_; }
+  std::uint64_t rejected_input() const override {
+    return std::uint64_t{line_stats().garbage_bytes} + line_stats().rejected();
+  }
   /// Frames and garbage on the serial line (garbage is counted and dropped).
   const codecs::xbee::ParserStats& line_stats() const { return link_->stats(); }
   /// One line: line and delivery counters, for the log.
