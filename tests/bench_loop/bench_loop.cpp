@@ -47,11 +47,15 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
-int run_echo(int domain) {
+swarm::dds::ParticipantOptions bench_participant(int domain, const char* name) {
   swarm::dds::ParticipantOptions po;
   po.domain_id = domain;
-  po.name = "bench-echo";
-  swarm::dds::Participant p(po);
+  po.name = name;
+  return po;
+}
+
+int run_echo(int domain) {
+  swarm::dds::Participant p(bench_participant(domain, "bench-echo"));
   swarm::dds::Writer<swarm::msg::RobotPose> pong(p, kPong);
   std::atomic<bool> stop{false};
   swarm::dds::Reader<swarm::msg::RobotPose> ping(
@@ -88,10 +92,7 @@ ProcStat proc_stat(pid_t pid) {
 void raw_round_trip(int domain, int n) {
   swarm::test::ChildProcess echo({swarm::test::bin("swarm-bench-loop"), "--echo", std::to_string(domain)},
                                  {}, "/tmp/swarm-bench-echo-" + std::to_string(getpid()));
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = domain;
-  po.name = "bench-ping";
-  swarm::dds::Participant p(po);
+  swarm::dds::Participant p(bench_participant(domain, "bench-ping"));
   std::mutex m;
   std::condition_variable cv;
   std::uint32_t last = 0;
@@ -193,10 +194,7 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   services.start("gateway", kInstantGateway);
   services.start("rssi", {{"backend", "sim"}});
 
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = domain;
-  po.name = "bench-optimizer";
-  swarm::dds::Participant p(po);
+  swarm::dds::Participant p(bench_participant(domain, "bench-optimizer"));
   std::mutex m;
   std::condition_variable cv;
   std::map<std::uint32_t, std::uint32_t> got;  // iteration -> samples
@@ -239,6 +237,7 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   std::vector<double> ms, to_plan, to_arrival;
   int missed = 0;
   const int warmup = 5;  // the first iterations also wait for the services' endpoints to match
+  int published = 0;  // iterations whose targets went out (fewer when the loop stalled)
   for (int it = 0; it < iterations + warmup; ++it) {
     swarm::msg::IterationTargets t;
     t.header().run_id(run_id);
@@ -252,6 +251,7 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
     }
     const auto t0 = Clock::now();
     targets.write(t);
+    ++published;
     std::unique_lock<std::mutex> lock(m);
     const bool ok = cv.wait_for(lock, it < warmup ? 15s : 5s,
                                 [&] { return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots); });
@@ -270,10 +270,10 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   std::string cpu = "          CPU per iteration:";
   for (const auto& [name, proc] : services.procs()) {
     cpu += fmt::format(" {} {:.3f} ms,", name, 1e3 * (proc_stat(proc->pid()).cpu_s - cpu_before[name].cpu_s) /
-                                                    static_cast<double>(iterations + warmup));
+                                                    std::max(1.0, static_cast<double>(published)));
   }
   cpu += fmt::format(" this program {:.3f} ms", 1e3 * (proc_stat(getpid()).cpu_s - self_before) /
-                                                    static_cast<double>(iterations + warmup));
+                                                    std::max(1.0, static_cast<double>(published)));
   std::printf("%s\n", cpu.c_str());
   if (breakdown) std::printf("          medians from targets: plans %.3f ms, every robot arrived %.3f ms, every sample %.3f ms\n",
               percentile(to_plan, 0.5), percentile(to_arrival, 0.5), percentile(ms, 0.5));
@@ -291,10 +291,7 @@ void idle_services(int domain, double seconds) {
   services.start("planner", {{"strategy", "none"}, {"collision_avoidance", false}});
   services.start("optimizer", {{"exit_when_done", false}});
 
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = domain;
-  po.name = "bench-idle";
-  swarm::dds::Participant p(po);
+  swarm::dds::Participant p(bench_participant(domain, "bench-idle"));
   std::mutex m;
   std::condition_variable cv;
   bool over = false;

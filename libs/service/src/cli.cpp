@@ -41,6 +41,19 @@ int resolve_domain(const CommonOptions& options, int configured) {
   return swarm::dds::domain_from_env(configured);
 }
 
+swarm::dds::ParticipantOptions participant_options(const CommonOptions& options, int configured_domain,
+                                                   std::string name) {
+  swarm::dds::ParticipantOptions po;
+  po.domain_id = resolve_domain(options, configured_domain);
+  po.name = std::move(name);
+  po.profiles_file = options.dds_profiles;
+  return po;
+}
+
+std::string resolve_run_id(const CommonOptions& options, const std::string& configured) {
+  return !options.run_id.empty() ? options.run_id : configured;
+}
+
 int guarded_main(const std::string& program, CLI::App& app,
                  const std::function<int()>& parse_and_run) {
   try {

@@ -67,8 +67,8 @@ class Gateway {
  public:
   Gateway(const GatewayConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
-        participant_(participant_options(config, options)),
-        run_id_(!options.run_id.empty() ? options.run_id : config.run_id),
+        participant_(swarm::service::participant_options(options, config.domain, "swarm-gateway")),
+        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
         backend_(make_backend(config)),
         executor_(*backend_, config.world.arena),
         safety_(backend_->robot_ids(), static_cast<std::int64_t>(config.stale_pose_ms * 1e6),
@@ -151,15 +151,6 @@ class Gateway {
   }
 
  private:
-  static swarm::dds::ParticipantOptions participant_options(const GatewayConfig& config,
-                                                            const swarm::service::CommonOptions& o) {
-    swarm::dds::ParticipantOptions po;
-    po.domain_id = swarm::service::resolve_domain(o, config.domain);
-    po.name = "swarm-gateway";
-    po.profiles_file = o.dds_profiles;
-    return po;
-  }
-
   std::int64_t start_ns() const {
     return stepper_.publishes_ticks() ? 0 : start_wall_ns_;
   }

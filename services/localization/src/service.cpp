@@ -25,12 +25,9 @@ constexpr std::chrono::seconds kMessageRefresh{1};
 
 RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOptions& options) {
   auto log = spdlog::default_logger();
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(options, config.domain);
-  po.name = "swarm-localization";
-  po.profiles_file = options.dds_profiles;
+  const auto po = swarm::service::participant_options(options, config.domain, "swarm-localization");
   swarm::dds::Participant participant(po);
-  const std::string run_id = !options.run_id.empty() ? options.run_id : config.run_id;
+  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
 
   auto source = make_pose_source(config, participant);
   const bool event_driven = source->cadence() == Cadence::EventDriven;

@@ -15,11 +15,7 @@ namespace swarm::monitor {
 namespace {
 
 swarm::dds::ParticipantOptions participant_options(const swarm::service::CommonOptions& common) {
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(common, 0);
-  po.name = "swarm-monitor";
-  po.profiles_file = common.dds_profiles;
-  return po;
+  return swarm::service::participant_options(common, 0, "swarm-monitor");
 }
 
 const swarm::dds::TopicSpec& topic_or_fail(const std::string& name) {

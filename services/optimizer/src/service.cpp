@@ -128,12 +128,9 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
     return swarm::Shutdown::requested() || deadline.expired() || (stop && stop->load());
   };
 
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(options, config.domain);
-  po.name = "swarm-optimizer";
-  po.profiles_file = options.dds_profiles;
+  const auto po = swarm::service::participant_options(options, config.domain, "swarm-optimizer");
   swarm::dds::Participant participant(po);
-  const std::string run_id = !options.run_id.empty() ? options.run_id : config.run_id;
+  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
   const auto clock = swarm::service::make_clock(config.world.clock, participant);
   const auto now = [&]() -> ClockReading {
     if (!clock->running()) return std::nullopt;

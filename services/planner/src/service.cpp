@@ -37,12 +37,9 @@ constexpr std::size_t kMaxProblemLinesPerIteration = 10;  // the log stays reada
 RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions& options) {
   auto log = spdlog::default_logger();
   const IterationPlanner planner(config);  // before DDS: a bad map or option fails fast
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(options, config.domain);
-  po.name = "swarm-planner";
-  po.profiles_file = options.dds_profiles;
+  const auto po = swarm::service::participant_options(options, config.domain, "swarm-planner");
   swarm::dds::Participant participant(po);
-  const std::string run_id = !options.run_id.empty() ? options.run_id : config.run_id;
+  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
   auto clock = swarm::service::make_clock(config.world.clock, participant);
   swarm::service::HealthReporter health(participant, "planner", "", run_id);
 

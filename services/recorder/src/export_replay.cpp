@@ -86,11 +86,8 @@ std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOp
     spdlog::warn("nothing to replay in {}", options.recording.string());
     return 0;
   }
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(common, 0);
-  po.name = "swarm-recorder-replay";
-  po.profiles_file = common.dds_profiles;
-  swarm::dds::Participant participant(po);
+  swarm::dds::Participant participant(
+      swarm::service::participant_options(common, 0, "swarm-recorder-replay"));
   std::map<std::string, std::unique_ptr<swarm::dds::DynamicWriter>> writers;
   for (const auto& r : rows) {
     if (writers.count(r.topic)) continue;

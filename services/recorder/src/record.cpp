@@ -55,20 +55,15 @@ swarm::recording::MessageRow to_row(const swarm::dds::DynamicSample& s, const ch
 
 RecordSummary record(const RecorderConfig& config, const swarm::service::CommonOptions& options) {
   auto log = spdlog::default_logger();
-  const std::string run_id = !options.run_id.empty()
-                                 ? options.run_id
-                                 : (!config.run_id.empty() ? config.run_id
-                                                           : swarm::service::make_run_id("rec"));
+  std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
+  if (run_id.empty()) run_id = swarm::service::make_run_id("rec");
   std::filesystem::path file = config.output;
   if (file.empty()) {
     std::filesystem::create_directories("recordings");
     file = std::filesystem::path("recordings") / (run_id + ".sqlite");
   }
 
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(options, config.domain);
-  po.name = "swarm-recorder";
-  po.profiles_file = options.dds_profiles;
+  auto po = swarm::service::participant_options(options, config.domain, "swarm-recorder");
   swarm::dds::Participant participant(po);
 
   // The file is created only once DDS is up, so a bad start leaves nothing behind.

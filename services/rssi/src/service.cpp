@@ -31,12 +31,9 @@ bool worth_logging(std::uint64_t count) { return count <= 10 || count % 100 == 0
 
 RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOptions& options) {
   auto log = spdlog::default_logger();
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = swarm::service::resolve_domain(options, config.domain);
-  po.name = "swarm-rssi";
-  po.profiles_file = options.dds_profiles;
+  const auto po = swarm::service::participant_options(options, config.domain, "swarm-rssi");
   swarm::dds::Participant participant(po);
-  const std::string run_id = !options.run_id.empty() ? options.run_id : config.run_id;
+  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
   auto clock = swarm::service::make_clock(config.world.clock, participant);
   swarm::service::HealthReporter health(participant, "rssi", config.backend, run_id);
 

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "swarm/dds/participant.hpp"
+
 namespace swarm::service {
 
 struct CommonOptions {
@@ -23,6 +25,13 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 
 /// The domain to use: --domain, then $SWARM_DOMAIN, then `configured`.
 int resolve_domain(const CommonOptions& options, int configured);
+
+/// A service's participant: the domain from resolve_domain, the --dds-profiles file, its name.
+swarm::dds::ParticipantOptions participant_options(const CommonOptions& options, int configured_domain,
+                                                   std::string name);
+
+/// The run id to stamp: --run-id, else `configured` (the configuration's).
+std::string resolve_run_id(const CommonOptions& options, const std::string& configured);
 
 /// Runs `parse_and_run` and turns what escapes it into the exit code and one line on stderr:
 /// CLI11 help -> 0; CLI11 parse errors and InputError -> 2; anything else -> 1.
