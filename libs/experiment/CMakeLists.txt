@@ -3,6 +3,7 @@
 # and JSON report, pictures of a run, and the swarm-experiment command line.
 add_library(swarm_experiment STATIC
   src/runner.cpp
+  src/lane_runner.cpp
   src/obstacle_mover.cpp
   src/experiment_file.cpp
   src/report.cpp
@@ -18,3 +19,7 @@ target_compile_definitions(swarm_experiment PRIVATE
 # The run loop is hot (see libs/pso/CMakeLists.txt for the reasons).
 set_source_files_properties(src/runner.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-math-errno;$<$<NOT:$<CONFIG:Debug>>:-O3>")
+# The lanes must round exactly as the scalar engine: never fuse a multiply and an add (no FMA is
+# enabled anyway; this keeps it so if a build adds -march flags).
+set_source_files_properties(src/lane_runner.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-ffp-contract=off;$<$<NOT:$<CONFIG:Debug>>:-O3>")

@@ -7,12 +7,14 @@
 //     in both: pagmo's problem and our runner call the same inlined GridLookup of that field (no
 //     virtual call on either side; pagmo adds only what its problem interface needs, a
 //     vector_double in and out per evaluation).
-//     Ours twice: the experiment tool's RunWorkspace (ideal robots: the engine's fast path, with
-//     TotalD), and the engine's public ask/tell loop with the field read through the virtual
-//     Field interface (what the optimizer service's per-sample path is like).
+//     Ours three ways: the experiment tool's runner (RunWorkspace::run_batch, as run_many calls
+//     it: ideal robots, four runs per AVX2 vector where the CPU has it, with TotalD), the same
+//     workspace one run at a time (the engine's scalar fast path), and the engine's public
+//     ask/tell loop with the field read through the virtual Field interface (what the optimizer
+//     service's per-sample path is like). The batched and single runs must give the same sums.
 //     Each measured loop is its own function, so callgrind can count it alone:
-//       valgrind --tool=callgrind --toggle-collect='*time_workspace*' swarm-bench-pso --quick
-//     (likewise *time_pagmo*, *time_engine*; --quick does 50 runs per loop).
+//       valgrind --tool=callgrind --toggle-collect='*time_batch*' swarm-bench-pso --quick
+//     (likewise *time_pagmo*, *time_workspace*, *time_engine*; --quick does 50 runs per loop).
 //  2. The paper's 17 sets x 1000 runs (deploy/experiments/paper-table*.json), wall time with all
 //     cores and with one.
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <vector>
 #include <pagmo/algorithms/pso.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
@@ -89,6 +92,19 @@ __attribute__((noinline)) RoundResult time_workspace(swarm::experiment::RunWorks
     out.evaluations += result.samples;
   }
   return out;
+}
+
+__attribute__((noinline)) RoundResult time_batch(swarm::experiment::RunWorkspace& ws, int runs,
+                                                 std::vector<swarm::experiment::RunResult>& out) {
+  // What run_many does on one thread: batches of runs (four at a time in AVX2 lanes).
+  out.resize(static_cast<std::size_t>(runs));
+  ws.run_batch(1, 0, runs, out.data());
+  RoundResult result;
+  for (const auto& r : out) {
+    result.gbest_sum += r.gbest_db;
+    result.evaluations += r.samples;
+  }
+  return result;
 }
 
 __attribute__((noinline)) RoundResult time_engine(swarm::pso::Engine& engine,
@@ -186,18 +202,28 @@ int main(int argc, char** argv) {
   swarm::experiment::RunWorkspace ws(params, *field, nullptr);
   swarm::pso::Engine engine(params, swarm::experiment::search_box(*field), 0);
 
-  Timings pagmo_t, ours_t, engine_t;
+  Timings pagmo_t, batch_t, single_t, engine_t;
+  std::vector<swarm::experiment::RunResult> batch_out;
   for (int round = 0; round < rounds; ++round) {
     const pagmo::problem prob{RssiProblem{grid->lookup(), field->bounds()}};
     pagmo_t.measure([&] { return time_pagmo(prob, swarm_size, generations, k, phi, runs); });
-    ours_t.measure([&] { return time_workspace(ws, runs); });
+    batch_t.measure([&] { return time_batch(ws, runs, batch_out); });
+    single_t.measure([&] { return time_workspace(ws, runs); });
     engine_t.measure([&] { return time_engine(engine, *field, runs); });
+  }
+  if (batch_t.last.gbest_sum != single_t.last.gbest_sum) {
+    std::fprintf(stderr, "swarm-bench-pso: error: batched and single runs differ\n");
+    return 1;
   }
 
   print_contender("pagmo2 pso", pagmo_t, runs, "variant 5, gbest");
-  print_contender("RunWorkspace", ours_t, runs, "the experiment tool's runner, ideal robots, + TotalD");
+  print_contender("run_batch", batch_t, runs,
+                  ws.uses_lanes() ? "the experiment tool's runner: 4 runs per AVX2 vector, + TotalD"
+                                  : "the experiment tool's runner (no AVX2 here: one at a time)");
+  print_contender("run, 1 by 1", single_t, runs, "the scalar fast path, one run at a time, + TotalD");
   print_contender("Engine loop", engine_t, runs, "public ask/tell, field through the virtual Field");
-  print_ratio(pagmo_t, ours_t, "runner", true);
+  print_ratio(pagmo_t, batch_t, "runner", true);
+  print_ratio(pagmo_t, single_t, "1 by 1", false);
   print_ratio(pagmo_t, engine_t, "engine", false);
 
   // The paper's sets 1-17.

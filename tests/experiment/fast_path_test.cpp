@@ -4,6 +4,7 @@
 // readings, a grid field and a non-grid one; every figure of a run equal bit for bit.
 #include <gtest/gtest.h>
 
+#include "run_comparison.hpp"
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/synthetic.hpp"
 #include "swarm/field/theoretical.hpp"
@@ -11,14 +12,7 @@
 namespace swarm::experiment {
 namespace {
 
-void expect_same(const RunResult& fast, const RunResult& general) {
-  EXPECT_EQ(fast.gbest_db, general.gbest_db);
-  EXPECT_EQ(fast.gbest_mm, general.gbest_mm);
-  EXPECT_EQ(fast.iterations, general.iterations);
-  EXPECT_EQ(fast.total_distance_mm, general.total_distance_mm);
-  EXPECT_EQ(fast.samples, general.samples);
-  EXPECT_EQ(fast.stop, general.stop);
-}
+using testing::expect_same_run;
 
 std::vector<pso::Params> every_configuration() {
   std::vector<pso::Params> all;
@@ -30,15 +24,7 @@ std::vector<pso::Params> every_configuration() {
       for (pso::Confinement c : {pso::Confinement::paper, pso::Confinement::spso}) {
         const bool spso = v == Variant::spso2006 || v == Variant::spso2011;
         if (c == pso::Confinement::spso && !spso) continue;  // the SPSO variants' own rule only
-        pso::Params p = v == Variant::constriction ? pso::Params::constriction_factor(4.1, 500.0)
-                        : v == Variant::spso2006 || v == Variant::spso2011
-                            ? pso::Params::spso(v, t)
-                            : pso::Params::inertia_weight(4.0);
-        p.variant = v;
-        p.topology = t;
-        p.confinement = c;
-        if (v == Variant::original) p.w = 1.0;
-        all.push_back(p);
+        all.push_back(testing::variant_params(v, t, c));
       }
     }
   }
@@ -63,7 +49,7 @@ TEST(RunnerFastPath, SameResultsAsTheGeneralLoop) {
           RunTrace trace;
           const RunResult general = ws.run(seed, &trace);
           const RunResult fast = ws.run(seed);
-          expect_same(fast, general);
+          expect_same_run(fast, general);
           EXPECT_EQ(trace.gbest_db.back(), fast.gbest_db);
           ++compared;
         }

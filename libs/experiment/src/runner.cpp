@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "lane_runner.hpp"
 #include "swarm/field/grid_field.hpp"
 
 namespace swarm::experiment {
@@ -35,6 +36,29 @@ RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
   targets_.resize(n);
   outcome_.executed.resize(n);
   outcome_.distance_mm.resize(n);
+  if (ideal_ && grid_ != nullptr && LaneRunner::applies(params)) {
+    lanes_ = std::make_unique<LaneRunner>(params, *grid_, resolution_db_);
+  }
+}
+
+RunWorkspace::~RunWorkspace() = default;
+
+void RunWorkspace::run_batch(std::uint64_t set_seed, int begin, int end, RunResult* results) {
+  if (lanes_ == nullptr) {
+    for (int r = begin; r < end; ++r) {
+      results[r - begin] = run(pso::run_seed(set_seed, static_cast<std::uint64_t>(r)));
+    }
+    return;
+  }
+  seeds_.clear();
+  for (int r = begin; r < end; ++r) {
+    seeds_.push_back(pso::run_seed(set_seed, static_cast<std::uint64_t>(r)));
+  }
+  const int count = end - begin;
+  lanes_->run(seeds_.data(), count, results);
+  for (int i = 0; i < count; ++i) {
+    if (results[i].samples < 0) results[i] = run(seeds_[static_cast<std::size_t>(i)]);
+  }
 }
 
 double RunWorkspace::reading(const Eigen::Vector2d& p) const {
@@ -156,9 +180,11 @@ std::vector<RunResult> run_many(const pso::Params& params, const field::Field& f
   threads = std::clamp(threads, 1, runs);
   pso::validate(params, search_box(field));  // throw here, not inside a worker
 
-  // Runs are handed out in small chunks; each result lands at its run index, so the outcome is
-  // the same for any number of threads.
-  constexpr int kChunk = 8;
+  // Runs are handed out in chunks; each result lands at its run index, so the outcome is the same
+  // for any number of threads. Chunks are small for the progress bar and the balance between
+  // threads, and large enough that the lanes of run_batch() stay filled while runs of different
+  // lengths end (a lane idles only at the end of a chunk).
+  constexpr int kChunk = 64;
   std::atomic<int> next{0};
   std::atomic<int> done{0};
   std::mutex mutex;
@@ -170,10 +196,7 @@ std::vector<RunResult> run_many(const pso::Params& params, const field::Field& f
       const int begin = next.fetch_add(kChunk);
       if (begin >= runs) break;
       const int end = std::min(begin + kChunk, runs);
-      for (int r = begin; r < end; ++r) {
-        results[static_cast<std::size_t>(r)] =
-            ws.run(pso::run_seed(seed, static_cast<std::uint64_t>(r)));
-      }
+      ws.run_batch(seed, begin, end, results.data() + begin);
       done.fetch_add(end - begin, std::memory_order_relaxed);
     }
     std::lock_guard<std::mutex> lock(mutex);

@@ -37,6 +37,8 @@ struct RunTrace {
   std::vector<std::vector<Eigen::Vector2d>> routes;
 };
 
+class LaneRunner;
+
 /// Reusable state of one worker: the engine and the loop's buffers (no allocation per run).
 class RunWorkspace {
  public:
@@ -44,8 +46,15 @@ class RunWorkspace {
   /// dBm: 1); 0 reads the field exactly. mover == nullptr: ideal robots.
   RunWorkspace(const pso::Params& params, const field::Field& field, std::unique_ptr<Mover> mover,
                double rssi_resolution_db = 0.0);
+  ~RunWorkspace();
   /// One complete run; fills `trace` when given.
   RunResult run(std::uint64_t seed, RunTrace* trace = nullptr);
+  /// The runs seeded pso::run_seed(set_seed, r) for r in [begin, end), into results[r - begin]:
+  /// the same results as run() of each seed. Ideal robots on a grid field run four at a time in
+  /// AVX2 lanes when the CPU has them and the variant allows (see src/lane_runner.hpp).
+  void run_batch(std::uint64_t set_seed, int begin, int end, RunResult* results);
+  /// Whether run_batch() takes the lanes.
+  bool uses_lanes() const { return lanes_ != nullptr; }
   const pso::Engine& engine() const { return engine_; }
 
  private:
@@ -65,6 +74,8 @@ class RunWorkspace {
   bool ideal_;                            // mover_ is an IdealMover: the fast path applies
   std::vector<Eigen::Vector2d> targets_;  // the placement handed to Mover::begin_run
   MoveOutcome outcome_;
+  std::unique_ptr<LaneRunner> lanes_;  // set when run_batch() can take the lanes
+  std::vector<std::uint64_t> seeds_;   // run_batch()'s seeds
 };
 
 using MoverFactory = std::function<std::unique_ptr<Mover>()>;

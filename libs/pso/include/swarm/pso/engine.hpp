@@ -131,6 +131,8 @@ class Engine {
   Mask informants_of(int k) const { return links_.informants_of[k]; }
   const Params& params() const { return params_; }
   const Box& box() const { return box_; }
+  /// The generator as it stands: the next draw the engine makes comes from it.
+  const Rng& rng() const { return rng_; }
 
   /// The complete state as JSON (parameters, box, particles, Gbest, w, stall counter, links,
   /// iteration, RNG state); restore() continues from it bit-identically.

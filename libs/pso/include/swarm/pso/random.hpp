@@ -40,6 +40,10 @@ class Rng {
     }
   }
 
+  /// The generator's one-word state (state() as a number), for code that runs several
+  /// generators side by side; seed(word()) continues the same stream.
+  std::uint64_t word() const { return state_; }
+
   /// The generator's full state as text ("wyrand " and a 16-digit hex word) and back.
   std::string state() const;
   /// Returns false (and leaves the state alone) when `text` is not a valid state.

@@ -1,0 +1,120 @@
+// RunWorkspace::run_batch (four runs at a time in AVX2 lanes where the CPU has them) against
+// run() of each seed (the scalar fast path): every variant, topology and confinement, exact and
+// rounded readings, swarms of 1 to 12, termination by stall and by the iteration cap at
+// different iterations in different lanes, and batches that leave lanes idle. Every figure of
+// every run equal bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "run_comparison.hpp"
+#include "swarm/experiment/runner.hpp"
+#include "swarm/field/synthetic.hpp"
+#include "swarm/field/theoretical.hpp"
+
+namespace swarm::experiment {
+namespace {
+
+using testing::expect_same_run;
+
+bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
+
+TEST(LaneRunner, SameResultsAsOneRunAtATime) {
+  const field::FieldPtr grid = field::default_map();
+  using pso::Variant;
+  int compared = 0, in_lanes = 0;
+  for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
+                    Variant::spso2011}) {
+    for (pso::Topology t : {pso::Topology::full, pso::Topology::ring, pso::Topology::adaptive_random}) {
+      for (pso::Confinement c : {pso::Confinement::paper, pso::Confinement::spso}) {
+        const bool spso = v == Variant::spso2006 || v == Variant::spso2011;
+        if (c == pso::Confinement::spso && !spso) continue;
+        for (int swarm : {1, 2, 5, 12}) {
+          for (double resolution : {0.0, 1.0}) {
+            pso::Params params = testing::variant_params(v, t, c);
+            params.swarm_size = swarm;
+            // Short stalls and a low cap, so lanes end at different iterations, by both rules.
+            params.stall_iterations = 6;
+            params.max_iterations = 25;
+            RunWorkspace ws(params, *grid, nullptr, resolution);
+            const bool lanes_expected =
+                cpu_has_avx2() && v != Variant::spso2011 && t != pso::Topology::adaptive_random;
+            EXPECT_EQ(ws.uses_lanes(), lanes_expected) << pso::describe(params);
+            in_lanes += ws.uses_lanes() ? 1 : 0;
+            // 11 runs from run 3 on: two full rounds of lanes and a last one with idle lanes.
+            std::vector<RunResult> batch(11);
+            ws.run_batch(7, 3, 14, batch.data());
+            for (int r = 3; r < 14; ++r) {
+              SCOPED_TRACE(pso::describe(params) + " " + std::string(pso::to_string(t)) + " " +
+                           std::string(pso::to_string(c)) + " swarm " + std::to_string(swarm) +
+                           " resolution " + std::to_string(resolution) + " run " +
+                           std::to_string(r));
+              const RunResult single = ws.run(pso::run_seed(7, static_cast<std::uint64_t>(r)));
+              expect_same_run(batch[static_cast<std::size_t>(r - 3)], single);
+              ++compared;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 21 * 4 * 2 * 11);
+  if (cpu_has_avx2()) {
+    EXPECT_EQ(in_lanes, 5 * 2 * 4 * 2);  // (variant, confinement) x full/ring x swarms x resolutions
+  }
+}
+
+TEST(LaneRunner, EndsByStallAndByCapInTheSameBatch) {
+  // Lanes end at different iterations and for different reasons, and are refilled: the runs of
+  // one batch must still each equal their single run.
+  const field::FieldPtr grid = field::default_map();
+  pso::Params params = pso::Params::inertia_weight(2.0);
+  params.stall_iterations = 5;
+  params.max_iterations = 12;
+  RunWorkspace ws(params, *grid, nullptr, 1.0);
+  std::vector<RunResult> batch(64);
+  ws.run_batch(3, 0, 64, batch.data());
+  int stalled = 0, capped = 0;
+  std::vector<int> iterations;
+  for (int r = 0; r < 64; ++r) {
+    const RunResult single = ws.run(pso::run_seed(3, static_cast<std::uint64_t>(r)));
+    expect_same_run(batch[static_cast<std::size_t>(r)], single);
+    stalled += single.stop == pso::StopReason::stalled ? 1 : 0;
+    capped += single.stop == pso::StopReason::iteration_cap ? 1 : 0;
+    iterations.push_back(single.iterations);
+  }
+  EXPECT_GT(stalled, 0);
+  EXPECT_GT(capped, 0);
+  EXPECT_NE(*std::min_element(iterations.begin(), iterations.end()),
+            *std::max_element(iterations.begin(), iterations.end()));
+}
+
+TEST(LaneRunner, StopsAfterOneMoveWhenTheCapIsOne) {
+  const field::FieldPtr grid = field::default_map();
+  pso::Params params = pso::Params::constriction_factor();
+  params.max_iterations = 1;
+  RunWorkspace ws(params, *grid, nullptr);
+  std::vector<RunResult> batch(6);
+  ws.run_batch(1, 0, 6, batch.data());
+  for (int r = 0; r < 6; ++r) {
+    const RunResult single = ws.run(pso::run_seed(1, static_cast<std::uint64_t>(r)));
+    expect_same_run(batch[static_cast<std::size_t>(r)], single);
+    EXPECT_EQ(batch[static_cast<std::size_t>(r)].iterations, 1);
+    EXPECT_EQ(batch[static_cast<std::size_t>(r)].samples, 2 * params.swarm_size);
+  }
+}
+
+TEST(LaneRunner, FieldsThatAreNotGridsTakeTheScalarPath) {
+  const field::FieldPtr theory = field::make_theoretical(field::TheoreticalParams{});
+  RunWorkspace ws(pso::Params::constriction_factor(), *theory, nullptr);
+  EXPECT_FALSE(ws.uses_lanes());
+  std::vector<RunResult> batch(5);
+  ws.run_batch(2, 0, 5, batch.data());
+  for (int r = 0; r < 5; ++r) {
+    expect_same_run(batch[static_cast<std::size_t>(r)],
+                ws.run(pso::run_seed(2, static_cast<std::uint64_t>(r))));
+  }
+}
+
+}  // namespace
+}  // namespace swarm::experiment
