@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "run_comparison.hpp"
+#include "swarm/experiment/experiment_file.hpp"
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/synthetic.hpp"
 #include "swarm/field/theoretical.hpp"
@@ -102,6 +103,37 @@ TEST(LaneRunner, StopsAfterOneMoveWhenTheCapIsOne) {
     EXPECT_EQ(batch[static_cast<std::size_t>(r)].iterations, 1);
     EXPECT_EQ(batch[static_cast<std::size_t>(r)].samples, 2 * params.swarm_size);
   }
+}
+
+TEST(LaneRunner, ThePaperSetsRunByTheToolEqualTheirRunsOneByOne) {
+  // Tables I and II (sets 1-12, inertia and constriction, 1000 runs each) as swarm-experiment
+  // runs them (run_many on two threads: chunks of lanes) against one scalar run per seed.
+  const std::string dir = std::string(SWARM_SOURCE_DIR) + "/deploy/experiments/";
+  int sets = 0;
+  for (const char* name : {"paper-table1.json", "paper-table2.json"}) {
+    const ExperimentFile f = load_experiment(dir + name);
+    for (const auto& s : f.sets) {
+      RunOptions options;
+      options.threads = 2;
+      const std::vector<RunResult> tool = run_many(s.params, *f.field, s.seed, s.runs, options);
+      RunWorkspace ws(s.params, *f.field, nullptr);
+      ASSERT_EQ(tool.size(), static_cast<std::size_t>(s.runs));
+      int differing = 0;
+      for (int r = 0; r < s.runs; ++r) {
+        const RunResult single = ws.run(pso::run_seed(s.seed, static_cast<std::uint64_t>(r)));
+        const RunResult& t = tool[static_cast<std::size_t>(r)];
+        differing += t.gbest_db != single.gbest_db || t.gbest_mm != single.gbest_mm ||
+                             t.iterations != single.iterations ||
+                             t.total_distance_mm != single.total_distance_mm ||
+                             t.samples != single.samples || t.stop != single.stop
+                         ? 1
+                         : 0;
+      }
+      EXPECT_EQ(differing, 0) << "set " << s.id;
+      ++sets;
+    }
+  }
+  EXPECT_EQ(sets, 12);
 }
 
 TEST(LaneRunner, FieldsThatAreNotGridsTakeTheScalarPath) {
