@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 
 #include "run_comparison.hpp"
 #include "swarm/experiment/experiment_file.hpp"
 #include "swarm/experiment/runner.hpp"
+#include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
 #include "swarm/field/theoretical.hpp"
 
@@ -134,6 +136,28 @@ TEST(LaneRunner, ThePaperSetsRunByTheToolEqualTheirRunsOneByOne) {
     }
   }
   EXPECT_EQ(sets, 12);
+}
+
+TEST(LaneRunner, MeasuredSurveysOfEveryShapeGiveTheSameRuns) {
+  // The shared surveys become grids of other sizes than the default map's (not square, another
+  // step), so the lanes' gather indices are checked on rows of another length.
+  for (const char* name : {"flat-ble-a1.csv", "flat-ble-a2.csv"}) {
+    const field::FieldPtr survey = field::load_survey(
+        std::filesystem::path(SWARM_SHARED_DIR) / "data" / "surveys" / name);
+    for (pso::Params params : {pso::Params::inertia_weight(3.0), pso::Params::constriction_factor()}) {
+      for (double resolution : {0.0, 1.0}) {
+        RunWorkspace ws(params, *survey, nullptr, resolution);
+        EXPECT_EQ(ws.uses_lanes(), cpu_has_avx2()) << name;
+        std::vector<RunResult> batch(40);
+        ws.run_batch(5, 0, 40, batch.data());
+        for (int r = 0; r < 40; ++r) {
+          SCOPED_TRACE(std::string(name) + " " + pso::describe(params) + " run " + std::to_string(r));
+          expect_same_run(batch[static_cast<std::size_t>(r)],
+                          ws.run(pso::run_seed(5, static_cast<std::uint64_t>(r))));
+        }
+      }
+    }
+  }
 }
 
 TEST(LaneRunner, FieldsThatAreNotGridsTakeTheScalarPath) {
