@@ -215,5 +215,27 @@ TEST(IterationGate, PlansEachIterationOncePerRun) {
   EXPECT_EQ(gate.check("b", 0), IterationGate::Verdict::kPlan);
 }
 
+TEST(IterationPlanner, StartsOverlappingByAFewMillimetresArePlannedWithASmallerRadius) {
+  // Two robots that stopped within their arrival tolerance 159.6 mm apart (2R = 160): the library
+  // refuses such starts; holding every robot would repeat every iteration until the run stalls.
+  const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
+  const auto t = targets(5, {{1, {1000, 3000}}, {2, {4000, 3000}}, {3, {2500, 4000}}});
+  const auto out = planner.plan(t, {{1, {2000.0, 2000.0}}, {2, {2159.6, 2000.0}}, {3, {2500, 1000}}});
+  EXPECT_FALSE(out.fallback);
+  ASSERT_EQ(out.message.plans().size(), 3u);
+  for (const auto& p : out.message.plans()) EXPECT_NE(p.decision(), swarm::msg::DECISION_UNREACHABLE);
+  bool said = false;
+  for (const auto& line : out.problems) said |= line.find("planned with R = 79.79") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_EQ(out.rejected, 0u);
+}
+
+TEST(IterationPlanner, StartsOverlappingByMoreThanTheToleranceHoldEveryRobot) {
+  const IterationPlanner planner(config_from("{" + world_json(false) + R"(, "start_overlap_tolerance_mm": 20})"));
+  const auto t = targets(5, {{1, {1000, 3000}}, {2, {4000, 3000}}, {3, {2500, 4000}}});
+  const auto out = planner.plan(t, {{1, {2000.0, 2000.0}}, {2, {2130.0, 2000.0}}, {3, {2500, 1000}}});
+  EXPECT_TRUE(out.fallback);
+}
+
 }  // namespace
 }  // namespace swarm::planner

@@ -222,6 +222,45 @@ TEST(Arrangement, CoincidentTargetsEndTwoRadiiApart) {
   EXPECT_EQ(arranged, 3);
 }
 
+TEST(Arrangement, AGapKeepsEndPointsThatFarBeyondTwoRadii) {
+  // Targets 161 mm apart are no conflict for the paper's 2R; robots that stop within 5 mm of
+  // their goals could then end 151 mm apart. With a 12 mm gap every pair ends >= 2R + 12.
+  for (double gap : {0.0, 12.0}) {
+    PlanningOptions o;
+    o.robot_radius_mm = kR;
+    o.arrangement_slack_mm = 20.0;
+    o.arrangement_gap_mm = gap;
+    const PlanningProblem problem(ObstacleMap(rectangle(0, 0, 5000, 5000), {}), o);
+    Rng rng(3);
+    const std::vector<V> starts{{1000, 1000}, {4000, 1000}, {2500, 4000}};
+    const std::vector<V> goals{{2500, 2500}, {2661, 2500}, {2580, 2640}};
+    const auto plan = plan_iteration(problem, starts, goals, kTowardBelow, rng);
+    ASSERT_EQ(testing::check_plan(problem, starts, plan, 0, 5000), "");
+    double closest = 1e300;
+    for (std::size_t p = 0; p < plan.robots.size(); ++p) {
+      for (std::size_t q = p + 1; q < plan.robots.size(); ++q) {
+        closest = std::min(closest, (plan.robots[p].final_target_mm - plan.robots[q].final_target_mm).norm());
+      }
+    }
+    EXPECT_GE(closest, 2 * kR + gap) << "gap " << gap;
+    if (gap == 0.0) {
+      EXPECT_LT(closest, 2 * kR + 12.0);  // the case the gap is for
+    }
+  }
+}
+
+TEST(Arrangement, AGapNotBelowTheSlackIsRefused) {
+  PlanningOptions o;
+  o.arrangement_slack_mm = 10.0;
+  o.arrangement_gap_mm = 10.0;
+  try {
+    const PlanningProblem problem(ObstacleMap(rectangle(0, 0, 5000, 5000), {}), o);
+    FAIL() << "accepted a gap equal to the slack";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("arrangement_gap_mm"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Arrangement, PointRobotsAreNotRearranged) {
   const auto problem = make({}, StaticStrategy::kRandomStep, false);
   Rng rng(1);

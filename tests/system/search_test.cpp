@@ -1,4 +1,5 @@
 // The README's main job: a full simulated search on the default map through swarm-launch.
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,49 @@ TEST(Search, DefaultLaunchFileFindsTheSourceAndRecordsTheRun) {
     EXPECT_TRUE(x >= 0 && x <= 5000 && y >= 0 && y <= 5000) << x << "," << y;
   });
   EXPECT_EQ(iterations_by_robot.size(), 5u);
+}
+
+// The same seed must give the same search: the same samples, plans and result, run after run,
+// although every service runs on its own schedule. Before the planner planned from the gateway's
+// arrivals it planned from localization poses, which an afap clock had left simulated seconds
+// behind: plans started where robots had been mid-move, and the distance driven changed by tens
+// of metres from run to run.
+TEST(Search, TheSameSeedGivesTheSameSearchAndPlansStartWhereTheRobotsStopped) {
+  TempDir first_dir, second_dir;
+  const auto first = run_launch(first_dir, default_launch(), 150);
+  const auto second = run_launch(second_dir, default_launch(), 150);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  for (const char* key : {"iterations", "distance_mm", "source_estimate_mm", "gbest_dbm", "termination"}) {
+    EXPECT_EQ(first.result[key], second.result[key]) << key;
+  }
+
+  swarm::recording::Recording rec(first.result["recording"].get<std::string>(),
+                                  swarm::recording::Recording::Mode::ReadOnly);
+  std::map<std::pair<std::int64_t, int>, std::pair<double, double>> arrived;  // (robot, iteration)
+  rec.for_each_message(first.result["run_id"], {"rt/swarm/robot_status"},
+                       [&](const swarm::recording::MessageRow& r) {
+                         const auto j = nlohmann::json::parse(r.payload_json);
+                         if (j["state"] != "ROBOT_ARRIVED") return;
+                         arrived[{j["robot_id"].get<std::int64_t>(), j["iteration"].get<int>()}] = {
+                             j["position"]["x_mm"].get<double>(), j["position"]["y_mm"].get<double>()};
+                       });
+  int checked = 0, fallbacks = 0;
+  rec.for_each_message(first.result["run_id"], {"rt/swarm/plans"}, [&](const swarm::recording::MessageRow& r) {
+    const auto j = nlohmann::json::parse(r.payload_json);
+    const int iteration = j["iteration"].get<int>();
+    for (const auto& plan : j["plans"]) {
+      fallbacks += plan["reason"].get<std::string>().find("planning failed") != std::string::npos ? 1 : 0;
+      if (iteration == 0) continue;
+      const auto it = arrived.find({plan["robot_id"].get<std::int64_t>(), iteration - 1});
+      ASSERT_NE(it, arrived.end()) << "robot " << plan["robot_id"] << " iteration " << iteration;
+      EXPECT_EQ(plan["waypoints"][0]["x_mm"].get<double>(), it->second.first) << "iteration " << iteration;
+      EXPECT_EQ(plan["waypoints"][0]["y_mm"].get<double>(), it->second.second) << "iteration " << iteration;
+      ++checked;
+    }
+  });
+  EXPECT_GE(checked, 5 * 20);
+  EXPECT_EQ(fallbacks, 0);  // no iteration where every robot was held by a planning failure
 }
 
 TEST(Search, BadLaunchFileIsRefusedBeforeAnythingStarts) {

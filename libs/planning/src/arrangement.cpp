@@ -1,8 +1,10 @@
 // Algorithm 2 of the paper: end points closer than 2R push each other apart,
 // x_k += t * sum_j d (2R' - |d|) / |d|, d = x_k - x_j, swept over the robots in order (each robot
 // sees the others' latest positions, as in the paper's nested loop) until no pair is closer than
-// 2R. Three additions make it safe to run unattended:
-//  - the repulsion reaches 2R' = 2R + slack, so the gap closes in finitely many sweeps;
+// 2R (2R + gap with a gap option, for robots that stop within a tolerance of their goals). Three
+// additions make it safe to run unattended:
+//  - the repulsion reaches 2R' = 2R + slack, beyond 2R + gap, so the gap closes in finitely many
+//    sweeps;
 //  - after every move the point is put back into the free space (nearest free point), so an end
 //    point never lands in an obstacle or outside the arena;
 //  - the loop is capped; if it has not separated everyone by then, a greedy placement moves each
@@ -78,8 +80,8 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
                                      std::vector<Vec2>& ends, const std::vector<Vec2>& holds,
                                      Rng& rng) {
   ArrangementResult result;
-  const double two_r = 2.0 * o.robot_radius_mm;
-  const double reach = two_r + o.arrangement_slack_mm;
+  const double two_r = 2.0 * o.robot_radius_mm + o.arrangement_gap_mm;  // the separation kept
+  const double reach = 2.0 * o.robot_radius_mm + o.arrangement_slack_mm;
   while (any_conflict(ends, two_r)) {
     if (result.sweeps >= o.arrangement_max_sweeps) break;
     ++result.sweeps;

@@ -102,7 +102,8 @@ Scenario load_scenario(const std::filesystem::path& file) {
 Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& base_dir) {
   root.reject_unknown_keys({"description", "map_file", "arena", "obstacles", "robot_radius_mm",
                             "strategy", "collision_avoidance", "repulsion_scale", "seed",
-                            "point_clearance_mm", "arrangement_slack_mm", "arrangement_max_sweeps",
+                            "point_clearance_mm", "arrangement_slack_mm", "arrangement_gap_mm",
+                            "arrangement_max_sweeps",
                             "strategy1_max_tries", "boundary_sample_spacing_mm",
                             "boundary_max_samples", "field", "robots"});
   std::optional<ObstacleMap> map;
@@ -124,6 +125,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
   o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
   o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 1e-3, 1000.0);
   o.arrangement_slack_mm = root.number("arrangement_slack_mm", o.arrangement_slack_mm, 1e-3, o.robot_radius_mm);
+  o.arrangement_gap_mm = root.number("arrangement_gap_mm", o.arrangement_gap_mm, 0.0, o.robot_radius_mm);
   o.arrangement_max_sweeps = static_cast<int>(root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1000000));
   o.strategy1_max_tries = static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
   o.boundary_sample_spacing_mm = root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
@@ -166,6 +168,7 @@ nlohmann::json scenario_to_json(const Scenario& s) {
   out["repulsion_scale"] = o.repulsion_scale;
   out["point_clearance_mm"] = o.point_clearance_mm;
   out["arrangement_slack_mm"] = o.arrangement_slack_mm;
+  out["arrangement_gap_mm"] = o.arrangement_gap_mm;
   out["arrangement_max_sweeps"] = o.arrangement_max_sweeps;
   out["strategy1_max_tries"] = o.strategy1_max_tries;
   out["boundary_sample_spacing_mm"] = o.boundary_sample_spacing_mm;

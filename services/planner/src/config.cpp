@@ -15,10 +15,11 @@ PlannerConfig default_config() {
 
 PlannerConfig parse_config(const ConfigNode& root) {
   root.reject_unknown_keys({"strategy", "collision_avoidance", "point_clearance_mm",
-                            "repulsion_scale", "arrangement_slack_mm", "arrangement_max_sweeps",
+                            "repulsion_scale", "arrangement_slack_mm", "arrangement_gap_mm",
+                            "arrangement_max_sweeps",
                             "strategy1_max_tries", "boundary_sample_spacing_mm",
                             "boundary_max_samples", "strategy2_field_model", "pose_wait_ms",
-                            "seed", "world", "run_id", "domain"});
+                            "arrival_wait_ms", "start_overlap_tolerance_mm", "seed", "world", "run_id", "domain"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   auto& o = c.options;
@@ -32,6 +33,7 @@ PlannerConfig parse_config(const ConfigNode& root) {
   o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 0.0, 1000.0);
   o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
   o.arrangement_slack_mm = root.number("arrangement_slack_mm", o.arrangement_slack_mm, 0.0, 1000.0);
+  o.arrangement_gap_mm = root.number("arrangement_gap_mm", o.arrangement_gap_mm, 0.0, 1000.0);
   o.arrangement_max_sweeps =
       static_cast<int>(root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 100000));
   o.strategy1_max_tries =
@@ -42,6 +44,8 @@ PlannerConfig parse_config(const ConfigNode& root) {
       static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 1, 1000000));
   c.strategy2_field_model = root.boolean("strategy2_field_model", true);
   c.pose_wait_ms = static_cast<int>(root.integer("pose_wait_ms", 1000, 0, 600000));
+  c.arrival_wait_ms = static_cast<int>(root.integer("arrival_wait_ms", 1000, 0, 600000));
+  c.start_overlap_tolerance_mm = root.number("start_overlap_tolerance_mm", 20.0, 0.0, 1000.0);
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <exception>
+#include <limits>
+#include <optional>
+#include <tuple>
 
 #include <spdlog/fmt/fmt.h>
 
@@ -209,7 +212,8 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   // 3. plan_iteration over the world's robots in the targets (within the world), plus, with
   // collision avoidance, the world's robots without a target standing still: they are obstacles.
   std::vector<Vec2> current, goal;
-  std::vector<int> entry_of;  // plan input index -> entry index, -1 for a standing robot
+  std::vector<int> entry_of;        // plan input index -> entry index, -1 for a standing robot
+  std::vector<std::uint32_t> ids;   // plan input index -> robot id
   for (std::size_t i = 0; i < entries.size(); ++i) {
     Entry& e = entries[i];
     if (w.index_of(e.robot_id) < 0) continue;  // not in the world: held outside planning
@@ -217,6 +221,7 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
     current.push_back(e.current);
     goal.push_back(e.held ? e.current : e.requested);
     entry_of.push_back(static_cast<int>(i));
+    ids.push_back(e.robot_id);
   }
   if (config_.options.collision_avoidance) {
     for (const auto& r : w.robots) {
@@ -224,6 +229,7 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
       current.push_back(*current_of(r.id, &r.start_mm));
       goal.push_back(current.back());
       entry_of.push_back(-1);
+      ids.push_back(r.id);
     }
   }
 
@@ -237,7 +243,36 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
     standing[k] = entry_of[k] < 0 || entries[static_cast<std::size_t>(entry_of[k])].held;
   }
   std::vector<std::string> pushed(current.size());
-  const double two_r = 2.0 * config_.options.robot_radius_mm - 1e-6;
+  // Robots that stop within a tolerance of their goals can stand slightly closer than 2R, and
+  // plan_iteration refuses such starts. Holding every robot would not help (the same starts come
+  // back next iteration, and the swarm would stand still until the run stalls), so an iteration
+  // whose starts overlap by at most start_overlap_tolerance_mm is planned with R just below half
+  // the closest distance; robots overlapping by more hold, as before.
+  std::optional<planning::PlanningProblem> relaxed;
+  if (config_.options.collision_avoidance) {
+    double closest = std::numeric_limits<double>::infinity();
+    std::size_t a = 0, b = 0;
+    for (std::size_t p = 0; p < current.size(); ++p) {
+      for (std::size_t q = p + 1; q < current.size(); ++q) {
+        const double d = (current[p] - current[q]).norm();
+        if (d < closest) std::tie(closest, a, b) = std::tie(d, p, q);
+      }
+    }
+    const double r = config_.options.robot_radius_mm;
+    if (closest < 2.0 * r && 2.0 * r - closest <= config_.start_overlap_tolerance_mm) {
+      planning::PlanningOptions o = config_.options;
+      o.robot_radius_mm = 0.5 * closest - 0.01;
+      o.arrangement_slack_mm = std::min(o.arrangement_slack_mm, o.robot_radius_mm);
+      o.arrangement_gap_mm = std::min(o.arrangement_gap_mm, 0.5 * o.arrangement_slack_mm);
+      relaxed.emplace(*w.obstacles, o);
+      out.problems.push_back(fmt::format(
+          "iteration {}: robots {} and {} start {:.1f} mm apart, closer than 2R = {:.0f} mm: planned "
+          "with R = {:.2f} mm",
+          targets.iteration(), ids[a], ids[b], closest, 2.0 * r, o.robot_radius_mm));
+    }
+  }
+  const planning::PlanningProblem& problem = relaxed ? *relaxed : problem_;
+  const double two_r = 2.0 * problem.options().robot_radius_mm - 1e-6;
   const double keep = 2.0 * config_.options.robot_radius_mm + config_.options.arrangement_slack_mm + 2.0;
   constexpr int kPasses = 3;
   planning::IterationPlan plan;
@@ -245,7 +280,7 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
     try {
       planning::Rng rng(iteration_seed(targets.iteration()));
       const field::FieldPtr field = w.field;
-      plan = planning::plan_iteration(problem_, current, goal,
+      plan = planning::plan_iteration(problem, current, goal,
                                       [field](const Vec2& p) { return field->rssi_dbm(p); }, rng);
     } catch (const std::exception& e) {
       out.fallback = true;

@@ -10,6 +10,7 @@
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/planner/arrivals.hpp"
 #include "swarm/planner/iteration_planner.hpp"
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
@@ -27,6 +28,8 @@ struct Inbox {
   std::optional<swarm::msg::IterationTargets> targets;  // the latest, not yet planned
   SteadyClock::time_point targets_at;
   std::uint64_t targets_received = 0;  // counts arrivals, so the loop never sleeps on unseen targets
+  ArrivalBook arrivals;                // where the gateway says each robot stopped
+  std::uint64_t arrivals_received = 0;
   std::uint64_t bad_poses = 0;
 };
 
@@ -56,6 +59,19 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
         }
         inbox.poses[p.robot_id()] = {p.x_mm(), p.y_mm()};
       });
+  swarm::dds::Reader<swarm::msg::RobotStatus> statuses(
+      participant, swarm::dds::topics::kRobotStatus,
+      [&](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
+        if (s.state() != swarm::msg::ROBOT_ARRIVED) return;
+        health.count_in();
+        {
+          std::lock_guard<std::mutex> lock(inbox.mutex);
+          inbox.arrivals.on_arrival(s.header().run_id().to_string(), s.robot_id(), s.iteration(),
+                                    {s.position().x_mm(), s.position().y_mm()});
+          ++inbox.arrivals_received;
+        }
+        inbox.wake.notify_one();
+      });
   swarm::dds::Reader<swarm::msg::IterationTargets> targets(
       participant, swarm::dds::topics::kTargets,
       [&](const swarm::msg::IterationTargets& t, const eprosima::fastdds::dds::SampleInfo&) {
@@ -78,22 +94,25 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
 
   const auto started = SteadyClock::now();
   const auto pose_wait = std::chrono::milliseconds(config.pose_wait_ms);
+  const auto arrival_wait = std::chrono::milliseconds(config.arrival_wait_ms);
   std::set<std::uint32_t> waited_out;  // robots whose first pose never came: planned from their start
   IterationGate gate;
   RunSummary summary;
   std::uint64_t bad_poses_counted = 0;
-  std::uint64_t targets_seen = 0;
+  std::uint64_t targets_seen = 0, arrivals_seen = 0;
   swarm::Deadline deadline(options.duration_s);
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
     std::optional<swarm::msg::IterationTargets> job;
     Positions positions;
     {
       std::unique_lock<std::mutex> lock(inbox.mutex);
-      // New targets wake the loop at once (also when they came while it was planning); otherwise
-      // it looks every 20 ms (shutdown, the pose wait of targets already seen).
-      inbox.wake.wait_for(lock, std::chrono::milliseconds(20),
-                          [&] { return inbox.targets_received != targets_seen; });
+      // New targets (also when they came while it was planning) and arrivals wake the loop at
+      // once; otherwise it looks every 20 ms (shutdown, the waits for poses and arrivals).
+      inbox.wake.wait_for(lock, std::chrono::milliseconds(20), [&] {
+        return inbox.targets_received != targets_seen || inbox.arrivals_received != arrivals_seen;
+      });
       targets_seen = inbox.targets_received;
+      arrivals_seen = inbox.arrivals_received;
       if (inbox.bad_poses > bad_poses_counted) {
         health.count_rejected(inbox.bad_poses - bad_poses_counted);
         summary.rejected += inbox.bad_poses - bad_poses_counted;
@@ -125,9 +144,26 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
           waited_out.insert(id);
         }
       }
+      // Plan from where every robot stopped in the previous iteration (arrivals.hpp). Its arrival
+      // normally comes before the targets (one hop against three); a late one is waited for.
+      const std::string run = t.header().run_id().to_string();
+      std::vector<std::uint32_t> in_world;
+      for (const auto& target : t.targets()) {
+        if (config.world.index_of(target.robot_id()) >= 0) in_world.push_back(target.robot_id());
+      }
+      const auto late = inbox.arrivals.missing(run, t.iteration(), in_world);
+      if (!late.empty()) {
+        if (SteadyClock::now() - std::max(started, inbox.targets_at) < arrival_wait) continue;
+        std::string ids;
+        for (const auto id : late) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+        log->warn("iteration {}: no arrival of robot(s) {} from iteration {} within {} ms: planned "
+                  "from their latest poses",
+                  t.iteration(), ids, t.iteration() - 1, config.arrival_wait_ms);
+      }
       job = std::move(inbox.targets);
       inbox.targets.reset();
       positions = inbox.poses;
+      inbox.arrivals.apply(run, positions);
     }
 
     const PlanOutcome outcome = planner.plan(*job, positions);

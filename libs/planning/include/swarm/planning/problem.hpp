@@ -36,6 +36,10 @@ struct PlanningOptions {
   /// Algorithm 2 repels to 2R + slack so that it terminates in finitely many sweeps (with the
   /// paper's exact 2R the gap only halves each sweep and never closes).
   double arrangement_slack_mm = 1.0;
+  /// Algorithm 2 separates end points to at least 2R + gap (the paper: 2R, gap 0). Robots that
+  /// stop within a tolerance of their goals need a gap of twice that tolerance, or two of them can
+  /// end closer than 2R. Must be below the slack, so that the repulsion still closes it.
+  double arrangement_gap_mm = 0.0;
   int arrangement_max_sweeps = 200;  ///< cap on Algorithm 2's while loop (then a fallback)
   int strategy1_max_tries = 100;     ///< cap on Algorithm 1's repeat loop (then a fallback)
   double boundary_sample_spacing_mm = 100.0;  ///< Strategy 2: arc length between samples

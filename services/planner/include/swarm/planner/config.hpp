@@ -18,6 +18,12 @@ struct PlannerConfig {
   /// does not do, so strategy 2 is refused at start unless this is true (default true).
   bool strategy2_field_model = true;
   int pose_wait_ms = 1000;  ///< how long to wait for a robot's first pose before using its start
+  /// How long to wait for a robot's arrival of the previous iteration before planning it from
+  /// its latest pose instead (see arrivals.hpp).
+  int arrival_wait_ms = 1000;
+  /// Starts closer than 2R by at most this much (robots stopped within their arrival tolerance)
+  /// are planned with a radius just below half their distance; closer starts hold every robot.
+  double start_overlap_tolerance_mm = 20.0;
   std::uint64_t seed = 0;   ///< offset mixed into the per-iteration seed (with world.seed)
   int domain = 0;
   std::string run_id;
