@@ -27,10 +27,16 @@ std::vector<std::uint32_t> ArrivalBook::missing(const std::string& run_id, std::
   return out;
 }
 
-int ArrivalBook::apply(const std::string& run_id, Positions& positions) const {
+int ArrivalBook::apply(const std::string& run_id, std::uint32_t iteration,
+                       Positions& positions) const {
   if (run_id != run_id_) return 0;
-  for (const auto& [id, a] : arrivals_) positions[id] = a.position;
-  return static_cast<int>(arrivals_.size());
+  int replaced = 0;
+  for (const auto& [id, a] : arrivals_) {
+    if (a.iteration + 1 < iteration) continue;
+    positions[id] = a.position;
+    ++replaced;
+  }
+  return replaced;
 }
 
 }  // namespace swarm::planner

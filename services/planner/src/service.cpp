@@ -163,7 +163,7 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
       job = std::move(inbox.targets);
       inbox.targets.reset();
       positions = inbox.poses;
-      inbox.arrivals.apply(run, positions);
+      inbox.arrivals.apply(run, t.iteration(), positions);
     }
 
     const PlanOutcome outcome = planner.plan(*job, positions);

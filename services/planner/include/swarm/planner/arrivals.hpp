@@ -27,9 +27,10 @@ class ArrivalBook {
   std::vector<std::uint32_t> missing(const std::string& run_id, std::uint32_t iteration,
                                      const std::vector<std::uint32_t>& robots) const;
 
-  /// Replaces the position of every robot with an arrival of `run_id` by the newest one; returns
-  /// how many it replaced.
-  int apply(const std::string& run_id, Positions& positions) const;
+  /// For the targets of `iteration`: replaces the position of every robot with an arrival of
+  /// `run_id` at iteration - 1 or later by that arrival (an older arrival says less than the latest
+  /// pose: the robot has moved since); returns how many it replaced.
+  int apply(const std::string& run_id, std::uint32_t iteration, Positions& positions) const;
 
  private:
   struct Arrival {
