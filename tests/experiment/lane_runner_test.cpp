@@ -41,7 +41,7 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
             params.max_iterations = 25;
             RunWorkspace ws(params, *grid, nullptr, resolution);
             const bool lanes_expected =
-                cpu_has_avx2() && v != Variant::spso2011 && t != pso::Topology::adaptive_random;
+                cpu_has_avx2() && t != pso::Topology::adaptive_random;
             EXPECT_EQ(ws.uses_lanes(), lanes_expected) << pso::describe(params);
             in_lanes += ws.uses_lanes() ? 1 : 0;
             // 11 runs from run 3 on: two full rounds of lanes and a last one with idle lanes.
@@ -63,7 +63,7 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
   }
   EXPECT_EQ(compared, 21 * 4 * 2 * 11);
   if (cpu_has_avx2()) {
-    EXPECT_EQ(in_lanes, 5 * 2 * 4 * 2);  // (variant, confinement) x full/ring x swarms x resolutions
+    EXPECT_EQ(in_lanes, 7 * 2 * 4 * 2);  // (variant, confinement) x full/ring x swarms x resolutions
   }
 }
 
@@ -108,11 +108,12 @@ TEST(LaneRunner, StopsAfterOneMoveWhenTheCapIsOne) {
 }
 
 TEST(LaneRunner, ThePaperSetsRunByTheToolEqualTheirRunsOneByOne) {
-  // Tables I and II (sets 1-12, inertia and constriction, 1000 runs each) as swarm-experiment
-  // runs them (run_many on two threads: chunks of lanes) against one scalar run per seed.
+  // Tables I-III (sets 1-17: inertia, constriction, SPSO 2011 with 12 robots; 1000 runs each) as
+  // swarm-experiment runs them (run_many on two threads: chunks of lanes, or the scalar path for
+  // the adaptive random topology) against one scalar run per seed.
   const std::string dir = std::string(SWARM_SOURCE_DIR) + "/deploy/experiments/";
   int sets = 0;
-  for (const char* name : {"paper-table1.json", "paper-table2.json"}) {
+  for (const char* name : {"paper-table1.json", "paper-table2.json", "paper-table3.json"}) {
     const ExperimentFile f = load_experiment(dir + name);
     for (const auto& s : f.sets) {
       RunOptions options;
@@ -135,7 +136,7 @@ TEST(LaneRunner, ThePaperSetsRunByTheToolEqualTheirRunsOneByOne) {
       ++sets;
     }
   }
-  EXPECT_EQ(sets, 12);
+  EXPECT_EQ(sets, 17);
 }
 
 TEST(LaneRunner, MeasuredSurveysOfEveryShapeGiveTheSameRuns) {

@@ -24,6 +24,7 @@ struct alignas(32) LaneState {
   std::uint64_t rng[kLanes];                    // each run's wyrand word
   double w[kLanes];                             // inertia weight (1 for constriction)
   double gbc[kLanes], gbx[kLanes], gby[kLanes];  // Gbest cost and position
+  double gbi[kLanes];                            // Gbest particle (a whole number; SPSO 2011)
   double dist[kLanes];                           // TotalD so far
   int run[kLanes];                               // index of the lane's run, -1: idle
   int iteration[kLanes], completed[kLanes], stall[kLanes];
@@ -35,10 +36,12 @@ struct SetConstants {
   int n = 0;
   bool full = true;  // full topology: L is the Gbest
   bool constriction = false;
+  bool spso2011 = false;  // the disc update instead of the per-dimension one
   bool damping = false;  // inertia: w <- lambda w after each velocity update
   bool clamp = false;    // SPSO confinement (else the paper's Constraint 1)
   double clamp_factor = 0.0;
   double c1 = 0.0, c2 = 0.0, k_factor = 1.0, w_damping = 1.0, v_max = 0.0;
+  double c = 0.0;  // SPSO 2011's acceleration
   int stall_iterations = 0, max_iterations = 0;
   pso::Box box;
   pso::Mask informants[kMaxN] = {};
@@ -182,11 +185,13 @@ SWARM_AVX2 unsigned update_gbest(const SetConstants& s, LaneState& st) {
   __m256d bc = _mm256_load_pd(st.gbc);
   __m256d bx = _mm256_load_pd(st.gbx);
   __m256d by = _mm256_load_pd(st.gby);
+  __m256d bi = _mm256_load_pd(st.gbi);
   __m256d improved = _mm256_setzero_pd();
   for (int k = 0; k < s.n; ++k) {
     const __m256d pc = _mm256_load_pd(st.pc[k]);
     const __m256d better = _mm256_cmp_pd(pc, bc, _CMP_LT_OQ);
     bc = _mm256_blendv_pd(bc, pc, better);
+    bi = _mm256_blendv_pd(bi, _mm256_set1_pd(k), better);
     bx = _mm256_blendv_pd(bx, _mm256_load_pd(st.px[k]), better);
     by = _mm256_blendv_pd(by, _mm256_load_pd(st.py[k]), better);
     improved = _mm256_or_pd(improved, better);
@@ -194,7 +199,58 @@ SWARM_AVX2 unsigned update_gbest(const SetConstants& s, LaneState& st) {
   _mm256_store_pd(st.gbc, bc);
   _mm256_store_pd(st.gbx, bx);
   _mm256_store_pd(st.gby, by);
+  _mm256_store_pd(st.gbi, bi);
   return static_cast<unsigned>(_mm256_movemask_pd(improved));
+}
+
+/// spso2011_centre per lane and coordinate: x + c (p - x) / 2 where `own`, else
+/// x + c ((p + l) - 2x) / 3.
+SWARM_AVX2 inline __m256d spso2011_centre(__m256d c, __m256d own, __m256d x, __m256d p, __m256d l) {
+  const __m256d two = _mm256_set1_pd(2.0);
+  const __m256d alone = _mm256_add_pd(x, _mm256_div_pd(_mm256_mul_pd(c, _mm256_sub_pd(p, x)), two));
+  const __m256d shared = _mm256_add_pd(
+      x, _mm256_div_pd(_mm256_mul_pd(c, _mm256_sub_pd(_mm256_add_pd(p, l), _mm256_mul_pd(two, x))),
+                       _mm256_set1_pd(3.0)));
+  return _mm256_blendv_pd(shared, alone, own);
+}
+
+/// SPSO 2011's velocity of particle k per lane (velocity_spso2011 with spso2011_centre and
+/// Rng::unit_disc): G = x + c (p - x) / 2 where the particle is its own best informant (`own`),
+/// else x + c (p + l - 2x) / 3; x' = G + |G - x| u with u uniform in the unit disc, drawn by
+/// rejection from the square (each lane draws until its own point is accepted, so every lane
+/// consumes exactly the numbers the scalar engine does); v' = w v + x' - x. Returns vx, sets vy.
+SWARM_AVX2 __m256d spso2011_velocity(const SetConstants& s, const LaneState& st, __m256i& rng,
+                                     unsigned live, __m256d w, __m256d x, __m256d px, __m256d lx,
+                                     __m256d y, __m256d py, __m256d ly, __m256d own, int k,
+                                     __m256d& vy) {
+  const __m256d c = _mm256_set1_pd(s.c);
+  const __m256d two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
+  const __m256d gx = spso2011_centre(c, own, x, px, lx), gy = spso2011_centre(c, own, y, py, ly);
+  const __m256d dx = _mm256_sub_pd(gx, x), dy = _mm256_sub_pd(gy, y);
+  const __m256d radius = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+  __m256d ua = _mm256_setzero_pd(), ub = _mm256_setzero_pd();
+  // Lanes without a run draw nothing (their numbers are never used).
+  unsigned pending = live;
+  while (pending != 0) {
+    const __m256d want = _mm256_castsi256_pd(_mm256_set_epi64x(
+        -static_cast<long long>(pending >> 3 & 1u), -static_cast<long long>(pending >> 2 & 1u),
+        -static_cast<long long>(pending >> 1 & 1u), -static_cast<long long>(pending & 1u)));
+    __m256i tried = rng;
+    const __m256d a = _mm256_sub_pd(_mm256_mul_pd(two, lane_u01(tried)), one);
+    const __m256d b = _mm256_sub_pd(_mm256_mul_pd(two, lane_u01(tried)), one);
+    rng = _mm256_castpd_si256(
+        _mm256_blendv_pd(_mm256_castsi256_pd(rng), _mm256_castsi256_pd(tried), want));
+    const __m256d inside = _mm256_and_pd(
+        want, _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(a, a), _mm256_mul_pd(b, b)), one, _CMP_LE_OQ));
+    ua = _mm256_blendv_pd(ua, a, inside);
+    ub = _mm256_blendv_pd(ub, b, inside);
+    pending &= ~static_cast<unsigned>(_mm256_movemask_pd(inside));
+  }
+  // v' = (w v + x') - x, x' = G + radius u, as Eigen evaluates w * v + x_prime - x.
+  const __m256d xpx = _mm256_add_pd(gx, _mm256_mul_pd(radius, ua));
+  const __m256d xpy = _mm256_add_pd(gy, _mm256_mul_pd(radius, ub));
+  vy = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(w, _mm256_load_pd(st.vy[k])), xpy), y);
+  return _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(w, _mm256_load_pd(st.vx[k])), xpx), x);
 }
 
 /// The velocity update, Constraint 2 and the confinement for every particle of every lane
@@ -209,14 +265,16 @@ SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live
   const __m256d lo_x = _mm256_set1_pd(s.box.lo.x()), lo_y = _mm256_set1_pd(s.box.lo.y());
   const __m256d hi_x = _mm256_set1_pd(s.box.hi.x()), hi_y = _mm256_set1_pd(s.box.hi.y());
   const __m256d gbx = _mm256_load_pd(st.gbx), gby = _mm256_load_pd(st.gby);
+  const __m256d gbi = _mm256_load_pd(st.gbi);
   for (int k = 0; k < s.n; ++k) {
     // L: the Gbest (which is the Pbest of the Gbest particle), or the best informant, scanned in
-    // index order from the particle itself as Engine::lbest_index does.
-    __m256d lx = gbx, ly = gby;
+    // index order from the particle itself as Engine::lbest_index does; `li` is its index.
+    __m256d lx = gbx, ly = gby, li = gbi;
     if (!s.full) {
       __m256d bc = _mm256_load_pd(st.pc[k]);
       lx = _mm256_load_pd(st.px[k]);
       ly = _mm256_load_pd(st.py[k]);
+      li = _mm256_set1_pd(k);
       for (pso::Mask m = s.informants[k]; m != 0; m &= m - 1) {
         const int i = __builtin_ctzll(m);
         const __m256d pc = _mm256_load_pd(st.pc[i]);
@@ -224,25 +282,31 @@ SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live
         bc = _mm256_blendv_pd(bc, pc, better);
         lx = _mm256_blendv_pd(lx, _mm256_load_pd(st.px[i]), better);
         ly = _mm256_blendv_pd(ly, _mm256_load_pd(st.py[i]), better);
+        li = _mm256_blendv_pd(li, _mm256_set1_pd(i), better);
       }
     }
     const __m256d x = _mm256_load_pd(st.x[k]), y = _mm256_load_pd(st.y[k]);
-    const __m256d r1x = lane_u01(rng);
-    const __m256d r1y = lane_u01(rng);
-    const __m256d r2x = lane_u01(rng);
-    const __m256d r2y = lane_u01(rng);
-    // velocity_inertia: w v + (c1 r1)(p - x) + (c2 r2)(l - x), added left to right.
-    __m256d vx = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(w, _mm256_load_pd(st.vx[k])),
-                      _mm256_mul_pd(_mm256_mul_pd(c1, r1x), _mm256_sub_pd(_mm256_load_pd(st.px[k]), x))),
-        _mm256_mul_pd(_mm256_mul_pd(c2, r2x), _mm256_sub_pd(lx, x)));
-    __m256d vy = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(w, _mm256_load_pd(st.vy[k])),
-                      _mm256_mul_pd(_mm256_mul_pd(c1, r1y), _mm256_sub_pd(_mm256_load_pd(st.py[k]), y))),
-        _mm256_mul_pd(_mm256_mul_pd(c2, r2y), _mm256_sub_pd(ly, y)));
-    if (s.constriction) {  // w is 1 here: K times the bracket of eq. (7)
-      vx = _mm256_mul_pd(k_factor, vx);
-      vy = _mm256_mul_pd(k_factor, vy);
+    const __m256d px = _mm256_load_pd(st.px[k]), py = _mm256_load_pd(st.py[k]);
+    __m256d vx, vy;
+    if (s.spso2011) {
+      vx = spso2011_velocity(s, st, rng, live, w, x, px, lx, y, py, ly,
+                             _mm256_cmp_pd(li, _mm256_set1_pd(k), _CMP_EQ_OQ), k, vy);
+    } else {
+      const __m256d r1x = lane_u01(rng);
+      const __m256d r1y = lane_u01(rng);
+      const __m256d r2x = lane_u01(rng);
+      const __m256d r2y = lane_u01(rng);
+      // velocity_inertia: w v + (c1 r1)(p - x) + (c2 r2)(l - x), added left to right.
+      vx = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(w, _mm256_load_pd(st.vx[k])),
+                                       _mm256_mul_pd(_mm256_mul_pd(c1, r1x), _mm256_sub_pd(px, x))),
+                         _mm256_mul_pd(_mm256_mul_pd(c2, r2x), _mm256_sub_pd(lx, x)));
+      vy = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(w, _mm256_load_pd(st.vy[k])),
+                                       _mm256_mul_pd(_mm256_mul_pd(c1, r1y), _mm256_sub_pd(py, y))),
+                         _mm256_mul_pd(_mm256_mul_pd(c2, r2y), _mm256_sub_pd(ly, y)));
+      if (s.constriction) {  // w is 1 here: K times the bracket of eq. (7)
+        vx = _mm256_mul_pd(k_factor, vx);
+        vy = _mm256_mul_pd(k_factor, vy);
+      }
     }
     // Constraint 2 (limit_speed): kept where |v|^2 <= v_max^2, else scaled by v_max / |v|.
     const __m256d n2 = _mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy));
@@ -290,7 +354,8 @@ bool LaneRunner::applies(const pso::Params& params) {
   const bool variant_ok = params.variant == Variant::original ||
                           params.variant == Variant::inertia ||
                           params.variant == Variant::constriction ||
-                          params.variant == Variant::spso2006;
+                          params.variant == Variant::spso2006 ||
+                          params.variant == Variant::spso2011;
   return variant_ok && params.topology != pso::Topology::adaptive_random &&
          __builtin_cpu_supports("avx2");
 }
@@ -307,6 +372,8 @@ void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
   s.n = params_.swarm_size;
   s.full = params_.topology == pso::Topology::full;
   s.constriction = params_.variant == pso::Variant::constriction;
+  s.spso2011 = params_.variant == pso::Variant::spso2011;
+  s.c = params_.c;
   s.damping = params_.variant == pso::Variant::inertia;
   s.clamp = params_.confinement == pso::Confinement::spso;
   s.clamp_factor = params_.variant == pso::Variant::spso2006 ? 0.0 : -0.5;
@@ -357,6 +424,7 @@ void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
     st->w[j] = e.inertia();
     st->gbc[j] = e.gbest_cost();
     st->gbx[j] = e.gbest_position().x();
+    st->gbi[j] = e.gbest_particle();
     st->gby[j] = e.gbest_position().y();
     st->dist[j] = 0.0;
     st->iteration[j] = e.iteration();

@@ -17,10 +17,10 @@
 // (iteration 0) of every run is done by a scalar Engine, whose state is then copied into the
 // lane: seeding and the initial draws stay defined in one place.
 //
-// Covered: original, inertia, constriction and SPSO 2006 with the full or ring topology, either
-// confinement, exact or rounded readings. SPSO 2011 (a rejection-sampled point of a disc per
-// particle) and the adaptive random topology (64-bit modulo draws, per-lane informant sets) take
-// the scalar path, as does a CPU without AVX2.
+// Covered: every variant (SPSO 2011's rejection-sampled disc point too: each lane draws until its
+// own point is accepted) with the full or ring topology, either confinement, exact or rounded
+// readings. The adaptive random topology (64-bit modulo draws, per-lane informant sets) takes the
+// scalar path, as does a CPU without AVX2.
 #include <cstdint>
 #include <vector>
 
