@@ -255,6 +255,9 @@ SWARM_AVX2 __m256d spso2011_velocity(const SetConstants& s, const LaneState& st,
 
 /// The velocity update, Constraint 2 and the confinement for every particle of every lane
 /// (Engine::update_swarm for the classic variants and SPSO 2006); `live`: lanes with a run.
+// (A template on the update rule, so the classic loop carries no test of it per particle: that
+// test cost about 3 % of the benchmark's runs per second.)
+template <bool kSpso2011>
 SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live) {
   __m256i rng = _mm256_load_si256(reinterpret_cast<const __m256i*>(st.rng));
   const __m256d w = _mm256_load_pd(st.w);
@@ -288,7 +291,7 @@ SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live
     const __m256d x = _mm256_load_pd(st.x[k]), y = _mm256_load_pd(st.y[k]);
     const __m256d px = _mm256_load_pd(st.px[k]), py = _mm256_load_pd(st.py[k]);
     __m256d vx, vy;
-    if (s.spso2011) {
+    if constexpr (kSpso2011) {
       vx = spso2011_velocity(s, st, rng, live, w, x, px, lx, y, py, ly,
                              _mm256_cmp_pd(li, _mm256_set1_pd(k), _CMP_EQ_OQ), k, vy);
     } else {
@@ -471,7 +474,9 @@ void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
       ended |= 1u << j;
     }
     // Lanes that ended compute one update too many; it is thrown away with the refill.
-    if ((live & ~ended) != 0) update_swarm(s, *st, live & ~ended);
+    if ((live & ~ended) != 0) {
+      s.spso2011 ? update_swarm<true>(s, *st, live & ~ended) : update_swarm<false>(s, *st, live & ~ended);
+    }
     for (unsigned m = ended; m != 0; m &= m - 1) {
       const int j = __builtin_ctz(m);
       RunResult& r = out[st->run[j]];
