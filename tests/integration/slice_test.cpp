@@ -1,5 +1,6 @@
 // The foundation slice: swarm-localization and swarm-recorder as separate processes on a domain of
 // their own; the SQLite file must hold the expected samples per robot with increasing stamps.
+#include <filesystem>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -14,6 +15,23 @@ namespace {
 using namespace std::chrono_literals;
 using swarm::test::bin;
 using swarm::test::ChildProcess;
+
+std::string journal_mode(const std::string& db) {
+  sqlite3* raw = nullptr;
+  if (sqlite3_open_v2(db.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(raw);
+    return "cannot open";
+  }
+  sqlite3_stmt* s = nullptr;
+  std::string mode = "?";
+  if (sqlite3_prepare_v2(raw, "PRAGMA journal_mode", -1, &s, nullptr) == SQLITE_OK &&
+      sqlite3_step(s) == SQLITE_ROW) {
+    mode = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(raw);
+  return mode;
+}
 
 TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   swarm::test::TempDir dir;
@@ -32,9 +50,14 @@ TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   ChildProcess localization({bin("swarm-localization"), "--config", config, "--duration", "3"},
                             {env}, dir.file("localization"));
   ASSERT_EQ(localization.wait(15s), 0) << localization.err();
+  // While recording, the file is in WAL mode: readers (export, a sqlite3 shell) never block it.
+  EXPECT_EQ(journal_mode(db), "wal");
   recorder.signal(SIGINT);  // stop before its own --duration: must stop cleanly too
   ASSERT_EQ(recorder.wait(15s), 0) << recorder.err();
 
+  // A cleanly stopped recorder leaves one file, without -wal and -shm beside it.
+  EXPECT_FALSE(std::filesystem::exists(db + "-wal"));
+  EXPECT_FALSE(std::filesystem::exists(db + "-shm"));
   swarm::recording::Recording rec(db, swarm::recording::Recording::Mode::ReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   std::map<std::int64_t, std::vector<std::pair<std::int64_t, std::int64_t>>> by_robot;  // frame, stamp
@@ -61,15 +84,8 @@ TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   EXPECT_EQ(runs[0].run_id, "slice-test");
   EXPECT_TRUE(runs[0].ended_ns.has_value());
   EXPECT_FALSE(runs[0].software_version.empty());
-  // The recording is in WAL mode.
-  sqlite3* raw = nullptr;
-  ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
-  sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(raw, "PRAGMA journal_mode", -1, &s, nullptr);
-  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
-  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)), "wal");
-  sqlite3_finalize(s);
-  sqlite3_close(raw);
+  // Stopped cleanly, the recording is one file in rollback-journal mode (WAL only while recording).
+  EXPECT_EQ(journal_mode(db), "delete");
 }
 
 TEST(Slice, MonitorEchoesPosesAsJsonLines) {

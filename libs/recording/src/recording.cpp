@@ -61,7 +61,8 @@ void bind_text(sqlite3_stmt* s, int i, const std::string& v) {
 
 }  // namespace
 
-Recording::Recording(const std::filesystem::path& file, Mode mode) : path_(file) {
+Recording::Recording(const std::filesystem::path& file, Mode mode)
+    : path_(file), writable_(mode != Mode::ReadOnly) {
   std::error_code ec;
   const bool exists = std::filesystem::exists(file, ec);
   if (mode == Mode::Create && exists) {
@@ -102,7 +103,13 @@ Recording::Recording(const std::filesystem::path& file, Mode mode) : path_(file)
 }
 
 Recording::~Recording() {
-  if (db_) sqlite3_close(db_);
+  if (!db_) return;
+  // A clean close leaves one self-contained file: the WAL is checkpointed into it and the file
+  // goes back to a rollback journal, so copying recording.sqlite alone copies everything, and
+  // read-only openers (export, the launcher's pictures) leave no -wal/-shm files behind. Best
+  // effort: with another connection open the switch fails, and WAL mode stays, still consistent.
+  if (writable_) sqlite3_exec(db_, "PRAGMA journal_mode=DELETE;", nullptr, nullptr, nullptr);
+  sqlite3_close(db_);
 }
 
 void Recording::exec(const char* sql) const {

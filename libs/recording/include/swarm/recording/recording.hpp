@@ -77,6 +77,7 @@ class Recording {
  private:
   void exec(const char* sql) const;
   std::filesystem::path path_;
+  bool writable_ = false;
   sqlite3* db_ = nullptr;
   std::map<std::string, std::int64_t> topic_ids_;
 };
