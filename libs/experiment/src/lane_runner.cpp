@@ -9,10 +9,11 @@
 
 namespace swarm::experiment {
 namespace {
-
 constexpr int kLanes = 4;
 constexpr int kMaxN = pso::kMaxSwarmSize;
+}  // namespace
 
+namespace lanes {
 /// Every run's state, lane j of entry [k] belonging to the run in lane j. Plain doubles, so
 /// the scalar code that fills and empties a lane needs no vector types.
 struct alignas(32) LaneState {
@@ -49,10 +50,16 @@ struct SetConstants {
   double resolution_db = 0.0;
 };
 
+}  // namespace lanes
+
+namespace {
+using lanes::LaneState;
+using lanes::SetConstants;
+
+
 /// The scalar reading, exactly as RunWorkspace takes it (cost = -RSSI).
 double scalar_cost(const SetConstants& s, const Eigen::Vector2d& p) {
-  const double v = s.lookup(p);
-  return s.resolution_db > 0.0 ? -(std::round(v / s.resolution_db) * s.resolution_db) : -v;
+  return -round_reading(s.lookup(p), s.resolution_db);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -365,35 +372,37 @@ bool LaneRunner::applies(const pso::Params& params) {
 
 LaneRunner::LaneRunner(const pso::Params& params, const field::GridField& grid,
                        double rssi_resolution_db)
-    : params_(params),
-      lookup_(grid.lookup()),
-      resolution_db_(rssi_resolution_db),
-      seeder_(params, search_box(grid), 0) {}
+    : seeder_(params, search_box(grid), 0), state_(std::make_unique<LaneState>()) {
+  auto s = std::make_unique<SetConstants>();
+  s->n = params.swarm_size;
+  s->full = params.topology == pso::Topology::full;
+  s->constriction = params.variant == pso::Variant::constriction;
+  s->spso2011 = params.variant == pso::Variant::spso2011;
+  s->c = params.c;
+  s->damping = params.variant == pso::Variant::inertia;
+  s->clamp = params.confinement == pso::Confinement::spso;
+  s->clamp_factor = params.variant == pso::Variant::spso2006 ? 0.0 : -0.5;
+  const bool spso = params.variant == pso::Variant::spso2006;
+  s->c1 = spso ? params.c : params.c1;
+  s->c2 = spso ? params.c : params.c2;
+  s->k_factor = s->constriction ? pso::constriction_k(params.c1 + params.c2) : 1.0;
+  s->w_damping = params.w_damping;
+  s->v_max = params.v_max_mm;
+  s->stall_iterations = params.stall_iterations;
+  s->max_iterations = params.max_iterations;
+  s->box = seeder_.box();
+  // Fixed topologies only (applies()): the links never change, whatever the seed.
+  for (int k = 0; k < s->n; ++k) s->informants[k] = seeder_.informants_of(k);
+  s->lookup = grid.lookup();
+  s->resolution_db = rssi_resolution_db;
+  set_ = std::move(s);
+}
+
+LaneRunner::~LaneRunner() = default;
 
 void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
-  SetConstants s;
-  s.n = params_.swarm_size;
-  s.full = params_.topology == pso::Topology::full;
-  s.constriction = params_.variant == pso::Variant::constriction;
-  s.spso2011 = params_.variant == pso::Variant::spso2011;
-  s.c = params_.c;
-  s.damping = params_.variant == pso::Variant::inertia;
-  s.clamp = params_.confinement == pso::Confinement::spso;
-  s.clamp_factor = params_.variant == pso::Variant::spso2006 ? 0.0 : -0.5;
-  const bool spso = params_.variant == pso::Variant::spso2006;
-  s.c1 = spso ? params_.c : params_.c1;
-  s.c2 = spso ? params_.c : params_.c2;
-  s.k_factor = s.constriction ? pso::constriction_k(params_.c1 + params_.c2) : 1.0;
-  s.w_damping = params_.w_damping;
-  s.v_max = params_.v_max_mm;
-  s.stall_iterations = params_.stall_iterations;
-  s.max_iterations = params_.max_iterations;
-  s.box = seeder_.box();
-  for (int k = 0; k < s.n; ++k) s.informants[k] = seeder_.informants_of(k);
-  s.lookup = lookup_;
-  s.resolution_db = resolution_db_;
-
-  const auto st = std::make_unique<LaneState>();
+  const SetConstants& s = *set_;
+  LaneState* const st = state_.get();
   const int n = s.n;
 
   // Run i's placement by the scalar engine; true: the run goes on in lane j.

@@ -22,6 +22,7 @@
 // readings. The adaptive random topology (64-bit modulo draws, per-lane informant sets) takes the
 // scalar path, as does a CPU without AVX2.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "swarm/experiment/runner.hpp"
@@ -30,6 +31,11 @@
 
 namespace swarm::experiment {
 
+namespace lanes {
+struct SetConstants;  // the set's coefficients, box, informants and field, derived once
+struct LaneState;     // every lane's run state (about 20 KB), reused by every batch
+}  // namespace lanes
+
 class LaneRunner {
  public:
   /// True when runs of `params` on a grid field can take the lanes on this CPU.
@@ -37,6 +43,7 @@ class LaneRunner {
 
   /// `grid` must outlive the runner; `params` must satisfy applies() and be valid on the grid.
   LaneRunner(const pso::Params& params, const field::GridField& grid, double rssi_resolution_db);
+  ~LaneRunner();
 
   /// Runs seeds[i] into out[i] for i < count. A run that read a non-finite value (which a
   /// validated grid cannot give, but the check is cheap) gets samples = -1: the caller redoes it
@@ -44,10 +51,9 @@ class LaneRunner {
   void run(const std::uint64_t* seeds, int count, RunResult* out);
 
  private:
-  pso::Params params_;
-  field::GridLookup lookup_;
-  double resolution_db_;
   pso::Engine seeder_;  // places each run (iteration 0) before its state moves into a lane
+  std::unique_ptr<const lanes::SetConstants> set_;
+  std::unique_ptr<lanes::LaneState> state_;
 };
 
 }  // namespace swarm::experiment

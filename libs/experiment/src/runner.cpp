@@ -63,8 +63,7 @@ void RunWorkspace::run_batch(std::uint64_t set_seed, int begin, int end, RunResu
 
 double RunWorkspace::reading(const Eigen::Vector2d& p) const {
   // Surveys and synthetic maps are grids: call their interpolation without the virtual hop.
-  const double v = grid_ ? grid_->interpolate(p) : field_.rssi_dbm(p);
-  return resolution_db_ > 0.0 ? std::round(v / resolution_db_) * resolution_db_ : v;
+  return round_reading(grid_ ? grid_->interpolate(p) : field_.rssi_dbm(p), resolution_db_);
 }
 
 RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {

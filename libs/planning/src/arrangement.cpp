@@ -20,8 +20,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool any_conflict(const std::vector<Vec2>& ends, double two_r) {
-  const double limit2 = two_r * two_r;
+bool any_conflict(const std::vector<Vec2>& ends, double separation) {
+  const double limit2 = separation * separation;
   for (std::size_t p = 0; p < ends.size(); ++p) {
     for (std::size_t q = p + 1; q < ends.size(); ++q) {
       if ((ends[p] - ends[q]).squaredNorm() < limit2) return true;
@@ -80,9 +80,9 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
                                      std::vector<Vec2>& ends, const std::vector<Vec2>& holds,
                                      Rng& rng) {
   ArrangementResult result;
-  const double two_r = 2.0 * o.robot_radius_mm + o.arrangement_gap_mm;  // the separation kept
+  const double separation = 2.0 * o.robot_radius_mm + o.arrangement_gap_mm;  // kept between ends
   const double reach = 2.0 * o.robot_radius_mm + o.arrangement_slack_mm;
-  while (any_conflict(ends, two_r)) {
+  while (any_conflict(ends, separation)) {
     if (result.sweeps >= o.arrangement_max_sweeps) break;
     ++result.sweeps;
     for (std::size_t k = 0; k < ends.size(); ++k) {
@@ -104,7 +104,7 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
       if (!ws.point_free(ends[k])) ends[k] = ws.project_to_free(ends[k]);
     }
   }
-  result.converged = !any_conflict(ends, two_r);
+  result.converged = !any_conflict(ends, separation);
   if (result.converged) return result;
   result.fallback = true;
   if (greedy_placement(ws, ends, o.robot_radius_mm, reach)) return result;

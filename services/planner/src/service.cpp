@@ -128,13 +128,15 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
         inbox.targets.reset();
         continue;
       }
-      // Wait (once per robot) for the first pose of every robot the targets name.
-      std::vector<std::uint32_t> missing;
+      // The world's robots the targets name (others are held outside planning).
+      std::vector<std::uint32_t> in_world;
       for (const auto& target : t.targets()) {
-        const auto id = target.robot_id();
-        if (config.world.index_of(id) >= 0 && !inbox.poses.count(id) && !waited_out.count(id)) {
-          missing.push_back(id);
-        }
+        if (config.world.index_of(target.robot_id()) >= 0) in_world.push_back(target.robot_id());
+      }
+      // Wait (once per robot) for the first pose of every one of them.
+      std::vector<std::uint32_t> missing;
+      for (const auto id : in_world) {
+        if (!inbox.poses.count(id) && !waited_out.count(id)) missing.push_back(id);
       }
       if (!missing.empty()) {
         if (SteadyClock::now() - std::max(started, inbox.targets_at) < pose_wait) continue;
@@ -147,10 +149,6 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
       // Plan from where every robot stopped in the previous iteration (arrivals.hpp). Its arrival
       // normally comes before the targets (one hop against three); a late one is waited for.
       const std::string run = t.header().run_id().to_string();
-      std::vector<std::uint32_t> in_world;
-      for (const auto& target : t.targets()) {
-        if (config.world.index_of(target.robot_id()) >= 0) in_world.push_back(target.robot_id());
-      }
       const auto late = inbox.arrivals.missing(run, t.iteration(), in_world);
       if (!late.empty()) {
         if (SteadyClock::now() - std::max(started, inbox.targets_at) < arrival_wait) continue;

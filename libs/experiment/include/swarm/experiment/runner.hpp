@@ -3,6 +3,7 @@
 // ask -> move (a Mover) -> sample the field at the executed position -> tell, until the engine
 // terminates. Runs are seeded from (set seed, run index), so the results do not depend on how
 // many threads run them or in which order.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -17,6 +18,12 @@ namespace swarm::experiment {
 
 /// The search space of a run on `f`: the field's bounds.
 pso::Box search_box(const field::Field& f);
+
+/// A reading as the runner takes it: rounded to a multiple of `resolution_db` (an XBee reports
+/// whole dBm: 1), or exact when the resolution is 0.
+inline double round_reading(double dbm, double resolution_db) {
+  return resolution_db > 0.0 ? std::round(dbm / resolution_db) * resolution_db : dbm;
+}
 
 struct RunResult {
   double gbest_db = 0.0;  ///< final Gbest as positive dB (the cost -RSSI): 28.1 is -28.1 dBm
