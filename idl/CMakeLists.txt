@@ -33,3 +33,16 @@ target_include_directories(swarm_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gen
 target_link_libraries(swarm_idl PUBLIC fastrtps fastcdr)
 # Generated code is not ours to lint: no -Werror style flags, and silence its known warnings.
 target_compile_options(swarm_idl PRIVATE -w)
+
+# The IDL text of every file, embedded at build time (never committed), so that tools of the field
+# (Foxglove's omgidl decoder, MCAP readers) receive each topic's schema from the running system or
+# the recording itself: swarm::dds::idl_schema() (libs/dds) assembles a self-contained schema.
+set(idl_text_cpp ${CMAKE_CURRENT_BINARY_DIR}/gen/idl_texts.cpp)
+add_custom_command(
+  OUTPUT ${idl_text_cpp}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${idl_text_cpp} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DNAMES=${idl_names_csv} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl_texts.cmake
+  DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_idl_texts.cmake
+  COMMENT "embedding idl/*.idl texts"
+  VERBATIM)
+target_sources(swarm_idl PRIVATE ${idl_text_cpp})
