@@ -5,7 +5,9 @@
 #   --with-extras  also the tools only benchmarks, fuzzing and device tests use
 #                  (pagmo2, clang's libFuzzer runtime, socat, docker-compose, Arduino toolchain,
 #                  rsvg-convert to render the docs' SVG pictures as PNG, tcpdump and nftables
-#                  for the lab tests on simulated hosts: captures, packet loss)
+#                  for the lab tests on simulated hosts: captures, packet loss, chromium for the
+#                  dashboard's browser tests, node and npm for the tests that read our topics and
+#                  recordings with the field's own JavaScript readers (tests/js))
 set -euo pipefail
 
 core=(
@@ -18,10 +20,15 @@ core=(
   openssl iproute2 procps
 )
 extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin
-        tcpdump nftables python3-yaml)
+        tcpdump nftables python3-yaml chromium)
 
 want=("${core[@]}")
 [[ "${1:-}" == "--with-extras" ]] && want+=("${extras[@]}")
+# Node.js: Debian's nodejs and npm, unless a node with npm is already on the PATH (a machine may
+# carry another vendor's nodejs package, which Debian's npm package would conflict with).
+if [[ "${1:-}" == "--with-extras" ]] && ! { command -v node && command -v npm; } >/dev/null 2>&1; then
+  want+=(nodejs npm)
+fi
 
 missing=()
 for pkg in "${want[@]}"; do
