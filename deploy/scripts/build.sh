@@ -6,7 +6,8 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${SWARM_BUILD_DIR:-$root/build}
 shared=${SWARM_SHARED_DIR:-$root/../shared}
 jobs=${SWARM_JOBS:-$(nproc)}
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSWARM_SHARED_DIR="$shared" "$@" > "$build.configure.log" 2>&1 || {
-  cat "$build.configure.log"; exit 1; }
+  -DSWARM_SHARED_DIR="$shared" "$@" > "$build/configure.log" 2>&1 || {
+  cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "$jobs"

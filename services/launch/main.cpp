@@ -9,6 +9,7 @@
 #include "swarm/dds/log_bridge.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/launch/domain_claim.hpp"
 #include "swarm/launch/lab_run.hpp"
 #include "swarm/launch/run.hpp"
 #include "swarm/service/cli.hpp"
@@ -42,7 +43,10 @@ int main(int argc, char** argv) {
   std::string json_out;
   app.add_option("--json", json_out, "write the result as JSON to this file");
   std::optional<int> domain;
-  app.add_option("--domain", domain, "DDS domain id (default: $SWARM_DOMAIN, else one derived from the pid)")
+  app.add_option("--domain", domain,
+                 "DDS domain id (default: $SWARM_DOMAIN, else the first free one from 100 + pid % 100 "
+                 "up: not locked by another swarm-launch on this host, no other run's participants "
+                 "on it); a given domain that another run uses is refused")
       ->check(CLI::Range(0, 232));
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "log level of the launcher and the services")->capture_default_str();
@@ -57,8 +61,18 @@ int main(int argc, char** argv) {
     if (file.empty() && manifest_file.empty()) swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
     if (!manifest_file.empty() && host.empty()) swarm::throw_input_error("command line", "--host", "is required with --manifest");
     swarm::launch::RunOptions options;
-    // A domain of its own unless told: two searches on one host must not mix.
-    options.domain = domain ? *domain : swarm::dds::domain_from_env(100 + getpid() % 100);
+    // A domain of its own: two searches on one host must never mix (see domain_claim.hpp).
+    std::optional<swarm::launch::DomainClaim> claim;
+    if (manifest_file.empty()) {
+      swarm::launch::DomainRequest request;
+      request.requested = domain;
+      if (!request.requested && std::getenv("SWARM_DOMAIN")) request.requested = swarm::dds::domain_from_env(0);
+      request.first_candidate = 100 + getpid() % 100;
+      // A secured domain's participants ignore an unsecured probe: the lock alone guards it.
+      request.probe = secure_dir.empty();
+      claim.emplace(swarm::launch::DomainClaim::claim(request));
+      options.domain = claim->domain();
+    }
     options.log_level = log_level;
     options.run_id = run_id;
     swarm::launch::LaunchFile launch;
@@ -83,25 +97,7 @@ int main(int argc, char** argv) {
     swarm::Shutdown::install_signal_handlers();
     const auto result = swarm::launch::run_launch(launch, options);
 
-    std::cout << "run:              " << result.run_id << "\n"
-              << "result:           " << (result.completed ? result.termination : result.termination)
-              << (result.termination_detail.empty() ? "" : " (" + result.termination_detail + ")") << "\n"
-              << "source estimate:  (" << result.source_estimate_mm.x() << ", "
-              << result.source_estimate_mm.y() << ") mm\n"
-              << "Gbest:            " << result.gbest_dbm << " dBm (field maximum "
-              << result.field_max_dbm << " dBm)\n"
-              << "iterations:       " << result.iterations << "\n"
-              << "distance driven:  " << result.distance_mm << " mm (all robots)\n"
-              << "wall time:        " << result.wall_s << " s\n";
-    if (!result.lost_robots.empty()) {
-      std::cout << "lost robots:     ";
-      for (auto id : result.lost_robots) std::cout << " " << id;
-      std::cout << "\n";
-    }
-    std::cout << "recording:        " << result.recording.string() << "\n"
-              << "pictures:         " << result.trajectories_svg.string() << ", "
-              << result.gbest_svg.string() << "\n"
-              << "logs:             " << (result.run_dir / "logs").string() << "\n";
+    std::cout << result.summary();
     if (!json_out.empty()) {
       std::ofstream out(json_out);
       if (!out) swarm::throw_input_error(json_out, "", "cannot be written");

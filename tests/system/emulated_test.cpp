@@ -152,3 +152,36 @@ TEST(Emulated, AMixedSwarmRecordsWhichRobotWasRealAndWhichSimulated) {
 }
 
 }  // namespace
+
+namespace {
+
+// The lab case of "no orphans": the gateway drives real (here emulated) Shield-Bots over the XBee
+// link. SIGKILL of the launcher mid-run must stop every service within 2 s, the gateway sending
+// its last stop to every robot on the way out (its link summary is the line it logs after that).
+TEST(Emulated, AKilledLauncherStopsTheXbeeGatewayAndEveryServiceWithin2s) {
+  TempDir dir;
+  const int vicon_port = 42000 + static_cast<int>((getpid() + 7) % 20000);
+  auto launch = emulated_launch(dir, vicon_port);
+  const auto launch_file = dir.write("emulated.json", launch.dump(2));
+  ChildProcess emulator({bin("swarm-device-emulator"), launch_file}, {}, dir.file("emulator"));
+  ASSERT_TRUE(wait_for_text(emulator, "ready: Vicon object stream", 20s)) << emulator.err();
+  std::map<std::string, pid_t> pids;
+  std::chrono::milliseconds gone{0};
+  auto run = run_launch(dir, launch, 80, 120s, [&](ChildProcess& launcher) {
+    gone = kill_launcher_mid_run(dir, launcher, pids);
+  });
+  emulator.signal(SIGTERM);
+  EXPECT_EQ(emulator.wait(20s), 0) << emulator.err();
+  EXPECT_EQ(run.exit_code, -SIGKILL);
+  ASSERT_EQ(pids.size(), run_roles().size());
+  for (const auto& [role, pid] : pids) EXPECT_GT(pid, 0) << role << " was not running";
+  EXPECT_LT(gone.count(), 2000) << "services outlived the launcher";
+  std::printf("xbee run: services gone %lld ms after SIGKILL of the launcher\n",
+              static_cast<long long>(gone.count()));
+  const auto gateway_log = read_file(run_dir(dir) + "/logs/gateway.log");
+  EXPECT_NE(gateway_log.find("xbee link"), std::string::npos) << gateway_log;
+  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+  EXPECT_EQ(rec.integrity_check(), "ok");
+}
+
+}  // namespace

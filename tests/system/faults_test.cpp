@@ -34,24 +34,6 @@ swarm::experiment::RunResult in_process(const nlohmann::json& launch) {
   return workspace.run(swarm::pso::run_seed(launch["world"]["seed"].get<std::uint64_t>(), 0));
 }
 
-/// Waits until the run's recording holds a swarm state of at least `iteration`.
-bool wait_for_iteration(const TempDir& dir, int iteration, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    const std::string rd = std::filesystem::exists(dir.file("out")) ? run_dir(dir) : "";
-    if (!rd.empty() && std::ifstream(rd + "/recording.sqlite").good()) {
-      try {
-        swarm::recording::Recording rec(rd + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
-        const auto states = swarm_states(rec);
-        if (!states.empty() && states.rbegin()->first >= iteration) return true;
-      } catch (const std::exception&) {
-        // The recorder may be creating the schema right now; try again.
-      }
-    }
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
 
 TEST(Faults, ARobotThatDiesIsMarkedLostAndTheSearchFinishesWithTheOthers) {
   TempDir dir;

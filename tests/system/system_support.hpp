@@ -33,16 +33,20 @@ struct LaunchRun {
   std::string out, err;
 };
 
-/// Runs swarm-launch on `launch` (output into dir) on a domain of its own; waits at most timeout.
+/// Runs swarm-launch on `launch` (output into dir) on a domain of its own (domain_base < 0: the
+/// launcher picks one); waits at most timeout.
 inline LaunchRun run_launch(const TempDir& dir, nlohmann::json launch, int domain_base,
                             std::chrono::seconds timeout = std::chrono::seconds(240),
                             const std::function<void(ChildProcess&)>& while_running = {}) {
   launch["output_dir"] = dir.file("out");
   const auto file = dir.write("launch.json", launch.dump(2));
   const auto json = dir.file("result.json");
-  ChildProcess p({bin("swarm-launch"), file, "--json", json, "--domain",
-                  std::to_string(own_domain(domain_base))},
-                 {}, dir.file("launch"));
+  std::vector<std::string> argv{bin("swarm-launch"), file, "--json", json};
+  if (domain_base >= 0) {
+    argv.push_back("--domain");
+    argv.push_back(std::to_string(own_domain(domain_base)));
+  }
+  ChildProcess p(argv, {}, dir.file("launch"));
   if (while_running) while_running(p);
   LaunchRun r;
   r.exit_code = p.wait(timeout);
@@ -91,6 +95,63 @@ inline std::map<int, nlohmann::json> swarm_states(const swarm::recording::Record
     states[j["iteration"].get<int>()] = j;
   });
   return states;
+}
+
+/// Waits until the run's recording holds a swarm state of at least `iteration`.
+inline bool wait_for_iteration(const TempDir& dir, int iteration, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    const std::string rd = std::filesystem::exists(dir.file("out")) ? run_dir(dir) : "";
+    if (!rd.empty() && std::ifstream(rd + "/recording.sqlite").good()) {
+      try {
+        swarm::recording::Recording rec(rd + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+        const auto states = swarm_states(rec);
+        if (!states.empty() && states.rbegin()->first >= iteration) return true;
+      } catch (const std::exception&) {
+        // The recorder may be creating the schema right now; try again.
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+/// True while `pid` is a live process (a zombie nobody has reaped yet counts as gone).
+inline bool process_alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return false;
+  const auto close = text.rfind(')');
+  return close != std::string::npos && close + 2 < text.size() && text[close + 2] != 'Z';
+}
+
+/// The services swarm-launch starts for a whole search.
+inline const std::vector<std::string>& run_roles() {
+  static const std::vector<std::string> roles{"recorder", "localization", "gateway", "rssi", "planner", "optimizer"};
+  return roles;
+}
+
+/// SIGKILLs the launcher once the search is at iteration 2 and returns how long its services took
+/// to be gone (10 s when some outlived that: those are killed); `pids` gets the services it found.
+inline std::chrono::milliseconds kill_launcher_mid_run(const TempDir& dir, ChildProcess& launcher,
+                                                       std::map<std::string, pid_t>& pids) {
+  using namespace std::chrono_literals;
+  if (!wait_for_iteration(dir, 2, 90s)) return 10s;
+  for (const auto& role : run_roles()) pids[role] = find_process(run_dir(dir) + "/config/" + role + ".json");
+  launcher.signal(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - killed < 10s) {
+    bool any = false;
+    for (const auto& [role, pid] : pids) any = any || (pid > 0 && process_alive(pid));
+    if (!any) {
+      return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - killed);
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  for (const auto& [role, pid] : pids) {
+    if (pid > 0) ::kill(pid, SIGKILL);  // leave nothing behind for the next test
+  }
+  return 10s;
 }
 
 }  // namespace swarm::test

@@ -1,10 +1,13 @@
 #include "swarm/service/cli.hpp"
 
+#include <cstdio>
 #include <ctime>
+#include <random>
 #include <iostream>
 
 #include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
+#include "swarm/service/launcher_watch.hpp"
 
 #ifndef SWARM_VERSION
 #define SWARM_VERSION "0.0.0"
@@ -56,6 +59,7 @@ std::string resolve_run_id(const CommonOptions& options, const std::string& conf
 
 int guarded_main(const std::string& program, CLI::App& app,
                  const std::function<int()>& parse_and_run) {
+  stop_with_launcher();
   try {
     return parse_and_run();
   } catch (const CLI::CallForHelp& e) {
@@ -80,9 +84,16 @@ std::string make_run_id(const std::string& suffix) {
   std::time_t now = std::time(nullptr);
   std::tm tm{};
   gmtime_r(&now, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", &tm);
-  return suffix.empty() ? std::string(buf) : std::string(buf) + "-" + suffix;
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+  // Two runs started in the same second with the same seed (a sweep, a lab's hosts) must not get
+  // the same id: 24 random bits, and swarm-launch also claims the run's folder atomically.
+  std::random_device entropy;
+  char tag[8];
+  std::snprintf(tag, sizeof tag, "%06x", static_cast<unsigned>(entropy() & 0xffffffu));
+  std::string id = stamp;
+  if (!suffix.empty()) id += "-" + suffix;
+  return id + "-" + tag;
 }
 
 const char* software_version() { return SWARM_VERSION; }

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
@@ -60,18 +61,43 @@ std::string tail_of(const std::filesystem::path& file, std::size_t lines) {
   return out;
 }
 
+// The run id and its folder. A generated id's folder is created here, atomically, so that two
+// launchers that start in the same second on one output folder can never share one (a collision
+// of the random part just draws again); a given id (a lab's, the same on every host) is used as is.
+void claim_run_dir(const LaunchFile& launch, const RunOptions& options, RunResult& result) {
+  std::filesystem::create_directories(launch.output_dir);
+  if (!options.run_id.empty()) {
+    result.run_id = options.run_id;
+    result.run_dir = launch.output_dir / result.run_id;
+    return;
+  }
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    result.run_id = swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed));
+    result.run_dir = launch.output_dir / result.run_id;
+    if (std::filesystem::create_directory(result.run_dir)) return;
+  }
+  throw swarm::dds::DdsError("cannot claim a run folder in " + launch.output_dir.string());
+}
+
 }  // namespace
 
 nlohmann::json RunResult::to_json() const {
   nlohmann::json lost = nlohmann::json::array();
   for (auto id : lost_robots) lost.push_back(id);
+  const auto or_null = [](const auto& value) {
+    return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+  };
   return {{"run_id", run_id},
           {"completed", completed},
           {"termination", termination},
           {"termination_detail", termination_detail},
-          {"gbest_dbm", gbest_dbm},
-          {"source_estimate_mm", {source_estimate_mm.x(), source_estimate_mm.y()}},
-          {"iterations", iterations},
+          {"gbest_dbm", or_null(gbest_dbm)},
+          {"source_estimate_mm", source_estimate_mm ? nlohmann::json{source_estimate_mm->x(),
+                                                                     source_estimate_mm->y()}
+                                                    : nlohmann::json(nullptr)},
+          {"iterations", or_null(iterations)},
+          {"no_result_reason", no_result_reason.empty() ? nlohmann::json(nullptr)
+                                                        : nlohmann::json(no_result_reason)},
           {"distance_mm", distance_mm},
           {"wall_s", wall_s},
           {"field_max_dbm", field_max_dbm},
@@ -81,14 +107,37 @@ nlohmann::json RunResult::to_json() const {
           {"gbest_svg", gbest_svg.string()}};
 }
 
+std::string RunResult::summary() const {
+  std::ostringstream out;
+  out << "run:              " << run_id << "\n"
+      << "result:           " << termination
+      << (termination_detail.empty() ? "" : " (" + termination_detail + ")") << "\n";
+  if (source_estimate_mm && gbest_dbm && iterations) {
+    out << "source estimate:  (" << source_estimate_mm->x() << ", " << source_estimate_mm->y()
+        << ") mm\n"
+        << "Gbest:            " << *gbest_dbm << " dBm (field maximum " << field_max_dbm << " dBm)\n"
+        << "iterations:       " << *iterations << "\n";
+  } else {
+    out << "source estimate:  none (" << no_result_reason << ")\n";
+  }
+  out << "distance driven:  " << distance_mm << " mm (all robots)\n"
+      << "wall time:        " << wall_s << " s\n";
+  if (!lost_robots.empty()) {
+    out << "lost robots:     ";
+    for (auto id : lost_robots) out << " " << id;
+    out << "\n";
+  }
+  out << "recording:        " << recording.string() << "\n"
+      << "pictures:         " << trajectories_svg.string() << ", " << gbest_svg.string() << "\n"
+      << "logs:             " << (run_dir / "logs").string() << "\n";
+  return out.str();
+}
+
 RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   auto log = spdlog::default_logger();
   const auto started = std::chrono::steady_clock::now();
   RunResult result;
-  result.run_id = options.run_id.empty()
-                      ? swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed))
-                      : options.run_id;
-  result.run_dir = launch.output_dir / result.run_id;
+  claim_run_dir(launch, options, result);
   result.field_max_dbm = launch.world.field->max_dbm();
   std::filesystem::create_directories(result.run_dir / "config");
   std::filesystem::create_directories(result.run_dir / "logs");
@@ -307,9 +356,11 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
 
   {
     std::lock_guard<std::mutex> lock(seen.mutex);
-    if (seen.state) {
+    if (!seen.state) {
+      result.no_result_reason = "the optimizer published no swarm state for this run";
+    } else {
       result.gbest_dbm = seen.state->gbest_dbm();
-      result.source_estimate_mm = {seen.state->gbest().x_mm(), seen.state->gbest().y_mm()};
+      result.source_estimate_mm = Eigen::Vector2d(seen.state->gbest().x_mm(), seen.state->gbest().y_mm());
       result.iterations = static_cast<int>(seen.state->iteration());
       for (const auto& p : seen.state->particles()) {
         if (!p.alive()) result.lost_robots.push_back(p.robot_id());

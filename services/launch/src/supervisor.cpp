@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "swarm/service/launcher_watch.hpp"
+
 extern char** environ;
 
 namespace swarm::launch {
@@ -30,6 +32,8 @@ pid_t Supervisor::spawn(const ChildSpec& spec) const {
   std::vector<std::string> env_strings;
   for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
   env_strings.insert(env_strings.end(), extra_env_.begin(), extra_env_.end());
+  // The child stops when this process dies, however it dies (swarm::service::stop_with_launcher).
+  env_strings.push_back(std::string(swarm::service::kLauncherPidEnv) + "=" + std::to_string(getpid()));
   std::vector<char*> env;
   for (auto& e : env_strings) env.push_back(e.data());
   env.push_back(nullptr);

@@ -38,7 +38,7 @@ std::string resolve_run_id(const CommonOptions& options, const std::string& conf
 /// `parse_and_run` should call app.parse(argc, argv) itself.
 int guarded_main(const std::string& program, CLI::App& app, const std::function<int()>& parse_and_run);
 
-/// A run id for this moment: "YYYYmmdd-HHMMSS-<suffix>".
+/// A run id for this moment: "YYYYmmdd-HHMMSS-<suffix>-<6 random hex digits>".
 std::string make_run_id(const std::string& suffix);
 
 /// Project version and the git revision the binary was built from.

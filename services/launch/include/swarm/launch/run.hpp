@@ -34,9 +34,13 @@ struct RunResult {
   bool completed = false;            ///< the optimizer reported a termination
   std::string termination;           ///< "TERMINATION_STALLED", ... or "aborted: <why>"
   std::string termination_detail;
-  double gbest_dbm = 0.0;
-  Eigen::Vector2d source_estimate_mm = Eigen::Vector2d::Zero();
-  int iterations = 0;
+  // The search's figures, from the optimizer's last swarm state. A run that never produced one
+  // (aborted at start-up, say) has none: null in the JSON with no_result_reason, never zeros that
+  // read like results.
+  std::optional<double> gbest_dbm;
+  std::optional<Eigen::Vector2d> source_estimate_mm;
+  std::optional<int> iterations;
+  std::string no_result_reason;      ///< why the figures above are absent ("" when present)
   double distance_mm = 0.0;          ///< all robots, as reported by the gateway
   double wall_s = 0.0;
   double field_max_dbm = 0.0;        ///< the field's strongest reading (the score reference)
@@ -44,6 +48,8 @@ struct RunResult {
   std::filesystem::path run_dir, recording, trajectories_svg, gbest_svg;
 
   nlohmann::json to_json() const;
+  /// The lines swarm-launch prints at the end of a run.
+  std::string summary() const;
 };
 
 RunResult run_launch(const LaunchFile& launch, const RunOptions& options);

@@ -1,0 +1,18 @@
+#pragma once
+// No service outlives the launcher that started it. swarm-launch puts its pid in the environment
+// of every child (kLauncherPidEnv); a child asks the kernel for SIGTERM when that parent dies, by
+// any signal, SIGKILL included, and then stops the way it stops on Ctrl-C: the gateway halts every
+// robot before it exits, and the recorder closes its file. Without this, a killed launcher left
+// every service running (they are in process groups of their own), and a lab's gateway would
+// have kept driving robots.
+namespace swarm::service {
+
+/// The variable swarm-launch sets in its children's environment: its own pid.
+inline constexpr const char* kLauncherPidEnv = "SWARM_LAUNCHER_PID";
+
+/// When kLauncherPidEnv is set and names this process's parent: SIGTERM on the parent's death.
+/// When it is set but the parent is already gone (it died before this line ran): SIGTERM now.
+/// Does nothing for a program started by hand. Called by guarded_main, so every program gets it.
+void stop_with_launcher();
+
+}  // namespace swarm::service
