@@ -146,6 +146,42 @@ TEST(OptimizerCore, BarrierTimeoutMarksTheMissingRobotLostAndTheRunGoesOn) {
   for (const auto& t : rest.targets) EXPECT_EQ(t.targets().size(), 4u);
 }
 
+// Sequential moves of a large swarm take longer than any fixed barrier: while the gateway reports
+// robots of the iteration waiting, moving or arriving, the barrier stays open; once the swarm stops
+// making progress, the robots that have not reported are lost one margin later.
+TEST(OptimizerCore, BarrierStaysOpenWhileTheSwarmMakesProgressAndClosesAMarginAfter) {
+  const auto config = test::set2_config();  // barrier 30 s
+  OptimizerCore core(test::core_options(config));
+  const auto t0 = core.issue_targets(100 * kSecond);
+  auto samples = ideal_samples(config.world, t0);
+  Output out;
+  for (int k = 0; k < 3; ++k) core.on_sample(samples[k], 101 * kSecond, out);
+  swarm::msg::RobotStatus status;
+  status.header().run_id("test-run");
+  status.iteration(0);
+  status.robot_id(4);
+  status.state(swarm::msg::ROBOT_MOVING);
+  for (int t = 110; t <= 200; t += 10) {  // robot 4 drives on, robot 5 waits for its slot
+    core.on_time(t * kSecond, out);
+    EXPECT_EQ(core.on_status(status, t * kSecond, out), Verdict::accepted);
+  }
+  status.state(swarm::msg::ROBOT_ARRIVED);
+  core.on_status(status, 205 * kSecond, out);
+  // A status of another iteration is no progress of this one.
+  status.iteration(7);
+  status.state(swarm::msg::ROBOT_MOVING);
+  core.on_status(status, 230 * kSecond, out);
+  core.on_time(234 * kSecond, out);
+  EXPECT_TRUE(out.empty()) << "lost while the swarm was still moving";
+  core.on_time(235 * kSecond, out);
+  ASSERT_EQ(out.losses.size(), 2u);
+  EXPECT_NE(out.losses[0].find("robot 4 lost at iteration 0"), std::string::npos) << out.losses[0];
+  EXPECT_NE(out.losses[1].find("last progress at t=205.000 s"), std::string::npos) << out.losses[1];
+  ASSERT_TRUE(out.state);
+  EXPECT_FALSE(out.state->particles()[3].alive());
+  EXPECT_FALSE(out.state->particles()[4].alive());
+}
+
 TEST(OptimizerCore, BarrierCountsOnlyTimeTheClockHasShown) {
   const auto config = test::set2_config();
   OptimizerCore core(test::core_options(config));

@@ -148,6 +148,7 @@ std::optional<std::string> OptimizerCore::resume(const swarm::msg::SwarmState& s
 void OptimizerCore::start_barrier(ClockReading now) {
   barrier_armed_ = !engine_.finished();
   barrier_start_ns_ = now;
+  last_progress_ns_.reset();
 }
 
 swarm::msg::IterationTargets OptimizerCore::issue_targets(ClockReading now) {
@@ -198,7 +199,16 @@ Verdict OptimizerCore::on_status(const swarm::msg::RobotStatus& status, ClockRea
   if (foreign_run(status.header().run_id().to_string())) return Verdict::other_run;
   const int k = index_of(status.robot_id());
   if (k < 0) return Verdict::unknown_robot;
-  if (status.state() != swarm::msg::ROBOT_FAULT || !engine_.live(k)) return Verdict::accepted;
+  if (!engine_.live(k)) return Verdict::accepted;
+  if (status.state() != swarm::msg::ROBOT_FAULT) {
+    const bool progress = status.state() == swarm::msg::ROBOT_WAITING ||
+                          status.state() == swarm::msg::ROBOT_MOVING ||
+                          status.state() == swarm::msg::ROBOT_ARRIVED;
+    if (progress && now && static_cast<std::int64_t>(status.iteration()) == engine_.iteration()) {
+      last_progress_ns_ = std::max(last_progress_ns_.value_or(*now), *now);
+    }
+    return Verdict::accepted;
+  }
   lose(k,
        fmt::format("robot {} reported ROBOT_FAULT ({})", status.robot_id(),
                    status.detail().size() == 0 ? std::string("no detail") : status.detail().to_string()),
@@ -213,15 +223,19 @@ void OptimizerCore::on_time(ClockReading now, Output& out) {
     barrier_start_ns_ = now;
     return;
   }
-  if (*now - *barrier_start_ns_ < options_.barrier_timeout_ns) return;
+  const std::int64_t since = std::max(*barrier_start_ns_, last_progress_ns_.value_or(*barrier_start_ns_));
+  if (*now - since < options_.barrier_timeout_ns) return;
+  const std::string progress =
+      last_progress_ns_ ? fmt::format(", the swarm's last progress at t={:.3f} s", seconds(*last_progress_ns_))
+                        : std::string(", no progress reported");
   for (int k = 0; k < engine_.size(); ++k) {
     if (!engine_.live(k) || pending_[k]) continue;
     lose(k,
          fmt::format("robot {} lost at iteration {}: no sample within {:g} s of the run's clock "
-                     "(barrier from t={:.3f} s to t={:.3f} s)",
+                     "(barrier from t={:.3f} s to t={:.3f} s{})",
                      options_.robot_ids[k], engine_.iteration(),
                      seconds(options_.barrier_timeout_ns), seconds(*barrier_start_ns_),
-                     seconds(*now)),
+                     seconds(*now), progress),
          out);
   }
   try_complete(now, out);

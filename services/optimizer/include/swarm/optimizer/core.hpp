@@ -29,6 +29,10 @@ struct CoreOptions {
   pso::Box box;
   std::uint64_t seed = 0;               ///< the engine's seed (pso::run_seed(world seed, run index))
   std::vector<std::uint32_t> robot_ids;  ///< particle k is robot_ids[k]
+  /// The barrier's margin: a robot that has not reported is lost when the swarm has made no
+  /// progress for this long (time since the targets went out, or since the gateway last reported a
+  /// robot of this iteration waiting for its slot, moving or arriving, whichever is later). Long
+  /// sequential moves of a large swarm keep the barrier open as long as robots still drive.
   std::int64_t barrier_timeout_ns = 30'000'000'000;
   std::string run_id;
   /// A sample this far outside the arena (mm) is rejected; closer ones (localization noise at a
@@ -78,9 +82,11 @@ class OptimizerCore {
   swarm::msg::IterationTargets issue_targets(ClockReading now);
 
   Verdict on_sample(const swarm::msg::RssiSample& sample, ClockReading now, Output& out);
-  /// ROBOT_FAULT marks the robot lost at once; other states are ignored.
+  /// ROBOT_FAULT marks the robot lost at once; WAITING, MOVING and ARRIVED of a live robot for the
+  /// current iteration are progress that keeps the barrier open; other states are ignored.
   Verdict on_status(const swarm::msg::RobotStatus& status, ClockReading now, Output& out);
-  /// Checks the barrier: robots not reported barrier_timeout_ns after the targets are marked lost.
+  /// Checks the barrier: robots not reported barrier_timeout_ns after the targets went out, and
+  /// after the swarm's last progress, are marked lost.
   void on_time(ClockReading now, Output& out);
 
   bool finished() const { return engine_.finished(); }
@@ -111,6 +117,7 @@ class OptimizerCore {
   std::vector<std::optional<Pending>> pending_;  // by particle, for the current iteration
   std::vector<int> lost_at_;                     // iteration a particle was lost at, -1 if live
   std::optional<std::int64_t> barrier_start_ns_;
+  std::optional<std::int64_t> last_progress_ns_;  // of any robot, this iteration
   bool barrier_armed_ = false;  // targets are out and the barrier waits for the clock
   bool resumed_ = false;
   std::string termination_detail_;
