@@ -1,6 +1,8 @@
-// swarm-recorder: record every topic into SQLite; export or replay a recording.
+// swarm-recorder: record every topic into SQLite and/or MCAP; export or replay a recording.
 #include <iostream>
+#include <optional>
 
+#include "swarm/core/error.hpp"
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/log_bridge.hpp"
@@ -9,7 +11,7 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "swarm-recorder: records every topic of the system into a SQLite file (WAL mode: a killed "
-      "recorder leaves a sound file holding every committed batch).\n"
+      "recorder leaves a sound file holding every committed batch), an MCAP file, or both.\n"
       "Without a subcommand it records; `export` and `replay` read a recording."};
   app.fallthrough();  // common options may follow the subcommand
   swarm::service::CommonOptions options;
@@ -17,16 +19,27 @@ int main(int argc, char** argv) {
   std::string output;
   app.add_option("-o,--output", output,
                  "recording to create (default: the configuration's, else recordings/<run-id>.sqlite); "
-                 "an existing file is never overwritten")
+                 "an existing file is never overwritten. With --format both the MCAP file goes "
+                 "beside it (same name, .mcap)")
       ->option_text("FILE");
+  std::string format;
+  app.add_option("--format", format,
+                 "sqlite, mcap or both (default: the configuration's, else sqlite); for mcap a "
+                 "--output not ending in .mcap gets .mcap instead of its extension")
+      ->option_text("FORMAT");
+  std::optional<double> clock_hz;
+  app.add_option("--clock-hz", clock_hz,
+                 "record at most this many rt/swarm/clock ticks a second; 0 = none (default: the "
+                 "configuration's, else 1)")
+      ->option_text("HZ");
 
   swarm::recorder::ExportOptions ex;
   auto* export_cmd = app.add_subcommand("export", "write a recording (or one run of it) as JSON lines or CSV");
   export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
   export_cmd->add_option("--run", ex.run_id, "only this run id");
   export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
-  export_cmd->add_option("--format", ex.format, "json (JSON lines) or csv")->capture_default_str();
-  export_cmd->add_option("--out", ex.out, "output file (default: stdout)");
+  export_cmd->add_option("--format", ex.format, "json (JSON lines), csv or mcap")->capture_default_str();
+  export_cmd->add_option("-o,--out", ex.out, "output file (default: stdout; required for mcap)");
 
   swarm::recorder::ReplayOptions rp;
   auto* replay_cmd = app.add_subcommand("replay", "play a recording back onto the topics");
@@ -55,9 +68,19 @@ int main(int argc, char** argv) {
                       ? swarm::recorder::RecorderConfig{}
                       : swarm::recorder::parse_config(swarm::ConfigNode::load_file(options.config_file));
     if (!output.empty()) config.output = output;
+    if (!format.empty()) {
+      swarm::recorder::check_format(format, "--format");
+      config.format = format;
+    }
+    if (clock_hz) {
+      if (*clock_hz < 0) swarm::throw_input_error("--clock-hz", "", "must be >= 0", std::to_string(*clock_hz));
+      config.clock_hz = *clock_hz;
+    }
     const auto summary = swarm::recorder::record(config, options);
     for (const auto& [topic, n] : summary.counts) std::cout << topic << '\t' << n << '\n';
-    std::cout << "recording\t" << summary.file.string() << '\n';
+    if (!summary.file.empty()) std::cout << "recording\t" << summary.file.string() << '\n';
+    if (!summary.mcap_file.empty()) std::cout << "mcap\t" << summary.mcap_file.string() << '\n';
+    std::cout << "dropped\t" << summary.dropped << '\n';
     return 0;
   });
 }

@@ -85,11 +85,10 @@ TEST(Search, TheSameSeedGivesTheSameSearchAndPlansStartWhereTheRobotsStopped) {
                          arrived[{j["robot_id"].get<std::int64_t>(), j["iteration"].get<int>()}] = {
                              j["position"]["x_mm"].get<double>(), j["position"]["y_mm"].get<double>()};
                        });
-  // Every plan whose robot's previous arrival is in the recording must start exactly there. (The
-  // recorder can miss a status under load: in afap it receives some 5000 messages a second, more
-  // than it converts, and a reliable state writer keeps 16 per robot for it. One CI run missed 2
-  // of about 155 arrivals. So up to 5 % may be absent; the planner itself had them, or the two
-  // runs would differ.)
+  // Every plan must start exactly where its robot's previous arrival is in the recording, and
+  // every such arrival must be there: the recorder's listener only queues the bytes and converts
+  // on its own thread, so it keeps up with afap (it once missed 2 of about 155 arrivals, when it
+  // converted in the listener and reliable writers overwrote what it had not taken yet).
   int checked = 0, absent = 0, fallbacks = 0;
   rec.for_each_message(first.result["run_id"], {"rt/swarm/plans"}, [&](const swarm::recording::MessageRow& r) {
     const auto j = nlohmann::json::parse(r.payload_json);
@@ -110,7 +109,7 @@ TEST(Search, TheSameSeedGivesTheSameSearchAndPlansStartWhereTheRobotsStopped) {
   std::printf("plans checked against the recorded arrivals: %d; arrivals absent from the recording: %d\n",
               checked, absent);
   EXPECT_GE(checked, 5 * 20);
-  EXPECT_LE(absent, (checked + absent) / 20);
+  EXPECT_EQ(absent, 0);
   EXPECT_EQ(fallbacks, 0);  // no iteration where every robot was held by a planning failure
 }
 

@@ -11,6 +11,7 @@
 #include <fastrtps/types/TypeObjectFactory.h>
 #include <spdlog/spdlog.h>
 
+#include "sample_stamps.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/msg/types.hpp"
 
@@ -88,21 +89,9 @@ nlohmann::json member_to_json(t::DynamicData* data, t::MemberId id, t::DynamicTy
   }
 }
 
-std::string guid_text(const eprosima::fastrtps::rtps::GUID_t& guid) {
-  std::ostringstream out;
-  out << guid;
-  return out.str();
-}
-
-std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& time) {
-  return static_cast<std::int64_t>(time.seconds()) * 1000000000LL + time.nanosec();
-}
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using detail::guid_text;
+using detail::now_ns;
+using detail::to_ns;
 
 eprosima::fastdds::dds::TypeSupport make_support(const TopicSpec& spec, t::DynamicType_ptr& type) {
   type = dynamic_type_for(spec.type_name);

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "sample_stamps.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
 
@@ -86,21 +87,9 @@ class RawPubSubType : public eprosima::fastdds::dds::TopicDataType {
   std::mutex key_mutex_;
 };
 
-std::string guid_text(const eprosima::fastrtps::rtps::GUID_t& guid) {
-  std::ostringstream out;
-  out << guid;
-  return out.str();
-}
-
-std::int64_t to_ns(const eprosima::fastrtps::rtps::Time_t& time) {
-  return static_cast<std::int64_t>(time.seconds()) * 1000000000LL + time.nanosec();
-}
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using detail::guid_text;
+using detail::now_ns;
+using detail::to_ns;
 
 }  // namespace
 
@@ -110,6 +99,8 @@ struct RawReader::Impl : eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader = nullptr;
   Callback callback;
   std::atomic<std::uint64_t> received{0};
+  eprosima::fastrtps::rtps::GUID_t last_guid;  // listener thread only
+  std::string last_guid_text;
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
     RawBytes data;
@@ -121,7 +112,13 @@ struct RawReader::Impl : eprosima::fastdds::dds::DataReaderListener {
       sample.topic = spec;
       sample.receive_stamp_ns = now_ns();
       sample.source_stamp_ns = to_ns(info.source_timestamp);
-      sample.writer_guid = guid_text(info.sample_identity.writer_guid());
+      // Formatting a GUID costs more than copying the sample; a topic has few writers.
+      const auto& guid = info.sample_identity.writer_guid();
+      if (guid != last_guid || last_guid_text.empty()) {
+        last_guid = guid;
+        last_guid_text = guid_text(guid);
+      }
+      sample.writer_guid = last_guid_text;
       sample.cdr = std::move(data.bytes);
       data.bytes = {};
       try {

@@ -22,7 +22,8 @@ CREATE TABLE IF NOT EXISTS runs (
 CREATE TABLE IF NOT EXISTS topics (
   topic_id INTEGER PRIMARY KEY,
   name TEXT NOT NULL UNIQUE,
-  type_name TEXT NOT NULL
+  type_name TEXT NOT NULL,
+  idl TEXT NOT NULL DEFAULT ''
 );
 CREATE TABLE IF NOT EXISTS messages (
   id INTEGER PRIMARY KEY,
@@ -37,7 +38,14 @@ CREATE TABLE IF NOT EXISTS messages (
 );
 CREATE INDEX IF NOT EXISTS messages_by_topic ON messages(topic_id, receive_stamp_ns);
 CREATE INDEX IF NOT EXISTS messages_by_run ON messages(run_id, receive_stamp_ns);
-INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', '1');
+INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', '2');
+)sql";
+
+// Schema version 2 added topics.idl (each topic type's IDL text: a recording describes itself).
+// A version 1 file opened for writing gains the column; read-only, its topics read as IDL "".
+constexpr const char* kUpgradeTo2 = R"sql(
+ALTER TABLE topics ADD COLUMN idl TEXT NOT NULL DEFAULT '';
+UPDATE meta SET value = '2' WHERE key = 'schema_version';
 )sql";
 
 struct Statement {
@@ -89,12 +97,14 @@ Recording::Recording(const std::filesystem::path& file, Mode mode)
       exec("PRAGMA journal_mode=WAL;");
       exec("PRAGMA synchronous=NORMAL;");
       exec(kSchema);
+      if (!has_topic_idl()) exec(kUpgradeTo2);
     } else {
       Statement s(db_, "SELECT value FROM meta WHERE key='schema_version'");
       if (sqlite3_step(s.stmt) != SQLITE_ROW) {
         throw_input_error(file.string(), "", "not a swarm recording (no schema_version)");
       }
     }
+    topic_idl_ = has_topic_idl();
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
@@ -124,13 +134,26 @@ void Recording::exec(const char* sql) const {
   }
 }
 
-std::int64_t Recording::topic_id(const std::string& name, const std::string& type_name) {
+bool Recording::has_topic_idl() const {
+  Statement s(db_, "SELECT COUNT(*) FROM pragma_table_info('topics') WHERE name = 'idl'");
+  return sqlite3_step(s.stmt) == SQLITE_ROW && sqlite3_column_int64(s.stmt, 0) > 0;
+}
+
+std::int64_t Recording::topic_id(const std::string& name, const std::string& type_name,
+                                 const std::string& idl) {
   if (auto it = topic_ids_.find(name); it != topic_ids_.end()) return it->second;
   {
-    Statement ins(db_, "INSERT OR IGNORE INTO topics(name, type_name) VALUES (?, ?)");
+    Statement ins(db_, "INSERT OR IGNORE INTO topics(name, type_name, idl) VALUES (?, ?, ?)");
     bind_text(ins.stmt, 1, name);
     bind_text(ins.stmt, 2, type_name);
+    bind_text(ins.stmt, 3, idl);
     sqlite3_step(ins.stmt);
+  }
+  if (!idl.empty()) {  // a topic first seen without its IDL (an upgraded file) gets it now
+    Statement upd(db_, "UPDATE topics SET idl = ?2 WHERE name = ?1 AND idl = ''");
+    bind_text(upd.stmt, 1, name);
+    bind_text(upd.stmt, 2, idl);
+    sqlite3_step(upd.stmt);
   }
   Statement sel(db_, "SELECT topic_id FROM topics WHERE name = ?");
   bind_text(sel.stmt, 1, name);
@@ -270,6 +293,16 @@ void Recording::for_each_message(const std::string& run_id, const std::vector<st
     }
     visit(r);
   }
+}
+
+std::vector<TopicRow> Recording::topics() const {
+  Statement s(db_, topic_idl_ ? "SELECT name, type_name, idl FROM topics ORDER BY topic_id"
+                              : "SELECT name, type_name, '' FROM topics ORDER BY topic_id");
+  std::vector<TopicRow> out;
+  while (sqlite3_step(s.stmt) == SQLITE_ROW) {
+    out.push_back({text(s.stmt, 0), text(s.stmt, 1), text(s.stmt, 2)});
+  }
+  return out;
 }
 
 std::int64_t Recording::message_count() const {

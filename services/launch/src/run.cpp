@@ -65,7 +65,7 @@ std::string tail_of(const std::filesystem::path& file, std::size_t lines) {
 nlohmann::json RunResult::to_json() const {
   nlohmann::json lost = nlohmann::json::array();
   for (auto id : lost_robots) lost.push_back(id);
-  return {{"run_id", run_id},
+  nlohmann::json j = {{"run_id", run_id},
           {"completed", completed},
           {"termination", termination},
           {"termination_detail", termination_detail},
@@ -79,6 +79,12 @@ nlohmann::json RunResult::to_json() const {
           {"recording", recording.string()},
           {"trajectories_svg", trajectories_svg.string()},
           {"gbest_svg", gbest_svg.string()}};
+  // A recorder asked for "format": "mcap" or "both" writes recording.mcap beside recording.sqlite.
+  auto mcap = recording;
+  if (!recording.empty() && std::filesystem::exists(mcap.replace_extension(".mcap"))) {
+    j["recording_mcap"] = mcap.string();
+  }
+  return j;
 }
 
 RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {

@@ -5,10 +5,13 @@
 #include <map>
 #include <mutex>
 #include <set>
+#include <vector>
+
+#include <spdlog/spdlog.h>
 
 #include "swarm/core/error.hpp"
 #include "swarm/core/shutdown.hpp"
-#include "swarm/dds/dynamic.hpp"
+#include "swarm/dds/raw_reader.hpp"
 #include "swarm/service/health.hpp"
 
 namespace swarm::monitor {
@@ -67,20 +70,41 @@ std::uint64_t echo(const swarm::service::CommonOptions& common, const std::strin
                    std::optional<std::uint64_t> count, std::ostream& out) {
   const auto& spec = topic_or_fail(topic);
   swarm::dds::Participant participant(participant_options(common));
+  // The listener only queues the bytes; this thread decodes and prints, so a slow terminal or
+  // pipe never holds up a DDS thread.
   std::mutex mutex;
-  std::atomic<std::uint64_t> printed{0};
-  swarm::dds::DynamicReader reader(participant, spec, [&](const swarm::dds::DynamicSample& s) {
+  std::vector<swarm::dds::RawSample> queued;
+  swarm::dds::RawReader reader(participant, spec, [&](swarm::dds::RawSample&& s) {
     std::lock_guard<std::mutex> lock(mutex);
-    if (count && printed.load() >= *count) return;
-    out << s.json.dump() << '\n' << std::flush;
-    if (count && ++printed >= *count) swarm::Shutdown::request();
-    if (!count) ++printed;
+    queued.push_back(std::move(s));
   });
+  swarm::dds::CdrDecoder decoder(spec);
+  std::uint64_t printed = 0;
+  auto print_queued = [&] {
+    std::vector<swarm::dds::RawSample> batch;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      batch.swap(queued);
+    }
+    for (const auto& s : batch) {
+      if (count && printed >= *count) break;
+      try {
+        out << decoder.to_json(s.cdr).dump() << '\n';
+        ++printed;
+      } catch (const swarm::dds::DdsError& e) {
+        spdlog::warn("{}", e.what());  // bytes that do not decode: reported, not printed
+      }
+    }
+    out << std::flush;
+    if (count && printed >= *count) swarm::Shutdown::request();
+  };
   swarm::Deadline deadline(common.duration_s);
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
-    swarm::Shutdown::wait_for(deadline.remaining(std::chrono::milliseconds(100)));
+    swarm::Shutdown::wait_for(deadline.remaining(std::chrono::milliseconds(20)));
+    print_queued();
   }
-  return printed.load();
+  print_queued();
+  return printed;
 }
 
 double rate(const swarm::service::CommonOptions& common, const std::string& topic, double window_s,
@@ -91,10 +115,17 @@ double rate(const swarm::service::CommonOptions& common, const std::string& topi
   std::mutex mutex;
   std::map<std::int64_t, std::uint64_t> per_robot;  // -1: messages without robot_id
   std::uint64_t window_total = 0, total = 0;
-  swarm::dds::DynamicReader reader(participant, spec, [&](const swarm::dds::DynamicSample& s) {
+  swarm::dds::CdrDecoder decoder(spec);  // a few microseconds a sample: cheap enough here
+  swarm::dds::RawReader reader(participant, spec, [&](swarm::dds::RawSample&& s) {
     std::lock_guard<std::mutex> lock(mutex);
-    auto id = s.json.find("robot_id");
-    per_robot[id != s.json.end() && id->is_number_integer() ? id->get<std::int64_t>() : -1]++;
+    nlohmann::json json;
+    try {
+      json = decoder.to_json(s.cdr);
+    } catch (const swarm::dds::DdsError&) {
+      json = nlohmann::json::object();  // counted, without a robot
+    }
+    auto id = json.find("robot_id");
+    per_robot[id != json.end() && id->is_number_integer() ? id->get<std::int64_t>() : -1]++;
     ++window_total;
     ++total;
   });

@@ -1,3 +1,4 @@
+#include "swarm/core/error.hpp"
 #include "swarm/dds/topics.hpp"
 #include "swarm/recorder/recorder.hpp"
 
@@ -5,9 +6,16 @@ namespace swarm::recorder {
 
 RecorderConfig parse_config(const swarm::ConfigNode& root) {
   // "world" is accepted (the launcher gives every service the run's world) and not needed here.
-  root.reject_unknown_keys({"output", "topics", "batch_ms", "domain", "run_id", "world"});
+  root.reject_unknown_keys({"output", "format", "topics", "batch_ms", "clock_hz", "queue_mb",
+                            "domain", "run_id", "world"});
   RecorderConfig c;
   c.output = root.string("output", std::string());
+  c.format = root.string("format", std::string("sqlite"));
+  if (c.format != "sqlite" && c.format != "mcap" && c.format != "both") {
+    root.fail("format", "must be sqlite, mcap or both (got " + c.format + ")");
+  }
+  c.clock_hz = root.number("clock_hz", 1.0, 0.0, 1e6);
+  c.queue_mb = static_cast<int>(root.integer("queue_mb", 256, 1, 65536));
   c.batch_ms = static_cast<int>(root.integer("batch_ms", 50, 1, 10000));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());
@@ -24,6 +32,12 @@ RecorderConfig parse_config(const swarm::ConfigNode& root) {
     }
   }
   return c;
+}
+
+void check_format(const std::string& format, const std::string& where) {
+  if (format != "sqlite" && format != "mcap" && format != "both") {
+    throw_input_error(where, "", "must be sqlite, mcap or both", format);
+  }
 }
 
 }  // namespace swarm::recorder

@@ -38,8 +38,9 @@ std::vector<std::string> full_topic_names(const std::vector<std::string>& names)
 }  // namespace
 
 std::int64_t export_run(const ExportOptions& options) {
+  if (options.format == "mcap") return export_mcap(options);
   if (options.format != "json" && options.format != "csv") {
-    throw_input_error("--format", "", "must be json or csv", options.format);
+    throw_input_error("--format", "", "must be json, csv or mcap", options.format);
   }
   swarm::recording::Recording recording(options.recording,
                                         swarm::recording::Recording::Mode::ReadOnly);

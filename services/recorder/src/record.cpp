@@ -1,11 +1,19 @@
-#include <deque>
-#include <memory>
-#include <mutex>
-
+// The live recorder. DDS listener threads only move each serialized sample into a bounded queue
+// (RawReader); this thread converts (CDR -> JSON, for SQLite) and writes, in batches. Converting in
+// the listener (about 230 us a sample with DynamicData) made the recorder miss reliable state
+// samples under load: their writers keep 16 per robot, and overwrote what was not taken in time.
 #include <spdlog/spdlog.h>
 
+#include <map>
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "mcap_sink.hpp"
+#include "sample_queue.hpp"
 #include "swarm/core/shutdown.hpp"
-#include "swarm/dds/dynamic.hpp"
+#include "swarm/dds/idl_schema.hpp"
+#include "swarm/dds/raw_reader.hpp"
 #include "swarm/recorder/recorder.hpp"
 #include "swarm/recording/recording.hpp"
 #include "swarm/service/health.hpp"
@@ -13,126 +21,237 @@
 namespace swarm::recorder {
 namespace {
 
-/// Samples arrive on DDS threads; the SQLite file is written by the main loop only.
-class Inbox {
- public:
-  void push(swarm::recording::MessageRow row) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    rows_.push_back(std::move(row));
-  }
-  std::vector<swarm::recording::MessageRow> take() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::vector<swarm::recording::MessageRow> out;
-    out.swap(rows_);
-    return out;
-  }
+using swarm::recording::MessageRow;
+using swarm::recording::Recording;
+using swarm::recording::RunRow;
 
- private:
-  std::mutex mutex_;
-  std::vector<swarm::recording::MessageRow> rows_;
+struct OutputFiles {
+  std::filesystem::path sqlite, mcap;  // "" = not written
 };
 
-swarm::recording::MessageRow to_row(const swarm::dds::DynamicSample& s, const char* type_name) {
-  swarm::recording::MessageRow row;
-  row.topic = *s.topic;
-  row.type_name = type_name;
-  const auto& j = s.json;
-  if (auto h = j.find("header"); h != j.end() && h->is_object()) {
-    row.run_id = h->value("run_id", "");
+OutputFiles output_files(const RecorderConfig& config, const std::string& run_id) {
+  std::filesystem::path base = config.output;
+  if (base.empty()) {
+    std::filesystem::create_directories("recordings");
+    base = std::filesystem::path("recordings") /
+           (run_id + (config.format == "mcap" ? ".mcap" : ".sqlite"));
   }
-  if (auto id = j.find("robot_id"); id != j.end() && id->is_number_integer()) {
-    row.robot_id = id->get<std::int64_t>();
+  const bool named_mcap = base.extension() == ".mcap";
+  OutputFiles files;
+  if (config.format != "mcap") files.sqlite = named_mcap ? base.replace_extension(".sqlite") : base;
+  if (config.format != "sqlite") files.mcap = named_mcap ? base : mcap_beside(base);
+  return files;
+}
+
+// all_topics() holds copies of the topics:: specs: compare names, not addresses.
+bool same_topic(const swarm::dds::TopicSpec& a, const swarm::dds::TopicSpec& b) {
+  return std::string_view(a.name) == b.name;
+}
+
+RunRow run_of(const nlohmann::json& run_config, const std::string& run_id) {
+  RunRow r;
+  r.run_id = run_id;
+  r.started_ns = run_config["header"].value("stamp_ns", std::int64_t{0});
+  r.seed = run_config.value("seed", std::uint64_t{0});
+  r.software_version = run_config.value("software_version", "");
+  r.git_commit = run_config.value("git_commit", "");
+  r.host = run_config.value("host", "");
+  r.config_json = run_config.value("config_json", "");
+  return r;
+}
+
+/// Converts and writes batches of samples into the SQLite and/or MCAP outputs (this thread only).
+class BatchWriter {
+ public:
+  BatchWriter(Recording* sqlite, McapSink* mcap, std::shared_ptr<spdlog::logger> log)
+      : sqlite_(sqlite), mcap_(mcap), log_(std::move(log)) {}
+
+  void add_topic(const swarm::dds::TopicSpec& spec) {
+    const auto& idl = swarm::dds::idl_schema(spec).text;
+    if (sqlite_) sqlite_->topic_id(spec.name, spec.type_name, idl);
+    if (mcap_) channels_[&spec] = mcap_->channel(spec.name, spec.type_name, idl);
+    decoders_.emplace(&spec, swarm::dds::CdrDecoder(spec));
   }
-  row.source_stamp_ns = s.source_stamp_ns;
-  row.receive_stamp_ns = s.receive_stamp_ns;
-  row.writer_guid = s.writer_guid;
-  row.payload_json = j.dump();
-  row.payload_cdr = s.cdr;
-  return row;
+
+  /// Returns the number of samples written.
+  std::size_t write(std::vector<swarm::dds::RawSample>& batch) {
+    std::vector<MessageRow> rows;
+    rows.reserve(sqlite_ ? batch.size() : 0);
+    std::size_t written = 0;
+    for (auto& sample : batch) {
+      const auto& spec = *sample.topic;
+      const bool is_run_config = same_topic(spec, swarm::dds::topics::kRunConfig);
+      nlohmann::json json;
+      if (sqlite_ || is_run_config) {
+        try {
+          json = decoders_.at(&spec).to_json(sample.cdr);
+        } catch (const std::exception& e) {
+          if (undecodable_++ % 100 == 0) log_->warn("dropped a sample: {}", e.what());
+          continue;
+        }
+      }
+      if (is_run_config) note_run(run_of(json, header_run_id(json)));
+      if (mcap_) {
+        mcap_->write(channels_.at(&spec), sample.cdr, sample.receive_stamp_ns,
+                     sample.source_stamp_ns);
+      }
+      if (sqlite_) rows.push_back(to_row(std::move(sample), json));
+      ++counts_[spec.name];
+      ++written;
+    }
+    if (sqlite_) sqlite_->insert(rows);
+    return written;
+  }
+
+  void note_run(const RunRow& run) {
+    if (sqlite_) sqlite_->upsert_run(run);
+    if (mcap_) mcap_->note_run(run);
+  }
+  const std::map<std::string, std::int64_t>& counts() const { return counts_; }
+  std::uint64_t undecodable() const { return undecodable_; }
+
+ private:
+  static std::string header_run_id(const nlohmann::json& j) {
+    const auto h = j.find("header");
+    return h != j.end() && h->is_object() ? h->value("run_id", "") : "";
+  }
+  static MessageRow to_row(swarm::dds::RawSample&& s, const nlohmann::json& j) {
+    MessageRow row;
+    row.topic = s.topic->name;
+    row.type_name = s.topic->type_name;
+    row.run_id = header_run_id(j);
+    if (auto id = j.find("robot_id"); id != j.end() && id->is_number_integer()) {
+      row.robot_id = id->get<std::int64_t>();
+    }
+    row.source_stamp_ns = s.source_stamp_ns;
+    row.receive_stamp_ns = s.receive_stamp_ns;
+    row.writer_guid = std::move(s.writer_guid);
+    row.payload_json = j.dump();
+    row.payload_cdr = std::move(s.cdr);
+    return row;
+  }
+
+  Recording* sqlite_;
+  McapSink* mcap_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::map<const swarm::dds::TopicSpec*, swarm::dds::CdrDecoder> decoders_;
+  std::map<const swarm::dds::TopicSpec*, std::uint16_t> channels_;
+  std::map<std::string, std::int64_t> counts_;
+  std::uint64_t undecodable_ = 0;
+};
+
+/// Lets at most `hz` clock ticks a second through (0: none), by receive stamp. One per reader, so
+/// one listener thread at a time.
+class ClockThinner {
+ public:
+  explicit ClockThinner(double hz)
+      : period_ns_(hz > 0 ? static_cast<std::int64_t>(1e9 / hz) : -1) {}
+  bool keep(std::int64_t receive_ns) {
+    if (period_ns_ < 0 || (last_ns_ != 0 && receive_ns - last_ns_ < period_ns_)) {
+      ++skipped_;
+      return false;
+    }
+    last_ns_ = receive_ns;
+    return true;
+  }
+  std::uint64_t skipped() const { return skipped_.load(); }
+
+ private:
+  std::int64_t period_ns_;
+  std::int64_t last_ns_ = 0;
+  std::atomic<std::uint64_t> skipped_{0};
+};
+
+bool wanted(const RecorderConfig& config, const swarm::dds::TopicSpec& spec) {
+  if (config.topics.empty()) return true;
+  for (const auto& t : config.topics) {
+    if (t == spec.name) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 RecordSummary record(const RecorderConfig& config, const swarm::service::CommonOptions& options) {
   auto log = spdlog::default_logger();
+  check_format(config.format, "format");
   std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
   if (run_id.empty()) run_id = swarm::service::make_run_id("rec");
-  std::filesystem::path file = config.output;
-  if (file.empty()) {
-    std::filesystem::create_directories("recordings");
-    file = std::filesystem::path("recordings") / (run_id + ".sqlite");
-  }
+  const auto files = output_files(config, run_id);
 
   auto po = swarm::service::participant_options(options, config.domain, "swarm-recorder");
   swarm::dds::Participant participant(po);
 
-  // The file is created only once DDS is up, so a bad start leaves nothing behind.
-  swarm::recording::Recording recording(file, swarm::recording::Recording::Mode::Create);
-  swarm::recording::RunRow run;
+  // The files are created only once DDS is up, so a bad start leaves nothing behind.
+  std::optional<Recording> sqlite;
+  if (!files.sqlite.empty()) sqlite.emplace(files.sqlite, Recording::Mode::Create);
+  std::unique_ptr<McapSink> mcap;
+  if (!files.mcap.empty()) mcap = std::make_unique<McapSink>(files.mcap);
+  BatchWriter writer(sqlite ? &*sqlite : nullptr, mcap.get(), log);
+  RunRow run;
   run.run_id = run_id;
   run.started_ns = swarm::service::wall_ns();
   run.software_version = swarm::service::software_version();
   run.git_commit = swarm::service::git_revision();
-  recording.upsert_run(run);
+  writer.note_run(run);
 
-  Inbox inbox;
-  std::vector<std::unique_ptr<swarm::dds::DynamicReader>> readers;
+  SampleQueue queue(static_cast<std::size_t>(config.queue_mb) << 20);
+  ClockThinner clock(config.clock_hz);
+  std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;
   for (const auto& spec : swarm::dds::all_topics()) {
-    if (!config.topics.empty()) {
-      bool wanted = false;
-      for (const auto& t : config.topics) wanted = wanted || t == spec.name;
-      if (!wanted) continue;
-    }
-    const char* type_name = spec.type_name;
-    readers.push_back(std::make_unique<swarm::dds::DynamicReader>(
-        participant, spec, [&inbox, type_name](const swarm::dds::DynamicSample& s) {
-          inbox.push(to_row(s, type_name));
+    if (!wanted(config, spec)) continue;
+    writer.add_topic(spec);
+    const bool is_clock = same_topic(spec, swarm::dds::topics::kClock);
+    readers.push_back(std::make_unique<swarm::dds::RawReader>(
+        participant, spec, [&queue, &clock, is_clock](swarm::dds::RawSample&& s) {
+          if (is_clock && !clock.keep(s.receive_stamp_ns)) return;
+          queue.push(std::move(s));
         }));
-    recording.topic_id(spec.name, spec.type_name);
   }
-  // The recorder reads rt/swarm/health dynamically; its own health goes out through a participant
-  // of its own, since one participant holds one type support per topic.
+  // The recorder reads rt/swarm/health raw; its own health goes out through a participant of its
+  // own, since one participant holds one type support per topic.
   po.name = "swarm-recorder-health";
   swarm::dds::Participant health_participant(po);
   swarm::service::HealthReporter health(health_participant, "recorder", "", run_id);
-  log->info("recording {} topic(s) on domain {} into {}", readers.size(), po.domain_id,
-            file.string());
-  health.set(swarm::service::HealthLevel::Ok, "recording to " + file.string());
+  const std::string where = files.sqlite.empty() ? files.mcap.string()
+                            : files.mcap.empty()
+                                ? files.sqlite.string()
+                                : files.sqlite.string() + " and " + files.mcap.string();
+  log->info("recording {} topic(s) on domain {} into {}", readers.size(), po.domain_id, where);
+  health.set(swarm::service::HealthLevel::Ok, "recording to " + where);
 
-  auto flush = [&] {
-    auto rows = inbox.take();
-    for (const auto& row : rows) {
-      // Provenance published by the launcher goes into the runs table as well.
-      if (row.topic == swarm::dds::topics::kRunConfig.name) {
-        auto j = nlohmann::json::parse(row.payload_json);
-        swarm::recording::RunRow r;
-        r.run_id = row.run_id;
-        r.started_ns = j["header"].value("stamp_ns", std::int64_t{0});
-        r.seed = j.value("seed", std::uint64_t{0});
-        r.software_version = j.value("software_version", "");
-        r.git_commit = j.value("git_commit", "");
-        r.host = j.value("host", "");
-        r.config_json = j.value("config_json", "");
-        recording.upsert_run(r);
-      }
+  auto drain = [&] {
+    auto batch = queue.take();
+    health.count_in(writer.write(batch));
+    if (queue.dropped() > 0) {
+      health.set(swarm::service::HealthLevel::Warn,
+                 std::to_string(queue.dropped()) + " sample(s) dropped: queue full");
     }
-    recording.insert(rows);
-    health.count_in(rows.size());
   };
-
   swarm::Deadline deadline(options.duration_s);
   const auto batch = std::chrono::milliseconds(config.batch_ms);
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
-    swarm::Shutdown::wait_for(deadline.remaining(batch));
-    flush();
+    swarm::Shutdown::wait_for(deadline.remaining(batch));  // one transaction per batch period
+    drain();
   }
   readers.clear();  // no more samples after this point
-  flush();
-  recording.end_run(run_id, swarm::service::wall_ns());
-  RecordSummary summary{file, recording.counts_by_topic()};
+  drain();
+  run.ended_ns = swarm::service::wall_ns();
+  if (sqlite) sqlite->end_run(run_id, *run.ended_ns);
+  if (mcap) {
+    mcap->note_run(run);
+    mcap->close();
+  }
+
+  RecordSummary summary{files.sqlite,    files.mcap,           writer.counts(),
+                        queue.dropped(), writer.undecodable(), clock.skipped()};
   std::int64_t total = 0;
   for (const auto& [topic, n] : summary.counts) total += n;
-  log->info("stopped: {} message(s) in {}", total, file.string());
+  log->info(
+      "stopped: {} message(s) into {}; {} dropped (queue full), {} undecodable, {} clock "
+      "tick(s) left out (clock_hz {}); queue peak {} KiB",
+      total, where, summary.dropped, summary.undecodable, summary.clock_skipped, config.clock_hz,
+      queue.peak_bytes() / 1024);
   return summary;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// A recording: one SQLite file (WAL mode) holding runs, topics and every message with its source
-// and receive stamps, the payload as JSON (queryable with sqlite3's json functions) and as CDR
-// (byte-exact replay). Schema in docs/recording.md.
+// A recording: one SQLite file (WAL mode while recording) holding runs, topics (with each type's
+// IDL text, so the file describes itself) and every message with its source and receive stamps,
+// the payload as JSON (queryable with sqlite3's json functions) and as CDR (byte-exact replay).
+// Schema in docs/recording.md.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -34,6 +35,12 @@ struct MessageRow {
   std::vector<std::uint8_t> payload_cdr;
 };
 
+struct TopicRow {
+  std::string name;
+  std::string type_name;
+  std::string idl;  ///< the type's IDL text ("" in recordings made before schema version 2)
+};
+
 struct RunRow {
   std::string run_id;
   std::int64_t started_ns = 0;
@@ -57,8 +64,9 @@ class Recording {
 
   const std::filesystem::path& path() const { return path_; }
 
-  /// The id of a topic, inserted on first use.
-  std::int64_t topic_id(const std::string& name, const std::string& type_name);
+  /// The id of a topic, inserted on first use (with its type's IDL text, when given).
+  std::int64_t topic_id(const std::string& name, const std::string& type_name,
+                        const std::string& idl = "");
   /// Inserts or updates a run (fields that are empty/nullopt in `run` are kept as stored).
   void upsert_run(const RunRow& run);
   void end_run(const std::string& run_id, std::int64_t ended_ns);
@@ -70,14 +78,18 @@ class Recording {
   /// Visits messages in receive order; empty filters match all.
   void for_each_message(const std::string& run_id, const std::vector<std::string>& topics,
                         const std::function<void(const MessageRow&)>& visit) const;
+  /// Every topic of the recording, in the order they were first recorded.
+  std::vector<TopicRow> topics() const;
   std::int64_t message_count() const;
   /// Result of PRAGMA integrity_check ("ok" when the file is sound).
   std::string integrity_check() const;
 
  private:
   void exec(const char* sql) const;
+  bool has_topic_idl() const;
   std::filesystem::path path_;
   bool writable_ = false;
+  bool topic_idl_ = false;  // topics.idl exists (schema version 2)
   sqlite3* db_ = nullptr;
   std::map<std::string, std::int64_t> topic_ids_;
 };

@@ -1,0 +1,82 @@
+// Schema version 2 of the SQLite recording (topics.idl): files of version 1, made before topics
+// carried their IDL, are still read, and a version-1 file opened for appending is upgraded.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "support/process.hpp"
+#include "swarm/recording/recording.hpp"
+
+namespace {
+
+using swarm::recording::Recording;
+
+// The schema as it was at version 1 (libs/recording before the idl column).
+constexpr const char* kVersion1 = R"sql(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE runs (run_id TEXT PRIMARY KEY, started_ns INTEGER NOT NULL, ended_ns INTEGER,
+  seed INTEGER, software_version TEXT NOT NULL DEFAULT '', git_commit TEXT NOT NULL DEFAULT '',
+  host TEXT NOT NULL DEFAULT '', config_json TEXT NOT NULL DEFAULT '');
+CREATE TABLE topics (topic_id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type_name TEXT NOT NULL);
+CREATE TABLE messages (id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES topics(topic_id),
+  run_id TEXT NOT NULL DEFAULT '', robot_id INTEGER, source_stamp_ns INTEGER NOT NULL,
+  receive_stamp_ns INTEGER NOT NULL, writer_guid TEXT NOT NULL DEFAULT '', payload_json TEXT NOT NULL,
+  payload_cdr BLOB);
+INSERT INTO meta VALUES ('schema_version', '1');
+INSERT INTO topics VALUES (1, 'rt/swarm/clock', 'swarm::msg::dds_::ClockTick_');
+INSERT INTO messages VALUES (1, 1, 'r', NULL, 5, 6, 'g', '{"sim_time_ns":1}', x'00010000');
+)sql";
+
+std::string make_version1(const swarm::test::TempDir& dir) {
+  const auto file = dir.file("v1.sqlite");
+  sqlite3* db = nullptr;
+  EXPECT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, kVersion1, nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(db);
+  return file;
+}
+
+TEST(RecordingSchema, AVersion1FileIsReadWithEmptyIdl) {
+  swarm::test::TempDir dir;
+  const auto file = make_version1(dir);
+  Recording rec(file, Recording::Mode::ReadOnly);
+  const auto topics = rec.topics();
+  ASSERT_EQ(topics.size(), 1u);
+  EXPECT_EQ(topics[0].name, "rt/swarm/clock");
+  EXPECT_EQ(topics[0].idl, "");
+  int n = 0;
+  rec.for_each_message("", {}, [&](const swarm::recording::MessageRow& r) {
+    ++n;
+    EXPECT_EQ(r.payload_cdr.size(), 4u);
+  });
+  EXPECT_EQ(n, 1);
+}
+
+TEST(RecordingSchema, AVersion1FileOpenedForAppendingGainsTheIdlColumn) {
+  swarm::test::TempDir dir;
+  const auto file = make_version1(dir);
+  {
+    Recording rec(file, Recording::Mode::Append);
+    rec.topic_id("rt/swarm/clock", "swarm::msg::dds_::ClockTick_", "struct ClockTick {};");
+    rec.topic_id("rt/swarm/poses", "swarm::msg::dds_::RobotPose_", "struct RobotPose {};");
+  }
+  Recording rec(file, Recording::Mode::ReadOnly);
+  const auto topics = rec.topics();
+  ASSERT_EQ(topics.size(), 2u);
+  EXPECT_EQ(topics[0].idl, "struct ClockTick {};");
+  EXPECT_EQ(topics[1].idl, "struct RobotPose {};");
+  EXPECT_EQ(rec.message_count(), 1);
+}
+
+TEST(RecordingSchema, ANewFileStoresEachTopicsIdl) {
+  swarm::test::TempDir dir;
+  const auto file = dir.file("v2.sqlite");
+  {
+    Recording rec(file, Recording::Mode::Create);
+    rec.topic_id("rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", "struct RssiSample {};");
+  }
+  Recording rec(file, Recording::Mode::ReadOnly);
+  ASSERT_EQ(rec.topics().size(), 1u);
+  EXPECT_EQ(rec.topics()[0].idl, "struct RssiSample {};");
+}
+
+}  // namespace
