@@ -1,7 +1,5 @@
 #include "swarm/dds/raw_reader.hpp"
 
-#include <fastrtps/types/DynamicDataFactory.h>
-#include <fastrtps/types/DynamicPubSubType.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -17,11 +15,11 @@
 #include "sample_stamps.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/msg/types.hpp"
 
 namespace swarm::dds {
 namespace {
 
-namespace t = eprosima::fastrtps::types;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 using eprosima::fastrtps::types::ReturnCode_t;
 
@@ -30,21 +28,47 @@ struct RawBytes {
   std::vector<std::uint8_t> bytes;
 };
 
+/// The generated type support of a registered type name (its getKey is the cheap one); nullptr
+/// for a type that is not one of idl/.
+std::unique_ptr<eprosima::fastdds::dds::TopicDataType> generated_support(const std::string& name) {
+  std::vector<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>> all;
+#define SWARM_RAW_GENERATED(Msg) all.push_back(std::make_unique<swarm::msg::Msg##PubSubType>());
+  SWARM_RAW_GENERATED(RobotPose)
+  SWARM_RAW_GENERATED(RssiSample)
+  SWARM_RAW_GENERATED(IterationTargets)
+  SWARM_RAW_GENERATED(IterationPlan)
+  SWARM_RAW_GENERATED(RobotStatus)
+  SWARM_RAW_GENERATED(SwarmState)
+  SWARM_RAW_GENERATED(RunConfig)
+  SWARM_RAW_GENERATED(ServiceHealth)
+  SWARM_RAW_GENERATED(ClockTick)
+#undef SWARM_RAW_GENERATED
+  for (auto& support : all) {
+    if (name == support->getName()) return std::move(support);
+  }
+  return nullptr;
+}
+
 /// A type support registered under the topic's type name whose samples are RawBytes: deserialize
-/// copies the payload. Keyed topics stay keyed (topic kind WITH_KEY, so they match keyed writers);
-/// the key of a sample that came without a key hash is computed by the dynamic type support.
+/// copies the payload. Keyed topics stay keyed (topic kind WITH_KEY, so they match keyed writers).
+/// Fast DDS writers send no key hash with ordinary samples, so the reader asks getKey for every
+/// sample of a keyed topic: it deserializes into the generated type and asks its getKey (about a
+/// microsecond; through DynamicData it was slower than the rest of the listener together).
 class RawPubSubType : public eprosima::fastdds::dds::TopicDataType {
  public:
-  explicit RawPubSubType(const TopicSpec& spec) : type_(dynamic_type_for(spec.type_name)) {
-    if (!type_) throw DdsError(std::string("no TypeObject for ") + spec.type_name);
-    dynamic_ = std::make_unique<t::DynamicPubSubType>(type_);
+  explicit RawPubSubType(const TopicSpec& spec) : generated_(generated_support(spec.type_name)) {
+    if (!generated_) throw DdsError(std::string("no generated type support for ") + spec.type_name);
     setName(spec.type_name);
-    m_typeSize = dynamic_->m_typeSize;
-    m_isGetKeyDefined = dynamic_->m_isGetKeyDefined;
+    m_typeSize = generated_->m_typeSize;
+    m_isGetKeyDefined = generated_->m_isGetKeyDefined;
+    key_sample_ = generated_->createData();
     // As in dynamic.cpp: the TypeObject is registered under its IDL name already.
     auto_fill_type_object(false);
     auto_fill_type_information(false);
   }
+  ~RawPubSubType() override { generated_->deleteData(key_sample_); }
+  RawPubSubType(const RawPubSubType&) = delete;
+  RawPubSubType& operator=(const RawPubSubType&) = delete;
 
   bool serialize(void* data, SerializedPayload_t* payload) override {
     const auto& bytes = static_cast<RawBytes*>(data)->bytes;
@@ -69,21 +93,23 @@ class RawPubSubType : public eprosima::fastdds::dds::TopicDataType {
     if (!m_isGetKeyDefined) return false;
     auto& bytes = static_cast<RawBytes*>(data)->bytes;
     std::lock_guard<std::mutex> lock(key_mutex_);
-    SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
-    std::copy(bytes.begin(), bytes.end(), payload.data);
-    payload.length = static_cast<std::uint32_t>(bytes.size());
-    t::DynamicData_ptr sample(t::DynamicDataFactory::get_instance()->create_data(type_));
+    SerializedPayload_t payload;
+    payload.data = bytes.data();  // borrowed for the call: no copy
+    payload.length = payload.max_size = static_cast<std::uint32_t>(bytes.size());
+    bool ok = false;
     try {
-      if (!dynamic_->deserialize(&payload, sample.get())) return false;
+      ok = generated_->deserialize(&payload, key_sample_) &&
+           generated_->getKey(key_sample_, handle, force_md5);
     } catch (const std::exception&) {
-      return false;  // bytes that do not decode have no key
+      ok = false;  // bytes that do not decode have no key
     }
-    return dynamic_->getKey(sample.get(), handle, force_md5);
+    payload.data = nullptr;  // not ours to free
+    return ok;
   }
 
  private:
-  t::DynamicType_ptr type_;
-  std::unique_ptr<t::DynamicPubSubType> dynamic_;
+  std::unique_ptr<eprosima::fastdds::dds::TopicDataType> generated_;
+  void* key_sample_ = nullptr;  // reused under key_mutex_
   std::mutex key_mutex_;
 };
 
