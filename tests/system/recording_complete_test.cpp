@@ -56,7 +56,7 @@ TEST_P(RecordingComplete, EveryAcceptedSampleAndEveryPlannedFromArrivalIsRecorde
   auto launch = twelve_robot_launch();
   launch["world"]["seed"] = seed;
   const auto start = std::chrono::steady_clock::now();
-  const auto run = run_launch(dir, launch, 200 + seed);
+  const auto run = run_launch(dir, launch, 110 + seed);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_TRUE(run.result["completed"].get<bool>()) << run.out;
   const std::string run_id = run.result["run_id"];
