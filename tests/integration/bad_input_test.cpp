@@ -89,6 +89,12 @@ INSTANTIATE_TEST_SUITE_P(
              "topics[0]: unknown topic"},
         Case{"RecorderBadBatch", "swarm-recorder", R"({"batch_ms": 0})", {},
              "batch_ms: must be in [1, 10000] (got 0)"},
+        Case{"RecorderUnknownFormat", "swarm-recorder", "", {"--format", "xml"},
+             "--format: must be sqlite, mcap or both (got xml)"},
+        Case{"RecorderUnknownFormatInConfig", "swarm-recorder", R"({"format": "xml"})", {},
+             "format: must be sqlite, mcap or both (got xml)"},
+        Case{"RecorderNegativeClockRate", "swarm-recorder", "", {"--clock-hz", "-1"},
+             "--clock-hz: must be >= 0"},
         Case{"MonitorUnknownTopic", "swarm-monitor", "", {"echo", "nope"}, "unknown topic"},
         Case{"MonitorNoSubcommand", "swarm-monitor", "", {}, "subcommand"}),
     [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });
