@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
       ->option_text("HZ");
 
   swarm::recorder::ExportOptions ex;
-  auto* export_cmd = app.add_subcommand("export", "write a recording (or one run of it) as JSON lines or CSV");
+  auto* export_cmd = app.add_subcommand("export", "write a recording (or one run of it) as JSON lines, CSV or MCAP");
   export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
   export_cmd->add_option("--run", ex.run_id, "only this run id");
   export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
