@@ -87,7 +87,7 @@ nlohmann::json RunResult::to_json() const {
   const auto or_null = [](const auto& value) {
     return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
   };
-  return {{"run_id", run_id},
+  nlohmann::json j = {{"run_id", run_id},
           {"completed", completed},
           {"termination", termination},
           {"termination_detail", termination_detail},
@@ -105,6 +105,12 @@ nlohmann::json RunResult::to_json() const {
           {"recording", recording.string()},
           {"trajectories_svg", trajectories_svg.string()},
           {"gbest_svg", gbest_svg.string()}};
+  // A recorder asked for "format": "mcap" or "both" writes recording.mcap beside recording.sqlite.
+  auto mcap = recording;
+  if (!recording.empty() && std::filesystem::exists(mcap.replace_extension(".mcap"))) {
+    j["recording_mcap"] = mcap.string();
+  }
+  return j;
 }
 
 std::string RunResult::summary() const {
