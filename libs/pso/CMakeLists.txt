@@ -1,4 +1,5 @@
-# swarm_pso: the PSO engine (original, inertia weight, constriction, SPSO 2006/2011; full, ring and
+# swarm_pso: the PSO engine (original, inertia weight, constriction, SPSO 2006/2011, and the
+# Gaussian-process surrogate search; full, ring and
 # adaptive random topologies; the paper's Constraints 1 and 2) with an ask/tell interface and
 # JSON snapshots. No DDS, no I/O: the experiment tool, the tests and the optimizer service use it.
 add_library(swarm_pso STATIC
@@ -7,7 +8,9 @@ add_library(swarm_pso STATIC
   src/topology.cpp
   src/engine.cpp
   src/snapshot.cpp
-  src/params_config.cpp)
+  src/params_config.cpp
+  src/gp_model.cpp
+  src/surrogate.cpp)
 target_include_directories(swarm_pso PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_pso PUBLIC swarm_core Eigen3::Eigen PRIVATE swarm_warnings)
 # Hot numeric code: -fno-math-errno lets sqrt compile to one instruction (results are unchanged:

@@ -56,6 +56,7 @@ Engine::Engine(const Params& params, const Box& box, std::uint64_t seed)
   p_.resize(n_);
   target_.resize(n_);
   pcost_.resize(n_);
+  cost_.resize(n_);
   all_mask_ = n_ >= 64 ? ~Mask{0} : bit(n_) - 1;
   restart(seed);
 }
@@ -95,8 +96,10 @@ void Engine::initialise() {
   } else {
     links_ = make_links(params_.topology, n_, params_.informants, rng_);
   }
+  if (params_.variant == Variant::surrogate) surrogate_.reset(params_, box_);
   lost_mask_ = 0;
   awaiting_mask_ = all_mask_;
+  started_mask_ = all_mask_;
   gbest_pos_ = box_.lo;
   gbest_cost_ = kInf;
   gbest_index_ = -1;
@@ -122,6 +125,7 @@ void Engine::mark_lost(int k) {
   lost_mask_ |= bit(k);
   const bool was_awaited = awaiting(k);
   awaiting_mask_ &= ~bit(k);
+  if (was_awaited) started_mask_ &= ~bit(k);
   if (stop_ != StopReason::running) return;
   if (lost_mask_ == all_mask_) {
     stop_ = StopReason::no_particles;
@@ -132,6 +136,12 @@ void Engine::mark_lost(int k) {
 }
 
 void Engine::complete_iteration() {
+  if (params_.variant == Variant::surrogate) {
+    for (Mask m = started_mask_; m != 0; m &= m - 1) {
+      const int k = __builtin_ctzll(m);
+      surrogate_.add(x_[k], cost_[k]);
+    }
+  }
   // Gbest from all Pbests at once (lost particles' memory included); ties go to the lower index.
   int best = -1;
   double best_cost = gbest_cost_;
@@ -163,6 +173,14 @@ void Engine::complete_iteration() {
   ++iteration_;
   compute_targets();
   awaiting_mask_ = all_mask_ & ~lost_mask_;
+  started_mask_ = awaiting_mask_;
+}
+
+Eigen::Vector2d Engine::source_estimate() const {
+  if (params_.variant == Variant::surrogate && surrogate_.model().size() > 0) {
+    return surrogate_.estimate();
+  }
+  return gbest_pos_;
 }
 
 int Engine::lbest_index(int k) const {
@@ -197,6 +215,9 @@ void Engine::compute_targets() {
     case Variant::spso2011:
       clamp ? update_swarm<Variant::spso2011, Confinement::spso>()
             : update_swarm<Variant::spso2011, Confinement::paper>();
+      break;
+    case Variant::surrogate:
+      surrogate_.plan(x_, lost_mask_, gbest_cost_, target_);
       break;
   }
   // Eq. (6): the damping is applied once per iteration, after the velocity update.

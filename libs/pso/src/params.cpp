@@ -22,6 +22,24 @@ std::optional<ParamProblem> check_range(std::string_view field, double value, do
                       number_text(value)};
 }
 
+std::optional<ParamProblem> find_surrogate_problem(const Params& p) {
+  if (auto bad = check_range("kappa", p.kappa, 0.0, 20.0)) return bad;
+  if (auto bad = check_range("distance_cost", p.distance_cost, 0.0, 100.0)) return bad;
+  if (auto bad = check_range("spread", p.spread, 0.0, 10.0)) return bad;
+  if (auto bad = check_range("length_scale_min", p.length_scale_min, 10.0, 100000.0)) return bad;
+  if (auto bad =
+          check_range("length_scale_max", p.length_scale_max, p.length_scale_min, 100000.0)) {
+    return bad;
+  }
+  if (auto bad = check_range("noise_min", p.noise_min, 0.001, 20.0)) return bad;
+  if (auto bad = check_range("grid_step", p.grid_step, 10.0, 100000.0)) return bad;
+  if (p.topology != Topology::full) {
+    return ParamProblem{"topology", "the surrogate variant shares every sample; use \"full\"",
+                        std::string(to_string(p.topology))};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Params Params::inertia_weight(double w1, double v_max_mm) {
@@ -48,6 +66,14 @@ Params Params::spso(Variant v, Topology t) {
   p.w = kSpsoInertia;
   p.c = kSpsoAcceleration;
   p.topology = t;
+  return p;
+}
+
+Params Params::surrogate_search(Acquisition a) {
+  Params p;
+  p.variant = Variant::surrogate;
+  p.acquisition = a;
+  p.stall_iterations = 8;
   return p;
 }
 
@@ -95,6 +121,9 @@ std::optional<ParamProblem> find_problem(const Params& p, const Box& box) {
       if (auto bad = check_range("c", p.c, 0.0, 10.0)) return bad;
       if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
       break;
+    case Variant::surrogate:
+      if (auto bad = find_surrogate_problem(p)) return bad;
+      break;
   }
   if (p.variant == Variant::inertia) {
     if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
@@ -132,6 +161,8 @@ std::string_view to_string(Variant v) {
       return "spso2006";
     case Variant::spso2011:
       return "spso2011";
+    case Variant::surrogate:
+      return "surrogate";
   }
   return "?";
 }
@@ -160,7 +191,7 @@ std::string_view to_string(Confinement c) {
 
 std::optional<Variant> parse_variant(std::string_view name) {
   for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
-                    Variant::spso2011}) {
+                    Variant::spso2011, Variant::surrogate}) {
     if (to_string(v) == name) return v;
   }
   return std::nullopt;
@@ -176,6 +207,23 @@ std::optional<Topology> parse_topology(std::string_view name) {
 std::optional<Confinement> parse_confinement(std::string_view name) {
   for (Confinement c : {Confinement::paper, Confinement::spso}) {
     if (to_string(c) == name) return c;
+  }
+  return std::nullopt;
+}
+
+std::string_view to_string(Acquisition a) {
+  switch (a) {
+    case Acquisition::ucb:
+      return "ucb";
+    case Acquisition::ei:
+      return "ei";
+  }
+  return "?";
+}
+
+std::optional<Acquisition> parse_acquisition(std::string_view name) {
+  for (Acquisition a : {Acquisition::ucb, Acquisition::ei}) {
+    if (to_string(a) == name) return a;
   }
   return std::nullopt;
 }
@@ -197,6 +245,12 @@ std::string describe(const Params& p) {
     case Variant::spso2006:
     case Variant::spso2011:
       out << " w=" << p.w << " c=" << p.c;
+      break;
+    case Variant::surrogate:
+      out << " " << to_string(p.acquisition);
+      if (p.acquisition == Acquisition::ucb) {
+        out << " kappa=" << p.kappa << " dcost=" << p.distance_cost;
+      }
       break;
   }
   out << " n=" << p.swarm_size << " vmax=" << p.v_max_mm << " " << to_string(p.topology);

@@ -49,6 +49,31 @@ class Layers {
 
 bool is_spso(Variant v) { return v == Variant::spso2006 || v == Variant::spso2011; }
 
+constexpr std::string_view kSurrogateKeys[] = {
+    "acquisition",      "kappa",     "distance_cost", "spread", "length_scale_min",
+    "length_scale_max", "noise_min", "grid_step"};
+
+// The surrogate's own keys, with their ranges (the same as find_problem()'s).
+void read_surrogate(const Layers& cfg, const std::string& why, Params& p) {
+  for (auto key : {"c1", "c2", "phi", "w", "w_damping", "c", "informants", "confinement"}) {
+    cfg.forbid(key, why);
+  }
+  p.acquisition = *parse_acquisition(cfg.string("acquisition", "ucb", {"ucb", "ei"}));
+  if (p.acquisition == Acquisition::ucb) {
+    p.kappa = cfg.number("kappa", p.kappa, 0.0, 20.0);
+    p.distance_cost = cfg.number("distance_cost", p.distance_cost, 0.0, 100.0);
+  } else {
+    for (auto key : {"kappa", "distance_cost"})
+      cfg.forbid(key, "only applies to acquisition \"ucb\"");
+  }
+  p.spread = cfg.number("spread", p.spread, 0.0, 10.0);
+  p.length_scale_min = cfg.number("length_scale_min", p.length_scale_min, 10.0, 100000.0);
+  p.length_scale_max =
+      cfg.number("length_scale_max", p.length_scale_max, p.length_scale_min, 100000.0);
+  p.noise_min = cfg.number("noise_min", p.noise_min, 0.001, 20.0);
+  p.grid_step = cfg.number("grid_step", p.grid_step, 10.0, 100000.0);
+}
+
 }  // namespace
 
 const std::vector<std::string_view>& param_keys() {
@@ -65,7 +90,15 @@ const std::vector<std::string_view>& param_keys() {
                                                      "v_max",
                                                      "confinement",
                                                      "stall_iterations",
-                                                     "max_iterations"};
+                                                     "max_iterations",
+                                                     "acquisition",
+                                                     "kappa",
+                                                     "distance_cost",
+                                                     "spread",
+                                                     "length_scale_min",
+                                                     "length_scale_max",
+                                                     "noise_min",
+                                                     "grid_step"};
   return keys;
 }
 
@@ -73,14 +106,20 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
   if (layers.empty()) throw_input_error("pso parameters", "", "no configuration given");
   const Layers cfg(layers);
   Params p;
-  const std::string variant_name = cfg.string(
-      "variant", std::nullopt, {"original", "inertia", "constriction", "spso2006", "spso2011"});
+  const std::string variant_name =
+      cfg.string("variant", std::nullopt,
+                 {"original", "inertia", "constriction", "spso2006", "spso2011", "surrogate"});
   p.variant = *parse_variant(variant_name);
   const std::string why = "does not apply to variant \"" + variant_name + "\"";
 
   p.swarm_size = cfg.integer("swarm_size", is_spso(p.variant) ? 12 : 5, 1, kMaxSwarmSize);
 
-  if (is_spso(p.variant)) {
+  if (p.variant != Variant::surrogate) {
+    for (auto key : kSurrogateKeys) cfg.forbid(key, why);
+  }
+  if (p.variant == Variant::surrogate) {
+    read_surrogate(cfg, why, p);
+  } else if (is_spso(p.variant)) {
     for (auto key : {"c1", "c2", "phi", "w_damping"}) cfg.forbid(key, why);
     p.w = cfg.number("w", kSpsoInertia, 0.0, 10.0);
     p.c = cfg.number("c", kSpsoAcceleration, 0.0, 10.0);
@@ -118,7 +157,11 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
     }
   }
 
-  p.topology = *parse_topology(cfg.string("topology", "full", {"full", "ring", "adaptive_random"}));
+  p.topology = *parse_topology(
+      cfg.string("topology", "full",
+                 p.variant == Variant::surrogate
+                     ? std::initializer_list<std::string_view>{"full"}
+                     : std::initializer_list<std::string_view>{"full", "ring", "adaptive_random"}));
   if (p.topology == Topology::adaptive_random) {
     p.informants = cfg.integer("informants", 3, 1, kMaxSwarmSize);
   } else {
@@ -130,11 +173,14 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
     (cfg.with("v_max") ? *cfg.with("v_max") : cfg.first())
         .fail("v_max", "must be > 0 (mm per iteration)");
   }
-  p.confinement = *parse_confinement(cfg.string("confinement", "paper", {"paper", "spso"}));
+  if (p.variant != Variant::surrogate) {
+    p.confinement = *parse_confinement(cfg.string("confinement", "paper", {"paper", "spso"}));
+  }
   if (p.confinement == Confinement::spso && !is_spso(p.variant)) {
     cfg.with("confinement")->fail("confinement", "\"spso\" " + why);
   }
-  p.stall_iterations = cfg.integer("stall_iterations", 20, 1, 1000000);
+  p.stall_iterations =
+      cfg.integer("stall_iterations", p.variant == Variant::surrogate ? 8 : 20, 1, 1000000);
   p.max_iterations = cfg.integer("max_iterations", 1000, 1, 10000000);
 
   if (auto problem = find_problem(p, box)) {

@@ -64,19 +64,43 @@ std::string read_string(const nlohmann::json& obj, const std::string& key,
 }
 
 nlohmann::json params_json(const Params& p) {
-  return {{"variant", to_string(p.variant)},
-          {"swarm_size", p.swarm_size},
-          {"c1", p.c1},
-          {"c2", p.c2},
-          {"w", p.w},
-          {"w_damping", p.w_damping},
-          {"c", p.c},
-          {"topology", to_string(p.topology)},
-          {"informants", p.informants},
-          {"v_max", p.v_max_mm},
-          {"confinement", to_string(p.confinement)},
-          {"stall_iterations", p.stall_iterations},
-          {"max_iterations", p.max_iterations}};
+  nlohmann::json j = {{"variant", to_string(p.variant)},
+                      {"swarm_size", p.swarm_size},
+                      {"c1", p.c1},
+                      {"c2", p.c2},
+                      {"w", p.w},
+                      {"w_damping", p.w_damping},
+                      {"c", p.c},
+                      {"topology", to_string(p.topology)},
+                      {"informants", p.informants},
+                      {"v_max", p.v_max_mm},
+                      {"confinement", to_string(p.confinement)},
+                      {"stall_iterations", p.stall_iterations},
+                      {"max_iterations", p.max_iterations}};
+  if (p.variant == Variant::surrogate) {
+    j["acquisition"] = to_string(p.acquisition);
+    j["kappa"] = p.kappa;
+    j["distance_cost"] = p.distance_cost;
+    j["spread"] = p.spread;
+    j["length_scale_min"] = p.length_scale_min;
+    j["length_scale_max"] = p.length_scale_max;
+    j["noise_min"] = p.noise_min;
+    j["grid_step"] = p.grid_step;
+  }
+  return j;
+}
+
+void read_surrogate_params(const nlohmann::json& j, const std::string& path, Params& p) {
+  const auto acquisition = parse_acquisition(read_string(j, "acquisition", path));
+  if (!acquisition) bad(path + "acquisition", "unknown acquisition");
+  p.acquisition = *acquisition;
+  p.kappa = read_double(j, "kappa", path);
+  p.distance_cost = read_double(j, "distance_cost", path);
+  p.spread = read_double(j, "spread", path);
+  p.length_scale_min = read_double(j, "length_scale_min", path);
+  p.length_scale_max = read_double(j, "length_scale_max", path);
+  p.noise_min = read_double(j, "noise_min", path);
+  p.grid_step = read_double(j, "grid_step", path);
 }
 
 Params params_from(const nlohmann::json& j) {
@@ -101,6 +125,7 @@ Params params_from(const nlohmann::json& j) {
   p.confinement = *confinement;
   p.stall_iterations = static_cast<int>(read_int(j, "stall_iterations", path));
   p.max_iterations = static_cast<int>(read_int(j, "max_iterations", path));
+  if (p.variant == Variant::surrogate) read_surrogate_params(j, path, p);
   return p;
 }
 
@@ -116,6 +141,46 @@ std::optional<StopReason> parse_stop(const std::string& s) {
 
 struct SnapshotAccess {
   static Engine blank() { return Engine(); }
+  // The surrogate's state: every sample the model took (replayed on restore, which rebuilds the
+  // model bit for bit), the iteration's reports so far and who was asked.
+  static nlohmann::json surrogate(const Engine& e) {
+    nlohmann::json samples = nlohmann::json::array();
+    const GpModel& m = e.surrogate_.model();
+    for (int i = 0; i < m.size(); ++i) {
+      const auto& p = m.sample_positions()[static_cast<std::size_t>(i)];
+      samples.push_back({p.x(), p.y(), -m.sample_values()[static_cast<std::size_t>(i)]});
+    }
+    nlohmann::json costs = nlohmann::json::array();
+    for (double c : e.cost_) costs.push_back(cost(c));
+    return {
+        {"samples", std::move(samples)}, {"costs", std::move(costs)}, {"started", e.started_mask_}};
+  }
+  static void restore_surrogate(Engine& e, const nlohmann::json& state) {
+    const std::string path = "surrogate.";
+    const auto& j = member(state, "surrogate", "");
+    e.surrogate_.reset(e.params_, e.box_);
+    const auto& samples = member(j, "samples", path);
+    if (!samples.is_array()) bad(path + "samples", "must be an array of [x, y, cost]");
+    for (const auto& s : samples) {
+      if (!s.is_array() || s.size() != 3 || !s[0].is_number() || !s[1].is_number() ||
+          !s[2].is_number()) {
+        bad(path + "samples", "must be an array of [x, y, cost]");
+      }
+      e.surrogate_.add({s[0].get<double>(), s[1].get<double>()}, s[2].get<double>());
+    }
+    const auto& costs = member(j, "costs", path);
+    if (!costs.is_array() || costs.size() != static_cast<std::size_t>(e.n_)) {
+      bad(path + "costs", "must hold one cost per particle");
+    }
+    for (int k = 0; k < e.n_; ++k) {
+      const auto& c = costs[static_cast<std::size_t>(k)];
+      if (!c.is_null() && !c.is_number()) bad(path + "costs", "must be numbers or null");
+      e.cost_[k] = c.is_null() ? std::numeric_limits<double>::infinity() : c.get<double>();
+    }
+    const auto& started = member(j, "started", path);
+    if (!started.is_number_unsigned()) bad(path + "started", "must be an unsigned bit mask");
+    e.started_mask_ = started.get<std::uint64_t>() & e.all_mask_;
+  }
 };
 
 nlohmann::json Engine::snapshot() const {
@@ -130,7 +195,7 @@ nlohmann::json Engine::snapshot() const {
                          {"awaiting", awaiting(k)},
                          {"informants", links_.informants_of[k]}});
   }
-  return {
+  nlohmann::json out = {
       {"format", kFormat},
       {"params", params_json(params_)},
       {"box", {{"lo", vec(box_.lo)}, {"hi", vec(box_.hi)}}},
@@ -143,6 +208,8 @@ nlohmann::json Engine::snapshot() const {
        {{"cost", cost(gbest_cost_)}, {"position", vec(gbest_pos_)}, {"particle", gbest_index_}}},
       {"particles", std::move(particles)},
       {"rng", rng_.state()}};
+  if (params_.variant == Variant::surrogate) out["surrogate"] = SnapshotAccess::surrogate(*this);
+  return out;
 }
 
 Engine Engine::restore(const nlohmann::json& state) {
@@ -171,6 +238,7 @@ Engine Engine::restore(const nlohmann::json& state) {
   e.p_.resize(e.n_);
   e.target_.resize(e.n_);
   e.pcost_.resize(e.n_);
+  e.cost_.resize(e.n_);
   for (int k = 0; k < e.n_; ++k) {
     const std::string path = "particles[" + std::to_string(k) + "].";
     const auto& pj = particles[static_cast<std::size_t>(k)];
@@ -206,6 +274,8 @@ Engine Engine::restore(const nlohmann::json& state) {
   }
   if ((e.awaiting_mask_ & e.lost_mask_) != 0) bad("particles", "a lost particle cannot be awaited");
   if (!e.rng_.set_state(read_string(state, "rng", ""))) bad("rng", "is not a generator state");
+  e.started_mask_ = e.awaiting_mask_;
+  if (e.params_.variant == Variant::surrogate) SnapshotAccess::restore_surrogate(e, state);
   return e;
 }
 

@@ -13,6 +13,11 @@
 //      random topology is redrawn after an iteration without Gbest improvement, and the targets
 //      of iteration i + 1 are computed (velocity update, Constraint 2, confinement, w damping).
 // Same parameters and seed, same calls: same results, bit for bit.
+//
+// The surrogate variant runs through the same calls: the placement, Pbests, Gbest, termination
+// and snapshots are shared; at step 3 every sample of the iteration goes, in particle order (so
+// the order of the reports does not matter), into its Gaussian-process model, which then picks
+// the next targets (swarm/pso/surrogate.hpp) instead of the velocity update.
 #include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json_fwd.hpp>
@@ -20,6 +25,7 @@
 
 #include "swarm/pso/params.hpp"
 #include "swarm/pso/random.hpp"
+#include "swarm/pso/surrogate.hpp"
 #include "swarm/pso/topology.hpp"
 
 namespace swarm::pso {
@@ -87,6 +93,7 @@ class Engine {
       v_[k] = executed - x_[k];
     }
     x_[k] = executed;
+    cost_[k] = cost;
     // Pbest depends on the particle's own samples only, so updating it now is the same as at
     // the end of the iteration; Gbest waits for the whole iteration.
     if (cost < pcost_[k]) {
@@ -120,6 +127,11 @@ class Engine {
   const Eigen::Vector2d& gbest_position() const { return gbest_pos_; }
   /// Particle whose Pbest is the Gbest (-1 before the initial samples).
   int gbest_particle() const { return gbest_index_; }
+  /// Where the search believes the source is: the surrogate's model maximum; Gbest's position
+  /// for the PSO variants.
+  Eigen::Vector2d source_estimate() const;
+  /// The surrogate variant's model (meaningful for that variant only).
+  const GpModel& surrogate_model() const { return surrogate_.model(); }
   int stall_count() const { return stall_; }
   /// The inertia weight the next velocity update uses (inertia; the fixed w of SPSO).
   double inertia() const { return w_; }
@@ -158,11 +170,14 @@ class Engine {
 
   std::vector<Eigen::Vector2d> x_, v_, p_, target_;
   std::vector<double> pcost_;
+  std::vector<double> cost_;  // each particle's latest reading (the surrogate takes them all)
   Links links_;
+  SurrogatePlanner surrogate_;
 
   Mask lost_mask_ = 0;
   Mask awaiting_mask_ = 0;
   Mask all_mask_ = 0;
+  Mask started_mask_ = 0;  // awaited when the iteration began, not lost before reporting
   Eigen::Vector2d gbest_pos_ = Eigen::Vector2d::Zero();
   double gbest_cost_ = 0.0;
   int gbest_index_ = -1;
@@ -187,6 +202,7 @@ bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
     Eigen::Vector2d* const xs = x_.data();
     Eigen::Vector2d* const ps = p_.data();
     double* const pcosts = pcost_.data();
+    double* const costs = cost_.data();
     Mask refused = 0;
     for (Mask m = awaiting_mask_; m != 0; m &= m - 1) {
       const int k = __builtin_ctzll(m);
@@ -199,6 +215,7 @@ bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
         continue;
       }
       xs[k] = at;
+      costs[k] = cost;
       if (cost < pcosts[k]) {
         pcosts[k] = cost;
         ps[k] = at;

@@ -19,6 +19,13 @@ enum class Variant {
   constriction,  ///< eqs. (7)-(8): v <- K [v + ...], K from phi = c1 + c2 > 4
   spso2006,      ///< Clerc's SPSO 2006: per-dimension U(0,c) terms, fixed w
   spso2011,      ///< Clerc's SPSO 2011: random point in the disc around G, fixed w
+  surrogate,     ///< not PSO: a Gaussian-process model of every sample picks the targets
+};
+
+/// How the surrogate variant scores a candidate target (see swarm/pso/surrogate.hpp).
+enum class Acquisition {
+  ucb,  ///< mean + kappa * sd above the best reading, minus distance_cost per metre driven
+  ei,   ///< expected improvement over the best reading per metre driven (plus one metre)
 };
 
 /// Who informs whom: the "L" in the velocity update is the best Pbest among a particle's
@@ -67,6 +74,17 @@ struct Params {
   double v_max_mm = 500.0;
   Confinement confinement = Confinement::paper;
 
+  /// The surrogate variant: acquisition and its coefficients, and the ranges the Gaussian
+  /// process's hyper-parameters are fitted in (see swarm/pso/surrogate.hpp).
+  Acquisition acquisition = Acquisition::ucb;
+  double kappa = 2.0;                ///< UCB: standard deviations of optimism
+  double distance_cost = 1.0;        ///< UCB: dB of upside one metre of driving must buy
+  double spread = 1.0;               ///< batch spread: penalty radius in length scales
+  double length_scale_min = 200.0;   ///< mm
+  double length_scale_max = 3000.0;  ///< mm
+  double noise_min = 0.1;            ///< dB: the fitted noise standard deviation is at least this
+  double grid_step = 300.0;          ///< mm: spacing of the candidate targets
+
   /// Termination: Gbest unchanged for `stall_iterations` iterations, or `max_iterations` done.
   int stall_iterations = 20;
   int max_iterations = 1000;
@@ -75,6 +93,7 @@ struct Params {
   static Params inertia_weight(double w1 = 2.0, double v_max_mm = 500.0);
   static Params constriction_factor(double phi = 4.1, double v_max_mm = 500.0);
   static Params spso(Variant v = Variant::spso2011, Topology t = Topology::full);
+  static Params surrogate_search(Acquisition a = Acquisition::ucb);
 };
 
 /// K of eq. (8): 2 / |2 - phi - sqrt(phi^2 - 4 phi)|, defined for phi > 4.
@@ -98,6 +117,8 @@ std::string_view to_string(Confinement c);
 std::optional<Variant> parse_variant(std::string_view name);
 std::optional<Topology> parse_topology(std::string_view name);
 std::optional<Confinement> parse_confinement(std::string_view name);
+std::string_view to_string(Acquisition a);
+std::optional<Acquisition> parse_acquisition(std::string_view name);
 
 /// Short human description for tables and logs, e.g. "inertia w1=2 lambda=0.95 vmax=500".
 std::string describe(const Params& p);

@@ -1,0 +1,49 @@
+#pragma once
+// The surrogate variant's choice of targets: a Gaussian-process model (gp_model.hpp) of every
+// sample so far, and per iteration one target per live robot, in index order, each the candidate
+// (a grid node, the model's maximum, or staying put) with the best acquisition score:
+//   ucb: upside = mean + kappa * sd - best reading; score = upside - distance_cost * metres;
+//   ei:  score = expected improvement over the best reading / (1 + metres);
+// where metres is the distance from the robot to the candidate. The batch is spread by scaling
+// each candidate's upside by 1 - exp(-d^2 / (2 r^2)) for every target already chosen in this
+// iteration (d: distance to it, r = spread * length scale). The robot then heads for the chosen
+// candidate, at most v_max per iteration (Constraint 2); candidates lie in the box (Constraint 1).
+// Deterministic: no random draws.
+#include <Eigen/Core>
+#include <vector>
+
+#include "swarm/pso/gp_model.hpp"
+#include "swarm/pso/params.hpp"
+#include "swarm/pso/topology.hpp"
+
+namespace swarm::pso {
+
+class SurrogatePlanner {
+ public:
+  void reset(const Params& params, const Box& box);
+  /// One sample: a reading of cost (-RSSI) at p.
+  void add(const Eigen::Vector2d& p, double cost) { model_.add(p, -cost); }
+  /// Targets for every particle not in `lost`, from the positions `x`; `best_cost` is the best
+  /// reading's cost (Gbest).
+  void plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
+            std::vector<Eigen::Vector2d>& targets);
+  /// The model's maximum: the search's estimate of the source.
+  Eigen::Vector2d estimate() const { return model_.mean_argmax(); }
+  const GpModel& model() const { return model_; }
+
+ private:
+  struct Candidate {
+    Eigen::Vector2d p;
+    double mean;
+    double sd;
+  };
+  double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
+
+  Params params_;
+  Box box_;
+  GpModel model_;
+  std::vector<Candidate> candidates_;
+  std::vector<Eigen::Vector2d> chosen_;
+};
+
+}  // namespace swarm::pso
