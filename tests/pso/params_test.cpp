@@ -51,10 +51,38 @@ TEST(ParamsConfig, LaterLayersFillMissingKeys) {
   EXPECT_EQ(p.v_max_mm, 1000.0);
 }
 
+TEST(ParamsConfig, SurrogateKeysAndRanges) {
+  const auto ok = ConfigNode::parse(
+      R"({"variant": "surrogate", "kappa": 1.5, "distance_cost": 2, "noise_min": 0.2})",
+      "exp.json");
+  const Params p = params_from_config({ok}, kBox);
+  EXPECT_EQ(p.variant, Variant::surrogate);
+  EXPECT_EQ(p.kappa, 1.5);
+  EXPECT_EQ(p.distance_cost, 2.0);
+  EXPECT_EQ(p.noise_min, 0.2);
+  EXPECT_EQ(p.stall_iterations, 8);
+  EXPECT_EQ(error_of(R"({"variant": "surrogate", "acquisition": "pi"})"),
+            "exp.json: acquisition: must be one of: ucb, ei (got \"pi\")");
+  EXPECT_EQ(error_of(R"({"variant": "surrogate", "noise_min": 0})"),
+            "exp.json: noise_min: must be in [0.001, 20] (got 0)");
+  EXPECT_EQ(error_of(R"({"variant": "surrogate", "length_scale_min": 5})"),
+            "exp.json: length_scale_min: must be in [10, 100000] (got 5)");
+  EXPECT_NE(
+      error_of(R"({"variant": "surrogate", "length_scale_min": 900, "length_scale_max": 800})")
+          .find("length_scale_max"),
+      std::string::npos);
+  EXPECT_NE(error_of(R"({"variant": "surrogate", "w": 2})").find("w: does not apply"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"variant": "inertia", "kappa": 2})").find("kappa: does not apply"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"variant": "surrogate", "acquisition": "ei", "kappa": 2})").find("kappa"),
+            std::string::npos);
+}
+
 TEST(ParamsConfig, ErrorsNameFileFieldAndValue) {
   EXPECT_EQ(error_of(R"({"variant": "turbo"})"),
             "exp.json: variant: must be one of: original, inertia, constriction, spso2006, "
-            "spso2011 (got \"turbo\")");
+            "spso2011, surrogate (got \"turbo\")");
   EXPECT_EQ(error_of(R"({"variant": "inertia", "topology": "star"})"),
             "exp.json: topology: must be one of: full, ring, adaptive_random (got \"star\")");
   EXPECT_EQ(error_of(R"({"variant": "constriction", "phi": 4})"),

@@ -217,7 +217,7 @@ void Engine::compute_targets() {
             : update_swarm<Variant::spso2011, Confinement::paper>();
       break;
     case Variant::surrogate:
-      surrogate_.plan(x_, lost_mask_, gbest_cost_, target_);
+      surrogate_.plan(x_, lost_mask_, gbest_cost_, gbest_pos_, target_);
       break;
   }
   // Eq. (6): the damping is applied once per iteration, after the velocity update.

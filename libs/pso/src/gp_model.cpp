@@ -122,15 +122,21 @@ double GpModel::log_marginal_likelihood(const std::vector<int>& idx, const GpHyp
   Eigen::MatrixXd k(n, n);
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b <= a; ++b) {
-      const double v = matern52((xs_[idx[a]] - xs_[idx[b]]).norm(), h.length_mm, h.signal_var);
-      k(a, b) = v;
-      k(b, a) = v;
+      k(a, b) = matern52((xs_[idx[a]] - xs_[idx[b]]).norm(), h.length_mm, h.signal_var);
     }
     k(a, a) += h.noise_var;
   }
   Eigen::VectorXd r(n);
   for (int a = 0; a < n; ++a) r[a] = ys_[idx[a]] - h.mean;
-  // Plain Cholesky with the same pivot floor as append_row().
+  double q = 0.0;
+  const double log_det = cholesky_solve(k, r, q);
+  return -0.5 * q - log_det - 0.5 * n * std::log(2.0 * M_PI);
+}
+
+double GpModel::cholesky_solve(Eigen::MatrixXd& k, const Eigen::VectorXd& r, double& q) {
+  // In place on the lower triangle, with the same pivot floor as append_row(); returns
+  // log det(L) and q = |L^-1 r|^2.
+  const int n = static_cast<int>(k.rows());
   for (int j = 0; j < n; ++j) {
     double d = k(j, j);
     for (int m = 0; m < j; ++m) d -= k(j, m) * k(j, m);
@@ -141,15 +147,17 @@ double GpModel::log_marginal_likelihood(const std::vector<int>& idx, const GpHyp
       k(a, j) = s / k(j, j);
     }
   }
-  double log_det = 0.0, q = 0.0;
+  double log_det = 0.0;
+  q = 0.0;
+  Eigen::VectorXd w = r;
   for (int a = 0; a < n; ++a) {
-    double s = r[a];
-    for (int m = 0; m < a; ++m) s -= k(a, m) * r[m];
-    r[a] = s / k(a, a);
-    q += r[a] * r[a];
+    double s = w[a];
+    for (int m = 0; m < a; ++m) s -= k(a, m) * w[m];
+    w[a] = s / k(a, a);
+    q += w[a] * w[a];
     log_det += std::log(k(a, a));
   }
-  return -0.5 * q - log_det - 0.5 * n * std::log(2.0 * 3.14159265358979323846);
+  return log_det;
 }
 
 void GpModel::refit() {
@@ -166,23 +174,32 @@ void GpModel::refit() {
   GpHyper best{std::sqrt(settings_.length_min_mm * settings_.length_max_mm), sample_var,
                std::max(0.01 * sample_var, noise_floor), mean};
   if (n >= 5) {
-    // Grid search: length scales log-spaced over the allowed range; signal variance as a
-    // multiple of the samples' variance; noise as a fraction of the signal variance.
+    // Grid search over length scale (log-spaced in the allowed range) and noise fraction eta;
+    // the signal variance is profiled out: K = s (C + eta I) has the optimum s = q / m, with
+    // q = r^T (C + eta I)^-1 r, so each pair costs one Cholesky of the correlation matrix.
     constexpr int kLengths = 7;
+    Eigen::VectorXd r(m);
+    for (int a = 0; a < m; ++a) r[a] = ys_[idx[a]] - mean;
     double best_lml = -std::numeric_limits<double>::infinity();
+    Eigen::MatrixXd c(m, m), work(m, m);
     for (int a = 0; a < kLengths; ++a) {
       const double t = static_cast<double>(a) / (kLengths - 1);
       const double length =
           settings_.length_min_mm * std::pow(settings_.length_max_mm / settings_.length_min_mm, t);
-      for (double scale : {0.5, 1.0, 2.0}) {
-        for (double eta : {0.003, 0.03, 0.15}) {
-          const double sf2 = scale * sample_var;
-          const GpHyper h{length, sf2, std::max(eta * sf2, noise_floor), mean};
-          const double lml = log_marginal_likelihood(idx, h);
-          if (lml > best_lml) {
-            best_lml = lml;
-            best = h;
-          }
+      for (int i = 0; i < m; ++i) {
+        for (int j = 0; j <= i; ++j)
+          c(i, j) = matern52((xs_[idx[i]] - xs_[idx[j]]).norm(), length, 1.0);
+      }
+      for (double eta : {0.003, 0.03, 0.15}) {
+        work = c;
+        for (int i = 0; i < m; ++i) work(i, i) += eta;
+        double q = 0.0;
+        const double log_det = cholesky_solve(work, r, q);
+        const double sf2 = std::max(q / m, 1e-6);
+        const double lml = -0.5 * m * std::log(sf2) - log_det;
+        if (lml > best_lml) {
+          best_lml = lml;
+          best = GpHyper{length, sf2, std::max(eta * sf2, noise_floor), mean};
         }
       }
     }

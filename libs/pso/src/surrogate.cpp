@@ -1,5 +1,7 @@
 #include "swarm/pso/surrogate.hpp"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,7 +41,65 @@ double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, 
   return upside / (1.0 + metres);
 }
 
+bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) const {
+  // UCB on a fine grid (7 x 7 points, 100 mm apart) around the best reading: the candidate grid
+  // is too coarse for the strongest spot of a measured floor (it can be a 0.02 m^2 patch). The
+  // mean is the model's; the sd comes from the kLocal samples nearest the best reading only
+  // (an upper bound of the full posterior's, at O(kLocal^2) per point instead of O(n^2)).
+  constexpr int kLocal = 24;
+  constexpr int kHalf = 3;
+  constexpr double kStep = 100.0;
+  const auto& xs = model_.sample_positions();
+  const int n = model_.size();
+  if (n == 0) return false;
+  std::vector<int> idx(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) idx[i] = i;
+  const int m = std::min(n, kLocal);
+  std::partial_sort(idx.begin(), idx.begin() + m, idx.end(), [&](int a, int b) {
+    const double da = (xs[a] - best_pos).squaredNorm(), db = (xs[b] - best_pos).squaredNorm();
+    return da < db || (da == db && a < b);
+  });
+  Eigen::MatrixXd k(m, m);
+  for (int a = 0; a < m; ++a) {
+    for (int b = 0; b < m; ++b) k(a, b) = model_.kernel(xs[idx[a]], xs[idx[b]]);
+    k(a, a) += model_.hyper().noise_var;
+  }
+  const Eigen::LLT<Eigen::MatrixXd> llt(k);
+  const Eigen::MatrixXd l = llt.matrixL();
+  Eigen::VectorXd ks(m);
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (int i = -kHalf; i <= kHalf; ++i) {
+    for (int j = -kHalf; j <= kHalf; ++j) {
+      const Eigen::Vector2d c =
+          (best_pos + Eigen::Vector2d(i * kStep, j * kStep)).cwiseMax(box_.lo).cwiseMin(box_.hi);
+      for (int a = 0; a < m; ++a) ks[a] = model_.kernel(c, xs[idx[a]]);
+      const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
+      const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
+      const double score = model_.mean_at(c) + params_.kappa * std::sqrt(var);
+      if (score > best_score) {
+        best_score = score;
+        out = c;
+      }
+    }
+  }
+  return true;
+}
+
+std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2d& best_pos) const {
+  constexpr double kRegionMm = 1000.0;
+  std::vector<Eigen::Vector2d> seeds{best_pos};
+  const auto& xs = model_.sample_positions();
+  const auto& ys = model_.sample_values();
+  int second = -1;
+  for (int i = 0; i < model_.size(); ++i) {
+    if ((xs[i] - best_pos).norm() > kRegionMm && (second < 0 || ys[i] > ys[second])) second = i;
+  }
+  if (second >= 0) seeds.push_back(xs[second]);
+  return seeds;
+}
+
 void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
+                            const Eigen::Vector2d& best_pos,
                             std::vector<Eigen::Vector2d>& targets) {
   const double best = -best_cost;
   candidates_.clear();
@@ -51,8 +111,26 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
   candidates_.push_back({top, model_.mean_at(top), std::sqrt(model_.var_at(top))});
   chosen_.clear();
   const int n = static_cast<int>(x.size());
+  // The best reading and the best of another region (more than kRegionMm away) are each refined
+  // by the live robot nearest them (local_step); the others explore. Several regions of a
+  // measured floor come within a few tenths of a dB of each other.
+  Mask busy = lost;
+  for (const Eigen::Vector2d& seed : refine_seeds(best_pos)) {
+    Eigen::Vector2d local;
+    int nearest = -1;
+    for (int k = 0; k < n; ++k) {
+      if ((busy >> k & 1u) == 0 &&
+          (nearest < 0 || (x[k] - seed).squaredNorm() < (x[nearest] - seed).squaredNorm())) {
+        nearest = k;
+      }
+    }
+    if (nearest < 0 || !local_step(seed, local)) break;
+    busy |= Mask{1} << nearest;
+    chosen_.push_back(local);
+    targets[nearest] = head_for(x[nearest], local);
+  }
   for (int k = 0; k < n; ++k) {
-    if (lost >> k & 1u) continue;
+    if (busy >> k & 1u) continue;
     // Staying put is a candidate too: a robot with nothing worth driving to waits.
     // (Its sd is taken as the noise's: the robot has sampled there, and var_at() costs O(n^2).)
     const Candidate here{x[k], model_.mean_at(x[k]), std::sqrt(model_.hyper().noise_var)};
@@ -66,9 +144,16 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
       }
     }
     chosen_.push_back(pick->p);
-    const Eigen::Vector2d step = limit_speed(Eigen::Vector2d(pick->p - x[k]), params_.v_max_mm);
-    targets[k] = (x[k] + step).cwiseMax(box_.lo).cwiseMin(box_.hi);
+    targets[k] = head_for(x[k], pick->p);
   }
+}
+
+Eigen::Vector2d SurrogatePlanner::head_for(const Eigen::Vector2d& from,
+                                           const Eigen::Vector2d& goal) const {
+  // Constraint 2 (at most v_max per iteration); the goal is in the box, so is every step to it
+  // (Constraint 1), the clamp only guards against a robot that ended outside.
+  const Eigen::Vector2d step = limit_speed(Eigen::Vector2d(goal - from), params_.v_max_mm);
+  return (from + step).cwiseMax(box_.lo).cwiseMin(box_.hi);
 }
 
 }  // namespace swarm::pso

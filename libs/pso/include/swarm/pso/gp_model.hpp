@@ -10,6 +10,7 @@
 // No randomness and a fixed order of operations: the same samples in the same order give the
 // same model, bit for bit, which is how a snapshot is restored (the samples are replayed).
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "swarm/pso/params.hpp"
@@ -69,6 +70,7 @@ class GpModel {
 
  private:
   void refit();
+  static double cholesky_solve(Eigen::MatrixXd& k, const Eigen::VectorXd& r, double& q);
   void rebuild();
   void append_row(int i);
   const double* row(int i) const { return &l_[static_cast<std::size_t>(i) * (i + 1) / 2]; }

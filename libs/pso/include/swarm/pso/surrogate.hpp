@@ -8,6 +8,10 @@
 // each candidate's upside by 1 - exp(-d^2 / (2 r^2)) for every target already chosen in this
 // iteration (d: distance to it, r = spread * length scale). The robot then heads for the chosen
 // candidate, at most v_max per iteration (Constraint 2); candidates lie in the box (Constraint 1).
+// Two robots instead refine: the live one nearest the best reading, and the one nearest the best
+// reading of another region (over 1 m away), each by UCB on a fine grid (100 mm) around it: the
+// strongest spot of a measured floor can be a 0.02 m^2 patch, with other regions a few tenths
+// of a dB below it.
 // Deterministic: no random draws.
 #include <Eigen/Core>
 #include <vector>
@@ -26,7 +30,7 @@ class SurrogatePlanner {
   /// Targets for every particle not in `lost`, from the positions `x`; `best_cost` is the best
   /// reading's cost (Gbest).
   void plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
-            std::vector<Eigen::Vector2d>& targets);
+            const Eigen::Vector2d& best_pos, std::vector<Eigen::Vector2d>& targets);
   /// The model's maximum: the search's estimate of the source.
   Eigen::Vector2d estimate() const { return model_.mean_argmax(); }
   const GpModel& model() const { return model_; }
@@ -38,6 +42,9 @@ class SurrogatePlanner {
     double sd;
   };
   double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
+  std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos) const;
+  bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) const;
+  Eigen::Vector2d head_for(const Eigen::Vector2d& from, const Eigen::Vector2d& goal) const;
 
   Params params_;
   Box box_;
