@@ -60,7 +60,7 @@ TEST(ParamsConfig, SurrogateKeysAndRanges) {
   EXPECT_EQ(p.kappa, 1.5);
   EXPECT_EQ(p.distance_cost, 2.0);
   EXPECT_EQ(p.noise_min, 0.2);
-  EXPECT_EQ(p.stall_iterations, 8);
+  EXPECT_EQ(p.stall_iterations, 20);
   EXPECT_EQ(error_of(R"({"variant": "surrogate", "acquisition": "pi"})"),
             "exp.json: acquisition: must be one of: ucb, ei (got \"pi\")");
   EXPECT_EQ(error_of(R"({"variant": "surrogate", "noise_min": 0})"),

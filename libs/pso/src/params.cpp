@@ -73,7 +73,6 @@ Params Params::surrogate_search(Acquisition a) {
   Params p;
   p.variant = Variant::surrogate;
   p.acquisition = a;
-  p.stall_iterations = 8;
   return p;
 }
 

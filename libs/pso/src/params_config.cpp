@@ -179,8 +179,7 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
   if (p.confinement == Confinement::spso && !is_spso(p.variant)) {
     cfg.with("confinement")->fail("confinement", "\"spso\" " + why);
   }
-  p.stall_iterations =
-      cfg.integer("stall_iterations", p.variant == Variant::surrogate ? 8 : 20, 1, 1000000);
+  p.stall_iterations = cfg.integer("stall_iterations", 20, 1, 1000000);
   p.max_iterations = cfg.integer("max_iterations", 1000, 1, 10000000);
 
   if (auto problem = find_problem(p, box)) {

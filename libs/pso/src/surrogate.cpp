@@ -107,8 +107,6 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
     candidates_.push_back(
         {model_.grid_point(g), model_.grid_mean(g), std::sqrt(model_.grid_var(g))});
   }
-  const Eigen::Vector2d top = model_.mean_argmax();
-  candidates_.push_back({top, model_.mean_at(top), std::sqrt(model_.var_at(top))});
   chosen_.clear();
   const int n = static_cast<int>(x.size());
   // The best reading and the best of another region (more than kRegionMm away) are each refined

@@ -1,7 +1,7 @@
 #pragma once
 // The surrogate variant's choice of targets: a Gaussian-process model (gp_model.hpp) of every
 // sample so far, and per iteration one target per live robot, in index order, each the candidate
-// (a grid node, the model's maximum, or staying put) with the best acquisition score:
+// (a grid node or staying put) with the best acquisition score:
 //   ucb: upside = mean + kappa * sd - best reading; score = upside - distance_cost * metres;
 //   ei:  score = expected improvement over the best reading / (1 + metres);
 // where metres is the distance from the robot to the candidate. The batch is spread by scaling
