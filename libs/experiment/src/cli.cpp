@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "swarm/core/error.hpp"
+#include "swarm/experiment/advise.hpp"
 #include "swarm/experiment/experiment_file.hpp"
 #include "swarm/experiment/pictures.hpp"
 #include "swarm/experiment/report.hpp"
@@ -45,6 +46,8 @@ struct Options {
   int picture_run = 0;
   bool progress = false;
   bool no_progress = false;
+  std::string advise;
+  std::string plot_svg;
 };
 
 std::vector<std::string> paper_files() {
@@ -62,13 +65,14 @@ std::vector<std::string> paper_files() {
 class ProgressBar {
  public:
   explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  std::function<void(int, int)> for_set(int id) {
+  std::function<void(int, int)> for_set(int id) { return labelled("set " + std::to_string(id)); }
+  std::function<void(int, int)> labelled(std::string what) {
     if (!enabled_) return {};
-    return [id](int done, int total) {
+    return [what](int done, int total) {
       constexpr int kWidth = 30;
       const int filled = total > 0 ? done * kWidth / total : kWidth;
-      std::fprintf(stderr, "\r[%s%s] %d/%d runs, set %d ", std::string(filled, '#').c_str(),
-                   std::string(kWidth - filled, '.').c_str(), done, total, id);
+      std::fprintf(stderr, "\r[%s%s] %d/%d runs, %s ", std::string(filled, '#').c_str(),
+                   std::string(kWidth - filled, '.').c_str(), done, total, what.c_str());
       if (done >= total) std::fprintf(stderr, "\r%*s\r", kWidth + 40, "");
       std::fflush(stderr);
     };
@@ -121,8 +125,31 @@ void draw_pictures(const Options& o, const std::vector<ExperimentFile>& files) {
   }
 }
 
+int advise_field(const Options& o) {
+  const field::FieldPtr f = field_from_argument(o.advise);
+  std::vector<std::filesystem::path> tables;
+  const auto paper = paper_files();
+  tables.assign(paper.begin(), paper.begin() + 3);  // Tables I-III (the field has no obstacles)
+  const auto candidates = advice_candidates(tables, f);
+  const int runs = o.runs.value_or(200);
+  ProgressBar bar(o.progress || (!o.no_progress && isatty(STDERR_FILENO)));
+  const auto started = std::chrono::steady_clock::now();
+  const auto rows = advise(candidates, *f, runs, o.seed.value_or(1), 0.5, o.threads,
+                           bar.labelled(std::to_string(candidates.size()) + " settings"));
+  print_advice(std::cout, rows, *f, runs, 0.5);
+  std::printf("%zu settings, %d runs in %.3f s wall time\n", rows.size(),
+              runs * static_cast<int>(rows.size()),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  if (!o.plot_svg.empty()) {
+    save_advice_svg(rows, "Advice for " + f->describe(), o.plot_svg);
+    std::cout << "wrote " << o.plot_svg << "\n";
+  }
+  return 0;
+}
+
 int run(const Options& o) {
   if (!o.export_field.empty()) return export_field(o);
+  if (!o.advise.empty()) return advise_field(o);
   std::vector<std::string> names = o.files;
   if (o.paper) {
     const auto paper = paper_files();
@@ -228,6 +255,13 @@ int run_cli(int argc, char** argv) {
   app.add_flag("--progress", o.progress,
                "Show a progress bar on stderr (default: when stderr is a terminal)");
   app.add_flag("--no-progress", o.no_progress, "Never show the progress bar");
+  app.add_option("--advise", o.advise,
+                 "Which settings for this field (\"default\", a survey CSV, e.g. one exported from "
+                 "a recording, or a field JSON): runs Tables I-III, the surrogate search and a "
+                 "sweep of swarm size and each variant's main parameter (--runs each, default "
+                 "200, same seeds), and prints them ranked by success rate with its 95 % "
+                 "interval, avgI, distance and the Pareto front");
+  app.add_option("--plot", o.plot_svg, "With --advise: write success against distance as SVG");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
