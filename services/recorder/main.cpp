@@ -25,8 +25,11 @@ int main(int argc, char** argv) {
   export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
   export_cmd->add_option("--run", ex.run_id, "only this run id");
   export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
-  export_cmd->add_option("--format", ex.format, "json (JSON lines) or csv")->capture_default_str();
-  export_cmd->add_option("--out", ex.out, "output file (default: stdout)");
+  export_cmd->add_option("--format", ex.format,
+                         "json (JSON lines), csv, or survey (the run's RSSI samples as a survey CSV "
+                         "for swarm-experiment --field/--advise; needs -o)")
+      ->capture_default_str();
+  export_cmd->add_option("-o,--out", ex.out, "output file (default: stdout)");
 
   swarm::recorder::ReplayOptions rp;
   auto* replay_cmd = app.add_subcommand("replay", "play a recording back onto the topics");

@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <ctime>
 #include <vector>
 #include <pagmo/algorithms/pso.hpp>
@@ -172,6 +173,8 @@ void print_ratio(const Timings& pagmo, const Timings& ours, const char* what, bo
 
 }  // namespace
 
+void bench_surrogate(bool quick, const std::string& shared_dir);  // bench_surrogate.cpp
+
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const swarm::field::FieldPtr field = swarm::field::default_map();
@@ -256,6 +259,7 @@ int main(int argc, char** argv) {
                 threads == 0 ? "all cores" : "1 thread",
                 threads == 0 && !quick ? " (target < 1 s on 2 cores)" : "");
   }
+  bench_surrogate(quick, SWARM_SHARED_DIR);
   std::printf("load average while measuring: ");
   std::fflush(stdout);
   std::system("cut -d' ' -f1-3 /proc/loadavg");

@@ -79,7 +79,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Variant{"InertiaSet2", {{"variant", "inertia"}, {"w", 3}, {"v_max", 500}}, 5},
                       Variant{"ConstrictionK073", {{"variant", "constriction"}, {"phi", 4.1}, {"v_max", 500}}, 5},
                       // Table III's swarm: more robots than Fast DDS's default 10 instances per topic.
-                      Variant{"Spso2011Ring12", {{"variant", "spso2011"}, {"topology", "ring"}, {"v_max", 500}}, 12}),
+                      Variant{"Spso2011Ring12", {{"variant", "spso2011"}, {"topology", "ring"}, {"v_max", 500}}, 12},
+                      // Not PSO: the Gaussian-process surrogate, through the same engine calls.
+                      Variant{"Surrogate", {{"variant", "surrogate"}, {"v_max", 500}}, 5}),
     [](const ::testing::TestParamInfo<Variant>& param) { return param.param.name; });
 
 }  // namespace

@@ -160,3 +160,35 @@ TEST(Search, ClosedLoopOnTheMeasuredFlatSurvey) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace swarm::test;
+
+// The surrogate variant in the closed loop over DDS (sim backends) on the measured survey: the
+// optimizer service runs it like any PSO variant and reports the model's maximum beside Gbest.
+TEST(Search, SurrogateClosedLoopOnTheMeasuredFlatSurvey) {
+  const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
+  TempDir dir;
+  auto launch = default_launch();
+  launch["output_dir"] = dir.file("out");
+  service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
+  const auto file = dir.write("launch.json", launch.dump(2));
+  ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", "1", "--json",
+                  dir.file("r.json"), "--domain", std::to_string(own_domain(90))},
+                 {}, dir.file("launch"));
+  ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
+  const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
+  EXPECT_TRUE(r["completed"].get<bool>());
+  const double field_max = r["field_max_dbm"].get<double>();
+  const double gbest = r["gbest_dbm"].get<double>();
+  EXPECT_LE(gbest, field_max + 1e-9);
+  EXPECT_GT(r["iterations"].get<int>(), 0);
+  const std::string detail = r["termination_detail"].get<std::string>();
+  EXPECT_NE(detail.find("model maximum at"), std::string::npos) << detail;
+  std::printf("flat-ble-a1 surrogate closed loop: Gbest %.2f dBm (field maximum %.2f dBm), %d "
+              "iterations; %s\n",
+              gbest, field_max, r["iterations"].get<int>(), detail.c_str());
+}
+
+}  // namespace

@@ -260,11 +260,16 @@ void OptimizerCore::after_iteration(ClockReading now, Output& out) {
   barrier_armed_ = false;
   if (engine_.finished()) {
     const Eigen::Vector2d g = engine_.gbest_position();
-    const std::string gbest =
+    std::string gbest =
         engine_.gbest_particle() >= 0
             ? fmt::format("Gbest {:.2f} dBm at ({:.0f}, {:.0f}) mm", dbm_of(engine_.gbest_cost()),
                           g.x(), g.y())
             : std::string("no Gbest (no sample was ever told)");
+    if (engine_.params().variant == pso::Variant::surrogate && engine_.gbest_particle() >= 0) {
+      // The surrogate's own estimate of the source, beside the best reading.
+      const Eigen::Vector2d m = engine_.source_estimate();
+      gbest += fmt::format("; model maximum at ({:.0f}, {:.0f}) mm", m.x(), m.y());
+    }
     switch (engine_.stop_reason()) {
       case pso::StopReason::stalled:
         termination_detail_ = fmt::format("Gbest unchanged for {} iterations, after {} iterations; {}",

@@ -10,6 +10,7 @@
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/recorder/export_survey.hpp"
 #include "swarm/recorder/recorder.hpp"
 #include "swarm/recording/recording.hpp"
 
@@ -38,8 +39,9 @@ std::vector<std::string> full_topic_names(const std::vector<std::string>& names)
 }  // namespace
 
 std::int64_t export_run(const ExportOptions& options) {
+  if (options.format == "survey") return export_survey(options);
   if (options.format != "json" && options.format != "csv") {
-    throw_input_error("--format", "", "must be json or csv", options.format);
+    throw_input_error("--format", "", "must be json, csv or survey", options.format);
   }
   swarm::recording::Recording recording(options.recording,
                                         swarm::recording::Recording::Mode::ReadOnly);

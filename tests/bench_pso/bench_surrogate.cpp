@@ -1,0 +1,70 @@
+// swarm-bench-pso's surrogate figures: the cost of one iteration of the surrogate variant at
+// 1000 samples (the optimizer service's work per iteration: 5 samples into the model, 5 targets
+// out), beside a PSO iteration measured the same way, and 1000 Monte-Carlo runs of the surrogate
+// set on the default map and the measured survey.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "swarm/experiment/runner.hpp"
+#include "swarm/field/survey.hpp"
+#include "swarm/field/synthetic.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Milliseconds per completed iteration while the model holds [from, from + 100) samples.
+double ms_per_iteration(const swarm::pso::Params& params, const swarm::field::Field& field,
+                        int from) {
+  swarm::pso::Engine e(params, swarm::experiment::search_box(field), 1);
+  const auto step = [&] {
+    for (int k = 0; k < e.size(); ++k) {
+      if (e.awaiting(k)) e.tell(k, e.target(k), -field.rssi_dbm(e.target(k)));
+    }
+  };
+  int samples = 0;
+  while (samples < from) {
+    step();
+    samples += e.size();
+  }
+  const auto t0 = Clock::now();
+  int iterations = 0;
+  for (; iterations < 100 / e.size(); ++iterations) step();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / iterations;
+}
+
+void monte_carlo(const char* name, const swarm::field::Field& field, int runs) {
+  const swarm::pso::Params p = swarm::pso::Params::surrogate_search();
+  const auto t0 = Clock::now();
+  const auto results = swarm::experiment::run_many(p, field, 1, runs);
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const auto sum = swarm::experiment::summarise(results, field, 0.5, s);
+  std::printf(
+      "surrogate MC: %d runs on %s in %.2f s wall time, all cores (target < 30 s on 2 "
+      "cores for 1000); success %.1f %%, avgD %.1f m\n",
+      runs, name, s, 100 * sum.success_rate, sum.avg_total_distance_mm / 1000);
+}
+
+}  // namespace
+
+void bench_surrogate(bool quick, const std::string& shared_dir) {
+  const auto map = swarm::field::default_map();
+  swarm::pso::Params surrogate = swarm::pso::Params::surrogate_search();
+  surrogate.stall_iterations = 1000000;  // never stops: measure at the sample count asked
+  surrogate.max_iterations = 1000000;
+  swarm::pso::Params pso = swarm::pso::Params::inertia_weight(3.0);
+  pso.stall_iterations = 1000000;
+  pso.max_iterations = 1000000;
+  const int at = quick ? 200 : 1000;
+  const double ms = ms_per_iteration(surrogate, *map, at);
+  const double pso_ms = ms_per_iteration(pso, *map, at);
+  std::printf(
+      "surrogate  : %.3f ms per iteration at %d samples, 5 robots (target < 2 ms at "
+      "1000); inertia PSO the same way: %.4f ms\n",
+      ms, at, pso_ms);
+  const int runs = quick ? 20 : 1000;
+  monte_carlo("the default map", *map, runs);
+  const std::string a1 = shared_dir + "/data/surveys/flat-ble-a1.csv";
+  monte_carlo("flat-ble-a1", *swarm::field::load_survey(a1), runs);
+}
