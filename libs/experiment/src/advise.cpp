@@ -37,7 +37,7 @@ void add_sweep(std::vector<AdviceCandidate>& out) {
   for (double w1 : {1.0, 7.0}) {
     out.push_back(sweep("inertia w1=" + plot_number(w1) + " n=5", pso::Params::inertia_weight(w1)));
   }
-  for (double phi : {4.05, 4.5, 5.0}) {
+  for (double phi : {4.2, 5.0}) {  // Table II holds 4.01, 4.05, 4.1 and 4.5
     out.push_back(sweep("constriction phi=" + plot_number(phi) + " n=5",
                         pso::Params::constriction_factor(phi)));
   }
@@ -137,13 +137,13 @@ void print_advice(std::ostream& out, const std::vector<AdviceRow>& rows, const f
   out << "Advice for " << field.describe() << ": " << rows.size() << " settings, " << runs
       << " runs each, success = within " << plot_number(tolerance_db) << " dB of "
       << plot_number(field.max_dbm()) << " dBm\n";
-  std::snprintf(line, sizeof line, "%4s  %-10s %-34s %8s %17s %7s %10s %6s\n", "rank", "set",
+  std::snprintf(line, sizeof line, "%4s  %-10s %-44s %8s %17s %7s %10s %6s\n", "rank", "set",
                 "settings", "success", "95% CI", "avgI", "avgD (m)", "front");
   out << line;
   int rank = 0;
   for (const auto& r : rows) {
     std::snprintf(
-        line, sizeof line, "%4d  %-10s %-34s %7.1f%% [%5.1f%%, %5.1f%%] %7.2f %10.1f %6s\n", ++rank,
+        line, sizeof line, "%4d  %-10s %-44s %7.1f%% [%5.1f%%, %5.1f%%] %7.2f %10.1f %6s\n", ++rank,
         r.candidate.name.c_str(), r.candidate.label.c_str(), 100.0 * r.summary.success_rate,
         100.0 * r.ci_low, 100.0 * r.ci_high, r.summary.avg_iterations,
         r.summary.avg_total_distance_mm / 1000.0, r.pareto ? "*" : "");
