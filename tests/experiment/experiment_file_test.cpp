@@ -74,7 +74,7 @@ TEST(ExperimentFile, SetsOverrideDefaultsAndFileSettings) {
 TEST(ExperimentFile, BadInputNamesFileAndField) {
   EXPECT_EQ(error_of(R"({"sets": [{"variant": "inertia"}, {"variant": "warp"}]})"),
             "bad.json: sets[1].variant: must be one of: original, inertia, constriction, "
-            "spso2006, spso2011 (got \"warp\")");
+            "spso2006, spso2011, surrogate (got \"warp\")");
   EXPECT_EQ(
       error_of(R"({"sets": [{"variant": "spso2011", "topology": "star"}]})"),
       "bad.json: sets[0].topology: must be one of: full, ring, adaptive_random (got \"star\")");
