@@ -44,6 +44,14 @@ int main(int argc, char** argv) {
   std::optional<int> domain;
   app.add_option("--domain", domain, "DDS domain id (default: $SWARM_DOMAIN, else one derived from the pid)")
       ->check(CLI::Range(0, 232));
+  std::optional<int> dashboard_port;
+  app.add_option("--dashboard", dashboard_port,
+                 "also start swarm-dashboard (a live page of the run) on 127.0.0.1:PORT and print "
+                 "its URL; PORT defaults to 8080")
+      ->option_text("[PORT]")
+      ->expected(0, 1)
+      ->default_str("8080")
+      ->check(CLI::Range(1, 65535));
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "log level of the launcher and the services")->capture_default_str();
 
@@ -79,6 +87,10 @@ int main(int argc, char** argv) {
     if (!secure_dir.empty()) {
       if (options.dds_profiles.empty()) options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
       log->info("secured run: every participant with its role's certificate from {}", secure_dir);
+    }
+    options.dashboard_port = dashboard_port;
+    if (dashboard_port) {
+      std::cout << "dashboard:        http://127.0.0.1:" << *dashboard_port << "/" << std::endl;
     }
     swarm::Shutdown::install_signal_handlers();
     const auto result = swarm::launch::run_launch(launch, options);

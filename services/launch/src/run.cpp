@@ -81,6 +81,30 @@ nlohmann::json RunResult::to_json() const {
           {"gbest_svg", gbest_svg.string()}};
 }
 
+namespace {
+
+// The dashboard reads as the monitor role in a secured run; it prints its URL, and a port in use
+// ends the start-up like any service that exits (with its log line).
+ChildSpec dashboard_spec(const RunOptions& options, const std::filesystem::path& bin,
+                         const std::filesystem::path& run_dir) {
+  ChildSpec spec;
+  spec.role = "dashboard";
+  spec.program = bin / "swarm-dashboard";
+  spec.args = {"--port", std::to_string(*options.dashboard_port), "--domain",
+               std::to_string(options.domain), "--log-level", options.log_level};
+  if (const auto it = options.dds_profiles.find("monitor"); it != options.dds_profiles.end()) {
+    spec.args.push_back("--dds-profiles");
+    spec.args.push_back(it->second.string());
+  }
+  spec.log_file = run_dir / "logs" / "dashboard.log";
+  if (!std::filesystem::exists(spec.program)) {
+    throw swarm::dds::DdsError("program not found: " + spec.program.string());
+  }
+  return spec;
+}
+
+}  // namespace
+
 RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   auto log = spdlog::default_logger();
   const auto started = std::chrono::steady_clock::now();
@@ -129,6 +153,7 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   Supervisor supervisor({"SWARM_DOMAIN=" + std::to_string(options.domain)});
   const auto bin = own_bin_dir();
   for (const auto& helper : options.helpers) supervisor.start(helper);
+  if (options.dashboard_port) supervisor.start(dashboard_spec(options, bin, result.run_dir));
   auto spec_for = [&](const ServiceEntry& s) {
     const auto config_file = result.run_dir / "config" / (s.role + ".json");
     std::ofstream(config_file) << service_config(launch, s, result.run_id, options.domain).dump(2) << '\n';
@@ -304,6 +329,7 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   }
   std::this_thread::sleep_for(300ms);
   supervisor.stop("recorder", 5s);
+  if (options.dashboard_port) supervisor.stop("dashboard", 3s);  // last: the page saw the end
 
   {
     std::lock_guard<std::mutex> lock(seen.mutex);

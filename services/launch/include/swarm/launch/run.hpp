@@ -27,6 +27,8 @@ struct RunOptions {
   std::vector<ChildSpec> helpers;         ///< started first, stopped last (fastdds discovery)
   /// DDS profiles file per role ("launch" for the launcher's own participant); empty: the default.
   std::map<std::string, std::filesystem::path> dds_profiles;
+  /// Start swarm-dashboard on this port (127.0.0.1) before the services, stop it after them.
+  std::optional<int> dashboard_port;
 };
 
 struct RunResult {

@@ -1,0 +1,147 @@
+#include "swarm/dashboard/dashboard.hpp"
+
+#include "swarm/core/shutdown.hpp"
+#include "swarm/dashboard/decode.hpp"
+#include "swarm/dashboard/world_view.hpp"
+#include "swarm/service/health.hpp"
+
+namespace swarm::dashboard {
+namespace topics = swarm::dds::topics;
+
+Dashboard::Dashboard(DashboardConfig config, const swarm::service::CommonOptions& common,
+                     std::shared_ptr<spdlog::logger> log)
+    : config_(std::move(config)), log_(std::move(log)), model_(config_.model) {
+  server_ = std::make_unique<Server>(
+      config_.server,
+      make_protocol_factory([this] { return greeting(); }, [this] { return stats(); }), log_);
+  participant_ = std::make_unique<swarm::dds::Participant>(
+      swarm::service::participant_options(common, 0, "swarm-dashboard"));
+  bus_ = std::make_unique<Bus>(*participant_, config_.max_pending_samples);
+}
+
+Dashboard::~Dashboard() {
+  bus_.reset();  // no more samples, then no more clients
+  server_.reset();
+}
+
+std::vector<Outgoing> Dashboard::greeting() {
+  nlohmann::json world, snapshot;
+  {
+    std::lock_guard<std::mutex> lock(model_mutex_);
+    world = model_.world();
+    snapshot = model_.snapshot(swarm::service::wall_ns());
+  }
+  return {text_message(world.dump()), text_message(snapshot.dump())};
+}
+
+nlohmann::json Dashboard::stats() const {
+  std::lock_guard<std::mutex> lock(model_mutex_);
+  return {{"bus_received", bus_ ? bus_->received() : 0},
+          {"bus_dropped", bus_ ? bus_->dropped() : 0},
+          {"decoded", decoded_},
+          {"undecodable", undecodable_},
+          {"skipped_poses", model_.skipped_poses()},
+          {"run_id", model_.run_id()}};
+}
+
+void Dashboard::handle(BusRecord& r, BusBatch& forward) {
+  if (server_->forwarding()) {
+    auto s = std::make_shared<BusSample>();
+    s->channel_id = static_cast<std::uint32_t>(r.topic_index + 1);
+    s->log_time_ns = static_cast<std::uint64_t>(r.receive_stamp_ns);
+    s->cdr = r.cdr;
+    forward.push_back(std::move(s));
+  }
+  const auto now = r.receive_stamp_ns;
+  const auto* t = r.topic;
+  bool ok = true;
+  auto apply = [&](auto decoded, auto&& use) {
+    if (!decoded) {
+      ok = false;
+      return;
+    }
+    std::lock_guard<std::mutex> lock(model_mutex_);
+    use(*decoded);
+  };
+  if (t == &topics::kPoses) {
+    apply(decode_cdr<swarm::msg::RobotPose>(r.cdr), [&](const auto& m) { model_.on_pose(m, now); });
+  } else if (t == &topics::kRobotStatus) {
+    apply(decode_cdr<swarm::msg::RobotStatus>(r.cdr), [&](const auto& m) { model_.on_status(m, now); });
+  } else if (t == &topics::kRssi) {
+    apply(decode_cdr<swarm::msg::RssiSample>(r.cdr), [&](const auto& m) { model_.on_rssi(m, now); });
+  } else if (t == &topics::kTargets) {
+    apply(decode_cdr<swarm::msg::IterationTargets>(r.cdr), [&](const auto& m) { model_.on_targets(m); });
+  } else if (t == &topics::kPlans) {
+    apply(decode_cdr<swarm::msg::IterationPlan>(r.cdr), [&](const auto& m) { model_.on_plan(m); });
+  } else if (t == &topics::kSwarmState) {
+    apply(decode_cdr<swarm::msg::SwarmState>(r.cdr), [&](const auto& m) { model_.on_swarm_state(m); });
+  } else if (t == &topics::kHealth) {
+    apply(decode_cdr<swarm::msg::ServiceHealth>(r.cdr), [&](const auto& m) { model_.on_health(m, now); });
+  } else if (t == &topics::kClock) {
+    apply(decode_cdr<swarm::msg::ClockTick>(r.cdr), [&](const auto& m) { model_.on_clock(m, now); });
+  } else if (t == &topics::kRunConfig) {
+    if (auto rc = decode_cdr<swarm::msg::RunConfig>(r.cdr)) {
+      // The field is built outside the lock: a survey-based field takes a moment.
+      auto view = world_view(rc->config_json(), config_.field_grid_cells);
+      if (view.contains("error")) log_->warn("{}", view["error"].get<std::string>());
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      model_.on_run_config(*rc, std::move(view));
+      log_->info("run {}: following it", rc->header().run_id().to_string());
+    } else {
+      ok = false;
+    }
+  } else {
+    return;  // ground truth: for Foxglove only
+  }
+  ++(ok ? decoded_ : undecodable_);
+  if (!ok && undecodable_ % 100 == 1) {
+    log_->warn("{} undecodable sample(s), latest on {}", undecodable_, t->name);
+  }
+}
+
+void Dashboard::publish_frame() {
+  const auto now = swarm::service::wall_ns();
+  std::string frame;
+  bool new_world = false;
+  {
+    std::lock_guard<std::mutex> lock(model_mutex_);
+    new_world = model_.world_version() != world_sent_;
+    world_sent_ = model_.world_version();
+    frame = model_.next_frame(now).dump();
+  }
+  // A new run: every page starts over from the new world and a snapshot.
+  if (new_world) {
+    for (auto& m : greeting()) server_->broadcast(m.data);
+  }
+  server_->broadcast(std::make_shared<const std::string>(std::move(frame)));
+}
+
+void Dashboard::run(std::optional<double> duration_s) {
+  server_->start();
+  log_->info("serving {} on domain {} ({}reading every topic, writing none)", url(),
+             participant_->domain_id(), foxglove_enabled() ? "Foxglove WebSocket too; " : "");
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(1.0 / config_.frame_rate_hz));
+  swarm::Deadline deadline(duration_s);
+  std::vector<BusRecord> batch;
+  auto next = std::chrono::steady_clock::now() + period;
+  while (!swarm::Shutdown::requested() && !deadline.expired()) {
+    batch.clear();
+    bus_->drain(batch, next);
+    BusBatch forward;
+    for (auto& r : batch) handle(r, forward);
+    if (!forward.empty()) server_->forward(std::move(forward));
+    if (std::chrono::steady_clock::now() >= next) {
+      publish_frame();
+      next += period;
+      if (next < std::chrono::steady_clock::now()) next = std::chrono::steady_clock::now() + period;
+    }
+  }
+  const auto& s = server_->stats();
+  log_->info("stopping: {} sample(s) read, {} dropped on the bus; {} client(s) served, {} bad "
+             "frame(s) refused, {} message(s) dropped for slow clients",
+             bus_->received(), bus_->dropped(), s.clients_total.load(), s.rejected_frames.load(),
+             s.dropped_messages.load());
+}
+
+}  // namespace swarm::dashboard

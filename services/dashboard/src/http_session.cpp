@@ -1,0 +1,126 @@
+// HTTP: the page's files, /stats, and the WebSocket upgrades (origin check, protocol choice).
+#include <chrono>
+
+#include "sessions.hpp"
+#include "swarm/dashboard/web_assets.hpp"
+
+namespace swarm::dashboard {
+namespace {
+
+constexpr std::size_t kMaxRequestBytes = 16 * 1024;
+constexpr auto kRequestTimeout = std::chrono::seconds(30);
+
+std::string path_of(beast::string_view target) {
+  const std::string t(target);
+  return t.substr(0, t.find('?'));
+}
+
+// A browser names the page that opens a WebSocket in Origin; only the dashboard's own page (the
+// Host it was loaded from) and the --allow-origin list may. Tools without Origin pass.
+bool origin_allowed(const http::request<http::string_body>& req, const ServerOptions& options) {
+  const auto origin = std::string(req[http::field::origin]);
+  if (origin.empty()) return true;
+  const auto host = std::string(req[http::field::host]);
+  if (!host.empty() && (origin == "http://" + host || origin == "https://" + host)) return true;
+  for (const auto& allowed : options.allowed_origins) {
+    if (origin == allowed) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+HttpSession::HttpSession(tcp::socket socket, Server::Impl& server)
+    : stream_(std::move(socket)), server_(server) {}
+
+void HttpSession::read() {
+  parser_ = std::make_unique<http::request_parser<http::string_body>>();
+  parser_->body_limit(kMaxRequestBytes);
+  parser_->header_limit(static_cast<std::uint32_t>(kMaxRequestBytes));
+  stream_.expires_after(kRequestTimeout);
+  http::async_read(stream_, buffer_, *parser_,
+                   [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                     if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
+                         ec == net::error::operation_aborted) {
+                       beast::error_code ignored;
+                       self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+                       return;
+                     }
+                     if (ec) {  // garbage, too long, ...: answer once and close
+                       ++self->server_.stats->rejected_frames;
+                       self->respond(http::status::bad_request, "bad request\n", "text/plain", true);
+                       return;
+                     }
+                     self->on_request();
+                   });
+}
+
+void HttpSession::on_request() {
+  ++server_.stats->http_requests;
+  auto req = parser_->release();
+  if (websocket::is_upgrade(req)) return upgrade(std::move(req));
+  if (req.method() != http::verb::get && req.method() != http::verb::head) {
+    return respond(http::status::method_not_allowed, "only GET\n", "text/plain");
+  }
+  const auto path = path_of(req.target());
+  if (path == "/stats") {
+    auto j = server_.stats->to_json();
+    if (server_.factory.extra_stats) j.update(server_.factory.extra_stats());
+    return respond(http::status::ok, j.dump() + "\n", "application/json");
+  }
+  if (const auto* asset = find_web_asset(path)) {
+    return respond(http::status::ok, std::string(asset->body), std::string(asset->content_type));
+  }
+  ++server_.stats->not_found;
+  respond(http::status::not_found, "not found: " + path + "\n", "text/plain");
+}
+
+void HttpSession::upgrade(http::request<http::string_body> req) {
+  if (!origin_allowed(req, server_.options)) {
+    ++server_.stats->refused_origin;
+    server_.log->warn("refused a WebSocket from origin {}", std::string(req[http::field::origin]));
+    return respond(http::status::forbidden, "origin not allowed\n", "text/plain", true);
+  }
+  const auto offered = std::string(req[http::field::sec_websocket_protocol]);
+  std::string sub;
+  if (!offered.empty() && server_.factory.choose_subprotocol) {
+    sub = server_.factory.choose_subprotocol(offered);
+  }
+  std::unique_ptr<ClientProtocol> protocol;
+  if (!sub.empty()) {
+    protocol = server_.factory.make(sub);
+  } else if (path_of(req.target()) == "/ws") {
+    protocol = server_.factory.dashboard();
+  }
+  if (!protocol) {
+    ++server_.stats->not_found;
+    return respond(http::status::not_found, "no WebSocket here\n", "text/plain", true);
+  }
+  if (server_.stats->clients.load() >= server_.options.max_clients) {
+    ++server_.stats->refused_full;
+    return respond(http::status::service_unavailable, "too many clients\n", "text/plain", true);
+  }
+  std::make_shared<WsSession>(std::move(stream_), server_, std::move(protocol), sub)
+      ->start(std::move(req));
+}
+
+void HttpSession::respond(http::status status, std::string body, const std::string& content_type,
+                          bool close) {
+  auto res = std::make_shared<http::response<http::string_body>>(status, 11);
+  res->set(http::field::server, "swarm-dashboard");
+  res->set(http::field::content_type, content_type);
+  res->set(http::field::cache_control, "no-store");
+  res->keep_alive(!close);
+  res->body() = std::move(body);
+  res->prepare_payload();
+  http::async_write(stream_, *res, [self = shared_from_this(), res, close](beast::error_code ec, std::size_t) {
+    if (ec || close) {
+      beast::error_code ignored;
+      self->stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+      return;
+    }
+    self->read();
+  });
+}
+
+}  // namespace swarm::dashboard

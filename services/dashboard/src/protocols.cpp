@@ -1,0 +1,85 @@
+// Which WebSocket protocols the server speaks: the page's always, Foxglove's when this build has
+// libs/foxglove (SWARM_DASHBOARD_FOXGLOVE). Every topic of the table is one Foxglove channel
+// (id = its index + 1), encoding "cdr", its IDL text as an "omgidl" schema.
+#include "swarm/dashboard/dashboard.hpp"
+#include "swarm/dashboard/page_protocol.hpp"
+
+#ifdef SWARM_DASHBOARD_FOXGLOVE
+#include "swarm/dds/idl_schema.hpp"
+#include "swarm/foxglove/session.hpp"
+#endif
+
+namespace swarm::dashboard {
+
+#ifdef SWARM_DASHBOARD_FOXGLOVE
+namespace {
+
+std::vector<swarm::foxglove::Channel> channels() {
+  std::vector<swarm::foxglove::Channel> out;
+  const auto& topics = swarm::dds::all_topics();
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    const auto& schema = swarm::dds::idl_schema(topics[i]);
+    out.push_back({static_cast<std::uint32_t>(i + 1), topics[i].name, "cdr", schema.name,
+                   schema.text, "omgidl"});
+  }
+  return out;
+}
+
+class FoxgloveProtocol : public ClientProtocol {
+ public:
+  explicit FoxgloveProtocol(std::string subprotocol)
+      : subprotocol_(std::move(subprotocol)), session_("swarm-dashboard", channels()) {}
+  std::string name() const override { return subprotocol_; }
+  std::vector<Outgoing> opening() override { return texts(session_.opening_messages()); }
+  bool resync_on_overflow() const override { return false; }
+  std::vector<Outgoing> on_text(std::string_view text) override {
+    return texts(session_.on_client_text(text));
+  }
+  void on_binary(const std::uint8_t* data, std::size_t size) override {
+    session_.on_client_binary(data, size);
+  }
+  std::vector<Outgoing> on_samples(const BusBatch& batch) override {
+    std::vector<Outgoing> out;
+    for (const auto& s : batch) {
+      for (auto& f : session_.message_frames(s->channel_id, s->log_time_ns, s->cdr)) {
+        out.push_back({std::make_shared<const std::string>(f.begin(), f.end()), true});
+      }
+    }
+    return out;
+  }
+  bool wants_samples() const override { return true; }
+
+ private:
+  static std::vector<Outgoing> texts(std::vector<std::string> messages) {
+    std::vector<Outgoing> out;
+    for (auto& m : messages) out.push_back(text_message(std::move(m)));
+    return out;
+  }
+  std::string subprotocol_;
+  swarm::foxglove::Session session_;
+};
+
+}  // namespace
+
+bool foxglove_enabled() { return true; }
+#else
+bool foxglove_enabled() { return false; }
+#endif
+
+ProtocolFactory make_protocol_factory(std::function<std::vector<Outgoing>()> greeting,
+                                      std::function<nlohmann::json()> extra_stats) {
+  ProtocolFactory f;
+  f.dashboard = [greeting] { return std::make_unique<PageProtocol>(greeting); };
+  f.extra_stats = std::move(extra_stats);
+#ifdef SWARM_DASHBOARD_FOXGLOVE
+  f.choose_subprotocol = [](const std::string& offered) {
+    return swarm::foxglove::choose_subprotocol(offered);
+  };
+  f.make = [](const std::string& sub) -> std::unique_ptr<ClientProtocol> {
+    return std::make_unique<FoxgloveProtocol>(sub);
+  };
+#endif
+  return f;
+}
+
+}  // namespace swarm::dashboard

@@ -1,0 +1,231 @@
+#include "swarm/dashboard/run_model.hpp"
+
+#include <cmath>
+
+namespace swarm::dashboard {
+namespace {
+
+constexpr double kNsPerS = 1e9;
+
+}  // namespace
+
+const char* robot_state_name(swarm::msg::RobotState s) {
+  switch (s) {
+    case swarm::msg::ROBOT_IDLE: return "ROBOT_IDLE";
+    case swarm::msg::ROBOT_WAITING: return "ROBOT_WAITING";
+    case swarm::msg::ROBOT_MOVING: return "ROBOT_MOVING";
+    case swarm::msg::ROBOT_ARRIVED: return "ROBOT_ARRIVED";
+    case swarm::msg::ROBOT_STOPPED: return "ROBOT_STOPPED";
+    case swarm::msg::ROBOT_FAULT: return "ROBOT_FAULT";
+  }
+  return "ROBOT_UNKNOWN";
+}
+
+const char* health_level_name(swarm::msg::HealthLevel l) {
+  switch (l) {
+    case swarm::msg::HEALTH_OK: return "HEALTH_OK";
+    case swarm::msg::HEALTH_WARN: return "HEALTH_WARN";
+    case swarm::msg::HEALTH_ERROR: return "HEALTH_ERROR";
+    case swarm::msg::HEALTH_STOPPING: return "HEALTH_STOPPING";
+  }
+  return "HEALTH_UNKNOWN";
+}
+
+const char* termination_name(swarm::msg::TerminationReason t) {
+  switch (t) {
+    case swarm::msg::TERMINATION_RUNNING: return "TERMINATION_RUNNING";
+    case swarm::msg::TERMINATION_STALLED: return "TERMINATION_STALLED";
+    case swarm::msg::TERMINATION_MAX_ITERATIONS: return "TERMINATION_MAX_ITERATIONS";
+    case swarm::msg::TERMINATION_NO_ROBOTS: return "TERMINATION_NO_ROBOTS";
+    case swarm::msg::TERMINATION_ABORTED: return "TERMINATION_ABORTED";
+  }
+  return "TERMINATION_UNKNOWN";
+}
+
+const char* pose_quality_name(swarm::msg::PoseQuality q) {
+  switch (q) {
+    case swarm::msg::POSE_OK: return "POSE_OK";
+    case swarm::msg::POSE_STALE: return "POSE_STALE";
+    case swarm::msg::POSE_LOST: return "POSE_LOST";
+  }
+  return "POSE_UNKNOWN";
+}
+
+const char* decision_name(swarm::msg::PlanDecision d) {
+  switch (d) {
+    case swarm::msg::DECISION_DIRECT: return "DECISION_DIRECT";
+    case swarm::msg::DECISION_RANDOM_STEP: return "DECISION_RANDOM_STEP";
+    case swarm::msg::DECISION_CIRCUMNAVIGATE: return "DECISION_CIRCUMNAVIGATE";
+    case swarm::msg::DECISION_REPELLED: return "DECISION_REPELLED";
+    case swarm::msg::DECISION_DETOUR: return "DECISION_DETOUR";
+    case swarm::msg::DECISION_UNREACHABLE: return "DECISION_UNREACHABLE";
+  }
+  return "DECISION_UNKNOWN";
+}
+
+RunModel::RunModel(ModelLimits limits)
+    : limits_(limits),
+      pose_interval_ns_(static_cast<std::int64_t>(kNsPerS / limits.pose_rate_hz)) {}
+
+void RunModel::reset() {
+  robots_.clear();
+  services_.clear();
+  swarm_.reset();
+  targets_.reset();
+  plan_.reset();
+  strongest_.reset();
+  gbest_.clear();
+  gbest_sent_ = 0;
+  ++gbest_decimations_;  // makes the next frame resend the history
+  clock_ = nullptr;
+}
+
+// Samples of the current run pass; a sample of another run before any RunConfig starts tracking
+// that run (services started by hand, a replay whose RunConfig was missed).
+bool RunModel::accepts(const std::string& run_id) {
+  if (run_id_.empty() && !run_id.empty()) {
+    run_id_ = run_id;
+    run_ = {{"run_id", run_id}};
+  }
+  return run_id.empty() || run_id == run_id_;
+}
+
+void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view) {
+  const std::string id = config.header().run_id().to_string();
+  if (id != run_id_) reset();
+  run_id_ = id;
+  run_ = {{"run_id", id},
+          {"seed", config.seed()},
+          {"software_version", config.software_version().to_string()},
+          {"git_commit", config.git_commit().to_string()},
+          {"host", config.host().to_string()}};
+  world_view_ = std::move(world_view);
+  ++world_version_;
+}
+
+RunModel::Robot* RunModel::robot(std::uint32_t id) {
+  auto it = robots_.find(id);
+  if (it != robots_.end()) return &it->second;
+  if (robots_.size() >= limits_.max_robots) {
+    ++dropped_;
+    return nullptr;
+  }
+  auto& r = robots_[id];
+  r.id = id;
+  return &r;
+}
+
+void RunModel::add_trail_point(Robot& r, Point p) {
+  if (!r.trail.empty()) {
+    const auto& last = r.trail.back();
+    if (std::hypot(p.x - last.x, p.y - last.y) < limits_.trail_step_mm) return;
+  }
+  r.trail.push_back(p);
+  ++r.trail_added;
+  if (r.trail.size() > limits_.trail_points) r.trail.pop_front();
+}
+
+bool RunModel::on_pose(const swarm::msg::RobotPose& pose, std::int64_t now_ns) {
+  if (!accepts(pose.header().run_id().to_string())) return false;
+  Robot* r = robot(pose.robot_id());
+  if (!r) return false;
+  if (r->pose && now_ns - r->pose_ns < pose_interval_ns_) {
+    ++skipped_poses_;
+    return false;
+  }
+  const Point p{pose.x_mm(), pose.y_mm()};
+  r->pose = p;
+  r->heading = pose.heading_rad();
+  r->quality = pose_quality_name(pose.quality());
+  r->source = pose.source().to_string();
+  r->pose_ns = now_ns;
+  add_trail_point(*r, p);
+  return true;
+}
+
+void RunModel::on_status(const swarm::msg::RobotStatus& status, std::int64_t now_ns) {
+  if (!accepts(status.header().run_id().to_string())) return;
+  Robot* r = robot(status.robot_id());
+  if (!r) return;
+  r->state = robot_state_name(status.state());
+  r->backend = status.backend().to_string();
+  r->detail = status.detail().to_string();
+  r->iteration = status.iteration();
+  r->total_distance_mm = status.total_distance_mm();
+  r->status_ns = now_ns;
+  if (!r->pose) {  // no localization yet: the gateway's position stands in
+    r->pose = Point{status.position().x_mm(), status.position().y_mm()};
+    r->heading = status.heading_rad();
+  }
+}
+
+void RunModel::on_rssi(const swarm::msg::RssiSample& sample, std::int64_t now_ns) {
+  if (!accepts(sample.header().run_id().to_string())) return;
+  Robot* r = robot(sample.robot_id());
+  if (!r) return;
+  r->rssi_dbm = sample.rssi_dbm();
+  r->rssi_ns = now_ns;
+  if (!strongest_ || sample.rssi_dbm() > strongest_->dbm) {
+    strongest_ = Reading{sample.rssi_dbm(), {sample.position().x_mm(), sample.position().y_mm()},
+                         sample.robot_id(), sample.iteration()};
+  }
+}
+
+void RunModel::on_targets(const swarm::msg::IterationTargets& targets) {
+  if (!accepts(targets.header().run_id().to_string())) return;
+  targets_ = targets;
+  targets_dirty_ = true;
+}
+
+void RunModel::on_plan(const swarm::msg::IterationPlan& plan) {
+  if (!accepts(plan.header().run_id().to_string())) return;
+  plan_ = plan;
+  plan_dirty_ = true;
+}
+
+void RunModel::record_gbest(std::uint32_t iteration, double dbm) {
+  if (!gbest_.empty() && gbest_.back().first == iteration) {
+    gbest_.back().second = dbm;
+    return;
+  }
+  gbest_.emplace_back(iteration, dbm);
+  if (gbest_.size() < limits_.gbest_points) return;
+  // Halve the history, keeping the first and the latest point: the chart keeps its shape.
+  std::vector<std::pair<std::uint32_t, double>> kept;
+  for (std::size_t i = 0; i < gbest_.size(); i += 2) kept.push_back(gbest_[i]);
+  if (kept.back() != gbest_.back()) kept.push_back(gbest_.back());
+  gbest_ = std::move(kept);
+  ++gbest_decimations_;
+}
+
+void RunModel::on_swarm_state(const swarm::msg::SwarmState& state) {
+  if (!accepts(state.header().run_id().to_string())) return;
+  swarm_ = state;
+  swarm_->engine_state_json("");  // large and not for the page
+  record_gbest(state.iteration(), state.gbest_dbm());
+  for (const auto& p : state.particles()) {
+    if (Robot* r = robot(p.robot_id())) {
+      r->lost = !p.alive();
+      r->lost_at = p.lost_at_iteration();
+    }
+  }
+}
+
+void RunModel::on_health(const swarm::msg::ServiceHealth& health, std::int64_t now_ns) {
+  if (!accepts(health.header().run_id().to_string())) return;
+  const std::string name = health.service().to_string();
+  if (!services_.count(name) && services_.size() >= limits_.max_services) {
+    ++dropped_;
+    return;
+  }
+  services_[name] = Service{health, now_ns};
+}
+
+void RunModel::on_clock(const swarm::msg::ClockTick& tick, std::int64_t now_ns) {
+  if (!accepts(tick.header().run_id().to_string())) return;
+  clock_ = {{"sim_time_s", static_cast<double>(tick.sim_time_ns()) / kNsPerS},
+            {"time_scale", tick.time_scale()},
+            {"received_ns", now_ns}};
+}
+
+}  // namespace swarm::dashboard

@@ -1,0 +1,344 @@
+// swarm-dashboard's page: one WebSocket (/ws), the server's messages applied to `view`, and a
+// render of the arena (canvas), the Gbest chart (SVG) and the tables (DOM) after each message.
+// Messages: world, snapshot, frame, drops (see services/dashboard/include/swarm/dashboard/page_protocol.hpp).
+"use strict";
+
+const STATE_COLOURS = {
+  ROBOT_IDLE: "#8b949e", ROBOT_WAITING: "#d29922", ROBOT_MOVING: "#58a6ff",
+  ROBOT_ARRIVED: "#3fb950", ROBOT_STOPPED: "#f0883e", ROBOT_FAULT: "#f85149",
+};
+const view = { world: null, run: {}, robots: [], trails: {}, gbest: [], swarm: null,
+               targets: null, plans: null, services: [], clock: null, frames: 0, heat: null };
+const $ = (id) => document.getElementById(id);
+
+function robotColour(id) { return `hsl(${(id * 137.508) % 360}, 75%, 62%)`; }
+function fmt(v, digits = 1) { return v === undefined || v === null ? "–" : Number(v).toFixed(digits); }
+function age(s) { return s < 0 ? "never" : s < 10 ? `${s.toFixed(1)} s` : `${Math.round(s)} s`; }
+
+// ---- messages ------------------------------------------------------------------------------
+function applySnapshot(m) {
+  view.run = m.run || {};
+  view.robots = m.robots || [];
+  view.trails = m.trails || {};
+  view.gbest = m.gbest || [];
+  view.swarm = m.swarm; view.targets = m.targets; view.plans = m.plans;
+  view.services = m.services || []; view.clock = m.clock;
+}
+
+function applyFrame(m) {
+  view.frames++;
+  if (m.run_id && m.run_id !== view.run.run_id) view.run = { run_id: m.run_id };
+  view.robots = m.robots; view.services = m.services; view.swarm = m.swarm; view.clock = m.clock;
+  for (const [id, points] of Object.entries(m.trail_add || {})) {
+    const t = view.trails[id] || (view.trails[id] = []);
+    t.push(...points);
+    if (t.length > 2000) t.splice(0, t.length - 2000);
+  }
+  if (m.gbest) view.gbest = m.gbest;
+  for (const [it, dbm] of m.gbest_add || []) {
+    const last = view.gbest[view.gbest.length - 1];
+    if (last && last[0] === it) last[1] = dbm;
+    else if (!last || it > last[0]) view.gbest.push([it, dbm]);
+  }
+  if ("targets" in m) view.targets = m.targets;
+  if ("plans" in m) view.plans = m.plans;
+}
+
+function onMessage(event) {
+  const m = JSON.parse(event.data);
+  if (m.t === "world") { view.world = m.world; view.heat = null; }
+  else if (m.t === "snapshot") applySnapshot(m);
+  else if (m.t === "frame") applyFrame(m);
+  else if (m.t === "drops") {
+    const d = $("drops");
+    d.hidden = false;
+    d.textContent = `${m.dropped} update(s) dropped (slow connection): resynchronised`;
+    d.dataset.dropped = m.dropped;
+  }
+  scheduleRender();
+}
+
+let socket = null;
+function connect() {
+  const c = $("connection");
+  socket = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`);
+  socket.onopen = () => { c.dataset.state = "open"; c.textContent = "live"; socket.send('{"t":"hello"}'); };
+  socket.onmessage = onMessage;
+  socket.onclose = () => {
+    c.dataset.state = "closed"; c.textContent = "disconnected: showing the last state";
+    setTimeout(connect, 1000);
+  };
+}
+
+// ---- rendering -----------------------------------------------------------------------------
+let renderPending = false;
+function scheduleRender() {
+  if (renderPending) return;
+  renderPending = true;
+  setTimeout(() => { renderPending = false; render(); }, 0);
+}
+
+function render() {
+  renderHeader(); renderSearch(); renderChart(); renderRobots(); renderServices(); renderArena();
+  $("frames").textContent = `${view.frames} updates`;
+}
+
+function renderHeader() {
+  const r = view.run;
+  $("run").textContent = r.run_id ? `run ${r.run_id}` + (r.seed !== undefined ? ` · seed ${r.seed}` : "") +
+    (r.software_version ? ` · v${r.software_version}` : "") + (r.host ? ` · ${r.host}` : "") : "no run yet";
+  const t = $("termination"), s = view.swarm;
+  if (s && s.termination && s.termination !== "TERMINATION_RUNNING") {
+    t.hidden = false;
+    t.dataset.reason = s.termination;
+    t.textContent = `${s.termination.replace("TERMINATION_", "").replace("_", " ").toLowerCase()}` +
+      (s.termination_detail ? `: ${s.termination_detail}` : "");
+  } else t.hidden = true;
+}
+
+function renderSearch() {
+  const s = view.swarm;
+  if (!s) return;
+  const g = $("gbest");
+  g.textContent = `${fmt(s.gbest_dbm, 2)} dBm`;
+  g.dataset.dbm = s.gbest_dbm;
+  $("gbest-at").textContent = `at (${s.gbest[0]}, ${s.gbest[1]}) mm`;
+  $("iteration").textContent = s.iteration;
+  $("stall").textContent = s.stall;
+  $("variant").textContent = `${s.variant} · ${s.topology} topology`;
+  $("parameters").textContent = typeof s.parameters === "string" ? s.parameters : JSON.stringify(s.parameters);
+  $("strongest").textContent = s.strongest
+    ? `${fmt(s.strongest.dbm, 2)} dBm by robot ${s.strongest.robot_id} at (${s.strongest.at[0]}, ${s.strongest.at[1]}) mm, iteration ${s.strongest.iteration}` : "–";
+  const w = view.world;
+  $("field").textContent = w && w.field ? `${w.field.describe} · max ${fmt(w.field.max_dbm, 1)} dBm` : (w && w.error) || "–";
+  $("clock").textContent = view.clock ? `sim ${fmt(view.clock.sim_time_s, 1)} s` +
+    (view.clock.time_scale ? ` · ×${fmt(view.clock.time_scale, 1)}` : " · as fast as possible") : "–";
+}
+
+function renderChart() {
+  const svg = $("gbest-chart"), pts = view.gbest;
+  if (pts.length === 0) { svg.innerHTML = ""; return; }
+  const W = 400, H = 180, L = 38, B = 18, T = 8;
+  const x0 = pts[0][0], x1 = Math.max(pts[pts.length - 1][0], x0 + 1);
+  let y0 = Math.min(...pts.map((p) => p[1])), y1 = Math.max(...pts.map((p) => p[1]));
+  if (y1 - y0 < 1) { y0 -= 0.5; y1 += 0.5; }
+  const sx = (x) => L + (x - x0) / (x1 - x0) * (W - L - 6);
+  const sy = (y) => T + (y1 - y) / (y1 - y0) * (H - T - B);
+  let d = "";
+  pts.forEach((p, i) => {  // a step line: Gbest holds until it improves
+    d += i === 0 ? `M${sx(p[0])},${sy(p[1])}` : `H${sx(p[0])}V${sy(p[1])}`;
+  });
+  svg.innerHTML =
+    `<line class="axis" x1="${L}" y1="${H - B}" x2="${W}" y2="${H - B}"/>` +
+    `<line class="axis" x1="${L}" y1="${T}" x2="${L}" y2="${H - B}"/>` +
+    `<text x="2" y="${T + 10}">${fmt(y1, 1)}</text><text x="2" y="${H - B}">${fmt(y0, 1)}</text>` +
+    `<text x="${L}" y="${H - 3}">${x0}</text><text x="${W - 30}" y="${H - 3}">it ${x1}</text>` +
+    `<path class="line" d="${d}"/>`;
+}
+
+// Rows keyed by id, updated in place: the DOM stays small and tests can read data-* attributes.
+function rowFor(tbody, key, cells, cls) {
+  let tr = tbody.querySelector(`tr[data-key="${CSS.escape(String(key))}"]`);
+  if (!tr) {
+    tr = document.createElement("tr");
+    tr.className = cls;
+    tr.dataset.key = key;
+    for (const c of cells) { const td = document.createElement("td"); td.className = c; tr.appendChild(td); }
+    tbody.appendChild(tr);
+  }
+  return tr;
+}
+function setCell(tr, i, html) { if (tr.cells[i].innerHTML !== html) tr.cells[i].innerHTML = html; }
+
+function renderRobots() {
+  const tbody = $("robots").tBodies[0];
+  const seen = new Set();
+  for (const r of view.robots) {
+    seen.add(String(r.id));
+    const tr = rowFor(tbody, r.id, ["id", "state", "backend", "age", "rssi", "dist", "lost", "detail"], "robot");
+    tr.dataset.robot = r.id; tr.dataset.state = r.state; tr.dataset.stale = r.stale; tr.dataset.lost = r.lost;
+    setCell(tr, 0, `<span class="swatch" style="background:${robotColour(r.id)}"></span>${r.id}`);
+    setCell(tr, 1, `<span class="pill" style="background:${STATE_COLOURS[r.state] || "#888"}">${r.state.replace("ROBOT_", "").toLowerCase()}</span>`);
+    setCell(tr, 2, r.backend || "–");
+    setCell(tr, 3, age(r.pose_age_s) + (r.quality && r.quality !== "POSE_OK" ? ` (${r.quality.replace("POSE_", "").toLowerCase()})` : ""));
+    setCell(tr, 4, r.rssi_dbm !== undefined ? `${fmt(r.rssi_dbm, 2)} dBm` : "–");
+    setCell(tr, 5, `${fmt(r.distance_mm / 1000, 2)} m`);
+    setCell(tr, 6, r.lost ? `lost at ${r.lost_at}` : "no");
+    setCell(tr, 7, r.detail || "");
+  }
+  for (const tr of [...tbody.rows]) if (!seen.has(tr.dataset.key)) tr.remove();
+}
+
+function renderServices() {
+  const tbody = $("services").tBodies[0];
+  const seen = new Set();
+  for (const s of view.services) {
+    seen.add(s.name);
+    const tr = rowFor(tbody, s.name, ["name", "level", "msg", "in", "out", "rej", "rate", "age"], "service");
+    tr.dataset.service = s.name; tr.dataset.level = s.level; tr.dataset.stale = s.stale;
+    setCell(tr, 0, s.name + (s.backend ? ` <small>(${s.backend})</small>` : ""));
+    setCell(tr, 1, `<span class="pill l-${s.level}">${s.level.replace("HEALTH_", "").toLowerCase()}</span>`);
+    setCell(tr, 2, s.message);
+    setCell(tr, 3, s.in); setCell(tr, 4, s.out); setCell(tr, 5, s.rejected);
+    setCell(tr, 6, `${fmt(s.rate_hz, 1)} Hz`);
+    setCell(tr, 7, `${age(s.age_s)} ago`);
+  }
+  for (const tr of [...tbody.rows]) if (!seen.has(tr.dataset.key)) tr.remove();
+}
+
+// ---- arena ---------------------------------------------------------------------------------
+function heatColour(t) {  // dark blue -> teal -> yellow -> white-hot, for dBm low -> high
+  const stops = [[13, 8, 55], [33, 86, 142], [34, 168, 132], [189, 223, 38], [253, 231, 37], [255, 250, 220]];
+  const x = Math.min(Math.max(t, 0), 1) * (stops.length - 1), i = Math.min(Math.floor(x), stops.length - 2), f = x - i;
+  return stops[i].map((c, k) => Math.round(c + (stops[i + 1][k] - c) * f));
+}
+
+function heatmapCanvas(field) {
+  const c = document.createElement("canvas");
+  c.width = field.cols; c.height = field.rows;
+  const ctx = c.getContext("2d"), img = ctx.createImageData(field.cols, field.rows);
+  const span = Math.max(field.max_dbm - field.min_dbm, 1e-6);
+  for (let r = 0; r < field.rows; r++) {
+    for (let col = 0; col < field.cols; col++) {
+      const v = field.dbm[r * field.cols + col], rgb = heatColour((v - field.min_dbm) / span);
+      const o = ((field.rows - 1 - r) * field.cols + col) * 4;  // row 0 is the bottom (y up)
+      img.data[o] = rgb[0]; img.data[o + 1] = rgb[1]; img.data[o + 2] = rgb[2]; img.data[o + 3] = 255;
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+  return c;
+}
+
+function extent() {
+  const w = view.world;
+  if (w && w.arena) return w.arena;
+  const xs = view.robots.filter((r) => r.x !== undefined);
+  if (xs.length === 0) return { min_x: 0, min_y: 0, max_x: 5000, max_y: 5000 };
+  const e = { min_x: Math.min(...xs.map((r) => r.x)) - 500, max_x: Math.max(...xs.map((r) => r.x)) + 500,
+              min_y: Math.min(...xs.map((r) => r.y)) - 500, max_y: Math.max(...xs.map((r) => r.y)) + 500 };
+  return e;
+}
+
+function renderArena() {
+  const canvas = $("arena"), ctx = canvas.getContext("2d");
+  const size = canvas.width, pad = 16, e = extent();
+  const scale = (size - 2 * pad) / Math.max(e.max_x - e.min_x, e.max_y - e.min_y);
+  const X = (x) => pad + (x - e.min_x) * scale, Y = (y) => size - pad - (y - e.min_y) * scale;
+  ctx.clearRect(0, 0, size, size);
+  const w = view.world, radius = (w && w.robot_radius_mm) || 80;
+  if (w && w.field) {
+    if (!view.heat) view.heat = heatmapCanvas(w.field);
+    const f = w.field;
+    ctx.imageSmoothingEnabled = true;
+    ctx.globalAlpha = 0.85;
+    ctx.drawImage(view.heat, X(f.min_x), Y(f.min_y + f.rows * f.step_mm), f.cols * f.step_mm * scale, f.rows * f.step_mm * scale);
+    ctx.globalAlpha = 1;
+  }
+  ctx.strokeStyle = "#3a4652"; ctx.lineWidth = 1.5;
+  ctx.strokeRect(X(e.min_x), Y(e.max_y), (e.max_x - e.min_x) * scale, (e.max_y - e.min_y) * scale);
+  drawObstacles(ctx, X, Y, scale, radius);
+  drawTrails(ctx, X, Y);
+  drawPlans(ctx, X, Y);
+  drawMarkers(ctx, X, Y);
+  drawRobots(ctx, X, Y, Math.max(radius * scale, 5));
+  $("arena-note").textContent = w && w.field ? `field ${fmt(w.field.min_dbm, 0)} … ${fmt(w.field.max_dbm, 0)} dBm` : "";
+}
+
+function polygonPath(ctx, points, X, Y) {
+  ctx.beginPath();
+  points.forEach((p, i) => (i === 0 ? ctx.moveTo(X(p[0]), Y(p[1])) : ctx.lineTo(X(p[0]), Y(p[1]))));
+  ctx.closePath();
+}
+
+// The expansion by R is the obstacle's outline stroked 2R wide with round joins: its outer half
+// is exactly the Minkowski sum of the polygon with a disc of radius R.
+function drawObstacles(ctx, X, Y, scale, radius) {
+  const w = view.world;
+  if (!w || !w.obstacles) return;
+  for (const o of w.obstacles) {
+    polygonPath(ctx, o.points, X, Y);
+    ctx.lineJoin = "round"; ctx.lineWidth = 2 * radius * scale; ctx.strokeStyle = "rgba(240,136,62,0.28)"; ctx.stroke();
+    ctx.fillStyle = "#30363d"; ctx.fill();
+    ctx.lineWidth = 1.5; ctx.strokeStyle = "#f0883e"; ctx.stroke();
+  }
+}
+
+function drawTrails(ctx, X, Y) {
+  ctx.lineWidth = 2; ctx.lineJoin = "round";
+  for (const [id, t] of Object.entries(view.trails)) {
+    if (t.length < 2) continue;
+    ctx.strokeStyle = robotColour(Number(id)); ctx.globalAlpha = 0.7;
+    ctx.beginPath();
+    t.forEach((p, i) => (i === 0 ? ctx.moveTo(X(p[0]), Y(p[1])) : ctx.lineTo(X(p[0]), Y(p[1]))));
+    ctx.stroke();
+  }
+  ctx.globalAlpha = 1;
+}
+
+function drawPlans(ctx, X, Y) {
+  const byId = new Map(view.robots.map((r) => [r.id, r]));
+  if (view.plans) {
+    ctx.setLineDash([6, 5]); ctx.lineWidth = 1.5;
+    for (const p of view.plans.plans) {
+      const r = byId.get(p.id);
+      ctx.strokeStyle = robotColour(p.id);
+      ctx.beginPath();
+      if (r && r.x !== undefined) ctx.moveTo(X(r.x), Y(r.y));
+      for (const q of p.path) ctx.lineTo(X(q[0]), Y(q[1]));
+      ctx.lineTo(X(p.goal[0]), Y(p.goal[1]));
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+  }
+  if (view.targets) {
+    for (const t of view.targets.targets) {
+      ctx.strokeStyle = "#ffffff"; ctx.lineWidth = 1.5; ctx.globalAlpha = 0.85;
+      ctx.beginPath(); ctx.arc(X(t.at[0]), Y(t.at[1]), 6, 0, 2 * Math.PI); ctx.stroke();
+      ctx.beginPath(); ctx.moveTo(X(t.at[0]) - 9, Y(t.at[1])); ctx.lineTo(X(t.at[0]) + 9, Y(t.at[1]));
+      ctx.moveTo(X(t.at[0]), Y(t.at[1]) - 9); ctx.lineTo(X(t.at[0]), Y(t.at[1]) + 9); ctx.stroke();
+      ctx.globalAlpha = 1;
+    }
+  }
+}
+
+function star(ctx, x, y, r) {
+  ctx.beginPath();
+  for (let i = 0; i < 10; i++) {
+    const a = -Math.PI / 2 + i * Math.PI / 5, rr = i % 2 ? r * 0.45 : r;
+    ctx.lineTo(x + rr * Math.cos(a), y + rr * Math.sin(a));
+  }
+  ctx.closePath();
+}
+
+function drawMarkers(ctx, X, Y) {
+  const s = view.swarm;
+  if (!s) return;
+  if (s.strongest) {
+    const x = X(s.strongest.at[0]), y = Y(s.strongest.at[1]);
+    ctx.fillStyle = "#ffd33d"; ctx.strokeStyle = "#0b0f14"; ctx.lineWidth = 1.5;
+    ctx.beginPath(); ctx.moveTo(x, y - 9); ctx.lineTo(x + 9, y); ctx.lineTo(x, y + 9); ctx.lineTo(x - 9, y); ctx.closePath();
+    ctx.fill(); ctx.stroke();
+  }
+  star(ctx, X(s.gbest[0]), Y(s.gbest[1]), 13);
+  ctx.fillStyle = "#ff7bf2"; ctx.strokeStyle = "#0b0f14"; ctx.lineWidth = 1.5; ctx.fill(); ctx.stroke();
+}
+
+function drawRobots(ctx, X, Y, r) {
+  ctx.font = "bold 12px DejaVu Sans, sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "middle";
+  for (const robot of view.robots) {
+    if (robot.x === undefined) continue;
+    const x = X(robot.x), y = Y(robot.y);
+    ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI);
+    ctx.fillStyle = robot.lost ? "#21262d" : STATE_COLOURS[robot.state] || "#888"; ctx.fill();
+    ctx.lineWidth = 3; ctx.strokeStyle = robotColour(robot.id); ctx.stroke();
+    if (robot.stale) { ctx.setLineDash([3, 3]); ctx.strokeStyle = "#f85149"; ctx.lineWidth = 2; ctx.stroke(); ctx.setLineDash([]); }
+    ctx.beginPath(); ctx.moveTo(x, y);  // heading: screen y points down
+    ctx.lineTo(x + Math.cos(robot.heading) * r * 1.6, y - Math.sin(robot.heading) * r * 1.6);
+    ctx.strokeStyle = "#ffffff"; ctx.lineWidth = 2.5; ctx.stroke();
+    ctx.fillStyle = "#0b0f14"; ctx.fillText(String(robot.id), x, y + 0.5);
+    if (robot.lost) { ctx.fillStyle = "#f85149"; ctx.fillText("lost", x, y + r + 10); }
+  }
+}
+
+connect();
+render();

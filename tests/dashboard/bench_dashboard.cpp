@@ -1,0 +1,152 @@
+// swarm-bench-dashboard: the dashboard's CPU (utime + stime from /proc) while a 12-robot sim
+// search streams (swarm-launch --dashboard, one page client reading every frame), beside the
+// same dashboard idle on a quiet domain (the baseline of this run). Goal: under 5 % of one core.
+// Prints figures; asserts nothing about speed.
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "dashboard/browser.hpp"
+#include "dashboard/dashboard_client.hpp"
+
+using namespace std::chrono_literals;
+using swarm::test::ChildProcess;
+
+namespace {
+
+/// CPU seconds (user + system) of a process so far, from /proc/<pid>/stat.
+double cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto close = stat.rfind(')');
+  if (close == std::string::npos) return -1;
+  std::istringstream fields(stat.substr(close + 2));
+  std::string f;
+  unsigned long long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && fields >> f; ++i) {
+    if (i == 14) utime = std::stoull(f);
+    if (i == 15) stime = std::stoull(f);
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+long rss_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+pid_t dashboard_pid(int port) {
+  const std::string needle = "swarm-dashboard --port " + std::to_string(port) + " ";
+  for (int i = 0; i < 500; ++i) {
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+      const std::string name = e.path().filename();
+      if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+      auto cmd = swarm::test::read_file(e.path().string() + "/cmdline");
+      std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+      if (cmd.find(needle) != std::string::npos) return static_cast<pid_t>(std::stol(name));
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  return -1;
+}
+
+struct Reader {
+  std::atomic<int> frames{0};
+  std::atomic<bool> stop{false};
+  std::thread thread;
+  void start(int port) {
+    thread = std::thread([this, port] {
+      for (int attempt = 0; attempt < 200 && !stop; ++attempt) {
+        try {
+          swarm::test::WsClient c(port, "/ws", "http://127.0.0.1:" + std::to_string(port));
+          if (c.handshake_status != 101) throw std::runtime_error("no");
+          while (!stop) {
+            const auto m = c.read(1000ms);
+            if (!m) break;
+            if (m->find("\"t\":\"frame\"") != std::string::npos) ++frames;
+          }
+          return;
+        } catch (const std::exception&) {
+          std::this_thread::sleep_for(50ms);
+        }
+      }
+    });
+  }
+  ~Reader() {
+    stop = true;
+    if (thread.joinable()) thread.join();
+  }
+};
+
+}  // namespace
+
+int main() {
+  swarm::test::TempDir dir;
+  const int domain = swarm::test::own_domain(85);
+  // Baseline: the same program with nothing on its domain but one page client.
+  double idle_pct = 0;
+  {
+    swarm::test::DashboardProcess idle(domain + 1, dir.file("idle"));
+    Reader reader;
+    reader.start(idle.port());
+    std::this_thread::sleep_for(1s);
+    const double c0 = cpu_seconds(idle.process().pid());
+    std::this_thread::sleep_for(3s);
+    idle_pct = (cpu_seconds(idle.process().pid()) - c0) / 3.0 * 100.0;
+  }
+
+  auto launch = nlohmann::json::parse(
+      swarm::test::read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"), nullptr, true, true);
+  launch["output_dir"] = dir.file("out");
+  launch["world"]["robots"]["count"] = 12;
+  const auto file = dir.write("launch.json", launch.dump(2));
+  const int port = swarm::test::free_port();
+  ChildProcess run({swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port),
+                    "--domain", std::to_string(domain)}, {}, dir.file("launch"));
+  const pid_t pid = dashboard_pid(port);
+  if (pid < 0) {
+    std::fprintf(stderr, "swarm-bench-dashboard: the dashboard did not start\n");
+    return 1;
+  }
+  Reader reader;
+  reader.start(port);
+  // Measure from the first frames to the end of the search (the dashboard is stopped last).
+  while (reader.frames == 0 && run.wait(0ms) == ChildProcess::kTimedOut) std::this_thread::sleep_for(10ms);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds(pid);
+  const int f0 = reader.frames;
+  double c1 = c0, received = 0;
+  long rss = 0;
+  auto t1 = t0;
+  while (run.wait(0ms) == ChildProcess::kTimedOut) {
+    const double c = cpu_seconds(pid);
+    if (c >= 0) {
+      c1 = c;
+      t1 = std::chrono::steady_clock::now();
+      rss = std::max(rss, rss_kb(pid));
+      try {
+        received = swarm::test::stats(port)["bus_received"].get<double>();
+      } catch (const std::exception&) {
+      }
+    }
+    std::this_thread::sleep_for(200ms);
+  }
+  const double wall = std::chrono::duration<double>(t1 - t0).count();
+  const int frames = reader.frames - f0;
+  std::printf("swarm-bench-dashboard: 12-robot sim search, one page client\n");
+  std::printf("  streaming:  %.1f s, dashboard CPU %.2f %% of one core, %d frames (%.1f per s), "
+              "%.0f bus samples read (%.0f per s), peak RSS %ld kB\n",
+              wall, wall > 0 ? (c1 - c0) / wall * 100.0 : 0.0, frames, wall > 0 ? frames / wall : 0.0,
+              received, wall > 0 ? received / wall : 0.0, rss);
+  std::printf("  baseline:   idle dashboard (no topics, one page client) CPU %.2f %% of one core\n", idle_pct);
+  std::printf("  goal:       under 5 %% of one core while streaming\n");
+  return 0;
+}

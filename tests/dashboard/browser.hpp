@@ -1,0 +1,93 @@
+#pragma once
+// Headless Chromium (Debian's /usr/bin/chromium) as the test's browser: load the page, let it
+// run its scripts and WebSocket for a while, and dump the DOM (or take a screenshot). Plus a
+// reader for the rows the page writes (data-* attributes) so tests assert on what a person sees.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "support/process.hpp"
+
+namespace swarm::test {
+
+class Chromium {
+ public:
+  explicit Chromium(std::string work_dir) : dir_(std::move(work_dir)) {}
+
+  /// The DOM after `budget_ms` of the page's (virtual) time; "" when Chromium failed.
+  std::string dump_dom(const std::string& url, int budget_ms) {
+    return run({"--dump-dom", url}, budget_ms).out();
+  }
+  /// A PNG of the page at `width` x `height`; true when the file was written.
+  bool screenshot(const std::string& url, const std::string& png, int width, int height, int budget_ms) {
+    run({"--screenshot=" + png, "--window-size=" + std::to_string(width) + "," + std::to_string(height),
+         "--hide-scrollbars", url}, budget_ms);
+    return std::ifstream(png).good();
+  }
+
+ private:
+  ChildProcess& run(std::vector<std::string> args, int budget_ms) {
+    std::vector<std::string> argv{SWARM_CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
+                                  "--disable-dev-shm-usage", "--no-first-run",
+                                  "--user-data-dir=" + dir_ + "/chromium-profile",
+                                  "--virtual-time-budget=" + std::to_string(budget_ms)};
+    argv.insert(argv.end(), args.begin(), args.end());
+    last_ = std::make_unique<ChildProcess>(argv, std::vector<std::string>{},
+                                           dir_ + "/chromium-" + std::to_string(runs_++));
+    if (last_->wait(std::chrono::seconds(60)) == ChildProcess::kTimedOut) last_->signal(SIGKILL);
+    return *last_;
+  }
+  std::string dir_;
+  int runs_ = 0;
+  std::unique_ptr<ChildProcess> last_;
+};
+
+/// The rows of class `cls` ("robot", "service"): their data-* attributes by name.
+inline std::vector<std::map<std::string, std::string>> rows(const std::string& dom, const std::string& cls) {
+  std::vector<std::map<std::string, std::string>> out;
+  const std::regex tag("<tr class=\"" + cls + "\"([^>]*)>");
+  const std::regex attr(R"re(data-([a-z]+)="([^"]*)")re");
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tag); it != std::sregex_iterator(); ++it) {
+    std::map<std::string, std::string> row;
+    const std::string attrs = (*it)[1];
+    for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr); a != std::sregex_iterator(); ++a) {
+      row[(*a)[1]] = (*a)[2];
+    }
+    out.push_back(row);
+  }
+  return out;
+}
+
+/// The value of attribute `name` on the element with id `id`, or "".
+inline std::string attribute(const std::string& dom, const std::string& id, const std::string& name) {
+  std::smatch m;
+  const std::regex re("id=\"" + id + "\"[^>]*" + name + "=\"([^\"]*)\"");
+  return std::regex_search(dom, m, re) ? std::string(m[1]) : std::string();
+}
+
+/// The text of the element with id `id` (up to its first tag), or "".
+inline std::string text_of(const std::string& dom, const std::string& id) {
+  std::smatch m;
+  const std::regex re("id=\"" + id + "\"[^>]*>([^<]*)<");
+  return std::regex_search(dom, m, re) ? std::string(m[1]) : std::string();
+}
+
+/// A TCP port of 127.0.0.1 that was free a moment ago (bound to 0, then released).
+inline int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+}  // namespace swarm::test

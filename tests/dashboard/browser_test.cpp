@@ -1,0 +1,128 @@
+// The page in a real browser (headless Chromium) during real runs: what a person sees there must
+// be what the run did. SWARM_DASHBOARD_SCREENSHOT=FILE.png also saves a picture of the page
+// mid-search (the README's docs/img/dashboard.png is made this way).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <set>
+
+#include "dashboard/browser.hpp"
+#include "system/system_support.hpp"
+
+using namespace std::chrono_literals;
+using swarm::test::ChildProcess;
+
+namespace {
+
+bool all_healthy(const std::vector<std::map<std::string, std::string>>& services) {
+  std::set<std::string> ok;
+  for (const auto& s : services) {
+    if (s.at("level") == "HEALTH_OK" && s.at("stale") == "false") ok.insert(s.at("service"));
+  }
+  for (const char* role : {"recorder", "localization", "gateway", "rssi", "planner", "optimizer"}) {
+    if (!ok.count(role)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbest) {
+  swarm::test::TempDir dir;
+  swarm::test::Chromium chromium(dir.path());
+  auto launch = swarm::test::default_launch();
+  launch["output_dir"] = dir.file("out");
+  // A 12-robot search on a scaled clock: long enough to watch it from a browser.
+  launch["world"]["robots"]["count"] = 12;
+  const auto file = dir.write("launch.json", launch.dump(2));
+  const int port = swarm::test::free_port();
+  const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
+  ChildProcess run({swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port),
+                    "--json", dir.file("result.json"), "--domain",
+                    std::to_string(swarm::test::own_domain(85))},
+                   {}, dir.file("launch"));
+  const char* screenshot = std::getenv("SWARM_DASHBOARD_SCREENSHOT");
+  bool shot = false, saw_healthy = false;
+  std::string last_live;
+  int dumps = 0, exit_code = ChildProcess::kTimedOut;
+  while ((exit_code = run.wait(0ms)) == ChildProcess::kTimedOut) {
+    const auto dom = chromium.dump_dom(url, 1500);
+    ++dumps;
+    const auto robots = swarm::test::rows(dom, "robot");
+    if (robots.empty()) continue;
+    last_live = dom;
+    saw_healthy = saw_healthy || all_healthy(swarm::test::rows(dom, "service"));
+    const auto iteration = swarm::test::text_of(dom, "iteration");
+    if (screenshot && !shot && !iteration.empty() && iteration != "–" && std::stoi(iteration) >= 6) {
+      shot = chromium.screenshot(url, screenshot, 1400, 1250, 1500);
+    }
+  }
+  exit_code = exit_code == ChildProcess::kTimedOut ? run.wait(240s) : exit_code;
+  ASSERT_EQ(exit_code, 0) << run.err();
+  EXPECT_NE(run.out().find("dashboard:        " + url), std::string::npos) << run.out();
+  const auto result = nlohmann::json::parse(swarm::test::read_file(dir.file("result.json")));
+  std::printf("%d DOM dumps during the run; result Gbest %.2f dBm after %d iterations\n", dumps,
+              result["gbest_dbm"].get<double>(), result["iterations"].get<int>());
+  ASSERT_FALSE(last_live.empty()) << "no dump showed a robot";
+
+  const auto robots = swarm::test::rows(last_live, "robot");
+  ASSERT_EQ(robots.size(), 12u);
+  const std::set<std::string> states{"ROBOT_IDLE", "ROBOT_WAITING", "ROBOT_MOVING",
+                                     "ROBOT_ARRIVED", "ROBOT_STOPPED", "ROBOT_FAULT"};
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    EXPECT_EQ(robots[i].at("robot"), std::to_string(i + 1));
+    EXPECT_TRUE(states.count(robots[i].at("state"))) << robots[i].at("state");
+    EXPECT_EQ(robots[i].at("lost"), "false");
+  }
+  EXPECT_TRUE(saw_healthy) << "no dump showed the six services healthy";
+  const auto shown = swarm::test::attribute(last_live, "gbest", "data-dbm");
+  ASSERT_FALSE(shown.empty());
+  EXPECT_NEAR(std::stod(shown), result["gbest_dbm"].get<double>(), 0.006);
+  if (screenshot) EXPECT_TRUE(shot) << "no screenshot taken";
+}
+
+TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
+  swarm::test::TempDir dir;
+  swarm::test::Chromium chromium(dir.path());
+  const int domain = swarm::test::own_domain(85);
+  const int port = swarm::test::free_port();
+  const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
+  ChildProcess dashboard({swarm::test::bin("swarm-dashboard"), "--port", std::to_string(port),
+                          "--domain", std::to_string(domain)}, {}, dir.file("dashboard"));
+  auto service = [&](const std::string& name) {
+    return std::make_unique<ChildProcess>(
+        std::vector<std::string>{swarm::test::bin("swarm-" + name), "--domain", std::to_string(domain),
+                                 "--run-id", "kill-test"},
+        std::vector<std::string>{}, dir.file(name));
+  };
+  auto localization = service("localization");
+  auto rssi = service("rssi");
+  auto state_of = [](const std::string& dom, const std::string& name) -> std::map<std::string, std::string> {
+    for (auto& s : swarm::test::rows(dom, "service")) {
+      if (s["service"] == name) return s;
+    }
+    return {};
+  };
+  // Both healthy on the page first.
+  bool both = false;
+  for (int i = 0; i < 20 && !both; ++i) {
+    const auto dom = chromium.dump_dom(url, 1000);
+    both = state_of(dom, "rssi")["stale"] == "false" && state_of(dom, "localization")["stale"] == "false";
+  }
+  ASSERT_TRUE(both) << "the services never showed healthy";
+
+  rssi->signal(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  rssi->wait(5s);
+  // Health comes once a second and is stale after 2 s: the page must show it by 3 s.
+  std::this_thread::sleep_until(killed + 2200ms);
+  const auto started = std::chrono::steady_clock::now();
+  const auto dom = chromium.dump_dom(url, 300);
+  const double start_s = std::chrono::duration<double>(started - killed).count();
+  const auto dead = state_of(dom, "rssi");
+  std::printf("page loaded %.2f s after the kill: rssi stale=%s, localization stale=%s\n", start_s,
+              dead["stale"].c_str(), state_of(dom, "localization")["stale"].c_str());
+  EXPECT_LT(start_s, 3.0);
+  EXPECT_EQ(dead["stale"], "true");
+  EXPECT_EQ(state_of(dom, "localization")["stale"], "false");
+}
