@@ -1,0 +1,137 @@
+// End to end: Foxglove's own client and decoders (tests/js/foxglove_client_check.js, npm packages
+// pinned in tests/js) connect to a Foxglove WebSocket server over a real socket, subscribe to
+// every channel during a sim search, decode each message from its omgidl schema and compare it
+// with what `swarm-monitor echo` printed for the same topic in the same run.
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <nlohmann/json.hpp>
+
+#include "swarm/dds/topics.hpp"
+#include "system/system_support.hpp"
+
+namespace {
+
+using namespace swarm::test;
+constexpr int kDomainBase = 40;
+
+std::string file_name_of(const std::string& topic) {
+  std::string s = topic;
+  std::replace(s.begin(), s.end(), '/', '_');
+  return s;
+}
+
+/// Waits until the process's stdout holds a line "port N"; 0 on timeout.
+int wait_for_port(const ChildProcess& p, std::chrono::seconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    const auto out = p.out();
+    const auto at = out.find("port ");
+    if (at != std::string::npos && out.find('\n', at) != std::string::npos) {
+      return std::stoi(out.substr(at + 5));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
+}
+
+/// A TCP port on 127.0.0.1 that was free a moment ago (for servers that take a fixed --port).
+int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
+  socklen_t len = sizeof addr;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
+  ::close(fd);
+  return ntohs(addr.sin_port);
+}
+
+struct EchoMonitors {
+  std::vector<std::unique_ptr<ChildProcess>> processes;
+  std::vector<std::string> node_args;  // --echo TOPIC=FILE ...
+};
+
+EchoMonitors start_echo_monitors(const TempDir& dir, int domain) {
+  EchoMonitors m;
+  for (const auto& t : swarm::dds::all_topics()) {
+    const auto prefix = dir.file("echo" + file_name_of(t.name));
+    m.processes.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{bin("swarm-monitor"), "echo", t.name, "--domain",
+                                 std::to_string(domain)},
+        std::vector<std::string>{}, prefix));
+    m.node_args.push_back("--echo");
+    m.node_args.push_back(std::string(t.name) + "=" + prefix + ".out");
+  }
+  return m;
+}
+
+std::string best_effort_topics() {
+  std::string list;
+  for (const auto& t : swarm::dds::all_topics()) {
+    if (t.qos != swarm::dds::QosKind::Sensor) continue;
+    list += (list.empty() ? "" : ",") + std::string(t.name);
+  }
+  return list;
+}
+
+/// Runs the whole check against a server listening on `port`; returns the node script's summary.
+nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo, int port) {
+  std::vector<std::string> argv{
+      SWARM_NODE,      std::string(SWARM_SOURCE_DIR) + "/tests/js/foxglove_client_check.js",
+      "--url",         "ws://127.0.0.1:" + std::to_string(port) + "/",
+      "--ready-file",  dir.file("subscribed"),
+      "--best-effort", best_effort_topics()};
+  argv.insert(argv.end(), echo.node_args.begin(), echo.node_args.end());
+  ChildProcess node(argv, {"NODE_PATH=" + std::string(SWARM_JS_MODULES)}, dir.file("node"));
+  EXPECT_TRUE(wait_for_file(dir.file("subscribed"), std::chrono::seconds(30)))
+      << node.out() << node.err();
+
+  const auto run = run_launch(dir, default_launch(), kDomainBase);
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_EQ(run.result.value("termination", ""), "stalled") << run.result.dump();
+  // Every service has stopped: nothing is published any more. Let the last samples arrive.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  for (auto& p : echo.processes) p->signal(SIGINT);
+  for (auto& p : echo.processes) EXPECT_EQ(p->wait(std::chrono::seconds(10)), 0) << p->err();
+  node.signal(SIGTERM);
+  const int code = node.wait(std::chrono::seconds(120));
+  std::cout << node.out() << node.err();
+  EXPECT_EQ(code, 0) << node.out() << node.err();
+  // The script prints one JSON line: its summary.
+  const auto out = node.out();
+  const auto start = out.rfind("\n{");
+  return nlohmann::json::parse(start == std::string::npos ? out : out.substr(start + 1), nullptr,
+                               false);
+}
+
+void expect_every_topic_delivered(const nlohmann::json& summary) {
+  ASSERT_TRUE(summary.is_object()) << summary.dump();
+  EXPECT_TRUE(summary.value("ok", false)) << summary.dump(2);
+  EXPECT_EQ(summary.value("channels", 0u), swarm::dds::all_topics().size());
+  for (const auto& t : swarm::dds::all_topics()) {
+    const auto& topic = summary["topics"][t.name];
+    EXPECT_GT(topic.value("foxglove", 0), 0) << t.name;
+    EXPECT_GT(topic.value("matched", 0), 0) << t.name;
+  }
+}
+
+}  // namespace
+
+// The protocol end to end over a real socket: the Session of swarm_foxglove behind a minimal
+// Boost.Beast server of this folder (test_foxglove_server).
+TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
+  TempDir dir;
+  const int domain = own_domain(kDomainBase);
+  auto echo = start_echo_monitors(dir, domain);
+  ChildProcess server(
+      {SWARM_FOXGLOVE_TEST_SERVER, "--domain", std::to_string(domain), "--port", "0"}, {},
+      dir.file("server"));
+  const int port = wait_for_port(server, std::chrono::seconds(20));
+  ASSERT_GT(port, 0) << server.err();
+  expect_every_topic_delivered(check_with_foxglove_client(dir, echo, port));
+  server.signal(SIGTERM);
+  EXPECT_EQ(server.wait(std::chrono::seconds(10)), 0) << server.err();
+}

@@ -1,0 +1,174 @@
+#!/usr/bin/env node
+// Foxglove's own WebSocket client and omgidl decoders (npm, pinned in package.json) against this
+// system's Foxglove WebSocket server, compared with what `swarm-monitor echo` printed for the same
+// topics during the same run.
+//
+// Usage (NODE_PATH pointing at the node_modules of tests/js/setup.sh):
+//   node foxglove_client_check.js --url ws://127.0.0.1:PORT/ --ready-file F
+//        --echo TOPIC=FILE ... [--best-effort TOPIC,TOPIC] [--min-best-effort-match 0.95]
+// It checks the handshake (both subprotocols; a client offering neither is refused), subscribes
+// to every advertised channel, writes F once subscribed, and decodes every message from its
+// channel's schema until SIGTERM. Then it reads the echo files and checks that every channel
+// delivered messages and that each decoded message equals an echo line (messages are matched by
+// content: the two readers start at slightly different times). On best-effort topics either
+// reader may miss a sample, so there only a share of at least --min-best-effort-match is required.
+// Prints one JSON summary line; exits 0 when every check passes, 1 otherwise.
+"use strict";
+
+const fs = require("fs");
+const WebSocket = require("ws");
+const { FoxgloveClient } = require("@foxglove/ws-protocol");
+const { parseIDL } = require("@foxglove/omgidl-parser");
+const { MessageReader } = require("@foxglove/omgidl-serialization");
+const { normalizeMessage, echoLineToObject } = require("./omgidl_normalize");
+
+function parseArgs(argv) {
+  const args = { echo: new Map(), bestEffort: new Set(), minBestEffortMatch: 0.95 };
+  for (let i = 2; i < argv.length; i += 2) {
+    const [flag, value] = [argv[i], argv[i + 1]];
+    if (value === undefined) throw new Error(`${flag}: missing value`);
+    if (flag === "--url") args.url = value;
+    else if (flag === "--ready-file") args.readyFile = value;
+    else if (flag === "--echo") {
+      const eq = value.indexOf("=");
+      args.echo.set(value.slice(0, eq), value.slice(eq + 1));
+    } else if (flag === "--best-effort") value.split(",").forEach((t) => args.bestEffort.add(t));
+    else if (flag === "--min-best-effort-match") args.minBestEffortMatch = Number(value);
+    else throw new Error(`unknown option ${flag}`);
+  }
+  if (!args.url || !args.readyFile || args.echo.size === 0) {
+    throw new Error("usage: --url URL --ready-file F --echo TOPIC=FILE ...");
+  }
+  return args;
+}
+
+// Opens a connection offering `protocols`; resolves with the negotiated subprotocol and the first
+// text message, or rejects when the server refuses the upgrade.
+function probe(url, protocols) {
+  return new Promise((resolve, reject) => {
+    const ws = new WebSocket(url, protocols);
+    const timer = setTimeout(() => reject(new Error("probe timed out")), 5000);
+    ws.on("message", (data, isBinary) => {
+      clearTimeout(timer);
+      const first = isBinary ? null : JSON.parse(data.toString());
+      resolve({ protocol: ws.protocol, first });
+      ws.close();
+    });
+    ws.on("error", (e) => {
+      clearTimeout(timer);
+      reject(e);
+    });
+  });
+}
+
+async function checkHandshakes(url, failures) {
+  for (const offered of ["foxglove.sdk.v1", "foxglove.websocket.v1"]) {
+    const { protocol, first } = await probe(url, [offered]);
+    if (protocol !== offered) failures.push(`offered ${offered}, server answered '${protocol}'`);
+    if (!first || first.op !== "serverInfo") failures.push(`${offered}: first message not serverInfo`);
+  }
+  const both = await probe(url, ["foxglove.sdk.v1", "foxglove.websocket.v1"]);
+  if (both.protocol !== "foxglove.sdk.v1") failures.push(`offered both, got '${both.protocol}'`);
+  try {
+    await probe(url, ["chat"]);
+    failures.push("a client offering no Foxglove subprotocol was accepted");
+  } catch (e) {
+    // refused, as it must be
+  }
+}
+
+// Subscribes to every channel and collects decoded messages per topic until stop() is called.
+function collect(url, readyFile, failures) {
+  const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+  const client = new FoxgloveClient({ ws });
+  const byTopic = new Map(); // topic -> { channel, definitions, decoded: [] }
+  const bySubscription = new Map();
+  let serverInfo = null;
+  client.on("serverInfo", (info) => (serverInfo = info));
+  client.on("status", (s) => failures.push(`status ${s.level}: ${s.message}`));
+  client.on("error", (e) => failures.push(`client error: ${e.message}`));
+  client.on("advertise", (channels) => {
+    for (const channel of channels) {
+      if (channel.encoding !== "cdr" || channel.schemaEncoding !== "omgidl") {
+        failures.push(`${channel.topic}: encoding ${channel.encoding}/${channel.schemaEncoding}`);
+        continue;
+      }
+      const definitions = parseIDL(channel.schema);
+      const reader = new MessageReader(channel.schemaName, definitions);
+      const entry = { channel, definitions, reader, decoded: [] };
+      byTopic.set(channel.topic, entry);
+      bySubscription.set(client.subscribe(channel.id), entry);
+    }
+    // Let the server take the subscriptions before the harness starts the search.
+    setTimeout(() => fs.writeFileSync(readyFile, `${channels.length}\n`), 300);
+  });
+  client.on("message", ({ subscriptionId, data }) => {
+    const entry = bySubscription.get(subscriptionId);
+    if (!entry) return failures.push(`message for unknown subscription ${subscriptionId}`);
+    try {
+      entry.decoded.push(entry.reader.readMessage(data));
+    } catch (e) {
+      failures.push(`${entry.channel.topic}: cannot decode: ${e.message}`);
+    }
+  });
+  return { byTopic, serverInfo: () => serverInfo, stop: () => client.close() };
+}
+
+function compare(args, byTopic, failures) {
+  const topics = {};
+  for (const [topic, file] of args.echo) {
+    const entry = byTopic.get(topic);
+    if (!entry) {
+      failures.push(`${topic}: not advertised`);
+      continue;
+    }
+    const name = entry.channel.schemaName;
+    const pool = new Map(); // canonical JSON -> count of echo lines not yet matched
+    const lines = fs.readFileSync(file, "utf8").split("\n").filter((l) => l.length > 0);
+    for (const line of lines) {
+      const key = JSON.stringify(normalizeMessage(echoLineToObject(line), name, entry.definitions));
+      pool.set(key, (pool.get(key) || 0) + 1);
+    }
+    let matched = 0;
+    let firstMiss = null;
+    for (const message of entry.decoded) {
+      const key = JSON.stringify(normalizeMessage(message, name, entry.definitions));
+      const left = pool.get(key) || 0;
+      if (left > 0) {
+        pool.set(key, left - 1);
+        ++matched;
+      } else if (!firstMiss) firstMiss = key;
+    }
+    const received = entry.decoded.length;
+    const share = received > 0 ? matched / received : 0;
+    topics[topic] = { foxglove: received, echo: lines.length, matched };
+    if (received === 0) failures.push(`${topic}: no message over Foxglove`);
+    const need = args.bestEffort.has(topic) ? args.minBestEffortMatch : 1;
+    if (received > 0 && share < need) {
+      failures.push(`${topic}: ${matched}/${received} Foxglove messages equal an echo line ` +
+        `(need ${need}); first unmatched: ${firstMiss}`);
+    }
+  }
+  return topics;
+}
+
+async function main() {
+  const args = parseArgs(process.argv);
+  const failures = [];
+  await checkHandshakes(args.url, failures);
+  const session = collect(args.url, args.readyFile, failures);
+  await new Promise((resolve) => process.once("SIGTERM", resolve));
+  session.stop();
+  const info = session.serverInfo();
+  if (!info) failures.push("no serverInfo");
+  const topics = compare(args, session.byTopic, failures);
+  const summary = { ok: failures.length === 0, server: info && info.name,
+    channels: session.byTopic.size, topics, failures: failures.slice(0, 20) };
+  console.log(JSON.stringify(summary));
+  process.exit(summary.ok ? 0 : 1);
+}
+
+main().catch((e) => {
+  console.log(JSON.stringify({ ok: false, failures: [String(e && e.stack ? e.stack : e)] }));
+  process.exit(1);
+});
