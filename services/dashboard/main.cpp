@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
       "the same port when built with it. Reads every topic, writes none. Prints its URL on stdout."};
   swarm::service::CommonOptions common;
   swarm::service::add_common_options(app, common);
+  app.get_option("--domain")->description("DDS domain id (default: $SWARM_DOMAIN, else 0)");
+  app.get_option("--run-id")->description(
+      "show only this run (default: the run of the latest run configuration on the domain)");
   swarm::dashboard::DashboardOverrides overrides;
   app.add_option("--bind", overrides.bind, "address to listen on (default 127.0.0.1: this host only)")
       ->option_text("ADDR");

@@ -10,7 +10,6 @@
 #include <sstream>
 #include <thread>
 
-#include "dashboard/browser.hpp"
 #include "dashboard/dashboard_client.hpp"
 
 using namespace std::chrono_literals;
@@ -123,7 +122,7 @@ int main() {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds(pid);
   const int f0 = reader.frames;
-  double c1 = c0, received = 0;
+  double received0 = -1, c1 = c0, received = 0;
   long rss = 0;
   auto t1 = t0;
   while (run.wait(0ms) == ChildProcess::kTimedOut) {
@@ -134,6 +133,7 @@ int main() {
       rss = std::max(rss, rss_kb(pid));
       try {
         received = swarm::test::stats(port)["bus_received"].get<double>();
+        if (received0 < 0) received0 = received;
       } catch (const std::exception&) {
       }
     }
@@ -145,7 +145,7 @@ int main() {
   std::printf("  streaming:  %.1f s, dashboard CPU %.2f %% of one core, %d frames (%.1f per s), "
               "%.0f bus samples read (%.0f per s), peak RSS %ld kB\n",
               wall, wall > 0 ? (c1 - c0) / wall * 100.0 : 0.0, frames, wall > 0 ? frames / wall : 0.0,
-              received, wall > 0 ? received / wall : 0.0, rss);
+              received - received0, wall > 0 ? (received - received0) / wall : 0.0, rss);
   std::printf("  baseline:   idle dashboard (no topics, one page client) CPU %.2f %% of one core\n", idle_pct);
   std::printf("  goal:       under 5 %% of one core while streaming\n");
   return 0;

@@ -2,10 +2,6 @@
 // Headless Chromium (Debian's /usr/bin/chromium) as the test's browser: load the page, let it
 // run its scripts and WebSocket for a while, and dump the DOM (or take a screenshot). Plus a
 // reader for the rows the page writes (data-* attributes) so tests assert on what a person sees.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
 #include <map>
 #include <regex>
 #include <string>
@@ -75,19 +71,6 @@ inline std::string text_of(const std::string& dom, const std::string& id) {
   std::smatch m;
   const std::regex re("id=\"" + id + "\"[^>]*>([^<]*)<");
   return std::regex_search(dom, m, re) ? std::string(m[1]) : std::string();
-}
-
-/// A TCP port of 127.0.0.1 that was free a moment ago (bound to 0, then released).
-inline int free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
 }
 
 }  // namespace swarm::test

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "dashboard/browser.hpp"
+#include "dashboard/dashboard_client.hpp"
 #include "system/system_support.hpp"
 
 using namespace std::chrono_literals;

@@ -1,6 +1,10 @@
 #pragma once
 // Test support for swarm-dashboard: start the real program on a free port, and talk to it as a
 // browser would (HTTP GET, WebSocket with an Origin) with Boost.Beast's synchronous client.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
 #include <chrono>
 #include <optional>
 #include <regex>
@@ -21,6 +25,19 @@ namespace beast = boost::beast;
 namespace http = boost::beast::http;
 namespace websocket = boost::beast::websocket;
 using tcp = boost::asio::ip::tcp;
+
+/// A TCP port of 127.0.0.1 that was free a moment ago (bound to 0, then released).
+inline int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
 
 /// swarm-dashboard on port 0 (any free port); port() once it printed its URL.
 class DashboardProcess {
@@ -71,6 +88,28 @@ inline HttpReply http_get(int port, const std::string& target) {
 }
 
 inline nlohmann::json stats(int port) { return nlohmann::json::parse(http_get(port, "/stats").body); }
+
+/// The HTTP status a WebSocket upgrade request gets (101 when accepted).
+inline int upgrade_status(int port, const std::string& target, const std::string& origin,
+                          const std::string& subprotocol = "") {
+  boost::asio::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  stream.connect(tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
+  http::request<http::empty_body> req{http::verb::get, target, 11};
+  req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
+  req.set(http::field::upgrade, "websocket");
+  req.set(http::field::connection, "upgrade");
+  req.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+  req.set(http::field::sec_websocket_version, "13");
+  if (!origin.empty()) req.set(http::field::origin, origin);
+  if (!subprotocol.empty()) req.set(http::field::sec_websocket_protocol, subprotocol);
+  http::write(stream, req);
+  beast::flat_buffer buffer;
+  http::response_parser<http::empty_body> res;
+  res.skip(true);  // a 101 has no body to wait for
+  http::read_header(stream, buffer, res);
+  return static_cast<int>(res.get().result_int());
+}
 
 /// A WebSocket client; `handshake_status` is 101 when accepted, else the server's answer.
 class WsClient {

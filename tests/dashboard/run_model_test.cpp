@@ -85,16 +85,17 @@ TEST(RunModel, FramesCarryOnlyNewTrailPointsAndGbest) {
 
 TEST(RunModel, AgesMarkStalePosesAndSilentServices) {
   sd::RunModel model;
+  const std::int64_t kT0 = 1'000'000 * kMs;  // stamps are wall ns; 0 means never
   msg::ServiceHealth h;
   h.header().run_id("run-a");
   h.service("rssi");
   h.level(msg::HEALTH_OK);
-  model.on_health(h, 0);
-  model.on_pose(pose(1, 0, 0), 0);
-  auto fresh = model.next_frame(500 * kMs);
+  model.on_health(h, kT0);
+  model.on_pose(pose(1, 0, 0), kT0);
+  auto fresh = model.next_frame(kT0 + 500 * kMs);
   EXPECT_FALSE(fresh["services"][0]["stale"].get<bool>());
   EXPECT_FALSE(fresh["robots"][0]["stale"].get<bool>());
-  auto old = model.next_frame(2500 * kMs);
+  auto old = model.next_frame(kT0 + 2500 * kMs);
   EXPECT_TRUE(old["services"][0]["stale"].get<bool>());
   EXPECT_TRUE(old["robots"][0]["stale"].get<bool>());
   EXPECT_DOUBLE_EQ(old["services"][0]["age_s"].get<double>(), 2.5);
@@ -113,6 +114,20 @@ TEST(RunModel, ANewRunConfigStartsOverAndOtherRunsAreIgnored) {
   EXPECT_EQ(model.snapshot(0)["run"]["seed"], 7);
   model.on_pose(pose(2, 0, 0, "run-b"), 0);
   EXPECT_EQ(model.snapshot(0)["robots"].size(), 1u);
+}
+
+TEST(RunModel, FollowOnlyIgnoresOtherRuns) {
+  sd::RunModel model;
+  model.follow_only("run-b");
+  msg::RunConfig rc;
+  rc.header().run_id("run-a");
+  model.on_run_config(rc, nlohmann::json::object());
+  model.on_pose(pose(1, 0, 0, "run-a"), 1);
+  model.on_pose(pose(2, 0, 0, "run-b"), 1);
+  const auto snap = model.snapshot(1);
+  EXPECT_EQ(snap["run"]["run_id"], "run-b");
+  ASSERT_EQ(snap["robots"].size(), 1u);
+  EXPECT_EQ(snap["robots"][0]["id"], 2);
 }
 
 TEST(RunModel, StrongestReadingAndLostRobots) {

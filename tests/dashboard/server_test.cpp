@@ -29,7 +29,7 @@ TEST(DashboardServer, ServesThePageAndAnswers404ElsewhereWithoutCrashing) {
   EXPECT_EQ(swarm::test::http_get(d.port(), "/dashboard.css").status, 200);
   EXPECT_EQ(swarm::test::http_get(d.port(), "/etc/passwd").status, 404);
   EXPECT_EQ(swarm::test::http_get(d.port(), "/../index.html").status, 404);
-  EXPECT_EQ(WsClient(d.port(), "/elsewhere", "").handshake_status, 404);
+  EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/elsewhere", ""), 404);
   EXPECT_EQ(swarm::test::stats(d.port())["not_found"], 3);
   EXPECT_TRUE(d.process().running());
 }
@@ -37,9 +37,11 @@ TEST(DashboardServer, ServesThePageAndAnswers404ElsewhereWithoutCrashing) {
 TEST(DashboardServer, RefusesWebSocketsFromAnotherOrigin) {
   swarm::test::TempDir dir;
   DashboardProcess d(domain(), dir.file("d"));
-  EXPECT_EQ(WsClient(d.port(), "/ws", "http://evil.example").handshake_status, 403);
-  EXPECT_EQ(WsClient(d.port(), "/ws", "http://127.0.0.1:1").handshake_status, 403);
-  EXPECT_EQ(swarm::test::stats(d.port())["refused_origin"], 2);
+  EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/ws", "http://evil.example"), 403);
+  EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/ws", "http://127.0.0.1:1"), 403);
+  EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/", "http://evil.example", "foxglove.websocket.v1"), 403);
+  EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/ws", origin_of(d)), 101);
+  EXPECT_EQ(swarm::test::stats(d.port())["refused_origin"], 3);
   WsClient own(d.port(), "/ws", origin_of(d));
   ASSERT_EQ(own.handshake_status, 101);
   const auto world = own.read();

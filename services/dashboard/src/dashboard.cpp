@@ -11,6 +11,7 @@ namespace topics = swarm::dds::topics;
 Dashboard::Dashboard(DashboardConfig config, const swarm::service::CommonOptions& common,
                      std::shared_ptr<spdlog::logger> log)
     : config_(std::move(config)), log_(std::move(log)), model_(config_.model) {
+  if (!common.run_id.empty()) model_.follow_only(common.run_id);
   server_ = std::make_unique<Server>(
       config_.server,
       make_protocol_factory([this] { return greeting(); }, [this] { return stats(); }), log_);
@@ -53,7 +54,7 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
     forward.push_back(std::move(s));
   }
   const auto now = r.receive_stamp_ns;
-  const auto* t = r.topic;
+  const std::string_view t = r.topic->name;  // all_topics() holds copies: compare names
   bool ok = true;
   auto apply = [&](auto decoded, auto&& use) {
     if (!decoded) {
@@ -63,23 +64,23 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
     std::lock_guard<std::mutex> lock(model_mutex_);
     use(*decoded);
   };
-  if (t == &topics::kPoses) {
+  if (t == topics::kPoses.name) {
     apply(decode_cdr<swarm::msg::RobotPose>(r.cdr), [&](const auto& m) { model_.on_pose(m, now); });
-  } else if (t == &topics::kRobotStatus) {
+  } else if (t == topics::kRobotStatus.name) {
     apply(decode_cdr<swarm::msg::RobotStatus>(r.cdr), [&](const auto& m) { model_.on_status(m, now); });
-  } else if (t == &topics::kRssi) {
+  } else if (t == topics::kRssi.name) {
     apply(decode_cdr<swarm::msg::RssiSample>(r.cdr), [&](const auto& m) { model_.on_rssi(m, now); });
-  } else if (t == &topics::kTargets) {
+  } else if (t == topics::kTargets.name) {
     apply(decode_cdr<swarm::msg::IterationTargets>(r.cdr), [&](const auto& m) { model_.on_targets(m); });
-  } else if (t == &topics::kPlans) {
+  } else if (t == topics::kPlans.name) {
     apply(decode_cdr<swarm::msg::IterationPlan>(r.cdr), [&](const auto& m) { model_.on_plan(m); });
-  } else if (t == &topics::kSwarmState) {
+  } else if (t == topics::kSwarmState.name) {
     apply(decode_cdr<swarm::msg::SwarmState>(r.cdr), [&](const auto& m) { model_.on_swarm_state(m); });
-  } else if (t == &topics::kHealth) {
+  } else if (t == topics::kHealth.name) {
     apply(decode_cdr<swarm::msg::ServiceHealth>(r.cdr), [&](const auto& m) { model_.on_health(m, now); });
-  } else if (t == &topics::kClock) {
+  } else if (t == topics::kClock.name) {
     apply(decode_cdr<swarm::msg::ClockTick>(r.cdr), [&](const auto& m) { model_.on_clock(m, now); });
-  } else if (t == &topics::kRunConfig) {
+  } else if (t == topics::kRunConfig.name) {
     if (auto rc = decode_cdr<swarm::msg::RunConfig>(r.cdr)) {
       // The field is built outside the lock: a survey-based field takes a moment.
       auto view = world_view(rc->config_json(), config_.field_grid_cells);
@@ -95,7 +96,7 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
   }
   ++(ok ? decoded_ : undecodable_);
   if (!ok && undecodable_ % 100 == 1) {
-    log_->warn("{} undecodable sample(s), latest on {}", undecodable_, t->name);
+    log_->warn("{} undecodable sample(s), latest on {}", undecodable_, t);
   }
 }
 

@@ -1,11 +1,10 @@
 // Which WebSocket protocols the server speaks: the page's always, Foxglove's when this build has
 // libs/foxglove (SWARM_DASHBOARD_FOXGLOVE). Every topic of the table is one Foxglove channel
-// (id = its index + 1), encoding "cdr", its IDL text as an "omgidl" schema.
+// (swarm::foxglove::system_channels(): id = its index + 1, the bus's BusSample::channel_id).
 #include "swarm/dashboard/dashboard.hpp"
 #include "swarm/dashboard/page_protocol.hpp"
 
 #ifdef SWARM_DASHBOARD_FOXGLOVE
-#include "swarm/dds/idl_schema.hpp"
 #include "swarm/foxglove/session.hpp"
 #endif
 
@@ -14,21 +13,10 @@ namespace swarm::dashboard {
 #ifdef SWARM_DASHBOARD_FOXGLOVE
 namespace {
 
-std::vector<swarm::foxglove::Channel> channels() {
-  std::vector<swarm::foxglove::Channel> out;
-  const auto& topics = swarm::dds::all_topics();
-  for (std::size_t i = 0; i < topics.size(); ++i) {
-    const auto& schema = swarm::dds::idl_schema(topics[i]);
-    out.push_back({static_cast<std::uint32_t>(i + 1), topics[i].name, "cdr", schema.name,
-                   schema.text, "omgidl"});
-  }
-  return out;
-}
-
 class FoxgloveProtocol : public ClientProtocol {
  public:
   explicit FoxgloveProtocol(std::string subprotocol)
-      : subprotocol_(std::move(subprotocol)), session_("swarm-dashboard", channels()) {}
+      : subprotocol_(std::move(subprotocol)), session_("swarm-dashboard", swarm::foxglove::system_channels()) {}
   std::string name() const override { return subprotocol_; }
   std::vector<Outgoing> opening() override { return texts(session_.opening_messages()); }
   bool resync_on_overflow() const override { return false; }

@@ -90,8 +90,16 @@ bool RunModel::accepts(const std::string& run_id) {
   return run_id.empty() || run_id == run_id_;
 }
 
+void RunModel::follow_only(const std::string& run_id) {
+  reset();
+  run_id_ = run_id;
+  run_ = {{"run_id", run_id}};
+  pinned_ = true;
+}
+
 void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view) {
   const std::string id = config.header().run_id().to_string();
+  if (pinned_ && id != run_id_) return;
   if (id != run_id_) reset();
   run_id_ = id;
   run_ = {{"run_id", id},

@@ -35,6 +35,8 @@ class RunModel {
  public:
   explicit RunModel(ModelLimits limits = {});
 
+  /// Shows only this run from now on (--run-id): configurations of other runs are ignored.
+  void follow_only(const std::string& run_id);
   /// A new run configuration: a new run id resets everything of the old run. `world_view` is the
   /// page's picture of the world (arena, obstacles, field grid; see world_view.hpp).
   void on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view);
@@ -104,6 +106,7 @@ class RunModel {
   ModelLimits limits_;
   std::int64_t pose_interval_ns_;
   std::string run_id_;
+  bool pinned_ = false;  // follow_only() was called
   nlohmann::json run_;         // run id, seed, version, host (from RunConfig)
   nlohmann::json world_view_;  // null until a RunConfig
   std::uint64_t world_version_ = 0;
