@@ -79,7 +79,9 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
   const auto shown = swarm::test::attribute(last_live, "gbest", "data-dbm");
   ASSERT_FALSE(shown.empty());
   EXPECT_NEAR(std::stod(shown), result["gbest_dbm"].get<double>(), 0.006);
-  if (screenshot) EXPECT_TRUE(shot) << "no screenshot taken";
+  if (screenshot) {
+    EXPECT_TRUE(shot) << "no screenshot taken";
+  }
 }
 
 TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
@@ -120,7 +122,7 @@ TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   const auto started = std::chrono::steady_clock::now();
   const auto dom = chromium.dump_dom(url, 300);
   const double start_s = std::chrono::duration<double>(started - killed).count();
-  const auto dead = state_of(dom, "rssi");
+  auto dead = state_of(dom, "rssi");
   std::printf("page loaded %.2f s after the kill: rssi stale=%s, localization stale=%s\n", start_s,
               dead["stale"].c_str(), state_of(dom, "localization")["stale"].c_str());
   EXPECT_LT(start_s, 3.0);

@@ -40,8 +40,9 @@ void HttpSession::read() {
   stream_.expires_after(kRequestTimeout);
   http::async_read(stream_, buffer_, *parser_,
                    [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                     if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
-                         ec == net::error::operation_aborted) {
+                     // Garbage is an HTTP parse error; anything else is a closed connection.
+                     const auto& http_errors = http::make_error_code(http::error::end_of_stream).category();
+                     if (ec == http::error::end_of_stream || (ec && ec.category() != http_errors)) {
                        beast::error_code ignored;
                        self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
                        return;

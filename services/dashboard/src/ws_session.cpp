@@ -2,6 +2,9 @@
 #include "sessions.hpp"
 
 namespace swarm::dashboard {
+namespace {
+constexpr int kSendBuffer = 64 * 1024;
+}  // namespace
 
 WsSession::WsSession(beast::tcp_stream stream, Server::Impl& server,
                      std::unique_ptr<ClientProtocol> protocol, std::string subprotocol)
@@ -25,6 +28,10 @@ WsSession::~WsSession() {
 
 void WsSession::start(http::request<http::string_body> request) {
   beast::get_lowest_layer(ws_).expires_never();
+  // A fixed, small kernel buffer per client: a stalled browser holds at most this much there,
+  // and its queue (dropping the oldest) takes over at once instead of after megabytes.
+  beast::error_code ignored;
+  beast::get_lowest_layer(ws_).socket().set_option(net::socket_base::send_buffer_size(kSendBuffer), ignored);
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
   ws_.set_option(websocket::stream_base::decorator([sub = subprotocol_](websocket::response_type& res) {
     res.set(http::field::server, "swarm-dashboard");
@@ -48,13 +55,11 @@ void WsSession::start(http::request<http::string_body> request) {
 void WsSession::read() {
   ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
     if (!ec) return self->on_message();
-    if (ec == websocket::error::closed || ec == net::error::operation_aborted ||
-        ec == net::error::eof || ec == net::error::connection_reset) {
-      self->closing_ = true;
-      return;
-    }
-    // Oversized or malformed frames, bad masking, bad UTF-8...: Beast fails the read; count it.
     self->closing_ = true;
+    // Only WebSocket protocol errors are the client's bad input (oversized or malformed frames,
+    // bad masking, bad UTF-8); a closed or lost connection is not.
+    const auto& websocket_errors = websocket::make_error_code(websocket::error::closed).category();
+    if (ec == websocket::error::closed || ec.category() != websocket_errors) return;
     ++self->server_.stats->rejected_frames;
     self->server_.log->warn("{} client {} dropped: {}", self->protocol_->name(), self->peer_,
                             ec.message());
