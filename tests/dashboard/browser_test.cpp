@@ -55,7 +55,7 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
     saw_healthy = saw_healthy || all_healthy(swarm::test::rows(dom, "service"));
     const auto iteration = swarm::test::text_of(dom, "iteration");
     if (screenshot && !shot && !iteration.empty() && iteration != "–" && std::stoi(iteration) >= 6) {
-      shot = chromium.screenshot(url, screenshot, 1400, 1250, 1500);
+      shot = chromium.screenshot(url, screenshot, 1440, 1660, 1500);
     }
   }
   exit_code = exit_code == ChildProcess::kTimedOut ? run.wait(240s) : exit_code;
