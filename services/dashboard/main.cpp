@@ -10,14 +10,17 @@ int main(int argc, char** argv) {
   CLI::App app{
       "swarm-dashboard: serves a live page of the search on this DDS domain (arena, field, robots, "
       "Gbest, services' health) over HTTP and WebSocket, and the Foxglove WebSocket protocol on "
-      "the same port when built with it. Reads every topic, writes none. Prints its URL on stdout."};
+      "the same port when built with it. Reads every topic, writes none. Prints its URL on "
+      "stdout."};
   swarm::service::CommonOptions common;
   swarm::service::add_common_options(app, common);
   app.get_option("--domain")->description("DDS domain id (default: $SWARM_DOMAIN, else 0)");
-  app.get_option("--run-id")->description(
-      "show only this run (default: the run of the latest run configuration on the domain)");
+  app.get_option("--run-id")
+      ->description(
+          "show only this run (default: the run of the latest run configuration on the domain)");
   swarm::dashboard::DashboardOverrides overrides;
-  app.add_option("--bind", overrides.bind, "address to listen on (default 127.0.0.1: this host only)")
+  app.add_option("--bind", overrides.bind,
+                 "address to listen on (default 127.0.0.1: this host only)")
       ->option_text("ADDR");
   app.add_option("--port", overrides.port, "TCP port (default 8080; 0: any free port)")
       ->option_text("N");

@@ -1,5 +1,6 @@
 // swarm-bench-dashboard: the dashboard's CPU (utime + stime from /proc) while a 12-robot sim
-// search streams (swarm-launch --dashboard, one page client reading every frame), beside the
+// search streams (swarm-launch --dashboard, one page client reading every frame; stall limit 60
+// iterations so it streams long enough), beside the
 // same dashboard idle on a quiet domain (the baseline of this run). Goal: under 5 % of one core.
 // Prints figures; asserts nothing about speed.
 #include <unistd.h>
@@ -103,13 +104,19 @@ int main() {
   }
 
   auto launch = nlohmann::json::parse(
-      swarm::test::read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"), nullptr, true, true);
+      swarm::test::read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"), nullptr,
+      true, true);
   launch["output_dir"] = dir.file("out");
   launch["world"]["robots"]["count"] = 12;
+  // A longer search (stall limit 60 instead of 20) for a steadier figure.
+  for (auto& s : launch["services"]) {
+    if (s["role"] == "optimizer") s["config"]["pso"]["stall_iterations"] = 60;
+  }
   const auto file = dir.write("launch.json", launch.dump(2));
   const int port = swarm::test::free_port();
   ChildProcess run({swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port),
-                    "--domain", std::to_string(domain)}, {}, dir.file("launch"));
+                    "--domain", std::to_string(domain)},
+                   {}, dir.file("launch"));
   const pid_t pid = dashboard_pid(port);
   if (pid < 0) {
     std::fprintf(stderr, "swarm-bench-dashboard: the dashboard did not start\n");
@@ -117,8 +124,11 @@ int main() {
   }
   Reader reader;
   reader.start(port);
-  // Measure from the first frames to the end of the search (the dashboard is stopped last).
-  while (reader.frames == 0 && run.wait(0ms) == ChildProcess::kTimedOut) std::this_thread::sleep_for(10ms);
+  // Measure from 2 s after the first frames (discovery of the services' endpoints is over) to
+  // the end of the search (the dashboard is stopped last).
+  while (reader.frames == 0 && run.wait(0ms) == ChildProcess::kTimedOut)
+    std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(2s);
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = cpu_seconds(pid);
   const int f0 = reader.frames;
@@ -142,11 +152,13 @@ int main() {
   const double wall = std::chrono::duration<double>(t1 - t0).count();
   const int frames = reader.frames - f0;
   std::printf("swarm-bench-dashboard: 12-robot sim search, one page client\n");
-  std::printf("  streaming:  %.1f s, dashboard CPU %.2f %% of one core, %d frames (%.1f per s), "
-              "%.0f bus samples read (%.0f per s), peak RSS %ld kB\n",
-              wall, wall > 0 ? (c1 - c0) / wall * 100.0 : 0.0, frames, wall > 0 ? frames / wall : 0.0,
-              received - received0, wall > 0 ? (received - received0) / wall : 0.0, rss);
-  std::printf("  baseline:   idle dashboard (no topics, one page client) CPU %.2f %% of one core\n", idle_pct);
+  std::printf(
+      "  streaming:  %.1f s, dashboard CPU %.2f %% of one core, %d frames (%.1f per s), "
+      "%.0f bus samples read (%.0f per s), peak RSS %ld kB\n",
+      wall, wall > 0 ? (c1 - c0) / wall * 100.0 : 0.0, frames, wall > 0 ? frames / wall : 0.0,
+      received - received0, wall > 0 ? (received - received0) / wall : 0.0, rss);
+  std::printf("  baseline:   idle dashboard (no topics, one page client) CPU %.2f %% of one core\n",
+              idle_pct);
   std::printf("  goal:       under 5 %% of one core while streaming\n");
   return 0;
 }

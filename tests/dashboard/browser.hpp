@@ -20,16 +20,23 @@ class Chromium {
     return run({"--dump-dom", url}, budget_ms).out();
   }
   /// A PNG of the page at `width` x `height`; true when the file was written.
-  bool screenshot(const std::string& url, const std::string& png, int width, int height, int budget_ms) {
-    run({"--screenshot=" + png, "--window-size=" + std::to_string(width) + "," + std::to_string(height),
-         "--hide-scrollbars", url}, budget_ms);
+  bool screenshot(const std::string& url, const std::string& png, int width, int height,
+                  int budget_ms) {
+    run({"--screenshot=" + png,
+         "--window-size=" + std::to_string(width) + "," + std::to_string(height),
+         "--hide-scrollbars", url},
+        budget_ms);
     return std::ifstream(png).good();
   }
 
  private:
   ChildProcess& run(std::vector<std::string> args, int budget_ms) {
-    std::vector<std::string> argv{SWARM_CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu",
-                                  "--disable-dev-shm-usage", "--no-first-run",
+    std::vector<std::string> argv{SWARM_CHROMIUM,
+                                  "--headless",
+                                  "--no-sandbox",
+                                  "--disable-gpu",
+                                  "--disable-dev-shm-usage",
+                                  "--no-first-run",
                                   "--user-data-dir=" + dir_ + "/chromium-profile",
                                   "--virtual-time-budget=" + std::to_string(budget_ms)};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -44,14 +51,17 @@ class Chromium {
 };
 
 /// The rows of class `cls` ("robot", "service"): their data-* attributes by name.
-inline std::vector<std::map<std::string, std::string>> rows(const std::string& dom, const std::string& cls) {
+inline std::vector<std::map<std::string, std::string>> rows(const std::string& dom,
+                                                            const std::string& cls) {
   std::vector<std::map<std::string, std::string>> out;
   const std::regex tag("<tr class=\"" + cls + "\"([^>]*)>");
   const std::regex attr(R"re(data-([a-z]+)="([^"]*)")re");
-  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tag); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(dom.begin(), dom.end(), tag); it != std::sregex_iterator();
+       ++it) {
     std::map<std::string, std::string> row;
     const std::string attrs = (*it)[1];
-    for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr); a != std::sregex_iterator(); ++a) {
+    for (auto a = std::sregex_iterator(attrs.begin(), attrs.end(), attr);
+         a != std::sregex_iterator(); ++a) {
       row[(*a)[1]] = (*a)[2];
     }
     out.push_back(row);
@@ -60,7 +70,8 @@ inline std::vector<std::map<std::string, std::string>> rows(const std::string& d
 }
 
 /// The value of attribute `name` on the element with id `id`, or "".
-inline std::string attribute(const std::string& dom, const std::string& id, const std::string& name) {
+inline std::string attribute(const std::string& dom, const std::string& id,
+                             const std::string& name) {
   std::smatch m;
   const std::regex re("id=\"" + id + "\"[^>]*" + name + "=\"([^\"]*)\"");
   return std::regex_search(dom, m, re) ? std::string(m[1]) : std::string();

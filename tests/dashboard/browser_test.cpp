@@ -1,12 +1,13 @@
 // The page in a real browser (headless Chromium) during real runs: what a person sees there must
 // be what the run did. SWARM_DASHBOARD_SCREENSHOT=FILE.png also saves a picture of the page
 // mid-search (the README's docs/img/dashboard.png is made this way).
+#include "dashboard/browser.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <set>
 
-#include "dashboard/browser.hpp"
 #include "dashboard/dashboard_client.hpp"
 #include "system/system_support.hpp"
 
@@ -38,10 +39,10 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
   const auto file = dir.write("launch.json", launch.dump(2));
   const int port = swarm::test::free_port();
   const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
-  ChildProcess run({swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port),
-                    "--json", dir.file("result.json"), "--domain",
-                    std::to_string(swarm::test::own_domain(85))},
-                   {}, dir.file("launch"));
+  ChildProcess run(
+      {swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port), "--json",
+       dir.file("result.json"), "--domain", std::to_string(swarm::test::own_domain(85))},
+      {}, dir.file("launch"));
   const char* screenshot = std::getenv("SWARM_DASHBOARD_SCREENSHOT");
   bool shot = false, saw_healthy = false;
   std::string last_live;
@@ -54,7 +55,8 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
     last_live = dom;
     saw_healthy = saw_healthy || all_healthy(swarm::test::rows(dom, "service"));
     const auto iteration = swarm::test::text_of(dom, "iteration");
-    if (screenshot && !shot && !iteration.empty() && iteration != "–" && std::stoi(iteration) >= 6) {
+    if (screenshot && !shot && !iteration.empty() && iteration != "–" &&
+        std::stoi(iteration) >= 6) {
       shot = chromium.screenshot(url, screenshot, 1440, 1660, 1500);
     }
   }
@@ -68,7 +70,7 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
 
   const auto robots = swarm::test::rows(last_live, "robot");
   ASSERT_EQ(robots.size(), 12u);
-  const std::set<std::string> states{"ROBOT_IDLE", "ROBOT_WAITING", "ROBOT_MOVING",
+  const std::set<std::string> states{"ROBOT_IDLE",    "ROBOT_WAITING", "ROBOT_MOVING",
                                      "ROBOT_ARRIVED", "ROBOT_STOPPED", "ROBOT_FAULT"};
   for (std::size_t i = 0; i < robots.size(); ++i) {
     EXPECT_EQ(robots[i].at("robot"), std::to_string(i + 1));
@@ -91,16 +93,18 @@ TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   const int port = swarm::test::free_port();
   const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
   ChildProcess dashboard({swarm::test::bin("swarm-dashboard"), "--port", std::to_string(port),
-                          "--domain", std::to_string(domain)}, {}, dir.file("dashboard"));
+                          "--domain", std::to_string(domain)},
+                         {}, dir.file("dashboard"));
   auto service = [&](const std::string& name) {
     return std::make_unique<ChildProcess>(
-        std::vector<std::string>{swarm::test::bin("swarm-" + name), "--domain", std::to_string(domain),
-                                 "--run-id", "kill-test"},
+        std::vector<std::string>{swarm::test::bin("swarm-" + name), "--domain",
+                                 std::to_string(domain), "--run-id", "kill-test"},
         std::vector<std::string>{}, dir.file(name));
   };
   auto localization = service("localization");
   auto rssi = service("rssi");
-  auto state_of = [](const std::string& dom, const std::string& name) -> std::map<std::string, std::string> {
+  auto state_of = [](const std::string& dom,
+                     const std::string& name) -> std::map<std::string, std::string> {
     for (auto& s : swarm::test::rows(dom, "service")) {
       if (s["service"] == name) return s;
     }
@@ -110,7 +114,8 @@ TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   bool both = false;
   for (int i = 0; i < 20 && !both; ++i) {
     const auto dom = chromium.dump_dom(url, 1000);
-    both = state_of(dom, "rssi")["stale"] == "false" && state_of(dom, "localization")["stale"] == "false";
+    both = state_of(dom, "rssi")["stale"] == "false" &&
+           state_of(dom, "localization")["stale"] == "false";
   }
   ASSERT_TRUE(both) << "the services never showed healthy";
 

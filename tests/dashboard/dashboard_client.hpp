@@ -5,17 +5,16 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
-#include <chrono>
-#include <optional>
-#include <regex>
-#include <string>
-#include <thread>
-
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <chrono>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <regex>
+#include <string>
+#include <thread>
 
 #include "support/process.hpp"
 
@@ -77,7 +76,8 @@ struct HttpReply {
 inline HttpReply http_get(int port, const std::string& target) {
   boost::asio::io_context ioc;
   beast::tcp_stream stream(ioc);
-  stream.connect(tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
+  stream.connect(
+      tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
   http::request<http::empty_body> req{http::verb::get, target, 11};
   req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
   http::write(stream, req);
@@ -87,14 +87,17 @@ inline HttpReply http_get(int port, const std::string& target) {
   return {static_cast<int>(res.result_int()), res.body()};
 }
 
-inline nlohmann::json stats(int port) { return nlohmann::json::parse(http_get(port, "/stats").body); }
+inline nlohmann::json stats(int port) {
+  return nlohmann::json::parse(http_get(port, "/stats").body);
+}
 
 /// The HTTP status a WebSocket upgrade request gets (101 when accepted).
 inline int upgrade_status(int port, const std::string& target, const std::string& origin,
                           const std::string& subprotocol = "") {
   boost::asio::io_context ioc;
   beast::tcp_stream stream(ioc);
-  stream.connect(tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
+  stream.connect(
+      tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
   http::request<http::empty_body> req{http::verb::get, target, 11};
   req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
   req.set(http::field::upgrade, "websocket");
@@ -115,22 +118,27 @@ inline int upgrade_status(int port, const std::string& target, const std::string
 class WsClient {
  public:
   WsClient(int port, const std::string& target, const std::string& origin,
-           std::optional<int> receive_buffer = std::nullopt)
+           std::optional<int> receive_buffer = std::nullopt, const std::string& subprotocol = "")
       : ws_(ioc_) {
     auto& sock = beast::get_lowest_layer(ws_).socket();
     sock.open(tcp::v4());
-    if (receive_buffer) sock.set_option(boost::asio::socket_base::receive_buffer_size(*receive_buffer));
-    sock.connect(tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
-    ws_.set_option(websocket::stream_base::decorator([origin](websocket::request_type& req) {
-      if (!origin.empty()) req.set(http::field::origin, origin);
-    }));
+    if (receive_buffer)
+      sock.set_option(boost::asio::socket_base::receive_buffer_size(*receive_buffer));
+    sock.connect(tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"),
+                               static_cast<unsigned short>(port)));
+    ws_.set_option(
+        websocket::stream_base::decorator([origin, subprotocol](websocket::request_type& req) {
+          if (!origin.empty()) req.set(http::field::origin, origin);
+          if (!subprotocol.empty()) req.set(http::field::sec_websocket_protocol, subprotocol);
+        }));
     websocket::response_type res;
     beast::error_code ec;
     ws_.handshake(res, "127.0.0.1:" + std::to_string(port), target, ec);
     handshake_status = static_cast<int>(res.result_int());
   }
   /// The next message, or nullopt when the connection closed or `timeout` passed.
-  std::optional<std::string> read(std::chrono::milliseconds timeout = std::chrono::milliseconds(3000)) {
+  std::optional<std::string> read(
+      std::chrono::milliseconds timeout = std::chrono::milliseconds(3000)) {
     beast::get_lowest_layer(ws_).expires_after(timeout);
     beast::flat_buffer buffer;
     beast::error_code ec;

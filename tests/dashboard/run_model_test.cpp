@@ -1,8 +1,9 @@
 // The dashboard's pure core: downsampling, bounded memory, frames as deltas, runs kept apart.
+#include "swarm/dashboard/run_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include "swarm/dashboard/client_queue.hpp"
-#include "swarm/dashboard/run_model.hpp"
 #include "swarm/dashboard/world_view.hpp"
 
 namespace sd = swarm::dashboard;
@@ -22,7 +23,8 @@ msg::RobotPose pose(std::uint32_t id, double x, double y, const std::string& run
   return p;
 }
 
-msg::SwarmState swarm_state(std::uint32_t iteration, double gbest, const std::string& run = "run-a") {
+msg::SwarmState swarm_state(std::uint32_t iteration, double gbest,
+                            const std::string& run = "run-a") {
   msg::SwarmState s;
   s.header().run_id(run);
   s.iteration(iteration);
@@ -59,8 +61,8 @@ TEST(RunModel, TrailsAndGbestHistoryStayBounded) {
   EXPECT_LE(snap["trails"]["1"].size(), 50u);
   EXPECT_LE(snap["gbest"].size(), 40u);
   EXPECT_GE(snap["gbest"].size(), 20u);
-  EXPECT_EQ(snap["gbest"].front()[0], 0);       // the first point survives decimation
-  EXPECT_EQ(snap["gbest"].back()[0], 9999);     // and so does the latest
+  EXPECT_EQ(snap["gbest"].front()[0], 0);    // the first point survives decimation
+  EXPECT_EQ(snap["gbest"].back()[0], 9999);  // and so does the latest
 }
 
 TEST(RunModel, FramesCarryOnlyNewTrailPointsAndGbest) {
@@ -166,7 +168,8 @@ TEST(WorldView, DefaultWorldGivesArenaAndACoarseField) {
 
 TEST(WorldView, ABadConfigurationIsReportedNotThrown) {
   EXPECT_TRUE(sd::world_view("not json", 40).contains("error"));
-  EXPECT_TRUE(sd::world_view(R"({"resolved_world":{"field":{"type":"nope"}}})", 40).contains("error"));
+  EXPECT_TRUE(
+      sd::world_view(R"({"resolved_world":{"field":{"type":"nope"}}})", 40).contains("error"));
 }
 
 TEST(ClientQueue, DropsTheOldestAndFlagsOnce) {

@@ -15,7 +15,9 @@ namespace {
 
 int domain() { return swarm::test::own_domain(85); }
 
-std::string origin_of(const DashboardProcess& d) { return "http://127.0.0.1:" + std::to_string(d.port()); }
+std::string origin_of(const DashboardProcess& d) {
+  return "http://127.0.0.1:" + std::to_string(d.port());
+}
 
 }  // namespace
 
@@ -39,7 +41,9 @@ TEST(DashboardServer, RefusesWebSocketsFromAnotherOrigin) {
   DashboardProcess d(domain(), dir.file("d"));
   EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/ws", "http://evil.example"), 403);
   EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/ws", "http://127.0.0.1:1"), 403);
-  EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/", "http://evil.example", "foxglove.websocket.v1"), 403);
+  EXPECT_EQ(
+      swarm::test::upgrade_status(d.port(), "/", "http://evil.example", "foxglove.websocket.v1"),
+      403);
   EXPECT_EQ(swarm::test::upgrade_status(d.port(), "/ws", origin_of(d)), 101);
   EXPECT_EQ(swarm::test::stats(d.port())["refused_origin"], 3);
   WsClient own(d.port(), "/ws", origin_of(d));
@@ -83,7 +87,7 @@ TEST(DashboardServer, GarbageFramesCloseThatConnectionAndAreCounted) {
   EXPECT_TRUE(d.process().running());
 }
 
-// Poses of 60 robots at 100 Hz make frames of ~15 kB at 20 Hz: a client that never reads fills
+// Poses of 60 robots at 100 Hz make frames of ~15 kB at 15 Hz: a client that never reads fills
 // its socket buffers within a second, then its queue overflows.
 TEST(DashboardServer, AStalledClientDoesNotSlowAnother) {
   swarm::test::TempDir dir;
@@ -119,7 +123,8 @@ TEST(DashboardServer, AStalledClientDoesNotSlowAnother) {
     const auto m = healthy.read();
     ASSERT_TRUE(m) << "the healthy client lost its connection";
     const auto now = std::chrono::steady_clock::now();
-    longest_gap = std::max(longest_gap, std::chrono::duration_cast<std::chrono::milliseconds>(now - last));
+    longest_gap =
+        std::max(longest_gap, std::chrono::duration_cast<std::chrono::milliseconds>(now - last));
     last = now;
     const auto j = nlohmann::json::parse(*m);
     if (j["t"] != "frame") continue;
@@ -127,11 +132,12 @@ TEST(DashboardServer, AStalledClientDoesNotSlowAnother) {
     with_robots += j["robots"].size() >= 50 ? 1 : 0;
   }
   const auto s = swarm::test::stats(d.port());
-  std::printf("healthy client: %d frames in 6 s (%d with >= 50 robots), longest gap %lld ms; "
-              "messages dropped for the stalled one: %llu\n",
-              frames, with_robots, static_cast<long long>(longest_gap.count()),
-              static_cast<unsigned long long>(s["dropped_messages"].get<std::uint64_t>()));
-  EXPECT_GE(frames, 6 * 12);  // 20 Hz configured; at least 12 Hz under a loaded CI machine
+  std::printf(
+      "healthy client: %d frames in 6 s (%d with >= 50 robots), longest gap %lld ms; "
+      "messages dropped for the stalled one: %llu\n",
+      frames, with_robots, static_cast<long long>(longest_gap.count()),
+      static_cast<unsigned long long>(s["dropped_messages"].get<std::uint64_t>()));
+  EXPECT_GE(frames, 6 * 10);  // 15 Hz by default; the page needs at least 10
   EXPECT_GE(with_robots, frames / 2);
   EXPECT_LT(longest_gap, 1000ms);
   EXPECT_GT(s["dropped_messages"].get<std::uint64_t>(), 0u) << "the stalled client never stalled";
@@ -149,12 +155,27 @@ TEST(DashboardServer, AStalledClientDoesNotSlowAnother) {
   publisher.join();
 }
 
+// The same port speaks Foxglove's protocol to a client that offers it (any path, no Origin).
+TEST(DashboardServer, AFoxgloveClientGetsServerInfoAndEveryTopicAdvertised) {
+  swarm::test::TempDir dir;
+  DashboardProcess d(domain(), dir.file("d"));
+  WsClient fox(d.port(), "/", "", std::nullopt, "foxglove.sdk.v1, foxglove.websocket.v1");
+  ASSERT_EQ(fox.handshake_status, 101);
+  const auto info = nlohmann::json::parse(fox.read().value_or("{}"));
+  EXPECT_EQ(info["op"], "serverInfo");
+  const auto advertise = nlohmann::json::parse(fox.read().value_or("{}"));
+  EXPECT_EQ(advertise["op"], "advertise");
+  EXPECT_EQ(advertise["channels"].size(), swarm::dds::all_topics().size());
+  EXPECT_EQ(swarm::test::stats(d.port())["foxglove_clients"], 1);
+}
+
 TEST(DashboardBadInput, APortInUseIsOneLineNamingItAndExit2) {
   swarm::test::TempDir dir;
   DashboardProcess first(domain(), dir.file("first"));
   const auto port = std::to_string(first.port());
-  swarm::test::ChildProcess second({swarm::test::bin("swarm-dashboard"), "--port", port, "--domain",
-                                    std::to_string(domain())}, {}, dir.file("second"));
+  swarm::test::ChildProcess second(
+      {swarm::test::bin("swarm-dashboard"), "--port", port, "--domain", std::to_string(domain())},
+      {}, dir.file("second"));
   EXPECT_EQ(second.wait(20s), 2);
   const auto err = second.err();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
@@ -164,7 +185,8 @@ TEST(DashboardBadInput, APortInUseIsOneLineNamingItAndExit2) {
 
 TEST(DashboardBadInput, ABadBindAddressIsOneLineNamingItAndExit2) {
   swarm::test::TempDir dir;
-  for (const std::string bad : {"999.1.1.1", "localhost:80", "192.0.2.1"}) {  // 192.0.2/24: not ours
+  for (const std::string bad :
+       {"999.1.1.1", "localhost:80", "192.0.2.1"}) {  // 192.0.2/24: not ours
     swarm::test::ChildProcess p({swarm::test::bin("swarm-dashboard"), "--bind", bad, "--port", "0"},
                                 {}, dir.file("p"));
     EXPECT_EQ(p.wait(20s), 2) << bad;
@@ -178,7 +200,8 @@ TEST(DashboardBadInput, ABadBindAddressIsOneLineNamingItAndExit2) {
 TEST(DashboardBadInput, ABadConfigurationIsOneLineNamingTheFieldAndExit2) {
   swarm::test::TempDir dir;
   const auto config = dir.write("d.json", R"({"frame_rate_hz": 1000})");
-  swarm::test::ChildProcess p({swarm::test::bin("swarm-dashboard"), "--config", config}, {}, dir.file("p"));
+  swarm::test::ChildProcess p({swarm::test::bin("swarm-dashboard"), "--config", config}, {},
+                              dir.file("p"));
   EXPECT_EQ(p.wait(20s), 2);
   EXPECT_NE(p.err().find("frame_rate_hz"), std::string::npos) << p.err();
 }

@@ -14,29 +14,60 @@ namespace swarm::dashboard {
 // RawReader copies the bytes only; before it existed, DynamicReader (which also converts to JSON
 // in the listener) served. The dashboard uses the CDR either way.
 struct Bus::Readers {
+  explicit Readers(swarm::dds::Participant& p) : participant(p) {}
+  swarm::dds::Participant& participant;
 #ifdef SWARM_DASHBOARD_RAW_READER
-  std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;
+  std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;  // by topic index; null: not read
 #else
   std::vector<std::unique_ptr<swarm::dds::DynamicReader>> readers;
 #endif
+  bool all = false;
 };
 
+namespace {
+
+bool page_needs(const swarm::dds::TopicSpec& spec) {
+  const std::string_view name = spec.name;
+  return name != swarm::dds::topics::kGroundTruth.name && name != swarm::dds::topics::kClock.name;
+}
+
+}  // namespace
+
 Bus::Bus(swarm::dds::Participant& participant, std::size_t max_pending)
-    : max_pending_(max_pending), readers_(std::make_unique<Readers>()) {
+    : max_pending_(max_pending), readers_(std::make_unique<Readers>(participant)) {
+  const auto& topics = swarm::dds::all_topics();
+  readers_->readers.resize(topics.size());
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    if (page_needs(topics[i])) add_reader(i);
+  }
+}
+
+void Bus::add_reader(std::size_t i) {
+  const auto* spec = &swarm::dds::all_topics()[i];
+#ifdef SWARM_DASHBOARD_RAW_READER
+  readers_->readers[i] = std::make_unique<swarm::dds::RawReader>(
+      readers_->participant, *spec, [this, spec, i](swarm::dds::RawSample&& s) {
+        push(BusRecord{spec, i, std::move(s.cdr), s.receive_stamp_ns});
+      });
+#else
+  readers_->readers[i] = std::make_unique<swarm::dds::DynamicReader>(
+      readers_->participant, *spec, [this, spec, i](const swarm::dds::DynamicSample& s) {
+        push(BusRecord{spec, i, s.cdr, s.receive_stamp_ns});
+      });
+#endif
+}
+
+void Bus::read_all_topics(bool all) {
+  if (all == readers_->all) return;
+  readers_->all = all;
   const auto& topics = swarm::dds::all_topics();
   for (std::size_t i = 0; i < topics.size(); ++i) {
-    const auto* spec = &topics[i];
-#ifdef SWARM_DASHBOARD_RAW_READER
-    readers_->readers.push_back(std::make_unique<swarm::dds::RawReader>(
-        participant, *spec, [this, spec, i](swarm::dds::RawSample&& s) {
-          push(BusRecord{spec, i, std::move(s.cdr), s.receive_stamp_ns});
-        }));
-#else
-    readers_->readers.push_back(std::make_unique<swarm::dds::DynamicReader>(
-        participant, *spec, [this, spec, i](const swarm::dds::DynamicSample& s) {
-          push(BusRecord{spec, i, s.cdr, s.receive_stamp_ns});
-        }));
-#endif
+    if (page_needs(topics[i])) continue;
+    if (all) {
+      add_reader(i);
+    } else {
+      readers_->readers[i].reset();
+    }
   }
 }
 

@@ -5,7 +5,8 @@
 
 namespace swarm::dashboard {
 
-DashboardConfig load_dashboard_config(const std::string& file, const DashboardOverrides& overrides) {
+DashboardConfig load_dashboard_config(const std::string& file,
+                                      const DashboardOverrides& overrides) {
   DashboardConfig c;
   const auto root = file.empty() ? ConfigNode::from_json(nlohmann::json::object(), "<defaults>")
                                  : ConfigNode::load_file(file);
@@ -17,13 +18,14 @@ DashboardConfig load_dashboard_config(const std::string& file, const DashboardOv
   s.bind = root.string("bind", s.bind);
   s.port = static_cast<std::uint16_t>(root.integer("port", s.port, 0, 65535));
   if (root.has("allow_origins")) {
-    for (const auto& o : root.elements("allow_origins")) s.allowed_origins.push_back(o.json().get<std::string>());
+    for (const auto& o : root.elements("allow_origins"))
+      s.allowed_origins.push_back(o.json().get<std::string>());
   }
   s.queue_messages = static_cast<std::size_t>(root.integer("client_queue", 64, 2, 4096));
   s.max_clients = static_cast<std::size_t>(root.integer("max_clients", 32, 1, 1024));
   s.max_client_message_bytes =
       static_cast<std::size_t>(root.integer("max_client_message_bytes", 4096, 256, 1 << 20));
-  c.frame_rate_hz = root.number("frame_rate_hz", 20.0, 10.0, 60.0);
+  c.frame_rate_hz = root.number("frame_rate_hz", 15.0, 10.0, 60.0);
   auto& m = c.model;
   m.pose_rate_hz = root.number("pose_rate_hz", 30.0, 1.0, 30.0);
   m.trail_points = static_cast<std::size_t>(root.integer("trail_points", 600, 10, 100000));

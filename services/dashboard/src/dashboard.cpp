@@ -67,19 +67,25 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
   if (t == topics::kPoses.name) {
     apply(decode_cdr<swarm::msg::RobotPose>(r.cdr), [&](const auto& m) { model_.on_pose(m, now); });
   } else if (t == topics::kRobotStatus.name) {
-    apply(decode_cdr<swarm::msg::RobotStatus>(r.cdr), [&](const auto& m) { model_.on_status(m, now); });
+    apply(decode_cdr<swarm::msg::RobotStatus>(r.cdr),
+          [&](const auto& m) { model_.on_status(m, now); });
   } else if (t == topics::kRssi.name) {
-    apply(decode_cdr<swarm::msg::RssiSample>(r.cdr), [&](const auto& m) { model_.on_rssi(m, now); });
+    apply(decode_cdr<swarm::msg::RssiSample>(r.cdr),
+          [&](const auto& m) { model_.on_rssi(m, now); });
   } else if (t == topics::kTargets.name) {
-    apply(decode_cdr<swarm::msg::IterationTargets>(r.cdr), [&](const auto& m) { model_.on_targets(m); });
+    apply(decode_cdr<swarm::msg::IterationTargets>(r.cdr),
+          [&](const auto& m) { model_.on_targets(m); });
   } else if (t == topics::kPlans.name) {
     apply(decode_cdr<swarm::msg::IterationPlan>(r.cdr), [&](const auto& m) { model_.on_plan(m); });
   } else if (t == topics::kSwarmState.name) {
-    apply(decode_cdr<swarm::msg::SwarmState>(r.cdr), [&](const auto& m) { model_.on_swarm_state(m); });
+    apply(decode_cdr<swarm::msg::SwarmState>(r.cdr),
+          [&](const auto& m) { model_.on_swarm_state(m); });
   } else if (t == topics::kHealth.name) {
-    apply(decode_cdr<swarm::msg::ServiceHealth>(r.cdr), [&](const auto& m) { model_.on_health(m, now); });
+    apply(decode_cdr<swarm::msg::ServiceHealth>(r.cdr),
+          [&](const auto& m) { model_.on_health(m, now); });
   } else if (t == topics::kClock.name) {
-    apply(decode_cdr<swarm::msg::ClockTick>(r.cdr), [&](const auto& m) { model_.on_clock(m, now); });
+    apply(decode_cdr<swarm::msg::ClockTick>(r.cdr),
+          [&](const auto& m) { model_.on_clock(m, now); });
   } else if (t == topics::kRunConfig.name) {
     if (auto rc = decode_cdr<swarm::msg::RunConfig>(r.cdr)) {
       // The field is built outside the lock: a survey-based field takes a moment.
@@ -128,6 +134,7 @@ void Dashboard::run(std::optional<double> duration_s) {
   auto next = std::chrono::steady_clock::now() + period;
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
     batch.clear();
+    bus_->read_all_topics(server_->forwarding());
     bus_->drain(batch, next);
     BusBatch forward;
     for (auto& r : batch) handle(r, forward);
@@ -139,10 +146,11 @@ void Dashboard::run(std::optional<double> duration_s) {
     }
   }
   const auto& s = server_->stats();
-  log_->info("stopping: {} sample(s) read, {} dropped on the bus; {} client(s) served, {} bad "
-             "frame(s) refused, {} message(s) dropped for slow clients",
-             bus_->received(), bus_->dropped(), s.clients_total.load(), s.rejected_frames.load(),
-             s.dropped_messages.load());
+  log_->info(
+      "stopping: {} sample(s) read, {} dropped on the bus; {} client(s) served, {} bad "
+      "frame(s) refused, {} message(s) dropped for slow clients",
+      bus_->received(), bus_->dropped(), s.clients_total.load(), s.rejected_frames.load(),
+      s.dropped_messages.load());
 }
 
 }  // namespace swarm::dashboard

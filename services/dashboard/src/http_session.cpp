@@ -38,22 +38,22 @@ void HttpSession::read() {
   parser_->body_limit(kMaxRequestBytes);
   parser_->header_limit(static_cast<std::uint32_t>(kMaxRequestBytes));
   stream_.expires_after(kRequestTimeout);
-  http::async_read(stream_, buffer_, *parser_,
-                   [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                     // Garbage is an HTTP parse error; anything else is a closed connection.
-                     const auto& http_errors = http::make_error_code(http::error::end_of_stream).category();
-                     if (ec == http::error::end_of_stream || (ec && ec.category() != http_errors)) {
-                       beast::error_code ignored;
-                       self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
-                       return;
-                     }
-                     if (ec) {  // garbage, too long, ...: answer once and close
-                       ++self->server_.stats->rejected_frames;
-                       self->respond(http::status::bad_request, "bad request\n", "text/plain", true);
-                       return;
-                     }
-                     self->on_request();
-                   });
+  http::async_read(
+      stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+        // Garbage is an HTTP parse error; anything else is a closed connection.
+        const auto& http_errors = http::make_error_code(http::error::end_of_stream).category();
+        if (ec == http::error::end_of_stream || (ec && ec.category() != http_errors)) {
+          beast::error_code ignored;
+          self->stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+          return;
+        }
+        if (ec) {  // garbage, too long, ...: answer once and close
+          ++self->server_.stats->rejected_frames;
+          self->respond(http::status::bad_request, "bad request\n", "text/plain", true);
+          return;
+        }
+        self->on_request();
+      });
 }
 
 void HttpSession::on_request() {
@@ -114,14 +114,15 @@ void HttpSession::respond(http::status status, std::string body, const std::stri
   res->keep_alive(!close);
   res->body() = std::move(body);
   res->prepare_payload();
-  http::async_write(stream_, *res, [self = shared_from_this(), res, close](beast::error_code ec, std::size_t) {
-    if (ec || close) {
-      beast::error_code ignored;
-      self->stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
-      return;
-    }
-    self->read();
-  });
+  http::async_write(stream_, *res,
+                    [self = shared_from_this(), res, close](beast::error_code ec, std::size_t) {
+                      if (ec || close) {
+                        beast::error_code ignored;
+                        self->stream_.socket().shutdown(tcp::socket::shutdown_both, ignored);
+                        return;
+                      }
+                      self->read();
+                    });
 }
 
 }  // namespace swarm::dashboard

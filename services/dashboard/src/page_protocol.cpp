@@ -16,7 +16,8 @@ std::vector<Outgoing> PageProtocol::on_text(std::string_view text) {
 }
 
 void PageProtocol::on_binary(const std::uint8_t*, std::size_t size) {
-  throw ClientError("binary frame of " + std::to_string(size) + " bytes (the page sends JSON only)");
+  throw ClientError("binary frame of " + std::to_string(size) +
+                    " bytes (the page sends JSON only)");
 }
 
 }  // namespace swarm::dashboard

@@ -16,7 +16,8 @@ namespace {
 class FoxgloveProtocol : public ClientProtocol {
  public:
   explicit FoxgloveProtocol(std::string subprotocol)
-      : subprotocol_(std::move(subprotocol)), session_("swarm-dashboard", swarm::foxglove::system_channels()) {}
+      : subprotocol_(std::move(subprotocol)),
+        session_("swarm-dashboard", swarm::foxglove::system_channels()) {}
   std::string name() const override { return subprotocol_; }
   std::vector<Outgoing> opening() override { return texts(session_.opening_messages()); }
   bool resync_on_overflow() const override { return false; }

@@ -11,54 +11,78 @@ constexpr double kNsPerS = 1e9;
 
 const char* robot_state_name(swarm::msg::RobotState s) {
   switch (s) {
-    case swarm::msg::ROBOT_IDLE: return "ROBOT_IDLE";
-    case swarm::msg::ROBOT_WAITING: return "ROBOT_WAITING";
-    case swarm::msg::ROBOT_MOVING: return "ROBOT_MOVING";
-    case swarm::msg::ROBOT_ARRIVED: return "ROBOT_ARRIVED";
-    case swarm::msg::ROBOT_STOPPED: return "ROBOT_STOPPED";
-    case swarm::msg::ROBOT_FAULT: return "ROBOT_FAULT";
+    case swarm::msg::ROBOT_IDLE:
+      return "ROBOT_IDLE";
+    case swarm::msg::ROBOT_WAITING:
+      return "ROBOT_WAITING";
+    case swarm::msg::ROBOT_MOVING:
+      return "ROBOT_MOVING";
+    case swarm::msg::ROBOT_ARRIVED:
+      return "ROBOT_ARRIVED";
+    case swarm::msg::ROBOT_STOPPED:
+      return "ROBOT_STOPPED";
+    case swarm::msg::ROBOT_FAULT:
+      return "ROBOT_FAULT";
   }
   return "ROBOT_UNKNOWN";
 }
 
 const char* health_level_name(swarm::msg::HealthLevel l) {
   switch (l) {
-    case swarm::msg::HEALTH_OK: return "HEALTH_OK";
-    case swarm::msg::HEALTH_WARN: return "HEALTH_WARN";
-    case swarm::msg::HEALTH_ERROR: return "HEALTH_ERROR";
-    case swarm::msg::HEALTH_STOPPING: return "HEALTH_STOPPING";
+    case swarm::msg::HEALTH_OK:
+      return "HEALTH_OK";
+    case swarm::msg::HEALTH_WARN:
+      return "HEALTH_WARN";
+    case swarm::msg::HEALTH_ERROR:
+      return "HEALTH_ERROR";
+    case swarm::msg::HEALTH_STOPPING:
+      return "HEALTH_STOPPING";
   }
   return "HEALTH_UNKNOWN";
 }
 
 const char* termination_name(swarm::msg::TerminationReason t) {
   switch (t) {
-    case swarm::msg::TERMINATION_RUNNING: return "TERMINATION_RUNNING";
-    case swarm::msg::TERMINATION_STALLED: return "TERMINATION_STALLED";
-    case swarm::msg::TERMINATION_MAX_ITERATIONS: return "TERMINATION_MAX_ITERATIONS";
-    case swarm::msg::TERMINATION_NO_ROBOTS: return "TERMINATION_NO_ROBOTS";
-    case swarm::msg::TERMINATION_ABORTED: return "TERMINATION_ABORTED";
+    case swarm::msg::TERMINATION_RUNNING:
+      return "TERMINATION_RUNNING";
+    case swarm::msg::TERMINATION_STALLED:
+      return "TERMINATION_STALLED";
+    case swarm::msg::TERMINATION_MAX_ITERATIONS:
+      return "TERMINATION_MAX_ITERATIONS";
+    case swarm::msg::TERMINATION_NO_ROBOTS:
+      return "TERMINATION_NO_ROBOTS";
+    case swarm::msg::TERMINATION_ABORTED:
+      return "TERMINATION_ABORTED";
   }
   return "TERMINATION_UNKNOWN";
 }
 
 const char* pose_quality_name(swarm::msg::PoseQuality q) {
   switch (q) {
-    case swarm::msg::POSE_OK: return "POSE_OK";
-    case swarm::msg::POSE_STALE: return "POSE_STALE";
-    case swarm::msg::POSE_LOST: return "POSE_LOST";
+    case swarm::msg::POSE_OK:
+      return "POSE_OK";
+    case swarm::msg::POSE_STALE:
+      return "POSE_STALE";
+    case swarm::msg::POSE_LOST:
+      return "POSE_LOST";
   }
   return "POSE_UNKNOWN";
 }
 
 const char* decision_name(swarm::msg::PlanDecision d) {
   switch (d) {
-    case swarm::msg::DECISION_DIRECT: return "DECISION_DIRECT";
-    case swarm::msg::DECISION_RANDOM_STEP: return "DECISION_RANDOM_STEP";
-    case swarm::msg::DECISION_CIRCUMNAVIGATE: return "DECISION_CIRCUMNAVIGATE";
-    case swarm::msg::DECISION_REPELLED: return "DECISION_REPELLED";
-    case swarm::msg::DECISION_DETOUR: return "DECISION_DETOUR";
-    case swarm::msg::DECISION_UNREACHABLE: return "DECISION_UNREACHABLE";
+    case swarm::msg::DECISION_DIRECT:
+      return "DECISION_DIRECT";
+    case swarm::msg::DECISION_RANDOM_STEP:
+      return "DECISION_RANDOM_STEP";
+    case swarm::msg::DECISION_CIRCUMNAVIGATE:
+      return "DECISION_CIRCUMNAVIGATE";
+    case swarm::msg::DECISION_REPELLED:
+      return "DECISION_REPELLED";
+    case swarm::msg::DECISION_DETOUR:
+      return "DECISION_DETOUR";
+    case swarm::msg::DECISION_UNREACHABLE:
+      return "DECISION_UNREACHABLE";
   }
   return "DECISION_UNKNOWN";
 }
@@ -174,8 +198,10 @@ void RunModel::on_rssi(const swarm::msg::RssiSample& sample, std::int64_t now_ns
   r->rssi_dbm = sample.rssi_dbm();
   r->rssi_ns = now_ns;
   if (!strongest_ || sample.rssi_dbm() > strongest_->dbm) {
-    strongest_ = Reading{sample.rssi_dbm(), {sample.position().x_mm(), sample.position().y_mm()},
-                         sample.robot_id(), sample.iteration()};
+    strongest_ = Reading{sample.rssi_dbm(),
+                         {sample.position().x_mm(), sample.position().y_mm()},
+                         sample.robot_id(),
+                         sample.iteration()};
   }
 }
 

@@ -129,9 +129,9 @@ nlohmann::json RunModel::snapshot(std::int64_t now_ns) const {
   }
   nlohmann::json gbest = nlohmann::json::array();
   for (const auto& [it, dbm] : gbest_) gbest.push_back({it, hundredth(dbm)});
-  return {{"t", "snapshot"}, {"seq", seq_},           {"run", run_},
-          {"robots", robots}, {"trails", trails},     {"services", services_json(now_ns)},
-          {"swarm", swarm_json()}, {"gbest", gbest},  {"targets", targets_json()},
+  return {{"t", "snapshot"},       {"seq", seq_},      {"run", run_},
+          {"robots", robots},      {"trails", trails}, {"services", services_json(now_ns)},
+          {"swarm", swarm_json()}, {"gbest", gbest},   {"targets", targets_json()},
           {"plans", plans_json()}, {"clock", clock_}};
 }
 
@@ -143,16 +143,17 @@ nlohmann::json RunModel::next_frame(std::int64_t now_ns) {
     const auto fresh = std::min<std::uint64_t>(r.trail_added - r.trail_sent, r.trail.size());
     if (fresh > 0) {
       auto& t = trail_add[std::to_string(id)] = nlohmann::json::array();
-      for (auto it = r.trail.end() - static_cast<std::ptrdiff_t>(fresh); it != r.trail.end(); ++it) {
+      for (auto it = r.trail.end() - static_cast<std::ptrdiff_t>(fresh); it != r.trail.end();
+           ++it) {
         t.push_back(point(it->x, it->y));
       }
     }
     r.trail_sent = r.trail_added;
   }
-  nlohmann::json frame{{"t", "frame"},          {"seq", ++seq_},       {"run_id", run_id_},
-                       {"robots", robots},       {"trail_add", trail_add},
-                       {"services", services_json(now_ns)}, {"swarm", swarm_json()},
-                       {"clock", clock_}};
+  nlohmann::json frame{{"t", "frame"},           {"seq", ++seq_},
+                       {"run_id", run_id_},      {"robots", robots},
+                       {"trail_add", trail_add}, {"services", services_json(now_ns)},
+                       {"swarm", swarm_json()},  {"clock", clock_}};
   if (gbest_decimations_ != gbest_decimations_sent_) {  // the history changed shape: all of it
     nlohmann::json all = nlohmann::json::array();
     for (const auto& [it, dbm] : gbest_) all.push_back({it, hundredth(dbm)});

@@ -1,14 +1,13 @@
 #pragma once
 // Internal to the server: its state shared with the sessions, and the two kinds of session.
 // Everything here runs on the server's one I/O thread.
-#include <memory>
-#include <string>
-#include <vector>
-
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "swarm/dashboard/client_queue.hpp"
 #include "swarm/dashboard/server.hpp"
@@ -59,8 +58,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 /// One WebSocket client with its protocol and its bounded queue.
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(beast::tcp_stream stream, Server::Impl& server, std::unique_ptr<ClientProtocol> protocol,
-            std::string subprotocol);
+  WsSession(beast::tcp_stream stream, Server::Impl& server,
+            std::unique_ptr<ClientProtocol> protocol, std::string subprotocol);
   ~WsSession();
   void start(http::request<http::string_body> request);
   void send(Outgoing message);

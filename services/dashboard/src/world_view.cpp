@@ -33,11 +33,16 @@ nlohmann::json field_grid(const swarm::field::Field& field, std::size_t max_cell
     }
   }
   const auto at = field.argmax_mm();
-  return {{"cols", cols},          {"rows", rows},
-          {"min_x", b.min_x_mm},   {"min_y", b.min_y_mm},
-          {"step_mm", step},       {"min_dbm", lo},
-          {"max_dbm", field.max_dbm()}, {"max_at", {std::round(at.x()), std::round(at.y())}},
-          {"describe", field.describe()}, {"dbm", values}};
+  return {{"cols", cols},
+          {"rows", rows},
+          {"min_x", b.min_x_mm},
+          {"min_y", b.min_y_mm},
+          {"step_mm", step},
+          {"min_dbm", lo},
+          {"max_dbm", field.max_dbm()},
+          {"max_at", {std::round(at.x()), std::round(at.y())}},
+          {"describe", field.describe()},
+          {"dbm", values}};
 }
 
 }  // namespace
@@ -45,7 +50,8 @@ nlohmann::json field_grid(const swarm::field::Field& field, std::size_t max_cell
 nlohmann::json world_view(const std::string& config_json, std::size_t max_cells) {
   try {
     const auto config = nlohmann::json::parse(config_json);
-    if (!config.contains("resolved_world")) return {{"error", "the run configuration has no world"}};
+    if (!config.contains("resolved_world"))
+      return {{"error", "the run configuration has no world"}};
     const auto node = swarm::ConfigNode::from_json(config["resolved_world"], "run_config");
     const auto w = swarm::world::parse_world(node, std::filesystem::current_path());
     nlohmann::json obstacles = nlohmann::json::array();
@@ -55,8 +61,10 @@ nlohmann::json world_view(const std::string& config_json, std::size_t max_cells)
     nlohmann::json ids = nlohmann::json::array();
     for (const auto& r : w.robots) ids.push_back(r.id);
     return {{"arena",
-             {{"min_x", w.arena.min_x_mm}, {"min_y", w.arena.min_y_mm},
-              {"max_x", w.arena.max_x_mm}, {"max_y", w.arena.max_y_mm}}},
+             {{"min_x", w.arena.min_x_mm},
+              {"min_y", w.arena.min_y_mm},
+              {"max_x", w.arena.max_x_mm},
+              {"max_y", w.arena.max_y_mm}}},
             {"arena_ring", ring(w.obstacles->arena().vertices_mm)},
             {"obstacles", obstacles},
             {"robot_radius_mm", w.robot_radius_mm},

@@ -31,12 +31,14 @@ void WsSession::start(http::request<http::string_body> request) {
   // A fixed, small kernel buffer per client: a stalled browser holds at most this much there,
   // and its queue (dropping the oldest) takes over at once instead of after megabytes.
   beast::error_code ignored;
-  beast::get_lowest_layer(ws_).socket().set_option(net::socket_base::send_buffer_size(kSendBuffer), ignored);
+  beast::get_lowest_layer(ws_).socket().set_option(net::socket_base::send_buffer_size(kSendBuffer),
+                                                   ignored);
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-  ws_.set_option(websocket::stream_base::decorator([sub = subprotocol_](websocket::response_type& res) {
-    res.set(http::field::server, "swarm-dashboard");
-    if (!sub.empty()) res.set(http::field::sec_websocket_protocol, sub);
-  }));
+  ws_.set_option(
+      websocket::stream_base::decorator([sub = subprotocol_](websocket::response_type& res) {
+        res.set(http::field::server, "swarm-dashboard");
+        if (!sub.empty()) res.set(http::field::sec_websocket_protocol, sub);
+      }));
   ws_.read_message_max(server_.options.max_client_message_bytes);
   auto req = std::make_shared<http::request<http::string_body>>(std::move(request));
   ws_.async_accept(*req, [self = shared_from_this(), req](beast::error_code ec) {
@@ -111,15 +113,16 @@ void WsSession::write() {
   current_ = *queue_.pop();
   writing_ = true;
   ws_.binary(current_.binary);
-  ws_.async_write(net::buffer(*current_.data), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-    self->writing_ = false;
-    self->current_ = {};
-    if (ec) {
-      self->closing_ = true;
-      return;
-    }
-    self->write();
-  });
+  ws_.async_write(net::buffer(*current_.data),
+                  [self = shared_from_this()](beast::error_code ec, std::size_t) {
+                    self->writing_ = false;
+                    self->current_ = {};
+                    if (ec) {
+                      self->closing_ = true;
+                      return;
+                    }
+                    self->write();
+                  });
 }
 
 }  // namespace swarm::dashboard

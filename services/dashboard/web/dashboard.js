@@ -112,7 +112,9 @@ function renderSearch() {
   const w = view.world;
   $("field").textContent = w && w.field ? `${w.field.describe} · max ${fmt(w.field.max_dbm, 1)} dBm` : (w && w.error) || "–";
   $("clock").textContent = view.clock ? `sim ${fmt(view.clock.sim_time_s, 1)} s` +
-    (view.clock.time_scale ? ` · ×${fmt(view.clock.time_scale, 1)}` : " · as fast as possible") : "–";
+    (view.clock.time_scale ? ` · ×${fmt(view.clock.time_scale, 1)}` : " · as fast as possible") : "";
+  // The clock is read only with a Foxglove client connected (it is the busiest topic).
+  $("clock").hidden = $("clock").previousElementSibling.hidden = !view.clock;
 }
 
 function renderChart() {

@@ -3,6 +3,10 @@
 // serialized sample in the DDS listener and queues it (bounded: beyond `max_pending` samples are
 // dropped and counted), so a busy dashboard never holds up a DDS thread. Decoding happens on the
 // dashboard's own thread, after downsampling. The readers never write.
+//
+// The page needs every topic but the simulator's ground truth and clock, which are the busiest
+// (about nine samples in ten of a 12-robot afap search): those are read only while a client that
+// forwards every topic (Foxglove) is connected (read_all_topics).
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -17,7 +21,7 @@ namespace swarm::dashboard {
 
 struct BusRecord {
   const swarm::dds::TopicSpec* topic = nullptr;
-  std::size_t topic_index = 0;        ///< in swarm::dds::all_topics()
+  std::size_t topic_index = 0;  ///< in swarm::dds::all_topics()
   std::vector<std::uint8_t> cdr;
   std::int64_t receive_stamp_ns = 0;
 };
@@ -29,6 +33,8 @@ class Bus {
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
+  /// Also reads the topics the page does not need, or stops reading them. Call from one thread.
+  void read_all_topics(bool all);
   /// Sleeps until `until`, then moves every pending sample to `out`.
   void drain(std::vector<BusRecord>& out, std::chrono::steady_clock::time_point until);
   std::uint64_t received() const { return received_.load(); }
@@ -36,6 +42,7 @@ class Bus {
 
  private:
   void push(BusRecord record);
+  void add_reader(std::size_t topic_index);
   struct Readers;
   std::mutex mutex_;
   std::deque<BusRecord> pending_;

@@ -20,9 +20,9 @@ struct Outgoing {
 
 /// A sample as it came off the bus, for protocols that forward every topic (Foxglove).
 struct BusSample {
-  std::uint32_t channel_id = 0;     ///< the topic's index in the topic table, from 1
-  std::uint64_t log_time_ns = 0;    ///< receive stamp
-  std::vector<std::uint8_t> cdr;    ///< serialized, with the encapsulation header
+  std::uint32_t channel_id = 0;   ///< the topic's index in the topic table, from 1
+  std::uint64_t log_time_ns = 0;  ///< receive stamp
+  std::vector<std::uint8_t> cdr;  ///< serialized, with the encapsulation header
 };
 using BusBatch = std::vector<std::shared_ptr<const BusSample>>;
 

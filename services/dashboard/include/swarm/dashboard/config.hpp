@@ -14,8 +14,8 @@ namespace swarm::dashboard {
 struct DashboardConfig {
   ServerOptions server;
   ModelLimits model;
-  double frame_rate_hz = 20.0;        ///< frames to the pages per second
-  std::size_t field_grid_cells = 96;  ///< heatmap cells on the longer side of the arena
+  double frame_rate_hz = 15.0;              ///< frames to the pages per second
+  std::size_t field_grid_cells = 96;        ///< heatmap cells on the longer side of the arena
   std::size_t max_pending_samples = 20000;  ///< bus samples waiting for the worker, then dropped
 };
 

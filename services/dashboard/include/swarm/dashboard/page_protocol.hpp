@@ -1,9 +1,9 @@
 #pragma once
 // The dashboard page's WebSocket protocol (JSON text frames).
 // Server -> page: {"t":"world"} (arena, obstacles, field grid), {"t":"snapshot"} (the run so
-// far), then {"t":"frame"} at the frame rate (what changed, every age), {"t":"drops"} after the
-// page's queue overflowed (a snapshot precedes it). Page -> server: {"t":"hello"} or {"t":"ping"}
-// (answered with {"t":"pong"}); anything else is bad input and closes the connection.
+// far), then {"t":"frame"} at the frame rate (15 Hz) (what changed, every age), {"t":"drops"} after
+// the page's queue overflowed (a snapshot precedes it). Page -> server: {"t":"hello"} or
+// {"t":"ping"} (answered with {"t":"pong"}); anything else is bad input and closes the connection.
 #include <functional>
 
 #include "swarm/dashboard/client_protocol.hpp"

@@ -10,25 +10,24 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "swarm/msg/types.hpp"
 
 namespace swarm::dashboard {
 
 struct ModelLimits {
-  double pose_rate_hz = 30.0;         ///< poses kept per robot per second (the rest are skipped)
-  std::size_t trail_points = 600;     ///< per robot
-  double trail_step_mm = 10.0;        ///< a trail point every this many mm driven
-  std::size_t gbest_points = 1000;    ///< Gbest history before it is decimated
+  double pose_rate_hz = 30.0;       ///< poses kept per robot per second (the rest are skipped)
+  std::size_t trail_points = 600;   ///< per robot
+  double trail_step_mm = 10.0;      ///< a trail point every this many mm driven
+  std::size_t gbest_points = 1000;  ///< Gbest history before it is decimated
   std::size_t max_robots = 256;
   std::size_t max_services = 64;
-  double stale_pose_s = 1.0;          ///< a pose older than this is shown stale
-  double stale_health_s = 2.0;        ///< a health older than this is shown stale
+  double stale_pose_s = 1.0;    ///< a pose older than this is shown stale
+  double stale_health_s = 2.0;  ///< a health older than this is shown stale
 };
 
 class RunModel {
@@ -106,7 +105,7 @@ class RunModel {
   ModelLimits limits_;
   std::int64_t pose_interval_ns_;
   std::string run_id_;
-  bool pinned_ = false;  // follow_only() was called
+  bool pinned_ = false;        // follow_only() was called
   nlohmann::json run_;         // run id, seed, version, host (from RunConfig)
   nlohmann::json world_view_;  // null until a RunConfig
   std::uint64_t world_version_ = 0;

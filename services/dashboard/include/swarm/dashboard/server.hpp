@@ -7,16 +7,16 @@
 // Anything else is 404. A WebSocket upgrade whose Origin is neither this server nor one of
 // --allow-origin is refused with 403. Oversized or malformed client frames close that connection
 // and are counted. Each client has a bounded queue that drops its oldest messages.
+#include <spdlog/spdlog.h>
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include "swarm/dashboard/client_protocol.hpp"
 
@@ -24,17 +24,17 @@ namespace swarm::dashboard {
 
 struct ServerOptions {
   std::string bind = "127.0.0.1";
-  std::uint16_t port = 8080;                  ///< 0: any free port (see Server::port())
-  std::vector<std::string> allowed_origins;   ///< extra Origins allowed to open a WebSocket
-  std::size_t queue_messages = 64;            ///< per client, then the oldest are dropped
+  std::uint16_t port = 8080;                 ///< 0: any free port (see Server::port())
+  std::vector<std::string> allowed_origins;  ///< extra Origins allowed to open a WebSocket
+  std::size_t queue_messages = 64;           ///< per client, then the oldest are dropped
   std::size_t max_client_message_bytes = 4096;
   std::size_t max_clients = 32;
 };
 
 /// Counters, readable from any thread.
 struct ServerStats {
-  std::atomic<std::uint64_t> http_requests{0}, not_found{0}, refused_origin{0},
-      refused_full{0}, rejected_frames{0}, dropped_messages{0}, clients_total{0};
+  std::atomic<std::uint64_t> http_requests{0}, not_found{0}, refused_origin{0}, refused_full{0},
+      rejected_frames{0}, dropped_messages{0}, clients_total{0};
   std::atomic<std::uint32_t> clients{0}, foxglove_clients{0};
   nlohmann::json to_json() const;
 };

@@ -6,7 +6,7 @@
 namespace swarm::dashboard {
 
 struct WebAsset {
-  std::string_view path;          ///< "/index.html", "/dashboard.js", ...
+  std::string_view path;  ///< "/index.html", "/dashboard.js", ...
   std::string_view content_type;
   std::string_view body;
 };

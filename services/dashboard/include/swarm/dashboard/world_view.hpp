@@ -4,9 +4,8 @@
 // expansion by R as a round-joined outline of width 2R, the exact Minkowski sum) and the field as
 // a coarse grid for the heatmap, sampled here with libs/field so the browser gets numbers only.
 #include <cstddef>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace swarm::dashboard {
 
