@@ -28,6 +28,9 @@ target_compile_definitions(test_foxglove_client PRIVATE SWARM_SOURCE_DIR="${SWAR
   SWARM_FOXGLOVE_TEST_SERVER="$<TARGET_FILE:test_foxglove_server>")
 set_target_properties(test_foxglove_client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(test_foxglove_client test_foxglove_server)
+if(TARGET swarm-dashboard)
+  target_compile_definitions(test_foxglove_client PRIVATE SWARM_HAVE_DASHBOARD=1)
+endif()
 foreach(program swarm-launch swarm-monitor swarm-recorder swarm-localization swarm-gateway swarm-rssi
         swarm-planner swarm-optimizer swarm-dashboard)
   if(TARGET ${program})

@@ -3,8 +3,8 @@
 // every channel during a sim search, decode each message from its omgidl schema and compare it
 // with what `swarm-monitor echo` printed for the same topic in the same run.
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
+
+#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -22,31 +22,17 @@ std::string file_name_of(const std::string& topic) {
   return s;
 }
 
-/// Waits until the process's stdout holds a line "port N"; 0 on timeout.
+/// Waits until the server prints its address (".../127.0.0.1:PORT/..." on stdout); 0 on timeout.
 int wait_for_port(const ChildProcess& p, std::chrono::seconds timeout) {
+  static const std::regex address("127\\.0\\.0\\.1:([0-9]+)/");
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
+    std::smatch m;
     const auto out = p.out();
-    const auto at = out.find("port ");
-    if (at != std::string::npos && out.find('\n', at) != std::string::npos) {
-      return std::stoi(out.substr(at + 5));
-    }
+    if (std::regex_search(out, m, address)) return std::stoi(m[1]);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return 0;
-}
-
-/// A TCP port on 127.0.0.1 that was free a moment ago (for servers that take a fixed --port).
-int free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr);
-  socklen_t len = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  ::close(fd);
-  return ntohs(addr.sin_port);
 }
 
 struct EchoMonitors {
@@ -118,6 +104,16 @@ void expect_every_topic_delivered(const nlohmann::json& summary) {
   }
 }
 
+/// Starts the server (it prints its address), then runs the whole check against it.
+void check_server(std::vector<std::string> server_argv, const TempDir& dir, EchoMonitors& echo) {
+  ChildProcess server(std::move(server_argv), {}, dir.file("server"));
+  const int port = wait_for_port(server, std::chrono::seconds(30));
+  ASSERT_GT(port, 0) << server.out() << server.err();
+  expect_every_topic_delivered(check_with_foxglove_client(dir, echo, port));
+  server.signal(SIGTERM);
+  EXPECT_EQ(server.wait(std::chrono::seconds(15)), 0) << server.err();
+}
+
 }  // namespace
 
 // The protocol end to end over a real socket: the Session of swarm_foxglove behind a minimal
@@ -126,12 +122,17 @@ TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
   TempDir dir;
   const int domain = own_domain(kDomainBase);
   auto echo = start_echo_monitors(dir, domain);
-  ChildProcess server(
-      {SWARM_FOXGLOVE_TEST_SERVER, "--domain", std::to_string(domain), "--port", "0"}, {},
-      dir.file("server"));
-  const int port = wait_for_port(server, std::chrono::seconds(20));
-  ASSERT_GT(port, 0) << server.err();
-  expect_every_topic_delivered(check_with_foxglove_client(dir, echo, port));
-  server.signal(SIGTERM);
-  EXPECT_EQ(server.wait(std::chrono::seconds(10)), 0) << server.err();
+  check_server({SWARM_FOXGLOVE_TEST_SERVER, "--domain", std::to_string(domain), "--port", "0"}, dir,
+               echo);
 }
+
+#ifdef SWARM_HAVE_DASHBOARD
+// The product: swarm-dashboard speaks Foxglove on its port beside the page.
+TEST(FoxgloveClient, DashboardDecodesEveryTopicAsEchoPrintsIt) {
+  TempDir dir;
+  const int domain = own_domain(kDomainBase);
+  auto echo = start_echo_monitors(dir, domain);
+  check_server({bin("swarm-dashboard"), "--domain", std::to_string(domain), "--port", "0"}, dir,
+               echo);
+}
+#endif

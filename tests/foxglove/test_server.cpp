@@ -3,8 +3,8 @@
 // dynamic DDS readers. A test tool, not a product: one thread, an unbounded queue per client, no
 // HTTP beyond the upgrade (the product server is swarm-dashboard).
 //
-// Usage: test_foxglove_server --domain D [--port P]; prints "port N" once it listens (P = 0 picks
-// a free port) and serves until SIGINT or SIGTERM.
+// Usage: test_foxglove_server --domain D [--port P]; prints its ws:// address once it listens
+// (P = 0 picks a free port) and serves until SIGINT or SIGTERM.
 #include <boost/asio.hpp>
 #include <boost/beast.hpp>
 #include <cstdlib>
@@ -192,7 +192,8 @@ int main(int argc, char** argv) {
   }
   net::signal_set signals(server.io, SIGINT, SIGTERM);
   signals.async_wait([&](beast::error_code, int) { server.io.stop(); });
-  std::cout << "port " << server.acceptor.local_endpoint().port() << std::endl;
+  std::cout << "test_foxglove_server: ws://127.0.0.1:" << server.acceptor.local_endpoint().port()
+            << "/" << std::endl;
   server.io.run();
   readers.clear();  // no DDS callback may post into the stopped io_context's server after this
   return 0;
