@@ -8,7 +8,8 @@
 namespace swarm::foxglove {
 namespace {
 
-using nlohmann::json;
+// Ordered: "op" comes first in every message, as in the spec's examples (easier to read in logs).
+using json = nlohmann::ordered_json;
 
 enum class StatusLevel { Info = 0, Warning = 1, Error = 2 };
 
