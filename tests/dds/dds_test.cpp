@@ -298,3 +298,85 @@ TEST(DynamicJson, SequencesOfStructsAreArraysOfObjects) {
 }
 
 }  // namespace
+
+namespace {
+
+swarm::msg::IterationPlan plan_with_waypoints(std::size_t n) {
+  swarm::msg::IterationPlan plan;
+  plan.iteration(static_cast<uint32_t>(n));
+  swarm::msg::RobotPlan rp;
+  rp.robot_id(1);
+  for (std::size_t i = 0; i < n; ++i) {
+    swarm::msg::Point2 p;
+    p.x_mm(100.0 * static_cast<double>(i + 1));
+    rp.waypoints().push_back(p);
+  }
+  plan.plans().push_back(rp);
+  return plan;
+}
+
+eprosima::fastrtps::rtps::SerializedPayload_t serialized(swarm::msg::IterationPlan plan) {
+  swarm::msg::IterationPlanPubSubType generated;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(
+      generated.getSerializedSizeProvider(&plan)());
+  EXPECT_TRUE(generated.serialize(&plan, &payload));
+  return payload;
+}
+
+// A finding about Fast DDS 2.9, kept as a test so an upgrade that changes it is noticed: a
+// sequence deserialized into a reused DynamicData keeps the elements beyond its new length (here 3
+// waypoints after a plan with 2). DynamicReader therefore takes every sample into a fresh one.
+TEST(DynamicJson, FastDdsKeepsStaleSequenceElementsInAReusedDynamicData) {
+  auto type = swarm::dds::dynamic_type_for(swarm::dds::topics::kPlans.type_name);
+  eprosima::fastrtps::types::DynamicPubSubType dynamic(type);
+  eprosima::fastrtps::types::DynamicData_ptr data(
+      eprosima::fastrtps::types::DynamicDataFactory::get_instance()->create_data(type));
+  auto a = serialized(plan_with_waypoints(3));
+  auto b = serialized(plan_with_waypoints(2));
+  ASSERT_TRUE(dynamic.deserialize(&a, data.get()));
+  ASSERT_TRUE(dynamic.deserialize(&b, data.get()));
+  const auto j = swarm::dds::to_json(data.get(), type);
+  EXPECT_EQ(j["plans"][0]["waypoints"].size(), 3u) << j.dump();
+  // A fresh DynamicData reads the same bytes right.
+  eprosima::fastrtps::types::DynamicData_ptr fresh(
+      eprosima::fastrtps::types::DynamicDataFactory::get_instance()->create_data(type));
+  ASSERT_TRUE(dynamic.deserialize(&b, fresh.get()));
+  EXPECT_EQ(swarm::dds::to_json(fresh.get(), type)["plans"][0]["waypoints"].size(), 2u);
+}
+
+// Found by the Foxglove end-to-end test: DynamicReader reused one DynamicData for every sample of a
+// batch (see the test above), so the second of two plans read in one batch gained the first's
+// waypoints, in its JSON and in its CDR.
+TEST(DynamicEndpoints, AShorterSequenceAfterALongerOneKeepsItsLength) {
+  Participant pub(options("pub"));
+  swarm::dds::Writer<swarm::msg::IterationPlan> writer(pub, swarm::dds::topics::kPlans);
+  // Transient local: a reader created after both writes takes them from the history in one batch.
+  ASSERT_TRUE(writer.write(plan_with_waypoints(3)));
+  ASSERT_TRUE(writer.write(plan_with_waypoints(2)));
+  Participant sub(options("sub"));
+  std::mutex m;
+  std::vector<swarm::dds::DynamicSample> got;
+  swarm::dds::DynamicReader reader(sub, swarm::dds::topics::kPlans,
+                                   [&](const swarm::dds::DynamicSample& s) {
+                                     std::lock_guard<std::mutex> lock(m);
+                                     got.push_back(s);
+                                   });
+  ASSERT_TRUE(swarm::dds::wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(m);
+        return got.size() >= 2;
+      },
+      5s));
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_EQ(got[0].json["plans"][0]["waypoints"].size(), 3u);
+  EXPECT_EQ(got[1].json["plans"][0]["waypoints"].size(), 2u);
+  // The CDR handed out is the sample as written, byte for byte.
+  auto second = plan_with_waypoints(2);
+  swarm::msg::IterationPlanPubSubType generated;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(
+      generated.getSerializedSizeProvider(&second)());
+  ASSERT_TRUE(generated.serialize(&second, &payload));
+  EXPECT_EQ(got[1].cdr, std::vector<std::uint8_t>(payload.data, payload.data + payload.length));
+}
+
+}  // namespace

@@ -114,6 +114,32 @@ function collect(url, readyFile, failures) {
   return { byTopic, serverInfo: () => serverInfo, stop: () => client.close() };
 }
 
+// The first path at which two canonical messages differ, e.g. "plans[2].goal.x_mm: 1 vs 2".
+function firstDifference(a, b, path = "") {
+  if (typeof a !== "object" || a === null || typeof b !== "object" || b === null) {
+    return a === b ? null : `${path}: ${JSON.stringify(a)} vs ${JSON.stringify(b)}`;
+  }
+  const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
+  for (const k of keys) {
+    const d = firstDifference(a[k], b[k], Array.isArray(a) ? `${path}[${k}]` : `${path}.${k}`);
+    if (d) return d;
+  }
+  return null;
+}
+
+// Where an unmatched Foxglove message differs from the echo line of the same header stamp.
+function explainMiss(key, pool) {
+  const miss = JSON.parse(key);
+  const stamp = miss.header && miss.header.stamp_ns;
+  for (const candidate of pool.keys()) {
+    const other = JSON.parse(candidate);
+    if (other.header && other.header.stamp_ns === stamp) {
+      return `differs from the echo line of the same stamp at ${firstDifference(miss, other)}`;
+    }
+  }
+  return `no echo line has its stamp: ${key.slice(0, 300)}`;
+}
+
 function compare(args, byTopic, failures) {
   const topics = {};
   for (const [topic, file] of args.echo) {
@@ -146,7 +172,7 @@ function compare(args, byTopic, failures) {
     const need = args.bestEffort.has(topic) ? args.minBestEffortMatch : 1;
     if (received > 0 && share < need) {
       failures.push(`${topic}: ${matched}/${received} Foxglove messages equal an echo line ` +
-        `(need ${need}); first unmatched: ${firstMiss}`);
+        `(need ${need}); first unmatched: ${explainMiss(firstMiss, pool)}`);
     }
   }
   return topics;

@@ -138,9 +138,12 @@ struct DynamicReader::Impl : eprosima::fastdds::dds::DataReaderListener {
   std::atomic<std::uint64_t> received{0};
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
-    t::DynamicData_ptr data(t::DynamicDataFactory::get_instance()->create_data(type));
     eprosima::fastdds::dds::SampleInfo info;
-    while (r->take_next_sample(data.get(), &info) == ReturnCode_t::RETCODE_OK) {
+    while (true) {
+      // A fresh DynamicData per sample: Fast DDS 2.9 keeps a sequence's stale elements beyond the
+      // new length in a reused one (test DynamicJson.FastDdsKeepsStaleSequenceElements...).
+      t::DynamicData_ptr data(t::DynamicDataFactory::get_instance()->create_data(type));
+      if (r->take_next_sample(data.get(), &info) != ReturnCode_t::RETCODE_OK) break;
       if (!info.valid_data) continue;
       ++received;
       DynamicSample sample;
