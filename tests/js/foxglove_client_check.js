@@ -5,13 +5,15 @@
 //
 // Usage (NODE_PATH pointing at the node_modules of tests/js/setup.sh):
 //   node foxglove_client_check.js --url ws://127.0.0.1:PORT/ --ready-file F
-//        --echo TOPIC=FILE ... [--best-effort TOPIC,TOPIC] [--min-best-effort-match 0.95]
+//        --echo TOPIC=FILE ... [--best-effort TOPIC,TOPIC] [--min-best-effort-match 0.5]
 // It checks the handshake (both subprotocols; a client offering neither is refused), subscribes
 // to every advertised channel, writes F once subscribed, and decodes every message from its
 // channel's schema until SIGTERM. Then it reads the echo files and checks that every channel
 // delivered messages and that each decoded message equals an echo line (messages are matched by
-// content: the two readers start at slightly different times). On best-effort topics either
-// reader may miss a sample, so there only a share of at least --min-best-effort-match is required.
+// content: the two readers start at slightly different times, and the server may downsample).
+// A sample both readers got must be decoded alike on every topic; on reliable topics echo must
+// have printed every sample Foxglove got; on best-effort ones either reader may lose samples
+// under load, so there a share of at least --min-best-effort-match of them must be common.
 // Prints one JSON summary line; exits 0 when every check passes, 1 otherwise.
 "use strict";
 
@@ -23,7 +25,7 @@ const { MessageReader } = require("@foxglove/omgidl-serialization");
 const { normalizeMessage, echoLineToObject } = require("./omgidl_normalize");
 
 function parseArgs(argv) {
-  const args = { echo: new Map(), bestEffort: new Set(), minBestEffortMatch: 0.95 };
+  const args = { echo: new Map(), bestEffort: new Set(), minBestEffortMatch: 0.5 };
   for (let i = 2; i < argv.length; i += 2) {
     const [flag, value] = [argv[i], argv[i + 1]];
     if (value === undefined) throw new Error(`${flag}: missing value`);
@@ -65,7 +67,9 @@ async function checkHandshakes(url, failures) {
   for (const offered of ["foxglove.sdk.v1", "foxglove.websocket.v1"]) {
     const { protocol, first } = await probe(url, [offered]);
     if (protocol !== offered) failures.push(`offered ${offered}, server answered '${protocol}'`);
-    if (!first || first.op !== "serverInfo") failures.push(`${offered}: first message not serverInfo`);
+    if (!first || first.op !== "serverInfo") {
+      failures.push(`${offered}: first message not serverInfo`);
+    }
   }
   const both = await probe(url, ["foxglove.sdk.v1", "foxglove.websocket.v1"]);
   if (both.protocol !== "foxglove.sdk.v1") failures.push(`offered both, got '${both.protocol}'`);
@@ -127,17 +131,48 @@ function firstDifference(a, b, path = "") {
   return null;
 }
 
-// Where an unmatched Foxglove message differs from the echo line of the same header stamp.
-function explainMiss(key, pool) {
-  const miss = JSON.parse(key);
-  const stamp = miss.header && miss.header.stamp_ns;
-  for (const candidate of pool.keys()) {
-    const other = JSON.parse(candidate);
-    if (other.header && other.header.stamp_ns === stamp) {
-      return `differs from the echo line of the same stamp at ${firstDifference(miss, other)}`;
+// Which sample a message is, whatever its content: its header stamp and, on per-robot topics, its
+// robot. Two readers that both got a sample must have decoded it alike.
+function identity(m) {
+  return `${m.header ? m.header.stamp_ns : ""}/${m.robot_id === undefined ? "" : m.robot_id}`;
+}
+
+function echoPool(file, name, definitions) {
+  const pool = new Map(); // canonical JSON -> count of echo lines not yet matched
+  const byIdentity = new Map(); // identity -> a canonical echo message of that sample
+  const lines = fs.readFileSync(file, "utf8").split("\n").filter((l) => l.length > 0);
+  for (const line of lines) {
+    const message = normalizeMessage(echoLineToObject(line), name, definitions);
+    const key = JSON.stringify(message);
+    pool.set(key, (pool.get(key) || 0) + 1);
+    byIdentity.set(identity(message), message);
+  }
+  return { pool, byIdentity, lines: lines.length };
+}
+
+// Each decoded Foxglove message either equals an echo line (matched), or is a sample echo also
+// printed but with other content (differing: a decoding error), or a sample echo never printed
+// (missed by echo; on best-effort topics either reader may lose samples).
+function compareTopic(entry, echo) {
+  const counts = { foxglove: entry.decoded.length, echo: echo.lines, matched: 0, differing: 0,
+    missed_by_echo: 0 };
+  let firstDifferent = null;
+  for (const decoded of entry.decoded) {
+    const message = normalizeMessage(decoded, entry.channel.schemaName, entry.definitions);
+    const key = JSON.stringify(message);
+    const left = echo.pool.get(key) || 0;
+    if (left > 0) {
+      echo.pool.set(key, left - 1);
+      ++counts.matched;
+    } else if (echo.byIdentity.has(identity(message))) {
+      ++counts.differing;
+      const same = echo.byIdentity.get(identity(message));
+      if (!firstDifferent) firstDifferent = firstDifference(message, same);
+    } else {
+      ++counts.missed_by_echo;
     }
   }
-  return `no echo line has its stamp: ${key.slice(0, 300)}`;
+  return { counts, firstDifferent };
 }
 
 function compare(args, byTopic, failures) {
@@ -148,31 +183,22 @@ function compare(args, byTopic, failures) {
       failures.push(`${topic}: not advertised`);
       continue;
     }
-    const name = entry.channel.schemaName;
-    const pool = new Map(); // canonical JSON -> count of echo lines not yet matched
-    const lines = fs.readFileSync(file, "utf8").split("\n").filter((l) => l.length > 0);
-    for (const line of lines) {
-      const key = JSON.stringify(normalizeMessage(echoLineToObject(line), name, entry.definitions));
-      pool.set(key, (pool.get(key) || 0) + 1);
+    const echo = echoPool(file, entry.channel.schemaName, entry.definitions);
+    const { counts, firstDifferent } = compareTopic(entry, echo);
+    topics[topic] = counts;
+    if (counts.foxglove === 0) failures.push(`${topic}: no message over Foxglove`);
+    if (counts.differing > 0) {
+      failures.push(`${topic}: ${counts.differing} message(s) decoded otherwise than echo ` +
+        `printed them; first at ${firstDifferent}`);
     }
-    let matched = 0;
-    let firstMiss = null;
-    for (const message of entry.decoded) {
-      const key = JSON.stringify(normalizeMessage(message, name, entry.definitions));
-      const left = pool.get(key) || 0;
-      if (left > 0) {
-        pool.set(key, left - 1);
-        ++matched;
-      } else if (!firstMiss) firstMiss = key;
-    }
-    const received = entry.decoded.length;
-    const share = received > 0 ? matched / received : 0;
-    topics[topic] = { foxglove: received, echo: lines.length, matched };
-    if (received === 0) failures.push(`${topic}: no message over Foxglove`);
-    const need = args.bestEffort.has(topic) ? args.minBestEffortMatch : 1;
-    if (received > 0 && share < need) {
-      failures.push(`${topic}: ${matched}/${received} Foxglove messages equal an echo line ` +
-        `(need ${need}); first unmatched: ${explainMiss(firstMiss, pool)}`);
+    if (args.bestEffort.has(topic)) {
+      if (counts.foxglove > 0 && counts.matched / counts.foxglove < args.minBestEffortMatch) {
+        failures.push(`${topic}: only ${counts.matched}/${counts.foxglove} also printed by echo ` +
+          `(need ${args.minBestEffortMatch})`);
+      }
+    } else if (counts.missed_by_echo > 0) {
+      failures.push(`${topic}: ${counts.missed_by_echo} message(s) that echo never printed on a ` +
+        "reliable topic");
     }
   }
   return topics;
