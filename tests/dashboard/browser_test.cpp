@@ -55,7 +55,7 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
     saw_healthy = saw_healthy || all_healthy(swarm::test::rows(dom, "service"));
     const auto iteration = swarm::test::text_of(dom, "iteration");
     if (screenshot && !shot && !iteration.empty() && iteration != "–" && std::stoi(iteration) >= 6) {
-      shot = chromium.screenshot(url, screenshot, 1400, 1250, 1500);
+      shot = chromium.screenshot(url, screenshot, 1440, 1660, 1500);
     }
   }
   exit_code = exit_code == ChildProcess::kTimedOut ? run.wait(240s) : exit_code;
@@ -79,7 +79,9 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
   const auto shown = swarm::test::attribute(last_live, "gbest", "data-dbm");
   ASSERT_FALSE(shown.empty());
   EXPECT_NEAR(std::stod(shown), result["gbest_dbm"].get<double>(), 0.006);
-  if (screenshot) EXPECT_TRUE(shot) << "no screenshot taken";
+  if (screenshot) {
+    EXPECT_TRUE(shot) << "no screenshot taken";
+  }
 }
 
 TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
@@ -120,7 +122,7 @@ TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   const auto started = std::chrono::steady_clock::now();
   const auto dom = chromium.dump_dom(url, 300);
   const double start_s = std::chrono::duration<double>(started - killed).count();
-  const auto dead = state_of(dom, "rssi");
+  auto dead = state_of(dom, "rssi");
   std::printf("page loaded %.2f s after the kill: rssi stale=%s, localization stale=%s\n", start_s,
               dead["stale"].c_str(), state_of(dom, "localization")["stale"].c_str());
   EXPECT_LT(start_s, 3.0);
