@@ -47,7 +47,7 @@ add_subdirectory(idl)
 # Libraries, services and tests each live in a folder of their own with a CMakeLists.txt;
 # new folders are picked up without editing this file.
 foreach(area libs services)
-  file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)
+  file(GLOB dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)
   list(SORT dirs)
   foreach(dir ${dirs})
     if(EXISTS ${dir}/CMakeLists.txt)

@@ -16,7 +16,7 @@ endfunction()
 
 # Every folder under tests/ with a CMakeLists.txt is a test layer (unit tests per library,
 # integration tests across processes, benchmarks).
-file(GLOB dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+file(GLOB dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT dirs)
 foreach(dir ${dirs})
   if(EXISTS ${dir}/CMakeLists.txt)

@@ -134,3 +134,37 @@ TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   EXPECT_EQ(dead["stale"], "true");
   EXPECT_EQ(state_of(dom, "localization")["stale"], "false");
 }
+
+// The page also shows a recorded run played back: swarm-recorder replay puts the recording on a
+// bus, the dashboard reads it like a live one, and the page ends with the recorded result.
+TEST(DashboardBrowser, ShowsARecordingReplayedOnTheBusWithItsResult) {
+  swarm::test::TempDir dir;
+  const auto recorded = swarm::test::run_launch(dir, swarm::test::default_launch(), 95);
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  swarm::test::Chromium chromium(dir.path());
+  const int domain = swarm::test::own_domain(95);
+  const int port = swarm::test::free_port();
+  const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
+  ChildProcess dashboard({swarm::test::bin("swarm-dashboard"), "--port", std::to_string(port),
+                          "--domain", std::to_string(domain)},
+                         {}, dir.file("dashboard"));
+  ASSERT_FALSE(chromium.dump_dom(url, 500).empty()) << dashboard.err();
+  ChildProcess replay({swarm::test::bin("swarm-recorder"), "replay",
+                       recorded.result["recording"].get<std::string>(), "--domain",
+                       std::to_string(domain), "--speed", "20"},
+                      {}, dir.file("replay"));
+  ASSERT_EQ(replay.wait(120s), 0) << replay.err();
+  const auto dom = chromium.dump_dom(url, 1500);
+  EXPECT_NE(swarm::test::text_of(dom, "run").find(recorded.result["run_id"].get<std::string>()),
+            std::string::npos)
+      << swarm::test::text_of(dom, "run");
+  EXPECT_NE(swarm::test::text_of(dom, "termination").find("stalled"), std::string::npos)
+      << swarm::test::text_of(dom, "termination");
+  EXPECT_EQ(swarm::test::text_of(dom, "iteration"), std::to_string(recorded.result["iterations"].get<int>()));
+  const auto shown = swarm::test::attribute(dom, "gbest", "data-dbm");
+  ASSERT_FALSE(shown.empty());
+  EXPECT_NEAR(std::stod(shown), recorded.result["gbest_dbm"].get<double>(), 0.006);
+  const auto robots = swarm::test::rows(dom, "robot");
+  ASSERT_EQ(robots.size(), 5u);
+  for (const auto& r : robots) EXPECT_EQ(r.at("state"), "ROBOT_ARRIVED") << r.at("robot");
+}
