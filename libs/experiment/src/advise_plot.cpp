@@ -47,7 +47,7 @@ void save_advice_svg(const std::vector<AdviceRow>& rows, const std::string& titl
   std::sort(front.begin(), front.end(), [](auto& a, auto& b) { return a.x() < b.x(); });
   if (front.size() >= 2) doc.polyline(front, "#000000", 1.0);
   for (std::size_t k = 0; k < 3; ++k) {
-    const double y = kTop + 20 + 18 * k;
+    const double y = kTop + 20 + 18 * static_cast<double>(k);
     doc.circle(kW - kRight + 30, y - 4, 4, plot::series_colour(k).hex());
     doc.text(kW - kRight + 40, y, k == 0 ? "paper set" : kinds[k], 11);
   }
