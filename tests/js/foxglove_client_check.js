@@ -10,9 +10,9 @@
 // to every advertised channel, writes F once subscribed, and decodes every message from its
 // channel's schema until SIGTERM. Then it reads the echo files and checks that every channel
 // delivered messages and that each decoded message equals an echo line (messages are matched by
-// content: the two readers start at slightly different times, and the server may downsample).
-// A sample both readers got must be decoded alike on every topic; on reliable topics echo must
-// have printed every sample Foxglove got; on best-effort ones either reader may lose samples
+// content).
+// A sample both readers got must be decoded alike on every topic; on reliable topics each reader
+// must have every sample the other got; on best-effort ones either reader may lose samples
 // under load, so there a share of at least --min-best-effort-match of them must be common.
 // Prints one JSON summary line; exits 0 when every check passes, 1 otherwise.
 "use strict";
@@ -196,9 +196,18 @@ function compare(args, byTopic, failures) {
         failures.push(`${topic}: only ${counts.matched}/${counts.foxglove} also printed by echo ` +
           `(need ${args.minBestEffortMatch})`);
       }
-    } else if (counts.missed_by_echo > 0) {
-      failures.push(`${topic}: ${counts.missed_by_echo} message(s) that echo never printed on a ` +
-        "reliable topic");
+    } else {
+      // Reliable topics: both readers subscribed before the search started, so each must have
+      // every sample the other has (a bounded queue that dropped behind a burst would show here).
+      if (counts.missed_by_echo > 0) {
+        failures.push(`${topic}: ${counts.missed_by_echo} message(s) that echo never printed on a ` +
+          "reliable topic");
+      }
+      counts.missed_by_foxglove = counts.echo - counts.matched;
+      if (counts.missed_by_foxglove > 0) {
+        failures.push(`${topic}: ${counts.missed_by_foxglove} of ${counts.echo} message(s) echo ` +
+          "printed never came over Foxglove on a reliable topic");
+      }
     }
   }
   return topics;

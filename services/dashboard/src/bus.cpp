@@ -2,25 +2,15 @@
 
 #include <thread>
 
-#if __has_include("swarm/dds/raw_reader.hpp")
 #include "swarm/dds/raw_reader.hpp"
-#define SWARM_DASHBOARD_RAW_READER 1
-#else
-#include "swarm/dds/dynamic.hpp"
-#endif
 
 namespace swarm::dashboard {
 
-// RawReader copies the bytes only; before it existed, DynamicReader (which also converts to JSON
-// in the listener) served. The dashboard uses the CDR either way.
+// RawReader copies the serialized bytes only: the dashboard decodes on its own thread.
 struct Bus::Readers {
   explicit Readers(swarm::dds::Participant& p) : participant(p) {}
   swarm::dds::Participant& participant;
-#ifdef SWARM_DASHBOARD_RAW_READER
   std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;  // by topic index; null: not read
-#else
-  std::vector<std::unique_ptr<swarm::dds::DynamicReader>> readers;
-#endif
   bool all = false;
 };
 
@@ -44,17 +34,10 @@ Bus::Bus(swarm::dds::Participant& participant, std::size_t max_pending)
 
 void Bus::add_reader(std::size_t i) {
   const auto* spec = &swarm::dds::all_topics()[i];
-#ifdef SWARM_DASHBOARD_RAW_READER
   readers_->readers[i] = std::make_unique<swarm::dds::RawReader>(
       readers_->participant, *spec, [this, spec, i](swarm::dds::RawSample&& s) {
         push(BusRecord{spec, i, std::move(s.cdr), s.receive_stamp_ns});
       });
-#else
-  readers_->readers[i] = std::make_unique<swarm::dds::DynamicReader>(
-      readers_->participant, *spec, [this, spec, i](const swarm::dds::DynamicSample& s) {
-        push(BusRecord{spec, i, s.cdr, s.receive_stamp_ns});
-      });
-#endif
 }
 
 void Bus::read_all_topics(bool all) {

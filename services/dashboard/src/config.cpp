@@ -11,9 +11,9 @@ DashboardConfig load_dashboard_config(const std::string& file,
   const auto root = file.empty() ? ConfigNode::from_json(nlohmann::json::object(), "<defaults>")
                                  : ConfigNode::load_file(file);
   root.reject_unknown_keys({"bind", "port", "allow_origins", "frame_rate_hz", "pose_rate_hz",
-                            "client_queue", "max_clients", "max_client_message_bytes",
-                            "trail_points", "gbest_points", "field_grid_cells", "stale_pose_s",
-                            "stale_health_s"});
+                            "client_queue", "foxglove_queue", "max_clients",
+                            "max_client_message_bytes", "trail_points", "gbest_points",
+                            "field_grid_cells", "stale_pose_s", "stale_health_s"});
   auto& s = c.server;
   s.bind = root.string("bind", s.bind);
   s.port = static_cast<std::uint16_t>(root.integer("port", s.port, 0, 65535));
@@ -22,6 +22,8 @@ DashboardConfig load_dashboard_config(const std::string& file,
       s.allowed_origins.push_back(o.json().get<std::string>());
   }
   s.queue_messages = static_cast<std::size_t>(root.integer("client_queue", 64, 2, 4096));
+  s.sample_queue_messages =
+      static_cast<std::size_t>(root.integer("foxglove_queue", 65536, 64, 1 << 20));
   s.max_clients = static_cast<std::size_t>(root.integer("max_clients", 32, 1, 1024));
   s.max_client_message_bytes =
       static_cast<std::size_t>(root.integer("max_client_message_bytes", 4096, 256, 1 << 20));

@@ -12,7 +12,8 @@ WsSession::WsSession(beast::tcp_stream stream, Server::Impl& server,
       server_(server),
       protocol_(std::move(protocol)),
       subprotocol_(std::move(subprotocol)),
-      queue_(server.options.queue_messages) {
+      queue_(protocol_->wants_samples() ? server.options.sample_queue_messages
+                                        : server.options.queue_messages) {
   beast::error_code ec;
   const auto ep = beast::get_lowest_layer(ws_).socket().remote_endpoint(ec);
   peer_ = ec ? "?" : ep.address().to_string() + ":" + std::to_string(ep.port());

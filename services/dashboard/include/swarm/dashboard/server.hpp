@@ -26,7 +26,11 @@ struct ServerOptions {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 8080;                 ///< 0: any free port (see Server::port())
   std::vector<std::string> allowed_origins;  ///< extra Origins allowed to open a WebSocket
-  std::size_t queue_messages = 64;           ///< per client, then the oldest are dropped
+  std::size_t queue_messages = 64;           ///< per page client, then the oldest are dropped
+  /// Per Foxglove client: one WebSocket message per bus sample, and an as-fast-as-possible
+  /// search publishes thousands a second in bursts (clock and ground truth), so a queue the size
+  /// of a page client's would drop the state topics' samples behind them.
+  std::size_t sample_queue_messages = 65536;
   std::size_t max_client_message_bytes = 4096;
   std::size_t max_clients = 32;
 };
