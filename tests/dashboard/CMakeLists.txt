@@ -23,3 +23,13 @@ target_link_libraries(swarm_bench_dashboard PRIVATE swarm_dds swarm_warnings nlo
 target_include_directories(swarm_bench_dashboard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(swarm_bench_dashboard PRIVATE SWARM_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   SWARM_SOURCE_DIR="${SWARM_SOURCE_DIR}")
+
+# The page across a lab: a secured run, and a run split over two network-namespace hosts by a
+# manifest (root needed for `ip netns`, like tests/lab).
+swarm_add_unit_test(test_dashboard_lab SERIAL SOURCES lab_test.cpp LIBS swarm_recording swarm_dds swarm_core)
+target_include_directories(test_dashboard_lab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(test_dashboard_lab PRIVATE SWARM_CHROMIUM="${SWARM_CHROMIUM}")
+foreach(program swarm-dashboard swarm-launch swarm-recorder swarm-localization swarm-gateway
+        swarm-rssi swarm-planner swarm-optimizer swarm-security)
+  add_dependencies(test_dashboard_lab ${program})
+endforeach()

@@ -9,25 +9,11 @@
 #include <set>
 
 #include "dashboard/dashboard_client.hpp"
+#include "dashboard/page_checks.hpp"
 #include "system/system_support.hpp"
 
 using namespace std::chrono_literals;
 using swarm::test::ChildProcess;
-
-namespace {
-
-bool all_healthy(const std::vector<std::map<std::string, std::string>>& services) {
-  std::set<std::string> ok;
-  for (const auto& s : services) {
-    if (s.at("level") == "HEALTH_OK" && s.at("stale") == "false") ok.insert(s.at("service"));
-  }
-  for (const char* role : {"recorder", "localization", "gateway", "rssi", "planner", "optimizer"}) {
-    if (!ok.count(role)) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbest) {
   swarm::test::TempDir dir;
@@ -44,43 +30,21 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
        dir.file("result.json"), "--domain", std::to_string(swarm::test::own_domain(85))},
       {}, dir.file("launch"));
   const char* screenshot = std::getenv("SWARM_DASHBOARD_SCREENSHOT");
-  bool shot = false, saw_healthy = false;
-  std::string last_live;
-  int dumps = 0, exit_code = ChildProcess::kTimedOut;
-  while ((exit_code = run.wait(0ms)) == ChildProcess::kTimedOut) {
-    const auto dom = chromium.dump_dom(url, 1500);
-    ++dumps;
-    const auto robots = swarm::test::rows(dom, "robot");
-    if (robots.empty()) continue;
-    last_live = dom;
-    saw_healthy = saw_healthy || all_healthy(swarm::test::rows(dom, "service"));
-    const auto iteration = swarm::test::text_of(dom, "iteration");
-    if (screenshot && !shot && !iteration.empty() && iteration != "–" &&
-        std::stoi(iteration) >= 6) {
-      shot = chromium.screenshot(url, screenshot, 1440, 1660, 1500);
-    }
-  }
-  exit_code = exit_code == ChildProcess::kTimedOut ? run.wait(240s) : exit_code;
-  ASSERT_EQ(exit_code, 0) << run.err();
+  bool shot = false;
+  const auto watch =
+      swarm::test::watch_page_until_exit(chromium, url, run, 240s, [&](const std::string& dom) {
+        const auto iteration = swarm::test::text_of(dom, "iteration");
+        if (screenshot && !shot && !iteration.empty() && iteration != "–" &&
+            std::stoi(iteration) >= 6) {
+          shot = chromium.screenshot(url, screenshot, 1440, 1660, 1500);
+        }
+      });
+  ASSERT_EQ(watch.exit_code, 0) << run.err();
   EXPECT_NE(run.out().find("dashboard:        " + url), std::string::npos) << run.out();
   const auto result = nlohmann::json::parse(swarm::test::read_file(dir.file("result.json")));
-  std::printf("%d DOM dumps during the run; result Gbest %.2f dBm after %d iterations\n", dumps,
-              result["gbest_dbm"].get<double>(), result["iterations"].get<int>());
-  ASSERT_FALSE(last_live.empty()) << "no dump showed a robot";
-
-  const auto robots = swarm::test::rows(last_live, "robot");
-  ASSERT_EQ(robots.size(), 12u);
-  const std::set<std::string> states{"ROBOT_IDLE",    "ROBOT_WAITING", "ROBOT_MOVING",
-                                     "ROBOT_ARRIVED", "ROBOT_STOPPED", "ROBOT_FAULT"};
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    EXPECT_EQ(robots[i].at("robot"), std::to_string(i + 1));
-    EXPECT_TRUE(states.count(robots[i].at("state"))) << robots[i].at("state");
-    EXPECT_EQ(robots[i].at("lost"), "false");
-  }
-  EXPECT_TRUE(saw_healthy) << "no dump showed the six services healthy";
-  const auto shown = swarm::test::attribute(last_live, "gbest", "data-dbm");
-  ASSERT_FALSE(shown.empty());
-  EXPECT_NEAR(std::stod(shown), result["gbest_dbm"].get<double>(), 0.006);
+  std::printf("%d DOM dumps during the run; result Gbest %.2f dBm after %d iterations\n",
+              watch.dumps, result["gbest_dbm"].get<double>(), result["iterations"].get<int>());
+  swarm::test::expect_page_showed_the_run(watch, result, 12);
   if (screenshot) {
     EXPECT_TRUE(shot) << "no screenshot taken";
   }
@@ -160,7 +124,8 @@ TEST(DashboardBrowser, ShowsARecordingReplayedOnTheBusWithItsResult) {
       << swarm::test::text_of(dom, "run");
   EXPECT_NE(swarm::test::text_of(dom, "termination").find("stalled"), std::string::npos)
       << swarm::test::text_of(dom, "termination");
-  EXPECT_EQ(swarm::test::text_of(dom, "iteration"), std::to_string(recorded.result["iterations"].get<int>()));
+  EXPECT_EQ(swarm::test::text_of(dom, "iteration"),
+            std::to_string(recorded.result["iterations"].get<int>()));
   const auto shown = swarm::test::attribute(dom, "gbest", "data-dbm");
   ASSERT_FALSE(shown.empty());
   EXPECT_NEAR(std::stod(shown), recorded.result["gbest_dbm"].get<double>(), 0.006);
