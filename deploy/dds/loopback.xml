@@ -2,7 +2,15 @@
 <!--
   Default DDS profile of the project: all traffic stays on this host.
   - no built-in transports (they would announce by multicast on every interface);
-  - shared memory between processes, plus UDPv4 bound to 127.0.0.1 only;
+  - shared memory between processes, plus UDPv4 bound to 127.0.0.1 only. Every participant
+    announces the UDP locator below as its default unicast locator, so user data goes over UDP on
+    127.0.0.1 (a writer then never waits for a slow reader's shared-memory buffers); bounded types
+    between typed endpoints also use Fast DDS's data sharing;
+  - 4 MiB UDP socket buffers: with the kernel's default (208 KiB) a reader that is descheduled for
+    a few milliseconds on a 2-core machine loses best-effort samples from 25 000 messages/s on
+    (swarm-bench-recorder); 4 MiB carries 50 000/s. The kernel caps the request at
+    net.core.rmem_max / wmem_max (a stock kernel's are 208 KiB; swarm-bench-recorder prints
+    them): raise them with sysctl on a recorder's host for that rate;
   - discovery by unicast to 127.0.0.1 (maxInitialPeersRange 32: up to 32 participants per
     domain on one host find each other; the default of 4 would leave the fifth service alone).
   Tests, demos and CI use this file. Lab networks opt into a profile of their own (deploy/dds/lab-*.xml).
@@ -26,6 +34,8 @@
       <transport_descriptor>
         <transport_id>swarm_udp_loopback</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

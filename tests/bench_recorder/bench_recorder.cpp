@@ -1,14 +1,16 @@
 // swarm-bench-recorder [--rates 10000,20000,...] [--seconds S] [--formats sqlite,mcap,both]
 // [--quick] A writer in this process publishes RobotPose samples (pose-sized: 104 bytes of CDR) on
-// rt/swarm/poses at each rate for S seconds. Two other processes read them over real DDS: the real
-// swarm-recorder, and a baseline that only counts (this program with --counter). For each rate the
-// table shows what each received; the recorder's sustained rate is the highest rate at which it
-// recorded every sample sent, and the baseline's the highest at which it counted every one.
+// rt/swarm/poses at each rate for S seconds to one reader in another process over real DDS: the
+// real swarm-recorder (each format), or a baseline reader that only counts (this program with
+// --counter). Each reader is measured alone: on 2 cores a writer and two readers at once measure
+// the scheduler, not the recorder. For each rate the table shows what the reader received; the
+// sustained rate is the highest rate at which every sample sent was recorded (or counted).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -44,6 +46,12 @@ int run_counter(int domain) {
   return 0;
 }
 
+std::string read_sysctl(const char* path) {
+  std::ifstream in(path);
+  std::string value;
+  return in >> value ? value : std::string("?");
+}
+
 /// The value after "key\t" in a child's output (-1 if none).
 long long field(const std::string& out, const std::string& key) {
   std::istringstream in(out);
@@ -57,7 +65,7 @@ long long field(const std::string& out, const std::string& key) {
 struct Step {
   double target_hz = 0, sent_hz = 0;
   std::uint64_t sent = 0;
-  long long counted = -1, recorded = -1, dropped = -1;
+  long long received = -1, dropped = -1;
 };
 
 /// Publishes `rate` poses a second for `seconds` in 1 ms slices; returns the number sent.
@@ -87,39 +95,49 @@ std::uint64_t publish(swarm::dds::Writer<swarm::msg::RobotPose>& writer, double 
   return sent;
 }
 
-Step run_step(const std::string& format, double rate, double seconds, int domain,
-              const swarm::test::TempDir& dir, int index) {
-  const std::string tag = format + "-" + std::to_string(index);
+/// Starts the reader of a step: swarm-recorder writing `format`, or the counter ("count").
+std::unique_ptr<ChildProcess> start_reader(const std::string& format, int domain,
+                                           const swarm::test::TempDir& dir, const std::string& tag) {
+  const std::vector<std::string> env{"SWARM_DOMAIN=" + std::to_string(domain)};
+  if (format == "count") {
+    return std::make_unique<ChildProcess>(
+        std::vector<std::string>{swarm::test::bin("swarm-bench-recorder"), "--counter", "--domain",
+                                 std::to_string(domain)},
+        env, dir.file(tag));
+  }
   const auto config =
       dir.write(tag + ".json", R"({"topics": ["poses"], "format": ")" + format + "\"}");
   const auto output = dir.file(tag + (format == "mcap" ? ".mcap" : ".sqlite"));
-  const std::vector<std::string> env{"SWARM_DOMAIN=" + std::to_string(domain)};
-  ChildProcess recorder({swarm::test::bin("swarm-recorder"), "--config", config, "--output", output,
-                         "--log-level", "warn"},
-                        env, dir.file(tag + "-recorder"));
-  ChildProcess counter(
-      {swarm::test::bin("swarm-bench-recorder"), "--counter", "--domain", std::to_string(domain)},
-      env, dir.file(tag + "-counter"));
+  return std::make_unique<ChildProcess>(
+      std::vector<std::string>{swarm::test::bin("swarm-recorder"), "--config", config, "--output",
+                               output, "--log-level", "warn"},
+      env, dir.file(tag));
+}
+
+Step run_step(const std::string& format, double rate, double seconds, int domain,
+              const swarm::test::TempDir& dir, int index) {
+  const std::string tag = format + "-" + std::to_string(index);
+  auto reader = start_reader(format, domain, dir, tag);
   swarm::dds::Participant p(bench_participant(domain, "bench-writer"));
   swarm::dds::Writer<swarm::msg::RobotPose> writer(p, swarm::dds::topics::kPoses);
   Step step;
   step.target_hz = rate;
-  if (!writer.wait_for_readers(2, 20s)) {
-    std::fprintf(stderr, "readers did not match: %s %s\n", recorder.err().c_str(),
-                 counter.err().c_str());
+  if (!writer.wait_for_readers(1, 20s)) {
+    std::fprintf(stderr, "the reader did not match: %s\n", reader->err().c_str());
     return step;
   }
-  std::this_thread::sleep_for(500ms);  // both sides' discovery settled
+  std::this_thread::sleep_for(500ms);  // discovery settled on both sides
   step.sent = publish(writer, rate, seconds, step.sent_hz);
   std::this_thread::sleep_for(1500ms);  // let the last samples land and one batch commit
-  recorder.signal(SIGINT);
-  counter.signal(SIGINT);
-  recorder.wait(60s);
-  counter.wait(20s);
-  step.recorded = field(recorder.out(), "rt/swarm/poses");
-  step.dropped = field(recorder.out(), "dropped");
-  step.counted = field(counter.out(), "counted");
-  if (step.recorded < 0) step.recorded = 0;
+  reader->signal(SIGINT);
+  reader->wait(60s);
+  if (format == "count") {
+    step.received = field(reader->out(), "counted");
+  } else {
+    step.received = field(reader->out(), "rt/swarm/poses");
+    step.dropped = field(reader->out(), "dropped");
+  }
+  if (step.received < 0) step.received = 0;
   return step;
 }
 
@@ -129,7 +147,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "swarm-bench-recorder: the sustained rate swarm-recorder records pose-sized messages "
       "(RobotPose, 12 robots) over real DDS without loss, beside a reader process that only "
-      "counts (the baseline), measured in the same run. Prints figures, asserts nothing."};
+      "counts (the baseline), measured in the same run; each reader alone with the writer. "
+      "Prints figures, asserts nothing."};
   std::vector<double> rates{10000, 25000, 50000, 75000, 100000, 150000};
   std::vector<std::string> formats{"sqlite", "mcap", "both"};
   double seconds = 3.0;
@@ -154,26 +173,25 @@ int main(int argc, char** argv) {
   }
   swarm::test::TempDir dir;
   const int bench_domain = 150 + static_cast<int>(getpid() % 50);
-  std::printf("%-7s %10s %10s %10s %10s %10s %8s\n", "format", "target/s", "sent/s", "sent",
-              "counted", "recorded", "dropped");
+  std::printf("socket buffers: the loopback profile asks for 4 MiB; the kernel allows %s (rmem_max) "
+              "and %s (wmem_max) bytes\n",
+              read_sysctl("/proc/sys/net/core/rmem_max").c_str(),
+              read_sysctl("/proc/sys/net/core/wmem_max").c_str());
+  std::printf("%-7s %10s %10s %10s %10s %8s\n", "reader", "target/s", "sent/s", "sent", "received",
+              "dropped");
   int index = 0;
+  formats.insert(formats.begin(), "count");  // the baseline first
   for (const auto& format : formats) {
-    double best_recorded = 0, best_counted = 0;
+    double best = 0;
     for (double rate : rates) {
       const auto s = run_step(format, rate, seconds, bench_domain, dir, index++);
-      std::printf("%-7s %10.0f %10.0f %10llu %10lld %10lld %8lld\n", format.c_str(), s.target_hz,
-                  s.sent_hz, static_cast<unsigned long long>(s.sent), s.counted, s.recorded,
-                  s.dropped);
+      std::printf("%-7s %10.0f %10.0f %10llu %10lld %8lld\n", format.c_str(), s.target_hz,
+                  s.sent_hz, static_cast<unsigned long long>(s.sent), s.received, s.dropped);
       std::fflush(stdout);
-      if (s.recorded == static_cast<long long>(s.sent))
-        best_recorded = std::max(best_recorded, s.sent_hz);
-      if (s.counted == static_cast<long long>(s.sent))
-        best_counted = std::max(best_counted, s.sent_hz);
+      if (s.received == static_cast<long long>(s.sent)) best = std::max(best, s.sent_hz);
     }
-    std::printf(
-        "%s: recorded without loss up to %.0f msgs/s; the counting baseline received every "
-        "sample up to %.0f msgs/s (of the rates tried)\n",
-        format.c_str(), best_recorded, best_counted);
+    std::printf("%s: %s every sample up to %.0f msgs/s (of the rates tried)\n", format.c_str(),
+                format == "count" ? "baseline (counting reader) received" : "recorded", best);
   }
   return 0;
 }
