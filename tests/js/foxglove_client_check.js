@@ -205,8 +205,10 @@ function compare(args, byTopic, failures) {
       }
       counts.missed_by_foxglove = counts.echo - counts.matched;
       if (counts.missed_by_foxglove > 0) {
+        // The pool holds what was not matched: name the first of them.
+        const missing = [...echo.pool.entries()].filter(([, n]) => n > 0).map(([k]) => k);
         failures.push(`${topic}: ${counts.missed_by_foxglove} of ${counts.echo} message(s) echo ` +
-          "printed never came over Foxglove on a reliable topic");
+          `printed never came over Foxglove on a reliable topic; first: ${missing[0]}`);
       }
     }
   }

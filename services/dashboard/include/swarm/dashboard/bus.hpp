@@ -5,8 +5,9 @@
 // dashboard's own thread, after downsampling. The readers never write.
 //
 // The page needs every topic but the simulator's ground truth and clock, which are the busiest
-// (about nine samples in ten of a 12-robot afap search): those are read only while a client that
-// forwards every topic (Foxglove) is connected (read_all_topics).
+// (about nine samples in ten of a 12-robot afap search), and of robot status, health and RSSI
+// only the newest (read best effort). While a client that forwards every topic (Foxglove) is
+// connected, every topic is read completely, as the recorder reads it (read_all_topics).
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -33,7 +34,8 @@ class Bus {
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
-  /// Also reads the topics the page does not need, or stops reading them. Call from one thread.
+  /// Reads every topic completely (for Foxglove clients), or only what the page needs. Call from
+  /// one thread.
   void read_all_topics(bool all);
   /// Sleeps until `until`, then moves every pending sample to `out`.
   void drain(std::vector<BusRecord>& out, std::chrono::steady_clock::time_point until);
@@ -41,8 +43,12 @@ class Bus {
   std::uint64_t dropped() const { return dropped_.load(); }
 
  private:
+  /// How a topic is read: not at all, its newest samples (best effort), or every sample
+  /// (keep-all observer QoS of its family, as the recorder).
+  enum class Reading { None, Newest, Complete };
+  static Reading page_reading(std::size_t topic_index, bool forwarding);
+  void set_reading(std::size_t topic_index, Reading reading);
   void push(BusRecord record);
-  void add_reader(std::size_t topic_index);
   struct Readers;
   std::mutex mutex_;
   std::deque<BusRecord> pending_;
