@@ -13,7 +13,7 @@ set -euo pipefail
 core=(
   build-essential cmake ninja-build pkg-config git
   libfastrtps-dev fastddsgen fastdds-tools
-  libeigen3-dev libboost-dev libboost-graph-dev
+  libeigen3-dev libboost-dev    # Boost's headers: Asio, Beast, Geometry, Graph (all header-only here)
   nlohmann-json3-dev libspdlog-dev libfmt-dev
   libsqlite3-dev sqlite3 libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
