@@ -34,7 +34,7 @@ struct RunOptions {
 struct RunResult {
   std::string run_id;
   bool completed = false;            ///< the optimizer reported a termination
-  std::string termination;           ///< "TERMINATION_STALLED", ... or "aborted: <why>"
+  std::string termination;  ///< the optimizer's: "stalled", "max_iterations", "no_robots", "aborted"; the launcher's: "aborted: <why>"
   std::string termination_detail;
   // The search's figures, from the optimizer's last swarm state. A run that never produced one
   // (aborted at start-up, say) has none: null in the JSON with no_result_reason, never zeros that
