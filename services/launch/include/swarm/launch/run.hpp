@@ -34,7 +34,9 @@ struct RunOptions {
 struct RunResult {
   std::string run_id;
   bool completed = false;            ///< the optimizer reported a termination
-  std::string termination;  ///< the optimizer's: "stalled", "max_iterations", "no_robots", "aborted"; the launcher's: "aborted: <why>"
+  /// The optimizer's "stalled", "max_iterations", "no_robots" or "aborted"; or the launcher's
+  /// "aborted: <why>" when the run never got that far.
+  std::string termination;
   std::string termination_detail;
   // The search's figures, from the optimizer's last swarm state. A run that never produced one
   // (aborted at start-up, say) has none: null in the JSON with no_result_reason, never zeros that
