@@ -22,4 +22,13 @@ void stop_with_launcher() {
   if (getppid() != static_cast<pid_t>(launcher)) raise(SIGTERM);
 }
 
+std::optional<int> launcher_start_number() {
+  const char* value = std::getenv(kStartNumberEnv);
+  if (!value || !*value) return std::nullopt;
+  char* end = nullptr;
+  const long n = std::strtol(value, &end, 10);
+  if (*end != '\0' || n < 0 || n > 1000000) return std::nullopt;
+  return static_cast<int>(n);
+}
+
 }  // namespace swarm::service

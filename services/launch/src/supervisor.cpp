@@ -23,7 +23,7 @@ std::filesystem::path own_bin_dir() {
 
 Supervisor::~Supervisor() { stop_all(std::chrono::milliseconds(3000)); }
 
-pid_t Supervisor::spawn(const ChildSpec& spec) const {
+pid_t Supervisor::spawn(const ChildSpec& spec, int start_number) const {
   std::vector<std::string> argv{spec.program.string()};
   argv.insert(argv.end(), spec.args.begin(), spec.args.end());
   std::vector<char*> args;
@@ -33,7 +33,11 @@ pid_t Supervisor::spawn(const ChildSpec& spec) const {
   for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
   env_strings.insert(env_strings.end(), extra_env_.begin(), extra_env_.end());
   // The child stops when this process dies, however it dies (swarm::service::stop_with_launcher).
-  env_strings.push_back(std::string(swarm::service::kLauncherPidEnv) + "=" + std::to_string(getpid()));
+  env_strings.push_back(std::string(swarm::service::kLauncherPidEnv) + "=" +
+                        std::to_string(getpid()));
+  // A first start knows there is nothing of this run to resume (the optimizer skips its look).
+  env_strings.push_back(std::string(swarm::service::kStartNumberEnv) + "=" +
+                        std::to_string(start_number));
   std::vector<char*> env;
   for (auto& e : env_strings) env.push_back(e.data());
   env.push_back(nullptr);
@@ -41,7 +45,8 @@ pid_t Supervisor::spawn(const ChildSpec& spec) const {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, spec.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, spec.log_file.c_str(),
+                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   // Children get their own process group, so a Ctrl-C at the terminal reaches the launcher only,
   // and the launcher stops them in order.
@@ -60,7 +65,7 @@ pid_t Supervisor::spawn(const ChildSpec& spec) const {
 void Supervisor::start(const ChildSpec& spec) {
   Child c;
   c.spec = spec;
-  c.pid = spawn(spec);
+  c.pid = spawn(spec, 0);
   c.alive = true;
   children_.push_back(std::move(c));
 }
@@ -75,7 +80,7 @@ std::vector<Supervisor::Event> Supervisor::poll() {
     Event e{c.spec.role, WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status), false, false};
     if (c.spec.restart && c.restarts < c.spec.max_restarts) {
       ++c.restarts;
-      c.pid = spawn(c.spec);
+      c.pid = spawn(c.spec, c.restarts);
       c.alive = true;
       e.restarted = true;
     } else {

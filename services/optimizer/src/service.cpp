@@ -17,6 +17,7 @@
 #include "swarm/optimizer/core.hpp"
 #include "swarm/optimizer/state_file.hpp"
 #include "swarm/service/clock.hpp"
+#include "swarm/service/launcher_watch.hpp"
 #include "swarm/service/health.hpp"
 
 namespace swarm::optimizer {
@@ -28,7 +29,9 @@ using swarm::msg::RssiSample;
 using swarm::msg::SwarmState;
 
 /// How long to look for a swarm state to resume from (the transient-local history of a live
-/// writer arrives within a few hundred ms of discovery).
+/// writer arrives within a few hundred ms of discovery). Not on a launcher's first start of the
+/// run: there is nothing of the run to resume then, and the look was most of a fast search's
+/// start-up (the state file is still read).
 constexpr auto kResumeWindow = 1500ms;
 /// How long to wait for a reader of the targets before publishing them anyway (they are transient
 /// local: a late planner still gets them; the wait only makes the first log lines sensible).
@@ -162,7 +165,8 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
 
   // --- resume: the latest swarm state of this run, from the bus or the state file ----------
   std::vector<SwarmState> candidates;
-  {
+  const auto start_number = swarm::service::launcher_start_number();
+  if (!(start_number && *start_number == 0)) {
     StateCollector collector;
     auto state_reader = std::make_unique<swarm::dds::Reader<SwarmState>>(
         participant, swarm::dds::topics::kSwarmState,

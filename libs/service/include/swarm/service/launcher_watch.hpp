@@ -5,6 +5,8 @@
 // robot before it exits, and the recorder closes its file. Without this, a killed launcher left
 // every service running (they are in process groups of their own), and a lab's gateway would
 // have kept driving robots.
+#include <optional>
+
 namespace swarm::service {
 
 /// The variable swarm-launch sets in its children's environment: its own pid.
@@ -14,5 +16,12 @@ inline constexpr const char* kLauncherPidEnv = "SWARM_LAUNCHER_PID";
 /// When it is set but the parent is already gone (it died before this line ran): SIGTERM now.
 /// Does nothing for a program started by hand. Called by guarded_main, so every program gets it.
 void stop_with_launcher();
+
+/// The variable swarm-launch also sets: how many times it has started this service before in
+/// this run (0 the first time, 1 after the first restart, ...).
+inline constexpr const char* kStartNumberEnv = "SWARM_START_NUMBER";
+
+/// kStartNumberEnv's value, or nothing for a program started by hand (or a bad value).
+std::optional<int> launcher_start_number();
 
 }  // namespace swarm::service

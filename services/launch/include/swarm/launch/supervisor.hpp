@@ -52,7 +52,7 @@ class Supervisor {
     int restarts = 0;
     bool alive = false;
   };
-  pid_t spawn(const ChildSpec& spec) const;
+  pid_t spawn(const ChildSpec& spec, int start_number) const;
   std::vector<std::string> extra_env_;
   std::vector<Child> children_;
 };
