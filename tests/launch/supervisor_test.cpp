@@ -39,3 +39,31 @@ TEST(Supervisor, TellsEachStartItsNumberFirstZeroThenOnePerRestart) {
 }
 
 }  // namespace
+
+// stop_together signals every child first and only then waits: all three have their SIGTERM
+// before the first of them (each takes 300 ms to stop) is gone. Stopped one by one, each "term"
+// line would follow the previous child's "exit".
+TEST(Supervisor, StopsSeveralRolesTogetherNotOneAfterAnother) {
+  swarm::test::TempDir dir;
+  const auto events = dir.file("events.txt");
+  swarm::launch::Supervisor supervisor({});
+  std::vector<std::string> roles;
+  for (const char* role : {"a", "b", "c"}) {
+    swarm::launch::ChildSpec spec;
+    spec.role = role;
+    spec.program = "/bin/sh";
+    spec.args = {"-c", std::string("trap 'echo term >> ") + events + "; sleep 0.3; echo exit >> " +
+                           events + "; exit 0' TERM; echo up >> " + events +
+                           "; while true; do sleep 0.02; done"};
+    spec.log_file = dir.file(std::string(role) + ".log");
+    supervisor.start(spec);
+    roles.push_back(role);
+  }
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (swarm::test::read_file(events) != "up\nup\nup\n" && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(swarm::test::read_file(events), "up\nup\nup\n");
+  supervisor.stop_together(roles, std::chrono::seconds(5));
+  EXPECT_EQ(swarm::test::read_file(events), "up\nup\nup\nterm\nterm\nterm\nexit\nexit\nexit\n");
+  for (const auto& r : roles) EXPECT_FALSE(supervisor.running(r)) << r;
+}

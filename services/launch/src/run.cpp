@@ -378,10 +378,11 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   }
   if (swarm::Shutdown::requested() && result.termination.empty()) abort_with("stopped by a signal");
 
-  // Stop in reverse order; the recorder last, after the final messages have reached it.
-  for (const char* role : {"optimizer", "planner", "rssi", "gateway", "localization"}) {
-    supervisor.stop(role, 3s);
-  }
+  // The optimizer first (it has published the final state), then the others together (each stops
+  // on its own; the gateway halts its robots), the recorder last, after the final messages have
+  // reached it.
+  supervisor.stop("optimizer", 3s);
+  supervisor.stop_together({"planner", "rssi", "gateway", "localization"}, 3s);
   std::this_thread::sleep_for(300ms);
   supervisor.stop("recorder", 5s);
   if (options.dashboard_port) supervisor.stop("dashboard", 3s);  // last: the page saw the end

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -123,6 +124,39 @@ int Supervisor::stop(const std::string& role, std::chrono::milliseconds grace) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
   }
   return 0;
+}
+
+void Supervisor::stop_together(const std::vector<std::string>& roles,
+                               std::chrono::milliseconds grace) {
+  std::vector<Child*> stopping;
+  for (auto& c : children_) {
+    if (!c.alive || std::find(roles.begin(), roles.end(), c.spec.role) == roles.end()) continue;
+    ::kill(c.pid, SIGTERM);
+    stopping.push_back(&c);
+  }
+  const auto end = std::chrono::steady_clock::now() + grace;
+  while (!stopping.empty()) {
+    for (auto it = stopping.begin(); it != stopping.end();) {
+      int status = 0;
+      if (waitpid((*it)->pid, &status, WNOHANG) == (*it)->pid) {
+        (*it)->alive = false;
+        it = stopping.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (stopping.empty()) break;
+    if (std::chrono::steady_clock::now() >= end) {
+      for (auto* c : stopping) {
+        int status = 0;
+        ::kill(c->pid, SIGKILL);
+        waitpid(c->pid, &status, 0);
+        c->alive = false;
+      }
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 void Supervisor::stop_all(std::chrono::milliseconds grace) {

@@ -31,9 +31,9 @@ class Supervisor {
 
   struct Event {
     std::string role;
-    int exit_code;        ///< exit status, or -signal
-    bool restarted;       ///< it was started again
-    bool gave_up;         ///< it died and will not be restarted
+    int exit_code;   ///< exit status, or -signal
+    bool restarted;  ///< it was started again
+    bool gave_up;    ///< it died and will not be restarted
   };
   /// Reaps children that ended since the last call; restarts those allowed to.
   std::vector<Event> poll();
@@ -42,6 +42,10 @@ class Supervisor {
   pid_t pid(const std::string& role) const;
   /// SIGTERM to one role's child and wait up to `grace`, then SIGKILL. Returns its exit code.
   int stop(const std::string& role, std::chrono::milliseconds grace);
+  /// SIGTERM to the children of all these roles at once, then waits for them together (up to
+  /// `grace`, then SIGKILL): services that do not depend on each other's stopping stop in
+  /// parallel instead of one after another.
+  void stop_together(const std::vector<std::string>& roles, std::chrono::milliseconds grace);
   /// Stops every child in reverse start order.
   void stop_all(std::chrono::milliseconds grace);
 
