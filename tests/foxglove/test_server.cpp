@@ -1,7 +1,9 @@
 // A minimal Foxglove WebSocket server for the end-to-end test of the protocol: the swarm_foxglove
 // Session of each client on a Boost.Beast socket, fed with every topic's serialized samples by
-// dynamic DDS readers. A test tool, not a product: one thread, an unbounded queue per client, no
-// HTTP beyond the upgrade (the product server is swarm-dashboard).
+// raw DDS readers. (It used readers that also decoded every sample to JSON, which can fall behind
+// an as-fast-as-possible search on a loaded machine; once the check missed one final health
+// sample, likely still queued when the server stopped.) A test tool, not a product: one thread,
+// an unbounded queue per client, no HTTP beyond the upgrade (the product is swarm-dashboard).
 //
 // Usage: test_foxglove_server --domain D [--port P]; prints its ws:// address once it listens
 // (P = 0 picks a free port) and serves until SIGINT or SIGTERM.
@@ -14,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "swarm/dds/dynamic.hpp"
+#include "swarm/dds/raw_reader.hpp"
 #include "swarm/foxglove/session.hpp"
 
 namespace {
@@ -179,13 +181,13 @@ int main(int argc, char** argv) {
   options.domain_id = domain;
   options.name = "test-foxglove-server";
   swarm::dds::Participant participant(options);
-  std::vector<std::unique_ptr<swarm::dds::DynamicReader>> readers;
+  std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;
   for (const auto& channel : server.channels) {
     const auto* spec = swarm::dds::find_topic(channel.topic);
     const std::uint32_t id = channel.id;
-    readers.push_back(std::make_unique<swarm::dds::DynamicReader>(
-        participant, *spec, [&server, id](const swarm::dds::DynamicSample& s) {
-          net::post(server.io, [&server, id, time = s.receive_stamp_ns, cdr = s.cdr] {
+    readers.push_back(std::make_unique<swarm::dds::RawReader>(
+        participant, *spec, [&server, id](swarm::dds::RawSample&& s) {
+          net::post(server.io, [&server, id, time = s.receive_stamp_ns, cdr = std::move(s.cdr)] {
             server.deliver(id, static_cast<std::uint64_t>(time), cdr);
           });
         }));
