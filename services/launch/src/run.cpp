@@ -272,22 +272,19 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
     return false;
   };
 
-  // Start order: the recorder first (so nothing is missed), then the devices and the planner, then
-  // the optimizer, whose first targets start the search.
+  // Start order: the recorder, the devices and the planner together, then, once every one of them
+  // reports healthy, the optimizer, whose first targets start the search: the recorder is up
+  // before anything of the search is published (what the others publish before it, it gets from
+  // the transient-local history, or it is a pose of robots at rest).
   bool ok = true;
   std::vector<std::string> devices;
-  if (const auto* rec = launch.find("recorder")) {
-    supervisor.start(spec_for(*rec));
-    ok = wait_ready({"recorder"}, options.startup_timeout_s);
-  }
-  for (const char* role : {"localization", "gateway", "rssi", "planner"}) {
-    if (!ok) break;
+  for (const char* role : {"recorder", "localization", "gateway", "rssi", "planner"}) {
     if (const auto* s = launch.find(role)) {
       supervisor.start(spec_for(*s));
       devices.push_back(role);
     }
   }
-  if (ok && !devices.empty()) ok = wait_ready(devices, options.startup_timeout_s);
+  if (!devices.empty()) ok = wait_ready(devices, options.startup_timeout_s);
   // A host's part of a manifest: the optimizer starts the search once the other hosts' services
   // are up; the hosts without it only run their services until the search ends.
   const bool starts_search = launch.find("optimizer") || options.remote_roles.empty();
