@@ -115,12 +115,11 @@ __attribute__((noinline)) RoundResult time_engine(swarm::pso::Engine& engine,
   for (int r = 0; r < runs; ++r) {
     engine.restart(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
     while (!engine.finished()) {
-      for (swarm::pso::Mask m = engine.awaiting_mask(); m != 0; m &= m - 1) {
-        const int robot = __builtin_ctzll(m);
+      engine.awaiting_mask().for_each([&](int robot) {
         const Eigen::Vector2d& at = engine.target(robot);
         engine.tell(robot, at, -field.rssi_dbm(at));
         ++out.evaluations;
-      }
+      });
     }
     out.gbest_sum += engine.gbest_cost();
   }

@@ -30,14 +30,13 @@ class CountingMover final : public Mover {
   }
   void move(const MoveRequest& r, const swarm::field::Field& f, MoveOutcome& out) override {
     inner_.move(r, f, out);
-    for (swarm::pso::Mask m = r.active; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
+    r.active.for_each([&](int k) {
       ++moves;
       displacement_mm += (out.executed[k] - (*r.from)[k]).norm();
       driven_mm += out.distance_mm[k];
       const auto d = inner_.last_plan().robots[static_cast<std::size_t>(k)].decision;
       if (d != swarm::planning::StaticDecision::kClear) ++hits;
-    }
+    });
   }
   ObstacleMover inner_;
   long long moves = 0, hits = 0;

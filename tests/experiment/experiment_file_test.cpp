@@ -83,7 +83,7 @@ TEST(ExperimentFile, BadInputNamesFileAndField) {
   EXPECT_EQ(error_of(R"({"defaults": {"v_max": -500}, "sets": [{"variant": "inertia"}]})"),
             "bad.json: defaults.v_max: must be > 0 (mm per iteration) (got -500)");
   EXPECT_EQ(error_of(R"({"sets": [{"variant": "inertia", "swarm_size": 0}]})"),
-            "bad.json: sets[0].swarm_size: must be in [1, 64] (got 0)");
+            "bad.json: sets[0].swarm_size: must be in [1, 1024] (got 0)");
   EXPECT_NE(error_of(R"({"sets": [{"variant": "inertia", "vmax": 500}]})")
                 .find("bad.json: sets[0].vmax: unknown field"),
             std::string::npos);

@@ -56,11 +56,10 @@ class CheckingMover final : public Mover {
   void move(const MoveRequest& r, const field::Field& field, MoveOutcome& out) override {
     inner_.move(r, field, out);
     const auto& plan = inner_.last_plan();
-    for (pso::Mask m = r.active; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
+    r.active.for_each([&](int k) {
       const auto& rp = plan.robots[static_cast<std::size_t>(k)];
       if (rp.decision == planning::StaticDecision::kRandomStep) ++random_steps;
-      if (rp.decision != planning::StaticDecision::kBug1) continue;
+      if (rp.decision != planning::StaticDecision::kBug1) return;
       ++bug1;
       // The value the PSO gets (the runner samples the field at the executed position) is the
       // strongest reading on the boundary, taken at exactly that point.
@@ -70,7 +69,7 @@ class CheckingMover final : public Mover {
       for (const auto& s : rp.boundary_samples) strongest = std::max(strongest, s.value_dbm);
       EXPECT_EQ(*rp.final_value_dbm, strongest);
       EXPECT_GT(out.distance_mm[k], (out.executed[k] - (*r.from)[k]).norm());  // went round
-    }
+    });
   }
   ObstacleMover inner_;
   int bug1 = 0;

@@ -44,7 +44,7 @@ class HalfwayMover final : public Mover {
  public:
   void move(const MoveRequest& req, const field::Field& f, MoveOutcome& out) override {
     for (int k = 0; k < static_cast<int>(req.targets->size()); ++k) {
-      if (!(req.active >> k & 1u)) continue;
+      if (!req.active.test(k)) continue;
       const Eigen::Vector2d& a = (*req.from)[k];
       out.executed[k] = a + 0.5 * ((*req.targets)[k] - a);
       out.distance_mm[k] = (out.executed[k] - a).norm();

@@ -59,13 +59,12 @@ TEST(FastPath, SameStateAsTellForEveryVariantAndTopology) {
       int samples_tell = 0;
       while (!by_tell.finished()) {
         const bool move = by_tell.iteration() > 0;
-        for (Mask m = by_tell.awaiting_mask(); m != 0; m &= m - 1) {
-          const int k = __builtin_ctzll(m);
+        by_tell.awaiting_mask().for_each([&](int k) {
           const Eigen::Vector2d t = by_tell.target(k);
           if (move) distance_tell += (t - by_tell.position(k)).norm();
           ++samples_tell;
           ASSERT_EQ(by_tell.tell(k, t, bumpy(t)), TellStatus::accepted);
-        }
+        });
       }
       Engine fast(params, kBox, seed);
       double distance_fast = 0.0;
@@ -110,7 +109,7 @@ TEST(FastPath, NonFiniteReadingIsRefusedAsTellRefusesIt) {
   EXPECT_FALSE(fast.run_ideal(cost, d, samples));
   EXPECT_EQ(samples, 15);  // the refused reading was taken too
   EXPECT_EQ(fast.iteration(), 2);
-  EXPECT_EQ(fast.awaiting_mask(), Mask{1} << 2);
+  EXPECT_EQ(fast.awaiting_mask(), Mask::single(2));
 
   Engine by_tell(params, kBox, 3);
   int told = 0;

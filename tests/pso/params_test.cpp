@@ -90,7 +90,7 @@ TEST(ParamsConfig, ErrorsNameFileFieldAndValue) {
   EXPECT_EQ(error_of(R"({"variant": "inertia", "v_max": -5})"),
             "exp.json: v_max: must be > 0 (mm per iteration) (got -5)");
   EXPECT_EQ(error_of(R"({"variant": "inertia", "swarm_size": 0})"),
-            "exp.json: swarm_size: must be in [1, 64] (got 0)");
+            "exp.json: swarm_size: must be in [1, 1024] (got 0)");
   EXPECT_NE(error_of(R"({"variant": "inertia", "phi": 4.1})").find("phi: does not apply"),
             std::string::npos);
   EXPECT_NE(error_of(R"({"variant": "spso2011", "informants": 3})").find("informants"),
@@ -113,7 +113,7 @@ TEST(ParamsValidate, EachProblemNamesTheParameter) {
   p.v_max_mm = -1;
   cases.push_back({"v_max", p});
   p = Params::inertia_weight();
-  p.swarm_size = 65;
+  p.swarm_size = kMaxSwarmSize + 1;
   cases.push_back({"swarm_size", p});
   p = Params::constriction_factor(4.1);
   p.c1 = 1.0;

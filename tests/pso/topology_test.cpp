@@ -9,7 +9,9 @@
 namespace swarm::pso {
 namespace {
 
-int count_informants(const Links& l, int k) { return __builtin_popcountll(l.informants_of[k]); }
+int count_informants(const Links& l, int k) {
+  return l.informants_of[static_cast<std::size_t>(k)].count();
+}
 
 TEST(Topology, FullEveryoneInformsEveryone) {
   const Links l = full_links(12);
@@ -24,12 +26,29 @@ TEST(Topology, RingThreeInformantsNeighboursAndSelf) {
   for (int k = 0; k < 12; ++k) {
     EXPECT_EQ(count_informants(l, k), 3);
     EXPECT_EQ(informed_by(l, 12, k), 3);
-    EXPECT_TRUE(l.informants_of[k] >> k & 1u);
-    EXPECT_TRUE(l.informants_of[k] >> ((k + 1) % 12) & 1u);
-    EXPECT_TRUE(l.informants_of[k] >> ((k + 11) % 12) & 1u);
+    EXPECT_TRUE(l.informants_of[k].test(k));
+    EXPECT_TRUE(l.informants_of[k].test((k + 1) % 12));
+    EXPECT_TRUE(l.informants_of[k].test((k + 11) % 12));
   }
   EXPECT_EQ(count_informants(ring_links(2), 0), 2);
   EXPECT_EQ(count_informants(ring_links(1), 0), 1);
+}
+
+TEST(Topology, SwarmsBeyondOneWordOfParticles) {
+  const int n = kMaxSwarmSize;
+  const Links full = full_links(n);
+  EXPECT_EQ(count_informants(full, n - 1), n);
+  const Links ring = ring_links(n);
+  EXPECT_TRUE(ring.informants_of[0].test(n - 1));
+  EXPECT_TRUE(ring.informants_of[64].test(63));
+  EXPECT_TRUE(ring.informants_of[64].test(65));
+  EXPECT_EQ(informed_by(ring, n, 100), 3);
+  Mask m = Mask::first(130);
+  EXPECT_EQ(m.count(), 130);
+  m.reset(64);
+  std::vector<int> members;
+  m.without(Mask::first(127)).for_each([&](int k) { members.push_back(k); });
+  EXPECT_EQ(members, (std::vector<int>{127, 128, 129}));
 }
 
 TEST(Topology, AdaptiveRandomInformsItselfAndAtMostKOthers) {
@@ -41,7 +60,7 @@ TEST(Topology, AdaptiveRandomInformsItselfAndAtMostKOthers) {
     for (int t = 0; t < draws; ++t) {
       const Links l = random_links(n, k_links, rng);
       for (int i = 0; i < n; ++i) {
-        EXPECT_TRUE(l.informants_of[i] >> i & 1u);  // informs itself
+        EXPECT_TRUE(l.informants_of[i].test(i));  // informs itself
         const int out = informed_by(l, n, i);
         ASSERT_GE(out, 1);
         ASSERT_LE(out, k_links + 1);

@@ -10,7 +10,9 @@
 namespace swarm::experiment {
 namespace {
 constexpr int kLanes = 4;
-constexpr int kMaxN = pso::kMaxSwarmSize;
+// Swarms of up to 64 particles (one word of informants each); larger ones take the scalar path
+// (applies()).
+constexpr int kMaxN = 64;
 }  // namespace
 
 namespace lanes {
@@ -45,7 +47,7 @@ struct SetConstants {
   double c = 0.0;  // SPSO 2011's acceleration
   int stall_iterations = 0, max_iterations = 0;
   pso::Box box;
-  pso::Mask informants[kMaxN] = {};
+  std::uint64_t informants[kMaxN] = {};
   field::GridLookup lookup{};
   double resolution_db = 0.0;
 };
@@ -285,7 +287,7 @@ SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live
       lx = _mm256_load_pd(st.px[k]);
       ly = _mm256_load_pd(st.py[k]);
       li = _mm256_set1_pd(k);
-      for (pso::Mask m = s.informants[k]; m != 0; m &= m - 1) {
+      for (std::uint64_t m = s.informants[k]; m != 0; m &= m - 1) {
         const int i = __builtin_ctzll(m);
         const __m256d pc = _mm256_load_pd(st.pc[i]);
         const __m256d better = _mm256_cmp_pd(pc, bc, _CMP_LT_OQ);
@@ -366,7 +368,7 @@ bool LaneRunner::applies(const pso::Params& params) {
                           params.variant == Variant::constriction ||
                           params.variant == Variant::spso2006 ||
                           params.variant == Variant::spso2011;
-  return variant_ok && params.topology != pso::Topology::adaptive_random &&
+  return variant_ok && params.swarm_size <= kMaxN && params.topology != pso::Topology::adaptive_random &&
          __builtin_cpu_supports("avx2");
 }
 
@@ -392,7 +394,7 @@ LaneRunner::LaneRunner(const pso::Params& params, const field::GridField& grid,
   s->max_iterations = params.max_iterations;
   s->box = seeder_.box();
   // Fixed topologies only (applies()): the links never change, whatever the seed.
-  for (int k = 0; k < s->n; ++k) s->informants[k] = seeder_.informants_of(k);
+  for (int k = 0; k < s->n; ++k) s->informants[k] = seeder_.informants_of(k).word(0);
   s->lookup = grid.lookup();
   s->resolution_db = rssi_resolution_db;
   set_ = std::move(s);

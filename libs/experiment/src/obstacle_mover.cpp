@@ -118,7 +118,7 @@ void ObstacleMover::move(const MoveRequest& request, const field::Field& field,
   // The whole swarm is planned at once (the paper's iteration); robots that do not move now
   // (lost ones) are asked to stay where they are.
   for (std::size_t k = 0; k < n; ++k) {
-    targets_[k] = (request.active >> k & 1u) != 0 ? targets[k] : from[k];
+    targets_[k] = request.active.test(k) ? targets[k] : from[k];
   }
   field_ = &field;
   try {
@@ -127,15 +127,13 @@ void ObstacleMover::move(const MoveRequest& request, const field::Field& field,
     // Loops never throw: hold everyone for this iteration and count it (tests assert zero).
     ++failures_;
     plan_ = planning::IterationPlan{};
-    for (pso::Mask m = request.active; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
+    request.active.for_each([&](int k) {
       out.executed[k] = from[k];
       out.distance_mm[k] = 0.0;
-    }
+    });
     return;
   }
-  for (pso::Mask m = request.active; m != 0; m &= m - 1) {
-    const int k = __builtin_ctzll(m);
+  request.active.for_each([&](int k) {
     const planning::RobotPlan& rp = plan_.robots[static_cast<std::size_t>(k)];
     out.executed[k] = rp.final_target_mm;
     out.distance_mm[k] = rp.driven_mm;
@@ -144,7 +142,7 @@ void ObstacleMover::move(const MoveRequest& request, const field::Field& field,
     const int boundary = static_cast<int>(rp.boundary_samples.size());
     out.extra_samples += rp.final_value_dbm ? boundary - 1 : boundary;
     if (out.record_waypoints) out.waypoints[k] = rp.waypoints_mm;
-  }
+  });
 }
 
 MoverFactory obstacle_movers(std::shared_ptr<const planning::PlanningProblem> problem,

@@ -131,13 +131,12 @@ void RunWorkspace::run_with_mover(std::uint64_t seed, RunTrace* trace, bool plac
     const pso::Mask active = engine_.awaiting_mask();
     outcome_.extra_samples = 0;
     if (trace) {
-      for (pso::Mask m = active; m != 0; m &= m - 1) outcome_.waypoints[__builtin_ctzll(m)].clear();
+      active.for_each([&](int k) { outcome_.waypoints[k].clear(); });
     }
     mover_->move(MoveRequest{engine_.iteration(), &engine_.positions(), &engine_.targets(), active},
                  field_, outcome_);
     result.samples += outcome_.extra_samples;
-    for (pso::Mask m = active; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
+    active.for_each([&](int k) {
       const Eigen::Vector2d& at = outcome_.executed[k];
       result.total_distance_mm += outcome_.distance_mm[k];
       ++result.samples;
@@ -152,7 +151,7 @@ void RunWorkspace::run_with_mover(std::uint64_t seed, RunTrace* trace, bool plac
         }
       }
       engine_.tell(k, at, -reading(at));
-    }
+    });
     if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
   }
 }

@@ -8,9 +8,6 @@ namespace swarm::pso {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-Mask bit(int i) { return Mask{1} << i; }
-
-int popcount(Mask m) { return __builtin_popcountll(m); }
 
 }  // namespace
 
@@ -57,7 +54,7 @@ Engine::Engine(const Params& params, const Box& box, std::uint64_t seed)
   target_.resize(n_);
   pcost_.resize(n_);
   cost_.resize(n_);
-  all_mask_ = n_ >= 64 ? ~Mask{0} : bit(n_) - 1;
+  all_mask_ = Mask::first(n_);
   restart(seed);
 }
 
@@ -97,7 +94,7 @@ void Engine::initialise() {
     links_ = make_links(params_.topology, n_, params_.informants, rng_);
   }
   if (params_.variant == Variant::surrogate) surrogate_.reset(params_, box_);
-  lost_mask_ = 0;
+  lost_mask_ = Mask{};
   awaiting_mask_ = all_mask_;
   started_mask_ = all_mask_;
   gbest_pos_ = box_.lo;
@@ -118,29 +115,26 @@ TellStatus Engine::refuse_tell(int k) const {
   return TellStatus::already_reported;
 }
 
-int Engine::awaiting_count() const { return popcount(awaiting_mask_); }
+int Engine::awaiting_count() const { return awaiting_mask_.count(); }
 
 void Engine::mark_lost(int k) {
   if (k < 0 || k >= n_ || !live(k)) return;
-  lost_mask_ |= bit(k);
+  lost_mask_.set(k);
   const bool was_awaited = awaiting(k);
-  awaiting_mask_ &= ~bit(k);
-  if (was_awaited) started_mask_ &= ~bit(k);
+  awaiting_mask_.reset(k);
+  if (was_awaited) started_mask_.reset(k);
   if (stop_ != StopReason::running) return;
   if (lost_mask_ == all_mask_) {
     stop_ = StopReason::no_particles;
     if (completed_ < iteration_ - 1) completed_ = iteration_ - 1;
     return;
   }
-  if (was_awaited && awaiting_mask_ == 0) complete_iteration();
+  if (was_awaited && awaiting_mask_.none()) complete_iteration();
 }
 
 void Engine::complete_iteration() {
   if (params_.variant == Variant::surrogate) {
-    for (Mask m = started_mask_; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
-      surrogate_.add(x_[k], cost_[k]);
-    }
+    started_mask_.for_each([this](int k) { surrogate_.add(x_[k], cost_[k]); });
   }
   // Gbest from all Pbests at once (lost particles' memory included); ties go to the lower index.
   int best = -1;
@@ -172,7 +166,7 @@ void Engine::complete_iteration() {
   }
   ++iteration_;
   compute_targets();
-  awaiting_mask_ = all_mask_ & ~lost_mask_;
+  awaiting_mask_ = all_mask_.without(lost_mask_);
   started_mask_ = awaiting_mask_;
 }
 
@@ -187,13 +181,12 @@ int Engine::lbest_index(int k) const {
   if (params_.topology == Topology::full) return gbest_index_;
   int best = k;
   double best_cost = pcost_[k];
-  for (Mask m = links_.informants_of[k]; m != 0; m &= m - 1) {
-    const int i = __builtin_ctzll(m);
+  links_.informants_of[static_cast<std::size_t>(k)].for_each([&](int i) {
     if (pcost_[i] < best_cost) {
       best_cost = pcost_[i];
       best = i;
     }
-  }
+  });
   return best;
 }
 
@@ -244,7 +237,7 @@ void Engine::update_swarm() {
   const Eigen::Vector2d* const ps = p_.data();
   Eigen::Vector2d* const targets = target_.data();
   for (int k = 0; k < n_; ++k) {
-    if (lost >> k & 1u) continue;
+    if (lost.test(k)) continue;
     const int l = full ? gbest_index_ : lbest_index(k);
     const Eigen::Vector2d x = xs[k];
     const Eigen::Vector2d& p = ps[k];

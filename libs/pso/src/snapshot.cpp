@@ -137,6 +137,31 @@ std::optional<StopReason> parse_stop(const std::string& s) {
   return std::nullopt;
 }
 
+/// A particle mask as JSON: one unsigned number for swarms of up to 64 particles (the format of
+/// before larger swarms), else an array of 64-bit words, particles 0-63 first.
+nlohmann::json mask_json(const Mask& m, int n) {
+  if (n <= 64) return m.word(0);
+  nlohmann::json words = nlohmann::json::array();
+  for (int i = 0; i < (n + 63) / 64; ++i) words.push_back(m.word(i));
+  return words;
+}
+
+Mask read_mask(const nlohmann::json& j, const Mask& all, const std::string& field) {
+  Mask m;
+  if (j.is_number_unsigned()) {
+    m.set_word(0, j.get<std::uint64_t>());
+  } else if (j.is_array() && j.size() <= static_cast<std::size_t>(Mask::kWords)) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      if (!j[i].is_number_unsigned())
+        bad(field, "must be an unsigned bit mask or an array of them");
+      m.set_word(static_cast<int>(i), j[i].get<std::uint64_t>());
+    }
+  } else {
+    bad(field, "must be an unsigned bit mask or an array of them");
+  }
+  return m & all;
+}
+
 }  // namespace
 
 struct SnapshotAccess {
@@ -152,8 +177,9 @@ struct SnapshotAccess {
     }
     nlohmann::json costs = nlohmann::json::array();
     for (double c : e.cost_) costs.push_back(cost(c));
-    return {
-        {"samples", std::move(samples)}, {"costs", std::move(costs)}, {"started", e.started_mask_}};
+    return {{"samples", std::move(samples)},
+            {"costs", std::move(costs)},
+            {"started", mask_json(e.started_mask_, e.n_)}};
   }
   static void restore_surrogate(Engine& e, const nlohmann::json& state) {
     const std::string path = "surrogate.";
@@ -178,22 +204,22 @@ struct SnapshotAccess {
       e.cost_[k] = c.is_null() ? std::numeric_limits<double>::infinity() : c.get<double>();
     }
     const auto& started = member(j, "started", path);
-    if (!started.is_number_unsigned()) bad(path + "started", "must be an unsigned bit mask");
-    e.started_mask_ = started.get<std::uint64_t>() & e.all_mask_;
+    e.started_mask_ = read_mask(started, e.all_mask_, path + "started");
   }
 };
 
 nlohmann::json Engine::snapshot() const {
   nlohmann::json particles = nlohmann::json::array();
   for (int k = 0; k < n_; ++k) {
-    particles.push_back({{"x", vec(x_[k])},
-                         {"v", vec(v_[k])},
-                         {"pbest", vec(p_[k])},
-                         {"pbest_cost", cost(pcost_[k])},
-                         {"target", vec(target_[k])},
-                         {"lost", !live(k)},
-                         {"awaiting", awaiting(k)},
-                         {"informants", links_.informants_of[k]}});
+    particles.push_back(
+        {{"x", vec(x_[k])},
+         {"v", vec(v_[k])},
+         {"pbest", vec(p_[k])},
+         {"pbest_cost", cost(pcost_[k])},
+         {"target", vec(target_[k])},
+         {"lost", !live(k)},
+         {"awaiting", awaiting(k)},
+         {"informants", mask_json(links_.informants_of[static_cast<std::size_t>(k)], n_)}});
   }
   nlohmann::json out = {
       {"format", kFormat},
@@ -227,7 +253,8 @@ Engine Engine::restore(const nlohmann::json& state) {
   if (e.params_.variant == Variant::constriction) {
     e.k_factor_ = constriction_k(e.params_.c1 + e.params_.c2);
   }
-  e.all_mask_ = e.n_ >= 64 ? ~Mask{0} : (Mask{1} << e.n_) - 1;
+  e.all_mask_ = Mask::first(e.n_);
+  e.links_.informants_of.resize(static_cast<std::size_t>(e.n_));
 
   const auto& particles = member(state, "particles", "");
   if (!particles.is_array() || particles.size() != static_cast<std::size_t>(e.n_)) {
@@ -251,11 +278,10 @@ Engine Engine::restore(const nlohmann::json& state) {
     const auto& awaiting = member(pj, "awaiting", path);
     if (!lost.is_boolean()) bad(path + "lost", "must be true or false");
     if (!awaiting.is_boolean()) bad(path + "awaiting", "must be true or false");
-    if (lost.get<bool>()) e.lost_mask_ |= Mask{1} << k;
-    if (awaiting.get<bool>()) e.awaiting_mask_ |= Mask{1} << k;
-    const auto& links = member(pj, "informants", path);
-    if (!links.is_number_unsigned()) bad(path + "informants", "must be an unsigned bit mask");
-    e.links_.informants_of[k] = links.get<std::uint64_t>() & e.all_mask_;
+    if (lost.get<bool>()) e.lost_mask_.set(k);
+    if (awaiting.get<bool>()) e.awaiting_mask_.set(k);
+    e.links_.informants_of[static_cast<std::size_t>(k)] =
+        read_mask(member(pj, "informants", path), e.all_mask_, path + "informants");
   }
   e.iteration_ = static_cast<int>(read_int(state, "iteration", ""));
   e.completed_ = static_cast<int>(read_int(state, "completed_iterations", ""));
@@ -272,7 +298,8 @@ Engine Engine::restore(const nlohmann::json& state) {
   if (e.iteration_ < 0 || e.completed_ < -1 || e.stall_ < 0) {
     bad("iteration", "iteration, completed_iterations and stall must not be negative");
   }
-  if ((e.awaiting_mask_ & e.lost_mask_) != 0) bad("particles", "a lost particle cannot be awaited");
+  if ((e.awaiting_mask_ & e.lost_mask_).any())
+    bad("particles", "a lost particle cannot be awaited");
   if (!e.rng_.set_state(read_string(state, "rng", ""))) bad("rng", "is not a generator state");
   e.started_mask_ = e.awaiting_mask_;
   if (e.params_.variant == Variant::surrogate) SnapshotAccess::restore_surrogate(e, state);

@@ -98,8 +98,8 @@ std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2
   return seeds;
 }
 
-void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
-                            const Eigen::Vector2d& best_pos,
+void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& lost,
+                            double best_cost, const Eigen::Vector2d& best_pos,
                             std::vector<Eigen::Vector2d>& targets) {
   const double best = -best_cost;
   candidates_.clear();
@@ -117,18 +117,18 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
     Eigen::Vector2d local;
     int nearest = -1;
     for (int k = 0; k < n; ++k) {
-      if ((busy >> k & 1u) == 0 &&
+      if (!busy.test(k) &&
           (nearest < 0 || (x[k] - seed).squaredNorm() < (x[nearest] - seed).squaredNorm())) {
         nearest = k;
       }
     }
     if (nearest < 0 || !local_step(seed, local)) break;
-    busy |= Mask{1} << nearest;
+    busy.set(nearest);
     chosen_.push_back(local);
     targets[nearest] = head_for(x[nearest], local);
   }
   for (int k = 0; k < n; ++k) {
-    if (busy >> k & 1u) continue;
+    if (busy.test(k)) continue;
     // Staying put is a candidate too: a robot with nothing worth driving to waits.
     // (Its sd is taken as the noise's: the robot has sampled there, and var_at() costs O(n^2).)
     const Candidate here{x[k], model_.mean_at(x[k]), std::sqrt(model_.hyper().noise_var)};

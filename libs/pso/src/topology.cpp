@@ -1,21 +1,21 @@
 #include "swarm/pso/topology.hpp"
 
 namespace swarm::pso {
-namespace {
-Mask bit(int i) { return Mask{1} << i; }
-}  // namespace
 
 Links full_links(int n) {
   Links links;
-  const Mask all = n >= 64 ? ~Mask{0} : bit(n) - 1;
-  for (int k = 0; k < n; ++k) links.informants_of[k] = all;
+  links.informants_of.assign(static_cast<std::size_t>(n), Mask::first(n));
   return links;
 }
 
 Links ring_links(int n) {
   Links links;
+  links.informants_of.resize(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
-    links.informants_of[k] = bit(k) | bit((k + n - 1) % n) | bit((k + 1) % n);
+    Mask& m = links.informants_of[static_cast<std::size_t>(k)];
+    m.set(k);
+    m.set((k + n - 1) % n);
+    m.set((k + 1) % n);
   }
   return links;
 }
@@ -27,10 +27,10 @@ Links random_links(int n, int k, Rng& rng) {
 }
 
 void draw_random_links(int n, int k, Rng& rng, Links& links) {
-  for (int i = 0; i < n; ++i) links.informants_of[i] = 0;
+  links.informants_of.assign(static_cast<std::size_t>(n), Mask{});
   for (int i = 0; i < n; ++i) {
-    links.informants_of[i] |= bit(i);
-    for (int draw = 0; draw < k; ++draw) links.informants_of[rng.below(n)] |= bit(i);
+    links.informants_of[static_cast<std::size_t>(i)].set(i);
+    for (int draw = 0; draw < k; ++draw) links.informants_of[rng.below(n)].set(i);
   }
 }
 
@@ -48,7 +48,8 @@ Links make_links(Topology t, int n, int k, Rng& rng) {
 
 int informed_by(const Links& links, int n, int i) {
   int count = 0;
-  for (int k = 0; k < n; ++k) count += (links.informants_of[k] >> i & 1u) ? 1 : 0;
+  for (int k = 0; k < n; ++k)
+    count += links.informants_of[static_cast<std::size_t>(k)].test(i) ? 1 : 0;
   return count;
 }
 

@@ -18,7 +18,7 @@ struct MoveRequest {
   int iteration = 0;  ///< the engine's iteration (>= 1; iteration 0 is the placement)
   const std::vector<Eigen::Vector2d>* from = nullptr;     ///< where each robot is
   const std::vector<Eigen::Vector2d>* targets = nullptr;  ///< where the engine wants it
-  pso::Mask active = 0;                                   ///< bit k: robot k moves now
+  pso::Mask active;                                       ///< bit k: robot k moves now
 };
 
 /// What the mover did; sized to the swarm by the runner before the first call (no allocation
@@ -60,11 +60,10 @@ class IdealMover final : public Mover {
     (void)field;
     const auto& from = *request.from;
     const auto& targets = *request.targets;
-    for (pso::Mask m = request.active; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
+    request.active.for_each([&](int k) {
       out.executed[k] = targets[k];
       out.distance_mm[k] = (targets[k] - from[k]).norm();
-    }
+    });
   }
 };
 

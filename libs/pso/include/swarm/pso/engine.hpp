@@ -70,9 +70,9 @@ class Engine {
   const std::vector<Eigen::Vector2d>& positions() const { return x_; }
   /// Bit k set: particle k is awaited in this iteration.
   Mask awaiting_mask() const { return awaiting_mask_; }
-  bool live(int k) const { return (lost_mask_ >> k & 1u) == 0; }
+  bool live(int k) const { return !lost_mask_.test(k); }
   /// True while particle k is live and has not reported in this iteration.
-  bool awaiting(int k) const { return (awaiting_mask_ >> k & 1u) != 0; }
+  bool awaiting(int k) const { return awaiting_mask_.test(k); }
   int awaiting_count() const;
 
   // --- tell ------------------------------------------------------------------------------
@@ -100,8 +100,8 @@ class Engine {
       pcost_[k] = cost;
       p_[k] = executed;
     }
-    awaiting_mask_ &= ~(Mask{1} << k);
-    if (awaiting_mask_ == 0) complete_iteration();
+    awaiting_mask_.reset(k);
+    if (awaiting_mask_.none()) complete_iteration();
     return TellStatus::accepted;
   }
   /// The in-process fast path for ideal robots (each reaches its target and samples there):
@@ -140,7 +140,9 @@ class Engine {
   const Eigen::Vector2d& pbest_position(int k) const { return p_[k]; }
   double pbest_cost(int k) const { return pcost_[k]; }
   /// Particles that inform k (bit i set: i informs k).
-  Mask informants_of(int k) const { return links_.informants_of[k]; }
+  const Mask& informants_of(int k) const {
+    return links_.informants_of[static_cast<std::size_t>(k)];
+  }
   const Params& params() const { return params_; }
   const Box& box() const { return box_; }
   /// The generator as it stands: the next draw the engine makes comes from it.
@@ -174,10 +176,10 @@ class Engine {
   Links links_;
   SurrogatePlanner surrogate_;
 
-  Mask lost_mask_ = 0;
-  Mask awaiting_mask_ = 0;
-  Mask all_mask_ = 0;
-  Mask started_mask_ = 0;  // awaited when the iteration began, not lost before reporting
+  Mask lost_mask_;
+  Mask awaiting_mask_;
+  Mask all_mask_;
+  Mask started_mask_;  // awaited when the iteration began, not lost before reporting
   Eigen::Vector2d gbest_pos_ = Eigen::Vector2d::Zero();
   double gbest_cost_ = 0.0;
   int gbest_index_ = -1;
@@ -203,16 +205,15 @@ bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
     Eigen::Vector2d* const ps = p_.data();
     double* const pcosts = pcost_.data();
     double* const costs = cost_.data();
-    Mask refused = 0;
-    for (Mask m = awaiting_mask_; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
+    Mask refused;
+    awaiting_mask_.for_each([&](int k) {
       const Eigen::Vector2d at = targets[k];
       if (move) distance_mm += (at - xs[k]).norm();
       ++samples;
       const double cost = cost_at(at);
       if (!((at.x() - at.x()) + (at.y() - at.y()) + (cost - cost) == 0.0)) {
-        refused |= Mask{1} << k;
-        continue;
+        refused.set(k);
+        return;
       }
       xs[k] = at;
       costs[k] = cost;
@@ -220,9 +221,9 @@ bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
         pcosts[k] = cost;
         ps[k] = at;
       }
-    }
+    });
     awaiting_mask_ = refused;
-    if (refused != 0) return false;
+    if (refused.any()) return false;
     complete_iteration();
   }
   return true;

@@ -48,8 +48,8 @@ struct Box {
 inline const double kSpsoInertia = 1.0 / (2.0 * std::log(2.0));
 inline const double kSpsoAcceleration = 0.5 + std::log(2.0);
 
-/// Largest swarm: informant sets are 64-bit masks (a robot swarm is 5 to 12).
-inline constexpr int kMaxSwarmSize = 64;
+/// Largest swarm (a lab's robot swarm is 5 to 12; simulated swarms go to 1024).
+inline constexpr int kMaxSwarmSize = 1024;
 
 struct Params {
   Variant variant = Variant::inertia;

@@ -1,7 +1,7 @@
 #pragma once
 // PSO parameters from JSON configuration (experiment files, the optimizer service). Keys:
 //   variant            "original" | "inertia" | "constriction" | "spso2006" | "spso2011" (required)
-//   swarm_size         particles, [1, 64]; default 12 for SPSO (10 + floor(2 sqrt(2))), else 5
+//   swarm_size         particles, [1, 1024]; default 12 for SPSO (10 + floor(2 sqrt(2))), else 5
 //   c1, c2             original, inertia, constriction: default 2 and 2
 //   phi                constriction only, > 4: sets c1 = c2 = phi / 2 (instead of c1, c2)
 //   w                  inertia: initial weight w_1 (default 2); SPSO: fixed weight (0.721)

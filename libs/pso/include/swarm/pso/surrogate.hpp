@@ -29,7 +29,7 @@ class SurrogatePlanner {
   void add(const Eigen::Vector2d& p, double cost) { model_.add(p, -cost); }
   /// Targets for every particle not in `lost`, from the positions `x`; `best_cost` is the best
   /// reading's cost (Gbest).
-  void plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
+  void plan(const std::vector<Eigen::Vector2d>& x, const Mask& lost, double best_cost,
             const Eigen::Vector2d& best_pos, std::vector<Eigen::Vector2d>& targets);
   /// The model's maximum: the search's estimate of the source.
   Eigen::Vector2d estimate() const { return model_.mean_argmax(); }

@@ -1,19 +1,18 @@
 #pragma once
 // Informant links: who tells whom its Pbest. A particle's Lbest is the best Pbest among its
-// informants. Sets are 64-bit masks, so the swarm is at most 64 particles.
-#include <array>
-#include <cstdint>
+// informants. Sets are particle masks (swarm/pso/particle_mask.hpp), one per particle.
+#include <vector>
 
 #include "swarm/pso/params.hpp"
+#include "swarm/pso/particle_mask.hpp"
 #include "swarm/pso/random.hpp"
 
 namespace swarm::pso {
 
-using Mask = std::uint64_t;
-
 struct Links {
-  /// informants_of[k] has bit i set when particle i informs particle k (always bit k itself).
-  std::array<Mask, kMaxSwarmSize> informants_of{};
+  /// informants_of[k] has bit i set when particle i informs particle k (always bit k itself);
+  /// one entry per particle.
+  std::vector<Mask> informants_of;
 };
 
 /// Everyone informs everyone.
@@ -24,7 +23,7 @@ Links ring_links(int n);
 /// uniformly with replacement (so at most k + 1 distinct particles, at least itself); the
 /// random numbers are drawn particle by particle, k draws each.
 Links random_links(int n, int k, Rng& rng);
-/// The same draw into `links` (only the first n entries are touched), for the hot loop.
+/// The same draw into `links` (n entries, reusing its memory), for the hot loop.
 void draw_random_links(int n, int k, Rng& rng, Links& links);
 /// The links of a fixed topology, or a fresh draw of the adaptive random one.
 Links make_links(Topology t, int n, int k, Rng& rng);
