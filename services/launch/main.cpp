@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
     if (file.empty() && manifest_file.empty()) swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
     if (!manifest_file.empty() && host.empty()) swarm::throw_input_error("command line", "--host", "is required with --manifest");
     swarm::launch::RunOptions options;
+    swarm::launch::LaunchFile launch;
+    // Bad input is refused before a domain is claimed or probed: nothing starts.
+    if (manifest_file.empty()) launch = swarm::launch::load_launch_file(file, overrides);
     // A domain of its own: two searches on one host must never mix (see domain_claim.hpp).
     std::optional<swarm::launch::DomainClaim> claim;
     if (manifest_file.empty()) {
@@ -83,10 +86,7 @@ int main(int argc, char** argv) {
     }
     options.log_level = log_level;
     options.run_id = run_id;
-    swarm::launch::LaunchFile launch;
-    if (manifest_file.empty()) {
-      launch = swarm::launch::load_launch_file(file, overrides);
-    } else {
+    if (!manifest_file.empty()) {
       const auto manifest = swarm::launch::load_manifest(manifest_file, overrides);
       auto setup = swarm::launch::lab_setup(manifest, host, options);
       for (const auto& [name, value] : setup.env) setenv(name.c_str(), value.c_str(), 1);

@@ -1,4 +1,4 @@
-// swarm-bench-loop [--iterations N] [--robots 5,12,50] [--idle-seconds S] [--quick]
+// swarm-bench-loop [--iterations N] [--robots 12,100,250,1000] [--idle-seconds S] [--quick]
 // 1. A raw Fast DDS round trip between two processes (ping -> pong), on the loopback profile.
 // 2. The DDS loop with instant robots: this program plays the optimizer, publishing targets, and
 //    waits until every robot's sample of that iteration is back, through the real swarm-planner,
@@ -180,7 +180,11 @@ class ServiceSet {
 };
 
 nlohmann::json bench_world(int robots, const char* clock) {
-  return {{"robots", {{"count", robots}, {"radius_mm", 20}}}, {"clock", {{"mode", clock}}}, {"seed", 1}};
+  // A row (as the figures of up to 100 robots were always measured) while the 5 m arena's width
+  // holds one at 2R apart; beyond that a grid (spacing 2R + 20 mm). Instant robots start anywhere.
+  nlohmann::json r = {{"count", robots}, {"radius_mm", 20}};
+  if (robots > 100) r["start"] = "grid";
+  return {{"robots", r}, {"clock", {{"mode", clock}}}, {"seed", 1}};
 }
 
 const nlohmann::json kInstantGateway = {
@@ -226,7 +230,7 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
       });
   swarm::dds::Writer<swarm::msg::IterationTargets> targets(p, swarm::dds::topics::kTargets);
   if (!targets.wait_for_readers(1, 15s) || !samples.wait_for_writers(1, 15s)) {
-    std::printf("DDS loop, %3d robots: the services did not come up\n", robots);
+    std::printf("DDS loop, %4d robots: the services did not come up\n", robots);
     services.print_logs();
     return;
   }
@@ -253,7 +257,9 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
     targets.write(t);
     ++published;
     std::unique_lock<std::mutex> lock(m);
-    const bool ok = cv.wait_for(lock, it < warmup ? 15s : 5s,
+    // Large swarms take longer per iteration; a stall is still told apart from a slow loop.
+    const auto patience = std::max<std::chrono::milliseconds>(5s, std::chrono::milliseconds(20 * robots));
+    const bool ok = cv.wait_for(lock, it < warmup ? 3 * patience : patience,
                                 [&] { return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots); });
     if (!ok) ++missed;
     if (it >= warmup && ok) {
@@ -265,7 +271,7 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
     }
     if (!ok && missed >= 3) break;  // stalled: say why instead of waiting out every iteration
   }
-  std::printf("DDS loop, %3d robots: median %.3f ms  p99 %.3f ms  per iteration (%zu iterations, %d timed out)\n",
+  std::printf("DDS loop, %4d robots: median %.3f ms  p99 %.3f ms  per iteration (%zu iterations, %d timed out)\n",
               robots, percentile(ms, 0.5), percentile(ms, 0.99), ms.size(), missed);
   std::string cpu = "          CPU per iteration:";
   for (const auto& [name, proc] : services.procs()) {
@@ -341,13 +347,16 @@ int main(int argc, char** argv) {
   CLI::App app{"Per-iteration overhead of the DDS loop (targets -> plans -> arrival -> samples) with "
                "instant robots through the real planner, gateway and rssi processes, beside a raw Fast "
                "DDS round trip, and idle CPU/RSS of the six services. Prints figures; asserts nothing."};
-  std::vector<int> robot_counts{5, 12, 50};
+  std::vector<int> robot_counts{12, 100, 250, 1000};
   int iterations = 200;
   int round_trips = 500;
   double idle_seconds = 5.0;
   bool quick = false;
   bool breakdown = false;
-  app.add_option("--robots", robot_counts, "swarm sizes of the loop measurement")->delimiter(',');
+  app.add_option("--robots", robot_counts, "swarm sizes of the loop measurement (1-1024 each)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
   app.add_option("--iterations", iterations, "timed iterations per swarm size")->check(CLI::Range(1, 100000));
   app.add_option("--round-trips", round_trips, "raw Fast DDS round trips")->check(CLI::Range(1, 1000000));
   app.add_option("--idle-seconds", idle_seconds, "idle measurement window (0: skip)")->check(CLI::Range(0.0, 600.0));

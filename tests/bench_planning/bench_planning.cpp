@@ -1,14 +1,21 @@
-// Speed of one PSO iteration's planning (issue 4, section 5): 5, 12, 50 and 100 robots among 10
-// obstacles in the 5 m x 5 m arena, robots of radius 80 mm, collision avoidance on. Targets are
-// PSO-like steps (up to 600 mm in a random direction) from random collision-free starts; each
-// sample is a fresh seeded scenario, timed as the best of three identical runs. Prints mean / median / p95 / max per robot count and how the
-// cost grows; the targets (< 1 ms at 12 robots, < 20 ms at 100) are printed, never enforced.
+// Speed of one PSO iteration's planning (issue 4, section 5; issue 13): 5 to 1000 robots among 10
+// obstacles, robots of radius 80 mm, collision avoidance on. Up to 100 robots the arena is 5 m x
+// 5 m; a larger swarm gets the same map scaled up so that the robots are as dense as 100 in 5 m x
+// 5 m (1000 robots: 15.8 m x 15.8 m, the same 10 obstacles scaled alike), since 1000 discs of
+// 80 mm radius cannot even stand apart in 5 m x 5 m. Targets are PSO-like steps (up to 600 mm in
+// a random direction) from random collision-free starts; each sample is a fresh seeded scenario,
+// timed as the best of three identical runs. Prints mean / median / p95 / max per robot count and
+// how the cost grows; the targets (< 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000) are
+// printed, never enforced.
+// swarm-bench-planning [--robots 5,12,50,100,250,1000] [--samples N]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "swarm/planning/plan.hpp"
 
@@ -26,7 +33,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 double u01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-/// Ten obstacles: boxes, walls, an L, a U, a triangle and a hexagon spread around the arena.
+/// Ten obstacles: boxes, walls, an L, a U, a triangle and a hexagon spread around the 5 m arena.
 std::vector<Polygon> ten_obstacles() {
   auto box = [](double x0, double y0, double x1, double y1, const char* name) {
     return swarm::planning::rectangle(x0, y0, x1, y1, name);
@@ -55,15 +62,29 @@ struct Figures {
   double mean_ms, median_ms, p95_ms, max_ms, sequential_share;
 };
 
-Figures measure(const PlanningProblem& problem, int robots, int samples) {
+/// Side of the arena for `robots`: 5 m up to 100 robots, then as dense as 100 in 5 m x 5 m.
+double arena_side_mm(int robots) { return 5000.0 * std::sqrt(std::max(1.0, robots / 100.0)); }
+
+/// The ten obstacles in a square arena of `side` (the 5 m map scaled by side / 5 m).
+ObstacleMap scaled_map(double side) {
+  const double s = side / 5000.0;
+  std::vector<Polygon> obstacles = ten_obstacles();
+  for (auto& o : obstacles) {
+    for (auto& v : o.vertices_mm) v *= s;
+  }
+  return ObstacleMap(swarm::planning::rectangle(0, 0, side, side), std::move(obstacles), "bench");
+}
+
+Figures measure(const PlanningProblem& problem, int robots, int samples, double side) {
   std::vector<double> ms;
   int sequential = 0;
-  const auto sample = [](const V& p) { return -30.0 - 20.0 * std::log10(1.0 + (p - V(2500, 2500)).norm() / 1000.0); };
+  const V centre(side / 2, side / 2);
+  const auto sample = [centre](const V& p) { return -30.0 - 20.0 * std::log10(1.0 + (p - centre).norm() / 1000.0); };
   for (int s = 0; s < samples; ++s) {
     std::mt19937_64 setup(1000003ull * static_cast<std::uint64_t>(robots) + static_cast<std::uint64_t>(s));
     std::vector<V> starts;
     while (static_cast<int>(starts.size()) < robots) {
-      const V p(5000 * u01(setup), 5000 * u01(setup));
+      const V p(side * u01(setup), side * u01(setup));
       if (!problem.point_is_free(p)) continue;
       bool ok = true;
       for (const auto& q : starts) ok = ok && (p - q).norm() >= 161.0;
@@ -95,32 +116,62 @@ Figures measure(const PlanningProblem& problem, int robots, int samples) {
           static_cast<double>(sequential) / samples};
 }
 
+/// Samples per robot count unless --samples says: fewer for the large swarms, whose plans take long.
+int default_samples(int robots) { return robots <= 12 ? 400 : robots <= 100 ? 100 : robots <= 250 ? 20 : 5; }
+
+double mean_at(const std::vector<std::pair<int, double>>& means, int robots) {
+  for (const auto& [n, m] : means) {
+    if (n == robots) return m;
+  }
+  return NAN;
+}
+
+void print_growth(const std::vector<std::pair<int, double>>& means, int from, int to) {
+  const double a = mean_at(means, from), b = mean_at(means, to);
+  if (std::isnan(a) || std::isnan(b)) return;
+  std::printf("  growth %d -> %d robots: x%.1f in time for x%.1f robots (exponent %.2f)\n", from, to, b / a,
+              static_cast<double>(to) / from, std::log(b / a) / std::log(static_cast<double>(to) / from));
+}
+
 }  // namespace
 
-int main() {
-  const ObstacleMap map(swarm::planning::rectangle(0, 0, 5000, 5000), ten_obstacles(), "bench");
-  std::printf("swarm-bench-planning: one iteration's planning, 10 obstacles, R = 80 mm, 5 m x 5 m\n");
-  std::printf("targets: < 1 ms at 12 robots, < 20 ms at 100 (strategy 1, collision avoidance on)\n\n");
+int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured, also in a pipe
+  CLI::App app{"Time of one PSO iteration's planning (10 obstacles, R = 80 mm, collision avoidance on) "
+               "per swarm size and strategy. Prints figures; asserts nothing."};
+  std::vector<int> robot_counts{5, 12, 50, 100, 250, 1000};
+  int samples = 0;
+  app.add_option("--robots", robot_counts, "swarm sizes (1-1024 each)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  app.add_option("--samples", samples, "scenarios per swarm size (default: 400 up to 12 robots, 100 up to 100, "
+                                       "20 up to 250, 5 beyond)")
+      ->check(CLI::Range(1, 100000));
+  CLI11_PARSE(app, argc, argv);
+  std::printf("swarm-bench-planning: one iteration's planning, 10 obstacles, R = 80 mm; 5 m x 5 m up to 100 robots,\n"
+              "beyond that the same map scaled to keep the density of 100 robots in 5 m x 5 m\n");
+  std::printf("targets: < 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000 (strategy 1, collision avoidance on)\n\n");
   for (StaticStrategy strategy : {StaticStrategy::kRandomStep, StaticStrategy::kBug1, StaticStrategy::kNone}) {
     PlanningOptions o;
     o.strategy = strategy;
-    const PlanningProblem problem(map, o);
     std::printf("strategy %s\n", swarm::planning::to_string(strategy).c_str());
-    std::printf("  robots  samples   mean ms  median ms   p95 ms    max ms  sequential  mean/mean(5)\n");
-    double base = 0;
-    double mean12 = 0;
-    double mean100 = 0;
-    for (int robots : {5, 12, 50, 100}) {
-      const int samples = robots <= 12 ? 400 : 100;
-      const Figures f = measure(problem, robots, samples);
-      if (robots == 5) base = f.mean_ms;
-      if (robots == 12) mean12 = f.mean_ms;
-      if (robots == 100) mean100 = f.mean_ms;
-      std::printf("  %6d  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %12.1f\n", robots, samples, f.mean_ms,
-                  f.median_ms, f.p95_ms, f.max_ms, 100.0 * f.sequential_share, f.mean_ms / base);
+    std::printf("  robots  arena m  samples   mean ms  median ms   p95 ms    max ms  sequential  mean/mean(first)\n");
+    std::vector<std::pair<int, double>> means;
+    for (int robots : robot_counts) {
+      const double side = arena_side_mm(robots);
+      const ObstacleMap map = scaled_map(side);
+      const PlanningProblem problem(map, o);
+      const int n = samples > 0 ? samples : default_samples(robots);
+      const Figures f = measure(problem, robots, n, side);
+      means.emplace_back(robots, f.mean_ms);
+      std::printf("  %6d  %7.1f  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %16.1f\n", robots, side / 1000.0, n,
+                  f.mean_ms, f.median_ms, f.p95_ms, f.max_ms, 100.0 * f.sequential_share,
+                  f.mean_ms / means.front().second);
     }
-    std::printf("  growth 12 -> 100 robots: x%.1f in time for x%.1f robots (exponent %.2f)\n\n", mean100 / mean12,
-                100.0 / 12.0, std::log(mean100 / mean12) / std::log(100.0 / 12.0));
+    print_growth(means, 12, 100);
+    print_growth(means, 100, 1000);
+    std::printf("\n");
   }
   return 0;
 }

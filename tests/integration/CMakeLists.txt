@@ -3,5 +3,5 @@ swarm_add_unit_test(test_integration SOURCES slice_test.cpp bad_input_test.cpp
   survey_export_test.cpp
   LIBS swarm_recording swarm_core)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-add_dependencies(test_integration swarm-localization swarm-recorder swarm-monitor
+add_dependencies(test_integration swarm-localization swarm-recorder swarm-monitor swarm-launch
   swarm_experiment_tool)

@@ -2,6 +2,7 @@
 // nothing half-created (no recording file, no shared-memory segments).
 #include <dirent.h>
 
+#include <filesystem>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -40,7 +41,12 @@ TEST_P(BadInput, OneLineErrorExitTwoNothingLeftBehind) {
   const Case& c = GetParam();
   swarm::test::TempDir dir;
   std::vector<std::string> argv{bin(c.program)};
-  if (!c.config_text.empty()) {
+  if (c.program == "swarm-launch") {
+    // The launch file is the argument; its output folder must not be created.
+    std::string text = c.config_text;
+    text.replace(text.find("@OUT"), 4, dir.file("out"));
+    argv.push_back(dir.write("launch.json", text));
+  } else if (!c.config_text.empty()) {
     argv.push_back("--config");
     argv.push_back(dir.write("config.json", c.config_text));
   }
@@ -59,6 +65,7 @@ TEST_P(BadInput, OneLineErrorExitTwoNothingLeftBehind) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "exactly one line: " << err;
   EXPECT_EQ(err.rfind(c.program + ": error: ", 0), 0u) << err;
   EXPECT_FALSE(std::ifstream(db).good()) << "a recording was left behind";
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out"))) << "a run folder was left behind";
   for (const auto& name : shm_entries()) {
     if (!shm_before.count(name)) {
       // Another process of this machine may have created segments meanwhile; ours carry our pid.
@@ -95,6 +102,32 @@ INSTANTIATE_TEST_SUITE_P(
              "format: must be sqlite, mcap or both (got xml)"},
         Case{"RecorderNegativeClockRate", "swarm-recorder", "", {"--clock-hz", "-1"},
              "--clock-hz: must be >= 0"},
+        Case{"LaunchRowCannotHoldTheRobots", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"robots": {"count": 40}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.robots.count: a row of 40 robots of radius 80 mm does not fit"},
+        Case{"LaunchGridCannotHoldTheRobots", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"robots": {"count": 30, "start": "grid",
+                 "start_area": {"min_mm": [0, 0], "max_mm": [1000, 1000]}}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.robots.count: a grid of spacing 180 mm (2R + gap_mm) holds at most 25 robots"},
+        Case{"LaunchListedStartsTooClose", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"robots": {"start": [{"id": 1, "x_mm": 100, "y_mm": 100},
+                 {"id": 2, "x_mm": 200, "y_mm": 100}]}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.robots: robots 1 and 2 start closer than 2 radii"},
+        Case{"LaunchTooManyRobots", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"robots": {"count": 2000, "start": "grid"}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.robots.count: must be in [1, 1024] (got 2000)"},
+        Case{"LaunchNoRobots", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"robots": {"count": 0}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.robots.count: must be in [1, 1024] (got 0)"},
+        Case{"LaunchArenaSmallerThanTheField", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"arena": {"min_mm": [0, 0], "max_mm": [4000, 5000]}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.arena: is smaller than the field, whose bounds are [0, 0] to [5000, 5000] mm"},
+        Case{"LaunchGridGapNotPositive", "swarm-launch",
+             R"({"output_dir": "@OUT", "world": {"robots": {"start": "grid", "gap_mm": -5}}, "services": [{"role": "planner"}]})",
+             {}, "launch.json: world.robots.gap_mm: must be positive (the grid's spacing is 2R + gap_mm) (got -5)"},
+        Case{"LaunchBarrierMarginNotPositive", "swarm-launch",
+             R"({"output_dir": "@OUT", "services": [{"role": "recorder"}, {"role": "optimizer", "config": {"barrier_timeout_s": 0}}]})",
+             {}, "launch.json: services[1].config.barrier_timeout_s: must be in [0.001, 86400] (got 0)"},
         Case{"MonitorUnknownTopic", "swarm-monitor", "", {"echo", "nope"}, "unknown topic"},
         Case{"MonitorNoSubcommand", "swarm-monitor", "", {}, "subcommand"}),
     [](const ::testing::TestParamInfo<Case>& param) { return param.param.name; });

@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <spdlog/fmt/fmt.h>
+
+#include "start_layout.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/synthetic.hpp"
@@ -27,18 +30,83 @@ int World::index_of(std::uint32_t id) const {
 
 namespace {
 
-std::vector<RobotSpec> robots_in_a_row(int count, const field::Bounds& arena, double radius) {
-  // Along the bottom edge, facing into the arena, like robots lined up before a run.
-  std::vector<RobotSpec> robots;
-  const double step = arena.width_mm() / (count + 1);
-  for (int i = 0; i < count; ++i) {
-    RobotSpec r;
-    r.id = static_cast<std::uint32_t>(i + 1);
-    r.start_mm = {arena.min_x_mm + step * (i + 1), arena.min_y_mm + std::max(2.0 * radius, 200.0)};
-    r.heading_rad = M_PI / 2;
-    robots.push_back(r);
+std::string bounds_text(const field::Bounds& b) {
+  return fmt::format("[{:g}, {:g}] to [{:g}, {:g}] mm", b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm);
+}
+
+/// {"min_mm": [x, y], "max_mm": [x, y]} of `node[key]`, non-empty.
+field::Bounds parse_box(const ConfigNode& parent, std::string_view key) {
+  const ConfigNode box = parent.child(key);
+  box.reject_unknown_keys({"min_mm", "max_mm"});
+  const auto lo = box.numbers("min_mm", -1e7, 1e7);
+  const auto hi = box.numbers("max_mm", -1e7, 1e7);
+  if (lo.size() != 2) box.fail("min_mm", "must be [x, y]");
+  if (hi.size() != 2) box.fail("max_mm", "must be [x, y]");
+  if (!(hi[0] > lo[0] && hi[1] > lo[1])) parent.fail(key, "max_mm must be above min_mm in x and y");
+  return {lo[0], lo[1], hi[0], hi[1]};
+}
+
+/// The arena: the field's bounds, or world.arena, which must hold the field (the search covers
+/// the arena; a field cut off by the arena would hide part of the floor, a source included).
+field::Bounds parse_arena(const ConfigNode& node, const field::Field& field) {
+  const field::Bounds f = field.bounds();
+  if (!node.has("arena")) return f;
+  const field::Bounds a = parse_box(node, "arena");
+  if (a.min_x_mm > f.min_x_mm || a.min_y_mm > f.min_y_mm || a.max_x_mm < f.max_x_mm ||
+      a.max_y_mm < f.max_y_mm) {
+    node.fail("arena", "is smaller than the field, whose bounds are " + bounds_text(f) +
+                           " (the arena must hold the whole field)");
   }
-  return robots;
+  return a;
+}
+
+std::vector<RobotSpec> listed_robots(const ConfigNode& robots, const World& w) {
+  std::vector<RobotSpec> out;
+  for (const auto& r : robots.elements("start")) {
+    r.reject_unknown_keys({"id", "x_mm", "y_mm", "heading_rad"});
+    RobotSpec s;
+    s.id = static_cast<std::uint32_t>(r.integer("id", std::nullopt, 1, 65535));
+    s.start_mm = {r.number("x_mm", std::nullopt, w.arena.min_x_mm, w.arena.max_x_mm),
+                  r.number("y_mm", std::nullopt, w.arena.min_y_mm, w.arena.max_y_mm)};
+    s.heading_rad = r.number("heading_rad", 0.0, -2 * M_PI, 2 * M_PI);
+    for (const auto& o : out) {
+      if (o.id == s.id) r.fail("id", "robot id used twice");
+    }
+    out.push_back(s);
+  }
+  if (out.empty()) robots.fail("start", "must list at least one robot");
+  if (out.size() > static_cast<std::size_t>(kMaxRobots)) {
+    robots.fail("start", "lists " + std::to_string(out.size()) + " robots (at most " +
+                             std::to_string(kMaxRobots) + ")");
+  }
+  return out;
+}
+
+/// The robots of a generated layout ("row", "grid") in world.robots.start_area (default: the
+/// arena).
+std::vector<RobotSpec> laid_out_robots(const ConfigNode& robots, const World& w) {
+  const std::string layout = robots.string("start", std::string("row"), {"row", "grid"});
+  const int count = static_cast<int>(robots.integer("count", 5, 1, kMaxRobots));
+  field::Bounds area = w.arena;
+  if (robots.has("start_area")) {
+    area = parse_box(robots, "start_area");
+    if (area.min_x_mm < w.arena.min_x_mm || area.min_y_mm < w.arena.min_y_mm ||
+        area.max_x_mm > w.arena.max_x_mm || area.max_y_mm > w.arena.max_y_mm) {
+      robots.fail("start_area", "must lie within the arena, " + bounds_text(w.arena));
+    }
+  }
+  std::string why;
+  std::optional<std::vector<RobotSpec>> placed;
+  if (layout == "grid") {
+    const double gap = robots.number("gap_mm", kDefaultStartGapMm, 0.0, 1e6);
+    if (!(gap > 0.0)) robots.fail("gap_mm", "must be positive (the grid's spacing is 2R + gap_mm)");
+    placed = detail::grid_layout(count, area, w.robot_radius_mm, 2.0 * w.robot_radius_mm + gap, why);
+  } else {
+    if (robots.has("gap_mm")) robots.fail("gap_mm", "is for the grid layout only");
+    placed = detail::row_layout(count, area, w.robot_radius_mm, why);
+  }
+  if (!placed) robots.fail("count", why);
+  return *placed;
 }
 
 std::shared_ptr<const planning::ObstacleMap> arena_only(const field::Bounds& a) {
@@ -62,13 +130,14 @@ World default_world() {
   w.field_config = {{"type", "default"}};
   w.field = field::default_map();
   w.arena = w.field->bounds();
-  w.robots = robots_in_a_row(5, w.arena, w.robot_radius_mm);
+  std::string why;
+  w.robots = *detail::row_layout(5, w.arena, w.robot_radius_mm, why);
   w.obstacles = arena_only(w.arena);
   return w;
 }
 
 World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir) {
-  node.reject_unknown_keys({"field", "robots", "obstacles", "clock", "seed"});
+  node.reject_unknown_keys({"field", "arena", "robots", "obstacles", "clock", "seed"});
   World w;
   if (node.has("field")) {
     w.field_config = absolute_paths(node.child("field").json(), base_dir);
@@ -77,7 +146,7 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
     w.field_config = {{"type", "default"}};
     w.field = field::default_map();
   }
-  w.arena = w.field->bounds();
+  w.arena = parse_arena(node, *w.field);
   w.seed = static_cast<std::uint64_t>(node.integer("seed", 1, 0, INT64_MAX));
 
   if (node.has("clock")) {
@@ -105,26 +174,16 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
 
   ConfigNode robots = node.has("robots") ? node.child("robots")
                                           : ConfigNode::from_json(nlohmann::json::object(), node.source());
-  robots.reject_unknown_keys({"count", "radius_mm", "start"});
+  robots.reject_unknown_keys({"count", "radius_mm", "start", "start_area", "gap_mm"});
   w.robot_radius_mm = robots.number("radius_mm", 80.0, 1.0, 1000.0);
   const bool listed = robots.has("start") && robots.json()["start"].is_array();
   if (listed) {
-    if (robots.has("count")) robots.fail("count", "give either count or a start list, not both");
-    for (const auto& r : robots.elements("start")) {
-      r.reject_unknown_keys({"id", "x_mm", "y_mm", "heading_rad"});
-      RobotSpec s;
-      s.id = static_cast<std::uint32_t>(r.integer("id", std::nullopt, 1, 65535));
-      s.start_mm = {r.number("x_mm", std::nullopt, w.arena.min_x_mm, w.arena.max_x_mm),
-                    r.number("y_mm", std::nullopt, w.arena.min_y_mm, w.arena.max_y_mm)};
-      s.heading_rad = r.number("heading_rad", 0.0, -2 * M_PI, 2 * M_PI);
-      if (w.index_of(s.id) >= 0) r.fail("id", "robot id used twice");
-      w.robots.push_back(s);
+    for (const char* key : {"count", "start_area", "gap_mm"}) {
+      if (robots.has(key)) robots.fail(key, "is for the row and grid layouts, not a start list");
     }
-    if (w.robots.empty()) robots.fail("start", "must list at least one robot");
+    w.robots = listed_robots(robots, w);
   } else {
-    robots.string("start", std::string("row"), {"row"});
-    const int count = static_cast<int>(robots.integer("count", 5, 1, 64));
-    w.robots = robots_in_a_row(count, w.arena, w.robot_radius_mm);
+    w.robots = laid_out_robots(robots, w);
   }
   // Two robots cannot start on top of each other.
   for (std::size_t i = 0; i < w.robots.size(); ++i) {
@@ -151,6 +210,8 @@ nlohmann::json world_to_json(const World& w) {
                      {"heading_rad", r.heading_rad}});
   }
   return {{"field", w.field_config},
+          {"arena", {{"min_mm", {w.arena.min_x_mm, w.arena.min_y_mm}},
+                     {"max_mm", {w.arena.max_x_mm, w.arena.max_y_mm}}}},
           {"robots", {{"radius_mm", w.robot_radius_mm}, {"start", start}}},
           {"obstacles", w.obstacles_config},
           {"clock", {{"mode", to_string(w.clock.mode)}, {"scale", w.clock.scale}}},

@@ -5,6 +5,8 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/optimizer/config.hpp"
+#include "swarm/planner/config.hpp"
 
 namespace swarm::launch {
 
@@ -31,6 +33,26 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
+/// The optimizer's and the planner's configurations, as the launcher will write them, read by
+/// their own parsers: a bad search parameter (a barrier margin that is not positive, PSO
+/// parameters the swarm cannot use, planning options) is refused before anything starts, naming
+/// the launch file's field. The other services check their devices when they start.
+void check_search_services(const LaunchFile& launch, const std::string& source) {
+  for (std::size_t i = 0; i < launch.services.size(); ++i) {
+    const ServiceEntry& s = launch.services[i];
+    if (s.role != "optimizer" && s.role != "planner") continue;
+    nlohmann::json doc = {{"services", nlohmann::json::array()}};
+    for (std::size_t k = 0; k < i; ++k) doc["services"].push_back(nlohmann::json::object());
+    doc["services"].push_back({{"config", service_config(launch, s, "preflight", 0)}});
+    const ConfigNode config = ConfigNode::from_json(doc, source).child("services").at(i).child("config");
+    if (s.role == "optimizer") {
+      (void)swarm::optimizer::parse_config(config);
+    } else {
+      (void)swarm::planner::parse_config(config);
+    }
+  }
+}
+
 }  // namespace
 
 LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverrides& overrides) {
@@ -47,14 +69,18 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
   nlohmann::json world = root.has("world") ? root.child("world").json() : nlohmann::json::object();
   if (overrides.survey) {
     // A measured survey replaces the field; the arena becomes the survey's bounds and the robots
-    // line up along its lower edge (the world's listed starts would belong to the other arena).
+    // line up along its lower edge (the world's arena, start area and listed starts would belong
+    // to the other field); a grid stays a grid, in the survey's arena.
     world["field"] = {{"type", "survey"},
                       {"file", std::filesystem::absolute(*overrides.survey).string()}};
-    if (world.contains("robots") && world["robots"].contains("start") &&
-        world["robots"]["start"].is_array()) {
-      const auto n = world["robots"]["start"].size();
-      world["robots"].erase("start");
-      world["robots"]["count"] = n;
+    world.erase("arena");
+    if (world.contains("robots") && world["robots"].is_object()) {
+      world["robots"].erase("start_area");
+      if (world["robots"].contains("start") && world["robots"]["start"].is_array()) {
+        const auto n = world["robots"]["start"].size();
+        world["robots"].erase("start");
+        world["robots"]["count"] = n;
+      }
     }
   }
   if (overrides.seed) world["seed"] = *overrides.seed;
@@ -95,6 +121,7 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
     launch.services.push_back(std::move(e));
   }
   if (launch.services.empty()) root.fail("services", "must list at least one service");
+  check_search_services(launch, file.string());
   return launch;
 }
 

@@ -69,7 +69,7 @@ SimBackendConfig parse_sim(const swarm::ConfigNode& node, const Arena* world_are
     }
     if (sim.robots.empty()) node.fail("robots", "must list at least one robot");
   } else {
-    sim.robots = robots_in_a_row(static_cast<int>(node.integer("robot_count", 5, 1, 1000)), sim.arena);
+    sim.robots = robots_in_a_row(static_cast<int>(node.integer("robot_count", 5, 1, 1024)), sim.arena);
   }
   return sim;
 }

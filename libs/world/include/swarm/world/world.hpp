@@ -7,13 +7,20 @@
 //
 //   "world": {
 //     "field": {"type": "default"},          see swarm/field/field_config.hpp
+//     "arena": {"min_mm": [0, 0], "max_mm": [8000, 8000]},   optional; must hold the field's bounds
 //     "robots": {"count": 5, "radius_mm": 80, "start": "row"} or
+//               {"count": 100, "radius_mm": 80, "start": "grid", "gap_mm": 20,
+//                "start_area": {"min_mm": [0, 0], "max_mm": [3000, 3000]}} or
 //               {"radius_mm": 80, "start": [{"id": 1, "x_mm": 500, "y_mm": 300, "heading_rad": 0}, ...]}
+//       count 1..1024; "row": evenly across the start area (default: the arena), max(2R, 200 mm)
+//       above its lower edge; "grid": spacing 2R + gap_mm, centred in the start area; a layout
+//       that cannot hold the robots at >= 2R apart with their bodies in the area is refused.
 //     "obstacles": null | "deploy/maps/default-obstacles.json" | {obstacle map object},
 //     "clock": {"mode": "wall" | "scaled" | "afap", "scale": 10},
 //     "seed": 1
 //   }
-// The arena is the field's bounds.
+// The arena is the field's bounds unless "arena" makes it larger (the field is then extended by
+// its value at the nearest point of its bounds, see swarm/field/field.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -29,6 +36,11 @@
 #include "swarm/planning/obstacle_map.hpp"
 
 namespace swarm::world {
+
+/// Largest swarm of a world (the PSO engine's kMaxSwarmSize).
+inline constexpr int kMaxRobots = 1024;
+/// The grid layout's default gap between robots' bodies (spacing 2R + gap).
+inline constexpr double kDefaultStartGapMm = 20.0;
 
 enum class ClockMode { Wall, Scaled, Afap };
 std::string to_string(ClockMode m);

@@ -24,7 +24,7 @@ struct ModelLimits {
   std::size_t trail_points = 600;   ///< per robot
   double trail_step_mm = 10.0;      ///< a trail point every this many mm driven
   std::size_t gbest_points = 1000;  ///< Gbest history before it is decimated
-  std::size_t max_robots = 256;
+  std::size_t max_robots = 1024;
   std::size_t max_services = 64;
   double stale_pose_s = 1.0;    ///< a pose older than this is shown stale
   double stale_health_s = 2.0;  ///< a health older than this is shown stale
