@@ -98,7 +98,7 @@ std::vector<RobotSpec> laid_out_robots(const ConfigNode& robots, const World& w)
   std::string why;
   std::optional<std::vector<RobotSpec>> placed;
   if (layout == "grid") {
-    const double gap = robots.number("gap_mm", kDefaultStartGapMm, 0.0, 1e6);
+    const double gap = robots.number("gap_mm", kDefaultStartGapMm, -1e6, 1e6);
     if (!(gap > 0.0)) robots.fail("gap_mm", "must be positive (the grid's spacing is 2R + gap_mm)");
     placed = detail::grid_layout(count, area, w.robot_radius_mm, 2.0 * w.robot_radius_mm + gap, why);
   } else {
