@@ -265,8 +265,10 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
   while (!should_stop()) {
     if (finished_at) {
       if (config.exit_when_done) {
-        // Give the final state time to be delivered (and acknowledged) before leaving.
-        state_writer.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+        // Give the final state time to be delivered (and acknowledged) before leaving: with
+        // it, the state leaves the bus. A thousand robots' state is about 80 KB, which a loaded
+        // host took over a second to deliver (the call returns once every reader has it).
+        state_writer.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
         const auto left = kFinalDelivery - (std::chrono::steady_clock::now() - *finished_at);
         if (left > 0ns) swarm::Shutdown::wait_for(left);
         break;
