@@ -52,6 +52,23 @@ TEST(Snapshot, RingSpso2006RoundTripContinuesIdentically) {
   expect_same_continuation(Params::spso(Variant::spso2006, Topology::ring));
 }
 
+TEST(Snapshot, ALargeRingSwarmRoundTripsWithMasksOfSeveralWords) {
+  Params p = Params::spso(Variant::spso2006, Topology::ring);
+  p.swarm_size = 300;  // informant masks of 5 words; the lost robot sits in the fourth
+  Engine a(p, kBox, 11);
+  testing::step(a, bumpy);
+  a.mark_lost(200);
+  const nlohmann::json snap = a.snapshot();
+  EXPECT_TRUE(snap["particles"][0]["informants"].is_array());
+  Engine b = Engine::restore(nlohmann::json::parse(snap.dump()));
+  EXPECT_FALSE(b.live(200));
+  EXPECT_TRUE(b.informants_of(0).test(299));
+  EXPECT_EQ(b.snapshot(), snap);
+  testing::run_to_end(a, bumpy);
+  testing::run_to_end(b, bumpy);
+  EXPECT_EQ(a.snapshot(), b.snapshot());
+}
+
 TEST(Snapshot, MidIterationWithLostRobotRoundTrips) {
   Engine a(Params::inertia_weight(2.0), kBox, 5);
   testing::step(a, bumpy);
