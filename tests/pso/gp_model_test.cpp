@@ -1,11 +1,14 @@
 // The Gaussian-process model of the surrogate variant: the incremental factor agrees with a full
-// solve, the fit prefers the right length scale, and the same samples give the same bits.
+// solve, the fit prefers the right length scale, the same samples give the same bits, added one
+// by one or in batches.
 #include "swarm/pso/gp_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "swarm/pso/random.hpp"
 
@@ -92,6 +95,38 @@ TEST(GpModel, SameSamplesSameBits) {
     ASSERT_EQ(a.grid_var(g), b.grid_var(g));
   }
   EXPECT_EQ(a.mean_argmax(), b.mean_argmax());
+}
+
+TEST(GpModel, BatchesGiveTheBitsOfSampleBySample) {
+  // Batches of 1 to 12 (blocks of up to 8 rows, refit points inside batches, 256 crossed), as
+  // swarms of any size add them, against the samples one by one.
+  const GpModel one_by_one = filled(300, 21);
+  GpModel batched;
+  batched.reset(kBox, GpSettings{});
+  const auto& xs = one_by_one.sample_positions();
+  const auto& ys = one_by_one.sample_values();
+  for (int i = 0, count = 1; i < one_by_one.size(); i += count, count = count % 12 + 1) {
+    const int n = std::min(count, one_by_one.size() - i);
+    batched.add(&xs[static_cast<std::size_t>(i)], &ys[static_cast<std::size_t>(i)], n);
+  }
+  ASSERT_EQ(batched.size(), one_by_one.size());
+  EXPECT_EQ(batched.hyper().length_mm, one_by_one.hyper().length_mm);
+  EXPECT_EQ(batched.hyper().signal_var, one_by_one.hyper().signal_var);
+  for (int g = 0; g < batched.grid_size(); ++g) {
+    ASSERT_EQ(batched.grid_mean(g), one_by_one.grid_mean(g)) << "grid point " << g;
+    ASSERT_EQ(batched.grid_var(g), one_by_one.grid_var(g)) << "grid point " << g;
+  }
+  const Eigen::Vector2d p(1234.0, 2345.0);
+  EXPECT_EQ(batched.mean_at(p), one_by_one.mean_at(p));
+  EXPECT_EQ(batched.var_at(p), one_by_one.var_at(p));
+}
+
+TEST(GpModel, KernelValuesGiveTheMeanOfMeanAt) {
+  const GpModel m = filled(90, 5);
+  const Eigen::Vector2d p(2100.0, 700.0);
+  std::vector<double> k;
+  for (const auto& x : m.sample_positions()) k.push_back(m.kernel(p, x));
+  EXPECT_EQ(m.mean_from_kernels(k.data()), m.mean_at(p));
 }
 
 TEST(GpModel, RepeatedSamplesAtOneSpotStayFinite) {

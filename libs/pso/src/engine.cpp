@@ -136,12 +136,7 @@ void Engine::mark_lost(int k) {
 }
 
 void Engine::complete_iteration() {
-  if (params_.variant == Variant::surrogate) {
-    for (Mask m = started_mask_; m != 0; m &= m - 1) {
-      const int k = __builtin_ctzll(m);
-      surrogate_.add(x_[k], cost_[k]);
-    }
-  }
+  if (params_.variant == Variant::surrogate) surrogate_.add(x_, cost_, started_mask_);
   // Gbest from all Pbests at once (lost particles' memory included); ties go to the lower index.
   int best = -1;
   double best_cost = gbest_cost_;

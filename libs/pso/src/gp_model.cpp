@@ -60,51 +60,149 @@ double GpModel::kernel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const
   return matern52((a - b).norm(), hyper_.length_mm, hyper_.signal_var);
 }
 
-void GpModel::add(const Eigen::Vector2d& p, double rssi_dbm) {
-  xs_.push_back(p);
-  ys_.push_back(rssi_dbm);
+void GpModel::add(const Eigen::Vector2d& p, double rssi_dbm) { add(&p, &rssi_dbm, 1); }
+
+void GpModel::add(const Eigen::Vector2d* p, const double* rssi_dbm, int count) {
+  // Rows not yet in the factor: a refit rebuilds every row, so rows pending before one are
+  // simply left to it (the same factor as appending them first and then rebuilding).
+  int pending_from = size();
+  for (int s = 0; s < count; ++s) {
+    xs_.push_back(p[s]);
+    ys_.push_back(rssi_dbm[s]);
+    if (is_refit_point(size())) {
+      refit();
+      pending_from = size();
+    }
+  }
   alpha_size_ = -1;
-  if (is_refit_point(size())) {
-    refit();
-  } else {
-    append_row(size() - 1);
+  append_rows(pending_from, size() - pending_from);
+}
+
+void GpModel::append_rows(int first, int count) {
+  // In blocks of up to kBlock rows: each old row of L and V is then read once per block instead
+  // of once per sample (V alone is n x G doubles, several MB at 1000 samples).
+  while (count > 0) {
+    const int b = std::min(count, kBlock);
+    switch (b) {
+      case 1:
+        append_block<1>(first);
+        break;
+      case 2:
+        append_block<2>(first);
+        break;
+      case 3:
+        append_block<3>(first);
+        break;
+      case 4:
+        append_block<4>(first);
+        break;
+      case 5:
+        append_block<5>(first);
+        break;
+      case 6:
+        append_block<6>(first);
+        break;
+      case 7:
+        append_block<7>(first);
+        break;
+      default:
+        append_block<8>(first);
+        break;
+    }
+    first += b;
+    count -= b;
   }
 }
 
-void GpModel::append_row(int i) {
-  const double noise = hyper_.noise_var;
-  const Eigen::Vector2d& xi = xs_[i];
-  const std::size_t start = l_.size();
-  l_.resize(start + static_cast<std::size_t>(i) + 1);
-  double* li = &l_[start];
-  double sum_sq = 0.0;
-  for (int j = 0; j < i; ++j) {
-    const double lij = (kernel(xi, xs_[j]) - dot(li, row(j), j)) / row(j)[j];
-    li[j] = lij;
-    sum_sq += lij * lij;
+template <int B>
+void GpModel::append_block(int first) {
+  // Rows first .. first + B - 1 of L, z and V, with, for every entry, exactly the operations
+  // (and their order) of appending the rows one by one: the results do not depend on how the
+  // samples were grouped, which is what lets restore() replay a snapshot sample by sample.
+  static_assert(B >= 1 && B <= kBlock, "block size");
+  l_.resize(static_cast<std::size_t>(first + B) * (first + B + 1) / 2);
+  double* li[B];
+  for (int a = 0; a < B; ++a)
+    li[a] = &l_[static_cast<std::size_t>(first + a) * (first + a + 1) / 2];
+  // Columns of the old rows: B independent dot products per column, interleaved.
+  for (int j = 0; j < first; ++j) {
+    const double* rj = row(j);
+    double s[B] = {};
+    for (int m = 0; m < j; ++m) {
+      const double r = rj[m];
+      for (int a = 0; a < B; ++a) s[a] += li[a][m] * r;
+    }
+    for (int a = 0; a < B; ++a) li[a][j] = (kernel(xs_[first + a], xs_[j]) - s[a]) / rj[j];
   }
-  const double pivot = hyper_.signal_var + noise - sum_sq;
-  const double lii = std::sqrt(std::max(pivot, kMinPivot));
-  li[i] = lii;
-  const double zi = (ys_[i] - hyper_.mean - dot(li, z_.data(), i)) / lii;
-  z_.push_back(zi);
+  // The block's own columns, the diagonal and z, row by row.
+  for (int a = 0; a < B; ++a) {
+    const int i = first + a;
+    for (int j = first; j < i; ++j) {
+      li[a][j] = (kernel(xs_[i], xs_[j]) - dot(li[a], row(j), j)) / row(j)[j];
+    }
+    double sum_sq = 0.0;
+    for (int j = 0; j < i; ++j) sum_sq += li[a][j] * li[a][j];
+    const double pivot = hyper_.signal_var + hyper_.noise_var - sum_sq;
+    li[a][i] = std::sqrt(std::max(pivot, kMinPivot));
+    z_.push_back((ys_[i] - hyper_.mean - dot(li[a], z_.data(), i)) / li[a][i]);
+  }
+  append_v_rows<B>(first, li);
+}
 
-  // The new row of V = L^-1 K(X, grid), then the posterior on the grid.
+template <int B>
+void GpModel::append_v_rows(int first, double* const* li) {
+  // The new rows of V = L^-1 K(X, grid), then the posterior on the grid. Per tile of the grid
+  // (kept in the L1 cache with the B new rows' part of it), the old rows of V stream past once,
+  // four at a time; per entry, the same subtractions in the same order as the one-row-at-a-time
+  // recurrence out -= L(i, j) V(j), j ascending.
+  using Span = Eigen::Map<Eigen::ArrayXd>;
+  using ConstSpan = Eigen::Map<const Eigen::ArrayXd>;
+  constexpr int kTile = 256;
   const int g_count = grid_size();
-  scratch_.resize(static_cast<std::size_t>(g_count));
-  double* vr = scratch_.data();
-  for (int g = 0; g < g_count; ++g) vr[g] = kernel(xi, grid_[g]);
-  for (int j = 0; j < i; ++j) {
-    const double lij = li[j];
-    const double* vj = &v_[static_cast<std::size_t>(j) * g_count];
-    for (int g = 0; g < g_count; ++g) vr[g] -= lij * vj[g];
+  const std::size_t stride = static_cast<std::size_t>(g_count);
+  scratch_.resize(static_cast<std::size_t>(B) * stride);
+  double* vr[B];
+  for (int a = 0; a < B; ++a) vr[a] = &scratch_[a * stride];
+  for (int a = 0; a < B; ++a) {
+    for (int g = 0; g < g_count; ++g) vr[a][g] = kernel(xs_[first + a], grid_[g]);
   }
-  for (int g = 0; g < g_count; ++g) {
-    vr[g] /= lii;
-    var_[g] = std::max(var_[g] - vr[g] * vr[g], 0.0);
-    mu_[g] += vr[g] * zi;
+  for (int g0 = 0; g0 < g_count; g0 += kTile) {
+    const Eigen::Index len = std::min(kTile, g_count - g0);
+    const double* v = v_.data() + g0;
+    int j = 0;
+    for (; j + 4 <= first; j += 4) {
+      const ConstSpan v0(v + j * stride, len), v1(v + (j + 1) * stride, len),
+          v2(v + (j + 2) * stride, len), v3(v + (j + 3) * stride, len);
+      for (int a = 0; a < B; ++a) {
+        Span out(vr[a] + g0, len);
+        const double* l = li[a] + j;
+        out = out - l[0] * v0 - l[1] * v1 - l[2] * v2 - l[3] * v3;
+      }
+    }
+    for (; j < first; ++j) {
+      const ConstSpan vj(v + j * stride, len);
+      for (int a = 0; a < B; ++a) {
+        Span out(vr[a] + g0, len);
+        out = out - li[a][j] * vj;
+      }
+    }
   }
-  v_.insert(v_.end(), vr, vr + g_count);
+  for (int a = 0; a < B; ++a) {
+    double* out = vr[a];
+    for (int j = first; j < first + a; ++j) {
+      const double lij = li[a][j];
+      const double* vj = vr[j - first];
+      for (int c = 0; c < g_count; ++c) out[c] -= lij * vj[c];
+    }
+    const double lii = li[a][first + a];
+    const double zi = z_[static_cast<std::size_t>(first + a)];
+    for (int c = 0; c < g_count; ++c) {
+      out[c] /= lii;
+      var_[c] = std::max(var_[c] - out[c] * out[c], 0.0);
+      mu_[c] += out[c] * zi;
+    }
+  }
+  for (int a = 0; a < B; ++a) v_.insert(v_.end(), vr[a], vr[a] + g_count);
 }
 
 void GpModel::rebuild() {
@@ -114,12 +212,12 @@ void GpModel::rebuild() {
   mu_.assign(grid_.size(), hyper_.mean);
   var_.assign(grid_.size(), hyper_.signal_var);
   alpha_size_ = -1;
-  for (int i = 0; i < size(); ++i) append_row(i);
+  append_rows(0, size());
 }
 
 double GpModel::log_marginal_likelihood(const std::vector<int>& idx, const GpHyper& h) const {
   const int n = static_cast<int>(idx.size());
-  Eigen::MatrixXd k(n, n);
+  RowMatrix k(n, n);
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b <= a; ++b) {
       k(a, b) = matern52((xs_[idx[a]] - xs_[idx[b]]).norm(), h.length_mm, h.signal_var);
@@ -133,29 +231,50 @@ double GpModel::log_marginal_likelihood(const std::vector<int>& idx, const GpHyp
   return -0.5 * q - log_det - 0.5 * n * std::log(2.0 * M_PI);
 }
 
-double GpModel::cholesky_solve(Eigen::MatrixXd& k, const Eigen::VectorXd& r, double& q) {
-  // In place on the lower triangle, with the same pivot floor as append_row(); returns
-  // log det(L) and q = |L^-1 r|^2.
+double GpModel::cholesky_solve(RowMatrix& k, const Eigen::VectorXd& r, double& q) {
+  // In place on the lower triangle, with the same pivot floor as append_block(); returns
+  // log det(L) and q = |L^-1 r|^2. Row-major, so every inner product runs along two rows; four
+  // rows at a time, so four independent sums are in flight (each sum keeps its order).
   const int n = static_cast<int>(k.rows());
   for (int j = 0; j < n; ++j) {
-    double d = k(j, j);
-    for (int m = 0; m < j; ++m) d -= k(j, m) * k(j, m);
-    k(j, j) = std::sqrt(std::max(d, kMinPivot));
-    for (int a = j + 1; a < n; ++a) {
-      double s = k(a, j);
-      for (int m = 0; m < j; ++m) s -= k(a, m) * k(j, m);
-      k(a, j) = s / k(j, j);
+    const double* rj = k.row(j).data();
+    double d = rj[j];
+    for (int m = 0; m < j; ++m) d -= rj[m] * rj[m];
+    const double pivot = std::sqrt(std::max(d, kMinPivot));
+    k(j, j) = pivot;
+    int a = j + 1;
+    for (; a + 4 <= n; a += 4) {
+      const double *r0 = k.row(a).data(), *r1 = k.row(a + 1).data(), *r2 = k.row(a + 2).data(),
+                   *r3 = k.row(a + 3).data();
+      double s0 = r0[j], s1 = r1[j], s2 = r2[j], s3 = r3[j];
+      for (int m = 0; m < j; ++m) {
+        s0 -= r0[m] * rj[m];
+        s1 -= r1[m] * rj[m];
+        s2 -= r2[m] * rj[m];
+        s3 -= r3[m] * rj[m];
+      }
+      k(a, j) = s0 / pivot;
+      k(a + 1, j) = s1 / pivot;
+      k(a + 2, j) = s2 / pivot;
+      k(a + 3, j) = s3 / pivot;
+    }
+    for (; a < n; ++a) {
+      const double* ra = k.row(a).data();
+      double s = ra[j];
+      for (int m = 0; m < j; ++m) s -= ra[m] * rj[m];
+      k(a, j) = s / pivot;
     }
   }
   double log_det = 0.0;
   q = 0.0;
   Eigen::VectorXd w = r;
   for (int a = 0; a < n; ++a) {
+    const double* ra = k.row(a).data();
     double s = w[a];
-    for (int m = 0; m < a; ++m) s -= k(a, m) * w[m];
-    w[a] = s / k(a, a);
+    for (int m = 0; m < a; ++m) s -= ra[m] * w[m];
+    w[a] = s / ra[a];
     q += w[a] * w[a];
-    log_det += std::log(k(a, a));
+    log_det += std::log(ra[a]);
   }
   return log_det;
 }
@@ -181,14 +300,16 @@ void GpModel::refit() {
     Eigen::VectorXd r(m);
     for (int a = 0; a < m; ++a) r[a] = ys_[idx[a]] - mean;
     double best_lml = -std::numeric_limits<double>::infinity();
-    Eigen::MatrixXd c(m, m), work(m, m);
+    RowMatrix distance(m, m), c(m, m), work(m, m);
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j <= i; ++j) distance(i, j) = (xs_[idx[i]] - xs_[idx[j]]).norm();
+    }
     for (int a = 0; a < kLengths; ++a) {
       const double t = static_cast<double>(a) / (kLengths - 1);
       const double length =
           settings_.length_min_mm * std::pow(settings_.length_max_mm / settings_.length_min_mm, t);
       for (int i = 0; i < m; ++i) {
-        for (int j = 0; j <= i; ++j)
-          c(i, j) = matern52((xs_[idx[i]] - xs_[idx[j]]).norm(), length, 1.0);
+        for (int j = 0; j <= i; ++j) c(i, j) = matern52(distance(i, j), length, 1.0);
       }
       for (double eta : {0.003, 0.03, 0.15}) {
         work = c;
@@ -205,6 +326,7 @@ void GpModel::refit() {
     }
   }
   hyper_ = best;
+  ++generation_;
   rebuild();
 }
 
@@ -226,6 +348,13 @@ double GpModel::mean_at(const Eigen::Vector2d& p) const {
   update_weights();
   double s = hyper_.mean;
   for (int j = 0; j < size(); ++j) s += kernel(p, xs_[j]) * alpha_[j];
+  return s;
+}
+
+double GpModel::mean_from_kernels(const double* k) const {
+  update_weights();  // the same sum as mean_at(), term by term
+  double s = hyper_.mean;
+  for (int j = 0; j < size(); ++j) s += k[j] * alpha_[j];
   return s;
 }
 

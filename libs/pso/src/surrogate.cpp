@@ -18,6 +18,20 @@ void SurrogatePlanner::reset(const Params& params, const Box& box) {
   s.noise_min_db = params.noise_min;
   s.grid_step_mm = params.grid_step;
   model_.reset(box, s);
+  patches_.assign(4, FinePatch{});
+  use_clock_ = 0;
+}
+
+void SurrogatePlanner::add(const std::vector<Eigen::Vector2d>& x, const std::vector<double>& cost,
+                           Mask reported) {
+  batch_x_.clear();
+  batch_rssi_.clear();
+  for (Mask m = reported; m != 0; m &= m - 1) {
+    const int k = __builtin_ctzll(m);
+    batch_x_.push_back(x[k]);
+    batch_rssi_.push_back(-cost[k]);
+  }
+  model_.add(batch_x_.data(), batch_rssi_.data(), static_cast<int>(batch_x_.size()));
 }
 
 double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, double best) const {
@@ -41,14 +55,51 @@ double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, 
   return upside / (1.0 + metres);
 }
 
-bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) const {
-  // UCB on a fine grid (7 x 7 points, 100 mm apart) around the best reading: the candidate grid
-  // is too coarse for the strongest spot of a measured floor (it can be a 0.02 m^2 patch). The
-  // mean is the model's; the sd comes from the kLocal samples nearest the best reading only
-  // (an upper bound of the full posterior's, at O(kLocal^2) per point instead of O(n^2)).
+namespace {
+// The fine grid: 7 x 7 points, 100 mm apart, around the refined reading.
+constexpr int kFineHalf = 3;
+constexpr double kFineStep = 100.0;
+}  // namespace
+
+const SurrogatePlanner::FinePatch& SurrogatePlanner::fine_patch(const Eigen::Vector2d& seed) {
+  FinePatch* patch = nullptr;
+  for (auto& p : patches_) {
+    if (p.generation == model_.generation() && p.seed == seed) patch = &p;
+  }
+  if (patch == nullptr) {
+    patch = &*std::min_element(
+        patches_.begin(), patches_.end(),
+        [](const FinePatch& a, const FinePatch& b) { return a.last_used < b.last_used; });
+    patch->seed = seed;
+    patch->generation = model_.generation();
+    patch->samples = 0;
+    patch->points.clear();
+    for (int i = -kFineHalf; i <= kFineHalf; ++i) {
+      for (int j = -kFineHalf; j <= kFineHalf; ++j) {
+        patch->points.push_back((seed + Eigen::Vector2d(i * kFineStep, j * kFineStep))
+                                    .cwiseMax(box_.lo)
+                                    .cwiseMin(box_.hi));
+      }
+    }
+    patch->kernels.assign(patch->points.size(), {});
+  }
+  patch->last_used = ++use_clock_;
+  const auto& xs = model_.sample_positions();
+  for (std::size_t c = 0; c < patch->points.size(); ++c) {
+    for (int j = patch->samples; j < model_.size(); ++j) {
+      patch->kernels[c].push_back(model_.kernel(patch->points[c], xs[j]));
+    }
+  }
+  patch->samples = model_.size();
+  return *patch;
+}
+
+bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) {
+  // UCB on the fine grid around the best reading: the candidate grid is too coarse for the
+  // strongest spot of a measured floor (it can be a 0.02 m^2 patch). The mean is the model's;
+  // the sd comes from the kLocal samples nearest the best reading only (an upper bound of the
+  // full posterior's, at O(kLocal^2) per point instead of O(n^2)).
   constexpr int kLocal = 24;
-  constexpr int kHalf = 3;
-  constexpr double kStep = 100.0;
   const auto& xs = model_.sample_positions();
   const int n = model_.size();
   if (n == 0) return false;
@@ -66,20 +117,19 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
   const Eigen::MatrixXd l = llt.matrixL();
+  const FinePatch& patch = fine_patch(best_pos);
   Eigen::VectorXd ks(m);
   double best_score = -std::numeric_limits<double>::infinity();
-  for (int i = -kHalf; i <= kHalf; ++i) {
-    for (int j = -kHalf; j <= kHalf; ++j) {
-      const Eigen::Vector2d c =
-          (best_pos + Eigen::Vector2d(i * kStep, j * kStep)).cwiseMax(box_.lo).cwiseMin(box_.hi);
-      for (int a = 0; a < m; ++a) ks[a] = model_.kernel(c, xs[idx[a]]);
-      const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
-      const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
-      const double score = model_.mean_at(c) + params_.kappa * std::sqrt(var);
-      if (score > best_score) {
-        best_score = score;
-        out = c;
-      }
+  for (std::size_t p = 0; p < patch.points.size(); ++p) {
+    const Eigen::Vector2d& c = patch.points[p];
+    for (int a = 0; a < m; ++a) ks[a] = model_.kernel(c, xs[idx[a]]);
+    const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
+    const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
+    const double score =
+        model_.mean_from_kernels(patch.kernels[p].data()) + params_.kappa * std::sqrt(var);
+    if (score > best_score) {
+      best_score = score;
+      out = c;
     }
   }
   return true;

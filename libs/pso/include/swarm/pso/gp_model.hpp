@@ -43,6 +43,9 @@ class GpModel {
   void reset(const Box& box, const GpSettings& settings);
   /// One reading `rssi_dbm` (higher is better) taken at `p`.
   void add(const Eigen::Vector2d& p, double rssi_dbm);
+  /// `count` readings at once (an iteration's): the same model, bit for bit, as adding them one
+  /// by one in this order, at a fraction of the cost (the factor and V are read once).
+  void add(const Eigen::Vector2d* p, const double* rssi_dbm, int count);
 
   int size() const { return static_cast<int>(ys_.size()); }
   const GpHyper& hyper() const { return hyper_; }
@@ -58,6 +61,11 @@ class GpModel {
   /// Posterior mean at any point, O(n) (after the first call per sample count, which solves
   /// for the weights in O(n^2)).
   double mean_at(const Eigen::Vector2d& p) const;
+  /// mean_at(p) from k[j] = kernel(p, sample j) for every sample (kept by a caller that asks
+  /// about the same points again and again): O(n) multiply-adds, no kernel evaluations.
+  double mean_from_kernels(const double* k) const;
+  /// Incremented by every refit: kernel values computed before it are stale.
+  int generation() const { return generation_; }
   /// Posterior variance at any point, O(n^2).
   double var_at(const Eigen::Vector2d& p) const;
   /// The model's maximum: the best grid mean refined by a pattern search on the mean, within
@@ -70,9 +78,16 @@ class GpModel {
 
  private:
   void refit();
-  static double cholesky_solve(Eigen::MatrixXd& k, const Eigen::VectorXd& r, double& q);
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  static double cholesky_solve(RowMatrix& k, const Eigen::VectorXd& r, double& q);
   void rebuild();
-  void append_row(int i);
+  /// Rows [first, first + count) of L, z and V, for samples already in xs_ and ys_.
+  void append_rows(int first, int count);
+  template <int B>
+  void append_block(int first);
+  template <int B>
+  void append_v_rows(int first, double* const* li);
+  static constexpr int kBlock = 8;
   const double* row(int i) const { return &l_[static_cast<std::size_t>(i) * (i + 1) / 2]; }
   void update_weights() const;
 
@@ -88,6 +103,7 @@ class GpModel {
   std::vector<double> mu_, var_;
   mutable std::vector<double> alpha_;  // (K + noise)^-1 (y - mean), computed on demand
   mutable int alpha_size_ = -1;
+  int generation_ = 0;
   std::vector<double> scratch_;
 };
 

@@ -27,6 +27,9 @@ class SurrogatePlanner {
   void reset(const Params& params, const Box& box);
   /// One sample: a reading of cost (-RSSI) at p.
   void add(const Eigen::Vector2d& p, double cost) { model_.add(p, -cost); }
+  /// An iteration's samples: those of the particles in `reported`, in index order (the same
+  /// model as adding them one by one).
+  void add(const std::vector<Eigen::Vector2d>& x, const std::vector<double>& cost, Mask reported);
   /// Targets for every particle not in `lost`, from the positions `x`; `best_cost` is the best
   /// reading's cost (Gbest).
   void plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
@@ -41,9 +44,21 @@ class SurrogatePlanner {
     double mean;
     double sd;
   };
+  /// The fine grid around one refined reading, with the kernel values of its points against
+  /// every sample so far: the seeds rarely move, so each iteration only the new samples' kernel
+  /// values are computed (the model's mean at the points is then O(n) multiply-adds).
+  struct FinePatch {
+    Eigen::Vector2d seed{0.0, 0.0};
+    int generation = -1;  ///< the model's generation the kernel values belong to (-1: unused)
+    int samples = 0;      ///< kernel values held per point
+    long last_used = 0;
+    std::vector<Eigen::Vector2d> points;
+    std::vector<std::vector<double>> kernels;  ///< per point, per sample
+  };
   double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
   std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos) const;
-  bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) const;
+  const FinePatch& fine_patch(const Eigen::Vector2d& seed);
+  bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out);
   Eigen::Vector2d head_for(const Eigen::Vector2d& from, const Eigen::Vector2d& goal) const;
 
   Params params_;
@@ -51,6 +66,10 @@ class SurrogatePlanner {
   GpModel model_;
   std::vector<Candidate> candidates_;
   std::vector<Eigen::Vector2d> chosen_;
+  std::vector<FinePatch> patches_;  ///< a few, the least recently used one replaced
+  long use_clock_ = 0;
+  std::vector<Eigen::Vector2d> batch_x_;
+  std::vector<double> batch_rssi_;
 };
 
 }  // namespace swarm::pso
