@@ -34,16 +34,25 @@ double ms_per_iteration(const swarm::pso::Params& params, const swarm::field::Fi
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / iterations;
 }
 
-void monte_carlo(const char* name, const swarm::field::Field& field, int runs) {
-  const swarm::pso::Params p = swarm::pso::Params::surrogate_search();
+double timed_set(const swarm::pso::Params& p, const swarm::field::Field& field, int runs,
+                 swarm::experiment::SetSummary& sum) {
   const auto t0 = Clock::now();
   const auto results = swarm::experiment::run_many(p, field, 1, runs);
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const auto sum = swarm::experiment::summarise(results, field, 0.5, s);
+  sum = swarm::experiment::summarise(results, field, 0.5, s);
+  return s;
+}
+
+void monte_carlo(const char* name, const swarm::field::Field& field, int runs) {
+  swarm::experiment::SetSummary sum, pso_sum;
+  const double s = timed_set(swarm::pso::Params::surrogate_search(), field, runs, sum);
+  const double pso_s = timed_set(swarm::pso::Params::inertia_weight(3.0), field, runs, pso_sum);
   std::printf(
       "surrogate MC: %d runs on %s in %.2f s wall time, all cores (target < 30 s on 2 "
-      "cores for 1000); success %.1f %%, avgD %.1f m\n",
-      runs, name, s, 100 * sum.success_rate, sum.avg_total_distance_mm / 1000);
+      "cores for 1000); success %.1f %%, avgD %.1f m; set 2 (inertia w1=3) the same way: "
+      "%.2f s, success %.1f %%, avgD %.1f m\n",
+      runs, name, s, 100 * sum.success_rate, sum.avg_total_distance_mm / 1000, pso_s,
+      100 * pso_sum.success_rate, pso_sum.avg_total_distance_mm / 1000);
 }
 
 }  // namespace

@@ -73,6 +73,9 @@ Params Params::surrogate_search(Acquisition a) {
   Params p;
   p.variant = Variant::surrogate;
   p.acquisition = a;
+  // Sets 30-31: the compass search's small gains restart the stall count, so a shorter one keeps
+  // the driving at or below set 2's on the measured surveys (docs/experiments.md).
+  p.stall_iterations = 15;
   return p;
 }
 

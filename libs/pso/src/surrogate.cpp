@@ -59,6 +59,12 @@ namespace {
 // The fine grid: 7 x 7 points, 100 mm apart, around the refined reading.
 constexpr int kFineHalf = 3;
 constexpr double kFineStep = 100.0;
+// The compass search: its two step lengths; a point counts as sampled with a sample (or a target
+// of this iteration) within kPatternVisited steps of it; UCB's pick counts as a sampled spot
+// within kVisitedMm.
+constexpr double kPatternStep[2] = {100.0, 50.0};
+constexpr double kPatternVisited = 0.34;
+constexpr double kVisitedMm = 30.0;
 }  // namespace
 
 const SurrogatePlanner::FinePatch& SurrogatePlanner::fine_patch(const Eigen::Vector2d& seed) {
@@ -79,6 +85,19 @@ const SurrogatePlanner::FinePatch& SurrogatePlanner::fine_patch(const Eigen::Vec
         patch->points.push_back((seed + Eigen::Vector2d(i * kFineStep, j * kFineStep))
                                     .cwiseMax(box_.lo)
                                     .cwiseMin(box_.hi));
+      }
+    }
+    static const Eigen::Vector2d kDirections[8] = {{1, 0},
+                                                   {-1, 0},
+                                                   {0, 1},
+                                                   {0, -1},
+                                                   {M_SQRT1_2, M_SQRT1_2},
+                                                   {-M_SQRT1_2, M_SQRT1_2},
+                                                   {M_SQRT1_2, -M_SQRT1_2},
+                                                   {-M_SQRT1_2, -M_SQRT1_2}};
+    for (double step : kPatternStep) {  // the compass search's points, the last 16
+      for (const auto& d : kDirections) {
+        patch->points.push_back((seed + step * d).cwiseMax(box_.lo).cwiseMin(box_.hi));
       }
     }
     patch->kernels.assign(patch->points.size(), {});
@@ -135,17 +154,63 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   return true;
 }
 
-std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2d& best_pos) const {
+std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2d& best_pos,
+                                                            int count) const {
+  // The best reading, then, while fewer than `count`, the best reading over kRegionMm from every
+  // seed so far.
   constexpr double kRegionMm = 1000.0;
   std::vector<Eigen::Vector2d> seeds{best_pos};
   const auto& xs = model_.sample_positions();
   const auto& ys = model_.sample_values();
-  int second = -1;
-  for (int i = 0; i < model_.size(); ++i) {
-    if ((xs[i] - best_pos).norm() > kRegionMm && (second < 0 || ys[i] > ys[second])) second = i;
+  while (static_cast<int>(seeds.size()) < count) {
+    int next = -1;
+    for (int i = 0; i < model_.size(); ++i) {
+      bool far = true;
+      for (const auto& s : seeds) far = far && (xs[i] - s).squaredNorm() > kRegionMm * kRegionMm;
+      if (far && (next < 0 || ys[i] > ys[next])) next = i;
+    }
+    if (next < 0) break;
+    seeds.push_back(xs[next]);
   }
-  if (second >= 0) seeds.push_back(xs[second]);
   return seeds;
+}
+
+bool SurrogatePlanner::sampled_near(const Eigen::Vector2d& p, double radius,
+                                    bool or_targeted) const {
+  const double r2 = radius * radius;
+  for (const auto& x : model_.sample_positions()) {
+    if ((x - p).squaredNorm() < r2) return true;
+  }
+  if (!or_targeted) return false;
+  for (const auto& t : chosen_) {
+    if ((t - p).squaredNorm() < r2) return true;
+  }
+  return false;
+}
+
+bool SurrogatePlanner::refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out) {
+  if (!local_step(seed, out)) return false;
+  // The model is smoother than the strongest spot of a measured floor (a stripe 100 mm wide on
+  // flat-ble-a1): once UCB only offers a spot already sampled, a compass search on the readings
+  // takes over: the unsampled one of the 8 neighbours kPatternStep[0] away with the best model
+  // mean, else kPatternStep[1] away. A new best reading moves the seed and starts it again.
+  if (!sampled_near(out, kVisitedMm, false)) return true;
+  const FinePatch& patch = fine_patch(seed);
+  for (int s = 0; s < 2; ++s) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (int d = 0; d < 8; ++d) {
+      const std::size_t p = patch.points.size() - 16 + static_cast<std::size_t>(8 * s + d);
+      const Eigen::Vector2d& c = patch.points[p];
+      if (sampled_near(c, kPatternVisited * kPatternStep[s], true)) continue;
+      const double m = model_.mean_from_kernels(patch.kernels[p].data());
+      if (m > best) {
+        best = m;
+        out = c;
+      }
+    }
+    if (best > -std::numeric_limits<double>::infinity()) return true;
+  }
+  return true;
 }
 
 void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, double best_cost,
@@ -159,11 +224,11 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
   }
   chosen_.clear();
   const int n = static_cast<int>(x.size());
-  // The best reading and the best of another region (more than kRegionMm away) are each refined
-  // by the live robot nearest them (local_step); the others explore. Several regions of a
-  // measured floor come within a few tenths of a dB of each other.
+  // The best reading and the best of other regions (more than 1 m away; two with 5 robots or
+  // more, else one) are each refined by the live robot nearest them (refine()); the others
+  // explore. Several regions of a measured floor come within a few tenths of a dB of each other.
   Mask busy = lost;
-  for (const Eigen::Vector2d& seed : refine_seeds(best_pos)) {
+  for (const Eigen::Vector2d& seed : refine_seeds(best_pos, n >= 5 ? 3 : 2)) {
     Eigen::Vector2d local;
     int nearest = -1;
     for (int k = 0; k < n; ++k) {
@@ -172,7 +237,8 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
         nearest = k;
       }
     }
-    if (nearest < 0 || !local_step(seed, local)) break;
+    const bool ok = nearest >= 0 && refine(seed, local);
+    if (!ok) break;
     busy |= Mask{1} << nearest;
     chosen_.push_back(local);
     targets[nearest] = head_for(x[nearest], local);

@@ -56,7 +56,10 @@ class SurrogatePlanner {
     std::vector<std::vector<double>> kernels;  ///< per point, per sample
   };
   double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
-  std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos) const;
+  std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos, int count) const;
+  /// A sample (or, with or_targeted, a target chosen in this iteration) within radius of p.
+  bool sampled_near(const Eigen::Vector2d& p, double radius, bool or_targeted) const;
+  bool refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out);
   const FinePatch& fine_patch(const Eigen::Vector2d& seed);
   bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out);
   Eigen::Vector2d head_for(const Eigen::Vector2d& from, const Eigen::Vector2d& goal) const;
