@@ -131,8 +131,8 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   });
   Eigen::MatrixXd k(m, m);
   for (int a = 0; a < m; ++a) {
-    for (int b = 0; b < m; ++b) k(a, b) = model_.kernel(xs[idx[a]], xs[idx[b]]);
-    k(a, a) += model_.hyper().noise_var;
+    for (int b = 0; b < a; ++b) k(a, b) = k(b, a) = model_.kernel(xs[idx[a]], xs[idx[b]]);
+    k(a, a) = model_.kernel(xs[idx[a]], xs[idx[a]]) + model_.hyper().noise_var;
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
   const Eigen::MatrixXd l = llt.matrixL();
@@ -141,7 +141,8 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   double best_score = -std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < patch.points.size(); ++p) {
     const Eigen::Vector2d& c = patch.points[p];
-    for (int a = 0; a < m; ++a) ks[a] = model_.kernel(c, xs[idx[a]]);
+    const std::vector<double>& kernels = patch.kernels[p];  // kernel(c, sample j), cached
+    for (int a = 0; a < m; ++a) ks[a] = kernels[static_cast<std::size_t>(idx[a])];
     const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
     const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
     const double score =
@@ -158,7 +159,7 @@ std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2
                                                             int count) const {
   // The best reading, then, while fewer than `count`, the best reading over kRegionMm from every
   // seed so far.
-  constexpr double kRegionMm = 1000.0;
+  constexpr double kRegionMm = 500.0;
   std::vector<Eigen::Vector2d> seeds{best_pos};
   const auto& xs = model_.sample_positions();
   const auto& ys = model_.sample_values();
@@ -224,7 +225,7 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, Mask lost, do
   }
   chosen_.clear();
   const int n = static_cast<int>(x.size());
-  // The best reading and the best of other regions (more than 1 m away; two with 5 robots or
+  // The best reading and the best of other regions (more than 0.5 m away; two with 5 robots or
   // more, else one) are each refined by the live robot nearest them (refine()); the others
   // explore. Several regions of a measured floor come within a few tenths of a dB of each other.
   Mask busy = lost;

@@ -8,10 +8,12 @@
 // each candidate's upside by 1 - exp(-d^2 / (2 r^2)) for every target already chosen in this
 // iteration (d: distance to it, r = spread * length scale). The robot then heads for the chosen
 // candidate, at most v_max per iteration (Constraint 2); candidates lie in the box (Constraint 1).
-// Two robots instead refine: the live one nearest the best reading, and the one nearest the best
-// reading of another region (over 1 m away), each by UCB on a fine grid (100 mm) around it: the
-// strongest spot of a measured floor can be a 0.02 m^2 patch, with other regions a few tenths
-// of a dB below it.
+// Some robots instead refine (three with 5 robots or more, else two): the live one nearest the
+// best reading, and the ones nearest the best readings of other regions (over 0.5 m from every
+// seed before), each by UCB on a fine grid (100 mm) around it, and once UCB only offers a spot
+// already sampled, by a compass search on the readings (8 neighbours 100 mm, then 50 mm away):
+// the strongest spot of a measured floor can be a 0.02 m^2 patch, with other regions a few
+// tenths of a dB below it.
 // Deterministic: no random draws.
 #include <Eigen/Core>
 #include <vector>
