@@ -18,6 +18,19 @@ void SurrogatePlanner::reset(const Params& params, const Box& box) {
   s.noise_min_db = params.noise_min;
   s.grid_step_mm = params.grid_step;
   model_.reset(box, s);
+  patches_.assign(4, FinePatch{});
+  use_clock_ = 0;
+}
+
+void SurrogatePlanner::add(const std::vector<Eigen::Vector2d>& x, const std::vector<double>& cost,
+                           const Mask& reported) {
+  batch_x_.clear();
+  batch_rssi_.clear();
+  reported.for_each([&](int k) {
+    batch_x_.push_back(x[static_cast<std::size_t>(k)]);
+    batch_rssi_.push_back(-cost[static_cast<std::size_t>(k)]);
+  });
+  model_.add(batch_x_.data(), batch_rssi_.data(), static_cast<int>(batch_x_.size()));
 }
 
 double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, double best) const {
@@ -41,14 +54,70 @@ double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, 
   return upside / (1.0 + metres);
 }
 
-bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) const {
-  // UCB on a fine grid (7 x 7 points, 100 mm apart) around the best reading: the candidate grid
-  // is too coarse for the strongest spot of a measured floor (it can be a 0.02 m^2 patch). The
-  // mean is the model's; the sd comes from the kLocal samples nearest the best reading only
-  // (an upper bound of the full posterior's, at O(kLocal^2) per point instead of O(n^2)).
+namespace {
+// The fine grid: 7 x 7 points, 100 mm apart, around the refined reading.
+constexpr int kFineHalf = 3;
+constexpr double kFineStep = 100.0;
+// The compass search: its two step lengths; a point counts as sampled with a sample (or a target
+// of this iteration) within kPatternVisited steps of it; UCB's pick counts as a sampled spot
+// within kVisitedMm.
+constexpr double kPatternStep[2] = {100.0, 50.0};
+constexpr double kPatternVisited = 0.34;
+constexpr double kVisitedMm = 30.0;
+}  // namespace
+
+const SurrogatePlanner::FinePatch& SurrogatePlanner::fine_patch(const Eigen::Vector2d& seed) {
+  FinePatch* patch = nullptr;
+  for (auto& p : patches_) {
+    if (p.generation == model_.generation() && p.seed == seed) patch = &p;
+  }
+  if (patch == nullptr) {
+    patch = &*std::min_element(
+        patches_.begin(), patches_.end(),
+        [](const FinePatch& a, const FinePatch& b) { return a.last_used < b.last_used; });
+    patch->seed = seed;
+    patch->generation = model_.generation();
+    patch->samples = 0;
+    patch->points.clear();
+    for (int i = -kFineHalf; i <= kFineHalf; ++i) {
+      for (int j = -kFineHalf; j <= kFineHalf; ++j) {
+        patch->points.push_back((seed + Eigen::Vector2d(i * kFineStep, j * kFineStep))
+                                    .cwiseMax(box_.lo)
+                                    .cwiseMin(box_.hi));
+      }
+    }
+    static const Eigen::Vector2d kDirections[8] = {{1, 0},
+                                                   {-1, 0},
+                                                   {0, 1},
+                                                   {0, -1},
+                                                   {M_SQRT1_2, M_SQRT1_2},
+                                                   {-M_SQRT1_2, M_SQRT1_2},
+                                                   {M_SQRT1_2, -M_SQRT1_2},
+                                                   {-M_SQRT1_2, -M_SQRT1_2}};
+    for (double step : kPatternStep) {  // the compass search's points, the last 16
+      for (const auto& d : kDirections) {
+        patch->points.push_back((seed + step * d).cwiseMax(box_.lo).cwiseMin(box_.hi));
+      }
+    }
+    patch->kernels.assign(patch->points.size(), {});
+  }
+  patch->last_used = ++use_clock_;
+  const auto& xs = model_.sample_positions();
+  for (std::size_t c = 0; c < patch->points.size(); ++c) {
+    for (int j = patch->samples; j < model_.size(); ++j) {
+      patch->kernels[c].push_back(model_.kernel(patch->points[c], xs[j]));
+    }
+  }
+  patch->samples = model_.size();
+  return *patch;
+}
+
+bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) {
+  // UCB on the fine grid around the best reading: the candidate grid is too coarse for the
+  // strongest spot of a measured floor (it can be a 0.02 m^2 patch). The mean is the model's;
+  // the sd comes from the kLocal samples nearest the best reading only (an upper bound of the
+  // full posterior's, at O(kLocal^2) per point instead of O(n^2)).
   constexpr int kLocal = 24;
-  constexpr int kHalf = 3;
-  constexpr double kStep = 100.0;
   const auto& xs = model_.sample_positions();
   const int n = model_.size();
   if (n == 0) return false;
@@ -61,41 +130,87 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   });
   Eigen::MatrixXd k(m, m);
   for (int a = 0; a < m; ++a) {
-    for (int b = 0; b < m; ++b) k(a, b) = model_.kernel(xs[idx[a]], xs[idx[b]]);
-    k(a, a) += model_.hyper().noise_var;
+    for (int b = 0; b < a; ++b) k(a, b) = k(b, a) = model_.kernel(xs[idx[a]], xs[idx[b]]);
+    k(a, a) = model_.kernel(xs[idx[a]], xs[idx[a]]) + model_.hyper().noise_var;
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
   const Eigen::MatrixXd l = llt.matrixL();
+  const FinePatch& patch = fine_patch(best_pos);
   Eigen::VectorXd ks(m);
   double best_score = -std::numeric_limits<double>::infinity();
-  for (int i = -kHalf; i <= kHalf; ++i) {
-    for (int j = -kHalf; j <= kHalf; ++j) {
-      const Eigen::Vector2d c =
-          (best_pos + Eigen::Vector2d(i * kStep, j * kStep)).cwiseMax(box_.lo).cwiseMin(box_.hi);
-      for (int a = 0; a < m; ++a) ks[a] = model_.kernel(c, xs[idx[a]]);
-      const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
-      const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
-      const double score = model_.mean_at(c) + params_.kappa * std::sqrt(var);
-      if (score > best_score) {
-        best_score = score;
-        out = c;
-      }
+  for (std::size_t p = 0; p < patch.points.size(); ++p) {
+    const Eigen::Vector2d& c = patch.points[p];
+    const std::vector<double>& kernels = patch.kernels[p];  // kernel(c, sample j), cached
+    for (int a = 0; a < m; ++a) ks[a] = kernels[static_cast<std::size_t>(idx[a])];
+    const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
+    const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
+    const double score =
+        model_.mean_from_kernels(patch.kernels[p].data()) + params_.kappa * std::sqrt(var);
+    if (score > best_score) {
+      best_score = score;
+      out = c;
     }
   }
   return true;
 }
 
-std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2d& best_pos) const {
-  constexpr double kRegionMm = 1000.0;
+std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2d& best_pos,
+                                                            int count) const {
+  // The best reading, then, while fewer than `count`, the best reading over kRegionMm from every
+  // seed so far.
+  constexpr double kRegionMm = 500.0;
   std::vector<Eigen::Vector2d> seeds{best_pos};
   const auto& xs = model_.sample_positions();
   const auto& ys = model_.sample_values();
-  int second = -1;
-  for (int i = 0; i < model_.size(); ++i) {
-    if ((xs[i] - best_pos).norm() > kRegionMm && (second < 0 || ys[i] > ys[second])) second = i;
+  while (static_cast<int>(seeds.size()) < count) {
+    int next = -1;
+    for (int i = 0; i < model_.size(); ++i) {
+      bool far = true;
+      for (const auto& s : seeds) far = far && (xs[i] - s).squaredNorm() > kRegionMm * kRegionMm;
+      if (far && (next < 0 || ys[i] > ys[next])) next = i;
+    }
+    if (next < 0) break;
+    seeds.push_back(xs[next]);
   }
-  if (second >= 0) seeds.push_back(xs[second]);
   return seeds;
+}
+
+bool SurrogatePlanner::sampled_near(const Eigen::Vector2d& p, double radius,
+                                    bool or_targeted) const {
+  const double r2 = radius * radius;
+  for (const auto& x : model_.sample_positions()) {
+    if ((x - p).squaredNorm() < r2) return true;
+  }
+  if (!or_targeted) return false;
+  for (const auto& t : chosen_) {
+    if ((t - p).squaredNorm() < r2) return true;
+  }
+  return false;
+}
+
+bool SurrogatePlanner::refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out) {
+  if (!local_step(seed, out)) return false;
+  // The model is smoother than the strongest spot of a measured floor (a stripe 100 mm wide on
+  // flat-ble-a1): once UCB only offers a spot already sampled, a compass search on the readings
+  // takes over: the unsampled one of the 8 neighbours kPatternStep[0] away with the best model
+  // mean, else kPatternStep[1] away. A new best reading moves the seed and starts it again.
+  if (!sampled_near(out, kVisitedMm, false)) return true;
+  const FinePatch& patch = fine_patch(seed);
+  for (int s = 0; s < 2; ++s) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (int d = 0; d < 8; ++d) {
+      const std::size_t p = patch.points.size() - 16 + static_cast<std::size_t>(8 * s + d);
+      const Eigen::Vector2d& c = patch.points[p];
+      if (sampled_near(c, kPatternVisited * kPatternStep[s], true)) continue;
+      const double m = model_.mean_from_kernels(patch.kernels[p].data());
+      if (m > best) {
+        best = m;
+        out = c;
+      }
+    }
+    if (best > -std::numeric_limits<double>::infinity()) return true;
+  }
+  return true;
 }
 
 void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& lost,
@@ -109,11 +224,11 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
   }
   chosen_.clear();
   const int n = static_cast<int>(x.size());
-  // The best reading and the best of another region (more than kRegionMm away) are each refined
-  // by the live robot nearest them (local_step); the others explore. Several regions of a
-  // measured floor come within a few tenths of a dB of each other.
+  // The best reading and the best of other regions (more than 0.5 m away; two with 5 robots or
+  // more, else one) are each refined by the live robot nearest them (refine()); the others
+  // explore. Several regions of a measured floor come within a few tenths of a dB of each other.
   Mask busy = lost;
-  for (const Eigen::Vector2d& seed : refine_seeds(best_pos)) {
+  for (const Eigen::Vector2d& seed : refine_seeds(best_pos, n >= 5 ? 3 : 2)) {
     Eigen::Vector2d local;
     int nearest = -1;
     for (int k = 0; k < n; ++k) {
@@ -122,7 +237,8 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
         nearest = k;
       }
     }
-    if (nearest < 0 || !local_step(seed, local)) break;
+    const bool ok = nearest >= 0 && refine(seed, local);
+    if (!ok) break;
     busy.set(nearest);
     chosen_.push_back(local);
     targets[nearest] = head_for(x[nearest], local);

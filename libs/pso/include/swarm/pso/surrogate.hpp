@@ -8,10 +8,12 @@
 // each candidate's upside by 1 - exp(-d^2 / (2 r^2)) for every target already chosen in this
 // iteration (d: distance to it, r = spread * length scale). The robot then heads for the chosen
 // candidate, at most v_max per iteration (Constraint 2); candidates lie in the box (Constraint 1).
-// Two robots instead refine: the live one nearest the best reading, and the one nearest the best
-// reading of another region (over 1 m away), each by UCB on a fine grid (100 mm) around it: the
-// strongest spot of a measured floor can be a 0.02 m^2 patch, with other regions a few tenths
-// of a dB below it.
+// Some robots instead refine (three with 5 robots or more, else two): the live one nearest the
+// best reading, and the ones nearest the best readings of other regions (over 0.5 m from every
+// seed before), each by UCB on a fine grid (100 mm) around it, and once UCB only offers a spot
+// already sampled, by a compass search on the readings (8 neighbours 100 mm, then 50 mm away):
+// the strongest spot of a measured floor can be a 0.02 m^2 patch, with other regions a few
+// tenths of a dB below it.
 // Deterministic: no random draws.
 #include <Eigen/Core>
 #include <vector>
@@ -27,6 +29,10 @@ class SurrogatePlanner {
   void reset(const Params& params, const Box& box);
   /// One sample: a reading of cost (-RSSI) at p.
   void add(const Eigen::Vector2d& p, double cost) { model_.add(p, -cost); }
+  /// An iteration's samples: those of the particles in `reported`, in index order (the same
+  /// model as adding them one by one).
+  void add(const std::vector<Eigen::Vector2d>& x, const std::vector<double>& cost,
+           const Mask& reported);
   /// Targets for every particle not in `lost`, from the positions `x`; `best_cost` is the best
   /// reading's cost (Gbest).
   void plan(const std::vector<Eigen::Vector2d>& x, const Mask& lost, double best_cost,
@@ -41,9 +47,24 @@ class SurrogatePlanner {
     double mean;
     double sd;
   };
+  /// The fine grid around one refined reading, with the kernel values of its points against
+  /// every sample so far: the seeds rarely move, so each iteration only the new samples' kernel
+  /// values are computed (the model's mean at the points is then O(n) multiply-adds).
+  struct FinePatch {
+    Eigen::Vector2d seed{0.0, 0.0};
+    int generation = -1;  ///< the model's generation the kernel values belong to (-1: unused)
+    int samples = 0;      ///< kernel values held per point
+    long last_used = 0;
+    std::vector<Eigen::Vector2d> points;
+    std::vector<std::vector<double>> kernels;  ///< per point, per sample
+  };
   double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
-  std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos) const;
-  bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out) const;
+  std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos, int count) const;
+  /// A sample (or, with or_targeted, a target chosen in this iteration) within radius of p.
+  bool sampled_near(const Eigen::Vector2d& p, double radius, bool or_targeted) const;
+  bool refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out);
+  const FinePatch& fine_patch(const Eigen::Vector2d& seed);
+  bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out);
   Eigen::Vector2d head_for(const Eigen::Vector2d& from, const Eigen::Vector2d& goal) const;
 
   Params params_;
@@ -51,6 +72,10 @@ class SurrogatePlanner {
   GpModel model_;
   std::vector<Candidate> candidates_;
   std::vector<Eigen::Vector2d> chosen_;
+  std::vector<FinePatch> patches_;  ///< a few, the least recently used one replaced
+  long use_clock_ = 0;
+  std::vector<Eigen::Vector2d> batch_x_;
+  std::vector<double> batch_rssi_;
 };
 
 }  // namespace swarm::pso
