@@ -22,12 +22,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <string>
 #include <ctime>
-#include <vector>
 #include <pagmo/algorithms/pso.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <string>
+#include <vector>
 
 #include "swarm/experiment/experiment_file.hpp"
 #include "swarm/experiment/runner.hpp"
@@ -85,7 +85,8 @@ __attribute__((noinline)) RoundResult time_pagmo(const pagmo::problem& prob, int
   return out;
 }
 
-__attribute__((noinline)) RoundResult time_workspace(swarm::experiment::RunWorkspace& ws, int runs) {
+__attribute__((noinline)) RoundResult time_workspace(swarm::experiment::RunWorkspace& ws,
+                                                     int runs) {
   RoundResult out;
   for (int r = 0; r < runs; ++r) {
     const auto result = ws.run(swarm::pso::run_seed(1, static_cast<std::uint64_t>(r)));
@@ -155,19 +156,21 @@ std::vector<double> ratios(const std::vector<double>& pagmo, const std::vector<d
 }
 
 void print_contender(const char* name, const Timings& t, int runs, const char* what) {
-  std::printf("%-13s: %9.0f runs/s CPU, %9.0f runs/s wall, best round  (%lld evaluations/run, "
-              "mean Gbest %.3f dB; %s)\n",
-              name, runs / min_of(t.cpu), runs / min_of(t.wall), t.last.evaluations / runs,
-              t.last.gbest_sum / runs, what);
+  std::printf(
+      "%-13s: %9.0f runs/s CPU, %9.0f runs/s wall, best round  (%lld evaluations/run, "
+      "mean Gbest %.3f dB; %s)\n",
+      name, runs / min_of(t.cpu), runs / min_of(t.wall), t.last.evaluations / runs,
+      t.last.gbest_sum / runs, what);
 }
 
 void print_ratio(const Timings& pagmo, const Timings& ours, const char* what, bool target) {
   const auto cpu = ratios(pagmo.cpu, ours.cpu);
   const auto wall = ratios(pagmo.wall, ours.wall);
-  std::printf("ratio %-7s: %5.1fx pagmo's runs/s by CPU time (per round min %.1fx, median "
-              "%.1fx), %.1fx by wall time (median)%s\n",
-              what, min_of(pagmo.cpu) / min_of(ours.cpu), min_of(cpu), median_of(cpu),
-              median_of(wall), target ? "  (target >= 10x)" : "");
+  std::printf(
+      "ratio %-7s: %5.1fx pagmo's runs/s by CPU time (per round min %.1fx, median "
+      "%.1fx), %.1fx by wall time (median)%s\n",
+      what, min_of(pagmo.cpu) / min_of(ours.cpu), min_of(cpu), median_of(cpu), median_of(wall),
+      target ? "  (target >= 10x)" : "");
 }
 
 }  // namespace
@@ -175,7 +178,22 @@ void print_ratio(const Timings& pagmo, const Timings& ours, const char* what, bo
 void bench_surrogate(bool quick, const std::string& shared_dir);  // bench_surrogate.cpp
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
+      std::printf(
+          "swarm-bench-pso [--quick]: the PSO engine against pagmo2's pso (same field, swarm "
+          "size and evaluations, alternating rounds), the paper's 17 sets x 1000 runs, and the "
+          "surrogate variant's cost per iteration at 1000 samples and 1000 Monte-Carlo runs; "
+          "--quick: 50 runs per loop, one round. Prints figures, asserts nothing.\n");
+      return 0;
+    }
+    if (std::strcmp(argv[i], "--quick") != 0) {
+      std::fprintf(stderr, "swarm-bench-pso: error: unknown argument '%s' (see --help)\n", argv[i]);
+      return 2;
+    }
+    quick = true;
+  }
   const swarm::field::FieldPtr field = swarm::field::default_map();
   const auto* grid = dynamic_cast<const swarm::field::GridField*>(field.get());
   if (grid == nullptr) {
@@ -222,8 +240,10 @@ int main(int argc, char** argv) {
   print_contender("run_batch", batch_t, runs,
                   ws.uses_lanes() ? "the experiment tool's runner: 4 runs per AVX2 vector, + TotalD"
                                   : "the experiment tool's runner (no AVX2 here: one at a time)");
-  print_contender("run, 1 by 1", single_t, runs, "the scalar fast path, one run at a time, + TotalD");
-  print_contender("Engine loop", engine_t, runs, "public ask/tell, field through the virtual Field");
+  print_contender("run, 1 by 1", single_t, runs,
+                  "the scalar fast path, one run at a time, + TotalD");
+  print_contender("Engine loop", engine_t, runs,
+                  "public ask/tell, field through the virtual Field");
   print_ratio(pagmo_t, batch_t, "runner", true);
   print_ratio(pagmo_t, single_t, "1 by 1", false);
   print_ratio(pagmo_t, engine_t, "engine", false);

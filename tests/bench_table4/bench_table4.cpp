@@ -50,8 +50,20 @@ int main(int argc, char** argv) {
   std::string file = std::string(SWARM_SOURCE_DIR) + "/deploy/experiments/paper-table4.json";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "-h" || a == "--help") {
+      std::printf(
+          "swarm-bench-table4 [--quick] [FILE]: times the Table IV experiment file (default "
+          "deploy/experiments/paper-table4.json) with one and two threads, CPU and wall time, and "
+          "counts what the obstacle strategies did; --quick: 50 runs per set. Prints figures, "
+          "asserts nothing.\n");
+      return 0;
+    }
     if (a == "--quick") {
       quick = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "swarm-bench-table4: error: unknown option '%s' (see --help)\n",
+                   a.c_str());
+      return 2;
     } else {
       file = a;
     }
@@ -101,13 +113,13 @@ int main(int argc, char** argv) {
       }
       std::printf("%-4d %9.2f%% %12.3f %14.0f %16.0f %12.1f\n", s.id,
                   100.0 * static_cast<double>(c->hits) / static_cast<double>(c->moves),
-                  static_cast<double>(c->inner_.relocated_placements()) / runs,
-                  c->driven_mm / runs, c->displacement_mm / runs,
-                  static_cast<double>(extra) / runs);
+                  static_cast<double>(c->inner_.relocated_placements()) / runs, c->driven_mm / runs,
+                  c->displacement_mm / runs, static_cast<double>(extra) / runs);
     }
-    std::printf("(hit rate: moves whose PSO step hit an obstacle; relocated: robots per run whose "
-                "initial draw was not free; straight-line D: sum of |executed - previous| per "
-                "run)\n");
+    std::printf(
+        "(hit rate: moves whose PSO step hit an obstacle; relocated: robots per run whose "
+        "initial draw was not free; straight-line D: sum of |executed - previous| per "
+        "run)\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "swarm-bench-table4: error: %s\n", e.what());
     return 2;
