@@ -1,5 +1,7 @@
 #include "swarm/optimizer/service.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -9,16 +11,14 @@
 #include <thread>
 #include <variant>
 
-#include <fmt/format.h>
-
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/optimizer/core.hpp"
 #include "swarm/optimizer/state_file.hpp"
 #include "swarm/service/clock.hpp"
-#include "swarm/service/launcher_watch.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/launcher_watch.hpp"
 
 namespace swarm::optimizer {
 namespace {
@@ -187,11 +187,12 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
     }
   }
   // Latest first: the one with the most completed iterations (a finished one wins a tie).
-  std::stable_sort(candidates.begin(), candidates.end(), [](const SwarmState& a, const SwarmState& b) {
-    if (a.iteration() != b.iteration()) return a.iteration() > b.iteration();
-    return a.termination() != swarm::msg::TERMINATION_RUNNING &&
-           b.termination() == swarm::msg::TERMINATION_RUNNING;
-  });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const SwarmState& a, const SwarmState& b) {
+                     if (a.iteration() != b.iteration()) return a.iteration() > b.iteration();
+                     return a.termination() != swarm::msg::TERMINATION_RUNNING &&
+                            b.termination() == swarm::msg::TERMINATION_RUNNING;
+                   });
   for (const auto& s : candidates) {
     if (auto why = core.resume(s)) {
       log->warn("not resuming from the swarm state of iteration {}: {}", s.iteration(), *why);
@@ -235,7 +236,8 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
   const auto update_health = [&] {
     const int live = core.live_count();
     const int n = static_cast<int>(core.robot_ids().size());
-    const auto level = live < n ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok;
+    const auto level =
+        live < n ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok;
     const double gbest = -core.engine().gbest_cost();
     health.set(level, core.finished()
                           ? fmt::format("run over after iteration {}: Gbest {:.2f} dBm",
@@ -244,16 +246,27 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
                                         core.iteration(), live, n, gbest));
   };
 
-  const auto reader_wait = kReaderWait - (std::chrono::steady_clock::now() - started);
-  if (reader_wait > 0ms && !should_stop()) {
-    targets_writer.wait_for_readers(
-        1, std::chrono::duration_cast<std::chrono::milliseconds>(reader_wait));
+  // Readers of the targets (the planner) and of the swarm state (under a launcher: the launcher
+  // and the recorder). Without a resume window (a launcher's first start), a search of instant
+  // robots can be over before discovery has matched the launcher's reader; the final state then
+  // never reaches it (this process has exited with its history), and the launcher waits out its
+  // timeout. A reader matched later than this bounded wait still gets the history while the
+  // optimizer runs.
+  const auto wait_left = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+        kReaderWait - (std::chrono::steady_clock::now() - started));
+  };
+  if (wait_left() > 0ms && !should_stop()) targets_writer.wait_for_readers(1, wait_left());
+  const std::size_t state_readers = start_number ? 2 : 1;
+  if (wait_left() > 0ms && !should_stop()) {
+    state_writer.wait_for_readers(state_readers, wait_left());
   }
-  log->info("optimizing with {} robot(s) on domain {}: {}, seed {} (world seed {}, run {}), "
-            "barrier {:g} s on the {} clock; {} reader(s) of the targets",
-            core.robot_ids().size(), po.domain_id, pso::describe(config.params),
-            config.engine_seed(), config.world.seed, config.run_index, config.barrier_timeout_s,
-            swarm::world::to_string(config.world.clock.mode), targets_writer.matched());
+  log->info(
+      "optimizing with {} robot(s) on domain {}: {}, seed {} (world seed {}, run {}), "
+      "barrier {:g} s on the {} clock; {} reader(s) of the targets",
+      core.robot_ids().size(), po.domain_id, pso::describe(config.params), config.engine_seed(),
+      config.world.seed, config.run_index, config.barrier_timeout_s,
+      swarm::world::to_string(config.world.clock.mode), targets_writer.matched());
 
   bool done_at_start = core.finished();
   if (core.resumed()) publish_state(core.state(now()));
@@ -325,11 +338,12 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
   }
   summary.finished = core.finished();
   if (summary.finished) summary.termination = termination_of(core.engine().stop_reason());
-  log->info("stopping: {} iteration(s) completed, {} state(s) and {} target set(s) published, "
-            "{} sample(s) accepted, {} input(s) rejected{}",
-            summary.iterations, summary.states_published, summary.targets_published,
-            summary.samples_accepted, summary.rejected,
-            summary.finished ? ", run over" : ", run not over (a restart resumes it)");
+  log->info(
+      "stopping: {} iteration(s) completed, {} state(s) and {} target set(s) published, "
+      "{} sample(s) accepted, {} input(s) rejected{}",
+      summary.iterations, summary.states_published, summary.targets_published,
+      summary.samples_accepted, summary.rejected,
+      summary.finished ? ", run over" : ", run not over (a restart resumes it)");
   return summary;
 }
 
