@@ -106,22 +106,49 @@ pid_t Supervisor::pid(const std::string& role) const {
   return -1;
 }
 
+std::vector<int> Supervisor::terminate(const std::vector<Child*>& children,
+                                       std::chrono::milliseconds grace) {
+  std::vector<int> codes(children.size(), 0);
+  std::vector<std::size_t> left;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    ::kill(children[i]->pid, SIGTERM);
+    left.push_back(i);
+  }
+  const auto code_of = [](int status) {
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  };
+  const auto end = std::chrono::steady_clock::now() + grace;
+  while (!left.empty()) {
+    for (auto it = left.begin(); it != left.end();) {
+      int status = 0;
+      Child& c = *children[*it];
+      if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+        c.alive = false;
+        codes[*it] = code_of(status);
+        it = left.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (left.empty()) break;
+    if (std::chrono::steady_clock::now() >= end) {
+      for (const auto i : left) {
+        int status = 0;
+        ::kill(children[i]->pid, SIGKILL);
+        waitpid(children[i]->pid, &status, 0);
+        children[i]->alive = false;
+        codes[i] = code_of(status);
+      }
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return codes;
+}
+
 int Supervisor::stop(const std::string& role, std::chrono::milliseconds grace) {
   for (auto& c : children_) {
-    if (c.spec.role != role || !c.alive) continue;
-    ::kill(c.pid, SIGTERM);
-    const auto end = std::chrono::steady_clock::now() + grace;
-    int status = 0;
-    while (waitpid(c.pid, &status, WNOHANG) != c.pid) {
-      if (std::chrono::steady_clock::now() >= end) {
-        ::kill(c.pid, SIGKILL);
-        waitpid(c.pid, &status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    c.alive = false;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    if (c.spec.role == role && c.alive) return terminate({&c}, grace).front();
   }
   return 0;
 }
@@ -130,33 +157,11 @@ void Supervisor::stop_together(const std::vector<std::string>& roles,
                                std::chrono::milliseconds grace) {
   std::vector<Child*> stopping;
   for (auto& c : children_) {
-    if (!c.alive || std::find(roles.begin(), roles.end(), c.spec.role) == roles.end()) continue;
-    ::kill(c.pid, SIGTERM);
-    stopping.push_back(&c);
-  }
-  const auto end = std::chrono::steady_clock::now() + grace;
-  while (!stopping.empty()) {
-    for (auto it = stopping.begin(); it != stopping.end();) {
-      int status = 0;
-      if (waitpid((*it)->pid, &status, WNOHANG) == (*it)->pid) {
-        (*it)->alive = false;
-        it = stopping.erase(it);
-      } else {
-        ++it;
-      }
+    if (c.alive && std::find(roles.begin(), roles.end(), c.spec.role) != roles.end()) {
+      stopping.push_back(&c);
     }
-    if (stopping.empty()) break;
-    if (std::chrono::steady_clock::now() >= end) {
-      for (auto* c : stopping) {
-        int status = 0;
-        ::kill(c->pid, SIGKILL);
-        waitpid(c->pid, &status, 0);
-        c->alive = false;
-      }
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  terminate(stopping, grace);
 }
 
 void Supervisor::stop_all(std::chrono::milliseconds grace) {

@@ -57,6 +57,9 @@ class Supervisor {
     bool alive = false;
   };
   pid_t spawn(const ChildSpec& spec, int start_number) const;
+  /// SIGTERM to each child, then reaps them together; SIGKILL to those left after `grace`.
+  /// Their exit codes (or -signal), in order.
+  std::vector<int> terminate(const std::vector<Child*>& children, std::chrono::milliseconds grace);
   std::vector<std::string> extra_env_;
   std::vector<Child> children_;
 };
