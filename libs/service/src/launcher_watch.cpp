@@ -8,27 +8,34 @@
 #include <string>
 
 namespace swarm::service {
+namespace {
+
+/// An environment variable's value as a whole decimal number, or nothing (unset, empty, other).
+std::optional<long> env_number(const char* name) {
+  const char* value = std::getenv(name);
+  if (!value || !*value) return std::nullopt;
+  char* end = nullptr;
+  const long n = std::strtol(value, &end, 10);
+  if (*end != '\0') return std::nullopt;
+  return n;
+}
+
+}  // namespace
 
 void stop_with_launcher() {
-  const char* value = std::getenv(kLauncherPidEnv);
-  if (!value || !*value) return;
-  char* end = nullptr;
-  const long launcher = std::strtol(value, &end, 10);
-  if (*end != '\0' || launcher <= 1) return;
+  const auto launcher = env_number(kLauncherPidEnv);
+  if (!launcher || *launcher <= 1) return;
   // Our children (a service's own helpers) must not mistake us for their launcher.
   unsetenv(kLauncherPidEnv);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   // The launcher may have died between our fork and the prctl: then no signal would ever come.
-  if (getppid() != static_cast<pid_t>(launcher)) raise(SIGTERM);
+  if (getppid() != static_cast<pid_t>(*launcher)) raise(SIGTERM);
 }
 
 std::optional<int> launcher_start_number() {
-  const char* value = std::getenv(kStartNumberEnv);
-  if (!value || !*value) return std::nullopt;
-  char* end = nullptr;
-  const long n = std::strtol(value, &end, 10);
-  if (*end != '\0' || n < 0 || n > 1000000) return std::nullopt;
-  return static_cast<int>(n);
+  const auto n = env_number(kStartNumberEnv);
+  if (!n || *n < 0 || *n > 1000000) return std::nullopt;
+  return static_cast<int>(*n);
 }
 
 }  // namespace swarm::service
