@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -120,6 +121,44 @@ std::string describe_targets(const swarm::msg::IterationTargets& t) {
   return fmt::format("targets of iteration {} for {} robot(s)", t.iteration(), t.targets().size());
 }
 
+/// Swarm states of run `run_id` to resume from, latest first (the most completed iterations; a
+/// finished one wins a tie): those on the bus when `look_on_bus` (within kResumeWindow), and the
+/// state file's.
+std::vector<SwarmState> resume_candidates(swarm::dds::Participant& participant,
+                                          const std::string& run_id, const OptimizerConfig& config,
+                                          bool look_on_bus,
+                                          const std::function<bool()>& should_stop,
+                                          spdlog::logger& log) {
+  std::vector<SwarmState> candidates;
+  if (look_on_bus) {
+    StateCollector collector;
+    auto state_reader = std::make_unique<swarm::dds::Reader<SwarmState>>(
+        participant, swarm::dds::topics::kSwarmState,
+        [&](const SwarmState& s, const eprosima::fastdds::dds::SampleInfo&) { collector.add(s); });
+    swarm::dds::wait_until([&] { return collector.has_run(run_id) || should_stop(); },
+                           std::chrono::duration_cast<std::chrono::milliseconds>(kResumeWindow));
+    state_reader.reset();  // from here on the only swarm states are our own
+    for (auto& s : collector.take()) {
+      if (s.header().run_id() == run_id) candidates.push_back(std::move(s));
+    }
+  }
+  if (!config.state_file.empty()) {
+    std::string problem;
+    if (auto s = load_state_file(config.state_file, &problem)) {
+      candidates.push_back(std::move(*s));
+    } else if (!problem.empty()) {
+      log.warn("state file not used: {}", problem);
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const SwarmState& a, const SwarmState& b) {
+                     if (a.iteration() != b.iteration()) return a.iteration() > b.iteration();
+                     return a.termination() != swarm::msg::TERMINATION_RUNNING &&
+                            b.termination() == swarm::msg::TERMINATION_RUNNING;
+                   });
+  return candidates;
+}
+
 }  // namespace
 
 RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOptions& options,
@@ -164,35 +203,10 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
       [&](const RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) { inbox.push(s); });
 
   // --- resume: the latest swarm state of this run, from the bus or the state file ----------
-  std::vector<SwarmState> candidates;
+  // Not looked for on the bus on a launcher's first start (see kResumeWindow).
   const auto start_number = swarm::service::launcher_start_number();
-  if (!(start_number && *start_number == 0)) {
-    StateCollector collector;
-    auto state_reader = std::make_unique<swarm::dds::Reader<SwarmState>>(
-        participant, swarm::dds::topics::kSwarmState,
-        [&](const SwarmState& s, const eprosima::fastdds::dds::SampleInfo&) { collector.add(s); });
-    swarm::dds::wait_until([&] { return collector.has_run(run_id) || should_stop(); },
-                           std::chrono::duration_cast<std::chrono::milliseconds>(kResumeWindow));
-    state_reader.reset();  // from here on the only swarm states are our own
-    for (auto& s : collector.take()) {
-      if (s.header().run_id() == run_id) candidates.push_back(std::move(s));
-    }
-  }
-  if (!config.state_file.empty()) {
-    std::string problem;
-    if (auto s = load_state_file(config.state_file, &problem)) {
-      candidates.push_back(std::move(*s));
-    } else if (!problem.empty()) {
-      log->warn("state file not used: {}", problem);
-    }
-  }
-  // Latest first: the one with the most completed iterations (a finished one wins a tie).
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const SwarmState& a, const SwarmState& b) {
-                     if (a.iteration() != b.iteration()) return a.iteration() > b.iteration();
-                     return a.termination() != swarm::msg::TERMINATION_RUNNING &&
-                            b.termination() == swarm::msg::TERMINATION_RUNNING;
-                   });
+  const auto candidates = resume_candidates(
+      participant, run_id, config, !(start_number && *start_number == 0), should_stop, *log);
   for (const auto& s : candidates) {
     if (auto why = core.resume(s)) {
       log->warn("not resuming from the swarm state of iteration {}: {}", s.iteration(), *why);
