@@ -54,6 +54,8 @@ TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
 
   const auto setup = swarm::launch::lab_setup(m, "pc1", {});
   EXPECT_EQ(setup.options.run_id, "lab3-s1");
+  // Every host's launcher reads the swarm state: the optimizer waits for all three (and the recorder).
+  EXPECT_EQ(setup.options.launchers, 3);
   EXPECT_TRUE(setup.options.helpers.empty());
   ASSERT_EQ(setup.env.size(), 1u);
   EXPECT_EQ(setup.env[0].first, "FASTRTPS_DEFAULT_PROFILES_FILE");

@@ -38,4 +38,10 @@ std::optional<int> launcher_start_number() {
   return static_cast<int>(*n);
 }
 
+std::optional<int> launcher_state_readers() {
+  const auto n = env_number(kStateReadersEnv);
+  if (!n || *n < 1 || *n > 1000) return std::nullopt;
+  return static_cast<int>(*n);
+}
+
 }  // namespace swarm::service

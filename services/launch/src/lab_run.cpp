@@ -47,6 +47,7 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
   setup.options = std::move(base);
   if (setup.options.run_id.empty()) setup.options.run_id = default_lab_run_id(manifest);
   setup.options.remote_roles = part.remote_roles;
+  setup.options.launchers = static_cast<int>(manifest.hosts.size());
   if (!manifest.dds_profiles.empty()) {
     setup.env.emplace_back("FASTRTPS_DEFAULT_PROFILES_FILE",
                            std::filesystem::absolute(manifest.dds_profiles).string());

@@ -1,5 +1,6 @@
 #include "swarm/launch/run.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -15,6 +16,7 @@
 #include "swarm/launch/supervisor.hpp"
 #include "swarm/service/cli.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/launcher_watch.hpp"
 
 namespace swarm::launch {
 namespace {
@@ -205,7 +207,14 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
       });
   swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer(participant, swarm::dds::topics::kRunConfig);
 
-  Supervisor supervisor({"SWARM_DOMAIN=" + std::to_string(options.domain)});
+  // The swarm state's readers that must see every iteration: each host's launcher, the recorder
+  // (wherever it runs) and this host's dashboard. The optimizer waits for them before it starts.
+  const bool records = launch.find("recorder") ||
+                       std::find(options.remote_roles.begin(), options.remote_roles.end(), "recorder") !=
+                           options.remote_roles.end();
+  const int state_readers = options.launchers + (records ? 1 : 0) + (options.dashboard_port ? 1 : 0);
+  Supervisor supervisor({"SWARM_DOMAIN=" + std::to_string(options.domain),
+                         std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers)});
   const auto bin = own_bin_dir();
   for (const auto& helper : options.helpers) supervisor.start(helper);
   if (options.dashboard_port) supervisor.start(dashboard_spec(options, bin, result.run_dir));

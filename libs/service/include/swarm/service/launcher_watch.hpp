@@ -24,4 +24,13 @@ inline constexpr const char* kStartNumberEnv = "SWARM_START_NUMBER";
 /// kStartNumberEnv's value, or nothing for a program started by hand (or a bad value).
 std::optional<int> launcher_start_number();
 
+/// The variable swarm-launch also sets: how many readers of the swarm state the run has that must
+/// see it from its first iteration (every host's launcher and the recorder). The state is
+/// kept-last-one transient local, so a reader matched after the first iterations only gets the
+/// latest: the optimizer waits (bounded) for this many before it starts.
+inline constexpr const char* kStateReadersEnv = "SWARM_STATE_READERS";
+
+/// kStateReadersEnv's value, or nothing for a program started by hand (or a bad value).
+std::optional<int> launcher_state_readers();
+
 }  // namespace swarm::service
