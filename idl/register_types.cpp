@@ -26,10 +26,10 @@ void register_all_type_objects() {
 
 const char* const* topic_type_names(std::size_t* count) {
   static const char* const names[] = {
-      "swarm::msg::dds_::RobotPose_",     "swarm::msg::dds_::RssiSample_",
+      "swarm::msg::dds_::RobotPose_",        "swarm::msg::dds_::RssiSample_",
       "swarm::msg::dds_::IterationTargets_", "swarm::msg::dds_::IterationPlan_",
-      "swarm::msg::dds_::RobotStatus_",   "swarm::msg::dds_::SwarmState_",
-      "swarm::msg::dds_::RunConfig_",     "swarm::msg::dds_::ServiceHealth_",
+      "swarm::msg::dds_::RobotStatus_",      "swarm::msg::dds_::SwarmState_",
+      "swarm::msg::dds_::RunConfig_",        "swarm::msg::dds_::ServiceHealth_",
       "swarm::msg::dds_::ClockTick_",
   };
   *count = sizeof(names) / sizeof(names[0]);

@@ -19,7 +19,7 @@ core=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl iproute2 procps
 )
-extras=(libpagmo-dev clang libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin
+extras=(libpagmo-dev clang clang-format libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin
         tcpdump nftables python3-yaml chromium)
 
 want=("${core[@]}")

@@ -5,6 +5,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 "$root/deploy/scripts/install-deps.sh" --with-extras
+# Style first: a file that differs from .clang-format fails the run before the long build.
+"$root/deploy/scripts/check-format.sh"
 "$root/deploy/scripts/build.sh"
 build=${SWARM_BUILD_DIR:-$root/build}
 # Parallel ctest is safe: every DDS test runs on a domain of its own (derived from its pid).

@@ -1,14 +1,14 @@
 // swarm-launch: runs a search from a launch file and reports its result.
+#include <unistd.h>
+
 #include <fstream>
 #include <iostream>
 
-#include <unistd.h>
-
+#include "swarm/core/error.hpp"
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/log_bridge.hpp"
 #include "swarm/dds/participant.hpp"
-#include "swarm/core/error.hpp"
 #include "swarm/launch/domain_claim.hpp"
 #include "swarm/launch/lab_run.hpp"
 #include "swarm/launch/run.hpp"
@@ -17,7 +17,8 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "swarm-launch: starts the services of a launch file (JSON) with their backends, shows their "
-      "health while the search runs, stops them all cleanly when it ends (or when one dies that may "
+      "health while the search runs, stops them all cleanly when it ends (or when one dies that "
+      "may "
       "not be restarted), and prints the result: source estimate, Gbest, iterations, distance "
       "driven, wall time, and where the recording and pictures are."};
   std::string file;
@@ -29,24 +30,29 @@ int main(int argc, char** argv) {
       "optimizer's host starts the search once every other host's services are up");
   manifest_opt->check(CLI::ExistingFile)->excludes(file_opt);
   app.add_option("--host", host, "this host's name in the --manifest")->needs(manifest_opt);
-  app.add_option("--run-id", run_id,
-                 "the run id (with --manifest: the same on every host; default <manifest name>-s<seed>)");
-  app.add_option("--secure", secure_dir,
-                 "secure the whole run with this swarm-security folder (overrides the manifest's "
-                 "\"security\"); refused, never run unsecured, when a certificate or policy is bad");
+  app.add_option(
+      "--run-id", run_id,
+      "the run id (with --manifest: the same on every host; default <manifest name>-s<seed>)");
+  app.add_option(
+      "--secure", secure_dir,
+      "secure the whole run with this swarm-security folder (overrides the manifest's "
+      "\"security\"); refused, never run unsecured, when a certificate or policy is bad");
   std::string survey;
-  app.add_option("--survey", survey,
-                 "search this measured survey (CSV) instead of the world's field; the arena becomes "
-                 "the survey's bounds")->check(CLI::ExistingFile);
+  app.add_option(
+         "--survey", survey,
+         "search this measured survey (CSV) instead of the world's field; the arena becomes "
+         "the survey's bounds")
+      ->check(CLI::ExistingFile);
   std::optional<std::uint64_t> seed;
   app.add_option("--seed", seed, "the run's seed (overrides the launch file's world.seed)");
   std::string json_out;
   app.add_option("--json", json_out, "write the result as JSON to this file");
   std::optional<int> domain;
-  app.add_option("--domain", domain,
-                 "DDS domain id (default: $SWARM_DOMAIN, else the first free one from 100 + pid % 100 "
-                 "up: not locked by another swarm-launch on this host, no other run's participants "
-                 "on it); a given domain that another run uses is refused")
+  app.add_option(
+         "--domain", domain,
+         "DDS domain id (default: $SWARM_DOMAIN, else the first free one from 100 + pid % 100 "
+         "up: not locked by another swarm-launch on this host, no other run's participants "
+         "on it); a given domain that another run uses is refused")
       ->check(CLI::Range(0, 232));
   std::optional<int> dashboard_port;
   app.add_option("--dashboard", dashboard_port,
@@ -57,7 +63,8 @@ int main(int argc, char** argv) {
       ->default_str("8080")
       ->check(CLI::Range(1, 65535));
   std::string log_level = "info";
-  app.add_option("--log-level", log_level, "log level of the launcher and the services")->capture_default_str();
+  app.add_option("--log-level", log_level, "log level of the launcher and the services")
+      ->capture_default_str();
 
   return swarm::service::guarded_main("swarm-launch", app, [&] {
     app.parse(argc, argv);
@@ -66,8 +73,10 @@ int main(int argc, char** argv) {
     swarm::launch::LaunchOverrides overrides;
     if (!survey.empty()) overrides.survey = survey;
     overrides.seed = seed;
-    if (file.empty() && manifest_file.empty()) swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
-    if (!manifest_file.empty() && host.empty()) swarm::throw_input_error("command line", "--host", "is required with --manifest");
+    if (file.empty() && manifest_file.empty())
+      swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
+    if (!manifest_file.empty() && host.empty())
+      swarm::throw_input_error("command line", "--host", "is required with --manifest");
     swarm::launch::RunOptions options;
     swarm::launch::LaunchFile launch;
     // Bad input is refused before a domain is claimed or probed: nothing starts.
@@ -77,7 +86,8 @@ int main(int argc, char** argv) {
     if (manifest_file.empty()) {
       swarm::launch::DomainRequest request;
       request.requested = domain;
-      if (!request.requested && std::getenv("SWARM_DOMAIN")) request.requested = swarm::dds::domain_from_env(0);
+      if (!request.requested && std::getenv("SWARM_DOMAIN"))
+        request.requested = swarm::dds::domain_from_env(0);
       request.first_candidate = 100 + getpid() % 100;
       // A secured domain's participants ignore an unsecured probe: the lock alone guards it.
       request.probe = secure_dir.empty();
@@ -99,7 +109,8 @@ int main(int argc, char** argv) {
       }
     }
     if (!secure_dir.empty()) {
-      if (options.dds_profiles.empty()) options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
+      if (options.dds_profiles.empty())
+        options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
       log->info("secured run: every participant with its role's certificate from {}", secure_dir);
     }
     options.dashboard_port = dashboard_port;

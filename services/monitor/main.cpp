@@ -7,8 +7,9 @@
 #include "swarm/monitor/monitor.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"swarm-monitor: watch a running swarm on its DDS domain (every type in idl/ is "
-               "decoded from its TypeObject)."};
+  CLI::App app{
+      "swarm-monitor: watch a running swarm on its DDS domain (every type in idl/ is "
+      "decoded from its TypeObject)."};
   app.require_subcommand(1);
   app.fallthrough();  // common options (--domain, --duration, ...) may follow the subcommand
   swarm::service::CommonOptions options;
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   echo_cmd->add_option("topic", topic, "topic name, e.g. rt/swarm/poses or poses")->required();
   echo_cmd->add_option("-n,--count", count, "stop after this many samples");
   double window_s = 1.0;
-  auto* rate_cmd = app.add_subcommand("rate", "print a topic's rate (total and per robot) as JSON lines");
+  auto* rate_cmd =
+      app.add_subcommand("rate", "print a topic's rate (total and per robot) as JSON lines");
   rate_cmd->add_option("topic", topic, "topic name")->required();
   rate_cmd->add_option("--window", window_s, "seconds per measurement")->capture_default_str();
 

@@ -21,10 +21,10 @@ int main(int argc, char** argv) {
   swarm::service::add_common_options(app, options);
   return swarm::service::guarded_main("swarm-optimizer", app, [&] {
     app.parse(argc, argv);
-    const auto config = options.config_file.empty()
-                            ? swarm::optimizer::default_config()
-                            : swarm::optimizer::parse_config(
-                                  swarm::ConfigNode::load_file(options.config_file));
+    const auto config =
+        options.config_file.empty()
+            ? swarm::optimizer::default_config()
+            : swarm::optimizer::parse_config(swarm::ConfigNode::load_file(options.config_file));
     auto log = swarm::make_logger("optimizer", options.log_level);
     swarm::dds::forward_fastdds_log(log);
     swarm::Shutdown::install_signal_handlers();

@@ -1,15 +1,15 @@
 // swarm-plan: one iteration's obstacle and collision planning (paper section IV) for a scenario
 // file; the logic lives in swarm_planning (run_plan_command).
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "swarm/core/error.hpp"
 #include "swarm/planning/scenario.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Plans one PSO iteration among obstacles and robots (strategy 1/2, Algorithm 2, "
-               "sequential moves) and writes the plan as JSON. Formats: docs/planning.md."};
+  CLI::App app{
+      "Plans one PSO iteration among obstacles and robots (strategy 1/2, Algorithm 2, "
+      "sequential moves) and writes the plan as JSON. Formats: docs/planning.md."};
   swarm::planning::PlanCommand command;
   std::string scenario, map, out, svg;
   std::uint64_t seed = 0;

@@ -17,10 +17,11 @@ int main(int argc, char** argv) {
   swarm::service::CommonOptions options;
   swarm::service::add_common_options(app, options);
   std::string output;
-  app.add_option("-o,--output", output,
-                 "recording to create (default: the configuration's, else recordings/<run-id>.sqlite); "
-                 "an existing file is never overwritten. With --format both the MCAP file goes "
-                 "beside it (same name, .mcap)")
+  app.add_option(
+         "-o,--output", output,
+         "recording to create (default: the configuration's, else recordings/<run-id>.sqlite); "
+         "an existing file is never overwritten. With --format both the MCAP file goes "
+         "beside it (same name, .mcap)")
       ->option_text("FILE");
   std::string format;
   app.add_option("--format", format,
@@ -34,22 +35,26 @@ int main(int argc, char** argv) {
       ->option_text("HZ");
 
   swarm::recorder::ExportOptions ex;
-  auto* export_cmd = app.add_subcommand("export", "write a recording (or one run of it) as JSON lines, CSV or MCAP");
+  auto* export_cmd = app.add_subcommand(
+      "export", "write a recording (or one run of it) as JSON lines, CSV or MCAP");
   export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
   export_cmd->add_option("--run", ex.run_id, "only this run id");
   export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
-  export_cmd->add_option("--format", ex.format,
-                         "json (JSON lines), csv, mcap (needs -o), or survey (the run's RSSI samples "
-                         "as a survey CSV for swarm-experiment --field/--advise; needs -o)")
+  export_cmd
+      ->add_option("--format", ex.format,
+                   "json (JSON lines), csv, mcap (needs -o), or survey (the run's RSSI samples "
+                   "as a survey CSV for swarm-experiment --field/--advise; needs -o)")
       ->capture_default_str();
-  export_cmd->add_option("-o,--out", ex.out, "output file (default: stdout; required for mcap and survey)");
+  export_cmd->add_option("-o,--out", ex.out,
+                         "output file (default: stdout; required for mcap and survey)");
 
   swarm::recorder::ReplayOptions rp;
   auto* replay_cmd = app.add_subcommand("replay", "play a recording back onto the topics");
   replay_cmd->add_option("recording", rp.recording, "the SQLite recording")->required();
   replay_cmd->add_option("--run", rp.run_id, "only this run id");
   replay_cmd->add_option("--topic", rp.topics, "only these topics (repeatable)");
-  replay_cmd->add_option("--speed", rp.speed, "1 = recorded timing, 2 = twice as fast, 0 = no pauses")
+  replay_cmd
+      ->add_option("--speed", rp.speed, "1 = recorded timing, 2 = twice as fast, 0 = no pauses")
       ->capture_default_str();
 
   return swarm::service::guarded_main("swarm-recorder", app, [&] {
@@ -67,16 +72,18 @@ int main(int argc, char** argv) {
       log->info("replayed {} message(s)", n);
       return 0;
     }
-    auto config = options.config_file.empty()
-                      ? swarm::recorder::RecorderConfig{}
-                      : swarm::recorder::parse_config(swarm::ConfigNode::load_file(options.config_file));
+    auto config =
+        options.config_file.empty()
+            ? swarm::recorder::RecorderConfig{}
+            : swarm::recorder::parse_config(swarm::ConfigNode::load_file(options.config_file));
     if (!output.empty()) config.output = output;
     if (!format.empty()) {
       swarm::recorder::check_format(format, "--format");
       config.format = format;
     }
     if (clock_hz) {
-      if (*clock_hz < 0) swarm::throw_input_error("--clock-hz", "", "must be >= 0", std::to_string(*clock_hz));
+      if (*clock_hz < 0)
+        swarm::throw_input_error("--clock-hz", "", "must be >= 0", std::to_string(*clock_hz));
       config.clock_hz = *clock_hz;
     }
     const auto summary = swarm::recorder::record(config, options);

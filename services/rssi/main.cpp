@@ -17,9 +17,10 @@ int main(int argc, char** argv) {
   swarm::service::add_common_options(app, options);
   return swarm::service::guarded_main("swarm-rssi", app, [&] {
     app.parse(argc, argv);
-    auto config = options.config_file.empty()
-                      ? swarm::rssi::default_config()
-                      : swarm::rssi::parse_config(swarm::ConfigNode::load_file(options.config_file));
+    auto config =
+        options.config_file.empty()
+            ? swarm::rssi::default_config()
+            : swarm::rssi::parse_config(swarm::ConfigNode::load_file(options.config_file));
     auto log = swarm::make_logger("rssi", options.log_level);
     swarm::dds::forward_fastdds_log(log);
     swarm::Shutdown::install_signal_handlers();

@@ -22,13 +22,15 @@ void time_evaluation(const char* name, const swarm::field::Field& f) {
   std::mt19937_64 rng(1);
   std::vector<Eigen::Vector2d> points(4096);
   auto u01 = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-  for (auto& p : points) p = {b.min_x_mm + u01() * b.width_mm(), b.min_y_mm + u01() * b.height_mm()};
+  for (auto& p : points)
+    p = {b.min_x_mm + u01() * b.width_mm(), b.min_y_mm + u01() * b.height_mm()};
   constexpr int kCalls = 20'000'000;
   double sink = 0.0;
   const auto t0 = Clock::now();
   for (int i = 0; i < kCalls; ++i) sink += f.rssi_dbm(points[static_cast<std::size_t>(i) & 4095]);
   const double s = seconds_since(t0);
-  std::printf("%-28s %6.2f ns per rssi_dbm() call (%d calls, checksum %.1f)\n", name, 1e9 * s / kCalls, kCalls, sink);
+  std::printf("%-28s %6.2f ns per rssi_dbm() call (%d calls, checksum %.1f)\n", name,
+              1e9 * s / kCalls, kCalls, sink);
 }
 
 }  // namespace

@@ -5,8 +5,10 @@
 //    swarm-gateway (sim, instant robots) and swarm-rssi (sim) processes: three hops, five topics.
 // 3. Idle CPU and resident memory of all six services after a finished search (wall clock: the
 //    simulated devices keep publishing poses and ground truth, the recorder keeps recording them).
+#include <spdlog/fmt/fmt.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -16,14 +18,11 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
 #include <sstream>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <spdlog/fmt/fmt.h>
-#include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
 #include "swarm/dds/endpoints.hpp"
@@ -43,7 +42,8 @@ const swarm::dds::TopicSpec kPong{"rt/bench/pong", "swarm::msg::dds_::RobotPose_
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<size_t>(std::min<double>(static_cast<double>(v.size() - 1), p * static_cast<double>(v.size() - 1) + 0.5));
+  const auto i = static_cast<size_t>(std::min<double>(static_cast<double>(v.size() - 1),
+                                                      p * static_cast<double>(v.size() - 1) + 0.5));
   return v[i];
 }
 
@@ -81,7 +81,8 @@ ProcStat proc_stat(pid_t pid) {
   std::istringstream rest(text.substr(close + 2));
   std::vector<std::string> f;
   for (std::string x; rest >> x;) f.push_back(x);
-  if (f.size() > 13) s.cpu_s = (std::stod(f[11]) + std::stod(f[12])) / static_cast<double>(sysconf(_SC_CLK_TCK));
+  if (f.size() > 13)
+    s.cpu_s = (std::stod(f[11]) + std::stod(f[12])) / static_cast<double>(sysconf(_SC_CLK_TCK));
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   for (std::string line; std::getline(status, line);) {
     if (line.rfind("VmRSS:", 0) == 0) s.rss_mb = std::stod(line.substr(6)) / 1024.0;
@@ -90,8 +91,9 @@ ProcStat proc_stat(pid_t pid) {
 }
 
 void raw_round_trip(int domain, int n) {
-  swarm::test::ChildProcess echo({swarm::test::bin("swarm-bench-loop"), "--echo", std::to_string(domain)},
-                                 {}, "/tmp/swarm-bench-echo-" + std::to_string(getpid()));
+  swarm::test::ChildProcess echo(
+      {swarm::test::bin("swarm-bench-loop"), "--echo", std::to_string(domain)}, {},
+      "/tmp/swarm-bench-echo-" + std::to_string(getpid()));
   swarm::dds::Participant p(bench_participant(domain, "bench-ping"));
   std::mutex m;
   std::condition_variable cv;
@@ -120,10 +122,11 @@ void raw_round_trip(int domain, int n) {
   bye.robot_id(0);
   ping.write(bye);
   echo.wait(5s);
-  std::printf("raw Fast DDS round trip (2 processes, reliable): median %.3f ms  p99 %.3f ms  (%d samples)\n",
-              percentile(ms, 0.5), percentile(ms, 0.99), n);
+  std::printf(
+      "raw Fast DDS round trip (2 processes, reliable): median %.3f ms  p99 %.3f ms  (%d "
+      "samples)\n",
+      percentile(ms, 0.5), percentile(ms, 0.99), n);
 }
-
 
 /// Writes each service's configuration and starts it, logs in `dir`.
 class ServiceSet {
@@ -136,11 +139,13 @@ class ServiceSet {
     config["run_id"] = run_id_;
     config["domain"] = domain_;
     std::vector<std::string> argv{swarm::test::bin("swarm-" + role), "--config",
-                                  dir_.write(role + ".json", config.dump()), "--log-level", g_service_log_level};
+                                  dir_.write(role + ".json", config.dump()), "--log-level",
+                                  g_service_log_level};
     argv.insert(argv.end(), extra.begin(), extra.end());
-    procs_.emplace_back(role, std::make_unique<swarm::test::ChildProcess>(
-                                  argv, std::vector<std::string>{"SWARM_DOMAIN=" + std::to_string(domain_)},
-                                  dir_.file(role)));
+    procs_.emplace_back(
+        role, std::make_unique<swarm::test::ChildProcess>(
+                  argv, std::vector<std::string>{"SWARM_DOMAIN=" + std::to_string(domain_)},
+                  dir_.file(role)));
   }
 
   /// Stops one service (SIGTERM, bounded wait).
@@ -162,7 +167,8 @@ class ServiceSet {
     }
   }
 
-  const std::vector<std::pair<std::string, std::unique_ptr<swarm::test::ChildProcess>>>& procs() const {
+  const std::vector<std::pair<std::string, std::unique_ptr<swarm::test::ChildProcess>>>& procs()
+      const {
     return procs_;
   }
 
@@ -194,7 +200,8 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   swarm::test::TempDir dir;
   const std::string run_id = "bench-" + std::to_string(robots);
   ServiceSet services(dir, bench_world(robots, "afap"), run_id, domain);
-  services.start("planner", {{"strategy", "none"}, {"collision_avoidance", false}, {"pose_wait_ms", 0}});
+  services.start("planner",
+                 {{"strategy", "none"}, {"collision_avoidance", false}, {"pose_wait_ms", 0}});
   services.start("gateway", kInstantGateway);
   services.start("rssi", {{"backend", "sim"}});
 
@@ -208,19 +215,22 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   // Extra readers cost the writers a delivery each: only with --breakdown.
   std::optional<swarm::dds::Reader<swarm::msg::IterationPlan>> plans;
   std::optional<swarm::dds::Reader<swarm::msg::RobotStatus>> statuses;
-  if (breakdown) plans.emplace(
-      p, swarm::dds::topics::kPlans,
-      [&](const swarm::msg::IterationPlan& plan, const eprosima::fastdds::dds::SampleInfo&) {
-        std::lock_guard<std::mutex> lock(m);
-        plan_at.emplace(plan.iteration(), Clock::now());
-      });
-  if (breakdown) statuses.emplace(
-      p, swarm::dds::topics::kRobotStatus,
-      [&](const swarm::msg::RobotStatus& st, const eprosima::fastdds::dds::SampleInfo&) {
-        if (st.state() != swarm::msg::ROBOT_ARRIVED) return;
-        std::lock_guard<std::mutex> lock(m);
-        if (++arrivals[st.iteration()] == static_cast<std::uint32_t>(robots)) arrived_at[st.iteration()] = Clock::now();
-      });
+  if (breakdown)
+    plans.emplace(
+        p, swarm::dds::topics::kPlans,
+        [&](const swarm::msg::IterationPlan& plan, const eprosima::fastdds::dds::SampleInfo&) {
+          std::lock_guard<std::mutex> lock(m);
+          plan_at.emplace(plan.iteration(), Clock::now());
+        });
+  if (breakdown)
+    statuses.emplace(
+        p, swarm::dds::topics::kRobotStatus,
+        [&](const swarm::msg::RobotStatus& st, const eprosima::fastdds::dds::SampleInfo&) {
+          if (st.state() != swarm::msg::ROBOT_ARRIVED) return;
+          std::lock_guard<std::mutex> lock(m);
+          if (++arrivals[st.iteration()] == static_cast<std::uint32_t>(robots))
+            arrived_at[st.iteration()] = Clock::now();
+        });
   swarm::dds::Reader<swarm::msg::RssiSample> samples(
       p, swarm::dds::topics::kRssi,
       [&](const swarm::msg::RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) {
@@ -241,7 +251,7 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
   std::vector<double> ms, to_plan, to_arrival;
   int missed = 0;
   const int warmup = 5;  // the first iterations also wait for the services' endpoints to match
-  int published = 0;  // iterations whose targets went out (fewer when the loop stalled)
+  int published = 0;     // iterations whose targets went out (fewer when the loop stalled)
   for (int it = 0; it < iterations + warmup; ++it) {
     swarm::msg::IterationTargets t;
     t.header().run_id(run_id);
@@ -258,12 +268,16 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
     ++published;
     std::unique_lock<std::mutex> lock(m);
     // Large swarms take longer per iteration; a stall is still told apart from a slow loop.
-    const auto patience = std::max<std::chrono::milliseconds>(5s, std::chrono::milliseconds(20 * robots));
-    const bool ok = cv.wait_for(lock, it < warmup ? 3 * patience : patience,
-                                [&] { return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots); });
+    const auto patience =
+        std::max<std::chrono::milliseconds>(5s, std::chrono::milliseconds(20 * robots));
+    const bool ok = cv.wait_for(lock, it < warmup ? 3 * patience : patience, [&] {
+      return got[static_cast<uint32_t>(it)] >= static_cast<uint32_t>(robots);
+    });
     if (!ok) ++missed;
     if (it >= warmup && ok) {
-      const auto since = [&](Clock::time_point at) { return std::chrono::duration<double, std::milli>(at - t0).count(); };
+      const auto since = [&](Clock::time_point at) {
+        return std::chrono::duration<double, std::milli>(at - t0).count();
+      };
       ms.push_back(since(Clock::now()));
       const auto i = static_cast<std::uint32_t>(it);
       if (plan_at.count(i)) to_plan.push_back(since(plan_at[i]));
@@ -271,18 +285,24 @@ void loop_overhead(int domain, int robots, int iterations, bool breakdown) {
     }
     if (!ok && missed >= 3) break;  // stalled: say why instead of waiting out every iteration
   }
-  std::printf("DDS loop, %4d robots: median %.3f ms  p99 %.3f ms  per iteration (%zu iterations, %d timed out)\n",
-              robots, percentile(ms, 0.5), percentile(ms, 0.99), ms.size(), missed);
+  std::printf(
+      "DDS loop, %4d robots: median %.3f ms  p99 %.3f ms  per iteration (%zu iterations, %d timed "
+      "out)\n",
+      robots, percentile(ms, 0.5), percentile(ms, 0.99), ms.size(), missed);
   std::string cpu = "          CPU per iteration:";
   for (const auto& [name, proc] : services.procs()) {
-    cpu += fmt::format(" {} {:.3f} ms,", name, 1e3 * (proc_stat(proc->pid()).cpu_s - cpu_before[name].cpu_s) /
-                                                    std::max(1.0, static_cast<double>(published)));
+    cpu += fmt::format(" {} {:.3f} ms,", name,
+                       1e3 * (proc_stat(proc->pid()).cpu_s - cpu_before[name].cpu_s) /
+                           std::max(1.0, static_cast<double>(published)));
   }
   cpu += fmt::format(" this program {:.3f} ms", 1e3 * (proc_stat(getpid()).cpu_s - self_before) /
                                                     std::max(1.0, static_cast<double>(published)));
   std::printf("%s\n", cpu.c_str());
-  if (breakdown) std::printf("          medians from targets: plans %.3f ms, every robot arrived %.3f ms, every sample %.3f ms\n",
-              percentile(to_plan, 0.5), percentile(to_arrival, 0.5), percentile(ms, 0.5));
+  if (breakdown)
+    std::printf(
+        "          medians from targets: plans %.3f ms, every robot arrived %.3f ms, every sample "
+        "%.3f ms\n",
+        percentile(to_plan, 0.5), percentile(to_arrival, 0.5), percentile(ms, 0.5));
   if (missed > 0) services.print_logs();
 }
 
@@ -323,8 +343,10 @@ void idle_services(int domain, double seconds) {
       if (proc->running()) before[name] = proc_stat(proc->pid());
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    std::printf("idle services over %.0f s after a finished search, %s (targets: < 2 %% CPU, < 30 MB RSS each):\n",
-                seconds, title);
+    std::printf(
+        "idle services over %.0f s after a finished search, %s (targets: < 2 %% CPU, < 30 MB RSS "
+        "each):\n",
+        seconds, title);
     for (const auto& [name, proc] : services.procs()) {
       if (!before.count(name)) continue;
       const auto after = proc_stat(proc->pid());
@@ -344,9 +366,10 @@ void idle_services(int domain, double seconds) {
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--echo") return run_echo(std::atoi(argv[2]));
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured, also in a pipe
-  CLI::App app{"Per-iteration overhead of the DDS loop (targets -> plans -> arrival -> samples) with "
-               "instant robots through the real planner, gateway and rssi processes, beside a raw Fast "
-               "DDS round trip, and idle CPU/RSS of the six services. Prints figures; asserts nothing."};
+  CLI::App app{
+      "Per-iteration overhead of the DDS loop (targets -> plans -> arrival -> samples) with "
+      "instant robots through the real planner, gateway and rssi processes, beside a raw Fast "
+      "DDS round trip, and idle CPU/RSS of the six services. Prints figures; asserts nothing."};
   std::vector<int> robot_counts{12, 100, 250, 1000};
   int iterations = 200;
   int round_trips = 500;
@@ -357,11 +380,16 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  app.add_option("--iterations", iterations, "timed iterations per swarm size")->check(CLI::Range(1, 100000));
-  app.add_option("--round-trips", round_trips, "raw Fast DDS round trips")->check(CLI::Range(1, 1000000));
-  app.add_option("--idle-seconds", idle_seconds, "idle measurement window (0: skip)")->check(CLI::Range(0.0, 600.0));
-  app.add_option("--service-log-level", g_service_log_level, "log level of the services (their stderr is shown when a loop stalls)");
-  app.add_flag("--breakdown", breakdown, "also time the plans and arrivals (two more readers: slower)");
+  app.add_option("--iterations", iterations, "timed iterations per swarm size")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--round-trips", round_trips, "raw Fast DDS round trips")
+      ->check(CLI::Range(1, 1000000));
+  app.add_option("--idle-seconds", idle_seconds, "idle measurement window (0: skip)")
+      ->check(CLI::Range(0.0, 600.0));
+  app.add_option("--service-log-level", g_service_log_level,
+                 "log level of the services (their stderr is shown when a loop stalls)");
+  app.add_flag("--breakdown", breakdown,
+               "also time the plans and arrivals (two more readers: slower)");
   app.add_flag("--quick", quick, "30 iterations, 100 round trips, 3 s idle window");
   CLI11_PARSE(app, argc, argv);
   if (quick) {
@@ -370,8 +398,8 @@ int main(int argc, char** argv) {
     idle_seconds = std::min(idle_seconds, 3.0);
   }
   const int domain = 200 + static_cast<int>(getpid() % 30);
-  std::printf("swarm-bench-loop on domain %d: %d round trips, %d iterations per swarm size\n", domain,
-              round_trips, iterations);
+  std::printf("swarm-bench-loop on domain %d: %d round trips, %d iterations per swarm size\n",
+              domain, round_trips, iterations);
   raw_round_trip(domain, round_trips);
   for (int robots : robot_counts) loop_overhead(domain, robots, iterations, breakdown);
   if (idle_seconds > 0) idle_services(domain, idle_seconds);

@@ -8,14 +8,13 @@
 // how the cost grows; the targets (< 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000) are
 // printed, never enforced.
 // swarm-bench-planning [--robots 5,12,50,100,250,1000] [--samples N]
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "swarm/planning/plan.hpp"
 
@@ -44,9 +43,17 @@ std::vector<Polygon> ten_obstacles() {
       box(700, 3900, 1500, 4050, "wall nw"),
       box(3900, 3700, 4050, 4500, "wall ne"),
       box(2300, 700, 2700, 800, "wall s"),
-      Polygon{"L", {{1500, 1800}, {2000, 1800}, {2000, 1950}, {1650, 1950}, {1650, 2400}, {1500, 2400}}},
-      Polygon{"U", {{3000, 2800}, {3600, 2800}, {3600, 3300}, {3450, 3300}, {3450, 2950}, {3150, 2950},
-                    {3150, 3300}, {3000, 3300}}},
+      Polygon{"L",
+              {{1500, 1800}, {2000, 1800}, {2000, 1950}, {1650, 1950}, {1650, 2400}, {1500, 2400}}},
+      Polygon{"U",
+              {{3000, 2800},
+               {3600, 2800},
+               {3600, 3300},
+               {3450, 3300},
+               {3450, 2950},
+               {3150, 2950},
+               {3150, 3300},
+               {3000, 3300}}},
       Polygon{"triangle", {{1000, 2900}, {1500, 2900}, {1250, 3300}}},
       Polygon{"hexagon", {}},
       box(3300, 1500, 3700, 1700, "box e"),
@@ -79,9 +86,12 @@ Figures measure(const PlanningProblem& problem, int robots, int samples, double 
   std::vector<double> ms;
   int sequential = 0;
   const V centre(side / 2, side / 2);
-  const auto sample = [centre](const V& p) { return -30.0 - 20.0 * std::log10(1.0 + (p - centre).norm() / 1000.0); };
+  const auto sample = [centre](const V& p) {
+    return -30.0 - 20.0 * std::log10(1.0 + (p - centre).norm() / 1000.0);
+  };
   for (int s = 0; s < samples; ++s) {
-    std::mt19937_64 setup(1000003ull * static_cast<std::uint64_t>(robots) + static_cast<std::uint64_t>(s));
+    std::mt19937_64 setup(1000003ull * static_cast<std::uint64_t>(robots) +
+                          static_cast<std::uint64_t>(s));
     std::vector<V> starts;
     while (static_cast<int>(starts.size()) < robots) {
       const V p(side * u01(setup), side * u01(setup));
@@ -101,7 +111,8 @@ Figures measure(const PlanningProblem& problem, int robots, int samples, double 
     for (int repeat = 0; repeat < 3; ++repeat) {
       swarm::planning::Rng rng(static_cast<std::uint64_t>(s));
       const auto t0 = std::chrono::steady_clock::now();
-      const IterationPlan plan = swarm::planning::plan_iteration(problem, starts, targets, sample, rng);
+      const IterationPlan plan =
+          swarm::planning::plan_iteration(problem, starts, targets, sample, rng);
       const auto t1 = std::chrono::steady_clock::now();
       best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
       if (repeat == 0) sequential += plan.mode == MoveMode::kSequential;
@@ -111,13 +122,18 @@ Figures measure(const PlanningProblem& problem, int robots, int samples, double 
   std::sort(ms.begin(), ms.end());
   double sum = 0;
   for (double x : ms) sum += x;
-  const auto at = [&ms](double q) { return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))]; };
+  const auto at = [&ms](double q) {
+    return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))];
+  };
   return {sum / static_cast<double>(ms.size()), at(0.5), at(0.95), ms.back(),
           static_cast<double>(sequential) / samples};
 }
 
-/// Samples per robot count unless --samples says: fewer for the large swarms, whose plans take long.
-int default_samples(int robots) { return robots <= 12 ? 400 : robots <= 100 ? 100 : robots <= 250 ? 20 : 5; }
+/// Samples per robot count unless --samples says: fewer for the large swarms, whose plans take
+/// long.
+int default_samples(int robots) {
+  return robots <= 12 ? 400 : robots <= 100 ? 100 : robots <= 250 ? 20 : 5;
+}
 
 double mean_at(const std::vector<std::pair<int, double>>& means, int robots) {
   for (const auto& [n, m] : means) {
@@ -129,34 +145,44 @@ double mean_at(const std::vector<std::pair<int, double>>& means, int robots) {
 void print_growth(const std::vector<std::pair<int, double>>& means, int from, int to) {
   const double a = mean_at(means, from), b = mean_at(means, to);
   if (std::isnan(a) || std::isnan(b)) return;
-  std::printf("  growth %d -> %d robots: x%.1f in time for x%.1f robots (exponent %.2f)\n", from, to, b / a,
-              static_cast<double>(to) / from, std::log(b / a) / std::log(static_cast<double>(to) / from));
+  std::printf("  growth %d -> %d robots: x%.1f in time for x%.1f robots (exponent %.2f)\n", from,
+              to, b / a, static_cast<double>(to) / from,
+              std::log(b / a) / std::log(static_cast<double>(to) / from));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // figures appear as they are measured, also in a pipe
-  CLI::App app{"Time of one PSO iteration's planning (10 obstacles, R = 80 mm, collision avoidance on) "
-               "per swarm size and strategy. Prints figures; asserts nothing."};
+  CLI::App app{
+      "Time of one PSO iteration's planning (10 obstacles, R = 80 mm, collision avoidance on) "
+      "per swarm size and strategy. Prints figures; asserts nothing."};
   std::vector<int> robot_counts{5, 12, 50, 100, 250, 1000};
   int samples = 0;
   app.add_option("--robots", robot_counts, "swarm sizes (1-1024 each)")
       ->delimiter(',')
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
-  app.add_option("--samples", samples, "scenarios per swarm size (default: 400 up to 12 robots, 100 up to 100, "
-                                       "20 up to 250, 5 beyond)")
+  app.add_option("--samples", samples,
+                 "scenarios per swarm size (default: 400 up to 12 robots, 100 up to 100, "
+                 "20 up to 250, 5 beyond)")
       ->check(CLI::Range(1, 100000));
   CLI11_PARSE(app, argc, argv);
-  std::printf("swarm-bench-planning: one iteration's planning, 10 obstacles, R = 80 mm; 5 m x 5 m up to 100 robots,\n"
-              "beyond that the same map scaled to keep the density of 100 robots in 5 m x 5 m\n");
-  std::printf("targets: < 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000 (strategy 1, collision avoidance on)\n\n");
-  for (StaticStrategy strategy : {StaticStrategy::kRandomStep, StaticStrategy::kBug1, StaticStrategy::kNone}) {
+  std::printf(
+      "swarm-bench-planning: one iteration's planning, 10 obstacles, R = 80 mm; 5 m x 5 m up to "
+      "100 robots,\n"
+      "beyond that the same map scaled to keep the density of 100 robots in 5 m x 5 m\n");
+  std::printf(
+      "targets: < 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000 (strategy 1, collision "
+      "avoidance on)\n\n");
+  for (StaticStrategy strategy :
+       {StaticStrategy::kRandomStep, StaticStrategy::kBug1, StaticStrategy::kNone}) {
     PlanningOptions o;
     o.strategy = strategy;
     std::printf("strategy %s\n", swarm::planning::to_string(strategy).c_str());
-    std::printf("  robots  arena m  samples   mean ms  median ms   p95 ms    max ms  sequential  mean/mean(first)\n");
+    std::printf(
+        "  robots  arena m  samples   mean ms  median ms   p95 ms    max ms  sequential  "
+        "mean/mean(first)\n");
     std::vector<std::pair<int, double>> means;
     for (int robots : robot_counts) {
       const double side = arena_side_mm(robots);
@@ -165,9 +191,9 @@ int main(int argc, char** argv) {
       const int n = samples > 0 ? samples : default_samples(robots);
       const Figures f = measure(problem, robots, n, side);
       means.emplace_back(robots, f.mean_ms);
-      std::printf("  %6d  %7.1f  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %16.1f\n", robots, side / 1000.0, n,
-                  f.mean_ms, f.median_ms, f.p95_ms, f.max_ms, 100.0 * f.sequential_share,
-                  f.mean_ms / means.front().second);
+      std::printf("  %6d  %7.1f  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %16.1f\n", robots,
+                  side / 1000.0, n, f.mean_ms, f.median_ms, f.p95_ms, f.max_ms,
+                  100.0 * f.sequential_share, f.mean_ms / means.front().second);
     }
     print_growth(means, 12, 100);
     print_growth(means, 100, 1000);

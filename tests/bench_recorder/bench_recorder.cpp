@@ -97,7 +97,8 @@ std::uint64_t publish(swarm::dds::Writer<swarm::msg::RobotPose>& writer, double 
 
 /// Starts the reader of a step: swarm-recorder writing `format`, or the counter ("count").
 std::unique_ptr<ChildProcess> start_reader(const std::string& format, int domain,
-                                           const swarm::test::TempDir& dir, const std::string& tag) {
+                                           const swarm::test::TempDir& dir,
+                                           const std::string& tag) {
   const std::vector<std::string> env{"SWARM_DOMAIN=" + std::to_string(domain)};
   if (format == "count") {
     return std::make_unique<ChildProcess>(
@@ -173,10 +174,11 @@ int main(int argc, char** argv) {
   }
   swarm::test::TempDir dir;
   const int bench_domain = 150 + static_cast<int>(getpid() % 50);
-  std::printf("socket buffers: the loopback profile asks for 4 MiB; the kernel allows %s (rmem_max) "
-              "and %s (wmem_max) bytes\n",
-              read_sysctl("/proc/sys/net/core/rmem_max").c_str(),
-              read_sysctl("/proc/sys/net/core/wmem_max").c_str());
+  std::printf(
+      "socket buffers: the loopback profile asks for 4 MiB; the kernel allows %s (rmem_max) "
+      "and %s (wmem_max) bytes\n",
+      read_sysctl("/proc/sys/net/core/rmem_max").c_str(),
+      read_sysctl("/proc/sys/net/core/wmem_max").c_str());
   std::printf("%-7s %10s %10s %10s %10s %8s\n", "reader", "target/s", "sent/s", "sent", "received",
               "dropped");
   int index = 0;

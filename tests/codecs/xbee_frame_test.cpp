@@ -9,10 +9,9 @@ namespace {
 const Bytes kDbQuery = {0x7E, 0x00, 0x04, 0x08, 0x01, 0x44, 0x42, 0x70};
 const Bytes kDbReplyMinus40 = {0x7E, 0x00, 0x06, 0x88, 0x01, 0x44, 0x42, 0x00, 0x28, 0xC8};
 const Bytes kTxStatus = {0x7E, 0x00, 0x07, 0x8B, 0x01, 0x7D, 0x84, 0x00, 0x00, 0x01, 0x71};
-const Bytes kTxStatusAp2 = {0x7E, 0x00, 0x07, 0x8B, 0x01, 0x7D, 0x5D,
-                            0x84, 0x00, 0x00, 0x01, 0x71};
-const Bytes kHi = {0x7E, 0x00, 0x10, 0x10, 0x01, 0x00, 0x13, 0xA2, 0x00, 0x40, 0xAD,
-                   0x14, 0x2E, 0xFF, 0xFE, 0x00, 0x00, 0x48, 0x69, 0x5C};
+const Bytes kTxStatusAp2 = {0x7E, 0x00, 0x07, 0x8B, 0x01, 0x7D, 0x5D, 0x84, 0x00, 0x00, 0x01, 0x71};
+const Bytes kHi = {0x7E, 0x00, 0x10, 0x10, 0x01, 0x00, 0x13, 0xA2, 0x00, 0x40,
+                   0xAD, 0x14, 0x2E, 0xFF, 0xFE, 0x00, 0x00, 0x48, 0x69, 0x5C};
 
 TransmitRequest hi_request() {
   TransmitRequest t;
@@ -56,8 +55,8 @@ TEST(XbeeFrame, TransmitStatusBothModes) {
   s.discovery_status = 1;
   EXPECT_EQ(encode_frame(ApiFrame{s}, ApiMode::kUnescaped), kTxStatus);
   EXPECT_EQ(encode_frame(ApiFrame{s}, ApiMode::kEscaped), kTxStatusAp2);
-  for (auto [bytes, mode] : {std::pair{kTxStatus, ApiMode::kUnescaped},
-                             std::pair{kTxStatusAp2, ApiMode::kEscaped}}) {
+  for (auto [bytes, mode] :
+       {std::pair{kTxStatus, ApiMode::kUnescaped}, std::pair{kTxStatusAp2, ApiMode::kEscaped}}) {
     const auto fd = decode_frame(bytes, mode);
     ASSERT_TRUE(fd.ok()) << decode_error_name(fd.error);
     const auto f = decode_frame_data(fd.value);
@@ -215,7 +214,9 @@ TEST_P(StreamTest, ReaderRejectsOversizedAndEmpty) {
 
 INSTANTIATE_TEST_SUITE_P(BothModes, StreamTest,
                          ::testing::Values(ApiMode::kUnescaped, ApiMode::kEscaped),
-                         [](const auto& param_info) { return param_info.param == ApiMode::kEscaped ? "AP2" : "AP1"; });
+                         [](const auto& param_info) {
+                           return param_info.param == ApiMode::kEscaped ? "AP2" : "AP1";
+                         });
 
 TEST(XbeeStream, Ap2TruncatedFrameIsCountedAndNextFrameStillArrives) {
   Bytes stream(kHi.begin(), kHi.begin() + 9);  // a cut-off transmit request

@@ -1,8 +1,9 @@
-#include <fstream>
+#include "swarm/core/config.hpp"
 
 #include <gtest/gtest.h>
 
-#include "swarm/core/config.hpp"
+#include <fstream>
+
 #include "swarm/core/error.hpp"
 
 namespace {
@@ -43,7 +44,8 @@ TEST(Config, WrongTypeIsAnError) {
   auto c = ConfigNode::parse(R"({"n": "three", "f": 1.5})", "t.json");
   EXPECT_EQ(error_of([&] { c.integer("n", 0, 0, 10); }),
             "t.json: n: must be a whole number (got \"three\")");
-  EXPECT_EQ(error_of([&] { c.integer("f", 0, 0, 10); }), "t.json: f: must be a whole number (got 1.5)");
+  EXPECT_EQ(error_of([&] { c.integer("f", 0, 0, 10); }),
+            "t.json: f: must be a whole number (got 1.5)");
 }
 
 TEST(Config, RequiredFieldMissing) {
@@ -53,13 +55,17 @@ TEST(Config, RequiredFieldMissing) {
 
 TEST(Config, UnknownKeysAreRejectedWithTheKnownOnes) {
   auto c = ConfigNode::parse(R"({"rate": 1})", "t.json");
-  EXPECT_EQ(error_of([&] { c.reject_unknown_keys({"rate_hz", "backend"}); }),
+  EXPECT_EQ(error_of([&] {
+              c.reject_unknown_keys({"rate_hz", "backend"});
+            }),
             "t.json: rate: unknown field (known: rate_hz, backend)");
 }
 
 TEST(Config, StringNotInAllowedSet) {
   auto c = ConfigNode::parse(R"({"backend": "gps"})", "t.json");
-  EXPECT_EQ(error_of([&] { c.string("backend", std::nullopt, {"sim", "vicon"}); }),
+  EXPECT_EQ(error_of([&] {
+              c.string("backend", std::nullopt, {"sim", "vicon"});
+            }),
             "t.json: backend: must be one of: sim, vicon (got \"gps\")");
 }
 
@@ -80,7 +86,10 @@ TEST(Config, NumbersArrayCheckedElementByElement) {
 }
 
 TEST(Config, NonFiniteAndHugeValuesAreRejected) {
-  EXPECT_EQ(error_of([] { ConfigNode::parse(R"({"x": 1e400})", "t.json"); }).rfind("t.json: invalid JSON", 0), 0u);
+  EXPECT_EQ(error_of([] {
+              ConfigNode::parse(R"({"x": 1e400})", "t.json");
+            }).rfind("t.json: invalid JSON", 0),
+            0u);
   auto c = ConfigNode::parse(R"({"n": 18446744073709551615})", "t.json");
   EXPECT_EQ(error_of([&] { c.integer("n", 0, 0, 10); }),
             "t.json: n: must be in [0, 10] (got 18446744073709551615)");

@@ -92,12 +92,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "-h" || arg == "--help") {
-      std::printf("swarm-bench-dashboard: swarm-dashboard's CPU (from /proc) with one page client, "
-                  "idle on an empty domain (the baseline) and while a 12-robot sim search streams; "
-                  "prints figures, asserts nothing.\nUsage: swarm-bench-dashboard\n");
+      std::printf(
+          "swarm-bench-dashboard: swarm-dashboard's CPU (from /proc) with one page client, "
+          "idle on an empty domain (the baseline) and while a 12-robot sim search streams; "
+          "prints figures, asserts nothing.\nUsage: swarm-bench-dashboard\n");
       return 0;
     }
-    std::fprintf(stderr, "swarm-bench-dashboard: error: unknown argument '%s' (see --help)\n", argv[i]);
+    std::fprintf(stderr, "swarm-bench-dashboard: error: unknown argument '%s' (see --help)\n",
+                 argv[i]);
     return 2;
   }
   swarm::test::TempDir dir;

@@ -1,5 +1,7 @@
 // In-process DDS tests, isolated by a domain id derived from the process id (Fast DDS blackbox
 // style), on the loopback profile.
+#include <fastrtps/types/DynamicDataFactory.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -7,12 +9,9 @@
 #include <mutex>
 #include <set>
 
-#include <gtest/gtest.h>
-
 #include "swarm/core/error.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
-#include <fastrtps/types/DynamicDataFactory.h>
 
 namespace {
 
@@ -47,9 +46,8 @@ swarm::msg::RobotPose make_pose(uint32_t id, double x, const char* source = "sim
 TEST(TopicTable, FindsTopicsByFullAndShortName) {
   ASSERT_NE(swarm::dds::find_topic("poses"), nullptr);
   EXPECT_STREQ(swarm::dds::find_topic("poses")->name, "rt/swarm/poses");
-  EXPECT_EQ(swarm::dds::find_topic("rt/swarm/plans"), &swarm::dds::topics::kPlans == nullptr
-                                                          ? nullptr
-                                                          : swarm::dds::find_topic("plans"));
+  EXPECT_EQ(swarm::dds::find_topic("rt/swarm/plans"),
+            &swarm::dds::topics::kPlans == nullptr ? nullptr : swarm::dds::find_topic("plans"));
   EXPECT_EQ(swarm::dds::find_topic("no-such-topic"), nullptr);
 }
 

@@ -1,10 +1,10 @@
 // The self-contained IDL schemas handed to Foxglove and written into MCAP and SQLite recordings.
-#include <regex>
-#include <stdexcept>
+#include "swarm/dds/idl_schema.hpp"
 
 #include <gtest/gtest.h>
 
-#include "swarm/dds/idl_schema.hpp"
+#include <regex>
+#include <stdexcept>
 
 namespace {
 

@@ -42,11 +42,11 @@ RunResult drive(Pose2d pose, const std::vector<Eigen::Vector2d>& plan, const Con
     r.max_w = std::max(r.max_w, std::fabs(out.omega_rad_s));
     r.max_wheel = std::max({r.max_wheel, std::fabs(out.left_mm_s), std::fabs(out.right_mm_s)});
     // The reported twist is the one the wheels produce.
-    const auto tw = drive::wheels_to_twist(drive::WheelSpeeds<double>{out.left_mm_s, out.right_mm_s},
-                                           lim.track_width_mm);
+    const auto tw = drive::wheels_to_twist(
+        drive::WheelSpeeds<double>{out.left_mm_s, out.right_mm_s}, lim.track_width_mm);
     EXPECT_NEAR(tw.v_mm_s, out.v_mm_s, 1e-9);
-    const auto p = drive::integrate_unicycle(drive::Pose2<double>{pose.x_mm, pose.y_mm, pose.heading_rad},
-                                             tw, dt);
+    const auto p = drive::integrate_unicycle(
+        drive::Pose2<double>{pose.x_mm, pose.y_mm, pose.heading_rad}, tw, dt);
     pose = {p.x_mm, p.y_mm, p.heading_rad};
   }
   r.pose = pose;
@@ -155,7 +155,7 @@ TEST(ShieldBotBehaviour, GarbageNeverDrivesOrFeedsTheDeadmanAndRetriesApplyOnce)
   bot.on_message(w, 20);  // the same sequence again: a retry, not applied twice
   EXPECT_EQ(bot.behaviour().commands_received(), 1);
   bot.on_payload(junk, sizeof(junk), 400);  // garbage does not keep it alive
-  bot.advance(519);  // 499 ms after the retry (which did feed the deadman)
+  bot.advance(519);                         // 499 ms after the retry (which did feed the deadman)
   EXPECT_EQ(bot.behaviour().mode(), robot::RobotMode::kWheels);
   bot.advance(520);
   EXPECT_EQ(bot.behaviour().mode(), robot::RobotMode::kDeadmanStopped);
@@ -168,7 +168,8 @@ TEST(ShieldBotBehaviour, GoToArrivesByDeadReckoningFromTheCommandedPose) {
   std::uint32_t t = 0;
   bot.on_message(g, t);
   // The host refreshes the command with the true pose every 200 ms, as a gateway would.
-  for (std::uint8_t seq = 2; t < 20000 && bot.behaviour().mode() == robot::RobotMode::kGoTo; ++seq) {
+  for (std::uint8_t seq = 2; t < 20000 && bot.behaviour().mode() == robot::RobotMode::kGoTo;
+       ++seq) {
     t += 200;
     bot.advance(t);
     const auto p = bot.pose();

@@ -23,7 +23,9 @@ RobotLinkConfig two() {
   return c;
 }
 
-codecs::TransmitRequest last_tx(const RecordingPort& p) { return std::get<codecs::TransmitRequest>(p.last()); }
+codecs::TransmitRequest last_tx(const RecordingPort& p) {
+  return std::get<codecs::TransmitRequest>(p.last());
+}
 
 robot::Message payload(const codecs::TransmitRequest& t) {
   robot::Message m;
@@ -80,7 +82,8 @@ TEST(RobotCommander, RetriesWithSameSequenceThenGivesUpAndMarksFaulty) {
   RecordingPort port;
   RobotCommander c(two(), port);
   std::vector<std::string> faults;
-  c.set_on_fault([&](int id, const std::string& why) { faults.push_back(std::to_string(id) + ": " + why); });
+  c.set_on_fault(
+      [&](int id, const std::string& why) { faults.push_back(std::to_string(id) + ": " + why); });
   c.go_to(1, 1000, 1000, 0, 0, 0.5, 150, 20, 0);
   const auto a = last_tx(port);
   c.on_frame(status_for(a.frame_id, codecs::kDeliveryNetworkAckFailure), kMs);  // attempt 1 failed
@@ -90,7 +93,7 @@ TEST(RobotCommander, RetriesWithSameSequenceThenGivesUpAndMarksFaulty) {
   EXPECT_EQ(b.data, a.data);  // same bytes, same sequence number
   c.poll(kMs + 100 * kMs);    // exactly the timeout: not yet
   EXPECT_EQ(port.sent.size(), 2u);
-  c.poll(kMs + 101 * kMs);    // attempt 2 timed out
+  c.poll(kMs + 101 * kMs);  // attempt 2 timed out
   ASSERT_EQ(port.sent.size(), 3u);
   c.on_frame(status_for(last_tx(port).frame_id, 0x21), 200 * kMs);  // attempt 3 failed: give up
   EXPECT_EQ(port.sent.size(), 3u);
@@ -159,7 +162,8 @@ TEST(RobotCommander, RejectsInvalidCommandsAndConfigs) {
       R"({"robots": [{"id": 4, "address": "0013A20040AD1004"}], "max_attempts": 5})", "g.json"));
   EXPECT_EQ(cfg.robots[0].address64, 0x0013A20040AD1004ull);
   EXPECT_EQ(cfg.max_attempts, 5);
-  EXPECT_THROW(parse_robot_link_config(ConfigNode::parse(R"({"robots": [{"id": 1, "address": "zz"}]})", "g.json")),
+  EXPECT_THROW(parse_robot_link_config(
+                   ConfigNode::parse(R"({"robots": [{"id": 1, "address": "zz"}]})", "g.json")),
                InputError);
 }
 

@@ -167,11 +167,13 @@ TEST(RssiSampler, ErrorsAndNewRequestCancelTheOld) {
 
 TEST(RssiConfigParse, ReadsAddressAndRejectsBadOnes) {
   const auto c = parse_rssi_config(ConfigNode::parse(
-      R"({"source_address": "0013A20040AD142E", "samples": 7, "outlier": {"mad_k": 2.5}})", "r.json"));
+      R"({"source_address": "0013A20040AD142E", "samples": 7, "outlier": {"mad_k": 2.5}})",
+      "r.json"));
   EXPECT_EQ(c.source_address64, kSource);
   EXPECT_EQ(c.samples_per_request, 7);
   EXPECT_EQ(c.outlier_mad_k, 2.5);
-  EXPECT_THROW(parse_rssi_config(ConfigNode::parse(R"({"source_address": "xyz"})", "r.json")), InputError);
+  EXPECT_THROW(parse_rssi_config(ConfigNode::parse(R"({"source_address": "xyz"})", "r.json")),
+               InputError);
   EXPECT_THROW(parse_rssi_config(ConfigNode::parse(R"({"samples": 0})", "r.json")), InputError);
 }
 

@@ -29,8 +29,8 @@ codecs::ViconObject obj(const std::string& name, double x, double y = 0.0, doubl
   return o;
 }
 
-ViconTracker::Output feed(ViconTracker& t, std::uint32_t frame, std::vector<codecs::ViconObject> objs,
-                          long long at_ns) {
+ViconTracker::Output feed(ViconTracker& t, std::uint32_t frame,
+                          std::vector<codecs::ViconObject> objs, long long at_ns) {
   const auto bytes = codecs::encode_vicon_datagram(frame, objs).value;
   return t.on_datagram(bytes.data(), bytes.size(), at_ns);
 }
@@ -38,8 +38,8 @@ ViconTracker::Output feed(ViconTracker& t, std::uint32_t frame, std::vector<code
 TEST(ViconTracker, MapsNamesToRobotIdsWithStamps) {
   ViconTracker t(two_robots());
   EXPECT_TRUE(t.is_stale(1));  // never seen
-  const auto out = feed(t, 100, {obj("robot2", 10, 20, 0.5), obj("other", 1), obj("robot1", 30)},
-                        kT0);
+  const auto out =
+      feed(t, 100, {obj("robot2", 10, 20, 0.5), obj("other", 1), obj("robot1", 30)}, kT0);
   ASSERT_EQ(out.poses.size(), 2u);
   EXPECT_EQ(out.poses[0].robot_id, 2);
   EXPECT_EQ(out.poses[0].x_mm, 10.0);
@@ -166,7 +166,8 @@ TEST(ViconTracker, WarnsWhenRateLeavesBandAndWhenItReturns) {
   for (int i = 0; i < 150; ++i, now += 10 * kMs) feed(t, frame++, {obj("robot1", i)}, now);
   EXPECT_TRUE(warnings.empty());
   EXPECT_NEAR(t.stats().rate_hz, 100.0, 1.0);
-  for (int i = 0; i < 40; ++i, now += 50 * kMs) feed(t, frame++, {obj("robot1", -i)}, now);  // 20 Hz
+  for (int i = 0; i < 40; ++i, now += 50 * kMs)
+    feed(t, frame++, {obj("robot1", -i)}, now);  // 20 Hz
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("outside [50.0, 150.0] Hz"), std::string::npos) << warnings[0];
   EXPECT_EQ(t.stats().rate_warnings, 1u);
@@ -202,7 +203,8 @@ TEST(ViconConfigParse, ReadsAllFieldsAndRejectsBadOnes) {
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
   };
-  fails(R"({"robots": [{"id": 1, "object": "a"}, {"id": 1, "object": "b"}]})", "duplicate robot id");
+  fails(R"({"robots": [{"id": 1, "object": "a"}, {"id": 1, "object": "b"}]})",
+        "duplicate robot id");
   fails(R"({"robots": [], "prot": 5})", "prot");
   fails(R"({"robots": [], "rate_band_hz": [100, 50]})", "rate_band_hz");
   fails(R"({"robots": [{"id": 1, "object": "aaaaaaaaaaaaaaaaaaaaaaaaa"}]})", "24");

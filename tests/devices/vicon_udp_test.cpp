@@ -2,12 +2,11 @@
 // recording loader and swarm-vicon-replay.
 #include <gtest/gtest.h>
 
+#include <boost/asio/io_context.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <thread>
-
-#include <boost/asio/io_context.hpp>
 
 #include "swarm/core/error.hpp"
 #include "swarm/devices/vicon_emulator.hpp"
@@ -46,7 +45,8 @@ TEST(ViconUdp, EmulatorPosesArriveAtReceiverMappedAndStamped) {
   eo.port = rx.local_port();
   ViconEmulator em(io, eo);
   const long long before = system_now_ns();
-  ASSERT_TRUE(em.send_poses({{"robot1", 1000, 2000, 0.25}, {"robot2", -5, 7, -1.0}, {"x", 0, 0, 0}}));
+  ASSERT_TRUE(
+      em.send_poses({{"robot1", 1000, 2000, 0.25}, {"robot2", -5, 7, -1.0}, {"x", 0, 0, 0}}));
   ASSERT_TRUE(run_until(io, [&] { return got.size() >= 2; }));
   EXPECT_EQ(got[0].robot_id, 1);
   EXPECT_EQ(got[0].x_mm, 1000.0);
@@ -104,15 +104,20 @@ TEST(ViconUdp, BadBindAddressIsInputError) {
 }
 
 TEST(ViconRecording, LoadsCsvAndJsonlAndRejectsBadRows) {
-  const auto dir = std::filesystem::temp_directory_path() / ("vicon-rec-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vicon-rec-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
-    std::ofstream(dir / "a.csv") << "frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n"
-                                    "10,robot1,1,2,0,0,0,0.5\n10,robot2,3,4,0,0,0,0\n12,robot1,5,6,0,0,0,1\n";
-    std::ofstream(dir / "b.jsonl") << "{\"frame\": 3, \"objects\": [{\"name\": \"robot1\", \"t\": [1,2,3], \"r\": [0,0,0.1]}]}\n"
+    std::ofstream(dir / "a.csv")
+        << "frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n"
+           "10,robot1,1,2,0,0,0,0.5\n10,robot2,3,4,0,0,0,0\n12,robot1,5,6,0,0,0,1\n";
+    std::ofstream(dir / "b.jsonl") << "{\"frame\": 3, \"objects\": [{\"name\": \"robot1\", \"t\": "
+                                      "[1,2,3], \"r\": [0,0,0.1]}]}\n"
                                       "// comments are fine\n{\"frame\": 4, \"objects\": []}\n";
-    std::ofstream(dir / "bad.csv") << "frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n10,robot1,1,zz,0,0,0,0\n";
-    std::ofstream(dir / "back.csv") << "frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n10,r,1,1,0,0,0,0\n9,r,1,1,0,0,0,0\n";
+    std::ofstream(dir / "bad.csv")
+        << "frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n10,robot1,1,zz,0,0,0,0\n";
+    std::ofstream(dir / "back.csv")
+        << "frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n10,r,1,1,0,0,0,0\n9,r,1,1,0,0,0,0\n";
   }
   const auto a = load_vicon_recording(dir / "a.csv");
   ASSERT_EQ(a.size(), 2u);
@@ -142,10 +147,12 @@ TEST(ViconSynthetic, RobotsStayOnTheirCircleWithTangentHeading) {
     const auto frame = synthetic_frame(c, f, 100.0);
     ASSERT_EQ(frame.objects.size(), 4u);
     for (const auto& o : frame.objects) {
-      const double dx = o.translation_mm[0] - c.center_x_mm, dy = o.translation_mm[1] - c.center_y_mm;
+      const double dx = o.translation_mm[0] - c.center_x_mm,
+                   dy = o.translation_mm[1] - c.center_y_mm;
       EXPECT_NEAR(std::hypot(dx, dy), c.radius_mm, 1e-6);
       // Tangent (counter-clockwise): heading = bearing from centre + pi/2.
-      EXPECT_NEAR(std::remainder(o.rotation_rad[2] - std::atan2(dy, dx) - M_PI / 2, 2 * M_PI), 0, 1e-9);
+      EXPECT_NEAR(std::remainder(o.rotation_rad[2] - std::atan2(dy, dx) - M_PI / 2, 2 * M_PI), 0,
+                  1e-9);
     }
   }
   EXPECT_EQ(synthetic_frame(c, 1, 100).objects[3].name, "robot4");
@@ -156,16 +163,19 @@ TEST(ViconReplayTool, SendsSyntheticFramesAtTheRequestedRate) {
   ViconReceiver rx(io, local_config(3));
   std::vector<RobotPose> got;
   rx.start([&](const RobotPose& p) { got.push_back(p); });
-  const std::string cmd = std::string(SWARM_BIN_DIR) + "/swarm-vicon-replay --synthetic 3 --rate 200 --frames 40 --port " +
+  const std::string cmd = std::string(SWARM_BIN_DIR) +
+                          "/swarm-vicon-replay --synthetic 3 --rate 200 --frames 40 --port " +
                           std::to_string(rx.local_port()) + " --quiet";
   std::thread tool([&] { EXPECT_EQ(std::system(cmd.c_str()), 0); });
-  const bool all = run_until(io, [&] { return got.size() >= 120; }, 5000ms);
+  const bool all = run_until(
+      io, [&] { return got.size() >= 120; }, 5000ms);
   tool.join();
   EXPECT_TRUE(all) << got.size();
   EXPECT_EQ(rx.tracker().stats().frames_lost, 0u);
   EXPECT_EQ(rx.tracker().stats().datagrams, 40u);
   // 40 frames at 200 Hz: 39 periods = 195 ms; the measured span is close to that.
-  const double span_ms = static_cast<double>(got.back().receive_stamp_ns - got.front().receive_stamp_ns) / 1e6;
+  const double span_ms =
+      static_cast<double>(got.back().receive_stamp_ns - got.front().receive_stamp_ns) / 1e6;
   EXPECT_GT(span_ms, 150.0);
   EXPECT_LT(span_ms, 1000.0);
 }

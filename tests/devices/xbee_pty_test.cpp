@@ -3,10 +3,9 @@
 // (commands decoded for several robots, retries and give-up on injected failures, replies).
 #include <gtest/gtest.h>
 
+#include <boost/asio/io_context.hpp>
 #include <chrono>
 #include <optional>
-
-#include <boost/asio/io_context.hpp>
 
 #include "swarm/devices/robot_commander.hpp"
 #include "swarm/devices/simulated_shieldbot.hpp"
@@ -82,7 +81,9 @@ TEST_P(RssiPty, MeasuresNReadingsFromTheEmulatedRadio) {
 
 INSTANTIATE_TEST_SUITE_P(BothModes, RssiPty,
                          ::testing::Values(codecs::ApiMode::kUnescaped, codecs::ApiMode::kEscaped),
-                         [](const auto& param_info) { return param_info.param == codecs::ApiMode::kEscaped ? "AP2" : "AP1"; });
+                         [](const auto& param_info) {
+                           return param_info.param == codecs::ApiMode::kEscaped ? "AP2" : "AP1";
+                         });
 
 TEST(RssiPtyTraffic, ForeignPacketsBeforeTheReplyAreNotTakenAsSourceReadings) {
   asio::io_context io;
@@ -92,7 +93,8 @@ TEST(RssiPtyTraffic, ForeignPacketsBeforeTheReplyAreNotTakenAsSourceReadings) {
   eo.foreign_after_source = true;
   eo.foreign_dbm = -95;
   RssiRadioEmulator emulator(io, eo, [] { return -42.0; });
-  XbeeRssiRadio radio(io, {emulator.device_path(), 9600, codecs::ApiMode::kUnescaped}, rssi_config(3));
+  XbeeRssiRadio radio(io, {emulator.device_path(), 9600, codecs::ApiMode::kUnescaped},
+                      rssi_config(3));
   radio.start();
   std::optional<RssiResult> result;
   radio.measure(3, [&](const RssiResult& r) { result = r; });
@@ -135,13 +137,14 @@ TEST(RssiPtyTraffic, GarbageOnTheLineIsCountedAndDropped) {
   eo.source_address64 = kSource;
   eo.inject_period_s = 0;  // packets only when the test says so
   RssiRadioEmulator emulator(io, eo, [] { return -70.0; });
-  XbeeRssiRadio radio(io, {emulator.device_path(), 9600, codecs::ApiMode::kUnescaped}, rssi_config(1));
+  XbeeRssiRadio radio(io, {emulator.device_path(), 9600, codecs::ApiMode::kUnescaped},
+                      rssi_config(1));
   radio.start();
   std::optional<RssiResult> result;
   radio.measure(1, [&](const RssiResult& r) { result = r; });
   // Noise, a frame with a bad checksum, an oversized length, then a good source packet.
-  emulator.port().send_raw({0x00, 0xFF, 0x42, 0x7E, 0x00, 0x02, 0x90, 0x00, 0x00,
-                            0x7E, 0xFF, 0xFF, 0x01, 0x02});
+  emulator.port().send_raw(
+      {0x00, 0xFF, 0x42, 0x7E, 0x00, 0x02, 0x90, 0x00, 0x00, 0x7E, 0xFF, 0xFF, 0x01, 0x02});
   emulator.inject_source_packet();
   ASSERT_TRUE(run_until(io, [&] { return result.has_value(); }));
   EXPECT_EQ(result->dbm, -70.0);
@@ -200,7 +203,8 @@ class RobotPty : public ::testing::TestWithParam<codecs::ApiMode> {};
 TEST_P(RobotPty, CommandsReachTheRightRobotAndRepliesComeBack) {
   RobotRig rig(GetParam(), link_config());
   std::vector<int> delivered;
-  rig.commander.set_on_delivered([&](int id, robot::MessageType, std::uint8_t) { delivered.push_back(id); });
+  rig.commander.set_on_delivered(
+      [&](int id, robot::MessageType, std::uint8_t) { delivered.push_back(id); });
   std::optional<robot::Status> status;
   rig.commander.set_on_status([&](int id, const robot::Status& s, long long) {
     EXPECT_EQ(id, 2);
@@ -222,7 +226,9 @@ TEST_P(RobotPty, CommandsReachTheRightRobotAndRepliesComeBack) {
 
 INSTANTIATE_TEST_SUITE_P(BothModes, RobotPty,
                          ::testing::Values(codecs::ApiMode::kUnescaped, codecs::ApiMode::kEscaped),
-                         [](const auto& param_info) { return param_info.param == codecs::ApiMode::kEscaped ? "AP2" : "AP1"; });
+                         [](const auto& param_info) {
+                           return param_info.param == codecs::ApiMode::kEscaped ? "AP2" : "AP1";
+                         });
 
 TEST(RobotPtyFailures, InjectedFailuresAreRetriedThenTheRobotIsMarkedFaulty) {
   RobotRig rig(codecs::ApiMode::kEscaped, link_config());

@@ -28,7 +28,8 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
   int compared = 0, in_lanes = 0;
   for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
                     Variant::spso2011}) {
-    for (pso::Topology t : {pso::Topology::full, pso::Topology::ring, pso::Topology::adaptive_random}) {
+    for (pso::Topology t :
+         {pso::Topology::full, pso::Topology::ring, pso::Topology::adaptive_random}) {
       for (pso::Confinement c : {pso::Confinement::paper, pso::Confinement::spso}) {
         const bool spso = v == Variant::spso2006 || v == Variant::spso2011;
         if (c == pso::Confinement::spso && !spso) continue;
@@ -40,8 +41,7 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
             params.stall_iterations = 6;
             params.max_iterations = 25;
             RunWorkspace ws(params, *grid, nullptr, resolution);
-            const bool lanes_expected =
-                cpu_has_avx2() && t != pso::Topology::adaptive_random;
+            const bool lanes_expected = cpu_has_avx2() && t != pso::Topology::adaptive_random;
             EXPECT_EQ(ws.uses_lanes(), lanes_expected) << pso::describe(params);
             in_lanes += ws.uses_lanes() ? 1 : 0;
             // 11 runs from run 3 on: two full rounds of lanes and a last one with idle lanes.
@@ -63,7 +63,8 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
   }
   EXPECT_EQ(compared, 21 * 4 * 2 * 11);
   if (cpu_has_avx2()) {
-    EXPECT_EQ(in_lanes, 7 * 2 * 4 * 2);  // (variant, confinement) x full/ring x swarms x resolutions
+    EXPECT_EQ(in_lanes,
+              7 * 2 * 4 * 2);  // (variant, confinement) x full/ring x swarms x resolutions
   }
 }
 
@@ -143,16 +144,18 @@ TEST(LaneRunner, MeasuredSurveysOfEveryShapeGiveTheSameRuns) {
   // The shared surveys become grids of other sizes than the default map's (not square, another
   // step), so the lanes' gather indices are checked on rows of another length.
   for (const char* name : {"flat-ble-a1.csv", "flat-ble-a2.csv"}) {
-    const field::FieldPtr survey = field::load_survey(
-        std::filesystem::path(SWARM_SHARED_DIR) / "data" / "surveys" / name);
-    for (pso::Params params : {pso::Params::inertia_weight(3.0), pso::Params::constriction_factor()}) {
+    const field::FieldPtr survey =
+        field::load_survey(std::filesystem::path(SWARM_SHARED_DIR) / "data" / "surveys" / name);
+    for (pso::Params params :
+         {pso::Params::inertia_weight(3.0), pso::Params::constriction_factor()}) {
       for (double resolution : {0.0, 1.0}) {
         RunWorkspace ws(params, *survey, nullptr, resolution);
         EXPECT_EQ(ws.uses_lanes(), cpu_has_avx2()) << name;
         std::vector<RunResult> batch(40);
         ws.run_batch(5, 0, 40, batch.data());
         for (int r = 0; r < 40; ++r) {
-          SCOPED_TRACE(std::string(name) + " " + pso::describe(params) + " run " + std::to_string(r));
+          SCOPED_TRACE(std::string(name) + " " + pso::describe(params) + " run " +
+                       std::to_string(r));
           expect_same_run(batch[static_cast<std::size_t>(r)],
                           ws.run(pso::run_seed(5, static_cast<std::uint64_t>(r))));
         }
@@ -169,7 +172,7 @@ TEST(LaneRunner, FieldsThatAreNotGridsTakeTheScalarPath) {
   ws.run_batch(2, 0, 5, batch.data());
   for (int r = 0; r < 5; ++r) {
     expect_same_run(batch[static_cast<std::size_t>(r)],
-                ws.run(pso::run_seed(2, static_cast<std::uint64_t>(r))));
+                    ws.run(pso::run_seed(2, static_cast<std::uint64_t>(r))));
   }
 }
 

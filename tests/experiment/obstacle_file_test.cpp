@@ -100,7 +100,8 @@ TEST(ObstacleFile, Table4HoldsSets18To21WithBothStrategies) {
 }
 
 TEST(ObstacleFile, InlineMapAndPlanningOptions) {
-  const auto file = write("inline.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": )" + kInlineMap + R"(,
+  const auto file = write(
+      "inline.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": )" + kInlineMap + R"(,
       "planning": {"boundary_sample_spacing_mm": 50},
       "sets": [{"obstacle_strategy": 2, "planning": {"point_clearance_mm": 5}},
                {"obstacle_strategy": 1}]})");
@@ -116,63 +117,80 @@ TEST(ObstacleFile, InlineMapAndPlanningOptions) {
 TEST(ObstacleFile, MapFileIsRelativeToTheExperimentFile) {
   std::filesystem::create_directories(temp_dir() / "maps");
   write("maps/one.json", kInlineMap);
-  const ExperimentFile f = load_experiment(
-      write("relative.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": "maps/one.json", "sets": [{"obstacle_strategy": 1}]})"));
+  const ExperimentFile f = load_experiment(write(
+      "relative.json",
+      R"({"defaults": {"variant": "spso2011"}, "obstacles": "maps/one.json", "sets": [{"obstacle_strategy": 1}]})"));
   EXPECT_EQ(f.obstacles->obstacles().size(), 1u);
 }
 
 TEST(ObstacleFile, BadInputNamesFileFieldAndValue) {
-  std::string e = error_of("s3.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
+  std::string e =
+      error_of("s3.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
       "sets": [{"obstacle_strategy": 3}]})");
   EXPECT_NE(e.find("s3.json"), std::string::npos) << e;
   EXPECT_NE(e.find("sets[0].obstacle_strategy"), std::string::npos) << e;
   EXPECT_NE(e.find("3"), std::string::npos) << e;
 
-  e = error_of("missing.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": "no/such-map.json", "sets": [{"obstacle_strategy": 1}]})");
+  e = error_of(
+      "missing.json",
+      R"({"defaults": {"variant": "spso2011"}, "obstacles": "no/such-map.json", "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("missing.json"), std::string::npos) << e;
   EXPECT_NE(e.find("obstacles"), std::string::npos) << e;
   EXPECT_NE(e.find("no/such-map.json"), std::string::npos) << e;
   EXPECT_NE(e.find("not found"), std::string::npos) << e;
 
-  e = error_of("nomap.json", R"({"defaults": {"variant": "spso2011"}, "sets": [{"obstacle_strategy": 1}]})");
+  e = error_of("nomap.json",
+               R"({"defaults": {"variant": "spso2011"}, "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("nomap.json"), std::string::npos) << e;
   EXPECT_NE(e.find("sets[0].obstacle_strategy"), std::string::npos) << e;
   EXPECT_NE(e.find("needs obstacles"), std::string::npos) << e;
 
-  e = error_of("nostrategy.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(", "sets": [{"set": 4}]})");
+  e = error_of("nostrategy.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap +
+                                      R"(", "sets": [{"set": 4}]})");
   EXPECT_NE(e.find("sets[0].obstacle_strategy"), std::string::npos) << e;
   EXPECT_NE(e.find("required"), std::string::npos) << e;
 
-  e = error_of("planning.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
+  e = error_of("planning.json",
+               R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
       "planning": {"robot_radius_mm": 80}, "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("planning.robot_radius_mm"), std::string::npos) << e;
 
-  e = error_of("noplanning.json", R"({"defaults": {"variant": "spso2011"}, "planning": {}, "sets": [{}]})");
+  e = error_of("noplanning.json",
+               R"({"defaults": {"variant": "spso2011"}, "planning": {}, "sets": [{}]})");
   EXPECT_NE(e.find("planning"), std::string::npos) << e;
 
-  e = error_of("kind.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": 5, "sets": [{"obstacle_strategy": 1}]})");
+  e = error_of(
+      "kind.json",
+      R"({"defaults": {"variant": "spso2011"}, "obstacles": 5, "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("kind.json: obstacles"), std::string::npos) << e;
 
-  e = error_of("arena.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": {"arena": {"min_mm": [0, 0], "max_mm": [6000, 5000]},
+  e = error_of(
+      "arena.json",
+      R"({"defaults": {"variant": "spso2011"}, "obstacles": {"arena": {"min_mm": [0, 0], "max_mm": [6000, 5000]},
       "obstacles": []}, "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("arena"), std::string::npos) << e;
   EXPECT_NE(e.find("6000"), std::string::npos) << e;
 
-  e = error_of("polygon.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": {"arena": {"min_mm": [0, 0], "max_mm": [5000, 5000]},
+  e = error_of(
+      "polygon.json",
+      R"({"defaults": {"variant": "spso2011"}, "obstacles": {"arena": {"min_mm": [0, 0], "max_mm": [5000, 5000]},
       "obstacles": [{"vertices_mm": [[0, 0], [10, 10]]}]}, "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("polygon.json"), std::string::npos) << e;
   EXPECT_NE(e.find("obstacles[0]"), std::string::npos) << e;
 }
 
 TEST(ObstacleCli, BadInputExitsWith2AndOneLine) {
-  const auto bad = write("cli-bad.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": "nowhere.json", "sets": [{"obstacle_strategy": 1}]})");
+  const auto bad = write(
+      "cli-bad.json",
+      R"({"defaults": {"variant": "spso2011"}, "obstacles": "nowhere.json", "sets": [{"obstacle_strategy": 1}]})");
   const Outcome o = run(bad.string() + " --runs 2");
   EXPECT_EQ(o.code, 2);
   EXPECT_EQ(o.err.rfind("swarm-experiment: error: ", 0), 0u) << o.err;
   EXPECT_NE(o.err.find("nowhere.json"), std::string::npos) << o.err;
   EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
 
-  const auto unknown = write("cli-unknown.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
+  const auto unknown = write(
+      "cli-unknown.json", R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
       "sets": [{"obstacle_strategy": "bug"}]})");
   EXPECT_EQ(run(unknown.string() + " --runs 2").code, 2);
 }
@@ -188,8 +206,9 @@ TEST(ObstacleCli, Table4PrintsOursBesideThePapers) {
 
 TEST(ObstacleCli, JsonNamesTheStrategyOnlyWithObstacles) {
   const auto json = temp_dir() / "strategies.json";
-  const Outcome o = run(kTable4 + " " + (kSource / "deploy/experiments/paper-table1.json").string() +
-                        " --runs 3 --set 18 --set 19 --set 1 --no-progress --json " + json.string());
+  const Outcome o =
+      run(kTable4 + " " + (kSource / "deploy/experiments/paper-table1.json").string() +
+          " --runs 3 --set 18 --set 19 --set 1 --no-progress --json " + json.string());
   ASSERT_EQ(o.code, 0) << o.err;
   const auto j = nlohmann::json::parse(slurp(json));
   ASSERT_EQ(j.size(), 3u);
@@ -206,7 +225,8 @@ TEST(ObstacleCli, TrajectoriesShowObstaclesAndDetours) {
     ASSERT_EQ(o.code, 0) << o.err;
     const std::string text = slurp(svg);
     std::size_t obstacles = 0;
-    for (std::size_t at = 0; (at = text.find("class=\"obstacle\"", at)) != std::string::npos; ++at) {
+    for (std::size_t at = 0; (at = text.find("class=\"obstacle\"", at)) != std::string::npos;
+         ++at) {
       ++obstacles;
     }
     EXPECT_EQ(obstacles, 7u);

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "swarm/core/error.hpp"
-
 #include "swarm/experiment/experiment_file.hpp"
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/synthetic.hpp"
@@ -21,8 +20,8 @@ const std::filesystem::path kSource(SWARM_SOURCE_DIR);
 std::shared_ptr<const planning::PlanningProblem> default_problem(int strategy) {
   planning::PlanningOptions o;
   o.collision_avoidance = false;
-  o.strategy = strategy == 1 ? planning::StaticStrategy::kRandomStep
-                             : planning::StaticStrategy::kBug1;
+  o.strategy =
+      strategy == 1 ? planning::StaticStrategy::kRandomStep : planning::StaticStrategy::kBug1;
   return std::make_shared<const planning::PlanningProblem>(
       planning::load_obstacle_map(kSource / "deploy/maps/default-obstacles.json"), o);
 }
@@ -88,8 +87,8 @@ void expect_runs_respect_obstacles(const ExperimentSet& s, int runs, bool strate
     double driven = 0.0;
     for (std::size_t k = 0; k < trace.paths.size(); ++k) {
       for (const auto& p : trace.paths[k]) {
-        ASSERT_TRUE(problem.point_is_free(p)) << "set " << s.id << " run " << r << " robot " << k
-                                              << " at " << p.transpose();
+        ASSERT_TRUE(problem.point_is_free(p))
+            << "set " << s.id << " run " << r << " robot " << k << " at " << p.transpose();
       }
       const auto& route = trace.routes[k];
       ASSERT_GE(route.size(), trace.paths[k].size());
@@ -113,10 +112,18 @@ void expect_runs_respect_obstacles(const ExperimentSet& s, int runs, bool strate
   }
 }
 
-TEST(ObstacleMover, InertiaStrategy1StaysOutOfObstacles) { expect_runs_respect_obstacles(set(18), 40, false); }
-TEST(ObstacleMover, InertiaStrategy2StaysOutOfObstacles) { expect_runs_respect_obstacles(set(19), 40, true); }
-TEST(ObstacleMover, SpsoStrategy1StaysOutOfObstacles) { expect_runs_respect_obstacles(set(20), 20, false); }
-TEST(ObstacleMover, SpsoStrategy2StaysOutOfObstacles) { expect_runs_respect_obstacles(set(21), 20, true); }
+TEST(ObstacleMover, InertiaStrategy1StaysOutOfObstacles) {
+  expect_runs_respect_obstacles(set(18), 40, false);
+}
+TEST(ObstacleMover, InertiaStrategy2StaysOutOfObstacles) {
+  expect_runs_respect_obstacles(set(19), 40, true);
+}
+TEST(ObstacleMover, SpsoStrategy1StaysOutOfObstacles) {
+  expect_runs_respect_obstacles(set(20), 20, false);
+}
+TEST(ObstacleMover, SpsoStrategy2StaysOutOfObstacles) {
+  expect_runs_respect_obstacles(set(21), 20, true);
+}
 
 TEST(ObstacleMover, Strategy2CountsBoundaryReadingsAsSamples) {
   const ExperimentSet& s = set(19);

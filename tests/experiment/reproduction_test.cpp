@@ -44,7 +44,8 @@ TEST_P(Reproduction, PaperFindingsOnTheDefaultMap) {
   // Table II: constriction at v_max 500 (sets 7-10) does worse than every inertia weight set
   // (1-6), and improves as K rises (K = 0.5, 0.73, 0.8, 0.9): avgGbest and stdGbest fall.
   for (int c = 7; c <= 10; ++c) {
-    for (int i = 1; i <= 6; ++i) EXPECT_GT(r.at(c).avg_gbest_db, r.at(i).avg_gbest_db) << c << " " << i;
+    for (int i = 1; i <= 6; ++i)
+      EXPECT_GT(r.at(c).avg_gbest_db, r.at(i).avg_gbest_db) << c << " " << i;
   }
   for (int c = 7; c < 10; ++c) {
     EXPECT_GT(r.at(c).avg_gbest_db, r.at(c + 1).avg_gbest_db) << "set " << c;

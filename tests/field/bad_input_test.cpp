@@ -74,19 +74,21 @@ TEST(SurveyBadInput, FewerThanThreeDistinctPointsIsRejected) {
 TEST(SurveyBadInput, PointsOnOneLineCoverNoArea) {
   TempDir dir;
   const auto file = dir.write("line.csv", kHeader + "0,0,-50\n100,0,-60\n200,0,-61\n");
-  EXPECT_NE(error_of(file).find("line.csv: all positions lie on one axis-parallel line"), std::string::npos);
+  EXPECT_NE(error_of(file).find("line.csv: all positions lie on one axis-parallel line"),
+            std::string::npos);
 }
 
 TEST(SurveyBadInput, MissingFileIsRejected) {
   TempDir dir;
-  EXPECT_EQ(error_of(dir.path() / "absent.csv"), (dir.path() / "absent.csv").string() +
-                                                      ": survey file does not exist");
+  EXPECT_EQ(error_of(dir.path() / "absent.csv"),
+            (dir.path() / "absent.csv").string() + ": survey file does not exist");
   EXPECT_THROW(load_survey(dir.path() / "absent.csv"), InputError);
 }
 
 TEST(SurveyBadInput, ColumnsInAnyOrderWithExtrasAreAccepted) {
   TempDir dir;
-  const auto file = dir.write("order.csv", "rssi_dbm, note ,y_mm,x_mm\r\n-50,a,0,0\r\n-60,b,0,1000\r\n-70,c,1000,0\r\n");
+  const auto file = dir.write(
+      "order.csv", "rssi_dbm, note ,y_mm,x_mm\r\n-50,a,0,0\r\n-60,b,0,1000\r\n-70,c,1000,0\r\n");
   const auto s = read_survey_csv(file);
   ASSERT_EQ(s.rssi_dbm.size(), 3u);
   EXPECT_EQ(s.positions_mm[1], Eigen::Vector2d(1000, 0));

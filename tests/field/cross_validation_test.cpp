@@ -1,8 +1,8 @@
 // Leave-one-out error of the survey interpolators on the two shared surveys. Prints the figures
 // quoted in docs/field.md and checks the ordering that justifies the default method.
-#include <cstdio>
-
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "swarm/field/survey.hpp"
 #include "temp_dir.hpp"
@@ -32,8 +32,9 @@ TEST(CrossValidation, KernelSmoothingBeatsIdwAndNearestOnBothSurveys) {
       std::vector<InterpolationError> errors;
       for (const auto& m : methods()) {
         errors.push_back(leave_one_out_error(spots, m.options, radius));
-        std::printf("LOO %-16s exclusion %3.0f mm  %-34s RMSE %.2f dB  MAE %.2f dB  (%zu spots)\n", name,
-                    radius, m.name, errors.back().rmse_db, errors.back().mae_db, errors.back().spots);
+        std::printf("LOO %-16s exclusion %3.0f mm  %-34s RMSE %.2f dB  MAE %.2f dB  (%zu spots)\n",
+                    name, radius, m.name, errors.back().rmse_db, errors.back().mae_db,
+                    errors.back().spots);
       }
       EXPECT_EQ(errors[0].spots, spots.size());
       EXPECT_LT(errors[0].rmse_db, errors[1].rmse_db) << name << " radius " << radius;

@@ -1,9 +1,10 @@
 // Fields chosen by JSON configuration.
+#include "swarm/field/field_config.hpp"
+
 #include <gtest/gtest.h>
 
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
-#include "swarm/field/field_config.hpp"
 #include "swarm/field/grid_field.hpp"
 #include "swarm/field/synthetic.hpp"
 #include "temp_dir.hpp"
@@ -24,11 +25,14 @@ std::string error_of(const std::string& json) {
   return "<no error>";
 }
 
-TEST(FieldConfig, DefaultIsTheDefaultMap) { EXPECT_EQ(from(R"({"type":"default"})"), default_map()); }
+TEST(FieldConfig, DefaultIsTheDefaultMap) {
+  EXPECT_EQ(from(R"({"type":"default"})"), default_map());
+}
 
 TEST(FieldConfig, SurveyFileIsRelativeToTheBaseDir) {
-  const auto f = from(R"({"type":"survey","file":"flat-ble-a1.csv","grid_step_mm":100,"method":"idw"})",
-                      std::filesystem::path(SWARM_SHARED_DIR) / "data" / "surveys");
+  const auto f =
+      from(R"({"type":"survey","file":"flat-ble-a1.csv","grid_step_mm":100,"method":"idw"})",
+           std::filesystem::path(SWARM_SHARED_DIR) / "data" / "surveys");
   EXPECT_NE(f->describe().find("flat-ble-a1.csv"), std::string::npos);
   EXPECT_NE(f->describe().find("idw"), std::string::npos);
 }
@@ -45,7 +49,8 @@ TEST(FieldConfig, SyntheticWithOnlyASeedHasTheDefaultRoughness) {
   EXPECT_EQ(g->argmax_mm(), Eigen::Vector2d(1500, 1000));
   const auto single = from(R"({"type":"synthetic","source_plateau_radius_mm":0,"quantize":false})");
   int at_max = 0;
-  for (double v : dynamic_cast<const GridField&>(*single).values()) at_max += v == single->max_dbm();
+  for (double v : dynamic_cast<const GridField&>(*single).values())
+    at_max += v == single->max_dbm();
   EXPECT_EQ(at_max, 1);
 }
 
@@ -57,13 +62,17 @@ TEST(FieldConfig, Theoretical) {
 
 TEST(FieldConfig, ErrorsNameTheKeyAndValue) {
   EXPECT_NE(error_of(R"({"type":"default","seed":1})").find("seed"), std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"synthetic","shadowing_sigma":1})").find("shadowing_sigma"), std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"flat"})").find("type"), std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"synthetic","fading_sigma_db":-2})").find("fading_sigma_db"), std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"survey"})").find("file"), std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"synthetic","source_plateau_radius_mm":4000})").find("source_plateau_radius_mm"),
+  EXPECT_NE(error_of(R"({"type":"synthetic","shadowing_sigma":1})").find("shadowing_sigma"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"survey","file":"missing.csv"})").find("missing.csv"), std::string::npos);
+  EXPECT_NE(error_of(R"({"type":"flat"})").find("type"), std::string::npos);
+  EXPECT_NE(error_of(R"({"type":"synthetic","fading_sigma_db":-2})").find("fading_sigma_db"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"type":"survey"})").find("file"), std::string::npos);
+  EXPECT_NE(error_of(R"({"type":"synthetic","source_plateau_radius_mm":4000})")
+                .find("source_plateau_radius_mm"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"type":"survey","file":"missing.csv"})").find("missing.csv"),
+            std::string::npos);
   EXPECT_NE(error_of(R"([1,2])").find("test.json"), std::string::npos);
 }
 

@@ -1,11 +1,12 @@
 // Writing any field as a grid CSV and reading it back gives the same values at the grid points.
-#include <fstream>
-#include <sstream>
+#include "swarm/field/grid_csv.hpp"
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "swarm/core/error.hpp"
-#include "swarm/field/grid_csv.hpp"
 #include "swarm/field/grid_field.hpp"
 #include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
@@ -36,7 +37,8 @@ TEST(GridCsv, DefaultMapRoundTripsExactly) {
   // Same grid, so the read-back field is the same everywhere, also between nodes.
   const auto back = load_survey(file);
   for (double x = 3; x < 5000; x += 171.3) {
-    EXPECT_DOUBLE_EQ(back->rssi_dbm({x, 4999 - x * 0.7}), default_map()->rssi_dbm({x, 4999 - x * 0.7}));
+    EXPECT_DOUBLE_EQ(back->rssi_dbm({x, 4999 - x * 0.7}),
+                     default_map()->rssi_dbm({x, 4999 - x * 0.7}));
   }
   EXPECT_EQ(back->argmax_mm(), default_map()->argmax_mm());
   EXPECT_EQ(back->max_dbm(), default_map()->max_dbm());
@@ -66,7 +68,8 @@ TEST(GridCsv, HeaderSaysWhatTheFieldIs) {
 
 TEST(GridCsv, UnwritablePathIsAnInputError) {
   testing::TempDir dir;
-  EXPECT_THROW(write_grid_csv(*default_map(), dir.path() / "no" / "such" / "dir.csv", 50), InputError);
+  EXPECT_THROW(write_grid_csv(*default_map(), dir.path() / "no" / "such" / "dir.csv", 50),
+               InputError);
 }
 
 }  // namespace

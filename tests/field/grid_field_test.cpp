@@ -1,8 +1,9 @@
 // GridField: bilinear interpolation, clamping outside the bounds, max/argmax.
+#include "swarm/field/grid_field.hpp"
+
 #include <gtest/gtest.h>
 
 #include "swarm/core/error.hpp"
-#include "swarm/field/grid_field.hpp"
 
 namespace swarm::field {
 namespace {
@@ -30,10 +31,11 @@ TEST(GridField, ReproducesNodeValues) {
 
 TEST(GridField, InterpolatesBilinearlyBetweenNodes) {
   const auto f = two_by_three();
-  EXPECT_DOUBLE_EQ(f.rssi_dbm({105, 200}), -35);                    // along x
-  EXPECT_DOUBLE_EQ(f.rssi_dbm({100, 210}), -45);                    // along y
+  EXPECT_DOUBLE_EQ(f.rssi_dbm({105, 200}), -35);                         // along x
+  EXPECT_DOUBLE_EQ(f.rssi_dbm({100, 210}), -45);                         // along y
   EXPECT_DOUBLE_EQ(f.rssi_dbm({105, 210}), (-40 - 30 - 50 - 20) / 4.0);  // cell centre
-  EXPECT_NEAR(f.rssi_dbm({102.5, 215}), 0.75 * (0.25 * -40 + 0.75 * -50) + 0.25 * (0.25 * -30 + 0.75 * -20), 1e-12);
+  EXPECT_NEAR(f.rssi_dbm({102.5, 215}),
+              0.75 * (0.25 * -40 + 0.75 * -50) + 0.25 * (0.25 * -30 + 0.75 * -20), 1e-12);
 }
 
 TEST(GridField, ClampsOutsideBoundsToNearestBoundaryPoint) {

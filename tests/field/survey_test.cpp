@@ -1,9 +1,10 @@
 // Reading surveys: the two shared files, repeats averaged, the interpolated field's behaviour.
-#include <cmath>
+#include "swarm/field/survey.hpp"
 
 #include <gtest/gtest.h>
 
-#include "swarm/field/survey.hpp"
+#include <cmath>
+
 #include "temp_dir.hpp"
 
 namespace swarm::field {
@@ -21,7 +22,7 @@ TEST(Survey, LoadsBothSharedSurveys) {
     EXPECT_EQ(samples.positions_mm.size(), samples.rssi_dbm.size());
     const auto field = load_survey(shared_survey(name));
     const Bounds b = field->bounds();
-    EXPECT_GT(b.width_mm(), 8000);   // 8.3 m x 6.9 m flat
+    EXPECT_GT(b.width_mm(), 8000);  // 8.3 m x 6.9 m flat
     EXPECT_GT(b.height_mm(), 6500);
     EXPECT_TRUE(b.contains(field->argmax_mm()));
     EXPECT_NE(field->describe().find(name), std::string::npos);
@@ -72,8 +73,10 @@ TEST(Survey, InterpolatorsAreExactOrCloseAtSurveyPoints) {
   nearest.method = Interpolation::nearest;
   SurveyOptions kernel;  // default
   for (std::size_t i = 0; i < spots.size(); ++i) {
-    EXPECT_DOUBLE_EQ(SpotInterpolator(spots, idw).estimate(spots.positions_mm[i]), spots.mean_rssi_dbm[i]);
-    EXPECT_DOUBLE_EQ(SpotInterpolator(spots, nearest).estimate(spots.positions_mm[i]), spots.mean_rssi_dbm[i]);
+    EXPECT_DOUBLE_EQ(SpotInterpolator(spots, idw).estimate(spots.positions_mm[i]),
+                     spots.mean_rssi_dbm[i]);
+    EXPECT_DOUBLE_EQ(SpotInterpolator(spots, nearest).estimate(spots.positions_mm[i]),
+                     spots.mean_rssi_dbm[i]);
   }
   // The kernel estimator smooths: at a spot it is the spot's value pulled slightly towards
   // neighbours by their Gaussian weight (here >= 566 mm away with sigma 150 mm: below 1e-3 each).

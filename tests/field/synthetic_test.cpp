@@ -1,12 +1,13 @@
 // The synthetic map generator and the default map: determinism, the source as unique maximum,
 // whole-dBm values, multimodality, the broad trend.
-#include <cmath>
+#include "swarm/field/synthetic.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "swarm/core/error.hpp"
 #include "swarm/field/grid_field.hpp"
-#include "swarm/field/synthetic.hpp"
 #include "swarm/field/theoretical.hpp"
 
 namespace swarm::field {
@@ -30,7 +31,8 @@ TEST(Synthetic, SameSeedSameMapBitForBit) {
 
 TEST(Synthetic, DefaultMapIsFixedAndShared) {
   EXPECT_EQ(default_map(), default_map());
-  EXPECT_EQ(as_grid(default_map()).values(), as_grid(make_synthetic(default_map_params())).values());
+  EXPECT_EQ(as_grid(default_map()).values(),
+            as_grid(make_synthetic(default_map_params())).values());
   const Bounds b = default_map()->bounds();
   EXPECT_DOUBLE_EQ(b.min_x_mm, 0);
   EXPECT_DOUBLE_EQ(b.max_x_mm, 5000);
@@ -38,7 +40,8 @@ TEST(Synthetic, DefaultMapIsFixedAndShared) {
 }
 
 TEST(Synthetic, SourceIsTheUniqueMaximumAtTheCentre) {
-  for (std::uint64_t seed : {default_map_params().seed, std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}}) {
+  for (std::uint64_t seed :
+       {default_map_params().seed, std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}}) {
     SyntheticMapParams p = default_map_params();
     p.seed = seed;
     const auto f = make_synthetic(p);
@@ -124,7 +127,8 @@ TEST(Synthetic, DecaysFromTheCentreTowardsTheEdges) {
     }
   }
   const double centre = centre_sum / centre_n, edge = edge_sum / edge_n;
-  std::printf("default map: mean %.1f dBm within 0.5 m of the source, %.1f dBm on the edges\n", centre, edge);
+  std::printf("default map: mean %.1f dBm within 0.5 m of the source, %.1f dBm on the edges\n",
+              centre, edge);
   EXPECT_GT(centre, -36.0);
   EXPECT_LT(edge, -45.0);
   EXPECT_GT(edge, -60.0);
@@ -158,9 +162,10 @@ TEST(LocalMaxima, CountsPlateausOnceAndFindsEachPeak) {
   g.ny = 3;
   g.step_x_mm = g.step_y_mm = 100;
   // Two peaks (-30 single node, -35 two-node plateau) and a flat low background.
-  const GridField f(g, {-50, -50, -50, -50, -50,  //
-                        -50, -30, -50, -35, -35,  //
-                        -50, -50, -50, -50, -50},
+  const GridField f(g,
+                    {-50, -50, -50, -50, -50,  //
+                     -50, -30, -50, -35, -35,  //
+                     -50, -50, -50, -50, -50},
                     "two peaks");
   const auto maxima = find_local_maxima(f, 100);
   ASSERT_EQ(maxima.size(), 2u);

@@ -1,11 +1,11 @@
 #pragma once
 // A scratch directory per test, removed afterwards; files written into it for the readers.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace swarm::field::testing {
 

@@ -1,10 +1,11 @@
 // The paper's eq. (1) in dBm against hand-computed values.
-#include <cmath>
+#include "swarm/field/theoretical.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "swarm/core/error.hpp"
-#include "swarm/field/theoretical.hpp"
 
 namespace swarm::field {
 namespace {

@@ -4,9 +4,8 @@
 // with what `swarm-monitor echo` printed for the same topic in the same run.
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "swarm/dds/topics.hpp"
 #include "system/system_support.hpp"

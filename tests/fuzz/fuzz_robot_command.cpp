@@ -21,7 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   bot.tick(1010);
   const auto& w = bot.wheels();
   if (st != DecodeStatus::kOk && (w.left_mm_s != 0.0f || w.right_mm_s != 0.0f)) std::abort();
-  if (w.left_mm_s > 150.0f || w.left_mm_s < -150.0f || w.right_mm_s > 150.0f || w.right_mm_s < -150.0f) {
+  if (w.left_mm_s > 150.0f || w.left_mm_s < -150.0f || w.right_mm_s > 150.0f ||
+      w.right_mm_s < -150.0f) {
     std::abort();
   }
   bot.tick(1000 + 10001);  // beyond any deadman timeout a heartbeat can set

@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < d.value.objects.size(); ++i) {
     const auto& a = d.value.objects[i];
     const auto& b = again.value.objects[i];
-    if (a.name != b.name || a.translation_mm != b.translation_mm || a.rotation_rad != b.rotation_rad) {
+    if (a.name != b.name || a.translation_mm != b.translation_mm ||
+        a.rotation_rad != b.rotation_rad) {
       std::abort();
     }
   }

@@ -1,7 +1,7 @@
 // Clock master stepping: afap keeps time going while idle, scaled keeps its ratio, wall ticks none.
-#include <gtest/gtest.h>
-
 #include "swarm/gateway/clock_stepper.hpp"
+
+#include <gtest/gtest.h>
 
 namespace {
 

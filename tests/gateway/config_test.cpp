@@ -1,9 +1,10 @@
 // Configuration: the example parses, typos and bad values are InputErrors naming the field.
+#include "swarm/gateway/config.hpp"
+
 #include <gtest/gtest.h>
 
 #include "swarm/core/error.hpp"
 #include "swarm/gateway/backend.hpp"
-#include "swarm/gateway/config.hpp"
 
 namespace {
 
@@ -20,8 +21,8 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(GatewayConfig, TheExampleParses) {
-  const auto c = parse_config(
-      ConfigNode::load_file(std::string(SWARM_SOURCE_DIR) + "/services/gateway/gateway.example.json"));
+  const auto c = parse_config(ConfigNode::load_file(std::string(SWARM_SOURCE_DIR) +
+                                                    "/services/gateway/gateway.example.json"));
   EXPECT_EQ(c.backend, "sim");
   EXPECT_EQ(c.stale_pose_ms, 300);
   EXPECT_TRUE(c.require_poses);
@@ -61,11 +62,15 @@ TEST(GatewayConfig, LauncherKeysAreAccepted) {
 TEST(GatewayConfig, BadInputNamesTheField) {
   EXPECT_NE(error_of(R"({"stale_pose_msec": 300})").find("stale_pose_msec"), std::string::npos);
   EXPECT_NE(error_of(R"({"backend": "lego"})").find("backend"), std::string::npos);
-  EXPECT_NE(error_of(R"({"sim": {"max_speed_mm_s": -1}})").find("sim.max_speed_mm_s"), std::string::npos);
-  EXPECT_NE(error_of(R"({"sim": {"faults": [{"robot": 42, "die_at_iteration": 1}]}})").find("robot"),
+  EXPECT_NE(error_of(R"({"sim": {"max_speed_mm_s": -1}})").find("sim.max_speed_mm_s"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"sim": {"faults": [{"robot": 1}]}})").find("die_at_iteration"), std::string::npos);
-  EXPECT_NE(error_of(R"({"clock_master": {"tick_ms": 0}})").find("clock_master.tick_ms"), std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"sim": {"faults": [{"robot": 42, "die_at_iteration": 1}]}})").find("robot"),
+      std::string::npos);
+  EXPECT_NE(error_of(R"({"sim": {"faults": [{"robot": 1}]}})").find("die_at_iteration"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"clock_master": {"tick_ms": 0}})").find("clock_master.tick_ms"),
+            std::string::npos);
 }
 
 }  // namespace
@@ -75,14 +80,16 @@ namespace {
 const char* kLink = R"("link": {"robots": [{"id": 1, "address": "0013A20040AD1001"}]})";
 
 std::string xbee_config(const std::string& xbee_body, const std::string& extra = "") {
-  return std::string(R"({"backend": "xbee", "world": {"robots": {"count": 3}, "clock": {"mode": "wall"}})") + extra +
-         R"(, "xbee": {)" + xbee_body + "}}";
+  return std::string(
+             R"({"backend": "xbee", "world": {"robots": {"count": 3}, "clock": {"mode": "wall"}})") +
+         extra + R"(, "xbee": {)" + xbee_body + "}}";
 }
 
 TEST(GatewayConfig, XbeeSectionParsesAndBadKeysAreNamed) {
   const auto c = parse_config(ConfigNode::parse(
-      xbee_config(std::string(R"("serial": {"device": "/dev/ttyUSB0", "baud": 57600, "api_mode": 2}, )") + kLink +
-                  R"(, "controller": {"max_speed_mm_s": 100}, "control_rate_hz": 8)"),
+      xbee_config(
+          std::string(R"("serial": {"device": "/dev/ttyUSB0", "baud": 57600, "api_mode": 2}, )") +
+          kLink + R"(, "controller": {"max_speed_mm_s": 100}, "control_rate_hz": 8)"),
       "gw.json"));
   EXPECT_EQ(c.backend, "xbee");
   EXPECT_EQ(c.xbee.serial.baud, 57600u);
@@ -92,28 +99,42 @@ TEST(GatewayConfig, XbeeSectionParsesAndBadKeysAreNamed) {
   EXPECT_EQ(c.xbee.control_rate_hz, 8.0);
 
   const std::string serial = R"("serial": {"device": "/dev/ttyUSB0"}, )";
-  EXPECT_NE(error_of(R"({"backend": "xbee", "world": {"clock": {"mode": "wall"}}})").find("xbee: required"), std::string::npos);
+  EXPECT_NE(error_of(R"({"backend": "xbee", "world": {"clock": {"mode": "wall"}}})")
+                .find("xbee: required"),
+            std::string::npos);
   EXPECT_NE(error_of(xbee_config(kLink)).find("xbee.serial"), std::string::npos);
-  EXPECT_NE(error_of(xbee_config(R"("serial": {"device": "/dev/ttyUSB0", "baud": 1000}, )" + std::string(kLink)))
-                .find("xbee.serial.baud"), std::string::npos);
-  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": [{"id": 9, "address": "01"}]})")).find("xbee.link.robots[0].id"),
+  EXPECT_NE(error_of(xbee_config(R"("serial": {"device": "/dev/ttyUSB0", "baud": 1000}, )" +
+                                 std::string(kLink)))
+                .find("xbee.serial.baud"),
             std::string::npos);
-  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": [{"id": 1, "address": "zz"}]})")).find("xbee.link.robots[0].address"),
+  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": [{"id": 9, "address": "01"}]})"))
+                .find("xbee.link.robots[0].id"),
             std::string::npos);
-  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": []})")).find("xbee.link.robots"), std::string::npos);
-  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "controller": {"max_speed_mm_s": 0})")).find("xbee.controller.max_speed_mm_s"),
+  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": [{"id": 1, "address": "zz"}]})"))
+                .find("xbee.link.robots[0].address"),
             std::string::npos);
-  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "heartbeat_period_s": 2)")).find("xbee.heartbeat_period_s"),
+  EXPECT_NE(error_of(xbee_config(serial + R"("link": {"robots": []})")).find("xbee.link.robots"),
             std::string::npos);
-  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "contrl_rate_hz": 2)")).find("contrl_rate_hz"), std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "controller": {"max_speed_mm_s": 0})"))
+                .find("xbee.controller.max_speed_mm_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(xbee_config(serial + kLink + R"(, "heartbeat_period_s": 2)"))
+                .find("xbee.heartbeat_period_s"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(xbee_config(serial + kLink + R"(, "contrl_rate_hz": 2)")).find("contrl_rate_hz"),
+      std::string::npos);
   // Real robots run in real time.
-  EXPECT_NE(error_of(R"({"backend": "xbee", "world": {"clock": {"mode": "afap"}}, "xbee": {)" + serial + kLink + "}}")
-                .find("world.clock.mode"), std::string::npos);
+  EXPECT_NE(error_of(R"({"backend": "xbee", "world": {"clock": {"mode": "afap"}}, "xbee": {)" +
+                     serial + kLink + "}}")
+                .find("world.clock.mode"),
+            std::string::npos);
 }
 
 TEST(GatewayConfig, AnXbeePortThatCannotBeOpenedNamesTheDevice) {
   const auto c = parse_config(ConfigNode::parse(
-      xbee_config(std::string(R"("serial": {"device": "/nonexistent/ttyUSB7"}, )") + kLink), "gw.json"));
+      xbee_config(std::string(R"("serial": {"device": "/nonexistent/ttyUSB7"}, )") + kLink),
+      "gw.json"));
   try {
     swarm::gateway::make_backend(c);
     FAIL() << "opened a port that does not exist";

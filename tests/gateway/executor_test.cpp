@@ -1,8 +1,8 @@
 // The plan executor on the sim backend: arrival, move slots, idempotence, rejection, faults, halts.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <map>
-
-#include <gtest/gtest.h>
 
 #include "swarm/gateway/plan_executor.hpp"
 #include "swarm/gateway/sim_backend.hpp"
@@ -63,7 +63,8 @@ struct Rig {
   /// Index in the log of the first update of robot id in state s (iteration it), or -1.
   int first(std::uint32_t id, RobotState s, std::uint32_t it, std::size_t from = 0) const {
     for (std::size_t k = from; k < log.size(); ++k) {
-      if (log[k].robot_id == id && log[k].state == s && log[k].iteration == it) return static_cast<int>(k);
+      if (log[k].robot_id == id && log[k].state == s && log[k].iteration == it)
+        return static_cast<int>(k);
     }
     return -1;
   }
@@ -101,8 +102,9 @@ TEST(PlanExecutor, ExecutesAPlanMovingThenArrivedAtTheGoal) {
 
 TEST(PlanExecutor, SlotKStartsOnlyAfterEveryRobotOfSlotKMinus1Arrived) {
   Rig rig;
-  rig.accept(PlanInput{4, {plan_for(1, {1000, 1500}, 0), plan_for(2, {2000, 1200}, 1),
-                           plan_for(3, {3000, 900}, 2)}});
+  rig.accept(PlanInput{
+      4,
+      {plan_for(1, {1000, 1500}, 0), plan_for(2, {2000, 1200}, 1), plan_for(3, {3000, 900}, 2)}});
   // Slot 0 moves at once; the others wait.
   EXPECT_GE(rig.first(1, RobotState::Moving, 4), 0);
   EXPECT_GE(rig.first(2, RobotState::Waiting, 4), 0);
@@ -121,8 +123,9 @@ TEST(PlanExecutor, SlotKStartsOnlyAfterEveryRobotOfSlotKMinus1Arrived) {
 
 TEST(PlanExecutor, SeveralRobotsOfOneSlotMoveTogether) {
   Rig rig;
-  rig.accept(PlanInput{1, {plan_for(1, {1000, 1500}, 0), plan_for(2, {2000, 1500}, 0),
-                           plan_for(3, {3000, 800}, 1)}});
+  rig.accept(PlanInput{
+      1,
+      {plan_for(1, {1000, 1500}, 0), plan_for(2, {2000, 1500}, 0), plan_for(3, {3000, 800}, 1)}});
   EXPECT_GE(rig.first(1, RobotState::Moving, 1), 0);
   EXPECT_GE(rig.first(2, RobotState::Moving, 1), 0);
   EXPECT_LT(rig.first(3, RobotState::Moving, 1), 0);

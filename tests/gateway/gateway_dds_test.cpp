@@ -1,14 +1,13 @@
 // swarm-gateway in process over DDS, on a domain of this test's own: a plan is executed (MOVING,
 // then ARRIVED at the goal, ground truth and ClockTicks advancing), a re-sent plan is ignored, and
 // stale poses stop the robots within 500 ms until they return.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <mutex>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/gateway/service.hpp"
@@ -65,26 +64,29 @@ class RunningGateway {
 class Observer {
  public:
   explicit Observer(swarm::dds::Participant& p)
-      : status_(p, swarm::dds::topics::kRobotStatus,
-                [this](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
-                  std::lock_guard<std::mutex> lock(mutex_);
-                  statuses_.push_back({steady_ns(), s});
-                }),
-        truth_(p, swarm::dds::topics::kGroundTruth,
-               [this](const swarm::msg::RobotPose& pose, const eprosima::fastdds::dds::SampleInfo&) {
-                 std::lock_guard<std::mutex> lock(mutex_);
-                 truth_poses_.push_back(pose);
-               }),
+      : status_(
+            p, swarm::dds::topics::kRobotStatus,
+            [this](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              statuses_.push_back({steady_ns(), s});
+            }),
+        truth_(
+            p, swarm::dds::topics::kGroundTruth,
+            [this](const swarm::msg::RobotPose& pose, const eprosima::fastdds::dds::SampleInfo&) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              truth_poses_.push_back(pose);
+            }),
         clock_(p, swarm::dds::topics::kClock,
                [this](const swarm::msg::ClockTick& t, const eprosima::fastdds::dds::SampleInfo&) {
                  std::lock_guard<std::mutex> lock(mutex_);
                  ticks_.push_back(t.sim_time_ns());
                }),
-        health_(p, swarm::dds::topics::kHealth,
-                [this](const swarm::msg::ServiceHealth& h, const eprosima::fastdds::dds::SampleInfo&) {
-                  std::lock_guard<std::mutex> lock(mutex_);
-                  if (h.service() == "gateway") health_levels_.push_back(h.level());
-                }) {}
+        health_(
+            p, swarm::dds::topics::kHealth,
+            [this](const swarm::msg::ServiceHealth& h, const eprosima::fastdds::dds::SampleInfo&) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              if (h.service() == "gateway") health_levels_.push_back(h.level());
+            }) {}
 
   /// Waits for a status of robot `id` in `state` (at or after index `from`); its index, or -1.
   int wait_status(std::uint32_t id, swarm::msg::RobotState state, std::size_t from,
@@ -145,7 +147,8 @@ class Observer {
   swarm::dds::Reader<swarm::msg::ServiceHealth> health_;
 };
 
-swarm::msg::IterationPlan make_plan(std::uint32_t iteration, std::uint32_t robot, double x, double y) {
+swarm::msg::IterationPlan make_plan(std::uint32_t iteration, std::uint32_t robot, double x,
+                                    double y) {
   swarm::msg::IterationPlan plan;
   plan.header().run_id("gateway-test");
   plan.iteration(iteration);
@@ -193,7 +196,8 @@ TEST(GatewayDds, ExecutesAPlanAndIsTheClockMasterInAfap) {
   EXPECT_GE(a.distance_mm(), (goal - robot.start_mm).norm() - 1e-6);
   EXPECT_GT(a.header().stamp_ns(), observer.status(moving).status.header().stamp_ns());
   // A 500 mm drive at 200 mm/s takes 2.5 s of sim time: afap does it in far less wall time.
-  EXPECT_GE(a.header().stamp_ns() - observer.status(moving).status.header().stamp_ns(), 2'400'000'000);
+  EXPECT_GE(a.header().stamp_ns() - observer.status(moving).status.header().stamp_ns(),
+            2'400'000'000);
 
   // The re-sent plan is ignored: no new MOVING.
   const std::size_t before = observer.status_count();
@@ -212,7 +216,8 @@ TEST(GatewayDds, ExecutesAPlanAndIsTheClockMasterInAfap) {
   // Ground truth shows the robot at its goal.
   bool truth_at_goal = false;
   for (const auto& p : observer.truth()) {
-    truth_at_goal = truth_at_goal || (p.robot_id() == robot.id && p.x_mm() == goal.x() && p.y_mm() == goal.y());
+    truth_at_goal =
+        truth_at_goal || (p.robot_id() == robot.id && p.x_mm() == goal.x() && p.y_mm() == goal.y());
   }
   EXPECT_TRUE(truth_at_goal);
   const auto summary = gateway.stop();
@@ -273,7 +278,8 @@ TEST(GatewayDds, StalePosesStopEveryRobotWithin500msAndFreshPosesResume) {
   const auto resumed_status = observer.status(resumed).status;
   EXPECT_NEAR(resumed_status.position().y_mm(), stop_seen.status.position().y_mm(), 2.1);
   bool error_health = false;
-  for (auto level : observer.health()) error_health = error_health || level == swarm::msg::HEALTH_ERROR;
+  for (auto level : observer.health())
+    error_health = error_health || level == swarm::msg::HEALTH_ERROR;
   EXPECT_TRUE(error_health);
   const auto summary = gateway.stop();
   EXPECT_EQ(summary.safety_stops, 1u);

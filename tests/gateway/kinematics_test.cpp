@@ -1,10 +1,11 @@
 // The simulated robot: limits respected on every step, goals reached, ideal arrival exact.
-#include <cmath>
+#include "swarm/gateway/kinematics.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "swarm/core/error.hpp"
-#include "swarm/gateway/kinematics.hpp"
 
 namespace {
 
@@ -58,7 +59,7 @@ TEST(Kinematics, TurnsInPlaceBeforeDriving) {
   KinematicLimits limits;
   limits.max_turn_rate_rad_s = 1.0;
   UnicycleRobot robot(Pose2d{0, 0, 0}, limits);
-  robot.follow({{0, 1000}});  // straight to the left: a quarter turn first
+  robot.follow({{0, 1000}});                       // straight to the left: a quarter turn first
   for (int k = 0; k < 100; ++k) robot.step(0.01);  // 1 s: 1 rad of the pi/2 turn
   EXPECT_EQ(robot.pose().x_mm, 0.0);
   EXPECT_EQ(robot.pose().y_mm, 0.0);

@@ -1,9 +1,9 @@
 // swarm-gateway as a process: bad configuration is one line and exit 2; SIGTERM ends a run cleanly.
-#include <algorithm>
+#include "support/process.hpp"
 
 #include <gtest/gtest.h>
 
-#include "support/process.hpp"
+#include <algorithm>
 
 namespace {
 
@@ -13,7 +13,8 @@ using swarm::test::TempDir;
 
 TEST(GatewayProcess, BadConfigurationIsOneLineAndExit2) {
   TempDir dir;
-  const auto config = dir.write("gw.json", R"({"sim": {"faults": [{"robot": 42, "die_at_iteration": 1}]}})");
+  const auto config =
+      dir.write("gw.json", R"({"sim": {"faults": [{"robot": 42, "die_at_iteration": 1}]}})");
   ChildProcess p({swarm::test::bin("swarm-gateway"), "--config", config}, {}, dir.file("bad"));
   ASSERT_EQ(p.wait(20s), 2);
   const std::string err = p.err();
@@ -24,8 +25,8 @@ TEST(GatewayProcess, BadConfigurationIsOneLineAndExit2) {
 
 TEST(GatewayProcess, RunsAfapUntilSigtermAndSaysHowFarTheClockGot) {
   TempDir dir;
-  const auto config = dir.write(
-      "gw.json", R"({"require_poses": false, "world": {"clock": {"mode": "afap"}}})");
+  const auto config =
+      dir.write("gw.json", R"({"require_poses": false, "world": {"clock": {"mode": "afap"}}})");
   ChildProcess p({swarm::test::bin("swarm-gateway"), "--config", config},
                  {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(190))}, dir.file("run"));
   std::this_thread::sleep_for(1500ms);

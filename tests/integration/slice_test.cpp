@@ -1,11 +1,11 @@
 // The foundation slice: swarm-localization and swarm-recorder as separate processes on a domain of
 // their own; the SQLite file must hold the expected samples per robot with increasing stamps.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
 #include <filesystem>
 #include <map>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sqlite3.h>
 
 #include "support/process.hpp"
 #include "swarm/recording/recording.hpp"
@@ -42,9 +42,9 @@ TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   const auto config = dir.write("loc.json", R"({"rate_hz": 50, "sim": {"robot_count": 4}})");
   const auto db = dir.file("run.sqlite");
 
-  ChildProcess recorder({bin("swarm-recorder"), "--output", db, "--duration", "6", "--run-id",
-                         "slice-test"},
-                        {env}, dir.file("recorder"));
+  ChildProcess recorder(
+      {bin("swarm-recorder"), "--output", db, "--duration", "6", "--run-id", "slice-test"}, {env},
+      dir.file("recorder"));
   // Wait for the recorder's readers to be up (the file exists once DDS is ready).
   for (int i = 0; i < 500 && !std::ifstream(db).good(); ++i) std::this_thread::sleep_for(10ms);
   ChildProcess localization({bin("swarm-localization"), "--config", config, "--duration", "3"},
@@ -60,7 +60,8 @@ TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   EXPECT_FALSE(std::filesystem::exists(db + "-shm"));
   swarm::recording::Recording rec(db, swarm::recording::Recording::Mode::ReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
-  std::map<std::int64_t, std::vector<std::pair<std::int64_t, std::int64_t>>> by_robot;  // frame, stamp
+  std::map<std::int64_t, std::vector<std::pair<std::int64_t, std::int64_t>>>
+      by_robot;  // frame, stamp
   rec.for_each_message("", {"rt/swarm/poses"}, [&](const swarm::recording::MessageRow& r) {
     ASSERT_TRUE(r.robot_id.has_value());
     auto j = nlohmann::json::parse(r.payload_json);
@@ -116,7 +117,8 @@ TEST(Slice, RecordingExportsAsJsonLinesAndCsv) {
   swarm::test::TempDir dir;
   const std::string env = "SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(110));
   const auto db = dir.file("r.sqlite");
-  ChildProcess recorder({bin("swarm-recorder"), "-o", db, "--duration", "3"}, {env}, dir.file("rec"));
+  ChildProcess recorder({bin("swarm-recorder"), "-o", db, "--duration", "3"}, {env},
+                        dir.file("rec"));
   for (int i = 0; i < 500 && !std::ifstream(db).good(); ++i) std::this_thread::sleep_for(10ms);
   ChildProcess localization({bin("swarm-localization"), "--duration", "1"}, {env}, dir.file("loc"));
   ASSERT_EQ(localization.wait(10s), 0);
@@ -138,7 +140,9 @@ TEST(Slice, RecordingExportsAsJsonLinesAndCsv) {
   ChildProcess csv_export({bin("swarm-recorder"), "export", db, "--format", "csv"}, {},
                           dir.file("export-csv"));
   ASSERT_EQ(csv_export.wait(10s), 0) << csv_export.err();
-  EXPECT_EQ(csv_export.out().rfind("id,topic,run_id,robot_id,source_stamp_ns,receive_stamp_ns,payload_json\n", 0), 0u);
+  EXPECT_EQ(csv_export.out().rfind(
+                "id,topic,run_id,robot_id,source_stamp_ns,receive_stamp_ns,payload_json\n", 0),
+            0u);
 }
 
 }  // namespace

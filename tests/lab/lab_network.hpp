@@ -41,7 +41,8 @@ class LabNetwork {
  public:
   /// `block_multicast`: the switch drops every IPv4 multicast frame (a network without multicast,
   /// where only a Discovery Server can introduce the hosts to each other).
-  explicit LabNetwork(int hosts, bool block_multicast = false) : prefix_("swl" + std::to_string(getpid())) {
+  explicit LabNetwork(int hosts, bool block_multicast = false)
+      : prefix_("swl" + std::to_string(getpid())) {
     try {
       make(hosts, block_multicast);
     } catch (...) {
@@ -61,13 +62,17 @@ class LabNetwork {
 
   /// Drops `percent` % of the UDP frames crossing the switch (0 removes the rule).
   void set_loss(int percent) {
-    std::system(("ip netns exec " + switch_ + " nft delete table bridge swarmloss >/dev/null 2>&1").c_str());
+    std::system(("ip netns exec " + switch_ + " nft delete table bridge swarmloss >/dev/null 2>&1")
+                    .c_str());
     if (percent <= 0) return;
     run_or_throw("ip netns exec " + switch_ + " nft add table bridge swarmloss");
-    run_or_throw("ip netns exec " + switch_ +
-                 " nft add chain bridge swarmloss lossy '{ type filter hook forward priority 0; }'");
-    run_or_throw("ip netns exec " + switch_ + " nft add rule bridge swarmloss lossy meta l4proto udp numgen random mod 100 '<' " +
-                 std::to_string(percent) + " counter drop");
+    run_or_throw(
+        "ip netns exec " + switch_ +
+        " nft add chain bridge swarmloss lossy '{ type filter hook forward priority 0; }'");
+    run_or_throw(
+        "ip netns exec " + switch_ +
+        " nft add rule bridge swarmloss lossy meta l4proto udp numgen random mod 100 '<' " +
+        std::to_string(percent) + " counter drop");
   }
   /// Frames dropped so far by the loss rule (proves the loss happened).
   long dropped_frames() const { return counted("swarmloss"); }
@@ -76,7 +81,9 @@ class LabNetwork {
 
  private:
   long counted(const std::string& table) const {
-    FILE* pipe = ::popen(("ip netns exec " + switch_ + " nft list table bridge " + table + " 2>/dev/null").c_str(), "r");
+    FILE* pipe = ::popen(
+        ("ip netns exec " + switch_ + " nft list table bridge " + table + " 2>/dev/null").c_str(),
+        "r");
     if (!pipe) return -1;
     std::string text;
     char buffer[256];
@@ -93,9 +100,11 @@ class LabNetwork {
     run_or_throw("ip -n " + switch_ + " link set br0 up");
     if (block_multicast) {
       run_or_throw("ip netns exec " + switch_ + " nft add table bridge swarmnomc");
+      run_or_throw(
+          "ip netns exec " + switch_ +
+          " nft add chain bridge swarmnomc block '{ type filter hook forward priority 0; }'");
       run_or_throw("ip netns exec " + switch_ +
-                   " nft add chain bridge swarmnomc block '{ type filter hook forward priority 0; }'");
-      run_or_throw("ip netns exec " + switch_ + " nft add rule bridge swarmnomc block ip daddr 224.0.0.0/4 counter drop");
+                   " nft add rule bridge swarmnomc block ip daddr 224.0.0.0/4 counter drop");
     }
     for (int i = 0; i < hosts; ++i) {
       const std::string h = prefix_ + "h" + std::to_string(i);
@@ -105,7 +114,8 @@ class LabNetwork {
       // The veth is made inside the switch with its peer inside the host: it never exists in the
       // machine's own namespace, so nothing here can reach the machine's real interfaces.
       const std::string port = "p" + std::to_string(i);
-      run_or_throw("ip -n " + switch_ + " link add " + port + " type veth peer name eth0 netns " + h);
+      run_or_throw("ip -n " + switch_ + " link add " + port + " type veth peer name eth0 netns " +
+                   h);
       run_or_throw("ip -n " + switch_ + " link set " + port + " master br0 up");
       run_or_throw("ip -n " + h + " link set lo up");
       run_or_throw("ip -n " + h + " addr add " + address(i) + "/24 dev eth0");

@@ -1,11 +1,12 @@
 // Lab manifests: which host runs which service; one host's part; bad manifests refused with the
 // manifest's name, the field and the value.
+#include "swarm/launch/manifest.hpp"
+
 #include <gtest/gtest.h>
 
 #include "support/process.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/launch/lab_run.hpp"
-#include "swarm/launch/manifest.hpp"
 
 namespace {
 
@@ -22,7 +23,8 @@ struct ManifestFiles {
             {"launch", "launch.json"},
             {"dds_profiles", std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-multicast.xml"},
             {"hosts",
-             {{"pc1", {{"address", "192.168.10.1"}, {"services", {"recorder", "optimizer", "planner"}}}},
+             {{"pc1",
+               {{"address", "192.168.10.1"}, {"services", {"recorder", "optimizer", "planner"}}}},
               {"pc2", {{"address", "192.168.10.2"}, {"services", {"localization", "gateway"}}}},
               {"pc3", {{"address", "192.168.10.3"}, {"services", {"rssi"}}}}}}};
   }
@@ -47,14 +49,16 @@ TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
   ASSERT_EQ(pc2.launch.services.size(), 2u);
   EXPECT_EQ(pc2.launch.services[0].role, "localization");
   EXPECT_EQ(pc2.launch.services[1].role, "gateway");
-  EXPECT_EQ(pc2.remote_roles, (std::vector<std::string>{"recorder", "rssi", "planner", "optimizer"}));
+  EXPECT_EQ(pc2.remote_roles,
+            (std::vector<std::string>{"recorder", "rssi", "planner", "optimizer"}));
   EXPECT_FALSE(pc2.runs_discovery_server);
   // The world stays the whole run's: every host simulates the same field and robots.
   EXPECT_EQ(pc2.launch.world.robots.size(), m.launch.world.robots.size());
 
   const auto setup = swarm::launch::lab_setup(m, "pc1", {});
   EXPECT_EQ(setup.options.run_id, "lab3-s1");
-  // Every host's launcher reads the swarm state: the optimizer waits for all three (and the recorder).
+  // Every host's launcher reads the swarm state: the optimizer waits for all three (and the
+  // recorder).
   EXPECT_EQ(setup.options.launchers, 3);
   EXPECT_TRUE(setup.options.helpers.empty());
   ASSERT_EQ(setup.env.size(), 1u);
@@ -88,7 +92,8 @@ TEST(Manifest, DiscoveryServerHostRunsTheServerAndEveryHostIsItsClient) {
   const auto pc3 = swarm::launch::lab_setup(m, "pc3", base);
   EXPECT_TRUE(pc3.options.helpers.empty());
   bool client = false;
-  for (const auto& [k, v] : pc3.env) client = client || (k == "ROS_DISCOVERY_SERVER" && v == "192.168.10.2:11900");
+  for (const auto& [k, v] : pc3.env)
+    client = client || (k == "ROS_DISCOVERY_SERVER" && v == "192.168.10.2:11900");
   EXPECT_TRUE(client);
 }
 
@@ -122,7 +127,8 @@ TEST(Manifest, BadManifestsNameTheFileFieldAndValue) {
   EXPECT_NE(e.find("discovery_server.host"), std::string::npos) << e;
 
   auto ds_missing = f.good();
-  ds_missing["dds_profiles"] = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-discovery-server.xml";
+  ds_missing["dds_profiles"] =
+      std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-discovery-server.xml";
   e = error_of(f.write(ds_missing), "pc1");
   EXPECT_NE(e.find("discovery_server"), std::string::npos) << e;
   EXPECT_NE(e.find("fall back to multicast"), std::string::npos) << e;
@@ -151,7 +157,9 @@ TEST(Manifest, LauncherRefusesAnUnknownHostWithOneLineAndExitTwo) {
 TEST(Manifest, SecurityMustBeMadeOverTheManifestsProfileAndNotWithADiscoveryServer) {
   ManifestFiles f;
   const auto security = f.dir.file("security");
-  ASSERT_EQ(std::system((bin("swarm-security") + " init " + security + " --days 2 > /dev/null").c_str()), 0);
+  ASSERT_EQ(
+      std::system((bin("swarm-security") + " init " + security + " --days 2 > /dev/null").c_str()),
+      0);
   // Made over loopback.xml (the default), but the manifest runs on lab-multicast.xml.
   const auto m = load_manifest(f.write(f.good()), {});
   std::string e;
@@ -164,8 +172,10 @@ TEST(Manifest, SecurityMustBeMadeOverTheManifestsProfileAndNotWithADiscoveryServ
   EXPECT_NE(e.find("loopback.xml"), std::string::npos) << e;
   EXPECT_NE(e.find("lab-multicast.xml"), std::string::npos) << e;
   // Made over the manifest's profile: accepted.
-  ASSERT_EQ(std::system((bin("swarm-security") + " profiles " + security + " --base " + SWARM_SOURCE_DIR +
-                         "/deploy/dds/lab-multicast.xml").c_str()), 0);
+  ASSERT_EQ(std::system((bin("swarm-security") + " profiles " + security + " --base " +
+                         SWARM_SOURCE_DIR + "/deploy/dds/lab-multicast.xml")
+                            .c_str()),
+            0);
   EXPECT_NO_THROW(swarm::launch::check_secure_manifest(m, security));
   auto ds = f.good();
   ds["dds_profiles"] = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-discovery-server.xml";

@@ -1,9 +1,9 @@
 // The services split across simulated lab hosts (network namespaces of the test's own, joined by a
 // bridge): a full simulated search completes over the lab profiles, also with 10 % of the frames
 // between hosts lost.
-#include <cstdio>
-
 #include <gtest/gtest.h>
+
+#include <cstdio>
 
 #include "lab/lab_support.hpp"
 
@@ -14,7 +14,9 @@ using namespace swarm::test;
 const std::vector<std::vector<std::string>> kThreeHosts = {
     {"recorder", "optimizer"}, {"planner", "localization"}, {"gateway", "rssi"}};
 
-std::string profile(const char* name) { return std::string(SWARM_SOURCE_DIR) + "/deploy/dds/" + name; }
+std::string profile(const char* name) {
+  return std::string(SWARM_SOURCE_DIR) + "/deploy/dds/" + name;
+}
 
 void expect_completed(const LabRun& run) {
   for (std::size_t i = 0; i < run.hosts.size(); ++i) {
@@ -39,7 +41,8 @@ void print_times(const char* what, const IterationTimes& t) {
 TEST(LabNetns, SearchSplitOverThreeHostsWithMulticastDiscovery) {
   TempDir dir;
   LabNetwork net(3);
-  const auto manifest = write_manifest(dir, net, kThreeHosts, {{"dds_profiles", profile("lab-multicast.xml")}});
+  const auto manifest =
+      write_manifest(dir, net, kThreeHosts, {{"dds_profiles", profile("lab-multicast.xml")}});
   const auto run = run_lab(dir, net, manifest, 3);
   expect_completed(run);
   const auto times = iteration_times(run.recording, run.run_id);
@@ -50,7 +53,8 @@ TEST(LabNetns, SearchSplitOverThreeHostsWithMulticastDiscovery) {
 TEST(LabNetns, SearchCompletesWithTenPercentLossAndNoIterationStalls) {
   TempDir dir;
   LabNetwork net(3);
-  const auto manifest = write_manifest(dir, net, kThreeHosts, {{"dds_profiles", profile("lab-multicast.xml")}});
+  const auto manifest =
+      write_manifest(dir, net, kThreeHosts, {{"dds_profiles", profile("lab-multicast.xml")}});
   net.set_loss(10);
   const auto run = run_lab(dir, net, manifest, 3);
   expect_completed(run);
@@ -70,10 +74,12 @@ TEST(LabNetns, SearchSplitOverTwoHostsWithADiscoveryServer) {
   LabNetwork net(2, /*block_multicast=*/true);
   const auto manifest = write_manifest(
       dir, net, {{"recorder", "optimizer", "planner"}, {"localization", "gateway", "rssi"}},
-      {{"dds_profiles", profile("lab-discovery-server.xml")}, {"discovery_server", {{"host", "h0"}}}});
+      {{"dds_profiles", profile("lab-discovery-server.xml")},
+       {"discovery_server", {{"host", "h0"}}}});
   const auto run = run_lab(dir, net, manifest, 2);
   expect_completed(run);
-  EXPECT_TRUE(std::ifstream(dir.file("out") + "/" + run.run_id + "/logs/discovery-server.log").good());
+  EXPECT_TRUE(
+      std::ifstream(dir.file("out") + "/" + run.run_id + "/logs/discovery-server.log").good());
   // Something did try multicast (the kernel's IGMP reports at least): the block was real.
   EXPECT_GT(net.blocked_multicast_frames(), 0);
   print_times("discovery server, no loss", iteration_times(run.recording, run.run_id));
@@ -86,12 +92,15 @@ TEST(LabNetns, SecuredSearchSplitOverThreeHosts) {
   // multicast lab profile.
   run_or_throw(bin("swarm-security") + " init " + dir.file("security") + " --days 30 --base " +
                profile("lab-multicast.xml") + " > /dev/null");
-  const auto manifest = write_manifest(dir, net, kThreeHosts,
-                                       {{"dds_profiles", profile("lab-multicast.xml")}, {"security", dir.file("security")}});
+  const auto manifest = write_manifest(
+      dir, net, kThreeHosts,
+      {{"dds_profiles", profile("lab-multicast.xml")}, {"security", dir.file("security")}});
   const auto run = run_lab(dir, net, manifest, 3);
   expect_completed(run);
   for (const auto& h : run.hosts) {
-    EXPECT_NE(h.err.find("secured run: every participant with its role's certificate"), std::string::npos) << h.err;
+    EXPECT_NE(h.err.find("secured run: every participant with its role's certificate"),
+              std::string::npos)
+        << h.err;
   }
   print_times("multicast, secured, no loss", iteration_times(run.recording, run.run_id));
 }

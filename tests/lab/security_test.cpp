@@ -1,10 +1,11 @@
 // DDS Security (swarm-security): a secured search completes; a participant without a certificate
 // discovers nothing of it; a monitor-role participant may not write plans; a capture of the secured
-// run shows none of its payload; bad certificates and policies stop the launcher before anything runs.
-#include <memory>
-#include <cstdio>
-
+// run shows none of its payload; bad certificates and policies stop the launcher before anything
+// runs.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <memory>
 
 #include "lab/lab_support.hpp"
 
@@ -27,7 +28,8 @@ bool contains_bytes(const std::string& file, const std::string& needle) {
 }
 
 /// Starts tcpdump on every interface of a host namespace and waits until it listens.
-std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork& net, const std::string& name) {
+std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork& net,
+                                            const std::string& name) {
   auto argv = net.in_host(0);
   for (const auto& a : {std::string("/usr/bin/tcpdump"), std::string("-i"), std::string("any"),
                         std::string("-U"), std::string("-w"), dir.file(name + ".pcap")}) {
@@ -35,7 +37,8 @@ std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork
   }
   auto p = std::make_unique<ChildProcess>(argv, std::vector<std::string>{}, dir.file(name));
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (p->err().find("listening on") == std::string::npos && std::chrono::steady_clock::now() < end) {
+  while (p->err().find("listening on") == std::string::npos &&
+         std::chrono::steady_clock::now() < end) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return p;
@@ -44,11 +47,15 @@ std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork
 /// Stops tcpdump and returns the capture file. tcpdump drops what it has not written yet when
 /// stopped, so first a marker datagram is sent inside the host until it is in the file: every
 /// packet before it has been written too.
-std::string stop_capture(const TempDir& dir, const LabNetwork& net, ChildProcess& p, const std::string& name) {
+std::string stop_capture(const TempDir& dir, const LabNetwork& net, ChildProcess& p,
+                         const std::string& name) {
   const std::string marker = "capture-end-" + std::to_string(getpid());
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!contains_bytes(dir.file(name + ".pcap"), marker) && std::chrono::steady_clock::now() < end) {
-    std::system(("ip netns exec " + net.ns(0) + " bash -c 'echo " + marker + " > /dev/udp/127.0.0.1/9' 2>/dev/null").c_str());
+  while (!contains_bytes(dir.file(name + ".pcap"), marker) &&
+         std::chrono::steady_clock::now() < end) {
+    std::system(("ip netns exec " + net.ns(0) + " bash -c 'echo " + marker +
+                 " > /dev/udp/127.0.0.1/9' 2>/dev/null")
+                    .c_str());
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   EXPECT_TRUE(contains_bytes(dir.file(name + ".pcap"), marker)) << "the capture never caught up";
@@ -81,17 +88,21 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
 
   auto capture = start_capture(dir, net, "secured");
   auto argv = net.in_host(0);
-  for (const auto& a : std::vector<std::string>{bin("swarm-launch"), file, "--secure", security, "--run-id", run_id,
-                                                "--domain", std::to_string(domain), "--json", dir.file("result.json")}) {
+  for (const auto& a : std::vector<std::string>{
+           bin("swarm-launch"), file, "--secure", security, "--run-id", run_id, "--domain",
+           std::to_string(domain), "--json", dir.file("result.json")}) {
     argv.push_back(a);
   }
   ChildProcess launcher(argv, {}, dir.file("launch"));
-  ASSERT_TRUE(wait_for_text(launcher, "started on domain", std::chrono::seconds(60))) << launcher.err();
+  ASSERT_TRUE(wait_for_text(launcher, "started on domain", std::chrono::seconds(60)))
+      << launcher.err();
   // While the search runs: a participant without a certificate discovers no topic, a participant
   // of the monitor role discovers them all.
   auto monitor = [&](const std::vector<std::string>& extra, const std::string& name) {
     auto m = net.in_host(0);
-    for (const auto& a : std::vector<std::string>{bin("swarm-monitor"), "--domain", std::to_string(domain)}) m.push_back(a);
+    for (const auto& a :
+         std::vector<std::string>{bin("swarm-monitor"), "--domain", std::to_string(domain)})
+      m.push_back(a);
     for (const auto& a : extra) m.push_back(a);
     m.push_back("list");
     m.push_back("--wait");
@@ -100,7 +111,8 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   };
   // The outsider uses the profile the secured ones are made from (UDP to 127.0.0.1), so without
   // security it would find them. Both look at the same time, while the search runs.
-  auto outsider_run = monitor({"--dds-profiles", std::string(SWARM_SOURCE_DIR) + "/deploy/dds/loopback.xml"}, "outsider");
+  auto outsider_run = monitor(
+      {"--dds-profiles", std::string(SWARM_SOURCE_DIR) + "/deploy/dds/loopback.xml"}, "outsider");
   auto insider_run = monitor({"--dds-profiles", security + "/profiles/monitor.xml"}, "insider");
   outsider_run->wait(std::chrono::seconds(30));
   insider_run->wait(std::chrono::seconds(30));
@@ -116,7 +128,8 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   EXPECT_TRUE(result["completed"].get<bool>());
   EXPECT_EQ(result["termination"], "stalled");
   EXPECT_GE(result["gbest_dbm"].get<double>(), -31.0);
-  EXPECT_NE(launcher.err().find("secured run: every participant with its role's certificate"), std::string::npos)
+  EXPECT_NE(launcher.err().find("secured run: every participant with its role's certificate"),
+            std::string::npos)
       << launcher.err();
 
   // The capture: plenty of traffic, none of its payload readable. Every message header carries the
@@ -126,8 +139,8 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   const auto size = std::filesystem::file_size(pcap);
   std::printf("secured run: %ju bytes captured\n", static_cast<std::uintmax_t>(size));
   EXPECT_GT(size, 100000u);
-  for (const std::string& plain : {run_id, std::string("resolved_world"), std::string("IterationPlan_"),
-                                   std::string("RobotPose_")}) {
+  for (const std::string& plain : {run_id, std::string("resolved_world"),
+                                   std::string("IterationPlan_"), std::string("RobotPose_")}) {
     EXPECT_FALSE(contains_bytes(pcap, plain)) << plain << " in the capture of a secured run";
   }
 }
@@ -141,14 +154,16 @@ TEST(LabSecurity, CaptureOfAnUnsecuredRunShowsItsPayload) {
   const auto profiles = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-multicast.xml";
   auto capture = start_capture(dir, net, "plain");
   auto echo = net.in_host(0);
-  for (const auto& a : std::vector<std::string>{bin("swarm-monitor"), "--domain", std::to_string(domain), "--dds-profiles",
-                                                profiles, "echo", "rt/swarm/health", "-n", "1"}) {
+  for (const auto& a :
+       std::vector<std::string>{bin("swarm-monitor"), "--domain", std::to_string(domain),
+                                "--dds-profiles", profiles, "echo", "rt/swarm/health", "-n", "1"}) {
     echo.push_back(a);
   }
   ChildProcess reader(echo, {}, dir.file("echo"));
   auto rssi = net.in_host(0);
-  for (const auto& a : std::vector<std::string>{bin("swarm-rssi"), "--domain", std::to_string(domain), "--dds-profiles",
-                                                profiles, "--run-id", marker, "--duration", "20"}) {
+  for (const auto& a : std::vector<std::string>{bin("swarm-rssi"), "--domain",
+                                                std::to_string(domain), "--dds-profiles", profiles,
+                                                "--run-id", marker, "--duration", "20"}) {
     rssi.push_back(a);
   }
   ChildProcess writer(rssi, {}, dir.file("rssi"));
@@ -166,14 +181,17 @@ TEST(LabSecurity, OnlyThePlannerRoleMayWritePlans) {
   const auto security = make_security(dir);
   const int domain = own_domain(190);
   auto probe = [&](const std::string& role) {
-    ChildProcess p({bin("swarm_test_secure_probe"), security + "/profiles/" + role + ".xml", std::to_string(domain)},
+    ChildProcess p({bin("swarm_test_secure_probe"), security + "/profiles/" + role + ".xml",
+                    std::to_string(domain)},
                    {}, dir.file("probe-" + role));
     const int code = p.wait(std::chrono::seconds(30));
     return std::make_pair(code, p.out());
   };
   const auto monitor = probe("monitor");
   EXPECT_EQ(monitor.first, 3) << monitor.second;
-  EXPECT_NE(monitor.second.find("refused: cannot create writer for rt/swarm/plans"), std::string::npos) << monitor.second;
+  EXPECT_NE(monitor.second.find("refused: cannot create writer for rt/swarm/plans"),
+            std::string::npos)
+      << monitor.second;
   const auto optimizer = probe("optimizer");
   EXPECT_EQ(optimizer.first, 3) << optimizer.second;
   const auto planner = probe("planner");
@@ -183,12 +201,14 @@ TEST(LabSecurity, OnlyThePlannerRoleMayWritePlans) {
 
 /// A lab folder, and a stranger's made by another swarm-security run (another CA of the same name),
 /// whose `files` (relative paths, "from:to") replace the lab's.
-std::string lab_with_files_of_a_stranger(const TempDir& dir, const std::vector<std::string>& files) {
+std::string lab_with_files_of_a_stranger(const TempDir& dir,
+                                         const std::vector<std::string>& files) {
   const auto security = make_security(dir);
   const auto stranger = make_security(dir, "stranger");
   for (const auto& f : files) {
     const auto colon = f.find(':');
-    run_or_throw("cp " + stranger + "/" + f.substr(0, colon) + " " + security + "/" + f.substr(colon + 1));
+    run_or_throw("cp " + stranger + "/" + f.substr(0, colon) + " " + security + "/" +
+                 f.substr(colon + 1));
   }
   return security;
 }
@@ -199,7 +219,8 @@ void expect_refused(const TempDir& dir, const std::string& security, const std::
   auto launch = default_launch();
   launch["output_dir"] = dir.file("out");
   const auto launch_file = dir.write("launch.json", launch.dump(2));
-  ChildProcess p({bin("swarm-launch"), launch_file, "--secure", security, "--domain", "7"}, {}, dir.file("refused"));
+  ChildProcess p({bin("swarm-launch"), launch_file, "--secure", security, "--domain", "7"}, {},
+                 dir.file("refused"));
   EXPECT_EQ(p.wait(std::chrono::seconds(60)), 2) << p.err();
   const auto err = p.err();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
@@ -213,23 +234,25 @@ TEST(LabSecurity, ExpiredCertificateIsRefusedNamingTheFile) {
   TempDir dir;
   const auto security = make_security(dir);
   // A planner certificate of the lab CA that expired yesterday (openssl ca sets any dates).
-  const auto cnf = dir.write("ca.cnf",
-      "[ca]\ndefault_ca=lab\n[lab]\ndatabase=" + dir.file("index.txt") + "\nnew_certs_dir=" + dir.path() +
-      "\nserial=" + dir.file("serial") + "\ndefault_md=sha256\npolicy=any\n[any]\nO=supplied\nCN=supplied\n");
+  const auto cnf =
+      dir.write("ca.cnf", "[ca]\ndefault_ca=lab\n[lab]\ndatabase=" + dir.file("index.txt") +
+                              "\nnew_certs_dir=" + dir.path() + "\nserial=" + dir.file("serial") +
+                              "\ndefault_md=sha256\npolicy=any\n[any]\nO=supplied\nCN=supplied\n");
   dir.write("index.txt", "");
   dir.write("serial", "1000\n");
-  run_or_throw("openssl req -new -key " + security + "/keys/planner.key -subj '/O=PSO Swarm Lab/CN=swarm-planner' -out " +
+  run_or_throw("openssl req -new -key " + security +
+               "/keys/planner.key -subj '/O=PSO Swarm Lab/CN=swarm-planner' -out " +
                dir.file("planner.csr"));
-  run_or_throw("openssl ca -batch -config " + cnf + " -cert " + security + "/ca/ca.pem -keyfile " + security +
-               "/ca/ca.key -startdate 20250101000000Z -enddate 20250201000000Z -in " + dir.file("planner.csr") +
-               " -out " + security + "/certs/planner.pem -notext");
+  run_or_throw("openssl ca -batch -config " + cnf + " -cert " + security + "/ca/ca.pem -keyfile " +
+               security + "/ca/ca.key -startdate 20250101000000Z -enddate 20250201000000Z -in " +
+               dir.file("planner.csr") + " -out " + security + "/certs/planner.pem -notext");
   expect_refused(dir, security, "certs/planner.pem", "certificate has expired");
 }
 
 TEST(LabSecurity, CertificateOfAnotherCaIsRefusedNamingTheFile) {
   TempDir dir;
-  const auto security =
-      lab_with_files_of_a_stranger(dir, {"certs/gateway.pem:certs/gateway.pem", "keys/gateway.key:keys/gateway.key"});
+  const auto security = lab_with_files_of_a_stranger(
+      dir, {"certs/gateway.pem:certs/gateway.pem", "keys/gateway.key:keys/gateway.key"});
   // Both CAs carry the same name, so openssl finds the issuer and the signature fails.
   expect_refused(dir, security, "certs/gateway.pem", "not a valid certificate of the lab CA");
 }
@@ -240,14 +263,16 @@ TEST(LabSecurity, PermissionsOutsideTheGovernanceDomainsAreRefusedNamingTheFile)
   // Re-signed by the lab CA, so only the mismatch with the governance is wrong.
   run_or_throw("sed -i 's:<min>0</min><max>232</max>:<min>200</min><max>210</max>:' " + security +
                "/permissions/rssi.xml");
-  run_or_throw("openssl smime -sign -in " + security + "/permissions/rssi.xml -text -out " + security +
-               "/permissions/rssi.p7s -signer " + security + "/ca/ca.pem -inkey " + security + "/ca/ca.key");
+  run_or_throw("openssl smime -sign -in " + security + "/permissions/rssi.xml -text -out " +
+               security + "/permissions/rssi.p7s -signer " + security + "/ca/ca.pem -inkey " +
+               security + "/ca/ca.key");
   expect_refused(dir, security, "permissions/rssi.p7s", "do not hold domain 7");
 }
 
 TEST(LabSecurity, PermissionsSignedByAnotherCaAreRefusedNamingTheFile) {
   TempDir dir;
-  const auto security = lab_with_files_of_a_stranger(dir, {"permissions/monitor.p7s:permissions/optimizer.p7s"});
+  const auto security =
+      lab_with_files_of_a_stranger(dir, {"permissions/monitor.p7s:permissions/optimizer.p7s"});
   expect_refused(dir, security, "permissions/optimizer.p7s", "not signed by the lab CA");
 }
 

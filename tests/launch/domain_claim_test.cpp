@@ -1,16 +1,16 @@
 // The launcher's own domain (services/launch/domain_claim.hpp) and unique run ids: two searches on
 // one host never share a bus, and never a run id.
+#include "swarm/launch/domain_claim.hpp"
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <regex>
 #include <set>
 
-#include <gtest/gtest.h>
-
 #include "support/process.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
-#include "swarm/launch/domain_claim.hpp"
 #include "swarm/service/cli.hpp"
 
 namespace {
@@ -96,7 +96,8 @@ TEST(RunId, IdsMadeInTheSameSecondDiffer) {
   std::set<std::string> ids;
   for (int i = 0; i < 50; ++i) ids.insert(swarm::service::make_run_id("sim-s1"));
   EXPECT_EQ(ids.size(), 50u);
-  EXPECT_TRUE(std::regex_match(*ids.begin(), std::regex("\\d{8}-\\d{6}-sim-s1-[0-9a-f]{6}"))) << *ids.begin();
+  EXPECT_TRUE(std::regex_match(*ids.begin(), std::regex("\\d{8}-\\d{6}-sim-s1-[0-9a-f]{6}")))
+      << *ids.begin();
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
+#include "swarm/launch/launch_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include "support/process.hpp"
 #include "swarm/core/error.hpp"
-#include "swarm/launch/launch_file.hpp"
 
 namespace {
 
@@ -37,12 +38,14 @@ TEST(LaunchFile, UnknownRoleIsNamed) {
 
 TEST(LaunchFile, UnknownBackendIsNamed) {
   EXPECT_EQ(error_of(R"({"services": [{"role": "gateway", "backend": "warp"}]})"),
-            "launch.json: services[0].backend: unknown backend for gateway (known: sim, xbee) (got \"warp\")");
+            "launch.json: services[0].backend: unknown backend for gateway (known: sim, xbee) (got "
+            "\"warp\")");
 }
 
 TEST(LaunchFile, TwoServicesClaimingOneRole) {
-  EXPECT_EQ(error_of(R"({"services": [{"role": "planner"}, {"role": "planner"}]})"),
-            "launch.json: services[1].role: this role is claimed by two services (got \"planner\")");
+  EXPECT_EQ(
+      error_of(R"({"services": [{"role": "planner"}, {"role": "planner"}]})"),
+      "launch.json: services[1].role: this role is claimed by two services (got \"planner\")");
 }
 
 TEST(LaunchFile, RobotsOutsideTheArena) {
@@ -106,7 +109,8 @@ TEST(LaunchFile, AnArenaLargerThanTheFieldAndAStartAreaInIt) {
   EXPECT_EQ(launch.world.arena.min_x_mm, -1000.0);
   EXPECT_EQ(launch.world.arena.max_y_mm, 9000.0);
   ASSERT_EQ(launch.world.robots.size(), 100u);
-  EXPECT_NEAR(closest_pair_mm(launch.world.robots), 2 * 80.0 + swarm::world::kDefaultStartGapMm, 1e-6);
+  EXPECT_NEAR(closest_pair_mm(launch.world.robots), 2 * 80.0 + swarm::world::kDefaultStartGapMm,
+              1e-6);
   for (const auto& r : launch.world.robots) {
     EXPECT_GE(r.start_mm.x(), -1000.0 + 80.0);
     EXPECT_LE(r.start_mm.x(), 1500.0 - 80.0);
@@ -124,29 +128,42 @@ TEST(LaunchFile, ALayoutThatCannotHoldTheRobotsIsNamed) {
             "launch.json: world.robots.count: a row of 40 robots of radius 80 mm does not fit in "
             "the start area (5000 x 5000 mm): neighbours would be 122.0 mm apart (at least 2R = "
             "160 mm; give a grid layout or a larger area) (got 40)");
-  EXPECT_EQ(error_of(R"({"world": {"robots": {"count": 30, "start": "grid", "start_area": {"min_mm": [0, 0], "max_mm": [1000, 1000]}}}, "services": [{"role": "planner"}]})"),
-            "launch.json: world.robots.count: a grid of spacing 180 mm (2R + gap_mm) holds at most "
-            "25 robots of radius 80 mm in the start area (1000 x 1000 mm) (got 30)");
-  EXPECT_EQ(error_of(R"({"world": {"robots": {"count": 5, "start": "grid", "start_area": {"min_mm": [0, 0], "max_mm": [6000, 1000]}}}, "services": [{"role": "planner"}]})"),
-            "launch.json: world.robots.start_area: must lie within the arena, [0, 0] to [5000, "
-            "5000] mm (got {\"max_mm\":[6000,1000],\"min_mm\":[0,0]})");
+  EXPECT_EQ(
+      error_of(
+          R"({"world": {"robots": {"count": 30, "start": "grid", "start_area": {"min_mm": [0, 0], "max_mm": [1000, 1000]}}}, "services": [{"role": "planner"}]})"),
+      "launch.json: world.robots.count: a grid of spacing 180 mm (2R + gap_mm) holds at most "
+      "25 robots of radius 80 mm in the start area (1000 x 1000 mm) (got 30)");
+  EXPECT_EQ(
+      error_of(
+          R"({"world": {"robots": {"count": 5, "start": "grid", "start_area": {"min_mm": [0, 0], "max_mm": [6000, 1000]}}}, "services": [{"role": "planner"}]})"),
+      "launch.json: world.robots.start_area: must lie within the arena, [0, 0] to [5000, "
+      "5000] mm (got {\"max_mm\":[6000,1000],\"min_mm\":[0,0]})");
 }
 
 TEST(LaunchFile, ArenaCountAndGapOutOfRangeAreNamed) {
-  EXPECT_EQ(error_of(R"({"world": {"robots": {"count": 1025, "start": "grid"}}, "services": [{"role": "planner"}]})"),
-            "launch.json: world.robots.count: must be in [1, 1024] (got 1025)");
-  EXPECT_EQ(error_of(R"({"world": {"arena": {"min_mm": [0, 0], "max_mm": [4000, 6000]}}, "services": [{"role": "planner"}]})"),
-            "launch.json: world.arena: is smaller than the field, whose bounds are [0, 0] to [5000, "
-            "5000] mm (the arena must hold the whole field) (got {\"max_mm\":[4000,6000],\"min_mm\":[0,0]})");
-  EXPECT_EQ(error_of(R"({"world": {"robots": {"start": "grid", "gap_mm": 0}}, "services": [{"role": "planner"}]})"),
-            "launch.json: world.robots.gap_mm: must be positive (the grid's spacing is 2R + gap_mm) (got 0)");
-  EXPECT_EQ(error_of(R"({"services": [{"role": "optimizer", "config": {"barrier_timeout_s": 0}}]})"),
-            "launch.json: services[0].config.barrier_timeout_s: must be in [0.001, 86400] (got 0)");
+  EXPECT_EQ(
+      error_of(
+          R"({"world": {"robots": {"count": 1025, "start": "grid"}}, "services": [{"role": "planner"}]})"),
+      "launch.json: world.robots.count: must be in [1, 1024] (got 1025)");
+  EXPECT_EQ(
+      error_of(
+          R"({"world": {"arena": {"min_mm": [0, 0], "max_mm": [4000, 6000]}}, "services": [{"role": "planner"}]})"),
+      "launch.json: world.arena: is smaller than the field, whose bounds are [0, 0] to [5000, "
+      "5000] mm (the arena must hold the whole field) (got "
+      "{\"max_mm\":[4000,6000],\"min_mm\":[0,0]})");
+  EXPECT_EQ(
+      error_of(
+          R"({"world": {"robots": {"start": "grid", "gap_mm": 0}}, "services": [{"role": "planner"}]})"),
+      "launch.json: world.robots.gap_mm: must be positive (the grid's spacing is 2R + gap_mm) (got "
+      "0)");
+  EXPECT_EQ(
+      error_of(R"({"services": [{"role": "optimizer", "config": {"barrier_timeout_s": 0}}]})"),
+      "launch.json: services[0].config.barrier_timeout_s: must be in [0.001, 86400] (got 0)");
 }
 
 TEST(LaunchFile, ServiceConfigMayNotSetWhatTheLauncherSets) {
-  EXPECT_NE(error_of(R"({"services": [{"role": "planner", "config": {"world": {}}}]})").find(
-                "must not set \"world\""),
+  EXPECT_NE(error_of(R"({"services": [{"role": "planner", "config": {"world": {}}}]})")
+                .find("must not set \"world\""),
             std::string::npos);
 }
 
@@ -154,8 +171,8 @@ TEST(LaunchFile, SurveyOverrideMakesTheSurveyTheArena) {
   swarm::launch::LaunchOverrides o;
   o.survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
   o.seed = 7;
-  const auto launch = swarm::launch::load_launch_file(
-      std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json", o);
+  const auto launch =
+      swarm::launch::load_launch_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json", o);
   EXPECT_EQ(launch.world.seed, 7u);
   EXPECT_GT(launch.world.arena.width_mm(), 8000.0);  // the flat is 8.3 m x 6.9 m
   for (const auto& r : launch.world.robots) EXPECT_TRUE(launch.world.arena.contains(r.start_mm));

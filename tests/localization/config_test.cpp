@@ -1,10 +1,11 @@
 // swarm-localization configuration: the vicon section on top of parse_vicon_config, the backend
 // list, and the errors naming file, field and value.
+#include "swarm/core/config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/localization/config.hpp"
 
@@ -25,7 +26,8 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-const char* kThreeRobots = R"("robots": [{"id": 1, "object": "robot1"}, {"id": 2, "object": "robot2"},
+const char* kThreeRobots =
+    R"("robots": [{"id": 1, "object": "robot1"}, {"id": 2, "object": "robot2"},
                                         {"id": 3, "object": "robot3"}])";
 
 TEST(LocalizationConfig, KnownBackendsAreSimAndVicon) {
@@ -91,17 +93,24 @@ TEST(LocalizationConfig, ViconErrorsNameFileFieldAndValue) {
     std::string section, expected;
   };
   const std::vector<Case> cases{
-      {R"({"port": 70000, "robots": [{"id": 1, "object": "r"}]})", "loc.json: vicon.port: must be in [0, 65535] (got 70000)"},
+      {R"({"port": 70000, "robots": [{"id": 1, "object": "r"}]})",
+       "loc.json: vicon.port: must be in [0, 65535] (got 70000)"},
       {R"({"bind_address": "lab-pc", "robots": [{"id": 1, "object": "r"}]})",
        "loc.json: vicon.bind_address: must be an IPv4 or IPv6 address (got \"lab-pc\")"},
       {R"({"robots": []})", "loc.json: vicon.robots: must map at least one Vicon object"},
       {R"({})", "loc.json: vicon.robots: is required"},
-      {R"({"robots": [{"id": 0, "object": "r"}]})", "loc.json: vicon.robots[0].id: robot ids start at 1 (got 0)"},
-      {R"({"robots": [{"id": 1, "object": "a"}, {"id": 1, "object": "b"}]})", "loc.json: vicon: robots[1].id: duplicate robot id (got 1)"},
-      {R"({"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "a"}]})", "robots[1].object: duplicate object name"},
-      {R"({"robots": [{"id": 1, "object": "r"}], "rate_band_hz": [150, 50]})", "vicon.rate_band_hz: must be [min_hz, max_hz]"},
-      {R"({"robots": [{"id": 1, "object": "r"}], "stale": {"max_age": 1}})", "vicon.stale.max_age: unknown field"},
-      {R"({"robots": [{"id": 1, "object": "r", "name": "x"}]})", "vicon.robots[0].name: unknown field"},
+      {R"({"robots": [{"id": 0, "object": "r"}]})",
+       "loc.json: vicon.robots[0].id: robot ids start at 1 (got 0)"},
+      {R"({"robots": [{"id": 1, "object": "a"}, {"id": 1, "object": "b"}]})",
+       "loc.json: vicon: robots[1].id: duplicate robot id (got 1)"},
+      {R"({"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "a"}]})",
+       "robots[1].object: duplicate object name"},
+      {R"({"robots": [{"id": 1, "object": "r"}], "rate_band_hz": [150, 50]})",
+       "vicon.rate_band_hz: must be [min_hz, max_hz]"},
+      {R"({"robots": [{"id": 1, "object": "r"}], "stale": {"max_age": 1}})",
+       "vicon.stale.max_age: unknown field"},
+      {R"({"robots": [{"id": 1, "object": "r", "name": "x"}]})",
+       "vicon.robots[0].name: unknown field"},
   };
   for (const auto& c : cases) {
     const std::string err = error_of(R"({"backend": "vicon", "vicon": )" + c.section + "}");
@@ -133,22 +142,32 @@ namespace {
 const char* kWorld3 = R"("world": {"robots": {"count": 3}, "clock": {"mode": "wall"}})";
 
 TEST(LocalizationConfig, AMixedSwarmLeavesItsSimulatedRobotsUntracked) {
-  const auto c = parse(std::string(R"({"backend": "vicon", )") + kWorld3 +
-                       R"(, "untracked_robots": [3], "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})");
+  const auto c = parse(
+      std::string(R"({"backend": "vicon", )") + kWorld3 +
+      R"(, "untracked_robots": [3], "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})");
   EXPECT_EQ(c.untracked_robots, std::vector<std::uint32_t>{3});
   EXPECT_EQ(c.vicon.device.robots.size(), 2u);
   // Without untracked_robots the same mapping misses robot 3, and the error says what to do.
-  EXPECT_NE(error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
-                     R"(, "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})")
-                .find("untracked_robots"), std::string::npos);
-  EXPECT_NE(error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
-                     R"(, "untracked_robots": [2, 3], "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})")
-                .find("vicon.robots[1].id: is listed in untracked_robots"), std::string::npos);
-  EXPECT_NE(error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
-                     R"(, "untracked_robots": [9], "vicon": {"robots": [{"id": 1, "object": "a"}]}})")
-                .find("untracked_robots"), std::string::npos);
-  EXPECT_NE(error_of(std::string(R"({"backend": "sim", )") + kWorld3 + R"(, "untracked_robots": [3]})")
-                .find("only the vicon backend"), std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
+               R"(, "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})")
+          .find("untracked_robots"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(
+          std::string(R"({"backend": "vicon", )") + kWorld3 +
+          R"(, "untracked_robots": [2, 3], "vicon": {"robots": [{"id": 1, "object": "a"}, {"id": 2, "object": "b"}]}})")
+          .find("vicon.robots[1].id: is listed in untracked_robots"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(R"({"backend": "vicon", )") + kWorld3 +
+               R"(, "untracked_robots": [9], "vicon": {"robots": [{"id": 1, "object": "a"}]}})")
+          .find("untracked_robots"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(std::string(R"({"backend": "sim", )") + kWorld3 + R"(, "untracked_robots": [3]})")
+          .find("only the vicon backend"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -4,14 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <random>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
 
 #include "support/process.hpp"
 #include "swarm/codecs/vicon_datagram.hpp"
@@ -63,7 +62,8 @@ struct ViconProcess : ::testing::Test {
   // (the backend is built before the health reporter).
   void start_localization() {
     const auto config = dir.write("vicon.json", R"({"backend": "vicon", "rate_hz": 20, "vicon": {
-        "bind_address": "127.0.0.1", "port": )" + std::to_string(port) + R"(,
+        "bind_address": "127.0.0.1", "port": )" + std::to_string(port) +
+                                                    R"(,
         "robots": [{"id": 1, "object": "robot1"}, {"id": 2, "object": "robot2"},
                    {"id": 3, "object": "robot3"}]}})");
     localization = std::make_unique<ChildProcess>(
@@ -115,8 +115,8 @@ TEST_F(ViconProcess, ReplayedRobotsArriveAsViconPosesWithIncreasingFrames) {
   start_replay("20");
   ASSERT_TRUE(wait_for([&] { return each_robot_has(100, swarm::msg::POSE_OK); }, 15s))
       << localization->err();
-  ASSERT_TRUE(wait_for(
-      [&] { return latest_health_is(swarm::msg::HEALTH_OK, "tracking 3 robot(s)"); }, 5s));
+  ASSERT_TRUE(
+      wait_for([&] { return latest_health_is(swarm::msg::HEALTH_OK, "tracking 3 robot(s)"); }, 5s));
   replay->signal(SIGTERM);
   EXPECT_EQ(replay->wait(10s), 0) << replay->err();
   stop_localization();
@@ -199,14 +199,15 @@ TEST_F(ViconProcess, StoppingTheReplayMakesPosesLostAndHealthWarn) {
   start_replay("30");
   ASSERT_TRUE(wait_for([&] { return each_robot_has(20, swarm::msg::POSE_OK); }, 15s))
       << localization->err();
-  ASSERT_TRUE(wait_for(
-      [&] { return latest_health_is(swarm::msg::HEALTH_OK, "tracking 3 robot(s)"); }, 5s));
+  ASSERT_TRUE(
+      wait_for([&] { return latest_health_is(swarm::msg::HEALTH_OK, "tracking 3 robot(s)"); }, 5s));
   replay->signal(SIGTERM);
   ASSERT_EQ(replay->wait(10s), 0);
   // stale.max_age_s is 0.2 s: every robot must go POSE_LOST, the health WARN, within seconds.
   ASSERT_TRUE(wait_for([&] { return each_robot_has(1, swarm::msg::POSE_LOST); }, 5s))
       << localization->err();
-  ASSERT_TRUE(wait_for([&] { return latest_health_is(swarm::msg::HEALTH_WARN, "lost: 1 (robot1"); }, 5s))
+  ASSERT_TRUE(
+      wait_for([&] { return latest_health_is(swarm::msg::HEALTH_WARN, "lost: 1 (robot1"); }, 5s))
       << (health.empty() ? std::string() : health.back().message().to_string());
   {
     std::lock_guard<std::mutex> lock(mutex);

@@ -4,11 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
-#include <cmath>
-
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
+#include <chrono>
+#include <cmath>
 
 #include "swarm/devices/vicon_emulator.hpp"
 #include "swarm/localization/vicon_pose_source.hpp"
@@ -140,8 +139,8 @@ struct SourceFixture : ::testing::Test {
     return got;
   }
   void send_frame(double x) {
-    ASSERT_TRUE(emulator.send_poses({{"robot1", x, 100, 0.1}, {"robot2", x, 200, 0.2},
-                                     {"robot3", x, 300, 0.3}}));
+    ASSERT_TRUE(emulator.send_poses(
+        {{"robot1", x, 100, 0.1}, {"robot2", x, 200, 0.2}, {"robot3", x, 300, 0.3}}));
   }
 };
 
@@ -185,8 +184,8 @@ TEST_F(SourceFixture, SilenceMakesSeenRobotsLostWithTheirLastPoseThenFreshAgain)
   ASSERT_EQ(lost.size(), 3u);
   for (const auto& p : lost) {
     EXPECT_EQ(p.quality(), swarm::msg::POSE_LOST);
-    EXPECT_EQ(p.x_mm(), 10.0);         // last known position
-    EXPECT_EQ(p.frame_number(), 1u);   // of the last measurement
+    EXPECT_EQ(p.x_mm(), 10.0);        // last known position
+    EXPECT_EQ(p.frame_number(), 1u);  // of the last measurement
     EXPECT_EQ(p.header().stamp_ns(), now.load());
     EXPECT_LT(p.source_stamp_ns(), p.header().stamp_ns());
   }
@@ -205,7 +204,8 @@ TEST_F(SourceFixture, AnObjectMissingFromTheFramesIsLostWhileTheOthersStayOk) {
   ASSERT_EQ(collect(3).size(), 3u);
   std::vector<swarm::msg::RobotPose> later;
   for (int i = 1; i <= 10; ++i) {  // stale.missing_frames = 10 frames without robot3
-    ASSERT_TRUE(emulator.send_poses({{"robot1", 10.0 + i, 100, 0.1}, {"robot2", 10.0 + i, 200, 0.2}}));
+    ASSERT_TRUE(
+        emulator.send_poses({{"robot1", 10.0 + i, 100, 0.1}, {"robot2", 10.0 + i, 200, 0.2}}));
     const bool last = i == 10;
     for (auto& p : collect(last ? 3 : 2)) later.push_back(std::move(p));
   }

@@ -9,7 +9,9 @@
 namespace swarm::optimizer {
 namespace {
 
-OptimizerConfig parse(const std::string& text) { return parse_config(ConfigNode::parse(text, "t.json")); }
+OptimizerConfig parse(const std::string& text) {
+  return parse_config(ConfigNode::parse(text, "t.json"));
+}
 
 std::string error_of(const std::string& text) {
   try {

@@ -25,7 +25,7 @@ struct Trail {
 
 /// Feeds ideal samples of each targets message back until the run ends or `max_states` states.
 Trail drive(OptimizerCore& core, const swarm::world::World& w, swarm::msg::IterationTargets first,
-          bool reverse = false, std::size_t max_states = SIZE_MAX) {
+            bool reverse = false, std::size_t max_states = SIZE_MAX) {
   Trail run;
   run.targets.push_back(first);
   std::int64_t t = 0;
@@ -108,7 +108,8 @@ TEST(OptimizerCore, IdealLoopEqualsTheExperimentRunnersRunZero) {
     EXPECT_EQ(last.iteration(), static_cast<std::uint32_t>(expected.iterations));
     EXPECT_EQ(last.gbest().x_mm(), expected.gbest_mm.x());
     EXPECT_EQ(last.gbest().y_mm(), expected.gbest_mm.y());
-    EXPECT_NE(last.termination_detail().to_string().find("unchanged for 20 iterations"), std::string::npos)
+    EXPECT_NE(last.termination_detail().to_string().find("unchanged for 20 iterations"),
+              std::string::npos)
         << last.termination_detail().to_string();
   }
 }
@@ -201,7 +202,8 @@ TEST(OptimizerCore, BarrierCountsOnlyTimeTheClockHasShown) {
   EXPECT_EQ(out.state->termination(), swarm::msg::TERMINATION_NO_ROBOTS);
   EXPECT_TRUE(core.finished());
   EXPECT_FALSE(out.targets);
-  EXPECT_NE(out.state->termination_detail().to_string().find("every robot lost"), std::string::npos);
+  EXPECT_NE(out.state->termination_detail().to_string().find("every robot lost"),
+            std::string::npos);
 }
 
 TEST(OptimizerCore, FaultStatusMarksTheRobotLostAtOnce) {
@@ -294,8 +296,10 @@ TEST(OptimizerCore, ResumedFromASnapshotContinuesBitIdentically) {
     EXPECT_EQ(targets.iteration(), full.targets[cut].iteration());
     ASSERT_EQ(targets.targets().size(), full.targets[cut].targets().size());
     for (std::size_t j = 0; j < targets.targets().size(); ++j) {
-      EXPECT_EQ(targets.targets()[j].target().x_mm(), full.targets[cut].targets()[j].target().x_mm());
-      EXPECT_EQ(targets.targets()[j].target().y_mm(), full.targets[cut].targets()[j].target().y_mm());
+      EXPECT_EQ(targets.targets()[j].target().x_mm(),
+                full.targets[cut].targets()[j].target().x_mm());
+      EXPECT_EQ(targets.targets()[j].target().y_mm(),
+                full.targets[cut].targets()[j].target().y_mm());
     }
     // Two samples of the current iteration had been taken by the killed one: they come again
     // (transient local), with the rest.
@@ -381,7 +385,8 @@ TEST(OptimizerCore, AFinishedStateIsAdoptedAsOver) {
   EXPECT_TRUE(restarted.finished());
   const auto again = restarted.state(0);
   EXPECT_EQ(again.termination(), swarm::msg::TERMINATION_STALLED);
-  EXPECT_EQ(again.termination_detail().to_string(), run.states.back().termination_detail().to_string());
+  EXPECT_EQ(again.termination_detail().to_string(),
+            run.states.back().termination_detail().to_string());
   Output out;
   EXPECT_EQ(restarted.on_sample(sample_at(config.world, 1, again.iteration() + 1, 10, 10), 0, out),
             Verdict::run_finished);

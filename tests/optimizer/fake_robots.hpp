@@ -1,8 +1,8 @@
 #pragma once
-// A fake "robot + rssi" loop over DDS for the optimizer tests: it subscribes to the targets and, for
-// each new iteration, publishes at once the RssiSamples an ideal robot would take at the targets
-// (the world's field read exactly). It answers iteration i only after it saw the swarm state of
-// iteration i - 1, so every state reaches the test before the optimizer can replace it
+// A fake "robot + rssi" loop over DDS for the optimizer tests: it subscribes to the targets and,
+// for each new iteration, publishes at once the RssiSamples an ideal robot would take at the
+// targets (the world's field read exactly). It answers iteration i only after it saw the swarm
+// state of iteration i - 1, so every state reaches the test before the optimizer can replace it
 // (swarm_state is keep-last-1) and the whole sequence can be compared.
 #include <atomic>
 #include <chrono>
@@ -24,7 +24,8 @@ class FakeRobots {
         participant_(options(domain)),
         rssi_(participant_, swarm::dds::topics::kRssi),
         targets_(participant_, swarm::dds::topics::kTargets,
-                 [this](const swarm::msg::IterationTargets& t, const eprosima::fastdds::dds::SampleInfo&) {
+                 [this](const swarm::msg::IterationTargets& t,
+                        const eprosima::fastdds::dds::SampleInfo&) {
                    std::lock_guard<std::mutex> lock(mutex_);
                    if (!latest_ || t.iteration() >= latest_->iteration()) latest_ = t;
                  }),

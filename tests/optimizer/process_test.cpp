@@ -1,13 +1,14 @@
 // swarm-optimizer as a process: killed with SIGKILL in the middle of a run and started again, it
 // continues the same run (from its state file; the fake robots' samples of the interrupted
 // iteration wait on the bus), and the run is still swarm-experiment's run 0, bit for bit.
+#include "../support/process.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <csignal>
 #include <thread>
 
-#include "../support/process.hpp"
 #include "fake_robots.hpp"
 #include "swarm/experiment/runner.hpp"
 
@@ -28,8 +29,13 @@ TEST(OptimizerProcess, KilledAndRestartedContinuesTheSameRunBitIdentically) {
   })");
   const auto config = parse_config(ConfigNode::load_file(config_file));
   ASSERT_EQ(config.state_file, dir.file("state.json"));
-  const std::vector<std::string> argv{swarm::test::bin("swarm-optimizer"), "--config", config_file,
-                                      "--domain", std::to_string(domain), "--duration", "60"};
+  const std::vector<std::string> argv{swarm::test::bin("swarm-optimizer"),
+                                      "--config",
+                                      config_file,
+                                      "--domain",
+                                      std::to_string(domain),
+                                      "--duration",
+                                      "60"};
 
   test::FakeRobots robots(domain, config.world, run_id);
   constexpr std::uint32_t kKillAfter = 5;

@@ -1,14 +1,13 @@
 // swarm-optimizer's service object in process over DDS, on a domain of this test's own, closed by
 // a fake robot+rssi loop: the run must be swarm-experiment's run 0 of the same seed, bit for bit.
-#include "swarm/optimizer/service.hpp"
-
 #include <gtest/gtest.h>
 
 #include <thread>
 
+#include "../support/process.hpp"
 #include "fake_robots.hpp"
 #include "swarm/experiment/runner.hpp"
-#include "../support/process.hpp"
+#include "swarm/optimizer/service.hpp"
 
 namespace swarm::optimizer {
 namespace {

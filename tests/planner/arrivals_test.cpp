@@ -1,9 +1,9 @@
 // ArrivalBook: the planner's record of where the gateway said each robot stopped.
+#include "swarm/planner/arrivals.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "swarm/planner/arrivals.hpp"
 
 namespace swarm::planner {
 namespace {
@@ -17,7 +17,8 @@ TEST(ArrivalBook, IterationIIsPlannedFromTheArrivalsOfIMinusOne) {
   Positions p{{1, {0.0, 0.0}}, {5, {7.0, 7.0}}};
   EXPECT_EQ(book.apply("run", 4, p), 1);
   EXPECT_EQ(p.at(1), Eigen::Vector2d(100.0, 200.0));
-  EXPECT_EQ(p.count(2), 0u);  // its arrival is of iteration 2: it has moved since, the pose is newer
+  EXPECT_EQ(p.count(2),
+            0u);  // its arrival is of iteration 2: it has moved since, the pose is newer
   EXPECT_EQ(p.at(5), Eigen::Vector2d(7.0, 7.0));  // no arrival: its pose stays
   EXPECT_EQ(book.apply("run", 3, p), 2);
   EXPECT_EQ(p.at(2), Eigen::Vector2d(300.0, 400.0));

@@ -1,10 +1,11 @@
 // The planner core without DDS: targets + positions -> IterationPlan message.
-#include <cmath>
+#include "swarm/planner/iteration_planner.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "planner_test_support.hpp"
-#include "swarm/planner/iteration_planner.hpp"
 
 namespace swarm::planner {
 namespace {
@@ -20,11 +21,13 @@ Eigen::Vector2d first_waypoint(const swarm::msg::RobotPlan& p) {
 std::string reason(const swarm::msg::RobotPlan& p) { return p.reason().to_string(); }
 
 TEST(IterationPlanner, PointRobotsOnAnEmptyFloorGetTheirTargetsUnchanged) {
-  const IterationPlanner planner(config_from("{" + world_json(false) + R"(, "collision_avoidance": false})"));
+  const IterationPlanner planner(
+      config_from("{" + world_json(false) + R"(, "collision_avoidance": false})"));
   ASSERT_TRUE(planner.pass_through());
   // Targets on the arena's edge too: the optimizer clamps to [min, max], and the in-process
   // experiment executes them exactly.
-  const auto t = targets(4, {{1, {0.0, 5000.0}}, {2, {2500.123456789, 2500.0}}, {3, {5000.0, 0.0}}});
+  const auto t =
+      targets(4, {{1, {0.0, 5000.0}}, {2, {2500.123456789, 2500.0}}, {3, {5000.0, 0.0}}});
   const auto out = planner.plan(t, {{1, {1100.0, 400.0}}});
   ASSERT_EQ(out.message.plans().size(), 3u);
   EXPECT_EQ(out.message.iteration(), 4u);
@@ -47,7 +50,8 @@ TEST(IterationPlanner, PointRobotsOnAnEmptyFloorGetTheirTargetsUnchanged) {
 TEST(IterationPlanner, ClearTargetsWithCollisionAvoidanceAreDirect) {
   const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
   EXPECT_FALSE(planner.pass_through());
-  const auto out = planner.plan(targets(1, {{1, {1000, 2000}}, {2, {2500, 2000}}, {3, {4000, 2000}}}), {});
+  const auto out =
+      planner.plan(targets(1, {{1, {1000, 2000}}, {2, {2500, 2000}}, {3, {4000, 2000}}}), {});
   ASSERT_EQ(out.message.plans().size(), 3u);
   for (const auto& p : out.message.plans()) {
     EXPECT_EQ(p.decision(), swarm::msg::DECISION_DIRECT) << reason(p);
@@ -60,18 +64,19 @@ TEST(IterationPlanner, ClearTargetsWithCollisionAvoidanceAreDirect) {
 
 TEST(IterationPlanner, BadTargetsHoldTheirRobotWhereItIs) {
   const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
-  const auto t = targets(2, {{1, {-10.0, 2000.0}},       // outside the arena
-                             {2, {NAN, 1000.0}},         // not finite
-                             {3, {4000.0, 6000.0}},      // outside
-                             {9, {2000.0, 2000.0}},      // not in the world, but seen
-                             {8, {2000.0, 2000.0}},      // not in the world, never seen: dropped
-                             {1, {1000.0, 1000.0}}});    // second target of robot 1: dropped
+  const auto t = targets(2, {{1, {-10.0, 2000.0}},     // outside the arena
+                             {2, {NAN, 1000.0}},       // not finite
+                             {3, {4000.0, 6000.0}},    // outside
+                             {9, {2000.0, 2000.0}},    // not in the world, but seen
+                             {8, {2000.0, 2000.0}},    // not in the world, never seen: dropped
+                             {1, {1000.0, 1000.0}}});  // second target of robot 1: dropped
   const Positions poses{{1, {1010.0, 310.0}}, {9, {3000.0, 3000.0}}};
   const auto out = planner.plan(t, poses);
   EXPECT_EQ(out.rejected, 6u);
   EXPECT_EQ(out.problems.size(), 6u);
   ASSERT_EQ(out.message.plans().size(), 4u);
-  const std::vector<Eigen::Vector2d> where{{1010.0, 310.0}, {2500.0, 300.0}, {4000.0, 300.0}, {3000.0, 3000.0}};
+  const std::vector<Eigen::Vector2d> where{
+      {1010.0, 310.0}, {2500.0, 300.0}, {4000.0, 300.0}, {3000.0, 3000.0}};
   for (std::size_t i = 0; i < 4; ++i) {
     const auto& p = out.message.plans()[i];
     EXPECT_EQ(goal(p), where[i]) << p.robot_id();
@@ -94,7 +99,8 @@ TEST(IterationPlanner, OneBadTargetDoesNotStopTheOthers) {
 }
 
 TEST(IterationPlanner, PosesOutsideTheArenaAreClampedSoPlansStayInside) {
-  const IterationPlanner planner(config_from("{" + world_json(false) + R"(, "collision_avoidance": false})"));
+  const IterationPlanner planner(
+      config_from("{" + world_json(false) + R"(, "collision_avoidance": false})"));
   const auto out = planner.plan(targets(0, {{1, {500, 500}}}), {{1, {-3.0, 5002.0}}});
   ASSERT_EQ(out.message.plans().size(), 1u);
   EXPECT_EQ(first_waypoint(out.message.plans()[0]), Eigen::Vector2d(0.0, 5000.0));
@@ -102,7 +108,8 @@ TEST(IterationPlanner, PosesOutsideTheArenaAreClampedSoPlansStayInside) {
 
 TEST(IterationPlanner, CoincidentTargetsAreRepelledToTwoRadiiApart) {
   const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
-  const auto out = planner.plan(targets(5, {{1, {2500, 2500}}, {2, {2500, 2500}}, {3, {2500, 2500}}}), {});
+  const auto out =
+      planner.plan(targets(5, {{1, {2500, 2500}}, {2, {2500, 2500}}, {3, {2500, 2500}}}), {});
   ASSERT_EQ(out.message.plans().size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(out.message.plans()[i].decision(), swarm::msg::DECISION_REPELLED);
@@ -162,8 +169,8 @@ TEST(IterationPlanner, TargetInsideAnObstacleGetsAGoalOutsideIt) {
 TEST(IterationPlanner, PathsThroughAnotherRobotsStartMoveInSlots) {
   const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
   // Robot 1 drives right through robot 2's start; robot 2 moves up out of the way.
-  const auto out = planner.plan(targets(1, {{1, {4000, 300}}, {2, {2500, 1500}}}),
-                                {{3, {4000, 1500}}});
+  const auto out =
+      planner.plan(targets(1, {{1, {4000, 300}}, {2, {2500, 1500}}}), {{3, {4000, 1500}}});
   ASSERT_TRUE(out.message.sequential());
   ASSERT_EQ(out.message.plans().size(), 2u);
   const auto& p1 = out.message.plans()[0];
@@ -180,7 +187,8 @@ TEST(IterationPlanner, RobotsWithoutATargetAreObstaclesForTheOthers) {
   ASSERT_EQ(out.message.plans().size(), 1u);
   EXPECT_GE((goal(out.message.plans()[0]) - Eigen::Vector2d(2500, 300)).norm(), 160.0 - 1e-6);
   EXPECT_NE(out.message.plans()[0].decision(), swarm::msg::DECISION_DIRECT);
-  EXPECT_NE(reason(out.message.plans()[0]).find("standing robot"), std::string::npos) << reason(out.message.plans()[0]);
+  EXPECT_NE(reason(out.message.plans()[0]).find("standing robot"), std::string::npos)
+      << reason(out.message.plans()[0]);
 }
 
 TEST(IterationPlanner, RobotsHeldForABadTargetAreObstaclesToo) {
@@ -220,20 +228,25 @@ TEST(IterationPlanner, StartsOverlappingByAFewMillimetresArePlannedWithASmallerR
   // refuses such starts; holding every robot would repeat every iteration until the run stalls.
   const IterationPlanner planner(config_from("{" + world_json(false) + "}"));
   const auto t = targets(5, {{1, {1000, 3000}}, {2, {4000, 3000}}, {3, {2500, 4000}}});
-  const auto out = planner.plan(t, {{1, {2000.0, 2000.0}}, {2, {2159.6, 2000.0}}, {3, {2500, 1000}}});
+  const auto out =
+      planner.plan(t, {{1, {2000.0, 2000.0}}, {2, {2159.6, 2000.0}}, {3, {2500, 1000}}});
   EXPECT_FALSE(out.fallback);
   ASSERT_EQ(out.message.plans().size(), 3u);
-  for (const auto& p : out.message.plans()) EXPECT_NE(p.decision(), swarm::msg::DECISION_UNREACHABLE);
+  for (const auto& p : out.message.plans())
+    EXPECT_NE(p.decision(), swarm::msg::DECISION_UNREACHABLE);
   bool said = false;
-  for (const auto& line : out.problems) said |= line.find("planned with R = 79.79") != std::string::npos;
+  for (const auto& line : out.problems)
+    said |= line.find("planned with R = 79.79") != std::string::npos;
   EXPECT_TRUE(said);
   EXPECT_EQ(out.rejected, 0u);
 }
 
 TEST(IterationPlanner, StartsOverlappingByMoreThanTheToleranceHoldEveryRobot) {
-  const IterationPlanner planner(config_from("{" + world_json(false) + R"(, "start_overlap_tolerance_mm": 20})"));
+  const IterationPlanner planner(
+      config_from("{" + world_json(false) + R"(, "start_overlap_tolerance_mm": 20})"));
   const auto t = targets(5, {{1, {1000, 3000}}, {2, {4000, 3000}}, {3, {2500, 4000}}});
-  const auto out = planner.plan(t, {{1, {2000.0, 2000.0}}, {2, {2130.0, 2000.0}}, {3, {2500, 1000}}});
+  const auto out =
+      planner.plan(t, {{1, {2000.0, 2000.0}}, {2, {2130.0, 2000.0}}, {3, {2500, 1000}}});
   EXPECT_TRUE(out.fallback);
 }
 

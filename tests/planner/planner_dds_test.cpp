@@ -1,4 +1,5 @@
 // swarm-planner over DDS, in process, on a domain of its own: targets and poses in, a plan out.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -6,8 +7,6 @@
 #include <mutex>
 #include <optional>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "planner_test_support.hpp"
 #include "swarm/dds/endpoints.hpp"
@@ -25,16 +24,18 @@ int test_domain() { return 140 + static_cast<int>(getpid() % 40); }
 /// poses continuously (they are best effort, like localization's) and collects plans.
 class PlannerHarness {
  public:
-  PlannerHarness(PlannerConfig config, std::map<std::uint32_t, Eigen::Vector2d> poses, double seconds)
+  PlannerHarness(PlannerConfig config, std::map<std::uint32_t, Eigen::Vector2d> poses,
+                 double seconds)
       : participant_(participant_options()),
         poses_writer_(participant_, swarm::dds::topics::kPoses),
         targets_writer_(participant_, swarm::dds::topics::kTargets),
         status_writer_(participant_, swarm::dds::topics::kRobotStatus),
-        plans_reader_(participant_, swarm::dds::topics::kPlans,
-                      [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
-                        std::lock_guard<std::mutex> lock(mutex_);
-                        plans_.push_back(p);
-                      }) {
+        plans_reader_(
+            participant_, swarm::dds::topics::kPlans,
+            [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
+              std::lock_guard<std::mutex> lock(mutex_);
+              plans_.push_back(p);
+            }) {
     options_.domain = test_domain();
     options_.duration_s = seconds;
     options_.run_id = "planner-dds-test";
@@ -72,7 +73,8 @@ class PlannerHarness {
     status_writer_.write(s);
   }
 
-  std::optional<swarm::msg::IterationPlan> wait_for_plan(std::uint32_t iteration, std::chrono::milliseconds timeout) {
+  std::optional<swarm::msg::IterationPlan> wait_for_plan(std::uint32_t iteration,
+                                                         std::chrono::milliseconds timeout) {
     std::optional<swarm::msg::IterationPlan> found;
     swarm::dds::wait_until(
         [&] {
@@ -161,7 +163,7 @@ TEST(PlannerDds, IterationsStartWhereTheGatewaySaysTheRobotsStopped) {
   h.publish(test::targets(2, {{1, {600, 4500}}, {2, {2500, 2600}}, {3, {4000, 4100}}}));
   const auto next = h.wait_for_plan(2, 3000ms);
   ASSERT_TRUE(next.has_value());
-  EXPECT_GE(std::chrono::steady_clock::now() - sent2, 400ms);  // waited for the arrivals
+  EXPECT_GE(std::chrono::steady_clock::now() - sent2, 400ms);      // waited for the arrivals
   EXPECT_EQ(next->plans()[0].waypoints().front().x_mm(), 1100.0);  // then planned from poses
   EXPECT_EQ(next->plans()[2].waypoints().front().x_mm(), 3900.0);
 }

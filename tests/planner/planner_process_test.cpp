@@ -1,7 +1,7 @@
 // swarm-planner as a real process: the example configuration runs, bad input is one line + exit 2.
-#include <chrono>
-
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include "support/process.hpp"
 
@@ -22,10 +22,14 @@ int run_planner(const std::vector<std::string>& args, const std::string& log, st
 TEST(PlannerProcess, TheExampleConfigurationRunsAndStopsCleanly) {
   swarm::test::TempDir dir;
   std::string err;
-  const int rc = run_planner({"--config", std::string(SWARM_SOURCE_DIR) + "/services/planner/planner.example.json",
-                              "--duration", "1"}, dir.file("ok"), &err);
+  const int rc = run_planner(
+      {"--config", std::string(SWARM_SOURCE_DIR) + "/services/planner/planner.example.json",
+       "--duration", "1"},
+      dir.file("ok"), &err);
   EXPECT_EQ(rc, 0) << err;
-  EXPECT_NE(err.find("planning with strategy1 for 5 robot(s) among 7 obstacle(s)"), std::string::npos) << err;
+  EXPECT_NE(err.find("planning with strategy1 for 5 robot(s) among 7 obstacle(s)"),
+            std::string::npos)
+      << err;
   EXPECT_NE(err.find("stopping: 0 plan(s) published"), std::string::npos) << err;
 }
 
@@ -37,9 +41,12 @@ TEST(PlannerProcess, BadConfigurationIsOneLineAndExitCode2) {
   EXPECT_EQ(err, "swarm-planner: error: " + bad +
                      ": strategy: must be one of: none, strategy1, strategy2 (got \"bug2\")\n")
       << err;
-  const auto s2 = dir.write("s2.json", R"({"strategy": "strategy2", "strategy2_field_model": false})");
+  const auto s2 =
+      dir.write("s2.json", R"({"strategy": "strategy2", "strategy2_field_model": false})");
   EXPECT_EQ(run_planner({"--config", s2}, dir.file("s2"), &err), 2);
-  EXPECT_EQ(err.rfind("swarm-planner: error: " + s2 + ": strategy: strategy2 needs RSSI samples", 0), 0u) << err;
+  EXPECT_EQ(
+      err.rfind("swarm-planner: error: " + s2 + ": strategy: strategy2 needs RSSI samples", 0), 0u)
+      << err;
 }
 
 }  // namespace

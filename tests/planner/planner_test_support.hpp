@@ -15,8 +15,9 @@ inline PlannerConfig config_from(const std::string& json) {
   return parse_config(ConfigNode::parse(json, std::string(SWARM_SOURCE_DIR) + "/test-config.json"));
 }
 
-inline swarm::msg::IterationTargets targets(std::uint32_t iteration,
-                                            const std::vector<std::pair<std::uint32_t, std::pair<double, double>>>& t) {
+inline swarm::msg::IterationTargets targets(
+    std::uint32_t iteration,
+    const std::vector<std::pair<std::uint32_t, std::pair<double, double>>>& t) {
   swarm::msg::IterationTargets msg;
   msg.header().run_id("test-run");
   msg.iteration(iteration);

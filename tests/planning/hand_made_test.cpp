@@ -13,8 +13,15 @@ constexpr double kR = 80.0;
 
 // U from x 2000..3000, y 2000..3000 with 200 mm walls, open at the top.
 Polygon u_trap() {
-  return Polygon{"U", {{2000, 2000}, {3000, 2000}, {3000, 3000}, {2800, 3000}, {2800, 2200},
-                       {2200, 2200}, {2200, 3000}, {2000, 3000}}};
+  return Polygon{"U",
+                 {{2000, 2000},
+                  {3000, 2000},
+                  {3000, 3000},
+                  {2800, 3000},
+                  {2800, 2200},
+                  {2200, 2200},
+                  {2200, 3000},
+                  {2000, 3000}}};
 }
 
 PlanningProblem make(std::vector<Polygon> obstacles, StaticStrategy strategy, bool avoidance = true,
@@ -47,7 +54,7 @@ TEST(UTrap, StrategyNoneLeavesThroughTheOpening) {
   EXPECT_FALSE(rp.target_changed);
   double top = 0;
   for (const auto& w : rp.waypoints_mm) top = std::max(top, w.y());
-  EXPECT_GT(top, 3000 + kR);         // climbed out over the arms
+  EXPECT_GT(top, 3000 + kR);            // climbed out over the arms
   EXPECT_GT(rp.driven_mm, 2 * 1000.0);  // far longer than the 1 m straight line
 }
 
@@ -76,8 +83,9 @@ TEST(UTrap, Strategy2CircumnavigatesAndTakesTheShorterWayToTheStrongestSample) {
   const auto& rp = plan.robots[0];
   EXPECT_EQ(rp.decision, StaticDecision::kBug1);
   ASSERT_GT(rp.boundary_samples.size(), 20u);
-  const auto best = std::max_element(rp.boundary_samples.begin(), rp.boundary_samples.end(),
-                                     [](const auto& a, const auto& b) { return a.value_dbm < b.value_dbm; });
+  const auto best =
+      std::max_element(rp.boundary_samples.begin(), rp.boundary_samples.end(),
+                       [](const auto& a, const auto& b) { return a.value_dbm < b.value_dbm; });
   EXPECT_EQ(rp.final_target_mm, best->position_mm);
   ASSERT_TRUE(rp.final_value_dbm.has_value());
   EXPECT_EQ(*rp.final_value_dbm, best->value_dbm);
@@ -86,7 +94,8 @@ TEST(UTrap, Strategy2CircumnavigatesAndTakesTheShorterWayToTheStrongestSample) {
   // Hit point at arc 0: driven = approach + full loop + the shorter way round.
   const double hit_to_start = (rp.boundary_samples.front().position_mm - starts[0]).norm();
   double perimeter = 0;
-  for (std::size_t i = 0; i + 1 < rp.boundary_samples.size(); ++i) perimeter = rp.boundary_samples[i + 1].arc_mm;
+  for (std::size_t i = 0; i + 1 < rp.boundary_samples.size(); ++i)
+    perimeter = rp.boundary_samples[i + 1].arc_mm;
   const double spacing = rp.boundary_samples[1].arc_mm;
   EXPECT_NEAR(spacing, problem.options().boundary_sample_spacing_mm, 1e-9);
   const double shorter = std::min(best->arc_mm, (perimeter + spacing) - best->arc_mm);
@@ -95,7 +104,8 @@ TEST(UTrap, Strategy2CircumnavigatesAndTakesTheShorterWayToTheStrongestSample) {
 }
 
 TEST(TargetInsideObstacle, EachStrategyEndsOutsideIt) {
-  for (StaticStrategy s : {StaticStrategy::kNone, StaticStrategy::kRandomStep, StaticStrategy::kBug1}) {
+  for (StaticStrategy s :
+       {StaticStrategy::kNone, StaticStrategy::kRandomStep, StaticStrategy::kBug1}) {
     const auto problem = make({rectangle(2000, 2000, 2600, 2600, "block")}, s);
     Rng rng(5);
     const std::vector<V> starts{{1000, 2300}};
@@ -113,9 +123,10 @@ TEST(TargetInsideObstacle, EachStrategyEndsOutsideIt) {
 
 TEST(EnclosedTarget, NearestReachablePointIsReported) {
   // A closed room of four walls; the target is inside, the robot outside.
-  const auto problem = make({rectangle(2000, 2000, 3000, 2100, "s"), rectangle(2000, 2900, 3000, 3000, "n"),
-                             rectangle(2000, 2000, 2100, 3000, "w"), rectangle(2900, 2000, 3000, 3000, "e")},
-                            StaticStrategy::kNone);
+  const auto problem =
+      make({rectangle(2000, 2000, 3000, 2100, "s"), rectangle(2000, 2900, 3000, 3000, "n"),
+            rectangle(2000, 2000, 2100, 3000, "w"), rectangle(2900, 2000, 3000, 3000, "e")},
+           StaticStrategy::kNone);
   Rng rng(1);
   const std::vector<V> starts{{1000, 2500}};
   const auto plan = plan_iteration(problem, starts, {{2500, 2500}}, kTowardBelow, rng);
@@ -127,9 +138,10 @@ TEST(EnclosedTarget, NearestReachablePointIsReported) {
 
 TEST(Strategy1, CapReachedFallsBackToStoppingShort) {
   // Inside the closed room every random step of D_j hits a wall: the cap ends the loop.
-  const auto problem = make({rectangle(2000, 2000, 3000, 2100, "s"), rectangle(2000, 2900, 3000, 3000, "n"),
-                             rectangle(2000, 2000, 2100, 3000, "w"), rectangle(2900, 2000, 3000, 3000, "e")},
-                            StaticStrategy::kRandomStep, true, 25);
+  const auto problem =
+      make({rectangle(2000, 2000, 3000, 2100, "s"), rectangle(2000, 2900, 3000, 3000, "n"),
+            rectangle(2000, 2000, 2100, 3000, "w"), rectangle(2900, 2000, 3000, 3000, "e")},
+           StaticStrategy::kRandomStep, true, 25);
   Rng rng(1);
   const std::vector<V> starts{{2500, 2500}};
   const auto plan = plan_iteration(problem, starts, {{2500, 1000}}, kTowardBelow, rng);
@@ -141,7 +153,8 @@ TEST(Strategy1, CapReachedFallsBackToStoppingShort) {
 }
 
 TEST(StartTouchingObstacle, BodyTouchingPlansNormally) {
-  const auto problem = make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kRandomStep);
+  const auto problem =
+      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kRandomStep);
   Rng rng(1);
   const std::vector<V> starts{{2000 - kR, 2300}};  // body touches the west face
   const auto plan = plan_iteration(problem, starts, {{1500, 2300}}, kTowardBelow, rng);
@@ -151,7 +164,8 @@ TEST(StartTouchingObstacle, BodyTouchingPlansNormally) {
 }
 
 TEST(StartTouchingObstacle, BodyOverlappingGetsAnEscapeLeg) {
-  const auto problem = make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kRandomStep);
+  const auto problem =
+      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kRandomStep);
   Rng rng(1);
   const std::vector<V> starts{{2000 - kR / 2, 2300}};
   const auto plan = plan_iteration(problem, starts, {{1500, 2300}}, kTowardBelow, rng);
@@ -164,7 +178,8 @@ TEST(StartTouchingObstacle, BodyOverlappingGetsAnEscapeLeg) {
 }
 
 TEST(StartTouchingObstacle, PointRobotOnTheBoundary) {
-  const auto problem = make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kBug1, false);
+  const auto problem =
+      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kBug1, false);
   Rng rng(1);
   const std::vector<V> starts{{2000, 2300}};
   const auto plan = plan_iteration(problem, starts, {{3000, 2300}}, kTowardBelow, rng);
@@ -179,7 +194,8 @@ TEST(StartTouchingObstacle, PointRobotOnTheBoundary) {
 
 // A corridor along x between two walls; gap = free width between the walls.
 std::vector<Polygon> corridor(double gap) {
-  return {rectangle(1000, 2000, 4000, 2400, "south wall"), rectangle(1000, 2400 + gap, 4000, 2800 + gap, "north wall")};
+  return {rectangle(1000, 2000, 4000, 2400, "south wall"),
+          rectangle(1000, 2400 + gap, 4000, 2800 + gap, "north wall")};
 }
 
 TEST(CorridorSwap, WideCorridorBothArriveInSequence) {
@@ -214,7 +230,8 @@ TEST(Arrangement, CoincidentTargetsEndTwoRadiiApart) {
   const auto problem = make({}, StaticStrategy::kRandomStep);
   Rng rng(1);
   const std::vector<V> starts{{1000, 1000}, {4000, 1000}, {2500, 4000}};
-  const auto plan = plan_iteration(problem, starts, {{2500, 2500}, {2500, 2500}, {2500, 2500}}, kTowardBelow, rng);
+  const auto plan = plan_iteration(problem, starts, {{2500, 2500}, {2500, 2500}, {2500, 2500}},
+                                   kTowardBelow, rng);
   ASSERT_EQ(testing::check_plan(problem, starts, plan, 0, 5000), "");
   EXPECT_GT(plan.arrangement_sweeps, 0);
   int arranged = 0;
@@ -239,7 +256,8 @@ TEST(Arrangement, AGapKeepsEndPointsThatFarBeyondTwoRadii) {
     double closest = 1e300;
     for (std::size_t p = 0; p < plan.robots.size(); ++p) {
       for (std::size_t q = p + 1; q < plan.robots.size(); ++q) {
-        closest = std::min(closest, (plan.robots[p].final_target_mm - plan.robots[q].final_target_mm).norm());
+        closest = std::min(
+            closest, (plan.robots[p].final_target_mm - plan.robots[q].final_target_mm).norm());
       }
     }
     EXPECT_GE(closest, 2 * kR + gap) << "gap " << gap;
@@ -265,7 +283,8 @@ TEST(Arrangement, PointRobotsAreNotRearranged) {
   const auto problem = make({}, StaticStrategy::kRandomStep, false);
   Rng rng(1);
   const std::vector<V> starts{{1000, 1000}, {4000, 1000}};
-  const auto plan = plan_iteration(problem, starts, {{2500, 2500}, {2500, 2500}}, kTowardBelow, rng);
+  const auto plan =
+      plan_iteration(problem, starts, {{2500, 2500}, {2500, 2500}}, kTowardBelow, rng);
   EXPECT_EQ(plan.mode, MoveMode::kSimultaneous);
   EXPECT_EQ(plan.robots[0].final_target_mm, plan.robots[1].final_target_mm);
 }

@@ -1,7 +1,6 @@
 // The JSON formats and the swarm-plan command: the default map, the shipped examples, round trips,
 // and bad input giving exit code 2 with one line that names file, field and value.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,7 +26,8 @@ std::string read_text(const fs::path& p) {
 }
 
 fs::path temp_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("swarm-plan-test-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("swarm-plan-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p) << text;
@@ -43,7 +43,8 @@ struct CommandRun {
 CommandRun swarm_plan(const std::string& args) {
   const fs::path out = temp_file("stdout.txt", "");
   const fs::path err = temp_file("stderr.txt", "");
-  const std::string cmd = std::string(SWARM_BIN_DIR) + "/swarm-plan " + args + " > " + out.string() + " 2> " + err.string();
+  const std::string cmd = std::string(SWARM_BIN_DIR) + "/swarm-plan " + args + " > " +
+                          out.string() + " 2> " + err.string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
 }
@@ -61,7 +62,8 @@ TEST(DefaultMap, SeveralConvexAndConcavePolygonsAroundAFreeSource) {
     int left = 0, right = 0;
     for (std::size_t i = 0; i < v.size(); ++i) {
       min_d = std::min(min_d, testing::point_segment(source, v[i], v[(i + 1) % v.size()]));
-      const double turn = testing::cross(v[(i + 1) % v.size()] - v[i], v[(i + 2) % v.size()] - v[(i + 1) % v.size()]);
+      const double turn = testing::cross(v[(i + 1) % v.size()] - v[i],
+                                         v[(i + 2) % v.size()] - v[(i + 1) % v.size()]);
       (turn > 0 ? left : right)++;
     }
     concave += left > 0 && right > 0;
@@ -85,8 +87,10 @@ TEST(Examples, EveryShippedScenarioPlansAndItsPlanIsCurrent) {
     }
     const PlanningProblem problem(s.map, s.options);
     EXPECT_EQ(testing::check_plan(problem, starts, plan, 0, 5000), "") << name;
-    const nlohmann::json shipped = nlohmann::json::parse(read_text(kMaps / "examples" / (std::string(name) + ".plan.json")));
-    EXPECT_EQ(plan_to_json(plan, ids), shipped) << name << ": regenerate with swarm-plan (docs/planning.md)";
+    const nlohmann::json shipped =
+        nlohmann::json::parse(read_text(kMaps / "examples" / (std::string(name) + ".plan.json")));
+    EXPECT_EQ(plan_to_json(plan, ids), shipped)
+        << name << ": regenerate with swarm-plan (docs/planning.md)";
   }
 }
 
@@ -121,14 +125,19 @@ TEST(Json, BadPlanFilesAreNamed) {
     }
     return std::string();
   };
-  EXPECT_NE(bad(R"({"format":"swarm-plan/2","mode":"sequential","robots":[]})").find("p.json: format"), std::string::npos);
-  EXPECT_NE(bad(R"({"format":"swarm-plan/1","mode":"sideways","robots":[]})").find("mode"), std::string::npos);
-  EXPECT_NE(bad(R"({"format":"swarm-plan/1","mode":"sequential","robots":[],"turn_order":[3]})").find("turn_order[0]"),
+  EXPECT_NE(
+      bad(R"({"format":"swarm-plan/2","mode":"sequential","robots":[]})").find("p.json: format"),
+      std::string::npos);
+  EXPECT_NE(bad(R"({"format":"swarm-plan/1","mode":"sideways","robots":[]})").find("mode"),
+            std::string::npos);
+  EXPECT_NE(bad(R"({"format":"swarm-plan/1","mode":"sequential","robots":[],"turn_order":[3]})")
+                .find("turn_order[0]"),
             std::string::npos);
 }
 
 TEST(SwarmPlan, WritesAPlanAndExitsZero) {
-  const CommandRun r = swarm_plan((kMaps / "examples" / "corridor-swap.json").string() + " --compact");
+  const CommandRun r =
+      swarm_plan((kMaps / "examples" / "corridor-swap.json").string() + " --compact");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["format"], "swarm-plan/1");
@@ -150,31 +159,43 @@ void expect_bad(const std::string& file_text, const std::vector<std::string>& wo
   EXPECT_EQ(r.code, 2) << file_text;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.err.rfind("swarm-plan: error: ", 0), 0u) << r.err;
-  for (const auto& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << "missing '" << w << "' in: " << r.err;
+  for (const auto& w : words)
+    EXPECT_NE(r.err.find(w), std::string::npos) << "missing '" << w << "' in: " << r.err;
 }
 
 const std::string kArena = R"("arena": {"min_mm": [0, 0], "max_mm": [5000, 5000]})";
 
 TEST(SwarmPlan, BadInputExitsTwoWithOneLine) {
-  expect_bad("{" + kArena + R"(, "obstacles": [{"name": "bow", "vertices_mm": [[0,0],[400,400],[400,0],[0,300]]}],
-              "robots": []})", {"bad.json", "obstacles[0] \"bow\"", "self-intersecting"});
+  expect_bad(
+      "{" + kArena +
+          R"(, "obstacles": [{"name": "bow", "vertices_mm": [[0,0],[400,400],[400,0],[0,300]]}],
+              "robots": []})",
+      {"bad.json", "obstacles[0] \"bow\"", "self-intersecting"});
   expect_bad("{" + kArena + R"(, "obstacles": [{"vertices_mm": [[0,0],[400,400]]}], "robots": []})",
              {"bad.json", "obstacles[0].vertices_mm", "at least 3"});
-  expect_bad("{" + kArena + R"(, "obstacles": [{"vertices_mm": [[0,0],[400,NaN],[0,400]]}], "robots": []})",
+  expect_bad("{" + kArena +
+                 R"(, "obstacles": [{"vertices_mm": [[0,0],[400,NaN],[0,400]]}], "robots": []})",
              {"bad.json", "invalid JSON"});
-  expect_bad("{" + kArena + R"(, "obstacles": [{"name": "far", "vertices_mm": [[9000,0],[9400,0],[9000,400]]}],
-              "robots": []})", {"obstacles[0] \"far\"", "outside the arena"});
-  expect_bad("{" + kArena + R"(, "obstacles": [{"name": "p", "vertices_mm": [[1000,1000],[1400,1000],[1400,1400],[1000,1400]]}],
+  expect_bad("{" + kArena +
+                 R"(, "obstacles": [{"name": "far", "vertices_mm": [[9000,0],[9400,0],[9000,400]]}],
+              "robots": []})",
+             {"obstacles[0] \"far\"", "outside the arena"});
+  expect_bad(
+      "{" + kArena +
+          R"(, "obstacles": [{"name": "p", "vertices_mm": [[1000,1000],[1400,1000],[1400,1400],[1000,1400]]}],
               "robots": [{"id": 1, "position_mm": [3000, 3000], "target_mm": [0, 0]},
                          {"id": 2, "position_mm": [1200, 1200], "target_mm": [0, 0]}]})",
-             {"bad.json", "robots[1].position_mm", "obstacles[0] \"p\"", "1200"});
-  expect_bad("{" + kArena + R"(, "robots": [{"id": 1, "position_mm": [3000, 3000], "target_mm": [0, 0]},
+      {"bad.json", "robots[1].position_mm", "obstacles[0] \"p\"", "1200"});
+  expect_bad(
+      "{" + kArena + R"(, "robots": [{"id": 1, "position_mm": [3000, 3000], "target_mm": [0, 0]},
                                            {"id": 2, "position_mm": [3050, 3000], "target_mm": [0, 0]}]})",
-             {"robots[0], robots[1]", "overlapping"});
-  expect_bad("{" + kArena + R"(, "robots": [{"id": 1, "position_mm": [3000, 3000], "target_mm": [0, 0]},
+      {"robots[0], robots[1]", "overlapping"});
+  expect_bad(
+      "{" + kArena + R"(, "robots": [{"id": 1, "position_mm": [3000, 3000], "target_mm": [0, 0]},
                                            {"id": 1, "position_mm": [1000, 3000], "target_mm": [0, 0]}]})",
-             {"robots[1].id", "duplicate"});
-  expect_bad("{" + kArena + R"(, "robot_radius": 80, "robots": []})", {"robot_radius", "unknown field"});
+      {"robots[1].id", "duplicate"});
+  expect_bad("{" + kArena + R"(, "robot_radius": 80, "robots": []})",
+             {"robot_radius", "unknown field"});
   expect_bad("{" + kArena + R"(, "strategy": "strategy2", "robots": []})", {"field", "required"});
   expect_bad("{" + kArena + R"(, "strategy": "bug", "robots": []})", {"strategy", "\"bug\""});
 }

@@ -31,7 +31,8 @@ TEST(ObstacleMap, AcceptsConvexAndConcaveInEitherOrientation) {
   Polygon ccw = square(1000, 1000, 200);
   Polygon cw = ccw;
   std::reverse(cw.vertices_mm.begin(), cw.vertices_mm.end());
-  Polygon l{"L", {{3000, 3000}, {3600, 3000}, {3600, 3200}, {3200, 3200}, {3200, 3600}, {3000, 3600}}};
+  Polygon l{"L",
+            {{3000, 3000}, {3600, 3000}, {3600, 3200}, {3200, 3200}, {3200, 3600}, {3000, 3600}}};
   const ObstacleMap map(kArena, {ccw, cw, l});
   EXPECT_EQ(map.obstacles().size(), 3u);
   EXPECT_TRUE(map.repairs().empty());
@@ -39,7 +40,9 @@ TEST(ObstacleMap, AcceptsConvexAndConcaveInEitherOrientation) {
 }
 
 TEST(ObstacleMap, TooFewVerticesNamesTheObstacle) {
-  const std::string e = error_of([] { ObstacleMap(kArena, {square(1000, 1000, 100), Polygon{"stick", {{1, 1}, {2, 2}}}}, "map.json"); });
+  const std::string e = error_of([] {
+    ObstacleMap(kArena, {square(1000, 1000, 100), Polygon{"stick", {{1, 1}, {2, 2}}}}, "map.json");
+  });
   EXPECT_NE(e.find("map.json"), std::string::npos) << e;
   EXPECT_NE(e.find("obstacles[1] \"stick\""), std::string::npos) << e;
   EXPECT_NE(e.find("at least 3"), std::string::npos) << e;
@@ -61,12 +64,16 @@ TEST(ObstacleMap, SelfIntersectingBowtieIsRejected) {
 }
 
 TEST(ObstacleMap, CollinearPolygonHasZeroArea) {
-  const std::string e = error_of([] { ObstacleMap(kArena, {Polygon{"flat", {{0, 0}, {100, 100}, {200, 200}}}}); });
+  const std::string e = error_of([] {
+    ObstacleMap(kArena, {Polygon{"flat", {{0, 0}, {100, 100}, {200, 200}}}});
+  });
   EXPECT_NE(e.find("zero area"), std::string::npos) << e;
 }
 
 TEST(ObstacleMap, ObstacleOutsideTheArenaIsRejected) {
-  const std::string e = error_of([] { ObstacleMap(kArena, {square(1000, 1000, 100), square(7000, 1000, 100, "far")}); });
+  const std::string e = error_of([] {
+    ObstacleMap(kArena, {square(1000, 1000, 100), square(7000, 1000, 100, "far")});
+  });
   EXPECT_NE(e.find("obstacles[1] \"far\""), std::string::npos) << e;
   EXPECT_NE(e.find("outside the arena"), std::string::npos) << e;
   // Partly outside is fine: only the part inside matters.
@@ -98,7 +105,8 @@ TEST(PlanningProblem, RejectsBadOptionsNamingThem) {
   EXPECT_NE(error_of([&] { PlanningProblem(map, o); }).find("robot_radius_mm"), std::string::npos);
   o = PlanningOptions{};
   o.strategy1_max_tries = 0;
-  EXPECT_NE(error_of([&] { PlanningProblem(map, o); }).find("strategy1_max_tries"), std::string::npos);
+  EXPECT_NE(error_of([&] { PlanningProblem(map, o); }).find("strategy1_max_tries"),
+            std::string::npos);
 }
 
 TEST(PlanningProblem, ObstaclesLeavingNoFreeSpaceAreRejected) {
@@ -109,7 +117,8 @@ TEST(PlanningProblem, ObstaclesLeavingNoFreeSpaceAreRejected) {
 
 class BadRobots : public ::testing::Test {
  protected:
-  PlanningProblem problem{ObstacleMap(kArena, {square(1000, 1000, 200, "pillar")}), PlanningOptions{}};
+  PlanningProblem problem{ObstacleMap(kArena, {square(1000, 1000, 200, "pillar")}),
+                          PlanningOptions{}};
   Rng rng{1};
   Sampler sample = [](const V&) { return 0.0; };
   std::string plan(const std::vector<V>& starts, const std::vector<V>& targets) {
@@ -124,7 +133,8 @@ TEST_F(BadRobots, StartInsideAnObstacleNamesRobotAndObstacle) {
 }
 
 TEST_F(BadRobots, OverlappingStartsNameBothRobots) {
-  const std::string e = plan({{3000, 3000}, {4000, 4000}, {3100, 3000}}, {{3000, 3100}, {4000, 4000}, {0, 0}});
+  const std::string e =
+      plan({{3000, 3000}, {4000, 4000}, {3100, 3000}}, {{3000, 3100}, {4000, 4000}, {0, 0}});
   EXPECT_NE(e.find("robots[0], robots[2]"), std::string::npos) << e;
   EXPECT_NE(e.find("overlapping"), std::string::npos) << e;
 }

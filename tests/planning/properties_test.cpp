@@ -16,7 +16,9 @@ using testing::V;
 constexpr double kArena = 5000.0;
 
 Sampler source_field() {
-  return [](const V& p) { return -30.0 - 20.0 * std::log10(1.0 + (p - V(2500, 2500)).norm() / 1000.0); };
+  return [](const V& p) {
+    return -30.0 - 20.0 * std::log10(1.0 + (p - V(2500, 2500)).norm() / 1000.0);
+  };
 }
 
 struct Counts {
@@ -27,13 +29,15 @@ struct Counts {
   int changed = 0;
 };
 
-void run_properties(bool collision_avoidance, int maps, int per_map, int max_robots, Counts& counts) {
+void run_properties(bool collision_avoidance, int maps, int per_map, int max_robots,
+                    Counts& counts) {
   const StaticStrategy strategies[] = {StaticStrategy::kRandomStep, StaticStrategy::kBug1,
                                        StaticStrategy::kNone};
   for (int m = 0; m < maps; ++m) {
     std::mt19937_64 map_rng(1000 + static_cast<std::uint64_t>(m));
     const int obstacle_count = 3 + static_cast<int>(testing::u01(map_rng) * 10);
-    ObstacleMap map(rectangle(0, 0, kArena, kArena), testing::random_obstacles(map_rng, obstacle_count, kArena));
+    ObstacleMap map(rectangle(0, 0, kArena, kArena),
+                    testing::random_obstacles(map_rng, obstacle_count, kArena));
     for (StaticStrategy strategy : strategies) {
       PlanningOptions o;
       o.strategy = strategy;
@@ -41,21 +45,26 @@ void run_properties(bool collision_avoidance, int maps, int per_map, int max_rob
       o.robot_radius_mm = 80.0;
       const PlanningProblem problem(map, o);
       for (int s = 0; s < per_map; ++s) {
-        std::mt19937_64 rng(77 * static_cast<std::uint64_t>(m) + 13 * static_cast<std::uint64_t>(s) + static_cast<std::uint64_t>(strategy));
+        std::mt19937_64 rng(77 * static_cast<std::uint64_t>(m) +
+                            13 * static_cast<std::uint64_t>(s) +
+                            static_cast<std::uint64_t>(strategy));
         const int n = 1 + static_cast<int>(testing::u01(rng) * max_robots);
-        const auto starts = testing::random_starts(rng, problem, n, kArena, 2 * o.robot_radius_mm + 1e-3);
+        const auto starts =
+            testing::random_starts(rng, problem, n, kArena, 2 * o.robot_radius_mm + 1e-3);
         std::vector<V> targets;
         for (const auto& st : starts) {
           if (testing::u01(rng) < 0.7) {
             const double a = testing::uniform(rng, 0, 2 * testing::kPi);
             targets.push_back(st + testing::uniform(rng, 0, 900) * V(std::cos(a), std::sin(a)));
           } else {
-            targets.emplace_back(testing::uniform(rng, -200, kArena + 200), testing::uniform(rng, -200, kArena + 200));
+            targets.emplace_back(testing::uniform(rng, -200, kArena + 200),
+                                 testing::uniform(rng, -200, kArena + 200));
           }
         }
         const IterationPlan plan = plan_iteration(problem, starts, targets, source_field(), rng);
         const std::string problem_text = testing::check_plan(problem, starts, plan, 0.0, kArena);
-        ASSERT_EQ(problem_text, "") << "map " << m << " strategy " << to_string(strategy) << " scenario " << s;
+        ASSERT_EQ(problem_text, "")
+            << "map " << m << " strategy " << to_string(strategy) << " scenario " << s;
         ++counts.scenarios;
         counts.sequential += plan.mode == MoveMode::kSequential;
         counts.arranged += plan.arrangement_sweeps > 0;
@@ -72,8 +81,8 @@ TEST(PlanningProperties, RealRobotsThousandsOfRandomScenarios) {
   Counts counts;
   run_properties(true, 40, 35, 14, counts);
   std::cout << counts.scenarios << " scenarios, " << counts.sequential << " sequential, "
-            << counts.arranged << " arranged, " << counts.strategy_used << " robots with a strategy, "
-            << counts.changed << " targets changed\n";
+            << counts.arranged << " arranged, " << counts.strategy_used
+            << " robots with a strategy, " << counts.changed << " targets changed\n";
   EXPECT_EQ(counts.scenarios, 40 * 3 * 35);
   // The generator must actually exercise the interesting stages, or the test proves little.
   EXPECT_GT(counts.sequential, counts.scenarios / 20);
@@ -101,7 +110,8 @@ TEST(PlanningProperties, CrowdedScenariosStaySeparated) {
     const auto starts = testing::random_starts(rng, problem, 40, kArena, 161.0);
     std::vector<V> targets;
     for (std::size_t i = 0; i < starts.size(); ++i) {
-      targets.emplace_back(2500 + testing::uniform(rng, -300, 300), 2500 + testing::uniform(rng, -300, 300));
+      targets.emplace_back(2500 + testing::uniform(rng, -300, 300),
+                           2500 + testing::uniform(rng, -300, 300));
     }
     const IterationPlan plan = plan_iteration(problem, starts, targets, source_field(), rng);
     ASSERT_EQ(testing::check_plan(problem, starts, plan, 0.0, kArena), "") << "scenario " << s;
@@ -120,7 +130,8 @@ TEST(PlanningProperties, SameSeedSamePlanBitForBit) {
     std::mt19937_64 setup(9);
     const auto starts = testing::random_starts(setup, problem, 12, kArena, 170.0);
     std::vector<V> targets;
-    for (std::size_t i = 0; i < starts.size(); ++i) targets.emplace_back(testing::uniform(setup, 0, kArena), testing::uniform(setup, 0, kArena));
+    for (std::size_t i = 0; i < starts.size(); ++i)
+      targets.emplace_back(testing::uniform(setup, 0, kArena), testing::uniform(setup, 0, kArena));
     std::mt19937_64 a(42), b(42);
     const IterationPlan pa = plan_iteration(problem, starts, targets, source_field(), a);
     const IterationPlan pb = plan_iteration(problem, starts, targets, source_field(), b);

@@ -1,13 +1,12 @@
 #pragma once
 // Helpers for the planning tests: seeded random maps and robots, and a plan checker written with
 // plain vector arithmetic (independent of the Boost.Geometry code under test).
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/planning/plan.hpp"
 
@@ -17,7 +16,9 @@ using V = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 
 inline double u01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-inline double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * u01(rng); }
+inline double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * u01(rng);
+}
 
 inline double cross(const V& a, const V& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -76,7 +77,8 @@ inline Polygon random_obstacle(std::mt19937_64& rng, const V& c, double size, st
     // One angle per sector keeps every gap below pi, so the ring cannot cross itself.
     std::vector<double> angles;
     for (int i = 0; i < n; ++i) angles.push_back(2 * kPi * (i + uniform(rng, 0.0, 0.8)) / n);
-    for (double a : angles) p.vertices_mm.push_back(c + r * uniform(rng, 0.6, 1.0) * V(std::cos(a), std::sin(a)));
+    for (double a : angles)
+      p.vertices_mm.push_back(c + r * uniform(rng, 0.6, 1.0) * V(std::cos(a), std::sin(a)));
   } else if (kind == 1) {
     const int n = 5 + static_cast<int>(u01(rng) * 4);
     for (int i = 0; i < 2 * n; ++i) {
@@ -86,11 +88,11 @@ inline Polygon random_obstacle(std::mt19937_64& rng, const V& c, double size, st
     }
   } else if (kind == 2) {  // L
     const double w = r * uniform(rng, 0.3, 0.5);
-    p.vertices_mm = {c + V(-r, -r), c + V(r, -r), c + V(r, -r + w), c + V(-r + w, -r + w),
-                     c + V(-r + w, r), c + V(-r, r)};
+    p.vertices_mm = {c + V(-r, -r),         c + V(r, -r),     c + V(r, -r + w),
+                     c + V(-r + w, -r + w), c + V(-r + w, r), c + V(-r, r)};
   } else {  // U opening upwards
     const double w = r * uniform(rng, 0.25, 0.4);
-    p.vertices_mm = {c + V(-r, -r), c + V(r, -r), c + V(r, r), c + V(r - w, r),
+    p.vertices_mm = {c + V(-r, -r),        c + V(r, -r),          c + V(r, r),      c + V(r - w, r),
                      c + V(r - w, -r + w), c + V(-r + w, -r + w), c + V(-r + w, r), c + V(-r, r)};
   }
   return p;
@@ -100,7 +102,8 @@ inline std::vector<Polygon> random_obstacles(std::mt19937_64& rng, int count, do
   std::vector<Polygon> out;
   for (int k = 0; k < count; ++k) {
     const V c(uniform(rng, 0.1 * arena, 0.9 * arena), uniform(rng, 0.1 * arena, 0.9 * arena));
-    out.push_back(random_obstacle(rng, c, uniform(rng, 0.03, 0.09) * arena, "o" + std::to_string(k)));
+    out.push_back(
+        random_obstacle(rng, c, uniform(rng, 0.03, 0.09) * arena, "o" + std::to_string(k)));
   }
   return out;
 }
@@ -131,33 +134,41 @@ inline std::string check_plan(const PlanningProblem& problem, const std::vector<
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const auto& rp = plan.robots[i];
     const auto& w = rp.waypoints_mm;
-    if (w.empty() || (w.front() - starts[i]).norm() > 1e-9) return "robot " + std::to_string(i) + ": path does not start at its position";
-    if ((w.back() - rp.final_target_mm).norm() > 1e-9) return "robot " + std::to_string(i) + ": path does not end at final target";
+    if (w.empty() || (w.front() - starts[i]).norm() > 1e-9)
+      return "robot " + std::to_string(i) + ": path does not start at its position";
+    if ((w.back() - rp.final_target_mm).norm() > 1e-9)
+      return "robot " + std::to_string(i) + ": path does not end at final target";
     double length = 0.0;
     for (std::size_t k = 0; k + 1 < w.size(); ++k) length += (w[k + 1] - w[k]).norm();
-    if (std::abs(length - rp.driven_mm) > 1e-6) return "robot " + std::to_string(i) + ": driven distance";
+    if (std::abs(length - rp.driven_mm) > 1e-6)
+      return "robot " + std::to_string(i) + ": driven distance";
     for (std::size_t k = 0; k < w.size(); ++k) {
       const V& p = w[k];
-      if (p.x() < arena_min + c - tol || p.x() > arena_max - c + tol || p.y() < arena_min + c - tol ||
-          p.y() > arena_max - c + tol) {
-        return "robot " + std::to_string(i) + ": waypoint " + std::to_string(k) + " leaves the arena";
+      if (p.x() < arena_min + c - tol || p.x() > arena_max - c + tol ||
+          p.y() < arena_min + c - tol || p.y() > arena_max - c + tol) {
+        return "robot " + std::to_string(i) + ": waypoint " + std::to_string(k) +
+               " leaves the arena";
       }
       if (k + 1 == w.size()) break;
       for (std::size_t j = 0; j < obstacles.size(); ++j) {
         const double d = segment_polygon(w[k], w[k + 1], obstacles[j].vertices_mm);
         if (d < c - tol) {
-          return "robot " + std::to_string(i) + ": segment " + std::to_string(k) + " enters expanded obstacle " +
-                 std::to_string(j) + " (distance " + std::to_string(d) + ")";
+          return "robot " + std::to_string(i) + ": segment " + std::to_string(k) +
+                 " enters expanded obstacle " + std::to_string(j) + " (distance " +
+                 std::to_string(d) + ")";
         }
       }
     }
-    if (rp.turn_ends.empty() || rp.turn_ends.back() != w.size() - 1) return "robot " + std::to_string(i) + ": turn ends";
+    if (rp.turn_ends.empty() || rp.turn_ends.back() != w.size() - 1)
+      return "robot " + std::to_string(i) + ": turn ends";
   }
   if (!dynamic) return "";
   for (std::size_t p = 0; p < starts.size(); ++p) {
     for (std::size_t q = p + 1; q < starts.size(); ++q) {
       const double d = (plan.robots[p].final_target_mm - plan.robots[q].final_target_mm).norm();
-      if (d < two_r - tol) return "end points of " + std::to_string(p) + " and " + std::to_string(q) + " are " + std::to_string(d) + " apart";
+      if (d < two_r - tol)
+        return "end points of " + std::to_string(p) + " and " + std::to_string(q) + " are " +
+               std::to_string(d) + " apart";
     }
   }
   if (plan.mode == MoveMode::kSimultaneous) {
@@ -170,7 +181,8 @@ inline std::string check_plan(const PlanningProblem& problem, const std::vector<
             const V& a1 = a.size() > 1 ? a[i + 1] : a[i];
             const V& b1 = b.size() > 1 ? b[j + 1] : b[j];
             if (segment_segment(a[i], a1, b[j], b1) < two_r - tol) {
-              return "simultaneous paths of " + std::to_string(p) + " and " + std::to_string(q) + " come within 2R";
+              return "simultaneous paths of " + std::to_string(p) + " and " + std::to_string(q) +
+                     " come within 2R";
             }
           }
         }
@@ -183,14 +195,16 @@ inline std::string check_plan(const PlanningProblem& problem, const std::vector<
   std::vector<std::size_t> next_turn(starts.size(), 0), from(starts.size(), 0);
   for (std::size_t p : plan.turn_order) {
     const auto& rp = plan.robots[p];
-    if (next_turn[p] >= rp.turn_ends.size()) return "turn order names robot " + std::to_string(p) + " too often";
+    if (next_turn[p] >= rp.turn_ends.size())
+      return "turn order names robot " + std::to_string(p) + " too often";
     const std::size_t end = rp.turn_ends[next_turn[p]++];
     for (std::size_t k = from[p]; k < end; ++k) {
       for (std::size_t q = 0; q < starts.size(); ++q) {
         if (q == p) continue;
         const double d = point_segment(pos[q], rp.waypoints_mm[k], rp.waypoints_mm[k + 1]);
         if (d < two_r - tol) {
-          return "robot " + std::to_string(p) + " passes within " + std::to_string(d) + " of stationary robot " + std::to_string(q);
+          return "robot " + std::to_string(p) + " passes within " + std::to_string(d) +
+                 " of stationary robot " + std::to_string(q);
         }
       }
     }
@@ -198,7 +212,8 @@ inline std::string check_plan(const PlanningProblem& problem, const std::vector<
     pos[p] = rp.waypoints_mm[end];
   }
   for (std::size_t p = 0; p < starts.size(); ++p) {
-    if (next_turn[p] != plan.robots[p].turn_ends.size()) return "robot " + std::to_string(p) + " has turns not in the order";
+    if (next_turn[p] != plan.robots[p].turn_ends.size())
+      return "robot " + std::to_string(p) + " has turns not in the order";
   }
   return "";
 }

@@ -1,13 +1,13 @@
 // The SVG writer: documents are well-formed XML (balanced tags, quoted attributes, escaped text)
 // and hold the elements each drawing call promises.
-#include <cmath>
-#include <cctype>
-#include <string>
-#include <vector>
+#include "swarm/plot/svg.hpp"
 
 #include <gtest/gtest.h>
 
-#include "swarm/plot/svg.hpp"
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <vector>
 
 namespace swarm::plot {
 namespace {
@@ -22,14 +22,18 @@ bool is_entity_at(const std::string& s, std::size_t i) {
 /// "" if `attrs` is a sequence of name="value" pairs with escaped values, else the problem.
 std::string attribute_problem(const std::string& attrs) {
   std::size_t i = 0;
-  auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.'; };
+  auto name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' ||
+           c == '.';
+  };
   while (true) {
     while (i < attrs.size() && std::isspace(static_cast<unsigned char>(attrs[i]))) ++i;
     if (i == attrs.size()) return "";
     const std::size_t name_start = i;
     while (i < attrs.size() && name_char(attrs[i])) ++i;
     if (i == name_start) return "bad attribute name at " + attrs.substr(i, 20);
-    if (i + 1 >= attrs.size() || attrs[i] != '=' || attrs[i + 1] != '"') return "unquoted attribute " + attrs.substr(name_start, 20);
+    if (i + 1 >= attrs.size() || attrs[i] != '=' || attrs[i + 1] != '"')
+      return "unquoted attribute " + attrs.substr(name_start, 20);
     i += 2;
     while (i < attrs.size() && attrs[i] != '"') {
       if (attrs[i] == '<') return "'<' in attribute";
@@ -38,7 +42,8 @@ std::string attribute_problem(const std::string& attrs) {
     }
     if (i == attrs.size()) return "unterminated attribute value";
     ++i;
-    if (i < attrs.size() && !std::isspace(static_cast<unsigned char>(attrs[i]))) return "no space between attributes";
+    if (i < attrs.size() && !std::isspace(static_cast<unsigned char>(attrs[i])))
+      return "no space between attributes";
   }
 }
 
@@ -65,7 +70,8 @@ std::string xml_problem(const std::string& doc) {
     if (tag.rfind("?xml", 0) == 0) continue;
     if (tag.rfind("!--", 0) == 0) continue;
     if (!tag.empty() && tag[0] == '/') {
-      if (open.empty() || open.back() != tag.substr(1)) return "unbalanced </" + tag.substr(1) + ">";
+      if (open.empty() || open.back() != tag.substr(1))
+        return "unbalanced </" + tag.substr(1) + ">";
       open.pop_back();
       continue;
     }
@@ -135,8 +141,11 @@ TEST(Svg, ColourScalesAreOrderedAndDistinct) {
 }
 
 ScalarGrid bump() {
-  return sample_grid([](const Eigen::Vector2d& p) { return -28.0 - 0.004 * (p - Eigen::Vector2d(1000, 500)).norm(); },
-                     0, 0, 2000, 1000, 100);
+  return sample_grid(
+      [](const Eigen::Vector2d& p) {
+        return -28.0 - 0.004 * (p - Eigen::Vector2d(1000, 500)).norm();
+      },
+      0, 0, 2000, 1000, 100);
 }
 
 TEST(MapPlot, HeatmapTrajectoriesObstaclesAndSourceAreAllThere) {
@@ -182,7 +191,7 @@ TEST(MapPlot, QuantizedRowsAreRunLengthEncoded) {
   ScalarGrid g;
   g.nx = 10;
   g.ny = 2;
-  g.values = {-30, -30, -30, -30, -30, -40, -40, -40, -40, -40,   //
+  g.values = {-30, -30, -30, -30, -30, -40, -40, -40, -40, -40,  //
               -30, -30, -30, -30, -30, -30, -30, -30, -30, -30};
   MapPlot map(0, 0, 9, 1);
   map.heatmap(g);

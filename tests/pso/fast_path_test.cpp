@@ -32,7 +32,7 @@ std::vector<Params> every_configuration() {
         if (c == Confinement::spso && !spso) continue;  // the SPSO variants' own rule only
         Params p = v == Variant::constriction ? Params::constriction_factor(4.1, 400.0)
                    : v == Variant::spso2006 || v == Variant::spso2011 ? Params::spso(v, t)
-                                                                       : Params::inertia_weight(3.0);
+                                                                      : Params::inertia_weight(3.0);
         p.variant = v;
         p.topology = t;
         p.confinement = c;

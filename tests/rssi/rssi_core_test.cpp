@@ -1,7 +1,7 @@
 // The rssi service's core without DDS: configuration, the sim backend, which arrivals to sample.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "swarm/core/error.hpp"
 #include "swarm/rssi/arrival_tracker.hpp"
@@ -31,7 +31,8 @@ TEST(RssiConfig, DefaultsAndLauncherKeys) {
   EXPECT_EQ(d.noise_db, 0.0);
   EXPECT_EQ(d.samples, 1);
   EXPECT_FALSE(d.quantize_dbm);
-  const auto c = config_from(R"({"backend": "sim", "noise_db": 2, "samples": 5, "quantize_dbm": true,
+  const auto c =
+      config_from(R"({"backend": "sim", "noise_db": 2, "samples": 5, "quantize_dbm": true,
       "seed": 4, "run_id": "r", "domain": 3, "world": {"seed": 9, "robots": {"count": 2}}})");
   EXPECT_EQ(c.noise_db, 2.0);
   EXPECT_EQ(c.samples, 5);
@@ -61,7 +62,8 @@ TEST(SimRssi, WithoutNoiseTheSampleIsTheFieldValueExactly) {
   EXPECT_EQ(m.sample_count, 1);
   EXPECT_EQ(m.spread_db, 0.0);
   const MeasureRequest elsewhere{2, 3, {700.0, 4100.0}};
-  EXPECT_EQ(simulate_measurement(c, elsewhere).rssi_dbm, c.world.field->rssi_dbm(elsewhere.position_mm));
+  EXPECT_EQ(simulate_measurement(c, elsewhere).rssi_dbm,
+            c.world.field->rssi_dbm(elsewhere.position_mm));
   EXPECT_LT(simulate_measurement(c, elsewhere).rssi_dbm, -28.0);
 }
 
@@ -80,8 +82,9 @@ TEST(SimRssi, NoiseIsDeterministicPerRobotAndIteration) {
   EXPECT_NEAR(a.rssi_dbm, truth, 4 * 3.0 / std::sqrt(20.0));
   EXPECT_NE(simulate_measurement(c, {2, 8, r.position_mm}).rssi_dbm, a.rssi_dbm);
   EXPECT_NE(simulate_measurement(c, {3, 7, r.position_mm}).rssi_dbm, a.rssi_dbm);
-  EXPECT_NE(simulate_measurement(config_from(R"({"noise_db": 3, "samples": 20, "seed": 1})"), r).rssi_dbm,
-            a.rssi_dbm);
+  EXPECT_NE(
+      simulate_measurement(config_from(R"({"noise_db": 3, "samples": 20, "seed": 1})"), r).rssi_dbm,
+      a.rssi_dbm);
 }
 
 TEST(SimRssi, QuantizedReadingsAreWholeDbm) {
@@ -92,7 +95,8 @@ TEST(SimRssi, QuantizedReadingsAreWholeDbm) {
   }
   const auto exact = config_from(R"({"quantize_dbm": true})");
   const Eigen::Vector2d p{1800.0, 2100.0};
-  EXPECT_EQ(simulate_measurement(exact, {1, 0, p}).rssi_dbm, std::round(exact.world.field->rssi_dbm(p)));
+  EXPECT_EQ(simulate_measurement(exact, {1, 0, p}).rssi_dbm,
+            std::round(exact.world.field->rssi_dbm(p)));
 }
 
 TEST(SimRssi, FactoryKnowsSimAndMeasuresSynchronously) {

@@ -1,12 +1,11 @@
 // swarm-rssi over DDS, in process, on a domain of its own: ROBOT_ARRIVED in, an RssiSample out.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <mutex>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/rssi/service.hpp"
@@ -40,7 +39,8 @@ swarm::msg::RobotStatus status(std::uint32_t robot, std::uint32_t iteration, dou
 
 TEST(RssiDds, ArrivalInSampleOutWithTheFieldValueThere) {
   swarm::dds::Participant participant(participant_options());
-  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer(participant, swarm::dds::topics::kRobotStatus);
+  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer(participant,
+                                                            swarm::dds::topics::kRobotStatus);
   std::mutex mutex;
   std::vector<swarm::msg::RssiSample> samples;
   swarm::dds::Reader<swarm::msg::RssiSample> reader(
@@ -98,7 +98,8 @@ TEST(RssiDds, ArrivalInSampleOutWithTheFieldValueThere) {
 
 TEST(RssiDds, ARestartedServiceSkipsArrivalsItAlreadySampled) {
   swarm::dds::Participant participant(participant_options());
-  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer(participant, swarm::dds::topics::kRobotStatus);
+  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer(participant,
+                                                            swarm::dds::topics::kRobotStatus);
   // The previous instance's sample of robot 1, iteration 5, still on the topic (transient local).
   swarm::dds::Writer<swarm::msg::RssiSample> previous(participant, swarm::dds::topics::kRssi);
   swarm::msg::RssiSample old;

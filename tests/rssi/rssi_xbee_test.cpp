@@ -2,22 +2,21 @@
 // speaking real API frames: sample counts, other traffic that must not overwrite the reading,
 // DB timeouts (partial and empty measurements) reported in the backend's status, line garbage
 // counted, one radio per robot, and the service over DDS publishing the sample count.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <chrono>
 #include <future>
 #include <memory>
 #include <mutex>
 #include <thread>
 
-#include <boost/asio/executor_work_guard.hpp>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/post.hpp>
-#include <gtest/gtest.h>
-
-#include "swarm/dds/endpoints.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/dds/endpoints.hpp"
 #include "swarm/devices/xbee_emulators.hpp"
 #include "swarm/rssi/service.hpp"
 #include "swarm/rssi/xbee_rssi_source.hpp"
@@ -34,12 +33,14 @@ constexpr std::uint64_t kSource = 0x0013A20040AD142Eull;
 class EmulatedRadio {
  public:
   using RssiFn = std::function<double(devices::RssiRadioEmulator&)>;
-  EmulatedRadio(RssiFn rssi, codecs::ApiMode mode = codecs::ApiMode::kUnescaped) : work_(asio::make_work_guard(io_)) {
+  EmulatedRadio(RssiFn rssi, codecs::ApiMode mode = codecs::ApiMode::kUnescaped)
+      : work_(asio::make_work_guard(io_)) {
     devices::RssiEmulatorOptions o;
     o.mode = mode;
     o.source_address64 = kSource;
     o.inject_period_s = 0.004;
-    emulator_ = std::make_unique<devices::RssiRadioEmulator>(io_, o, [this, rssi] { return rssi(*emulator_); });
+    emulator_ = std::make_unique<devices::RssiRadioEmulator>(
+        io_, o, [this, rssi] { return rssi(*emulator_); });
     thread_ = std::thread([this] { io_.run(); });
   }
   ~EmulatedRadio() {
@@ -65,7 +66,8 @@ class EmulatedRadio {
   std::thread thread_;
 };
 
-XbeeRssiSettings settings(const std::string& device, int samples, codecs::ApiMode mode = codecs::ApiMode::kUnescaped) {
+XbeeRssiSettings settings(const std::string& device, int samples,
+                          codecs::ApiMode mode = codecs::ApiMode::kUnescaped) {
   XbeeRssiSettings s;
   s.serial.device = device;
   s.serial.api_mode = mode;
@@ -80,7 +82,8 @@ XbeeRssiSettings settings(const std::string& device, int samples, codecs::ApiMod
 Measurement measure_once(XbeeRssiSource& source, std::uint32_t robot, std::uint32_t iteration = 0) {
   auto promise = std::make_shared<std::promise<Measurement>>();
   auto future = promise->get_future();
-  source.measure({robot, iteration, {1000.0, 1000.0}}, [promise](const Measurement& m) { promise->set_value(m); });
+  source.measure({robot, iteration, {1000.0, 1000.0}},
+                 [promise](const Measurement& m) { promise->set_value(m); });
   EXPECT_EQ(future.wait_for(20s), std::future_status::ready);
   return future.get();
 }
@@ -161,7 +164,8 @@ TEST(RssiXbee, GarbageOnTheLineIsCountedAndDropped) {
   ASSERT_TRUE(m.ok) << m.detail;
   EXPECT_EQ(m.rssi_dbm, -45.0);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (source.status().dropped == 0 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(20ms);
+  while (source.status().dropped == 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(20ms);
   EXPECT_GT(source.status().dropped, 0u);
 }
 
@@ -171,7 +175,8 @@ TEST(RssiXbee, EachRobotIsMeasuredOnItsOwnRadioAndOneRadioQueuesRequests) {
   XbeeRssiSettings s = settings(shared.device(), 3);
   s.robot_devices[2] = own.device();
   XbeeRssiSource source(s, {});
-  // Three requests at once: robots 1 and 3 share a radio (queued, not cancelled), robot 2 has its own.
+  // Three requests at once: robots 1 and 3 share a radio (queued, not cancelled), robot 2 has its
+  // own.
   std::mutex mutex;
   std::map<std::uint32_t, Measurement> results;
   std::atomic<int> done{0};
@@ -200,7 +205,8 @@ TEST(RssiXbee, TheServicePublishesTheSampleCountOverDds) {
   po.domain_id = domain;
   po.name = "rssi-xbee-test";
   swarm::dds::Participant participant(po);
-  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer(participant, swarm::dds::topics::kRobotStatus);
+  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer(participant,
+                                                            swarm::dds::topics::kRobotStatus);
   std::mutex mutex;
   std::vector<swarm::msg::RssiSample> samples;
   swarm::dds::Reader<swarm::msg::RssiSample> reader(
@@ -225,10 +231,12 @@ TEST(RssiXbee, TheServicePublishesTheSampleCountOverDds) {
   options.duration_s = 6;  // runs this long whatever happens (a shutdown request would stay set)
   RunSummary summary;
   std::thread service([&] { summary = run(config, options); });
-  ASSERT_TRUE(swarm::dds::wait_until([&] {
-    std::lock_guard<std::mutex> lock(mutex);
-    return !samples.empty();
-  }, 20000ms));
+  ASSERT_TRUE(swarm::dds::wait_until(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !samples.empty();
+      },
+      20000ms));
   service.join();
   std::lock_guard<std::mutex> lock(mutex);
   const auto& s = samples.front();
@@ -243,7 +251,8 @@ TEST(RssiXbee, TheServicePublishesTheSampleCountOverDds) {
 TEST(RssiXbee, AMixedSwarmSamplesItsSimulatedRobotsFromTheField) {
   EmulatedRadio radio([](devices::RssiRadioEmulator&) { return -52.0; });
   auto config = parse_config(ConfigNode::parse(
-      R"({"backend": "xbee", "world": {"robots": {"count": 3}}, "xbee": {"serial": {"device": ")" + radio.device() +
+      R"({"backend": "xbee", "world": {"robots": {"count": 3}}, "xbee": {"serial": {"device": ")" +
+          radio.device() +
           R"("}, "rssi": {"source_address": "0013A20040AD142E", "samples": 3}, "simulated_robots": [3]}})",
       "mixed.json"));
   EXPECT_EQ(config.xbee.simulated_robots, std::vector<std::uint32_t>{3});
@@ -253,17 +262,20 @@ TEST(RssiXbee, AMixedSwarmSamplesItsSimulatedRobotsFromTheField) {
   auto measure = [&](std::uint32_t robot) {
     auto promise = std::make_shared<std::promise<Measurement>>();
     auto future = promise->get_future();
-    source->measure({robot, 0, {2500.0, 2500.0}}, [promise](const Measurement& m) { promise->set_value(m); });
+    source->measure({robot, 0, {2500.0, 2500.0}},
+                    [promise](const Measurement& m) { promise->set_value(m); });
     EXPECT_EQ(future.wait_for(20s), std::future_status::ready);
     return future.get();
   };
-  EXPECT_EQ(measure(1).rssi_dbm, -52.0);                      // the radio
-  EXPECT_NEAR(measure(3).rssi_dbm, -28.0, 1e-9);              // the default map at its source
+  EXPECT_EQ(measure(1).rssi_dbm, -52.0);          // the radio
+  EXPECT_NEAR(measure(3).rssi_dbm, -28.0, 1e-9);  // the default map at its source
   // A simulated robot cannot also have a radio.
-  EXPECT_THROW(parse_config(ConfigNode::parse(
-                   R"({"backend": "xbee", "world": {"robots": {"count": 3}}, "xbee": {"serial": {"device": "/dev/null"},
-                       "robots": [{"id": 3, "device": "/dev/null"}], "simulated_robots": [3]}})", "bad.json")),
-               InputError);
+  EXPECT_THROW(
+      parse_config(ConfigNode::parse(
+          R"({"backend": "xbee", "world": {"robots": {"count": 3}}, "xbee": {"serial": {"device": "/dev/null"},
+                       "robots": [{"id": 3, "device": "/dev/null"}], "simulated_robots": [3]}})",
+          "bad.json")),
+      InputError);
 }
 
 }  // namespace

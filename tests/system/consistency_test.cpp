@@ -56,12 +56,15 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
   for (int k = 0; k < v.robots; ++k) {
     const auto& path = trace.paths[static_cast<size_t>(k)];
     for (size_t i = 0; i < std::min(path.size(), sampled[k].size()); ++i) {
-      ASSERT_EQ(sampled[k][static_cast<int>(i)].x(), path[i].x()) << "robot " << k + 1 << " iteration " << i;
-      ASSERT_EQ(sampled[k][static_cast<int>(i)].y(), path[i].y()) << "robot " << k + 1 << " iteration " << i;
+      ASSERT_EQ(sampled[k][static_cast<int>(i)].x(), path[i].x())
+          << "robot " << k + 1 << " iteration " << i;
+      ASSERT_EQ(sampled[k][static_cast<int>(i)].y(), path[i].y())
+          << "robot " << k + 1 << " iteration " << i;
     }
   }
   for (int k = 0; k < v.robots; ++k) {
-    EXPECT_EQ(sampled[k].size(), trace.paths[static_cast<size_t>(k)].size()) << "robot " << k + 1 << ": number of iterations";
+    EXPECT_EQ(sampled[k].size(), trace.paths[static_cast<size_t>(k)].size())
+        << "robot " << k + 1 << ": number of iterations";
   }
   // Gbest per iteration.
   const auto states = swarm_states(rec);
@@ -69,19 +72,22 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
   for (const auto& [it, s] : states) gbest_dds.push_back(-s["gbest_dbm"].get<double>());
   ASSERT_FALSE(gbest_dds.empty());
   ASSERT_EQ(gbest_dds.size(), trace.gbest_db.size());
-  for (size_t i = 0; i < gbest_dds.size(); ++i) EXPECT_EQ(gbest_dds[i], trace.gbest_db[i]) << "iteration " << i;
+  for (size_t i = 0; i < gbest_dds.size(); ++i)
+    EXPECT_EQ(gbest_dds[i], trace.gbest_db[i]) << "iteration " << i;
   EXPECT_EQ(-run.result["gbest_dbm"].get<double>(), expected.gbest_db);
   EXPECT_EQ(run.result["iterations"].get<int>(), expected.iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Variants, Consistency,
-    ::testing::Values(Variant{"InertiaSet2", {{"variant", "inertia"}, {"w", 3}, {"v_max", 500}}, 5},
-                      Variant{"ConstrictionK073", {{"variant", "constriction"}, {"phi", 4.1}, {"v_max", 500}}, 5},
-                      // Table III's swarm: more robots than Fast DDS's default 10 instances per topic.
-                      Variant{"Spso2011Ring12", {{"variant", "spso2011"}, {"topology", "ring"}, {"v_max", 500}}, 12},
-                      // Not PSO: the Gaussian-process surrogate, through the same engine calls.
-                      Variant{"Surrogate", {{"variant", "surrogate"}, {"v_max", 500}}, 5}),
+    ::testing::Values(
+        Variant{"InertiaSet2", {{"variant", "inertia"}, {"w", 3}, {"v_max", 500}}, 5},
+        Variant{"ConstrictionK073", {{"variant", "constriction"}, {"phi", 4.1}, {"v_max", 500}}, 5},
+        // Table III's swarm: more robots than Fast DDS's default 10 instances per topic.
+        Variant{
+            "Spso2011Ring12", {{"variant", "spso2011"}, {"topology", "ring"}, {"v_max", 500}}, 12},
+        // Not PSO: the Gaussian-process surrogate, through the same engine calls.
+        Variant{"Surrogate", {{"variant", "surrogate"}, {"v_max", 500}}, 5}),
     [](const ::testing::TestParamInfo<Variant>& param) { return param.param.name; });
 
 }  // namespace

@@ -1,12 +1,11 @@
 // End to end through the real device code paths: swarm-device-emulator plays three Shield-Bots
 // behind an XBee, a Vicon Tracker and the robots' RSSI radios; swarm-launch runs a short search on
 // deploy/launch/emulated.json with localization vicon, gateway xbee and rssi xbee talking to it.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <csignal>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "system/system_support.hpp"
 
@@ -17,8 +16,9 @@ using namespace std::chrono_literals;
 
 /// emulated.json with device paths in `dir` and a UDP port of this test's own.
 nlohmann::json emulated_launch(const TempDir& dir, int vicon_port) {
-  auto launch = nlohmann::json::parse(read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/emulated.json"),
-                                      nullptr, true, /*ignore_comments=*/true);
+  auto launch = nlohmann::json::parse(
+      read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/emulated.json"), nullptr, true,
+      /*ignore_comments=*/true);
   service(launch, "localization")["config"]["vicon"]["port"] = vicon_port;
   auto& gw = service(launch, "gateway")["config"]["xbee"];
   gw["serial"]["device"] = dir.file("dev/robots.tty");
@@ -30,7 +30,8 @@ nlohmann::json emulated_launch(const TempDir& dir, int vicon_port) {
   return launch;
 }
 
-bool wait_for_text(const ChildProcess& p, const std::string& text, std::chrono::milliseconds timeout) {
+bool wait_for_text(const ChildProcess& p, const std::string& text,
+                   std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     if (p.err().find(text) != std::string::npos) return true;
@@ -78,12 +79,14 @@ TEST(Emulated, AShortSearchThroughTheRealDeviceBackendsIsRecorded) {
     EXPECT_TRUE(x >= 0 && x <= 1500 && y >= 0 && y <= 1500) << x << "," << y;
   });
   ASSERT_EQ(sampled.size(), 3u);
-  for (const auto& [robot, iterations] : sampled) EXPECT_GE(iterations.size(), 5u) << "robot " << robot;
+  for (const auto& [robot, iterations] : sampled)
+    EXPECT_GE(iterations.size(), 5u) << "robot " << robot;
   // Which backend drove and tracked each robot: every status says xbee, every pose vicon.
   std::set<std::string> status_backends, pose_sources;
-  rec.for_each_message(run_id, {"rt/swarm/robot_status"}, [&](const swarm::recording::MessageRow& r) {
-    status_backends.insert(nlohmann::json::parse(r.payload_json)["backend"].get<std::string>());
-  });
+  rec.for_each_message(
+      run_id, {"rt/swarm/robot_status"}, [&](const swarm::recording::MessageRow& r) {
+        status_backends.insert(nlohmann::json::parse(r.payload_json)["backend"].get<std::string>());
+      });
   rec.for_each_message(run_id, {"rt/swarm/poses"}, [&](const swarm::recording::MessageRow& r) {
     pose_sources.insert(nlohmann::json::parse(r.payload_json)["source"].get<std::string>());
   });
@@ -93,7 +96,8 @@ TEST(Emulated, AShortSearchThroughTheRealDeviceBackendsIsRecorded) {
   for (const auto& r : rec.runs()) {
     if (r.run_id != run_id) continue;
     found = true;
-    EXPECT_NE(r.config_json.find("\"backend\":\"xbee\""), std::string::npos) << r.config_json.substr(0, 400);
+    EXPECT_NE(r.config_json.find("\"backend\":\"xbee\""), std::string::npos)
+        << r.config_json.substr(0, 400);
   }
   EXPECT_TRUE(found);
 }
@@ -117,7 +121,8 @@ TEST(Emulated, AMixedSwarmRecordsWhichRobotWasRealAndWhichSimulated) {
   const auto launch_file = dir.write("mixed.json", launch.dump(2));
   ChildProcess emulator({bin("swarm-device-emulator"), launch_file}, {}, dir.file("emulator"));
   ASSERT_TRUE(wait_for_text(emulator, "ready: Vicon object stream", 20s)) << emulator.err();
-  EXPECT_NE(emulator.err().find("ready: 2 robot(s) behind the XBee"), std::string::npos) << emulator.err();
+  EXPECT_NE(emulator.err().find("ready: 2 robot(s) behind the XBee"), std::string::npos)
+      << emulator.err();
 
   auto run = run_launch(dir, launch, 70, std::chrono::seconds(110));
   emulator.signal(SIGTERM);
@@ -130,7 +135,8 @@ TEST(Emulated, AMixedSwarmRecordsWhichRobotWasRealAndWhichSimulated) {
                                   swarm::recording::Recording::Mode::ReadOnly);
   const std::string run_id = run.result["run_id"];
   std::map<int, std::set<std::string>> status_backend, pose_source, rssi_source;
-  auto collect = [&](const char* topic, const char* field, std::map<int, std::set<std::string>>& into) {
+  auto collect = [&](const char* topic, const char* field,
+                     std::map<int, std::set<std::string>>& into) {
     rec.for_each_message(run_id, {topic}, [&](const swarm::recording::MessageRow& r) {
       auto j = nlohmann::json::parse(r.payload_json);
       into[j["robot_id"].get<int>()].insert(j[field].get<std::string>());
@@ -180,7 +186,8 @@ TEST(Emulated, AKilledLauncherStopsTheXbeeGatewayAndEveryServiceWithin2s) {
               static_cast<long long>(gone.count()));
   const auto gateway_log = read_file(run_dir(dir) + "/logs/gateway.log");
   EXPECT_NE(gateway_log.find("xbee link"), std::string::npos) << gateway_log;
-  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
+                                  swarm::recording::Recording::Mode::ReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
 }
 

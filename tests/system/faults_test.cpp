@@ -1,8 +1,7 @@
 // Faults, each injected into a real run: a robot dies, a service is killed with SIGKILL and
 // restarted, localization stops, the recorder is killed.
-#include <signal.h>
-
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/synthetic.hpp"
@@ -26,14 +25,14 @@ nlohmann::json ideal_launch(std::uint64_t seed) {
 
 swarm::experiment::RunResult in_process(const nlohmann::json& launch) {
   const auto field = swarm::field::default_map();
-  const nlohmann::json pso = service(const_cast<nlohmann::json&>(launch), "optimizer")["config"]["pso"];
+  const nlohmann::json pso =
+      service(const_cast<nlohmann::json&>(launch), "optimizer")["config"]["pso"];
   auto params = swarm::pso::params_from_config({swarm::ConfigNode::from_json(pso, "test")},
                                                swarm::experiment::search_box(*field));
   params.swarm_size = static_cast<int>(launch["world"]["robots"].value("count", 5));
   swarm::experiment::RunWorkspace workspace(params, *field, nullptr);
   return workspace.run(swarm::pso::run_seed(launch["world"]["seed"].get<std::uint64_t>(), 0));
 }
-
 
 TEST(Faults, ARobotThatDiesIsMarkedLostAndTheSearchFinishesWithTheOthers) {
   TempDir dir;
@@ -103,11 +102,13 @@ TEST(Faults, StoppedLocalizationStopsEveryRobotWithin500msAndTheyResume) {
     if (pid <= 0) return;
     ::kill(pid, SIGSTOP);  // localization freezes: no more poses
     frozen_at_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::system_clock::now().time_since_epoch()).count();
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
     std::this_thread::sleep_for(1500ms);
     ::kill(pid, SIGCONT);  // poses return
     resumed_at_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                        std::chrono::system_clock::now().time_since_epoch()).count();
+                        std::chrono::system_clock::now().time_since_epoch())
+                        .count();
   });
   ASSERT_GT(frozen_at_ns, 0) << "localization was not frozen";
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -117,23 +118,28 @@ TEST(Faults, StoppedLocalizationStopsEveryRobotWithin500msAndTheyResume) {
   // The last pose before the freeze, then every robot's STOPPED status: within 500 ms of it.
   std::int64_t last_pose_ns = 0;
   rec.for_each_message("", {"rt/swarm/poses"}, [&](const swarm::recording::MessageRow& r) {
-    if (r.receive_stamp_ns <= frozen_at_ns + 50'000'000) last_pose_ns = std::max(last_pose_ns, r.receive_stamp_ns);
+    if (r.receive_stamp_ns <= frozen_at_ns + 50'000'000)
+      last_pose_ns = std::max(last_pose_ns, r.receive_stamp_ns);
   });
   std::map<std::int64_t, std::int64_t> stopped_at;  // robot -> first STOPPED after the freeze
   std::map<std::int64_t, bool> moved_after;
   rec.for_each_message("", {"rt/swarm/robot_status"}, [&](const swarm::recording::MessageRow& r) {
     auto j = nlohmann::json::parse(r.payload_json);
     const auto id = j["robot_id"].get<std::int64_t>();
-    if (j["state"] == "ROBOT_STOPPED" && r.receive_stamp_ns >= last_pose_ns && !stopped_at.count(id)) {
+    if (j["state"] == "ROBOT_STOPPED" && r.receive_stamp_ns >= last_pose_ns &&
+        !stopped_at.count(id)) {
       stopped_at[id] = r.receive_stamp_ns;
     }
-    if (r.receive_stamp_ns > resumed_at_ns && (j["state"] == "ROBOT_MOVING" || j["state"] == "ROBOT_ARRIVED")) {
+    if (r.receive_stamp_ns > resumed_at_ns &&
+        (j["state"] == "ROBOT_MOVING" || j["state"] == "ROBOT_ARRIVED")) {
       moved_after[id] = true;
     }
   });
   ASSERT_EQ(stopped_at.size(), 5u) << "every robot is stopped";
   for (const auto& [id, t] : stopped_at) {
-    EXPECT_LE(t - last_pose_ns, 500'000'000) << "robot " << id << " stopped after " << static_cast<double>(t - last_pose_ns) / 1e6 << " ms";
+    EXPECT_LE(t - last_pose_ns, 500'000'000)
+        << "robot " << id << " stopped after " << static_cast<double>(t - last_pose_ns) / 1e6
+        << " ms";
   }
   EXPECT_FALSE(moved_after.empty()) << "robots resumed when poses returned";
 }
@@ -146,7 +152,8 @@ TEST(Faults, KilledRecorderLeavesASoundFileWithEverythingUpToTheKill) {
   auto run = run_launch(dir, launch, 70, 120s, [&](ChildProcess&) {
     if (!wait_for_iteration(dir, 3, 60s)) return;
     {
-      swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+      swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
+                                      swarm::recording::Recording::Mode::ReadOnly);
       iteration_seen = swarm_states(rec).rbegin()->first;
     }
     const pid_t pid = find_process(run_dir(dir) + "/config/recorder.json");
@@ -155,11 +162,13 @@ TEST(Faults, KilledRecorderLeavesASoundFileWithEverythingUpToTheKill) {
   ASSERT_GE(iteration_seen, 3);
   EXPECT_NE(run.exit_code, 0) << "the run stops when its recorder dies (restart is off)";
   EXPECT_NE(run.err.find("recorder exited with code -9"), std::string::npos) << run.err;
-  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
+                                  swarm::recording::Recording::Mode::ReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   const auto states = swarm_states(rec);
   ASSERT_FALSE(states.empty());
-  EXPECT_GE(states.rbegin()->first, iteration_seen) << "everything seen before the kill is still there";
+  EXPECT_GE(states.rbegin()->first, iteration_seen)
+      << "everything seen before the kill is still there";
   EXPECT_GT(rec.message_count(), 100);
 }
 

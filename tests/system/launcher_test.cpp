@@ -1,9 +1,8 @@
 // The launcher's promises to a lab: no service outlives it, however it dies; searches started side
 // by side never share a bus or a run id and get the result each would get alone; a run that
 // produced no figures says so instead of reporting zeros.
-#include <signal.h>
-
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include "system/system_support.hpp"
 
@@ -25,12 +24,14 @@ TEST(Launcher, AKilledLauncherStopsEveryServiceWithin2sAndTheRecordingIsSound) {
   ASSERT_EQ(pids.size(), run_roles().size());
   for (const auto& [role, pid] : pids) EXPECT_GT(pid, 0) << role << " was not running";
   EXPECT_LT(gone.count(), 2000) << "services outlived the launcher";
-  std::printf("services gone %lld ms after SIGKILL of the launcher\n", static_cast<long long>(gone.count()));
+  std::printf("services gone %lld ms after SIGKILL of the launcher\n",
+              static_cast<long long>(gone.count()));
   // Each stopped as on Ctrl-C: the gateway stops its robots and says so, the recorder closes.
   const std::string logs = run_dir(dir) + "/logs/";
   EXPECT_NE(read_file(logs + "gateway.log").find("gateway: stopping"), std::string::npos)
       << read_file(logs + "gateway.log");
-  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
+                                  swarm::recording::Recording::Mode::ReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   EXPECT_GE(swarm_states(rec).rbegin()->first, 2);
   EXPECT_FALSE(std::filesystem::exists(run_dir(dir) + "/recording.sqlite-wal"))
@@ -50,16 +51,20 @@ TEST(Launcher, FourSearchesStartedAtOnceWithTheSameSeedEachGetTheResultOfOneAlon
     auto launch = default_launch();
     launch["output_dir"] = shared.file("out");
     const auto file = dirs.back()->write("launch.json", launch.dump(2));
-    runs.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{bin("swarm-launch"), file, "--json", dirs.back()->file("result.json")},
-        std::vector<std::string>{}, dirs.back()->file("launch")));
+    runs.push_back(
+        std::make_unique<ChildProcess>(std::vector<std::string>{bin("swarm-launch"), file, "--json",
+                                                                dirs.back()->file("result.json")},
+                                       std::vector<std::string>{}, dirs.back()->file("launch")));
   }
   std::set<std::string> run_ids;
   for (int i = 0; i < 4; ++i) {
-    ASSERT_EQ(runs[static_cast<std::size_t>(i)]->wait(240s), 0) << runs[static_cast<std::size_t>(i)]->err();
-    const auto result = nlohmann::json::parse(read_file(dirs[static_cast<std::size_t>(i)]->file("result.json")));
+    ASSERT_EQ(runs[static_cast<std::size_t>(i)]->wait(240s), 0)
+        << runs[static_cast<std::size_t>(i)]->err();
+    const auto result =
+        nlohmann::json::parse(read_file(dirs[static_cast<std::size_t>(i)]->file("result.json")));
     run_ids.insert(result["run_id"].get<std::string>());
-    for (const char* key : {"iterations", "distance_mm", "source_estimate_mm", "gbest_dbm", "termination"}) {
+    for (const char* key :
+         {"iterations", "distance_mm", "source_estimate_mm", "gbest_dbm", "termination"}) {
       EXPECT_EQ(result[key], alone.result[key]) << "run " << i << ": " << key;
     }
     EXPECT_TRUE(result["lost_robots"].empty()) << result.dump();

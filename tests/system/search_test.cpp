@@ -1,9 +1,9 @@
 // The README's main job: a full simulated search on the default map through swarm-launch.
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <map>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "system/system_support.hpp"
 
@@ -23,7 +23,8 @@ TEST(Search, DefaultLaunchFileFindsTheSourceAndRecordsTheRun) {
   EXPECT_GE(run.result["gbest_dbm"].get<double>(), -31.0);
   EXPECT_GT(run.result["iterations"].get<int>(), 20);
   EXPECT_GT(run.result["distance_mm"].get<double>(), 1000.0);
-  for (const char* key : {"source_estimate_mm", "wall_s", "recording", "trajectories_svg", "gbest_svg"}) {
+  for (const char* key :
+       {"source_estimate_mm", "wall_s", "recording", "trajectories_svg", "gbest_svg"}) {
     EXPECT_TRUE(run.result.contains(key)) << key;
   }
   EXPECT_TRUE(std::ifstream(run.result["trajectories_svg"].get<std::string>()).good());
@@ -33,9 +34,9 @@ TEST(Search, DefaultLaunchFileFindsTheSourceAndRecordsTheRun) {
                                   swarm::recording::Recording::Mode::ReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   const auto counts = rec.counts_by_topic();
-  for (const char* topic : {"rt/swarm/targets", "rt/swarm/plans", "rt/swarm/robot_status",
-                            "rt/swarm/rssi", "rt/swarm/swarm_state", "rt/swarm/poses",
-                            "rt/swarm/run_config", "rt/swarm/health"}) {
+  for (const char* topic :
+       {"rt/swarm/targets", "rt/swarm/plans", "rt/swarm/robot_status", "rt/swarm/rssi",
+        "rt/swarm/swarm_state", "rt/swarm/poses", "rt/swarm/run_config", "rt/swarm/health"}) {
     EXPECT_GT(counts.count(topic) ? counts.at(topic) : 0, 0) << topic;
   }
   // The run's provenance: configuration, seed and software version.
@@ -51,12 +52,13 @@ TEST(Search, DefaultLaunchFileFindsTheSourceAndRecordsTheRun) {
   EXPECT_TRUE(found);
   // Every robot's samples come one per iteration, and every sampled position is in the arena.
   std::map<std::int64_t, std::set<int>> iterations_by_robot;
-  rec.for_each_message(run.result["run_id"], {"rt/swarm/rssi"}, [&](const swarm::recording::MessageRow& r) {
-    auto j = nlohmann::json::parse(r.payload_json);
-    iterations_by_robot[j["robot_id"].get<std::int64_t>()].insert(j["iteration"].get<int>());
-    const double x = j["position"]["x_mm"], y = j["position"]["y_mm"];
-    EXPECT_TRUE(x >= 0 && x <= 5000 && y >= 0 && y <= 5000) << x << "," << y;
-  });
+  rec.for_each_message(
+      run.result["run_id"], {"rt/swarm/rssi"}, [&](const swarm::recording::MessageRow& r) {
+        auto j = nlohmann::json::parse(r.payload_json);
+        iterations_by_robot[j["robot_id"].get<std::int64_t>()].insert(j["iteration"].get<int>());
+        const double x = j["position"]["x_mm"], y = j["position"]["y_mm"];
+        EXPECT_TRUE(x >= 0 && x <= 5000 && y >= 0 && y <= 5000) << x << "," << y;
+      });
   EXPECT_EQ(iterations_by_robot.size(), 5u);
 }
 
@@ -71,7 +73,8 @@ TEST(Search, TheSameSeedGivesTheSameSearchAndPlansStartWhereTheRobotsStopped) {
   const auto second = run_launch(second_dir, default_launch(), 150);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  for (const char* key : {"iterations", "distance_mm", "source_estimate_mm", "gbest_dbm", "termination"}) {
+  for (const char* key :
+       {"iterations", "distance_mm", "source_estimate_mm", "gbest_dbm", "termination"}) {
     EXPECT_EQ(first.result[key], second.result[key]) << key;
   }
 
@@ -83,31 +86,38 @@ TEST(Search, TheSameSeedGivesTheSameSearchAndPlansStartWhereTheRobotsStopped) {
                          const auto j = nlohmann::json::parse(r.payload_json);
                          if (j["state"] != "ROBOT_ARRIVED") return;
                          arrived[{j["robot_id"].get<std::int64_t>(), j["iteration"].get<int>()}] = {
-                             j["position"]["x_mm"].get<double>(), j["position"]["y_mm"].get<double>()};
+                             j["position"]["x_mm"].get<double>(),
+                             j["position"]["y_mm"].get<double>()};
                        });
   // Every plan must start exactly where its robot's previous arrival is in the recording, and
   // every such arrival must be there: the recorder's listener only queues the bytes and converts
   // on its own thread, so it keeps up with afap (it once missed 2 of about 155 arrivals, when it
   // converted in the listener and reliable writers overwrote what it had not taken yet).
   int checked = 0, absent = 0, fallbacks = 0;
-  rec.for_each_message(first.result["run_id"], {"rt/swarm/plans"}, [&](const swarm::recording::MessageRow& r) {
-    const auto j = nlohmann::json::parse(r.payload_json);
-    const int iteration = j["iteration"].get<int>();
-    for (const auto& plan : j["plans"]) {
-      fallbacks += plan["reason"].get<std::string>().find("planning failed") != std::string::npos ? 1 : 0;
-      if (iteration == 0) continue;
-      const auto it = arrived.find({plan["robot_id"].get<std::int64_t>(), iteration - 1});
-      if (it == arrived.end()) {
-        ++absent;
-        continue;
-      }
-      EXPECT_EQ(plan["waypoints"][0]["x_mm"].get<double>(), it->second.first) << "iteration " << iteration;
-      EXPECT_EQ(plan["waypoints"][0]["y_mm"].get<double>(), it->second.second) << "iteration " << iteration;
-      ++checked;
-    }
-  });
-  std::printf("plans checked against the recorded arrivals: %d; arrivals absent from the recording: %d\n",
-              checked, absent);
+  rec.for_each_message(
+      first.result["run_id"], {"rt/swarm/plans"}, [&](const swarm::recording::MessageRow& r) {
+        const auto j = nlohmann::json::parse(r.payload_json);
+        const int iteration = j["iteration"].get<int>();
+        for (const auto& plan : j["plans"]) {
+          fallbacks +=
+              plan["reason"].get<std::string>().find("planning failed") != std::string::npos ? 1
+                                                                                             : 0;
+          if (iteration == 0) continue;
+          const auto it = arrived.find({plan["robot_id"].get<std::int64_t>(), iteration - 1});
+          if (it == arrived.end()) {
+            ++absent;
+            continue;
+          }
+          EXPECT_EQ(plan["waypoints"][0]["x_mm"].get<double>(), it->second.first)
+              << "iteration " << iteration;
+          EXPECT_EQ(plan["waypoints"][0]["y_mm"].get<double>(), it->second.second)
+              << "iteration " << iteration;
+          ++checked;
+        }
+      });
+  std::printf(
+      "plans checked against the recorded arrivals: %d; arrivals absent from the recording: %d\n",
+      checked, absent);
   EXPECT_GE(checked, 5 * 20);
   EXPECT_EQ(absent, 0);
   EXPECT_EQ(fallbacks, 0);  // no iteration where every robot was held by a planning failure
@@ -119,7 +129,8 @@ TEST(Search, BadLaunchFileIsRefusedBeforeAnythingStarts) {
   service(launch, "gateway")["backend"] = "hovercraft";
   auto run = run_launch(dir, launch, 20, std::chrono::seconds(20));
   EXPECT_EQ(run.exit_code, 2) << run.err;
-  EXPECT_NE(run.err.find("services[2].backend: unknown backend for gateway"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("services[2].backend: unknown backend for gateway"), std::string::npos)
+      << run.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
@@ -141,9 +152,10 @@ TEST(Search, ClosedLoopOnTheMeasuredFlatSurvey) {
     auto launch = default_launch();
     launch["output_dir"] = dir.file("out");
     const auto file = dir.write("launch.json", launch.dump(2));
-    ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", std::to_string(seed),
-                    "--json", dir.file("r.json"), "--domain", std::to_string(own_domain(80 + seed))},
-                   {}, dir.file("launch"));
+    ChildProcess p(
+        {bin("swarm-launch"), file, "--survey", survey, "--seed", std::to_string(seed), "--json",
+         dir.file("r.json"), "--domain", std::to_string(own_domain(80 + seed))},
+        {}, dir.file("launch"));
     ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
     const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
     completed += r["completed"].get<bool>() ? 1 : 0;
@@ -153,8 +165,10 @@ TEST(Search, ClosedLoopOnTheMeasuredFlatSurvey) {
     if (gbest >= field_max - 1.0) ++within_1db;
   }
   EXPECT_EQ(completed, runs);
-  std::printf("flat-ble-a1 closed loop: %d of %d searches ended within 1 dB of the strongest reading (%.2f dBm)\n",
-              within_1db, runs, field_max);
+  std::printf(
+      "flat-ble-a1 closed loop: %d of %d searches ended within 1 dB of the strongest reading (%.2f "
+      "dBm)\n",
+      within_1db, runs, field_max);
   RecordProperty("within_1db", within_1db);
 }
 
@@ -185,9 +199,10 @@ TEST(Search, SurrogateClosedLoopOnTheMeasuredFlatSurvey) {
   EXPECT_GT(r["iterations"].get<int>(), 0);
   const std::string detail = r["termination_detail"].get<std::string>();
   EXPECT_NE(detail.find("model maximum at"), std::string::npos) << detail;
-  std::printf("flat-ble-a1 surrogate closed loop: Gbest %.2f dBm (field maximum %.2f dBm), %d "
-              "iterations; %s\n",
-              gbest, field_max, r["iterations"].get<int>(), detail.c_str());
+  std::printf(
+      "flat-ble-a1 surrogate closed loop: Gbest %.2f dBm (field maximum %.2f dBm), %d "
+      "iterations; %s\n",
+      gbest, field_max, r["iterations"].get<int>(), detail.c_str());
 }
 
 }  // namespace

@@ -2,9 +2,8 @@
 // Helpers for whole-system tests: write a launch file into a temporary folder, run swarm-launch,
 // read its result and recording.
 #include <map>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "support/process.hpp"
 #include "swarm/recording/recording.hpp"
@@ -58,7 +57,8 @@ inline LaunchRun run_launch(const TempDir& dir, nlohmann::json launch, int domai
 
 /// The run folder of the (only) run in dir/out.
 inline std::string run_dir(const TempDir& dir) {
-  for (const auto& e : std::filesystem::directory_iterator(dir.file("out"))) return e.path().string();
+  for (const auto& e : std::filesystem::directory_iterator(dir.file("out")))
+    return e.path().string();
   return {};
 }
 
@@ -72,15 +72,16 @@ inline bool wait_for_file(const std::string& path, std::chrono::milliseconds tim
   return false;
 }
 
-/// pid of the process whose command line contains `needle`, or -1. Tests run in parallel: the needle
-/// must be this test's own run folder, or another test's service would be found.
+/// pid of the process whose command line contains `needle`, or -1. Tests run in parallel: the
+/// needle must be this test's own run folder, or another test's service would be found.
 inline pid_t find_process(const std::string& needle) {
   for (const auto& e : std::filesystem::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     std::string cmdline = read_file(e.path().string() + "/cmdline");
     std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find(needle) != std::string::npos && cmdline.find("swarm-launch") == std::string::npos) {
+    if (cmdline.find(needle) != std::string::npos &&
+        cmdline.find("swarm-launch") == std::string::npos) {
       return static_cast<pid_t>(std::stol(name));
     }
   }
@@ -104,7 +105,8 @@ inline bool wait_for_iteration(const TempDir& dir, int iteration, std::chrono::s
     const std::string rd = std::filesystem::exists(dir.file("out")) ? run_dir(dir) : "";
     if (!rd.empty() && std::ifstream(rd + "/recording.sqlite").good()) {
       try {
-        swarm::recording::Recording rec(rd + "/recording.sqlite", swarm::recording::Recording::Mode::ReadOnly);
+        swarm::recording::Recording rec(rd + "/recording.sqlite",
+                                        swarm::recording::Recording::Mode::ReadOnly);
         const auto states = swarm_states(rec);
         if (!states.empty() && states.rbegin()->first >= iteration) return true;
       } catch (const std::exception&) {
@@ -127,7 +129,8 @@ inline bool process_alive(pid_t pid) {
 
 /// The services swarm-launch starts for a whole search.
 inline const std::vector<std::string>& run_roles() {
-  static const std::vector<std::string> roles{"recorder", "localization", "gateway", "rssi", "planner", "optimizer"};
+  static const std::vector<std::string> roles{"recorder", "localization", "gateway",
+                                              "rssi",     "planner",      "optimizer"};
   return roles;
 }
 
@@ -137,14 +140,16 @@ inline std::chrono::milliseconds kill_launcher_mid_run(const TempDir& dir, Child
                                                        std::map<std::string, pid_t>& pids) {
   using namespace std::chrono_literals;
   if (!wait_for_iteration(dir, 2, 90s)) return 10s;
-  for (const auto& role : run_roles()) pids[role] = find_process(run_dir(dir) + "/config/" + role + ".json");
+  for (const auto& role : run_roles())
+    pids[role] = find_process(run_dir(dir) + "/config/" + role + ".json");
   launcher.signal(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - killed < 10s) {
     bool any = false;
     for (const auto& [role, pid] : pids) any = any || (pid > 0 && process_alive(pid));
     if (!any) {
-      return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - killed);
+      return std::chrono::duration_cast<std::chrono::milliseconds>(
+          std::chrono::steady_clock::now() - killed);
     }
     std::this_thread::sleep_for(10ms);
   }

@@ -46,9 +46,9 @@ Decoded<ViconDatagram> decode_vicon_datagram(const std::uint8_t* data, std::size
     return result;
   }
   ViconDatagram out;
-  out.frame_number = static_cast<std::uint32_t>(data[0]) | (static_cast<std::uint32_t>(data[1]) << 8) |
-                     (static_cast<std::uint32_t>(data[2]) << 16) |
-                     (static_cast<std::uint32_t>(data[3]) << 24);
+  out.frame_number =
+      static_cast<std::uint32_t>(data[0]) | (static_cast<std::uint32_t>(data[1]) << 8) |
+      (static_cast<std::uint32_t>(data[2]) << 16) | (static_cast<std::uint32_t>(data[3]) << 24);
   const unsigned items = data[4];
   std::size_t pos = kViconHeaderBytes;
   for (unsigned i = 0; i < items; ++i) {
@@ -57,8 +57,8 @@ Decoded<ViconDatagram> decode_vicon_datagram(const std::uint8_t* data, std::size
       return result;
     }
     const std::uint8_t id = data[pos];
-    const std::size_t item_size = static_cast<std::size_t>(data[pos + 1]) |
-                                  (static_cast<std::size_t>(data[pos + 2]) << 8);
+    const std::size_t item_size =
+        static_cast<std::size_t>(data[pos + 1]) | (static_cast<std::size_t>(data[pos + 2]) << 8);
     const std::size_t body = pos + kViconItemHeaderBytes;
     if (size - body < item_size) {
       result.error = DecodeError::kTruncated;
@@ -72,14 +72,16 @@ Decoded<ViconDatagram> decode_vicon_datagram(const std::uint8_t* data, std::size
     } else {
       const auto* p = data + body;
       const auto* name_end = static_cast<const std::uint8_t*>(std::memchr(p, 0, kViconNameBytes));
-      const std::size_t name_len = name_end ? static_cast<std::size_t>(name_end - p) : kViconNameBytes;
+      const std::size_t name_len =
+          name_end ? static_cast<std::size_t>(name_end - p) : kViconNameBytes;
       ViconObject obj;
       obj.name.assign(reinterpret_cast<const char*>(p), name_len);
       bool finite = true;
       for (std::size_t k = 0; k < 3; ++k) {
         obj.translation_mm[k] = read_f64(p + kViconNameBytes + 8 * k);
         obj.rotation_rad[k] = read_f64(p + kViconNameBytes + 24 + 8 * k);
-        finite = finite && std::isfinite(obj.translation_mm[k]) && std::isfinite(obj.rotation_rad[k]);
+        finite =
+            finite && std::isfinite(obj.translation_mm[k]) && std::isfinite(obj.rotation_rad[k]);
       }
       if (finite) {
         out.objects.push_back(std::move(obj));
@@ -104,9 +106,8 @@ Decoded<std::vector<std::uint8_t>> encode_vicon_datagram(std::uint32_t frame_num
     result.error = DecodeError::kBadValue;
     return result;
   }
-  std::vector<std::uint8_t> out(kViconHeaderBytes +
-                                    objects.size() * (kViconItemHeaderBytes + kViconObjectDataBytes),
-                                0);
+  std::vector<std::uint8_t> out(
+      kViconHeaderBytes + objects.size() * (kViconItemHeaderBytes + kViconObjectDataBytes), 0);
   for (int i = 0; i < 4; ++i) out[i] = static_cast<std::uint8_t>(frame_number >> (8 * i));
   out[4] = static_cast<std::uint8_t>(objects.size());
   std::size_t pos = kViconHeaderBytes;

@@ -159,12 +159,18 @@ void FrameReader::feed(const std::uint8_t* data, std::size_t size, const FrameHa
 
 const char* frame_type_name(std::uint8_t type) {
   switch (type) {
-    case xbee::kAtCommand: return "AT command";
-    case xbee::kAtCommandResponse: return "AT command response";
-    case xbee::kTransmitRequest: return "transmit request";
-    case xbee::kTransmitStatus: return "transmit status";
-    case xbee::kReceivePacket: return "receive packet";
-    default: return "unknown frame type";
+    case xbee::kAtCommand:
+      return "AT command";
+    case xbee::kAtCommandResponse:
+      return "AT command response";
+    case xbee::kTransmitRequest:
+      return "transmit request";
+    case xbee::kTransmitStatus:
+      return "transmit status";
+    case xbee::kReceivePacket:
+      return "receive packet";
+    default:
+      return "unknown frame type";
   }
 }
 

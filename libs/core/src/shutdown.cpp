@@ -37,7 +37,8 @@ bool Shutdown::wait_for(std::chrono::nanoseconds timeout) {
   while (!requested()) {
     const auto now = std::chrono::steady_clock::now();
     if (now >= end) break;
-    std::this_thread::sleep_for(std::min<std::chrono::nanoseconds>(end - now, std::chrono::milliseconds(10)));
+    std::this_thread::sleep_for(
+        std::min<std::chrono::nanoseconds>(end - now, std::chrono::milliseconds(10)));
   }
   return requested();
 }

@@ -1,15 +1,15 @@
 #include "swarm/dds/dynamic.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <map>
-#include <sstream>
-
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastrtps/types/DynamicDataFactory.h>
 #include <fastrtps/types/DynamicTypeMember.h>
 #include <fastrtps/types/TypeObjectFactory.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <map>
+#include <sstream>
 
 #include "sample_stamps.hpp"
 #include "swarm/dds/endpoints.hpp"
@@ -49,18 +49,30 @@ t::DynamicType_ptr resolved(t::DynamicType_ptr type) {
 nlohmann::json member_to_json(t::DynamicData* data, t::MemberId id, t::DynamicType_ptr type) {
   type = resolved(type);
   switch (type->get_kind()) {
-    case t::TK_BOOLEAN: return data->get_bool_value(id);
-    case t::TK_BYTE: return data->get_byte_value(id);
-    case t::TK_INT16: return data->get_int16_value(id);
-    case t::TK_UINT16: return data->get_uint16_value(id);
-    case t::TK_INT32: return data->get_int32_value(id);
-    case t::TK_UINT32: return data->get_uint32_value(id);
-    case t::TK_INT64: return data->get_int64_value(id);
-    case t::TK_UINT64: return data->get_uint64_value(id);
-    case t::TK_FLOAT32: return data->get_float32_value(id);
-    case t::TK_FLOAT64: return data->get_float64_value(id);
-    case t::TK_CHAR8: return std::string(1, data->get_char8_value(id));
-    case t::TK_STRING8: return data->get_string_value(id);
+    case t::TK_BOOLEAN:
+      return data->get_bool_value(id);
+    case t::TK_BYTE:
+      return data->get_byte_value(id);
+    case t::TK_INT16:
+      return data->get_int16_value(id);
+    case t::TK_UINT16:
+      return data->get_uint16_value(id);
+    case t::TK_INT32:
+      return data->get_int32_value(id);
+    case t::TK_UINT32:
+      return data->get_uint32_value(id);
+    case t::TK_INT64:
+      return data->get_int64_value(id);
+    case t::TK_UINT64:
+      return data->get_uint64_value(id);
+    case t::TK_FLOAT32:
+      return data->get_float32_value(id);
+    case t::TK_FLOAT64:
+      return data->get_float64_value(id);
+    case t::TK_CHAR8:
+      return std::string(1, data->get_char8_value(id));
+    case t::TK_STRING8:
+      return data->get_string_value(id);
     case t::TK_ENUM: {
       std::string name;
       data->get_enum_value(name, id);
@@ -85,7 +97,8 @@ nlohmann::json member_to_json(t::DynamicData* data, t::MemberId id, t::DynamicTy
       data->return_loaned_value(seq);
       return arr;
     }
-    default: return "<unsupported kind " + std::to_string(type->get_kind()) + ">";
+    default:
+      return "<unsupported kind " + std::to_string(type->get_kind()) + ">";
   }
 }
 
@@ -196,7 +209,9 @@ DynamicWriter::DynamicWriter(Participant& participant, const TopicSpec& spec)
   impl_->writer = create_writer(participant, topic, spec);
 }
 
-DynamicWriter::~DynamicWriter() { impl_->participant->publisher()->delete_datawriter(impl_->writer); }
+DynamicWriter::~DynamicWriter() {
+  impl_->participant->publisher()->delete_datawriter(impl_->writer);
+}
 
 bool DynamicWriter::write_cdr(const std::vector<std::uint8_t>& cdr) {
   if (cdr.empty() || cdr.size() > 16u * 1024u * 1024u) return false;

@@ -1,11 +1,10 @@
 #include "swarm/dds/endpoints.hpp"
 
-#include <atomic>
+#include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-
-#include <spdlog/spdlog.h>
 
 namespace swarm::dds {
 
@@ -23,15 +22,14 @@ eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,
   return writer;
 }
 
-eprosima::fastdds::dds::DataReader* create_reader(Participant& participant,
-                                                  eprosima::fastdds::dds::Topic* topic,
-                                                  const TopicSpec& spec,
-                                                  eprosima::fastdds::dds::DataReaderListener* listener,
-                                                  bool observer) {
+eprosima::fastdds::dds::DataReader* create_reader(
+    Participant& participant, eprosima::fastdds::dds::Topic* topic, const TopicSpec& spec,
+    eprosima::fastdds::dds::DataReaderListener* listener, bool observer) {
   const char* profile = observer ? observer_reader_profile(spec.qos) : reader_profile(spec.qos);
   auto* reader = participant.subscriber()->create_datareader_with_profile(topic, profile, listener);
   if (!reader) {
-    throw DdsError(std::string("cannot create reader for ") + spec.name + " with profile " + profile);
+    throw DdsError(std::string("cannot create reader for ") + spec.name + " with profile " +
+                   profile);
   }
   return reader;
 }

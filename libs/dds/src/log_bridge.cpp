@@ -12,7 +12,9 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
     using eprosima::fastdds::dds::Log;
     const char* category = entry.context.category ? entry.context.category : "fastdds";
     switch (entry.kind) {
-      case Log::Kind::Error: logger_->error("[fastdds {}] {}", category, entry.message); break;
+      case Log::Kind::Error:
+        logger_->error("[fastdds {}] {}", category, entry.message);
+        break;
       case Log::Kind::Warning:
         // Unmatching a writer that went away is routine at shutdown, not worth a warning.
         // So is data from a writer whose reader this process has just deleted.
@@ -31,7 +33,9 @@ class SpdlogConsumer : public eprosima::fastdds::dds::LogConsumer {
           logger_->warn("[fastdds {}] {}", category, entry.message);
         }
         break;
-      default: logger_->debug("[fastdds {}] {}", category, entry.message); break;
+      default:
+        logger_->debug("[fastdds {}] {}", category, entry.message);
+        break;
     }
   }
 

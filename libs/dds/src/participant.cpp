@@ -1,13 +1,13 @@
 #include "swarm/dds/participant.hpp"
 
-#include <cstdlib>
-#include <typeinfo>
-#include <set>
-#include <sstream>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
+#include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <set>
+#include <sstream>
+#include <typeinfo>
 
 #include "swarm/core/error.hpp"
 #include "swarm/msg/types.hpp"
@@ -77,7 +77,8 @@ void load_profiles(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw_input_error(file.string(), "", "DDS profiles file does not exist");
   }
-  // Load the factory's own profiles first (lazy in 2.9), then ours on top, so the XML really applies.
+  // Load the factory's own profiles first (lazy in 2.9), then ours on top, so the XML really
+  // applies.
   DomainParticipantFactory::get_instance()->load_profiles();
   if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(file.string()) !=
       ReturnCode_t::RETCODE_OK) {

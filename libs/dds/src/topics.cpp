@@ -4,27 +4,36 @@ namespace swarm::dds {
 
 const char* writer_profile(QosKind kind) {
   switch (kind) {
-    case QosKind::Sensor: return "sensor_writer";
-    case QosKind::Command: return "command_writer";
-    case QosKind::State: return "state_writer";
+    case QosKind::Sensor:
+      return "sensor_writer";
+    case QosKind::Command:
+      return "command_writer";
+    case QosKind::State:
+      return "state_writer";
   }
   return "command_writer";
 }
 
 const char* reader_profile(QosKind kind) {
   switch (kind) {
-    case QosKind::Sensor: return "sensor_reader";
-    case QosKind::Command: return "command_reader";
-    case QosKind::State: return "state_reader";
+    case QosKind::Sensor:
+      return "sensor_reader";
+    case QosKind::Command:
+      return "command_reader";
+    case QosKind::State:
+      return "state_reader";
   }
   return "command_reader";
 }
 
 const char* observer_reader_profile(QosKind kind) {
   switch (kind) {
-    case QosKind::Sensor: return "observer_sensor_reader";
-    case QosKind::Command: return "observer_command_reader";
-    case QosKind::State: return "observer_state_reader";
+    case QosKind::Sensor:
+      return "observer_sensor_reader";
+    case QosKind::Command:
+      return "observer_command_reader";
+    case QosKind::State:
+      return "observer_state_reader";
   }
   return "observer_command_reader";
 }
@@ -38,14 +47,14 @@ const TopicSpec kGroundTruth{"rt/swarm/sim/ground_truth", "swarm::msg::dds_::Rob
 // so a service restarted mid-run receives where the run is at once (docs/protocol.md, Restarts).
 const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::State,
                       "RSSI samples (dBm) at executed positions, one per robot per iteration"};
-const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_",
-                         QosKind::State, "per-iteration PSO targets from the optimizer"};
+const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_", QosKind::State,
+                         "per-iteration PSO targets from the optimizer"};
 const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::State,
                        "collision-free plans from the planner"};
 const TopicSpec kRobotStatus{"rt/swarm/robot_status", "swarm::msg::dds_::RobotStatus_",
                              QosKind::State, "robot status from the gateway (arrived, faults)"};
-const TopicSpec kSwarmState{"rt/swarm/swarm_state", "swarm::msg::dds_::SwarmState_",
-                            QosKind::State, "optimizer state: iteration, pbest, gbest, termination"};
+const TopicSpec kSwarmState{"rt/swarm/swarm_state", "swarm::msg::dds_::SwarmState_", QosKind::State,
+                            "optimizer state: iteration, pbest, gbest, termination"};
 const TopicSpec kRunConfig{"rt/swarm/run_config", "swarm::msg::dds_::RunConfig_", QosKind::State,
                            "the run's configuration, seed and software version"};
 const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", QosKind::State,
@@ -55,19 +64,17 @@ const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind
 }  // namespace topics
 
 const std::vector<TopicSpec>& all_topics() {
-  static const std::vector<TopicSpec> all{topics::kPoses,      topics::kGroundTruth,
-                                          topics::kRssi,       topics::kTargets,
-                                          topics::kPlans,      topics::kRobotStatus,
-                                          topics::kSwarmState, topics::kRunConfig,
-                                          topics::kHealth,     topics::kClock};
+  static const std::vector<TopicSpec> all{
+      topics::kPoses,  topics::kGroundTruth, topics::kRssi,       topics::kTargets,
+      topics::kPlans,  topics::kRobotStatus, topics::kSwarmState, topics::kRunConfig,
+      topics::kHealth, topics::kClock};
   return all;
 }
 
 const TopicSpec* find_topic(const std::string& name) {
   for (const auto& t : all_topics()) {
     const std::string full = t.name;
-    if (full == name || full == "rt/swarm/" + name || full == "rt/" + name ||
-        full == "rt" + name) {
+    if (full == name || full == "rt/swarm/" + name || full == "rt/" + name || full == "rt" + name) {
       return &t;
     }
   }

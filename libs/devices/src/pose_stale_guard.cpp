@@ -8,7 +8,8 @@ namespace swarm::devices {
 PoseStaleGuard::PoseStaleGuard(StaleGuardConfig config, std::vector<int> robot_ids)
     : config_(config) {
   if (!(config_.max_pose_age_s > 0)) {
-    throw_input_error("stale guard", "max_pose_age_s", "must be > 0", std::to_string(config_.max_pose_age_s));
+    throw_input_error("stale guard", "max_pose_age_s", "must be > 0",
+                      std::to_string(config_.max_pose_age_s));
   }
   for (int id : robot_ids) robots_[id] = Entry{};
 }

@@ -14,10 +14,13 @@ namespace {
 
 int priority(robot::MessageType t) {
   switch (t) {
-    case robot::MessageType::kStop: return 2;
+    case robot::MessageType::kStop:
+      return 2;
     case robot::MessageType::kSetWheels:
-    case robot::MessageType::kGoTo: return 1;
-    default: return 0;
+    case robot::MessageType::kGoTo:
+      return 1;
+    default:
+      return 0;
   }
 }
 
@@ -37,10 +40,14 @@ std::string hex64(std::uint64_t v) {
 
 const char* send_result_name(SendResult r) {
   switch (r) {
-    case SendResult::kQueued: return "queued";
-    case SendResult::kUnknownRobot: return "unknown robot";
-    case SendResult::kRobotFaulty: return "robot faulty";
-    case SendResult::kInvalidCommand: return "invalid command";
+    case SendResult::kQueued:
+      return "queued";
+    case SendResult::kUnknownRobot:
+      return "unknown robot";
+    case SendResult::kRobotFaulty:
+      return "robot faulty";
+    case SendResult::kInvalidCommand:
+      return "invalid command";
   }
   return "unknown";
 }
@@ -64,7 +71,8 @@ RobotLinkConfig parse_robot_link_config(const ConfigNode& node) {
       used = 0;
     }
     if (used != text.size() || text.size() > 16) {
-      r.fail("address", "must be a 64-bit XBee address in hex, e.g. 0013A20040AD1001 (got " + text + ")");
+      r.fail("address",
+             "must be a 64-bit XBee address in hex, e.g. 0013A20040AD1001 (got " + text + ")");
     }
     c.robots.push_back(a);
   }
@@ -74,10 +82,12 @@ RobotLinkConfig parse_robot_link_config(const ConfigNode& node) {
 RobotCommander::RobotCommander(RobotLinkConfig config, FramePort& out, LogFn log)
     : config_(std::move(config)), out_(out), log_(std::move(log)) {
   if (config_.max_attempts < 1) {
-    throw_input_error("robot link", "max_attempts", "must be >= 1", std::to_string(config_.max_attempts));
+    throw_input_error("robot link", "max_attempts", "must be >= 1",
+                      std::to_string(config_.max_attempts));
   }
   if (!(config_.status_timeout_s > 0)) {
-    throw_input_error("robot link", "status_timeout_s", "must be > 0", std::to_string(config_.status_timeout_s));
+    throw_input_error("robot link", "status_timeout_s", "must be > 0",
+                      std::to_string(config_.status_timeout_s));
   }
   for (const auto& a : config_.robots) {
     if (robots_.count(a.robot_id)) {
@@ -167,8 +177,10 @@ SendResult RobotCommander::go_to(int id, double tx, double ty, double px, double
   m.go_to.target_y_mm = to_i16(ty, 32767);
   m.go_to.pose_x_mm = to_i16(px, 32767);
   m.go_to.pose_y_mm = to_i16(py, 32767);
-  m.go_to.pose_heading_mrad = to_i16(std::remainder(heading, 2 * M_PI) * 1000.0, robot::kMaxHeadingMrad);
-  m.go_to.max_speed_mm_s = static_cast<std::uint16_t>(std::fmin(max_speed, robot::kMaxWheelSpeedMmS));
+  m.go_to.pose_heading_mrad =
+      to_i16(std::remainder(heading, 2 * M_PI) * 1000.0, robot::kMaxHeadingMrad);
+  m.go_to.max_speed_mm_s =
+      static_cast<std::uint16_t>(std::fmin(max_speed, robot::kMaxWheelSpeedMmS));
   m.go_to.tolerance_mm = static_cast<std::uint16_t>(std::fmin(tolerance, 65535.0));
   return send(id, m, now_ns);
 }
@@ -220,7 +232,8 @@ void RobotCommander::attempt_failed(Robot& r, const std::string& why, long long 
     transmit(r, now_ns);
     return;
   }
-  const std::string reason = "no delivery after " + std::to_string(r.attempts) + " attempts (" + why + ")";
+  const std::string reason =
+      "no delivery after " + std::to_string(r.attempts) + " attempts (" + why + ")";
   ++r.state.gave_up;
   const bool was_stop = r.in_flight && r.in_flight->type == robot::MessageType::kStop;
   const bool first_fault = !r.state.faulty;
@@ -236,7 +249,8 @@ void RobotCommander::attempt_failed(Robot& r, const std::string& why, long long 
   }
   r.waiting.reset();
   if (first_fault) {
-    log_to(log_, LogLevel::kError, "robot " + std::to_string(r.address.robot_id) + " faulty: " + reason);
+    log_to(log_, LogLevel::kError,
+           "robot " + std::to_string(r.address.robot_id) + " faulty: " + reason);
     if (on_fault_) on_fault_(r.address.robot_id, reason);
   }
 }
@@ -284,7 +298,8 @@ void RobotCommander::on_frame(const codecs::Bytes& frame_data, long long now_ns)
 void RobotCommander::poll(long long now_ns) {
   const long long timeout = static_cast<long long>(config_.status_timeout_s * 1e9);
   for (auto& [id, r] : robots_) {
-    if (r.in_flight && now_ns - r.sent_ns > timeout) attempt_failed(r, "no transmit status", now_ns);
+    if (r.in_flight && now_ns - r.sent_ns > timeout)
+      attempt_failed(r, "no transmit status", now_ns);
   }
 }
 

@@ -17,7 +17,8 @@ double median_of(std::vector<double> v) {
 
 void validate(const RssiConfig& c) {
   if (c.samples_per_request < 1 || c.samples_per_request > 1000) {
-    throw_input_error("rssi config", "samples", "must be in [1, 1000]", std::to_string(c.samples_per_request));
+    throw_input_error("rssi config", "samples", "must be in [1, 1000]",
+                      std::to_string(c.samples_per_request));
   }
   if (!(c.db_timeout_s > 0) || !(c.request_timeout_s > 0)) {
     throw_input_error("rssi config", "timeouts", "must be > 0");
@@ -30,7 +31,8 @@ void validate(const RssiConfig& c) {
 }  // namespace
 
 RssiConfig parse_rssi_config(const ConfigNode& node) {
-  node.reject_unknown_keys({"source_address", "samples", "db_timeout_s", "request_timeout_s", "outlier"});
+  node.reject_unknown_keys(
+      {"source_address", "samples", "db_timeout_s", "request_timeout_s", "outlier"});
   RssiConfig c;
   const std::string addr = node.string("source_address", std::string("0"));
   std::size_t used = 0;
@@ -40,7 +42,9 @@ RssiConfig parse_rssi_config(const ConfigNode& node) {
     used = 0;
   }
   if (used != addr.size() || addr.size() > 16) {
-    node.fail("source_address", "must be the source's 64-bit address in hex, e.g. 0013A20040AD142E (got " + addr + ")");
+    node.fail(
+        "source_address",
+        "must be the source's 64-bit address in hex, e.g. 0013A20040AD142E (got " + addr + ")");
   }
   c.samples_per_request = static_cast<int>(node.integer("samples", c.samples_per_request, 1, 1000));
   c.db_timeout_s = node.number("db_timeout_s", c.db_timeout_s, 0.001, 10.0);
@@ -83,10 +87,14 @@ RssiSummary summarize_rssi(const std::vector<double>& readings, double mad_k, do
 
 const char* rssi_status_name(RssiStatus s) {
   switch (s) {
-    case RssiStatus::kOk: return "ok";
-    case RssiStatus::kPartial: return "partial (timeout)";
-    case RssiStatus::kTimeout: return "timeout";
-    case RssiStatus::kCancelled: return "cancelled";
+    case RssiStatus::kOk:
+      return "ok";
+    case RssiStatus::kPartial:
+      return "partial (timeout)";
+    case RssiStatus::kTimeout:
+      return "timeout";
+    case RssiStatus::kCancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -144,7 +152,8 @@ void RssiSampler::on_frame(const codecs::Bytes& frame_data, long long now_ns) {
     return;
   }
   if (const auto* rx = std::get_if<codecs::ReceivePacket>(&decoded.value)) {
-    const bool from_source = config_.source_address64 == 0 || rx->source64 == config_.source_address64;
+    const bool from_source =
+        config_.source_address64 == 0 || rx->source64 == config_.source_address64;
     if (!from_source) {
       ++stats_.other_packets;
       if (db_outstanding_) interfered_ = true;
@@ -192,13 +201,14 @@ void RssiSampler::on_frame(const codecs::Bytes& frame_data, long long now_ns) {
 }
 
 void RssiSampler::poll(long long now_ns) {
-  if (db_outstanding_ && now_ns - db_sent_ns_ > static_cast<long long>(config_.db_timeout_s * 1e9)) {
+  if (db_outstanding_ &&
+      now_ns - db_sent_ns_ > static_cast<long long>(config_.db_timeout_s * 1e9)) {
     db_outstanding_ = false;
     ++stats_.db_timeouts;
     if (active_) ++active_->result.db_timeouts;
   }
-  if (active_ &&
-      now_ns - active_->result.started_ns > static_cast<long long>(config_.request_timeout_s * 1e9)) {
+  if (active_ && now_ns - active_->result.started_ns >
+                     static_cast<long long>(config_.request_timeout_s * 1e9)) {
     finish(RssiStatus::kTimeout, now_ns);
   }
 }

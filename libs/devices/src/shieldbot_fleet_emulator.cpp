@@ -6,7 +6,8 @@
 namespace swarm::devices {
 namespace {
 
-RobotEmulatorOptions radio_options(codecs::ApiMode mode, const std::vector<EmulatedShieldBot>& robots) {
+RobotEmulatorOptions radio_options(codecs::ApiMode mode,
+                                   const std::vector<EmulatedShieldBot>& robots) {
   RobotEmulatorOptions o;
   o.mode = mode;
   for (const auto& r : robots) o.robot_addresses.push_back(r.address64);
@@ -17,11 +18,15 @@ RobotEmulatorOptions radio_options(codecs::ApiMode mode, const std::vector<Emula
 
 ShieldBotFleetEmulator::ShieldBotFleetEmulator(boost::asio::io_context& io, codecs::ApiMode mode,
                                                std::vector<EmulatedShieldBot> robots, LogFn log)
-    : radio_(io, radio_options(mode, robots),
-             [this](std::uint64_t robot64, const codecs::robot::Message& m) { on_command(robot64, m); },
-             std::move(log)),
+    : radio_(
+          io, radio_options(mode, robots),
+          [this](std::uint64_t robot64, const codecs::robot::Message& m) {
+            on_command(robot64, m);
+          },
+          std::move(log)),
       timer_(io) {
-  for (const auto& r : robots) bots_.emplace(r.address64, Bot{r, SimulatedShieldBot(r.start), 0, 0.0});
+  for (const auto& r : robots)
+    bots_.emplace(r.address64, Bot{r, SimulatedShieldBot(r.start), 0, 0.0});
   schedule();
 }
 
@@ -35,8 +40,9 @@ void ShieldBotFleetEmulator::stop() {
 }
 
 std::uint32_t ShieldBotFleetEmulator::now_ms() const {
-  return static_cast<std::uint32_t>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - epoch_).count());
+  return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::steady_clock::now() - epoch_)
+                                        .count());
 }
 
 void ShieldBotFleetEmulator::on_command(std::uint64_t robot64, const codecs::robot::Message& m) {
@@ -101,7 +107,8 @@ std::vector<FleetSnapshot> ShieldBotFleetEmulator::snapshot() const {
     s.max_wheel_commanded = bot.max_wheel;
     out.push_back(s);
   }
-  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.robot_id < b.robot_id; });
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.robot_id < b.robot_id; });
   return out;
 }
 

@@ -26,9 +26,12 @@ ViconConfig parse_vicon_config(const ConfigNode& node) {
   if (node.has("stale")) {
     const ConfigNode s = node.child("stale");
     s.reject_unknown_keys({"max_frame_gap", "repeat_frames", "missing_frames", "max_age_s"});
-    c.max_frame_gap = static_cast<std::uint32_t>(s.integer("max_frame_gap", c.max_frame_gap, 1, 100000));
-    c.repeat_frames = static_cast<std::uint32_t>(s.integer("repeat_frames", c.repeat_frames, 2, 100000));
-    c.missing_frames = static_cast<std::uint32_t>(s.integer("missing_frames", c.missing_frames, 1, 100000));
+    c.max_frame_gap =
+        static_cast<std::uint32_t>(s.integer("max_frame_gap", c.max_frame_gap, 1, 100000));
+    c.repeat_frames =
+        static_cast<std::uint32_t>(s.integer("repeat_frames", c.repeat_frames, 2, 100000));
+    c.missing_frames =
+        static_cast<std::uint32_t>(s.integer("missing_frames", c.missing_frames, 1, 100000));
     c.max_age_s = s.number("max_age_s", c.max_age_s, 0.001, 60.0);
   }
   for (const ConfigNode& r : node.elements("robots")) {

@@ -1,10 +1,9 @@
 #include "swarm/devices/vicon_emulator.hpp"
 
+#include <boost/asio/ip/address.hpp>
 #include <chrono>
 #include <cmath>
 #include <thread>
-
-#include <boost/asio/ip/address.hpp>
 
 #include "swarm/core/error.hpp"
 
@@ -106,7 +105,8 @@ ReplayStats run_replay(const ReplayOptions& opt, const std::atomic<bool>& stop, 
     }
     ViconFrame frame;
     if (opt.recording.empty()) {
-      frame = synthetic_frame(opt.synthetic, opt.first_frame + static_cast<std::uint32_t>(index), opt.rate_hz);
+      frame = synthetic_frame(opt.synthetic, opt.first_frame + static_cast<std::uint32_t>(index),
+                              opt.rate_hz);
     } else {
       const std::size_t i = index % opt.recording.size();
       if (i == 0 && index != 0) {
@@ -117,7 +117,8 @@ ReplayStats run_replay(const ReplayOptions& opt, const std::atomic<bool>& stop, 
       frame.frame_number += frame_offset;
     }
     // Keep the recording's frame-number gaps as pauses (one period per frame number).
-    const std::uint32_t step = first ? 1 : std::max<std::uint32_t>(1, frame.frame_number - previous_frame);
+    const std::uint32_t step =
+        first ? 1 : std::max<std::uint32_t>(1, frame.frame_number - previous_frame);
     if (!first) {
       due += std::chrono::duration_cast<clock::duration>(period * step);
     }
@@ -127,7 +128,8 @@ ReplayStats run_replay(const ReplayOptions& opt, const std::atomic<bool>& stop, 
       ++stats.sent;
     } else {
       ++stats.failed;
-      if (stats.failed == 1) log_to(log, LogLevel::kWarn, "vicon-replay: a datagram could not be sent");
+      if (stats.failed == 1)
+        log_to(log, LogLevel::kWarn, "vicon-replay: a datagram could not be sent");
     }
     previous_frame = frame.frame_number;
     ++index;

@@ -1,9 +1,8 @@
 #include "swarm/devices/vicon_receiver.hpp"
 
+#include <boost/asio/ip/address.hpp>
 #include <chrono>
 #include <exception>
-
-#include <boost/asio/ip/address.hpp>
 
 #include "swarm/core/error.hpp"
 
@@ -21,7 +20,11 @@ udp::endpoint endpoint_of(const ViconConfig& c) {
 }  // namespace
 
 ViconReceiver::ViconReceiver(asio::io_context& io, ViconConfig config, LogFn log, ClockFn clock)
-    : socket_(io), timer_(io), tracker_(config, log), log_(std::move(log)), clock_(std::move(clock)) {
+    : socket_(io),
+      timer_(io),
+      tracker_(config, log),
+      log_(std::move(log)),
+      clock_(std::move(clock)) {
   const udp::endpoint ep = endpoint_of(config);
   socket_.open(ep.protocol());
   socket_.set_option(asio::socket_base::reuse_address(true));
@@ -71,8 +74,8 @@ void ViconReceiver::receive() {
 }
 
 void ViconReceiver::schedule_check() {
-  timer_.expires_after(std::chrono::nanoseconds(
-      static_cast<long long>(tracker_.config().check_period_s * 1e9)));
+  timer_.expires_after(
+      std::chrono::nanoseconds(static_cast<long long>(tracker_.config().check_period_s * 1e9)));
   timer_.async_wait([this](const boost::system::error_code& ec) {
     if (!running_ || ec) return;
     const auto changes = tracker_.check(clock_());

@@ -88,11 +88,13 @@ std::vector<ViconFrame> load_vicon_recording(const std::filesystem::path& file) 
       if (!header_seen) {
         header_seen = true;
         if (cells.size() != 8 || cells[0] != "frame" || cells[1] != "object") {
-          throw_input_error(where, "header", "must be frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad", line);
+          throw_input_error(where, "header",
+                            "must be frame,object,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad", line);
         }
         continue;
       }
-      if (cells.size() != 8) throw_input_error(where, "", "expected 8 columns", std::to_string(cells.size()));
+      if (cells.size() != 8)
+        throw_input_error(where, "", "expected 8 columns", std::to_string(cells.size()));
       codecs::ViconObject o;
       o.name = cells[1];
       const char* fields[] = {"x_mm", "y_mm", "z_mm", "rx_rad", "ry_rad", "rz_rad"};
@@ -104,7 +106,8 @@ std::vector<ViconFrame> load_vicon_recording(const std::filesystem::path& file) 
     } else {
       const ConfigNode node = ConfigNode::parse(line, where);
       node.reject_unknown_keys({"frame", "objects"});
-      const auto number = static_cast<std::uint32_t>(node.integer("frame", std::nullopt, 0, 0xFFFFFFFFll));
+      const auto number =
+          static_cast<std::uint32_t>(node.integer("frame", std::nullopt, 0, 0xFFFFFFFFll));
       const auto objects = node.elements("objects");
       if (objects.empty()) {
         if (!frames.empty() && number <= frames.back().frame_number) {
@@ -117,7 +120,8 @@ std::vector<ViconFrame> load_vicon_recording(const std::filesystem::path& file) 
         codecs::ViconObject o;
         o.name = obj.string("name", std::nullopt);
         const auto t = obj.numbers("t", -1e7, 1e7);
-        const auto r = obj.has("r") ? obj.numbers("r", -100.0, 100.0) : std::vector<double>{0, 0, 0};
+        const auto r =
+            obj.has("r") ? obj.numbers("r", -100.0, 100.0) : std::vector<double>{0, 0, 0};
         if (t.size() != 3) obj.fail("t", "must be [x_mm, y_mm, z_mm]");
         if (r.size() != 3) obj.fail("r", "must be [rx_rad, ry_rad, rz_rad]");
         for (int k = 0; k < 3; ++k) {

@@ -60,20 +60,25 @@ void validate(const ViconConfig& c, const std::string& where) {
     }
   }
   auto positive = [&](double v, const char* field) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw_input_error(where, field, "must be > 0", std::to_string(v));
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw_input_error(where, field, "must be > 0", std::to_string(v));
   };
   positive(c.frame_rate_hz, "frame_rate_hz");
   positive(c.rate_window_s, "rate_window_s");
   positive(c.max_age_s, "stale.max_age_s");
   positive(c.check_period_s, "check_period_s");
   if (!(c.min_rate_hz >= 0.0) || !(c.max_rate_hz > c.min_rate_hz)) {
-    throw_input_error(where, "rate_band_hz", "must be [min, max] with 0 <= min < max",
-                      "[" + std::to_string(c.min_rate_hz) + ", " + std::to_string(c.max_rate_hz) + "]");
+    throw_input_error(
+        where, "rate_band_hz", "must be [min, max] with 0 <= min < max",
+        "[" + std::to_string(c.min_rate_hz) + ", " + std::to_string(c.max_rate_hz) + "]");
   }
   if (c.tracker_latency_s < 0.0) {
-    throw_input_error(where, "tracker_latency_s", "must be >= 0", std::to_string(c.tracker_latency_s));
+    throw_input_error(where, "tracker_latency_s", "must be >= 0",
+                      std::to_string(c.tracker_latency_s));
   }
-  if (c.repeat_frames < 2) throw_input_error(where, "stale.repeat_frames", "must be >= 2", std::to_string(c.repeat_frames));
+  if (c.repeat_frames < 2)
+    throw_input_error(where, "stale.repeat_frames", "must be >= 2",
+                      std::to_string(c.repeat_frames));
   if (c.missing_frames < 1) throw_input_error(where, "stale.missing_frames", "must be >= 1", "0");
   if (c.max_frame_gap < 1) throw_input_error(where, "stale.max_frame_gap", "must be >= 1", "0");
 }
@@ -131,7 +136,8 @@ void ViconTracker::update_rate(long long now_ns) {
   stats_.rate_hz = static_cast<double>(arrivals_.size()) / config_.rate_window_s;
   // Judge the rate only once a whole window has been observed since the first datagram.
   if (first_receive_ns_ == 0 || now_ns - first_receive_ns_ < window) return;
-  const bool in_band = stats_.rate_hz >= config_.min_rate_hz && stats_.rate_hz <= config_.max_rate_hz;
+  const bool in_band =
+      stats_.rate_hz >= config_.min_rate_hz && stats_.rate_hz <= config_.max_rate_hz;
   if (in_band == stats_.rate_in_band) return;
   stats_.rate_in_band = in_band;
   if (!in_band) {
@@ -140,7 +146,8 @@ void ViconTracker::update_rate(long long now_ns) {
            "vicon: datagram rate " + fmt_hz(stats_.rate_hz) + " Hz outside [" +
                fmt_hz(config_.min_rate_hz) + ", " + fmt_hz(config_.max_rate_hz) + "] Hz");
   } else {
-    log_to(log_, LogLevel::kInfo, "vicon: datagram rate back in band: " + fmt_hz(stats_.rate_hz) + " Hz");
+    log_to(log_, LogLevel::kInfo,
+           "vicon: datagram rate back in band: " + fmt_hz(stats_.rate_hz) + " Hz");
   }
 }
 
@@ -172,7 +179,8 @@ ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::si
     for (auto& t : tracks_) t.last_frame = frame;  // "missing" counts from the first frame seen
   }
   if (have_frame_) {
-    stats_.max_interarrival_ns = std::max(stats_.max_interarrival_ns, receive_ns - last_receive_ns_);
+    stats_.max_interarrival_ns =
+        std::max(stats_.max_interarrival_ns, receive_ns - last_receive_ns_);
   } else {
     first_receive_ns_ = receive_ns;
   }
@@ -197,7 +205,8 @@ ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::si
     const auto it = by_name_.find(obj.name);
     if (it == by_name_.end()) {
       ++stats_.unknown_objects;
-      if (unknown_names_.size() < kMaxUnknownNamesLogged && unknown_names_.insert(obj.name).second) {
+      if (unknown_names_.size() < kMaxUnknownNamesLogged &&
+          unknown_names_.insert(obj.name).second) {
         log_to(log_, LogLevel::kInfo, "vicon: object '" + obj.name + "' maps to no robot; ignored");
       }
       continue;

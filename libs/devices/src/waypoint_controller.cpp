@@ -8,7 +8,8 @@ namespace swarm::devices {
 
 void validate(const ControllerLimits& l) {
   auto positive = [](double v, const char* field) {
-    if (!(v > 0.0) || !std::isfinite(v)) throw_input_error("controller limits", field, "must be > 0", std::to_string(v));
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw_input_error("controller limits", field, "must be > 0", std::to_string(v));
   };
   positive(l.max_speed_mm_s, "max_speed_mm_s");
   positive(l.max_turn_rate_rad_s, "max_turn_rate_rad_s");
@@ -18,7 +19,9 @@ void validate(const ControllerLimits& l) {
   positive(l.waypoint_tolerance_mm, "waypoint_tolerance_mm");
   positive(l.goal_tolerance_mm, "goal_tolerance_mm");
   positive(l.turn_in_place_rad, "turn_in_place_rad");
-  if (l.slow_radius_mm < 0) throw_input_error("controller limits", "slow_radius_mm", "must be >= 0", std::to_string(l.slow_radius_mm));
+  if (l.slow_radius_mm < 0)
+    throw_input_error("controller limits", "slow_radius_mm", "must be >= 0",
+                      std::to_string(l.slow_radius_mm));
 }
 
 ControlOutput control_step(const Pose2d& pose, const std::vector<Eigen::Vector2d>& plan,

@@ -35,8 +35,10 @@ void XbeeEmulatorPort::send_raw(const codecs::Bytes& bytes) {
 
 RssiRadioEmulator::RssiRadioEmulator(asio::io_context& io, RssiEmulatorOptions options,
                                      std::function<double()> rssi_dbm, LogFn log)
-    : port_(io, options.mode, "rssi emulator", std::move(log)), options_(options),
-      rssi_dbm_(std::move(rssi_dbm)), timer_(io) {
+    : port_(io, options.mode, "rssi emulator", std::move(log)),
+      options_(options),
+      rssi_dbm_(std::move(rssi_dbm)),
+      timer_(io) {
   port_.start([this](const codecs::Bytes& fd) { on_frame(fd); });
   if (options_.inject_period_s > 0) schedule();
 }
@@ -113,8 +115,10 @@ void RssiRadioEmulator::on_frame(const codecs::Bytes& fd) {
 
 RobotRadioEmulator::RobotRadioEmulator(asio::io_context& io, RobotEmulatorOptions options,
                                        CommandHandler on_command, LogFn log)
-    : port_(io, options.mode, "robot emulator", log), options_(std::move(options)),
-      on_command_(std::move(on_command)), log_(std::move(log)) {
+    : port_(io, options.mode, "robot emulator", log),
+      options_(std::move(options)),
+      on_command_(std::move(on_command)),
+      log_(std::move(log)) {
   port_.start([this](const codecs::Bytes& fd) { on_frame(fd); });
 }
 

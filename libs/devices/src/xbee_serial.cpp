@@ -31,21 +31,24 @@ SerialConfig parse_serial_config(const ConfigNode& node) {
 XbeeSerialLink::XbeeSerialLink(asio::io_context& io, const SerialConfig& config, LogFn log)
     : config_(config) {
   if (!supported_baud(config.baud)) {
-    throw_input_error("xbee serial", "baud", "must be a standard XBee rate", std::to_string(config.baud));
+    throw_input_error("xbee serial", "baud", "must be a standard XBee rate",
+                      std::to_string(config.baud));
   }
   asio::serial_port port(io);
   boost::system::error_code ec;
   port.open(config.device, ec);
-  if (ec) throw std::runtime_error("cannot open serial port " + config.device + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot open serial port " + config.device + ": " + ec.message());
   using sp = asio::serial_port_base;
   port.set_option(sp::baud_rate(config.baud), ec);
   if (!ec) port.set_option(sp::character_size(8), ec);
   if (!ec) port.set_option(sp::parity(sp::parity::none), ec);
   if (!ec) port.set_option(sp::stop_bits(sp::stop_bits::one), ec);
   if (!ec) port.set_option(sp::flow_control(sp::flow_control::none), ec);
-  if (ec) throw std::runtime_error("cannot configure serial port " + config.device + ": " + ec.message());
-  channel_ = std::make_shared<FrameChannel<asio::serial_port>>(std::move(port), config.api_mode,
-                                                               "xbee " + config.device, std::move(log));
+  if (ec)
+    throw std::runtime_error("cannot configure serial port " + config.device + ": " + ec.message());
+  channel_ = std::make_shared<FrameChannel<asio::serial_port>>(
+      std::move(port), config.api_mode, "xbee " + config.device, std::move(log));
 }
 
 XbeeSerialLink::~XbeeSerialLink() { close(); }

@@ -4,10 +4,10 @@
 #include <set>
 
 #include "swarm/core/error.hpp"
+#include "swarm/experiment/obstacle_mover.hpp"
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
-#include "swarm/experiment/obstacle_mover.hpp"
 #include "swarm/planning/scenario.hpp"
 #include "swarm/pso/params_config.hpp"
 
@@ -91,11 +91,10 @@ std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& ro
   for (const auto& v : map->arena().vertices_mm) {
     if (v.x() < b.min_x_mm - kToleranceMm || v.x() > b.max_x_mm + kToleranceMm ||
         v.y() < b.min_y_mm - kToleranceMm || v.y() > b.max_y_mm + kToleranceMm) {
-      throw_input_error(root.source(), "obstacles",
-                        "the obstacle map's arena must lie within the field's bounds (" +
-                            field.describe() + ")",
-                        "arena vertex [" + std::to_string(v.x()) + ", " + std::to_string(v.y()) +
-                            "]");
+      throw_input_error(
+          root.source(), "obstacles",
+          "the obstacle map's arena must lie within the field's bounds (" + field.describe() + ")",
+          "arena vertex [" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + "]");
     }
   }
   return map;
@@ -162,9 +161,9 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
   std::set<int> ids;
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const ConfigNode& node = sets[i];
-    reject_unknown(node, with_params({"set", "label", "runs", "seed", "success_tolerance_db",
-                                      "rssi_resolution_db", "paper", "obstacle_strategy",
-                                      "planning"}));
+    reject_unknown(node,
+                   with_params({"set", "label", "runs", "seed", "success_tolerance_db",
+                                "rssi_resolution_db", "paper", "obstacle_strategy", "planning"}));
     ExperimentSet set;
     set.id = static_cast<int>(node.integer("set", static_cast<std::int64_t>(i + 1), 0, 1000000));
     if (!ids.insert(set.id).second) node.fail("set", "set number used twice in this file");
@@ -186,7 +185,8 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
       if (!node.has("obstacle_strategy")) {
         node.fail("obstacle_strategy", "required when the file has obstacles (1 or 2)");
       }
-      set.obstacle_strategy = static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
+      set.obstacle_strategy =
+          static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
       planning::PlanningOptions options = file_planning;
       if (node.has("planning")) read_planning(node.child("planning"), options);
       options.strategy = set.obstacle_strategy == 1 ? planning::StaticStrategy::kRandomStep

@@ -19,13 +19,13 @@ namespace lanes {
 /// Every run's state, lane j of entry [k] belonging to the run in lane j. Plain doubles, so
 /// the scalar code that fills and empties a lane needs no vector types.
 struct alignas(32) LaneState {
-  double x[kMaxN][kLanes], y[kMaxN][kLanes];    // positions
-  double vx[kMaxN][kLanes], vy[kMaxN][kLanes];  // velocities
-  double px[kMaxN][kLanes], py[kMaxN][kLanes];  // Pbest positions
-  double pc[kMaxN][kLanes];                     // Pbest costs
-  double tx[kMaxN][kLanes], ty[kMaxN][kLanes];  // targets of the current iteration
-  std::uint64_t rng[kLanes];                    // each run's wyrand word
-  double w[kLanes];                             // inertia weight (1 for constriction)
+  double x[kMaxN][kLanes], y[kMaxN][kLanes];     // positions
+  double vx[kMaxN][kLanes], vy[kMaxN][kLanes];   // velocities
+  double px[kMaxN][kLanes], py[kMaxN][kLanes];   // Pbest positions
+  double pc[kMaxN][kLanes];                      // Pbest costs
+  double tx[kMaxN][kLanes], ty[kMaxN][kLanes];   // targets of the current iteration
+  std::uint64_t rng[kLanes];                     // each run's wyrand word
+  double w[kLanes];                              // inertia weight (1 for constriction)
   double gbc[kLanes], gbx[kLanes], gby[kLanes];  // Gbest cost and position
   double gbi[kLanes];                            // Gbest particle (a whole number; SPSO 2011)
   double dist[kLanes];                           // TotalD so far
@@ -40,8 +40,8 @@ struct SetConstants {
   bool full = true;  // full topology: L is the Gbest
   bool constriction = false;
   bool spso2011 = false;  // the disc update instead of the per-dimension one
-  bool damping = false;  // inertia: w <- lambda w after each velocity update
-  bool clamp = false;    // SPSO confinement (else the paper's Constraint 1)
+  bool damping = false;   // inertia: w <- lambda w after each velocity update
+  bool clamp = false;     // SPSO confinement (else the paper's Constraint 1)
   double clamp_factor = 0.0;
   double c1 = 0.0, c2 = 0.0, k_factor = 1.0, w_damping = 1.0, v_max = 0.0;
   double c = 0.0;  // SPSO 2011's acceleration
@@ -57,7 +57,6 @@ struct SetConstants {
 namespace {
 using lanes::LaneState;
 using lanes::SetConstants;
-
 
 /// The scalar reading, exactly as RunWorkspace takes it (cost = -RSSI).
 double scalar_cost(const SetConstants& s, const Eigen::Vector2d& p) {
@@ -80,9 +79,9 @@ SWARM_AVX2 inline __m256i mul_mix(__m256i a, __m256i b) {
   const __m256i p10 = _mm256_mul_epu32(ah, b);
   const __m256i p11 = _mm256_mul_epu32(ah, bh);
   // The middle column: at most 3 (2^32 - 1), no overflow; its high part carries into hi.
-  const __m256i mid = _mm256_add_epi64(
-      _mm256_add_epi64(_mm256_srli_epi64(p00, 32), _mm256_and_si256(p01, low32)),
-      _mm256_and_si256(p10, low32));
+  const __m256i mid =
+      _mm256_add_epi64(_mm256_add_epi64(_mm256_srli_epi64(p00, 32), _mm256_and_si256(p01, low32)),
+                       _mm256_and_si256(p10, low32));
   const __m256i lo = _mm256_or_si256(_mm256_slli_epi64(mid, 32), _mm256_and_si256(p00, low32));
   const __m256i hi =
       _mm256_add_epi64(_mm256_add_epi64(p11, _mm256_srli_epi64(p01, 32)),
@@ -93,16 +92,18 @@ SWARM_AVX2 inline __m256i mul_mix(__m256i a, __m256i b) {
 /// pso::Rng::u01() per lane: the next word's top 53 bits times 2^-53. The 53-bit integer is
 /// converted in two exact halves (AVX2 has no 64-bit integer to double conversion).
 SWARM_AVX2 inline __m256d lane_u01(__m256i& state) {
-  state = _mm256_add_epi64(state, _mm256_set1_epi64x(static_cast<long long>(0xa0761d6478bd642full)));
+  state =
+      _mm256_add_epi64(state, _mm256_set1_epi64x(static_cast<long long>(0xa0761d6478bd642full)));
   const __m256i r = mul_mix(
-      state, _mm256_xor_si256(state, _mm256_set1_epi64x(static_cast<long long>(0xe7037ed1a0b428dbull))));
+      state,
+      _mm256_xor_si256(state, _mm256_set1_epi64x(static_cast<long long>(0xe7037ed1a0b428dbull))));
   const __m256i bits53 = _mm256_srli_epi64(r, 11);
   const __m256i exponent52 = _mm256_set1_epi64x(0x4330000000000000ll);  // 2^52 as a double
   const __m256d two52 = _mm256_set1_pd(0x1.0p52);
-  const __m256d lo = _mm256_sub_pd(
-      _mm256_castsi256_pd(_mm256_or_si256(
-          _mm256_and_si256(bits53, _mm256_set1_epi64x(0xffffffffll)), exponent52)),
-      two52);
+  const __m256d lo =
+      _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(
+                        _mm256_and_si256(bits53, _mm256_set1_epi64x(0xffffffffll)), exponent52)),
+                    two52);
   const __m256d hi = _mm256_sub_pd(
       _mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(bits53, 32), exponent52)), two52);
   const __m256d whole = _mm256_add_pd(_mm256_mul_pd(hi, _mm256_set1_pd(0x1.0p32)), lo);
@@ -122,10 +123,10 @@ SWARM_AVX2 inline __m256d lane_round(__m256d x) {
 /// GridLookup::operator() per lane, operation for operation.
 SWARM_AVX2 inline __m256d lane_lookup(const field::GridLookup& g, __m256d px, __m256d py) {
   const __m256d zero = _mm256_setzero_pd();
-  __m256d fx = _mm256_mul_pd(_mm256_sub_pd(px, _mm256_set1_pd(g.origin_x_mm)),
-                             _mm256_set1_pd(g.inv_step_x));
-  __m256d fy = _mm256_mul_pd(_mm256_sub_pd(py, _mm256_set1_pd(g.origin_y_mm)),
-                             _mm256_set1_pd(g.inv_step_y));
+  __m256d fx =
+      _mm256_mul_pd(_mm256_sub_pd(px, _mm256_set1_pd(g.origin_x_mm)), _mm256_set1_pd(g.inv_step_x));
+  __m256d fy =
+      _mm256_mul_pd(_mm256_sub_pd(py, _mm256_set1_pd(g.origin_y_mm)), _mm256_set1_pd(g.inv_step_y));
   // maxpd(a, b) is a > b ? a : b and minpd(a, b) is a < b ? a : b: the scalar code's tests, NaN
   // included (it fails the first and becomes 0).
   fx = _mm256_min_pd(_mm256_max_pd(fx, zero), _mm256_set1_pd(g.max_fx));
@@ -170,8 +171,8 @@ SWARM_AVX2 unsigned sample_targets(const SetConstants& s, LaneState& st) {
     const __m256d ay = _mm256_load_pd(st.ty[k]);
     const __m256d dx = _mm256_sub_pd(ax, _mm256_load_pd(st.x[k]));
     const __m256d dy = _mm256_sub_pd(ay, _mm256_load_pd(st.y[k]));
-    dist = _mm256_add_pd(dist, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx),
-                                                            _mm256_mul_pd(dy, dy))));
+    dist = _mm256_add_pd(
+        dist, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy))));
     const __m256d cost = lane_cost(s, ax, ay);
     // tell()'s finiteness test: x - x is 0 for finite x, NaN otherwise.
     const __m256d zero_if_finite = _mm256_add_pd(
@@ -236,7 +237,8 @@ SWARM_AVX2 __m256d spso2011_velocity(const SetConstants& s, const LaneState& st,
   const __m256d two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
   const __m256d gx = spso2011_centre(c, own, x, px, lx), gy = spso2011_centre(c, own, y, py, ly);
   const __m256d dx = _mm256_sub_pd(gx, x), dy = _mm256_sub_pd(gy, y);
-  const __m256d radius = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+  const __m256d radius =
+      _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
   __m256d ua = _mm256_setzero_pd(), ub = _mm256_setzero_pd();
   // Lanes without a run draw nothing (their numbers are never used).
   unsigned pending = live;
@@ -250,7 +252,8 @@ SWARM_AVX2 __m256d spso2011_velocity(const SetConstants& s, const LaneState& st,
     rng = _mm256_castpd_si256(
         _mm256_blendv_pd(_mm256_castsi256_pd(rng), _mm256_castsi256_pd(tried), want));
     const __m256d inside = _mm256_and_pd(
-        want, _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(a, a), _mm256_mul_pd(b, b)), one, _CMP_LE_OQ));
+        want,
+        _mm256_cmp_pd(_mm256_add_pd(_mm256_mul_pd(a, a), _mm256_mul_pd(b, b)), one, _CMP_LE_OQ));
     ua = _mm256_blendv_pd(ua, a, inside);
     ub = _mm256_blendv_pd(ub, b, inside);
     pending &= ~static_cast<unsigned>(_mm256_movemask_pd(inside));
@@ -363,13 +366,12 @@ SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live
 
 bool LaneRunner::applies(const pso::Params& params) {
   using pso::Variant;
-  const bool variant_ok = params.variant == Variant::original ||
-                          params.variant == Variant::inertia ||
-                          params.variant == Variant::constriction ||
-                          params.variant == Variant::spso2006 ||
-                          params.variant == Variant::spso2011;
-  return variant_ok && params.swarm_size <= kMaxN && params.topology != pso::Topology::adaptive_random &&
-         __builtin_cpu_supports("avx2");
+  const bool variant_ok =
+      params.variant == Variant::original || params.variant == Variant::inertia ||
+      params.variant == Variant::constriction || params.variant == Variant::spso2006 ||
+      params.variant == Variant::spso2011;
+  return variant_ok && params.swarm_size <= kMaxN &&
+         params.topology != pso::Topology::adaptive_random && __builtin_cpu_supports("avx2");
 }
 
 LaneRunner::LaneRunner(const pso::Params& params, const field::GridField& grid,
@@ -486,13 +488,14 @@ void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
     }
     // Lanes that ended compute one update too many; it is thrown away with the refill.
     if ((live & ~ended) != 0) {
-      s.spso2011 ? update_swarm<true>(s, *st, live & ~ended) : update_swarm<false>(s, *st, live & ~ended);
+      s.spso2011 ? update_swarm<true>(s, *st, live & ~ended)
+                 : update_swarm<false>(s, *st, live & ~ended);
     }
     for (unsigned m = ended; m != 0; m &= m - 1) {
       const int j = __builtin_ctz(m);
       RunResult& r = out[st->run[j]];
-      r = RunResult{st->gbc[j], {st->gbx[j], st->gby[j]}, st->completed[j], st->dist[j],
-                    n * (st->completed[j] + 1), stop[j]};
+      r = RunResult{st->gbc[j],  {st->gbx[j], st->gby[j]},   st->completed[j],
+                    st->dist[j], n * (st->completed[j] + 1), stop[j]};
       if (st->bad[j]) r.samples = -1;
       refill(j);
     }

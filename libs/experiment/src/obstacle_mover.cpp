@@ -108,8 +108,7 @@ void ObstacleMover::begin_run(std::uint64_t seed, const std::vector<Eigen::Vecto
   targets_.resize(initial.size());
 }
 
-void ObstacleMover::move(const MoveRequest& request, const field::Field& field,
-                         MoveOutcome& out) {
+void ObstacleMover::move(const MoveRequest& request, const field::Field& field, MoveOutcome& out) {
   const auto& from = *request.from;
   const auto& targets = *request.targets;
   const std::size_t n = from.size();

@@ -54,13 +54,13 @@ void print_table(std::ostream& out, const FileOutcome& outcome) {
 nlohmann::json to_json(const SetOutcome& outcome) {
   const SetSummary& m = outcome.summary;
   nlohmann::json out = {{"set", outcome.set->id},
-          {"runs", m.runs},
-          {"avg_gbest", m.avg_gbest_db},
-          {"std_gbest", m.std_gbest_db},
-          {"avg_iterations", m.avg_iterations},
-          {"avg_total_distance_mm", m.avg_total_distance_mm},
-          {"success_rate", m.success_rate},
-          {"seconds", m.seconds}};
+                        {"runs", m.runs},
+                        {"avg_gbest", m.avg_gbest_db},
+                        {"std_gbest", m.std_gbest_db},
+                        {"avg_iterations", m.avg_iterations},
+                        {"avg_total_distance_mm", m.avg_total_distance_mm},
+                        {"success_rate", m.success_rate},
+                        {"seconds", m.seconds}};
   // Only sets with obstacles carry it, so obstacle-free output is unchanged.
   if (outcome.set->obstacle_strategy > 0) out["obstacle_strategy"] = outcome.set->obstacle_strategy;
   return out;

@@ -11,14 +11,15 @@ namespace swarm::field {
 namespace {
 
 FieldPtr survey_from(const ConfigNode& n, const std::filesystem::path& base_dir) {
-  n.reject_unknown_keys({"type", "file", "grid_step_mm", "method", "neighbours", "kernel_sigma_mm",
-                         "idw_power"});
+  n.reject_unknown_keys(
+      {"type", "file", "grid_step_mm", "method", "neighbours", "kernel_sigma_mm", "idw_power"});
   SurveyOptions o;
   std::filesystem::path file = n.string("file", std::nullopt);
   if (file.is_relative()) file = base_dir / file;
   o.grid_step_mm = n.number("grid_step_mm", o.grid_step_mm, 1.0, 1000.0);
-  const std::string method = n.string("method", "gaussian_kernel", {"gaussian_kernel", "idw", "nearest"});
-  o.method = method == "idw" ? Interpolation::idw
+  const std::string method =
+      n.string("method", "gaussian_kernel", {"gaussian_kernel", "idw", "nearest"});
+  o.method = method == "idw"       ? Interpolation::idw
              : method == "nearest" ? Interpolation::nearest
                                    : Interpolation::gaussian_kernel;
   o.neighbours = static_cast<int>(n.integer("neighbours", o.neighbours, 1, 256));
@@ -44,7 +45,8 @@ FieldPtr synthetic_from(const ConfigNode& n) {
   p.path_loss_exponent = n.number("path_loss_exponent", p.path_loss_exponent, 0.0, 10.0);
   p.reference_distance_mm = n.number("reference_distance_mm", p.reference_distance_mm, 1.0, 1e6);
   p.shadowing_sigma_db = n.number("shadowing_sigma_db", p.shadowing_sigma_db, 0.0, 30.0);
-  p.shadowing_correlation_mm = n.number("shadowing_correlation_mm", p.shadowing_correlation_mm, 0.0, 1e5);
+  p.shadowing_correlation_mm =
+      n.number("shadowing_correlation_mm", p.shadowing_correlation_mm, 0.0, 1e5);
   p.fading_sigma_db = n.number("fading_sigma_db", p.fading_sigma_db, 0.0, 30.0);
   p.fading_correlation_mm = n.number("fading_correlation_mm", p.fading_correlation_mm, 0.0, 1e5);
   p.grid_step_mm = n.number("grid_step_mm", p.grid_step_mm, 1.0, 1000.0);
@@ -56,8 +58,8 @@ FieldPtr synthetic_from(const ConfigNode& n) {
 }
 
 FieldPtr theoretical_from(const ConfigNode& n) {
-  n.reject_unknown_keys({"type", "width_mm", "height_mm", "source_x_mm", "source_y_mm", "source_dbm",
-                         "alpha", "distance_unit_mm"});
+  n.reject_unknown_keys({"type", "width_mm", "height_mm", "source_x_mm", "source_y_mm",
+                         "source_dbm", "alpha", "distance_unit_mm"});
   TheoreticalParams p;
   p.bounds.max_x_mm = n.number("width_mm", p.bounds.width_mm(), 100.0, 1e6);
   p.bounds.max_y_mm = n.number("height_mm", p.bounds.height_mm(), 100.0, 1e6);
@@ -73,7 +75,8 @@ FieldPtr theoretical_from(const ConfigNode& n) {
 
 FieldPtr field_from_config(const ConfigNode& node, const std::filesystem::path& base_dir) {
   if (!node.is_object()) node.fail("", "a field must be a JSON object with a \"type\"");
-  const std::string type = node.string("type", std::nullopt, {"default", "survey", "synthetic", "theoretical"});
+  const std::string type =
+      node.string("type", std::nullopt, {"default", "survey", "synthetic", "theoretical"});
   if (type == "default") {
     node.reject_unknown_keys({"type"});
     return default_map();

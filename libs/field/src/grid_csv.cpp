@@ -24,8 +24,9 @@ void write_grid_csv(const Field& field, const std::filesystem::path& file, doubl
   if (!out) throw_input_error(file.string(), "", "cannot be opened for writing");
   out << "# Regular-grid RSSI survey written by swarm::field::write_grid_csv.\n"
       << "# Field: " << field.describe() << "\n"
-      << "# Grid: " << g.nx << " x " << g.ny << " nodes, step " << g.step_x_mm << " x " << g.step_y_mm
-      << " mm, from (" << g.origin_x_mm << ", " << g.origin_y_mm << ") mm. Between nodes the field is "
+      << "# Grid: " << g.nx << " x " << g.ny << " nodes, step " << g.step_x_mm << " x "
+      << g.step_y_mm << " mm, from (" << g.origin_x_mm << ", " << g.origin_y_mm
+      << ") mm. Between nodes the field is "
       << "bilinear; max " << field.max_dbm() << " dBm at (" << field.argmax_mm().x() << ", "
       << field.argmax_mm().y() << ") mm.\n"
       << "x_mm,y_mm,rssi_dbm\n";

@@ -62,7 +62,8 @@ GridField::GridField(GridGeometry geometry, std::vector<double> values, std::str
   centroid /= tied;
   argmax_mm_ = node_of(best);
   for (std::size_t i = best; i < values_.size(); ++i) {
-    if (values_[i] == max_dbm_ && (node_of(i) - centroid).squaredNorm() < (argmax_mm_ - centroid).squaredNorm()) {
+    if (values_[i] == max_dbm_ &&
+        (node_of(i) - centroid).squaredNorm() < (argmax_mm_ - centroid).squaredNorm()) {
       argmax_mm_ = node_of(i);
     }
   }

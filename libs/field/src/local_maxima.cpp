@@ -11,7 +11,8 @@ std::vector<LocalMaximum> find_local_maxima(const Field& field, double step_mm) 
   const int nx = g.nx, ny = g.ny;
   std::vector<double> v(static_cast<std::size_t>(nx) * ny);
   for (int iy = 0; iy < ny; ++iy) {
-    for (int ix = 0; ix < nx; ++ix) v[static_cast<std::size_t>(iy) * nx + ix] = field.rssi_dbm(g.node_mm(ix, iy));
+    for (int ix = 0; ix < nx; ++ix)
+      v[static_cast<std::size_t>(iy) * nx + ix] = field.rssi_dbm(g.node_mm(ix, iy));
   }
   std::vector<char> seen(v.size(), 0);
   std::vector<int> stack, plateau;
@@ -51,13 +52,15 @@ std::vector<LocalMaximum> find_local_maxima(const Field& field, double step_mm) 
       centroid /= static_cast<double>(plateau.size());
       int middle = plateau.front();
       for (int c : plateau) {
-        if ((node(c) - centroid).squaredNorm() < (node(middle) - centroid).squaredNorm()) middle = c;
+        if ((node(c) - centroid).squaredNorm() < (node(middle) - centroid).squaredNorm())
+          middle = c;
       }
       maxima.push_back({node(middle), level, static_cast<int>(plateau.size())});
     }
   }
-  std::stable_sort(maxima.begin(), maxima.end(),
-                   [](const LocalMaximum& a, const LocalMaximum& b) { return a.value_dbm > b.value_dbm; });
+  std::stable_sort(maxima.begin(), maxima.end(), [](const LocalMaximum& a, const LocalMaximum& b) {
+    return a.value_dbm > b.value_dbm;
+  });
   return maxima;
 }
 

@@ -17,7 +17,8 @@ SpotIndex::SpotIndex(const std::vector<Eigen::Vector2d>& points) : points_(point
   if (points.empty()) min_x_ = min_y_ = max_x = max_y = 0.0;
   // About two points per cell on average.
   const double area = std::max(1.0, (max_x - min_x_) * (max_y - min_y_));
-  cell_ = std::max(1.0, std::sqrt(2.0 * area / static_cast<double>(std::max<std::size_t>(1, points.size()))));
+  cell_ = std::max(
+      1.0, std::sqrt(2.0 * area / static_cast<double>(std::max<std::size_t>(1, points.size()))));
   nx_ = static_cast<int>((max_x - min_x_) / cell_) + 1;
   ny_ = static_cast<int>((max_y - min_y_) / cell_) + 1;
   std::vector<int> cell_of(points.size());

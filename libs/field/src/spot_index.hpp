@@ -1,9 +1,8 @@
 #pragma once
 // Bucket grid over scattered points for k-nearest-neighbour queries (private to swarm_field).
+#include <Eigen/Core>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace swarm::field::detail {
 

@@ -17,7 +17,8 @@ namespace {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -81,21 +82,23 @@ SurveySamples read_survey_csv(const std::filesystem::path& file) {
         if (cells[i] == "y_mm") col_y = static_cast<int>(i);
         if (cells[i] == "rssi_dbm") col_rssi = static_cast<int>(i);
       }
-      for (auto [col, label] : {std::pair{col_x, "x_mm"}, std::pair{col_y, "y_mm"},
-                                std::pair{col_rssi, "rssi_dbm"}}) {
+      for (auto [col, label] :
+           {std::pair{col_x, "x_mm"}, std::pair{col_y, "y_mm"}, std::pair{col_rssi, "rssi_dbm"}}) {
         if (col < 0) {
-          throw_input_error(where, "header", std::string("missing column ") + label +
-                                                 " (expected x_mm,y_mm,rssi_dbm)",
-                            quoted(text));
+          throw_input_error(
+              where, "header",
+              std::string("missing column ") + label + " (expected x_mm,y_mm,rssi_dbm)",
+              quoted(text));
         }
       }
       columns = cells.size();
       continue;
     }
     if (cells.size() != columns) {
-      throw_input_error(where, "", "expected " + std::to_string(columns) + " columns, found " +
-                                       std::to_string(cells.size()),
-                        quoted(text));
+      throw_input_error(
+          where, "",
+          "expected " + std::to_string(columns) + " columns, found " + std::to_string(cells.size()),
+          quoted(text));
     }
     const double x = parse_number(cells[col_x], where, "x_mm");
     const double y = parse_number(cells[col_y], where, "y_mm");
@@ -116,7 +119,8 @@ SurveySamples read_survey_csv(const std::filesystem::path& file) {
   const auto [min_y, max_y] = std::minmax_element(
       distinct.begin(), distinct.end(), [](auto& a, auto& b) { return a.second < b.second; });
   if (min_x->first == max_x->first || min_y->second == max_y->second) {
-    throw_input_error(name, "", "all positions lie on one axis-parallel line: the survey covers no area");
+    throw_input_error(name, "",
+                      "all positions lie on one axis-parallel line: the survey covers no area");
   }
   return out;
 }

@@ -69,7 +69,8 @@ double SpotInterpolator::estimate(const Eigen::Vector2d& p, const Eigen::Vector2
   if (near.empty()) return std::nan("");
   if (opt.method == Interpolation::nearest) return values[near.front().second];
   // IDW's weight is infinite on a spot: it passes through it exactly.
-  if (opt.method == Interpolation::idw && near.front().first < 1e-12) return values[near.front().second];
+  if (opt.method == Interpolation::idw && near.front().first < 1e-12)
+    return values[near.front().second];
   double weight_sum = 0.0, value_sum = 0.0;
   if (opt.method == Interpolation::idw) {
     for (const auto& [d2, i] : near) {
@@ -158,9 +159,12 @@ FieldPtr grid_as_is(const SurveySpots& spots, const std::string& description) {
 
 std::string method_name(Interpolation m) {
   switch (m) {
-    case Interpolation::gaussian_kernel: return "gaussian_kernel";
-    case Interpolation::idw: return "idw";
-    case Interpolation::nearest: return "nearest";
+    case Interpolation::gaussian_kernel:
+      return "gaussian_kernel";
+    case Interpolation::idw:
+      return "idw";
+    case Interpolation::nearest:
+      return "nearest";
   }
   return "?";
 }
@@ -190,9 +194,8 @@ FieldPtr survey_field(const SurveySamples& samples, const SurveyOptions& options
       values[static_cast<std::size_t>(iy) * g.nx + ix] = interp.estimate(g.node_mm(ix, iy));
     }
   }
-  std::string description = "survey " + name + " (" + counts + "; " +
-                            method_name(options.method) + " on a " +
-                            std::to_string(g.nx) + "x" + std::to_string(g.ny) + " grid)";
+  std::string description = "survey " + name + " (" + counts + "; " + method_name(options.method) +
+                            " on a " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + " grid)";
   return std::make_shared<GridField>(g, std::move(values), std::move(description));
 }
 

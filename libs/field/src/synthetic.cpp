@@ -56,7 +56,8 @@ std::vector<double> correlated_field(std::mt19937_64& rng, int nx, int ny, doubl
   for (int y = 0; y < py; ++y) {
     for (int x = 0; x < nx; ++x) {
       double acc = 0.0;
-      for (int k = 0; k <= 2 * half; ++k) acc += kernel[k] * white[static_cast<std::size_t>(y) * px + x + k];
+      for (int k = 0; k <= 2 * half; ++k)
+        acc += kernel[k] * white[static_cast<std::size_t>(y) * px + x + k];
       rows[static_cast<std::size_t>(y) * nx + x] = acc;
     }
   }
@@ -65,7 +66,8 @@ std::vector<double> correlated_field(std::mt19937_64& rng, int nx, int ny, doubl
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) {
       double acc = 0.0;
-      for (int k = 0; k <= 2 * half; ++k) acc += kernel[k] * rows[static_cast<std::size_t>(y + k) * nx + x];
+      for (int k = 0; k <= 2 * half; ++k)
+        acc += kernel[k] * rows[static_cast<std::size_t>(y + k) * nx + x];
       out[static_cast<std::size_t>(y) * nx + x] = acc * scale;
     }
   }
@@ -84,22 +86,29 @@ void check(bool ok, const char* key, const std::string& problem, double value) {
 
 FieldPtr make_synthetic(const SyntheticMapParams& p) {
   const Bounds& b = p.bounds;
-  check(b.width_mm() > 0.0 && std::isfinite(b.width_mm()), "bounds", "width must be positive", b.width_mm());
-  check(b.height_mm() > 0.0 && std::isfinite(b.height_mm()), "bounds", "height must be positive", b.height_mm());
+  check(b.width_mm() > 0.0 && std::isfinite(b.width_mm()), "bounds", "width must be positive",
+        b.width_mm());
+  check(b.height_mm() > 0.0 && std::isfinite(b.height_mm()), "bounds", "height must be positive",
+        b.height_mm());
   check(b.contains(p.source_mm), "source_mm", "must lie inside the bounds", p.source_mm.x());
   check(std::isfinite(p.source_dbm), "source_dbm", "must be finite", p.source_dbm);
   check(p.path_loss_exponent >= 0.0 && p.path_loss_exponent <= 10.0, "path_loss_exponent",
         "must be in [0, 10]", p.path_loss_exponent);
-  check(p.reference_distance_mm > 0.0, "reference_distance_mm", "must be positive", p.reference_distance_mm);
+  check(p.reference_distance_mm > 0.0, "reference_distance_mm", "must be positive",
+        p.reference_distance_mm);
   check(p.shadowing_sigma_db >= 0.0 && p.shadowing_sigma_db <= 30.0, "shadowing_sigma_db",
         "must be in [0, 30]", p.shadowing_sigma_db);
   check(p.fading_sigma_db >= 0.0 && p.fading_sigma_db <= 30.0, "fading_sigma_db",
         "must be in [0, 30]", p.fading_sigma_db);
-  check(p.shadowing_correlation_mm >= 0.0, "shadowing_correlation_mm", "must be >= 0", p.shadowing_correlation_mm);
-  check(p.fading_correlation_mm >= 0.0, "fading_correlation_mm", "must be >= 0", p.fading_correlation_mm);
+  check(p.shadowing_correlation_mm >= 0.0, "shadowing_correlation_mm", "must be >= 0",
+        p.shadowing_correlation_mm);
+  check(p.fading_correlation_mm >= 0.0, "fading_correlation_mm", "must be >= 0",
+        p.fading_correlation_mm);
   check(p.grid_step_mm > 0.0, "grid_step_mm", "must be positive", p.grid_step_mm);
-  const double max_nodes = (b.width_mm() / p.grid_step_mm + 2) * (b.height_mm() / p.grid_step_mm + 2);
-  check(max_nodes <= 2.5e7, "grid_step_mm", "gives more than 25 million grid nodes", p.grid_step_mm);
+  const double max_nodes =
+      (b.width_mm() / p.grid_step_mm + 2) * (b.height_mm() / p.grid_step_mm + 2);
+  check(max_nodes <= 2.5e7, "grid_step_mm", "gives more than 25 million grid nodes",
+        p.grid_step_mm);
   check(p.source_margin_db > 0.0, "source_margin_db", "must be positive", p.source_margin_db);
   check(p.source_plateau_radius_mm >= 0.0 &&
             p.source_plateau_radius_mm <= 0.25 * std::min(b.width_mm(), b.height_mm()),
@@ -116,8 +125,10 @@ FieldPtr make_synthetic(const SyntheticMapParams& p) {
 
   std::mt19937_64 rng(p.seed);
   const double step = 0.5 * (g.step_x_mm + g.step_y_mm);
-  const std::vector<double> shadow = correlated_field(rng, g.nx, g.ny, p.shadowing_correlation_mm / step);
-  const std::vector<double> fade = correlated_field(rng, g.nx, g.ny, p.fading_correlation_mm / step);
+  const std::vector<double> shadow =
+      correlated_field(rng, g.nx, g.ny, p.shadowing_correlation_mm / step);
+  const std::vector<double> fade =
+      correlated_field(rng, g.nx, g.ny, p.fading_correlation_mm / step);
 
   std::vector<double> values(static_cast<std::size_t>(g.nx) * g.ny);
   const double cap = p.source_dbm - p.source_margin_db;
@@ -125,7 +136,8 @@ FieldPtr make_synthetic(const SyntheticMapParams& p) {
     for (int ix = 0; ix < g.nx; ++ix) {
       const std::size_t i = static_cast<std::size_t>(iy) * g.nx + ix;
       const double d = (g.node_mm(ix, iy) - source).norm();
-      double v = p.source_dbm - 10.0 * p.path_loss_exponent * std::log10(1.0 + d / p.reference_distance_mm) +
+      double v = p.source_dbm -
+                 10.0 * p.path_loss_exponent * std::log10(1.0 + d / p.reference_distance_mm) +
                  p.shadowing_sigma_db * shadow[i] + p.fading_sigma_db * fade[i];
       if (p.quantize_to_whole_dbm) v = std::round(v);
       values[i] = d <= p.source_plateau_radius_mm ? p.source_dbm : std::min(v, cap);
@@ -134,12 +146,13 @@ FieldPtr make_synthetic(const SyntheticMapParams& p) {
   values[static_cast<std::size_t>(sy) * g.nx + sx] = p.source_dbm;  // also with radius 0
 
   std::ostringstream d;
-  d << "synthetic map seed " << p.seed << ": " << b.width_mm() << " x " << b.height_mm() << " mm, source "
-    << p.source_dbm << " dBm at (" << source.x() << ", " << source.y() << ") mm, n " << p.path_loss_exponent
-    << ", shadowing " << p.shadowing_sigma_db << " dB/" << p.shadowing_correlation_mm << " mm, fading "
-    << p.fading_sigma_db << " dB/" << p.fading_correlation_mm << " mm, grid " << p.grid_step_mm << " mm"
-    << (p.quantize_to_whole_dbm ? ", whole dBm" : "") << ", source plateau " << p.source_plateau_radius_mm
-    << " mm";
+  d << "synthetic map seed " << p.seed << ": " << b.width_mm() << " x " << b.height_mm()
+    << " mm, source " << p.source_dbm << " dBm at (" << source.x() << ", " << source.y()
+    << ") mm, n " << p.path_loss_exponent << ", shadowing " << p.shadowing_sigma_db << " dB/"
+    << p.shadowing_correlation_mm << " mm, fading " << p.fading_sigma_db << " dB/"
+    << p.fading_correlation_mm << " mm, grid " << p.grid_step_mm << " mm"
+    << (p.quantize_to_whole_dbm ? ", whole dBm" : "") << ", source plateau "
+    << p.source_plateau_radius_mm << " mm";
   return std::make_shared<GridField>(g, std::move(values), d.str());
 }
 

@@ -98,9 +98,9 @@ bool is_axis_aligned_rectangle(const Polygon& p) {
 
 Polygon rectangle(double min_x_mm, double min_y_mm, double max_x_mm, double max_y_mm,
                   std::string name) {
-  return Polygon{std::move(name),
-                 {{min_x_mm, min_y_mm}, {max_x_mm, min_y_mm}, {max_x_mm, max_y_mm},
-                  {min_x_mm, max_y_mm}}};
+  return Polygon{
+      std::move(name),
+      {{min_x_mm, min_y_mm}, {max_x_mm, min_y_mm}, {max_x_mm, max_y_mm}, {min_x_mm, max_y_mm}}};
 }
 
 ObstacleMap::ObstacleMap(Polygon arena, std::vector<Polygon> obstacles, std::string source)

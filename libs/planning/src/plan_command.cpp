@@ -19,8 +19,10 @@ void write_file(const std::filesystem::path& file, const std::string& text) {
 
 void run_plan_command(const PlanCommand& command, std::ostream& stdout_stream) {
   if (command.scenario.empty()) {
-    if (command.map.empty()) throw_input_error("swarm-plan", "SCENARIO", "give a scenario file (or --map with --svg)");
-    if (command.svg.empty()) throw_input_error("swarm-plan", "--map", "needs --svg to say where the picture goes");
+    if (command.map.empty())
+      throw_input_error("swarm-plan", "SCENARIO", "give a scenario file (or --map with --svg)");
+    if (command.svg.empty())
+      throw_input_error("swarm-plan", "--map", "needs --svg to say where the picture goes");
     const PlanningProblem problem(load_obstacle_map(command.map), PlanningOptions{});
     write_file(command.svg, render_svg(problem));
     return;

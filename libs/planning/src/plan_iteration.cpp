@@ -10,25 +10,38 @@ namespace swarm::planning {
 
 std::string to_string(ChangeReason r) {
   switch (r) {
-    case ChangeReason::kClampedToArena: return "clamped_to_arena";
-    case ChangeReason::kTargetInObstacle: return "target_in_obstacle";
-    case ChangeReason::kStrategy1RandomStep: return "strategy1_random_step";
-    case ChangeReason::kStrategy1Fallback: return "strategy1_fallback";
-    case ChangeReason::kStrategy2BoundaryMax: return "strategy2_boundary_max";
-    case ChangeReason::kEndPointArranged: return "end_point_arranged";
-    case ChangeReason::kArrangementFallback: return "arrangement_fallback";
-    case ChangeReason::kUnreachable: return "unreachable";
-    case ChangeReason::kStartRepaired: return "start_repaired";
+    case ChangeReason::kClampedToArena:
+      return "clamped_to_arena";
+    case ChangeReason::kTargetInObstacle:
+      return "target_in_obstacle";
+    case ChangeReason::kStrategy1RandomStep:
+      return "strategy1_random_step";
+    case ChangeReason::kStrategy1Fallback:
+      return "strategy1_fallback";
+    case ChangeReason::kStrategy2BoundaryMax:
+      return "strategy2_boundary_max";
+    case ChangeReason::kEndPointArranged:
+      return "end_point_arranged";
+    case ChangeReason::kArrangementFallback:
+      return "arrangement_fallback";
+    case ChangeReason::kUnreachable:
+      return "unreachable";
+    case ChangeReason::kStartRepaired:
+      return "start_repaired";
   }
   return "?";
 }
 
 std::string to_string(StaticDecision d) {
   switch (d) {
-    case StaticDecision::kClear: return "clear";
-    case StaticDecision::kRandomStep: return "strategy1";
-    case StaticDecision::kBug1: return "strategy2";
-    case StaticDecision::kRouted: return "routed";
+    case StaticDecision::kClear:
+      return "clear";
+    case StaticDecision::kRandomStep:
+      return "strategy1";
+    case StaticDecision::kBug1:
+      return "strategy2";
+    case StaticDecision::kRouted:
+      return "routed";
   }
   return "?";
 }
@@ -89,8 +102,7 @@ void check_inputs(const PlanningProblem& problem, const std::vector<Vec2>& curre
 }  // namespace
 
 IterationPlan plan_iteration(const PlanningProblem& problem, const std::vector<Vec2>& current_mm,
-                             const std::vector<Vec2>& targets_mm, const Sampler& sample,
-                             Rng& rng) {
+                             const std::vector<Vec2>& targets_mm, const Sampler& sample, Rng& rng) {
   check_inputs(problem, current_mm, targets_mm);
   const auto& ws = problem.workspace();
   const PlanningOptions& o = problem.options();
@@ -130,18 +142,18 @@ IterationPlan plan_iteration(const PlanningProblem& problem, const std::vector<V
     const detail::ArrangementResult arranged = detail::arrange_end_points(ws, o, ends, holds, rng);
     plan.arrangement_sweeps = arranged.sweeps;
     if (arranged.fallback) {
-      plan.notes.push_back("Algorithm 2 did not separate the end points within " +
-                           std::to_string(o.arrangement_max_sweeps) + " sweeps: " +
-                           (arranged.held ? "every robot holds its position"
-                                          : "greedy placement used"));
+      plan.notes.push_back(
+          "Algorithm 2 did not separate the end points within " +
+          std::to_string(o.arrangement_max_sweeps) + " sweeps: " +
+          (arranged.held ? "every robot holds its position" : "greedy placement used"));
     }
     const std::vector<Vec2> none;
     const detail::Router static_router(ws, none, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       if ((ends[i] - before[i]).norm() <= 0.0) continue;
       RobotPlan& rp = plan.robots[i];
-      const ChangeReason why = arranged.fallback ? ChangeReason::kArrangementFallback
-                                                 : ChangeReason::kEndPointArranged;
+      const ChangeReason why =
+          arranged.fallback ? ChangeReason::kArrangementFallback : ChangeReason::kEndPointArranged;
       rp.changes.push_back({why, "end point moved " + detail::point_text(before[i]) + " -> " +
                                      point_text(ends[i]) + " to keep 2R from the others"});
       rp.final_value_dbm.reset();
@@ -159,10 +171,10 @@ IterationPlan plan_iteration(const PlanningProblem& problem, const std::vector<V
       const detail::Router::Reach leg = static_router.path_or_nearest(from, ends[i]);
       detail::append_path(rp.waypoints_mm, leg.path);
       if (!leg.reached) {
-        rp.changes.push_back({ChangeReason::kUnreachable,
-                              "arranged end point " + point_text(ends[i]) +
-                                  " is not reachable: nearest reachable point " +
-                                  point_text(rp.waypoints_mm.back())});
+        rp.changes.push_back(
+            {ChangeReason::kUnreachable, "arranged end point " + point_text(ends[i]) +
+                                             " is not reachable: nearest reachable point " +
+                                             point_text(rp.waypoints_mm.back())});
       }
     }
     detail::sequence_moves(ws, o.robot_radius_mm, escape, plan);

@@ -6,7 +6,9 @@
 namespace swarm::planning {
 namespace {
 
-nlohmann::json point_json(const Eigen::Vector2d& p) { return nlohmann::json::array({p.x(), p.y()}); }
+nlohmann::json point_json(const Eigen::Vector2d& p) {
+  return nlohmann::json::array({p.x(), p.y()});
+}
 
 Eigen::Vector2d read_point(const ConfigNode& parent, std::string_view key) {
   const std::vector<double> xy = parent.numbers(key, -1e12, 1e12);
@@ -59,15 +61,17 @@ nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& i
     j["hit_obstacle"] = r.hit_obstacle;
     j["strategy1_tries"] = r.strategy1_tries;
     j["changes"] = nlohmann::json::array();
-    for (const auto& c : r.changes) j["changes"].push_back({{"reason", to_string(c.reason)}, {"text", c.text}});
+    for (const auto& c : r.changes)
+      j["changes"].push_back({{"reason", to_string(c.reason)}, {"text", c.text}});
     j["waypoints_mm"] = nlohmann::json::array();
     for (const auto& w : r.waypoints_mm) j["waypoints_mm"].push_back(point_json(w));
     j["turn_ends"] = r.turn_ends;
     j["driven_mm"] = r.driven_mm;
     j["boundary_samples"] = nlohmann::json::array();
     for (const auto& s : r.boundary_samples) {
-      j["boundary_samples"].push_back(
-          {{"position_mm", point_json(s.position_mm)}, {"value_dbm", s.value_dbm}, {"arc_mm", s.arc_mm}});
+      j["boundary_samples"].push_back({{"position_mm", point_json(s.position_mm)},
+                                       {"value_dbm", s.value_dbm},
+                                       {"arc_mm", s.arc_mm}});
     }
     if (r.final_value_dbm) j["final_value_dbm"] = *r.final_value_dbm;
     out["robots"].push_back(std::move(j));
@@ -76,8 +80,10 @@ nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& i
 }
 
 IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
-  root.reject_unknown_keys({"format", "mode", "turn_order", "arrangement_sweeps", "notes", "robots"});
-  if (root.string("format", std::nullopt) != "swarm-plan/1") root.fail("format", "must be \"swarm-plan/1\"");
+  root.reject_unknown_keys(
+      {"format", "mode", "turn_order", "arrangement_sweeps", "notes", "robots"});
+  if (root.string("format", std::nullopt) != "swarm-plan/1")
+    root.fail("format", "must be \"swarm-plan/1\"");
   IterationPlan plan;
   plan.mode = enum_from(root, "mode", kModes);
   plan.arrangement_sweeps = static_cast<int>(root.integer("arrangement_sweeps", 0, 0, 1000000000));
@@ -89,11 +95,12 @@ IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
   }
   ids.clear();
   for (const ConfigNode& r : root.elements("robots")) {
-    r.reject_unknown_keys({"id", "requested_target_mm", "final_target_mm", "target_changed", "decision",
-                           "hit_obstacle", "strategy1_tries", "changes", "waypoints_mm", "turn_ends",
-                           "driven_mm", "boundary_samples", "final_value_dbm"});
+    r.reject_unknown_keys({"id", "requested_target_mm", "final_target_mm", "target_changed",
+                           "decision", "hit_obstacle", "strategy1_tries", "changes", "waypoints_mm",
+                           "turn_ends", "driven_mm", "boundary_samples", "final_value_dbm"});
     RobotPlan p;
-    ids.push_back(static_cast<int>(r.integer("id", std::nullopt, 0, std::numeric_limits<int>::max())));
+    ids.push_back(
+        static_cast<int>(r.integer("id", std::nullopt, 0, std::numeric_limits<int>::max())));
     p.requested_target_mm = read_point(r, "requested_target_mm");
     p.final_target_mm = read_point(r, "final_target_mm");
     p.target_changed = r.boolean("target_changed", std::nullopt);
@@ -123,18 +130,22 @@ IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
     if (r.has("boundary_samples")) {
       for (const ConfigNode& s : r.elements("boundary_samples")) {
         s.reject_unknown_keys({"position_mm", "value_dbm", "arc_mm"});
-        p.boundary_samples.push_back({read_point(s, "position_mm"), s.number("value_dbm", std::nullopt, -1e6, 1e6),
+        p.boundary_samples.push_back({read_point(s, "position_mm"),
+                                      s.number("value_dbm", std::nullopt, -1e6, 1e6),
                                       s.number("arc_mm", std::nullopt, 0.0, 1e12)});
       }
     }
-    if (r.has("final_value_dbm")) p.final_value_dbm = r.number("final_value_dbm", std::nullopt, -1e6, 1e6);
+    if (r.has("final_value_dbm"))
+      p.final_value_dbm = r.number("final_value_dbm", std::nullopt, -1e6, 1e6);
     plan.robots.push_back(std::move(p));
   }
   if (root.has("turn_order")) {
     for (const ConfigNode& t : root.elements("turn_order")) {
       const auto& j = t.json();
-      const auto it = j.is_number_integer() ? std::find(ids.begin(), ids.end(), j.get<int>()) : ids.end();
-      if (it == ids.end()) throw_input_error(t.source(), t.path(), "must be the id of a robot in the plan", j.dump());
+      const auto it =
+          j.is_number_integer() ? std::find(ids.begin(), ids.end(), j.get<int>()) : ids.end();
+      if (it == ids.end())
+        throw_input_error(t.source(), t.path(), "must be the id of a robot in the plan", j.dump());
       plan.turn_order.push_back(static_cast<std::size_t>(it - ids.begin()));
     }
   }

@@ -30,9 +30,10 @@ void validate(const PlanningOptions& o) {
   check_range("repulsion_scale", o.repulsion_scale, 0.0, 1.0, true);
   check_range("arrangement_slack_mm", o.arrangement_slack_mm, 0.0, o.robot_radius_mm, true);
   if (!(o.arrangement_gap_mm >= 0.0 && o.arrangement_gap_mm < o.arrangement_slack_mm)) {
-    throw_input_error("planning options", "arrangement_gap_mm",
-                      "must be in [0, arrangement_slack_mm = " + number_text(o.arrangement_slack_mm) + ")",
-                      number_text(o.arrangement_gap_mm));
+    throw_input_error(
+        "planning options", "arrangement_gap_mm",
+        "must be in [0, arrangement_slack_mm = " + number_text(o.arrangement_slack_mm) + ")",
+        number_text(o.arrangement_gap_mm));
   }
   check_range("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1e6, false);
   check_range("strategy1_max_tries", o.strategy1_max_tries, 1, 1e6, false);
@@ -44,9 +45,12 @@ void validate(const PlanningOptions& o) {
 
 std::string to_string(StaticStrategy s) {
   switch (s) {
-    case StaticStrategy::kNone: return "none";
-    case StaticStrategy::kRandomStep: return "strategy1";
-    case StaticStrategy::kBug1: return "strategy2";
+    case StaticStrategy::kNone:
+      return "none";
+    case StaticStrategy::kRandomStep:
+      return "strategy1";
+    case StaticStrategy::kBug1:
+      return "strategy2";
   }
   return "?";
 }

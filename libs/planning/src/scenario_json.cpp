@@ -23,14 +23,17 @@ std::vector<Eigen::Vector2d> read_vertices(const ConfigNode& parent, std::string
     }
     const Eigen::Vector2d p(j[0].get<double>(), j[1].get<double>());
     if (!p.allFinite() || std::abs(p.x()) > 1e9 || std::abs(p.y()) > 1e9) {
-      throw_input_error(v.source(), v.path(), "coordinates must be finite, |x|,|y| <= 1e9 mm", j.dump());
+      throw_input_error(v.source(), v.path(), "coordinates must be finite, |x|,|y| <= 1e9 mm",
+                        j.dump());
     }
     out.push_back(p);
   }
   return out;
 }
 
-nlohmann::json point_json(const Eigen::Vector2d& p) { return nlohmann::json::array({p.x(), p.y()}); }
+nlohmann::json point_json(const Eigen::Vector2d& p) {
+  return nlohmann::json::array({p.x(), p.y()});
+}
 
 nlohmann::json polygon_json(const Polygon& p) {
   nlohmann::json vertices = nlohmann::json::array();
@@ -66,14 +69,16 @@ ObstacleMap parse_obstacle_map(const ConfigNode& node) {
   } else {
     const Eigen::Vector2d lo = read_point(arena_node, "min_mm");
     const Eigen::Vector2d hi = read_point(arena_node, "max_mm");
-    if (!(hi.x() > lo.x() && hi.y() > lo.y())) arena_node.fail("max_mm", "must exceed min_mm in x and y");
+    if (!(hi.x() > lo.x() && hi.y() > lo.y()))
+      arena_node.fail("max_mm", "must exceed min_mm in x and y");
     arena = rectangle(lo.x(), lo.y(), hi.x(), hi.y(), arena.name);
   }
   std::vector<Polygon> obstacles;
   if (node.has("obstacles")) {
     for (const ConfigNode& o : node.elements("obstacles")) {
       o.reject_unknown_keys({"name", "vertices_mm"});
-      obstacles.push_back(Polygon{o.string("name", std::string()), read_vertices(o, "vertices_mm")});
+      obstacles.push_back(
+          Polygon{o.string("name", std::string()), read_vertices(o, "vertices_mm")});
     }
   }
   return ObstacleMap(std::move(arena), std::move(obstacles), node.source());
@@ -103,9 +108,9 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
   root.reject_unknown_keys({"description", "map_file", "arena", "obstacles", "robot_radius_mm",
                             "strategy", "collision_avoidance", "repulsion_scale", "seed",
                             "point_clearance_mm", "arrangement_slack_mm", "arrangement_gap_mm",
-                            "arrangement_max_sweeps",
-                            "strategy1_max_tries", "boundary_sample_spacing_mm",
-                            "boundary_max_samples", "field", "robots"});
+                            "arrangement_max_sweeps", "strategy1_max_tries",
+                            "boundary_sample_spacing_mm", "boundary_max_samples", "field",
+                            "robots"});
   std::optional<ObstacleMap> map;
   if (root.has("map_file")) {
     if (root.has("arena") || root.has("obstacles")) {
@@ -119,20 +124,27 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
   }
   PlanningOptions o;
   o.robot_radius_mm = root.number("robot_radius_mm", o.robot_radius_mm, 1.0, 10000.0);
-  o.strategy = parse_strategy(root.string("strategy", std::string("strategy1"),
-                                          {"strategy1", "strategy2", "none"}));
+  o.strategy = parse_strategy(
+      root.string("strategy", std::string("strategy1"), {"strategy1", "strategy2", "none"}));
   o.collision_avoidance = root.boolean("collision_avoidance", o.collision_avoidance);
   o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
   o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 1e-3, 1000.0);
-  o.arrangement_slack_mm = root.number("arrangement_slack_mm", o.arrangement_slack_mm, 1e-3, o.robot_radius_mm);
-  o.arrangement_gap_mm = root.number("arrangement_gap_mm", o.arrangement_gap_mm, 0.0, o.robot_radius_mm);
-  o.arrangement_max_sweeps = static_cast<int>(root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1000000));
-  o.strategy1_max_tries = static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
-  o.boundary_sample_spacing_mm = root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
-  o.boundary_max_samples = static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 3, 1000000));
+  o.arrangement_slack_mm =
+      root.number("arrangement_slack_mm", o.arrangement_slack_mm, 1e-3, o.robot_radius_mm);
+  o.arrangement_gap_mm =
+      root.number("arrangement_gap_mm", o.arrangement_gap_mm, 0.0, o.robot_radius_mm);
+  o.arrangement_max_sweeps = static_cast<int>(
+      root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1000000));
+  o.strategy1_max_tries =
+      static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
+  o.boundary_sample_spacing_mm =
+      root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
+  o.boundary_max_samples =
+      static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 3, 1000000));
 
   Scenario scenario{root.source(), std::move(*map), o, 1, std::nullopt, {}};
-  scenario.seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  scenario.seed = static_cast<std::uint64_t>(
+      root.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   if (root.has("field")) {
     const ConfigNode f = root.child("field");
     f.reject_unknown_keys({"source_mm", "p0_dbm", "exponent"});
@@ -143,7 +155,8 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
     scenario.field = model;
   }
   if (o.strategy == StaticStrategy::kBug1 && !scenario.field) {
-    root.fail("field", "strategy2 samples the field along obstacle boundaries: a field is required");
+    root.fail("field",
+              "strategy2 samples the field along obstacle boundaries: a field is required");
   }
   for (const ConfigNode& r : root.elements("robots")) {
     r.reject_unknown_keys({"id", "position_mm", "target_mm"});
@@ -181,7 +194,8 @@ nlohmann::json scenario_to_json(const Scenario& s) {
   }
   out["robots"] = nlohmann::json::array();
   for (const auto& r : s.robots) {
-    out["robots"].push_back({{"id", r.id}, {"position_mm", point_json(r.position_mm)},
+    out["robots"].push_back({{"id", r.id},
+                             {"position_mm", point_json(r.position_mm)},
                              {"target_mm", point_json(r.target_mm)}});
   }
   return out;

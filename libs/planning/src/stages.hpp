@@ -23,9 +23,9 @@ void plan_static_stage(const Workspace& ws, const PlanningOptions& options, cons
 
 struct ArrangementResult {
   int sweeps = 0;
-  bool converged = true;     ///< Algorithm 2 alone separated the end points
-  bool fallback = false;     ///< greedy placement used
-  bool held = false;         ///< even that failed: every robot keeps its start
+  bool converged = true;  ///< Algorithm 2 alone separated the end points
+  bool fallback = false;  ///< greedy placement used
+  bool held = false;      ///< even that failed: every robot keeps its start
 };
 /// Algorithm 2 on `ends` (in place); `holds` are the positions used if everything fails.
 ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions& options,

@@ -82,7 +82,8 @@ Exit first_exit(const Workspace& ws, const Vec2& a, const Vec2& b) {
       bg::intersection(query, BgSegment(to_bg(p0), to_bg(p1)), points);
       for (const auto& q : points) {
         const Vec2 v = to_vec(q);
-        hits.push_back(Hit{len > 0 ? (v - a).norm() / len : 0.0, r, ring.cum[k] + (v - p0).norm(), v});
+        hits.push_back(
+            Hit{len > 0 ? (v - a).norm() / len : 0.0, r, ring.cum[k] + (v - p0).norm(), v});
       }
     }
   }
@@ -124,8 +125,9 @@ void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, c
       plan.strategy1_tries = attempt;
       plan.waypoints_mm.push_back(e);
       plan.changes.push_back({ChangeReason::kStrategy1RandomStep,
-                              "step hit obstacle " + std::to_string(j) + ": random step of D_j = " +
-                                  mm(length) + " mm after " + std::to_string(attempt) + " draw(s)"});
+                              "step hit obstacle " + std::to_string(j) +
+                                  ": random step of D_j = " + mm(length) + " mm after " +
+                                  std::to_string(attempt) + " draw(s)"});
       return;
     }
   }
@@ -159,8 +161,7 @@ void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Ve
   }
   const FreeRing& ring = ws.free_rings()[exit.ring];
   const double perimeter = ring.perimeter();
-  const double spacing =
-      std::max(o.boundary_sample_spacing_mm, perimeter / o.boundary_max_samples);
+  const double spacing = std::max(o.boundary_sample_spacing_mm, perimeter / o.boundary_max_samples);
   const auto count = static_cast<std::size_t>(std::max(1.0, std::ceil(perimeter / spacing - 1e-9)));
   std::size_t best = 0;
   for (std::size_t k = 0; k < count; ++k) {
@@ -180,18 +181,16 @@ void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Ve
   plan.final_value_dbm = plan.boundary_samples[best].value_dbm;
   std::ostringstream text;
   text << "step hit obstacle " << plan.hit_obstacle << ": circumnavigated " << mm(perimeter)
-       << " mm sampling " << count << " points every " << mm(spacing)
-       << " mm, strongest " << plan.boundary_samples[best].value_dbm << " dBm reached "
-       << (forward ? "forward" : "backward") << " ("
-       << mm(forward ? ahead : perimeter - ahead) << " mm)";
+       << " mm sampling " << count << " points every " << mm(spacing) << " mm, strongest "
+       << plan.boundary_samples[best].value_dbm << " dBm reached "
+       << (forward ? "forward" : "backward") << " (" << mm(forward ? ahead : perimeter - ahead)
+       << " mm)";
   plan.changes.push_back({ChangeReason::kStrategy2BoundaryMax, text.str()});
 }
 
 }  // namespace
 
-std::string point_text(const Vec2& p) {
-  return "(" + mm(p.x()) + ", " + mm(p.y()) + ")";
-}
+std::string point_text(const Vec2& p) { return "(" + mm(p.x()) + ", " + mm(p.y()) + ")"; }
 
 double polyline_length(const std::vector<Vec2>& pts) {
   double length = 0.0;
@@ -211,10 +210,10 @@ void plan_static_stage(const Workspace& ws, const PlanningOptions& o, const Vec2
   Vec2 target = requested;
   if (!ws.point_in_arena_free(target)) {
     target = ws.project_to_free(target);
-    plan.changes.push_back({ChangeReason::kClampedToArena,
-                            "target " + point_text(requested) +
-                                " is outside the arena less the clearance: moved to " +
-                                point_text(target)});
+    plan.changes.push_back(
+        {ChangeReason::kClampedToArena, "target " + point_text(requested) +
+                                            " is outside the arena less the clearance: moved to " +
+                                            point_text(target)});
   }
   if (ws.segment_free(start, target)) {
     append_path(plan.waypoints_mm, {target});
@@ -234,10 +233,10 @@ void plan_static_stage(const Workspace& ws, const PlanningOptions& o, const Vec2
   plan.hit_obstacle = ws.first_blocker(start, target);
   if (!ws.point_free(target)) {
     const Vec2 moved = ws.project_to_free(target);
-    plan.changes.push_back({ChangeReason::kTargetInObstacle,
-                            "target " + point_text(target) +
-                                " is within the clearance of an obstacle: moved to " +
-                                point_text(moved)});
+    plan.changes.push_back(
+        {ChangeReason::kTargetInObstacle, "target " + point_text(target) +
+                                              " is within the clearance of an obstacle: moved to " +
+                                              point_text(moved)});
     target = moved;
   }
   const std::vector<Vec2> none;
@@ -245,10 +244,10 @@ void plan_static_stage(const Workspace& ws, const PlanningOptions& o, const Vec2
   Router::Reach reach = router.path_or_nearest(start, target);
   append_path(plan.waypoints_mm, reach.path);
   if (!reach.reached) {
-    plan.changes.push_back({ChangeReason::kUnreachable,
-                            "target " + point_text(target) +
-                                " is enclosed by obstacles: nearest reachable point " +
-                                point_text(plan.waypoints_mm.back())});
+    plan.changes.push_back(
+        {ChangeReason::kUnreachable, "target " + point_text(target) +
+                                         " is enclosed by obstacles: nearest reachable point " +
+                                         point_text(plan.waypoints_mm.back())});
   }
 }
 

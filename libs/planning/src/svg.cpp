@@ -43,17 +43,19 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
       << "\" viewBox=\"0 0 " << width << " " << height << "\">\n";
   // The file name only, so the picture does not depend on where the repository is checked out.
-  svg << "<title>" << std::filesystem::path(problem.map().source()).filename().string() << "</title>\n";
+  svg << "<title>" << std::filesystem::path(problem.map().source()).filename().string()
+      << "</title>\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg << "<polygon points=\"" << points(f, arena) << "\" fill=\"#fafafa\" stroke=\"black\" stroke-width=\"2\"/>\n";
+  svg << "<polygon points=\"" << points(f, arena)
+      << "\" fill=\"#fafafa\" stroke=\"black\" stroke-width=\"2\"/>\n";
   // Grid every metre.
   for (double x = std::ceil(f.min_x / 1000) * 1000; x <= f.max_x; x += 1000) {
-    svg << "<line x1=\"" << f.x(x) << "\" y1=\"" << f.y(f.min_y) << "\" x2=\"" << f.x(x) << "\" y2=\"" << f.y(f.max_y)
-        << "\" stroke=\"#e0e0e0\"/>\n";
+    svg << "<line x1=\"" << f.x(x) << "\" y1=\"" << f.y(f.min_y) << "\" x2=\"" << f.x(x)
+        << "\" y2=\"" << f.y(f.max_y) << "\" stroke=\"#e0e0e0\"/>\n";
   }
   for (double y = std::ceil(f.min_y / 1000) * 1000; y <= f.max_y; y += 1000) {
-    svg << "<line x1=\"" << f.x(f.min_x) << "\" y1=\"" << f.y(y) << "\" x2=\"" << f.x(f.max_x) << "\" y2=\"" << f.y(y)
-        << "\" stroke=\"#e0e0e0\"/>\n";
+    svg << "<line x1=\"" << f.x(f.min_x) << "\" y1=\"" << f.y(y) << "\" x2=\"" << f.x(f.max_x)
+        << "\" y2=\"" << f.y(y) << "\" stroke=\"#e0e0e0\"/>\n";
   }
   for (const auto& ring : problem.expanded_obstacle_rings()) {
     svg << "<polygon points=\"" << points(f, ring)
@@ -61,7 +63,8 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
   }
   for (std::size_t j = 0; j < problem.map().obstacles().size(); ++j) {
     const Polygon& o = problem.map().obstacles()[j];
-    svg << "<polygon points=\"" << points(f, o.vertices_mm) << "\" fill=\"#9e9e9e\" stroke=\"#424242\"/>\n";
+    svg << "<polygon points=\"" << points(f, o.vertices_mm)
+        << "\" fill=\"#9e9e9e\" stroke=\"#424242\"/>\n";
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const auto& v : o.vertices_mm) c += v;
     c /= static_cast<double>(o.vertices_mm.size());
@@ -69,8 +72,10 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
         << "\" font-size=\"10\" text-anchor=\"middle\" font-family=\"sans-serif\">"
         << (o.name.empty() ? std::to_string(j) : o.name) << "</text>\n";
   }
-  const Eigen::Vector2d source = scenario && scenario->field ? scenario->field->source_mm
-                                                             : Eigen::Vector2d(0.5 * (f.min_x + f.max_x), 0.5 * (f.min_y + f.max_y));
+  const Eigen::Vector2d source =
+      scenario && scenario->field
+          ? scenario->field->source_mm
+          : Eigen::Vector2d(0.5 * (f.min_x + f.max_x), 0.5 * (f.min_y + f.max_y));
   svg << "<text x=\"" << f.x(source.x()) << "\" y=\"" << f.y(source.y()) + 6
       << "\" font-size=\"18\" fill=\"red\" text-anchor=\"middle\">&#9733;</text>\n";
   if (scenario) {
@@ -80,19 +85,23 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
       const auto& robot = scenario->robots[i];
       if (plan && i < plan->robots.size()) {
         const RobotPlan& rp = plan->robots[i];
-        svg << "<polyline points=\"" << points(f, rp.waypoints_mm) << "\" fill=\"none\" stroke=\"" << colour
-            << "\" stroke-width=\"1.5\"/>\n";
+        svg << "<polyline points=\"" << points(f, rp.waypoints_mm) << "\" fill=\"none\" stroke=\""
+            << colour << "\" stroke-width=\"1.5\"/>\n";
         for (const auto& s : rp.boundary_samples) {
           svg << "<circle cx=\"" << f.x(s.position_mm.x()) << "\" cy=\"" << f.y(s.position_mm.y())
               << "\" r=\"1.5\" fill=\"" << colour << "\"/>\n";
         }
-        svg << "<circle cx=\"" << f.x(rp.final_target_mm.x()) << "\" cy=\"" << f.y(rp.final_target_mm.y()) << "\" r=\""
-            << r << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-dasharray=\"2,2\"/>\n";
+        svg << "<circle cx=\"" << f.x(rp.final_target_mm.x()) << "\" cy=\""
+            << f.y(rp.final_target_mm.y()) << "\" r=\"" << r << "\" fill=\"none\" stroke=\""
+            << colour << "\" stroke-dasharray=\"2,2\"/>\n";
       }
-      svg << "<circle cx=\"" << f.x(robot.position_mm.x()) << "\" cy=\"" << f.y(robot.position_mm.y()) << "\" r=\"" << r
-          << "\" fill=\"" << colour << "\" fill-opacity=\"0.5\" stroke=\"" << colour << "\"/>\n";
-      svg << "<text x=\"" << f.x(robot.position_mm.x()) << "\" y=\"" << f.y(robot.position_mm.y()) + 3
-          << "\" font-size=\"9\" text-anchor=\"middle\" font-family=\"sans-serif\">" << robot.id << "</text>\n";
+      svg << "<circle cx=\"" << f.x(robot.position_mm.x()) << "\" cy=\""
+          << f.y(robot.position_mm.y()) << "\" r=\"" << r << "\" fill=\"" << colour
+          << "\" fill-opacity=\"0.5\" stroke=\"" << colour << "\"/>\n";
+      svg << "<text x=\"" << f.x(robot.position_mm.x()) << "\" y=\""
+          << f.y(robot.position_mm.y()) + 3
+          << "\" font-size=\"9\" text-anchor=\"middle\" font-family=\"sans-serif\">" << robot.id
+          << "</text>\n";
       svg << "<text x=\"" << f.x(robot.target_mm.x()) << "\" y=\"" << f.y(robot.target_mm.y()) + 4
           << "\" font-size=\"12\" fill=\"" << colour << "\" text-anchor=\"middle\">&#215;</text>\n";
     }

@@ -1,12 +1,11 @@
 #include "visibility.hpp"
 
 #include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
 
 namespace swarm::planning::detail {
 namespace {
@@ -14,9 +13,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kDiscCorners = 8;
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
-                                    boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>>;
+using Graph =
+    boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                          boost::property<boost::edge_weight_t, double>>;
 
 struct Node {
   Vec2 p;
@@ -46,10 +45,10 @@ Router::Router(const Workspace& workspace, const std::vector<Vec2>& discs, doubl
     corners.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
   }
   for (int k = 0; k < kDiscCorners; ++k) {
-    disc_template_.push_back(GraphNode{corners[static_cast<std::size_t>(k)],
-                                       corners[static_cast<std::size_t>((k + kDiscCorners - 1) %
-                                                                        kDiscCorners)],
-                                       corners[static_cast<std::size_t>((k + 1) % kDiscCorners)]});
+    disc_template_.push_back(
+        GraphNode{corners[static_cast<std::size_t>(k)],
+                  corners[static_cast<std::size_t>((k + kDiscCorners - 1) % kDiscCorners)],
+                  corners[static_cast<std::size_t>((k + 1) % kDiscCorners)]});
   }
 }
 
@@ -158,8 +157,8 @@ Router::Search Router::search(const Vec2& a, const Vec2& b) const {
     std::vector<double> dist(nodes.size());
     boost::dijkstra_shortest_paths(
         graph, std::size_t{0},
-        boost::predecessor_map(boost::make_iterator_property_map(
-                                   pred.begin(), boost::get(boost::vertex_index, graph)))
+        boost::predecessor_map(
+            boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, graph)))
             .distance_map(boost::make_iterator_property_map(
                 dist.begin(), boost::get(boost::vertex_index, graph))));
     const double inf = std::numeric_limits<double>::max();
@@ -178,7 +177,8 @@ Router::Search Router::search(const Vec2& a, const Vec2& b) const {
     }
     std::reverse(path.begin(), path.end());
     bool grew = false;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) grew = include_blockers(path[i], path[i + 1]) || grew;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      grew = include_blockers(path[i], path[i + 1]) || grew;
     if (!grew) {
       result.reached = true;
       result.path = std::move(path);

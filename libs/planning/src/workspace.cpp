@@ -155,8 +155,8 @@ Workspace::Workspace(const ObstacleMap& map, double clearance_mm) : clearance_(c
     });
   }
   if (bg::area(eroded) <= 0.0) {
-    throw_input_error(source, "arena", "too small for the clearance of " +
-                                           std::to_string(clearance_) + " mm");
+    throw_input_error(source, "arena",
+                      "too small for the clearance of " + std::to_string(clearance_) + " mm");
   }
 
   BgMulti blocked;
@@ -206,8 +206,7 @@ bool Workspace::point_in_arena_free(const Vec2& p) const {
            p.y() >= arena_free_box_.min_corner().y() - t &&
            p.y() <= arena_free_box_.max_corner().y() + t;
   }
-  return inside_arena(p) &&
-         bg::distance(to_bg(p), arena_boundary_) >= clearance_ - kToleranceMm;
+  return inside_arena(p) && bg::distance(to_bg(p), arena_boundary_) >= clearance_ - kToleranceMm;
 }
 
 bool Workspace::segment_in_arena_free(const Vec2& a, const Vec2& b) const {

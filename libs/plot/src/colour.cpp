@@ -32,16 +32,23 @@ Colour sequential_colour(double t) {
   const int i = std::min(7, static_cast<int>(pos));
   const double f = pos - i;
   auto mix = [&](int c) {
-    return static_cast<std::uint8_t>(std::lround(anchors[i][c] + f * (anchors[i + 1][c] - anchors[i][c])));
+    return static_cast<std::uint8_t>(
+        std::lround(anchors[i][c] + f * (anchors[i + 1][c] - anchors[i][c])));
   };
   return {mix(0), mix(1), mix(2)};
 }
 
 Colour series_colour(std::size_t index) {
   // Tableau 10.
-  static constexpr std::array<Colour, 10> palette{{{31, 119, 180}, {255, 127, 14}, {44, 160, 44},
-                                                   {214, 39, 40}, {148, 103, 189}, {140, 86, 75},
-                                                   {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
+  static constexpr std::array<Colour, 10> palette{{{31, 119, 180},
+                                                   {255, 127, 14},
+                                                   {44, 160, 44},
+                                                   {214, 39, 40},
+                                                   {148, 103, 189},
+                                                   {140, 86, 75},
+                                                   {227, 119, 194},
+                                                   {127, 127, 127},
+                                                   {188, 189, 34},
                                                    {23, 190, 207}}};
   return palette[index % palette.size()];
 }

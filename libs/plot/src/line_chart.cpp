@@ -11,11 +11,15 @@ namespace swarm::plot {
 
 LineChart::LineChart(std::string title, std::string x_label, std::string y_label, double width_px,
                      double height_px)
-    : title_(std::move(title)), x_label_(std::move(x_label)), y_label_(std::move(y_label)),
-      width_(width_px), height_(height_px) {}
+    : title_(std::move(title)),
+      x_label_(std::move(x_label)),
+      y_label_(std::move(y_label)),
+      width_(width_px),
+      height_(height_px) {}
 
 void LineChart::add_series(std::string name, std::vector<double> x, std::vector<double> y) {
-  if (x.size() != y.size()) throw std::invalid_argument("LineChart::add_series: x and y differ in length");
+  if (x.size() != y.size())
+    throw std::invalid_argument("LineChart::add_series: x and y differ in length");
   series_.push_back({std::move(name), std::move(x), std::move(y)});
 }
 

@@ -11,10 +11,15 @@ namespace swarm::plot {
 namespace {
 constexpr double kLeft = 64.0, kTop = 34.0, kBottom = 48.0;
 constexpr double kColourBarSpace = 110.0, kLegendSpace = 130.0;
-}
+}  // namespace
 
-MapPlot::MapPlot(double min_x_mm, double min_y_mm, double max_x_mm, double max_y_mm, MapOptions options)
-    : min_x_(min_x_mm), min_y_(min_y_mm), max_x_(max_x_mm), max_y_(max_y_mm), options_(std::move(options)) {
+MapPlot::MapPlot(double min_x_mm, double min_y_mm, double max_x_mm, double max_y_mm,
+                 MapOptions options)
+    : min_x_(min_x_mm),
+      min_y_(min_y_mm),
+      max_x_(max_x_mm),
+      max_y_(max_y_mm),
+      options_(std::move(options)) {
   if (!(max_x_ > min_x_) || !(max_y_ > min_y_)) {
     throw std::invalid_argument("MapPlot: empty bounds");
   }
@@ -42,7 +47,8 @@ void MapPlot::heatmap(const ScalarGrid& grid, double lo, double hi) {
   auto colour_of = [&](double v) { return sequential_colour((v - lo) / (hi - lo)).hex(); };
   // Cells in grid units: the group's transform maps cell corner (ix - 0.5, iy - 0.5) to its pixel
   // position, y flipped, so the runs below are written in small integers.
-  const Eigen::Vector2d o = to_pixels({grid.origin_x_mm - 0.5 * grid.step_x_mm, grid.origin_y_mm - 0.5 * grid.step_y_mm});
+  const Eigen::Vector2d o =
+      to_pixels({grid.origin_x_mm - 0.5 * grid.step_x_mm, grid.origin_y_mm - 0.5 * grid.step_y_mm});
   // One path per colour, one subpath per run of equal colour along a row: a quantized map has a
   // few dozen colours and long runs, so the picture stays small (~15 bytes per run).
   std::vector<std::pair<std::string, std::string>> paths;  // (colour, path data), first-seen order
@@ -56,21 +62,24 @@ void MapPlot::heatmap(const ScalarGrid& grid, double lo, double hi) {
     int run_start = 0;
     std::string run_colour = colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx]);
     for (int ix = 1; ix <= grid.nx; ++ix) {
-      std::string c = ix < grid.nx ? colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx + ix]) : "";
+      std::string c =
+          ix < grid.nx ? colour_of(grid.values[static_cast<std::size_t>(iy) * grid.nx + ix]) : "";
       if (c == run_colour) continue;
       path_of(run_colour) += "M" + std::to_string(run_start) + " " + std::to_string(iy) + "h" +
-                             std::to_string(ix - run_start) + "v1h-" + std::to_string(ix - run_start) + "z";
+                             std::to_string(ix - run_start) + "v1h-" +
+                             std::to_string(ix - run_start) + "z";
       run_start = ix;
       run_colour = std::move(c);
     }
   }
   std::string g = "<clipPath id=\"map-area\"><rect x=\"" + number_text(left_) + "\" y=\"" +
                   number_text(top_) + "\" width=\"" + number_text(plot_w_) + "\" height=\"" +
-                  number_text(plot_h_) + "\"/></clipPath>\n<g clip-path=\"url(#map-area)\">"
+                  number_text(plot_h_) +
+                  "\"/></clipPath>\n<g clip-path=\"url(#map-area)\">"
                   "<g class=\"heatmap\" shape-rendering=\"crispEdges\" transform=\"translate(" +
                   number_text(o.x(), 3) + " " + number_text(o.y(), 3) + ") scale(" +
-                  number_text(grid.step_x_mm * scale_, 5) + " " + number_text(-grid.step_y_mm * scale_, 5) +
-                  ")\">\n";
+                  number_text(grid.step_x_mm * scale_, 5) + " " +
+                  number_text(-grid.step_y_mm * scale_, 5) + ")\">\n";
   for (const auto& [colour, d] : paths) g += "<path fill=\"" + colour + "\" d=\"" + d + "\"/>\n";
   g += "</g></g>\n";
   layers_ += g;
@@ -95,7 +104,8 @@ void MapPlot::heatmap(const ScalarGrid& grid, double lo, double hi) {
   colour_bar_ = bar.body();
 }
 
-void MapPlot::trajectory(const std::vector<Eigen::Vector2d>& path_mm, std::size_t robot, std::string_view label) {
+void MapPlot::trajectory(const std::vector<Eigen::Vector2d>& path_mm, std::size_t robot,
+                         std::string_view label) {
   if (path_mm.empty()) return;
   const std::string c = series_colour(robot).hex();
   SvgDocument d(0, 0);
@@ -105,13 +115,15 @@ void MapPlot::trajectory(const std::vector<Eigen::Vector2d>& path_mm, std::size_
   d.polyline(px, c, 1.6);
   for (const auto& p : px) d.circle(p.x(), p.y(), 1.8, c);
   d.circle(px.front().x(), px.front().y(), 5.5, "none", c, 2.0);  // start
-  d.rect(px.back().x() - 4.5, px.back().y() - 4.5, 9, 9, c, "stroke=\"#000000\" stroke-width=\"0.8\"");  // end
+  d.rect(px.back().x() - 4.5, px.back().y() - 4.5, 9, 9, c,
+         "stroke=\"#000000\" stroke-width=\"0.8\"");  // end
   out += d.body() + "</g>\n";
   layers_ += out;
   if (!label.empty()) legend_.emplace_back(c, std::string(label));
 }
 
-void MapPlot::polygon(const std::vector<Eigen::Vector2d>& vertices_mm, std::string_view fill, double opacity) {
+void MapPlot::polygon(const std::vector<Eigen::Vector2d>& vertices_mm, std::string_view fill,
+                      double opacity) {
   if (vertices_mm.size() < 3) return;
   std::vector<Eigen::Vector2d> px;
   for (const auto& p : vertices_mm) px.push_back(to_pixels(p));
@@ -120,10 +132,12 @@ void MapPlot::polygon(const std::vector<Eigen::Vector2d>& vertices_mm, std::stri
   layers_ += "<g class=\"obstacle\">" + d.body() + "</g>\n";
 }
 
-void MapPlot::point(const Eigen::Vector2d& p_mm, Colour colour, double radius_px, std::string_view label) {
+void MapPlot::point(const Eigen::Vector2d& p_mm, Colour colour, double radius_px,
+                    std::string_view label) {
   const Eigen::Vector2d p = to_pixels(p_mm);
   layers_ += "<circle cx=\"" + number_text(p.x()) + "\" cy=\"" + number_text(p.y()) + "\" r=\"" +
-             number_text(radius_px) + "\" fill=\"" + colour.hex() + "\" stroke=\"#000000\" stroke-width=\"0.8\"/>\n";
+             number_text(radius_px) + "\" fill=\"" + colour.hex() +
+             "\" stroke=\"#000000\" stroke-width=\"0.8\"/>\n";
   if (!label.empty()) legend_.emplace_back(colour.hex(), std::string(label));
 }
 

@@ -81,8 +81,8 @@ Recording::Recording(const std::filesystem::path& file, Mode mode)
       !std::filesystem::is_directory(file.parent_path(), ec)) {
     throw_input_error(file.string(), "", "folder does not exist");
   }
-  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY
-                                           : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const int flags =
+      mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(file.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -235,8 +235,9 @@ void Recording::insert(const std::vector<MessageRow>& rows) {
 }
 
 std::vector<RunRow> Recording::runs() const {
-  Statement s(db_, "SELECT run_id, started_ns, ended_ns, seed, software_version, git_commit, host, "
-                   "config_json FROM runs ORDER BY started_ns");
+  Statement s(db_,
+              "SELECT run_id, started_ns, ended_ns, seed, software_version, git_commit, host, "
+              "config_json FROM runs ORDER BY started_ns");
   std::vector<RunRow> out;
   while (sqlite3_step(s.stmt) == SQLITE_ROW) {
     RunRow r;
@@ -256,8 +257,9 @@ std::vector<RunRow> Recording::runs() const {
 }
 
 std::map<std::string, std::int64_t> Recording::counts_by_topic(const std::string& run_id) const {
-  Statement s(db_, "SELECT t.name, COUNT(*) FROM messages m JOIN topics t USING(topic_id) "
-                   "WHERE (?1 = '' OR m.run_id = ?1) GROUP BY t.name");
+  Statement s(db_,
+              "SELECT t.name, COUNT(*) FROM messages m JOIN topics t USING(topic_id) "
+              "WHERE (?1 = '' OR m.run_id = ?1) GROUP BY t.name");
   bind_text(s.stmt, 1, run_id);
   std::map<std::string, std::int64_t> out;
   while (sqlite3_step(s.stmt) == SQLITE_ROW) out[text(s.stmt, 0)] = sqlite3_column_int64(s.stmt, 1);
@@ -266,10 +268,11 @@ std::map<std::string, std::int64_t> Recording::counts_by_topic(const std::string
 
 void Recording::for_each_message(const std::string& run_id, const std::vector<std::string>& topics,
                                  const std::function<void(const MessageRow&)>& visit) const {
-  Statement s(db_, "SELECT m.id, t.name, t.type_name, m.run_id, m.robot_id, m.source_stamp_ns, "
-                   "m.receive_stamp_ns, m.writer_guid, m.payload_json, m.payload_cdr "
-                   "FROM messages m JOIN topics t USING(topic_id) "
-                   "WHERE (?1 = '' OR m.run_id = ?1) ORDER BY m.receive_stamp_ns, m.id");
+  Statement s(db_,
+              "SELECT m.id, t.name, t.type_name, m.run_id, m.robot_id, m.source_stamp_ns, "
+              "m.receive_stamp_ns, m.writer_guid, m.payload_json, m.payload_cdr "
+              "FROM messages m JOIN topics t USING(topic_id) "
+              "WHERE (?1 = '' OR m.run_id = ?1) ORDER BY m.receive_stamp_ns, m.id");
   bind_text(s.stmt, 1, run_id);
   while (sqlite3_step(s.stmt) == SQLITE_ROW) {
     MessageRow r;

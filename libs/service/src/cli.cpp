@@ -2,8 +2,8 @@
 
 #include <cstdio>
 #include <ctime>
-#include <random>
 #include <iostream>
+#include <random>
 
 #include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
@@ -44,8 +44,8 @@ int resolve_domain(const CommonOptions& options, int configured) {
   return swarm::dds::domain_from_env(configured);
 }
 
-swarm::dds::ParticipantOptions participant_options(const CommonOptions& options, int configured_domain,
-                                                   std::string name) {
+swarm::dds::ParticipantOptions participant_options(const CommonOptions& options,
+                                                   int configured_domain, std::string name) {
   swarm::dds::ParticipantOptions po;
   po.domain_id = resolve_domain(options, configured_domain);
   po.name = std::move(name);

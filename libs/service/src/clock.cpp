@@ -11,7 +11,8 @@ SimClock::SimClock(swarm::dds::Participant& participant)
               [this](const swarm::msg::ClockTick& tick, const eprosima::fastdds::dds::SampleInfo&) {
                 // Ticks can arrive out of order on a best-effort topic: time never runs backwards.
                 std::int64_t seen = now_.load();
-                while (tick.sim_time_ns() > seen && !now_.compare_exchange_weak(seen, tick.sim_time_ns())) {
+                while (tick.sim_time_ns() > seen &&
+                       !now_.compare_exchange_weak(seen, tick.sim_time_ns())) {
                 }
                 scale_ = tick.time_scale();
                 ++ticks_;

@@ -21,10 +21,14 @@ std::string host_name() {
 
 swarm::msg::HealthLevel to_msg(HealthLevel level) {
   switch (level) {
-    case HealthLevel::Ok: return swarm::msg::HEALTH_OK;
-    case HealthLevel::Warn: return swarm::msg::HEALTH_WARN;
-    case HealthLevel::Error: return swarm::msg::HEALTH_ERROR;
-    case HealthLevel::Stopping: return swarm::msg::HEALTH_STOPPING;
+    case HealthLevel::Ok:
+      return swarm::msg::HEALTH_OK;
+    case HealthLevel::Warn:
+      return swarm::msg::HEALTH_WARN;
+    case HealthLevel::Error:
+      return swarm::msg::HEALTH_ERROR;
+    case HealthLevel::Stopping:
+      return swarm::msg::HEALTH_STOPPING;
   }
   return swarm::msg::HEALTH_ERROR;
 }
@@ -60,7 +64,8 @@ void HealthReporter::set(HealthLevel level, const std::string& message) {
 
 void HealthReporter::loop() {
   while (!stop_) {
-    for (int i = 0; i < 20 && !stop_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (int i = 0; i < 20 && !stop_; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!stop_) publish();
   }
 }
@@ -82,7 +87,8 @@ void HealthReporter::publish() {
   h.messages_out(out);
   h.rejected(rejected_.load());
   if (last_publish_ns_ > 0 && now > last_publish_ns_) {
-    h.rate_hz(static_cast<double>(out - last_out_) * 1e9 / static_cast<double>(now - last_publish_ns_));
+    h.rate_hz(static_cast<double>(out - last_out_) * 1e9 /
+              static_cast<double>(now - last_publish_ns_));
   }
   last_out_ = out;
   last_publish_ns_ = now;

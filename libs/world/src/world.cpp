@@ -1,8 +1,8 @@
 #include "swarm/world/world.hpp"
 
-#include <cmath>
-
 #include <spdlog/fmt/fmt.h>
+
+#include <cmath>
 
 #include "start_layout.hpp"
 #include "swarm/core/error.hpp"
@@ -14,9 +14,12 @@ namespace swarm::world {
 
 std::string to_string(ClockMode m) {
   switch (m) {
-    case ClockMode::Wall: return "wall";
-    case ClockMode::Scaled: return "scaled";
-    case ClockMode::Afap: return "afap";
+    case ClockMode::Wall:
+      return "wall";
+    case ClockMode::Scaled:
+      return "scaled";
+    case ClockMode::Afap:
+      return "afap";
   }
   return "wall";
 }
@@ -31,7 +34,8 @@ int World::index_of(std::uint32_t id) const {
 namespace {
 
 std::string bounds_text(const field::Bounds& b) {
-  return fmt::format("[{:g}, {:g}] to [{:g}, {:g}] mm", b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm);
+  return fmt::format("[{:g}, {:g}] to [{:g}, {:g}] mm", b.min_x_mm, b.min_y_mm, b.max_x_mm,
+                     b.max_y_mm);
 }
 
 /// {"min_mm": [x, y], "max_mm": [x, y]} of `node[key]`, non-empty.
@@ -100,7 +104,8 @@ std::vector<RobotSpec> laid_out_robots(const ConfigNode& robots, const World& w)
   if (layout == "grid") {
     const double gap = robots.number("gap_mm", kDefaultStartGapMm, -1e6, 1e6);
     if (!(gap > 0.0)) robots.fail("gap_mm", "must be positive (the grid's spacing is 2R + gap_mm)");
-    placed = detail::grid_layout(count, area, w.robot_radius_mm, 2.0 * w.robot_radius_mm + gap, why);
+    placed =
+        detail::grid_layout(count, area, w.robot_radius_mm, 2.0 * w.robot_radius_mm + gap, why);
   } else {
     if (robots.has("gap_mm")) robots.fail("gap_mm", "is for the grid layout only");
     placed = detail::row_layout(count, area, w.robot_radius_mm, why);
@@ -118,7 +123,8 @@ std::shared_ptr<const planning::ObstacleMap> arena_only(const field::Bounds& a) 
 nlohmann::json absolute_paths(nlohmann::json field, const std::filesystem::path& base_dir) {
   if (field.is_object() && field.contains("file") && field["file"].is_string()) {
     std::filesystem::path p = field["file"].get<std::string>();
-    if (p.is_relative()) field["file"] = std::filesystem::absolute(base_dir / p).lexically_normal().string();
+    if (p.is_relative())
+      field["file"] = std::filesystem::absolute(base_dir / p).lexically_normal().string();
   }
   return field;
 }
@@ -153,7 +159,9 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
     const auto c = node.child("clock");
     c.reject_unknown_keys({"mode", "scale"});
     const std::string mode = c.string("mode", std::string("wall"), {"wall", "scaled", "afap"});
-    w.clock.mode = mode == "scaled" ? ClockMode::Scaled : mode == "afap" ? ClockMode::Afap : ClockMode::Wall;
+    w.clock.mode = mode == "scaled" ? ClockMode::Scaled
+                   : mode == "afap" ? ClockMode::Afap
+                                    : ClockMode::Wall;
     w.clock.scale = c.number("scale", 1.0, 0.01, 10000.0);
   }
 
@@ -165,15 +173,17 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
       auto map = planning::load_obstacle_map(p);
       w.obstacles = std::make_shared<planning::ObstacleMap>(std::move(map));
     } else {
-      w.obstacles = std::make_shared<planning::ObstacleMap>(planning::parse_obstacle_map(node.child("obstacles")));
+      w.obstacles = std::make_shared<planning::ObstacleMap>(
+          planning::parse_obstacle_map(node.child("obstacles")));
     }
     w.obstacles_config = planning::obstacle_map_to_json(*w.obstacles);
   } else {
     w.obstacles = arena_only(w.arena);
   }
 
-  ConfigNode robots = node.has("robots") ? node.child("robots")
-                                          : ConfigNode::from_json(nlohmann::json::object(), node.source());
+  ConfigNode robots = node.has("robots")
+                          ? node.child("robots")
+                          : ConfigNode::from_json(nlohmann::json::object(), node.source());
   robots.reject_unknown_keys({"count", "radius_mm", "start", "start_area", "gap_mm"});
   w.robot_radius_mm = robots.number("radius_mm", 80.0, 1.0, 1000.0);
   const bool listed = robots.has("start") && robots.json()["start"].is_array();
@@ -206,12 +216,15 @@ World world_of(const ConfigNode& config, const std::filesystem::path& base_dir) 
 nlohmann::json world_to_json(const World& w) {
   nlohmann::json start = nlohmann::json::array();
   for (const auto& r : w.robots) {
-    start.push_back({{"id", r.id}, {"x_mm", r.start_mm.x()}, {"y_mm", r.start_mm.y()},
+    start.push_back({{"id", r.id},
+                     {"x_mm", r.start_mm.x()},
+                     {"y_mm", r.start_mm.y()},
                      {"heading_rad", r.heading_rad}});
   }
   return {{"field", w.field_config},
-          {"arena", {{"min_mm", {w.arena.min_x_mm, w.arena.min_y_mm}},
-                     {"max_mm", {w.arena.max_x_mm, w.arena.max_y_mm}}}},
+          {"arena",
+           {{"min_mm", {w.arena.min_x_mm, w.arena.min_y_mm}},
+            {"max_mm", {w.arena.max_x_mm, w.arena.max_y_mm}}}},
           {"robots", {{"radius_mm", w.robot_radius_mm}, {"start", start}}},
           {"obstacles", w.obstacles_config},
           {"clock", {{"mode", to_string(w.clock.mode)}, {"scale", w.clock.scale}}},

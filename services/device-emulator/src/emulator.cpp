@@ -1,11 +1,11 @@
 #include "swarm/device_emulator/emulator.hpp"
 
-#include <chrono>
-#include <optional>
+#include <spdlog/spdlog.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <spdlog/spdlog.h>
+#include <chrono>
+#include <optional>
 
 #include "swarm/core/error.hpp"
 #include "swarm/core/shutdown.hpp"
@@ -28,7 +28,8 @@ class DeviceLink {
     if (fs::is_symlink(fs::symlink_status(path_, ec))) {
       fs::remove(path_, ec);
     } else if (fs::exists(path_, ec)) {
-      throw_input_error(path, "device", "exists and is not a symlink: the emulator will not replace it", path);
+      throw_input_error(path, "device",
+                        "exists and is not a symlink: the emulator will not replace it", path);
     }
     if (path_.has_parent_path()) fs::create_directories(path_.parent_path(), ec);
     fs::create_symlink(target, path_, ec);
@@ -51,11 +52,15 @@ class Emulator {
     std::vector<devices::EmulatedShieldBot> bots;
     for (const auto& r : plan.robots) {
       const int i = plan.world.index_of(r.id);
-      if (i < 0) throw_input_error("emulator", "robots", "robot not in the world", std::to_string(r.id));
+      if (i < 0)
+        throw_input_error("emulator", "robots", "robot not in the world", std::to_string(r.id));
       const auto& spec = plan.world.robots[static_cast<std::size_t>(i)];
-      bots.push_back({static_cast<int>(r.id), r.address64, {spec.start_mm.x(), spec.start_mm.y(), spec.heading_rad}});
+      bots.push_back({static_cast<int>(r.id),
+                      r.address64,
+                      {spec.start_mm.x(), spec.start_mm.y(), spec.heading_rad}});
     }
-    fleet_ = std::make_unique<devices::ShieldBotFleetEmulator>(io_, plan.robot_api_mode, bots, devices::spdlog_sink());
+    fleet_ = std::make_unique<devices::ShieldBotFleetEmulator>(io_, plan.robot_api_mode, bots,
+                                                               devices::spdlog_sink());
     links_.push_back(std::make_unique<DeviceLink>(plan.robot_device, fleet_->device_path()));
     spdlog::info("ready: {} robot(s) behind the XBee at {}", plan.robots.size(), plan.robot_device);
 
@@ -77,7 +82,8 @@ class Emulator {
       vo.noise_mm = plan.vicon_noise_mm;  // exact repeats would be (rightly) flagged stale
       vo.seed = plan.seed;
       vicon_ = std::make_unique<devices::ViconEmulator>(io_, vo);
-      spdlog::info("ready: Vicon object stream to 127.0.0.1:{} at {} Hz", plan.vicon_port, plan.vicon_rate_hz);
+      spdlog::info("ready: Vicon object stream to 127.0.0.1:{} at {} Hz", plan.vicon_port,
+                   plan.vicon_rate_hz);
       schedule_vicon();
     }
   }
@@ -100,13 +106,15 @@ class Emulator {
  private:
   double field_at(std::uint32_t id) const {
     for (const auto& s : fleet_->snapshot()) {
-      if (s.robot_id == static_cast<int>(id)) return plan_.world.field->rssi_dbm({s.pose.x_mm, s.pose.y_mm});
+      if (s.robot_id == static_cast<int>(id))
+        return plan_.world.field->rssi_dbm({s.pose.x_mm, s.pose.y_mm});
     }
     return -100.0;
   }
 
   void schedule_vicon() {
-    vicon_timer_.expires_after(std::chrono::microseconds(static_cast<long>(1e6 / plan_.vicon_rate_hz)));
+    vicon_timer_.expires_after(
+        std::chrono::microseconds(static_cast<long>(1e6 / plan_.vicon_rate_hz)));
     vicon_timer_.async_wait([this](const boost::system::error_code& ec) {
       if (ec) return;
       std::vector<devices::NamedPose> poses;

@@ -24,7 +24,8 @@ EmulatorPlan plan_from_launch_file(const std::filesystem::path& file) {
 
   const auto* gateway = launch.find("gateway");
   if (!gateway || gateway->backend != "xbee") {
-    throw_input_error(where, "services[gateway].backend", "the emulator serves a gateway on the xbee backend",
+    throw_input_error(where, "services[gateway].backend",
+                      "the emulator serves a gateway on the xbee backend",
                       gateway ? gateway->backend : "none");
   }
   const auto gw = swarm::gateway::parse_config(config_of(*gateway));
@@ -33,13 +34,16 @@ EmulatorPlan plan_from_launch_file(const std::filesystem::path& file) {
   for (const auto& a : gw.xbee.link.robots) {
     plan.robots.push_back({static_cast<std::uint32_t>(a.robot_id), a.address64, ""});
   }
-  std::sort(plan.robots.begin(), plan.robots.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  std::sort(plan.robots.begin(), plan.robots.end(),
+            [](const auto& a, const auto& b) { return a.id < b.id; });
 
   if (const auto* loc = launch.find("localization"); loc && loc->backend == "vicon") {
     const auto lc = swarm::localization::parse_config(config_of(*loc));
     plan.vicon_port = lc.vicon.device.port;
     plan.vicon_rate_hz = lc.vicon.device.frame_rate_hz;
-    if (plan.vicon_port == 0) throw_input_error(where, "localization.vicon.port", "must be a fixed port for the emulator", "0");
+    if (plan.vicon_port == 0)
+      throw_input_error(where, "localization.vicon.port", "must be a fixed port for the emulator",
+                        "0");
     for (auto& r : plan.robots) {
       for (const auto& v : lc.vicon.device.robots) {
         if (v.robot_id == static_cast<int>(r.id)) r.vicon_object = v.object_name;
@@ -51,7 +55,8 @@ EmulatorPlan plan_from_launch_file(const std::filesystem::path& file) {
     const auto rc = swarm::rssi::parse_config(config_of(*rs));
     plan.rssi_api_mode = rc.xbee.serial.api_mode;
     plan.source_address64 = rc.xbee.rssi.source_address64;
-    if (plan.robots.empty()) throw_input_error(where, "gateway.xbee.link.robots", "no robot to carry the radio", "[]");
+    if (plan.robots.empty())
+      throw_input_error(where, "gateway.xbee.link.robots", "no robot to carry the radio", "[]");
     // The shared radio rides on the lowest-id link robot that has no radio of its own.
     std::uint32_t carrier = plan.robots.front().id;
     for (const auto& r : plan.robots) {
@@ -62,9 +67,11 @@ EmulatorPlan plan_from_launch_file(const std::filesystem::path& file) {
     }
     plan.rssi_radios.push_back({rc.xbee.serial.device, carrier});
     for (const auto& [id, device] : rc.xbee.robot_devices) {
-      const bool on_link = std::any_of(plan.robots.begin(), plan.robots.end(), [&](const auto& r) { return r.id == id; });
+      const bool on_link = std::any_of(plan.robots.begin(), plan.robots.end(),
+                                       [&](const auto& r) { return r.id == id; });
       if (!on_link) {
-        throw_input_error(where, "rssi.xbee.robots", "the emulator senses only robots on the gateway's xbee link",
+        throw_input_error(where, "rssi.xbee.robots",
+                          "the emulator senses only robots on the gateway's xbee link",
                           std::to_string(id));
       }
       plan.rssi_radios.push_back({device, id});

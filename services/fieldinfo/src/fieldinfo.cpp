@@ -35,12 +35,15 @@ std::string summary(const field::Field& f, double step_mm) {
   const field::Bounds b = f.bounds();
   std::ostringstream out;
   out << f.describe() << "\n";
-  out << fmt("bounds: x %.1f .. %.1f mm, y %.1f .. %.1f mm\n", b.min_x_mm, b.max_x_mm, b.min_y_mm, b.max_y_mm);
-  out << fmt("max: %.2f dBm at (%.1f, %.1f) mm\n", f.max_dbm(), f.argmax_mm().x(), f.argmax_mm().y());
+  out << fmt("bounds: x %.1f .. %.1f mm, y %.1f .. %.1f mm\n", b.min_x_mm, b.max_x_mm, b.min_y_mm,
+             b.max_y_mm);
+  out << fmt("max: %.2f dBm at (%.1f, %.1f) mm\n", f.max_dbm(), f.argmax_mm().x(),
+             f.argmax_mm().y());
   const auto maxima = field::find_local_maxima(f, step_mm);
   out << "local maxima (" << step_mm << " mm grid): " << maxima.size() << "; strongest:";
   for (std::size_t i = 0; i < maxima.size() && i < 8; ++i) {
-    out << fmt(" %.0f@(%.0f,%.0f)", maxima[i].value_dbm, maxima[i].position_mm.x(), maxima[i].position_mm.y());
+    out << fmt(" %.0f@(%.0f,%.0f)", maxima[i].value_dbm, maxima[i].position_mm.x(),
+               maxima[i].position_mm.y());
   }
   const field::GridGeometry g = field::GridGeometry::spanning(b, step_mm);
   double edge = 0.0;
@@ -57,7 +60,8 @@ std::string summary(const field::Field& f, double step_mm) {
   return out.str();
 }
 
-std::string render_svg(const field::Field& f, const std::string& title, double step_mm, bool mark_maxima) {
+std::string render_svg(const field::Field& f, const std::string& title, double step_mm,
+                       bool mark_maxima) {
   const field::Bounds b = f.bounds();
   plot::MapPlot map(b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, {560.0, title, "RSSI (dBm)"});
   map.heatmap(plot::sample_grid([&](const Eigen::Vector2d& p) { return f.rssi_dbm(p); }, b.min_x_mm,
@@ -88,8 +92,8 @@ std::string cross_validation_report(const std::filesystem::path& survey_csv) {
     for (const auto& [name, options] : methods) {
       const auto e = field::leave_one_out_error(spots, options, radius);
       char buf[200];
-      std::snprintf(buf, sizeof buf, "  exclusion %3.0f mm  %-34s RMSE %.2f dB  MAE %.2f dB\n", radius, name,
-                    e.rmse_db, e.mae_db);
+      std::snprintf(buf, sizeof buf, "  exclusion %3.0f mm  %-34s RMSE %.2f dB  MAE %.2f dB\n",
+                    radius, name, e.rmse_db, e.mae_db);
       out << buf;
     }
   }

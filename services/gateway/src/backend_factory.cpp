@@ -23,7 +23,8 @@ std::unique_ptr<RobotBackend> make_xbee(const GatewayConfig& config) {
   for (const auto& r : config.world.robots) {
     const Pose2d start{r.start_mm.x(), r.start_mm.y(), r.heading_rad};
     bool on_link = false;
-    for (const auto& a : config.xbee.link.robots) on_link = on_link || a.robot_id == static_cast<int>(r.id);
+    for (const auto& a : config.xbee.link.robots)
+      on_link = on_link || a.robot_id == static_cast<int>(r.id);
     if (on_link) {
       real.push_back({r.id, start});
     } else {
@@ -32,16 +33,19 @@ std::unique_ptr<RobotBackend> make_xbee(const GatewayConfig& config) {
   }
   std::unique_ptr<RobotBackend> xbee;
   try {
-    xbee = std::make_unique<XbeeBackend>(config.xbee, real, config.world.arena, devices::spdlog_sink());
+    xbee = std::make_unique<XbeeBackend>(config.xbee, real, config.world.arena,
+                                         devices::spdlog_sink());
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {
     // The configured port is not there (unplugged, wrong name): the configuration is wrong.
-    throw_input_error("gateway xbee backend", "xbee.serial.device", e.what(), config.xbee.serial.device);
+    throw_input_error("gateway xbee backend", "xbee.serial.device", e.what(),
+                      config.xbee.serial.device);
   }
   if (simulated.empty()) return xbee;
   return std::make_unique<MixedBackend>(
-      std::move(xbee), std::make_unique<SimBackend>(simulated, config.sim.limits, config.sim.faults));
+      std::move(xbee),
+      std::make_unique<SimBackend>(simulated, config.sim.limits, config.sim.faults));
 }
 
 }  // namespace

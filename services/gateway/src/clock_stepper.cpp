@@ -12,9 +12,12 @@ ClockStepper::ClockStepper(swarm::world::ClockSettings settings, ClockTiming tim
 
 double ClockStepper::time_scale() const {
   switch (settings_.mode) {
-    case ClockMode::Wall: return 1.0;
-    case ClockMode::Scaled: return settings_.scale;
-    case ClockMode::Afap: return 0.0;
+    case ClockMode::Wall:
+      return 1.0;
+    case ClockMode::Scaled:
+      return settings_.scale;
+    case ClockMode::Afap:
+      return 0.0;
   }
   return 1.0;
 }

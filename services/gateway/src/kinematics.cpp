@@ -19,8 +19,8 @@ constexpr double kAlignedRad = 1e-12;
 void validate(const KinematicLimits& limits) {
   const auto check = [](double v, double lo, double hi, const char* field) {
     if (!std::isfinite(v) || v < lo || v > hi) {
-      throw_input_error("gateway kinematics", field, "must be in [" + std::to_string(lo) + ", " +
-                                                         std::to_string(hi) + "]",
+      throw_input_error("gateway kinematics", field,
+                        "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
                         std::to_string(v));
     }
   };
@@ -29,8 +29,7 @@ void validate(const KinematicLimits& limits) {
   check(limits.arrival_tolerance_mm, 0.0, 500.0, "arrival_tolerance_mm");
 }
 
-UnicycleRobot::UnicycleRobot(Pose2d start, KinematicLimits limits)
-    : pose_(start), limits_(limits) {
+UnicycleRobot::UnicycleRobot(Pose2d start, KinematicLimits limits) : pose_(start), limits_(limits) {
   validate(limits_);
   pose_.heading_rad = wrap_angle(pose_.heading_rad);
 }
@@ -96,7 +95,8 @@ void UnicycleRobot::step(double dt_s) {
       odometer_mm_ += dist;
       budget -= dist / limits_.max_speed_mm_s;
       if (!last) ++next_;
-      // The last waypoint reached exactly: the next pass through the loop finds it within tolerance.
+      // The last waypoint reached exactly: the next pass through the loop finds it within
+      // tolerance.
       if (last) budget = 0;
     } else {
       const Eigen::Vector2d moved = here + delta * (reach / dist);

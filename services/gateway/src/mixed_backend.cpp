@@ -4,7 +4,8 @@
 
 namespace swarm::gateway {
 
-MixedBackend::MixedBackend(std::unique_ptr<RobotBackend> real, std::unique_ptr<RobotBackend> simulated)
+MixedBackend::MixedBackend(std::unique_ptr<RobotBackend> real,
+                           std::unique_ptr<RobotBackend> simulated)
     : real_(std::move(real)), sim_(std::move(simulated)) {
   for (const auto id : real_->robot_ids()) real_ids_.insert(id);
 }
@@ -16,7 +17,9 @@ std::vector<std::uint32_t> MixedBackend::robot_ids() const {
   return ids;
 }
 
-RobotBackend& MixedBackend::owner(std::uint32_t id) const { return real_ids_.count(id) ? *real_ : *sim_; }
+RobotBackend& MixedBackend::owner(std::uint32_t id) const {
+  return real_ids_.count(id) ? *real_ : *sim_;
+}
 
 std::string MixedBackend::robot_backend(std::uint32_t id) const { return owner(id).name(); }
 
@@ -25,7 +28,9 @@ void MixedBackend::begin_iteration(std::uint32_t iteration) {
   sim_->begin_iteration(iteration);
 }
 
-void MixedBackend::drive(std::uint32_t id, const std::vector<Eigen::Vector2d>& path) { owner(id).drive(id, path); }
+void MixedBackend::drive(std::uint32_t id, const std::vector<Eigen::Vector2d>& path) {
+  owner(id).drive(id, path);
+}
 
 void MixedBackend::cancel(std::uint32_t id) { owner(id).cancel(id); }
 

@@ -7,12 +7,18 @@ namespace swarm::gateway {
 
 const char* to_string(RobotState s) {
   switch (s) {
-    case RobotState::Idle: return "IDLE";
-    case RobotState::Waiting: return "WAITING";
-    case RobotState::Moving: return "MOVING";
-    case RobotState::Arrived: return "ARRIVED";
-    case RobotState::Stopped: return "STOPPED";
-    case RobotState::Fault: return "FAULT";
+    case RobotState::Idle:
+      return "IDLE";
+    case RobotState::Waiting:
+      return "WAITING";
+    case RobotState::Moving:
+      return "MOVING";
+    case RobotState::Arrived:
+      return "ARRIVED";
+    case RobotState::Stopped:
+      return "STOPPED";
+    case RobotState::Fault:
+      return "FAULT";
   }
   return "?";
 }
@@ -32,7 +38,8 @@ std::optional<std::string> PlanExecutor::invalid_reason(const RobotPlanInput& pl
     return std::nullopt;
   };
   if (auto why = bad(plan.goal)) {
-    return "goal (" + std::to_string(plan.goal.x()) + ", " + std::to_string(plan.goal.y()) + ") " + *why;
+    return "goal (" + std::to_string(plan.goal.x()) + ", " + std::to_string(plan.goal.y()) + ") " +
+           *why;
   }
   for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
     const auto& w = plan.waypoints[k];
@@ -146,8 +153,8 @@ std::set<std::uint32_t> PlanExecutor::release_slots_started() {
   std::optional<std::uint32_t> open_slot;
   for (const auto& [id, robot] : robots_) {
     if (!robot.in_plan) continue;
-    const bool done = robot.phase == Phase::Arrived || robot.phase == Phase::Fault ||
-                      robot.phase == Phase::Dead;
+    const bool done =
+        robot.phase == Phase::Arrived || robot.phase == Phase::Fault || robot.phase == Phase::Dead;
     if (!done && (!open_slot || robot.slot < *open_slot)) open_slot = robot.slot;
   }
   if (!open_slot) return started;
@@ -169,12 +176,22 @@ StatusUpdate PlanExecutor::status_of(std::uint32_t id, const Robot& robot) const
   s.iteration = robot.iteration;
   const bool held = halted_ && (robot.phase == Phase::Waiting || robot.phase == Phase::Moving);
   switch (robot.phase) {
-    case Phase::Idle: s.state = RobotState::Idle; break;
-    case Phase::Waiting: s.state = RobotState::Waiting; break;
-    case Phase::Moving: s.state = RobotState::Moving; break;
-    case Phase::Arrived: s.state = RobotState::Arrived; break;
+    case Phase::Idle:
+      s.state = RobotState::Idle;
+      break;
+    case Phase::Waiting:
+      s.state = RobotState::Waiting;
+      break;
+    case Phase::Moving:
+      s.state = RobotState::Moving;
+      break;
+    case Phase::Arrived:
+      s.state = RobotState::Arrived;
+      break;
     case Phase::Fault:
-    case Phase::Dead: s.state = RobotState::Fault; break;
+    case Phase::Dead:
+      s.state = RobotState::Fault;
+      break;
   }
   if (held) s.state = RobotState::Stopped;
   s.position = robot.phase == Phase::Arrived ? robot.executed : report.pose.position();

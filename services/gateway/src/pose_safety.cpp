@@ -32,7 +32,8 @@ SafetyVerdict PoseSafety::check(std::int64_t wall_ns) const {
       if (unseen_count++ == 0) unseen = std::to_string(id);
     } else if (wall_ns - e.last_ns > stale_ns_) {
       if (stale_count++ == 0) {
-        stale = std::to_string(id) + " for " + std::to_string((wall_ns - e.last_ns) / 1000000) + " ms";
+        stale =
+            std::to_string(id) + " for " + std::to_string((wall_ns - e.last_ns) / 1000000) + " ms";
       }
     }
   }

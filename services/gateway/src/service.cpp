@@ -1,5 +1,7 @@
 #include "swarm/gateway/service.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -7,8 +9,6 @@
 #include <map>
 #include <mutex>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
@@ -42,12 +42,18 @@ PlanInput to_input(const swarm::msg::IterationPlan& msg) {
 
 swarm::msg::RobotState to_msg(RobotState s) {
   switch (s) {
-    case RobotState::Idle: return swarm::msg::ROBOT_IDLE;
-    case RobotState::Waiting: return swarm::msg::ROBOT_WAITING;
-    case RobotState::Moving: return swarm::msg::ROBOT_MOVING;
-    case RobotState::Arrived: return swarm::msg::ROBOT_ARRIVED;
-    case RobotState::Stopped: return swarm::msg::ROBOT_STOPPED;
-    case RobotState::Fault: return swarm::msg::ROBOT_FAULT;
+    case RobotState::Idle:
+      return swarm::msg::ROBOT_IDLE;
+    case RobotState::Waiting:
+      return swarm::msg::ROBOT_WAITING;
+    case RobotState::Moving:
+      return swarm::msg::ROBOT_MOVING;
+    case RobotState::Arrived:
+      return swarm::msg::ROBOT_ARRIVED;
+    case RobotState::Stopped:
+      return swarm::msg::ROBOT_STOPPED;
+    case RobotState::Fault:
+      return swarm::msg::ROBOT_FAULT;
   }
   return swarm::msg::ROBOT_FAULT;
 }
@@ -107,14 +113,15 @@ class Gateway {
         [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
           on_pose(p);
         });
-    spdlog::info("gateway: {} robot(s), {} backend, clock {}{}, domain {}, stale_pose_ms {}, "
-                 "require_poses {}",
-                 backend_->robot_ids().size(), backend_->name(),
-                 swarm::world::to_string(config.world.clock.mode),
-                 config.world.clock.mode == swarm::world::ClockMode::Scaled
-                     ? fmt::format(" x{:g}", config.world.clock.scale)
-                     : std::string(),
-                 participant_.domain_id(), config.stale_pose_ms, config.require_poses);
+    spdlog::info(
+        "gateway: {} robot(s), {} backend, clock {}{}, domain {}, stale_pose_ms {}, "
+        "require_poses {}",
+        backend_->robot_ids().size(), backend_->name(),
+        swarm::world::to_string(config.world.clock.mode),
+        config.world.clock.mode == swarm::world::ClockMode::Scaled
+            ? fmt::format(" x{:g}", config.world.clock.scale)
+            : std::string(),
+        participant_.domain_id(), config.stale_pose_ms, config.require_poses);
   }
 
   RunSummary run(const swarm::service::CommonOptions& options, const std::atomic<bool>* stop) {
@@ -135,25 +142,25 @@ class Gateway {
           sleep_ns = std::max(sleep_ns, kRestTickNs);
         }
         std::unique_lock<std::mutex> lock(inbox_.mutex);
-        inbox_.plan_arrived.wait_for(lock, deadline.remaining(std::chrono::nanoseconds(sleep_ns)),
-                                     [this] { return !inbox_.plans.empty() || swarm::Shutdown::requested(); });
+        inbox_.plan_arrived.wait_for(
+            lock, deadline.remaining(std::chrono::nanoseconds(sleep_ns)),
+            [this] { return !inbox_.plans.empty() || swarm::Shutdown::requested(); });
       } else {
         std::this_thread::yield();
       }
     }
     summary_.sim_time_ns = stepper_.now_ns();
-    spdlog::info("gateway: stopping at sim time {:.3f} s: {} plan(s) executed, {} ignored, {} robot "
-                 "plan(s) rejected, {} status(es), {} clock tick(s)",
-                 static_cast<double>(summary_.sim_time_ns - start_ns()) * 1e-9, summary_.plans_started,
-                 summary_.plans_ignored, summary_.robot_plans_rejected, summary_.statuses,
-                 summary_.clock_ticks);
+    spdlog::info(
+        "gateway: stopping at sim time {:.3f} s: {} plan(s) executed, {} ignored, {} robot "
+        "plan(s) rejected, {} status(es), {} clock tick(s)",
+        static_cast<double>(summary_.sim_time_ns - start_ns()) * 1e-9, summary_.plans_started,
+        summary_.plans_ignored, summary_.robot_plans_rejected, summary_.statuses,
+        summary_.clock_ticks);
     return summary_;
   }
 
  private:
-  std::int64_t start_ns() const {
-    return stepper_.publishes_ticks() ? 0 : start_wall_ns_;
-  }
+  std::int64_t start_ns() const { return stepper_.publishes_ticks() ? 0 : start_wall_ns_; }
 
   void on_pose(const swarm::msg::RobotPose& p) {
     health_.count_in();
@@ -186,13 +193,15 @@ class Gateway {
     if (advance.publish_tick && clock_writer_) publish_tick();
     // Robots at rest do not change their ground truth: then a keep-alive at kRestTruthHz is enough
     // (an arrival publishes at once), and an idle simulation costs its readers almost nothing.
-    const double truth_hz = executor_.any_moving() ? config_.ground_truth_rate_hz
-                                                   : std::min(config_.ground_truth_rate_hz, kRestTruthHz);
+    const double truth_hz = executor_.any_moving()
+                                ? config_.ground_truth_rate_hz
+                                : std::min(config_.ground_truth_rate_hz, kRestTruthHz);
     if (truth_writer_ && now_steady - last_truth_ns_ >= static_cast<std::int64_t>(1e9 / truth_hz)) {
       publish_ground_truth();
       last_truth_ns_ = now_steady;
     }
-    if (sim_pose_writer_ && now_steady - last_sim_pose_ns_ >= static_cast<std::int64_t>(1e9 / config_.sim_pose_rate_hz)) {
+    if (sim_pose_writer_ && now_steady - last_sim_pose_ns_ >=
+                                static_cast<std::int64_t>(1e9 / config_.sim_pose_rate_hz)) {
       publish_sim_poses();
       last_sim_pose_ns_ = now_steady;
     }
@@ -223,7 +232,8 @@ class Gateway {
         continue;
       }
       ++summary_.plans_started;
-      spdlog::info("iteration {}: executing the plan of {} robot(s)", plan.iteration, plan.plans.size());
+      spdlog::info("iteration {}: executing the plan of {} robot(s)", plan.iteration,
+                   plan.plans.size());
       for (const auto& r : outcome.rejected) {
         ++summary_.robot_plans_rejected;
         health_.count_rejected();
@@ -319,7 +329,8 @@ class Gateway {
     }
   }
 
-  swarm::msg::RobotPose pose_message(std::uint32_t id, const RobotReport& r, const std::string& source) const {
+  swarm::msg::RobotPose pose_message(std::uint32_t id, const RobotReport& r,
+                                     const std::string& source) const {
     swarm::msg::RobotPose p;
     p.header().stamp_ns(sim_now_);
     p.header().run_id(run_id_);
@@ -337,7 +348,8 @@ class Gateway {
   void publish_ground_truth() {
     if (!truth_writer_) return;
     for (const auto id : backend_->robot_ids()) {
-      if (truth_writer_->write(pose_message(id, backend_->report(id), backend_->name()))) ++summary_.ground_truth;
+      if (truth_writer_->write(pose_message(id, backend_->report(id), backend_->name())))
+        ++summary_.ground_truth;
     }
   }
 

@@ -15,7 +15,8 @@ SimBackend::SimBackend(const std::vector<SimRobotStart>& robots, KinematicLimits
   }
   for (const auto& f : faults_) {
     if (robots_.count(f.robot_id) == 0) {
-      throw_input_error("sim backend", "faults", "names an unknown robot", std::to_string(f.robot_id));
+      throw_input_error("sim backend", "faults", "names an unknown robot",
+                        std::to_string(f.robot_id));
     }
   }
 }

@@ -19,7 +19,8 @@ XbeeFleet::XbeeFleet(const XbeeBackendConfig& config, const std::vector<XbeeRobo
                      field::Bounds arena, devices::FramePort& port, devices::LogFn log)
     : config_(config), arena_(arena), commander_(config.link, port, log), log_(std::move(log)) {
   devices::validate(config_.limits);
-  if (!(config_.control_rate_hz > 0) || !(config_.heartbeat_period_s > 0) || !(config_.pose_timeout_s > 0)) {
+  if (!(config_.control_rate_hz > 0) || !(config_.heartbeat_period_s > 0) ||
+      !(config_.pose_timeout_s > 0)) {
     throw_input_error("xbee backend", "control_rate_hz", "rates and periods must be positive",
                       std::to_string(config_.control_rate_hz));
   }
@@ -28,7 +29,8 @@ XbeeFleet::XbeeFleet(const XbeeBackendConfig& config, const std::vector<XbeeRobo
   for (const auto& a : config_.link.robots) {
     const auto id = static_cast<std::uint32_t>(a.robot_id);
     if (known.count(id) == 0) {
-      throw_input_error("xbee backend", "xbee.link.robots", "robot is not in the world", std::to_string(id));
+      throw_input_error("xbee backend", "xbee.link.robots", "robot is not in the world",
+                        std::to_string(id));
     }
     Robot r;
     for (const auto& s : robots) {
@@ -41,7 +43,8 @@ XbeeFleet::XbeeFleet(const XbeeBackendConfig& config, const std::vector<XbeeRobo
     if (it == robots_.end()) return;
     it->second.fault = "xbee link gave up: " + reason;
     it->second.has_path = false;
-    log_to(log_, devices::LogLevel::kError, "robot " + std::to_string(id) + " is faulty: " + reason);
+    log_to(log_, devices::LogLevel::kError,
+           "robot " + std::to_string(id) + " is faulty: " + reason);
   });
 }
 
@@ -51,7 +54,8 @@ std::vector<std::uint32_t> XbeeFleet::robot_ids() const {
   return ids;
 }
 
-void XbeeFleet::drive(std::uint32_t id, const std::vector<Eigen::Vector2d>& path, std::int64_t now_ns) {
+void XbeeFleet::drive(std::uint32_t id, const std::vector<Eigen::Vector2d>& path,
+                      std::int64_t now_ns) {
   auto it = robots_.find(id);
   if (it == robots_.end() || !it->second.fault.empty()) return;
   Robot& r = it->second;
@@ -117,8 +121,8 @@ void XbeeFleet::step(std::int64_t now_ns) {
 void XbeeFleet::command(std::uint32_t id, Robot& r, std::int64_t now_ns) {
   const int rid = static_cast<int>(id);
   const bool moving = r.has_path && !halted_;
-  const std::int64_t period =
-      moving ? seconds_to_ns(1.0 / config_.control_rate_hz) : seconds_to_ns(config_.heartbeat_period_s);
+  const std::int64_t period = moving ? seconds_to_ns(1.0 / config_.control_rate_hz)
+                                     : seconds_to_ns(config_.heartbeat_period_s);
   if (r.last_command_ns != 0 && now_ns - r.last_command_ns < period) return;
   r.last_command_ns = now_ns;
   if (!moving) {
@@ -127,17 +131,21 @@ void XbeeFleet::command(std::uint32_t id, Robot& r, std::int64_t now_ns) {
   }
   if (!r.has_pose || now_ns - r.pose_ns > seconds_to_ns(config_.pose_timeout_s)) {
     // Blind: do not steer on an old pose. Stop once, then keep the deadman fed by heartbeats.
-    if (!r.stopped_for_pose) commander_.stop(rid, now_ns);
-    else commander_.heartbeat(rid, now_ns);
+    if (!r.stopped_for_pose)
+      commander_.stop(rid, now_ns);
+    else
+      commander_.heartbeat(rid, now_ns);
     r.stopped_for_pose = true;
     return;
   }
   r.stopped_for_pose = false;
   if (!arena_.contains(r.pose.position())) {
-    r.fault = "left the arena at (" + std::to_string(r.pose.x_mm) + ", " + std::to_string(r.pose.y_mm) + ")";
+    r.fault = "left the arena at (" + std::to_string(r.pose.x_mm) + ", " +
+              std::to_string(r.pose.y_mm) + ")";
     r.has_path = false;
     commander_.stop(rid, now_ns);
-    log_to(log_, devices::LogLevel::kError, "robot " + std::to_string(id) + " " + r.fault + ": stopped");
+    log_to(log_, devices::LogLevel::kError,
+           "robot " + std::to_string(id) + " " + r.fault + ": stopped");
     return;
   }
   const auto out = devices::control_step(to_device(r.pose), r.path, r.waypoint, config_.limits);
@@ -198,9 +206,10 @@ std::string XbeeBackend::summary() const {
     gave_up += s.gave_up;
   }
   return "xbee link " + config_device() + ": " + std::to_string(line.frames) + " frame(s) in, " +
-         std::to_string(line.garbage_bytes) + " garbage byte(s) and " + std::to_string(line.rejected()) +
-         " bad frame(s) dropped; " + std::to_string(sent) + " transmission(s), " + std::to_string(delivered) +
-         " delivered, " + std::to_string(retries) + " retried, " + std::to_string(gave_up) + " given up; " +
+         std::to_string(line.garbage_bytes) + " garbage byte(s) and " +
+         std::to_string(line.rejected()) + " bad frame(s) dropped; " + std::to_string(sent) +
+         " transmission(s), " + std::to_string(delivered) + " delivered, " +
+         std::to_string(retries) + " retried, " + std::to_string(gave_up) + " given up; " +
          std::to_string(fleet_->refused_paths()) + " path(s) refused";
 }
 

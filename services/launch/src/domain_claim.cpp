@@ -6,12 +6,11 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <map>
 #include <mutex>
 #include <thread>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
@@ -50,8 +49,9 @@ int lock_domain(const std::filesystem::path& folder, int domain) {
 // Counts the run participants that discovery reports alive on the probe's domain.
 class ProbeListener : public eprosima::fastdds::dds::DomainParticipantListener {
  public:
-  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      eprosima::fastdds::dds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     const std::string name = info.info.m_participantName.to_string();
     if (!is_run_participant(name)) return;
@@ -111,8 +111,9 @@ std::string joined(const std::vector<std::string>& names) {
 }  // namespace
 
 bool is_run_participant(const std::string& name) {
-  for (const char* run : {"swarm-launch", "swarm-gateway", "swarm-localization", "swarm-optimizer",
-                          "swarm-planner", "swarm-rssi", "swarm-recorder", "swarm-recorder-replay"}) {
+  for (const char* run :
+       {"swarm-launch", "swarm-gateway", "swarm-localization", "swarm-optimizer", "swarm-planner",
+        "swarm-rssi", "swarm-recorder", "swarm-recorder-replay"}) {
     if (name == run) return true;
   }
   return false;
@@ -131,9 +132,9 @@ DomainClaim DomainClaim::claim(const DomainRequest& request) {
     if (request.probe) {
       const auto others = run_participants_on(domain, request);
       if (!others.empty()) {
-        swarm::throw_input_error("--domain", "",
-                                 "already carries another run's participants (" + joined(others) + ")",
-                                 std::to_string(domain));
+        swarm::throw_input_error(
+            "--domain", "", "already carries another run's participants (" + joined(others) + ")",
+            std::to_string(domain));
       }
     }
     return claim;
@@ -146,8 +147,9 @@ DomainClaim DomainClaim::claim(const DomainRequest& request) {
     DomainClaim claim(domain, fd);
     if (!request.probe || run_participants_on(domain, request).empty()) return claim;
   }
-  throw swarm::dds::DdsError("no free DDS domain in [100, 199]: every one is locked by a launcher "
-                             "on this host or carries another run");
+  throw swarm::dds::DdsError(
+      "no free DDS domain in [100, 199]: every one is locked by a launcher "
+      "on this host or carries another run");
 }
 
 DomainClaim::DomainClaim(DomainClaim&& other) noexcept

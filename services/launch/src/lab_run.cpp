@@ -21,8 +21,10 @@ std::filesystem::path find_on_path(const std::string& name) {
   std::size_t start = 0;
   while (start <= dirs.size()) {
     const auto end = std::min(dirs.find(':', start), dirs.size());
-    const std::filesystem::path candidate = std::filesystem::path(dirs.substr(start, end - start)) / name;
-    if (!dirs.substr(start, end - start).empty() && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+    const std::filesystem::path candidate =
+        std::filesystem::path(dirs.substr(start, end - start)) / name;
+    if (!dirs.substr(start, end - start).empty() && ::access(candidate.c_str(), X_OK) == 0)
+      return candidate;
     start = end + 1;
   }
   return {};
@@ -52,11 +54,14 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
     setup.env.emplace_back("FASTRTPS_DEFAULT_PROFILES_FILE",
                            std::filesystem::absolute(manifest.dds_profiles).string());
   }
-  const bool ds_profile = manifest.dds_profiles.filename().string().find("discovery-server") != std::string::npos;
+  const bool ds_profile =
+      manifest.dds_profiles.filename().string().find("discovery-server") != std::string::npos;
   if (ds_profile && !manifest.discovery_server_host) {
-    throw_input_error(manifest.path.string(), "discovery_server",
-                      "is required with the Discovery Server profile (else discovery would silently "
-                      "fall back to multicast)", manifest.dds_profiles.string());
+    throw_input_error(
+        manifest.path.string(), "discovery_server",
+        "is required with the Discovery Server profile (else discovery would silently "
+        "fall back to multicast)",
+        manifest.dds_profiles.string());
   }
   if (manifest.discovery_server_host) {
     setup.env.emplace_back("ROS_DISCOVERY_SERVER", manifest.discovery_server_locator());
@@ -83,9 +88,10 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
 
 void check_secure_manifest(const Manifest& manifest, const std::filesystem::path& security_dir) {
   if (manifest.discovery_server_host) {
-    throw_input_error(manifest.path.string(), "discovery_server",
-                      "a secured run with a Discovery Server is not supported (fast-discovery-server "
-                      "has no certificate); use lab-multicast.xml or drop the security");
+    throw_input_error(
+        manifest.path.string(), "discovery_server",
+        "a secured run with a Discovery Server is not supported (fast-discovery-server "
+        "has no certificate); use lab-multicast.xml or drop the security");
   }
   // swarm-security writes "made by swarm-security from <base profile>" into every profile.
   const auto launch_profile = security_dir / "profiles" / "launch.xml";
@@ -102,13 +108,15 @@ void check_secure_manifest(const Manifest& manifest, const std::filesystem::path
                                                     : manifest.dds_profiles.filename().string();
   if (std::filesystem::path(base).filename() != wanted) {
     throw_input_error(launch_profile.string(), "",
-                      "secure profiles made over " + (base.empty() ? std::string("an unknown profile") : base) +
-                          ", but " + manifest.path.string() + " runs on " + wanted +
+                      "secure profiles made over " +
+                          (base.empty() ? std::string("an unknown profile") : base) + ", but " +
+                          manifest.path.string() + " runs on " + wanted +
                           " (run: swarm-security profiles DIR --base <that profile>)");
   }
 }
 
-std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir, int domain) {
+std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir,
+                                                             int domain) {
   // The checker is swarm-security beside this program; it prints one line naming the bad file.
   const auto checker = own_bin_dir() / "swarm-security";
   const std::string command = quoted(checker.string()) + " check " + quoted(dir.string()) +
@@ -122,11 +130,13 @@ std::map<std::string, std::filesystem::path> secure_profiles(const std::filesyst
   if (status != 0) {
     while (!output.empty() && output.back() == '\n') output.pop_back();
     const auto last = output.rfind('\n');
-    throw swarm::InputError("secured run refused: " + (last == std::string::npos ? output : output.substr(last + 1)));
+    throw swarm::InputError("secured run refused: " +
+                            (last == std::string::npos ? output : output.substr(last + 1)));
   }
   std::map<std::string, std::filesystem::path> profiles;
   for (const auto& e : std::filesystem::directory_iterator(dir / "profiles")) {
-    if (e.path().extension() == ".xml") profiles[e.path().stem().string()] = std::filesystem::absolute(e.path());
+    if (e.path().extension() == ".xml")
+      profiles[e.path().stem().string()] = std::filesystem::absolute(e.path());
   }
   return profiles;
 }

@@ -12,8 +12,9 @@ namespace swarm::launch {
 
 const std::vector<std::pair<std::string, std::vector<std::string>>>& known_roles() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> roles{
-      {"recorder", {}},  {"localization", {"sim", "vicon"}}, {"rssi", {"sim", "xbee"}},
-      {"optimizer", {}}, {"planner", {}},                   {"gateway", {"sim", "xbee"}},
+      {"recorder", {}},          {"localization", {"sim", "vicon"}},
+      {"rssi", {"sim", "xbee"}}, {"optimizer", {}},
+      {"planner", {}},           {"gateway", {"sim", "xbee"}},
   };
   return roles;
 }
@@ -44,7 +45,8 @@ void check_search_services(const LaunchFile& launch, const std::string& source) 
     nlohmann::json doc = {{"services", nlohmann::json::array()}};
     for (std::size_t k = 0; k < i; ++k) doc["services"].push_back(nlohmann::json::object());
     doc["services"].push_back({{"config", service_config(launch, s, "preflight", 0)}});
-    const ConfigNode config = ConfigNode::from_json(doc, source).child("services").at(i).child("config");
+    const ConfigNode config =
+        ConfigNode::from_json(doc, source).child("services").at(i).child("config");
     if (s.role == "optimizer") {
       (void)swarm::optimizer::parse_config(config);
     } else {
@@ -99,14 +101,16 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
     e.role = s.string("role", std::nullopt);
     const auto known = std::find_if(known_roles().begin(), known_roles().end(),
                                     [&](const auto& r) { return r.first == e.role; });
-    if (known == known_roles().end()) s.fail("role", "unknown service (known: " + join(role_names) + ")");
+    if (known == known_roles().end())
+      s.fail("role", "unknown service (known: " + join(role_names) + ")");
     if (!roles_seen.insert(e.role).second) s.fail("role", "this role is claimed by two services");
     if (known->second.empty()) {
       if (s.has("backend")) s.fail("backend", "this service has no backends");
     } else {
       e.backend = s.string("backend", known->second.front());
       if (std::find(known->second.begin(), known->second.end(), e.backend) == known->second.end()) {
-        s.fail("backend", "unknown backend for " + e.role + " (known: " + join(known->second) + ")");
+        s.fail("backend",
+               "unknown backend for " + e.role + " (known: " + join(known->second) + ")");
       }
     }
     e.restart = s.boolean("restart", false);
@@ -135,7 +139,8 @@ nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& serv
   // Transient-local state lives in its writer: after a kill -9 the optimizer's swarm state is gone
   // from the bus, so a restarted optimizer resumes from the state file it keeps in the run folder
   // (relative to its configuration file, which the launcher writes into <run>/config/).
-  if (service.role == "optimizer" && !c.contains("state_file")) c["state_file"] = "../optimizer-state.json";
+  if (service.role == "optimizer" && !c.contains("state_file"))
+    c["state_file"] = "../optimizer-state.json";
   return c;
 }
 

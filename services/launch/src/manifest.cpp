@@ -45,8 +45,8 @@ std::string Manifest::discovery_server_locator() const {
 
 Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides& overrides) {
   const ConfigNode root = ConfigNode::load_file(file);
-  root.reject_unknown_keys({"name", "description", "launch", "dds_profiles", "discovery_server",
-                            "security", "hosts"});
+  root.reject_unknown_keys(
+      {"name", "description", "launch", "dds_profiles", "discovery_server", "security", "hosts"});
   const auto base_dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   Manifest m;
   m.path = file;
@@ -61,12 +61,14 @@ Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides&
   if (root.has("security")) {
     m.security_dir = base_dir / root.string("security", std::nullopt);
     if (!std::filesystem::is_directory(m.security_dir)) {
-      root.fail("security", "no such folder (make it with swarm-security init): " + m.security_dir.string());
+      root.fail("security",
+                "no such folder (make it with swarm-security init): " + m.security_dir.string());
     }
   }
 
   const ConfigNode hosts = root.child("hosts");
-  if (!hosts.is_object() || hosts.size() == 0) root.fail("hosts", "must be an object naming at least one host");
+  if (!hosts.is_object() || hosts.size() == 0)
+    root.fail("hosts", "must be an object naming at least one host");
   std::map<std::string, std::string> host_of_role;
   for (const auto& [name, value] : hosts.json().items()) {
     const ConfigNode h = hosts.child(name);
@@ -74,18 +76,21 @@ Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides&
     ManifestHost host;
     host.name = name;
     host.address = h.string("address", std::nullopt);
-    if (!is_ipv4(host.address)) h.fail("address", "must be an IPv4 address (got \"" + host.address + "\")");
+    if (!is_ipv4(host.address))
+      h.fail("address", "must be an IPv4 address (got \"" + host.address + "\")");
     const auto services = h.elements("services");
     for (std::size_t i = 0; i < services.size(); ++i) {
       const auto& s = services[i].json();
       const std::string where = "hosts." + name + ".services[" + std::to_string(i) + "]";
-      if (!s.is_string()) throw_input_error(file.string(), where, "must be a service role (a string)");
+      if (!s.is_string())
+        throw_input_error(file.string(), where, "must be a service role (a string)");
       const std::string role = s.get<std::string>();
       if (!m.launch.find(role)) {
         std::vector<std::string> roles;
         for (const auto& e : m.launch.services) roles.push_back(e.role);
         throw_input_error(file.string(), where,
-                          "is not a service of " + m.launch.path.string() + " (its services: " + join(roles) + ")",
+                          "is not a service of " + m.launch.path.string() +
+                              " (its services: " + join(roles) + ")",
                           role);
       }
       const auto [it, fresh] = host_of_role.emplace(role, name);
@@ -98,7 +103,8 @@ Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides&
   }
   for (const auto& s : m.launch.services) {
     if (!host_of_role.count(s.role)) {
-      throw_input_error(file.string(), "hosts", "no host runs " + s.role + " of " + m.launch.path.string());
+      throw_input_error(file.string(), "hosts",
+                        "no host runs " + s.role + " of " + m.launch.path.string());
     }
   }
 
@@ -130,7 +136,8 @@ HostPart host_part(const Manifest& manifest, const std::string& host) {
       part.remote_roles.push_back(s.role);
     }
   }
-  part.runs_discovery_server = manifest.discovery_server_host && *manifest.discovery_server_host == host;
+  part.runs_discovery_server =
+      manifest.discovery_server_host && *manifest.discovery_server_host == host;
   return part;
 }
 

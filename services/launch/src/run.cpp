@@ -1,15 +1,15 @@
 #include "swarm/launch/run.hpp"
 
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
-#include <spdlog/spdlog.h>
-
 #include "swarm/core/error.hpp"
-#include <unistd.h>
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/launch/pictures.hpp"
@@ -33,21 +33,30 @@ struct Observed {
 
 std::string level_name(swarm::msg::HealthLevel l) {
   switch (l) {
-    case swarm::msg::HEALTH_OK: return "ok";
-    case swarm::msg::HEALTH_WARN: return "WARN";
-    case swarm::msg::HEALTH_ERROR: return "ERROR";
-    case swarm::msg::HEALTH_STOPPING: return "stopping";
+    case swarm::msg::HEALTH_OK:
+      return "ok";
+    case swarm::msg::HEALTH_WARN:
+      return "WARN";
+    case swarm::msg::HEALTH_ERROR:
+      return "ERROR";
+    case swarm::msg::HEALTH_STOPPING:
+      return "stopping";
   }
   return "?";
 }
 
 std::string termination_name(swarm::msg::TerminationReason t) {
   switch (t) {
-    case swarm::msg::TERMINATION_RUNNING: return "running";
-    case swarm::msg::TERMINATION_STALLED: return "stalled";
-    case swarm::msg::TERMINATION_MAX_ITERATIONS: return "max_iterations";
-    case swarm::msg::TERMINATION_NO_ROBOTS: return "no_robots";
-    case swarm::msg::TERMINATION_ABORTED: return "aborted";
+    case swarm::msg::TERMINATION_RUNNING:
+      return "running";
+    case swarm::msg::TERMINATION_STALLED:
+      return "stalled";
+    case swarm::msg::TERMINATION_MAX_ITERATIONS:
+      return "max_iterations";
+    case swarm::msg::TERMINATION_NO_ROBOTS:
+      return "no_robots";
+    case swarm::msg::TERMINATION_ABORTED:
+      return "aborted";
   }
   return "?";
 }
@@ -74,7 +83,8 @@ void claim_run_dir(const LaunchFile& launch, const RunOptions& options, RunResul
     return;
   }
   for (int attempt = 0; attempt < 16; ++attempt) {
-    result.run_id = swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed));
+    result.run_id =
+        swarm::service::make_run_id(launch.name + "-s" + std::to_string(launch.world.seed));
     result.run_dir = launch.output_dir / result.run_id;
     if (std::filesystem::create_directory(result.run_dir)) return;
   }
@@ -89,24 +99,25 @@ nlohmann::json RunResult::to_json() const {
   const auto or_null = [](const auto& value) {
     return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
   };
-  nlohmann::json j = {{"run_id", run_id},
-          {"completed", completed},
-          {"termination", termination},
-          {"termination_detail", termination_detail},
-          {"gbest_dbm", or_null(gbest_dbm)},
-          {"source_estimate_mm", source_estimate_mm ? nlohmann::json{source_estimate_mm->x(),
-                                                                     source_estimate_mm->y()}
-                                                    : nlohmann::json(nullptr)},
-          {"iterations", or_null(iterations)},
-          {"no_result_reason", no_result_reason.empty() ? nlohmann::json(nullptr)
-                                                        : nlohmann::json(no_result_reason)},
-          {"distance_mm", distance_mm},
-          {"wall_s", wall_s},
-          {"field_max_dbm", field_max_dbm},
-          {"lost_robots", lost},
-          {"recording", recording.string()},
-          {"trajectories_svg", trajectories_svg.string()},
-          {"gbest_svg", gbest_svg.string()}};
+  nlohmann::json j = {
+      {"run_id", run_id},
+      {"completed", completed},
+      {"termination", termination},
+      {"termination_detail", termination_detail},
+      {"gbest_dbm", or_null(gbest_dbm)},
+      {"source_estimate_mm", source_estimate_mm
+                                 ? nlohmann::json{source_estimate_mm->x(), source_estimate_mm->y()}
+                                 : nlohmann::json(nullptr)},
+      {"iterations", or_null(iterations)},
+      {"no_result_reason",
+       no_result_reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(no_result_reason)},
+      {"distance_mm", distance_mm},
+      {"wall_s", wall_s},
+      {"field_max_dbm", field_max_dbm},
+      {"lost_robots", lost},
+      {"recording", recording.string()},
+      {"trajectories_svg", trajectories_svg.string()},
+      {"gbest_svg", gbest_svg.string()}};
   // A recorder asked for "format": "mcap" or "both" writes recording.mcap beside recording.sqlite.
   auto mcap = recording;
   if (!recording.empty() && std::filesystem::exists(mcap.replace_extension(".mcap"))) {
@@ -123,7 +134,8 @@ std::string RunResult::summary() const {
   if (source_estimate_mm && gbest_dbm && iterations) {
     out << "source estimate:  (" << source_estimate_mm->x() << ", " << source_estimate_mm->y()
         << ") mm\n"
-        << "Gbest:            " << *gbest_dbm << " dBm (field maximum " << field_max_dbm << " dBm)\n"
+        << "Gbest:            " << *gbest_dbm << " dBm (field maximum " << field_max_dbm
+        << " dBm)\n"
         << "iterations:       " << *iterations << "\n";
   } else {
     out << "source estimate:  none (" << no_result_reason << ")\n";
@@ -150,8 +162,9 @@ ChildSpec dashboard_spec(const RunOptions& options, const std::filesystem::path&
   ChildSpec spec;
   spec.role = "dashboard";
   spec.program = bin / "swarm-dashboard";
-  spec.args = {"--port", std::to_string(*options.dashboard_port), "--domain",
-               std::to_string(options.domain), "--log-level", options.log_level};
+  spec.args = {"--port",      std::to_string(*options.dashboard_port),
+               "--domain",    std::to_string(options.domain),
+               "--log-level", options.log_level};
   if (const auto it = options.dds_profiles.find("monitor"); it != options.dds_profiles.end()) {
     spec.args.push_back("--dds-profiles");
     spec.args.push_back(it->second.string());
@@ -205,27 +218,31 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
         std::lock_guard<std::mutex> lock(seen.mutex);
         seen.robots[s.robot_id()] = s;
       });
-  swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer(participant, swarm::dds::topics::kRunConfig);
+  swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer(participant,
+                                                              swarm::dds::topics::kRunConfig);
 
   // The swarm state's readers that must see every iteration: each host's launcher, the recorder
   // (wherever it runs) and this host's dashboard. The optimizer waits for them before it starts.
-  const bool records = launch.find("recorder") ||
-                       std::find(options.remote_roles.begin(), options.remote_roles.end(), "recorder") !=
-                           options.remote_roles.end();
-  const int state_readers = options.launchers + (records ? 1 : 0) + (options.dashboard_port ? 1 : 0);
-  Supervisor supervisor({"SWARM_DOMAIN=" + std::to_string(options.domain),
-                         std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers)});
+  const bool records =
+      launch.find("recorder") || std::find(options.remote_roles.begin(), options.remote_roles.end(),
+                                           "recorder") != options.remote_roles.end();
+  const int state_readers =
+      options.launchers + (records ? 1 : 0) + (options.dashboard_port ? 1 : 0);
+  Supervisor supervisor(
+      {"SWARM_DOMAIN=" + std::to_string(options.domain),
+       std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers)});
   const auto bin = own_bin_dir();
   for (const auto& helper : options.helpers) supervisor.start(helper);
   if (options.dashboard_port) supervisor.start(dashboard_spec(options, bin, result.run_dir));
   auto spec_for = [&](const ServiceEntry& s) {
     const auto config_file = result.run_dir / "config" / (s.role + ".json");
-    std::ofstream(config_file) << service_config(launch, s, result.run_id, options.domain).dump(2) << '\n';
+    std::ofstream(config_file) << service_config(launch, s, result.run_id, options.domain).dump(2)
+                               << '\n';
     ChildSpec spec;
     spec.role = s.role;
     spec.program = bin / s.program();
-    spec.args = {"--config", config_file.string(), "--run-id", result.run_id, "--domain",
-                 std::to_string(options.domain), "--log-level", options.log_level};
+    spec.args = {"--config", config_file.string(),           "--run-id",    result.run_id,
+                 "--domain", std::to_string(options.domain), "--log-level", options.log_level};
     if (const auto it = options.dds_profiles.find(s.role); it != options.dds_profiles.end()) {
       spec.args.push_back("--dds-profiles");
       spec.args.push_back(it->second.string());
@@ -250,9 +267,9 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   // Waits until every role in `roles` has published health for this run; false (and the reason in
   // the result) when one dies or the timeout passes.
   auto wait_ready = [&](const std::vector<std::string>& roles, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::nanoseconds>(
-                         std::chrono::duration<double>(timeout_s));
+    const auto end =
+        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                               std::chrono::duration<double>(timeout_s));
     while (std::chrono::steady_clock::now() < end && !swarm::Shutdown::requested()) {
       for (const auto& e : supervisor.poll()) {
         if (e.gave_up) {
@@ -303,12 +320,18 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   }
   if (ok && starts_search && !remote.empty()) {
     log->info("waiting up to {:.0f} s for the other hosts' services:{}", options.remote_timeout_s,
-              [&] { std::string l; for (const auto& r : remote) l += " " + r; return l; }());
+              [&] {
+                std::string l;
+                for (const auto& r : remote) l += " " + r;
+                return l;
+              }());
     ok = wait_ready(remote, options.remote_timeout_s);
   }
   if (ok && !starts_search) {
-    log->info("run {} on domain {}: {} service(s) of this host started; the optimizer's host starts the search",
-              result.run_id, options.domain, launch.services.size());
+    log->info(
+        "run {} on domain {}: {} service(s) of this host started; the optimizer's host starts the "
+        "search",
+        result.run_id, options.domain, launch.services.size());
   }
   if (ok && starts_search) {
     swarm::msg::RunConfig rc;
@@ -366,9 +389,10 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
       last_iteration = state->iteration();
       int live = 0;
       for (const auto& p : state->particles()) live += p.alive() ? 1 : 0;
-      log->info("iteration {:3d}  gbest {:7.2f} dBm at ({:6.0f}, {:6.0f}) mm  stall {:2d}  robots {}/{}",
-                state->iteration(), state->gbest_dbm(), state->gbest().x_mm(), state->gbest().y_mm(),
-                state->stall_count(), live, state->particles().size());
+      log->info(
+          "iteration {:3d}  gbest {:7.2f} dBm at ({:6.0f}, {:6.0f}) mm  stall {:2d}  robots {}/{}",
+          state->iteration(), state->gbest_dbm(), state->gbest().x_mm(), state->gbest().y_mm(),
+          state->stall_count(), live, state->particles().size());
     }
     if (state && state->termination() != swarm::msg::TERMINATION_RUNNING) {
       result.completed = true;
@@ -377,7 +401,8 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
       break;
     }
     if (std::chrono::steady_clock::now() > deadline) {
-      abort_with("the run did not finish within timeout_s = " + std::to_string(launch.timeout_s) + " s");
+      abort_with("the run did not finish within timeout_s = " + std::to_string(launch.timeout_s) +
+                 " s");
       break;
     }
     std::this_thread::sleep_for(10ms);
@@ -399,7 +424,8 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
       result.no_result_reason = "the optimizer published no swarm state for this run";
     } else {
       result.gbest_dbm = seen.state->gbest_dbm();
-      result.source_estimate_mm = Eigen::Vector2d(seen.state->gbest().x_mm(), seen.state->gbest().y_mm());
+      result.source_estimate_mm =
+          Eigen::Vector2d(seen.state->gbest().x_mm(), seen.state->gbest().y_mm());
       result.iterations = static_cast<int>(seen.state->iteration());
       for (const auto& p : seen.state->particles()) {
         if (!p.alive()) result.lost_robots.push_back(p.robot_id());
@@ -410,7 +436,8 @@ RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (std::filesystem::exists(result.recording)) {
     try {
-      const auto pictures = draw_run_pictures(launch.world, result.recording, result.run_id, result.run_dir);
+      const auto pictures =
+          draw_run_pictures(launch.world, result.recording, result.run_id, result.run_dir);
       result.trajectories_svg = pictures.trajectories;
       result.gbest_svg = pictures.gbest;
     } catch (const std::exception& e) {

@@ -1,11 +1,10 @@
 #include "swarm/localization/config.hpp"
 
+#include <boost/asio/ip/address.hpp>
 #include <cmath>
 #include <filesystem>
 #include <optional>
 #include <set>
-
-#include <boost/asio/ip/address.hpp>
 
 #include "swarm/core/error.hpp"
 #include "swarm/world/world.hpp"
@@ -69,7 +68,8 @@ SimBackendConfig parse_sim(const swarm::ConfigNode& node, const Arena* world_are
     }
     if (sim.robots.empty()) node.fail("robots", "must list at least one robot");
   } else {
-    sim.robots = robots_in_a_row(static_cast<int>(node.integer("robot_count", 5, 1, 1024)), sim.arena);
+    sim.robots =
+        robots_in_a_row(static_cast<int>(node.integer("robot_count", 5, 1, 1024)), sim.arena);
   }
   return sim;
 }
@@ -84,7 +84,8 @@ ViconBackendConfig parse_vicon(const swarm::ConfigNode& node, const swarm::world
   boost::system::error_code ec;
   boost::asio::ip::make_address(v.device.bind_address, ec);
   if (ec) node.fail("bind_address", "must be an IPv4 or IPv6 address");
-  if (v.device.robots.empty()) node.fail("robots", "must map at least one Vicon object to a robot id");
+  if (v.device.robots.empty())
+    node.fail("robots", "must map at least one Vicon object to a robot id");
   std::set<std::uint32_t> mapped;
   for (std::size_t i = 0; i < v.device.robots.size(); ++i) {
     const auto& r = v.device.robots[i];
@@ -101,9 +102,10 @@ ViconBackendConfig parse_vicon(const swarm::ConfigNode& node, const swarm::world
   if (world) {
     for (const auto& r : world->robots) {
       if (!mapped.count(r.id) && !untracked.count(r.id)) {
-        throw_input_error(node.source(), node.path() + ".robots",
-                          "world robot " + std::to_string(r.id) +
-                              " has no Vicon object (simulated robots of a mixed swarm go in untracked_robots)");
+        throw_input_error(
+            node.source(), node.path() + ".robots",
+            "world robot " + std::to_string(r.id) +
+                " has no Vicon object (simulated robots of a mixed swarm go in untracked_robots)");
       }
     }
   }
@@ -125,8 +127,8 @@ LocalizationConfig default_config() {
 }
 
 LocalizationConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "rate_hz", "domain", "run_id", "sim", "vicon", "world",
-                            "untracked_robots"});
+  root.reject_unknown_keys(
+      {"backend", "rate_hz", "domain", "run_id", "sim", "vicon", "world", "untracked_robots"});
   LocalizationConfig c = default_config();
   std::optional<swarm::world::World> world;
   if (root.has("world")) {
@@ -155,7 +157,8 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
     const bool from_world = root.has("world");
     if (from_world && (root.child("sim").has("robots") || root.child("sim").has("robot_count") ||
                        root.child("sim").has("arena"))) {
-      root.child("sim").fail("robots", "robots and arena come from the world when a world is given");
+      root.child("sim").fail("robots",
+                             "robots and arena come from the world when a world is given");
     }
     c.sim = parse_sim(root.child("sim"), from_world ? &world_arena : nullptr);
     if (from_world) {
@@ -170,14 +173,17 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const auto& v = list.at(i).json();
       if (!v.is_number_integer() || (world && world->index_of(v.get<std::uint32_t>()) < 0)) {
-        root.fail("untracked_robots", "entry " + std::to_string(i) + " is not a robot id of the world");
+        root.fail("untracked_robots",
+                  "entry " + std::to_string(i) + " is not a robot id of the world");
       }
       untracked.insert(v.get<std::uint32_t>());
     }
-    if (c.backend != "vicon") root.fail("untracked_robots", "only the vicon backend leaves robots untracked");
+    if (c.backend != "vicon")
+      root.fail("untracked_robots", "only the vicon backend leaves robots untracked");
     c.untracked_robots.assign(untracked.begin(), untracked.end());
   }
-  if (root.has("vicon")) c.vicon = parse_vicon(root.child("vicon"), world ? &*world : nullptr, untracked);
+  if (root.has("vicon"))
+    c.vicon = parse_vicon(root.child("vicon"), world ? &*world : nullptr, untracked);
   if (c.backend == "vicon" && !c.vicon.configured) {
     root.fail("vicon", "is required with backend \"vicon\" (at least the object -> robot id map)");
   }

@@ -23,7 +23,8 @@ std::unique_ptr<PoseSource> make_pose_source(const LocalizationConfig& config,
   }
   std::string known;
   for (const auto& b : known_backends()) known += (known.empty() ? "" : ", ") + b;
-  throw_input_error("backend", "", "unknown localization backend (known: " + known + ")", config.backend);
+  throw_input_error("backend", "", "unknown localization backend (known: " + known + ")",
+                    config.backend);
 }
 
 }  // namespace swarm::localization

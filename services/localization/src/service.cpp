@@ -34,8 +34,9 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
   swarm::dds::Writer<swarm::msg::RobotPose> writer(participant, swarm::dds::topics::kPoses);
   swarm::service::HealthReporter health(participant, "localization", source->name(), run_id);
   if (event_driven) {
-    log->info("publishing poses of {} as datagrams arrive, on domain {} ({} backend, health every {} s)",
-              source->describe(), po.domain_id, source->name(), 1.0 / config.rate_hz);
+    log->info(
+        "publishing poses of {} as datagrams arrive, on domain {} ({} backend, health every {} s)",
+        source->describe(), po.domain_id, source->name(), 1.0 / config.rate_hz);
   } else {
     log->info("publishing poses of {} at {} Hz on domain {} ({} backend)", source->describe(),
               config.rate_hz, po.domain_id, source->name());
@@ -71,7 +72,9 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
       if (status.level != last_level && last_level != swarm::service::HealthLevel::Stopping) {
         const bool ok = status.level == swarm::service::HealthLevel::Ok;
         log->log(ok ? spdlog::level::info : spdlog::level::warn, "health {}: {}",
-                 ok ? "OK" : status.level == swarm::service::HealthLevel::Warn ? "WARN" : "ERROR",
+                 ok                                                  ? "OK"
+                 : status.level == swarm::service::HealthLevel::Warn ? "WARN"
+                                                                     : "ERROR",
                  status.message);
       }
       last_level = status.level;
@@ -96,8 +99,8 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
     }
     const auto until_tick = std::max(Steady::duration::zero(), next_tick - Steady::now());
     if (event_driven) {
-      source->wait_for_input(deadline.remaining(
-          std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
+      source->wait_for_input(
+          deadline.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
       publish(source->poll(swarm::service::wall_ns()));
     } else {
       swarm::Shutdown::wait_for(deadline.remaining(until_tick));
@@ -106,7 +109,8 @@ RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOpt
   summary.rejected = source->rejected();
   health.count_rejected(summary.rejected - rejected_counted);
   health.count_in(source->received() - received_counted);  // the STOPPING report has the totals
-  log->info("stopping: {} poses published, {} inputs rejected", summary.published, summary.rejected);
+  log->info("stopping: {} poses published, {} inputs rejected", summary.published,
+            summary.rejected);
   return summary;
 }
 

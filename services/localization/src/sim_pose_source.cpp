@@ -7,9 +7,9 @@
 #include <mutex>
 #include <random>
 
+#include "backends.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/dds/endpoints.hpp"
-#include "backends.hpp"
 
 namespace swarm::localization {
 namespace {
@@ -53,7 +53,8 @@ class SimPoseSource : public PoseSource {
   std::string name() const override { return "sim"; }
   std::string describe() const override {
     return std::to_string(config_.robots.size()) + " simulated robot(s)" +
-           (config_.follow_ground_truth ? " following rt/swarm/sim/ground_truth" : " standing still");
+           (config_.follow_ground_truth ? " following rt/swarm/sim/ground_truth"
+                                        : " standing still");
   }
   std::uint64_t rejected() const override { return rejected_.load(); }
 

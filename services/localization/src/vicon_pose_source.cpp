@@ -1,10 +1,9 @@
 #include "swarm/localization/vicon_pose_source.hpp"
 
+#include <boost/system/system_error.hpp>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <boost/system/system_error.hpp>
 
 namespace swarm::localization {
 namespace dev = swarm::devices;
@@ -12,7 +11,8 @@ namespace dev = swarm::devices;
 namespace {
 
 constexpr std::int64_t kSecondNs = 1'000'000'000;
-// A lost robot's last pose is repeated this often, so late joiners and best-effort readers learn it.
+// A lost robot's last pose is repeated this often, so late joiners and best-effort readers learn
+// it.
 constexpr std::int64_t kLostRepeatNs = kSecondNs;
 // The health message is at most 255 characters: name this many robots per list, then "+N more".
 constexpr std::size_t kRobotsNamed = 6;
@@ -32,7 +32,8 @@ std::string robot_list(const std::vector<const ViconRobotState*>& robots, bool w
     if (with_reasons) out += ": " + dev::describe_reasons(r.reasons);
     out += ")";
   }
-  if (robots.size() > kRobotsNamed) out += " +" + std::to_string(robots.size() - kRobotsNamed) + " more";
+  if (robots.size() > kRobotsNamed)
+    out += " +" + std::to_string(robots.size() - kRobotsNamed) + " more";
   return out;
 }
 
@@ -85,7 +86,8 @@ SourceStatus assess_vicon(const dev::ViconStats& stats, const std::vector<ViconR
   }
   if (problems.empty()) {
     // No rate in it: the message is re-published whenever it changes (health.rate_hz has it).
-    return {swarm::service::HealthLevel::Ok, "tracking " + std::to_string(robots.size()) + " robot(s)"};
+    return {swarm::service::HealthLevel::Ok,
+            "tracking " + std::to_string(robots.size()) + " robot(s)"};
   }
   std::string message;
   for (const auto& p : problems) message += (message.empty() ? "" : "; ") + p;
@@ -195,8 +197,8 @@ void ViconPoseSource::log_rejected(std::int64_t now_ns) {
   if (total == rejected_logged_ || now_ns - last_reject_log_ns_ < kSecondNs) return;
   std::string reasons;
   for (const auto& [error, count] : stats().rejected_by_reason) {
-    reasons += (reasons.empty() ? "" : ", ") + std::string(swarm::codecs::decode_error_name(error)) +
-               ": " + std::to_string(count);
+    reasons += (reasons.empty() ? "" : ", ") +
+               std::string(swarm::codecs::decode_error_name(error)) + ": " + std::to_string(count);
   }
   if (stats().non_finite > 0) {
     reasons += (reasons.empty() ? "" : ", ") + std::string("non-finite objects: ") +
@@ -204,7 +206,8 @@ void ViconPoseSource::log_rejected(std::int64_t now_ns) {
   }
   dev::log_to(log_, dev::LogLevel::kWarn,
               "vicon: " + std::to_string(total - rejected_logged_) +
-                  " malformed input(s) dropped since the last report (since start: " + reasons + ")");
+                  " malformed input(s) dropped since the last report (since start: " + reasons +
+                  ")");
   rejected_logged_ = total;
   last_reject_log_ns_ = now_ns;
 }

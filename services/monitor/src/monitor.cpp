@@ -1,13 +1,13 @@
 #include "swarm/monitor/monitor.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <atomic>
 #include <iomanip>
 #include <map>
 #include <mutex>
 #include <set>
 #include <vector>
-
-#include <spdlog/spdlog.h>
 
 #include "swarm/core/error.hpp"
 #include "swarm/core/shutdown.hpp"
@@ -45,8 +45,8 @@ void print_topic_table(std::ostream& out) {
 
 int list_topics(const swarm::service::CommonOptions& common, double wait_s, std::ostream& out) {
   swarm::dds::Participant participant(participant_options(common));
-  swarm::Shutdown::wait_for(std::chrono::duration_cast<std::chrono::nanoseconds>(
-      std::chrono::duration<double>(wait_s)));
+  swarm::Shutdown::wait_for(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(wait_s)));
   struct Counts {
     std::string type;
     int writers = 0, readers = 0;
@@ -58,7 +58,8 @@ int list_topics(const swarm::service::CommonOptions& common, double wait_s, std:
     c.type = e.type_name;
     (e.is_writer ? c.writers : c.readers)++;
   }
-  out << std::left << std::setw(28) << "TOPIC" << std::setw(40) << "TYPE" << "WRITERS READERS\n";
+  out << std::left << std::setw(28) << "TOPIC" << std::setw(40) << "TYPE"
+      << "WRITERS READERS\n";
   for (const auto& [name, c] : topics) {
     out << std::left << std::setw(28) << name << std::setw(40) << c.type << std::setw(8)
         << c.writers << c.readers << '\n';
@@ -131,14 +132,16 @@ double rate(const swarm::service::CommonOptions& common, const std::string& topi
   });
   swarm::Deadline deadline(common.duration_s);
   const auto start = std::chrono::steady_clock::now();
-  const auto window = std::chrono::duration_cast<std::chrono::nanoseconds>(
-      std::chrono::duration<double>(window_s));
+  const auto window =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(window_s));
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
     const auto begin = std::chrono::steady_clock::now();
     swarm::Shutdown::wait_for(deadline.remaining(window));
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     std::lock_guard<std::mutex> lock(mutex);
-    nlohmann::json line{{"topic", spec.name}, {"window_s", secs},
+    nlohmann::json line{{"topic", spec.name},
+                        {"window_s", secs},
                         {"rate_hz", secs > 0 ? static_cast<double>(window_total) / secs : 0.0}};
     nlohmann::json robots = nlohmann::json::object();
     for (const auto& [id, n] : per_robot) {
@@ -149,7 +152,8 @@ double rate(const swarm::service::CommonOptions& common, const std::string& topi
     per_robot.clear();
     window_total = 0;
   }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return elapsed > 0 ? static_cast<double>(total) / elapsed : 0.0;
 }
 

@@ -18,7 +18,8 @@ namespace {
 
 /// The PSO parameters of `pso` (or the defaults of the inertia variant when there is none), with
 /// swarm_size taken from the world when the configuration leaves it out.
-pso::Params read_params(const ConfigNode* pso_node, const world::World& world, const pso::Box& box) {
+pso::Params read_params(const ConfigNode* pso_node, const world::World& world,
+                        const pso::Box& box) {
   const auto robots = static_cast<std::int64_t>(world.robots.size());
   std::vector<ConfigNode> layers;
   if (pso_node) {

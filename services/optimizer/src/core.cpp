@@ -1,10 +1,10 @@
 #include "swarm/optimizer/core.hpp"
 
-#include <cmath>
-#include <set>
-
 #include <fmt/format.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "swarm/core/error.hpp"
 
@@ -29,15 +29,24 @@ double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 std::string_view to_string(Verdict v) {
   switch (v) {
-    case Verdict::accepted: return "accepted";
-    case Verdict::unknown_robot: return "unknown robot";
-    case Verdict::wrong_iteration: return "not the current iteration";
-    case Verdict::not_finite: return "position or rssi not finite";
-    case Verdict::duplicate: return "second sample of this robot in this iteration";
-    case Verdict::robot_lost: return "robot already marked lost";
-    case Verdict::outside_arena: return "position outside the arena";
-    case Verdict::other_run: return "another run's message";
-    case Verdict::run_finished: return "run finished";
+    case Verdict::accepted:
+      return "accepted";
+    case Verdict::unknown_robot:
+      return "unknown robot";
+    case Verdict::wrong_iteration:
+      return "not the current iteration";
+    case Verdict::not_finite:
+      return "position or rssi not finite";
+    case Verdict::duplicate:
+      return "second sample of this robot in this iteration";
+    case Verdict::robot_lost:
+      return "robot already marked lost";
+    case Verdict::outside_arena:
+      return "position outside the arena";
+    case Verdict::other_run:
+      return "another run's message";
+    case Verdict::run_finished:
+      return "run finished";
   }
   return "?";
 }
@@ -46,10 +55,14 @@ bool is_rejection(Verdict v) { return v != Verdict::accepted && v != Verdict::ru
 
 swarm::msg::TerminationReason termination_of(pso::StopReason r) {
   switch (r) {
-    case pso::StopReason::running: return swarm::msg::TERMINATION_RUNNING;
-    case pso::StopReason::stalled: return swarm::msg::TERMINATION_STALLED;
-    case pso::StopReason::iteration_cap: return swarm::msg::TERMINATION_MAX_ITERATIONS;
-    case pso::StopReason::no_particles: return swarm::msg::TERMINATION_NO_ROBOTS;
+    case pso::StopReason::running:
+      return swarm::msg::TERMINATION_RUNNING;
+    case pso::StopReason::stalled:
+      return swarm::msg::TERMINATION_STALLED;
+    case pso::StopReason::iteration_cap:
+      return swarm::msg::TERMINATION_MAX_ITERATIONS;
+    case pso::StopReason::no_particles:
+      return swarm::msg::TERMINATION_NO_ROBOTS;
   }
   return swarm::msg::TERMINATION_ABORTED;
 }
@@ -210,8 +223,9 @@ Verdict OptimizerCore::on_status(const swarm::msg::RobotStatus& status, ClockRea
     return Verdict::accepted;
   }
   lose(k,
-       fmt::format("robot {} reported ROBOT_FAULT ({})", status.robot_id(),
-                   status.detail().size() == 0 ? std::string("no detail") : status.detail().to_string()),
+       fmt::format(
+           "robot {} reported ROBOT_FAULT ({})", status.robot_id(),
+           status.detail().size() == 0 ? std::string("no detail") : status.detail().to_string()),
        out);
   try_complete(now, out);
   return Verdict::accepted;
@@ -223,11 +237,13 @@ void OptimizerCore::on_time(ClockReading now, Output& out) {
     barrier_start_ns_ = now;
     return;
   }
-  const std::int64_t since = std::max(*barrier_start_ns_, last_progress_ns_.value_or(*barrier_start_ns_));
+  const std::int64_t since =
+      std::max(*barrier_start_ns_, last_progress_ns_.value_or(*barrier_start_ns_));
   if (*now - since < options_.barrier_timeout_ns) return;
   const std::string progress =
-      last_progress_ns_ ? fmt::format(", the swarm's last progress at t={:.3f} s", seconds(*last_progress_ns_))
-                        : std::string(", no progress reported");
+      last_progress_ns_
+          ? fmt::format(", the swarm's last progress at t={:.3f} s", seconds(*last_progress_ns_))
+          : std::string(", no progress reported");
   for (int k = 0; k < engine_.size(); ++k) {
     if (!engine_.live(k) || pending_[k]) continue;
     lose(k,
@@ -274,11 +290,10 @@ void OptimizerCore::after_iteration(ClockReading now, Output& out) {
   barrier_armed_ = false;
   if (engine_.finished()) {
     const Eigen::Vector2d g = engine_.gbest_position();
-    std::string gbest =
-        engine_.gbest_particle() >= 0
-            ? fmt::format("Gbest {:.2f} dBm at ({:.0f}, {:.0f}) mm", dbm_of(engine_.gbest_cost()),
-                          g.x(), g.y())
-            : std::string("no Gbest (no sample was ever told)");
+    std::string gbest = engine_.gbest_particle() >= 0
+                            ? fmt::format("Gbest {:.2f} dBm at ({:.0f}, {:.0f}) mm",
+                                          dbm_of(engine_.gbest_cost()), g.x(), g.y())
+                            : std::string("no Gbest (no sample was ever told)");
     if (engine_.params().variant == pso::Variant::surrogate && engine_.gbest_particle() >= 0) {
       // The surrogate's own estimate of the source, beside the best reading.
       const Eigen::Vector2d m = engine_.source_estimate();
@@ -286,13 +301,13 @@ void OptimizerCore::after_iteration(ClockReading now, Output& out) {
     }
     switch (engine_.stop_reason()) {
       case pso::StopReason::stalled:
-        termination_detail_ = fmt::format("Gbest unchanged for {} iterations, after {} iterations; {}",
-                                          engine_.params().stall_iterations,
-                                          engine_.completed_iterations(), gbest);
+        termination_detail_ =
+            fmt::format("Gbest unchanged for {} iterations, after {} iterations; {}",
+                        engine_.params().stall_iterations, engine_.completed_iterations(), gbest);
         break;
       case pso::StopReason::iteration_cap:
-        termination_detail_ = fmt::format("max_iterations ({}) reached; {}",
-                                          engine_.params().max_iterations, gbest);
+        termination_detail_ =
+            fmt::format("max_iterations ({}) reached; {}", engine_.params().max_iterations, gbest);
         break;
       case pso::StopReason::no_particles:
         termination_detail_ =

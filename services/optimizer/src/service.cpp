@@ -262,18 +262,19 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
 
   // Readers of the targets (the planner) and of the swarm state (under a launcher: as many as it
   // names in kStateReadersEnv, every host's launcher and the recorder; a lab's other launchers
-  // could otherwise fill the count before the recorder matched, which then only got the last state). Without a resume window (a launcher's first start), a search of instant
-  // robots can be over before discovery has matched the launcher's reader; the final state then
-  // never reaches it (this process has exited with its history), and the launcher waits out its
-  // timeout. A reader matched later than this bounded wait still gets the history while the
-  // optimizer runs.
+  // could otherwise fill the count before the recorder matched, which then only got the last
+  // state). Without a resume window (a launcher's first start), a search of instant robots can be
+  // over before discovery has matched the launcher's reader; the final state then never reaches it
+  // (this process has exited with its history), and the launcher waits out its timeout. A reader
+  // matched later than this bounded wait still gets the history while the optimizer runs.
   const auto wait_left = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(
         kReaderWait - (std::chrono::steady_clock::now() - started));
   };
   if (wait_left() > 0ms && !should_stop()) targets_writer.wait_for_readers(1, wait_left());
   const std::size_t state_readers =
-      start_number ? static_cast<std::size_t>(swarm::service::launcher_state_readers().value_or(2)) : 1;
+      start_number ? static_cast<std::size_t>(swarm::service::launcher_state_readers().value_or(2))
+                   : 1;
   if (wait_left() > 0ms && !should_stop()) {
     state_writer.wait_for_readers(state_readers, wait_left());
   }
@@ -282,8 +283,8 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
       "barrier {:g} s on the {} clock; {} reader(s) of the targets, {} of {} of the swarm state",
       core.robot_ids().size(), po.domain_id, pso::describe(config.params), config.engine_seed(),
       config.world.seed, config.run_index, config.barrier_timeout_s,
-      swarm::world::to_string(config.world.clock.mode), targets_writer.matched(), state_writer.matched(),
-      state_readers);
+      swarm::world::to_string(config.world.clock.mode), targets_writer.matched(),
+      state_writer.matched(), state_readers);
 
   bool done_at_start = core.finished();
   if (core.resumed()) publish_state(core.state(now()));

@@ -4,9 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace swarm::optimizer {
 
@@ -39,7 +38,8 @@ bool save_state_file(const std::string& path, const swarm::msg::SwarmState& stat
   return !ec;
 }
 
-std::optional<swarm::msg::SwarmState> load_state_file(const std::string& path, std::string* problem) {
+std::optional<swarm::msg::SwarmState> load_state_file(const std::string& path,
+                                                      std::string* problem) {
   std::ifstream in(path);
   if (!in) return std::nullopt;
   std::stringstream text;

@@ -16,10 +16,10 @@ PlannerConfig default_config() {
 PlannerConfig parse_config(const ConfigNode& root) {
   root.reject_unknown_keys({"strategy", "collision_avoidance", "point_clearance_mm",
                             "repulsion_scale", "arrangement_slack_mm", "arrangement_gap_mm",
-                            "arrangement_max_sweeps",
-                            "strategy1_max_tries", "boundary_sample_spacing_mm",
-                            "boundary_max_samples", "strategy2_field_model", "pose_wait_ms",
-                            "arrival_wait_ms", "start_overlap_tolerance_mm", "seed", "world", "run_id", "domain"});
+                            "arrangement_max_sweeps", "strategy1_max_tries",
+                            "boundary_sample_spacing_mm", "boundary_max_samples",
+                            "strategy2_field_model", "pose_wait_ms", "arrival_wait_ms",
+                            "start_overlap_tolerance_mm", "seed", "world", "run_id", "domain"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   auto& o = c.options;

@@ -1,12 +1,12 @@
 #include "swarm/planner/iteration_planner.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <optional>
 #include <tuple>
-
-#include <spdlog/fmt/fmt.h>
 
 #include "swarm/core/error.hpp"
 
@@ -53,7 +53,8 @@ double segment_point_distance(const Vec2& a, const Vec2& b, const Vec2& p) {
 double polyline_point_distance(const std::vector<Vec2>& line, const Vec2& p) {
   if (line.size() == 1) return (line[0] - p).norm();
   double d = INFINITY;
-  for (std::size_t i = 1; i < line.size(); ++i) d = std::min(d, segment_point_distance(line[i - 1], line[i], p));
+  for (std::size_t i = 1; i < line.size(); ++i)
+    d = std::min(d, segment_point_distance(line[i - 1], line[i], p));
   return d;
 }
 
@@ -66,9 +67,9 @@ struct Entry {
   std::uint32_t robot_id = 0;
   Vec2 requested = Vec2::Zero();
   Vec2 current = Vec2::Zero();
-  bool held = false;          // rejected: keeps its position
-  std::string held_reason;    // "rejected: ..."
-  std::size_t plan_index = 0; // index into the plan_iteration inputs
+  bool held = false;           // rejected: keeps its position
+  std::string held_reason;     // "rejected: ..."
+  std::size_t plan_index = 0;  // index into the plan_iteration inputs
 };
 
 swarm::msg::RobotPlan hold_plan(const Entry& e, const std::string& reason) {
@@ -111,7 +112,8 @@ swarm::msg::PlanDecision decision_of(const planning::RobotPlan& plan, bool seque
     return false;
   };
   if (has(ChangeReason::kUnreachable)) return swarm::msg::DECISION_UNREACHABLE;
-  if (plan.decision == planning::StaticDecision::kRandomStep) return swarm::msg::DECISION_RANDOM_STEP;
+  if (plan.decision == planning::StaticDecision::kRandomStep)
+    return swarm::msg::DECISION_RANDOM_STEP;
   if (plan.decision == planning::StaticDecision::kBug1) return swarm::msg::DECISION_CIRCUMNAVIGATE;
   if (has(ChangeReason::kEndPointArranged) || has(ChangeReason::kArrangementFallback)) {
     return swarm::msg::DECISION_REPELLED;
@@ -135,7 +137,8 @@ std::string reason_of(const planning::RobotPlan& plan) {
 IterationPlanner::IterationPlanner(PlannerConfig config)
     : config_((check_runnable(config, "planner config"), std::move(config))),
       problem_(*config_.world.obstacles, config_.options) {
-  pass_through_ = !config_.options.collision_avoidance && config_.world.obstacles->obstacles().empty();
+  pass_through_ =
+      !config_.options.collision_avoidance && config_.world.obstacles->obstacles().empty();
 }
 
 std::uint64_t IterationPlanner::iteration_seed(std::uint32_t iteration) const {
@@ -201,8 +204,9 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   if (pass_through_) {
     std::vector<swarm::msg::RobotPlan> plans;
     for (const auto& e : entries) {
-      plans.push_back(e.held ? hold_plan(e, e.held_reason)
-                             : moving_plan(e, {e.current, e.requested}, swarm::msg::DECISION_DIRECT, ""));
+      plans.push_back(
+          e.held ? hold_plan(e, e.held_reason)
+                 : moving_plan(e, {e.current, e.requested}, swarm::msg::DECISION_DIRECT, ""));
     }
     out.message.sequential(false);
     out.message.plans(std::move(plans));
@@ -212,8 +216,8 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   // 3. plan_iteration over the world's robots in the targets (within the world), plus, with
   // collision avoidance, the world's robots without a target standing still: they are obstacles.
   std::vector<Vec2> current, goal;
-  std::vector<int> entry_of;        // plan input index -> entry index, -1 for a standing robot
-  std::vector<std::uint32_t> ids;   // plan input index -> robot id
+  std::vector<int> entry_of;       // plan input index -> entry index, -1 for a standing robot
+  std::vector<std::uint32_t> ids;  // plan input index -> robot id
   for (std::size_t i = 0; i < entries.size(); ++i) {
     Entry& e = entries[i];
     if (w.index_of(e.robot_id) < 0) continue;  // not in the world: held outside planning
@@ -265,23 +269,25 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
       o.arrangement_slack_mm = std::min(o.arrangement_slack_mm, o.robot_radius_mm);
       o.arrangement_gap_mm = std::min(o.arrangement_gap_mm, 0.5 * o.arrangement_slack_mm);
       relaxed.emplace(*w.obstacles, o);
-      out.problems.push_back(fmt::format(
-          "iteration {}: robots {} and {} start {:.1f} mm apart, closer than 2R = {:.0f} mm: planned "
-          "with R = {:.2f} mm",
-          targets.iteration(), ids[a], ids[b], closest, 2.0 * r, o.robot_radius_mm));
+      out.problems.push_back(
+          fmt::format("iteration {}: robots {} and {} start {:.1f} mm apart, closer than 2R = "
+                      "{:.0f} mm: planned "
+                      "with R = {:.2f} mm",
+                      targets.iteration(), ids[a], ids[b], closest, 2.0 * r, o.robot_radius_mm));
     }
   }
   const planning::PlanningProblem& problem = relaxed ? *relaxed : problem_;
   const double two_r = 2.0 * problem.options().robot_radius_mm - 1e-6;
-  const double keep = 2.0 * config_.options.robot_radius_mm + config_.options.arrangement_slack_mm + 2.0;
+  const double keep =
+      2.0 * config_.options.robot_radius_mm + config_.options.arrangement_slack_mm + 2.0;
   constexpr int kPasses = 3;
   planning::IterationPlan plan;
   for (int pass = 0;; ++pass) {
     try {
       planning::Rng rng(iteration_seed(targets.iteration()));
       const field::FieldPtr field = w.field;
-      plan = planning::plan_iteration(problem, current, goal,
-                                      [field](const Vec2& p) { return field->rssi_dbm(p); }, rng);
+      plan = planning::plan_iteration(
+          problem, current, goal, [field](const Vec2& p) { return field->rssi_dbm(p); }, rng);
     } catch (const std::exception& e) {
       out.fallback = true;
       reject(std::string("planning failed, every robot holds: ") + e.what());
@@ -351,10 +357,12 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
         const std::size_t q = first_turn[b];
         if (polyline_point_distance(drive[q], drive[r].back()) < two_r) {
           out.fallback = true;
-          reject(fmt::format("sequential plan needs a second turn of robot {} that a plan message "
-                             "cannot express: every robot holds",
-                             entries[static_cast<std::size_t>(entry_of[r])].robot_id));
-          publish_all_held("rejected: sequential plan needs a second turn (one move slot per robot)");
+          reject(
+              fmt::format("sequential plan needs a second turn of robot {} that a plan message "
+                          "cannot express: every robot holds",
+                          entries[static_cast<std::size_t>(entry_of[r])].robot_id));
+          publish_all_held(
+              "rejected: sequential plan needs a second turn (one move slot per robot)");
           return out;
         }
       }
@@ -364,7 +372,8 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   std::vector<swarm::msg::RobotPlan> plans;
   for (const auto& e : entries) {
     if (e.held) {
-      if (w.index_of(e.robot_id) >= 0 && (plan.robots[e.plan_index].final_target_mm - e.current).norm() > 1.0) {
+      if (w.index_of(e.robot_id) >= 0 &&
+          (plan.robots[e.plan_index].final_target_mm - e.current).norm() > 1.0) {
         out.notes.push_back(fmt::format(
             "iteration {}: robot {} holds although the arrangement moved its end point to {}",
             targets.iteration(), e.robot_id, text(plan.robots[e.plan_index].final_target_mm)));
@@ -386,7 +395,8 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
       if (!more->empty()) reason = reason.empty() ? *more : reason + "; " + *more;
     }
     auto decision = decision_of(rp, sequential);
-    if (!pushed[k].empty() && decision == swarm::msg::DECISION_DIRECT) decision = swarm::msg::DECISION_REPELLED;
+    if (!pushed[k].empty() && decision == swarm::msg::DECISION_DIRECT)
+      decision = swarm::msg::DECISION_REPELLED;
     auto msg = moving_plan(e, drive[k], decision, reason);
     msg.move_slot(slot[k]);
     if (extra[k].empty()) {
@@ -404,7 +414,8 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   return out;
 }
 
-IterationGate::Verdict IterationGate::check(const std::string& run_id, std::uint32_t iteration) const {
+IterationGate::Verdict IterationGate::check(const std::string& run_id,
+                                            std::uint32_t iteration) const {
   const auto it = latest_.find(run_id);
   if (it == latest_.end() || iteration > it->second) return Verdict::kPlan;
   return iteration == it->second ? Verdict::kAlreadyPlanned : Verdict::kStale;

@@ -27,8 +27,9 @@ struct Inbox {
   Positions poses;
   std::optional<swarm::msg::IterationTargets> targets;  // the latest, not yet planned
   SteadyClock::time_point targets_at;
-  std::uint64_t targets_received = 0;  // counts arrivals, so the loop never sleeps on unseen targets
-  ArrivalBook arrivals;                // where the gateway says each robot stopped
+  std::uint64_t targets_received =
+      0;                 // counts arrivals, so the loop never sleeps on unseen targets
+  ArrivalBook arrivals;  // where the gateway says each robot stopped
   std::uint64_t arrivals_received = 0;
   std::uint64_t bad_poses = 0;
 };
@@ -85,17 +86,19 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
         inbox.wake.notify_one();
       });
 
-  log->info("planning with {} for {} robot(s) among {} obstacle(s) (collision avoidance {}{}) on "
-            "domain {}",
-            planning::to_string(config.options.strategy), config.world.robots.size(),
-            config.world.obstacles->obstacles().size(), config.options.collision_avoidance ? "on" : "off",
-            planner.pass_through() ? ": targets pass through unchanged" : "", po.domain_id);
+  log->info(
+      "planning with {} for {} robot(s) among {} obstacle(s) (collision avoidance {}{}) on "
+      "domain {}",
+      planning::to_string(config.options.strategy), config.world.robots.size(),
+      config.world.obstacles->obstacles().size(), config.options.collision_avoidance ? "on" : "off",
+      planner.pass_through() ? ": targets pass through unchanged" : "", po.domain_id);
   health.set(swarm::service::HealthLevel::Ok, "waiting for targets");
 
   const auto started = SteadyClock::now();
   const auto pose_wait = std::chrono::milliseconds(config.pose_wait_ms);
   const auto arrival_wait = std::chrono::milliseconds(config.arrival_wait_ms);
-  std::set<std::uint32_t> waited_out;  // robots whose first pose never came: planned from their start
+  std::set<std::uint32_t>
+      waited_out;  // robots whose first pose never came: planned from their start
   IterationGate gate;
   RunSummary summary;
   std::uint64_t bad_poses_counted = 0;
@@ -154,9 +157,10 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
         if (SteadyClock::now() - std::max(started, inbox.targets_at) < arrival_wait) continue;
         std::string ids;
         for (const auto id : late) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
-        log->warn("iteration {}: no arrival of robot(s) {} from iteration {} within {} ms: planned "
-                  "from their latest poses",
-                  t.iteration(), ids, t.iteration() - 1, config.arrival_wait_ms);
+        log->warn(
+            "iteration {}: no arrival of robot(s) {} from iteration {} within {} ms: planned "
+            "from their latest poses",
+            t.iteration(), ids, t.iteration() - 1, config.arrival_wait_ms);
       }
       job = std::move(inbox.targets);
       inbox.targets.reset();
@@ -187,15 +191,19 @@ RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions&
     ++summary.plans;
     health.count_out();
     std::size_t moved = 0;
-    for (const auto& p : message.plans()) moved += p.decision() != swarm::msg::DECISION_DIRECT ? 1 : 0;
-    log->info("iteration {}: plan for {} robot(s), {}, {} changed by the planner{}", job->iteration(),
-              message.plans().size(), message.sequential() ? "sequential" : "simultaneous", moved,
+    for (const auto& p : message.plans())
+      moved += p.decision() != swarm::msg::DECISION_DIRECT ? 1 : 0;
+    log->info("iteration {}: plan for {} robot(s), {}, {} changed by the planner{}",
+              job->iteration(), message.plans().size(),
+              message.sequential() ? "sequential" : "simultaneous", moved,
               outcome.fallback ? " (fallback: every robot holds)" : "");
-    health.set(outcome.fallback ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
-               "planned iteration " + std::to_string(job->iteration()) +
-                   (outcome.fallback ? " (fallback: every robot holds)" : ""));
+    health.set(
+        outcome.fallback ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
+        "planned iteration " + std::to_string(job->iteration()) +
+            (outcome.fallback ? " (fallback: every robot holds)" : ""));
   }
-  log->info("stopping: {} plan(s) published, {} input(s) rejected", summary.plans, summary.rejected);
+  log->info("stopping: {} plan(s) published, {} input(s) rejected", summary.plans,
+            summary.rejected);
   return summary;
 }
 

@@ -1,10 +1,10 @@
+#include <spdlog/spdlog.h>
+
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "swarm/core/error.hpp"
 #include "swarm/core/shutdown.hpp"
@@ -78,7 +78,8 @@ std::int64_t export_run(const ExportOptions& options) {
 }
 
 std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOptions& common) {
-  if (options.speed < 0) throw_input_error("--speed", "", "must be >= 0", std::to_string(options.speed));
+  if (options.speed < 0)
+    throw_input_error("--speed", "", "must be >= 0", std::to_string(options.speed));
   swarm::recording::Recording recording(options.recording,
                                         swarm::recording::Recording::Mode::ReadOnly);
   const auto topics = full_topic_names(options.topics);

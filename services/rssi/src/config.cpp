@@ -36,10 +36,12 @@ XbeeRssiSettings parse_xbee(const ConfigNode& node, const world::World& world) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const auto& v = list.at(i).json();
       if (!v.is_number_integer() || world.index_of(v.get<std::uint32_t>()) < 0) {
-        node.fail("simulated_robots", "entry " + std::to_string(i) + " is not a robot id of the world");
+        node.fail("simulated_robots",
+                  "entry " + std::to_string(i) + " is not a robot id of the world");
       }
       if (x.robot_devices.count(v.get<std::uint32_t>())) {
-        node.fail("simulated_robots", "robot " + std::to_string(v.get<std::uint32_t>()) + " also has a radio in robots");
+        node.fail("simulated_robots", "robot " + std::to_string(v.get<std::uint32_t>()) +
+                                          " also has a radio in robots");
       }
       x.simulated_robots.push_back(v.get<std::uint32_t>());
     }

@@ -69,18 +69,20 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
       });
 
   if (config.backend == "xbee") {
-    log->info("sampling arrivals of {} robot(s) (xbee backend on {}{}, {} reading(s) per sample, "
-              "source {:016X}) on domain {}",
-              config.world.robots.size(), config.xbee.serial.device,
-              config.xbee.robot_devices.empty()
-                  ? std::string()
-                  : " and " + std::to_string(config.xbee.robot_devices.size()) + " robot radio(s)",
-              config.xbee.rssi.samples_per_request, config.xbee.rssi.source_address64, po.domain_id);
+    log->info(
+        "sampling arrivals of {} robot(s) (xbee backend on {}{}, {} reading(s) per sample, "
+        "source {:016X}) on domain {}",
+        config.world.robots.size(), config.xbee.serial.device,
+        config.xbee.robot_devices.empty()
+            ? std::string()
+            : " and " + std::to_string(config.xbee.robot_devices.size()) + " robot radio(s)",
+        config.xbee.rssi.samples_per_request, config.xbee.rssi.source_address64, po.domain_id);
   } else {
-    log->info("sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
-              "{} dB{}) on domain {}",
-              config.world.robots.size(), config.world.field->describe(), source->name(),
-              config.samples, config.noise_db, config.quantize_dbm ? ", whole dBm" : "", po.domain_id);
+    log->info(
+        "sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
+        "{} dB{}) on domain {}",
+        config.world.robots.size(), config.world.field->describe(), source->name(), config.samples,
+        config.noise_db, config.quantize_dbm ? ", whole dBm" : "", po.domain_id);
   }
   health.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
 
@@ -101,14 +103,16 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
       if (s.degraded && !degraded) log->warn("{}", s.text);
       degraded = s.degraded;
       if (!s.text.empty()) {
-        health.set(degraded ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok, s.text);
+        health.set(degraded ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
+                   s.text);
       }
     }
     std::vector<MeasureRequest> requests;
     {
       std::unique_lock<std::mutex> lock(mutex);
       // An arrival wakes the loop at once, also one that came while it was measuring.
-      wake.wait_for(lock, std::chrono::milliseconds(20), [&] { return arrivals_received != arrivals_seen; });
+      wake.wait_for(lock, std::chrono::milliseconds(20),
+                    [&] { return arrivals_received != arrivals_seen; });
       arrivals_seen = arrivals_received;
       if (SteadyClock::now() - started < kHistoryGrace) continue;
       while (!arrivals.empty()) {
@@ -118,7 +122,8 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         if (r.verdict == ArrivalTracker::Verdict::kRejected) {
           ++rejected;
           health.count_rejected();
-          if (worth_logging(rejected)) log->warn("dropped: {} ({} rejected so far)", r.problem, rejected);
+          if (worth_logging(rejected))
+            log->warn("dropped: {} ({} rejected so far)", r.problem, rejected);
         } else if (r.verdict == ArrivalTracker::Verdict::kSample) {
           requests.push_back(r.request);
         }
@@ -129,7 +134,8 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         if (!m.ok) {
           const auto n = ++failed;
           if (worth_logging(n)) {
-            log->warn("robot {} iteration {}: no reading: {}", request.robot_id, request.iteration, m.detail);
+            log->warn("robot {} iteration {}: no reading: {}", request.robot_id, request.iteration,
+                      m.detail);
           }
           std::lock_guard<std::mutex> lock(mutex);
           tracker.release(request.robot_id, request.iteration);
@@ -158,7 +164,8 @@ RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOpti
         health.count_out();
         log->info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
                   request.robot_id, request.iteration, m.rssi_dbm, request.position_mm.x(),
-                  request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "", m.detail);
+                  request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "",
+                  m.detail);
       });
     }
   }

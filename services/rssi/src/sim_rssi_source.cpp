@@ -66,9 +66,9 @@ class MixedRssiSource : public RssiSource {
 }  // namespace
 
 Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureRequest& request) {
-  std::mt19937_64 rng(splitmix64(splitmix64(splitmix64(config.world.seed ^ splitmix64(config.seed)) ^
-                                            request.robot_id) ^
-                                 request.iteration));
+  std::mt19937_64 rng(splitmix64(
+      splitmix64(splitmix64(config.world.seed ^ splitmix64(config.seed)) ^ request.robot_id) ^
+      request.iteration));
   const double truth = config.world.field->rssi_dbm(request.position_mm);
   std::vector<double> readings(static_cast<std::size_t>(config.samples));
   double sum = 0.0;
@@ -92,7 +92,8 @@ std::unique_ptr<RssiSource> make_rssi_source(const RssiServiceConfig& config) {
   if (config.backend == "sim") return std::make_unique<SimRssiSource>(config);
   if (config.backend == "xbee") {
     if (config.xbee.simulated_robots.empty()) return make_xbee_rssi_source(config);
-    return std::make_unique<MixedRssiSource>(make_xbee_rssi_source(config), std::make_unique<SimRssiSource>(config),
+    return std::make_unique<MixedRssiSource>(make_xbee_rssi_source(config),
+                                             std::make_unique<SimRssiSource>(config),
                                              config.xbee.simulated_robots);
   }
   throw_input_error("backend", "", "unknown rssi backend (known: sim, xbee)", config.backend);

@@ -1,8 +1,7 @@
 #include "swarm/rssi/xbee_rssi_source.hpp"
 
-#include <chrono>
-
 #include <boost/asio/post.hpp>
+#include <chrono>
 
 #include "swarm/core/error.hpp"
 #include "swarm/devices/spdlog_sink.hpp"
@@ -77,9 +76,8 @@ void XbeeRssiSource::pump(Radio& radio) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counters_.requests;
   }
-  radio.device->measure(0, [this, &radio, job](const devices::RssiResult& result) {
-    finished(radio, *job, result);
-  });
+  radio.device->measure(
+      0, [this, &radio, job](const devices::RssiResult& result) { finished(radio, *job, result); });
 }
 
 void XbeeRssiSource::finished(Radio& radio, const Job& job, const devices::RssiResult& result) {
@@ -132,9 +130,9 @@ SourceStatus XbeeRssiSource::status() const {
   const auto& c = counters_;
   s.degraded = last_degraded_;
   s.dropped = c.garbage_bytes + c.bad_frames;
-  s.text = "xbee: " + std::to_string(c.requests) + " request(s): " + std::to_string(c.ok) + " ok, " +
-           std::to_string(c.partial) + " partial, " + std::to_string(c.timeouts) + " timed out; " +
-           std::to_string(c.overwritten) + " reading(s) overwritten, " +
+  s.text = "xbee: " + std::to_string(c.requests) + " request(s): " + std::to_string(c.ok) +
+           " ok, " + std::to_string(c.partial) + " partial, " + std::to_string(c.timeouts) +
+           " timed out; " + std::to_string(c.overwritten) + " reading(s) overwritten, " +
            std::to_string(c.db_timeouts) + " DB timeout(s), " + std::to_string(s.dropped) +
            " garbage byte(s)/bad frame(s)";
   if (last_degraded_) s.text += "; latest: " + last_problem_;
@@ -148,7 +146,8 @@ std::unique_ptr<RssiSource> make_xbee_rssi_source(const RssiServiceConfig& confi
     throw;
   } catch (const std::runtime_error& e) {
     // The configured port is not there (unplugged, wrong name): the configuration is wrong.
-    throw_input_error("rssi xbee backend", "xbee.serial.device", e.what(), config.xbee.serial.device);
+    throw_input_error("rssi xbee backend", "xbee.serial.device", e.what(),
+                      config.xbee.serial.device);
   }
 }
 

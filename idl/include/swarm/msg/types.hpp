@@ -14,7 +14,8 @@ namespace swarm::msg {
 /// thread-safe). Needed before a DynamicType can be built from a type name.
 void register_all_type_objects();
 
-/// The registered (ROS 2 style) names of every top-level topic type, e.g. "swarm::msg::dds_::RobotPose_".
+/// The registered (ROS 2 style) names of every top-level topic type, e.g.
+/// "swarm::msg::dds_::RobotPose_".
 const char* const* topic_type_names(std::size_t* count);
 
 }  // namespace swarm::msg

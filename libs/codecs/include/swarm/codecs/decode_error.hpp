@@ -10,31 +10,42 @@ namespace swarm::codecs {
 
 enum class DecodeError : std::uint8_t {
   kNone = 0,
-  kTruncated,       // input ends before the declared content does
-  kOversized,       // input (or a declared length) larger than the format allows
-  kBadChecksum,     // checksum mismatch
-  kBadStart,        // XBee: first byte is not 7E
-  kEmpty,           // nothing to decode (zero length)
-  kBadEscape,       // XBee AP=2: invalid escape sequence
-  kTrailingBytes,   // bytes left over after the declared content
-  kUnknownType,     // a type byte this codec does not know
-  kBadLength,       // a declared size that is wrong for its type (Vicon item size, XBee field)
-  kBadValue,        // a field outside its allowed range (names too long, too many objects)
+  kTruncated,      // input ends before the declared content does
+  kOversized,      // input (or a declared length) larger than the format allows
+  kBadChecksum,    // checksum mismatch
+  kBadStart,       // XBee: first byte is not 7E
+  kEmpty,          // nothing to decode (zero length)
+  kBadEscape,      // XBee AP=2: invalid escape sequence
+  kTrailingBytes,  // bytes left over after the declared content
+  kUnknownType,    // a type byte this codec does not know
+  kBadLength,      // a declared size that is wrong for its type (Vicon item size, XBee field)
+  kBadValue,       // a field outside its allowed range (names too long, too many objects)
 };
 
 constexpr std::string_view decode_error_name(DecodeError e) {
   switch (e) {
-    case DecodeError::kNone: return "none";
-    case DecodeError::kTruncated: return "truncated";
-    case DecodeError::kOversized: return "oversized";
-    case DecodeError::kBadChecksum: return "bad checksum";
-    case DecodeError::kBadStart: return "bad start byte";
-    case DecodeError::kEmpty: return "empty";
-    case DecodeError::kBadEscape: return "bad escape";
-    case DecodeError::kTrailingBytes: return "trailing bytes";
-    case DecodeError::kUnknownType: return "unknown type";
-    case DecodeError::kBadLength: return "bad length";
-    case DecodeError::kBadValue: return "bad value";
+    case DecodeError::kNone:
+      return "none";
+    case DecodeError::kTruncated:
+      return "truncated";
+    case DecodeError::kOversized:
+      return "oversized";
+    case DecodeError::kBadChecksum:
+      return "bad checksum";
+    case DecodeError::kBadStart:
+      return "bad start byte";
+    case DecodeError::kEmpty:
+      return "empty";
+    case DecodeError::kBadEscape:
+      return "bad escape";
+    case DecodeError::kTrailingBytes:
+      return "trailing bytes";
+    case DecodeError::kUnknownType:
+      return "unknown type";
+    case DecodeError::kBadLength:
+      return "bad length";
+    case DecodeError::kBadValue:
+      return "bad value";
   }
   return "unknown";
 }
@@ -42,15 +53,24 @@ constexpr std::string_view decode_error_name(DecodeError e) {
 /// The host enum for an error of the shared XBee core.
 constexpr DecodeError from_frame_error(xbee::FrameError e) {
   switch (e) {
-    case xbee::FrameError::kNone: return DecodeError::kNone;
-    case xbee::FrameError::kTruncated: return DecodeError::kTruncated;
-    case xbee::FrameError::kOversized: return DecodeError::kOversized;
-    case xbee::FrameError::kBadChecksum: return DecodeError::kBadChecksum;
-    case xbee::FrameError::kBadStart: return DecodeError::kBadStart;
-    case xbee::FrameError::kEmpty: return DecodeError::kEmpty;
-    case xbee::FrameError::kBadEscape: return DecodeError::kBadEscape;
-    case xbee::FrameError::kTrailingBytes: return DecodeError::kTrailingBytes;
-    case xbee::FrameError::kBufferTooSmall: return DecodeError::kOversized;
+    case xbee::FrameError::kNone:
+      return DecodeError::kNone;
+    case xbee::FrameError::kTruncated:
+      return DecodeError::kTruncated;
+    case xbee::FrameError::kOversized:
+      return DecodeError::kOversized;
+    case xbee::FrameError::kBadChecksum:
+      return DecodeError::kBadChecksum;
+    case xbee::FrameError::kBadStart:
+      return DecodeError::kBadStart;
+    case xbee::FrameError::kEmpty:
+      return DecodeError::kEmpty;
+    case xbee::FrameError::kBadEscape:
+      return DecodeError::kBadEscape;
+    case xbee::FrameError::kTrailingBytes:
+      return DecodeError::kTrailingBytes;
+    case xbee::FrameError::kBufferTooSmall:
+      return DecodeError::kOversized;
   }
   return DecodeError::kBadValue;
 }

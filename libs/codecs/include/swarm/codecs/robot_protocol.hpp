@@ -7,7 +7,8 @@
 // no STL, no exceptions, no heap, fixed-size buffers. One test suite covers both sides.
 //
 // Message layout, little-endian, fixed size per type:
-//   0 version (kProtocolVersion) | 1 type | 2 sequence number | 3.. body | last: CRC-8 of all before
+//   0 version (kProtocolVersion) | 1 type | 2 sequence number | 3.. body | last: CRC-8 of all
+//   before
 // Units: mm, mm/s, milliradians, ms.
 #include <stddef.h>
 #include <stdint.h>
@@ -40,23 +41,30 @@ enum class RobotMode : uint8_t {
 
 enum class DecodeStatus : uint8_t {
   kOk = 0,
-  kTruncated,     // fewer bytes than the header or than the type's fixed size
-  kOversized,     // more bytes than the type's fixed size
-  kBadVersion,    // first byte is not kProtocolVersion
-  kUnknownType,   // type byte not a MessageType
-  kBadChecksum,   // CRC-8 mismatch
-  kBadValue,      // a field outside its documented range
+  kTruncated,    // fewer bytes than the header or than the type's fixed size
+  kOversized,    // more bytes than the type's fixed size
+  kBadVersion,   // first byte is not kProtocolVersion
+  kUnknownType,  // type byte not a MessageType
+  kBadChecksum,  // CRC-8 mismatch
+  kBadValue,     // a field outside its documented range
 };
 
 inline const char* decode_status_name(DecodeStatus s) {
   switch (s) {
-    case DecodeStatus::kOk: return "ok";
-    case DecodeStatus::kTruncated: return "truncated";
-    case DecodeStatus::kOversized: return "oversized";
-    case DecodeStatus::kBadVersion: return "bad version";
-    case DecodeStatus::kUnknownType: return "unknown type";
-    case DecodeStatus::kBadChecksum: return "bad checksum";
-    case DecodeStatus::kBadValue: return "bad value";
+    case DecodeStatus::kOk:
+      return "ok";
+    case DecodeStatus::kTruncated:
+      return "truncated";
+    case DecodeStatus::kOversized:
+      return "oversized";
+    case DecodeStatus::kBadVersion:
+      return "bad version";
+    case DecodeStatus::kUnknownType:
+      return "unknown type";
+    case DecodeStatus::kBadChecksum:
+      return "bad checksum";
+    case DecodeStatus::kBadValue:
+      return "bad value";
   }
   return "unknown";
 }
@@ -122,12 +130,18 @@ inline uint8_t crc8(const uint8_t* data, size_t size) {
 /// Body size of a type, or -1 for an unknown type byte.
 inline int body_bytes(uint8_t type) {
   switch (type) {
-    case 0x01: return 4;
-    case 0x02: return 14;
-    case 0x03: return 0;
-    case 0x04: return 2;
-    case 0x81: return 10;
-    default: return -1;
+    case 0x01:
+      return 4;
+    case 0x02:
+      return 14;
+    case 0x03:
+      return 0;
+    case 0x04:
+      return 2;
+    case 0x81:
+      return 10;
+    default:
+      return -1;
   }
 }
 
@@ -164,7 +178,8 @@ inline bool message_valid(const Message& m) {
     case MessageType::kHeartbeat:
       return m.heartbeat.deadman_ms >= kMinDeadmanMs && m.heartbeat.deadman_ms <= kMaxDeadmanMs;
     case MessageType::kStatus:
-      return static_cast<uint8_t>(m.status.mode) <= static_cast<uint8_t>(RobotMode::kDeadmanStopped) &&
+      return static_cast<uint8_t>(m.status.mode) <=
+                 static_cast<uint8_t>(RobotMode::kDeadmanStopped) &&
              detail::in_range(m.status.left_mm_s, kMaxWheelSpeedMmS) &&
              detail::in_range(m.status.right_mm_s, kMaxWheelSpeedMmS);
   }

@@ -29,9 +29,9 @@ struct ViconObject {
 
 struct ViconDatagram {
   std::uint32_t frame_number = 0;
-  std::vector<ViconObject> objects;  // objects with finite values, in datagram order
-  std::uint32_t skipped_items = 0;        // items with an id other than 0 (skipped as documented)
-  std::uint32_t non_finite_objects = 0;   // objects dropped for a NaN or infinite value
+  std::vector<ViconObject> objects;      // objects with finite values, in datagram order
+  std::uint32_t skipped_items = 0;       // items with an id other than 0 (skipped as documented)
+  std::uint32_t non_finite_objects = 0;  // objects dropped for a NaN or infinite value
 };
 
 /// Decodes one datagram. Errors: kEmpty (0 bytes), kTruncated (shorter than its header or items

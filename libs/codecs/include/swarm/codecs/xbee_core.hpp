@@ -51,15 +51,24 @@ enum class FrameError : uint8_t {
 
 inline const char* frame_error_name(FrameError e) {
   switch (e) {
-    case FrameError::kNone: return "none";
-    case FrameError::kTruncated: return "truncated";
-    case FrameError::kOversized: return "oversized";
-    case FrameError::kBadChecksum: return "bad checksum";
-    case FrameError::kBadStart: return "bad start byte";
-    case FrameError::kEmpty: return "empty frame";
-    case FrameError::kBadEscape: return "bad escape";
-    case FrameError::kTrailingBytes: return "trailing bytes";
-    case FrameError::kBufferTooSmall: return "buffer too small";
+    case FrameError::kNone:
+      return "none";
+    case FrameError::kTruncated:
+      return "truncated";
+    case FrameError::kOversized:
+      return "oversized";
+    case FrameError::kBadChecksum:
+      return "bad checksum";
+    case FrameError::kBadStart:
+      return "bad start byte";
+    case FrameError::kEmpty:
+      return "empty frame";
+    case FrameError::kBadEscape:
+      return "bad escape";
+    case FrameError::kTrailingBytes:
+      return "trailing bytes";
+    case FrameError::kBufferTooSmall:
+      return "buffer too small";
   }
   return "unknown";
 }
@@ -237,12 +246,23 @@ class FrameParser {
   void reject(FrameError e) {
     last_error_ = e;
     switch (e) {
-      case FrameError::kTruncated: ++stats_.truncated; break;
-      case FrameError::kOversized: ++stats_.oversized; break;
-      case FrameError::kBadChecksum: ++stats_.bad_checksum; break;
-      case FrameError::kBadEscape: ++stats_.bad_escape; break;
-      case FrameError::kEmpty: ++stats_.empty; break;
-      default: break;
+      case FrameError::kTruncated:
+        ++stats_.truncated;
+        break;
+      case FrameError::kOversized:
+        ++stats_.oversized;
+        break;
+      case FrameError::kBadChecksum:
+        ++stats_.bad_checksum;
+        break;
+      case FrameError::kBadEscape:
+        ++stats_.bad_escape;
+        break;
+      case FrameError::kEmpty:
+        ++stats_.empty;
+        break;
+      default:
+        break;
     }
     state_ = kWaitStart;
     escape_pending_ = false;

@@ -69,8 +69,8 @@ inline constexpr std::uint8_t kDeliverySuccess = 0x00;
 inline constexpr std::uint8_t kDeliveryNetworkAckFailure = 0x21;
 inline constexpr std::uint8_t kDeliveryAddressNotFound = 0x24;
 
-using ApiFrame = std::variant<AtCommand, AtCommandResponse, TransmitRequest, TransmitStatus,
-                              ReceivePacket>;
+using ApiFrame =
+    std::variant<AtCommand, AtCommandResponse, TransmitRequest, TransmitStatus, ReceivePacket>;
 
 /// Frame data (type byte first) of a typed frame.
 Bytes encode_frame_data(const ApiFrame& frame);

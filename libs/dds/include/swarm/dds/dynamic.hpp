@@ -6,19 +6,19 @@
 // under the IDL names ("swarm::msg::RobotPose") while the topics carry the ROS 2 style names
 // ("swarm::msg::dds_::RobotPose_"). idl_type_name() maps one to the other, and the dynamic type
 // support is registered under the ROS 2 name so it matches the generated writers and readers.
-#include <cstdint>
-#include <functional>
-#include <memory>
-#include <string>
-#include <vector>
-
-#include <fastdds/dds/subscriber/DataReader.hpp>
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastrtps/types/DynamicData.h>
 #include <fastrtps/types/DynamicPubSubType.h>
 #include <fastrtps/types/DynamicType.h>
+
+#include <cstdint>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "swarm/dds/participant.hpp"
 
@@ -38,10 +38,10 @@ nlohmann::json to_json(eprosima::fastrtps::types::DynamicData* data,
 /// One received sample of a dynamically typed topic.
 struct DynamicSample {
   const std::string* topic = nullptr;
-  nlohmann::json json;                  ///< the sample as JSON
-  std::vector<std::uint8_t> cdr;        ///< the serialized payload (CDR with encapsulation)
-  std::int64_t source_stamp_ns = 0;     ///< the writer's source timestamp
-  std::int64_t receive_stamp_ns = 0;    ///< when this process took it
+  nlohmann::json json;                ///< the sample as JSON
+  std::vector<std::uint8_t> cdr;      ///< the serialized payload (CDR with encapsulation)
+  std::int64_t source_stamp_ns = 0;   ///< the writer's source timestamp
+  std::int64_t receive_stamp_ns = 0;  ///< when this process took it
   std::string writer_guid;
 };
 

@@ -1,18 +1,18 @@
 #pragma once
-// Typed RAII writers and readers. A Reader calls a callback (on a DDS thread) for every valid sample;
-// the callback must not throw (tier three of the error rules: report and degrade), so exceptions that
-// escape it are caught, counted and logged here.
+// Typed RAII writers and readers. A Reader calls a callback (on a DDS thread) for every valid
+// sample; the callback must not throw (tier three of the error rules: report and degrade), so
+// exceptions that escape it are caught, counted and logged here.
+#include <spdlog/spdlog.h>
+
 #include <atomic>
 #include <chrono>
-#include <functional>
-#include <string>
-#include <thread>
-
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <spdlog/spdlog.h>
+#include <functional>
+#include <string>
+#include <thread>
 
 #include "swarm/dds/participant.hpp"
 #include "swarm/msg/types.hpp"
@@ -22,10 +22,10 @@ namespace swarm::dds {
 /// Maps a generated message class to its generated PubSubType.
 template <typename Msg>
 struct PubSubTypeOf;
-#define SWARM_DDS_PUBSUB(Msg)                   \
-  template <>                                   \
-  struct PubSubTypeOf<swarm::msg::Msg> {        \
-    using type = swarm::msg::Msg##PubSubType;   \
+#define SWARM_DDS_PUBSUB(Msg)                 \
+  template <>                                 \
+  struct PubSubTypeOf<swarm::msg::Msg> {      \
+    using type = swarm::msg::Msg##PubSubType; \
   };
 SWARM_DDS_PUBSUB(RobotPose)
 SWARM_DDS_PUBSUB(RssiSample)
@@ -41,11 +41,9 @@ SWARM_DDS_PUBSUB(ClockTick)
 eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,
                                                   eprosima::fastdds::dds::Topic* topic,
                                                   const TopicSpec& spec);
-eprosima::fastdds::dds::DataReader* create_reader(Participant& participant,
-                                                  eprosima::fastdds::dds::Topic* topic,
-                                                  const TopicSpec& spec,
-                                                  eprosima::fastdds::dds::DataReaderListener* listener,
-                                                  bool observer = false);
+eprosima::fastdds::dds::DataReader* create_reader(
+    Participant& participant, eprosima::fastdds::dds::Topic* topic, const TopicSpec& spec,
+    eprosima::fastdds::dds::DataReaderListener* listener, bool observer = false);
 
 /// Polls `done` until it returns true or `timeout` passes (discovery has no blocking wait in 2.9
 /// that covers every case). Returns done().
@@ -57,8 +55,7 @@ void note_write_failure(const TopicSpec& spec, const std::exception& e);
 template <typename Msg>
 class Writer {
  public:
-  Writer(Participant& participant, const TopicSpec& spec)
-      : participant_(participant), spec_(spec) {
+  Writer(Participant& participant, const TopicSpec& spec) : participant_(participant), spec_(spec) {
     auto* topic = participant.topic(
         spec, eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<Msg>::type()));
     writer_ = create_writer(participant, topic, spec);
@@ -130,7 +127,8 @@ class Reader {
 
  private:
   struct Listener : eprosima::fastdds::dds::DataReaderListener {
-    Listener(Callback cb, std::string topic) : callback(std::move(cb)), topic_name(std::move(topic)) {}
+    Listener(Callback cb, std::string topic)
+        : callback(std::move(cb)), topic_name(std::move(topic)) {}
     void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
       Msg msg;
       eprosima::fastdds::dds::SampleInfo info;

@@ -17,8 +17,9 @@ struct IdlSchema {
   std::string text;  ///< the IDL definitions that make up the type, self-contained
 };
 
-/// The schema of a registered type name ("swarm::msg::dds_::RobotPose_" or "swarm::msg::RobotPose").
-/// Throws std::invalid_argument naming the type when no file of idl/ defines it.
+/// The schema of a registered type name ("swarm::msg::dds_::RobotPose_" or
+/// "swarm::msg::RobotPose"). Throws std::invalid_argument naming the type when no file of idl/
+/// defines it.
 const IdlSchema& idl_schema(const std::string& type_name);
 /// The schema of a topic of the table.
 inline const IdlSchema& idl_schema(const TopicSpec& spec) { return idl_schema(spec.type_name); }

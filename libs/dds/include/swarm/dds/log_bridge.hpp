@@ -1,9 +1,9 @@
 #pragma once
 // Fast DDS's own log (discovery errors, XML problems, transport failures) forwarded into spdlog, so
 // a service has one log stream with one format.
-#include <memory>
-
 #include <spdlog/logger.h>
+
+#include <memory>
 
 namespace swarm::dds {
 

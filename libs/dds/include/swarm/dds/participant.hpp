@@ -1,8 +1,13 @@
 #pragma once
 // RAII over a Fast DDS DomainParticipant: QoS from the XML profiles in deploy/dds, topics created
-// once and shared, discovery of remote endpoints kept in a table. Destruction deletes every contained
-// entity, then the participant. Creation failures throw naming the entity.
+// once and shared, discovery of remote endpoints kept in a table. Destruction deletes every
+// contained entity, then the participant. Creation failures throw naming the entity.
 #include <cstdint>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -11,12 +16,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "swarm/dds/topics.hpp"
 

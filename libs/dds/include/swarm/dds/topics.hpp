@@ -18,7 +18,7 @@ struct TopicSpec {
   const char* name;       ///< DDS topic name
   const char* type_name;  ///< registered type name (ROS 2 style, from fastddsgen -typeros2)
   QosKind qos;
-  const char* summary;    ///< one line for `swarm-monitor list`
+  const char* summary;  ///< one line for `swarm-monitor list`
 };
 
 const char* writer_profile(QosKind kind);
@@ -42,7 +42,8 @@ extern const TopicSpec kClock;
 
 /// Every topic of the system, in a stable order.
 const std::vector<TopicSpec>& all_topics();
-/// The spec of a topic by DDS name or by short name ("poses" for "rt/swarm/poses"); nullptr if none.
+/// The spec of a topic by DDS name or by short name ("poses" for "rt/swarm/poses"); nullptr if
+/// none.
 const TopicSpec* find_topic(const std::string& name);
 
 }  // namespace swarm::dds

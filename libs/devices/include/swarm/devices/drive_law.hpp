@@ -61,7 +61,7 @@ inline WheelSpeeds<Real> twist_to_wheels(const Twist<Real>& t, const DriveLimits
   w.left_mm_s = t.v_mm_s - t.omega_rad_s * half;
   w.right_mm_s = t.v_mm_s + t.omega_rad_s * half;
   const Real big = fabs(w.left_mm_s) > fabs(w.right_mm_s) ? static_cast<Real>(fabs(w.left_mm_s))
-                                                           : static_cast<Real>(fabs(w.right_mm_s));
+                                                          : static_cast<Real>(fabs(w.right_mm_s));
   if (big > lim.max_wheel_mm_s && big > 0) {
     const Real s = lim.max_wheel_mm_s / big;
     w.left_mm_s *= s;
@@ -95,8 +95,9 @@ inline Twist<Real> go_to_point(const Pose2<Real>& pose, Real target_x_mm, Real t
   const Real err = wrap_angle(static_cast<Real>(atan2(dy, dx)) - pose.heading_rad);
   t.omega_rad_s = clamp_abs(lim.heading_gain_per_s * err, lim.max_turn_rate_rad_s);
   if (fabs(err) < lim.turn_in_place_rad) {
-    const Real ramp = (lim.slow_radius_mm > 0 && dist < lim.slow_radius_mm) ? dist / lim.slow_radius_mm
-                                                                             : static_cast<Real>(1);
+    const Real ramp = (lim.slow_radius_mm > 0 && dist < lim.slow_radius_mm)
+                          ? dist / lim.slow_radius_mm
+                          : static_cast<Real>(1);
     const Real align = static_cast<Real>(cos(err));
     t.v_mm_s = lim.max_speed_mm_s * ramp * (align > 0 ? align : static_cast<Real>(0));
   }

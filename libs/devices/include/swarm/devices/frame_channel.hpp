@@ -3,14 +3,13 @@
 // emulator's pty master): a read loop that feeds a FrameReader and a write queue.
 // Create with std::make_shared and call start(); the pending operations keep it alive until
 // close() has cancelled them and the io_context has run their handlers.
+#include <boost/asio/buffer.hpp>
+#include <boost/asio/error.hpp>
+#include <boost/asio/write.hpp>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <boost/asio/buffer.hpp>
-#include <boost/asio/error.hpp>
-#include <boost/asio/write.hpp>
 
 #include "swarm/codecs/xbee_frame.hpp"
 #include "swarm/devices/frame_port.hpp"
@@ -24,7 +23,10 @@ class FrameChannel : public FramePort, public std::enable_shared_from_this<Frame
   using FrameHandler = std::function<void(const codecs::Bytes& frame_data)>;
 
   FrameChannel(Stream stream, codecs::ApiMode mode, std::string name, LogFn log)
-      : stream_(std::move(stream)), reader_(mode), mode_(mode), name_(std::move(name)),
+      : stream_(std::move(stream)),
+        reader_(mode),
+        mode_(mode),
+        name_(std::move(name)),
         log_(std::move(log)) {}
 
   void start(FrameHandler on_frame) {
@@ -59,20 +61,19 @@ class FrameChannel : public FramePort, public std::enable_shared_from_this<Frame
  private:
   void read() {
     auto self = this->shared_from_this();
-    stream_.async_read_some(boost::asio::buffer(buffer_),
-                            [self](const boost::system::error_code& ec, std::size_t n) {
-                              if (!self->open_ || ec == boost::asio::error::operation_aborted) return;
-                              if (ec) {
-                                log_to(self->log_, LogLevel::kError,
-                                       self->name_ + ": read failed: " + ec.message());
-                                self->open_ = false;
-                                return;
-                              }
-                              self->reader_.feed(self->buffer_, n, [&](const codecs::Bytes& fd) {
-                                if (self->on_frame_) self->on_frame_(fd);
-                              });
-                              self->read();
-                            });
+    stream_.async_read_some(
+        boost::asio::buffer(buffer_), [self](const boost::system::error_code& ec, std::size_t n) {
+          if (!self->open_ || ec == boost::asio::error::operation_aborted) return;
+          if (ec) {
+            log_to(self->log_, LogLevel::kError, self->name_ + ": read failed: " + ec.message());
+            self->open_ = false;
+            return;
+          }
+          self->reader_.feed(self->buffer_, n, [&](const codecs::Bytes& fd) {
+            if (self->on_frame_) self->on_frame_(fd);
+          });
+          self->read();
+        });
   }
 
   void write() {

@@ -1,6 +1,7 @@
 #pragma once
 // Where XBee frame data goes out: the serial link, a pseudo-terminal, or a test's recorder.
-// Libraries that speak XBee (RssiSampler, RobotCommander) only see this, so they run without a port.
+// Libraries that speak XBee (RssiSampler, RobotCommander) only see this, so they run without a
+// port.
 #include "swarm/codecs/xbee_frame.hpp"
 
 namespace swarm::devices {

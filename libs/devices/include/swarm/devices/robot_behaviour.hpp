@@ -45,13 +45,13 @@ class Deadman {
 };
 
 struct BehaviourConfig {
-  float max_wheel_mm_s;      // the servos' top speed (Parallax continuous rotation: ~150 mm/s)
+  float max_wheel_mm_s;  // the servos' top speed (Parallax continuous rotation: ~150 mm/s)
   float max_turn_rate_rad_s;
-  float track_width_mm;      // Shield-Bot: ~105 mm
+  float track_width_mm;  // Shield-Bot: ~105 mm
   float heading_gain_per_s;
   float slow_radius_mm;
   float turn_in_place_rad;
-  uint16_t deadman_ms;       // until a heartbeat sets another value
+  uint16_t deadman_ms;  // until a heartbeat sets another value
 };
 
 inline BehaviourConfig shieldbot_behaviour_config() {
@@ -101,8 +101,10 @@ class RobotBehaviour {
     switch (m.type) {
       case codecs::robot::MessageType::kSetWheels:
         mode_ = codecs::robot::RobotMode::kWheels;
-        wheels_.left_mm_s = drive::clamp_abs(static_cast<float>(m.wheels.left_mm_s), config_.max_wheel_mm_s);
-        wheels_.right_mm_s = drive::clamp_abs(static_cast<float>(m.wheels.right_mm_s), config_.max_wheel_mm_s);
+        wheels_.left_mm_s =
+            drive::clamp_abs(static_cast<float>(m.wheels.left_mm_s), config_.max_wheel_mm_s);
+        wheels_.right_mm_s =
+            drive::clamp_abs(static_cast<float>(m.wheels.right_mm_s), config_.max_wheel_mm_s);
         return false;
       case codecs::robot::MessageType::kGoTo:
         mode_ = codecs::robot::RobotMode::kGoTo;
@@ -156,7 +158,8 @@ class RobotBehaviour {
 
   /// The status reply, numbered with the robot's own sequence counter.
   Message status_message() {
-    Message m = codecs::robot::make_message(codecs::robot::MessageType::kStatus, status_sequence_++);
+    Message m =
+        codecs::robot::make_message(codecs::robot::MessageType::kStatus, status_sequence_++);
     m.status.echo_sequence = last_sequence_;
     m.status.mode = mode_;
     m.status.left_mm_s = static_cast<int16_t>(wheels_.left_mm_s);

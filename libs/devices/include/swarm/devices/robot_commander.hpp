@@ -1,7 +1,8 @@
 #pragma once
 // The gateway's side of the robot command protocol (robot_protocol.hpp), without a port: commands
 // go out as 0x10 transmit requests through a FramePort; 0x8B transmit status and 0x90 robot replies
-// come in through on_frame(). Time is injected (ns), so retries and give-ups are tested without sleeping.
+// come in through on_frame(). Time is injected (ns), so retries and give-ups are tested without
+// sleeping.
 //
 // Delivery: per robot one command in flight. A failed 0x8B (delivery status != 0) or no 0x8B
 // within status_timeout_s is a failed attempt: the same bytes (same sequence number, so the robot
@@ -50,8 +51,8 @@ struct RobotLinkState {
   bool faulty = false;
   bool in_flight = false;
   bool queued = false;
-  std::uint64_t sent = 0;        // transmissions, retries included
-  std::uint64_t delivered = 0;   // commands confirmed by 0x8B
+  std::uint64_t sent = 0;       // transmissions, retries included
+  std::uint64_t delivered = 0;  // commands confirmed by 0x8B
   std::uint64_t retries = 0;
   std::uint64_t gave_up = 0;
   std::optional<codecs::robot::Status> last_status;
@@ -61,8 +62,10 @@ struct RobotLinkState {
 class RobotCommander {
  public:
   using FaultHandler = std::function<void(int robot_id, const std::string& reason)>;
-  using StatusHandler = std::function<void(int robot_id, const codecs::robot::Status&, long long now_ns)>;
-  using DeliveredHandler = std::function<void(int robot_id, codecs::robot::MessageType, std::uint8_t sequence)>;
+  using StatusHandler =
+      std::function<void(int robot_id, const codecs::robot::Status&, long long now_ns)>;
+  using DeliveredHandler =
+      std::function<void(int robot_id, codecs::robot::MessageType, std::uint8_t sequence)>;
 
   /// Throws InputError for an invalid configuration (duplicate ids or addresses, max_attempts < 1).
   RobotCommander(RobotLinkConfig config, FramePort& out, LogFn log = {});
@@ -70,8 +73,8 @@ class RobotCommander {
   SendResult set_wheels(int robot_id, double left_mm_s, double right_mm_s, long long now_ns);
   /// Go to target from the pose given (the robot dead-reckons until the next command).
   SendResult go_to(int robot_id, double target_x_mm, double target_y_mm, double pose_x_mm,
-                   double pose_y_mm, double heading_rad, double max_speed_mm_s,
-                   double tolerance_mm, long long now_ns);
+                   double pose_y_mm, double heading_rad, double max_speed_mm_s, double tolerance_mm,
+                   long long now_ns);
   SendResult stop(int robot_id, long long now_ns);
   SendResult heartbeat(int robot_id, long long now_ns);
   /// stop() to every robot, faulty ones included.

@@ -28,7 +28,7 @@ struct RssiConfig {
   int samples_per_request = 5;
   double db_timeout_s = 0.25;
   double request_timeout_s = 5.0;
-  double outlier_mad_k = 3.0;   // reject |x - median| > max(k * 1.4826 * MAD, outlier_min_db)
+  double outlier_mad_k = 3.0;  // reject |x - median| > max(k * 1.4826 * MAD, outlier_min_db)
   double outlier_min_db = 3.0;
 };
 
@@ -56,13 +56,13 @@ const char* rssi_status_name(RssiStatus s);
 
 struct RssiResult {
   RssiStatus status = RssiStatus::kTimeout;
-  double dbm = 0.0;          // mean of kept readings (valid when sample_count > 0)
+  double dbm = 0.0;  // mean of kept readings (valid when sample_count > 0)
   double median_dbm = 0.0;
-  double spread_db = 0.0;    // standard deviation of the kept readings
+  double spread_db = 0.0;  // standard deviation of the kept readings
   int requested = 0;
-  int sample_count = 0;      // readings kept after outlier rejection
+  int sample_count = 0;  // readings kept after outlier rejection
   int outliers = 0;
-  int overwritten = 0;       // readings discarded because other traffic came in between
+  int overwritten = 0;  // readings discarded because other traffic came in between
   int db_timeouts = 0;
   std::vector<double> readings_dbm;  // all readings, in arrival order
   long long started_ns = 0, finished_ns = 0;
@@ -75,9 +75,9 @@ struct RssiStats {
   std::uint64_t readings = 0;
   std::uint64_t overwritten = 0;
   std::uint64_t db_timeouts = 0;
-  std::uint64_t db_errors = 0;       // status != 0 or no data byte or a 0 reading
-  std::uint64_t late_replies = 0;    // a DB reply after its timeout
-  std::uint64_t bad_frames = 0;      // frame data that did not decode
+  std::uint64_t db_errors = 0;     // status != 0 or no data byte or a 0 reading
+  std::uint64_t late_replies = 0;  // a DB reply after its timeout
+  std::uint64_t bad_frames = 0;    // frame data that did not decode
   std::uint64_t requests = 0;
 };
 

@@ -4,13 +4,12 @@
 // (the firmware's own behaviour, deadman included) that moves when commanded. Robot replies
 // (statuses) go back to the host as 0x90 packets. The bots advance every 10 ms on the io thread;
 // poses() is thread-safe, for a Vicon emulator or a test that plays localization.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <cstdint>
 #include <map>
 #include <mutex>
 #include <vector>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/steady_timer.hpp>
 
 #include "swarm/devices/simulated_shieldbot.hpp"
 #include "swarm/devices/xbee_emulators.hpp"
@@ -28,7 +27,7 @@ struct FleetSnapshot {
   drive::Pose2<double> pose{0, 0, 0};
   codecs::robot::RobotMode mode = codecs::robot::RobotMode::kIdle;
   double left_mm_s = 0, right_mm_s = 0;
-  std::uint32_t commands = 0;    // commands the robot received (any type)
+  std::uint32_t commands = 0;      // commands the robot received (any type)
   double max_wheel_commanded = 0;  // largest |wheel speed| of any set-wheels received
 };
 

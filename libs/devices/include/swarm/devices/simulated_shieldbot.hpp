@@ -37,7 +37,8 @@ class SimulatedShieldBot {
       const std::uint32_t step = (now_ms - now_ms_) > 10 ? 10 : now_ms - now_ms_;
       const auto& w = behaviour_.wheels();
       const drive::WheelSpeeds<double> wd{w.left_mm_s, w.right_mm_s};
-      pose_ = drive::integrate_unicycle(pose_, drive::wheels_to_twist(wd, track_mm_), step / 1000.0);
+      pose_ =
+          drive::integrate_unicycle(pose_, drive::wheels_to_twist(wd, track_mm_), step / 1000.0);
       now_ms_ += step;
       behaviour_.tick(now_ms_);
     }

@@ -3,14 +3,13 @@
 // codecs/vicon_datagram.hpp) to host:port. Used by tests, by swarm-vicon-replay and by labs
 // without the Tracker. Also: recorded frames (CSV/JSONL) and synthetic robots on circles.
 #include <atomic>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
 #include <cstdint>
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
 
 #include "swarm/codecs/vicon_datagram.hpp"
 #include "swarm/devices/log.hpp"
@@ -83,12 +82,12 @@ ViconFrame synthetic_frame(const SyntheticCircles& circles, std::uint32_t frame_
 struct ReplayOptions {
   ViconEmulatorOptions emulator;
   double rate_hz = 100.0;
-  std::vector<ViconFrame> recording;         // empty: synthetic
+  std::vector<ViconFrame> recording;  // empty: synthetic
   SyntheticCircles synthetic;
-  std::uint64_t max_frames = 0;              // 0: no limit
-  double max_seconds = 0.0;                  // 0: no limit
-  bool loop = false;                         // replay the recording again and again
-  std::uint32_t first_frame = 1;             // synthetic frames start here
+  std::uint64_t max_frames = 0;   // 0: no limit
+  double max_seconds = 0.0;       // 0: no limit
+  bool loop = false;              // replay the recording again and again
+  std::uint32_t first_frame = 1;  // synthetic frames start here
 };
 
 struct ReplayStats {

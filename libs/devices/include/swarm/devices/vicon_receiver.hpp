@@ -4,12 +4,11 @@
 // stamp (injected clock, system_clock by default) and a periodic check() timer.
 // Callbacks run on the io_context's thread and must not throw (an exception is caught and logged).
 #include <array>
-#include <functional>
-#include <memory>
-
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <functional>
+#include <memory>
 
 #include "swarm/devices/vicon_tracker.hpp"
 

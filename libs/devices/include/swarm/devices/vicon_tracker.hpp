@@ -41,16 +41,16 @@ struct ViconConfig {
   std::string bind_address = "0.0.0.0";
   std::uint16_t port = 51001;  // 0: any free port (tests)
   std::vector<ViconRobot> robots;
-  double frame_rate_hz = 100.0;      // Tracker's frame rate: converts frame numbers to time
-  double tracker_latency_s = 0.0;    // fixed capture-to-send latency, subtracted from stamps
-  double min_rate_hz = 50.0;         // warn when the datagram rate leaves [min, max]
+  double frame_rate_hz = 100.0;    // Tracker's frame rate: converts frame numbers to time
+  double tracker_latency_s = 0.0;  // fixed capture-to-send latency, subtracted from stamps
+  double min_rate_hz = 50.0;       // warn when the datagram rate leaves [min, max]
   double max_rate_hz = 150.0;
-  double rate_window_s = 1.0;        // the rate is measured over this window
+  double rate_window_s = 1.0;  // the rate is measured over this window
   std::uint32_t max_frame_gap = 5;
   std::uint32_t repeat_frames = 10;
   std::uint32_t missing_frames = 10;
   double max_age_s = 0.2;
-  double check_period_s = 0.05;      // how often the receiver runs check()
+  double check_period_s = 0.05;  // how often the receiver runs check()
 };
 
 /// Reads the "vicon" backend section, e.g.
@@ -79,8 +79,8 @@ struct RobotPose {
   std::uint32_t frame_number = 0;
   double x_mm = 0, y_mm = 0, z_mm = 0;
   double rot_x_rad = 0, rot_y_rad = 0, rot_z_rad = 0;  // Euler XYZ
-  double heading_rad = 0;                               // = rot_z_rad
-  long long source_stamp_ns = 0;                        // estimated capture time
+  double heading_rad = 0;                              // = rot_z_rad
+  long long source_stamp_ns = 0;                       // estimated capture time
   long long receive_stamp_ns = 0;
   std::uint8_t flags = kFresh;  // StaleReason bits of this sample
   bool stale = false;           // true if this sample is a repeated (stale) value
@@ -95,17 +95,17 @@ struct StalenessChange {
 };
 
 struct ViconStats {
-  std::uint64_t datagrams = 0;        // accepted
-  std::uint64_t rejected = 0;         // failed to decode
+  std::uint64_t datagrams = 0;  // accepted
+  std::uint64_t rejected = 0;   // failed to decode
   std::map<codecs::DecodeError, std::uint64_t> rejected_by_reason;
-  std::uint64_t out_of_order = 0;     // frame number not newer than the last one: dropped
-  std::uint64_t frames_lost = 0;      // frame numbers skipped between datagrams
-  std::uint64_t restarts = 0;         // frame number jumped far back (Tracker restarted)
+  std::uint64_t out_of_order = 0;  // frame number not newer than the last one: dropped
+  std::uint64_t frames_lost = 0;   // frame numbers skipped between datagrams
+  std::uint64_t restarts = 0;      // frame number jumped far back (Tracker restarted)
   std::uint64_t poses = 0;
   std::uint64_t unknown_objects = 0;  // object samples whose name maps to no robot
   std::uint64_t non_finite = 0;
   std::uint64_t rate_warnings = 0;
-  double rate_hz = 0.0;               // over the last rate_window_s
+  double rate_hz = 0.0;  // over the last rate_window_s
   bool rate_in_band = true;
   long long latency_min_ns = 0, latency_max_ns = 0, latency_last_ns = 0;
   double latency_mean_ns = 0.0;

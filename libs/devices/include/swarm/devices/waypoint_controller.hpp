@@ -3,10 +3,9 @@
 // function (pose + plan + progress + limits -> wheel speeds and (v, omega)). It steers with the
 // go-to-point law of drive_law.hpp (the same law the firmware runs for kGoTo), slows down only
 // for the last waypoint, and keeps |v|, |omega| and each wheel within the limits.
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/devices/drive_law.hpp"
 
@@ -18,10 +17,10 @@ struct ControllerLimits {
   double max_wheel_mm_s = 150.0;
   double track_width_mm = 105.0;
   double heading_gain_per_s = 3.0;
-  double slow_radius_mm = 80.0;        // ramp-down distance before the last waypoint
-  double turn_in_place_rad = 1.0;      // heading error above which the robot turns on the spot
-  double waypoint_tolerance_mm = 40.0; // intermediate waypoints count as passed inside this
-  double goal_tolerance_mm = 15.0;     // the last waypoint counts as reached inside this
+  double slow_radius_mm = 80.0;         // ramp-down distance before the last waypoint
+  double turn_in_place_rad = 1.0;       // heading error above which the robot turns on the spot
+  double waypoint_tolerance_mm = 40.0;  // intermediate waypoints count as passed inside this
+  double goal_tolerance_mm = 15.0;      // the last waypoint counts as reached inside this
 };
 /// Throws InputError naming the first bad limit.
 void validate(const ControllerLimits& limits);
@@ -31,11 +30,11 @@ struct Pose2d {
 };
 
 struct ControlOutput {
-  double v_mm_s = 0, omega_rad_s = 0;          // after wheel limiting (consistent with wheels)
+  double v_mm_s = 0, omega_rad_s = 0;  // after wheel limiting (consistent with wheels)
   double left_mm_s = 0, right_mm_s = 0;
-  std::size_t waypoint_index = 0;              // the waypoint being driven to (pass back in)
-  bool finished = false;                       // every waypoint reached: wheels are zero
-  double distance_mm = 0;                      // to the current waypoint
+  std::size_t waypoint_index = 0;  // the waypoint being driven to (pass back in)
+  bool finished = false;           // every waypoint reached: wheels are zero
+  double distance_mm = 0;          // to the current waypoint
 };
 
 /// One control step. `waypoint_index` is the progress returned by the previous step (0 at first).

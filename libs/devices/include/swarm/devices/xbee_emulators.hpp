@@ -7,16 +7,15 @@
 //    several robot addresses, answers 0x8B, calls back with each robot's decoded command; can fail
 //    deliveries on purpose and send robot replies (0x90) to the host.
 // Both run on the io_context given; all calls must come from its thread.
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/posix/stream_descriptor.hpp>
-#include <boost/asio/steady_timer.hpp>
 
 #include "swarm/codecs/robot_protocol.hpp"
 #include "swarm/devices/frame_channel.hpp"
@@ -32,7 +31,9 @@ class XbeeEmulatorPort {
   ~XbeeEmulatorPort();
   const std::string& device_path() const { return pty_.slave_path(); }
   void start(Channel::FrameHandler on_frame) { channel_->start(std::move(on_frame)); }
-  void send(const codecs::ApiFrame& frame) { channel_->send_frame_data(codecs::encode_frame_data(frame)); }
+  void send(const codecs::ApiFrame& frame) {
+    channel_->send_frame_data(codecs::encode_frame_data(frame));
+  }
   /// Raw bytes onto the line (garbage, broken frames) for robustness tests.
   void send_raw(const codecs::Bytes& bytes);
   void close() { channel_->close(); }
@@ -47,8 +48,8 @@ class XbeeEmulatorPort {
 struct RssiEmulatorOptions {
   codecs::ApiMode mode = codecs::ApiMode::kUnescaped;
   std::uint64_t source_address64 = 0x0013A20040AD142Eull;
-  double inject_period_s = 0.02;  // a source packet this often; 0 = only inject_source_packet()
-  bool answer_db = true;          // false: DB queries go unanswered (timeout tests)
+  double inject_period_s = 0.02;      // a source packet this often; 0 = only inject_source_packet()
+  bool answer_db = true;              // false: DB queries go unanswered (timeout tests)
   bool foreign_after_source = false;  // each source packet is followed at once by a foreign one
   std::uint64_t foreign_address64 = 0x0013A20040FFFF01ull;
   double foreign_dbm = -90.0;
@@ -102,7 +103,8 @@ class RobotRadioEmulator {
 
   /// The next n transmissions to robot64 fail with `status` (0x21 network ACK failure by
   /// default): the robot does not get them and the host sees a failed 0x8B.
-  void fail_next(std::uint64_t robot64, int n, std::uint8_t status = codecs::kDeliveryNetworkAckFailure);
+  void fail_next(std::uint64_t robot64, int n,
+                 std::uint8_t status = codecs::kDeliveryNetworkAckFailure);
   /// A robot's reply (e.g. a status) as a 0x90 packet to the host.
   void send_from_robot(std::uint64_t robot64, const codecs::robot::Message& message);
   void stop() { port_.close(); }
@@ -110,9 +112,9 @@ class RobotRadioEmulator {
   struct Stats {
     std::uint64_t transmit_requests = 0;
     std::uint64_t delivered = 0;
-    std::uint64_t failed = 0;          // injected failures
+    std::uint64_t failed = 0;  // injected failures
     std::uint64_t unknown_address = 0;
-    std::uint64_t bad_payloads = 0;    // delivered, but the robot protocol rejected them
+    std::uint64_t bad_payloads = 0;  // delivered, but the robot protocol rejected them
   };
   const Stats& stats() const { return stats_; }
   XbeeEmulatorPort& port() { return port_; }

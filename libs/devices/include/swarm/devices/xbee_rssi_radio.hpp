@@ -1,10 +1,9 @@
 #pragma once
 // The rssi service's xbee backend without DDS: an XbeeSerialLink feeding an RssiSampler, with a
 // timer for its timeouts. measure() runs on the io_context's thread.
-#include <memory>
-
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <memory>
 
 #include "swarm/devices/rssi_sampler.hpp"
 #include "swarm/devices/xbee_serial.hpp"

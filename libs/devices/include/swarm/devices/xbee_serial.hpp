@@ -1,11 +1,10 @@
 #pragma once
 // An XBee on a serial port (Boost.Asio serial_port): device, baud and API mode from the
 // configuration; frames in through a callback, frames out through FramePort.
-#include <memory>
-#include <string>
-
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/serial_port.hpp>
+#include <memory>
+#include <string>
 
 #include "swarm/devices/frame_channel.hpp"
 

@@ -3,10 +3,9 @@
 // One interface for measured surveys, the theoretical decay profile of the paper's eq. (1) and
 // synthetic "measured-like" maps, so the PSO experiment tool, the tests and the rssi service's
 // sim backend sample exactly the same thing.
+#include <Eigen/Core>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace swarm::field {
 

@@ -10,7 +10,7 @@ namespace swarm::field {
 struct LocalMaximum {
   Eigen::Vector2d position_mm;  ///< the plateau's node nearest to its centroid
   double value_dbm = 0.0;
-  int plateau_nodes = 1;        ///< nodes sharing the value (quantized maps have plateaus)
+  int plateau_nodes = 1;  ///< nodes sharing the value (quantized maps have plateaus)
 };
 
 /// Local maxima of the field sampled on the regular grid of about step_mm spacing spanning its

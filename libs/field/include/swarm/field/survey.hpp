@@ -5,12 +5,11 @@
 // Format: lines starting with '#' are comments (blank lines are skipped too); the first other line
 // is the header naming the columns x_mm, y_mm, rssi_dbm (any order, extra columns ignored); every
 // following line is one measurement with as many columns as the header.
+#include <Eigen/Core>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/field/field.hpp"
 
@@ -42,7 +41,8 @@ SurveySpots average_repeats(const SurveySamples& samples);
 
 /// How scattered spots fill the regular grid.
 enum class Interpolation {
-  /// Nadaraya-Watson Gaussian-kernel smoothing over the k nearest spots (default, see docs/field.md):
+  /// Nadaraya-Watson Gaussian-kernel smoothing over the k nearest spots (default, see
+  /// docs/field.md):
   /// a weighted local mean, so the several-dB noise between neighbouring spots is averaged out
   /// instead of being reproduced as spurious peaks.
   gaussian_kernel,
@@ -55,8 +55,8 @@ enum class Interpolation {
 struct SurveyOptions {
   double grid_step_mm = 50.0;  ///< spacing of the precomputed grid
   Interpolation method = Interpolation::gaussian_kernel;
-  int neighbours = 16;              ///< k for the kernel and IDW
-  double kernel_sigma_mm = 150.0;   ///< Gaussian kernel width
+  int neighbours = 16;             ///< k for the kernel and IDW
+  double kernel_sigma_mm = 150.0;  ///< Gaussian kernel width
   double idw_power = 2.0;
   /// A file whose spots already form a complete regular grid (what write_grid_csv() produces) is
   /// used as the grid itself, so reading a grid CSV back gives exactly its values at the nodes.

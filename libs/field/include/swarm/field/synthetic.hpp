@@ -6,10 +6,11 @@
 //        + F(x, y)    small-scale fading: Gaussian in dB, sigma fading_sigma_db, length L_f
 // then rounded to whole dBm (XBee reports integer RSSI), every node farther than
 // source_plateau_radius_mm from the source capped at source_dbm - source_margin_db, and the nodes
-// within it set to source_dbm: the source area is the unique strongest region (one plateau). The field between nodes is bilinear (GridField), so a search's Gbest is
-// continuous although the map's node values are integers.
-// A correlation length is the distance at which the correlation has fallen to 1/e; the correlated
-// fields are white noise convolved with a Gaussian kernel and scaled back to the stated sigma.
+// within it set to source_dbm: the source area is the unique strongest region (one plateau). The
+// field between nodes is bilinear (GridField), so a search's Gbest is continuous although the map's
+// node values are integers. A correlation length is the distance at which the correlation has
+// fallen to 1/e; the correlated fields are white noise convolved with a Gaussian kernel and scaled
+// back to the stated sigma.
 #include <cstdint>
 
 #include "swarm/field/field.hpp"

@@ -11,9 +11,9 @@ namespace swarm::field {
 struct TheoreticalParams {
   Bounds bounds{0.0, 0.0, 5000.0, 5000.0};
   Eigen::Vector2d source_mm{2500.0, 2500.0};
-  double source_dbm = -28.0;          ///< 10 log10(cP) in dBm
-  double alpha = 2.0;                 ///< decay exponent of eq. (1)
-  double distance_unit_mm = 1000.0;   ///< unit of d in eq. (1)
+  double source_dbm = -28.0;         ///< 10 log10(cP) in dBm
+  double alpha = 2.0;                ///< decay exponent of eq. (1)
+  double distance_unit_mm = 1000.0;  ///< unit of d in eq. (1)
 };
 
 /// Evaluated in closed form (exact, ~20 ns: one log10). Throws InputError on empty bounds, a source

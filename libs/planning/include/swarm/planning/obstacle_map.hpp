@@ -2,10 +2,9 @@
 // The static world of a run: the arena (where robot centres may be) and the obstacles in it, as
 // plain polygons in millimetres. Validated on construction: a bad polygon throws InputError naming
 // the obstacle by index and name, so nothing downstream ever sees an invalid shape.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace swarm::planning {
 

@@ -3,14 +3,13 @@
 // repulsive end-point arrangement (Algorithm 2) and, when paths cross robots, sequential moves over
 // a reduced visibility graph. The single entry point both the experiment runner and the planner
 // service call, so that simulations and the lab execute the same plans.
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/planning/problem.hpp"
 
@@ -25,15 +24,15 @@ inline double uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x
 
 /// Why a robot's final target differs from the one it was given (several may apply, in order).
 enum class ChangeReason {
-  kClampedToArena,       ///< requested target outside the arena (less clearance): nearest free point
-  kTargetInObstacle,     ///< strategy "none": target in an expanded obstacle: nearest free point
-  kStrategy1RandomStep,  ///< Algorithm 1: step replaced by a random step of length D_j
-  kStrategy1Fallback,    ///< Algorithm 1 found no clear step within the cap: stopped short
-  kStrategy2BoundaryMax, ///< Bug 1: circumnavigated, went to the strongest boundary sample
-  kEndPointArranged,     ///< Algorithm 2 moved the end point to keep 2R from the others
-  kArrangementFallback,  ///< Algorithm 2 did not converge within its cap: greedy placement
-  kUnreachable,          ///< no path (enclosed, or blocked by robots): nearest reachable point
-  kStartRepaired,        ///< start was within the clearance zone: first leg moves out of it
+  kClampedToArena,    ///< requested target outside the arena (less clearance): nearest free point
+  kTargetInObstacle,  ///< strategy "none": target in an expanded obstacle: nearest free point
+  kStrategy1RandomStep,   ///< Algorithm 1: step replaced by a random step of length D_j
+  kStrategy1Fallback,     ///< Algorithm 1 found no clear step within the cap: stopped short
+  kStrategy2BoundaryMax,  ///< Bug 1: circumnavigated, went to the strongest boundary sample
+  kEndPointArranged,      ///< Algorithm 2 moved the end point to keep 2R from the others
+  kArrangementFallback,   ///< Algorithm 2 did not converge within its cap: greedy placement
+  kUnreachable,           ///< no path (enclosed, or blocked by robots): nearest reachable point
+  kStartRepaired,         ///< start was within the clearance zone: first leg moves out of it
 };
 std::string to_string(ChangeReason r);  ///< snake_case names used in the JSON plan
 
@@ -59,12 +58,12 @@ struct BoundarySample {
 
 struct RobotPlan {
   Eigen::Vector2d requested_target_mm;
-  Eigen::Vector2d final_target_mm;    ///< where the robot ends this iteration (its executed position)
-  bool target_changed = false;        ///< final differs from requested
+  Eigen::Vector2d final_target_mm;  ///< where the robot ends this iteration (its executed position)
+  bool target_changed = false;      ///< final differs from requested
   std::vector<TargetChange> changes;  ///< why, in the order the stages applied them
   StaticDecision decision = StaticDecision::kClear;
-  int hit_obstacle = -1;       ///< index of the obstacle the step hit (-1: none / the arena wall)
-  int strategy1_tries = 0;     ///< random steps drawn by Algorithm 1
+  int hit_obstacle = -1;    ///< index of the obstacle the step hit (-1: none / the arena wall)
+  int strategy1_tries = 0;  ///< random steps drawn by Algorithm 1
   /// Polyline the robot drives, starting at its current position and ending at final_target_mm.
   std::vector<Eigen::Vector2d> waypoints_mm;
   /// For each of the robot's turns (see IterationPlan::turn_order), the index in waypoints_mm
@@ -87,11 +86,12 @@ std::string to_string(MoveMode m);
 struct IterationPlan {
   MoveMode mode = MoveMode::kSimultaneous;
   /// Robot indices in the order they move; in sequential mode a robot may appear twice (a second
-  /// turn once the robots that blocked it have moved). Simultaneous: every robot once, in index order.
+  /// turn once the robots that blocked it have moved). Simultaneous: every robot once, in index
+  /// order.
   std::vector<std::size_t> turn_order;
-  std::vector<RobotPlan> robots;  ///< same order as the inputs
-  int arrangement_sweeps = 0;     ///< Algorithm 2 sweeps used (0: not needed)
-  std::vector<std::string> notes; ///< map repairs, fallbacks, anything a reader should know
+  std::vector<RobotPlan> robots;   ///< same order as the inputs
+  int arrangement_sweeps = 0;      ///< Algorithm 2 sweeps used (0: not needed)
+  std::vector<std::string> notes;  ///< map repairs, fallbacks, anything a reader should know
 };
 
 /// Plans one iteration. current_mm[i] is robot i's position, targets_mm[i] where the PSO wants it.

@@ -64,7 +64,8 @@ class PlanningProblem {
   double expanded_diameter_mm(std::size_t obstacle) const;
   /// True when p is at least clearance_mm() from every obstacle and from the arena's boundary.
   bool point_is_free(const Eigen::Vector2d& p_mm) const;
-  /// True when every point of segment a-b is (the exact Minkowski test, not a polygon approximation).
+  /// True when every point of segment a-b is (the exact Minkowski test, not a polygon
+  /// approximation).
   bool segment_is_free(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm) const;
   /// Vertices of the expanded obstacles as used for planning (a polygonal superset of the true
   /// Minkowski sum), one ring per obstacle part; for plots.

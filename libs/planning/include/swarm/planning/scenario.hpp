@@ -2,14 +2,13 @@
 // JSON formats (docs/planning.md): the obstacle map, the scenario swarm-plan reads, and the plan it
 // writes; the planner service uses the same functions. Parsing goes through swarm::ConfigNode, so
 // errors name the file, the JSON path and the value.
+#include <Eigen/Core>
 #include <filesystem>
 #include <iosfwd>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "swarm/core/config.hpp"
 #include "swarm/planning/plan.hpp"
@@ -63,12 +62,12 @@ IterationPlan plan_scenario(const Scenario& scenario);
 /// the plan JSON and optionally an SVG. Throws InputError for bad input, std::runtime_error when an
 /// output cannot be written.
 struct PlanCommand {
-  std::filesystem::path scenario;  ///< empty when only a map is rendered
-  std::filesystem::path map;       ///< --map: render this map (needs svg)
-  std::filesystem::path out;       ///< plan JSON; empty: standard output
-  std::filesystem::path svg;       ///< optional picture
+  std::filesystem::path scenario;     ///< empty when only a map is rendered
+  std::filesystem::path map;          ///< --map: render this map (needs svg)
+  std::filesystem::path out;          ///< plan JSON; empty: standard output
+  std::filesystem::path svg;          ///< optional picture
   std::optional<std::uint64_t> seed;  ///< overrides the scenario's seed
-  bool compact = false;            ///< one-line JSON
+  bool compact = false;               ///< one-line JSON
 };
 void run_plan_command(const PlanCommand& command, std::ostream& stdout_stream);
 

@@ -3,14 +3,13 @@
 // robot trajectories (one colour per robot, start circle, end marker), obstacle polygons, the
 // source as a star, and line charts (e.g. Gbest per iteration). Output is plain SVG 1.1 that
 // browsers and rsvg-convert render. Depends only on the standard library and Eigen.
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace swarm::plot {
 
@@ -19,7 +18,8 @@ struct Colour {
   std::string hex() const;  ///< "#rrggbb"
   bool operator==(const Colour& o) const { return r == o.r && g == o.g && b == o.b; }
 };
-/// Perceptually ordered sequential scale (viridis), t clamped to [0, 1]: dark blue = weak, yellow = strong.
+/// Perceptually ordered sequential scale (viridis), t clamped to [0, 1]: dark blue = weak, yellow =
+/// strong.
 Colour sequential_colour(double t);
 /// Distinct colours for robots / series; cycles after 10.
 Colour series_colour(std::size_t index);
@@ -39,17 +39,20 @@ class SvgDocument {
   void raw(std::string markup);
   void rect(double x, double y, double w, double h, std::string_view fill,
             std::string_view extra_attributes = {});
-  void line(double x1, double y1, double x2, double y2, std::string_view stroke, double width = 1.0);
+  void line(double x1, double y1, double x2, double y2, std::string_view stroke,
+            double width = 1.0);
   /// anchor: "start", "middle" or "end"; rotate_deg turns the text about its anchor point.
   void text(double x, double y, std::string_view content, double size_px = 12.0,
             std::string_view anchor = "start", double rotate_deg = 0.0);
-  void polyline(const std::vector<Eigen::Vector2d>& pixels, std::string_view stroke, double width = 1.5);
+  void polyline(const std::vector<Eigen::Vector2d>& pixels, std::string_view stroke,
+                double width = 1.5);
   void polygon(const std::vector<Eigen::Vector2d>& pixels, std::string_view fill, double opacity,
                std::string_view stroke = "none");
-  void circle(double cx, double cy, double r, std::string_view fill, std::string_view stroke = "none",
-              double stroke_width = 1.0);
+  void circle(double cx, double cy, double r, std::string_view fill,
+              std::string_view stroke = "none", double stroke_width = 1.0);
   /// Five-pointed star centred at (cx, cy) with outer radius r.
-  void star(double cx, double cy, double r, std::string_view fill, std::string_view stroke = "#000");
+  void star(double cx, double cy, double r, std::string_view fill,
+            std::string_view stroke = "#000");
   /// The elements written so far, without the document wrapper (to embed them elsewhere).
   const std::string& body() const { return body_; }
   /// The whole document, "<?xml ...?><svg ...>...</svg>".
@@ -84,12 +87,14 @@ struct MapOptions {
 /// A top view of the floor in mm (x to the right, y up), drawn over an optional heatmap.
 class MapPlot {
  public:
-  MapPlot(double min_x_mm, double min_y_mm, double max_x_mm, double max_y_mm, MapOptions options = {});
+  MapPlot(double min_x_mm, double min_y_mm, double max_x_mm, double max_y_mm,
+          MapOptions options = {});
   /// Colours each node's cell (centred on the node, clipped to the map) by value in [lo, hi];
   /// draws the colour bar with its ticks. lo >= hi: the grid's own range.
   void heatmap(const ScalarGrid& grid, double lo = 0.0, double hi = 0.0);
   /// A robot's path: polyline with small vertex dots in series_colour(robot), a hollow circle at
-  /// the start and a filled square at the end; a labelled entry in the legend if label is not empty.
+  /// the start and a filled square at the end; a labelled entry in the legend if label is not
+  /// empty.
   void trajectory(const std::vector<Eigen::Vector2d>& path_mm, std::size_t robot,
                   std::string_view label = {});
   /// An obstacle.
@@ -109,7 +114,7 @@ class MapPlot {
   double min_x_, min_y_, max_x_, max_y_;
   MapOptions options_;
   double left_, top_, plot_w_, plot_h_, scale_;
-  std::string layers_;   // heatmap, obstacles, paths, points in drawing order
+  std::string layers_;  // heatmap, obstacles, paths, points in drawing order
   std::string colour_bar_;
   std::vector<std::pair<std::string, std::string>> legend_;  // (colour, label)
 };

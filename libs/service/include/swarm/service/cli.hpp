@@ -1,23 +1,23 @@
 #pragma once
 // What every swarm-* program shares at its edge: the common options, and the first tier of the
 // error rules (bad input -> one line on stderr, exit 2; run-time failure -> exit 1).
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "swarm/dds/participant.hpp"
 
 namespace swarm::service {
 
 struct CommonOptions {
-  std::string config_file;          ///< --config FILE ("" = built-in defaults)
-  std::optional<double> duration_s; ///< --duration SECONDS (none = until SIGINT/SIGTERM)
-  std::optional<int> domain;        ///< --domain ID (else $SWARM_DOMAIN, else the config, else 0)
-  std::string log_level = "info";   ///< --log-level
-  std::string dds_profiles;         ///< --dds-profiles FILE (else $FASTRTPS_DEFAULT_PROFILES_FILE, else loopback)
-  std::string run_id;               ///< --run-id (else the config's, else generated)
+  std::string config_file;           ///< --config FILE ("" = built-in defaults)
+  std::optional<double> duration_s;  ///< --duration SECONDS (none = until SIGINT/SIGTERM)
+  std::optional<int> domain;         ///< --domain ID (else $SWARM_DOMAIN, else the config, else 0)
+  std::string log_level = "info";    ///< --log-level
+  std::string
+      dds_profiles;  ///< --dds-profiles FILE (else $FASTRTPS_DEFAULT_PROFILES_FILE, else loopback)
+  std::string run_id;  ///< --run-id (else the config's, else generated)
 };
 
 /// Adds --config, --duration, --domain, --log-level, --dds-profiles, --run-id to `app`.
@@ -27,8 +27,8 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 int resolve_domain(const CommonOptions& options, int configured);
 
 /// A service's participant: the domain from resolve_domain, the --dds-profiles file, its name.
-swarm::dds::ParticipantOptions participant_options(const CommonOptions& options, int configured_domain,
-                                                   std::string name);
+swarm::dds::ParticipantOptions participant_options(const CommonOptions& options,
+                                                   int configured_domain, std::string name);
 
 /// The run id to stamp: --run-id, else `configured` (the configuration's).
 std::string resolve_run_id(const CommonOptions& options, const std::string& configured);
@@ -36,7 +36,8 @@ std::string resolve_run_id(const CommonOptions& options, const std::string& conf
 /// Runs `parse_and_run` and turns what escapes it into the exit code and one line on stderr:
 /// CLI11 help -> 0; CLI11 parse errors and InputError -> 2; anything else -> 1.
 /// `parse_and_run` should call app.parse(argc, argv) itself.
-int guarded_main(const std::string& program, CLI::App& app, const std::function<int()>& parse_and_run);
+int guarded_main(const std::string& program, CLI::App& app,
+                 const std::function<int()>& parse_and_run);
 
 /// A run id for this moment: "YYYYmmdd-HHMMSS-<suffix>-<6 random hex digits>".
 std::string make_run_id(const std::string& suffix);

@@ -11,7 +11,8 @@
 //     "robots": {"count": 5, "radius_mm": 80, "start": "row"} or
 //               {"count": 100, "radius_mm": 80, "start": "grid", "gap_mm": 20,
 //                "start_area": {"min_mm": [0, 0], "max_mm": [3000, 3000]}} or
-//               {"radius_mm": 80, "start": [{"id": 1, "x_mm": 500, "y_mm": 300, "heading_rad": 0}, ...]}
+//               {"radius_mm": 80, "start": [{"id": 1, "x_mm": 500, "y_mm": 300, "heading_rad": 0},
+//               ...]}
 //       count 1..1024; "row": evenly across the start area (default: the arena), max(2R, 200 mm)
 //       above its lower edge; "grid": spacing 2R + gap_mm, centred in the start area; a layout
 //       that cannot hold the robots at >= 2R apart with their bodies in the area is refused.
@@ -21,15 +22,14 @@
 //   }
 // The arena is the field's bounds unless "arena" makes it larger (the field is then extended by
 // its value at the nearest point of its bounds, see swarm/field/field.hpp).
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "swarm/core/config.hpp"
 #include "swarm/field/field.hpp"
@@ -57,12 +57,12 @@ struct RobotSpec {
 };
 
 struct World {
-  nlohmann::json field_config;       ///< as given, survey paths made absolute
+  nlohmann::json field_config;  ///< as given, survey paths made absolute
   field::FieldPtr field;
-  field::Bounds arena;               ///< = field->bounds()
+  field::Bounds arena;  ///< = field->bounds()
   std::vector<RobotSpec> robots;
   double robot_radius_mm = 80.0;
-  nlohmann::json obstacles_config;   ///< null when there are none; else the map object (inline)
+  nlohmann::json obstacles_config;  ///< null when there are none; else the map object (inline)
   std::shared_ptr<const planning::ObstacleMap> obstacles;  ///< arena + obstacles (never null)
   ClockSettings clock;
   std::uint64_t seed = 1;

@@ -31,7 +31,7 @@ struct EmulatedRobot {
 };
 
 struct RssiRadioPlan {
-  std::string device;        ///< the path the rssi service opens
+  std::string device;          ///< the path the rssi service opens
   std::uint32_t robot_id = 0;  ///< whose position it senses
 };
 

@@ -1,16 +1,15 @@
 #pragma once
 // The robots behind the gateway. A backend drives paths and reports where each robot is; the plan
-// executor (plan_executor.hpp) decides what to drive and when (slots, safety, idempotence), the same
-// for every backend. Backends are picked by name from the configuration:
+// executor (plan_executor.hpp) decides what to drive and when (slots, safety, idempotence), the
+// same for every backend. Backends are picked by name from the configuration:
 //   "sim"   simulated unicycle robots (sim_backend.hpp): ground truth and the clock come from it;
 //   "xbee"  real Shield-Bots over the XBee robot link (xbee_backend.hpp); world robots not on the
 //           link are simulated beside them (mixed_backend.hpp).
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/gateway/types.hpp"
 

@@ -16,11 +16,11 @@
 namespace swarm::gateway {
 
 struct ClockTiming {
-  std::int64_t substep_ns = 10'000'000;         ///< integration step, sim
-  std::int64_t tick_wall_ns = 5'000'000;        ///< loop period for wall and scaled
-  std::int64_t afap_moving_ns = 50'000'000;     ///< sim time per pass while robots move (afap)
-  std::int64_t idle_quantum_ns = 100'000'000;   ///< sim time per pass while idle (afap)
-  std::int64_t idle_wall_ns = 2'000'000;        ///< wall sleep per idle pass (afap)
+  std::int64_t substep_ns = 10'000'000;        ///< integration step, sim
+  std::int64_t tick_wall_ns = 5'000'000;       ///< loop period for wall and scaled
+  std::int64_t afap_moving_ns = 50'000'000;    ///< sim time per pass while robots move (afap)
+  std::int64_t idle_quantum_ns = 100'000'000;  ///< sim time per pass while idle (afap)
+  std::int64_t idle_wall_ns = 2'000'000;       ///< wall sleep per idle pass (afap)
 };
 
 struct ClockAdvance {

@@ -21,15 +21,15 @@ struct GatewayConfig {
   std::string backend = "sim";
   int domain = 0;
   std::string run_id;
-  swarm::world::World world;           ///< robots, starts, arena and clock mode of the run
-  double stale_pose_ms = 300.0;        ///< a robot's pose older than this stops every robot
-  bool require_poses = true;           ///< robots without any pose yet may not move
-  double ground_truth_rate_hz = 100.0; ///< sim: ground truth per wall second
-  double status_rate_hz = 5.0;         ///< progress RobotStatus of moving robots per wall second
-  ClockTiming timing;                  ///< clock master stepping (sim backend)
+  swarm::world::World world;            ///< robots, starts, arena and clock mode of the run
+  double stale_pose_ms = 300.0;         ///< a robot's pose older than this stops every robot
+  bool require_poses = true;            ///< robots without any pose yet may not move
+  double ground_truth_rate_hz = 100.0;  ///< sim: ground truth per wall second
+  double status_rate_hz = 5.0;          ///< progress RobotStatus of moving robots per wall second
+  ClockTiming timing;                   ///< clock master stepping (sim backend)
   SimBackendConfig sim;
-  XbeeBackendConfig xbee;              ///< backend "xbee": the "xbee" section (required then)
-  double sim_pose_rate_hz = 50.0;      ///< mixed swarm: poses of the simulated robots per second
+  XbeeBackendConfig xbee;          ///< backend "xbee": the "xbee" section (required then)
+  double sim_pose_rate_hz = 50.0;  ///< mixed swarm: poses of the simulated robots per second
 };
 
 /// Parses and validates; every bad field is an InputError naming file, field and value.

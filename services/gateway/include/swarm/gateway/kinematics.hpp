@@ -9,10 +9,9 @@
 // The odometer adds up the length of the path really driven (including the ideal snap).
 // With `instant` the robot is on its goal (bit for bit) at the first step after `follow`, its
 // odometer counting the whole path: benchmarks use it to measure the DDS loop without motion.
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/gateway/types.hpp"
 

@@ -32,8 +32,8 @@ struct Rejection {
 };
 
 struct AcceptOutcome {
-  bool started = false;              ///< false: ignored (not newer than the newest iteration)
-  std::vector<Rejection> rejected;   ///< robots whose plan was refused
+  bool started = false;             ///< false: ignored (not newer than the newest iteration)
+  std::vector<Rejection> rejected;  ///< robots whose plan was refused
 };
 
 class PlanExecutor {
@@ -65,7 +65,7 @@ class PlanExecutor {
     Phase phase = Phase::Idle;
     std::uint32_t iteration = 0;
     std::uint32_t slot = 0;
-    bool in_plan = false;           // part of the newest plan
+    bool in_plan = false;  // part of the newest plan
     std::vector<Eigen::Vector2d> path;
     double odometer_at_start = 0.0;
     Eigen::Vector2d executed = Eigen::Vector2d::Zero();

@@ -16,12 +16,13 @@ namespace swarm::gateway {
 struct SafetyVerdict {
   bool safe = true;
   bool waiting_for_first_poses = false;  ///< unsafe only because some robot has no pose yet
-  std::string reason;                     ///< why not safe ("" when safe)
+  std::string reason;                    ///< why not safe ("" when safe)
 };
 
 class PoseSafety {
  public:
-  PoseSafety(const std::vector<std::uint32_t>& robot_ids, std::int64_t stale_ns, bool require_poses);
+  PoseSafety(const std::vector<std::uint32_t>& robot_ids, std::int64_t stale_ns,
+             bool require_poses);
 
   /// A pose of `robot_id` received at wall_ns; false for a robot this gateway does not drive.
   bool on_pose(std::uint32_t robot_id, std::int64_t wall_ns);

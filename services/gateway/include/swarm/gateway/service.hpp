@@ -12,13 +12,13 @@ namespace swarm::gateway {
 
 struct RunSummary {
   std::uint64_t plans_started = 0;
-  std::uint64_t plans_ignored = 0;        ///< not newer than the newest iteration started
-  std::uint64_t robot_plans_rejected = 0; ///< per robot: unknown, outside the arena, not finite
+  std::uint64_t plans_ignored = 0;         ///< not newer than the newest iteration started
+  std::uint64_t robot_plans_rejected = 0;  ///< per robot: unknown, outside the arena, not finite
   std::uint64_t statuses = 0;
   std::uint64_t clock_ticks = 0;
   std::uint64_t ground_truth = 0;
-  std::uint64_t safety_stops = 0;         ///< times every robot was stopped for stale poses
-  std::int64_t sim_time_ns = 0;           ///< the clock at the end
+  std::uint64_t safety_stops = 0;  ///< times every robot was stopped for stale poses
+  std::int64_t sim_time_ns = 0;    ///< the clock at the end
 };
 
 /// Runs until SIGINT/SIGTERM, the --duration deadline or `*stop` turning true.

@@ -2,11 +2,10 @@
 // The gateway core's own vocabulary, free of DDS: what a plan asks of a robot, what a robot
 // reports, and the status the gateway publishes. The DDS shell (service.cpp) converts to and from
 // the swarm::msg types, so every rule of the core is tested without a participant.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace swarm::gateway {
 

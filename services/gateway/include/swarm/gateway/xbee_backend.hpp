@@ -11,14 +11,13 @@
 //    also stops every robot). A path with a point outside the arena is refused: the robot stops.
 //  - XbeeBackend: XbeeFleet on an XbeeSerialLink; the port's io_context is polled in step(), so
 //    everything runs on the gateway's loop thread.
+#include <boost/asio/io_context.hpp>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <boost/asio/io_context.hpp>
 
 #include "swarm/devices/robot_commander.hpp"
 #include "swarm/devices/waypoint_controller.hpp"
@@ -30,11 +29,11 @@ namespace swarm::gateway {
 
 struct XbeeBackendConfig {
   devices::SerialConfig serial;
-  devices::RobotLinkConfig link;      ///< the robots on the XBee link (the rest are simulated)
-  devices::ControllerLimits limits;   ///< goal_tolerance_mm defaults to 10 here
-  double control_rate_hz = 5.0;       ///< wheel commands per second per moving robot
-  double heartbeat_period_s = 0.25;   ///< heartbeats of robots at rest
-  double pose_timeout_s = 0.5;        ///< older poses do not steer: the robot is stopped
+  devices::RobotLinkConfig link;     ///< the robots on the XBee link (the rest are simulated)
+  devices::ControllerLimits limits;  ///< goal_tolerance_mm defaults to 10 here
+  double control_rate_hz = 5.0;      ///< wheel commands per second per moving robot
+  double heartbeat_period_s = 0.25;  ///< heartbeats of robots at rest
+  double pose_timeout_s = 0.5;       ///< older poses do not steer: the robot is stopped
 };
 
 struct XbeeRobotStart {

@@ -16,12 +16,12 @@
 namespace swarm::launch {
 
 struct DomainRequest {
-  std::optional<int> requested;   ///< --domain or $SWARM_DOMAIN: this one or none
-  int first_candidate = 100;      ///< else the search starts here (wrapping within [100, 199])
-  std::filesystem::path profiles; ///< the launcher's DDS profiles for the probe ("" = default)
-  bool probe = true;              ///< false for a lab host's part: the other hosts are expected
+  std::optional<int> requested;    ///< --domain or $SWARM_DOMAIN: this one or none
+  int first_candidate = 100;       ///< else the search starts here (wrapping within [100, 199])
+  std::filesystem::path profiles;  ///< the launcher's DDS profiles for the probe ("" = default)
+  bool probe = true;               ///< false for a lab host's part: the other hosts are expected
   std::chrono::milliseconds probe_time{250};
-  std::filesystem::path lock_dir; ///< "" = $SWARM_LOCK_DIR, else /tmp/swarm-domains
+  std::filesystem::path lock_dir;  ///< "" = $SWARM_LOCK_DIR, else /tmp/swarm-domains
 };
 
 /// Participant names that belong to a run (the launcher and the services it starts); observers

@@ -14,7 +14,7 @@
 namespace swarm::launch {
 
 struct LabSetup {
-  LaunchFile launch;                                      ///< this host's services only
+  LaunchFile launch;  ///< this host's services only
   RunOptions options;
   std::vector<std::pair<std::string, std::string>> env;  ///< set before any participant exists
 };
@@ -35,6 +35,7 @@ void check_secure_manifest(const Manifest& manifest, const std::filesystem::path
 /// `swarm-security check DIR --domain D` accepted it. Any problem (missing file, expired or wrongly
 /// signed certificate, permissions that do not match the governance) is an InputError carrying the
 /// checker's message, which names the file: a run is never silently started unsecured.
-std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir, int domain);
+std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir,
+                                                             int domain);
 
 }  // namespace swarm::launch

@@ -2,10 +2,9 @@
 // Launch files: which services a run starts, with which backends and configurations, in one world.
 //   {
 //     "name": "sim",                        names the run ids and the output folder
-//     "world": { ... },                     swarm/world/world.hpp; written into every service's config
-//     "output_dir": "out",                  relative to the current directory
-//     "timeout_s": 600,                     wall-clock cap on the whole run
-//     "services": [
+//     "world": { ... },                     swarm/world/world.hpp; written into every service's
+//     config "output_dir": "out",                  relative to the current directory "timeout_s":
+//     600,                     wall-clock cap on the whole run "services": [
 //       {"role": "recorder"},
 //       {"role": "localization", "backend": "sim", "config": {...}},
 //       {"role": "gateway", "backend": "sim", "restart": true, "config": {...}},
@@ -14,22 +13,21 @@
 //   }
 // Roles: recorder, localization, rssi, optimizer, planner, gateway. One service per role.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "swarm/world/world.hpp"
 
 namespace swarm::launch {
 
 struct ServiceEntry {
-  std::string role;         ///< "gateway"
-  std::string backend;      ///< "sim", "" for roles without backends
-  bool restart = false;     ///< restart when it dies (else the run is stopped)
+  std::string role;      ///< "gateway"
+  std::string backend;   ///< "sim", "" for roles without backends
+  bool restart = false;  ///< restart when it dies (else the run is stopped)
   int max_restarts = 3;
-  nlohmann::json config;    ///< the service's own configuration (without world/run_id/backend)
+  nlohmann::json config;  ///< the service's own configuration (without world/run_id/backend)
   std::string program() const { return "swarm-" + role; }
 };
 
@@ -37,11 +35,11 @@ struct LaunchFile {
   std::filesystem::path path;
   std::string name = "run";
   swarm::world::World world;
-  nlohmann::json world_json;     ///< world_to_json(world)
+  nlohmann::json world_json;  ///< world_to_json(world)
   std::filesystem::path output_dir = "out";
   double timeout_s = 600;
   std::vector<ServiceEntry> services;
-  nlohmann::json raw;            ///< the file as read, for the recording's provenance
+  nlohmann::json raw;  ///< the file as read, for the recording's provenance
 
   const ServiceEntry* find(const std::string& role) const;
 };

@@ -36,10 +36,10 @@ struct Manifest {
   std::filesystem::path path;
   std::string name = "lab";
   LaunchFile launch;
-  std::filesystem::path dds_profiles;   ///< empty: the process default (loopback)
+  std::filesystem::path dds_profiles;  ///< empty: the process default (loopback)
   std::optional<std::string> discovery_server_host;
   int discovery_server_port = 11811;
-  std::filesystem::path security_dir;   ///< empty: not secured
+  std::filesystem::path security_dir;  ///< empty: not secured
   std::vector<ManifestHost> hosts;
 
   const ManifestHost* find_host(const std::string& name) const;

@@ -13,7 +13,8 @@ struct RunPictures {
   std::filesystem::path gbest;
 };
 
-RunPictures draw_run_pictures(const swarm::world::World& world, const std::filesystem::path& recording,
-                              const std::string& run_id, const std::filesystem::path& out_dir);
+RunPictures draw_run_pictures(const swarm::world::World& world,
+                              const std::filesystem::path& recording, const std::string& run_id,
+                              const std::filesystem::path& out_dir);
 
 }  // namespace swarm::launch

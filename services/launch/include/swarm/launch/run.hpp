@@ -1,15 +1,14 @@
 #pragma once
 // One run of a launch file: start the services in order, watch their health and the swarm state,
 // stop them all when the search ends (or when one dies and may not be restarted), then report.
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include "swarm/launch/launch_file.hpp"
 #include "swarm/launch/supervisor.hpp"
@@ -21,11 +20,11 @@ struct RunOptions {
   std::string log_level = "info";
   double startup_timeout_s = 15.0;
   // One host's part of a lab manifest (swarm/launch/manifest.hpp); defaults: the whole run here.
-  std::string run_id;                     ///< empty: generated (every host of a manifest passes one)
+  std::string run_id;  ///< empty: generated (every host of a manifest passes one)
   std::vector<std::string> remote_roles;  ///< run by other hosts; the optimizer waits for them
   double remote_timeout_s = 300.0;        ///< how long to wait for the other hosts' services
-  int launchers = 1;                      ///< swarm-launch processes of the run (a manifest's hosts)
-  std::vector<ChildSpec> helpers;         ///< started first, stopped last (fastdds discovery)
+  int launchers = 1;               ///< swarm-launch processes of the run (a manifest's hosts)
+  std::vector<ChildSpec> helpers;  ///< started first, stopped last (fastdds discovery)
   /// DDS profiles file per role ("launch" for the launcher's own participant); empty: the default.
   std::map<std::string, std::filesystem::path> dds_profiles;
   /// Start swarm-dashboard on this port (127.0.0.1) before the services, stop it after them.
@@ -34,7 +33,7 @@ struct RunOptions {
 
 struct RunResult {
   std::string run_id;
-  bool completed = false;            ///< the optimizer reported a termination
+  bool completed = false;  ///< the optimizer reported a termination
   /// The optimizer's "stalled", "max_iterations", "no_robots" or "aborted"; or the launcher's
   /// "aborted: <why>" when the run never got that far.
   std::string termination;
@@ -45,10 +44,10 @@ struct RunResult {
   std::optional<double> gbest_dbm;
   std::optional<Eigen::Vector2d> source_estimate_mm;
   std::optional<int> iterations;
-  std::string no_result_reason;      ///< why the figures above are absent ("" when present)
-  double distance_mm = 0.0;          ///< all robots, as reported by the gateway
+  std::string no_result_reason;  ///< why the figures above are absent ("" when present)
+  double distance_mm = 0.0;      ///< all robots, as reported by the gateway
   double wall_s = 0.0;
-  double field_max_dbm = 0.0;        ///< the field's strongest reading (the score reference)
+  double field_max_dbm = 0.0;  ///< the field's strongest reading (the score reference)
   std::vector<std::uint32_t> lost_robots;
   std::filesystem::path run_dir, recording, trajectories_svg, gbest_svg;
 

@@ -1,5 +1,6 @@
 #pragma once
-// Configuration of swarm-localization (documented in localization.example.json beside this service).
+// Configuration of swarm-localization (documented in localization.example.json beside this
+// service).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,13 +20,13 @@ struct Arena {
 };
 
 struct SimBackendConfig {
-  std::vector<RobotStart> robots;    ///< where the simulated robots stand until ground truth arrives
+  std::vector<RobotStart> robots;  ///< where the simulated robots stand until ground truth arrives
   Arena arena;
   double noise_mm = 0.0;             ///< standard deviation of position noise, mm
   double heading_noise_rad = 0.0;    ///< standard deviation of heading noise, rad
   double dropout_probability = 0.0;  ///< chance that one robot's pose is not published in a tick
   std::uint64_t seed = 1;
-  bool follow_ground_truth = true;   ///< track rt/swarm/sim/ground_truth from the sim gateway
+  bool follow_ground_truth = true;  ///< track rt/swarm/sim/ground_truth from the sim gateway
 };
 
 /// The "vicon" section: the device library's ViconConfig (swarm/devices/vicon_tracker.hpp), read by

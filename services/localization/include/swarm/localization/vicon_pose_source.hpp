@@ -7,14 +7,13 @@
 // or it follows a frame gap. When a robot's object goes missing or no fresh pose came for
 // stale.max_age_s, a POSE_LOST pose with the last known position, frame and source stamp is
 // published at once and then once a second while it stays lost.
+#include <boost/asio/io_context.hpp>
 #include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <boost/asio/io_context.hpp>
 
 #include "swarm/devices/vicon_receiver.hpp"
 #include "swarm/localization/pose_source.hpp"
@@ -25,10 +24,10 @@ namespace swarm::localization {
 struct ViconRobotState {
   int robot_id = 0;
   std::string object_name;
-  bool seen = false;                             ///< a pose has arrived since start
-  bool stale = true;                             ///< stale until its first pose
+  bool seen = false;                                ///< a pose has arrived since start
+  bool stale = true;                                ///< stale until its first pose
   std::uint8_t reasons = swarm::devices::kMissing;  ///< StaleReason bits while stale
-  bool lost = false;             ///< seen, then missing or no fresh pose for stale.max_age_s
+  bool lost = false;               ///< seen, then missing or no fresh pose for stale.max_age_s
   std::int64_t last_fresh_ns = 0;  ///< receive stamp of the last fresh (not repeated) pose
 };
 

@@ -12,7 +12,8 @@ namespace swarm::optimizer {
 struct OptimizerConfig {
   /// The PSO parameters; swarm_size is the number of robots in the world.
   pso::Params params;
-  /// The run's world: robots (particle k is world.robots[k]), arena (= the search box), clock, seed.
+  /// The run's world: robots (particle k is world.robots[k]), arena (= the search box), clock,
+  /// seed.
   world::World world;
   /// Robots that have not reported this long after the targets went out (on the run's clock)
   /// are marked lost.

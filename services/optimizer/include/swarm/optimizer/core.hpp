@@ -7,13 +7,12 @@
 // Bit-exactness with swarm-experiment: the samples of an iteration are buffered and told to the
 // engine in particle order once every live robot has reported (the order runner.cpp uses), with
 // cost = -rssi_dbm and the sample's position as the executed one.
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/msg/types.hpp"
 #include "swarm/pso/engine.hpp"
@@ -27,7 +26,7 @@ using ClockReading = std::optional<std::int64_t>;
 struct CoreOptions {
   pso::Params params;
   pso::Box box;
-  std::uint64_t seed = 0;               ///< the engine's seed (pso::run_seed(world seed, run index))
+  std::uint64_t seed = 0;  ///< the engine's seed (pso::run_seed(world seed, run index))
   std::vector<std::uint32_t> robot_ids;  ///< particle k is robot_ids[k]
   /// The barrier's margin: a robot that has not reported is lost when the swarm has made no
   /// progress for this long (time since the targets went out, or since the gateway last reported a

@@ -13,9 +13,9 @@
 namespace swarm::optimizer {
 
 struct RunSummary {
-  bool resumed = false;            ///< continued a run from a swarm state
-  bool finished = false;           ///< the run reached its end (final state published)
-  std::uint32_t iterations = 0;    ///< iterations completed (SwarmState.iteration at the end)
+  bool resumed = false;          ///< continued a run from a swarm state
+  bool finished = false;         ///< the run reached its end (final state published)
+  std::uint32_t iterations = 0;  ///< iterations completed (SwarmState.iteration at the end)
   swarm::msg::TerminationReason termination = swarm::msg::TERMINATION_RUNNING;
   double gbest_dbm = 0.0;
   std::uint64_t states_published = 0;
@@ -24,8 +24,8 @@ struct RunSummary {
   std::uint64_t rejected = 0;
 };
 
-/// Runs the optimizer until the run is over (and then exits when config.exit_when_done, else idles),
-/// SIGINT/SIGTERM, --duration, or `stop` (for in-process use) becomes true.
+/// Runs the optimizer until the run is over (and then exits when config.exit_when_done, else
+/// idles), SIGINT/SIGTERM, --duration, or `stop` (for in-process use) becomes true.
 RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOptions& options,
                const std::atomic<bool>* stop = nullptr);
 

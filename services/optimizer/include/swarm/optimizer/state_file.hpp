@@ -17,6 +17,7 @@ bool save_state_file(const std::string& path, const swarm::msg::SwarmState& stat
 
 /// The state saved in `path`; nothing when there is no file. A file that cannot be read back is
 /// reported in `problem` and gives nothing.
-std::optional<swarm::msg::SwarmState> load_state_file(const std::string& path, std::string* problem);
+std::optional<swarm::msg::SwarmState> load_state_file(const std::string& path,
+                                                      std::string* problem);
 
 }  // namespace swarm::optimizer

@@ -24,7 +24,7 @@ struct PlannerConfig {
   /// Starts closer than 2R by at most this much (robots stopped within their arrival tolerance)
   /// are planned with a radius just below half their distance; closer starts hold every robot.
   double start_overlap_tolerance_mm = 20.0;
-  std::uint64_t seed = 0;   ///< offset mixed into the per-iteration seed (with world.seed)
+  std::uint64_t seed = 0;  ///< offset mixed into the per-iteration seed (with world.seed)
   int domain = 0;
   std::string run_id;
   world::World world;

@@ -3,6 +3,7 @@
 // IterationPlan (the DDS message) out, through libs/planning's plan_iteration. Pure and
 // deterministic: the rng is seeded from (world.seed, config.seed, iteration), so planning the same
 // iteration again (a restarted planner) gives the same plan bit for bit.
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -10,8 +11,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "swarm/msg/types.hpp"
 #include "swarm/planner/config.hpp"
@@ -23,11 +22,11 @@ namespace swarm::planner {
 using Positions = std::map<std::uint32_t, Eigen::Vector2d>;
 
 struct PlanOutcome {
-  swarm::msg::IterationPlan message;      ///< header left for the shell to stamp
-  std::vector<std::string> problems;      ///< one line per rejected target or fallback, for the log
-  std::vector<std::string> notes;         ///< the planning library's notes (map repairs, fallbacks)
-  std::uint64_t rejected = 0;             ///< targets rejected (bad input)
-  bool fallback = false;                  ///< planning failed as a whole: every robot holds
+  swarm::msg::IterationPlan message;  ///< header left for the shell to stamp
+  std::vector<std::string> problems;  ///< one line per rejected target or fallback, for the log
+  std::vector<std::string> notes;     ///< the planning library's notes (map repairs, fallbacks)
+  std::uint64_t rejected = 0;         ///< targets rejected (bad input)
+  bool fallback = false;              ///< planning failed as a whole: every robot holds
 };
 
 class IterationPlanner {

@@ -2,12 +2,11 @@
 // Where RSSI readings come from: one interface, backends picked by name. The sim backend samples
 // the world's field; the xbee backend (xbee_rssi_source.hpp) wraps swarm::devices::XbeeRssiRadio,
 // whose measure() is asynchronous, which is why measure() reports through a callback.
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "swarm/rssi/config.hpp"
 
@@ -20,20 +19,20 @@ struct MeasureRequest {
 };
 
 struct Measurement {
-  bool ok = false;             ///< false: no reading (timeout, device gone); nothing is published
-  bool partial = false;        ///< ok, but fewer raw readings than requested (timed out)
-  double rssi_dbm = 0.0;       ///< mean of the accepted raw readings
+  bool ok = false;        ///< false: no reading (timeout, device gone); nothing is published
+  bool partial = false;   ///< ok, but fewer raw readings than requested (timed out)
+  double rssi_dbm = 0.0;  ///< mean of the accepted raw readings
   std::uint16_t sample_count = 0;    ///< raw readings averaged
   std::uint16_t rejected_count = 0;  ///< raw readings rejected as outliers
-  double spread_db = 0.0;      ///< standard deviation of the accepted raw readings
-  std::string detail;          ///< why not ok, for the log
+  double spread_db = 0.0;            ///< standard deviation of the accepted raw readings
+  std::string detail;                ///< why not ok, for the log
 };
 
 /// A backend's own account of how it is doing, for the service's health.
 struct SourceStatus {
-  bool degraded = false;     ///< the latest measurement timed out or was partial
-  std::string text;          ///< "" when there is nothing to say
-  std::uint64_t dropped = 0; ///< garbage counted on the line so far (bytes, bad frames)
+  bool degraded = false;      ///< the latest measurement timed out or was partial
+  std::string text;           ///< "" when there is nothing to say
+  std::uint64_t dropped = 0;  ///< garbage counted on the line so far (bytes, bad frames)
 };
 
 class RssiSource {

@@ -5,16 +5,15 @@
 // new request would cancel the running one). A measurement with at least one kept reading is
 // published (partial ones too, with their sample count); one with none is not.
 #include <atomic>
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
-
-#include <boost/asio/executor_work_guard.hpp>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/steady_timer.hpp>
 
 #include "swarm/devices/xbee_rssi_radio.hpp"
 #include "swarm/rssi/rssi_source.hpp"
@@ -61,9 +60,9 @@ class XbeeRssiSource final : public RssiSource {
   devices::LogFn log_;
   boost::asio::io_context io_;
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
-  std::map<std::string, Radio> radios_;  // by device path; touched on the io thread only
+  std::map<std::string, Radio> radios_;           // by device path; touched on the io thread only
   boost::asio::steady_timer refresh_timer_{io_};  // line garbage is counted between requests too
-  mutable std::mutex mutex_;             // guards counters_ and last_degraded_
+  mutable std::mutex mutex_;                      // guards counters_ and last_degraded_
   XbeeSourceCounters counters_;
   bool last_degraded_ = false;
   std::string last_problem_;
