@@ -10,13 +10,11 @@
 int main(int argc, char** argv) {
   CLI::App app{
       "swarm-device-emulator: emulates the devices a launch file's real backends talk to. The "
-      "robots "
-      "on the gateway's xbee link become simulated Shield-Bots (firmware behaviour, deadman) "
-      "behind an "
-      "XBee on a pseudo-terminal; with localization vicon their true poses stream as Vicon UDP "
-      "datagrams to 127.0.0.1:<vicon.port>; with rssi xbee each RSSI radio hears the source at the "
-      "world's field value at its robot. Every pty is symlinked at the device path the launch file "
-      "names. Start it before swarm-launch on the same launch file."};
+      "robots on the gateway's xbee link become simulated Shield-Bots (firmware behaviour, "
+      "deadman) behind an XBee on a pseudo-terminal; with localization vicon their true poses "
+      "stream as Vicon UDP datagrams to 127.0.0.1:<vicon.port>; with rssi xbee each RSSI radio "
+      "hears the source at the world's field value at its robot. Every pty is symlinked at the "
+      "device path the launch file names. Start it before swarm-launch on the same launch file."};
   std::string launch_file, log_level = "info";
   double duration_s = 0;
   app.add_option("launch_file", launch_file, "launch file, e.g. deploy/launch/emulated.json")

@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   swarm::test::TempDir dir;
-  const int domain = swarm::test::own_domain(85);
+  const int domain = swarm::test::test_domain();
   // Baseline: the same program with nothing on its domain but one page client.
   double idle_pct = 0;
   {

@@ -27,7 +27,7 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
   const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
   ChildProcess run(
       {swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port), "--json",
-       dir.file("result.json"), "--domain", std::to_string(swarm::test::own_domain(85))},
+       dir.file("result.json"), "--domain", std::to_string(swarm::test::test_domain())},
       {}, dir.file("launch"));
   const char* screenshot = std::getenv("SWARM_DASHBOARD_SCREENSHOT");
   bool shot = false;
@@ -53,7 +53,7 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
 TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   swarm::test::TempDir dir;
   swarm::test::Chromium chromium(dir.path());
-  const int domain = swarm::test::own_domain(85);
+  const int domain = swarm::test::test_domain();
   const int port = swarm::test::free_port();
   const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
   ChildProcess dashboard({swarm::test::bin("swarm-dashboard"), "--port", std::to_string(port),
@@ -106,7 +106,7 @@ TEST(DashboardBrowser, ShowsARecordingReplayedOnTheBusWithItsResult) {
   const auto recorded = swarm::test::run_launch(dir, swarm::test::default_launch(), 95);
   ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
   swarm::test::Chromium chromium(dir.path());
-  const int domain = swarm::test::own_domain(95);
+  const int domain = swarm::test::test_domain();
   const int port = swarm::test::free_port();
   const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
   ChildProcess dashboard({swarm::test::bin("swarm-dashboard"), "--port", std::to_string(port),

@@ -41,7 +41,7 @@ TEST(DashboardLab, SecuredRunShowsOnThePageThroughTheMonitorCertificate) {
   const std::string run_id = "secured-page-" + std::to_string(getpid());
   ChildProcess run({swarm::test::bin("swarm-launch"), file, "--secure", security, "--dashboard",
                     std::to_string(port), "--run-id", run_id, "--json", dir.file("result.json"),
-                    "--domain", std::to_string(swarm::test::own_domain(190))},
+                    "--domain", std::to_string(swarm::test::test_domain())},
                    {}, dir.file("launch"));
   const auto watch = swarm::test::watch_page_until_exit(chromium, url, run, 240s);
   ASSERT_EQ(watch.exit_code, 0) << run.out() << run.err();
@@ -67,7 +67,7 @@ TEST(DashboardLab, ManifestRunOverTwoHostsShowsEveryServiceOnHostZerosPage) {
   const auto launch = watchable_launch(dir);
   dir.write("launch.json", launch.dump(2));  // the manifest's launch file, on a scaled clock
   const std::string run_id = "lab-page-" + std::to_string(getpid());
-  const int domain = swarm::test::own_domain(150);
+  const int domain = swarm::test::test_domain();
   const int port = swarm::test::free_port();
   auto h1 = swarm::test::start_lab_host(dir, net, manifest, 1, run_id, domain);
   auto h0 = swarm::test::start_lab_host(dir, net, manifest, 0, run_id, domain,

@@ -13,7 +13,7 @@ using swarm::test::WsClient;
 
 namespace {
 
-int domain() { return swarm::test::own_domain(85); }
+int domain() { return swarm::test::test_domain(); }
 
 std::string origin_of(const DashboardProcess& d) {
   return "http://127.0.0.1:" + std::to_string(d.port());

@@ -9,17 +9,18 @@
 #include <mutex>
 #include <set>
 
+#include "../support/test_domain.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
 
 namespace {
 
+using swarm::test::test_domain;
+
 using namespace std::chrono_literals;
 using swarm::dds::Participant;
 using swarm::dds::ParticipantOptions;
-
-int test_domain() { return 100 + static_cast<int>(getpid() % 100); }
 
 ParticipantOptions options(const char* name) {
   ParticipantOptions o;

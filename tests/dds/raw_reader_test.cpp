@@ -10,17 +10,18 @@
 #include <random>
 #include <set>
 
+#include "../support/test_domain.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
 
 namespace {
 
+using swarm::test::test_domain;
+
 using namespace std::chrono_literals;
 namespace msg = swarm::msg;
 namespace topics = swarm::dds::topics;
 using swarm::dds::Participant;
-
-int test_domain() { return 100 + static_cast<int>((getpid() + 37) % 100); }
 
 swarm::dds::ParticipantOptions options(const char* name) {
   swarm::dds::ParticipantOptions o;

@@ -39,8 +39,8 @@ bool run_until(asio::io_context& io, Pred pred, std::chrono::milliseconds deadli
 TEST(ViconUdp, EmulatorPosesArriveAtReceiverMappedAndStamped) {
   asio::io_context io;
   ViconReceiver rx(io, local_config(2));
-  std::vector<RobotPose> got;
-  rx.start([&](const RobotPose& p) { got.push_back(p); });
+  std::vector<TrackedPose> got;
+  rx.start([&](const TrackedPose& p) { got.push_back(p); });
   ViconEmulatorOptions eo;
   eo.port = rx.local_port();
   ViconEmulator em(io, eo);
@@ -63,7 +63,7 @@ TEST(ViconUdp, GarbageDatagramsCountedNotFatal) {
   asio::io_context io;
   ViconReceiver rx(io, local_config(1));
   int poses = 0;
-  rx.start([&](const RobotPose&) { ++poses; });
+  rx.start([&](const TrackedPose&) { ++poses; });
   asio::ip::udp::socket s(io, asio::ip::udp::endpoint(asio::ip::udp::v4(), 0));
   const asio::ip::udp::endpoint to(asio::ip::make_address("127.0.0.1"), rx.local_port());
   const std::uint8_t junk[] = {0xde, 0xad, 0xbe, 0xef, 0x07, 0x00};
@@ -161,8 +161,8 @@ TEST(ViconSynthetic, RobotsStayOnTheirCircleWithTangentHeading) {
 TEST(ViconReplayTool, SendsSyntheticFramesAtTheRequestedRate) {
   asio::io_context io;
   ViconReceiver rx(io, local_config(3));
-  std::vector<RobotPose> got;
-  rx.start([&](const RobotPose& p) { got.push_back(p); });
+  std::vector<TrackedPose> got;
+  rx.start([&](const TrackedPose& p) { got.push_back(p); });
   const std::string cmd = std::string(SWARM_BIN_DIR) +
                           "/swarm-vicon-replay --synthetic 3 --rate 200 --frames 40 --port " +
                           std::to_string(rx.local_port()) + " --quiet";

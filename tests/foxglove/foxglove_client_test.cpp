@@ -119,7 +119,7 @@ void check_server(std::vector<std::string> server_argv, const TempDir& dir, Echo
 // Boost.Beast server of this folder (test_foxglove_server).
 TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
   TempDir dir;
-  const int domain = own_domain(kDomainBase);
+  const int domain = test_domain();
   auto echo = start_echo_monitors(dir, domain);
   check_server({SWARM_FOXGLOVE_TEST_SERVER, "--domain", std::to_string(domain), "--port", "0"}, dir,
                echo);
@@ -129,7 +129,7 @@ TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
 // The product: swarm-dashboard speaks Foxglove on its port beside the page.
 TEST(FoxgloveClient, DashboardDecodesEveryTopicAsEchoPrintsIt) {
   TempDir dir;
-  const int domain = own_domain(kDomainBase);
+  const int domain = test_domain();
   auto echo = start_echo_monitors(dir, domain);
   check_server({bin("swarm-dashboard"), "--domain", std::to_string(domain), "--port", "0"}, dir,
                echo);

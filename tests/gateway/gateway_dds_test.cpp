@@ -43,11 +43,12 @@ class RunningGateway {
   RunningGateway(GatewayConfig config, int domain) : config_(std::move(config)) {
     options_.domain = domain;
     options_.run_id = "gateway-test";
-    thread_ = std::thread([this] { summary_ = swarm::gateway::run(config_, options_, &stop_); });
+    service_ = std::make_unique<swarm::gateway::GatewayService>(config_, options_);
+    thread_ = std::thread([this] { summary_ = service_->run(); });
   }
   ~RunningGateway() { stop(); }
-  swarm::gateway::RunSummary stop() {
-    stop_ = true;
+  swarm::gateway::GatewaySummary stop() {
+    service_->stop();
     if (thread_.joinable()) thread_.join();
     return summary_;
   }
@@ -55,8 +56,8 @@ class RunningGateway {
  private:
   GatewayConfig config_;
   swarm::service::CommonOptions options_;
-  std::atomic<bool> stop_{false};
-  swarm::gateway::RunSummary summary_;
+  std::unique_ptr<swarm::gateway::GatewayService> service_;
+  swarm::gateway::GatewaySummary summary_;
   std::thread thread_;
 };
 

@@ -28,7 +28,7 @@ TEST(GatewayProcess, RunsAfapUntilSigtermAndSaysHowFarTheClockGot) {
   const auto config =
       dir.write("gw.json", R"({"require_poses": false, "world": {"clock": {"mode": "afap"}}})");
   ChildProcess p({swarm::test::bin("swarm-gateway"), "--config", config},
-                 {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(190))}, dir.file("run"));
+                 {"SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain())}, dir.file("run"));
   std::this_thread::sleep_for(1500ms);
   p.signal(SIGTERM);
   ASSERT_EQ(p.wait(20s), 0) << p.err();

@@ -56,7 +56,7 @@ TEST_P(BadInput, OneLineErrorExitTwoNothingLeftBehind) {
     argv.push_back(db);
   }
   const auto shm_before = shm_entries();
-  ChildProcess p(argv, {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(60))},
+  ChildProcess p(argv, {"SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain())},
                  dir.file("p"));
   ASSERT_EQ(p.wait(10s), 2) << p.err();
   const std::string err = p.err();
@@ -187,7 +187,7 @@ TEST(BadInput, RecorderNeverOverwritesAnExistingRecording) {
   swarm::test::TempDir dir;
   const auto db = dir.write("exists.sqlite", "precious");
   ChildProcess p({bin("swarm-recorder"), "--output", db, "--duration", "1"},
-                 {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(60))}, dir.file("p"));
+                 {"SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain())}, dir.file("p"));
   ASSERT_EQ(p.wait(10s), 2) << p.err();
   EXPECT_NE(p.err().find("already exists"), std::string::npos) << p.err();
   EXPECT_EQ(swarm::test::read_file(db), "precious");

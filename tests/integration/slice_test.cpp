@@ -35,7 +35,7 @@ std::string journal_mode(const std::string& db) {
 
 TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   swarm::test::TempDir dir;
-  const int domain = swarm::test::own_domain(150);
+  const int domain = swarm::test::test_domain();
   const std::string env = "SWARM_DOMAIN=" + std::to_string(domain);
   const double rate_hz = 50.0, seconds = 3.0;
   const int robots = 4;
@@ -91,7 +91,7 @@ TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
 
 TEST(Slice, MonitorEchoesPosesAsJsonLines) {
   swarm::test::TempDir dir;
-  const int domain = swarm::test::own_domain(190);
+  const int domain = swarm::test::test_domain();
   const std::string env = "SWARM_DOMAIN=" + std::to_string(domain);
   ChildProcess localization({bin("swarm-localization"), "--duration", "10"}, {env},
                             dir.file("localization"));
@@ -115,7 +115,7 @@ TEST(Slice, MonitorEchoesPosesAsJsonLines) {
 
 TEST(Slice, RecordingExportsAsJsonLinesAndCsv) {
   swarm::test::TempDir dir;
-  const std::string env = "SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(110));
+  const std::string env = "SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain());
   const auto db = dir.file("r.sqlite");
   ChildProcess recorder({bin("swarm-recorder"), "-o", db, "--duration", "3"}, {env},
                         dir.file("rec"));

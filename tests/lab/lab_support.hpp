@@ -66,7 +66,7 @@ inline LabRun run_lab(const TempDir& dir, const LabNetwork& net, const std::stri
                       std::chrono::seconds timeout = std::chrono::seconds(150)) {
   LabRun run;
   run.run_id = "netns-" + std::to_string(getpid());
-  const int domain = own_domain(150);
+  const int domain = test_domain();
   std::vector<std::unique_ptr<ChildProcess>> launchers(hosts);
   for (int i = hosts - 1; i >= 0; --i) {
     launchers[i] = start_lab_host(dir, net, manifest, i, run.run_id, domain, extra_args);

@@ -83,7 +83,7 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   // (an afap search can end within their discovery window on an idle machine).
   launch["world"]["clock"] = {{"mode", "scaled"}, {"scale", 30}};
   const auto file = dir.write("launch.json", launch.dump(2));
-  const int domain = own_domain(190);
+  const int domain = test_domain();
   const std::string run_id = "secured-" + std::to_string(getpid());
 
   auto capture = start_capture(dir, net, "secured");
@@ -149,7 +149,7 @@ TEST(LabSecurity, CaptureOfAnUnsecuredRunShowsItsPayload) {
   // The control of the test above: the same capture over a plain UDP profile finds the run id.
   TempDir dir;
   LabNetwork net(1);
-  const int domain = own_domain(190);
+  const int domain = test_domain();
   const std::string marker = "plaintext-" + std::to_string(getpid());
   const auto profiles = std::string(SWARM_SOURCE_DIR) + "/deploy/dds/lab-multicast.xml";
   auto capture = start_capture(dir, net, "plain");
@@ -179,7 +179,7 @@ TEST(LabSecurity, CaptureOfAnUnsecuredRunShowsItsPayload) {
 TEST(LabSecurity, OnlyThePlannerRoleMayWritePlans) {
   TempDir dir;
   const auto security = make_security(dir);
-  const int domain = own_domain(190);
+  const int domain = test_domain();
   auto probe = [&](const std::string& role) {
     ChildProcess p({bin("swarm_test_secure_probe"), security + "/profiles/" + role + ".xml",
                     std::to_string(domain)},

@@ -64,7 +64,7 @@ TEST(DomainClaim, ADomainWithAnotherRunsParticipantsIsRefusedButObserversMayShar
   swarm::test::TempDir dir;
   auto request = request_in(dir);
   request.probe_time = std::chrono::milliseconds(1500);
-  const int domain = swarm::test::own_domain(120);
+  const int domain = swarm::test::test_domain();
   request.requested = domain;
   {
     swarm::dds::ParticipantOptions po;

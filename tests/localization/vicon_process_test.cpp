@@ -31,7 +31,7 @@ std::uint16_t free_udp_port() {
 
 struct ViconProcess : ::testing::Test {
   swarm::test::TempDir dir;
-  const int domain = swarm::test::own_domain(10);
+  const int domain = swarm::test::test_domain();
   const std::uint16_t port = free_udp_port();
   swarm::dds::Participant participant{[this] {
     swarm::dds::ParticipantOptions o;
@@ -247,7 +247,7 @@ TEST(ViconProcessBadInput, BadViconConfigurationExitsTwoNamingTheField) {
   for (const auto& c : cases) {
     const auto file = dir.write("bad.json", c.config);
     ChildProcess p({bin("swarm-localization"), "--config", file, "--duration", "5"},
-                   {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(10))}, dir.file("p"));
+                   {"SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain())}, dir.file("p"));
     ASSERT_EQ(p.wait(10s), 2) << c.config << "\n" << p.err();
     const std::string err = p.err();
     EXPECT_EQ(err.rfind("swarm-localization: error: " + file + ": ", 0), 0u) << err;

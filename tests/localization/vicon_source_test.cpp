@@ -27,8 +27,8 @@ dev::ViconConfig three_robots() {
   return c;
 }
 
-dev::RobotPose device_pose(int id, std::uint32_t frame) {
-  dev::RobotPose p;
+dev::TrackedPose device_pose(int id, std::uint32_t frame) {
+  dev::TrackedPose p;
   p.robot_id = id;
   p.object_name = "robot" + std::to_string(id);
   p.frame_number = frame;

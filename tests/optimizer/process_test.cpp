@@ -19,7 +19,7 @@ using namespace std::chrono_literals;
 
 TEST(OptimizerProcess, KilledAndRestartedContinuesTheSameRunBitIdentically) {
   swarm::test::TempDir dir;
-  const int domain = swarm::test::own_domain(20);
+  const int domain = swarm::test::test_domain();
   const std::string run_id = "kill-test";
   const std::string config_file = dir.write("optimizer.json", R"({
     // Table I set 2 on the default world

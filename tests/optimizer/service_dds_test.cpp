@@ -15,7 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(OptimizerService, IdealClosedLoopOverDdsEqualsExperimentRunZero) {
-  const int domain = swarm::test::own_domain(20);
+  const int domain = swarm::test::test_domain();
   const auto config = test::set2_config();
   swarm::service::CommonOptions options;
   options.domain = domain;
@@ -23,9 +23,9 @@ TEST(OptimizerService, IdealClosedLoopOverDdsEqualsExperimentRunZero) {
   options.duration_s = 60.0;  // a hung test ends
 
   test::FakeRobots robots(domain, config.world, options.run_id);
-  std::atomic<bool> stop{false};
-  RunSummary summary;
-  std::thread optimizer([&] { summary = run(config, options, &stop); });
+  OptimizerService service(config, options);
+  OptimizerSummary summary;
+  std::thread optimizer([&] { summary = service.run(); });
   const auto final_state = robots.wait_final(50s);
   optimizer.join();  // exit_when_done: returns by itself shortly after the final state
   ASSERT_TRUE(final_state) << "no final swarm state";

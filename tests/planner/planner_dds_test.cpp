@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "../support/test_domain.hpp"
 #include "planner_test_support.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/planner/service.hpp"
@@ -16,9 +17,9 @@
 namespace swarm::planner {
 namespace {
 
-using namespace std::chrono_literals;
+using swarm::test::test_domain;
 
-int test_domain() { return 140 + static_cast<int>(getpid() % 40); }
+using namespace std::chrono_literals;
 
 /// The planner service on its own thread for `seconds`, plus a test participant that publishes
 /// poses continuously (they are best effort, like localization's) and collects plans.

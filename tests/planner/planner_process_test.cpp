@@ -13,7 +13,7 @@ using swarm::test::ChildProcess;
 int run_planner(const std::vector<std::string>& args, const std::string& log, std::string* err) {
   std::vector<std::string> argv{swarm::test::bin("swarm-planner")};
   argv.insert(argv.end(), args.begin(), args.end());
-  ChildProcess p(argv, {"SWARM_DOMAIN=" + std::to_string(swarm::test::own_domain(60))}, log);
+  ChildProcess p(argv, {"SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain())}, log);
   const int rc = p.wait(20s);
   *err = p.err();
   return rc;

@@ -7,15 +7,16 @@
 #include <mutex>
 #include <thread>
 
+#include "../support/test_domain.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/rssi/service.hpp"
 
 namespace swarm::rssi {
 namespace {
 
-using namespace std::chrono_literals;
+using swarm::test::test_domain;
 
-int test_domain() { return 180 + static_cast<int>(getpid() % 40); }
+using namespace std::chrono_literals;
 
 swarm::dds::ParticipantOptions participant_options() {
   swarm::dds::ParticipantOptions o;
@@ -62,8 +63,8 @@ TEST(RssiDds, ArrivalInSampleOutWithTheFieldValueThere) {
   options.domain = test_domain();
   options.duration_s = 3.5;
   options.run_id = "rssi-dds-test";
-  RunSummary summary;
-  std::thread service([&] { summary = run(config, options); });
+  SamplingSummary summary;
+  std::thread service([&] { summary = RssiService(config, options).run(); });
 
   ASSERT_TRUE(swarm::dds::wait_until([&] { return count() >= 1; }, 3000ms));
   {
@@ -113,8 +114,8 @@ TEST(RssiDds, ARestartedServiceSkipsArrivalsItAlreadySampled) {
   swarm::service::CommonOptions options;
   options.domain = test_domain();
   options.duration_s = 2.0;
-  RunSummary summary;
-  std::thread service([&] { summary = run(default_config(), options); });
+  SamplingSummary summary;
+  std::thread service([&] { summary = RssiService(default_config(), options).run(); });
   service.join();
   EXPECT_EQ(summary.samples, 1u);  // robot 2 only
 }

@@ -229,8 +229,8 @@ TEST(RssiXbee, TheServicePublishesTheSampleCountOverDds) {
   swarm::service::CommonOptions options;
   options.domain = domain;
   options.duration_s = 6;  // runs this long whatever happens (a shutdown request would stay set)
-  RunSummary summary;
-  std::thread service([&] { summary = run(config, options); });
+  SamplingSummary summary;
+  std::thread service([&] { summary = RssiService(config, options).run(); });
   ASSERT_TRUE(swarm::dds::wait_until(
       [&] {
         std::lock_guard<std::mutex> lock(mutex);

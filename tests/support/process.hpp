@@ -16,14 +16,13 @@
 #include <thread>
 #include <vector>
 
+#include "test_domain.hpp"
+
 extern char** environ;
 
 namespace swarm::test {
 
 inline std::string bin(const std::string& name) { return std::string(SWARM_BIN_DIR) + "/" + name; }
-
-/// A DDS domain of this test process's own, so parallel tests never see each other.
-inline int own_domain(int base) { return base + static_cast<int>(getpid() % 40); }
 
 inline std::string read_file(const std::string& path) {
   std::ifstream in(path);

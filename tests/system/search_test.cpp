@@ -152,10 +152,9 @@ TEST(Search, ClosedLoopOnTheMeasuredFlatSurvey) {
     auto launch = default_launch();
     launch["output_dir"] = dir.file("out");
     const auto file = dir.write("launch.json", launch.dump(2));
-    ChildProcess p(
-        {bin("swarm-launch"), file, "--survey", survey, "--seed", std::to_string(seed), "--json",
-         dir.file("r.json"), "--domain", std::to_string(own_domain(80 + seed))},
-        {}, dir.file("launch"));
+    ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", std::to_string(seed),
+                    "--json", dir.file("r.json"), "--domain", std::to_string(test_domain(seed))},
+                   {}, dir.file("launch"));
     ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
     const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
     completed += r["completed"].get<bool>() ? 1 : 0;
@@ -188,7 +187,7 @@ TEST(Search, SurrogateClosedLoopOnTheMeasuredFlatSurvey) {
   service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
   const auto file = dir.write("launch.json", launch.dump(2));
   ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", "1", "--json",
-                  dir.file("r.json"), "--domain", std::to_string(own_domain(90))},
+                  dir.file("r.json"), "--domain", std::to_string(test_domain())},
                  {}, dir.file("launch"));
   ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
   const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));

@@ -32,8 +32,8 @@ struct LaunchRun {
   std::string out, err;
 };
 
-/// Runs swarm-launch on `launch` (output into dir) on a domain of its own (domain_base < 0: the
-/// launcher picks one); waits at most timeout.
+/// Runs swarm-launch on `launch` (output into dir) on this test's domain (test_domain()), or, with
+/// domain_base < 0, on one the launcher picks; waits at most timeout.
 inline LaunchRun run_launch(const TempDir& dir, nlohmann::json launch, int domain_base,
                             std::chrono::seconds timeout = std::chrono::seconds(240),
                             const std::function<void(ChildProcess&)>& while_running = {}) {
@@ -43,7 +43,7 @@ inline LaunchRun run_launch(const TempDir& dir, nlohmann::json launch, int domai
   std::vector<std::string> argv{bin("swarm-launch"), file, "--json", json};
   if (domain_base >= 0) {
     argv.push_back("--domain");
-    argv.push_back(std::to_string(own_domain(domain_base)));
+    argv.push_back(std::to_string(test_domain()));
   }
   ChildProcess p(argv, {}, dir.file("launch"));
   if (while_running) while_running(p);

@@ -6,6 +6,8 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include "swarm/core/log_throttle.hpp"
+
 namespace swarm::dds {
 
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -36,9 +38,11 @@ eprosima::fastdds::dds::DataReader* create_reader(
 
 void note_write_failure(const TopicSpec& spec, const std::exception& e) {
   static std::atomic<std::uint64_t> failures{0};
+  static swarm::LogThrottle throttle;
   const auto n = ++failures;
-  if (n == 1 || n % 100 == 0) {
-    spdlog::error("{}: write failed inside Fast DDS ({} so far): {}", spec.name, n, e.what());
+  if (auto quiet = throttle.admit(spec.name)) {
+    spdlog::error("{}: write failed inside Fast DDS ({} so far): {}{}", spec.name, n, e.what(),
+                  swarm::LogThrottle::more(*quiet));
   }
 }
 

@@ -214,7 +214,7 @@ ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::si
     Track& t = tracks_[it->second];
     if (present[it->second]) continue;  // the same name twice in one frame: keep the first
     present[it->second] = true;
-    RobotPose p;
+    TrackedPose p;
     p.robot_id = t.robot.robot_id;
     p.object_name = obj.name;
     p.frame_number = frame;

@@ -74,111 +74,161 @@ bool Router::segment_free(const Vec2& a, const Vec2& b) const {
   return ws_.segment_free(a, b) && blocking_disc(a, b) < 0;
 }
 
-Router::Search Router::search(const Vec2& a, const Vec2& b) const {
-  const double limit = disc_radius_ - Workspace::kToleranceMm;
-  std::vector<char> use_obstacle(ws_.obstacle_count(), 0);
-  std::vector<char> use_disc(discs_.size(), 0);
-  auto include_blockers = [&](const Vec2& p, const Vec2& q) {
+namespace {
+
+/// The obstacles and robot discs one search takes into account: those that blocked the straight
+/// line or a path of an earlier round. A search grows them until its path is clear of all, so a
+/// graph holds the few obstacles near the way, not all of a large map.
+class SearchScope {
+ public:
+  SearchScope(const Workspace& ws, const std::vector<Vec2>& discs,
+              const std::vector<GraphNode>& disc_template, double limit)
+      : ws_(ws),
+        discs_(discs),
+        disc_template_(disc_template),
+        limit_(limit),
+        use_obstacle_(ws.obstacle_count(), 0),
+        use_disc_(discs.size(), 0) {}
+
+  /// Takes in what blocks p->q; true when that added something.
+  bool include_blockers(const Vec2& p, const Vec2& q) {
     bool added = false;
     for (std::size_t j : ws_.blockers(p, q)) {
-      if (!use_obstacle[j]) {
-        use_obstacle[j] = 1;
+      if (!use_obstacle_[j]) {
+        use_obstacle_[j] = 1;
         added = true;
       }
     }
     for (std::size_t k = 0; k < discs_.size(); ++k) {
-      if (!use_disc[k] && point_segment_distance(discs_[k], p, q) < limit) {
-        use_disc[k] = 1;
+      if (!use_disc_[k] && point_segment_distance(discs_[k], p, q) < limit_) {
+        use_disc_[k] = 1;
         added = true;
       }
     }
     return added;
-  };
-  include_blockers(a, b);
+  }
 
+  /// The graph's nodes: start (0), goal (1), then the corners of the obstacles and discs in scope
+  /// that no disc in scope covers.
+  std::vector<Node> nodes(const Vec2& a, const Vec2& b) const {
+    std::vector<Node> nodes{Node{a, a, a, false}, Node{b, b, b, false}};
+    for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
+      if (!use_obstacle_[j]) continue;
+      for (const auto& n : ws_.obstacle(j).nodes) {
+        if (free_of_discs(n.p)) nodes.push_back(Node{n.p, n.prev, n.next, true});
+      }
+    }
+    for (std::size_t k = 0; k < discs_.size(); ++k) {
+      if (use_disc_[k]) add_disc_nodes(k, a, b, nodes);
+    }
+    return nodes;
+  }
+
+  bool edge_free(const Vec2& p, const Vec2& q) const {
+    if (!ws_.segment_in_arena_free(p, q)) return false;
+    for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
+      if (use_obstacle_[j] && !ws_.segment_clear_of(p, q, j)) return false;
+    }
+    for (std::size_t k = 0; k < discs_.size(); ++k) {
+      if (use_disc_[k] && point_segment_distance(discs_[k], p, q) < limit_) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool free_of_discs(const Vec2& p) const {
+    for (std::size_t k = 0; k < discs_.size(); ++k) {
+      if (use_disc_[k] && (discs_[k] - p).norm() < limit_) return false;
+    }
+    return true;
+  }
+
+  void add_disc_nodes(std::size_t k, const Vec2& a, const Vec2& b, std::vector<Node>& nodes) const {
+    const double rho = disc_template_.front().p.norm();
+    // A start or goal between the disc and its octagon (a robot parked exactly 2R away) would
+    // see no octagon corner; the point pushed radially out onto the corner circle sees the two
+    // nearest corners along chords that stay clear of the disc.
+    for (const Vec2* end : {&a, &b}) {
+      const Vec2 off = *end - discs_[k];
+      const double r = off.norm();
+      if (r >= limit_ && r < rho) {
+        const Vec2 p = discs_[k] + off * (rho * (1.0 + 1e-9) / r);
+        if (free_of_discs(p) && ws_.point_free(p)) nodes.push_back(Node{p, p, p, false});
+      }
+    }
+    for (const auto& t : disc_template_) {
+      const Vec2 p = discs_[k] + t.p;
+      if (!free_of_discs(p) || !ws_.point_free(p)) continue;
+      nodes.push_back(Node{p, discs_[k] + t.prev, discs_[k] + t.next, true});
+    }
+  }
+
+  const Workspace& ws_;
+  const std::vector<Vec2>& discs_;
+  const std::vector<GraphNode>& disc_template_;
+  const double limit_;
+  std::vector<char> use_obstacle_;
+  std::vector<char> use_disc_;
+};
+
+/// Dijkstra from node 0 over the visibility graph of `nodes` (tangent, free edges).
+struct ShortestPaths {
+  std::vector<std::size_t> pred;
+  std::vector<double> dist;
+  bool reaches(std::size_t v) const { return dist[v] < std::numeric_limits<double>::max(); }
+};
+
+ShortestPaths shortest_paths(const std::vector<Node>& nodes, const SearchScope& scope) {
+  Graph graph(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    for (std::size_t j = i + 1; j < nodes.size(); ++j) {
+      if (!tangent_at(nodes[i], nodes[j].p) || !tangent_at(nodes[j], nodes[i].p)) continue;
+      if (!scope.edge_free(nodes[i].p, nodes[j].p)) continue;
+      boost::add_edge(i, j, (nodes[i].p - nodes[j].p).norm(), graph);
+    }
+  }
+  ShortestPaths sp{std::vector<std::size_t>(nodes.size()), std::vector<double>(nodes.size())};
+  const auto index = boost::get(boost::vertex_index, graph);
+  boost::dijkstra_shortest_paths(
+      graph, std::size_t{0},
+      boost::predecessor_map(boost::make_iterator_property_map(sp.pred.begin(), index))
+          .distance_map(boost::make_iterator_property_map(sp.dist.begin(), index)));
+  return sp;
+}
+
+/// The path from node 0 to node 1 (reached).
+std::vector<Vec2> path_to_goal(const std::vector<Node>& nodes, const ShortestPaths& sp) {
+  std::vector<Vec2> path;
+  for (std::size_t v = 1;; v = sp.pred[v]) {
+    path.push_back(nodes[v].p);
+    if (v == 0 || sp.pred[v] == v) break;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace
+
+Router::Search Router::search(const Vec2& a, const Vec2& b) const {
+  SearchScope scope(ws_, discs_, disc_template_, disc_radius_ - Workspace::kToleranceMm);
+  scope.include_blockers(a, b);
   Search result;
   const std::size_t max_rounds = ws_.obstacle_count() + discs_.size() + 2;
   for (std::size_t round = 0; round < max_rounds; ++round) {
-    std::vector<Node> nodes;
-    nodes.push_back(Node{a, a, a, false});
-    nodes.push_back(Node{b, b, b, false});
-    auto free_of_used_discs = [&](const Vec2& p) {
-      for (std::size_t k = 0; k < discs_.size(); ++k) {
-        if (use_disc[k] && (discs_[k] - p).norm() < limit) return false;
-      }
-      return true;
-    };
-    for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
-      if (!use_obstacle[j]) continue;
-      for (const auto& n : ws_.obstacle(j).nodes) {
-        if (free_of_used_discs(n.p)) nodes.push_back(Node{n.p, n.prev, n.next, true});
-      }
-    }
-    const double rho = disc_template_.front().p.norm();
-    for (std::size_t k = 0; k < discs_.size(); ++k) {
-      if (!use_disc[k]) continue;
-      // A start or goal between the disc and its octagon (a robot parked exactly 2R away) would
-      // see no octagon corner; the point pushed radially out onto the corner circle sees the two
-      // nearest corners along chords that stay clear of the disc.
-      for (const Vec2* end : {&a, &b}) {
-        const Vec2 off = *end - discs_[k];
-        const double r = off.norm();
-        if (r >= limit && r < rho) {
-          const Vec2 p = discs_[k] + off * (rho * (1.0 + 1e-9) / r);
-          if (free_of_used_discs(p) && ws_.point_free(p)) nodes.push_back(Node{p, p, p, false});
-        }
-      }
-      for (const auto& t : disc_template_) {
-        const Vec2 p = discs_[k] + t.p;
-        if (!free_of_used_discs(p) || !ws_.point_free(p)) continue;
-        nodes.push_back(Node{p, discs_[k] + t.prev, discs_[k] + t.next, true});
-      }
-    }
-
-    auto edge_free = [&](const Vec2& p, const Vec2& q) {
-      if (!ws_.segment_in_arena_free(p, q)) return false;
-      for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
-        if (use_obstacle[j] && !ws_.segment_clear_of(p, q, j)) return false;
-      }
-      for (std::size_t k = 0; k < discs_.size(); ++k) {
-        if (use_disc[k] && point_segment_distance(discs_[k], p, q) < limit) return false;
-      }
-      return true;
-    };
-    Graph graph(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      for (std::size_t j = i + 1; j < nodes.size(); ++j) {
-        if (!tangent_at(nodes[i], nodes[j].p) || !tangent_at(nodes[j], nodes[i].p)) continue;
-        if (!edge_free(nodes[i].p, nodes[j].p)) continue;
-        boost::add_edge(i, j, (nodes[i].p - nodes[j].p).norm(), graph);
-      }
-    }
-    std::vector<std::size_t> pred(nodes.size());
-    std::vector<double> dist(nodes.size());
-    boost::dijkstra_shortest_paths(
-        graph, std::size_t{0},
-        boost::predecessor_map(
-            boost::make_iterator_property_map(pred.begin(), boost::get(boost::vertex_index, graph)))
-            .distance_map(boost::make_iterator_property_map(
-                dist.begin(), boost::get(boost::vertex_index, graph))));
-    const double inf = std::numeric_limits<double>::max();
-    if (dist[1] >= inf) {
+    const auto nodes = scope.nodes(a, b);
+    const auto sp = shortest_paths(nodes, scope);
+    if (!sp.reaches(1)) {
       result.reached = false;
-      result.reachable.clear();
       for (std::size_t i = 2; i < nodes.size(); ++i) {
-        if (dist[i] < inf) result.reachable.push_back(nodes[i].p);
+        if (sp.reaches(i)) result.reachable.push_back(nodes[i].p);
       }
       return result;
     }
-    std::vector<Vec2> path;
-    for (std::size_t v = 1;; v = pred[v]) {
-      path.push_back(nodes[v].p);
-      if (v == 0 || pred[v] == v) break;
-    }
-    std::reverse(path.begin(), path.end());
+    auto path = path_to_goal(nodes, sp);
     bool grew = false;
-    for (std::size_t i = 0; i + 1 < path.size(); ++i)
-      grew = include_blockers(path[i], path[i + 1]) || grew;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      grew = scope.include_blockers(path[i], path[i + 1]) || grew;
+    }
     if (!grew) {
       result.reached = true;
       result.path = std::move(path);

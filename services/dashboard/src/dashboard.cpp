@@ -101,8 +101,11 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
     return;  // ground truth: for Foxglove only
   }
   ++(ok ? decoded_ : undecodable_);
-  if (!ok && undecodable_ % 100 == 1) {
-    log_->warn("{} undecodable sample(s), latest on {}", undecodable_, t);
+  if (!ok) {
+    if (auto quiet = problems_.admit(t)) {
+      log_->warn("{} undecodable sample(s), latest on {}{}", undecodable_, t,
+                 swarm::LogThrottle::more(*quiet));
+    }
   }
 }
 

@@ -4,18 +4,20 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <deque>
 #include <map>
-#include <mutex>
 #include <thread>
+#include <variant>
 
+#include "swarm/core/log_throttle.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/gateway/backend.hpp"
 #include "swarm/gateway/plan_executor.hpp"
 #include "swarm/gateway/pose_safety.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/inbox.hpp"
+#include "swarm/service/stop_signal.hpp"
 
 namespace swarm::gateway {
 namespace {
@@ -61,17 +63,22 @@ swarm::msg::RobotState to_msg(RobotState s) {
 constexpr double kRestTruthHz = 5.0;  // ground truth per wall second while no robot moves
 constexpr std::int64_t kRestTickNs = 50'000'000;  // wall-clock sim: loop period while none moves
 
-// Inputs arrive on DDS threads; the loop takes them under one lock.
-struct Inbox {
-  std::mutex mutex;
-  std::condition_variable plan_arrived;  // ends the loop's idle wait: a plan is acted on at once
-  std::deque<PlanInput> plans;
-  std::map<std::uint32_t, Pose2d> latest_poses;  // for backends that steer on poses
+/// A pose as it came off the bus, with the moment it did (the stale-pose guard's clock).
+struct ReceivedPose {
+  std::uint32_t robot_id = 0;
+  Pose2d pose;
+  std::int64_t steady_ns = 0;
 };
 
-class Gateway {
+/// What the DDS threads hand to the loop: a plan wakes it (it is acted on at once); poses wait
+/// for the loop's next pass.
+using Input = std::variant<PlanInput, ReceivedPose>;
+
+}  // namespace
+
+class GatewayService::Impl {
  public:
-  Gateway(const GatewayConfig& config, const swarm::service::CommonOptions& options)
+  Impl(const GatewayConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
         participant_(swarm::service::participant_options(options, config.domain, "swarm-gateway")),
         run_id_(swarm::service::resolve_run_id(options, config.run_id)),
@@ -85,7 +92,8 @@ class Gateway {
                      ? 0
                      : swarm::service::wall_ns()),
         status_writer_(participant_, swarm::dds::topics::kRobotStatus),
-        health_(participant_, "gateway", backend_->name(), run_id_) {
+        health_(participant_, "gateway", backend_->name(), run_id_),
+        stop_(options.duration_s) {
     if (backend_->simulated()) {
       truth_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::RobotPose>>(
           participant_, swarm::dds::topics::kGroundTruth);
@@ -102,11 +110,7 @@ class Gateway {
         participant_, swarm::dds::topics::kPlans,
         [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
           health_.count_in();
-          {
-            std::lock_guard<std::mutex> lock(inbox_.mutex);
-            inbox_.plans.push_back(to_input(p));
-          }
-          inbox_.plan_arrived.notify_one();
+          inbox_.push(to_input(p));
         });
     pose_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::RobotPose>>(
         participant_, swarm::dds::topics::kPoses,
@@ -124,12 +128,16 @@ class Gateway {
         participant_.domain_id(), config.stale_pose_ms, config.require_poses);
   }
 
-  RunSummary run(const swarm::service::CommonOptions& options, const std::atomic<bool>* stop) {
-    swarm::Deadline deadline(options.duration_s);
+  void stop() {
+    stop_.request();
+    inbox_.wake();
+  }
+
+  GatewaySummary run() {
     publish_updates();  // the first IDLE of every robot
     publish_ground_truth();
     std::int64_t last = steady_ns();
-    while (!swarm::Shutdown::requested() && !deadline.expired() && !(stop && stop->load())) {
+    while (!stop_.requested()) {
       const std::int64_t now = steady_ns();
       const ClockAdvance advance = pass(now - last, now);
       last = now;
@@ -141,10 +149,7 @@ class Gateway {
         if (backend_->simulated() && !stepper_.publishes_ticks() && !executor_.any_moving()) {
           sleep_ns = std::max(sleep_ns, kRestTickNs);
         }
-        std::unique_lock<std::mutex> lock(inbox_.mutex);
-        inbox_.plan_arrived.wait_for(
-            lock, deadline.remaining(std::chrono::nanoseconds(sleep_ns)),
-            [this] { return !inbox_.plans.empty() || swarm::Shutdown::requested(); });
+        inbox_.wait(stop_.remaining(std::chrono::nanoseconds(sleep_ns)));
       } else {
         std::this_thread::yield();
       }
@@ -169,9 +174,8 @@ class Gateway {
       health_.count_rejected();
       return;
     }
-    std::lock_guard<std::mutex> lock(inbox_.mutex);
-    if (!safety_.on_pose(p.robot_id(), steady_ns())) return;  // a robot this gateway does not drive
-    inbox_.latest_poses[p.robot_id()] = Pose2d{p.x_mm(), p.y_mm(), p.heading_rad()};
+    inbox_.push_quietly(
+        ReceivedPose{p.robot_id(), Pose2d{p.x_mm(), p.y_mm(), p.heading_rad()}, steady_ns()});
   }
 
   ClockAdvance pass(std::int64_t wall_elapsed_ns, std::int64_t now_steady) {
@@ -214,12 +218,15 @@ class Gateway {
   }
 
   void take_inputs() {
-    std::deque<PlanInput> plans;
-    std::map<std::uint32_t, Pose2d> poses;
-    {
-      std::lock_guard<std::mutex> lock(inbox_.mutex);
-      plans.swap(inbox_.plans);
-      poses.swap(inbox_.latest_poses);
+    std::vector<PlanInput> plans;
+    std::map<std::uint32_t, Pose2d> poses;  // the newest of each robot, for backends that steer
+    for (auto& input : inbox_.take()) {
+      if (auto* r = std::get_if<ReceivedPose>(&input)) {
+        // A robot this gateway does not drive is not the guard's nor the backend's business.
+        if (safety_.on_pose(r->robot_id, r->steady_ns)) poses[r->robot_id] = r->pose;
+      } else {
+        plans.push_back(std::move(std::get<PlanInput>(input)));
+      }
     }
     const std::int64_t wall = swarm::service::wall_ns();
     for (const auto& [id, pose] : poses) backend_->on_pose(id, pose, wall);
@@ -237,22 +244,18 @@ class Gateway {
       for (const auto& r : outcome.rejected) {
         ++summary_.robot_plans_rejected;
         health_.count_rejected();
-        // Rate-limited: the first few, then every hundredth.
-        if (summary_.robot_plans_rejected <= 20 || summary_.robot_plans_rejected % 100 == 0) {
-          spdlog::warn("iteration {}: plan of robot {} rejected: {} ({} so far)", plan.iteration,
-                       r.robot_id, r.reason, summary_.robot_plans_rejected);
+        if (auto quiet = plan_rejects_.admit("robot plan")) {
+          spdlog::warn("iteration {}: plan of robot {} rejected: {} ({} so far){}", plan.iteration,
+                       r.robot_id, r.reason, summary_.robot_plans_rejected,
+                       swarm::LogThrottle::more(*quiet));
         }
       }
     }
   }
 
   void watch_safety(std::int64_t now_steady) {
-    SafetyVerdict verdict;
-    {
-      std::lock_guard<std::mutex> lock(inbox_.mutex);
-      for (const auto id : executor_.lost_robots()) safety_.ignore(id);
-      verdict = safety_.check(now_steady);
-    }
+    for (const auto id : executor_.lost_robots()) safety_.ignore(id);
+    const SafetyVerdict verdict = safety_.check(now_steady);
     const bool was_halted = executor_.halted();
     executor_.set_halted(!verdict.safe, verdict.reason);
     if (!verdict.safe && (!was_halted || verdict.waiting_for_first_poses != halt_waiting_)) {
@@ -371,12 +374,12 @@ class Gateway {
   }
 
   std::uint64_t rejected_input_counted_ = 0;  // of backend_->rejected_input(), in health already
-  const GatewayConfig& config_;
+  const GatewayConfig config_;
   swarm::dds::Participant participant_;
   std::string run_id_;
   std::unique_ptr<RobotBackend> backend_;
   PlanExecutor executor_;
-  PoseSafety safety_;  // guarded by inbox_.mutex (poses come in on a DDS thread)
+  PoseSafety safety_;  // fed by take_inputs with each pose's arrival time
   ClockStepper stepper_;
   std::int64_t start_wall_ns_ = stepper_.now_ns();
   std::int64_t sim_now_ = stepper_.now_ns();
@@ -385,24 +388,25 @@ class Gateway {
   std::unique_ptr<swarm::dds::Writer<swarm::msg::ClockTick>> clock_writer_;
   std::unique_ptr<swarm::dds::Writer<swarm::msg::RobotPose>> sim_pose_writer_;
   swarm::service::HealthReporter health_;
-  Inbox inbox_;
+  swarm::service::Inbox<Input> inbox_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::IterationPlan>> plan_reader_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::RobotPose>> pose_reader_;
-  RunSummary summary_;
+  GatewaySummary summary_;
   std::uint64_t passes_ = 0;
   std::int64_t last_truth_ns_ = 0;
   std::int64_t last_progress_ns_ = 0;
   std::int64_t last_sim_pose_ns_ = 0;
   bool halt_waiting_ = false;
   std::string halt_message_;
+  swarm::LogThrottle plan_rejects_;
+  swarm::service::StopSignal stop_;
 };
 
-}  // namespace
-
-RunSummary run(const GatewayConfig& config, const swarm::service::CommonOptions& options,
-               const std::atomic<bool>* stop) {
-  Gateway gateway(config, options);
-  return gateway.run(options, stop);
-}
+GatewayService::GatewayService(const GatewayConfig& config,
+                               const swarm::service::CommonOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+GatewayService::~GatewayService() = default;
+GatewaySummary GatewayService::run() { return impl_->run(); }
+void GatewayService::stop() { impl_->stop(); }
 
 }  // namespace swarm::gateway

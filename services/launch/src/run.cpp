@@ -176,275 +176,358 @@ ChildSpec dashboard_spec(const RunOptions& options, const std::filesystem::path&
   return spec;
 }
 
-}  // namespace
+/// One run of a launch file (or one host's part of a manifest): the launcher's view of the bus,
+/// the services it supervises, and the result it reports. run() is the whole life of the run:
+/// start in order, watch until the search ends, stop in order, collect the result.
+class LaunchSession {
+ public:
+  LaunchSession(const LaunchFile& launch, const RunOptions& options)
+      : launch_(launch),
+        options_(options),
+        started_(std::chrono::steady_clock::now()),
+        result_(prepare_result(launch, options)),
+        participant_(participant_options(options)),
+        health_reader_(
+            participant_, swarm::dds::topics::kHealth,
+            [this](const swarm::msg::ServiceHealth& h, const eprosima::fastdds::dds::SampleInfo&) {
+              if (!ours(h.header())) return;
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              seen_.health[h.service().to_string()] = h;
+            }),
+        state_reader_(
+            participant_, swarm::dds::topics::kSwarmState,
+            [this](const swarm::msg::SwarmState& s, const eprosima::fastdds::dds::SampleInfo&) {
+              if (!ours(s.header())) return;
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              seen_.state = s;
+            }),
+        status_reader_(
+            participant_, swarm::dds::topics::kRobotStatus,
+            [this](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
+              if (!ours(s.header())) return;
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              seen_.robots[s.robot_id()] = s;
+            }),
+        run_config_writer_(participant_, swarm::dds::topics::kRunConfig),
+        supervisor_(supervisor_env(launch, options)),
+        bin_(own_bin_dir()) {}
 
-RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
-  auto log = spdlog::default_logger();
-  const auto started = std::chrono::steady_clock::now();
-  RunResult result;
-  claim_run_dir(launch, options, result);
-  result.field_max_dbm = launch.world.field->max_dbm();
-  std::filesystem::create_directories(result.run_dir / "config");
-  std::filesystem::create_directories(result.run_dir / "logs");
-  result.recording = result.run_dir / "recording.sqlite";
+  RunResult run() {
+    for (const auto& helper : options_.helpers) supervisor_.start(helper);
+    if (options_.dashboard_port) {
+      supervisor_.start(dashboard_spec(options_, bin_, result_.run_dir));
+    }
+    if (start_services()) watch();
+    if (swarm::Shutdown::requested() && result_.termination.empty()) {
+      abort_with("stopped by a signal");
+    }
+    stop_services();
+    collect_result();
+    result_.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    draw_pictures();
+    return result_;
+  }
+
+ private:
+  static RunResult prepare_result(const LaunchFile& launch, const RunOptions& options) {
+    RunResult result;
+    claim_run_dir(launch, options, result);
+    result.field_max_dbm = launch.world.field->max_dbm();
+    std::filesystem::create_directories(result.run_dir / "config");
+    std::filesystem::create_directories(result.run_dir / "logs");
+    result.recording = result.run_dir / "recording.sqlite";
+    return result;
+  }
 
   // The launcher's own view of the bus.
-  swarm::dds::ParticipantOptions po;
-  po.domain_id = options.domain;
-  po.name = "swarm-launch";
-  if (const auto it = options.dds_profiles.find("launch"); it != options.dds_profiles.end()) {
-    po.profiles_file = it->second;
+  static swarm::dds::ParticipantOptions participant_options(const RunOptions& options) {
+    swarm::dds::ParticipantOptions po;
+    po.domain_id = options.domain;
+    po.name = "swarm-launch";
+    if (const auto it = options.dds_profiles.find("launch"); it != options.dds_profiles.end()) {
+      po.profiles_file = it->second;
+    }
+    return po;
   }
-  swarm::dds::Participant participant(po);
-  Observed seen;
-  swarm::dds::Reader<swarm::msg::ServiceHealth> health_reader(
-      participant, swarm::dds::topics::kHealth,
-      [&](const swarm::msg::ServiceHealth& h, const eprosima::fastdds::dds::SampleInfo&) {
-        if (h.header().run_id().to_string() != result.run_id) return;
-        std::lock_guard<std::mutex> lock(seen.mutex);
-        seen.health[h.service().to_string()] = h;
-      });
-  swarm::dds::Reader<swarm::msg::SwarmState> state_reader(
-      participant, swarm::dds::topics::kSwarmState,
-      [&](const swarm::msg::SwarmState& s, const eprosima::fastdds::dds::SampleInfo&) {
-        if (s.header().run_id().to_string() != result.run_id) return;
-        std::lock_guard<std::mutex> lock(seen.mutex);
-        seen.state = s;
-      });
-  swarm::dds::Reader<swarm::msg::RobotStatus> status_reader(
-      participant, swarm::dds::topics::kRobotStatus,
-      [&](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
-        if (s.header().run_id().to_string() != result.run_id) return;
-        std::lock_guard<std::mutex> lock(seen.mutex);
-        seen.robots[s.robot_id()] = s;
-      });
-  swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer(participant,
-                                                              swarm::dds::topics::kRunConfig);
 
   // The swarm state's readers that must see every iteration: each host's launcher, the recorder
   // (wherever it runs) and this host's dashboard. The optimizer waits for them before it starts.
-  const bool records =
-      launch.find("recorder") || std::find(options.remote_roles.begin(), options.remote_roles.end(),
-                                           "recorder") != options.remote_roles.end();
-  const int state_readers =
-      options.launchers + (records ? 1 : 0) + (options.dashboard_port ? 1 : 0);
-  Supervisor supervisor(
-      {"SWARM_DOMAIN=" + std::to_string(options.domain),
-       std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers)});
-  const auto bin = own_bin_dir();
-  for (const auto& helper : options.helpers) supervisor.start(helper);
-  if (options.dashboard_port) supervisor.start(dashboard_spec(options, bin, result.run_dir));
-  auto spec_for = [&](const ServiceEntry& s) {
-    const auto config_file = result.run_dir / "config" / (s.role + ".json");
-    std::ofstream(config_file) << service_config(launch, s, result.run_id, options.domain).dump(2)
-                               << '\n';
+  static std::vector<std::string> supervisor_env(const LaunchFile& launch,
+                                                 const RunOptions& options) {
+    const auto& remote = options.remote_roles;
+    const bool records = launch.find("recorder") ||
+                         std::find(remote.begin(), remote.end(), "recorder") != remote.end();
+    const int state_readers =
+        options.launchers + (records ? 1 : 0) + (options.dashboard_port ? 1 : 0);
+    return {"SWARM_DOMAIN=" + std::to_string(options.domain),
+            std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers)};
+  }
+
+  bool ours(const swarm::msg::RunHeader& header) const {
+    return header.run_id().to_string() == result_.run_id;
+  }
+
+  std::filesystem::path log_of(const std::string& role) const {
+    return result_.run_dir / "logs" / (role + ".log");
+  }
+
+  ChildSpec spec_for(const ServiceEntry& s) const {
+    const auto config_file = result_.run_dir / "config" / (s.role + ".json");
+    std::ofstream(config_file)
+        << service_config(launch_, s, result_.run_id, options_.domain).dump(2) << '\n';
     ChildSpec spec;
     spec.role = s.role;
-    spec.program = bin / s.program();
-    spec.args = {"--config", config_file.string(),           "--run-id",    result.run_id,
-                 "--domain", std::to_string(options.domain), "--log-level", options.log_level};
-    if (const auto it = options.dds_profiles.find(s.role); it != options.dds_profiles.end()) {
+    spec.program = bin_ / s.program();
+    spec.args = {"--config",     config_file.string(), "--run-id",
+                 result_.run_id, "--domain",           std::to_string(options_.domain),
+                 "--log-level",  options_.log_level};
+    if (const auto it = options_.dds_profiles.find(s.role); it != options_.dds_profiles.end()) {
       spec.args.push_back("--dds-profiles");
       spec.args.push_back(it->second.string());
     }
     if (s.role == "recorder") {
       spec.args.push_back("--output");
-      spec.args.push_back(result.recording.string());
+      spec.args.push_back(result_.recording.string());
     }
-    spec.log_file = result.run_dir / "logs" / (s.role + ".log");
+    spec.log_file = log_of(s.role);
     spec.restart = s.restart;
     spec.max_restarts = s.max_restarts;
     if (!std::filesystem::exists(spec.program)) {
       throw swarm::dds::DdsError("program not found: " + spec.program.string());
     }
     return spec;
-  };
+  }
 
-  auto abort_with = [&](const std::string& why) {
-    result.termination = "aborted: " + why;
-    log->error("{}", why);
-  };
-  // Waits until every role in `roles` has published health for this run; false (and the reason in
-  // the result) when one dies or the timeout passes.
-  auto wait_ready = [&](const std::vector<std::string>& roles, double timeout_s) {
+  void abort_with(const std::string& why) {
+    result_.termination = "aborted: " + why;
+    spdlog::error("{}", why);
+  }
+
+  // The roles of `roles` that have not published health for this run yet.
+  std::vector<std::string> not_ready(const std::vector<std::string>& roles) {
+    std::lock_guard<std::mutex> lock(seen_.mutex);
+    std::vector<std::string> missing;
+    for (const auto& r : roles) {
+      if (!seen_.health.count(r)) missing.push_back(r);
+    }
+    return missing;
+  }
+
+  // Waits until every role in `roles` has published health for this run; false (and the reason
+  // in the result) when one dies or the timeout passes.
+  bool wait_ready(const std::vector<std::string>& roles, double timeout_s) {
     const auto end =
         std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
                                                std::chrono::duration<double>(timeout_s));
     while (std::chrono::steady_clock::now() < end && !swarm::Shutdown::requested()) {
-      for (const auto& e : supervisor.poll()) {
+      for (const auto& e : supervisor_.poll()) {
         if (e.gave_up) {
           abort_with(e.role + " exited with code " + std::to_string(e.exit_code) +
-                     " during start-up; its log:\n" +
-                     tail_of(result.run_dir / "logs" / (e.role + ".log"), 8));
+                     " during start-up; its log:\n" + tail_of(log_of(e.role), 8));
           return false;
         }
       }
-      bool all = true;
-      {
-        std::lock_guard<std::mutex> lock(seen.mutex);
-        for (const auto& r : roles) all = all && seen.health.count(r);
-      }
-      if (all) return true;
+      if (not_ready(roles).empty()) return true;
       std::this_thread::sleep_for(10ms);
     }
     if (!swarm::Shutdown::requested()) {
-      std::string missing;
-      {
-        std::lock_guard<std::mutex> lock(seen.mutex);
-        for (const auto& r : roles) missing += seen.health.count(r) ? "" : " " + r;
-      }
-      abort_with("services did not report healthy within the start-up timeout:" + missing);
+      abort_with("services did not report healthy within the start-up timeout:" +
+                 joined(not_ready(roles)));
     }
     return false;
-  };
+  }
 
-  // Start order: the recorder, the devices and the planner together, then, once every one of them
-  // reports healthy, the optimizer, whose first targets start the search: the recorder is up
+  static std::string joined(const std::vector<std::string>& names) {
+    std::string l;
+    for (const auto& n : names) l += " " + n;
+    return l;
+  }
+
+  // Start order: the recorder, the devices and the planner together, then, once every one of
+  // them reports healthy, the optimizer, whose first targets start the search: the recorder is up
   // before anything of the search is published (what the others publish before it, it gets from
-  // the transient-local history, or it is a pose of robots at rest).
-  bool ok = true;
-  std::vector<std::string> devices;
-  for (const char* role : {"recorder", "localization", "gateway", "rssi", "planner"}) {
-    if (const auto* s = launch.find(role)) {
-      supervisor.start(spec_for(*s));
-      devices.push_back(role);
+  // the transient-local history, or it is a pose of robots at rest). A host's part of a manifest:
+  // the optimizer starts the search once the other hosts' services are up; the hosts without it
+  // only run their services until the search ends. False when the start failed (result says why).
+  bool start_services() {
+    std::vector<std::string> devices;
+    for (const char* role : {"recorder", "localization", "gateway", "rssi", "planner"}) {
+      if (const auto* s = launch_.find(role)) {
+        supervisor_.start(spec_for(*s));
+        devices.push_back(role);
+      }
     }
+    if (!devices.empty() && !wait_ready(devices, options_.startup_timeout_s)) return false;
+    const bool starts_search = launch_.find("optimizer") || options_.remote_roles.empty();
+    if (!starts_search) {
+      spdlog::info(
+          "run {} on domain {}: {} service(s) of this host started; the optimizer's host starts "
+          "the search",
+          result_.run_id, options_.domain, launch_.services.size());
+      return true;
+    }
+    std::vector<std::string> remote;
+    for (const auto& r : options_.remote_roles) {
+      if (r != "optimizer") remote.push_back(r);
+    }
+    if (!remote.empty()) {
+      spdlog::info("waiting up to {:.0f} s for the other hosts' services:{}",
+                   options_.remote_timeout_s, joined(remote));
+      if (!wait_ready(remote, options_.remote_timeout_s)) return false;
+    }
+    publish_run_config();
+    if (const auto* opt = launch_.find("optimizer")) supervisor_.start(spec_for(*opt));
+    spdlog::info("run {} started on domain {}: {} service(s), {} robot(s)", result_.run_id,
+                 options_.domain, launch_.services.size(), launch_.world.robots.size());
+    return true;
   }
-  if (!devices.empty()) ok = wait_ready(devices, options.startup_timeout_s);
-  // A host's part of a manifest: the optimizer starts the search once the other hosts' services
-  // are up; the hosts without it only run their services until the search ends.
-  const bool starts_search = launch.find("optimizer") || options.remote_roles.empty();
-  std::vector<std::string> remote;
-  for (const auto& r : options.remote_roles) {
-    if (r != "optimizer") remote.push_back(r);
-  }
-  if (ok && starts_search && !remote.empty()) {
-    log->info("waiting up to {:.0f} s for the other hosts' services:{}", options.remote_timeout_s,
-              [&] {
-                std::string l;
-                for (const auto& r : remote) l += " " + r;
-                return l;
-              }());
-    ok = wait_ready(remote, options.remote_timeout_s);
-  }
-  if (ok && !starts_search) {
-    log->info(
-        "run {} on domain {}: {} service(s) of this host started; the optimizer's host starts the "
-        "search",
-        result.run_id, options.domain, launch.services.size());
-  }
-  if (ok && starts_search) {
+
+  // The run's provenance, for the recording: seed, software, host, the launch file as given and
+  // the world as resolved.
+  void publish_run_config() {
     swarm::msg::RunConfig rc;
     rc.header().stamp_ns(swarm::service::wall_ns());
-    rc.header().run_id(result.run_id);
-    rc.seed(launch.world.seed);
+    rc.header().run_id(result_.run_id);
+    rc.seed(launch_.world.seed);
     rc.software_version(swarm::service::software_version());
     rc.git_commit(swarm::service::git_revision());
     char host[64] = {0};
     gethostname(host, sizeof host - 1);
     rc.host(host);
-    nlohmann::json provenance = launch.raw;
-    provenance["resolved_world"] = launch.world_json;
+    nlohmann::json provenance = launch_.raw;
+    provenance["resolved_world"] = launch_.world_json;
     rc.config_json(provenance.dump());
-    run_config_writer.write(rc);
-    if (const auto* opt = launch.find("optimizer")) {
-      supervisor.start(spec_for(*opt));
-    }
-    log->info("run {} started on domain {}: {} service(s), {} robot(s)", result.run_id,
-              options.domain, launch.services.size(), launch.world.robots.size());
+    run_config_writer_.write(rc);
   }
 
-  // Watch until the optimizer reports the end of the search.
-  std::uint32_t last_iteration = UINT32_MAX;
-  std::map<std::string, swarm::msg::HealthLevel> last_level;
-  const auto deadline = started + std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                      std::chrono::duration<double>(launch.timeout_s));
-  while (ok && !swarm::Shutdown::requested()) {
-    for (const auto& e : supervisor.poll()) {
+  // Restarts are logged; a service that gave up (other than the optimizer's clean exit) ends the
+  // run. False then.
+  bool children_fine() {
+    for (const auto& e : supervisor_.poll()) {
       if (e.restarted) {
-        log->warn("{} exited (code {}); restarted as the launch file allows", e.role, e.exit_code);
+        spdlog::warn("{} exited (code {}); restarted as the launch file allows", e.role,
+                     e.exit_code);
       } else if (e.gave_up && !(e.role == "optimizer" && e.exit_code == 0)) {
         abort_with(e.role + " exited with code " + std::to_string(e.exit_code) +
-                   "; stopping the run. Its log:\n" +
-                   tail_of(result.run_dir / "logs" / (e.role + ".log"), 8));
-        ok = false;
+                   "; stopping the run. Its log:\n" + tail_of(log_of(e.role), 8));
+        return false;
       }
     }
-    if (!ok) break;
-    std::optional<swarm::msg::SwarmState> state;
-    {
-      std::lock_guard<std::mutex> lock(seen.mutex);
-      state = seen.state;
-      for (const auto& [name, h] : seen.health) {
-        auto it = last_level.find(name);
-        if (it == last_level.end() || it->second != h.level()) {
-          if (it != last_level.end() || h.level() != swarm::msg::HEALTH_OK) {
-            log->info("health: {} {} ({})", name, level_name(h.level()), h.message());
-          }
-          last_level[name] = h.level();
+    return true;
+  }
+
+  // The latest swarm state; health changes are logged on the way (a first OK is not news).
+  std::optional<swarm::msg::SwarmState> look() {
+    std::lock_guard<std::mutex> lock(seen_.mutex);
+    for (const auto& [name, h] : seen_.health) {
+      auto it = last_level_.find(name);
+      if (it == last_level_.end() || it->second != h.level()) {
+        if (it != last_level_.end() || h.level() != swarm::msg::HEALTH_OK) {
+          spdlog::info("health: {} {} ({})", name, level_name(h.level()), h.message());
         }
+        last_level_[name] = h.level();
       }
     }
-    if (state && state->iteration() != last_iteration) {
-      last_iteration = state->iteration();
-      int live = 0;
-      for (const auto& p : state->particles()) live += p.alive() ? 1 : 0;
-      log->info(
-          "iteration {:3d}  gbest {:7.2f} dBm at ({:6.0f}, {:6.0f}) mm  stall {:2d}  robots {}/{}",
-          state->iteration(), state->gbest_dbm(), state->gbest().x_mm(), state->gbest().y_mm(),
-          state->stall_count(), live, state->particles().size());
-    }
-    if (state && state->termination() != swarm::msg::TERMINATION_RUNNING) {
-      result.completed = true;
-      result.termination = termination_name(state->termination());
-      result.termination_detail = state->termination_detail();
-      break;
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      abort_with("the run did not finish within timeout_s = " + std::to_string(launch.timeout_s) +
-                 " s");
-      break;
-    }
-    std::this_thread::sleep_for(10ms);
+    return seen_.state;
   }
-  if (swarm::Shutdown::requested() && result.termination.empty()) abort_with("stopped by a signal");
 
-  // The optimizer first (it has published the final state), then the others together (each stops
-  // on its own; the gateway halts its robots), the recorder last, after the final messages have
-  // reached it.
-  supervisor.stop("optimizer", 3s);
-  supervisor.stop_together({"planner", "rssi", "gateway", "localization"}, 3s);
-  std::this_thread::sleep_for(300ms);
-  supervisor.stop("recorder", 5s);
-  if (options.dashboard_port) supervisor.stop("dashboard", 3s);  // last: the page saw the end
+  static void log_iteration(const swarm::msg::SwarmState& state) {
+    int live = 0;
+    for (const auto& p : state.particles()) live += p.alive() ? 1 : 0;
+    spdlog::info(
+        "iteration {:3d}  gbest {:7.2f} dBm at ({:6.0f}, {:6.0f}) mm  stall {:2d}  robots {}/{}",
+        state.iteration(), state.gbest_dbm(), state.gbest().x_mm(), state.gbest().y_mm(),
+        state.stall_count(), live, state.particles().size());
+  }
 
-  {
-    std::lock_guard<std::mutex> lock(seen.mutex);
-    if (!seen.state) {
-      result.no_result_reason = "the optimizer published no swarm state for this run";
+  // Watches until the optimizer reports the end of the search, a service fails, the run's
+  // timeout passes or a signal comes.
+  void watch() {
+    std::uint32_t last_iteration = UINT32_MAX;
+    const auto deadline = started_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                         std::chrono::duration<double>(launch_.timeout_s));
+    while (!swarm::Shutdown::requested() && children_fine()) {
+      const auto state = look();
+      if (state && state->iteration() != last_iteration) {
+        last_iteration = state->iteration();
+        log_iteration(*state);
+      }
+      if (state && state->termination() != swarm::msg::TERMINATION_RUNNING) {
+        result_.completed = true;
+        result_.termination = termination_name(state->termination());
+        result_.termination_detail = state->termination_detail();
+        return;
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        abort_with("the run did not finish within timeout_s = " +
+                   std::to_string(launch_.timeout_s) + " s");
+        return;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+  }
+
+  // The optimizer first (it has published the final state), then the others together (each
+  // stops on its own; the gateway halts its robots), the recorder last, after the final messages
+  // have reached it.
+  void stop_services() {
+    supervisor_.stop("optimizer", 3s);
+    supervisor_.stop_together({"planner", "rssi", "gateway", "localization"}, 3s);
+    std::this_thread::sleep_for(300ms);
+    supervisor_.stop("recorder", 5s);
+    if (options_.dashboard_port) supervisor_.stop("dashboard", 3s);  // last: the page saw the end
+  }
+
+  // The search's figures from the last swarm state, the distance from the robots' statuses.
+  void collect_result() {
+    std::lock_guard<std::mutex> lock(seen_.mutex);
+    if (!seen_.state) {
+      result_.no_result_reason = "the optimizer published no swarm state for this run";
     } else {
-      result.gbest_dbm = seen.state->gbest_dbm();
-      result.source_estimate_mm =
-          Eigen::Vector2d(seen.state->gbest().x_mm(), seen.state->gbest().y_mm());
-      result.iterations = static_cast<int>(seen.state->iteration());
-      for (const auto& p : seen.state->particles()) {
-        if (!p.alive()) result.lost_robots.push_back(p.robot_id());
+      result_.gbest_dbm = seen_.state->gbest_dbm();
+      result_.source_estimate_mm =
+          Eigen::Vector2d(seen_.state->gbest().x_mm(), seen_.state->gbest().y_mm());
+      result_.iterations = static_cast<int>(seen_.state->iteration());
+      for (const auto& p : seen_.state->particles()) {
+        if (!p.alive()) result_.lost_robots.push_back(p.robot_id());
       }
     }
-    for (const auto& [id, s] : seen.robots) result.distance_mm += s.total_distance_mm();
+    for (const auto& [id, s] : seen_.robots) result_.distance_mm += s.total_distance_mm();
   }
-  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (std::filesystem::exists(result.recording)) {
+
+  void draw_pictures() {
+    if (!std::filesystem::exists(result_.recording)) return;
     try {
       const auto pictures =
-          draw_run_pictures(launch.world, result.recording, result.run_id, result.run_dir);
-      result.trajectories_svg = pictures.trajectories;
-      result.gbest_svg = pictures.gbest;
+          draw_run_pictures(launch_.world, result_.recording, result_.run_id, result_.run_dir);
+      result_.trajectories_svg = pictures.trajectories;
+      result_.gbest_svg = pictures.gbest;
     } catch (const std::exception& e) {
-      log->warn("pictures not drawn: {}", e.what());
+      spdlog::warn("pictures not drawn: {}", e.what());
     }
   }
-  return result;
+
+  const LaunchFile& launch_;
+  const RunOptions& options_;
+  const std::chrono::steady_clock::time_point started_;
+  RunResult result_;
+  swarm::dds::Participant participant_;
+  Observed seen_;
+  swarm::dds::Reader<swarm::msg::ServiceHealth> health_reader_;
+  swarm::dds::Reader<swarm::msg::SwarmState> state_reader_;
+  swarm::dds::Reader<swarm::msg::RobotStatus> status_reader_;
+  swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer_;
+  Supervisor supervisor_;
+  const std::filesystem::path bin_;
+  std::map<std::string, swarm::msg::HealthLevel> last_level_;
+};
+
+}  // namespace
+
+RunResult run_launch(const LaunchFile& launch, const RunOptions& options) {
+  LaunchSession session(launch, options);
+  return session.run();
 }
 
 }  // namespace swarm::launch

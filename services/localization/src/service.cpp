@@ -2,14 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
 
 #include "swarm/core/logging.hpp"
-#include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
-#include "swarm/dds/log_bridge.hpp"
 #include "swarm/localization/pose_source.hpp"
+#include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/stop_signal.hpp"
 
 namespace swarm::localization {
 
@@ -21,97 +20,152 @@ constexpr std::chrono::milliseconds kMaxInputWait{20};
 // A changed health message at the same level is published at most this often (the level itself
 // is published at once): a rate in the message would otherwise publish health on every tick.
 constexpr std::chrono::seconds kMessageRefresh{1};
+
+const char* level_name(swarm::service::HealthLevel level) {
+  switch (level) {
+    case swarm::service::HealthLevel::Ok:
+      return "OK";
+    case swarm::service::HealthLevel::Warn:
+      return "WARN";
+    default:
+      return "ERROR";
+  }
+}
 }  // namespace
 
-RunSummary run(const LocalizationConfig& config, const swarm::service::CommonOptions& options) {
-  auto log = spdlog::default_logger();
-  const auto po = swarm::service::participant_options(options, config.domain, "swarm-localization");
-  swarm::dds::Participant participant(po);
-  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
+class LocalizationService::Impl {
+ public:
+  Impl(const LocalizationConfig& config, const swarm::service::CommonOptions& options)
+      : config_(config),
+        participant_options_(
+            swarm::service::participant_options(options, config.domain, "swarm-localization")),
+        participant_(participant_options_),
+        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
+        source_(make_pose_source(config, participant_)),
+        writer_(participant_, swarm::dds::topics::kPoses),
+        health_(participant_, "localization", source_->name(), run_id_),
+        period_(std::chrono::duration_cast<Steady::duration>(
+            std::chrono::duration<double>(1.0 / config.rate_hz))),
+        stop_(options.duration_s) {}
 
-  auto source = make_pose_source(config, participant);
-  const bool event_driven = source->cadence() == Cadence::EventDriven;
-  swarm::dds::Writer<swarm::msg::RobotPose> writer(participant, swarm::dds::topics::kPoses);
-  swarm::service::HealthReporter health(participant, "localization", source->name(), run_id);
-  if (event_driven) {
-    log->info(
+  LocalizationSummary run();
+  void stop() { stop_.request(); }
+
+ private:
+  bool event_driven() const { return source_->cadence() == Cadence::EventDriven; }
+  void log_start() const;
+  void publish(std::vector<swarm::msg::RobotPose> poses);
+  void count_inputs();
+  void report_health();
+  void wait_for_next(Steady::time_point next_tick);
+
+  const LocalizationConfig config_;
+  const swarm::dds::ParticipantOptions participant_options_;
+  swarm::dds::Participant participant_;
+  const std::string run_id_;
+  std::unique_ptr<PoseSource> source_;
+  swarm::dds::Writer<swarm::msg::RobotPose> writer_;
+  swarm::service::HealthReporter health_;
+  const Steady::duration period_;
+  swarm::service::StopSignal stop_;
+  LocalizationSummary summary_;
+  std::uint64_t rejected_counted_ = 0, received_counted_ = 0;
+  swarm::service::HealthLevel last_level_ = swarm::service::HealthLevel::Stopping;
+  std::string last_message_;
+  Steady::time_point last_set_{};
+};
+
+void LocalizationService::Impl::log_start() const {
+  if (event_driven()) {
+    spdlog::info(
         "publishing poses of {} as datagrams arrive, on domain {} ({} backend, health every {} s)",
-        source->describe(), po.domain_id, source->name(), 1.0 / config.rate_hz);
+        source_->describe(), participant_options_.domain_id, source_->name(),
+        1.0 / config_.rate_hz);
   } else {
-    log->info("publishing poses of {} at {} Hz on domain {} ({} backend)", source->describe(),
-              config.rate_hz, po.domain_id, source->name());
+    spdlog::info("publishing poses of {} at {} Hz on domain {} ({} backend)", source_->describe(),
+                 config_.rate_hz, participant_options_.domain_id, source_->name());
   }
-
-  RunSummary summary;
-  auto publish = [&](std::vector<swarm::msg::RobotPose> poses) {
-    for (auto& pose : poses) {
-      if (pose.header().stamp_ns() == 0) pose.header().stamp_ns(swarm::service::wall_ns());
-      pose.header().run_id(run_id);
-      if (writer.write(pose)) {
-        ++summary.published;
-        health.count_out();
-      }
-    }
-  };
-
-  std::uint64_t rejected_counted = 0, received_counted = 0;
-  auto last_level = swarm::service::HealthLevel::Stopping;
-  std::string last_message;
-  Steady::time_point last_set{};
-  auto report_health = [&] {
-    const std::uint64_t rejected = source->rejected(), received = source->received();
-    health.count_rejected(rejected - rejected_counted);
-    health.count_in(received - received_counted);
-    rejected_counted = rejected;
-    received_counted = received;
-    const SourceStatus status = source->status(swarm::service::wall_ns());
-    const auto now = Steady::now();
-    if (status.level != last_level ||
-        (status.message != last_message && now - last_set >= kMessageRefresh)) {
-      health.set(status.level, status.message);
-      if (status.level != last_level && last_level != swarm::service::HealthLevel::Stopping) {
-        const bool ok = status.level == swarm::service::HealthLevel::Ok;
-        log->log(ok ? spdlog::level::info : spdlog::level::warn, "health {}: {}",
-                 ok                                                  ? "OK"
-                 : status.level == swarm::service::HealthLevel::Warn ? "WARN"
-                                                                     : "ERROR",
-                 status.message);
-      }
-      last_level = status.level;
-      last_message = status.message;
-      last_set = now;
-    }
-  };
-
-  // Each 1/rate_hz tick: a periodic source's poses, and health. In between, an event-driven
-  // source is waited on and whatever arrived is published at once.
-  swarm::Deadline deadline(options.duration_s);
-  const auto period = std::chrono::duration_cast<Steady::duration>(
-      std::chrono::duration<double>(1.0 / config.rate_hz));
-  auto next_tick = Steady::now();
-  while (!swarm::Shutdown::requested() && !deadline.expired()) {
-    if (Steady::now() >= next_tick) {
-      if (!event_driven) publish(source->poll(swarm::service::wall_ns()));
-      report_health();
-      next_tick += period;
-      const auto now_tp = Steady::now();
-      if (next_tick < now_tp) next_tick = now_tp;  // fell behind: do not burst to catch up
-    }
-    const auto until_tick = std::max(Steady::duration::zero(), next_tick - Steady::now());
-    if (event_driven) {
-      source->wait_for_input(
-          deadline.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
-      publish(source->poll(swarm::service::wall_ns()));
-    } else {
-      swarm::Shutdown::wait_for(deadline.remaining(until_tick));
-    }
-  }
-  summary.rejected = source->rejected();
-  health.count_rejected(summary.rejected - rejected_counted);
-  health.count_in(source->received() - received_counted);  // the STOPPING report has the totals
-  log->info("stopping: {} poses published, {} inputs rejected", summary.published,
-            summary.rejected);
-  return summary;
 }
+
+void LocalizationService::Impl::publish(std::vector<swarm::msg::RobotPose> poses) {
+  for (auto& pose : poses) {
+    if (pose.header().stamp_ns() == 0) pose.header().stamp_ns(swarm::service::wall_ns());
+    pose.header().run_id(run_id_);
+    if (writer_.write(pose)) {
+      ++summary_.published;
+      health_.count_out();
+    }
+  }
+}
+
+// The source's counters since the last report, into health (the STOPPING report has the totals).
+void LocalizationService::Impl::count_inputs() {
+  const std::uint64_t rejected = source_->rejected(), received = source_->received();
+  health_.count_rejected(rejected - rejected_counted_);
+  health_.count_in(received - received_counted_);
+  rejected_counted_ = rejected;
+  received_counted_ = received;
+}
+
+void LocalizationService::Impl::report_health() {
+  count_inputs();
+  const SourceStatus status = source_->status(swarm::service::wall_ns());
+  const auto now = Steady::now();
+  if (status.level == last_level_ &&
+      (status.message == last_message_ || now - last_set_ < kMessageRefresh)) {
+    return;
+  }
+  health_.set(status.level, status.message);
+  if (status.level != last_level_ && last_level_ != swarm::service::HealthLevel::Stopping) {
+    const bool ok = status.level == swarm::service::HealthLevel::Ok;
+    spdlog::log(ok ? spdlog::level::info : spdlog::level::warn, "health {}: {}",
+                level_name(status.level), status.message);
+  }
+  last_level_ = status.level;
+  last_message_ = status.message;
+  last_set_ = now;
+}
+
+// Until the next tick: an event-driven source is waited on and whatever arrived is published at
+// once; a periodic one sleeps.
+void LocalizationService::Impl::wait_for_next(Steady::time_point next_tick) {
+  const auto until_tick = std::max(Steady::duration::zero(), next_tick - Steady::now());
+  if (event_driven()) {
+    source_->wait_for_input(
+        stop_.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
+    publish(source_->poll(swarm::service::wall_ns()));
+  } else {
+    swarm::Shutdown::wait_for(
+        stop_.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
+  }
+}
+
+LocalizationSummary LocalizationService::Impl::run() {
+  log_start();
+  // Each 1/rate_hz tick: a periodic source's poses, and health.
+  auto next_tick = Steady::now();
+  while (!stop_.requested()) {
+    if (Steady::now() >= next_tick) {
+      if (!event_driven()) publish(source_->poll(swarm::service::wall_ns()));
+      report_health();
+      next_tick += period_;
+      const auto now = Steady::now();
+      if (next_tick < now) next_tick = now;  // fell behind: do not burst to catch up
+    }
+    wait_for_next(next_tick);
+  }
+  summary_.rejected = source_->rejected();
+  count_inputs();
+  spdlog::info("stopping: {} poses published, {} inputs rejected", summary_.published,
+               summary_.rejected);
+  return summary_;
+}
+
+LocalizationService::LocalizationService(const LocalizationConfig& config,
+                                         const swarm::service::CommonOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+LocalizationService::~LocalizationService() = default;
+LocalizationSummary LocalizationService::run() { return impl_->run(); }
+void LocalizationService::stop() { impl_->stop(); }
 
 }  // namespace swarm::localization

@@ -39,12 +39,12 @@ std::string robot_list(const std::vector<const ViconRobotState*>& robots, bool w
 
 }  // namespace
 
-swarm::msg::PoseQuality quality_of(const dev::RobotPose& pose) {
+swarm::msg::PoseQuality quality_of(const dev::TrackedPose& pose) {
   const bool old = pose.stale || (pose.flags & (dev::kRepeated | dev::kFrameGap)) != 0;
   return old ? swarm::msg::POSE_STALE : swarm::msg::POSE_OK;
 }
 
-swarm::msg::RobotPose to_pose_message(const dev::RobotPose& pose) {
+swarm::msg::RobotPose to_pose_message(const dev::TrackedPose& pose) {
   swarm::msg::RobotPose m;
   m.header().stamp_ns(pose.receive_stamp_ns);
   m.robot_id(static_cast<std::uint32_t>(pose.robot_id));
@@ -103,7 +103,7 @@ ViconPoseSource::ViconPoseSource(const dev::ViconConfig& config, dev::LogFn log,
                              std::to_string(config_.port) + ": " + e.code().message());
   }
   for (const auto& r : config_.robots) robots_.push_back({r.robot_id, r.object_name});
-  receiver_->start([this](const dev::RobotPose& p) { on_pose(p); },
+  receiver_->start([this](const dev::TrackedPose& p) { on_pose(p); },
                    [this](const dev::StalenessChange& c) { on_stale(c); });
 }
 
@@ -116,7 +116,7 @@ ViconRobotState* ViconPoseSource::robot(int id) {
   return nullptr;
 }
 
-void ViconPoseSource::on_pose(const dev::RobotPose& pose) {
+void ViconPoseSource::on_pose(const dev::TrackedPose& pose) {
   ViconRobotState* r = robot(pose.robot_id);
   if (!r) return;  // the tracker only reports configured robots
   auto msg = to_pose_message(pose);

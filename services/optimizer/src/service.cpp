@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
 #include <functional>
 #include <map>
 #include <mutex>
-#include <thread>
 #include <variant>
 
+#include "swarm/core/log_throttle.hpp"
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
@@ -19,7 +17,9 @@
 #include "swarm/optimizer/state_file.hpp"
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/inbox.hpp"
 #include "swarm/service/launcher_watch.hpp"
+#include "swarm/service/stop_signal.hpp"
 
 namespace swarm::optimizer {
 namespace {
@@ -39,59 +39,14 @@ constexpr auto kResumeWindow = 1500ms;
 constexpr auto kReaderWait = 2000ms;
 /// Time the final state gets to reach its readers before the process exits.
 constexpr auto kFinalDelivery = 300ms;
+/// How long the final state's acknowledgement is waited for: a thousand robots' state is about
+/// 80 KB, which a loaded host took over a second to deliver.
+constexpr auto kFinalAckWait = 10s;
+/// The loop's longest wait for an input.
+constexpr auto kIdleWait = 10ms;
 
 /// What the DDS threads hand to the loop thread.
-class Inbox {
- public:
-  using Item = std::variant<RssiSample, RobotStatus>;
-  void push(Item item) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      items_.push_back(std::move(item));
-    }
-    cv_.notify_one();
-  }
-  std::deque<Item> take(std::chrono::milliseconds wait) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, wait, [&] { return !items_.empty(); });
-    std::deque<Item> out;
-    out.swap(items_);
-    return out;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<Item> items_;
-};
-
-/// Logs the first rejection of each kind at once, then at most one line per kind per second with
-/// the count of the ones it kept quiet about.
-class RejectLog {
- public:
-  void note(Verdict v, const std::string& what) {
-    auto& e = entries_[v];
-    const auto now = std::chrono::steady_clock::now();
-    if (e.last.time_since_epoch().count() != 0 && now - e.last < 1s) {
-      ++e.suppressed;
-      return;
-    }
-    if (e.suppressed > 0) {
-      spdlog::warn("rejected {} ({}), and {} more like it", what, to_string(v), e.suppressed);
-    } else {
-      spdlog::warn("rejected {} ({})", what, to_string(v));
-    }
-    e.last = now;
-    e.suppressed = 0;
-  }
-
- private:
-  struct Entry {
-    std::chrono::steady_clock::time_point last{};
-    std::uint64_t suppressed = 0;
-  };
-  std::map<Verdict, Entry> entries_;
-};
+using Input = std::variant<RssiSample, RobotStatus>;
 
 /// Swarm states seen during the resume window.
 class StateCollector {
@@ -161,24 +116,74 @@ std::vector<SwarmState> resume_candidates(swarm::dds::Participant& participant,
 
 }  // namespace
 
-RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOptions& options,
-               const std::atomic<bool>* stop) {
-  auto log = spdlog::default_logger();
-  const auto started = std::chrono::steady_clock::now();
-  swarm::Deadline deadline(options.duration_s);
-  const auto should_stop = [&] {
-    return swarm::Shutdown::requested() || deadline.expired() || (stop && stop->load());
-  };
+class OptimizerService::Impl {
+ public:
+  Impl(const OptimizerConfig& config, const swarm::service::CommonOptions& options)
+      : config_(config),
+        started_(std::chrono::steady_clock::now()),
+        participant_options_(
+            swarm::service::participant_options(options, config.domain, "swarm-optimizer")),
+        participant_(participant_options_),
+        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
+        clock_(swarm::service::make_clock(config.world.clock, participant_)),
+        core_(core_options(config, run_id_)),
+        targets_writer_(participant_, swarm::dds::topics::kTargets),
+        state_writer_(participant_, swarm::dds::topics::kSwarmState),
+        health_(participant_, "optimizer", "", run_id_),
+        rssi_reader_(participant_, swarm::dds::topics::kRssi, inbox_),
+        status_reader_(participant_, swarm::dds::topics::kRobotStatus, inbox_),
+        start_number_(swarm::service::launcher_start_number()),
+        stop_(options.duration_s) {
+    health_.set(swarm::service::HealthLevel::Ok, "starting: looking for a swarm state to resume");
+  }
 
-  const auto po = swarm::service::participant_options(options, config.domain, "swarm-optimizer");
-  swarm::dds::Participant participant(po);
-  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
-  const auto clock = swarm::service::make_clock(config.world.clock, participant);
-  const auto now = [&]() -> ClockReading {
-    if (!clock->running()) return std::nullopt;
-    return clock->now_ns();
-  };
+  OptimizerSummary run();
+  void stop() {
+    stop_.request();
+    inbox_.wake();
+  }
 
+ private:
+  static CoreOptions core_options(const OptimizerConfig& config, const std::string& run_id);
+  ClockReading now() const {
+    if (!clock_->running()) return std::nullopt;
+    return clock_->now_ns();
+  }
+  void resume();
+  void wait_for_readers();
+  void start_search();
+  void step();
+  void handle(const Input& input, ClockReading t, Output& out);
+  void publish(const Output& out);
+  void publish_state(const SwarmState& s);
+  void publish_targets(const swarm::msg::IterationTargets& t);
+  void update_health();
+  void deliver_final_state(std::chrono::steady_clock::time_point finished_at);
+  void idle_after_end();
+  void log_end() const;
+
+  const OptimizerConfig config_;
+  const std::chrono::steady_clock::time_point started_;
+  const swarm::dds::ParticipantOptions participant_options_;
+  swarm::dds::Participant participant_;
+  const std::string run_id_;
+  std::unique_ptr<swarm::service::Clock> clock_;
+  OptimizerCore core_;
+  swarm::dds::Writer<swarm::msg::IterationTargets> targets_writer_;
+  swarm::dds::Writer<SwarmState> state_writer_;
+  swarm::service::HealthReporter health_;
+  swarm::service::Inbox<Input> inbox_;
+  swarm::service::QueuedReader<RssiSample, Input> rssi_reader_;
+  swarm::service::QueuedReader<RobotStatus, Input> status_reader_;
+  const std::optional<int> start_number_;
+  swarm::service::StopSignal stop_;
+  swarm::LogThrottle rejects_;  // one kind per verdict
+  OptimizerSummary summary_;
+  std::uint32_t last_state_iteration_ = 0;
+};
+
+CoreOptions OptimizerService::Impl::core_options(const OptimizerConfig& config,
+                                                 const std::string& run_id) {
   CoreOptions co;
   co.params = config.params;
   co.box = config.box();
@@ -186,183 +191,206 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
   for (const auto& r : config.world.robots) co.robot_ids.push_back(r.id);
   co.barrier_timeout_ns = static_cast<std::int64_t>(config.barrier_timeout_s * 1e9);
   co.run_id = run_id;
-  OptimizerCore core(co);
+  return co;
+}
 
-  swarm::dds::Writer<swarm::msg::IterationTargets> targets_writer(participant,
-                                                                  swarm::dds::topics::kTargets);
-  swarm::dds::Writer<SwarmState> state_writer(participant, swarm::dds::topics::kSwarmState);
-  swarm::service::HealthReporter health(participant, "optimizer", "", run_id);
-  health.set(swarm::service::HealthLevel::Ok, "starting: looking for a swarm state to resume");
-
-  Inbox inbox;
-  swarm::dds::Reader<RssiSample> rssi_reader(
-      participant, swarm::dds::topics::kRssi,
-      [&](const RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) { inbox.push(s); });
-  swarm::dds::Reader<RobotStatus> status_reader(
-      participant, swarm::dds::topics::kRobotStatus,
-      [&](const RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) { inbox.push(s); });
-
-  // --- resume: the latest swarm state of this run, from the bus or the state file ----------
-  // Not looked for on the bus on a launcher's first start (see kResumeWindow).
-  const auto start_number = swarm::service::launcher_start_number();
+// The latest swarm state of this run, from the bus or the state file. Not looked for on the bus
+// on a launcher's first start (see kResumeWindow).
+void OptimizerService::Impl::resume() {
+  const bool look_on_bus = !(start_number_ && *start_number_ == 0);
   const auto candidates = resume_candidates(
-      participant, run_id, config, !(start_number && *start_number == 0), should_stop, *log);
+      participant_, run_id_, config_, look_on_bus, [this] { return stop_.requested(); },
+      *spdlog::default_logger());
   for (const auto& s : candidates) {
-    if (auto why = core.resume(s)) {
-      log->warn("not resuming from the swarm state of iteration {}: {}", s.iteration(), *why);
+    if (auto why = core_.resume(s)) {
+      spdlog::warn("not resuming from the swarm state of iteration {}: {}", s.iteration(), *why);
       continue;
     }
-    log->info("resuming run \"{}\" after iteration {} ({} of {} robots live{})", run_id,
-              s.iteration(), core.live_count(), core.robot_ids().size(),
-              core.finished() ? ", run already over" : "");
+    spdlog::info("resuming run \"{}\" after iteration {} ({} of {} robots live{})", run_id_,
+                 s.iteration(), core_.live_count(), core_.robot_ids().size(),
+                 core_.finished() ? ", run already over" : "");
     break;
   }
+  summary_.resumed = core_.resumed();
+}
 
-  RunSummary summary;
-  summary.resumed = core.resumed();
-  RejectLog rejects;
-  std::uint32_t last_state_iteration = 0;
-  const auto publish_state = [&](const SwarmState& s) {
-    // File first: whatever a reader has seen is on disk, so a kill right after is resumable.
-    if (!config.state_file.empty() && !save_state_file(config.state_file, s)) {
-      log->error("could not write the state file {}", config.state_file);
-    }
-    if (state_writer.write(s)) {
-      ++summary.states_published;
-      health.count_out();
-    } else {
-      log->error("could not publish the swarm state of iteration {}", s.iteration());
-    }
-    last_state_iteration = s.iteration();
-    summary.iterations = s.iteration();
-    summary.termination = s.termination();
-    summary.gbest_dbm = s.gbest_dbm();
-  };
-  const auto publish_targets = [&](const swarm::msg::IterationTargets& t) {
-    if (targets_writer.write(t)) {
-      ++summary.targets_published;
-      health.count_out();
-      log->debug("published {}", describe_targets(t));
-    } else {
-      log->error("could not publish {}", describe_targets(t));
-    }
-  };
-  const auto update_health = [&] {
-    const int live = core.live_count();
-    const int n = static_cast<int>(core.robot_ids().size());
-    const auto level =
-        live < n ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok;
-    const double gbest = -core.engine().gbest_cost();
-    health.set(level, core.finished()
-                          ? fmt::format("run over after iteration {}: Gbest {:.2f} dBm",
-                                        last_state_iteration, gbest)
-                          : fmt::format("iteration {}: {}/{} robots live, Gbest {:.2f} dBm",
-                                        core.iteration(), live, n, gbest));
-  };
-
-  // Readers of the targets (the planner) and of the swarm state (under a launcher: as many as it
-  // names in kStateReadersEnv, every host's launcher and the recorder; a lab's other launchers
-  // could otherwise fill the count before the recorder matched, which then only got the last
-  // state). Without a resume window (a launcher's first start), a search of instant robots can be
-  // over before discovery has matched the launcher's reader; the final state then never reaches it
-  // (this process has exited with its history), and the launcher waits out its timeout. A reader
-  // matched later than this bounded wait still gets the history while the optimizer runs.
+// Readers of the targets (the planner) and of the swarm state (under a launcher: as many as it
+// names in kStateReadersEnv, every host's launcher and the recorder; a lab's other launchers
+// could otherwise fill the count before the recorder matched, which then only got the last
+// state). Without a resume window (a launcher's first start), a search of instant robots can be
+// over before discovery has matched the launcher's reader; the final state then never reaches it
+// (this process has exited with its history), and the launcher waits out its timeout. A reader
+// matched later than this bounded wait still gets the history while the optimizer runs.
+void OptimizerService::Impl::wait_for_readers() {
   const auto wait_left = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(
-        kReaderWait - (std::chrono::steady_clock::now() - started));
+        kReaderWait - (std::chrono::steady_clock::now() - started_));
   };
-  if (wait_left() > 0ms && !should_stop()) targets_writer.wait_for_readers(1, wait_left());
+  if (wait_left() > 0ms && !stop_.requested()) targets_writer_.wait_for_readers(1, wait_left());
   const std::size_t state_readers =
-      start_number ? static_cast<std::size_t>(swarm::service::launcher_state_readers().value_or(2))
-                   : 1;
-  if (wait_left() > 0ms && !should_stop()) {
-    state_writer.wait_for_readers(state_readers, wait_left());
+      start_number_ ? static_cast<std::size_t>(swarm::service::launcher_state_readers().value_or(2))
+                    : 1;
+  if (wait_left() > 0ms && !stop_.requested()) {
+    state_writer_.wait_for_readers(state_readers, wait_left());
   }
-  log->info(
+  spdlog::info(
       "optimizing with {} robot(s) on domain {}: {}, seed {} (world seed {}, run {}), "
       "barrier {:g} s on the {} clock; {} reader(s) of the targets, {} of {} of the swarm state",
-      core.robot_ids().size(), po.domain_id, pso::describe(config.params), config.engine_seed(),
-      config.world.seed, config.run_index, config.barrier_timeout_s,
-      swarm::world::to_string(config.world.clock.mode), targets_writer.matched(),
-      state_writer.matched(), state_readers);
+      core_.robot_ids().size(), participant_options_.domain_id, pso::describe(config_.params),
+      config_.engine_seed(), config_.world.seed, config_.run_index, config_.barrier_timeout_s,
+      swarm::world::to_string(config_.world.clock.mode), targets_writer_.matched(),
+      state_writer_.matched(), state_readers);
+}
 
-  bool done_at_start = core.finished();
-  if (core.resumed()) publish_state(core.state(now()));
-  if (!done_at_start) {
-    const auto t = core.issue_targets(now());
+void OptimizerService::Impl::publish_state(const SwarmState& s) {
+  // File first: whatever a reader has seen is on disk, so a kill right after is resumable.
+  if (!config_.state_file.empty() && !save_state_file(config_.state_file, s)) {
+    spdlog::error("could not write the state file {}", config_.state_file);
+  }
+  if (state_writer_.write(s)) {
+    ++summary_.states_published;
+    health_.count_out();
+  } else {
+    spdlog::error("could not publish the swarm state of iteration {}", s.iteration());
+  }
+  last_state_iteration_ = s.iteration();
+  summary_.iterations = s.iteration();
+  summary_.termination = s.termination();
+  summary_.gbest_dbm = s.gbest_dbm();
+}
+
+void OptimizerService::Impl::publish_targets(const swarm::msg::IterationTargets& t) {
+  if (targets_writer_.write(t)) {
+    ++summary_.targets_published;
+    health_.count_out();
+    spdlog::debug("published {}", describe_targets(t));
+  } else {
+    spdlog::error("could not publish {}", describe_targets(t));
+  }
+}
+
+void OptimizerService::Impl::update_health() {
+  const int live = core_.live_count();
+  const int n = static_cast<int>(core_.robot_ids().size());
+  const auto level = live < n ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok;
+  const double gbest = -core_.engine().gbest_cost();
+  health_.set(level, core_.finished()
+                         ? fmt::format("run over after iteration {}: Gbest {:.2f} dBm",
+                                       last_state_iteration_, gbest)
+                         : fmt::format("iteration {}: {}/{} robots live, Gbest {:.2f} dBm",
+                                       core_.iteration(), live, n, gbest));
+}
+
+// A resumed run's state goes out again; an unfinished run's first targets.
+void OptimizerService::Impl::start_search() {
+  if (core_.resumed()) publish_state(core_.state(now()));
+  if (!core_.finished()) {
+    const auto t = core_.issue_targets(now());
     publish_targets(t);
-    log->info("published {}", describe_targets(t));
+    spdlog::info("published {}", describe_targets(t));
   }
   update_health();
+}
 
-  std::optional<std::chrono::steady_clock::time_point> finished_at;
-  if (done_at_start) finished_at = std::chrono::steady_clock::now();
-  while (!should_stop()) {
-    if (finished_at) {
-      if (config.exit_when_done) {
-        // Give the final state time to be delivered (and acknowledged) before leaving: with
-        // it, the state leaves the bus. A thousand robots' state is about 80 KB, which a loaded
-        // host took over a second to deliver (the call returns once every reader has it).
-        state_writer.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
-        const auto left = kFinalDelivery - (std::chrono::steady_clock::now() - *finished_at);
-        if (left > 0ns) swarm::Shutdown::wait_for(left);
-        break;
-      }
-      swarm::Shutdown::wait_for(deadline.remaining(100ms));
-      // Inputs after the end are not rejections; drop them.
-      inbox.take(0ms);
-      continue;
+void OptimizerService::Impl::handle(const Input& input, ClockReading t, Output& out) {
+  health_.count_in();
+  Verdict v;
+  std::string what;
+  if (const auto* s = std::get_if<RssiSample>(&input)) {
+    v = core_.on_sample(*s, t, out);
+    if (v == Verdict::accepted) ++summary_.samples_accepted;
+    if (is_rejection(v)) {
+      what = fmt::format("sample of robot {} for iteration {} (current {}, rssi {} dBm)",
+                         s->robot_id(), s->iteration(), core_.iteration(), s->rssi_dbm());
     }
-    auto items = inbox.take(10ms);
-    Output out;
-    const ClockReading t = now();
-    for (const auto& item : items) {
-      health.count_in();
-      Verdict v;
-      std::string what;
-      if (const auto* s = std::get_if<RssiSample>(&item)) {
-        v = core.on_sample(*s, t, out);
-        if (v == Verdict::accepted) ++summary.samples_accepted;
-        if (is_rejection(v)) {
-          what = fmt::format("sample of robot {} for iteration {} (current {}, rssi {} dBm)",
-                             s->robot_id(), s->iteration(), core.iteration(), s->rssi_dbm());
-        }
-      } else {
-        const auto& st = std::get<RobotStatus>(item);
-        v = core.on_status(st, t, out);
-        if (is_rejection(v)) what = fmt::format("status of robot {}", st.robot_id());
-      }
-      if (is_rejection(v)) {
-        ++summary.rejected;
-        health.count_rejected();
-        rejects.note(v, what);
-      }
-    }
-    core.on_time(t, out);
-    for (const auto& e : out.losses) log->warn("{}", e);
-    for (const auto& e : out.events) log->info("{}", e);
-    if (out.state) publish_state(*out.state);
-    if (out.targets) publish_targets(*out.targets);
-    if (out.state && out.state->termination() == swarm::msg::TERMINATION_RUNNING) {
-      log->info("iteration {} done: Gbest {:.2f} dBm, stall {}, {} robot(s) live",
-                out.state->iteration(), out.state->gbest_dbm(), out.state->stall_count(),
-                core.live_count());
-      update_health();
-    }
-    if (core.finished()) {
-      finished_at = std::chrono::steady_clock::now();
-      update_health();
-    }
+  } else {
+    const auto& st = std::get<RobotStatus>(input);
+    v = core_.on_status(st, t, out);
+    if (is_rejection(v)) what = fmt::format("status of robot {}", st.robot_id());
   }
-  summary.finished = core.finished();
-  if (summary.finished) summary.termination = termination_of(core.engine().stop_reason());
-  log->info(
+  if (!is_rejection(v)) return;
+  ++summary_.rejected;
+  health_.count_rejected();
+  if (auto quiet = rejects_.admit(to_string(v))) {
+    spdlog::warn("rejected {} ({}){}", what, to_string(v), swarm::LogThrottle::more(*quiet));
+  }
+}
+
+void OptimizerService::Impl::publish(const Output& out) {
+  for (const auto& e : out.losses) spdlog::warn("{}", e);
+  for (const auto& e : out.events) spdlog::info("{}", e);
+  if (out.state) publish_state(*out.state);
+  if (out.targets) publish_targets(*out.targets);
+  if (out.state && out.state->termination() == swarm::msg::TERMINATION_RUNNING) {
+    spdlog::info("iteration {} done: Gbest {:.2f} dBm, stall {}, {} robot(s) live",
+                 out.state->iteration(), out.state->gbest_dbm(), out.state->stall_count(),
+                 core_.live_count());
+    update_health();
+  }
+}
+
+// Everything that arrived, then the barrier's clock.
+void OptimizerService::Impl::step() {
+  const auto inputs = inbox_.take(kIdleWait);
+  Output out;
+  const ClockReading t = now();
+  for (const auto& input : inputs) handle(input, t, out);
+  core_.on_time(t, out);
+  publish(out);
+  if (core_.finished()) update_health();
+}
+
+// Gives the final state time to be delivered (and acknowledged) before leaving: with the
+// process, the state leaves the bus.
+void OptimizerService::Impl::deliver_final_state(
+    std::chrono::steady_clock::time_point finished_at) {
+  state_writer_.get()->wait_for_acknowledgments(
+      eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(kFinalAckWait.count()), 0));
+  const auto left = kFinalDelivery - (std::chrono::steady_clock::now() - finished_at);
+  if (left > 0ns) swarm::Shutdown::wait_for(left);
+}
+
+// Without exit_when_done: idle until stopped; inputs after the end are not rejections.
+void OptimizerService::Impl::idle_after_end() {
+  while (!stop_.requested()) {
+    swarm::Shutdown::wait_for(stop_.remaining(100ms));
+    inbox_.take(0ms);
+  }
+}
+
+void OptimizerService::Impl::log_end() const {
+  spdlog::info(
       "stopping: {} iteration(s) completed, {} state(s) and {} target set(s) published, "
       "{} sample(s) accepted, {} input(s) rejected{}",
-      summary.iterations, summary.states_published, summary.targets_published,
-      summary.samples_accepted, summary.rejected,
-      summary.finished ? ", run over" : ", run not over (a restart resumes it)");
-  return summary;
+      summary_.iterations, summary_.states_published, summary_.targets_published,
+      summary_.samples_accepted, summary_.rejected,
+      summary_.finished ? ", run over" : ", run not over (a restart resumes it)");
 }
+
+OptimizerSummary OptimizerService::Impl::run() {
+  resume();
+  wait_for_readers();
+  start_search();
+  while (!stop_.requested() && !core_.finished()) step();
+  if (core_.finished()) {
+    const auto finished_at = std::chrono::steady_clock::now();
+    if (config_.exit_when_done) {
+      if (!stop_.requested()) deliver_final_state(finished_at);
+    } else {
+      idle_after_end();
+    }
+  }
+  summary_.finished = core_.finished();
+  if (summary_.finished) summary_.termination = termination_of(core_.engine().stop_reason());
+  log_end();
+  return summary_;
+}
+
+OptimizerService::OptimizerService(const OptimizerConfig& config,
+                                   const swarm::service::CommonOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+OptimizerService::~OptimizerService() = default;
+OptimizerSummary OptimizerService::run() { return impl_->run(); }
+void OptimizerService::stop() { impl_->stop(); }
 
 }  // namespace swarm::optimizer

@@ -11,6 +11,7 @@
 
 #include "mcap_sink.hpp"
 #include "sample_queue.hpp"
+#include "swarm/core/log_throttle.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/idl_schema.hpp"
 #include "swarm/dds/raw_reader.hpp"
@@ -86,7 +87,11 @@ class BatchWriter {
         try {
           json = decoders_.at(&spec).to_json(sample.cdr);
         } catch (const std::exception& e) {
-          if (undecodable_++ % 100 == 0) log_->warn("dropped a sample: {}", e.what());
+          ++undecodable_;
+          if (auto quiet = problems_.admit(spec.name)) {
+            log_->warn("dropped a sample of {}: {}{}", spec.name, e.what(),
+                       swarm::LogThrottle::more(*quiet));
+          }
           continue;
         }
       }
@@ -138,6 +143,7 @@ class BatchWriter {
   std::map<const swarm::dds::TopicSpec*, std::uint16_t> channels_;
   std::map<std::string, std::int64_t> counts_;
   std::uint64_t undecodable_ = 0;
+  swarm::LogThrottle problems_;  // one kind per topic
 };
 
 /// Lets at most `hz` clock ticks a second through (0: none), by receive stamp. One per reader, so

@@ -2,17 +2,17 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
+#include <variant>
 
+#include "swarm/core/log_throttle.hpp"
 #include "swarm/core/logging.hpp"
-#include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/rssi/arrival_tracker.hpp"
 #include "swarm/rssi/rssi_source.hpp"
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/inbox.hpp"
+#include "swarm/service/stop_signal.hpp"
 
 namespace swarm::rssi {
 namespace {
@@ -23,157 +23,216 @@ using SteadyClock = std::chrono::steady_clock;
 /// restarted service skips the arrivals it already sampled (a duplicate would only be refused by
 /// the optimizer, so this is an economy, not a correctness condition).
 constexpr auto kHistoryGrace = std::chrono::milliseconds(250);
+/// How often the backend's own account (timeouts, partial samples, line garbage) goes to health.
+constexpr auto kSourceStatusPeriod = std::chrono::milliseconds(500);
+/// The loop's longest wait for an input.
+constexpr auto kIdleWait = std::chrono::milliseconds(20);
 
-/// Logs the first few of a kind of problem, then every hundredth: bad input cannot flood the log.
-bool worth_logging(std::uint64_t count) { return count <= 10 || count % 100 == 0; }
+/// A measurement that failed: the tracker forgets the arrival, so a repeated status retries it.
+struct Release {
+  MeasureRequest request;
+};
+
+/// What the DDS and backend threads hand to the loop: arrivals, our own samples already on the bus
+/// (history), and failed measurements.
+using Input = std::variant<swarm::msg::RobotStatus, swarm::msg::RssiSample, Release>;
 
 }  // namespace
 
-RunSummary run(const RssiServiceConfig& config, const swarm::service::CommonOptions& options) {
+class RssiService::Impl {
+ public:
+  Impl(const RssiServiceConfig& config, const swarm::service::CommonOptions& options)
+      : config_(config),
+        participant_options_(
+            swarm::service::participant_options(options, config.domain, "swarm-rssi")),
+        participant_(participant_options_),
+        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
+        clock_(swarm::service::make_clock(config.world.clock, participant_)),
+        health_(participant_, "rssi", config.backend, run_id_),
+        tracker_(config_.world),
+        writer_(participant_, swarm::dds::topics::kRssi),
+        // After the writer, so that it is destroyed first: an asynchronous backend's last
+        // callbacks still find the writer.
+        source_(make_rssi_source(config)),
+        history_(participant_, swarm::dds::topics::kRssi, inbox_),
+        statuses_(
+            participant_, swarm::dds::topics::kRobotStatus, inbox_,
+            [](const swarm::msg::RobotStatus& s) { return s.state() == swarm::msg::ROBOT_ARRIVED; },
+            [this] { health_.count_in(); }),
+        stop_(options.duration_s) {}
+
+  SamplingSummary run();
+  void stop() {
+    stop_.request();
+    inbox_.wake();
+  }
+
+ private:
+  void log_start() const;
+  void report_source_status();
+  std::vector<MeasureRequest> requests_from(std::deque<Input> inputs);
+  void on_measurement(const MeasureRequest& request, const Measurement& m);
+  swarm::msg::RssiSample sample_of(const MeasureRequest& request, const Measurement& m) const;
+
+  const RssiServiceConfig config_;
+  const swarm::dds::ParticipantOptions participant_options_;
+  swarm::dds::Participant participant_;
+  const std::string run_id_;
+  std::unique_ptr<swarm::service::Clock> clock_;
+  swarm::service::HealthReporter health_;
+  ArrivalTracker tracker_;  // the loop's alone
+  swarm::service::Inbox<Input> inbox_;
+  // Used by the backend's callbacks: declared (so destroyed) before the backend.
+  swarm::LogThrottle problems_;
+  std::atomic<std::uint64_t> published_{0}, failed_{0};
+  swarm::dds::Writer<swarm::msg::RssiSample> writer_;
+  std::unique_ptr<RssiSource> source_;
+  swarm::service::QueuedReader<swarm::msg::RssiSample, Input> history_;
+  swarm::service::QueuedReader<swarm::msg::RobotStatus, Input> statuses_;
+  swarm::service::StopSignal stop_;
+  std::uint64_t rejected_ = 0;
+  std::uint64_t dropped_reported_ = 0;
+  bool degraded_ = false;
+};
+
+void RssiService::Impl::log_start() const {
   auto log = spdlog::default_logger();
-  const auto po = swarm::service::participant_options(options, config.domain, "swarm-rssi");
-  swarm::dds::Participant participant(po);
-  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
-  auto clock = swarm::service::make_clock(config.world.clock, participant);
-  swarm::service::HealthReporter health(participant, "rssi", config.backend, run_id);
-
-  std::mutex mutex;  // guards tracker and arrivals
-  std::condition_variable wake;
-  ArrivalTracker tracker(config.world);
-  std::deque<swarm::msg::RobotStatus> arrivals;
-  std::uint64_t arrivals_received = 0, arrivals_seen = 0;  // guarded by mutex
-  std::atomic<std::uint64_t> published{0}, failed{0};
-  std::uint64_t rejected = 0;
-
-  swarm::dds::Writer<swarm::msg::RssiSample> writer(participant, swarm::dds::topics::kRssi);
-  // Made after the writer so that it is destroyed first: an asynchronous backend's last callbacks
-  // still find the writer.
-  auto source = make_rssi_source(config);
-  swarm::dds::Reader<swarm::msg::RssiSample> history(
-      participant, swarm::dds::topics::kRssi,
-      [&](const swarm::msg::RssiSample& s, const eprosima::fastdds::dds::SampleInfo&) {
-        std::lock_guard<std::mutex> lock(mutex);
-        tracker.mark_published(s.robot_id(), s.iteration());
-      });
-  swarm::dds::Reader<swarm::msg::RobotStatus> status(
-      participant, swarm::dds::topics::kRobotStatus,
-      [&](const swarm::msg::RobotStatus& s, const eprosima::fastdds::dds::SampleInfo&) {
-        health.count_in();
-        if (s.state() != swarm::msg::ROBOT_ARRIVED) return;
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          arrivals.push_back(s);
-          ++arrivals_received;
-        }
-        wake.notify_one();
-      });
-
-  if (config.backend == "xbee") {
+  if (config_.backend == "xbee") {
     log->info(
         "sampling arrivals of {} robot(s) (xbee backend on {}{}, {} reading(s) per sample, "
         "source {:016X}) on domain {}",
-        config.world.robots.size(), config.xbee.serial.device,
-        config.xbee.robot_devices.empty()
+        config_.world.robots.size(), config_.xbee.serial.device,
+        config_.xbee.robot_devices.empty()
             ? std::string()
-            : " and " + std::to_string(config.xbee.robot_devices.size()) + " robot radio(s)",
-        config.xbee.rssi.samples_per_request, config.xbee.rssi.source_address64, po.domain_id);
+            : " and " + std::to_string(config_.xbee.robot_devices.size()) + " robot radio(s)",
+        config_.xbee.rssi.samples_per_request, config_.xbee.rssi.source_address64,
+        participant_options_.domain_id);
   } else {
     log->info(
         "sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
         "{} dB{}) on domain {}",
-        config.world.robots.size(), config.world.field->describe(), source->name(), config.samples,
-        config.noise_db, config.quantize_dbm ? ", whole dBm" : "", po.domain_id);
+        config_.world.robots.size(), config_.world.field->describe(), source_->name(),
+        config_.samples, config_.noise_db, config_.quantize_dbm ? ", whole dBm" : "",
+        participant_options_.domain_id);
   }
-  health.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
+}
 
+void RssiService::Impl::report_source_status() {
+  const SourceStatus s = source_->status();
+  if (s.dropped > dropped_reported_) {
+    health_.count_rejected(s.dropped - dropped_reported_);
+    dropped_reported_ = s.dropped;
+  }
+  if (s.degraded && !degraded_) spdlog::warn("{}", s.text);
+  degraded_ = s.degraded;
+  if (!s.text.empty()) {
+    health_.set(degraded_ ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
+                s.text);
+  }
+}
+
+std::vector<MeasureRequest> RssiService::Impl::requests_from(std::deque<Input> inputs) {
+  // Samples on the bus first: an arrival taken in the same batch as its sample (a restart's
+  // history) is not measured again.
+  for (const auto& in : inputs) {
+    if (const auto* s = std::get_if<swarm::msg::RssiSample>(&in)) {
+      tracker_.mark_published(s->robot_id(), s->iteration());
+    } else if (const auto* r = std::get_if<Release>(&in)) {
+      tracker_.release(r->request.robot_id, r->request.iteration);
+    }
+  }
+  std::vector<MeasureRequest> requests;
+  for (const auto& in : inputs) {
+    const auto* status = std::get_if<swarm::msg::RobotStatus>(&in);
+    if (!status) continue;
+    const auto r = tracker_.on_status(*status);
+    if (r.verdict == ArrivalTracker::Verdict::kRejected) {
+      ++rejected_;
+      health_.count_rejected();
+      if (auto quiet = problems_.admit("status")) {
+        spdlog::warn("dropped: {} ({} rejected so far){}", r.problem, rejected_,
+                     swarm::LogThrottle::more(*quiet));
+      }
+    } else if (r.verdict == ArrivalTracker::Verdict::kSample) {
+      requests.push_back(r.request);
+    }
+  }
+  return requests;
+}
+
+swarm::msg::RssiSample RssiService::Impl::sample_of(const MeasureRequest& request,
+                                                    const Measurement& m) const {
+  swarm::msg::RssiSample sample;
+  sample.header().stamp_ns(clock_->now_ns());
+  sample.header().run_id(run_id_);
+  sample.robot_id(request.robot_id);
+  sample.iteration(request.iteration);
+  sample.position().x_mm(request.position_mm.x());
+  sample.position().y_mm(request.position_mm.y());
+  sample.rssi_dbm(m.rssi_dbm);
+  sample.sample_count(m.sample_count);
+  sample.rejected_count(m.rejected_count);
+  sample.spread_db(m.spread_db);
+  sample.source(source_->source_of(request.robot_id));
+  return sample;
+}
+
+// On the loop thread (sim) or the backend's (xbee): publishes at once; the tracker is only told
+// through the inbox.
+void RssiService::Impl::on_measurement(const MeasureRequest& request, const Measurement& m) {
+  if (!m.ok) {
+    ++failed_;
+    if (auto quiet = problems_.admit("no reading")) {
+      spdlog::warn("robot {} iteration {}: no reading: {}{}", request.robot_id, request.iteration,
+                   m.detail, swarm::LogThrottle::more(*quiet));
+    }
+    inbox_.push(Release{request});
+    return;
+  }
+  if (!writer_.write(sample_of(request, m))) {
+    spdlog::error("robot {} iteration {}: the sample could not be published", request.robot_id,
+                  request.iteration);
+    inbox_.push(Release{request});
+    return;
+  }
+  ++published_;
+  health_.count_out();
+  spdlog::info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
+               request.robot_id, request.iteration, m.rssi_dbm, request.position_mm.x(),
+               request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "", m.detail);
+}
+
+SamplingSummary RssiService::Impl::run() {
+  log_start();
+  health_.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
   const auto started = SteadyClock::now();
   auto last_status = started;
-  std::uint64_t dropped_reported = 0;
-  bool degraded = false;
-  swarm::Deadline deadline(options.duration_s);
-  while (!swarm::Shutdown::requested() && !deadline.expired()) {
-    if (SteadyClock::now() - last_status >= std::chrono::milliseconds(500)) {
-      // The backend's own trouble (timeouts, partial samples, line garbage) goes into health.
+  while (!stop_.requested()) {
+    if (SteadyClock::now() - last_status >= kSourceStatusPeriod) {
       last_status = SteadyClock::now();
-      const SourceStatus s = source->status();
-      if (s.dropped > dropped_reported) {
-        health.count_rejected(s.dropped - dropped_reported);
-        dropped_reported = s.dropped;
-      }
-      if (s.degraded && !degraded) log->warn("{}", s.text);
-      degraded = s.degraded;
-      if (!s.text.empty()) {
-        health.set(degraded ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
-                   s.text);
-      }
+      report_source_status();
     }
-    std::vector<MeasureRequest> requests;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      // An arrival wakes the loop at once, also one that came while it was measuring.
-      wake.wait_for(lock, std::chrono::milliseconds(20),
-                    [&] { return arrivals_received != arrivals_seen; });
-      arrivals_seen = arrivals_received;
-      if (SteadyClock::now() - started < kHistoryGrace) continue;
-      while (!arrivals.empty()) {
-        const auto s = std::move(arrivals.front());
-        arrivals.pop_front();
-        const auto r = tracker.on_status(s);
-        if (r.verdict == ArrivalTracker::Verdict::kRejected) {
-          ++rejected;
-          health.count_rejected();
-          if (worth_logging(rejected))
-            log->warn("dropped: {} ({} rejected so far)", r.problem, rejected);
-        } else if (r.verdict == ArrivalTracker::Verdict::kSample) {
-          requests.push_back(r.request);
-        }
-      }
+    if (SteadyClock::now() - started < kHistoryGrace) {
+      swarm::Shutdown::wait_for(kIdleWait);
+      continue;
     }
-    for (const auto& request : requests) {
-      source->measure(request, [&, request](const Measurement& m) {
-        if (!m.ok) {
-          const auto n = ++failed;
-          if (worth_logging(n)) {
-            log->warn("robot {} iteration {}: no reading: {}", request.robot_id, request.iteration,
-                      m.detail);
-          }
-          std::lock_guard<std::mutex> lock(mutex);
-          tracker.release(request.robot_id, request.iteration);
-          return;
-        }
-        swarm::msg::RssiSample sample;
-        sample.header().stamp_ns(clock->now_ns());
-        sample.header().run_id(run_id);
-        sample.robot_id(request.robot_id);
-        sample.iteration(request.iteration);
-        sample.position().x_mm(request.position_mm.x());
-        sample.position().y_mm(request.position_mm.y());
-        sample.rssi_dbm(m.rssi_dbm);
-        sample.sample_count(m.sample_count);
-        sample.rejected_count(m.rejected_count);
-        sample.spread_db(m.spread_db);
-        sample.source(source->source_of(request.robot_id));
-        if (!writer.write(sample)) {
-          log->error("robot {} iteration {}: the sample could not be published", request.robot_id,
-                     request.iteration);
-          std::lock_guard<std::mutex> lock(mutex);
-          tracker.release(request.robot_id, request.iteration);
-          return;
-        }
-        ++published;
-        health.count_out();
-        log->info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
-                  request.robot_id, request.iteration, m.rssi_dbm, request.position_mm.x(),
-                  request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "",
-                  m.detail);
-      });
+    for (const auto& request : requests_from(inbox_.take(kIdleWait))) {
+      source_->measure(request,
+                       [this, request](const Measurement& m) { on_measurement(request, m); });
     }
   }
-  RunSummary summary{published.load(), rejected, failed.load()};
-  log->info("stopping: {} sample(s) published, {} status(es) rejected, {} measurement(s) failed",
-            summary.samples, summary.rejected, summary.failed);
-  if (const SourceStatus s = source->status(); !s.text.empty()) log->info("{}", s.text);
+  SamplingSummary summary{published_.load(), rejected_, failed_.load()};
+  spdlog::info("stopping: {} sample(s) published, {} status(es) rejected, {} measurement(s) failed",
+               summary.samples, summary.rejected, summary.failed);
+  if (const SourceStatus s = source_->status(); !s.text.empty()) spdlog::info("{}", s.text);
   return summary;
 }
+
+RssiService::RssiService(const RssiServiceConfig& config,
+                         const swarm::service::CommonOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+RssiService::~RssiService() = default;
+SamplingSummary RssiService::run() { return impl_->run(); }
+void RssiService::stop() { impl_->stop(); }
 
 }  // namespace swarm::rssi

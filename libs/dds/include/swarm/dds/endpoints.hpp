@@ -49,7 +49,8 @@ eprosima::fastdds::dds::DataReader* create_reader(
 /// that covers every case). Returns done().
 bool wait_until(const std::function<bool()>& done, std::chrono::milliseconds timeout);
 
-/// Logs (rate-limited: the first, then every 100th) a write that threw inside Fast DDS.
+/// Logs (through a LogThrottle: the first of a topic, then at most one a second) a write that threw
+/// inside Fast DDS.
 void note_write_failure(const TopicSpec& spec, const std::exception& e);
 
 template <typename Msg>

@@ -28,7 +28,7 @@ class PoseStaleGuard {
   /// Every robot starts stale (no pose yet). Throws InputError for max_pose_age_s <= 0.
   PoseStaleGuard(StaleGuardConfig config, std::vector<int> robot_ids);
 
-  /// A pose sample; `stale` is the localization's own verdict (e.g. RobotPose::stale).
+  /// A pose sample; `stale` is the localization's own verdict (e.g. TrackedPose::stale).
   void on_pose(int robot_id, long long stamp_ns, bool stale);
   /// The localization reports a robot stale or fresh (StalenessChange).
   void on_staleness(int robot_id, bool stale);

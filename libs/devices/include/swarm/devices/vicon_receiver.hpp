@@ -16,7 +16,7 @@ namespace swarm::devices {
 
 class ViconReceiver {
  public:
-  using PoseHandler = std::function<void(const RobotPose&)>;
+  using PoseHandler = std::function<void(const TrackedPose&)>;
   using StaleHandler = std::function<void(const StalenessChange&)>;
 
   /// Binds bind_address:port at once; throws InputError for a bad configuration or address and

@@ -62,7 +62,7 @@ ViconConfig parse_vicon_config(const ConfigNode& node);
 /// Checks cross-field rules (unique ids and names, min < max rate); throws InputError.
 void validate(const ViconConfig& config, const std::string& where = "vicon config");
 
-/// Bits of RobotPose::flags and StalenessChange::reasons.
+/// Bits of TrackedPose::flags and StalenessChange::reasons.
 enum StaleReason : std::uint8_t {
   kFresh = 0,
   kFrameGap = 1,  // (pose flag) previous sample of this object more than max_frame_gap frames ago
@@ -73,7 +73,9 @@ enum StaleReason : std::uint8_t {
 
 std::string describe_reasons(std::uint8_t reasons);
 
-struct RobotPose {
+/// One robot as the Vicon tracker reports it in a frame (devices layer; the bus carries
+/// swarm::msg::RobotPose).
+struct TrackedPose {
   int robot_id = 0;
   std::string object_name;
   std::uint32_t frame_number = 0;
@@ -118,7 +120,7 @@ class ViconTracker {
   ViconTracker(ViconConfig config, LogFn log = {});
 
   struct Output {
-    std::vector<RobotPose> poses;
+    std::vector<TrackedPose> poses;
     std::vector<StalenessChange> changes;
   };
 

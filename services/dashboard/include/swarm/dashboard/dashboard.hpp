@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/core/log_throttle.hpp"
 #include "swarm/dashboard/bus.hpp"
 #include "swarm/dashboard/config.hpp"
 #include "swarm/dashboard/run_model.hpp"
@@ -37,6 +38,7 @@ class Dashboard {
   RunModel model_;
   std::uint64_t world_sent_ = 0;
   std::uint64_t decoded_ = 0, undecodable_ = 0;
+  swarm::LogThrottle problems_;  // one kind per topic
   std::unique_ptr<Server> server_;
   std::unique_ptr<swarm::dds::Participant> participant_;
   std::unique_ptr<Bus> bus_;

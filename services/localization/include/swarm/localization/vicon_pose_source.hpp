@@ -32,10 +32,10 @@ struct ViconRobotState {
 };
 
 /// POSE_STALE for repeated values or a frame gap, else POSE_OK.
-swarm::msg::PoseQuality quality_of(const swarm::devices::RobotPose& pose);
+swarm::msg::PoseQuality quality_of(const swarm::devices::TrackedPose& pose);
 /// The message of one received pose: header.stamp_ns = receive stamp, heading in [-pi, pi],
 /// source "vicon" (run_id is the service's to fill).
-swarm::msg::RobotPose to_pose_message(const swarm::devices::RobotPose& pose);
+swarm::msg::RobotPose to_pose_message(const swarm::devices::TrackedPose& pose);
 /// WARN (with every reason, joined by "; ") when no datagram arrived yet, the rate is out of its
 /// band, or a robot is not seen/stale/lost; else OK "tracking N robot(s)".
 SourceStatus assess_vicon(const swarm::devices::ViconStats& stats,
@@ -65,7 +65,7 @@ class ViconPoseSource : public PoseSource {
   const std::vector<ViconRobotState>& robots() const { return robots_; }
 
  private:
-  void on_pose(const swarm::devices::RobotPose& pose);
+  void on_pose(const swarm::devices::TrackedPose& pose);
   void on_stale(const swarm::devices::StalenessChange& change);
   ViconRobotState* robot(int id);
   void queue_lost(int robot_id, std::int64_t now_ns);

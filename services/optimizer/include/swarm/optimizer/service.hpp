@@ -2,8 +2,8 @@
 // The DDS shell around OptimizerCore: reads rt/swarm/rssi and rt/swarm/robot_status, writes
 // rt/swarm/targets and rt/swarm/swarm_state, reports health, follows the run's clock, and resumes
 // a run from the swarm state it finds on start (DDS, or the state file).
-#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "swarm/msg/types.hpp"
@@ -12,7 +12,7 @@
 
 namespace swarm::optimizer {
 
-struct RunSummary {
+struct OptimizerSummary {
   bool resumed = false;          ///< continued a run from a swarm state
   bool finished = false;         ///< the run reached its end (final state published)
   std::uint32_t iterations = 0;  ///< iterations completed (SwarmState.iteration at the end)
@@ -24,9 +24,19 @@ struct RunSummary {
   std::uint64_t rejected = 0;
 };
 
-/// Runs the optimizer until the run is over (and then exits when config.exit_when_done, else
-/// idles), SIGINT/SIGTERM, --duration, or `stop` (for in-process use) becomes true.
-RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOptions& options,
-               const std::atomic<bool>* stop = nullptr);
+class OptimizerService {
+ public:
+  /// Joins the bus (and the run's clock); throws when it cannot.
+  OptimizerService(const OptimizerConfig& config, const swarm::service::CommonOptions& options);
+  ~OptimizerService();
+  /// Runs the optimizer until the run is over (and then exits when config.exit_when_done, else
+  /// idles), SIGINT/SIGTERM, --duration, or stop().
+  OptimizerSummary run();
+  void stop();
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace swarm::optimizer

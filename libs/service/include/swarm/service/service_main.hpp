@@ -1,0 +1,54 @@
+#pragma once
+// The one shape of a swarm-* service program. Its main() is
+//
+//   return swarm::service::service_main<RssiServiceConfig, RssiService>(argc, argv, kProgram);
+//
+// with kProgram naming the program, its logger, its --help text and its configuration's defaults
+// and parser. service_main adds the common options, parses the command line, reads the
+// configuration (bad input: one line, exit 2), starts logging (Fast DDS's log forwarded into
+// ours), installs the signal handlers, constructs the Service and runs it to its end.
+//
+// A Service is a class with
+//   Service(const Config&, const CommonOptions&);  // takes its DDS endpoints; throws on bad setup
+//   Summary run();                                 // until its job is done or stop()
+//   void stop();                                   // from any thread (and on SIGINT/SIGTERM)
+#include <functional>
+#include <string>
+
+#include "swarm/core/config.hpp"
+#include "swarm/service/cli.hpp"
+
+namespace swarm::service {
+
+template <typename Config>
+struct ServiceProgram {
+  std::string name;         ///< "swarm-rssi": the error lines' prefix
+  std::string logger;       ///< "rssi": the log lines' name
+  std::string description;  ///< the --help text
+  std::function<Config()> default_config;
+  std::function<Config(const swarm::ConfigNode&)> parse_config;
+};
+
+/// Makes the logger `name` the default, forwards Fast DDS's log into it and installs the
+/// SIGINT/SIGTERM handlers: what every service does once its command line is read.
+void start_service_logging(const std::string& name, const std::string& level);
+
+template <typename Config, typename Service>
+int service_main(int argc, char** argv, const ServiceProgram<Config>& program) {
+  CLI::App app{program.description};
+  CommonOptions options;
+  add_common_options(app, options);
+  return guarded_main(program.name, app, [&] {
+    app.parse(argc, argv);
+    const Config config =
+        options.config_file.empty()
+            ? program.default_config()
+            : program.parse_config(swarm::ConfigNode::load_file(options.config_file));
+    start_service_logging(program.logger, options.log_level);
+    Service service(config, options);
+    service.run();
+    return 0;
+  });
+}
+
+}  // namespace swarm::service
