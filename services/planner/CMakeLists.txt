@@ -1,4 +1,4 @@
-add_library(swarm_planner_service STATIC src/config.cpp src/iteration_planner.cpp src/arrivals.cpp
+add_library(swarm_planner_service STATIC src/config.cpp src/iteration_planner.cpp
   src/service.cpp)
 target_include_directories(swarm_planner_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_planner_service PUBLIC swarm_service swarm_world swarm_planning swarm_dds

@@ -29,7 +29,10 @@ inline CoreOptions core_options(const OptimizerConfig& c) {
   o.params = c.params;
   o.box = c.box();
   o.seed = c.engine_seed();
-  for (const auto& r : c.world.robots) o.robot_ids.push_back(r.id);
+  for (const auto& r : c.world.robots) {
+    o.robot_ids.push_back(r.id);
+    o.starts.push_back(r.start_mm);
+  }
   o.barrier_timeout_ns = static_cast<std::int64_t>(c.barrier_timeout_s * 1e9);
   o.run_id = c.run_id.empty() ? "test-run" : c.run_id;
   return o;

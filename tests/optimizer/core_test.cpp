@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core_fixture.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/experiment/runner.hpp"
 #include "swarm/optimizer/state_file.hpp"
 
@@ -81,6 +82,37 @@ TEST(OptimizerCore, IterationFlowStateAfterTheLastSampleThenNextTargets) {
   EXPECT_EQ(out.targets->iteration(), 1u);
   EXPECT_EQ(out.targets->targets().size(), 5u);
   EXPECT_EQ(core.reported_count(), 0);
+}
+
+TEST(OptimizerCore, TargetsCarryWhereEachRobotStarts) {
+  // Iteration 0 starts from the world's starts; every later iteration from the position the
+  // robot sampled at (a robot that stopped short starts from where it stopped, not its target).
+  const auto config = test::set2_config();
+  OptimizerCore core(test::core_options(config));
+  const auto t0 = core.issue_targets(0);
+  for (int k = 0; k < 5; ++k) {
+    ASSERT_TRUE(t0.targets()[k].has_start());
+    EXPECT_EQ(t0.targets()[k].start().x_mm(), config.world.robots[k].start_mm.x());
+    EXPECT_EQ(t0.targets()[k].start().y_mm(), config.world.robots[k].start_mm.y());
+  }
+  auto samples = ideal_samples(config.world, t0);
+  samples[2].position().x_mm(samples[2].position().x_mm() - 37.5);  // robot 3 stopped short
+  Output out;
+  for (const auto& s : samples) EXPECT_EQ(core.on_sample(s, 1, out), Verdict::accepted);
+  ASSERT_TRUE(out.targets);
+  for (int k = 0; k < 5; ++k) {
+    const auto& t = out.targets->targets()[k];
+    ASSERT_TRUE(t.has_start());
+    EXPECT_EQ(t.start().x_mm(), samples[k].position().x_mm()) << "robot " << t.robot_id();
+    EXPECT_EQ(t.start().y_mm(), samples[k].position().y_mm()) << "robot " << t.robot_id();
+  }
+  // Without the world's starts the placement carries none (the planner then reads the poses).
+  auto bare = test::core_options(config);
+  bare.starts.clear();
+  OptimizerCore without(bare);
+  for (const auto& t : without.issue_targets(0).targets()) EXPECT_FALSE(t.has_start());
+  bare.starts.resize(2);
+  EXPECT_THROW(OptimizerCore{bare}, InputError);
 }
 
 TEST(OptimizerCore, IdealLoopEqualsTheExperimentRunnersRunZero) {

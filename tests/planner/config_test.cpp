@@ -49,6 +49,19 @@ TEST(PlannerConfig, BadFieldsAreInputErrorsNamingTheField) {
   EXPECT_THROW(config_from(R"({"backend": "sim"})"), InputError);  // the planner has no backend
 }
 
+TEST(PlannerConfig, TheRemovedArrivalWaitIsAnUnknownFieldNamedInTheError) {
+  // The targets carry each robot's start now; an old config naming the timeout of the former
+  // arrival join is refused like every unknown field, naming it.
+  try {
+    config_from(R"({"arrival_wait_ms": 1000})");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("test-config.json: arrival_wait_ms: unknown field"), std::string::npos)
+        << what;
+  }
+}
+
 TEST(PlannerConfig, Strategy2WithoutAFieldModelIsRefusedAtStart) {
   try {
     config_from(R"({"strategy": "strategy2", "strategy2_field_model": false})");

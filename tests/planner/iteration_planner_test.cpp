@@ -12,6 +12,7 @@ namespace {
 
 using test::config_from;
 using test::targets;
+using test::with_starts;
 using test::world_json;
 
 Eigen::Vector2d goal(const swarm::msg::RobotPlan& p) { return {p.goal().x_mm(), p.goal().y_mm()}; }
@@ -96,6 +97,33 @@ TEST(IterationPlanner, OneBadTargetDoesNotStopTheOthers) {
   EXPECT_EQ(goal(out.message.plans()[0]), Eigen::Vector2d(1000, 300));
   EXPECT_NEAR((goal(out.message.plans()[1]) - Eigen::Vector2d(2500, 1500)).norm(), 0.0, 1e-9);
   EXPECT_EQ(out.rejected, 1u);
+}
+
+TEST(IterationPlanner, RobotsStartWhereTheirTargetsSayNotAtTheirPoses) {
+  // The poses lag (as localization's do under an afap clock): the targets' starts win; a target
+  // without a finite start falls back to the pose, and a start outside the arena is clamped.
+  const IterationPlanner planner(
+      config_from("{" + world_json(false) + R"(, "collision_avoidance": false})"));
+  auto t = with_starts(targets(5, {{1, {500, 4500}}, {2, {2500, 2500}}, {3, {4000, 4000}}}),
+                       {{1, {1500, 1500}}, {2, {NAN, 1600}}, {3, {5003, 1700}}});
+  const Positions poses{{1, {1100, 400}}, {2, {2600, 400}}, {3, {3900, 400}}};
+  const auto out = planner.plan(t, poses);
+  ASSERT_EQ(out.message.plans().size(), 3u);
+  EXPECT_EQ(first_waypoint(out.message.plans()[0]), Eigen::Vector2d(1500, 1500));
+  EXPECT_EQ(first_waypoint(out.message.plans()[1]), Eigen::Vector2d(2600, 400));  // its pose
+  EXPECT_EQ(first_waypoint(out.message.plans()[2]), Eigen::Vector2d(5000, 1700));
+  t.targets()[0].has_start(false);  // a start not marked as known is not used
+  EXPECT_EQ(first_waypoint(planner.plan(t, poses).message.plans()[0]), Eigen::Vector2d(1100, 400));
+  // With collision avoidance too: the plan is the same whatever the poses say.
+  const IterationPlanner avoiding(config_from("{" + world_json(false) + "}"));
+  const auto s = with_starts(targets(5, {{1, {1000, 2000}}, {2, {2500, 2000}}, {3, {4000, 2000}}}),
+                             {{1, {1000, 900}}, {2, {2500, 900}}, {3, {4000, 900}}});
+  const auto a = avoiding.plan(s, poses).message, b = avoiding.plan(s, {}).message;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(first_waypoint(a.plans()[i]), first_waypoint(b.plans()[i]));
+    EXPECT_EQ(first_waypoint(a.plans()[i]).y(), 900.0);
+    EXPECT_EQ(goal(a.plans()[i]), goal(b.plans()[i]));
+  }
 }
 
 TEST(IterationPlanner, PosesOutsideTheArenaAreClampedSoPlansStayInside) {

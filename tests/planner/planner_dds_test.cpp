@@ -29,7 +29,6 @@ class PlannerHarness {
       : participant_(participant_options()),
         poses_writer_(participant_, swarm::dds::topics::kPoses),
         targets_writer_(participant_, swarm::dds::topics::kTargets),
-        status_writer_(participant_, swarm::dds::topics::kRobotStatus),
         plans_reader_(
             participant_, swarm::dds::topics::kPlans,
             [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
@@ -61,18 +60,6 @@ class PlannerHarness {
   }
 
   void publish(const swarm::msg::IterationTargets& t) { targets_writer_.write(t); }
-  /// The gateway's word that `robot` stopped at `at` in `iteration` (run "test-run", as targets()).
-  void arrived(std::uint32_t robot, std::uint32_t iteration, const Eigen::Vector2d& at) {
-    swarm::msg::RobotStatus s;
-    s.header().run_id("test-run");
-    s.robot_id(robot);
-    s.iteration(iteration);
-    s.state(swarm::msg::ROBOT_ARRIVED);
-    s.position().x_mm(at.x());
-    s.position().y_mm(at.y());
-    status_writer_.write(s);
-  }
-
   std::optional<swarm::msg::IterationPlan> wait_for_plan(std::uint32_t iteration,
                                                          std::chrono::milliseconds timeout) {
     std::optional<swarm::msg::IterationPlan> found;
@@ -103,7 +90,6 @@ class PlannerHarness {
   swarm::dds::Participant participant_;
   swarm::dds::Writer<swarm::msg::RobotPose> poses_writer_;
   swarm::dds::Writer<swarm::msg::IterationTargets> targets_writer_;
-  swarm::dds::Writer<swarm::msg::RobotStatus> status_writer_;
   std::mutex mutex_;
   std::vector<swarm::msg::IterationPlan> plans_;
   swarm::dds::Reader<swarm::msg::IterationPlan> plans_reader_;
@@ -139,32 +125,29 @@ TEST(PlannerDds, TargetsAndPosesInPlanOutWithTheExpectedGoals) {
   EXPECT_EQ(h.plans_received(), 2u);
 }
 
-TEST(PlannerDds, IterationsStartWhereTheGatewaySaysTheRobotsStopped) {
+TEST(PlannerDds, IterationsStartWhereTheTargetsSayTheRobotsStand) {
   // The poses still show the robots at their starts (as a lagging localization would); the
-  // arrivals of iteration 0 say where they really stopped: plans of iteration 1 start there.
-  // Iteration 2 comes without arrivals of iteration 1: after arrival_wait_ms the robots
-  // are planned from their poses.
-  auto config = test::config_from("{" + test::world_json(false) + R"(, "collision_avoidance": false,
-                                   "arrival_wait_ms": 400})");
+  // targets say where they really stopped: plans start there, at once (no status is waited
+  // for). Targets without starts are planned from the poses.
+  auto config =
+      test::config_from("{" + test::world_json(false) + R"(, "collision_avoidance": false})");
   PlannerHarness h(config, {{1, {1100, 400}}, {2, {2600, 400}}, {3, {3900, 400}}}, 6.0);
-  h.arrived(1, 0, {1500, 1500});
-  h.arrived(2, 0, {2500, 1600});
-  h.arrived(3, 0, {3500, 1700});
-  std::this_thread::sleep_for(300ms);  // the arrivals are in before the targets, as in a run
-  h.publish(test::targets(1, {{1, {500, 4500}}, {2, {2500, 2500}}, {3, {4000, 4000}}}));
+  const auto sent1 = std::chrono::steady_clock::now();
+  h.publish(
+      test::with_starts(test::targets(1, {{1, {500, 4500}}, {2, {2500, 2500}}, {3, {4000, 4000}}}),
+                        {{1, {1500, 1500}}, {2, {2500, 1600}}, {3, {3500, 1700}}}));
   const auto plan = h.wait_for_plan(1, 3000ms);
   ASSERT_TRUE(plan.has_value());
+  EXPECT_LT(std::chrono::steady_clock::now() - sent1, 900ms);  // nothing else waited for
   ASSERT_EQ(plan->plans().size(), 3u);
   EXPECT_EQ(plan->plans()[0].waypoints().front().x_mm(), 1500.0);
   EXPECT_EQ(plan->plans()[1].waypoints().front().y_mm(), 1600.0);
   EXPECT_EQ(plan->plans()[2].waypoints().front().x_mm(), 3500.0);
 
-  const auto sent2 = std::chrono::steady_clock::now();
   h.publish(test::targets(2, {{1, {600, 4500}}, {2, {2500, 2600}}, {3, {4000, 4100}}}));
   const auto next = h.wait_for_plan(2, 3000ms);
   ASSERT_TRUE(next.has_value());
-  EXPECT_GE(std::chrono::steady_clock::now() - sent2, 400ms);      // waited for the arrivals
-  EXPECT_EQ(next->plans()[0].waypoints().front().x_mm(), 1100.0);  // then planned from poses
+  EXPECT_EQ(next->plans()[0].waypoints().front().x_mm(), 1100.0);  // from the poses
   EXPECT_EQ(next->plans()[2].waypoints().front().x_mm(), 3900.0);
 }
 

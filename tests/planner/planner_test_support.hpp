@@ -31,6 +31,21 @@ inline swarm::msg::IterationTargets targets(
   return msg;
 }
 
+/// `t` with `starts` carried in its targets (robot id -> where the optimizer says it stands).
+inline swarm::msg::IterationTargets with_starts(
+    swarm::msg::IterationTargets t,
+    const std::vector<std::pair<std::uint32_t, std::pair<double, double>>>& starts) {
+  for (auto& target : t.targets()) {
+    for (const auto& [id, xy] : starts) {
+      if (id != target.robot_id()) continue;
+      target.start().x_mm(xy.first);
+      target.start().y_mm(xy.second);
+      target.has_start(true);
+    }
+  }
+  return t;
+}
+
 /// Three robots standing low on the default 5 m x 5 m map, with or without the default obstacles.
 inline std::string world_json(bool obstacles, std::uint64_t seed = 7) {
   std::string w = R"("world": {"seed": )" + std::to_string(seed) +

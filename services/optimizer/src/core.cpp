@@ -77,6 +77,10 @@ OptimizerCore::OptimizerCore(CoreOptions options)
   }
   std::set<std::uint32_t> ids(options_.robot_ids.begin(), options_.robot_ids.end());
   if (ids.size() != n) throw_input_error(kWhere, "robots", "a robot id is used twice");
+  if (!options_.starts.empty() && options_.starts.size() != n) {
+    throw_input_error(kWhere, "robots",
+                      fmt::format("{} robots but {} starts are given", n, options_.starts.size()));
+  }
   if (options_.barrier_timeout_ns <= 0) {
     throw_input_error(kWhere, "barrier_timeout_s", "must be positive",
                       std::to_string(seconds(options_.barrier_timeout_ns)));
@@ -174,6 +178,14 @@ swarm::msg::IterationTargets OptimizerCore::issue_targets(ClockReading now) {
     swarm::msg::RobotTarget t;
     t.robot_id(options_.robot_ids[k]);
     t.target(point(engine_.target(k)));
+    // The engine's position is the executed one once the robot has sampled (iteration > 0).
+    if (engine_.iteration() > 0) {
+      t.start(point(engine_.position(k)));
+      t.has_start(true);
+    } else if (!options_.starts.empty()) {
+      t.start(point(options_.starts[k]));
+      t.has_start(true);
+    }
     msg.targets().push_back(t);
   }
   start_barrier(now);

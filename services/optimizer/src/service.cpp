@@ -183,7 +183,10 @@ RunSummary run(const OptimizerConfig& config, const swarm::service::CommonOption
   co.params = config.params;
   co.box = config.box();
   co.seed = config.engine_seed();
-  for (const auto& r : config.world.robots) co.robot_ids.push_back(r.id);
+  for (const auto& r : config.world.robots) {
+    co.robot_ids.push_back(r.id);
+    co.starts.push_back(r.start_mm);
+  }
   co.barrier_timeout_ns = static_cast<std::int64_t>(config.barrier_timeout_s * 1e9);
   co.run_id = run_id;
   OptimizerCore core(co);

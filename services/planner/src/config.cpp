@@ -18,8 +18,8 @@ PlannerConfig parse_config(const ConfigNode& root) {
                             "repulsion_scale", "arrangement_slack_mm", "arrangement_gap_mm",
                             "arrangement_max_sweeps", "strategy1_max_tries",
                             "boundary_sample_spacing_mm", "boundary_max_samples",
-                            "strategy2_field_model", "pose_wait_ms", "arrival_wait_ms",
-                            "start_overlap_tolerance_mm", "seed", "world", "run_id", "domain"});
+                            "strategy2_field_model", "pose_wait_ms", "start_overlap_tolerance_mm",
+                            "seed", "world", "run_id", "domain"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   auto& o = c.options;
@@ -44,7 +44,6 @@ PlannerConfig parse_config(const ConfigNode& root) {
       static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 1, 1000000));
   c.strategy2_field_model = root.boolean("strategy2_field_model", true);
   c.pose_wait_ms = static_cast<int>(root.integer("pose_wait_ms", 1000, 0, 600000));
-  c.arrival_wait_ms = static_cast<int>(root.integer("arrival_wait_ms", 1000, 0, 600000));
   c.start_overlap_tolerance_mm = root.number("start_overlap_tolerance_mm", 20.0, 0.0, 1000.0);
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));

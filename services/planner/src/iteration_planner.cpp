@@ -62,6 +62,13 @@ Vec2 clamp_to(const field::Bounds& b, const Vec2& p) {
   return {std::clamp(p.x(), b.min_x_mm, b.max_x_mm), std::clamp(p.y(), b.min_y_mm, b.max_y_mm)};
 }
 
+/// Where the optimizer says the robot starts this move, when the target says so.
+std::optional<Vec2> start_of(const swarm::msg::RobotTarget& t) {
+  const Vec2 start(t.start().x_mm(), t.start().y_mm());
+  if (!t.has_start() || !start.allFinite()) return std::nullopt;
+  return start;
+}
+
 /// One robot's row while planning: what was asked, where it is, and what it gets.
 struct Entry {
   std::uint32_t robot_id = 0;
@@ -173,7 +180,9 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
       continue;
     }
     const int index = w.index_of(e.robot_id);
-    const auto current = current_of(e.robot_id, index >= 0 ? &w.robots[index].start_mm : nullptr);
+    const auto current =
+        start_of(t) ? std::optional<Vec2>(clamp_to(w.arena, *start_of(t)))
+                    : current_of(e.robot_id, index >= 0 ? &w.robots[index].start_mm : nullptr);
     if (!current) {
       reject(fmt::format("robot {}: not in the world and never seen: target dropped", e.robot_id));
       continue;

@@ -28,6 +28,10 @@ struct CoreOptions {
   pso::Box box;
   std::uint64_t seed = 0;  ///< the engine's seed (pso::run_seed(world seed, run index))
   std::vector<std::uint32_t> robot_ids;  ///< particle k is robot_ids[k]
+  /// Where robot k stands before the placement (its start in the world), carried in the targets
+  /// of iteration 0; later targets carry the position the robot last sampled at. Empty: the
+  /// first targets carry no start (the planner then plans the placement from the poses).
+  std::vector<Eigen::Vector2d> starts;
   /// The barrier's margin: a robot that has not reported is lost when the swarm has made no
   /// progress for this long (time since the targets went out, or since the gateway last reported a
   /// robot of this iteration waiting for its slot, moving or arriving, whichever is later). Long

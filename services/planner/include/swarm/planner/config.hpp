@@ -17,10 +17,9 @@ struct PlannerConfig {
   /// world's field model; on real robots it would need sampling on the robot, which this service
   /// does not do, so strategy 2 is refused at start unless this is true (default true).
   bool strategy2_field_model = true;
-  int pose_wait_ms = 1000;  ///< how long to wait for a robot's first pose before using its start
-  /// How long to wait for a robot's arrival of the previous iteration before planning it from
-  /// its latest pose instead (see arrivals.hpp).
-  int arrival_wait_ms = 1000;
+  /// How long to wait for the first pose of a robot whose target carries no start before
+  /// planning it from its world start.
+  int pose_wait_ms = 1000;
   /// Starts closer than 2R by at most this much (robots stopped within their arrival tolerance)
   /// are planned with a radius just below half their distance; closer starts hold every robot.
   double start_overlap_tolerance_mm = 20.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The planner service's core, without DDS: IterationTargets + the robots' latest positions in,
+// The planner service's core, without DDS: IterationTargets (with the robots' starts) in,
 // IterationPlan (the DDS message) out, through libs/planning's plan_iteration. Pure and
 // deterministic: the rng is seeded from (world.seed, config.seed, iteration), so planning the same
 // iteration again (a restarted planner) gives the same plan bit for bit.
@@ -35,8 +35,11 @@ class IterationPlanner {
   /// map that cannot be planned on, or strategy 2 without a field model.
   explicit IterationPlanner(PlannerConfig config);
 
-  /// Plans one iteration. `poses` are the latest localization positions; robots of the world
-  /// without a pose stand at their world start. Never throws for bad targets or positions: a bad
+  /// Plans one iteration. Each robot with a target starts where its target says (the
+  /// optimizer's position of it, RobotTarget.start); a target without a finite start falls back
+  /// to the robot's pose in `poses` (the latest localization positions), then to its world start.
+  /// Robots of the world without a target stand at their pose, else their world start.
+  /// Never throws for bad targets or positions: a bad
   /// target holds its robot (goal = current, reason "rejected: ..."); a failure of the planning
   /// library holds every robot.
   PlanOutcome plan(const swarm::msg::IterationTargets& targets, const Positions& poses) const;
