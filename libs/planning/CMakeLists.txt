@@ -10,6 +10,7 @@ add_library(swarm_planning STATIC
   src/arrangement.cpp
   src/sequencing.cpp
   src/plan_iteration.cpp
+  src/repairs.cpp
   src/scenario_json.cpp
   src/plan_json.cpp
   src/svg.cpp

@@ -1,6 +1,7 @@
 #pragma once
 // The planner service's core, without DDS: IterationTargets (with the robots' starts) in,
-// IterationPlan (the DDS message) out, through libs/planning's plan_iteration. Pure and
+// IterationPlan (the DDS message) out, through libs/planning's plan_iteration and its swarm
+// repairs (swarm/planning/repairs.hpp): this class only translates messages. Pure and
 // deterministic: the rng is seeded from (world.seed, config.seed, iteration), so planning the same
 // iteration again (a restarted planner) gives the same plan bit for bit.
 #include <Eigen/Core>

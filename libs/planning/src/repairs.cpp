@@ -1,0 +1,153 @@
+#include "swarm/planning/repairs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bg.hpp"
+#include "stages.hpp"
+
+namespace swarm::planning {
+namespace {
+
+using detail::point_text;
+using detail::Vec2;
+
+constexpr int kStandingPasses =
+    3;  // plans of one iteration while pushing goals off standing robots
+
+double polyline_point_distance(const std::vector<Vec2>& line, const Vec2& p) {
+  if (line.size() == 1) return (line[0] - p).norm();
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    d = std::min(d, detail::point_segment_distance(p, line[i - 1], line[i]));
+  }
+  return d;
+}
+
+/// Whether one plan keeps the movers clear of the standing robots; pushes the goals that do not.
+struct StandingCheck {
+  bool violated = false;     // some mover ends or passes within 2R of a standing robot
+  bool pushed_now = false;   // some goal was pushed this pass (planning again may fix it)
+  std::string path_problem;  // the last path found passing a standing robot
+};
+
+StandingCheck check_standing(const IterationPlan& plan, const std::vector<Vec2>& starts,
+                             const std::vector<char>& standing, double two_r, double keep,
+                             std::vector<Vec2>& goals, std::vector<std::string>& pushed) {
+  StandingCheck c;
+  for (std::size_t m = 0; m < starts.size(); ++m) {
+    if (standing[m]) continue;
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      if (!standing[s]) continue;
+      const Vec2 end = plan.robots[m].final_target_mm;
+      if ((end - starts[s]).norm() < two_r) {
+        Vec2 away = end - starts[s];
+        if (away.norm() < 1e-9) away = starts[m] - starts[s];
+        if (away.norm() < 1e-9) away = Vec2(1.0, 0.0);
+        goals[m] = starts[s] + away.normalized() * keep;
+        pushed[m] = "kept 2R from a standing robot at " + point_text(starts[s]);
+        c.violated = c.pushed_now = true;
+      } else if (polyline_point_distance(plan.robots[m].waypoints_mm, starts[s]) < two_r) {
+        c.violated = true;
+        c.path_problem = "a path passes a standing robot at " + point_text(starts[s]);
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+std::optional<StartOverlap> relax_overlapping_starts(const PlanningOptions& options,
+                                                     const std::vector<Vec2>& starts,
+                                                     double tolerance_mm) {
+  if (!options.collision_avoidance) return std::nullopt;
+  StartOverlap o;
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < starts.size(); ++p) {
+    for (std::size_t q = p + 1; q < starts.size(); ++q) {
+      const double d = (starts[p] - starts[q]).norm();
+      if (d < closest) {
+        closest = d;
+        o.a = p;
+        o.b = q;
+      }
+    }
+  }
+  const double two_r = 2.0 * options.robot_radius_mm;
+  if (!(closest < two_r && two_r - closest <= tolerance_mm)) return std::nullopt;
+  o.distance_mm = closest;
+  o.options = options;
+  o.options.robot_radius_mm = 0.5 * closest - 0.01;
+  o.options.arrangement_slack_mm =
+      std::min(o.options.arrangement_slack_mm, o.options.robot_radius_mm);
+  o.options.arrangement_gap_mm =
+      std::min(o.options.arrangement_gap_mm, 0.5 * o.options.arrangement_slack_mm);
+  return o;
+}
+
+StandingClearPlan plan_clear_of_standing(const PlanningProblem& problem,
+                                         const PlanningOptions& nominal,
+                                         const std::vector<Vec2>& starts, std::vector<Vec2> goals,
+                                         const std::vector<char>& standing, const Sampler& sample,
+                                         std::uint64_t seed) {
+  const double two_r = 2.0 * problem.options().robot_radius_mm - 1e-6;
+  const double keep = 2.0 * nominal.robot_radius_mm + nominal.arrangement_slack_mm + 2.0;
+  StandingClearPlan out;
+  out.pushed.assign(starts.size(), std::string());
+  for (int pass = 0;; ++pass) {
+    Rng rng(seed);  // every pass plans with the same draws: only the pushed goals differ
+    out.plan = plan_iteration(problem, starts, goals, sample, rng);
+    if (!nominal.collision_avoidance) return out;
+    const StandingCheck c =
+        check_standing(out.plan, starts, standing, two_r, keep, goals, out.pushed);
+    if (!c.violated) return out;
+    if (!c.pushed_now || pass + 1 == kStandingPasses) {
+      out.failure =
+          c.path_problem.empty() ? "goals still within 2R of a standing robot" : c.path_problem;
+      return out;
+    }
+  }
+}
+
+SingleTurnPlan one_turn_per_robot(const IterationPlan& plan, const std::vector<char>& moves,
+                                  double two_r_mm) {
+  const std::size_t n = plan.robots.size();
+  const bool sequential = plan.mode == MoveMode::kSequential;
+  SingleTurnPlan out;
+  out.drive.resize(n);
+  out.dropped.resize(n);
+  out.slot.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& rp = plan.robots[k];
+    out.drive[k] = rp.waypoints_mm;
+    if (sequential && rp.turn_ends.size() > 1) {
+      out.drive[k].resize(rp.turn_ends.front() + 1);
+      out.dropped[k] = "second turn dropped (one move slot per robot): stops at " +
+                       point_text(out.drive[k].back());
+    }
+  }
+  if (!sequential) return out;
+  std::uint32_t next = 1;
+  std::vector<std::size_t> first_turn;
+  for (const std::size_t k : plan.turn_order) {
+    if (!moves[k] || out.slot[k] != 0) continue;
+    out.slot[k] = next++;
+    first_turn.push_back(k);
+  }
+  // A dropped second turn leaves its robot where later movers were planned to pass.
+  for (std::size_t a = 0; a < first_turn.size(); ++a) {
+    const std::size_t r = first_turn[a];
+    if (out.dropped[r].empty()) continue;
+    for (std::size_t b = a + 1; b < first_turn.size(); ++b) {
+      if (polyline_point_distance(out.drive[first_turn[b]], out.drive[r].back()) < two_r_mm) {
+        out.blocking = r;
+        return out;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace swarm::planning
