@@ -4,6 +4,7 @@
 add_library(swarm_planning STATIC
   src/obstacle_map.cpp
   src/problem.cpp
+  src/options_config.cpp
   src/workspace.cpp
   src/visibility.cpp
   src/static_strategies.cpp

@@ -155,6 +155,15 @@ TEST(ObstacleFile, BadInputNamesFileFieldAndValue) {
       "planning": {"robot_radius_mm": 80}, "sets": [{"obstacle_strategy": 1}]})");
   EXPECT_NE(e.find("planning.robot_radius_mm"), std::string::npos) << e;
 
+  // Planning numbers through the planning library's table: the path, range and value named.
+  e = error_of("range.json",
+               R"({"defaults": {"variant": "spso2011"}, "obstacles": ")" + kMap + R"(",
+      "sets": [{"obstacle_strategy": 2, "planning": {"boundary_max_samples": 2}}]})");
+  EXPECT_NE(e.find("range.json: sets[0].planning.boundary_max_samples: must be in [3, 1e+06] "
+                   "(got 2)"),
+            std::string::npos)
+      << e;
+
   e = error_of("noplanning.json",
                R"({"defaults": {"variant": "spso2011"}, "planning": {}, "sets": [{}]})");
   EXPECT_NE(e.find("planning"), std::string::npos) << e;

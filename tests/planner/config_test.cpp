@@ -49,6 +49,28 @@ TEST(PlannerConfig, BadFieldsAreInputErrorsNamingTheField) {
   EXPECT_THROW(config_from(R"({"backend": "sim"})"), InputError);  // the planner has no backend
 }
 
+TEST(PlannerConfig, PlanningNumbersAreCheckedByThePlanningLibrarysTable) {
+  // Values the planner's own ranges once let through, and the planning library then refused when
+  // the service started: now refused by the configuration, naming file, field and value.
+  for (const auto& [json, words] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"point_clearance_mm": 0})", "point_clearance_mm: must be in (0, 1000] (got 0)"},
+           {R"({"arrangement_slack_mm": 90})",
+            "arrangement_slack_mm: must be in (0, robot_radius_mm = 80] (got 90)"},
+           {R"({"arrangement_slack_mm": 20, "arrangement_gap_mm": 25})",
+            "arrangement_gap_mm: must be in [0, arrangement_slack_mm = 20) (got 25)"},
+           {R"({"boundary_max_samples": 2})",
+            "boundary_max_samples: must be in [3, 1e+06] (got 2)"}}) {
+    try {
+      config_from(json);
+      ADD_FAILURE() << "no error for " << json;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("test-config.json: " + words), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_NO_THROW(config_from(R"({"arrangement_slack_mm": 20, "arrangement_gap_mm": 12})"));
+}
+
 TEST(PlannerConfig, TheRemovedArrivalWaitIsAnUnknownFieldNamedInTheError) {
   // The targets carry each robot's start now; an old config naming the timeout of the former
   // arrival join is refused like every unknown field, naming it.

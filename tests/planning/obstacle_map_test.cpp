@@ -6,20 +6,13 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/planning/plan.hpp"
+#include "test_support.hpp"
 
 namespace swarm::planning {
 namespace {
 
+using testing::error_of;
 using V = Eigen::Vector2d;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 Polygon square(double cx, double cy, double half, std::string name = "box") {
   return rectangle(cx - half, cy - half, cx + half, cy + half, std::move(name));

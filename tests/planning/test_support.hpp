@@ -4,16 +4,28 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "swarm/core/error.hpp"
 #include "swarm/planning/plan.hpp"
 
 namespace swarm::planning::testing {
 
 using V = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
+
+/// The message of the InputError f throws, "" when it throws none.
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline double u01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {

@@ -8,6 +8,7 @@
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
+#include "swarm/planning/options_config.hpp"
 #include "swarm/planning/scenario.hpp"
 #include "swarm/pso/params_config.hpp"
 
@@ -52,13 +53,10 @@ PaperRow read_paper(const ConfigNode& node) {
 void read_planning(const ConfigNode& node, planning::PlanningOptions& o) {
   node.reject_unknown_keys({"point_clearance_mm", "strategy1_max_tries",
                             "boundary_sample_spacing_mm", "boundary_max_samples"});
-  o.point_clearance_mm = node.number("point_clearance_mm", o.point_clearance_mm, 1e-3, 1000.0);
-  o.strategy1_max_tries =
-      static_cast<int>(node.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
-  o.boundary_sample_spacing_mm =
-      node.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
-  o.boundary_max_samples =
-      static_cast<int>(node.integer("boundary_max_samples", o.boundary_max_samples, 3, 1000000));
+  planning::read_planning_options(node,
+                                  {"point_clearance_mm", "strategy1_max_tries",
+                                   "boundary_sample_spacing_mm", "boundary_max_samples"},
+                                  o);
 }
 
 std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& root,

@@ -1,45 +1,13 @@
 #include "swarm/planning/problem.hpp"
 
-#include <cmath>
-#include <sstream>
-
 #include "swarm/core/error.hpp"
+#include "swarm/planning/options_config.hpp"
 #include "workspace.hpp"
 
 namespace swarm::planning {
 namespace {
 
-std::string number_text(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
-void check_range(const char* field, double value, double lo, double hi, bool lo_open) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) {
-    std::ostringstream range;
-    range << "must be in " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-    throw_input_error("planning options", field, range.str(), number_text(value));
-  }
-}
-
-void validate(const PlanningOptions& o) {
-  check_range("robot_radius_mm", o.robot_radius_mm, 0.0, 10000.0, true);
-  check_range("point_clearance_mm", o.point_clearance_mm, 0.0, 1000.0, true);
-  check_range("repulsion_scale", o.repulsion_scale, 0.0, 1.0, true);
-  check_range("arrangement_slack_mm", o.arrangement_slack_mm, 0.0, o.robot_radius_mm, true);
-  if (!(o.arrangement_gap_mm >= 0.0 && o.arrangement_gap_mm < o.arrangement_slack_mm)) {
-    throw_input_error(
-        "planning options", "arrangement_gap_mm",
-        "must be in [0, arrangement_slack_mm = " + number_text(o.arrangement_slack_mm) + ")",
-        number_text(o.arrangement_gap_mm));
-  }
-  check_range("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1e6, false);
-  check_range("strategy1_max_tries", o.strategy1_max_tries, 1, 1e6, false);
-  check_range("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 0.0, 1e6, true);
-  check_range("boundary_max_samples", o.boundary_max_samples, 3, 1e6, false);
-}
+void validate(const PlanningOptions& o) { check_planning_options(o, "planning options"); }
 
 }  // namespace
 

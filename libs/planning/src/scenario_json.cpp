@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "swarm/core/error.hpp"
+#include "swarm/planning/options_config.hpp"
 #include "swarm/planning/scenario.hpp"
 
 namespace swarm::planning {
@@ -42,12 +43,6 @@ nlohmann::json polygon_json(const Polygon& p) {
   if (!p.name.empty()) out["name"] = p.name;
   out["vertices_mm"] = vertices;
   return out;
-}
-
-StaticStrategy parse_strategy(const std::string& s) {
-  if (s == "strategy1") return StaticStrategy::kRandomStep;
-  if (s == "strategy2") return StaticStrategy::kBug1;
-  return StaticStrategy::kNone;
 }
 
 }  // namespace
@@ -123,24 +118,12 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
     map = parse_obstacle_map(root);
   }
   PlanningOptions o;
-  o.robot_radius_mm = root.number("robot_radius_mm", o.robot_radius_mm, 1.0, 10000.0);
-  o.strategy = parse_strategy(
-      root.string("strategy", std::string("strategy1"), {"strategy1", "strategy2", "none"}));
-  o.collision_avoidance = root.boolean("collision_avoidance", o.collision_avoidance);
-  o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
-  o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 1e-3, 1000.0);
-  o.arrangement_slack_mm =
-      root.number("arrangement_slack_mm", o.arrangement_slack_mm, 1e-3, o.robot_radius_mm);
-  o.arrangement_gap_mm =
-      root.number("arrangement_gap_mm", o.arrangement_gap_mm, 0.0, o.robot_radius_mm);
-  o.arrangement_max_sweeps = static_cast<int>(
-      root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 1000000));
-  o.strategy1_max_tries =
-      static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 1000000));
-  o.boundary_sample_spacing_mm =
-      root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 1e6);
-  o.boundary_max_samples =
-      static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 3, 1000000));
+  read_planning_options(
+      root,
+      {"robot_radius_mm", "strategy", "collision_avoidance", "repulsion_scale",
+       "point_clearance_mm", "arrangement_slack_mm", "arrangement_gap_mm", "arrangement_max_sweeps",
+       "strategy1_max_tries", "boundary_sample_spacing_mm", "boundary_max_samples"},
+      o);
 
   Scenario scenario{root.source(), std::move(*map), o, 1, std::nullopt, {}};
   scenario.seed = static_cast<std::uint64_t>(

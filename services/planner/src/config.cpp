@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "swarm/core/error.hpp"
+#include "swarm/planning/options_config.hpp"
 
 namespace swarm::planner {
 
@@ -22,26 +23,14 @@ PlannerConfig parse_config(const ConfigNode& root) {
                             "seed", "world", "run_id", "domain"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
-  auto& o = c.options;
-  const std::string strategy =
-      root.string("strategy", std::string("strategy1"), {"none", "strategy1", "strategy2"});
-  o.strategy = strategy == "none"        ? planning::StaticStrategy::kNone
-               : strategy == "strategy2" ? planning::StaticStrategy::kBug1
-                                         : planning::StaticStrategy::kRandomStep;
-  o.collision_avoidance = root.boolean("collision_avoidance", true);
-  o.robot_radius_mm = c.world.robot_radius_mm;
-  o.point_clearance_mm = root.number("point_clearance_mm", o.point_clearance_mm, 0.0, 1000.0);
-  o.repulsion_scale = root.number("repulsion_scale", o.repulsion_scale, 1e-6, 1.0);
-  o.arrangement_slack_mm = root.number("arrangement_slack_mm", o.arrangement_slack_mm, 0.0, 1000.0);
-  o.arrangement_gap_mm = root.number("arrangement_gap_mm", o.arrangement_gap_mm, 0.0, 1000.0);
-  o.arrangement_max_sweeps =
-      static_cast<int>(root.integer("arrangement_max_sweeps", o.arrangement_max_sweeps, 1, 100000));
-  o.strategy1_max_tries =
-      static_cast<int>(root.integer("strategy1_max_tries", o.strategy1_max_tries, 1, 100000));
-  o.boundary_sample_spacing_mm =
-      root.number("boundary_sample_spacing_mm", o.boundary_sample_spacing_mm, 1.0, 100000.0);
-  o.boundary_max_samples =
-      static_cast<int>(root.integer("boundary_max_samples", o.boundary_max_samples, 1, 1000000));
+  // The numbers' ranges are the planning library's own (swarm/planning/options_config.hpp).
+  c.options.robot_radius_mm = c.world.robot_radius_mm;
+  planning::read_planning_options(
+      root,
+      {"strategy", "collision_avoidance", "point_clearance_mm", "repulsion_scale",
+       "arrangement_slack_mm", "arrangement_gap_mm", "arrangement_max_sweeps",
+       "strategy1_max_tries", "boundary_sample_spacing_mm", "boundary_max_samples"},
+      c.options);
   c.strategy2_field_model = root.boolean("strategy2_field_model", true);
   c.pose_wait_ms = static_cast<int>(root.integer("pose_wait_ms", 1000, 0, 600000));
   c.start_overlap_tolerance_mm = root.number("start_overlap_tolerance_mm", 20.0, 0.0, 1000.0);
