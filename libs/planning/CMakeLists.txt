@@ -4,12 +4,14 @@
 add_library(swarm_planning STATIC
   src/obstacle_map.cpp
   src/problem.cpp
+  src/options_config.cpp
   src/workspace.cpp
   src/visibility.cpp
   src/static_strategies.cpp
   src/arrangement.cpp
   src/sequencing.cpp
   src/plan_iteration.cpp
+  src/repairs.cpp
   src/scenario_json.cpp
   src/plan_json.cpp
   src/svg.cpp
