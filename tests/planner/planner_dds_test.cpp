@@ -39,7 +39,7 @@ class PlannerHarness {
     options_.domain = test_domain();
     options_.duration_s = seconds;
     options_.run_id = "planner-dds-test";
-    service_ = std::thread([this, config] { summary_ = run(config, options_); });
+    service_ = std::thread([this, config] { summary_ = PlannerService(config, options_).run(); });
     pose_thread_ = std::thread([this, poses] {
       while (!stop_) {
         for (const auto& [id, p] : poses) {
@@ -79,7 +79,7 @@ class PlannerHarness {
     std::lock_guard<std::mutex> lock(mutex_);
     return plans_.size();
   }
-  RunSummary summary() const { return summary_; }
+  PlannerSummary summary() const { return summary_; }
 
  private:
   static swarm::dds::ParticipantOptions participant_options() {
@@ -96,7 +96,7 @@ class PlannerHarness {
   swarm::dds::Reader<swarm::msg::IterationPlan> plans_reader_;
   swarm::service::CommonOptions options_;
   std::atomic<bool> stop_{false};
-  RunSummary summary_;
+  PlannerSummary summary_;
   std::thread service_, pose_thread_;
 };
 

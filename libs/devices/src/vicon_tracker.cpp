@@ -151,21 +151,11 @@ void ViconTracker::update_rate(long long now_ns) {
   }
 }
 
-ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::size_t size,
-                                               long long receive_ns) {
-  Output out;
-  const auto decoded = codecs::decode_vicon_datagram(data, size);
-  if (!decoded.ok()) {
-    ++stats_.rejected;
-    ++stats_.rejected_by_reason[decoded.error];
-    return out;
-  }
-  const auto& dg = decoded.value;
-  const std::uint32_t frame = dg.frame_number;
+bool ViconTracker::accept_frame(std::uint32_t frame, long long receive_ns) {
   if (have_frame_ && frame <= last_frame_) {
     if (last_frame_ - frame < kRestartFrames) {
       ++stats_.out_of_order;
-      return out;
+      return false;
     }
     ++stats_.restarts;
     have_offset_ = false;
@@ -187,11 +177,10 @@ ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::si
   have_frame_ = true;
   last_frame_ = frame;
   last_receive_ns_ = receive_ns;
-  ++stats_.datagrams;
-  stats_.non_finite += dg.non_finite_objects;
-  arrivals_.push_back(receive_ns);
+  return true;
+}
 
-  const long long source_ns = source_stamp(frame, receive_ns);
+void ViconTracker::note_latency(long long source_ns, long long receive_ns) {
   const long long latency = receive_ns - source_ns;
   stats_.latency_last_ns = latency;
   stats_.latency_min_ns = latency_count_ == 0 ? latency : std::min(stats_.latency_min_ns, latency);
@@ -199,51 +188,72 @@ ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::si
   latency_sum_ns_ += static_cast<double>(latency);
   ++latency_count_;
   stats_.latency_mean_ns = latency_sum_ns_ / static_cast<double>(latency_count_);
+}
 
-  std::vector<bool> present(tracks_.size(), false);
-  for (const auto& obj : dg.objects) {
-    const auto it = by_name_.find(obj.name);
-    if (it == by_name_.end()) {
-      ++stats_.unknown_objects;
-      if (unknown_names_.size() < kMaxUnknownNamesLogged &&
-          unknown_names_.insert(obj.name).second) {
-        log_to(log_, LogLevel::kInfo, "vicon: object '" + obj.name + "' maps to no robot; ignored");
-      }
-      continue;
+void ViconTracker::track_object(const codecs::ViconObject& obj, std::uint32_t frame,
+                                long long source_ns, long long receive_ns,
+                                std::vector<bool>& present, Output& out) {
+  const auto it = by_name_.find(obj.name);
+  if (it == by_name_.end()) {
+    ++stats_.unknown_objects;
+    if (unknown_names_.size() < kMaxUnknownNamesLogged && unknown_names_.insert(obj.name).second) {
+      log_to(log_, LogLevel::kInfo, "vicon: object '" + obj.name + "' maps to no robot; ignored");
     }
-    Track& t = tracks_[it->second];
-    if (present[it->second]) continue;  // the same name twice in one frame: keep the first
-    present[it->second] = true;
-    TrackedPose p;
-    p.robot_id = t.robot.robot_id;
-    p.object_name = obj.name;
-    p.frame_number = frame;
-    p.x_mm = obj.translation_mm[0];
-    p.y_mm = obj.translation_mm[1];
-    p.z_mm = obj.translation_mm[2];
-    p.rot_x_rad = obj.rotation_rad[0];
-    p.rot_y_rad = obj.rotation_rad[1];
-    p.rot_z_rad = obj.rotation_rad[2];
-    p.heading_rad = obj.rotation_rad[2];
-    p.source_stamp_ns = source_ns;
-    p.receive_stamp_ns = receive_ns;
-    if (t.seen && frame - t.last_frame > config_.max_frame_gap) p.flags |= kFrameGap;
-    t.repeats = (t.seen && same_values(obj, t.last)) ? t.repeats + 1 : 1;
-    t.seen = true;
-    t.last = obj;
-    t.last_frame = frame;
-    if (t.repeats >= config_.repeat_frames) {
-      p.flags |= kRepeated;
-      p.stale = true;
-      set_stale(t, true, kRepeated, frame, receive_ns, out.changes);
-    } else if (t.repeats == 1) {
-      t.last_fresh_ns = receive_ns;
-      set_stale(t, false, kFresh, frame, receive_ns, out.changes);
-    }
-    // (a value repeated fewer than repeat_frames times is passed on but does not refresh age)
-    ++stats_.poses;
-    out.poses.push_back(std::move(p));
+    return;
   }
+  Track& t = tracks_[it->second];
+  if (present[it->second]) return;  // the same name twice in one frame: keep the first
+  present[it->second] = true;
+  TrackedPose p;
+  p.robot_id = t.robot.robot_id;
+  p.object_name = obj.name;
+  p.frame_number = frame;
+  p.x_mm = obj.translation_mm[0];
+  p.y_mm = obj.translation_mm[1];
+  p.z_mm = obj.translation_mm[2];
+  p.rot_x_rad = obj.rotation_rad[0];
+  p.rot_y_rad = obj.rotation_rad[1];
+  p.rot_z_rad = obj.rotation_rad[2];
+  p.heading_rad = obj.rotation_rad[2];
+  p.source_stamp_ns = source_ns;
+  p.receive_stamp_ns = receive_ns;
+  if (t.seen && frame - t.last_frame > config_.max_frame_gap) p.flags |= kFrameGap;
+  t.repeats = (t.seen && same_values(obj, t.last)) ? t.repeats + 1 : 1;
+  t.seen = true;
+  t.last = obj;
+  t.last_frame = frame;
+  if (t.repeats >= config_.repeat_frames) {
+    p.flags |= kRepeated;
+    p.stale = true;
+    set_stale(t, true, kRepeated, frame, receive_ns, out.changes);
+  } else if (t.repeats == 1) {
+    t.last_fresh_ns = receive_ns;
+    set_stale(t, false, kFresh, frame, receive_ns, out.changes);
+  }
+  // (a value repeated fewer than repeat_frames times is passed on but does not refresh age)
+  ++stats_.poses;
+  out.poses.push_back(std::move(p));
+}
+
+ViconTracker::Output ViconTracker::on_datagram(const std::uint8_t* data, std::size_t size,
+                                               long long receive_ns) {
+  Output out;
+  const auto decoded = codecs::decode_vicon_datagram(data, size);
+  if (!decoded.ok()) {
+    ++stats_.rejected;
+    ++stats_.rejected_by_reason[decoded.error];
+    return out;
+  }
+  const auto& dg = decoded.value;
+  const std::uint32_t frame = dg.frame_number;
+  if (!accept_frame(frame, receive_ns)) return out;
+  ++stats_.datagrams;
+  stats_.non_finite += dg.non_finite_objects;
+  arrivals_.push_back(receive_ns);
+  const long long source_ns = source_stamp(frame, receive_ns);
+  note_latency(source_ns, receive_ns);
+  std::vector<bool> present(tracks_.size(), false);
+  for (const auto& obj : dg.objects) track_object(obj, frame, source_ns, receive_ns, present, out);
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     Track& t = tracks_[i];
     if (!present[i] && frame - t.last_frame >= config_.missing_frames) {

@@ -2,33 +2,38 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <mutex>
+#include <deque>
 #include <optional>
 #include <set>
+#include <variant>
 
+#include "swarm/core/log_throttle.hpp"
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/planner/iteration_planner.hpp"
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/inbox.hpp"
+#include "swarm/service/stop_signal.hpp"
 
 namespace swarm::planner {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-/// What the DDS callbacks hand to the planning loop.
-struct Inbox {
-  std::mutex mutex;
-  std::condition_variable wake;
-  Positions poses;
-  std::optional<swarm::msg::IterationTargets> targets;  // the latest, not yet planned
-  SteadyClock::time_point targets_at;
-  std::uint64_t targets_received = 0;  // counts arrivals, so the loop never sleeps on unseen ones
-  std::uint64_t bad_poses = 0;
+/// Targets as they came off the bus, with the moment they did (the first-pose wait's clock).
+struct ReceivedTargets {
+  swarm::msg::IterationTargets targets;
+  SteadyClock::time_point at;
 };
+
+/// What the DDS threads hand to the planning loop: targets wake it (they are planned at once);
+/// poses wait for its next look.
+using Input = std::variant<ReceivedTargets, swarm::msg::RobotPose>;
+
+/// The loop's longest wait for targets (it then looks again: shutdown, the wait for first poses).
+constexpr auto kIdleWait = std::chrono::milliseconds(20);
 
 constexpr std::size_t kMaxProblemLinesPerIteration = 10;  // the log stays readable on bad input
 
@@ -46,37 +51,54 @@ std::vector<std::uint32_t> planned_from_poses(const world::World& world,
   return out;
 }
 
-/// The planning loop's side of the inbox: which targets to plan next, and when.
+/// Which targets to plan next, and when: the latest targets not planned yet, and the poses.
 class JobQueue {
  public:
-  JobQueue(const PlannerConfig& config, Inbox& inbox, swarm::service::HealthReporter& health,
-           RunSummary& summary)
-      : config_(config), inbox_(inbox), health_(health), summary_(summary) {}
+  JobQueue(const PlannerConfig& config, swarm::service::HealthReporter& health,
+           PlannerSummary& summary)
+      : config_(config), health_(health), summary_(summary) {}
 
-  /// Waits up to 20 ms for new targets; returns the targets to plan now with the poses to plan
-  /// them with, or nothing (no new targets, already planned, or a first pose still awaited).
+  /// Takes in what the inbox held: the latest targets win, each pose replaces its robot's.
+  void absorb(std::deque<Input> inputs) {
+    std::uint64_t bad = 0;
+    for (auto& input : inputs) {
+      if (auto* t = std::get_if<ReceivedTargets>(&input)) {
+        targets_ = std::move(*t);
+        continue;
+      }
+      const auto& p = std::get<swarm::msg::RobotPose>(input);
+      if (!std::isfinite(p.x_mm()) || !std::isfinite(p.y_mm())) {
+        ++bad;
+      } else {
+        poses_[p.robot_id()] = {p.x_mm(), p.y_mm()};
+      }
+    }
+    if (bad == 0) return;
+    health_.count_rejected(bad);
+    summary_.rejected += bad;
+    bad_poses_ += bad;
+    if (auto quiet = problems_.admit("pose")) {
+      spdlog::warn("{} pose(s) with non-finite positions dropped so far{}", bad_poses_,
+                   swarm::LogThrottle::more(*quiet));
+    }
+  }
+
+  /// The targets to plan now with the poses to plan them with, or nothing (no new targets,
+  /// already planned, or a first pose still awaited).
   std::optional<std::pair<swarm::msg::IterationTargets, Positions>> next() {
-    auto log = spdlog::default_logger();
-    std::unique_lock<std::mutex> lock(inbox_.mutex);
-    // New targets (also when they came while it was planning) wake the loop at once; otherwise it
-    // looks every 20 ms (shutdown, the wait for first poses).
-    inbox_.wake.wait_for(lock, std::chrono::milliseconds(20),
-                         [&] { return inbox_.targets_received != targets_seen_; });
-    targets_seen_ = inbox_.targets_received;
-    count_bad_poses();
-    if (!inbox_.targets) return std::nullopt;
-    const auto& t = *inbox_.targets;
+    if (!targets_) return std::nullopt;
+    const auto& t = targets_->targets;
     const auto verdict = gate_.check(t.header().run_id().to_string(), t.iteration());
     if (verdict != IterationGate::Verdict::kPlan) {
-      log->debug("targets of iteration {} {}", t.iteration(),
-                 verdict == IterationGate::Verdict::kStale ? "are stale" : "are already planned");
-      inbox_.targets.reset();
+      spdlog::debug(
+          "targets of iteration {} {}", t.iteration(),
+          verdict == IterationGate::Verdict::kStale ? "are stale" : "are already planned");
+      targets_.reset();
       return std::nullopt;
     }
-    if (!first_poses_in(t)) return std::nullopt;
-    std::pair<swarm::msg::IterationTargets, Positions> job{std::move(*inbox_.targets),
-                                                           inbox_.poses};
-    inbox_.targets.reset();
+    if (!first_poses_in(*targets_)) return std::nullopt;
+    std::pair<swarm::msg::IterationTargets, Positions> job{std::move(targets_->targets), poses_};
+    targets_.reset();
     return job;
   }
 
@@ -85,44 +107,34 @@ class JobQueue {
   }
 
  private:
-  void count_bad_poses() {
-    if (inbox_.bad_poses <= bad_poses_counted_) return;
-    health_.count_rejected(inbox_.bad_poses - bad_poses_counted_);
-    summary_.rejected += inbox_.bad_poses - bad_poses_counted_;
-    spdlog::default_logger()->warn("{} pose(s) with non-finite positions dropped so far",
-                                   inbox_.bad_poses);
-    bad_poses_counted_ = inbox_.bad_poses;
-  }
-
   /// A robot planned from its pose is waited for (once per robot, up to pose_wait_ms after the
   /// targets came) until its first pose is in; after that it is planned from its world start.
-  bool first_poses_in(const swarm::msg::IterationTargets& t) {
+  bool first_poses_in(const ReceivedTargets& received) {
     std::vector<std::uint32_t> missing;
-    for (const auto id : planned_from_poses(config_.world, t)) {
-      if (!inbox_.poses.count(id) && !waited_out_.count(id)) missing.push_back(id);
+    for (const auto id : planned_from_poses(config_.world, received.targets)) {
+      if (!poses_.count(id) && !waited_out_.count(id)) missing.push_back(id);
     }
     if (missing.empty()) return true;
     const auto pose_wait = std::chrono::milliseconds(config_.pose_wait_ms);
-    if (SteadyClock::now() - std::max(started_, inbox_.targets_at) < pose_wait) return false;
+    if (SteadyClock::now() - std::max(started_, received.at) < pose_wait) return false;
     for (const auto id : missing) {
-      spdlog::default_logger()->warn(
-          "no pose of robot {} within {} ms: planning from its world "
-          "start",
-          id, config_.pose_wait_ms);
+      spdlog::warn("no pose of robot {} within {} ms: planning from its world start", id,
+                   config_.pose_wait_ms);
       waited_out_.insert(id);
     }
     return true;
   }
 
   const PlannerConfig& config_;
-  Inbox& inbox_;
   swarm::service::HealthReporter& health_;
-  RunSummary& summary_;
+  PlannerSummary& summary_;
   const SteadyClock::time_point started_ = SteadyClock::now();
+  Positions poses_;
+  std::optional<ReceivedTargets> targets_;  // the latest, not yet planned
   IterationGate gate_;
   std::set<std::uint32_t> waited_out_;  // robots whose first pose never came
-  std::uint64_t targets_seen_ = 0;
-  std::uint64_t bad_poses_counted_ = 0;
+  std::uint64_t bad_poses_ = 0;
+  swarm::LogThrottle problems_;
 };
 
 /// The planner's problems (capped per iteration) and notes, into the log.
@@ -158,75 +170,96 @@ void report_published(const swarm::msg::IterationPlan& message, bool fallback,
 
 }  // namespace
 
-RunSummary run(const PlannerConfig& config, const swarm::service::CommonOptions& options) {
-  auto log = spdlog::default_logger();
-  const IterationPlanner planner(config);  // before DDS: a bad map or option fails fast
-  const auto po = swarm::service::participant_options(options, config.domain, "swarm-planner");
-  swarm::dds::Participant participant(po);
-  const std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
-  auto clock = swarm::service::make_clock(config.world.clock, participant);
-  swarm::service::HealthReporter health(participant, "planner", "", run_id);
+class PlannerService::Impl {
+ public:
+  Impl(const PlannerConfig& config, const swarm::service::CommonOptions& options)
+      : config_(config),
+        planner_(config_),  // before DDS: a bad map or option fails fast
+        participant_options_(
+            swarm::service::participant_options(options, config.domain, "swarm-planner")),
+        participant_(participant_options_),
+        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
+        clock_(swarm::service::make_clock(config.world.clock, participant_)),
+        health_(participant_, "planner", "", run_id_),
+        writer_(participant_, swarm::dds::topics::kPlans),
+        queue_(config_, health_, summary_),
+        poses_(participant_, swarm::dds::topics::kPoses,
+               [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
+                 health_.count_in();
+                 inbox_.push_quietly(p);
+               }),
+        targets_(participant_, swarm::dds::topics::kTargets,
+                 [this](const swarm::msg::IterationTargets& t,
+                        const eprosima::fastdds::dds::SampleInfo&) {
+                   health_.count_in();
+                   inbox_.push(ReceivedTargets{t, SteadyClock::now()});
+                 }),
+        stop_(options.duration_s) {}
 
-  Inbox inbox;
-  swarm::dds::Writer<swarm::msg::IterationPlan> writer(participant, swarm::dds::topics::kPlans);
-  swarm::dds::Reader<swarm::msg::RobotPose> poses(
-      participant, swarm::dds::topics::kPoses,
-      [&](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
-        health.count_in();
-        std::lock_guard<std::mutex> lock(inbox.mutex);
-        if (!std::isfinite(p.x_mm()) || !std::isfinite(p.y_mm())) {
-          ++inbox.bad_poses;
-          return;
-        }
-        inbox.poses[p.robot_id()] = {p.x_mm(), p.y_mm()};
-      });
-  swarm::dds::Reader<swarm::msg::IterationTargets> targets(
-      participant, swarm::dds::topics::kTargets,
-      [&](const swarm::msg::IterationTargets& t, const eprosima::fastdds::dds::SampleInfo&) {
-        health.count_in();
-        {
-          std::lock_guard<std::mutex> lock(inbox.mutex);
-          inbox.targets = t;
-          inbox.targets_at = SteadyClock::now();
-          ++inbox.targets_received;
-        }
-        inbox.wake.notify_one();
-      });
-
-  log->info(
-      "planning with {} for {} robot(s) among {} obstacle(s) (collision avoidance {}{}) on "
-      "domain {}",
-      planning::to_string(config.options.strategy), config.world.robots.size(),
-      config.world.obstacles->obstacles().size(), config.options.collision_avoidance ? "on" : "off",
-      planner.pass_through() ? ": targets pass through unchanged" : "", po.domain_id);
-  health.set(swarm::service::HealthLevel::Ok, "waiting for targets");
-
-  RunSummary summary;
-  JobQueue queue(config, inbox, health, summary);
-  swarm::Deadline deadline(options.duration_s);
-  while (!swarm::Shutdown::requested() && !deadline.expired()) {
-    const auto job = queue.next();
-    if (!job) continue;
-    const auto& [job_targets, positions] = *job;
-    const PlanOutcome outcome = planner.plan(job_targets, positions);
-    auto message = outcome.message;
-    message.header().stamp_ns(clock->now_ns());
-    message.header().run_id(run_id.empty() ? job_targets.header().run_id().to_string() : run_id);
-    log_outcome(outcome, job_targets.iteration());
-    health.count_rejected(outcome.rejected);
-    summary.rejected += outcome.rejected;
-    if (!writer.write(message)) {
-      log->error("iteration {}: the plan could not be published", job_targets.iteration());
-      health.set(swarm::service::HealthLevel::Error, "cannot publish plans");
-      continue;  // not marked planned: the next targets sample (or a restart) tries again
+  PlannerSummary run() {
+    spdlog::info(
+        "planning with {} for {} robot(s) among {} obstacle(s) (collision avoidance {}{}) on "
+        "domain {}",
+        planning::to_string(config_.options.strategy), config_.world.robots.size(),
+        config_.world.obstacles->obstacles().size(),
+        config_.options.collision_avoidance ? "on" : "off",
+        planner_.pass_through() ? ": targets pass through unchanged" : "",
+        participant_options_.domain_id);
+    health_.set(swarm::service::HealthLevel::Ok, "waiting for targets");
+    while (!stop_.requested()) {
+      queue_.absorb(inbox_.take(kIdleWait));
+      if (const auto job = queue_.next()) plan(job->first, job->second);
     }
-    queue.mark_planned(job_targets);
-    ++summary.plans;
-    report_published(message, outcome.fallback, health);
+    spdlog::info("stopping: {} plan(s) published, {} input(s) rejected", summary_.plans,
+                 summary_.rejected);
+    return summary_;
   }
-  log->info("stopping: {} plan(s) published, {} input(s) rejected", summary.plans,
-            summary.rejected);
-  return summary;
-}
+
+  void stop() {
+    stop_.request();
+    inbox_.wake();
+  }
+
+ private:
+  void plan(const swarm::msg::IterationTargets& targets, const Positions& positions) {
+    const PlanOutcome outcome = planner_.plan(targets, positions);
+    auto message = outcome.message;
+    message.header().stamp_ns(clock_->now_ns());
+    message.header().run_id(run_id_.empty() ? targets.header().run_id().to_string() : run_id_);
+    log_outcome(outcome, targets.iteration());
+    health_.count_rejected(outcome.rejected);
+    summary_.rejected += outcome.rejected;
+    if (!writer_.write(message)) {
+      spdlog::error("iteration {}: the plan could not be published", targets.iteration());
+      health_.set(swarm::service::HealthLevel::Error, "cannot publish plans");
+      return;  // not marked planned: the next targets sample (or a restart) tries again
+    }
+    queue_.mark_planned(targets);
+    ++summary_.plans;
+    report_published(message, outcome.fallback, health_);
+  }
+
+  const PlannerConfig config_;
+  const IterationPlanner planner_;
+  const swarm::dds::ParticipantOptions participant_options_;
+  swarm::dds::Participant participant_;
+  const std::string run_id_;
+  std::unique_ptr<swarm::service::Clock> clock_;
+  swarm::service::HealthReporter health_;
+  swarm::dds::Writer<swarm::msg::IterationPlan> writer_;
+  PlannerSummary summary_;
+  JobQueue queue_;
+  swarm::service::Inbox<Input> inbox_;
+  swarm::dds::Reader<swarm::msg::RobotPose> poses_;
+  swarm::dds::Reader<swarm::msg::IterationTargets> targets_;
+  swarm::service::StopSignal stop_;
+};
+
+PlannerService::PlannerService(const PlannerConfig& config,
+                               const swarm::service::CommonOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+PlannerService::~PlannerService() = default;
+PlannerSummary PlannerService::run() { return impl_->run(); }
+void PlannerService::stop() { impl_->stop(); }
 
 }  // namespace swarm::planner

@@ -148,6 +148,12 @@ class ViconTracker {
   void set_stale(Track& t, bool stale, std::uint8_t reasons, std::uint32_t frame, long long now,
                  std::vector<StalenessChange>& out);
   long long source_stamp(std::uint32_t frame, long long receive_ns);
+  /// Frame order and arrival statistics; false for a frame out of order (dropped).
+  bool accept_frame(std::uint32_t frame, long long receive_ns);
+  void note_latency(long long source_ns, long long receive_ns);
+  /// One object of the frame: its pose into `out` and its track's staleness.
+  void track_object(const codecs::ViconObject& obj, std::uint32_t frame, long long source_ns,
+                    long long receive_ns, std::vector<bool>& present, Output& out);
   void update_rate(long long now_ns);
 
   ViconConfig config_;
