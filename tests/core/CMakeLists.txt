@@ -1,1 +1,1 @@
-swarm_add_unit_test(test_core SOURCES config_test.cpp LIBS swarm_core)
+swarm_add_unit_test(test_core SOURCES config_test.cpp random_test.cpp LIBS swarm_core)

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/random.hpp"
 
 namespace swarm::devices {
 namespace asio = boost::asio;
@@ -22,10 +23,8 @@ ViconEmulator::ViconEmulator(asio::io_context& io, ViconEmulatorOptions options)
 
 double ViconEmulator::noise() {
   if (options_.noise_mm <= 0.0) return 0.0;
-  // Box-Muller on the project's own uniform draw, so a seed gives the same noise everywhere.
-  const double u1 = (static_cast<double>(rng_() >> 11) + 1.0) * 0x1.0p-53;
-  const double u2 = static_cast<double>(rng_() >> 11) * 0x1.0p-53;
-  return options_.noise_mm * std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  // The project's own normal mapping, so a seed gives the same noise with every standard library.
+  return options_.noise_mm * swarm::core::standard_normal(rng_);
 }
 
 bool ViconEmulator::send(const ViconFrame& frame) {

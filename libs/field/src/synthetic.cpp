@@ -9,26 +9,19 @@
 #include <vector>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/random.hpp"
 #include "swarm/field/grid_field.hpp"
 
 namespace swarm::field {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
-/// Uniform in (0, 1]: never 0, so log() in Box-Muller is finite.
-double u01_open_low(std::mt19937_64& rng) {
-  return (static_cast<double>(rng() >> 11) + 1.0) * 0x1.0p-53;
-}
-
 /// n standard normal numbers by Box-Muller, both outputs of each pair used.
 std::vector<double> standard_normals(std::mt19937_64& rng, std::size_t n) {
   std::vector<double> out(n);
   for (std::size_t i = 0; i < n; i += 2) {
-    const double r = std::sqrt(-2.0 * std::log(u01_open_low(rng)));
-    const double t = kTwoPi * u01_open_low(rng);
-    out[i] = r * std::cos(t);
-    if (i + 1 < n) out[i + 1] = r * std::sin(t);
+    const auto [a, b] = swarm::core::standard_normal_pair(rng);
+    out[i] = a;
+    if (i + 1 < n) out[i + 1] = b;
   }
   return out;
 }

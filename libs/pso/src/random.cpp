@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "swarm/core/random.hpp"
+
 namespace swarm::pso {
 
 namespace {
@@ -37,16 +39,11 @@ bool Rng::set_state(const std::string& text) {
 }
 
 std::uint64_t run_seed(std::uint64_t set_seed, std::uint64_t run) {
-  // SplitMix64 finaliser over a combination of both; consecutive runs get unrelated seeds.
-  std::uint64_t z = set_seed * 0x9E3779B97F4A7C15ull + run + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  // A second round so that (seed, run) and (seed + 1, run - golden) do not collide trivially.
-  z += 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  // Two rounds of SplitMix64 over a combination of both, so consecutive runs get unrelated seeds
+  // and (seed, run) and (seed + 1, run - golden) do not collide trivially. The offset is the
+  // original formula's constant less SplitMix64's increment (unsigned, wraps by design).
+  constexpr std::uint64_t kOffset = 0x632BE59BD9B4E019ull - 0x9E3779B97F4A7C15ull;
+  return core::splitmix64(core::splitmix64(set_seed * 0x9E3779B97F4A7C15ull + run + kOffset));
 }
 
 }  // namespace swarm::pso

@@ -7,26 +7,14 @@
 #include <vector>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/random.hpp"
 #include "swarm/rssi/rssi_source.hpp"
 #include "swarm/rssi/xbee_rssi_source.hpp"
 
 namespace swarm::rssi {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-/// Box-Muller on the project's own uniforms: defined by the project, not the standard library.
-double gaussian(std::mt19937_64& rng) {
-  const double u1 = std::max(uniform01(rng), 1e-300), u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
-}
+using swarm::core::splitmix64;
 
 class SimRssiSource : public RssiSource {
  public:
@@ -73,7 +61,8 @@ Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureR
   std::vector<double> readings(static_cast<std::size_t>(config.samples));
   double sum = 0.0;
   for (auto& reading : readings) {
-    reading = config.noise_db > 0 ? truth + config.noise_db * gaussian(rng) : truth;
+    reading =
+        config.noise_db > 0 ? truth + config.noise_db * swarm::core::standard_normal(rng) : truth;
     if (config.quantize_dbm) reading = std::round(reading);
     sum += reading;
   }
