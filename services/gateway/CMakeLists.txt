@@ -1,8 +1,8 @@
 # swarm-gateway: plans -> robots -> robot status; the sim backend is also the run's clock master.
-# swarm_gateway_core is the pure part (kinematics, plan executor, pose safety, clock stepping,
+# swarm_gateway_core is the pure part (plan executor, clock stepping,
 # config, backends) that the unit tests link without DDS; swarm_gateway_service adds the DDS shell.
 add_library(swarm_gateway_core STATIC
-  src/kinematics.cpp src/sim_backend.cpp src/plan_executor.cpp src/pose_safety.cpp
+  src/sim_backend.cpp src/plan_executor.cpp
   src/clock_stepper.cpp src/config.cpp src/backend_factory.cpp src/xbee_backend.cpp
   src/mixed_backend.cpp)
 target_include_directories(swarm_gateway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,13 +1,10 @@
-// The waypoint controller on a kinematic unicycle, the firmware's behaviour (deadman, go-to) on
-// the simulated Shield-Bot, and the pose-stale guard.
+// The waypoint controller on a kinematic unicycle, and the firmware's behaviour (deadman, go-to)
+// on the simulated Shield-Bot. The pose-stale guard has its own file.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "fake_port.hpp"
 #include "swarm/core/error.hpp"
-#include "swarm/devices/pose_stale_guard.hpp"
-#include "swarm/devices/robot_commander.hpp"
 #include "swarm/devices/simulated_shieldbot.hpp"
 #include "swarm/devices/waypoint_controller.hpp"
 
@@ -119,6 +116,8 @@ TEST(ShieldBotBehaviour, DeadmanStopsTheRobotWhenCommandsStop) {
   EXPECT_EQ(bot.behaviour().wheels().left_mm_s, 0.0f);
   bot.advance(3000);
   EXPECT_NEAR(bot.pose().x_mm, 50.0, 0.5);  // it stayed where it stopped
+  // The body is the project's robot model: its odometer is the straight path driven.
+  EXPECT_NEAR(bot.odometer_mm(), bot.pose().x_mm, 1e-9);
 }
 
 TEST(ShieldBotBehaviour, HeartbeatsKeepItGoingAndSetTheTimeout) {
@@ -185,44 +184,6 @@ TEST(ShieldBotBehaviour, GoToArrivesByDeadReckoningFromTheCommandedPose) {
   EXPECT_EQ(bot.behaviour().mode(), robot::RobotMode::kArrived);
   EXPECT_LT(std::hypot(bot.pose().x_mm - 600, bot.pose().y_mm - 400), 25.0);
   EXPECT_LT(t, 10000u);
-}
-
-TEST(PoseStaleGuard, StopsEveryoneOnceWhenAnyPoseGoesStale) {
-  PoseStaleGuard g({0.2, true}, {1, 2});
-  constexpr long long kMs = 1'000'000;
-  EXPECT_FALSE(g.can_drive(1));  // no pose yet
-  g.check(0);
-  g.on_pose(1, 10 * kMs, false);
-  g.on_pose(2, 10 * kMs, false);
-  EXPECT_TRUE(g.check(20 * kMs).robots.empty());
-  EXPECT_TRUE(g.can_drive(1));
-  g.on_pose(1, 150 * kMs, false);
-  const auto d = g.check(211 * kMs);  // robot 2's pose is 201 ms old
-  EXPECT_EQ(d.robots, (std::vector<int>{1, 2}));
-  EXPECT_NE(d.reason.find("robot 2"), std::string::npos);
-  EXPECT_FALSE(g.can_drive(1));
-  EXPECT_TRUE(g.check(220 * kMs).robots.empty());  // asked once per episode
-  g.on_pose(2, 230 * kMs, false);
-  g.check(231 * kMs);
-  EXPECT_TRUE(g.all_fresh());
-  g.on_staleness(1, true);  // the localization's verdict counts at once
-  testing::RecordingPort port;
-  RobotLinkConfig lc;
-  lc.robots = {{1, 0xA1}, {2, 0xA2}};
-  RobotCommander commander(lc, port);
-  EXPECT_EQ(apply_stop(g.check(232 * kMs), commander, 232 * kMs), 2);
-  EXPECT_EQ(port.sent.size(), 2u);
-}
-
-TEST(PoseStaleGuard, StopOnlyTheStaleOneWhenConfigured) {
-  PoseStaleGuard g({0.2, false}, {1, 2});
-  g.on_pose(1, 0, false);
-  g.on_pose(2, 0, false);
-  g.check(0);
-  g.on_pose(1, 300'000'000, false);
-  EXPECT_EQ(g.check(300'000'000).robots, (std::vector<int>{2}));
-  EXPECT_TRUE(g.can_drive(1));
-  EXPECT_FALSE(g.can_drive(2));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// The simulated robot: limits respected on every step, goals reached, ideal arrival exact.
-#include "swarm/gateway/kinematics.hpp"
+// The robot model: on a path, limits respected on every step, goals reached, ideal arrival exact;
+// on wheel speeds, the firmware's exact arc and an odometer of the arc length.
+#include "swarm/devices/unicycle_robot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +10,11 @@
 
 namespace {
 
-using swarm::gateway::KinematicLimits;
-using swarm::gateway::Pose2d;
-using swarm::gateway::UnicycleRobot;
+using swarm::devices::KinematicLimits;
+using swarm::devices::UnicycleRobot;
+using Pose = swarm::devices::drive::Pose2<double>;
+
+Eigen::Vector2d position(const Pose& p) { return {p.x_mm, p.y_mm}; }
 
 double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2 * M_PI)); }
 
@@ -29,25 +32,25 @@ TEST(Kinematics, EveryStepRespectsSpeedAndTurnLimitsAndTheGoalIsReached) {
   limits.max_speed_mm_s = 200;
   limits.max_turn_rate_rad_s = 3;
   limits.arrival_tolerance_mm = 5;
-  UnicycleRobot robot(Pose2d{1000, 1000, 0}, limits);
+  UnicycleRobot robot(Pose{1000, 1000, 0}, limits);
   const std::vector<Eigen::Vector2d> path{{1500, 1000}, {1500, 1800}, {900, 1200}};
   robot.follow(path);
   const double dt = 0.01;
   int steps = 0;
   double max_speed = 0, max_turn = 0;
   while (robot.has_path() && steps < 10000) {
-    const Pose2d before = robot.pose();
+    const Pose before = robot.pose();
     robot.step(dt);
     ++steps;
-    const Pose2d after = robot.pose();
-    max_speed = std::max(max_speed, (after.position() - before.position()).norm() / dt);
+    const Pose after = robot.pose();
+    max_speed = std::max(max_speed, (position(after) - position(before)).norm() / dt);
     max_turn = std::max(max_turn, angle_between(after.heading_rad, before.heading_rad) / dt);
   }
   EXPECT_FALSE(robot.has_path());
   EXPECT_LE(max_speed, limits.max_speed_mm_s * (1 + 1e-9));
   EXPECT_LE(max_turn, limits.max_turn_rate_rad_s * (1 + 1e-9));
   EXPECT_GT(max_speed, 0.9 * limits.max_speed_mm_s);  // it does drive at full speed
-  EXPECT_LE((robot.pose().position() - path.back()).norm(), limits.arrival_tolerance_mm);
+  EXPECT_LE((robot.position() - path.back()).norm(), limits.arrival_tolerance_mm);
   // Driving time alone is bounded below by length / speed.
   const double length = path_length({1000, 1000}, path);
   EXPECT_GE(steps * dt, (length - limits.arrival_tolerance_mm) / limits.max_speed_mm_s);
@@ -58,7 +61,7 @@ TEST(Kinematics, EveryStepRespectsSpeedAndTurnLimitsAndTheGoalIsReached) {
 TEST(Kinematics, TurnsInPlaceBeforeDriving) {
   KinematicLimits limits;
   limits.max_turn_rate_rad_s = 1.0;
-  UnicycleRobot robot(Pose2d{0, 0, 0}, limits);
+  UnicycleRobot robot(Pose{0, 0, 0}, limits);
   robot.follow({{0, 1000}});                       // straight to the left: a quarter turn first
   for (int k = 0; k < 100; ++k) robot.step(0.01);  // 1 s: 1 rad of the pi/2 turn
   EXPECT_EQ(robot.pose().x_mm, 0.0);
@@ -73,12 +76,12 @@ TEST(Kinematics, TurnsInPlaceBeforeDriving) {
 TEST(Kinematics, WithoutIdealTheRobotStopsInsideTheTolerance) {
   KinematicLimits limits;
   limits.arrival_tolerance_mm = 30;
-  UnicycleRobot robot(Pose2d{0, 0, 0}, limits);
+  UnicycleRobot robot(Pose{0, 0, 0}, limits);
   const Eigen::Vector2d goal(1003.3, 0);
   robot.follow({goal});
   for (int k = 0; k < 1000 && robot.has_path(); ++k) robot.step(0.01);
   ASSERT_FALSE(robot.has_path());
-  const double miss = (robot.pose().position() - goal).norm();
+  const double miss = (robot.position() - goal).norm();
   EXPECT_LE(miss, 30.0);
   EXPECT_GT(miss, 0.0);  // 2 mm steps from 0 never land on 1003.3
 }
@@ -87,7 +90,7 @@ TEST(Kinematics, IdealArrivalIsExactlyTheGoal) {
   KinematicLimits limits;
   limits.ideal = true;
   limits.arrival_tolerance_mm = 5;
-  UnicycleRobot robot(Pose2d{111.1, 222.2, 0.3}, limits);
+  UnicycleRobot robot(Pose{111.1, 222.2, 0.3}, limits);
   const Eigen::Vector2d goal(1234.5678901234, 987.6543210987);
   robot.follow({{600.25, 700.125}, goal});
   for (int k = 0; k < 10000 && robot.has_path(); ++k) robot.step(0.01);
@@ -100,7 +103,7 @@ TEST(Kinematics, IdealArrivalIsExactlyTheGoal) {
 TEST(Kinematics, InstantRobotsAreOnTheGoalAfterOneStepAndCountThePath) {
   KinematicLimits limits;
   limits.instant = true;
-  UnicycleRobot robot(Pose2d{1000, 1000, 0}, limits);
+  UnicycleRobot robot(Pose{1000, 1000, 0}, limits);
   const std::vector<Eigen::Vector2d> path{{1500, 1000}, {1500, 1800.25}};
   robot.follow(path);
   ASSERT_TRUE(robot.has_path());
@@ -112,11 +115,11 @@ TEST(Kinematics, InstantRobotsAreOnTheGoalAfterOneStepAndCountThePath) {
 }
 
 TEST(Kinematics, CancelStopsWhereTheRobotStands) {
-  UnicycleRobot robot(Pose2d{0, 0, 0}, KinematicLimits{});
+  UnicycleRobot robot(Pose{0, 0, 0}, KinematicLimits{});
   robot.follow({{1000, 0}});
   robot.step(1.0);
   robot.cancel();
-  const Pose2d stopped = robot.pose();
+  const Pose stopped = robot.pose();
   robot.step(1.0);
   EXPECT_FALSE(robot.has_path());
   EXPECT_EQ(robot.pose().x_mm, stopped.x_mm);
@@ -126,10 +129,28 @@ TEST(Kinematics, CancelStopsWhereTheRobotStands) {
 TEST(Kinematics, BadLimitsAreInputErrors) {
   KinematicLimits limits;
   limits.max_speed_mm_s = 0;
-  EXPECT_THROW(UnicycleRobot(Pose2d{}, limits), swarm::InputError);
+  EXPECT_THROW(UnicycleRobot(Pose{0, 0, 0}, limits), swarm::InputError);
   limits = KinematicLimits{};
   limits.max_turn_rate_rad_s = NAN;
-  EXPECT_THROW(swarm::gateway::validate(limits), swarm::InputError);
+  EXPECT_THROW(swarm::devices::validate(limits), swarm::InputError);
+}
+
+TEST(Kinematics, WheelSpeedsMoveAlongTheExactArcAndTheOdometerCountsItsLength) {
+  UnicycleRobot robot(Pose{0, 0, 0});
+  robot.follow({{1000, 0}});
+  robot.drive_wheels({100, 100}, 105, 1.0);  // straight at 100 mm/s; a wheel command drops the path
+  EXPECT_FALSE(robot.has_path());
+  EXPECT_DOUBLE_EQ(robot.pose().x_mm, 100.0);
+  EXPECT_DOUBLE_EQ(robot.odometer_mm(), 100.0);
+  robot.drive_wheels({-52.5, 52.5}, 105, M_PI / 2);  // in place at 1 rad/s: a quarter turn
+  EXPECT_NEAR(robot.pose().heading_rad, M_PI / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(robot.odometer_mm(), 100.0);  // turning on the spot drives no distance
+  const Pose before = robot.pose();
+  robot.drive_wheels({50, 150}, 100, 0.5);  // v = 100 mm/s, omega = 1 rad/s: r = 100 mm
+  const auto expected = swarm::devices::drive::integrate_unicycle(before, {100.0, 1.0}, 0.5);
+  EXPECT_DOUBLE_EQ(robot.pose().x_mm, expected.x_mm);
+  EXPECT_DOUBLE_EQ(robot.pose().y_mm, expected.y_mm);
+  EXPECT_DOUBLE_EQ(robot.odometer_mm(), 150.0);
 }
 
 }  // namespace

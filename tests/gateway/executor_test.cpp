@@ -10,6 +10,7 @@
 namespace {
 
 using namespace swarm::gateway;
+using swarm::devices::KinematicLimits;
 
 const swarm::field::Bounds kArena{0, 0, 5000, 5000};
 

@@ -1,55 +1,23 @@
-// Stale-pose safety on an injected wall clock: alone, and driving the executor the way the
-// service's loop does (a pass every 5 ms), so "stopped within 500 ms, resumed" is measured.
+// The stale-pose guard (swarm::devices::PoseStaleGuard, its own tests in tests/devices) driving the
+// executor the way the service's loop does (a pass every 5 ms), so "stopped within 500 ms,
+// resumed" is measured.
 #include <gtest/gtest.h>
 
+#include "swarm/devices/pose_stale_guard.hpp"
 #include "swarm/gateway/plan_executor.hpp"
-#include "swarm/gateway/pose_safety.hpp"
 #include "swarm/gateway/sim_backend.hpp"
 
 namespace {
 
 using namespace swarm::gateway;
+using swarm::devices::KinematicLimits;
 constexpr std::int64_t kMs = 1'000'000;
 
-TEST(PoseSafety, RequirePosesHoldsRobotsUntilTheirFirstPose) {
-  PoseSafety safety({1, 2}, 300 * kMs, true);
-  auto v = safety.check(0);
-  EXPECT_FALSE(v.safe);
-  EXPECT_TRUE(v.waiting_for_first_poses);
-  safety.on_pose(1, 10 * kMs);
-  EXPECT_FALSE(safety.check(20 * kMs).safe);
-  safety.on_pose(2, 20 * kMs);
-  EXPECT_TRUE(safety.check(30 * kMs).safe);
-}
-
-TEST(PoseSafety, WithoutRequirePosesUnseenRobotsMayMoveButSeenOnesMustStayFresh) {
-  PoseSafety safety({1, 2}, 300 * kMs, false);
-  EXPECT_TRUE(safety.check(0).safe);
-  safety.on_pose(1, 0);
-  EXPECT_TRUE(safety.check(300 * kMs).safe);
-  const auto v = safety.check(301 * kMs);
-  EXPECT_FALSE(v.safe);
-  EXPECT_FALSE(v.waiting_for_first_poses);
-  EXPECT_NE(v.reason.find("robot 1"), std::string::npos);
-}
-
-TEST(PoseSafety, UnknownRobotsDoNotCountAndLostRobotsAreIgnored) {
-  PoseSafety safety({1, 2}, 300 * kMs, true);
-  EXPECT_FALSE(safety.on_pose(7, 0));
-  safety.on_pose(1, 0);
-  safety.on_pose(2, 0);
-  EXPECT_FALSE(safety.check(400 * kMs).safe);
-  safety.on_pose(1, 390 * kMs);
-  EXPECT_FALSE(safety.check(400 * kMs).safe);
-  safety.ignore(2);  // died: its missing poses no longer stop the others
-  EXPECT_TRUE(safety.check(400 * kMs).safe);
-}
-
-TEST(PoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
+TEST(StalePoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
   SimBackend backend({{1, Pose2d{1000, 500, M_PI / 2}}, {2, Pose2d{2000, 500, M_PI / 2}}},
                      KinematicLimits{});
   PlanExecutor executor(backend, swarm::field::Bounds{0, 0, 5000, 5000});
-  PoseSafety safety({1, 2}, 300 * kMs, true);
+  swarm::devices::PoseStaleGuard safety({1, 2}, 300 * kMs, true);
   RobotPlanInput p1{1, {1000, 4500}, {{1000, 4500}}, 0}, p2{2, {2000, 4500}, {{2000, 4500}}, 0};
   executor.accept(PlanInput{0, {p1, p2}});
 

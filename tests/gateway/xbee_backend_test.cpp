@@ -257,7 +257,7 @@ TEST(XbeeBackend, AMixedSwarmSaysWhichRobotRunsWhere) {
   cfg.link.robots = {{1, kAddress1}};
   auto xbee = std::make_unique<XbeeBackend>(cfg, std::vector<XbeeRobotStart>{{1, {500, 500, 0}}},
                                             kArena, devices::LogFn{});
-  KinematicLimits limits;
+  swarm::devices::KinematicLimits limits;
   auto sim = std::make_unique<SimBackend>(std::vector<SimRobotStart>{{2, {500, 1500, 0}}}, limits);
   MixedBackend mixed(std::move(xbee), std::move(sim));
   EXPECT_EQ(mixed.name(), "mixed");

@@ -1,91 +1,64 @@
 #include "swarm/devices/pose_stale_guard.hpp"
 
 #include "swarm/core/error.hpp"
-#include "swarm/devices/robot_commander.hpp"
 
 namespace swarm::devices {
+namespace {
 
-PoseStaleGuard::PoseStaleGuard(StaleGuardConfig config, std::vector<int> robot_ids)
-    : config_(config) {
-  if (!(config_.max_pose_age_s > 0)) {
-    throw_input_error("stale guard", "max_pose_age_s", "must be > 0",
-                      std::to_string(config_.max_pose_age_s));
-  }
-  for (int id : robot_ids) robots_[id] = Entry{};
+/// "3" or "3 (and 2 more)": the first robot of a list and how many others there are.
+std::string first_and_count(const std::string& first, int count) {
+  return first + (count > 1 ? " (and " + std::to_string(count - 1) + " more)" : "");
 }
 
-void PoseStaleGuard::on_pose(int id, long long stamp_ns, bool stale) {
-  auto it = robots_.find(id);
-  if (it == robots_.end()) return;
-  it->second.localization_stale = stale;
-  if (!stale) {
-    it->second.last_pose_ns = stamp_ns;
-    it->second.has_pose = true;
+}  // namespace
+
+PoseStaleGuard::PoseStaleGuard(const std::vector<std::uint32_t>& robot_ids, std::int64_t stale_ns,
+                               bool require_poses)
+    : stale_ns_(stale_ns), require_poses_(require_poses) {
+  if (stale_ns_ <= 0) {
+    throw_input_error("stale guard", "stale_ns", "must be > 0", std::to_string(stale_ns_));
   }
+  for (const auto id : robot_ids) robots_[id];
 }
 
-void PoseStaleGuard::on_staleness(int id, bool stale) {
-  auto it = robots_.find(id);
-  if (it != robots_.end()) it->second.localization_stale = stale;
-}
-
-StopDecision PoseStaleGuard::check(long long now_ns) {
-  StopDecision d;
-  const long long max_age = static_cast<long long>(config_.max_pose_age_s * 1e9);
-  std::vector<int> newly;
-  bool any = false;
-  for (auto& [id, e] : robots_) {
-    e.stale = e.localization_stale || !e.has_pose || now_ns - e.last_pose_ns > max_age;
-    if (!e.stale) {
-      e.reported_stale = false;
-      continue;
-    }
-    any = true;
-    if (!e.reported_stale) {
-      e.reported_stale = true;
-      newly.push_back(id);
-    }
-  }
-  if (!any) stopped_all_ = false;
-  if (newly.empty()) return d;
-  std::string ids;
-  for (int id : newly) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
-  if (config_.stop_all_on_any) {
-    if (!stopped_all_) {
-      for (const auto& [id, e] : robots_) d.robots.push_back(id);
-      d.reason = "stale pose of robot " + ids + ": stopping all robots";
-      stopped_all_ = true;
-    }
-  } else {
-    d.robots = newly;
-    d.reason = "stale pose of robot " + ids + ": stopping it";
-  }
-  return d;
-}
-
-bool PoseStaleGuard::can_drive(int id) const {
-  const auto it = robots_.find(id);
-  if (it == robots_.end() || it->second.stale) return false;
-  if (!config_.stop_all_on_any) return true;
-  for (const auto& [other, e] : robots_) {
-    if (e.stale) return false;
-  }
+bool PoseStaleGuard::on_pose(std::uint32_t robot_id, std::int64_t now_ns) {
+  auto it = robots_.find(robot_id);
+  if (it == robots_.end()) return false;
+  it->second.seen = true;
+  if (now_ns > it->second.last_ns) it->second.last_ns = now_ns;
   return true;
 }
 
-bool PoseStaleGuard::all_fresh() const {
+void PoseStaleGuard::ignore(std::uint32_t robot_id) {
+  auto it = robots_.find(robot_id);
+  if (it != robots_.end()) it->second.ignored = true;
+}
+
+StaleVerdict PoseStaleGuard::check(std::int64_t now_ns) const {
+  StaleVerdict v;
+  std::string stale, unseen;
+  int stale_count = 0, unseen_count = 0;
   for (const auto& [id, e] : robots_) {
-    if (e.stale) return false;
+    if (e.ignored) continue;
+    if (!e.seen) {
+      if (!require_poses_) continue;
+      if (unseen_count++ == 0) unseen = std::to_string(id);
+    } else if (now_ns - e.last_ns > stale_ns_) {
+      if (stale_count++ == 0) {
+        stale =
+            std::to_string(id) + " for " + std::to_string((now_ns - e.last_ns) / 1000000) + " ms";
+      }
+    }
   }
-  return true;
-}
-
-int apply_stop(const StopDecision& decision, RobotCommander& commander, long long now_ns) {
-  int n = 0;
-  for (int id : decision.robots) {
-    if (commander.stop(id, now_ns) == SendResult::kQueued) ++n;
+  if (stale_count > 0) {
+    v.safe = false;
+    v.reason = "stale poses: no pose of robot " + first_and_count(stale, stale_count);
+  } else if (unseen_count > 0) {
+    v.safe = false;
+    v.waiting_for_first_poses = true;
+    v.reason = "waiting for poses: none yet of robot " + first_and_count(unseen, unseen_count);
   }
-  return n;
+  return v;
 }
 
 }  // namespace swarm::devices

@@ -12,9 +12,9 @@
 
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/devices/pose_stale_guard.hpp"
 #include "swarm/gateway/backend.hpp"
 #include "swarm/gateway/plan_executor.hpp"
-#include "swarm/gateway/pose_safety.hpp"
 #include "swarm/service/health.hpp"
 
 namespace swarm::gateway {
@@ -247,7 +247,7 @@ class Gateway {
   }
 
   void watch_safety(std::int64_t now_steady) {
-    SafetyVerdict verdict;
+    swarm::devices::StaleVerdict verdict;
     {
       std::lock_guard<std::mutex> lock(inbox_.mutex);
       for (const auto id : executor_.lost_robots()) safety_.ignore(id);
@@ -376,7 +376,8 @@ class Gateway {
   std::string run_id_;
   std::unique_ptr<RobotBackend> backend_;
   PlanExecutor executor_;
-  PoseSafety safety_;  // guarded by inbox_.mutex (poses come in on a DDS thread)
+  swarm::devices::PoseStaleGuard
+      safety_;  // guarded by inbox_.mutex (poses come in on a DDS thread)
   ClockStepper stepper_;
   std::int64_t start_wall_ns_ = stepper_.now_ns();
   std::int64_t sim_now_ = stepper_.now_ns();

@@ -4,12 +4,16 @@
 
 namespace swarm::gateway {
 
-SimBackend::SimBackend(const std::vector<SimRobotStart>& robots, KinematicLimits limits,
-                       std::vector<InjectedFault> faults)
+SimBackend::SimBackend(const std::vector<SimRobotStart>& robots,
+                       swarm::devices::KinematicLimits limits, std::vector<InjectedFault> faults)
     : faults_(std::move(faults)) {
-  validate(limits);
+  swarm::devices::validate(limits);
   for (const auto& r : robots) {
-    if (!robots_.emplace(r.id, Robot{UnicycleRobot(r.pose, limits), true}).second) {
+    if (!robots_
+             .emplace(r.id, Robot{swarm::devices::UnicycleRobot(
+                                      {r.pose.x_mm, r.pose.y_mm, r.pose.heading_rad}, limits),
+                                  true})
+             .second) {
       throw_input_error("sim backend", "robots", "robot id used twice", std::to_string(r.id));
     }
   }
@@ -62,7 +66,8 @@ RobotReport SimBackend::report(std::uint32_t robot_id) const {
     r.alive = false;
     return r;
   }
-  r.pose = it->second.body.pose();
+  const auto& pose = it->second.body.pose();
+  r.pose = Pose2d{pose.x_mm, pose.y_mm, pose.heading_rad};
   r.has_path = it->second.body.has_path();
   r.odometer_mm = it->second.body.odometer_mm();
   r.alive = it->second.alive;

@@ -1,57 +1,44 @@
 #pragma once
-// Host-side safety helper for the gateway: tracks pose freshness per robot and says which robots
-// must be stopped now. A robot whose pose is stale (the localization says so, or no pose arrived
-// within max_pose_age_s by the injected clock) must not be driven on old feedback. With
-// stop_all_on_any (the default) one stale robot stops every robot: moving robots could run into
-// the one nobody can see. Each stale episode asks for a stop once; a gateway that keeps driving
-// checks can_drive() before every motion command.
+// The stale-pose guard (docs/protocol.md, Safety), on an injected clock: robots may move only
+// while the localization is seen to track every robot. A robot whose last pose is older than
+// stale_ns makes the verdict unsafe: one robot nobody can see could be run into, so every robot
+// stops. A robot with no pose yet is unsafe when require_poses is set (robots without
+// localization, in tests and by hand, run with it off). Robots that died or failed are ignored:
+// they will not move again. The one guard of the project: the gateway holds one for every backend.
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace swarm::devices {
 
-class RobotCommander;
-
-struct StaleGuardConfig {
-  double max_pose_age_s = 0.2;
-  bool stop_all_on_any = true;
-};
-
-struct StopDecision {
-  std::vector<int> robots;  // to stop now (empty: nothing to do)
-  std::string reason;       // for the log
+struct StaleVerdict {
+  bool safe = true;
+  bool waiting_for_first_poses = false;  ///< unsafe only because some robot has no pose yet
+  std::string reason;                    ///< why not safe ("" when safe)
 };
 
 class PoseStaleGuard {
  public:
-  /// Every robot starts stale (no pose yet). Throws InputError for max_pose_age_s <= 0.
-  PoseStaleGuard(StaleGuardConfig config, std::vector<int> robot_ids);
+  /// Throws InputError for stale_ns <= 0.
+  PoseStaleGuard(const std::vector<std::uint32_t>& robot_ids, std::int64_t stale_ns,
+                 bool require_poses);
 
-  /// A pose sample; `stale` is the localization's own verdict (e.g. RobotPose::stale).
-  void on_pose(int robot_id, long long stamp_ns, bool stale);
-  /// The localization reports a robot stale or fresh (StalenessChange).
-  void on_staleness(int robot_id, bool stale);
-  /// Re-evaluates at now_ns; robots that became stale since the last call are reported.
-  StopDecision check(long long now_ns);
-  /// True if robot_id may get motion commands (its pose fresh and, with stop_all_on_any, all).
-  bool can_drive(int robot_id) const;
-  bool all_fresh() const;
+  /// A pose of `robot_id` received at now_ns; false for a robot this guard does not watch.
+  bool on_pose(std::uint32_t robot_id, std::int64_t now_ns);
+  /// The robot no longer counts (dead or faulty).
+  void ignore(std::uint32_t robot_id);
+  StaleVerdict check(std::int64_t now_ns) const;
 
  private:
   struct Entry {
-    long long last_pose_ns = 0;
-    bool has_pose = false;
-    bool reported_stale = false;
-    bool localization_stale = true;
-    bool stale = true;
+    bool seen = false;
+    bool ignored = false;
+    std::int64_t last_ns = 0;
   };
-  StaleGuardConfig config_;
-  std::map<int, Entry> robots_;
-  bool stopped_all_ = false;
+  std::map<std::uint32_t, Entry> robots_;
+  std::int64_t stale_ns_;
+  bool require_poses_;
 };
-
-/// Sends stop to each robot of the decision; returns how many were queued.
-int apply_stop(const StopDecision& decision, RobotCommander& commander, long long now_ns);
 
 }  // namespace swarm::devices

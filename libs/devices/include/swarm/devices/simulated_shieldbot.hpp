@@ -1,11 +1,13 @@
 #pragma once
-// A Shield-Bot in software: the firmware's own RobotBehaviour (robot_behaviour.hpp) driving a
-// kinematic unicycle. The host-side model of the robot for tests and the gateway's sim backend:
-// feed it command payloads (e.g. from RobotRadioEmulator), step it with a millisecond clock, read
-// its true pose. Its deadman is the firmware's deadman, line for line.
+// A Shield-Bot in software: the firmware's own RobotBehaviour (robot_behaviour.hpp) driving the
+// project's robot model (UnicycleRobot, the body the sim gateway's robots have too) by wheel
+// speeds. The device emulator's robots: feed it command payloads (e.g. from RobotRadioEmulator),
+// step it with a millisecond clock, read its true pose. Its deadman is the firmware's deadman,
+// line for line.
 #include <cstdint>
 
 #include "swarm/devices/robot_behaviour.hpp"
+#include "swarm/devices/unicycle_robot.hpp"
 
 namespace swarm::devices {
 
@@ -13,7 +15,7 @@ class SimulatedShieldBot {
  public:
   explicit SimulatedShieldBot(drive::Pose2<double> start,
                               BehaviourConfig config = shieldbot_behaviour_config())
-      : behaviour_(config), pose_(start), track_mm_(config.track_width_mm) {}
+      : behaviour_(config), body_(start), track_mm_(config.track_width_mm) {}
 
   /// A received payload; true if the robot wants to reply with status_message().
   bool on_payload(const std::uint8_t* data, std::size_t size, std::uint32_t now_ms) {
@@ -37,19 +39,20 @@ class SimulatedShieldBot {
       const std::uint32_t step = (now_ms - now_ms_) > 10 ? 10 : now_ms - now_ms_;
       const auto& w = behaviour_.wheels();
       const drive::WheelSpeeds<double> wd{w.left_mm_s, w.right_mm_s};
-      pose_ =
-          drive::integrate_unicycle(pose_, drive::wheels_to_twist(wd, track_mm_), step / 1000.0);
+      body_.drive_wheels(wd, track_mm_, step / 1000.0);
       now_ms_ += step;
       behaviour_.tick(now_ms_);
     }
   }
-  const drive::Pose2<double>& pose() const { return pose_; }
+  const drive::Pose2<double>& pose() const { return body_.pose(); }
+  /// Length of the path driven since the start, mm.
+  double odometer_mm() const { return body_.odometer_mm(); }
   RobotBehaviour& behaviour() { return behaviour_; }
   const RobotBehaviour& behaviour() const { return behaviour_; }
 
  private:
   RobotBehaviour behaviour_;
-  drive::Pose2<double> pose_;
+  UnicycleRobot body_;
   double track_mm_;
   std::uint32_t now_ms_ = 0;
   bool started_ = false;

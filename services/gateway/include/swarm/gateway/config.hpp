@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "swarm/core/config.hpp"
+#include "swarm/devices/unicycle_robot.hpp"
 #include "swarm/gateway/clock_stepper.hpp"
-#include "swarm/gateway/kinematics.hpp"
 #include "swarm/gateway/sim_backend.hpp"
 #include "swarm/gateway/xbee_backend.hpp"
 #include "swarm/world/world.hpp"
@@ -13,7 +13,7 @@
 namespace swarm::gateway {
 
 struct SimBackendConfig {
-  KinematicLimits limits;
+  swarm::devices::KinematicLimits limits;
   std::vector<InjectedFault> faults;
 };
 

@@ -1,13 +1,14 @@
 #pragma once
-// The sim backend: one UnicycleRobot per robot of the world, starting at the world's starts, and
-// fault injection: a robot listed in `faults` with die_at_iteration i stops moving and reporting
-// (alive = false) when the plan of iteration i begins, as if its battery died.
+// The sim backend: one swarm::devices::UnicycleRobot (the project's robot model) per robot of the
+// world, starting at the world's starts, and fault injection: a robot listed in `faults` with
+// die_at_iteration i stops moving and reporting (alive = false) when the plan of iteration i
+// begins, as if its battery died.
 #include <cstdint>
 #include <map>
 #include <vector>
 
+#include "swarm/devices/unicycle_robot.hpp"
 #include "swarm/gateway/backend.hpp"
-#include "swarm/gateway/kinematics.hpp"
 
 namespace swarm::gateway {
 
@@ -24,7 +25,7 @@ struct SimRobotStart {
 class SimBackend final : public RobotBackend {
  public:
   /// Throws InputError for bad limits, duplicate ids or a fault naming an unknown robot.
-  SimBackend(const std::vector<SimRobotStart>& robots, KinematicLimits limits,
+  SimBackend(const std::vector<SimRobotStart>& robots, swarm::devices::KinematicLimits limits,
              std::vector<InjectedFault> faults = {});
 
   std::string name() const override { return "sim"; }
@@ -39,7 +40,7 @@ class SimBackend final : public RobotBackend {
 
  private:
   struct Robot {
-    UnicycleRobot body;
+    swarm::devices::UnicycleRobot body;
     bool alive = true;
   };
   std::map<std::uint32_t, Robot> robots_;

@@ -7,7 +7,7 @@
 //    retries, give-up -> the robot is faulty and reported as ROBOT_FAULT). Idle robots get a
 //    heartbeat (carrying the robot's deadman time) every heartbeat_period_s; the robot stops on
 //    its own when commands stop for deadman_ms (firmware, robot_behaviour.hpp). A robot whose pose
-//    is older than pose_timeout_s is stopped until poses come back (the gateway's pose_safety
+//    is older than pose_timeout_s is stopped until poses come back (the gateway's PoseStaleGuard
 //    also stops every robot). A path with a point outside the arena is refused: the robot stops.
 //  - XbeeBackend: XbeeFleet on an XbeeSerialLink; the port's io_context is polled in step(), so
 //    everything runs on the gateway's loop thread.
