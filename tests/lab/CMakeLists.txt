@@ -1,6 +1,8 @@
-# Lab deployment: manifests (unit), searches split over simulated hosts in network namespaces, and
-# secured runs (both need root for `ip netns`; SERIAL: they time iterations).
-swarm_add_unit_test(test_lab_manifest SOURCES manifest_test.cpp LIBS swarm_launch_service swarm_core)
+# Lab deployment: manifests and swarm-security's file lookup (unit), searches split over simulated
+# hosts in network namespaces, and secured runs (both need root for `ip netns`; SERIAL: they time
+# iterations).
+swarm_add_unit_test(test_lab_manifest SOURCES manifest_test.cpp security_files_test.cpp
+  LIBS swarm_launch_service swarm_core)
 target_include_directories(test_lab_manifest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 add_executable(swarm_test_secure_probe secure_writer_probe.cpp)
