@@ -1,3 +1,28 @@
+# The sanitizer build's test environment (-DSWARM_SANITIZE=ON), on every test below: Debian's
+# Fast DDS 2.9.1 (libfastrtps, built without sanitizers) frees a StatisticsWriterImpl through a
+# base pointer whose size differs from the allocated one, and AddressSanitizer aborts every DDS
+# test with new-delete-type-mismatch inside that library, not in this project's code. ASan's
+# suppressions file cannot name this report (its suppressions cover interceptor_via_fun,
+# interceptor_via_lib and odr_violation only; new-delete-type-mismatch is raised by the allocator,
+# which checks no suppression), so the narrowest switch there is turns this one check off:
+# new_delete_type_mismatch=0. Every other ASan check (heap overflow, use after free, double free,
+# leaks, mismatched malloc/delete) and UBSan stay on.
+set(SWARM_TEST_ENVIRONMENT "")
+if(SWARM_SANITIZE)
+  set(SWARM_TEST_ENVIRONMENT "ASAN_OPTIONS=new_delete_type_mismatch=0")
+endif()
+# gtest_discover_tests properties: the timeout, and the environment above when there is one.
+set(SWARM_TEST_PROPERTIES TIMEOUT 300)
+if(SWARM_TEST_ENVIRONMENT)
+  list(APPEND SWARM_TEST_PROPERTIES ENVIRONMENT "${SWARM_TEST_ENVIRONMENT}")
+endif()
+# swarm_test_environment(TEST...): the environment above on tests made with add_test.
+function(swarm_test_environment)
+  if(SWARM_TEST_ENVIRONMENT)
+    set_tests_properties(${ARGN} PROPERTIES ENVIRONMENT "${SWARM_TEST_ENVIRONMENT}")
+  endif()
+endfunction()
+
 # swarm_add_unit_test(NAME SOURCES... LIBS ...): one gtest executable, each test case a ctest test.
 function(swarm_add_unit_test name)
   cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
@@ -8,9 +33,10 @@ function(swarm_add_unit_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(T_SERIAL)
     # Whole-system runs time robots and restarts: run them one at a time, not beside other tests.
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${SWARM_TEST_PROPERTIES}
+      RUN_SERIAL TRUE)
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${SWARM_TEST_PROPERTIES})
   endif()
 endfunction()
 

@@ -11,6 +11,9 @@ cd "$root"
 build=${SWARM_BUILD_DIR:-$root/build}
 # Parallel ctest is safe: every DDS test runs on a domain of its own (derived from its pid).
 ctest --test-dir "$build" --output-on-failure -j 2 --timeout 600
+# The pure cores' tests again in a sanitizer build (ASan + UBSan) outside the tree.
+echo "== deploy/scripts/sanitize-cores.sh"
+"$root/deploy/scripts/sanitize-cores.sh"
 # Extra checks that live outside ctest (each script exists once its part of the system does).
 for extra in deploy/firmware/build.sh tests/fuzz/run-fuzzers.sh; do
   if [[ -x "$root/$extra" ]]; then

@@ -15,3 +15,4 @@ target_compile_definitions(swarm_bench_pso PRIVATE SWARM_SOURCE_DIR="${SWARM_SOU
 set_target_properties(swarm_bench_pso PROPERTIES OUTPUT_NAME swarm-bench-pso)
 # A seconds-long smoke run so the program keeps working; it checks no timing.
 add_test(NAME bench_pso_quick COMMAND swarm_bench_pso --quick)
+swarm_test_environment(bench_pso_quick)

@@ -11,3 +11,4 @@ target_compile_definitions(swarm_bench_table4 PRIVATE SWARM_SOURCE_DIR="${SWARM_
 set_target_properties(swarm_bench_table4 PROPERTIES OUTPUT_NAME swarm-bench-table4)
 # A short smoke run (50 runs per set) so the program keeps working; it checks no timing.
 add_test(NAME bench_table4_quick COMMAND swarm_bench_table4 --quick)
+swarm_test_environment(bench_table4_quick)

@@ -3,3 +3,4 @@
 # on PATH (a pyenv one may lack PyYAML).
 add_test(NAME deploy.compose
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compose_test.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+swarm_test_environment(deploy.compose)

@@ -39,4 +39,4 @@ foreach(program swarm-launch swarm-monitor swarm-recorder swarm-localization swa
 endforeach()
 # A whole sim search with ten echo monitors beside it: alone, like the system tests.
 gtest_discover_tests(test_foxglove_client DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE FIXTURES_REQUIRED js_packages)
+  PROPERTIES ${SWARM_TEST_PROPERTIES} RUN_SERIAL TRUE FIXTURES_REQUIRED js_packages)

@@ -15,8 +15,8 @@ target_include_directories(test_recording_search PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(test_recording_search PRIVATE SWARM_SOURCE_DIR="${SWARM_SOURCE_DIR}"
   SWARM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SWARM_JS_DIR="${CMAKE_BINARY_DIR}/js")
 set_target_properties(test_recording_search PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-gtest_discover_tests(test_recording_search DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-  FIXTURES_REQUIRED recording_js)
+gtest_discover_tests(test_recording_search DISCOVERY_TIMEOUT 60 PROPERTIES ${SWARM_TEST_PROPERTIES}
+  RUN_SERIAL TRUE FIXTURES_REQUIRED recording_js)
 foreach(program swarm-launch swarm-recorder swarm-localization swarm-gateway swarm-rssi swarm-planner
         swarm-optimizer)
   if(TARGET ${program})

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The pure cores' tests (pso, field, planning, codecs, experiment) built with AddressSanitizer and
+# UBSan (-DSWARM_SANITIZE=ON) in a folder outside the source tree, and run. test.sh calls it after
+# the normal suite; any sanitizer report fails the run (UBSan does not recover, see CMakeLists.txt).
+# Usage: deploy/scripts/sanitize-cores.sh   (folder: $SWARM_SANITIZE_BUILD_DIR, else
+#        <tree>-asan-build beside the tree; jobs: $SWARM_JOBS, else all cores)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=${SWARM_SANITIZE_BUILD_DIR:-$(dirname "$root")/$(basename "$root")-asan-build}
+cores=(test_pso test_field test_planning test_codecs test_experiment)
+start=$(date +%s)
+# Only what the cores' tests need: no benchmarks, no fuzzers.
+mkdir -p "$build"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARM_SANITIZE=ON \
+  -DSWARM_BUILD_BENCHMARKS=OFF -DSWARM_SHARED_DIR="${SWARM_SHARED_DIR:-$root/../shared}" "$@" \
+  > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+cmake --build "$build" -j "${SWARM_JOBS:-$(nproc)}" --target "${cores[@]}"
+built=$(date +%s)
+# The same test environment ctest gives every test of a sanitizer build (tests/CMakeLists.txt
+# says why new_delete_type_mismatch is off); these cores do not use Fast DDS, so it changes nothing
+# for them today, and a core that starts to would not abort on Fast DDS's own report.
+export ASAN_OPTIONS=new_delete_type_mismatch=0
+for t in "${cores[@]}"; do
+  echo "== sanitizer: $t"
+  # From the folder ctest would run it in (gtest_discover_tests: the test directory's build folder).
+  (cd "$build/tests/${t#test_}" && "$build/tests/$t" --gtest_brief=1)
+done
+echo "sanitizer cores: built in $((built - start)) s, tests ran in $(($(date +%s) - built)) s ($build)"
