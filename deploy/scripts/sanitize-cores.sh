@@ -14,7 +14,8 @@ mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARM_SANITIZE=ON \
   -DSWARM_BUILD_BENCHMARKS=OFF -DSWARM_SHARED_DIR="${SWARM_SHARED_DIR:-$root/../shared}" "$@" \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" -j "${SWARM_JOBS:-$(nproc)}" --target "${cores[@]}"
+# swarm_plan: test_planning runs bin/swarm-plan (its CLI tests) but does not depend on it.
+cmake --build "$build" -j "${SWARM_JOBS:-$(nproc)}" --target "${cores[@]}" swarm_plan
 built=$(date +%s)
 # The same test environment ctest gives every test of a sanitizer build (tests/CMakeLists.txt
 # says why new_delete_type_mismatch is off); these cores do not use Fast DDS, so it changes nothing
