@@ -12,9 +12,9 @@
 #include "swarm/core/log_throttle.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/devices/pose_stale_guard.hpp"
 #include "swarm/gateway/backend.hpp"
 #include "swarm/gateway/plan_executor.hpp"
-#include "swarm/gateway/pose_safety.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/inbox.hpp"
 #include "swarm/service/stop_signal.hpp"
@@ -255,7 +255,7 @@ class GatewayService::Impl {
 
   void watch_safety(std::int64_t now_steady) {
     for (const auto id : executor_.lost_robots()) safety_.ignore(id);
-    const SafetyVerdict verdict = safety_.check(now_steady);
+    const swarm::devices::StaleVerdict verdict = safety_.check(now_steady);
     const bool was_halted = executor_.halted();
     executor_.set_halted(!verdict.safe, verdict.reason);
     if (!verdict.safe && (!was_halted || verdict.waiting_for_first_poses != halt_waiting_)) {
@@ -379,7 +379,7 @@ class GatewayService::Impl {
   std::string run_id_;
   std::unique_ptr<RobotBackend> backend_;
   PlanExecutor executor_;
-  PoseSafety safety_;  // fed by take_inputs with each pose's arrival time
+  swarm::devices::PoseStaleGuard safety_;  // fed by take_inputs with each pose's arrival time
   ClockStepper stepper_;
   std::int64_t start_wall_ns_ = stepper_.now_ns();
   std::int64_t sim_now_ = stepper_.now_ns();

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/random.hpp"
 #include "swarm/planning/repairs.hpp"
 
 namespace swarm::planner {
@@ -15,12 +16,7 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
+using swarm::core::splitmix64;
 
 swarm::msg::Point2 point(const Vec2& p) {
   swarm::msg::Point2 q;

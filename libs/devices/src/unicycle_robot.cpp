@@ -1,12 +1,15 @@
-#include "swarm/gateway/kinematics.hpp"
+#include "swarm/devices/unicycle_robot.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "swarm/core/error.hpp"
 
-namespace swarm::gateway {
+namespace swarm::devices {
 namespace {
 
+// std::remainder, not drive::wrap_angle: the path driver's arithmetic is the one the sim
+// gateway's results were computed with (they are compared bit for bit).
 double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
 // Intermediate waypoints closer than this count as reached (they are reached exactly anyway).
@@ -19,7 +22,7 @@ constexpr double kAlignedRad = 1e-12;
 void validate(const KinematicLimits& limits) {
   const auto check = [](double v, double lo, double hi, const char* field) {
     if (!std::isfinite(v) || v < lo || v > hi) {
-      throw_input_error("gateway kinematics", field,
+      throw_input_error("robot kinematics", field,
                         "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
                         std::to_string(v));
     }
@@ -29,7 +32,8 @@ void validate(const KinematicLimits& limits) {
   check(limits.arrival_tolerance_mm, 0.0, 500.0, "arrival_tolerance_mm");
 }
 
-UnicycleRobot::UnicycleRobot(Pose2d start, KinematicLimits limits) : pose_(start), limits_(limits) {
+UnicycleRobot::UnicycleRobot(drive::Pose2<double> start, KinematicLimits limits)
+    : pose_(start), limits_(limits) {
   validate(limits_);
   pose_.heading_rad = wrap_angle(pose_.heading_rad);
 }
@@ -44,28 +48,32 @@ void UnicycleRobot::cancel() {
   next_ = 0;
 }
 
-void UnicycleRobot::step(double dt_s) {
-  if (limits_.instant && has_path()) {
-    for (; next_ < path_.size(); ++next_) {
-      odometer_mm_ += (path_[next_] - pose_.position()).norm();
-      pose_.x_mm = path_[next_].x();  // copied, not computed: bit for bit the plan's goal
-      pose_.y_mm = path_[next_].y();
-    }
-    cancel();
-    return;
+void UnicycleRobot::place_at(const Eigen::Vector2d& p) {
+  pose_.x_mm = p.x();  // copied, not computed: bit for bit the plan's point
+  pose_.y_mm = p.y();
+}
+
+void UnicycleRobot::step_instant() {
+  for (; next_ < path_.size(); ++next_) {
+    odometer_mm_ += (path_[next_] - position()).norm();
+    place_at(path_[next_]);
   }
+  cancel();
+}
+
+void UnicycleRobot::step(double dt_s) {
+  if (limits_.instant && has_path()) return step_instant();
   double budget = dt_s;  // seconds of this step still to spend
   while (has_path()) {
     const Eigen::Vector2d target = path_[next_];
     const bool last = next_ + 1 == path_.size();
-    const Eigen::Vector2d here = pose_.position();
+    const Eigen::Vector2d here = position();
     const Eigen::Vector2d delta = target - here;
     const double dist = delta.norm();
     if (last && dist <= limits_.arrival_tolerance_mm) {
       if (limits_.ideal) {
         odometer_mm_ += dist;
-        pose_.x_mm = target.x();  // copied, not computed: bit for bit the plan's goal
-        pose_.y_mm = target.y();
+        place_at(target);
       }
       cancel();
       return;
@@ -89,23 +97,26 @@ void UnicycleRobot::step(double dt_s) {
     pose_.heading_rad = bearing;
     // Then drive straight.
     const double reach = limits_.max_speed_mm_s * budget;
-    if (reach >= dist) {
-      pose_.x_mm = target.x();
-      pose_.y_mm = target.y();
-      odometer_mm_ += dist;
-      budget -= dist / limits_.max_speed_mm_s;
-      if (!last) ++next_;
-      // The last waypoint reached exactly: the next pass through the loop finds it within
-      // tolerance.
-      if (last) budget = 0;
-    } else {
-      const Eigen::Vector2d moved = here + delta * (reach / dist);
-      pose_.x_mm = moved.x();
-      pose_.y_mm = moved.y();
+    if (reach < dist) {
+      place_at(here + delta * (reach / dist));
       odometer_mm_ += reach;
       return;
     }
+    place_at(target);
+    odometer_mm_ += dist;
+    budget -= dist / limits_.max_speed_mm_s;
+    if (!last) ++next_;
+    // The last waypoint reached exactly: the next pass through the loop finds it within tolerance.
+    if (last) budget = 0;
   }
 }
 
-}  // namespace swarm::gateway
+void UnicycleRobot::drive_wheels(const drive::WheelSpeeds<double>& wheels, double track_width_mm,
+                                 double dt_s) {
+  cancel();
+  const auto twist = drive::wheels_to_twist(wheels, track_width_mm);
+  pose_ = drive::integrate_unicycle(pose_, twist, dt_s);
+  odometer_mm_ += std::abs(twist.v_mm_s) * dt_s;  // an arc's length: |v| t
+}
+
+}  // namespace swarm::devices
