@@ -18,7 +18,7 @@ using swarm::localization::LocalizationConfig;
 
 swarm::dds::ParticipantOptions options(const char* name) {
   swarm::dds::ParticipantOptions o;
-  o.domain_id = swarm::test::own_domain(10);
+  o.domain_id = swarm::test::test_domain();
   o.name = name;
   return o;
 }
