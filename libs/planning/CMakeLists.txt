@@ -7,6 +7,7 @@ add_library(swarm_planning STATIC
   src/options_config.cpp
   src/workspace.cpp
   src/visibility.cpp
+  src/boundary_walk.cpp
   src/static_strategies.cpp
   src/arrangement.cpp
   src/sequencing.cpp

@@ -6,7 +6,7 @@ add_library(swarm_gateway_core STATIC
   src/clock_stepper.cpp src/config.cpp src/backend_factory.cpp src/xbee_backend.cpp
   src/mixed_backend.cpp)
 target_include_directories(swarm_gateway_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_gateway_core PUBLIC swarm_world swarm_field swarm_devices swarm_core Eigen3::Eigen
+target_link_libraries(swarm_gateway_core PUBLIC swarm_world swarm_field swarm_devices swarm_planning swarm_core Eigen3::Eigen
   PRIVATE swarm_warnings)
 
 add_library(swarm_gateway_service STATIC src/service.cpp)

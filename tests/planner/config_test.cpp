@@ -13,7 +13,6 @@ TEST(PlannerConfig, DefaultsAreStrategy1WithCollisionAvoidanceOnTheDefaultWorld)
   const PlannerConfig c = config_from("{}");
   EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kRandomStep);
   EXPECT_TRUE(c.options.collision_avoidance);
-  EXPECT_TRUE(c.strategy2_field_model);
   EXPECT_EQ(c.pose_wait_ms, 1000);
   EXPECT_EQ(c.world.robots.size(), 5u);
   EXPECT_TRUE(c.world.obstacles->obstacles().empty());
@@ -84,14 +83,15 @@ TEST(PlannerConfig, TheRemovedArrivalWaitIsAnUnknownFieldNamedInTheError) {
   }
 }
 
-TEST(PlannerConfig, Strategy2WithoutAFieldModelIsRefusedAtStart) {
+TEST(PlannerConfig, TheRetiredFieldModelSwitchIsAnUnknownKey) {
+  // Strategy 2 measures on the robots' walk now: the planner has no field model to switch off.
   try {
     config_from(R"({"strategy": "strategy2", "strategy2_field_model": false})");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("on-robot"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("strategy2_field_model"), std::string::npos) << e.what();
   }
-  EXPECT_NO_THROW(config_from(R"({"strategy": "strategy1", "strategy2_field_model": false})"));
+  EXPECT_NO_THROW(config_from(R"({"strategy": "strategy2"})"));
 }
 
 }  // namespace

@@ -41,12 +41,6 @@ TEST(PlannerProcess, BadConfigurationIsOneLineAndExitCode2) {
   EXPECT_EQ(err, "swarm-planner: error: " + bad +
                      ": strategy: must be one of: none, strategy1, strategy2 (got \"bug2\")\n")
       << err;
-  const auto s2 =
-      dir.write("s2.json", R"({"strategy": "strategy2", "strategy2_field_model": false})");
-  EXPECT_EQ(run_planner({"--config", s2}, dir.file("s2"), &err), 2);
-  EXPECT_EQ(
-      err.rfind("swarm-planner: error: " + s2 + ": strategy: strategy2 needs RSSI samples", 0), 0u)
-      << err;
 }
 
 }  // namespace

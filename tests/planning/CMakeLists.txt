@@ -1,4 +1,4 @@
 swarm_add_unit_test(test_planning
   SOURCES obstacle_map_test.cpp hand_made_test.cpp properties_test.cpp json_test.cpp
-  repairs_test.cpp options_config_test.cpp
+  repairs_test.cpp options_config_test.cpp boundary_walk_test.cpp
   LIBS swarm_planning)

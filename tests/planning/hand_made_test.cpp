@@ -11,18 +11,7 @@ namespace {
 using testing::V;
 constexpr double kR = 80.0;
 
-// U from x 2000..3000, y 2000..3000 with 200 mm walls, open at the top.
-Polygon u_trap() {
-  return Polygon{"U",
-                 {{2000, 2000},
-                  {3000, 2000},
-                  {3000, 3000},
-                  {2800, 3000},
-                  {2800, 2200},
-                  {2200, 2200},
-                  {2200, 3000},
-                  {2000, 3000}}};
-}
+using testing::u_trap;
 
 PlanningProblem make(std::vector<Polygon> obstacles, StaticStrategy strategy, bool avoidance = true,
                      int tries = 100) {

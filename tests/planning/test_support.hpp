@@ -27,6 +27,19 @@ inline std::string error_of(const std::function<void()>& f) {
   return "";
 }
 
+// U from x 2000..3000, y 2000..3000 with 200 mm walls, open at the top.
+inline Polygon u_trap() {
+  return Polygon{"U",
+                 {{2000, 2000},
+                  {3000, 2000},
+                  {3000, 3000},
+                  {2800, 3000},
+                  {2800, 2200},
+                  {2200, 2200},
+                  {2200, 3000},
+                  {2000, 3000}}};
+}
+
 inline double u01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 inline double uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * u01(rng);

@@ -137,7 +137,7 @@ TEST(ArrivalTracker, SkipsWhatWasPublishedBeforeARestartAndRetriesFailures) {
   t.mark_published(3, 4);
   EXPECT_EQ(t.on_status(arrived(3, 4, 1, 1)).verdict, V::kDone);
   EXPECT_EQ(t.on_status(arrived(3, 5, 1, 1)).verdict, V::kSample);
-  t.release(3, 5);  // the measurement failed
+  t.release({3, 5, {0.0, 0.0}});  // the measurement failed
   EXPECT_EQ(t.on_status(arrived(3, 5, 1, 1)).verdict, V::kSample);
   t.mark_published(3, 2);  // an older sample does not reopen anything
   EXPECT_EQ(t.on_status(arrived(3, 5, 1, 1)).verdict, V::kDone);
@@ -153,6 +153,48 @@ TEST(ArrivalTracker, UnknownRobotsAndNonFinitePositionsAreRejected) {
   EXPECT_EQ(t.on_status(arrived(1, 0, NAN, 100)).verdict, V::kRejected);
   EXPECT_EQ(t.on_status(arrived(1, 0, 100, INFINITY)).verdict, V::kRejected);
   EXPECT_EQ(t.on_status(arrived(1, 0, 100, 100)).verdict, V::kSample);  // the bad one took nothing
+}
+
+swarm::msg::RobotStatus sampling(std::uint32_t id, std::uint32_t it, std::uint16_t point) {
+  auto s = arrived(id, it, 1000.0 + point, 500.0, swarm::msg::ROBOT_SAMPLING);
+  s.walk_point(point);
+  return s;
+}
+
+TEST(ArrivalTracker, SamplesEveryStopOfAWalkOnceAndThenTheArrival) {
+  const auto world = world::default_world();
+  ArrivalTracker t(world);
+  using V = ArrivalTracker::Verdict;
+  const auto first = t.on_status(sampling(2, 3, 1));
+  ASSERT_EQ(first.verdict, V::kSample);
+  EXPECT_EQ(first.request.walk_point, 1);
+  EXPECT_EQ(first.request.iteration, 3u);
+  EXPECT_EQ(t.on_status(sampling(2, 3, 1)).verdict, V::kDone);  // the status repeated
+  EXPECT_EQ(t.on_status(sampling(2, 3, 2)).verdict, V::kSample);
+  const auto arrival = t.on_status(arrived(2, 3, 1, 1));
+  ASSERT_EQ(arrival.verdict, V::kSample);
+  EXPECT_EQ(arrival.request.walk_point, 0);
+  EXPECT_EQ(t.on_status(sampling(2, 3, 5)).verdict, V::kDone);  // the walk is over
+  EXPECT_EQ(t.on_status(sampling(2, 4, 1)).verdict, V::kSample);
+  // A failed walk reading is retried, and only that one.
+  t.release({2, 4, {0.0, 0.0}, 1});
+  EXPECT_EQ(t.on_status(sampling(2, 4, 1)).verdict, V::kSample);
+  EXPECT_EQ(t.on_status(sampling(2, 4, 1)).verdict, V::kDone);
+  // A restart's history (the arrival of iteration 4 already published) ends the walk too.
+  t.mark_published(2, 4);
+  EXPECT_EQ(t.on_status(sampling(2, 4, 2)).verdict, V::kDone);
+  EXPECT_EQ(t.on_status(sampling(2, 0, 0)).verdict, V::kRejected);  // sampling without a point
+}
+
+TEST(SimRssi, EachStopOfAWalkHasItsOwnNoiseAndTheArrivalKeepsItsOwn) {
+  const auto c = config_from(R"({"noise_db": 2.0})");
+  const Eigen::Vector2d p{1800.0, 2100.0};
+  const double arrival = simulate_measurement(c, {1, 4, p}).rssi_dbm;
+  const double stop1 = simulate_measurement(c, {1, 4, p, 1}).rssi_dbm;
+  const double stop2 = simulate_measurement(c, {1, 4, p, 2}).rssi_dbm;
+  EXPECT_NE(arrival, stop1);
+  EXPECT_NE(stop1, stop2);
+  EXPECT_EQ(stop1, simulate_measurement(c, {1, 4, p, 1}).rssi_dbm);  // seeded, not drawn
 }
 
 }  // namespace

@@ -47,6 +47,10 @@ const TopicSpec kGroundTruth{"rt/swarm/sim/ground_truth", "swarm::msg::dds_::Rob
 // so a service restarted mid-run receives where the run is at once (docs/protocol.md, Restarts).
 const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::State,
                       "RSSI samples (dBm) at executed positions, one per robot per iteration"};
+// Readings at the stops of Strategy 2's walks; the gateway decides the leave point from them.
+const TopicSpec kBoundaryRssi{
+    "rt/swarm/boundary_rssi", "swarm::msg::dds_::RssiSample_", QosKind::Command,
+    "RSSI samples (dBm) at the stops of Strategy 2's walks round obstacles"};
 const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_", QosKind::State,
                          "per-iteration PSO targets from the optimizer"};
 const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::State,
@@ -65,9 +69,9 @@ const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind
 
 const std::vector<TopicSpec>& all_topics() {
   static const std::vector<TopicSpec> all{
-      topics::kPoses,  topics::kGroundTruth, topics::kRssi,       topics::kTargets,
-      topics::kPlans,  topics::kRobotStatus, topics::kSwarmState, topics::kRunConfig,
-      topics::kHealth, topics::kClock};
+      topics::kPoses,     topics::kGroundTruth, topics::kRssi,        topics::kBoundaryRssi,
+      topics::kTargets,   topics::kPlans,       topics::kRobotStatus, topics::kSwarmState,
+      topics::kRunConfig, topics::kHealth,      topics::kClock};
   return all;
 }
 

@@ -1,5 +1,6 @@
 // plan_iteration: input checks, then the stages in the paper's order: static strategy per robot,
 // Algorithm 2 on the end points, then simultaneous or sequential moves.
+#include <algorithm>
 #include <cmath>
 
 #include "stages.hpp"
@@ -97,6 +98,16 @@ void check_inputs(const PlanningProblem& problem, const std::vector<Vec2>& curre
       }
     }
   }
+}
+
+/// The robot's path ends with its whole loop, as Strategy 2 planned it.
+bool ends_with_loop(const RobotPlan& rp) {
+  if (!rp.walk) return false;
+  const auto& path = rp.waypoints_mm;
+  const std::size_t start = rp.walk_loop_start;
+  const auto& loop = rp.walk->loop;
+  return start + loop.size() == path.size() &&
+         std::equal(loop.begin(), loop.end(), path.begin() + static_cast<std::ptrdiff_t>(start));
 }
 
 }  // namespace
@@ -198,6 +209,9 @@ IterationPlan plan_iteration(const PlanningProblem& problem, const std::vector<V
       }
       if (!at_sample) rp.final_value_dbm.reset();
     }
+    // A measured walk needs the loop intact at the path's end; a repair that moved the end point
+    // leaves the robot there, unmeasured.
+    if (rp.leave_measured && !ends_with_loop(rp)) rp.leave_measured = false;
   }
   return plan;
 }

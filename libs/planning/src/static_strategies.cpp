@@ -3,9 +3,12 @@
 // Bug-1 circumnavigation; strategy "none" routes around obstacles instead.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "stages.hpp"
+#include "swarm/planning/boundary_walk.hpp"
 #include "visibility.hpp"
 
 namespace swarm::planning::detail {
@@ -163,28 +166,51 @@ void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Ve
   const double perimeter = ring.perimeter();
   const double spacing = std::max(o.boundary_sample_spacing_mm, perimeter / o.boundary_max_samples);
   const auto count = static_cast<std::size_t>(std::max(1.0, std::ceil(perimeter / spacing - 1e-9)));
-  std::size_t best = 0;
+  LoopWalk walk;
+  walk.loop = {exit.point};
+  append_path(walk.loop, walk_ring(ring, exit.arc, perimeter, true));  // one full circuit
+  walk.length_mm = perimeter;
   for (std::size_t k = 0; k < count; ++k) {
     const double arc = static_cast<double>(k) * spacing;
-    const Vec2 p = ring.point_at(exit.arc + arc);
-    const double value = sample(p);
-    plan.boundary_samples.push_back({p, value, arc});
-    if (value > plan.boundary_samples[best].value_dbm) best = k;
+    walk.sample_points.push_back(ring.point_at(exit.arc + arc));
+    walk.sample_arcs_mm.push_back(arc);
   }
   append_path(plan.waypoints_mm, {exit.point});
-  append_path(plan.waypoints_mm, walk_ring(ring, exit.arc, perimeter, true));  // full loop
-  const double ahead = plan.boundary_samples[best].arc_mm;
-  const bool forward = ahead <= perimeter - ahead;
-  append_path(plan.waypoints_mm,
-              walk_ring(ring, exit.arc, forward ? ahead : perimeter - ahead, forward));
-  plan.waypoints_mm.back() = plan.boundary_samples[best].position_mm;  // exactly the sample point
-  plan.final_value_dbm = plan.boundary_samples[best].value_dbm;
+  // A start within 1e-9 mm of the exit point (a robot that left this obstacle here before) is
+  // kept as the path's point: the loop starts exactly there, so the path ends with the loop.
+  plan.walk_loop_start = plan.waypoints_mm.size() - 1;
+  walk.loop.front() = plan.waypoints_mm.back();
+  append_path(plan.waypoints_mm, walk.loop);
   std::ostringstream text;
   text << "step hit obstacle " << plan.hit_obstacle << ": circumnavigated " << mm(perimeter)
-       << " mm sampling " << count << " points every " << mm(spacing) << " mm, strongest "
-       << plan.boundary_samples[best].value_dbm << " dBm reached "
-       << (forward ? "forward" : "backward") << " (" << mm(forward ? ahead : perimeter - ahead)
-       << " mm)";
+       << " mm sampling " << count << " points every " << mm(spacing) << " mm, ";
+  if (!sample) {  // the robot measures on its walk and leaves at its own strongest reading
+    for (std::size_t k = 0; k < count; ++k) {
+      plan.boundary_samples.push_back({walk.sample_points[k],
+                                       std::numeric_limits<double>::quiet_NaN(),
+                                       walk.sample_arcs_mm[k]});
+    }
+    plan.leave_measured = true;
+    plan.walk = std::move(walk);
+    text << "leaving at the strongest reading measured on the walk";
+    plan.changes.push_back({ChangeReason::kStrategy2BoundaryMax, text.str()});
+    return;
+  }
+  std::vector<std::optional<double>> readings;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double value = sample(walk.sample_points[k]);
+    plan.boundary_samples.push_back({walk.sample_points[k], value, walk.sample_arcs_mm[k]});
+    readings.emplace_back(value);
+  }
+  const LeaveChoice leave = leave_at_strongest(walk, readings);
+  const double ahead = walk.sample_arcs_mm[leave.sample];
+  append_path(plan.waypoints_mm, leave.path);
+  plan.waypoints_mm.back() = walk.sample_points[leave.sample];  // exactly the sample point
+  plan.final_value_dbm = plan.boundary_samples[leave.sample].value_dbm;
+  plan.walk = std::move(walk);
+  text << "strongest " << plan.boundary_samples[leave.sample].value_dbm << " dBm reached "
+       << (leave.forward ? "forward" : "backward") << " ("
+       << mm(leave.forward ? ahead : perimeter - ahead) << " mm)";
   plan.changes.push_back({ChangeReason::kStrategy2BoundaryMax, text.str()});
 }
 

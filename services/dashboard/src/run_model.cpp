@@ -23,6 +23,8 @@ const char* robot_state_name(swarm::msg::RobotState s) {
       return "ROBOT_STOPPED";
     case swarm::msg::ROBOT_FAULT:
       return "ROBOT_FAULT";
+    case swarm::msg::ROBOT_SAMPLING:
+      return "ROBOT_SAMPLING";
   }
   return "ROBOT_UNKNOWN";
 }

@@ -6,6 +6,7 @@
 const STATE_COLOURS = {
   ROBOT_IDLE: "#8b949e", ROBOT_WAITING: "#d29922", ROBOT_MOVING: "#58a6ff",
   ROBOT_ARRIVED: "#3fb950", ROBOT_STOPPED: "#f0883e", ROBOT_FAULT: "#f85149",
+  ROBOT_SAMPLING: "#a371f7",
 };
 const view = { world: null, run: {}, robots: [], trails: {}, gbest: [], swarm: null,
                targets: null, plans: null, services: [], clock: null, frames: 0, heat: null };

@@ -97,7 +97,8 @@ GatewayConfig default_config() {
 GatewayConfig parse_config(const swarm::ConfigNode& root) {
   root.reject_unknown_keys({"backend", "domain", "run_id", "world", "stale_pose_ms",
                             "require_poses", "ground_truth_rate_hz", "status_rate_hz",
-                            "clock_master", "sim", "xbee", "sim_pose_rate_hz"});
+                            "clock_master", "sim", "xbee", "sim_pose_rate_hz",
+                            "walk_reading_timeout_s"});
   GatewayConfig c;
   const auto base = std::filesystem::path(root.source()).parent_path();
   c.world = swarm::world::world_of(root, base);
@@ -114,6 +115,7 @@ GatewayConfig parse_config(const swarm::ConfigNode& root) {
   if (root.has("clock_master")) c.timing = parse_timing(root.child("clock_master"));
   if (root.has("sim")) c.sim = parse_sim(root.child("sim"), c.world);
   c.sim_pose_rate_hz = root.number("sim_pose_rate_hz", 50.0, 1.0, 1000.0);
+  c.walk_reading_timeout_s = root.number("walk_reading_timeout_s", 10.0, 0.1, 600.0);
   if (c.backend == "xbee") {
     if (!root.has("xbee"))
       root.fail("xbee", "required with backend xbee (serial and link.robots at least)");

@@ -19,12 +19,15 @@ const char* to_string(RobotState s) {
       return "STOPPED";
     case RobotState::Fault:
       return "FAULT";
+    case RobotState::Sampling:
+      return "SAMPLING";
   }
   return "?";
 }
 
-PlanExecutor::PlanExecutor(RobotBackend& backend, field::Bounds arena)
-    : backend_(backend), arena_(arena) {
+PlanExecutor::PlanExecutor(RobotBackend& backend, field::Bounds arena,
+                           std::int64_t reading_timeout_ns)
+    : backend_(backend), arena_(arena), reading_timeout_ns_(reading_timeout_ns) {
   for (const auto id : backend_.robot_ids()) {
     robots_[id];
     emit(id);
@@ -46,6 +49,16 @@ std::optional<std::string> PlanExecutor::invalid_reason(const RobotPlanInput& pl
     if (auto why = bad(w)) {
       return "waypoint " + std::to_string(k) + " (" + std::to_string(w.x()) + ", " +
              std::to_string(w.y()) + ") " + *why;
+    }
+  }
+  if (plan.walk) {
+    if (plan.loop_start >= plan.waypoints.size()) {
+      return "loop_start " + std::to_string(plan.loop_start) + " is past the waypoints";
+    }
+    for (std::size_t k = 0; k < plan.walk->sample_points.size(); ++k) {
+      if (auto why = bad(plan.walk->sample_points[k])) {
+        return "sample point " + std::to_string(k) + " " + *why;
+      }
     }
   }
   return std::nullopt;
@@ -93,6 +106,17 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
     robot.path = p.waypoints;
     // The goal ends the path, bit for bit (ideal robots stop exactly there).
     if (robot.path.empty() || robot.path.back() != p.goal) robot.path.push_back(p.goal);
+    robot.walk.reset();
+    if (p.walk) {
+      Walk walk;
+      walk.loop = *p.walk;
+      walk.legs = planning::loop_legs(walk.loop);
+      walk.legs[0].assign(robot.path.begin(),
+                          robot.path.begin() + static_cast<std::ptrdiff_t>(p.loop_start) + 1);
+      walk.readings.assign(walk.loop.sample_points.size(), std::nullopt);
+      robot.path = walk.legs[0];  // what release_slots_started drives first
+      robot.walk = std::move(walk);
+    }
     robot.phase = Phase::Waiting;
   }
   const auto started = release_slots_started();
@@ -122,11 +146,76 @@ void PlanExecutor::update() {
     if (robot.phase != Phase::Moving) continue;
     const RobotReport report = backend_.report(id);
     if (report.has_path) continue;
+    if (robot.walk && !robot.walk->leaving) {
+      end_leg(id, robot);
+      continue;
+    }
     robot.phase = Phase::Arrived;
     robot.executed = report.pose.position();
     emit(id);
   }
   release_slots_started();
+}
+
+void PlanExecutor::end_leg(std::uint32_t id, Robot& robot) {
+  Walk& walk = *robot.walk;
+  const std::size_t points = walk.loop.sample_points.size();
+  if (walk.leg < points) {  // at sample point walk.leg: stand for its reading
+    robot.phase = Phase::Sampling;
+    walk.sampling_since_ns = -1;
+    robot.detail = "sample point " + std::to_string(walk.leg + 1) + " of " + std::to_string(points);
+    emit(id);
+    return;
+  }
+  // Once round: leave at the strongest reading.
+  const planning::LeaveChoice leave = planning::leave_at_strongest(walk.loop, walk.readings);
+  walk.leaving = true;
+  std::size_t measured = 0;
+  for (const auto& r : walk.readings) measured += r ? 1 : 0;
+  robot.detail = leave.measured
+                     ? "leaves the obstacle at sample point " + std::to_string(leave.sample + 1) +
+                           " of " + std::to_string(points) + " (" + std::to_string(measured) +
+                           " reading(s))"
+                     : "no reading on the walk: leaves where it met the obstacle";
+  backend_.drive(id, leave.path);
+  emit(id);
+}
+
+void PlanExecutor::next_leg(std::uint32_t id, Robot& robot, std::optional<double> reading) {
+  Walk& walk = *robot.walk;
+  walk.readings[walk.leg] = reading;
+  ++walk.leg;
+  robot.phase = Phase::Moving;
+  robot.detail.clear();
+  backend_.drive(id, walk.legs[walk.leg]);  // a halted backend holds it until released
+  emit(id);
+}
+
+bool PlanExecutor::on_reading(const WalkReading& reading) {
+  const auto it = robots_.find(reading.robot_id);
+  if (it == robots_.end()) return false;
+  Robot& robot = it->second;
+  if (robot.phase != Phase::Sampling || !robot.walk || robot.iteration != reading.iteration ||
+      reading.walk_point != robot.walk->leg + 1 || !std::isfinite(reading.rssi_dbm)) {
+    return false;
+  }
+  next_leg(reading.robot_id, robot, reading.rssi_dbm);
+  return true;
+}
+
+std::vector<std::uint32_t> PlanExecutor::expire_readings(std::int64_t now_ns) {
+  std::vector<std::uint32_t> expired;
+  for (auto& [id, robot] : robots_) {
+    if (robot.phase != Phase::Sampling) continue;
+    Walk& walk = *robot.walk;
+    if (walk.sampling_since_ns < 0) {
+      walk.sampling_since_ns = now_ns;
+    } else if (now_ns - walk.sampling_since_ns >= reading_timeout_ns_) {
+      expired.push_back(id);
+      next_leg(id, robot, std::nullopt);
+    }
+  }
+  return expired;
 }
 
 void PlanExecutor::watch_health() {
@@ -184,6 +273,10 @@ StatusUpdate PlanExecutor::status_of(std::uint32_t id, const Robot& robot) const
       break;
     case Phase::Moving:
       s.state = RobotState::Moving;
+      break;
+    case Phase::Sampling:
+      s.state = RobotState::Sampling;
+      s.walk_point = static_cast<std::uint16_t>(robot.walk->leg + 1);
       break;
     case Phase::Arrived:
       s.state = RobotState::Arrived;

@@ -28,6 +28,25 @@ std::int64_t steady_ns() {
       .count();
 }
 
+/// The measured walk a plan ends with, when it has one that holds together (a loop of two points
+/// or more from loop_start, one arc per sample point); else nothing, and the robot just drives.
+std::optional<planning::LoopWalk> walk_of(const swarm::msg::RobotPlan& p) {
+  const auto& points = p.sample_points();
+  const auto& path = p.waypoints();
+  if (points.empty() || points.size() != p.sample_arcs_mm().size() ||
+      p.loop_start() + 1 >= path.size()) {
+    return std::nullopt;
+  }
+  planning::LoopWalk walk;
+  for (std::size_t i = p.loop_start(); i < path.size(); ++i) {
+    walk.loop.emplace_back(path[i].x_mm(), path[i].y_mm());
+  }
+  for (const auto& q : points) walk.sample_points.emplace_back(q.x_mm(), q.y_mm());
+  walk.sample_arcs_mm = p.sample_arcs_mm();
+  walk.length_mm = p.loop_length_mm();
+  return walk;
+}
+
 PlanInput to_input(const swarm::msg::IterationPlan& msg) {
   PlanInput in;
   in.iteration = msg.iteration();
@@ -37,6 +56,8 @@ PlanInput to_input(const swarm::msg::IterationPlan& msg) {
     r.goal = {p.goal().x_mm(), p.goal().y_mm()};
     r.move_slot = p.move_slot();
     for (const auto& w : p.waypoints()) r.waypoints.emplace_back(w.x_mm(), w.y_mm());
+    r.walk = walk_of(p);
+    r.loop_start = p.loop_start();
     in.plans.push_back(std::move(r));
   }
   return in;
@@ -56,6 +77,8 @@ swarm::msg::RobotState to_msg(RobotState s) {
       return swarm::msg::ROBOT_STOPPED;
     case RobotState::Fault:
       return swarm::msg::ROBOT_FAULT;
+    case RobotState::Sampling:
+      return swarm::msg::ROBOT_SAMPLING;
   }
   return swarm::msg::ROBOT_FAULT;
 }
@@ -70,9 +93,9 @@ struct ReceivedPose {
   std::int64_t steady_ns = 0;
 };
 
-/// What the DDS threads hand to the loop: a plan wakes it (it is acted on at once); poses wait
-/// for the loop's next pass.
-using Input = std::variant<PlanInput, ReceivedPose>;
+/// What the DDS threads hand to the loop: a plan or a walk's reading wakes it (it is acted on at
+/// once); poses wait for the loop's next pass.
+using Input = std::variant<PlanInput, ReceivedPose, WalkReading>;
 
 }  // namespace
 
@@ -83,7 +106,8 @@ class GatewayService::Impl {
         participant_(swarm::service::participant_options(options, config.domain, "swarm-gateway")),
         run_id_(swarm::service::resolve_run_id(options, config.run_id)),
         backend_(make_backend(config)),
-        executor_(*backend_, config.world.arena),
+        executor_(*backend_, config.world.arena,
+                  static_cast<std::int64_t>(config.walk_reading_timeout_s * 1e9)),
         safety_(backend_->robot_ids(), static_cast<std::int64_t>(config.stale_pose_ms * 1e6),
                 config.require_poses),
         stepper_(backend_->simulated() ? config.world.clock : swarm::world::ClockSettings{},
@@ -111,6 +135,12 @@ class GatewayService::Impl {
         [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
           health_.count_in();
           inbox_.push(to_input(p));
+        });
+    reading_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::RssiSample>>(
+        participant_, swarm::dds::topics::kBoundaryRssi,
+        [this](const swarm::msg::RssiSample& r, const eprosima::fastdds::dds::SampleInfo&) {
+          health_.count_in();
+          inbox_.push(WalkReading{r.robot_id(), r.iteration(), r.walk_point(), r.rssi_dbm()});
         });
     pose_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::RobotPose>>(
         participant_, swarm::dds::topics::kPoses,
@@ -180,6 +210,11 @@ class GatewayService::Impl {
 
   ClockAdvance pass(std::int64_t wall_elapsed_ns, std::int64_t now_steady) {
     take_inputs();
+    for (const auto id : executor_.expire_readings(now_steady)) {
+      ++summary_.readings_missed;
+      spdlog::warn("robot {}: no reading at its walk's sample point within {:g} s: goes on", id,
+                   config_.walk_reading_timeout_s);
+    }
     watch_safety(now_steady);
     const ClockAdvance advance = stepper_.next(wall_elapsed_ns, executor_.any_moving());
     const std::int64_t substep = stepper_.timing().substep_ns;
@@ -224,6 +259,12 @@ class GatewayService::Impl {
       if (auto* r = std::get_if<ReceivedPose>(&input)) {
         // A robot this gateway does not drive is not the guard's nor the backend's business.
         if (safety_.on_pose(r->robot_id, r->steady_ns)) poses[r->robot_id] = r->pose;
+      } else if (auto* reading = std::get_if<WalkReading>(&input)) {
+        // A repeat, a late one after a timeout, or another robot's: nothing to act on.
+        if (!executor_.on_reading(*reading)) {
+          spdlog::debug("reading of robot {} iteration {} point {} not awaited", reading->robot_id,
+                        reading->iteration, reading->walk_point);
+        }
       } else {
         plans.push_back(std::move(std::get<PlanInput>(input)));
       }
@@ -326,6 +367,7 @@ class GatewayService::Impl {
     msg.total_distance_mm(s.total_distance_mm);
     msg.backend(backend_->robot_backend(s.robot_id));
     msg.detail(s.detail.substr(0, 255));
+    msg.walk_point(s.walk_point);
     if (status_writer_.write(msg)) {
       ++summary_.statuses;
       health_.count_out();
@@ -391,6 +433,7 @@ class GatewayService::Impl {
   swarm::service::Inbox<Input> inbox_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::IterationPlan>> plan_reader_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::RobotPose>> pose_reader_;
+  std::unique_ptr<swarm::dds::Reader<swarm::msg::RssiSample>> reading_reader_;
   GatewaySummary summary_;
   std::uint64_t passes_ = 0;
   std::int64_t last_truth_ns_ = 0;

@@ -226,9 +226,9 @@ Verdict OptimizerCore::on_status(const swarm::msg::RobotStatus& status, ClockRea
   if (k < 0) return Verdict::unknown_robot;
   if (!engine_.live(k)) return Verdict::accepted;
   if (status.state() != swarm::msg::ROBOT_FAULT) {
-    const bool progress = status.state() == swarm::msg::ROBOT_WAITING ||
-                          status.state() == swarm::msg::ROBOT_MOVING ||
-                          status.state() == swarm::msg::ROBOT_ARRIVED;
+    const bool progress =
+        status.state() == swarm::msg::ROBOT_WAITING || status.state() == swarm::msg::ROBOT_MOVING ||
+        status.state() == swarm::msg::ROBOT_SAMPLING || status.state() == swarm::msg::ROBOT_ARRIVED;
     if (progress && now && static_cast<std::int64_t>(status.iteration()) == engine_.iteration()) {
       last_progress_ns_ = std::max(last_progress_ns_.value_or(*now), *now);
     }

@@ -18,9 +18,8 @@ PlannerConfig parse_config(const ConfigNode& root) {
   root.reject_unknown_keys({"strategy", "collision_avoidance", "point_clearance_mm",
                             "repulsion_scale", "arrangement_slack_mm", "arrangement_gap_mm",
                             "arrangement_max_sweeps", "strategy1_max_tries",
-                            "boundary_sample_spacing_mm", "boundary_max_samples",
-                            "strategy2_field_model", "pose_wait_ms", "start_overlap_tolerance_mm",
-                            "seed", "world", "run_id", "domain"});
+                            "boundary_sample_spacing_mm", "boundary_max_samples", "pose_wait_ms",
+                            "start_overlap_tolerance_mm", "seed", "world", "run_id", "domain"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   // The numbers' ranges are the planning library's own (swarm/planning/options_config.hpp).
@@ -31,24 +30,12 @@ PlannerConfig parse_config(const ConfigNode& root) {
        "arrangement_slack_mm", "arrangement_gap_mm", "arrangement_max_sweeps",
        "strategy1_max_tries", "boundary_sample_spacing_mm", "boundary_max_samples"},
       c.options);
-  c.strategy2_field_model = root.boolean("strategy2_field_model", true);
   c.pose_wait_ms = static_cast<int>(root.integer("pose_wait_ms", 1000, 0, 600000));
   c.start_overlap_tolerance_mm = root.number("start_overlap_tolerance_mm", 20.0, 0.0, 1000.0);
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());
-  check_runnable(c, root.source());
   return c;
-}
-
-void check_runnable(const PlannerConfig& config, const std::string& source) {
-  if (config.options.strategy == planning::StaticStrategy::kBug1 && !config.strategy2_field_model) {
-    throw_input_error(source, "strategy",
-                      "strategy2 needs RSSI samples along obstacle boundaries while planning; this "
-                      "service only has the world's field model (set strategy2_field_model: true "
-                      "in sim runs); on-robot boundary sampling is not supported yet",
-                      "strategy2");
-  }
 }
 
 }  // namespace swarm::planner

@@ -178,6 +178,41 @@ SwarmInput swarm_input(const PlannerConfig& config, std::vector<Entry>& entries,
   return in;
 }
 
+/// The paths of the robots that move after robot k (sequential) or with it (simultaneous): a
+/// measured walk may only end where it keeps 2R from them.
+std::vector<const std::vector<Vec2>*> later_movers(const planning::StandingClearPlan& clear,
+                                                   const planning::SingleTurnPlan& turns,
+                                                   std::size_t k) {
+  std::vector<const std::vector<Vec2>*> paths;
+  const bool sequential = clear.plan.mode == planning::MoveMode::kSequential;
+  for (std::size_t j = 0; j < turns.drive.size(); ++j) {
+    if (j == k || turns.slot[j] == 0) continue;  // itself, or standing
+    if (!sequential || turns.slot[j] > turns.slot[k]) paths.push_back(&turns.drive[j]);
+  }
+  return paths;
+}
+
+/// Strategy 2 on the robot's own sensor: the loop the path ends with, and the sample points the
+/// robot may leave at (plan_iteration was given no field, so the rssi service measures them).
+void add_walk(const planning::RobotPlan& rp, const std::vector<const std::vector<Vec2>*>& later,
+              double clearance_mm, swarm::msg::RobotPlan& msg) {
+  const auto& path = msg.waypoints();
+  if (!rp.leave_measured || !rp.walk || path.size() < rp.walk->loop.size()) return;
+  const std::size_t start = path.size() - rp.walk->loop.size();
+  for (std::size_t i = 0; i < rp.walk->loop.size(); ++i) {
+    const auto& w = path[start + i];
+    if (w.x_mm() != rp.walk->loop[i].x() || w.y_mm() != rp.walk->loop[i].y()) return;
+  }
+  // Without collision avoidance the clearance is 0, and every sample point stays.
+  const planning::LoopWalk walk = planning::leave_points_clear_of(*rp.walk, later, clearance_mm);
+  std::vector<swarm::msg::Point2> samples;
+  for (const auto& p : walk.sample_points) samples.push_back(point(p));
+  msg.sample_points(std::move(samples));
+  msg.sample_arcs_mm(walk.sample_arcs_mm);
+  msg.loop_start(static_cast<std::uint32_t>(start));
+  msg.loop_length_mm(walk.length_mm);
+}
+
 /// Every row holds where it stands (planning failed as a whole).
 std::vector<swarm::msg::RobotPlan> all_held(const std::vector<Entry>& entries,
                                             const std::string& reason) {
@@ -192,7 +227,7 @@ std::vector<swarm::msg::RobotPlan> robot_plans(const world::World& w,
                                                const std::vector<Entry>& entries,
                                                const planning::StandingClearPlan& clear,
                                                const planning::SingleTurnPlan& turns,
-                                               PlanOutcome& out) {
+                                               double clearance_mm, PlanOutcome& out) {
   const auto& plan = clear.plan;
   const bool sequential = plan.mode == planning::MoveMode::kSequential;
   const std::uint32_t iteration = out.message.iteration();
@@ -228,11 +263,7 @@ std::vector<swarm::msg::RobotPlan> robot_plans(const world::World& w,
       decision = swarm::msg::DECISION_REPELLED;
     auto msg = moving_plan(e, turns.drive[k], decision, reason);
     msg.move_slot(turns.slot[k]);
-    if (turns.dropped[k].empty()) {
-      std::vector<swarm::msg::Point2> samples;
-      for (const auto& s : rp.boundary_samples) samples.push_back(point(s.position_mm));
-      msg.sample_points(std::move(samples));
-    }
+    if (turns.dropped[k].empty()) add_walk(rp, later_movers(clear, turns, k), clearance_mm, msg);
     plans.push_back(std::move(msg));
   }
   return plans;
@@ -272,8 +303,7 @@ std::string reason_of(const planning::RobotPlan& plan) {
 }
 
 IterationPlanner::IterationPlanner(PlannerConfig config)
-    : config_((check_runnable(config, "planner config"), std::move(config))),
-      problem_(*config_.world.obstacles, config_.options) {
+    : config_(std::move(config)), problem_(*config_.world.obstacles, config_.options) {
   pass_through_ =
       !config_.options.collision_avoidance && config_.world.obstacles->obstacles().empty();
 }
@@ -324,10 +354,10 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   const planning::PlanningProblem& problem = relaxed ? *relaxed : problem_;
   planning::StandingClearPlan clear;
   try {
-    const field::FieldPtr field = w.field;
-    clear = planning::plan_clear_of_standing(
-        problem, config_.options, in.current, in.goal, in.standing,
-        [field](const Vec2& p) { return field->rssi_dbm(p); }, iteration_seed(targets.iteration()));
+    // No sampler: Strategy 2's robots measure on their walk (the planner never reads the field).
+    clear =
+        planning::plan_clear_of_standing(problem, config_.options, in.current, in.goal, in.standing,
+                                         planning::Sampler{}, iteration_seed(targets.iteration()));
   } catch (const std::exception& e) {
     return fail(std::string("planning failed, every robot holds: ") + e.what(),
                 std::string("planning failed: ") + e.what());
@@ -348,7 +378,8 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
                             in.ids[*turns.blocking]),
                 "sequential plan needs a second turn (one move slot per robot)");
   }
-  out.message.plans(robot_plans(w, entries, clear, turns, out));
+  const double leave_clearance = config_.options.collision_avoidance ? two_r : 0.0;
+  out.message.plans(robot_plans(w, entries, clear, turns, leave_clearance, out));
   for (const auto& note : clear.plan.notes) {
     out.notes.push_back(fmt::format("iteration {}: {}", targets.iteration(), note));
   }

@@ -51,13 +51,17 @@ class RssiService::Impl {
         health_(participant_, "rssi", config.backend, run_id_),
         tracker_(config_.world),
         writer_(participant_, swarm::dds::topics::kRssi),
+        walk_writer_(participant_, swarm::dds::topics::kBoundaryRssi),
         // After the writer, so that it is destroyed first: an asynchronous backend's last
         // callbacks still find the writer.
         source_(make_rssi_source(config)),
         history_(participant_, swarm::dds::topics::kRssi, inbox_),
         statuses_(
             participant_, swarm::dds::topics::kRobotStatus, inbox_,
-            [](const swarm::msg::RobotStatus& s) { return s.state() == swarm::msg::ROBOT_ARRIVED; },
+            [](const swarm::msg::RobotStatus& s) {
+              return s.state() == swarm::msg::ROBOT_ARRIVED ||
+                     s.state() == swarm::msg::ROBOT_SAMPLING;
+            },
             [this] { health_.count_in(); }),
         stop_(options.duration_s) {}
 
@@ -84,8 +88,9 @@ class RssiService::Impl {
   swarm::service::Inbox<Input> inbox_;
   // Used by the backend's callbacks: declared (so destroyed) before the backend.
   swarm::LogThrottle problems_;
-  std::atomic<std::uint64_t> published_{0}, failed_{0};
+  std::atomic<std::uint64_t> published_{0}, walk_published_{0}, failed_{0};
   swarm::dds::Writer<swarm::msg::RssiSample> writer_;
+  swarm::dds::Writer<swarm::msg::RssiSample> walk_writer_;  // Strategy 2's stops
   std::unique_ptr<RssiSource> source_;
   swarm::service::QueuedReader<swarm::msg::RssiSample, Input> history_;
   swarm::service::QueuedReader<swarm::msg::RobotStatus, Input> statuses_;
@@ -138,7 +143,7 @@ std::vector<MeasureRequest> RssiService::Impl::requests_from(std::deque<Input> i
     if (const auto* s = std::get_if<swarm::msg::RssiSample>(&in)) {
       tracker_.mark_published(s->robot_id(), s->iteration());
     } else if (const auto* r = std::get_if<Release>(&in)) {
-      tracker_.release(r->request.robot_id, r->request.iteration);
+      tracker_.release(r->request);
     }
   }
   std::vector<MeasureRequest> requests;
@@ -174,6 +179,7 @@ swarm::msg::RssiSample RssiService::Impl::sample_of(const MeasureRequest& reques
   sample.rejected_count(m.rejected_count);
   sample.spread_db(m.spread_db);
   sample.source(source_->source_of(request.robot_id));
+  sample.walk_point(request.walk_point);
   return sample;
 }
 
@@ -189,17 +195,20 @@ void RssiService::Impl::on_measurement(const MeasureRequest& request, const Meas
     inbox_.push(Release{request});
     return;
   }
-  if (!writer_.write(sample_of(request, m))) {
+  const bool walk = request.walk_point > 0;
+  if (!(walk ? walk_writer_ : writer_).write(sample_of(request, m))) {
     spdlog::error("robot {} iteration {}: the sample could not be published", request.robot_id,
                   request.iteration);
     inbox_.push(Release{request});
     return;
   }
-  ++published_;
+  ++(walk ? walk_published_ : published_);
   health_.count_out();
-  spdlog::info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
-               request.robot_id, request.iteration, m.rssi_dbm, request.position_mm.x(),
-               request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "", m.detail);
+  spdlog::info("robot {} iteration {}{}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
+               request.robot_id, request.iteration,
+               walk ? fmt::format(" walk point {}", request.walk_point) : std::string(), m.rssi_dbm,
+               request.position_mm.x(), request.position_mm.y(), m.sample_count,
+               m.partial ? ", partial: " : "", m.detail);
 }
 
 SamplingSummary RssiService::Impl::run() {
@@ -221,9 +230,11 @@ SamplingSummary RssiService::Impl::run() {
                        [this, request](const Measurement& m) { on_measurement(request, m); });
     }
   }
-  SamplingSummary summary{published_.load(), rejected_, failed_.load()};
-  spdlog::info("stopping: {} sample(s) published, {} status(es) rejected, {} measurement(s) failed",
-               summary.samples, summary.rejected, summary.failed);
+  SamplingSummary summary{published_.load(), rejected_, failed_.load(), walk_published_.load()};
+  spdlog::info(
+      "stopping: {} sample(s) and {} walk reading(s) published, {} status(es) rejected, {} "
+      "measurement(s) failed",
+      summary.samples, summary.walk_readings, summary.rejected, summary.failed);
   if (const SourceStatus s = source_->status(); !s.text.empty()) spdlog::info("{}", s.text);
   return summary;
 }

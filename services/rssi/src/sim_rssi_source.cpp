@@ -1,6 +1,6 @@
 // The sim backend: the world's field at the executed position, with optional Gaussian noise per
-// raw reading and XBee-like rounding to whole dBm. The noise rng is seeded per (robot, iteration),
-// so the sample does not depend on the order arrivals come in or on restarts.
+// raw reading and XBee-like rounding to whole dBm. The noise rng is seeded per (robot, iteration,
+// walk point), so the sample does not depend on the order requests come in or on restarts.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -54,9 +54,11 @@ class MixedRssiSource : public RssiSource {
 }  // namespace
 
 Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureRequest& request) {
-  std::mt19937_64 rng(splitmix64(
+  std::uint64_t seed = splitmix64(
       splitmix64(splitmix64(config.world.seed ^ splitmix64(config.seed)) ^ request.robot_id) ^
-      request.iteration));
+      request.iteration);
+  if (request.walk_point > 0) seed = splitmix64(seed ^ request.walk_point);  // a walk's own stops
+  std::mt19937_64 rng(seed);
   const double truth = config.world.field->rssi_dbm(request.position_mm);
   std::vector<double> readings(static_cast<std::size_t>(config.samples));
   double sum = 0.0;

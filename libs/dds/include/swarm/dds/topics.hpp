@@ -31,6 +31,7 @@ namespace topics {
 extern const TopicSpec kPoses;
 extern const TopicSpec kGroundTruth;
 extern const TopicSpec kRssi;
+extern const TopicSpec kBoundaryRssi;
 extern const TopicSpec kTargets;
 extern const TopicSpec kPlans;
 extern const TopicSpec kRobotStatus;

@@ -11,11 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "swarm/planning/boundary_walk.hpp"
 #include "swarm/planning/problem.hpp"
 
 namespace swarm::planning {
 
 /// RSSI (dBm) at a point (mm); Strategy 2 samples it along obstacle boundaries. Must not throw.
+/// An empty Sampler plans Strategy 2 for robots that measure on their walk
+/// (RobotPlan::leave_measured).
 using Sampler = std::function<double(const Eigen::Vector2d&)>;
 using Rng = std::mt19937_64;
 
@@ -75,6 +78,13 @@ struct RobotPlan {
   /// Strategy 2: the value at final_target_mm the PSO is told (the strongest sample), if sampled
   /// there and the end point was not moved afterwards.
   std::optional<double> final_value_dbm;
+  /// Strategy 2: the loop round the obstacle, which starts at waypoints_mm[walk_loop_start], so a
+  /// robot on the real sensor can drive it leg by leg (boundary_walk.hpp).
+  std::optional<LoopWalk> walk;
+  std::size_t walk_loop_start = 0;
+  /// Strategy 2 planned without a sampler: waypoints_mm ends at the loop's end, and the robot
+  /// leaves at the strongest reading it measures on the walk (boundary_samples' values are NaN).
+  bool leave_measured = false;
 };
 
 enum class MoveMode {
@@ -99,7 +109,8 @@ struct IterationPlan {
 /// non-finite coordinates, a start outside the arena or inside an obstacle (its un-expanded
 /// polygon), starts closer than 2R with collision avoidance. Everything else is planned: targets
 /// anywhere (repaired and reported), enclosed targets (nearest reachable point). Deterministic:
-/// same inputs and same rng state, same plan bit for bit. `sample` is called only by Strategy 2.
+/// same inputs and same rng state, same plan bit for bit. `sample` is called only by Strategy 2
+/// (and may be empty, see Sampler).
 IterationPlan plan_iteration(const PlanningProblem& problem,
                              const std::vector<Eigen::Vector2d>& current_mm,
                              const std::vector<Eigen::Vector2d>& targets_mm, const Sampler& sample,

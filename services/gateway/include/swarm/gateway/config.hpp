@@ -30,6 +30,9 @@ struct GatewayConfig {
   SimBackendConfig sim;
   XbeeBackendConfig xbee;          ///< backend "xbee": the "xbee" section (required then)
   double sim_pose_rate_hz = 50.0;  ///< mixed swarm: poses of the simulated robots per second
+  /// Strategy 2's measured walk: how long (wall seconds) a robot stands at a sample point for its
+  /// reading before it goes on without it.
+  double walk_reading_timeout_s = 10.0;
 };
 
 /// Parses and validates; every bad field is an InputError naming file, field and value.

@@ -10,6 +10,10 @@
 //   (arrived, faulty or dead); slot 0 robots start together at once.
 // - Safety: while halted, robots that would move report STOPPED (with the cause) and stand still;
 //   they go back to MOVING / WAITING when released.
+// - Measured walks (Strategy 2 on the robot's own sensor): the robot drives to its loop and round
+//   it leg by leg, standing SAMPLING at each sample point until its reading arrives (or the
+//   reading timeout passes: the point stays unmeasured), then leaves at the strongest reading the
+//   shorter way along the loop and reports ARRIVED there. It holds up later slots all the while.
 // - A robot the backend reports not alive (sim fault injection) gets no status any more and no
 //   longer holds up later slots; a robot reported faulty gets one ROBOT_FAULT.
 // Not thread-safe: the service calls it from its loop only.
@@ -38,14 +42,22 @@ struct AcceptOutcome {
 
 class PlanExecutor {
  public:
-  /// The robots are the backend's; their first status (IDLE) is queued at once.
-  PlanExecutor(RobotBackend& backend, field::Bounds arena);
+  /// The robots are the backend's; their first status (IDLE) is queued at once. A robot standing
+  /// at a walk's sample point waits at most reading_timeout_ns (steady clock) for its reading.
+  PlanExecutor(RobotBackend& backend, field::Bounds arena,
+               std::int64_t reading_timeout_ns = 10'000'000'000);
 
   AcceptOutcome accept(const PlanInput& plan);
   /// Safety stop (true) or release (false); `reason` goes into the STOPPED status detail.
   void set_halted(bool halted, const std::string& reason);
   /// After every backend step: arrivals, faults, deaths, slot releases.
   void update();
+  /// A reading of a measured walk; one for a point the robot does not stand at is ignored
+  /// (false).
+  bool on_reading(const WalkReading& reading);
+  /// Robots that waited for a reading longer than the timeout go on without it; now_ns is the
+  /// steady clock. Returns the robots that gave up a reading.
+  std::vector<std::uint32_t> expire_readings(std::int64_t now_ns);
 
   /// Status changes since the last call, in the order they happened.
   std::vector<StatusUpdate> take_updates();
@@ -60,7 +72,17 @@ class PlanExecutor {
   std::vector<std::uint32_t> lost_robots() const;
 
  private:
-  enum class Phase { Idle, Waiting, Moving, Arrived, Fault, Dead };
+  enum class Phase { Idle, Waiting, Moving, Sampling, Arrived, Fault, Dead };
+  /// A measured walk in progress: legs[0] reaches the loop (sample 0), legs[k] sample k, the last
+  /// leg the loop's end; then the leave path.
+  struct Walk {
+    planning::LoopWalk loop;
+    std::vector<std::vector<Eigen::Vector2d>> legs;
+    std::size_t leg = 0;  ///< the leg being driven; while Sampling, the sample point's index
+    std::vector<std::optional<double>> readings;
+    std::int64_t sampling_since_ns = -1;  ///< -1: the timeout's clock starts at the next check
+    bool leaving = false;
+  };
   struct Robot {
     Phase phase = Phase::Idle;
     std::uint32_t iteration = 0;
@@ -70,6 +92,7 @@ class PlanExecutor {
     double odometer_at_start = 0.0;
     Eigen::Vector2d executed = Eigen::Vector2d::Zero();
     std::string detail;
+    std::optional<Walk> walk;
   };
 
   StatusUpdate status_of(std::uint32_t id, const Robot& robot) const;
@@ -78,10 +101,14 @@ class PlanExecutor {
   /// Starts the robots whose slot is open; returns their ids.
   std::set<std::uint32_t> release_slots_started();
   void watch_health();
+  /// A robot of a measured walk ended a leg: sample, go round, or leave.
+  void end_leg(std::uint32_t id, Robot& robot);
+  void next_leg(std::uint32_t id, Robot& robot, std::optional<double> reading);
   std::optional<std::string> invalid_reason(const RobotPlanInput& plan) const;
 
   RobotBackend& backend_;
   field::Bounds arena_;
+  std::int64_t reading_timeout_ns_;
   std::map<std::uint32_t, Robot> robots_;
   std::optional<std::uint32_t> newest_;
   bool halted_ = false;

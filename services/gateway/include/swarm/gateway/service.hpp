@@ -17,8 +17,9 @@ struct GatewaySummary {
   std::uint64_t statuses = 0;
   std::uint64_t clock_ticks = 0;
   std::uint64_t ground_truth = 0;
-  std::uint64_t safety_stops = 0;  ///< times every robot was stopped for stale poses
-  std::int64_t sim_time_ns = 0;    ///< the clock at the end
+  std::uint64_t safety_stops = 0;     ///< times every robot was stopped for stale poses
+  std::uint64_t readings_missed = 0;  ///< walk sample points left without a reading (timeout)
+  std::int64_t sim_time_ns = 0;       ///< the clock at the end
 };
 
 class GatewayService {

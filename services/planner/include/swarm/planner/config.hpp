@@ -13,10 +13,6 @@ struct PlannerConfig {
   /// strategy, collision_avoidance and the caps of docs/planning.md; robot_radius_mm is always the
   /// world's robots.radius_mm.
   planning::PlanningOptions options;
-  /// Strategy 2 samples the field along obstacle boundaries while planning. In sim runs that is the
-  /// world's field model; on real robots it would need sampling on the robot, which this service
-  /// does not do, so strategy 2 is refused at start unless this is true (default true).
-  bool strategy2_field_model = true;
   /// How long to wait for the first pose of a robot whose target carries no start before
   /// planning it from its world start.
   int pose_wait_ms = 1000;
@@ -34,8 +30,5 @@ struct PlannerConfig {
 PlannerConfig parse_config(const ConfigNode& config);
 /// Defaults without a file: the default world (no obstacles), strategy 1, collision avoidance.
 PlannerConfig default_config();
-
-/// Throws InputError when the configuration cannot run (strategy 2 without a field model).
-void check_runnable(const PlannerConfig& config, const std::string& source);
 
 }  // namespace swarm::planner

@@ -1,8 +1,10 @@
 #pragma once
 // Which arrivals to sample, without DDS: RobotStatus in, a MeasureRequest out for each
-// ROBOT_ARRIVED (robot, iteration) not sampled yet (docs/protocol.md step 4). Idempotent by
-// (robot, iteration): a status repeated by the transient-local history, or an arrival the service
-// already published before a restart (seen on rt/swarm/rssi), is not sampled again.
+// ROBOT_ARRIVED (robot, iteration) not sampled yet (docs/protocol.md step 4), and for each
+// ROBOT_SAMPLING stop (robot, iteration, walk point) of a Strategy 2 walk. Idempotent: a status
+// repeated by the transient-local history, or an arrival the service already published before a
+// restart (seen on rt/swarm/rssi), is not sampled again. A robot's requests come in order (its
+// walk's stops, then its arrival), so the newest one taken per robot is all it remembers.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -34,12 +36,16 @@ class ArrivalTracker {
   Result on_status(const swarm::msg::RobotStatus& status);
   /// A sample already on rt/swarm/rssi (ours before a restart): do not sample it again.
   void mark_published(std::uint32_t robot_id, std::uint32_t iteration);
-  /// Forget a taken arrival whose measurement failed, so a repeated status can try again.
-  void release(std::uint32_t robot_id, std::uint32_t iteration);
+  /// Forget a taken request whose measurement failed, so a repeated status can try again.
+  void release(const MeasureRequest& request);
 
  private:
+  /// Where a request falls in a robot's run: (iteration, walk point), the arrival after every stop.
+  using Step = std::pair<std::uint32_t, std::uint32_t>;
+  static Step step_of(std::uint32_t iteration, std::uint16_t walk_point);
+
   const world::World& world_;
-  std::map<std::uint32_t, std::uint32_t> sampled_;  // robot -> latest iteration sampled
+  std::map<std::uint32_t, Step> sampled_;  // robot -> latest step sampled
 };
 
 }  // namespace swarm::rssi

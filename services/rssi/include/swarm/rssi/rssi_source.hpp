@@ -16,6 +16,9 @@ struct MeasureRequest {
   std::uint32_t robot_id = 0;
   std::uint32_t iteration = 0;
   Eigen::Vector2d position_mm = Eigen::Vector2d::Zero();  ///< the executed position
+  /// 0: the iteration's sample at the executed position; k >= 1: the k-th stop of a Strategy 2
+  /// walk (published on rt/swarm/boundary_rssi).
+  std::uint16_t walk_point = 0;
 };
 
 struct Measurement {

@@ -10,9 +10,10 @@
 namespace swarm::rssi {
 
 struct SamplingSummary {
-  std::uint64_t samples = 0;   ///< RssiSamples published
-  std::uint64_t rejected = 0;  ///< statuses rejected as bad input
-  std::uint64_t failed = 0;    ///< measurements the backend could not make
+  std::uint64_t samples = 0;        ///< RssiSamples published
+  std::uint64_t rejected = 0;       ///< statuses rejected as bad input
+  std::uint64_t failed = 0;         ///< measurements the backend could not make
+  std::uint64_t walk_readings = 0;  ///< readings at Strategy 2's stops (rt/swarm/boundary_rssi)
 };
 
 class RssiService {
