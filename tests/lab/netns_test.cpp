@@ -3,6 +3,7 @@
 // between hosts lost.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdio>
 
 #include "lab/lab_support.hpp"
@@ -103,6 +104,37 @@ TEST(LabNetns, SecuredSearchSplitOverThreeHosts) {
         << h.err;
   }
   print_times("multicast, secured, no loss", iteration_times(run.recording, run.run_id));
+}
+
+// "No orphans" across hosts: each host's swarm-launch starts its own services, so the kernel's
+// parent-death signal only covers one host. SIGKILL of h0's launcher (recorder, optimizer) must
+// also stop h1's services (the gateway halting every robot first): h1's launcher hears h0's lease
+// end (swarm/launch/launcher_lease.hpp), stops them as on Ctrl-C and exits 1 naming h0.
+TEST(LabNetns, AKilledLaunchersLeaseEndsTheOtherHostsServicesWithin2s) {
+  TempDir dir;
+  LabNetwork net(2);
+  const auto manifest = write_manifest(
+      dir, net, {{"recorder", "optimizer"}, {"planner", "localization", "gateway", "rssi"}},
+      {{"dds_profiles", profile("lab-multicast.xml")}});
+  const std::string run_id = "netns-kill-" + std::to_string(getpid());
+  auto h1 = start_lab_host(dir, net, manifest, 1, run_id, test_domain());
+  auto h0 = start_lab_host(dir, net, manifest, 0, run_id, test_domain());
+  std::map<std::string, pid_t> pids;
+  const auto gone = kill_launcher_mid_run(dir, *h0, pids);
+  EXPECT_EQ(h0->wait(std::chrono::seconds(5)), -SIGKILL);
+  const int h1_exit = h1->wait(std::chrono::seconds(10));
+  ASSERT_EQ(pids.size(), run_roles().size());
+  for (const auto& [role, pid] : pids) EXPECT_GT(pid, 0) << role << " was not running";
+  EXPECT_LT(gone.count(), 2000) << "services of a host outlived the killed launcher";
+  std::printf("lab: every service of both hosts gone %lld ms after SIGKILL of h0's launcher\n",
+              static_cast<long long>(gone.count()));
+  EXPECT_EQ(h1_exit, 1) << h1->err();
+  EXPECT_NE(h1->err().find("the launcher of host h0 is gone"), std::string::npos) << h1->err();
+  const std::string run_folder = dir.file("out") + "/" + run_id;
+  const auto gateway_log = read_file(run_folder + "/logs/gateway.log");
+  EXPECT_NE(gateway_log.find("gateway: every robot halted"), std::string::npos) << gateway_log;
+  // h0's recorder stopped with its launcher (the gateway's last statuses came after it).
+  expect_sound_recording(run_folder + "/recording.sqlite");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <regex>
 #include <set>
 
 #include "system/system_support.hpp"
@@ -186,9 +187,20 @@ TEST(Emulated, AKilledLauncherStopsTheXbeeGatewayAndEveryServiceWithin2s) {
               static_cast<long long>(gone.count()));
   const auto gateway_log = read_file(run_dir(dir) + "/logs/gateway.log");
   EXPECT_NE(gateway_log.find("xbee link"), std::string::npos) << gateway_log;
-  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
-                                  swarm::recording::Recording::Mode::ReadOnly);
-  EXPECT_EQ(rec.integrity_check(), "ok");
+  // Every Shield-Bot was told to stop, and that was the last it heard (not left to its deadman).
+  const auto emulator_log = emulator.err();
+  const auto robots = launch["world"]["robots"]["count"].get<int>();
+  for (int id = 1; id <= robots; ++id) {
+    std::smatch m;
+    const std::regex line("robot " + std::to_string(id) +
+                          ": \\d+ command\\(s\\), (\\d+) stop\\(s\\), last command ([a-z-]+), mode "
+                          "([a-z-]+)");
+    ASSERT_TRUE(std::regex_search(emulator_log, m, line)) << emulator_log;
+    EXPECT_GE(std::stoi(m[1]), 1) << "robot " << id;
+    EXPECT_EQ(m[2], "stop") << "robot " << id;
+    EXPECT_EQ(m[3], "idle") << "robot " << id;
+  }
+  expect_sound_recording_of_stopped_robots(run_dir(dir) + "/recording.sqlite");
 }
 
 }  // namespace

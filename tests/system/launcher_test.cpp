@@ -30,12 +30,9 @@ TEST(Launcher, AKilledLauncherStopsEveryServiceWithin2sAndTheRecordingIsSound) {
   const std::string logs = run_dir(dir) + "/logs/";
   EXPECT_NE(read_file(logs + "gateway.log").find("gateway: stopping"), std::string::npos)
       << read_file(logs + "gateway.log");
-  swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
-                                  swarm::recording::Recording::Mode::ReadOnly);
-  EXPECT_EQ(rec.integrity_check(), "ok");
-  EXPECT_GE(swarm_states(rec).rbegin()->first, 2);
-  EXPECT_FALSE(std::filesystem::exists(run_dir(dir) + "/recording.sqlite-wal"))
-      << "the recorder closed its file cleanly";
+  // The robots were driving when the launcher died: the gateway halted them (their last status
+  // STOPPED) and the recorder stayed long enough to record it, then closed a whole file.
+  expect_sound_recording_of_stopped_robots(run_dir(dir) + "/recording.sqlite");
 }
 
 TEST(Launcher, FourSearchesStartedAtOnceWithTheSameSeedEachGetTheResultOfOneAlone) {

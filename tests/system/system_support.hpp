@@ -1,8 +1,10 @@
 #pragma once
 // Helpers for whole-system tests: write a launch file into a temporary folder, run swarm-launch,
 // read its result and recording.
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "support/process.hpp"
@@ -116,6 +118,73 @@ inline bool wait_for_iteration(const TempDir& dir, int iteration, std::chrono::s
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   return false;
+}
+
+/// The robots of the recording's last swarm state that took part in its iteration but whose RSSI
+/// sample of that iteration is not recorded: empty when the last iteration is whole. `iteration`
+/// gets the last state's iteration (-1: no state at all).
+inline std::vector<int> last_iteration_gaps(const swarm::recording::Recording& rec,
+                                            int& iteration) {
+  const auto states = swarm_states(rec);
+  iteration = states.empty() ? -1 : states.rbegin()->first;
+  if (states.empty()) return {};
+  std::set<int> sampled;
+  rec.for_each_message("", {"rt/swarm/rssi"}, [&](const swarm::recording::MessageRow& r) {
+    const auto j = nlohmann::json::parse(r.payload_json);
+    if (j["iteration"].get<int>() == iteration) sampled.insert(j["robot_id"].get<int>());
+  });
+  std::vector<int> missing;
+  for (const auto& p : states.rbegin()->second["particles"]) {
+    if (!p["alive"].get<bool>() && p["lost_at_iteration"].get<int>() <= iteration) continue;
+    const int id = p["robot_id"].get<int>();
+    if (!sampled.count(id)) missing.push_back(id);
+  }
+  return missing;
+}
+
+/// Each robot's last recorded status state ("ROBOT_MOVING", "ROBOT_STOPPED", ...), by robot id.
+inline std::map<int, std::string> last_robot_states(const swarm::recording::Recording& rec) {
+  std::map<int, std::string> last;
+  rec.for_each_message("", {"rt/swarm/robot_status"}, [&](const swarm::recording::MessageRow& r) {
+    const auto j = nlohmann::json::parse(r.payload_json);
+    last[j["robot_id"].get<int>()] = j["state"].get<std::string>();
+  });
+  return last;
+}
+
+/// What a recording left by a killed launcher must be: SQLite's integrity check passes, the
+/// recorder closed it (no write-ahead log left, the run's end stamped) and its last iteration is
+/// whole. Non-fatal expectations.
+inline void expect_sound_recording(const std::string& file) {
+  swarm::recording::Recording rec(file, swarm::recording::Recording::Mode::ReadOnly);
+  EXPECT_EQ(rec.integrity_check(), "ok");
+  EXPECT_FALSE(std::filesystem::exists(file + "-wal")) << "the recorder closed its file cleanly";
+  const auto runs = rec.runs();
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_TRUE(runs.front().ended_ns.has_value()) << "the recorder stamped the run's end";
+  int iteration = -1;
+  const auto gaps = last_iteration_gaps(rec, iteration);
+  EXPECT_GE(iteration, 2);
+  EXPECT_TRUE(gaps.empty()) << gaps.size() << " robot(s) without a sample of iteration "
+                            << iteration << ", the last recorded";
+}
+
+/// A sound recording (above) in which no robot's last status says it was still driving or about
+/// to: the gateway halted them all before it went, and the recorder recorded that.
+inline void expect_sound_recording_of_stopped_robots(const std::string& file) {
+  expect_sound_recording(file);
+  swarm::recording::Recording rec(file, swarm::recording::Recording::Mode::ReadOnly);
+  const auto last = last_robot_states(rec);
+  EXPECT_FALSE(last.empty());
+  std::map<std::string, int> counts;
+  for (const auto& [robot, state] : last) ++counts[state];
+  std::printf("robots' last recorded status:");
+  for (const auto& [state, n] : counts) std::printf(" %d %s", n, state.c_str());
+  std::printf("\n");
+  for (const auto& [robot, state] : last) {
+    EXPECT_TRUE(state != "ROBOT_MOVING" && state != "ROBOT_WAITING")
+        << "robot " << robot << " was left " << state;
+  }
 }
 
 /// True while `pid` is a live process (a zombie nobody has reaped yet counts as gone).

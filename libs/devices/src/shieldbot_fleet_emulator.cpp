@@ -26,7 +26,7 @@ ShieldBotFleetEmulator::ShieldBotFleetEmulator(boost::asio::io_context& io, code
           std::move(log)),
       timer_(io) {
   for (const auto& r : robots)
-    bots_.emplace(r.address64, Bot{r, SimulatedShieldBot(r.start), 0, 0.0});
+    bots_.emplace(r.address64, Bot{r, SimulatedShieldBot(r.start), 0, 0.0, 0, std::nullopt});
   schedule();
 }
 
@@ -54,6 +54,8 @@ void ShieldBotFleetEmulator::on_command(std::uint64_t robot64, const codecs::rob
     if (it == bots_.end()) return;
     Bot& bot = it->second;
     ++bot.commands;
+    bot.last_command = m.type;
+    if (m.type == codecs::robot::MessageType::kStop) ++bot.stops;
     if (m.type == codecs::robot::MessageType::kSetWheels) {
       bot.max_wheel = std::max({bot.max_wheel, std::fabs(static_cast<double>(m.wheels.left_mm_s)),
                                 std::fabs(static_cast<double>(m.wheels.right_mm_s))});
@@ -105,6 +107,8 @@ std::vector<FleetSnapshot> ShieldBotFleetEmulator::snapshot() const {
     s.right_mm_s = bot.model.behaviour().wheels().right_mm_s;
     s.commands = bot.commands;
     s.max_wheel_commanded = bot.max_wheel;
+    s.stops = bot.stops;
+    s.last_command = bot.last_command;
     out.push_back(s);
   }
   std::sort(out.begin(), out.end(),

@@ -20,6 +20,9 @@ std::optional<long> env_number(const char* name) {
   return n;
 }
 
+/// The launcher's pid as stop_with_launcher found it (0: not started by swarm-launch).
+pid_t started_by = 0;
+
 }  // namespace
 
 void stop_with_launcher() {
@@ -27,10 +30,13 @@ void stop_with_launcher() {
   if (!launcher || *launcher <= 1) return;
   // Our children (a service's own helpers) must not mistake us for their launcher.
   unsetenv(kLauncherPidEnv);
+  started_by = static_cast<pid_t>(*launcher);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   // The launcher may have died between our fork and the prctl: then no signal would ever come.
   if (getppid() != static_cast<pid_t>(*launcher)) raise(SIGTERM);
 }
+
+bool launcher_gone() { return started_by != 0 && getppid() != started_by; }
 
 std::optional<int> launcher_start_number() {
   const auto n = env_number(kStartNumberEnv);

@@ -98,12 +98,57 @@ class Emulator {
     s.vicon_frames = vicon_ ? vicon_->sent() : 0;
     s.robot_commands = fleet_->radio_stats().delivered;
     for (const auto& r : rssi_) s.rssi_queries += r->db_queries();
+    log_robots();
     fleet_->stop();
     for (auto& r : rssi_) r->stop();
     return s;
   }
 
  private:
+  // What each robot was last told and how it stands: whether a gateway that went away stopped
+  // its robots (last command a stop, mode idle) or left them to their deadman.
+  void log_robots() const {
+    for (const auto& r : fleet_->snapshot()) {
+      spdlog::info("robot {}: {} command(s), {} stop(s), last command {}, mode {}", r.robot_id,
+                   r.commands, r.stops, r.last_command ? command_name(*r.last_command) : "none",
+                   mode_name(r.mode));
+    }
+  }
+
+  static const char* command_name(codecs::robot::MessageType t) {
+    using T = codecs::robot::MessageType;
+    switch (t) {
+      case T::kSetWheels:
+        return "set-wheels";
+      case T::kGoTo:
+        return "go-to";
+      case T::kStop:
+        return "stop";
+      case T::kHeartbeat:
+        return "heartbeat";
+      case T::kStatus:
+        return "status";
+    }
+    return "?";
+  }
+
+  static const char* mode_name(codecs::robot::RobotMode m) {
+    using M = codecs::robot::RobotMode;
+    switch (m) {
+      case M::kIdle:
+        return "idle";
+      case M::kWheels:
+        return "wheels";
+      case M::kGoTo:
+        return "go-to";
+      case M::kArrived:
+        return "arrived";
+      case M::kDeadmanStopped:
+        return "deadman-stopped";
+    }
+    return "?";
+  }
+
   double field_at(std::uint32_t id) const {
     for (const auto& s : fleet_->snapshot()) {
       if (s.robot_id == static_cast<int>(id))

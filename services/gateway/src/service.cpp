@@ -154,6 +154,7 @@ class GatewayService::Impl {
         std::this_thread::yield();
       }
     }
+    halt_on_the_way_out();
     summary_.sim_time_ns = stepper_.now_ns();
     spdlog::info(
         "gateway: stopping at sim time {:.3f} s: {} plan(s) executed, {} ignored, {} robot "
@@ -176,6 +177,20 @@ class GatewayService::Impl {
     }
     inbox_.push_quietly(
         ReceivedPose{p.robot_id(), Pose2d{p.x_mm(), p.y_mm(), p.heading_rad()}, steady_ns()});
+  }
+
+  // No robot drives on without a gateway (its launcher killed, say): every robot halted before
+  // this one goes, and the moving or waiting ones report STOPPED once more, so the recording's
+  // last word on them is that they stand (an xbee backend also sends each a stop).
+  void halt_on_the_way_out() {
+    int driving = 0;
+    for (const auto& s : executor_.snapshot(false)) {
+      driving += s.state == RobotState::Moving || s.state == RobotState::Waiting ? 1 : 0;
+    }
+    executor_.set_halted(true, "the gateway is stopping");
+    publish_updates();
+    publish_ground_truth();
+    spdlog::info("gateway: every robot halted ({} were driving or waiting to)", driving);
   }
 
   ClockAdvance pass(std::int64_t wall_elapsed_ns, std::int64_t now_steady) {

@@ -50,6 +50,7 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
   if (setup.options.run_id.empty()) setup.options.run_id = default_lab_run_id(manifest);
   setup.options.remote_roles = part.remote_roles;
   setup.options.launchers = static_cast<int>(manifest.hosts.size());
+  setup.options.host = host;
   if (!manifest.dds_profiles.empty()) {
     setup.env.emplace_back("FASTRTPS_DEFAULT_PROFILES_FILE",
                            std::filesystem::absolute(manifest.dds_profiles).string());

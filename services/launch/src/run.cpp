@@ -12,6 +12,7 @@
 #include "swarm/core/error.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/launch/launcher_lease.hpp"
 #include "swarm/launch/pictures.hpp"
 #include "swarm/launch/supervisor.hpp"
 #include "swarm/service/cli.hpp"
@@ -213,6 +214,9 @@ class LaunchSession {
         bin_(own_bin_dir()) {}
 
   RunResult run() {
+    // The launchers of a lab run watch each other (launcher_lease.hpp); one alone needs no lease:
+    // its services stop with it by the kernel's parent-death signal.
+    if (options_.launchers > 1) lease_.emplace(participant_, result_.run_id, options_.host);
     for (const auto& helper : options_.helpers) supervisor_.start(helper);
     if (options_.dashboard_port) {
       supervisor_.start(dashboard_spec(options_, bin_, result_.run_dir));
@@ -329,6 +333,7 @@ class LaunchSession {
         }
       }
       if (not_ready(roles).empty()) return true;
+      if (another_launcher_lost()) return false;
       std::this_thread::sleep_for(10ms);
     }
     if (!swarm::Shutdown::requested()) {
@@ -417,6 +422,16 @@ class LaunchSession {
     return true;
   }
 
+  // A lab run ends when one of its launchers dies (killed, say): this host's services are
+  // stopped as on Ctrl-C, so its gateway halts every robot instead of driving on alone.
+  bool another_launcher_lost() {
+    const auto host = lease_ ? lease_->lost() : std::nullopt;
+    if (!host) return false;
+    abort_with("the launcher of host " + *host + " is gone (no lease renewal for " +
+               std::to_string(kLeaseDuration.count()) + " ms): stopping this host's services");
+    return true;
+  }
+
   // The latest swarm state; health changes are logged on the way (a first OK is not news).
   std::optional<swarm::msg::SwarmState> look() {
     std::lock_guard<std::mutex> lock(seen_.mutex);
@@ -459,6 +474,7 @@ class LaunchSession {
         result_.termination_detail = state->termination_detail();
         return;
       }
+      if (another_launcher_lost()) return;
       if (std::chrono::steady_clock::now() > deadline) {
         abort_with("the run did not finish within timeout_s = " +
                    std::to_string(launch_.timeout_s) + " s");
@@ -472,6 +488,7 @@ class LaunchSession {
   // stops on its own; the gateway halts its robots), the recorder last, after the final messages
   // have reached it.
   void stop_services() {
+    if (lease_) lease_->stopping();  // the other hosts' launchers: an orderly end, no loss
     supervisor_.stop("optimizer", 3s);
     supervisor_.stop_together({"planner", "rssi", "gateway", "localization"}, 3s);
     std::this_thread::sleep_for(300ms);
@@ -519,6 +536,7 @@ class LaunchSession {
   swarm::dds::Reader<swarm::msg::RobotStatus> status_reader_;
   swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer_;
   Supervisor supervisor_;
+  std::optional<LauncherLease> lease_;  // a lab run's: declared after the participant it uses
   const std::filesystem::path bin_;
   std::map<std::string, swarm::msg::HealthLevel> last_level_;
 };

@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +21,41 @@ std::filesystem::path own_bin_dir() {
   auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::path(".") : self.parent_path();
 }
+
+namespace {
+
+// `fd` as `target`, kept open across exec (dup2 onto itself would keep the close-on-exec flag).
+void onto(int fd, int target) {
+  if (fd == target) {
+    ::fcntl(fd, F_SETFD, 0);
+  } else {
+    ::dup2(fd, target);
+  }
+}
+
+// The child's side of spawn(), up to exec: async-signal-safe calls only.
+[[noreturn]] void in_child(pid_t launcher, int null_in, int log_out, char* const* args,
+                           char* const* env) {
+  // Its own process group, so a Ctrl-C at the terminal reaches the launcher only, and the
+  // launcher stops the children in order.
+  ::setpgid(0, 0);
+  // SIGTERM when the launcher dies, however it dies (SIGKILL included), set before exec so that
+  // every program gets it, helpers such as fast-discovery-server too. The kernel sends it when the
+  // forking thread ends: spawn() runs on the launcher's main thread, which lives as long as the
+  // launcher. Should the launcher already be gone, no signal would ever come: stop now.
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (::getppid() != launcher) ::_exit(127);
+  sigset_t none;
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
+  onto(null_in, 0);
+  onto(log_out, 1);
+  onto(log_out, 2);
+  ::execve(args[0], args, env);
+  ::_exit(127);  // the log says nothing; the launcher reports exit code 127
+}
+
+}  // namespace
 
 Supervisor::~Supervisor() { stop_all(std::chrono::milliseconds(3000)); }
 
@@ -43,23 +78,22 @@ pid_t Supervisor::spawn(const ChildSpec& spec, int start_number) const {
   for (auto& e : env_strings) env.push_back(e.data());
   env.push_back(nullptr);
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, spec.log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  // Children get their own process group, so a Ctrl-C at the terminal reaches the launcher only,
-  // and the launcher stops them in order.
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0], &actions, &attr, args.data(), env.data());
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start " + spec.program.string());
+  // Opened before the fork: between fork and exec only async-signal-safe calls are allowed (DDS
+  // threads of this process may hold any lock at the moment of the fork).
+  const int null_in = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+  const int log_out =
+      ::open(spec.log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (null_in < 0 || log_out < 0) {
+    if (null_in >= 0) ::close(null_in);
+    if (log_out >= 0) ::close(log_out);
+    throw std::runtime_error("cannot open the log of " + spec.role + ": " + spec.log_file.string());
+  }
+  const pid_t launcher = getpid();
+  const pid_t pid = ::fork();
+  if (pid == 0) in_child(launcher, null_in, log_out, args.data(), env.data());
+  ::close(null_in);
+  ::close(log_out);
+  if (pid < 0) throw std::runtime_error("cannot start " + spec.program.string());
   return pid;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <thread>
 
 #include "mcap_sink.hpp"
 #include "sample_queue.hpp"
@@ -18,6 +19,7 @@
 #include "swarm/recorder/recorder.hpp"
 #include "swarm/recording/recording.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/launcher_watch.hpp"
 
 namespace swarm::recorder {
 namespace {
@@ -25,6 +27,11 @@ namespace {
 using swarm::recording::MessageRow;
 using swarm::recording::Recording;
 using swarm::recording::RunRow;
+
+/// How long the recorder keeps recording after its launcher died (see launcher_gone): the
+/// gateway's last statuses follow its SIGTERM within a few milliseconds, and the whole stop must
+/// stay well under the 2 s in which a killed launcher's services are gone.
+constexpr std::chrono::milliseconds kLauncherGoneLinger{400};
 
 struct OutputFiles {
   std::filesystem::path sqlite, mcap;  // "" = not written
@@ -239,6 +246,17 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
     swarm::Shutdown::wait_for(deadline.remaining(batch));  // one transaction per batch period
     drain();
+  }
+  if (swarm::service::launcher_gone()) {
+    // Every service got its SIGTERM at once: the others' last messages (the gateway's halted
+    // robots) are still on their way. The launcher's ordered stop would have waited for them.
+    log->warn("the launcher is gone: recording {} ms more before closing",
+              kLauncherGoneLinger.count());
+    const auto until = std::chrono::steady_clock::now() + kLauncherGoneLinger;
+    while (std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::min(batch, kLauncherGoneLinger));
+      drain();
+    }
   }
   readers.clear();  // no more samples after this point
   drain();

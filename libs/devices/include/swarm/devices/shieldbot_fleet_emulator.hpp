@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "swarm/devices/simulated_shieldbot.hpp"
@@ -29,6 +30,8 @@ struct FleetSnapshot {
   double left_mm_s = 0, right_mm_s = 0;
   std::uint32_t commands = 0;      // commands the robot received (any type)
   double max_wheel_commanded = 0;  // largest |wheel speed| of any set-wheels received
+  std::uint32_t stops = 0;         // stop commands received
+  std::optional<codecs::robot::MessageType> last_command;  // none before the first
 };
 
 class ShieldBotFleetEmulator {
@@ -53,6 +56,8 @@ class ShieldBotFleetEmulator {
     SimulatedShieldBot model;
     std::uint32_t commands = 0;
     double max_wheel = 0;
+    std::uint32_t stops = 0;
+    std::optional<codecs::robot::MessageType> last_command;
   };
   void on_command(std::uint64_t robot64, const codecs::robot::Message& m);
   void schedule();

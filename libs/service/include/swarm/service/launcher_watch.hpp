@@ -17,6 +17,13 @@ inline constexpr const char* kLauncherPidEnv = "SWARM_LAUNCHER_PID";
 /// Does nothing for a program started by hand. Called by guarded_main, so every program gets it.
 void stop_with_launcher();
 
+/// True when this process was started by swarm-launch (stop_with_launcher saw kLauncherPidEnv)
+/// and that launcher is no longer its parent: it died, and the SIGTERM came from the kernel, not
+/// from the launcher's ordered stop. Then nobody stops the services one after another, so each
+/// does its last duties itself (the gateway halts its robots and says so, the recorder waits a
+/// moment for those last messages before it closes its file).
+bool launcher_gone();
+
 /// The variable swarm-launch also sets: how many times it has started this service before in
 /// this run (0 the first time, 1 after the first restart, ...).
 inline constexpr const char* kStartNumberEnv = "SWARM_START_NUMBER";

@@ -23,7 +23,8 @@ struct RunOptions {
   std::string run_id;  ///< empty: generated (every host of a manifest passes one)
   std::vector<std::string> remote_roles;  ///< run by other hosts; the optimizer waits for them
   double remote_timeout_s = 300.0;        ///< how long to wait for the other hosts' services
-  int launchers = 1;               ///< swarm-launch processes of the run (a manifest's hosts)
+  int launchers = 1;  ///< swarm-launch processes of the run (a manifest's hosts)
+  std::string host;   ///< this host's name in the manifest (the name of its launcher's lease)
   std::vector<ChildSpec> helpers;  ///< started first, stopped last (fastdds discovery)
   /// DDS profiles file per role ("launch" for the launcher's own participant); empty: the default.
   std::map<std::string, std::filesystem::path> dds_profiles;
