@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 namespace swarm::service {
 namespace {
@@ -33,7 +34,17 @@ void stop_with_launcher() {
   started_by = static_cast<pid_t>(*launcher);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   // The launcher may have died between our fork and the prctl: then no signal would ever come.
-  if (getppid() != static_cast<pid_t>(*launcher)) raise(SIGTERM);
+  if (getppid() != started_by) raise(SIGTERM);
+  // The orderly stop the SIGTERM starts gets kOrderlyStopBound, no more: with nobody left to
+  // SIGKILL a service whose stop hangs, it would otherwise outlive its launcher for good.
+  std::thread([] {
+    while (getppid() == started_by) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    std::this_thread::sleep_for(kOrderlyStopBound);
+    static const char message[] =
+        "launcher gone and this service's stop did not end in time: exiting\n";
+    (void)!::write(2, message, sizeof message - 1);
+    std::_Exit(1);
+  }).detach();
 }
 
 bool launcher_gone() { return started_by != 0 && getppid() != started_by; }

@@ -5,6 +5,7 @@
 // robot before it exits, and the recorder closes its file. Without this, a killed launcher left
 // every service running (they are in process groups of their own), and a lab's gateway would
 // have kept driving robots.
+#include <chrono>
 #include <optional>
 
 namespace swarm::service {
@@ -14,8 +15,14 @@ inline constexpr const char* kLauncherPidEnv = "SWARM_LAUNCHER_PID";
 
 /// When kLauncherPidEnv is set and names this process's parent: SIGTERM on the parent's death.
 /// When it is set but the parent is already gone (it died before this line ran): SIGTERM now.
+/// Also a bound on that stop: a watcher thread notices the launcher's death (within 100 ms) and,
+/// should the process still be running kOrderlyStopBound later (a stop that hangs, a SIGTERM
+/// ignored), ends it with exit code 1, so no service outlives its launcher by more than 2 s.
 /// Does nothing for a program started by hand. Called by guarded_main, so every program gets it.
 void stop_with_launcher();
+
+/// How long a service whose launcher died may take for its orderly stop before it is ended.
+inline constexpr std::chrono::milliseconds kOrderlyStopBound{1500};
 
 /// True when this process was started by swarm-launch (stop_with_launcher saw kLauncherPidEnv)
 /// and that launcher is no longer its parent: it died, and the SIGTERM came from the kernel, not
