@@ -216,7 +216,7 @@ class LaunchSession {
   RunResult run() {
     // The launchers of a lab run watch each other (launcher_lease.hpp); one alone needs no lease:
     // its services stop with it by the kernel's parent-death signal.
-    if (options_.launchers > 1) lease_.emplace(participant_, result_.run_id, options_.host);
+    if (options_.launchers > 1) start_lease();
     for (const auto& helper : options_.helpers) supervisor_.start(helper);
     if (options_.dashboard_port) {
       supervisor_.start(dashboard_spec(options_, bin_, result_.run_dir));
@@ -420,6 +420,19 @@ class LaunchSession {
       }
     }
     return true;
+  }
+
+  // A secured lab whose permissions were made before the launcher's lease (the launch role could
+  // only publish the run configuration) refuses the lease's writer: the run goes on without it.
+  void start_lease() {
+    try {
+      lease_.emplace(participant_, result_.run_id, options_.host);
+    } catch (const swarm::dds::DdsError& e) {
+      spdlog::warn(
+          "no launcher lease ({}): this host's services will not stop when another host's "
+          "launcher dies; a secured lab needs its permissions made again (swarm-security init)",
+          e.what());
+    }
   }
 
   // A lab run ends when one of its launchers dies (killed, say): this host's services are
