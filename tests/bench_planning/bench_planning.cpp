@@ -20,13 +20,13 @@
 
 namespace {
 
-using swarm::planning::IterationPlan;
 using swarm::planning::MoveMode;
 using swarm::planning::ObstacleMap;
 using swarm::planning::PlanningOptions;
 using swarm::planning::PlanningProblem;
 using swarm::planning::Polygon;
 using swarm::planning::StaticStrategy;
+using swarm::planning::SwarmMoves;
 using V = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 
@@ -111,7 +111,7 @@ Figures measure(const PlanningProblem& problem, int robots, int samples, double 
     for (int repeat = 0; repeat < 3; ++repeat) {
       swarm::planning::Rng rng(static_cast<std::uint64_t>(s));
       const auto t0 = std::chrono::steady_clock::now();
-      const IterationPlan plan =
+      const SwarmMoves plan =
           swarm::planning::plan_iteration(problem, starts, targets, sample, rng);
       const auto t1 = std::chrono::steady_clock::now();
       best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());

@@ -2,9 +2,10 @@
 // the leave rule picks the first strongest reading and the shorter way, a plan made without a
 // field ends at the loop for the robot to measure, and with the field's values as readings the
 // walk leaves exactly where the in-process Bug 1 goes (the closed loop's promise).
+#include "swarm/planning/boundary_walk.hpp"
+
 #include <gtest/gtest.h>
 
-#include "swarm/planning/boundary_walk.hpp"
 #include "test_support.hpp"
 
 namespace swarm::planning {

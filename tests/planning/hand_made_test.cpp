@@ -25,7 +25,7 @@ PlanningProblem make(std::vector<Polygon> obstacles, StaticStrategy strategy, bo
 
 const Sampler kTowardBelow = [](const V& p) { return -(p - V(2500, 1000)).norm() / 100.0; };
 
-bool has_reason(const RobotPlan& rp, ChangeReason r) {
+bool has_reason(const RobotMove& rp, ChangeReason r) {
   for (const auto& c : rp.changes) {
     if (c.reason == r) return true;
   }

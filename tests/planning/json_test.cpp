@@ -78,7 +78,7 @@ TEST(DefaultMap, SeveralConvexAndConcavePolygonsAroundAFreeSource) {
 TEST(Examples, EveryShippedScenarioPlansAndItsPlanIsCurrent) {
   for (const char* name : {"default-strategy1", "u-trap-strategy2", "corridor-swap"}) {
     const Scenario s = load_scenario(kMaps / "examples" / (std::string(name) + ".json"));
-    const IterationPlan plan = plan_scenario(s);
+    const SwarmMoves plan = plan_scenario(s);
     std::vector<Eigen::Vector2d> starts;
     std::vector<int> ids;
     for (const auto& r : s.robots) {
@@ -96,11 +96,11 @@ TEST(Examples, EveryShippedScenarioPlansAndItsPlanIsCurrent) {
 
 TEST(Json, PlanRoundTrip) {
   const Scenario s = load_scenario(kMaps / "examples" / "u-trap-strategy2.json");
-  const IterationPlan plan = plan_scenario(s);
+  const SwarmMoves plan = plan_scenario(s);
   const std::vector<int> ids{1};
   const nlohmann::json j = plan_to_json(plan, ids);
   std::vector<int> back_ids;
-  const IterationPlan back = plan_from_json(ConfigNode::from_json(j, "plan"), back_ids);
+  const SwarmMoves back = plan_from_json(ConfigNode::from_json(j, "plan"), back_ids);
   EXPECT_EQ(back_ids, ids);
   EXPECT_EQ(plan_to_json(back, back_ids), j);
   ASSERT_TRUE(back.robots[0].final_value_dbm.has_value());

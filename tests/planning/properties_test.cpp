@@ -61,7 +61,7 @@ void run_properties(bool collision_avoidance, int maps, int per_map, int max_rob
                                  testing::uniform(rng, -200, kArena + 200));
           }
         }
-        const IterationPlan plan = plan_iteration(problem, starts, targets, source_field(), rng);
+        const SwarmMoves plan = plan_iteration(problem, starts, targets, source_field(), rng);
         const std::string problem_text = testing::check_plan(problem, starts, plan, 0.0, kArena);
         ASSERT_EQ(problem_text, "")
             << "map " << m << " strategy " << to_string(strategy) << " scenario " << s;
@@ -113,7 +113,7 @@ TEST(PlanningProperties, CrowdedScenariosStaySeparated) {
       targets.emplace_back(2500 + testing::uniform(rng, -300, 300),
                            2500 + testing::uniform(rng, -300, 300));
     }
-    const IterationPlan plan = plan_iteration(problem, starts, targets, source_field(), rng);
+    const SwarmMoves plan = plan_iteration(problem, starts, targets, source_field(), rng);
     ASSERT_EQ(testing::check_plan(problem, starts, plan, 0.0, kArena), "") << "scenario " << s;
     counts.arranged += plan.arrangement_sweeps > 0;
   }
@@ -133,8 +133,8 @@ TEST(PlanningProperties, SameSeedSamePlanBitForBit) {
     for (std::size_t i = 0; i < starts.size(); ++i)
       targets.emplace_back(testing::uniform(setup, 0, kArena), testing::uniform(setup, 0, kArena));
     std::mt19937_64 a(42), b(42);
-    const IterationPlan pa = plan_iteration(problem, starts, targets, source_field(), a);
-    const IterationPlan pb = plan_iteration(problem, starts, targets, source_field(), b);
+    const SwarmMoves pa = plan_iteration(problem, starts, targets, source_field(), a);
+    const SwarmMoves pb = plan_iteration(problem, starts, targets, source_field(), b);
     ASSERT_EQ(pa.turn_order, pb.turn_order);
     for (std::size_t i = 0; i < starts.size(); ++i) {
       ASSERT_EQ(pa.robots[i].waypoints_mm.size(), pb.robots[i].waypoints_mm.size());

@@ -99,8 +99,8 @@ TEST(PlanClearOfStanding, WhatPlanIterationRefusesIsThrown) {
 
 /// A sequential plan by hand: robot 0 goes (0,0)->(1000,0) in its first turn and on to
 /// (1000,1000) in a second; robot 1 drives its path in one turn; robot 2 stands.
-IterationPlan two_turn_plan(const std::vector<V>& path1) {
-  IterationPlan plan;
+SwarmMoves two_turn_plan(const std::vector<V>& path1) {
+  SwarmMoves plan;
   plan.mode = MoveMode::kSequential;
   plan.turn_order = {0, 1, 0};
   plan.robots.resize(3);

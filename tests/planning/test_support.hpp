@@ -149,7 +149,7 @@ inline std::vector<V> random_starts(std::mt19937_64& rng, const PlanningProblem&
 
 /// Everything the issue asks of a plan; returns "" or a description of the first violation.
 inline std::string check_plan(const PlanningProblem& problem, const std::vector<V>& starts,
-                              const IterationPlan& plan, double arena_min, double arena_max) {
+                              const SwarmMoves& plan, double arena_min, double arena_max) {
   const double c = problem.clearance_mm();
   const double tol = 1e-6;
   const bool dynamic = problem.options().collision_avoidance;

@@ -17,7 +17,8 @@ using V = Eigen::Vector2d;
 
 V point(const nlohmann::json& j) { return {j["x_mm"].get<double>(), j["y_mm"].get<double>()}; }
 
-const std::string kObstacles = std::string(SWARM_SOURCE_DIR) + "/deploy/maps/default-obstacles.json";
+const std::string kObstacles =
+    std::string(SWARM_SOURCE_DIR) + "/deploy/maps/default-obstacles.json";
 
 TEST(Strategy2, TheSimLoopLeavesEveryObstacleWhereInProcessBug1Does) {
   TempDir dir;
@@ -38,25 +39,24 @@ TEST(Strategy2, TheSimLoopLeavesEveryObstacleWhereInProcessBug1Does) {
   std::map<int, nlohmann::json> targets, plans;  // iteration -> message
   std::map<std::pair<int, int>, V> executed;     // (robot, iteration) -> sample position
   std::map<std::pair<int, int>, int> readings;   // (robot, iteration) -> walk readings
-  rec.for_each_message("", {"rt/swarm/targets", "rt/swarm/plans", "rt/swarm/rssi",
-                            "rt/swarm/boundary_rssi"},
-                       [&](const swarm::recording::MessageRow& r) {
-                         auto j = nlohmann::json::parse(r.payload_json);
-                         if (r.topic == "rt/swarm/targets") {
-                           targets[j["iteration"].get<int>()] = j;
-                         } else if (r.topic == "rt/swarm/plans") {
-                           plans[j["iteration"].get<int>()] = j;
-                         } else {
-                           const std::pair<int, int> key{j["robot_id"].get<int>(),
-                                                         j["iteration"].get<int>()};
-                           if (r.topic == "rt/swarm/rssi") {
-                             executed[key] = point(j["position"]);
-                           } else {
-                             EXPECT_EQ(j["walk_point"].get<int>(), readings[key] + 1);
-                             ++readings[key];
-                           }
-                         }
-                       });
+  rec.for_each_message(
+      "", {"rt/swarm/targets", "rt/swarm/plans", "rt/swarm/rssi", "rt/swarm/boundary_rssi"},
+      [&](const swarm::recording::MessageRow& r) {
+        auto j = nlohmann::json::parse(r.payload_json);
+        if (r.topic == "rt/swarm/targets") {
+          targets[j["iteration"].get<int>()] = j;
+        } else if (r.topic == "rt/swarm/plans") {
+          plans[j["iteration"].get<int>()] = j;
+        } else {
+          const std::pair<int, int> key{j["robot_id"].get<int>(), j["iteration"].get<int>()};
+          if (r.topic == "rt/swarm/rssi") {
+            executed[key] = point(j["position"]);
+          } else {
+            EXPECT_EQ(j["walk_point"].get<int>(), readings[key] + 1);
+            ++readings[key];
+          }
+        }
+      });
   ASSERT_GT(targets.size(), 5u);
 
   swarm::planning::PlanningOptions options;

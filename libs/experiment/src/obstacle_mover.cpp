@@ -125,7 +125,7 @@ void ObstacleMover::move(const MoveRequest& request, const field::Field& field, 
   } catch (const std::exception&) {
     // Loops never throw: hold everyone for this iteration and count it (tests assert zero).
     ++failures_;
-    plan_ = planning::IterationPlan{};
+    plan_ = planning::SwarmMoves{};
     request.active.for_each([&](int k) {
       out.executed[k] = from[k];
       out.distance_mm[k] = 0.0;
@@ -133,7 +133,7 @@ void ObstacleMover::move(const MoveRequest& request, const field::Field& field, 
     return;
   }
   request.active.for_each([&](int k) {
-    const planning::RobotPlan& rp = plan_.robots[static_cast<std::size_t>(k)];
+    const planning::RobotMove& rp = plan_.robots[static_cast<std::size_t>(k)];
     out.executed[k] = rp.final_target_mm;
     out.distance_mm[k] = rp.driven_mm;
     // The robot's reading at its end point is the runner's one sample of this iteration; every

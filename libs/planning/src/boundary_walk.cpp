@@ -15,14 +15,16 @@ constexpr double kArcEps = 1e-9;
 
 std::vector<double> vertex_arcs(const std::vector<Vec2>& loop) {
   std::vector<double> arcs(loop.size(), 0.0);
-  for (std::size_t i = 1; i < loop.size(); ++i) arcs[i] = arcs[i - 1] + (loop[i] - loop[i - 1]).norm();
+  for (std::size_t i = 1; i < loop.size(); ++i)
+    arcs[i] = arcs[i - 1] + (loop[i] - loop[i - 1]).norm();
   return arcs;
 }
 
 void check(const LoopWalk& walk) {
   if (walk.loop.size() < 2 || walk.sample_points.empty() ||
       walk.sample_points.size() != walk.sample_arcs_mm.size()) {
-    throw std::invalid_argument("LoopWalk: a loop of 2 points or more and one arc per sample point");
+    throw std::invalid_argument(
+        "LoopWalk: a loop of 2 points or more and one arc per sample point");
   }
 }
 
@@ -92,7 +94,8 @@ LeaveChoice leave_at_strongest(const LoopWalk& walk,
   return choice;
 }
 
-LoopWalk leave_points_clear_of(const LoopWalk& walk, const std::vector<const std::vector<Vec2>*>& paths,
+LoopWalk leave_points_clear_of(const LoopWalk& walk,
+                               const std::vector<const std::vector<Vec2>*>& paths,
                                double clearance_mm) {
   check(walk);
   LoopWalk kept = walk;

@@ -29,7 +29,7 @@ void run_plan_command(const PlanCommand& command, std::ostream& stdout_stream) {
   }
   Scenario scenario = load_scenario(command.scenario);
   if (command.seed) scenario.seed = *command.seed;
-  const IterationPlan plan = plan_scenario(scenario);
+  const SwarmMoves plan = plan_scenario(scenario);
   std::vector<int> ids;
   for (const auto& r : scenario.robots) ids.push_back(r.id);
   const nlohmann::json json = plan_to_json(plan, ids);

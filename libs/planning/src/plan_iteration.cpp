@@ -101,7 +101,7 @@ void check_inputs(const PlanningProblem& problem, const std::vector<Vec2>& curre
 }
 
 /// The robot's path ends with its whole loop, as Strategy 2 planned it.
-bool ends_with_loop(const RobotPlan& rp) {
+bool ends_with_loop(const RobotMove& rp) {
   if (!rp.walk) return false;
   const auto& path = rp.waypoints_mm;
   const std::size_t start = rp.walk_loop_start;
@@ -112,21 +112,21 @@ bool ends_with_loop(const RobotPlan& rp) {
 
 }  // namespace
 
-IterationPlan plan_iteration(const PlanningProblem& problem, const std::vector<Vec2>& current_mm,
-                             const std::vector<Vec2>& targets_mm, const Sampler& sample, Rng& rng) {
+SwarmMoves plan_iteration(const PlanningProblem& problem, const std::vector<Vec2>& current_mm,
+                          const std::vector<Vec2>& targets_mm, const Sampler& sample, Rng& rng) {
   check_inputs(problem, current_mm, targets_mm);
   const auto& ws = problem.workspace();
   const PlanningOptions& o = problem.options();
   const std::size_t n = current_mm.size();
 
-  IterationPlan plan;
+  SwarmMoves plan;
   plan.notes = problem.map().repairs();
   plan.robots.resize(n);
   std::vector<char> escape(n, 0);
 
   // Static stage, robot by robot in index order (the rng is drawn in that order).
   for (std::size_t i = 0; i < n; ++i) {
-    RobotPlan& rp = plan.robots[i];
+    RobotMove& rp = plan.robots[i];
     rp.requested_target_mm = targets_mm[i];
     rp.waypoints_mm = {current_mm[i]};
     Vec2 start = current_mm[i];
@@ -162,7 +162,7 @@ IterationPlan plan_iteration(const PlanningProblem& problem, const std::vector<V
     const detail::Router static_router(ws, none, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       if ((ends[i] - before[i]).norm() <= 0.0) continue;
-      RobotPlan& rp = plan.robots[i];
+      RobotMove& rp = plan.robots[i];
       const ChangeReason why =
           arranged.fallback ? ChangeReason::kArrangementFallback : ChangeReason::kEndPointArranged;
       rp.changes.push_back({why, "end point moved " + detail::point_text(before[i]) + " -> " +

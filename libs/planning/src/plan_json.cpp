@@ -37,7 +37,7 @@ const MoveMode kModes[] = {MoveMode::kSimultaneous, MoveMode::kSequential};
 
 }  // namespace
 
-nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& ids) {
+nlohmann::json plan_to_json(const SwarmMoves& plan, const std::vector<int>& ids) {
   if (ids.size() != plan.robots.size()) {
     throw_input_error("plan_to_json", "ids", "must have one id per robot",
                       std::to_string(ids.size()));
@@ -51,7 +51,7 @@ nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& i
   out["notes"] = plan.notes;
   out["robots"] = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.robots.size(); ++i) {
-    const RobotPlan& r = plan.robots[i];
+    const RobotMove& r = plan.robots[i];
     nlohmann::json j = nlohmann::json::object();
     j["id"] = ids[i];
     j["requested_target_mm"] = point_json(r.requested_target_mm);
@@ -79,12 +79,12 @@ nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& i
   return out;
 }
 
-IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
+SwarmMoves plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
   root.reject_unknown_keys(
       {"format", "mode", "turn_order", "arrangement_sweeps", "notes", "robots"});
   if (root.string("format", std::nullopt) != "swarm-plan/1")
     root.fail("format", "must be \"swarm-plan/1\"");
-  IterationPlan plan;
+  SwarmMoves plan;
   plan.mode = enum_from(root, "mode", kModes);
   plan.arrangement_sweeps = static_cast<int>(root.integer("arrangement_sweeps", 0, 0, 1000000000));
   if (root.has("notes")) {
@@ -98,7 +98,7 @@ IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
     r.reject_unknown_keys({"id", "requested_target_mm", "final_target_mm", "target_changed",
                            "decision", "hit_obstacle", "strategy1_tries", "changes", "waypoints_mm",
                            "turn_ends", "driven_mm", "boundary_samples", "final_value_dbm"});
-    RobotPlan p;
+    RobotMove p;
     ids.push_back(
         static_cast<int>(r.integer("id", std::nullopt, 0, std::numeric_limits<int>::max())));
     p.requested_target_mm = read_point(r, "requested_target_mm");

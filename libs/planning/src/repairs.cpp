@@ -32,7 +32,7 @@ struct StandingCheck {
   std::string path_problem;  // the last path found passing a standing robot
 };
 
-StandingCheck check_standing(const IterationPlan& plan, const std::vector<Vec2>& starts,
+StandingCheck check_standing(const SwarmMoves& plan, const std::vector<Vec2>& starts,
                              const std::vector<char>& standing, double two_r, double keep,
                              std::vector<Vec2>& goals, std::vector<std::string>& pushed) {
   StandingCheck c;
@@ -111,7 +111,7 @@ StandingClearPlan plan_clear_of_standing(const PlanningProblem& problem,
   }
 }
 
-SingleTurnPlan one_turn_per_robot(const IterationPlan& plan, const std::vector<char>& moves,
+SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char>& moves,
                                   double two_r_mm) {
   const std::size_t n = plan.robots.size();
   const bool sequential = plan.mode == MoveMode::kSequential;

@@ -184,7 +184,7 @@ nlohmann::json scenario_to_json(const Scenario& s) {
   return out;
 }
 
-IterationPlan plan_scenario(const Scenario& scenario) {
+SwarmMoves plan_scenario(const Scenario& scenario) {
   const PlanningProblem problem(scenario.map, scenario.options);
   std::vector<Eigen::Vector2d> current;
   std::vector<Eigen::Vector2d> targets;

@@ -132,7 +132,7 @@ bool drive_turn(const Workspace& ws, const Router& router, const std::vector<Vec
 }  // namespace
 
 void sequence_moves(const Workspace& ws, double robot_radius, const std::vector<char>& escape,
-                    IterationPlan& plan) {
+                    SwarmMoves& plan) {
   const std::size_t n = plan.robots.size();
   const double two_r = 2.0 * robot_radius;
   const double limit = two_r - kTol;

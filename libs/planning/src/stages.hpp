@@ -19,7 +19,7 @@ void append_path(std::vector<Vec2>& path, const std::vector<Vec2>& pts);
 /// Plans robot's static stage from start (exactly free) toward target; appends to
 /// plan.waypoints_mm (which already holds the start) and fills decision, changes, samples.
 void plan_static_stage(const Workspace& ws, const PlanningOptions& options, const Vec2& start,
-                       const Vec2& target, const Sampler& sample, Rng& rng, RobotPlan& plan);
+                       const Vec2& target, const Sampler& sample, Rng& rng, RobotMove& plan);
 
 struct ArrangementResult {
   int sweeps = 0;
@@ -36,6 +36,6 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
 /// plans[i].waypoints_mm holds robot i's intended polyline (from its start); escape[i] marks a
 /// first leg that leaves the clearance zone (not statically free by definition).
 void sequence_moves(const Workspace& ws, double robot_radius, const std::vector<char>& escape,
-                    IterationPlan& plan);
+                    SwarmMoves& plan);
 
 }  // namespace swarm::planning::detail

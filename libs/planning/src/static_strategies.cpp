@@ -114,7 +114,7 @@ Exit first_exit(const Workspace& ws, const Vec2& a, const Vec2& b) {
 }
 
 void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Vec2& t,
-                 Rng& rng, RobotPlan& plan) {
+                 Rng& rng, RobotMove& plan) {
   plan.decision = StaticDecision::kRandomStep;
   const int j = ws.first_blocker(s, t);
   plan.hit_obstacle = j;
@@ -145,7 +145,7 @@ void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, c
 }
 
 void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Vec2& t,
-          const Sampler& sample, RobotPlan& plan) {
+          const Sampler& sample, RobotMove& plan) {
   plan.decision = StaticDecision::kBug1;
   plan.hit_obstacle = ws.first_blocker(s, t);
   // A start in the thin margin between the exact clearance and the polygonal free region first
@@ -232,7 +232,7 @@ void append_path(std::vector<Vec2>& path, const std::vector<Vec2>& pts) {
 }
 
 void plan_static_stage(const Workspace& ws, const PlanningOptions& o, const Vec2& start,
-                       const Vec2& requested, const Sampler& sample, Rng& rng, RobotPlan& plan) {
+                       const Vec2& requested, const Sampler& sample, Rng& rng, RobotMove& plan) {
   Vec2 target = requested;
   if (!ws.point_in_arena_free(target)) {
     target = ws.project_to_free(target);

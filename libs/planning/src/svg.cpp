@@ -28,7 +28,7 @@ const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
 }  // namespace
 
 std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
-                       const IterationPlan* plan) {
+                       const SwarmMoves* plan) {
   const auto& arena = problem.map().arena().vertices_mm;
   Frame f{arena[0].x(), arena[0].y(), arena[0].x(), arena[0].y()};
   for (const auto& p : arena) {
@@ -84,7 +84,7 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
       const char* colour = kColours[i % 10];
       const auto& robot = scenario->robots[i];
       if (plan && i < plan->robots.size()) {
-        const RobotPlan& rp = plan->robots[i];
+        const RobotMove& rp = plan->robots[i];
         svg << "<polyline points=\"" << points(f, rp.waypoints_mm) << "\" fill=\"none\" stroke=\""
             << colour << "\" stroke-width=\"1.5\"/>\n";
         for (const auto& s : rp.boundary_samples) {

@@ -194,7 +194,7 @@ std::vector<const std::vector<Vec2>*> later_movers(const planning::StandingClear
 
 /// Strategy 2 on the robot's own sensor: the loop the path ends with, and the sample points the
 /// robot may leave at (plan_iteration was given no field, so the rssi service measures them).
-void add_walk(const planning::RobotPlan& rp, const std::vector<const std::vector<Vec2>*>& later,
+void add_walk(const planning::RobotMove& rp, const std::vector<const std::vector<Vec2>*>& later,
               double clearance_mm, swarm::msg::RobotPlan& msg) {
   const auto& path = msg.waypoints();
   if (!rp.leave_measured || !rp.walk || path.size() < rp.walk->loop.size()) return;
@@ -271,7 +271,7 @@ std::vector<swarm::msg::RobotPlan> robot_plans(const world::World& w,
 
 }  // namespace
 
-swarm::msg::PlanDecision decision_of(const planning::RobotPlan& plan, bool sequential) {
+swarm::msg::PlanDecision decision_of(const planning::RobotMove& plan, bool sequential) {
   using planning::ChangeReason;
   auto has = [&](ChangeReason r) {
     for (const auto& c : plan.changes) {
@@ -293,7 +293,7 @@ swarm::msg::PlanDecision decision_of(const planning::RobotPlan& plan, bool seque
   return swarm::msg::DECISION_DIRECT;
 }
 
-std::string reason_of(const planning::RobotPlan& plan) {
+std::string reason_of(const planning::RobotMove& plan) {
   std::string s;
   for (const auto& c : plan.changes) {
     if (!s.empty()) s += "; ";

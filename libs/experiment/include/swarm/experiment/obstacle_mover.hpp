@@ -36,7 +36,7 @@ class ObstacleMover final : public Mover {
   void move(const MoveRequest& request, const field::Field& field, MoveOutcome& out) override;
 
   /// The plan of the last move (for tests and pictures).
-  const planning::IterationPlan& last_plan() const { return plan_; }
+  const planning::SwarmMoves& last_plan() const { return plan_; }
   /// Robots place() put down elsewhere than drawn, over the mover's life.
   long long relocated_placements() const { return relocated_; }
   /// plan_iteration refusals (never expected: every start is free); the robots then held
@@ -48,7 +48,7 @@ class ObstacleMover final : public Mover {
   std::shared_ptr<const planning::PlanningProblem> problem_;
   double resolution_db_ = 0.0;
   planning::Rng rng_;
-  planning::IterationPlan plan_;
+  planning::SwarmMoves plan_;
   std::vector<Eigen::Vector2d> from_, targets_;
   const field::Field* field_ = nullptr;  // the field of the current move(), for the sampler
   planning::Sampler sampler_;

@@ -18,7 +18,7 @@ namespace swarm::planning {
 
 /// RSSI (dBm) at a point (mm); Strategy 2 samples it along obstacle boundaries. Must not throw.
 /// An empty Sampler plans Strategy 2 for robots that measure on their walk
-/// (RobotPlan::leave_measured).
+/// (RobotMove::leave_measured).
 using Sampler = std::function<double(const Eigen::Vector2d&)>;
 using Rng = std::mt19937_64;
 
@@ -59,7 +59,9 @@ struct BoundarySample {
   double arc_mm;  ///< arc length from the hit point, in the circumnavigation direction
 };
 
-struct RobotPlan {
+/// One robot's move of an iteration, as planned (the planner service sends it on as a
+/// msg::RobotPlan).
+struct RobotMove {
   Eigen::Vector2d requested_target_mm;
   Eigen::Vector2d final_target_mm;  ///< where the robot ends this iteration (its executed position)
   bool target_changed = false;      ///< final differs from requested
@@ -69,7 +71,7 @@ struct RobotPlan {
   int strategy1_tries = 0;  ///< random steps drawn by Algorithm 1
   /// Polyline the robot drives, starting at its current position and ending at final_target_mm.
   std::vector<Eigen::Vector2d> waypoints_mm;
-  /// For each of the robot's turns (see IterationPlan::turn_order), the index in waypoints_mm
+  /// For each of the robot's turns (see SwarmMoves::turn_order), the index in waypoints_mm
   /// where that turn ends; a robot in a simultaneous plan has one turn ending at the last point.
   std::vector<std::size_t> turn_ends;
   double driven_mm = 0.0;  ///< length of waypoints_mm (counts in the run's total distance)
@@ -93,13 +95,15 @@ enum class MoveMode {
 };
 std::string to_string(MoveMode m);
 
-struct IterationPlan {
+/// The whole swarm's moves of one iteration (the planner service publishes them as a
+/// msg::IterationPlan).
+struct SwarmMoves {
   MoveMode mode = MoveMode::kSimultaneous;
   /// Robot indices in the order they move; in sequential mode a robot may appear twice (a second
   /// turn once the robots that blocked it have moved). Simultaneous: every robot once, in index
   /// order.
   std::vector<std::size_t> turn_order;
-  std::vector<RobotPlan> robots;   ///< same order as the inputs
+  std::vector<RobotMove> robots;   ///< same order as the inputs
   int arrangement_sweeps = 0;      ///< Algorithm 2 sweeps used (0: not needed)
   std::vector<std::string> notes;  ///< map repairs, fallbacks, anything a reader should know
 };
@@ -111,9 +115,9 @@ struct IterationPlan {
 /// anywhere (repaired and reported), enclosed targets (nearest reachable point). Deterministic:
 /// same inputs and same rng state, same plan bit for bit. `sample` is called only by Strategy 2
 /// (and may be empty, see Sampler).
-IterationPlan plan_iteration(const PlanningProblem& problem,
-                             const std::vector<Eigen::Vector2d>& current_mm,
-                             const std::vector<Eigen::Vector2d>& targets_mm, const Sampler& sample,
-                             Rng& rng);
+SwarmMoves plan_iteration(const PlanningProblem& problem,
+                          const std::vector<Eigen::Vector2d>& current_mm,
+                          const std::vector<Eigen::Vector2d>& targets_mm, const Sampler& sample,
+                          Rng& rng);
 
 }  // namespace swarm::planning

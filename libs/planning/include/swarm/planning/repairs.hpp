@@ -35,7 +35,7 @@ std::optional<StartOverlap> relax_overlapping_starts(const PlanningOptions& opti
 
 /// A plan that keeps every moving robot 2R from the standing ones, or why there is none.
 struct StandingClearPlan {
-  IterationPlan plan;               ///< the plan of the last pass (valid when failure is empty)
+  SwarmMoves plan;                  ///< the plan of the last pass (valid when failure is empty)
   std::vector<std::string> pushed;  ///< per robot: why its goal was pushed, "" when it was not
   std::string failure;              ///< not empty: no pass kept clear; every robot should hold
 };
@@ -67,7 +67,7 @@ struct SingleTurnPlan {
 /// When the library gives a robot a second turn (two robots swapping places in a corridor), the
 /// robot stops where its first turn ends. moves[i] != 0: robot i moves (standing robots get no
 /// slot); two_r_mm is the distance later movers must keep from a robot cut short.
-SingleTurnPlan one_turn_per_robot(const IterationPlan& plan, const std::vector<char>& moves,
+SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char>& moves,
                                   double two_r_mm);
 
 }  // namespace swarm::planning

@@ -50,13 +50,13 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
 nlohmann::json scenario_to_json(const Scenario& scenario);
 
 /// The plan as JSON, robots named by id (ids[i] for robot i).
-nlohmann::json plan_to_json(const IterationPlan& plan, const std::vector<int>& ids);
+nlohmann::json plan_to_json(const SwarmMoves& plan, const std::vector<int>& ids);
 /// Reads a plan written by plan_to_json (ids returned in `ids`); InputError on malformed input.
-IterationPlan plan_from_json(const ConfigNode& root, std::vector<int>& ids);
+SwarmMoves plan_from_json(const ConfigNode& root, std::vector<int>& ids);
 
 /// Runs one scenario: plan_iteration with the scenario's seed and field (InputError messages name
 /// the scenario file and the robots[i] entry).
-IterationPlan plan_scenario(const Scenario& scenario);
+SwarmMoves plan_scenario(const Scenario& scenario);
 
 /// swarm-plan's work, without the command line: read the scenario (or only a map), plan, write
 /// the plan JSON and optionally an SVG. Throws InputError for bad input, std::runtime_error when an
@@ -73,6 +73,6 @@ void run_plan_command(const PlanCommand& command, std::ostream& stdout_stream);
 
 /// An SVG picture of a map, optionally with robots and a plan (paths, samples, end points).
 std::string render_svg(const PlanningProblem& problem, const Scenario* scenario = nullptr,
-                       const IterationPlan* plan = nullptr);
+                       const SwarmMoves* plan = nullptr);
 
 }  // namespace swarm::planning

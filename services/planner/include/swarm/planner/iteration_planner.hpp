@@ -73,8 +73,8 @@ class IterationGate {
 };
 
 /// Maps a planning RobotPlan's decision and changes to the message's PlanDecision.
-swarm::msg::PlanDecision decision_of(const planning::RobotPlan& plan, bool sequential);
+swarm::msg::PlanDecision decision_of(const planning::RobotMove& plan, bool sequential);
 /// The changes' sentences joined with "; ", cut to fit the message's 255 characters.
-std::string reason_of(const planning::RobotPlan& plan);
+std::string reason_of(const planning::RobotMove& plan);
 
 }  // namespace swarm::planner
