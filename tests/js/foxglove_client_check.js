@@ -131,10 +131,13 @@ function firstDifference(a, b, path = "") {
   return null;
 }
 
-// Which sample a message is, whatever its content: its header stamp and, on per-robot topics, its
-// robot. Two readers that both got a sample must have decoded it alike.
+// Which sample a message is, whatever its content: its header stamp and, where the type has them,
+// its robot and its frame number (poses: on a sim clock several frames may share a stamp, when
+// the clock master's ticks come slower than the poses). Two readers that both got a sample must
+// have decoded it alike.
 function identity(m) {
-  return `${m.header ? m.header.stamp_ns : ""}/${m.robot_id === undefined ? "" : m.robot_id}`;
+  const part = (v) => (v === undefined ? "" : v);
+  return `${m.header ? m.header.stamp_ns : ""}/${part(m.robot_id)}/${part(m.frame_number)}`;
 }
 
 function echoPool(file, name, definitions) {

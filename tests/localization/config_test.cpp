@@ -170,5 +170,13 @@ TEST(LocalizationConfig, AMixedSwarmLeavesItsSimulatedRobotsUntracked) {
       std::string::npos);
 }
 
+TEST(LocalizationConfig, TheSimBackendStampsWithTheWorldsClock) {
+  EXPECT_EQ(
+      parse(R"({"world": {"robots": {"count": 3}, "clock": {"mode": "afap"}}})").sim.clock.mode,
+      swarm::world::ClockMode::Afap);
+  EXPECT_EQ(parse(std::string("{") + kWorld3 + "}").sim.clock.mode, swarm::world::ClockMode::Wall);
+  EXPECT_EQ(parse("{}").sim.clock.mode, swarm::world::ClockMode::Wall);  // no world: wall time
+}
+
 }  // namespace
 }  // namespace swarm::localization

@@ -115,32 +115,63 @@ TEST(Faults, StoppedLocalizationStopsEveryRobotWithin500msAndTheyResume) {
   EXPECT_TRUE(run.result["completed"].get<bool>());
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
                                   swarm::recording::Recording::Mode::ReadOnly);
-  // The last pose before the freeze, then every robot's STOPPED status: within 500 ms of it.
+  // The last pose before the freeze; from it the gateway has 500 ms to hold every robot. It
+  // halts them all at once (its health turns ERROR "robots stopped: stale poses ..."); a robot
+  // that was driving then reports STOPPED, one at rest keeps its state (ARRIVED carries the
+  // executed position the barrier needs) and is held from its next plan on (WAITING, STOPPED).
+  // The freeze lands wherever the iteration happens to be: at scale 4 a step's drive takes a few
+  // hundred ms, so all robots may well be at rest, and their first STOPPED then waits for the
+  // next plan (about a second): that is no late stop, which is why the halt is what is timed.
   std::int64_t last_pose_ns = 0;
   rec.for_each_message("", {"rt/swarm/poses"}, [&](const swarm::recording::MessageRow& r) {
     if (r.receive_stamp_ns <= frozen_at_ns + 50'000'000)
       last_pose_ns = std::max(last_pose_ns, r.receive_stamp_ns);
   });
-  std::map<std::int64_t, std::int64_t> stopped_at;  // robot -> first STOPPED after the freeze
-  std::map<std::int64_t, bool> moved_after;
+  std::int64_t halted_at = 0;
+  rec.for_each_message("", {"rt/swarm/health"}, [&](const swarm::recording::MessageRow& r) {
+    auto j = nlohmann::json::parse(r.payload_json);
+    if (halted_at == 0 && j["service"] == "gateway" && j["level"] == "HEALTH_ERROR" &&
+        r.receive_stamp_ns >= last_pose_ns &&
+        j["message"].get<std::string>().find("stale poses") != std::string::npos) {
+      halted_at = r.receive_stamp_ns;
+    }
+  });
+  ASSERT_GT(halted_at, 0) << "the gateway never halted the robots";
+  EXPECT_LE(halted_at - last_pose_ns, 500'000'000)
+      << "robots halted " << static_cast<double>(halted_at - last_pose_ns) / 1e6
+      << " ms after the last pose";
+  std::map<std::int64_t, std::string> state_at_halt;  // robot -> its last state before the halt
+  std::map<std::int64_t, std::int64_t> stopped_at;    // robot -> its first STOPPED after the pose
+  std::map<std::int64_t, bool> moved_while_frozen, moved_after;
   rec.for_each_message("", {"rt/swarm/robot_status"}, [&](const swarm::recording::MessageRow& r) {
     auto j = nlohmann::json::parse(r.payload_json);
     const auto id = j["robot_id"].get<std::int64_t>();
-    if (j["state"] == "ROBOT_STOPPED" && r.receive_stamp_ns >= last_pose_ns &&
-        !stopped_at.count(id)) {
+    const std::string state = j["state"];
+    if (r.receive_stamp_ns < halted_at) state_at_halt[id] = state;
+    if (state == "ROBOT_STOPPED" && r.receive_stamp_ns >= last_pose_ns && !stopped_at.count(id)) {
       stopped_at[id] = r.receive_stamp_ns;
     }
+    if (state == "ROBOT_MOVING" && r.receive_stamp_ns > halted_at + 50'000'000 &&
+        r.receive_stamp_ns < resumed_at_ns) {
+      moved_while_frozen[id] = true;
+    }
     if (r.receive_stamp_ns > resumed_at_ns &&
-        (j["state"] == "ROBOT_MOVING" || j["state"] == "ROBOT_ARRIVED")) {
+        (state == "ROBOT_MOVING" || state == "ROBOT_ARRIVED")) {
       moved_after[id] = true;
     }
   });
-  ASSERT_EQ(stopped_at.size(), 5u) << "every robot is stopped";
-  for (const auto& [id, t] : stopped_at) {
-    EXPECT_LE(t - last_pose_ns, 500'000'000)
-        << "robot " << id << " stopped after " << static_cast<double>(t - last_pose_ns) / 1e6
-        << " ms";
+  ASSERT_EQ(state_at_halt.size(), 5u) << "every robot reported before the halt";
+  for (const auto& [id, state] : state_at_halt) {
+    EXPECT_FALSE(moved_while_frozen.count(id)) << "robot " << id << " drove without poses";
+    if (state != "ROBOT_MOVING" && state != "ROBOT_WAITING") continue;  // at rest: held silently
+    ASSERT_TRUE(stopped_at.count(id)) << "robot " << id << " was " << state << ", never STOPPED";
+    EXPECT_LE(stopped_at[id] - last_pose_ns, 500'000'000)
+        << "robot " << id << " stopped after "
+        << static_cast<double>(stopped_at[id] - last_pose_ns) / 1e6 << " ms";
   }
+  std::cout << "halted " << static_cast<double>(halted_at - last_pose_ns) / 1e6
+            << " ms after the last pose; " << stopped_at.size() << " robot(s) reported STOPPED"
+            << std::endl;
   EXPECT_FALSE(moved_after.empty()) << "robots resumed when poses returned";
 }
 

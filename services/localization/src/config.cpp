@@ -142,6 +142,7 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
       c.sim.robots.push_back({r.id, r.start_mm.x(), r.start_mm.y(), r.heading_rad});
     }
     c.sim.seed = world->seed;
+    c.sim.clock = world->clock;
   }
   std::string backend = root.string("backend", std::string("sim"));
   bool known = false;

@@ -1,9 +1,12 @@
 // The sim backend: mocap-like poses of simulated robots. Until the sim gateway publishes ground
 // truth, robots stand where the configuration puts them; afterwards their poses follow the ground
-// truth, with optional Gaussian noise and dropouts like a real tracker's.
+// truth, with optional Gaussian noise and dropouts like a real tracker's. Poses are stamped with
+// the run's clock (idl/Common.idl): sim time when the sim gateway is the clock master.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <random>
 
@@ -11,6 +14,7 @@
 #include "swarm/core/error.hpp"
 #include "swarm/core/random.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/service/clock.hpp"
 
 namespace swarm::localization {
 namespace {
@@ -18,7 +22,9 @@ namespace {
 class SimPoseSource : public PoseSource {
  public:
   SimPoseSource(const SimBackendConfig& config, swarm::dds::Participant& participant)
-      : config_(config), rng_(config.seed) {
+      : config_(config),
+        rng_(config.seed),
+        clock_(swarm::service::make_clock(config.clock, participant)) {
     for (const auto& r : config.robots) {
       poses_[r.id] = {r.x_mm, r.y_mm, r.heading_rad};
     }
@@ -31,15 +37,21 @@ class SimPoseSource : public PoseSource {
     }
   }
 
-  std::vector<swarm::msg::RobotPose> poll(std::int64_t now_ns) override {
+  std::vector<swarm::msg::RobotPose> poll(std::int64_t wall_ns) override {
+    (void)wall_ns;  // the run's clock stamps the poses, not the wall
     std::vector<swarm::msg::RobotPose> out;
+    // Before the clock master's first ClockTick the run's clock has no time to give: no poses
+    // then, rather than poses with a made-up stamp that several frames would share.
+    if (!clock_->running()) return out;
+    const std::int64_t stamp = run_clock_ns();
     std::lock_guard<std::mutex> lock(mutex_);
     ++frame_;
     for (const auto& [id, truth] : poses_) {
       if (config_.dropout_probability > 0 && uniform() < config_.dropout_probability) continue;
       swarm::msg::RobotPose p;
       p.robot_id(id);
-      p.source_stamp_ns(now_ns);
+      p.header().stamp_ns(stamp);
+      p.source_stamp_ns(stamp);
       p.frame_number(frame_);
       p.x_mm(truth.x + gaussian(config_.noise_mm));
       p.y_mm(truth.y + gaussian(config_.noise_mm));
@@ -78,6 +90,11 @@ class SimPoseSource : public PoseSource {
     poses_[p.robot_id()] = {p.x_mm(), p.y_mm(), p.heading_rad()};
   }
 
+  /// The run's clock, once it runs. A pose at its epoch (sim time 0) carries 1 ns, because a header
+  /// stamp of 0 means "unstamped" to the service (pose_source.hpp), which would stamp it with wall
+  /// time.
+  std::int64_t run_clock_ns() const { return std::max<std::int64_t>(clock_->now_ns(), 1); }
+
   double uniform() { return swarm::core::uniform01(rng_); }
   double gaussian(double sigma) {
     if (sigma <= 0) return 0.0;
@@ -86,6 +103,7 @@ class SimPoseSource : public PoseSource {
 
   SimBackendConfig config_;
   std::mt19937_64 rng_;
+  std::unique_ptr<swarm::service::Clock> clock_;
   std::mutex mutex_;
   std::map<std::uint32_t, Truth> poses_;
   std::uint32_t frame_ = 0;

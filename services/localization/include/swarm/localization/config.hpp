@@ -7,6 +7,7 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/devices/vicon_tracker.hpp"
+#include "swarm/world/world.hpp"
 
 namespace swarm::localization {
 
@@ -27,6 +28,9 @@ struct SimBackendConfig {
   double dropout_probability = 0.0;  ///< chance that one robot's pose is not published in a tick
   std::uint64_t seed = 1;
   bool follow_ground_truth = true;  ///< track rt/swarm/sim/ground_truth from the sim gateway
+  /// The run's clock (the world's): poses are stamped with it, sim time when the sim gateway is
+  /// the clock master (idl/Common.idl), else wall time.
+  swarm::world::ClockSettings clock;
 };
 
 /// The "vicon" section: the device library's ViconConfig (swarm/devices/vicon_tracker.hpp), read by

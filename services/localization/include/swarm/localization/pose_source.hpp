@@ -31,8 +31,8 @@ class PoseSource {
  public:
   virtual ~PoseSource() = default;
   /// Periodic: the poses of this tick. EventDriven: the poses that arrived since the last poll
-  /// (source stamp, frame, position, heading, quality filled in; header.stamp_ns may be preset
-  /// to the receive time, else the service stamps it).
+  /// (source stamp, frame, position, heading, quality filled in; header.stamp_ns may be preset,
+  /// by vicon to the receive time, by sim to the run's clock; else the service stamps it).
   virtual std::vector<swarm::msg::RobotPose> poll(std::int64_t now_ns) = 0;
   virtual std::string name() const = 0;
   virtual Cadence cadence() const { return Cadence::Periodic; }
