@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "swarm/msg/types.hpp"
-#include "swarm/optimizer/config.hpp"
 #include "swarm/optimizer/core.hpp"
 #include "swarm/pso/random.hpp"
 #include "swarm/world/world.hpp"
@@ -24,18 +23,9 @@ inline OptimizerConfig set2_config() {
       "test config"));
 }
 
+/// The service's options for `c` (swarm/optimizer/core.hpp), run "test-run" unless it names one.
 inline CoreOptions core_options(const OptimizerConfig& c) {
-  CoreOptions o;
-  o.params = c.params;
-  o.box = c.box();
-  o.seed = c.engine_seed();
-  for (const auto& r : c.world.robots) {
-    o.robot_ids.push_back(r.id);
-    o.starts.push_back(r.start_mm);
-  }
-  o.barrier_timeout_ns = static_cast<std::int64_t>(c.barrier_timeout_s * 1e9);
-  o.run_id = c.run_id.empty() ? "test-run" : c.run_id;
-  return o;
+  return swarm::optimizer::core_options(c, c.run_id.empty() ? "test-run" : c.run_id);
 }
 
 /// The sample an ideal robot sends after reaching `target` (executed = target).

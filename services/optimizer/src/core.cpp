@@ -67,6 +67,20 @@ swarm::msg::TerminationReason termination_of(pso::StopReason r) {
   return swarm::msg::TERMINATION_ABORTED;
 }
 
+CoreOptions core_options(const OptimizerConfig& config, const std::string& run_id) {
+  CoreOptions co;
+  co.params = config.params;
+  co.box = config.box();
+  co.seed = config.engine_seed();
+  for (const auto& r : config.world.robots) {
+    co.robot_ids.push_back(r.id);
+    co.starts.push_back(r.start_mm);
+  }
+  co.barrier_timeout_ns = static_cast<std::int64_t>(config.barrier_timeout_s * 1e9);
+  co.run_id = run_id;
+  return co;
+}
+
 OptimizerCore::OptimizerCore(CoreOptions options)
     : options_(std::move(options)), engine_(options_.params, options_.box, options_.seed) {
   const auto n = static_cast<std::size_t>(engine_.size());

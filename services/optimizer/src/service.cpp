@@ -126,7 +126,7 @@ class OptimizerService::Impl {
         participant_(participant_options_),
         run_id_(swarm::service::resolve_run_id(options, config.run_id)),
         clock_(swarm::service::make_clock(config.world.clock, participant_)),
-        core_(core_options(config, run_id_)),
+        core_(swarm::optimizer::core_options(config, run_id_)),
         targets_writer_(participant_, swarm::dds::topics::kTargets),
         state_writer_(participant_, swarm::dds::topics::kSwarmState),
         health_(participant_, "optimizer", "", run_id_),
@@ -144,7 +144,6 @@ class OptimizerService::Impl {
   }
 
  private:
-  static CoreOptions core_options(const OptimizerConfig& config, const std::string& run_id);
   ClockReading now() const {
     if (!clock_->running()) return std::nullopt;
     return clock_->now_ns();
@@ -181,21 +180,6 @@ class OptimizerService::Impl {
   OptimizerSummary summary_;
   std::uint32_t last_state_iteration_ = 0;
 };
-
-CoreOptions OptimizerService::Impl::core_options(const OptimizerConfig& config,
-                                                 const std::string& run_id) {
-  CoreOptions co;
-  co.params = config.params;
-  co.box = config.box();
-  co.seed = config.engine_seed();
-  for (const auto& r : config.world.robots) {
-    co.robot_ids.push_back(r.id);
-    co.starts.push_back(r.start_mm);
-  }
-  co.barrier_timeout_ns = static_cast<std::int64_t>(config.barrier_timeout_s * 1e9);
-  co.run_id = run_id;
-  return co;
-}
 
 // The latest swarm state of this run, from the bus or the state file. Not looked for on the bus
 // on a launcher's first start (see kResumeWindow).

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "swarm/msg/types.hpp"
+#include "swarm/optimizer/config.hpp"
 #include "swarm/pso/engine.hpp"
 
 namespace swarm::optimizer {
@@ -42,6 +43,10 @@ struct CoreOptions {
   /// wall) are clamped onto the arena's edge.
   double arena_slack_mm = 100.0;
 };
+
+/// The core's options for a configuration and the run id the service resolved: its PSO parameters,
+/// the arena as the search box, the engine seed, the world's robots and starts, the barrier.
+CoreOptions core_options(const OptimizerConfig& config, const std::string& run_id);
 
 /// What happened to one input.
 enum class Verdict {
