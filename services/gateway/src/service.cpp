@@ -17,6 +17,7 @@
 #include "swarm/gateway/plan_executor.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/inbox.hpp"
+#include "swarm/service/service_context.hpp"
 #include "swarm/service/stop_signal.hpp"
 
 namespace swarm::gateway {
@@ -80,9 +81,9 @@ class GatewayService::Impl {
  public:
   Impl(const GatewayConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
-        participant_(swarm::service::participant_options(options, config.domain, "swarm-gateway")),
-        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
         backend_(make_backend(config)),
+        // The clock master keeps no clock to follow (its ClockStepper makes the sim time).
+        context_(options, config.domain, config.run_id, std::nullopt, "gateway", backend_->name()),
         executor_(*backend_, config.world.arena),
         safety_(backend_->robot_ids(), static_cast<std::int64_t>(config.stale_pose_ms * 1e6),
                 config.require_poses),
@@ -91,29 +92,27 @@ class GatewayService::Impl {
                  backend_->simulated() && config.world.clock.mode != swarm::world::ClockMode::Wall
                      ? 0
                      : swarm::service::wall_ns()),
-        status_writer_(participant_, swarm::dds::topics::kRobotStatus),
-        health_(participant_, "gateway", backend_->name(), run_id_),
-        stop_(options.duration_s) {
+        status_writer_(context_.participant, swarm::dds::topics::kRobotStatus) {
     if (backend_->simulated()) {
       truth_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::RobotPose>>(
-          participant_, swarm::dds::topics::kGroundTruth);
+          context_.participant, swarm::dds::topics::kGroundTruth);
       if (stepper_.publishes_ticks()) {
         clock_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::ClockTick>>(
-            participant_, swarm::dds::topics::kClock);
+            context_.participant, swarm::dds::topics::kClock);
       }
     }
     if (!backend_->simulated() && !backend_->simulated_robot_ids().empty()) {
       sim_pose_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::RobotPose>>(
-          participant_, swarm::dds::topics::kPoses);
+          context_.participant, swarm::dds::topics::kPoses);
     }
     plan_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::IterationPlan>>(
-        participant_, swarm::dds::topics::kPlans,
+        context_.participant, swarm::dds::topics::kPlans,
         [this](const swarm::msg::IterationPlan& p, const eprosima::fastdds::dds::SampleInfo&) {
-          health_.count_in();
+          context_.health.count_in();
           inbox_.push(to_input(p));
         });
     pose_reader_ = std::make_unique<swarm::dds::Reader<swarm::msg::RobotPose>>(
-        participant_, swarm::dds::topics::kPoses,
+        context_.participant, swarm::dds::topics::kPoses,
         [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
           on_pose(p);
         });
@@ -125,11 +124,11 @@ class GatewayService::Impl {
         config.world.clock.mode == swarm::world::ClockMode::Scaled
             ? fmt::format(" x{:g}", config.world.clock.scale)
             : std::string(),
-        participant_.domain_id(), config.stale_pose_ms, config.require_poses);
+        context_.participant.domain_id(), config.stale_pose_ms, config.require_poses);
   }
 
   void stop() {
-    stop_.request();
+    context_.stop.request();
     inbox_.wake();
   }
 
@@ -137,7 +136,7 @@ class GatewayService::Impl {
     publish_updates();  // the first IDLE of every robot
     publish_ground_truth();
     std::int64_t last = steady_ns();
-    while (!stop_.requested()) {
+    while (!context_.stop.requested()) {
       const std::int64_t now = steady_ns();
       const ClockAdvance advance = pass(now - last, now);
       last = now;
@@ -149,7 +148,7 @@ class GatewayService::Impl {
         if (backend_->simulated() && !stepper_.publishes_ticks() && !executor_.any_moving()) {
           sleep_ns = std::max(sleep_ns, kRestTickNs);
         }
-        inbox_.wait(stop_.remaining(std::chrono::nanoseconds(sleep_ns)));
+        inbox_.wait(context_.stop.remaining(std::chrono::nanoseconds(sleep_ns)));
       } else {
         std::this_thread::yield();
       }
@@ -168,10 +167,10 @@ class GatewayService::Impl {
   std::int64_t start_ns() const { return stepper_.publishes_ticks() ? 0 : start_wall_ns_; }
 
   void on_pose(const swarm::msg::RobotPose& p) {
-    health_.count_in();
+    context_.health.count_in();
     if (p.quality() == swarm::msg::POSE_LOST) return;  // the tracker does not see it: not fresh
     if (!std::isfinite(p.x_mm()) || !std::isfinite(p.y_mm()) || !std::isfinite(p.heading_rad())) {
-      health_.count_rejected();
+      context_.health.count_rejected();
       return;
     }
     inbox_.push_quietly(
@@ -243,7 +242,7 @@ class GatewayService::Impl {
                    plan.plans.size());
       for (const auto& r : outcome.rejected) {
         ++summary_.robot_plans_rejected;
-        health_.count_rejected();
+        context_.health.count_rejected();
         if (auto quiet = plan_rejects_.admit("robot plan")) {
           spdlog::warn("iteration {}: plan of robot {} rejected: {} ({} so far){}", plan.iteration,
                        r.robot_id, r.reason, summary_.robot_plans_rejected,
@@ -276,20 +275,21 @@ class GatewayService::Impl {
   void update_health() {
     using swarm::service::HealthLevel;
     if (const auto dropped = backend_->rejected_input(); dropped > rejected_input_counted_) {
-      health_.count_rejected(dropped - rejected_input_counted_);
+      context_.health.count_rejected(dropped - rejected_input_counted_);
       rejected_input_counted_ = dropped;
     }
     if (executor_.halted()) {
-      health_.set(halt_waiting_ ? HealthLevel::Warn : HealthLevel::Error,
-                  (halt_waiting_ ? "robots held: " : "robots stopped: ") + halt_message_);
+      context_.health.set(halt_waiting_ ? HealthLevel::Warn : HealthLevel::Error,
+                          (halt_waiting_ ? "robots held: " : "robots stopped: ") + halt_message_);
       return;
     }
     const auto it = executor_.newest_iteration();
     if (!it) {
-      health_.set(HealthLevel::Ok, "ready, no plan yet");
+      context_.health.set(HealthLevel::Ok, "ready, no plan yet");
     } else {
-      health_.set(HealthLevel::Ok, "iteration " + std::to_string(*it) +
-                                       (executor_.any_moving() ? ": moving" : ": robots at rest"));
+      context_.health.set(HealthLevel::Ok,
+                          "iteration " + std::to_string(*it) +
+                              (executor_.any_moving() ? ": moving" : ": robots at rest"));
     }
   }
 
@@ -315,7 +315,7 @@ class GatewayService::Impl {
   void publish_status(const StatusUpdate& s) {
     swarm::msg::RobotStatus msg;
     msg.header().stamp_ns(sim_now_);
-    msg.header().run_id(run_id_);
+    msg.header().run_id(context_.run_id);
     msg.robot_id(s.robot_id);
     msg.iteration(s.iteration);
     msg.state(to_msg(s.state));
@@ -328,7 +328,7 @@ class GatewayService::Impl {
     msg.detail(s.detail.substr(0, 255));
     if (status_writer_.write(msg)) {
       ++summary_.statuses;
-      health_.count_out();
+      context_.health.count_out();
     }
   }
 
@@ -336,7 +336,7 @@ class GatewayService::Impl {
                                      const std::string& source) const {
     swarm::msg::RobotPose p;
     p.header().stamp_ns(sim_now_);
-    p.header().run_id(run_id_);
+    p.header().run_id(context_.run_id);
     p.robot_id(id);
     p.source_stamp_ns(sim_now_);
     p.frame_number(static_cast<std::uint32_t>(passes_));
@@ -367,7 +367,7 @@ class GatewayService::Impl {
   void publish_tick() {
     swarm::msg::ClockTick tick;
     tick.header().stamp_ns(swarm::service::wall_ns());  // ClockTick's header is wall time (Run.idl)
-    tick.header().run_id(run_id_);
+    tick.header().run_id(context_.run_id);
     tick.sim_time_ns(stepper_.now_ns());
     tick.time_scale(stepper_.time_scale());
     if (clock_writer_->write(tick)) ++summary_.clock_ticks;
@@ -375,9 +375,8 @@ class GatewayService::Impl {
 
   std::uint64_t rejected_input_counted_ = 0;  // of backend_->rejected_input(), in health already
   const GatewayConfig config_;
-  swarm::dds::Participant participant_;
-  std::string run_id_;
-  std::unique_ptr<RobotBackend> backend_;
+  std::unique_ptr<RobotBackend> backend_;   // no DDS: it may outlive the participant
+  swarm::service::ServiceContext context_;  // participant, run id, health, stop
   PlanExecutor executor_;
   swarm::devices::PoseStaleGuard safety_;  // fed by take_inputs with each pose's arrival time
   ClockStepper stepper_;
@@ -387,7 +386,6 @@ class GatewayService::Impl {
   std::unique_ptr<swarm::dds::Writer<swarm::msg::RobotPose>> truth_writer_;
   std::unique_ptr<swarm::dds::Writer<swarm::msg::ClockTick>> clock_writer_;
   std::unique_ptr<swarm::dds::Writer<swarm::msg::RobotPose>> sim_pose_writer_;
-  swarm::service::HealthReporter health_;
   swarm::service::Inbox<Input> inbox_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::IterationPlan>> plan_reader_;
   std::unique_ptr<swarm::dds::Reader<swarm::msg::RobotPose>> pose_reader_;
@@ -399,7 +397,6 @@ class GatewayService::Impl {
   bool halt_waiting_ = false;
   std::string halt_message_;
   swarm::LogThrottle plan_rejects_;
-  swarm::service::StopSignal stop_;
 };
 
 GatewayService::GatewayService(const GatewayConfig& config,

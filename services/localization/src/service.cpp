@@ -8,6 +8,7 @@
 #include "swarm/localization/pose_source.hpp"
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/service_context.hpp"
 #include "swarm/service/stop_signal.hpp"
 
 namespace swarm::localization {
@@ -37,19 +38,16 @@ class LocalizationService::Impl {
  public:
   Impl(const LocalizationConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
-        participant_options_(
-            swarm::service::participant_options(options, config.domain, "swarm-localization")),
-        participant_(participant_options_),
-        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
-        source_(make_pose_source(config, participant_)),
-        writer_(participant_, swarm::dds::topics::kPoses),
-        health_(participant_, "localization", source_->name(), run_id_),
+        // No clock of its own: the sim backend follows the run's clock itself (it stamps poses).
+        context_(options, config.domain, config.run_id, std::nullopt, "localization",
+                 config.backend),
+        source_(make_pose_source(config, context_.participant)),
+        writer_(context_.participant, swarm::dds::topics::kPoses),
         period_(std::chrono::duration_cast<Steady::duration>(
-            std::chrono::duration<double>(1.0 / config.rate_hz))),
-        stop_(options.duration_s) {}
+            std::chrono::duration<double>(1.0 / config.rate_hz))) {}
 
   LocalizationSummary run();
-  void stop() { stop_.request(); }
+  void stop() { context_.stop.request(); }
 
  private:
   bool event_driven() const { return source_->cadence() == Cadence::EventDriven; }
@@ -60,14 +58,10 @@ class LocalizationService::Impl {
   void wait_for_next(Steady::time_point next_tick);
 
   const LocalizationConfig config_;
-  const swarm::dds::ParticipantOptions participant_options_;
-  swarm::dds::Participant participant_;
-  const std::string run_id_;
+  swarm::service::ServiceContext context_;  // participant, run id, health, stop
   std::unique_ptr<PoseSource> source_;
   swarm::dds::Writer<swarm::msg::RobotPose> writer_;
-  swarm::service::HealthReporter health_;
   const Steady::duration period_;
-  swarm::service::StopSignal stop_;
   LocalizationSummary summary_;
   std::uint64_t rejected_counted_ = 0, received_counted_ = 0;
   swarm::service::HealthLevel last_level_ = swarm::service::HealthLevel::Stopping;
@@ -79,21 +73,21 @@ void LocalizationService::Impl::log_start() const {
   if (event_driven()) {
     spdlog::info(
         "publishing poses of {} as datagrams arrive, on domain {} ({} backend, health every {} s)",
-        source_->describe(), participant_options_.domain_id, source_->name(),
+        source_->describe(), context_.participant_options.domain_id, source_->name(),
         1.0 / config_.rate_hz);
   } else {
     spdlog::info("publishing poses of {} at {} Hz on domain {} ({} backend)", source_->describe(),
-                 config_.rate_hz, participant_options_.domain_id, source_->name());
+                 config_.rate_hz, context_.participant_options.domain_id, source_->name());
   }
 }
 
 void LocalizationService::Impl::publish(std::vector<swarm::msg::RobotPose> poses) {
   for (auto& pose : poses) {
     if (pose.header().stamp_ns() == 0) pose.header().stamp_ns(swarm::service::wall_ns());
-    pose.header().run_id(run_id_);
+    pose.header().run_id(context_.run_id);
     if (writer_.write(pose)) {
       ++summary_.published;
-      health_.count_out();
+      context_.health.count_out();
     }
   }
 }
@@ -101,8 +95,8 @@ void LocalizationService::Impl::publish(std::vector<swarm::msg::RobotPose> poses
 // The source's counters since the last report, into health (the STOPPING report has the totals).
 void LocalizationService::Impl::count_inputs() {
   const std::uint64_t rejected = source_->rejected(), received = source_->received();
-  health_.count_rejected(rejected - rejected_counted_);
-  health_.count_in(received - received_counted_);
+  context_.health.count_rejected(rejected - rejected_counted_);
+  context_.health.count_in(received - received_counted_);
   rejected_counted_ = rejected;
   received_counted_ = received;
 }
@@ -115,7 +109,7 @@ void LocalizationService::Impl::report_health() {
       (status.message == last_message_ || now - last_set_ < kMessageRefresh)) {
     return;
   }
-  health_.set(status.level, status.message);
+  context_.health.set(status.level, status.message);
   if (status.level != last_level_ && last_level_ != swarm::service::HealthLevel::Stopping) {
     const bool ok = status.level == swarm::service::HealthLevel::Ok;
     spdlog::log(ok ? spdlog::level::info : spdlog::level::warn, "health {}: {}",
@@ -132,11 +126,11 @@ void LocalizationService::Impl::wait_for_next(Steady::time_point next_tick) {
   const auto until_tick = std::max(Steady::duration::zero(), next_tick - Steady::now());
   if (event_driven()) {
     source_->wait_for_input(
-        stop_.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
+        context_.stop.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
     publish(source_->poll(swarm::service::wall_ns()));
   } else {
     swarm::Shutdown::wait_for(
-        stop_.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
+        context_.stop.remaining(std::min<std::chrono::nanoseconds>(until_tick, kMaxInputWait)));
   }
 }
 
@@ -144,7 +138,7 @@ LocalizationSummary LocalizationService::Impl::run() {
   log_start();
   // Each 1/rate_hz tick: a periodic source's poses, and health.
   auto next_tick = Steady::now();
-  while (!stop_.requested()) {
+  while (!context_.stop.requested()) {
     if (Steady::now() >= next_tick) {
       if (!event_driven()) publish(source_->poll(swarm::service::wall_ns()));
       report_health();

@@ -19,6 +19,7 @@
 #include "swarm/service/health.hpp"
 #include "swarm/service/inbox.hpp"
 #include "swarm/service/launcher_watch.hpp"
+#include "swarm/service/service_context.hpp"
 #include "swarm/service/stop_signal.hpp"
 
 namespace swarm::optimizer {
@@ -121,32 +122,27 @@ class OptimizerService::Impl {
   Impl(const OptimizerConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
         started_(std::chrono::steady_clock::now()),
-        participant_options_(
-            swarm::service::participant_options(options, config.domain, "swarm-optimizer")),
-        participant_(participant_options_),
-        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
-        clock_(swarm::service::make_clock(config.world.clock, participant_)),
-        core_(swarm::optimizer::core_options(config, run_id_)),
-        targets_writer_(participant_, swarm::dds::topics::kTargets),
-        state_writer_(participant_, swarm::dds::topics::kSwarmState),
-        health_(participant_, "optimizer", "", run_id_),
-        rssi_reader_(participant_, swarm::dds::topics::kRssi, inbox_),
-        status_reader_(participant_, swarm::dds::topics::kRobotStatus, inbox_),
-        start_number_(swarm::service::launcher_start_number()),
-        stop_(options.duration_s) {
-    health_.set(swarm::service::HealthLevel::Ok, "starting: looking for a swarm state to resume");
+        context_(options, config.domain, config.run_id, config.world.clock, "optimizer", ""),
+        core_(swarm::optimizer::core_options(config, context_.run_id)),
+        targets_writer_(context_.participant, swarm::dds::topics::kTargets),
+        state_writer_(context_.participant, swarm::dds::topics::kSwarmState),
+        rssi_reader_(context_.participant, swarm::dds::topics::kRssi, inbox_),
+        status_reader_(context_.participant, swarm::dds::topics::kRobotStatus, inbox_),
+        start_number_(swarm::service::launcher_start_number()) {
+    context_.health.set(swarm::service::HealthLevel::Ok,
+                        "starting: looking for a swarm state to resume");
   }
 
   OptimizerSummary run();
   void stop() {
-    stop_.request();
+    context_.stop.request();
     inbox_.wake();
   }
 
  private:
   ClockReading now() const {
-    if (!clock_->running()) return std::nullopt;
-    return clock_->now_ns();
+    if (!context_.clock->running()) return std::nullopt;
+    return context_.clock->now_ns();
   }
   void resume();
   void wait_for_readers();
@@ -163,19 +159,14 @@ class OptimizerService::Impl {
 
   const OptimizerConfig config_;
   const std::chrono::steady_clock::time_point started_;
-  const swarm::dds::ParticipantOptions participant_options_;
-  swarm::dds::Participant participant_;
-  const std::string run_id_;
-  std::unique_ptr<swarm::service::Clock> clock_;
+  swarm::service::ServiceContext context_;  // participant, run id, clock, health, stop
   OptimizerCore core_;
   swarm::dds::Writer<swarm::msg::IterationTargets> targets_writer_;
   swarm::dds::Writer<SwarmState> state_writer_;
-  swarm::service::HealthReporter health_;
   swarm::service::Inbox<Input> inbox_;
   swarm::service::QueuedReader<RssiSample, Input> rssi_reader_;
   swarm::service::QueuedReader<RobotStatus, Input> status_reader_;
   const std::optional<int> start_number_;
-  swarm::service::StopSignal stop_;
   swarm::LogThrottle rejects_;  // one kind per verdict
   OptimizerSummary summary_;
   std::uint32_t last_state_iteration_ = 0;
@@ -186,14 +177,14 @@ class OptimizerService::Impl {
 void OptimizerService::Impl::resume() {
   const bool look_on_bus = !(start_number_ && *start_number_ == 0);
   const auto candidates = resume_candidates(
-      participant_, run_id_, config_, look_on_bus, [this] { return stop_.requested(); },
-      *spdlog::default_logger());
+      context_.participant, context_.run_id, config_, look_on_bus,
+      [this] { return context_.stop.requested(); }, *spdlog::default_logger());
   for (const auto& s : candidates) {
     if (auto why = core_.resume(s)) {
       spdlog::warn("not resuming from the swarm state of iteration {}: {}", s.iteration(), *why);
       continue;
     }
-    spdlog::info("resuming run \"{}\" after iteration {} ({} of {} robots live{})", run_id_,
+    spdlog::info("resuming run \"{}\" after iteration {} ({} of {} robots live{})", context_.run_id,
                  s.iteration(), core_.live_count(), core_.robot_ids().size(),
                  core_.finished() ? ", run already over" : "");
     break;
@@ -213,20 +204,21 @@ void OptimizerService::Impl::wait_for_readers() {
     return std::chrono::duration_cast<std::chrono::milliseconds>(
         kReaderWait - (std::chrono::steady_clock::now() - started_));
   };
-  if (wait_left() > 0ms && !stop_.requested()) targets_writer_.wait_for_readers(1, wait_left());
+  if (wait_left() > 0ms && !context_.stop.requested())
+    targets_writer_.wait_for_readers(1, wait_left());
   const std::size_t state_readers =
       start_number_ ? static_cast<std::size_t>(swarm::service::launcher_state_readers().value_or(2))
                     : 1;
-  if (wait_left() > 0ms && !stop_.requested()) {
+  if (wait_left() > 0ms && !context_.stop.requested()) {
     state_writer_.wait_for_readers(state_readers, wait_left());
   }
   spdlog::info(
       "optimizing with {} robot(s) on domain {}: {}, seed {} (world seed {}, run {}), "
       "barrier {:g} s on the {} clock; {} reader(s) of the targets, {} of {} of the swarm state",
-      core_.robot_ids().size(), participant_options_.domain_id, pso::describe(config_.params),
-      config_.engine_seed(), config_.world.seed, config_.run_index, config_.barrier_timeout_s,
-      swarm::world::to_string(config_.world.clock.mode), targets_writer_.matched(),
-      state_writer_.matched(), state_readers);
+      core_.robot_ids().size(), context_.participant_options.domain_id,
+      pso::describe(config_.params), config_.engine_seed(), config_.world.seed, config_.run_index,
+      config_.barrier_timeout_s, swarm::world::to_string(config_.world.clock.mode),
+      targets_writer_.matched(), state_writer_.matched(), state_readers);
 }
 
 void OptimizerService::Impl::publish_state(const SwarmState& s) {
@@ -236,7 +228,7 @@ void OptimizerService::Impl::publish_state(const SwarmState& s) {
   }
   if (state_writer_.write(s)) {
     ++summary_.states_published;
-    health_.count_out();
+    context_.health.count_out();
   } else {
     spdlog::error("could not publish the swarm state of iteration {}", s.iteration());
   }
@@ -249,7 +241,7 @@ void OptimizerService::Impl::publish_state(const SwarmState& s) {
 void OptimizerService::Impl::publish_targets(const swarm::msg::IterationTargets& t) {
   if (targets_writer_.write(t)) {
     ++summary_.targets_published;
-    health_.count_out();
+    context_.health.count_out();
     spdlog::debug("published {}", describe_targets(t));
   } else {
     spdlog::error("could not publish {}", describe_targets(t));
@@ -261,11 +253,11 @@ void OptimizerService::Impl::update_health() {
   const int n = static_cast<int>(core_.robot_ids().size());
   const auto level = live < n ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok;
   const double gbest = -core_.engine().gbest_cost();
-  health_.set(level, core_.finished()
-                         ? fmt::format("run over after iteration {}: Gbest {:.2f} dBm",
-                                       last_state_iteration_, gbest)
-                         : fmt::format("iteration {}: {}/{} robots live, Gbest {:.2f} dBm",
-                                       core_.iteration(), live, n, gbest));
+  context_.health.set(level, core_.finished()
+                                 ? fmt::format("run over after iteration {}: Gbest {:.2f} dBm",
+                                               last_state_iteration_, gbest)
+                                 : fmt::format("iteration {}: {}/{} robots live, Gbest {:.2f} dBm",
+                                               core_.iteration(), live, n, gbest));
 }
 
 // A resumed run's state goes out again; an unfinished run's first targets.
@@ -280,7 +272,7 @@ void OptimizerService::Impl::start_search() {
 }
 
 void OptimizerService::Impl::handle(const Input& input, ClockReading t, Output& out) {
-  health_.count_in();
+  context_.health.count_in();
   Verdict v;
   std::string what;
   if (const auto* s = std::get_if<RssiSample>(&input)) {
@@ -297,7 +289,7 @@ void OptimizerService::Impl::handle(const Input& input, ClockReading t, Output& 
   }
   if (!is_rejection(v)) return;
   ++summary_.rejected;
-  health_.count_rejected();
+  context_.health.count_rejected();
   if (auto quiet = rejects_.admit(to_string(v))) {
     spdlog::warn("rejected {} ({}){}", what, to_string(v), swarm::LogThrottle::more(*quiet));
   }
@@ -339,8 +331,8 @@ void OptimizerService::Impl::deliver_final_state(
 
 // Without exit_when_done: idle until stopped; inputs after the end are not rejections.
 void OptimizerService::Impl::idle_after_end() {
-  while (!stop_.requested()) {
-    swarm::Shutdown::wait_for(stop_.remaining(100ms));
+  while (!context_.stop.requested()) {
+    swarm::Shutdown::wait_for(context_.stop.remaining(100ms));
     inbox_.take(0ms);
   }
 }
@@ -358,11 +350,11 @@ OptimizerSummary OptimizerService::Impl::run() {
   resume();
   wait_for_readers();
   start_search();
-  while (!stop_.requested() && !core_.finished()) step();
+  while (!context_.stop.requested() && !core_.finished()) step();
   if (core_.finished()) {
     const auto finished_at = std::chrono::steady_clock::now();
     if (config_.exit_when_done) {
-      if (!stop_.requested()) deliver_final_state(finished_at);
+      if (!context_.stop.requested()) deliver_final_state(finished_at);
     } else {
       idle_after_end();
     }

@@ -15,6 +15,7 @@
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/inbox.hpp"
+#include "swarm/service/service_context.hpp"
 #include "swarm/service/stop_signal.hpp"
 
 namespace swarm::planner {
@@ -175,26 +176,20 @@ class PlannerService::Impl {
   Impl(const PlannerConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
         planner_(config_),  // before DDS: a bad map or option fails fast
-        participant_options_(
-            swarm::service::participant_options(options, config.domain, "swarm-planner")),
-        participant_(participant_options_),
-        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
-        clock_(swarm::service::make_clock(config.world.clock, participant_)),
-        health_(participant_, "planner", "", run_id_),
-        writer_(participant_, swarm::dds::topics::kPlans),
-        queue_(config_, health_, summary_),
-        poses_(participant_, swarm::dds::topics::kPoses,
+        context_(options, config.domain, config.run_id, config.world.clock, "planner", ""),
+        writer_(context_.participant, swarm::dds::topics::kPlans),
+        queue_(config_, context_.health, summary_),
+        poses_(context_.participant, swarm::dds::topics::kPoses,
                [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
-                 health_.count_in();
+                 context_.health.count_in();
                  inbox_.push_quietly(p);
                }),
-        targets_(participant_, swarm::dds::topics::kTargets,
+        targets_(context_.participant, swarm::dds::topics::kTargets,
                  [this](const swarm::msg::IterationTargets& t,
                         const eprosima::fastdds::dds::SampleInfo&) {
-                   health_.count_in();
+                   context_.health.count_in();
                    inbox_.push(ReceivedTargets{t, SteadyClock::now()});
-                 }),
-        stop_(options.duration_s) {}
+                 }) {}
 
   PlannerSummary run() {
     spdlog::info(
@@ -204,9 +199,9 @@ class PlannerService::Impl {
         config_.world.obstacles->obstacles().size(),
         config_.options.collision_avoidance ? "on" : "off",
         planner_.pass_through() ? ": targets pass through unchanged" : "",
-        participant_options_.domain_id);
-    health_.set(swarm::service::HealthLevel::Ok, "waiting for targets");
-    while (!stop_.requested()) {
+        context_.participant_options.domain_id);
+    context_.health.set(swarm::service::HealthLevel::Ok, "waiting for targets");
+    while (!context_.stop.requested()) {
       queue_.absorb(inbox_.take(kIdleWait));
       if (const auto job = queue_.next()) plan(job->first, job->second);
     }
@@ -216,7 +211,7 @@ class PlannerService::Impl {
   }
 
   void stop() {
-    stop_.request();
+    context_.stop.request();
     inbox_.wake();
   }
 
@@ -224,35 +219,31 @@ class PlannerService::Impl {
   void plan(const swarm::msg::IterationTargets& targets, const Positions& positions) {
     const PlanOutcome outcome = planner_.plan(targets, positions);
     auto message = outcome.message;
-    message.header().stamp_ns(clock_->now_ns());
-    message.header().run_id(run_id_.empty() ? targets.header().run_id().to_string() : run_id_);
+    message.header().stamp_ns(context_.clock->now_ns());
+    message.header().run_id(context_.run_id.empty() ? targets.header().run_id().to_string()
+                                                    : context_.run_id);
     log_outcome(outcome, targets.iteration());
-    health_.count_rejected(outcome.rejected);
+    context_.health.count_rejected(outcome.rejected);
     summary_.rejected += outcome.rejected;
     if (!writer_.write(message)) {
       spdlog::error("iteration {}: the plan could not be published", targets.iteration());
-      health_.set(swarm::service::HealthLevel::Error, "cannot publish plans");
+      context_.health.set(swarm::service::HealthLevel::Error, "cannot publish plans");
       return;  // not marked planned: the next targets sample (or a restart) tries again
     }
     queue_.mark_planned(targets);
     ++summary_.plans;
-    report_published(message, outcome.fallback, health_);
+    report_published(message, outcome.fallback, context_.health);
   }
 
   const PlannerConfig config_;
   const IterationPlanner planner_;
-  const swarm::dds::ParticipantOptions participant_options_;
-  swarm::dds::Participant participant_;
-  const std::string run_id_;
-  std::unique_ptr<swarm::service::Clock> clock_;
-  swarm::service::HealthReporter health_;
+  swarm::service::ServiceContext context_;  // participant, run id, clock, health, stop
   swarm::dds::Writer<swarm::msg::IterationPlan> writer_;
   PlannerSummary summary_;
   JobQueue queue_;
   swarm::service::Inbox<Input> inbox_;
   swarm::dds::Reader<swarm::msg::RobotPose> poses_;
   swarm::dds::Reader<swarm::msg::IterationTargets> targets_;
-  swarm::service::StopSignal stop_;
 };
 
 PlannerService::PlannerService(const PlannerConfig& config,

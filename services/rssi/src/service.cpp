@@ -12,6 +12,7 @@
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/inbox.hpp"
+#include "swarm/service/service_context.hpp"
 #include "swarm/service/stop_signal.hpp"
 
 namespace swarm::rssi {
@@ -43,27 +44,21 @@ class RssiService::Impl {
  public:
   Impl(const RssiServiceConfig& config, const swarm::service::CommonOptions& options)
       : config_(config),
-        participant_options_(
-            swarm::service::participant_options(options, config.domain, "swarm-rssi")),
-        participant_(participant_options_),
-        run_id_(swarm::service::resolve_run_id(options, config.run_id)),
-        clock_(swarm::service::make_clock(config.world.clock, participant_)),
-        health_(participant_, "rssi", config.backend, run_id_),
+        context_(options, config.domain, config.run_id, config.world.clock, "rssi", config.backend),
         tracker_(config_.world),
-        writer_(participant_, swarm::dds::topics::kRssi),
+        writer_(context_.participant, swarm::dds::topics::kRssi),
         // After the writer, so that it is destroyed first: an asynchronous backend's last
         // callbacks still find the writer.
         source_(make_rssi_source(config)),
-        history_(participant_, swarm::dds::topics::kRssi, inbox_),
+        history_(context_.participant, swarm::dds::topics::kRssi, inbox_),
         statuses_(
-            participant_, swarm::dds::topics::kRobotStatus, inbox_,
+            context_.participant, swarm::dds::topics::kRobotStatus, inbox_,
             [](const swarm::msg::RobotStatus& s) { return s.state() == swarm::msg::ROBOT_ARRIVED; },
-            [this] { health_.count_in(); }),
-        stop_(options.duration_s) {}
+            [this] { context_.health.count_in(); }) {}
 
   SamplingSummary run();
   void stop() {
-    stop_.request();
+    context_.stop.request();
     inbox_.wake();
   }
 
@@ -75,12 +70,8 @@ class RssiService::Impl {
   swarm::msg::RssiSample sample_of(const MeasureRequest& request, const Measurement& m) const;
 
   const RssiServiceConfig config_;
-  const swarm::dds::ParticipantOptions participant_options_;
-  swarm::dds::Participant participant_;
-  const std::string run_id_;
-  std::unique_ptr<swarm::service::Clock> clock_;
-  swarm::service::HealthReporter health_;
-  ArrivalTracker tracker_;  // the loop's alone
+  swarm::service::ServiceContext context_;  // participant, run id, clock, health, stop
+  ArrivalTracker tracker_;                  // the loop's alone
   swarm::service::Inbox<Input> inbox_;
   // Used by the backend's callbacks: declared (so destroyed) before the backend.
   swarm::LogThrottle problems_;
@@ -89,7 +80,6 @@ class RssiService::Impl {
   std::unique_ptr<RssiSource> source_;
   swarm::service::QueuedReader<swarm::msg::RssiSample, Input> history_;
   swarm::service::QueuedReader<swarm::msg::RobotStatus, Input> statuses_;
-  swarm::service::StopSignal stop_;
   std::uint64_t rejected_ = 0;
   std::uint64_t dropped_reported_ = 0;
   bool degraded_ = false;
@@ -106,28 +96,28 @@ void RssiService::Impl::log_start() const {
             ? std::string()
             : " and " + std::to_string(config_.xbee.robot_devices.size()) + " robot radio(s)",
         config_.xbee.rssi.samples_per_request, config_.xbee.rssi.source_address64,
-        participant_options_.domain_id);
+        context_.participant_options.domain_id);
   } else {
     log->info(
         "sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
         "{} dB{}) on domain {}",
         config_.world.robots.size(), config_.world.field->describe(), source_->name(),
         config_.samples, config_.noise_db, config_.quantize_dbm ? ", whole dBm" : "",
-        participant_options_.domain_id);
+        context_.participant_options.domain_id);
   }
 }
 
 void RssiService::Impl::report_source_status() {
   const SourceStatus s = source_->status();
   if (s.dropped > dropped_reported_) {
-    health_.count_rejected(s.dropped - dropped_reported_);
+    context_.health.count_rejected(s.dropped - dropped_reported_);
     dropped_reported_ = s.dropped;
   }
   if (s.degraded && !degraded_) spdlog::warn("{}", s.text);
   degraded_ = s.degraded;
   if (!s.text.empty()) {
-    health_.set(degraded_ ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
-                s.text);
+    context_.health.set(
+        degraded_ ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok, s.text);
   }
 }
 
@@ -148,7 +138,7 @@ std::vector<MeasureRequest> RssiService::Impl::requests_from(std::deque<Input> i
     const auto r = tracker_.on_status(*status);
     if (r.verdict == ArrivalTracker::Verdict::kRejected) {
       ++rejected_;
-      health_.count_rejected();
+      context_.health.count_rejected();
       if (auto quiet = problems_.admit("status")) {
         spdlog::warn("dropped: {} ({} rejected so far){}", r.problem, rejected_,
                      swarm::LogThrottle::more(*quiet));
@@ -163,8 +153,8 @@ std::vector<MeasureRequest> RssiService::Impl::requests_from(std::deque<Input> i
 swarm::msg::RssiSample RssiService::Impl::sample_of(const MeasureRequest& request,
                                                     const Measurement& m) const {
   swarm::msg::RssiSample sample;
-  sample.header().stamp_ns(clock_->now_ns());
-  sample.header().run_id(run_id_);
+  sample.header().stamp_ns(context_.clock->now_ns());
+  sample.header().run_id(context_.run_id);
   sample.robot_id(request.robot_id);
   sample.iteration(request.iteration);
   sample.position().x_mm(request.position_mm.x());
@@ -196,7 +186,7 @@ void RssiService::Impl::on_measurement(const MeasureRequest& request, const Meas
     return;
   }
   ++published_;
-  health_.count_out();
+  context_.health.count_out();
   spdlog::info("robot {} iteration {}: {:.2f} dBm at ({:.1f}, {:.1f}), {} reading(s){}{}",
                request.robot_id, request.iteration, m.rssi_dbm, request.position_mm.x(),
                request.position_mm.y(), m.sample_count, m.partial ? ", partial: " : "", m.detail);
@@ -204,10 +194,10 @@ void RssiService::Impl::on_measurement(const MeasureRequest& request, const Meas
 
 SamplingSummary RssiService::Impl::run() {
   log_start();
-  health_.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
+  context_.health.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
   const auto started = SteadyClock::now();
   auto last_status = started;
-  while (!stop_.requested()) {
+  while (!context_.stop.requested()) {
     if (SteadyClock::now() - last_status >= kSourceStatusPeriod) {
       last_status = SteadyClock::now();
       report_source_status();
