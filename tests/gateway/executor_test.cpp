@@ -77,7 +77,7 @@ struct Rig {
 TEST(PlanExecutor, EveryRobotStartsIdle) {
   Rig rig;
   ASSERT_EQ(rig.log.size(), 3u);
-  for (const auto& u : rig.log) EXPECT_EQ(u.state, RobotState::Idle);
+  for (const auto& u : rig.log) EXPECT_EQ(u.state, RobotState::kIdle);
 }
 
 TEST(PlanExecutor, ExecutesAPlanMovingThenArrivedAtTheGoal) {
@@ -87,8 +87,8 @@ TEST(PlanExecutor, ExecutesAPlanMovingThenArrivedAtTheGoal) {
   EXPECT_TRUE(outcome.started);
   EXPECT_TRUE(outcome.rejected.empty());
   rig.run();
-  const auto moving = rig.first(1, RobotState::Moving, 0);
-  const auto arrived = rig.first(1, RobotState::Arrived, 0);
+  const auto moving = rig.first(1, RobotState::kMoving, 0);
+  const auto arrived = rig.first(1, RobotState::kArrived, 0);
   ASSERT_GE(moving, 0);
   ASSERT_GT(arrived, moving);
   const auto& a = rig.log[arrived];
@@ -107,14 +107,14 @@ TEST(PlanExecutor, SlotKStartsOnlyAfterEveryRobotOfSlotKMinus1Arrived) {
       4,
       {plan_for(1, {1000, 1500}, 0), plan_for(2, {2000, 1200}, 1), plan_for(3, {3000, 900}, 2)}});
   // Slot 0 moves at once; the others wait.
-  EXPECT_GE(rig.first(1, RobotState::Moving, 4), 0);
-  EXPECT_GE(rig.first(2, RobotState::Waiting, 4), 0);
-  EXPECT_GE(rig.first(3, RobotState::Waiting, 4), 0);
-  EXPECT_LT(rig.first(2, RobotState::Moving, 4), 0);
+  EXPECT_GE(rig.first(1, RobotState::kMoving, 4), 0);
+  EXPECT_GE(rig.first(2, RobotState::kWaiting, 4), 0);
+  EXPECT_GE(rig.first(3, RobotState::kWaiting, 4), 0);
+  EXPECT_LT(rig.first(2, RobotState::kMoving, 4), 0);
   rig.run();
-  const int a1 = rig.first(1, RobotState::Arrived, 4), m2 = rig.first(2, RobotState::Moving, 4);
-  const int a2 = rig.first(2, RobotState::Arrived, 4), m3 = rig.first(3, RobotState::Moving, 4);
-  const int a3 = rig.first(3, RobotState::Arrived, 4);
+  const int a1 = rig.first(1, RobotState::kArrived, 4), m2 = rig.first(2, RobotState::kMoving, 4);
+  const int a2 = rig.first(2, RobotState::kArrived, 4), m3 = rig.first(3, RobotState::kMoving, 4);
+  const int a3 = rig.first(3, RobotState::kArrived, 4);
   ASSERT_GE(a1, 0);
   EXPECT_GT(m2, a1);
   EXPECT_GT(a2, m2);
@@ -127,12 +127,12 @@ TEST(PlanExecutor, SeveralRobotsOfOneSlotMoveTogether) {
   rig.accept(PlanInput{
       1,
       {plan_for(1, {1000, 1500}, 0), plan_for(2, {2000, 1500}, 0), plan_for(3, {3000, 800}, 1)}});
-  EXPECT_GE(rig.first(1, RobotState::Moving, 1), 0);
-  EXPECT_GE(rig.first(2, RobotState::Moving, 1), 0);
-  EXPECT_LT(rig.first(3, RobotState::Moving, 1), 0);
+  EXPECT_GE(rig.first(1, RobotState::kMoving, 1), 0);
+  EXPECT_GE(rig.first(2, RobotState::kMoving, 1), 0);
+  EXPECT_LT(rig.first(3, RobotState::kMoving, 1), 0);
   rig.run();
-  EXPECT_GT(rig.first(3, RobotState::Moving, 1), rig.first(1, RobotState::Arrived, 1));
-  EXPECT_GT(rig.first(3, RobotState::Moving, 1), rig.first(2, RobotState::Arrived, 1));
+  EXPECT_GT(rig.first(3, RobotState::kMoving, 1), rig.first(1, RobotState::kArrived, 1));
+  EXPECT_GT(rig.first(3, RobotState::kMoving, 1), rig.first(2, RobotState::kArrived, 1));
 }
 
 TEST(PlanExecutor, APlanOfAnIterationAlreadyStartedIsIgnored) {
@@ -156,7 +156,7 @@ TEST(PlanExecutor, APlanOfAnIterationAlreadyStartedIsIgnored) {
   // The next iteration runs.
   EXPECT_TRUE(rig.accept(PlanInput{4, {plan_for(1, {1500, 2000})}}).started);
   rig.run();
-  EXPECT_GE(rig.first(1, RobotState::Arrived, 4), 0);
+  EXPECT_GE(rig.first(1, RobotState::kArrived, 4), 0);
 }
 
 TEST(PlanExecutor, OutOfArenaOrNonFiniteOrUnknownPlansAreRejectedAndTheRobotStays) {
@@ -176,22 +176,22 @@ TEST(PlanExecutor, OutOfArenaOrNonFiniteOrUnknownPlansAreRejectedAndTheRobotStay
   EXPECT_EQ(outcome.rejected[2].reason, "unknown robot");
   rig.run();
   for (std::uint32_t id : {1u, 2u}) {
-    const int k = rig.first(id, RobotState::Arrived, 0);
+    const int k = rig.first(id, RobotState::kArrived, 0);
     ASSERT_GE(k, 0) << id;
     EXPECT_EQ(rig.log[k].position, three_robots()[id - 1].pose.position()) << id;
     EXPECT_EQ(rig.log[k].distance_mm, 0.0);
     EXPECT_NE(rig.log[k].detail.find("plan rejected"), std::string::npos);
-    EXPECT_LT(rig.first(id, RobotState::Moving, 0), 0) << id;
+    EXPECT_LT(rig.first(id, RobotState::kMoving, 0), 0) << id;
     EXPECT_EQ(rig.backend.report(id).pose.position(), three_robots()[id - 1].pose.position());
   }
   EXPECT_TRUE(rig.of(9).empty());
-  EXPECT_GE(rig.first(3, RobotState::Arrived, 0), 0);  // the valid one goes on
+  EXPECT_GE(rig.first(3, RobotState::kArrived, 0), 0);  // the valid one goes on
 }
 
 TEST(PlanExecutor, ARejectedRobotDoesNotHoldUpTheNextSlot) {
   Rig rig;
   rig.accept(PlanInput{0, {plan_for(1, {6000, 1000}, 0), plan_for(2, {2000, 1500}, 1)}});
-  EXPECT_GE(rig.first(2, RobotState::Moving, 0), 0);
+  EXPECT_GE(rig.first(2, RobotState::kMoving, 0), 0);
 }
 
 TEST(PlanExecutor, InjectedFaultSilencesTheRobotFromItsIterationOn) {
@@ -201,8 +201,8 @@ TEST(PlanExecutor, InjectedFaultSilencesTheRobotFromItsIterationOn) {
     // The doomed robot is in slot 0: once dead it must not hold up slot 1.
     rig.accept(PlanInput{it, {plan_for(3, {3000, y}, 0), plan_for(1, {1000, y}, 1)}});
     rig.run();
-    EXPECT_GE(rig.first(1, RobotState::Arrived, it), 0) << it;
-    EXPECT_EQ(rig.first(3, RobotState::Arrived, it) >= 0, it < 2) << it;
+    EXPECT_GE(rig.first(1, RobotState::kArrived, it), 0) << it;
+    EXPECT_EQ(rig.first(3, RobotState::kArrived, it) >= 0, it < 2) << it;
   }
   for (const auto& u : rig.of(3)) EXPECT_LT(u.iteration, 2u);
   EXPECT_NEAR(rig.backend.report(3).pose.y_mm, 1200.0, 1e-9);  // where it died
@@ -220,8 +220,8 @@ TEST(PlanExecutor, HaltStopsEveryMovingOrWaitingRobotAndReleaseResumes) {
   rig.record(rig.executor.take_updates());
   rig.executor.set_halted(true, "stale poses: no pose of robot 2 for 300 ms");
   rig.record(rig.executor.take_updates());
-  EXPECT_GE(rig.first(1, RobotState::Stopped, 0), 0);
-  EXPECT_GE(rig.first(2, RobotState::Stopped, 0), 0);
+  EXPECT_GE(rig.first(1, RobotState::kStopped, 0), 0);
+  EXPECT_GE(rig.first(2, RobotState::kStopped, 0), 0);
   EXPECT_EQ(rig.log.back().detail, "stale poses: no pose of robot 2 for 300 ms");
   EXPECT_FALSE(rig.executor.any_moving());
   const Pose2d held = rig.backend.report(1).pose;
@@ -231,14 +231,14 @@ TEST(PlanExecutor, HaltStopsEveryMovingOrWaitingRobotAndReleaseResumes) {
   }
   rig.record(rig.executor.take_updates());
   EXPECT_EQ(rig.backend.report(1).pose.y_mm, held.y_mm);
-  EXPECT_LT(rig.first(1, RobotState::Arrived, 0), 0);
+  EXPECT_LT(rig.first(1, RobotState::kArrived, 0), 0);
   rig.executor.set_halted(false, "");
   rig.record(rig.executor.take_updates());
-  const int stopped = rig.first(1, RobotState::Stopped, 0);
-  EXPECT_GT(rig.first(1, RobotState::Moving, 0, static_cast<std::size_t>(stopped)), stopped);
+  const int stopped = rig.first(1, RobotState::kStopped, 0);
+  EXPECT_GT(rig.first(1, RobotState::kMoving, 0, static_cast<std::size_t>(stopped)), stopped);
   rig.run();
-  EXPECT_GE(rig.first(1, RobotState::Arrived, 0), 0);
-  EXPECT_GE(rig.first(2, RobotState::Arrived, 0), 0);
+  EXPECT_GE(rig.first(1, RobotState::kArrived, 0), 0);
+  EXPECT_GE(rig.first(2, RobotState::kArrived, 0), 0);
 }
 
 TEST(PlanExecutor, NewerPlanReplacesAnUnfinishedOne) {
@@ -250,8 +250,8 @@ TEST(PlanExecutor, NewerPlanReplacesAnUnfinishedOne) {
   }
   rig.accept(PlanInput{1, {plan_for(1, {1500, 1000})}});
   rig.run();
-  EXPECT_LT(rig.first(1, RobotState::Arrived, 0), 0);
-  const int k = rig.first(1, RobotState::Arrived, 1);
+  EXPECT_LT(rig.first(1, RobotState::kArrived, 0), 0);
+  const int k = rig.first(1, RobotState::kArrived, 1);
   ASSERT_GE(k, 0);
   EXPECT_EQ(rig.log[k].position, Eigen::Vector2d(1500, 1000));
   EXPECT_GT(rig.log[k].total_distance_mm, rig.log[k].distance_mm);

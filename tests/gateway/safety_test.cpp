@@ -35,12 +35,12 @@ TEST(StalePoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
     const auto verdict = safety.check(now);
     executor.set_halted(!verdict.safe, verdict.reason);
     for (const auto& u : executor.take_updates()) {
-      if (u.state == RobotState::Stopped && stopped_at < 0 && now >= poses_stop) {
+      if (u.state == RobotState::kStopped && stopped_at < 0 && now >= poses_stop) {
         stopped_at = now;
         y_at_stop = backend.report(1).pose.y_mm;
         EXPECT_NE(u.detail.find("stale poses"), std::string::npos);
       }
-      if (u.state == RobotState::Moving && stopped_at >= 0 && resumed_at < 0) resumed_at = now;
+      if (u.state == RobotState::kMoving && stopped_at >= 0 && resumed_at < 0) resumed_at = now;
     }
     backend.step(now, 0.005);
     executor.update();

@@ -145,7 +145,7 @@ struct SourceFixture : ::testing::Test {
 };
 
 TEST_F(SourceFixture, EachDatagramsPosesComeOutAtOnceAsOk) {
-  EXPECT_EQ(source.cadence(), Cadence::EventDriven);
+  EXPECT_EQ(source.cadence(), Cadence::kEventDriven);
   EXPECT_EQ(source.status(0).message, "no Vicon datagrams received yet");
   send_frame(10);
   const auto got = collect(3);

@@ -33,7 +33,7 @@ Trail drive(OptimizerCore& core, const swarm::world::World& w, swarm::msg::Itera
   while (!core.finished() && run.states.size() < max_states) {
     Output out;
     for (const auto& s : ideal_samples(w, run.targets.back(), reverse)) {
-      EXPECT_EQ(core.on_sample(s, t, out), Verdict::accepted);
+      EXPECT_EQ(core.on_sample(s, t, out), Verdict::kAccepted);
     }
     t += kSecond;
     if (!out.state) {
@@ -61,10 +61,10 @@ TEST(OptimizerCore, IterationFlowStateAfterTheLastSampleThenNextTargets) {
   }
   const auto samples = ideal_samples(config.world, t0);
   Output out;
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(core.on_sample(samples[k], 5, out), Verdict::accepted);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(core.on_sample(samples[k], 5, out), Verdict::kAccepted);
   EXPECT_TRUE(out.empty()) << "nothing is published before every robot reported";
   EXPECT_EQ(core.reported_count(), 4);
-  EXPECT_EQ(core.on_sample(samples[4], 7, out), Verdict::accepted);
+  EXPECT_EQ(core.on_sample(samples[4], 7, out), Verdict::kAccepted);
   ASSERT_TRUE(out.state);
   ASSERT_TRUE(out.targets);
   EXPECT_EQ(out.state->iteration(), 0u);
@@ -98,7 +98,7 @@ TEST(OptimizerCore, TargetsCarryWhereEachRobotStarts) {
   auto samples = ideal_samples(config.world, t0);
   samples[2].position().x_mm(samples[2].position().x_mm() - 37.5);  // robot 3 stopped short
   Output out;
-  for (const auto& s : samples) EXPECT_EQ(core.on_sample(s, 1, out), Verdict::accepted);
+  for (const auto& s : samples) EXPECT_EQ(core.on_sample(s, 1, out), Verdict::kAccepted);
   ASSERT_TRUE(out.targets);
   for (int k = 0; k < 5; ++k) {
     const auto& t = out.targets->targets()[k];
@@ -171,7 +171,7 @@ TEST(OptimizerCore, BarrierTimeoutMarksTheMissingRobotLostAndTheRunGoesOn) {
   // A late sample of the lost robot is refused; the others carry the run to its end.
   Output late;
   EXPECT_EQ(core.on_sample(sample_at(config.world, 5, 1, 100, 100), 131 * kSecond, late),
-            Verdict::robot_lost);
+            Verdict::kRobotLost);
   const Trail rest = drive(core, config.world, *out.targets);
   ASSERT_TRUE(core.finished());
   EXPECT_EQ(rest.states.back().termination(), swarm::msg::TERMINATION_STALLED);
@@ -196,7 +196,7 @@ TEST(OptimizerCore, BarrierStaysOpenWhileTheSwarmMakesProgressAndClosesAMarginAf
   status.state(swarm::msg::ROBOT_MOVING);
   for (int t = 110; t <= 200; t += 10) {  // robot 4 drives on, robot 5 waits for its slot
     core.on_time(t * kSecond, out);
-    EXPECT_EQ(core.on_status(status, t * kSecond, out), Verdict::accepted);
+    EXPECT_EQ(core.on_status(status, t * kSecond, out), Verdict::kAccepted);
   }
   status.state(swarm::msg::ROBOT_ARRIVED);
   core.on_status(status, 205 * kSecond, out);
@@ -247,12 +247,12 @@ TEST(OptimizerCore, FaultStatusMarksTheRobotLostAtOnce) {
   status.robot_id(3);
   status.state(swarm::msg::ROBOT_MOVING);
   Output out;
-  EXPECT_EQ(core.on_status(status, 1, out), Verdict::accepted);
+  EXPECT_EQ(core.on_status(status, 1, out), Verdict::kAccepted);
   EXPECT_TRUE(out.empty());
   EXPECT_EQ(core.live_count(), 5);
   status.state(swarm::msg::ROBOT_FAULT);
   status.detail("no ack after 3 retries");
-  EXPECT_EQ(core.on_status(status, 2, out), Verdict::accepted);
+  EXPECT_EQ(core.on_status(status, 2, out), Verdict::kAccepted);
   EXPECT_EQ(core.live_count(), 4);
   ASSERT_EQ(out.losses.size(), 1u);
   EXPECT_NE(out.losses[0].find("no ack after 3 retries"), std::string::npos);
@@ -260,7 +260,7 @@ TEST(OptimizerCore, FaultStatusMarksTheRobotLostAtOnce) {
   Output done;
   for (const auto& s : ideal_samples(config.world, t0)) {
     const Verdict v = core.on_sample(s, 3, done);
-    EXPECT_EQ(v, s.robot_id() == 3 ? Verdict::robot_lost : Verdict::accepted);
+    EXPECT_EQ(v, s.robot_id() == 3 ? Verdict::kRobotLost : Verdict::kAccepted);
   }
   ASSERT_TRUE(done.state);
   EXPECT_FALSE(done.state->particles()[2].alive());
@@ -277,33 +277,33 @@ TEST(OptimizerCore, RejectsBadSamplesAndKeepsGoing) {
   Output out;
   auto unknown = good[0];
   unknown.robot_id(77);
-  EXPECT_EQ(core.on_sample(unknown, 0, out), Verdict::unknown_robot);
+  EXPECT_EQ(core.on_sample(unknown, 0, out), Verdict::kUnknownRobot);
   auto later = good[0];
   later.iteration(1);
-  EXPECT_EQ(core.on_sample(later, 0, out), Verdict::wrong_iteration);
+  EXPECT_EQ(core.on_sample(later, 0, out), Verdict::kWrongIteration);
   auto nan = good[0];
   nan.rssi_dbm(std::nan(""));
-  EXPECT_EQ(core.on_sample(nan, 0, out), Verdict::not_finite);
+  EXPECT_EQ(core.on_sample(nan, 0, out), Verdict::kNotFinite);
   auto inf = good[0];
   inf.position().x_mm(std::numeric_limits<double>::infinity());
-  EXPECT_EQ(core.on_sample(inf, 0, out), Verdict::not_finite);
+  EXPECT_EQ(core.on_sample(inf, 0, out), Verdict::kNotFinite);
   auto outside = good[0];
   outside.position().x_mm(config.world.arena.max_x_mm + 500);
-  EXPECT_EQ(core.on_sample(outside, 0, out), Verdict::outside_arena);
+  EXPECT_EQ(core.on_sample(outside, 0, out), Verdict::kOutsideArena);
   auto foreign = good[0];
   foreign.header().run_id("another-run");
-  EXPECT_EQ(core.on_sample(foreign, 0, out), Verdict::other_run);
+  EXPECT_EQ(core.on_sample(foreign, 0, out), Verdict::kOtherRun);
   EXPECT_EQ(core.reported_count(), 0);
-  EXPECT_EQ(core.on_sample(good[0], 0, out), Verdict::accepted);
+  EXPECT_EQ(core.on_sample(good[0], 0, out), Verdict::kAccepted);
   auto second = good[0];
   second.rssi_dbm(-1.0);  // a better value must not sneak in
-  EXPECT_EQ(core.on_sample(second, 0, out), Verdict::duplicate);
+  EXPECT_EQ(core.on_sample(second, 0, out), Verdict::kDuplicate);
   for (std::size_t k = 1; k < good.size(); ++k) core.on_sample(good[k], 0, out);
   ASSERT_TRUE(out.state);
   EXPECT_NE(out.state->gbest_dbm(), -1.0);
   EXPECT_EQ(out.state->particles()[0].pbest_dbm(), good[0].rssi_dbm());
-  EXPECT_TRUE(is_rejection(Verdict::duplicate));
-  EXPECT_FALSE(is_rejection(Verdict::accepted));
+  EXPECT_TRUE(is_rejection(Verdict::kDuplicate));
+  EXPECT_FALSE(is_rejection(Verdict::kAccepted));
 }
 
 TEST(OptimizerCore, ResumedFromASnapshotContinuesBitIdentically) {
@@ -421,7 +421,7 @@ TEST(OptimizerCore, AFinishedStateIsAdoptedAsOver) {
             run.states.back().termination_detail().to_string());
   Output out;
   EXPECT_EQ(restarted.on_sample(sample_at(config.world, 1, again.iteration() + 1, 10, 10), 0, out),
-            Verdict::run_finished);
+            Verdict::kRunFinished);
   EXPECT_TRUE(out.empty());
 }
 

@@ -17,24 +17,24 @@ namespace t = eprosima::fastrtps::types;
 
 struct CdrDecoder::Plan {
   enum class Kind {
-    Bool,
-    Byte,
-    Char,
-    I16,
-    U16,
-    I32,
-    U32,
-    I64,
-    U64,
-    F32,
-    F64,
-    String,
-    Enum,
-    Struct,
-    Sequence,
-    Array
+    kBool,
+    kByte,
+    kChar,
+    kI16,
+    kU16,
+    kI32,
+    kU32,
+    kI64,
+    kU64,
+    kF32,
+    kF64,
+    kString,
+    kEnum,
+    kStruct,
+    kSequence,
+    kArray
   };
-  Kind kind = Kind::Bool;
+  Kind kind = Kind::kBool;
   std::vector<std::pair<std::string, Plan>> members;  // Struct, in declaration order
   std::vector<Plan> element;                          // Sequence, Array: one element plan
   std::uint32_t length = 0;                           // Array: element count
@@ -67,50 +67,50 @@ Plan build_plan(t::DynamicType_ptr type, const std::string& where) {
   Plan p;
   switch (type->get_kind()) {
     case t::TK_BOOLEAN:
-      p.kind = Kind::Bool;
+      p.kind = Kind::kBool;
       break;
     case t::TK_BYTE:
-      p.kind = Kind::Byte;
+      p.kind = Kind::kByte;
       break;
     case t::TK_CHAR8:
-      p.kind = Kind::Char;
+      p.kind = Kind::kChar;
       break;
     case t::TK_INT16:
-      p.kind = Kind::I16;
+      p.kind = Kind::kI16;
       break;
     case t::TK_UINT16:
-      p.kind = Kind::U16;
+      p.kind = Kind::kU16;
       break;
     case t::TK_INT32:
-      p.kind = Kind::I32;
+      p.kind = Kind::kI32;
       break;
     case t::TK_UINT32:
-      p.kind = Kind::U32;
+      p.kind = Kind::kU32;
       break;
     case t::TK_INT64:
-      p.kind = Kind::I64;
+      p.kind = Kind::kI64;
       break;
     case t::TK_UINT64:
-      p.kind = Kind::U64;
+      p.kind = Kind::kU64;
       break;
     case t::TK_FLOAT32:
-      p.kind = Kind::F32;
+      p.kind = Kind::kF32;
       break;
     case t::TK_FLOAT64:
-      p.kind = Kind::F64;
+      p.kind = Kind::kF64;
       break;
     case t::TK_STRING8:
-      p.kind = Kind::String;
+      p.kind = Kind::kString;
       break;
     case t::TK_ENUM: {
-      p.kind = Kind::Enum;
+      p.kind = Kind::kEnum;
       std::map<t::MemberId, t::DynamicTypeMember*> literals;
       type->get_all_members(literals);  // an enum's member ids are its values
       for (const auto& [value, literal] : literals) p.enum_names[value] = literal->get_name();
       break;
     }
     case t::TK_STRUCTURE:
-      p.kind = Kind::Struct;
+      p.kind = Kind::kStruct;
       for (auto* m : members_in_order(type)) {
         p.members.emplace_back(m->get_name(), build_plan(m->get_descriptor()->get_type(),
                                                          where + "." + m->get_name()));
@@ -118,7 +118,7 @@ Plan build_plan(t::DynamicType_ptr type, const std::string& where) {
       break;
     case t::TK_SEQUENCE:
     case t::TK_ARRAY:
-      p.kind = type->get_kind() == t::TK_SEQUENCE ? Kind::Sequence : Kind::Array;
+      p.kind = type->get_kind() == t::TK_SEQUENCE ? Kind::kSequence : Kind::kArray;
       p.length = type->get_descriptor()->get_total_bounds();
       p.element.push_back(build_plan(type->get_descriptor()->get_element_type(), where + "[]"));
       break;
@@ -181,7 +181,7 @@ class CdrCursor {
 nlohmann::json decode(const Plan& p, CdrCursor& in);
 
 nlohmann::json decode_items(const Plan& element, std::uint32_t count, CdrCursor& in) {
-  if (count > in.remaining() && element.kind != Kind::Struct) throw Malformed{"bad length"};
+  if (count > in.remaining() && element.kind != Kind::kStruct) throw Malformed{"bad length"};
   nlohmann::json items = nlohmann::json::array();
   for (std::uint32_t i = 0; i < count; ++i) items.push_back(decode(element, in));
   return items;
@@ -189,46 +189,46 @@ nlohmann::json decode_items(const Plan& element, std::uint32_t count, CdrCursor&
 
 nlohmann::json decode(const Plan& p, CdrCursor& in) {
   switch (p.kind) {
-    case Kind::Bool:
+    case Kind::kBool:
       return in.read<std::uint8_t>() != 0;
-    case Kind::Byte:
+    case Kind::kByte:
       return in.read<std::uint8_t>();
-    case Kind::Char:
+    case Kind::kChar:
       return std::string(1, static_cast<char>(in.read<std::uint8_t>()));
-    case Kind::I16:
+    case Kind::kI16:
       return in.read<std::int16_t>();
-    case Kind::U16:
+    case Kind::kU16:
       return in.read<std::uint16_t>();
-    case Kind::I32:
+    case Kind::kI32:
       return in.read<std::int32_t>();
-    case Kind::U32:
+    case Kind::kU32:
       return in.read<std::uint32_t>();
-    case Kind::I64:
+    case Kind::kI64:
       return in.read<std::int64_t>();
-    case Kind::U64:
+    case Kind::kU64:
       return in.read<std::uint64_t>();
-    case Kind::F32:
+    case Kind::kF32:
       return in.read<float>();
-    case Kind::F64:
+    case Kind::kF64:
       return in.read<double>();
-    case Kind::String:
+    case Kind::kString:
       return in.read_string();
-    case Kind::Enum: {
+    case Kind::kEnum: {
       const auto it = p.enum_names.find(in.read<std::uint32_t>());
       if (it == p.enum_names.end()) throw Malformed{"enum value out of range"};
       return it->second;
     }
-    case Kind::Struct: {
+    case Kind::kStruct: {
       nlohmann::json j = nlohmann::json::object();
       for (const auto& [name, member] : p.members) j[name] = decode(member, in);
       return j;
     }
-    case Kind::Sequence: {
+    case Kind::kSequence: {
       const auto count = in.read<std::uint32_t>();
       if (p.length != 0 && count > p.length) throw Malformed{"sequence longer than its bound"};
       return decode_items(p.element.front(), count, in);
     }
-    case Kind::Array:
+    case Kind::kArray:
       return decode_items(p.element.front(), p.length, in);
   }
   throw Malformed{"unknown kind"};

@@ -11,7 +11,7 @@ namespace {
 // Ordered: "op" comes first in every message, as in the spec's examples (easier to read in logs).
 using json = nlohmann::ordered_json;
 
-enum class StatusLevel { Info = 0, Warning = 1, Error = 2 };
+enum class StatusLevel { kInfo = 0, kWarning = 1, kError = 2 };
 
 constexpr std::uint8_t kOpMessageData = 0x01;        // server -> client
 constexpr std::uint8_t kOpClientMessageData = 0x01;  // client -> server
@@ -147,15 +147,15 @@ std::vector<std::string> Session::on_client_text(std::string_view text) {
       const std::string sub = "subscription " + std::to_string(s.id);
       if (!channel_index_.count(s.channel_id)) {
         replies.push_back(
-            status(StatusLevel::Error,
+            status(StatusLevel::kError,
                    sub + ": unknown channel " + std::to_string(s.channel_id) + "; ignored"));
       } else if (subscriptions_.count(s.id)) {
-        replies.push_back(status(StatusLevel::Error, sub + ": id already in use; ignored"));
+        replies.push_back(status(StatusLevel::kError, sub + ": id already in use; ignored"));
       } else if (std::any_of(subscriptions_.begin(), subscriptions_.end(),
                              [&](const auto& kv) { return kv.second == s.channel_id; })) {
         // The spec allows one subscription per channel and client.
         replies.push_back(status(
-            StatusLevel::Error,
+            StatusLevel::kError,
             sub + ": channel " + std::to_string(s.channel_id) + " is already subscribed; ignored"));
       } else {
         subscriptions_.emplace(s.id, s.channel_id);
@@ -164,16 +164,16 @@ std::vector<std::string> Session::on_client_text(std::string_view text) {
   } else if (op == "unsubscribe") {
     for (const auto id : parse_unsubscribe(message)) {
       if (subscriptions_.erase(id) == 0) {
-        replies.push_back(status(StatusLevel::Warning, "unsubscribe: no subscription " +
-                                                           std::to_string(id) + "; ignored"));
+        replies.push_back(status(StatusLevel::kWarning, "unsubscribe: no subscription " +
+                                                            std::to_string(id) + "; ignored"));
       }
     }
   } else if (const char* capability = capability_needed(op)) {
-    replies.push_back(status(StatusLevel::Error, "'" + op + "' is not supported: this server " +
-                                                     "does not declare the capability '" +
-                                                     capability + "'"));
+    replies.push_back(status(StatusLevel::kError, "'" + op + "' is not supported: this server " +
+                                                      "does not declare the capability '" +
+                                                      capability + "'"));
   } else {
-    replies.push_back(status(StatusLevel::Error, "unknown op '" + op + "'; ignored"));
+    replies.push_back(status(StatusLevel::kError, "unknown op '" + op + "'; ignored"));
   }
   return replies;
 }

@@ -46,7 +46,7 @@ Bus::Bus(swarm::dds::Participant& participant, std::size_t max_pending)
     : max_pending_(max_pending), readers_(std::make_unique<Readers>(participant)) {
   const auto& topics = swarm::dds::all_topics();
   readers_->readers.resize(topics.size());
-  readers_->reading.assign(topics.size(), Reading::None);
+  readers_->reading.assign(topics.size(), Reading::kNone);
   readers_->best_effort_specs.assign(topics.begin(), topics.end());
   for (auto& spec : readers_->best_effort_specs) spec.qos = swarm::dds::QosKind::Sensor;
   for (std::size_t i = 0; i < topics.size(); ++i) set_reading(i, page_reading(i, false));
@@ -54,19 +54,19 @@ Bus::Bus(swarm::dds::Participant& participant, std::size_t max_pending)
 
 Bus::Reading Bus::page_reading(std::size_t i, bool forwarding) {
   const auto& spec = swarm::dds::all_topics()[i];
-  if (forwarding) return Reading::Complete;  // Foxglove clients get every sample of every topic
-  if (!page_needs(spec)) return Reading::None;
-  return page_reads_best_effort(spec) ? Reading::Newest : Reading::Complete;
+  if (forwarding) return Reading::kComplete;  // Foxglove clients get every sample of every topic
+  if (!page_needs(spec)) return Reading::kNone;
+  return page_reads_best_effort(spec) ? Reading::kNewest : Reading::kComplete;
 }
 
 void Bus::set_reading(std::size_t i, Reading reading) {
   if (readers_->reading[i] == reading) return;
   readers_->reading[i] = reading;
   readers_->readers[i].reset();
-  if (reading == Reading::None) return;
+  if (reading == Reading::kNone) return;
   const auto* spec = &swarm::dds::all_topics()[i];  // records name the table's own spec
   const auto& read_with =
-      reading == Reading::Newest ? readers_->best_effort_specs[i] : swarm::dds::all_topics()[i];
+      reading == Reading::kNewest ? readers_->best_effort_specs[i] : swarm::dds::all_topics()[i];
   readers_->readers[i] = std::make_unique<swarm::dds::RawReader>(
       readers_->participant, read_with, [this, spec, i](swarm::dds::RawSample&& s) {
         push(BusRecord{spec, i, std::move(s.cdr), s.receive_stamp_ns});

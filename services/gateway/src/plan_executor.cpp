@@ -7,17 +7,17 @@ namespace swarm::gateway {
 
 const char* to_string(RobotState s) {
   switch (s) {
-    case RobotState::Idle:
+    case RobotState::kIdle:
       return "IDLE";
-    case RobotState::Waiting:
+    case RobotState::kWaiting:
       return "WAITING";
-    case RobotState::Moving:
+    case RobotState::kMoving:
       return "MOVING";
-    case RobotState::Arrived:
+    case RobotState::kArrived:
       return "ARRIVED";
-    case RobotState::Stopped:
+    case RobotState::kStopped:
       return "STOPPED";
-    case RobotState::Fault:
+    case RobotState::kFault:
       return "FAULT";
   }
   return "?";
@@ -72,7 +72,7 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
       continue;
     }
     Robot& robot = it->second;
-    if (robot.phase == Phase::Dead || robot.phase == Phase::Fault) continue;
+    if (robot.phase == Phase::kDead || robot.phase == Phase::kFault) continue;
     const RobotReport report = backend_.report(p.robot_id);
     backend_.cancel(p.robot_id);  // whatever it still drove belongs to an older iteration
     robot.iteration = plan.iteration;
@@ -83,7 +83,7 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
     if (auto why = invalid_reason(p)) {
       // Stays where it is and reports that as its executed position: the search goes on.
       outcome.rejected.push_back({p.robot_id, *why});
-      robot.phase = Phase::Arrived;
+      robot.phase = Phase::kArrived;
       robot.executed = report.pose.position();
       robot.detail = "plan rejected: " + *why;
       robot.path.clear();
@@ -93,11 +93,11 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
     robot.path = p.waypoints;
     // The goal ends the path, bit for bit (ideal robots stop exactly there).
     if (robot.path.empty() || robot.path.back() != p.goal) robot.path.push_back(p.goal);
-    robot.phase = Phase::Waiting;
+    robot.phase = Phase::kWaiting;
   }
   const auto started = release_slots_started();
   for (const auto& [id, robot] : robots_) {
-    if (robot.in_plan && robot.phase == Phase::Waiting && started.count(id) == 0) emit(id);
+    if (robot.in_plan && robot.phase == Phase::kWaiting && started.count(id) == 0) emit(id);
   }
   return outcome;
 }
@@ -110,7 +110,8 @@ void PlanExecutor::set_halted(bool halted, const std::string& reason) {
   std::set<std::uint32_t> started;
   if (!halted_) started = release_slots_started();
   for (const auto& [id, robot] : robots_) {
-    if ((robot.phase == Phase::Waiting || robot.phase == Phase::Moving) && started.count(id) == 0) {
+    if ((robot.phase == Phase::kWaiting || robot.phase == Phase::kMoving) &&
+        started.count(id) == 0) {
       emit(id);
     }
   }
@@ -119,10 +120,10 @@ void PlanExecutor::set_halted(bool halted, const std::string& reason) {
 void PlanExecutor::update() {
   watch_health();
   for (auto& [id, robot] : robots_) {
-    if (robot.phase != Phase::Moving) continue;
+    if (robot.phase != Phase::kMoving) continue;
     const RobotReport report = backend_.report(id);
     if (report.has_path) continue;
-    robot.phase = Phase::Arrived;
+    robot.phase = Phase::kArrived;
     robot.executed = report.pose.position();
     emit(id);
   }
@@ -131,14 +132,14 @@ void PlanExecutor::update() {
 
 void PlanExecutor::watch_health() {
   for (auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Dead) continue;
+    if (robot.phase == Phase::kDead) continue;
     const RobotReport report = backend_.report(id);
     if (!report.alive) {
-      robot.phase = Phase::Dead;  // silent from now on, as a dead robot is
+      robot.phase = Phase::kDead;  // silent from now on, as a dead robot is
       continue;
     }
-    if (report.fault && robot.phase != Phase::Fault) {
-      robot.phase = Phase::Fault;
+    if (report.fault && robot.phase != Phase::kFault) {
+      robot.phase = Phase::kFault;
       robot.detail = report.fault_detail.empty() ? std::string("robot fault") : report.fault_detail;
       backend_.cancel(id);
       emit(id);
@@ -153,14 +154,14 @@ std::set<std::uint32_t> PlanExecutor::release_slots_started() {
   std::optional<std::uint32_t> open_slot;
   for (const auto& [id, robot] : robots_) {
     if (!robot.in_plan) continue;
-    const bool done =
-        robot.phase == Phase::Arrived || robot.phase == Phase::Fault || robot.phase == Phase::Dead;
+    const bool done = robot.phase == Phase::kArrived || robot.phase == Phase::kFault ||
+                      robot.phase == Phase::kDead;
     if (!done && (!open_slot || robot.slot < *open_slot)) open_slot = robot.slot;
   }
   if (!open_slot) return started;
   for (auto& [id, robot] : robots_) {
-    if (robot.in_plan && robot.phase == Phase::Waiting && robot.slot == *open_slot) {
-      robot.phase = Phase::Moving;
+    if (robot.in_plan && robot.phase == Phase::kWaiting && robot.slot == *open_slot) {
+      robot.phase = Phase::kMoving;
       backend_.drive(id, robot.path);
       started.insert(id);
       emit(id);
@@ -174,30 +175,30 @@ StatusUpdate PlanExecutor::status_of(std::uint32_t id, const Robot& robot) const
   StatusUpdate s;
   s.robot_id = id;
   s.iteration = robot.iteration;
-  const bool held = halted_ && (robot.phase == Phase::Waiting || robot.phase == Phase::Moving);
+  const bool held = halted_ && (robot.phase == Phase::kWaiting || robot.phase == Phase::kMoving);
   switch (robot.phase) {
-    case Phase::Idle:
-      s.state = RobotState::Idle;
+    case Phase::kIdle:
+      s.state = RobotState::kIdle;
       break;
-    case Phase::Waiting:
-      s.state = RobotState::Waiting;
+    case Phase::kWaiting:
+      s.state = RobotState::kWaiting;
       break;
-    case Phase::Moving:
-      s.state = RobotState::Moving;
+    case Phase::kMoving:
+      s.state = RobotState::kMoving;
       break;
-    case Phase::Arrived:
-      s.state = RobotState::Arrived;
+    case Phase::kArrived:
+      s.state = RobotState::kArrived;
       break;
-    case Phase::Fault:
-    case Phase::Dead:
-      s.state = RobotState::Fault;
+    case Phase::kFault:
+    case Phase::kDead:
+      s.state = RobotState::kFault;
       break;
   }
-  if (held) s.state = RobotState::Stopped;
-  s.position = robot.phase == Phase::Arrived ? robot.executed : report.pose.position();
+  if (held) s.state = RobotState::kStopped;
+  s.position = robot.phase == Phase::kArrived ? robot.executed : report.pose.position();
   s.heading_rad = report.pose.heading_rad;
   s.total_distance_mm = report.odometer_mm;
-  s.distance_mm = robot.phase == Phase::Idle ? 0.0 : report.odometer_mm - robot.odometer_at_start;
+  s.distance_mm = robot.phase == Phase::kIdle ? 0.0 : report.odometer_mm - robot.odometer_at_start;
   s.detail = held ? halt_reason_ : robot.detail;
   return s;
 }
@@ -213,8 +214,8 @@ std::vector<StatusUpdate> PlanExecutor::take_updates() {
 std::vector<StatusUpdate> PlanExecutor::snapshot(bool moving_only) const {
   std::vector<StatusUpdate> out;
   for (const auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Dead) continue;
-    if (moving_only && (halted_ || robot.phase != Phase::Moving)) continue;
+    if (robot.phase == Phase::kDead) continue;
+    if (moving_only && (halted_ || robot.phase != Phase::kMoving)) continue;
     out.push_back(status_of(id, robot));
   }
   return out;
@@ -223,7 +224,7 @@ std::vector<StatusUpdate> PlanExecutor::snapshot(bool moving_only) const {
 bool PlanExecutor::any_moving() const {
   if (halted_) return false;
   for (const auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Moving) return true;
+    if (robot.phase == Phase::kMoving) return true;
   }
   return false;
 }
@@ -231,7 +232,7 @@ bool PlanExecutor::any_moving() const {
 std::vector<std::uint32_t> PlanExecutor::lost_robots() const {
   std::vector<std::uint32_t> out;
   for (const auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Dead || robot.phase == Phase::Fault) out.push_back(id);
+    if (robot.phase == Phase::kDead || robot.phase == Phase::kFault) out.push_back(id);
   }
   return out;
 }

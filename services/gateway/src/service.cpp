@@ -45,17 +45,17 @@ PlanInput to_input(const swarm::msg::IterationPlan& msg) {
 
 swarm::msg::RobotState to_msg(RobotState s) {
   switch (s) {
-    case RobotState::Idle:
+    case RobotState::kIdle:
       return swarm::msg::ROBOT_IDLE;
-    case RobotState::Waiting:
+    case RobotState::kWaiting:
       return swarm::msg::ROBOT_WAITING;
-    case RobotState::Moving:
+    case RobotState::kMoving:
       return swarm::msg::ROBOT_MOVING;
-    case RobotState::Arrived:
+    case RobotState::kArrived:
       return swarm::msg::ROBOT_ARRIVED;
-    case RobotState::Stopped:
+    case RobotState::kStopped:
       return swarm::msg::ROBOT_STOPPED;
-    case RobotState::Fault:
+    case RobotState::kFault:
       return swarm::msg::ROBOT_FAULT;
   }
   return swarm::msg::ROBOT_FAULT;
@@ -304,7 +304,7 @@ class GatewayService::Impl {
     for (std::size_t i = 0; i < updates.size(); ++i) {
       const auto& s = updates[i];
       if (newest[s.robot_id] != i) continue;
-      arrival = arrival || s.state == RobotState::Arrived;
+      arrival = arrival || s.state == RobotState::kArrived;
       spdlog::debug("robot {} iteration {}: {} at ({:.1f}, {:.1f}) {}", s.robot_id, s.iteration,
                     to_string(s.state), s.position.x(), s.position.y(), s.detail);
       publish_status(s);

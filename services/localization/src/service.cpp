@@ -50,7 +50,7 @@ class LocalizationService::Impl {
   void stop() { context_.stop.request(); }
 
  private:
-  bool event_driven() const { return source_->cadence() == Cadence::EventDriven; }
+  bool event_driven() const { return source_->cadence() == Cadence::kEventDriven; }
   void log_start() const;
   void publish(std::vector<swarm::msg::RobotPose> poses);
   void count_inputs();

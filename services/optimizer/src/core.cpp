@@ -29,29 +29,29 @@ double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 std::string_view to_string(Verdict v) {
   switch (v) {
-    case Verdict::accepted:
+    case Verdict::kAccepted:
       return "accepted";
-    case Verdict::unknown_robot:
+    case Verdict::kUnknownRobot:
       return "unknown robot";
-    case Verdict::wrong_iteration:
+    case Verdict::kWrongIteration:
       return "not the current iteration";
-    case Verdict::not_finite:
+    case Verdict::kNotFinite:
       return "position or rssi not finite";
-    case Verdict::duplicate:
+    case Verdict::kDuplicate:
       return "second sample of this robot in this iteration";
-    case Verdict::robot_lost:
+    case Verdict::kRobotLost:
       return "robot already marked lost";
-    case Verdict::outside_arena:
+    case Verdict::kOutsideArena:
       return "position outside the arena";
-    case Verdict::other_run:
+    case Verdict::kOtherRun:
       return "another run's message";
-    case Verdict::run_finished:
+    case Verdict::kRunFinished:
       return "run finished";
   }
   return "?";
 }
 
-bool is_rejection(Verdict v) { return v != Verdict::accepted && v != Verdict::run_finished; }
+bool is_rejection(Verdict v) { return v != Verdict::kAccepted && v != Verdict::kRunFinished; }
 
 swarm::msg::TerminationReason termination_of(pso::StopReason r) {
   switch (r) {
@@ -208,37 +208,37 @@ swarm::msg::IterationTargets OptimizerCore::issue_targets(ClockReading now) {
 
 Verdict OptimizerCore::on_sample(const swarm::msg::RssiSample& sample, ClockReading now,
                                  Output& out) {
-  if (engine_.finished()) return Verdict::run_finished;
-  if (foreign_run(sample.header().run_id().to_string())) return Verdict::other_run;
+  if (engine_.finished()) return Verdict::kRunFinished;
+  if (foreign_run(sample.header().run_id().to_string())) return Verdict::kOtherRun;
   const int k = index_of(sample.robot_id());
-  if (k < 0) return Verdict::unknown_robot;
+  if (k < 0) return Verdict::kUnknownRobot;
   if (static_cast<std::int64_t>(sample.iteration()) != engine_.iteration()) {
-    return Verdict::wrong_iteration;
+    return Verdict::kWrongIteration;
   }
   Eigen::Vector2d at(sample.position().x_mm(), sample.position().y_mm());
   if (!std::isfinite(at.x()) || !std::isfinite(at.y()) || !std::isfinite(sample.rssi_dbm())) {
-    return Verdict::not_finite;
+    return Verdict::kNotFinite;
   }
-  if (!engine_.live(k)) return Verdict::robot_lost;
-  if (pending_[k]) return Verdict::duplicate;
+  if (!engine_.live(k)) return Verdict::kRobotLost;
+  if (pending_[k]) return Verdict::kDuplicate;
   const pso::Box& box = options_.box;
   const double slack = options_.arena_slack_mm;
   for (int d = 0; d < 2; ++d) {
-    if (at[d] < box.lo[d] - slack || at[d] > box.hi[d] + slack) return Verdict::outside_arena;
+    if (at[d] < box.lo[d] - slack || at[d] > box.hi[d] + slack) return Verdict::kOutsideArena;
     at[d] = std::min(std::max(at[d], box.lo[d]), box.hi[d]);
   }
   pending_[k] = Pending{at, -sample.rssi_dbm()};
   try_complete(now, out);
-  return Verdict::accepted;
+  return Verdict::kAccepted;
 }
 
 Verdict OptimizerCore::on_status(const swarm::msg::RobotStatus& status, ClockReading now,
                                  Output& out) {
-  if (engine_.finished()) return Verdict::run_finished;
-  if (foreign_run(status.header().run_id().to_string())) return Verdict::other_run;
+  if (engine_.finished()) return Verdict::kRunFinished;
+  if (foreign_run(status.header().run_id().to_string())) return Verdict::kOtherRun;
   const int k = index_of(status.robot_id());
-  if (k < 0) return Verdict::unknown_robot;
-  if (!engine_.live(k)) return Verdict::accepted;
+  if (k < 0) return Verdict::kUnknownRobot;
+  if (!engine_.live(k)) return Verdict::kAccepted;
   if (status.state() != swarm::msg::ROBOT_FAULT) {
     const bool progress = status.state() == swarm::msg::ROBOT_WAITING ||
                           status.state() == swarm::msg::ROBOT_MOVING ||
@@ -246,7 +246,7 @@ Verdict OptimizerCore::on_status(const swarm::msg::RobotStatus& status, ClockRea
     if (progress && now && static_cast<std::int64_t>(status.iteration()) == engine_.iteration()) {
       last_progress_ns_ = std::max(last_progress_ns_.value_or(*now), *now);
     }
-    return Verdict::accepted;
+    return Verdict::kAccepted;
   }
   lose(k,
        fmt::format(
@@ -254,7 +254,7 @@ Verdict OptimizerCore::on_status(const swarm::msg::RobotStatus& status, ClockRea
            status.detail().size() == 0 ? std::string("no detail") : status.detail().to_string()),
        out);
   try_complete(now, out);
-  return Verdict::accepted;
+  return Verdict::kAccepted;
 }
 
 void OptimizerCore::on_time(ClockReading now, Output& out) {

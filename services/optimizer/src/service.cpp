@@ -277,7 +277,7 @@ void OptimizerService::Impl::handle(const Input& input, ClockReading t, Output& 
   std::string what;
   if (const auto* s = std::get_if<RssiSample>(&input)) {
     v = core_.on_sample(*s, t, out);
-    if (v == Verdict::accepted) ++summary_.samples_accepted;
+    if (v == Verdict::kAccepted) ++summary_.samples_accepted;
     if (is_rejection(v)) {
       what = fmt::format("sample of robot {} for iteration {} (current {}, rssi {} dBm)",
                          s->robot_id(), s->iteration(), core_.iteration(), s->rssi_dbm());

@@ -45,7 +45,7 @@ class Bus {
  private:
   /// How a topic is read: not at all, its newest samples (best effort), or every sample
   /// (keep-all observer QoS of its family, as the recorder).
-  enum class Reading { None, Newest, Complete };
+  enum class Reading { kNone, kNewest, kComplete };
   static Reading page_reading(std::size_t topic_index, bool forwarding);
   void set_reading(std::size_t topic_index, Reading reading);
   void push(BusRecord record);

@@ -60,9 +60,9 @@ class PlanExecutor {
   std::vector<std::uint32_t> lost_robots() const;
 
  private:
-  enum class Phase { Idle, Waiting, Moving, Arrived, Fault, Dead };
+  enum class Phase { kIdle, kWaiting, kMoving, kArrived, kFault, kDead };
   struct Robot {
-    Phase phase = Phase::Idle;
+    Phase phase = Phase::kIdle;
     std::uint32_t iteration = 0;
     std::uint32_t slot = 0;
     bool in_plan = false;  // part of the newest plan

@@ -10,7 +10,7 @@
 namespace swarm::gateway {
 
 /// Mirrors swarm::msg::RobotState (idl/Robot.idl), same order.
-enum class RobotState { Idle, Waiting, Moving, Arrived, Stopped, Fault };
+enum class RobotState { kIdle, kWaiting, kMoving, kArrived, kStopped, kFault };
 const char* to_string(RobotState s);
 
 struct Pose2d {
@@ -35,7 +35,7 @@ struct PlanInput {
 struct StatusUpdate {
   std::uint32_t robot_id = 0;
   std::uint32_t iteration = 0;
-  RobotState state = RobotState::Idle;
+  RobotState state = RobotState::kIdle;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< executed position when Arrived
   double heading_rad = 0;
   double distance_mm = 0;        ///< driven for this iteration's plan so far

@@ -19,7 +19,7 @@
 
 namespace swarm::localization {
 
-enum class Cadence { Periodic, EventDriven };
+enum class Cadence { kPeriodic, kEventDriven };
 
 /// What the source thinks of its device, re-evaluated every 1/rate_hz.
 struct SourceStatus {
@@ -35,7 +35,7 @@ class PoseSource {
   /// by vicon to the receive time, by sim to the run's clock; else the service stamps it).
   virtual std::vector<swarm::msg::RobotPose> poll(std::int64_t now_ns) = 0;
   virtual std::string name() const = 0;
-  virtual Cadence cadence() const { return Cadence::Periodic; }
+  virtual Cadence cadence() const { return Cadence::kPeriodic; }
   /// EventDriven only: blocks until input may be ready or `max_wait` passes. Never throws.
   virtual void wait_for_input(std::chrono::nanoseconds max_wait) { (void)max_wait; }
   /// Health of the source at `now_ns` (never throws).

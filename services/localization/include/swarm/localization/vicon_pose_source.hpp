@@ -52,7 +52,7 @@ class ViconPoseSource : public PoseSource {
 
   std::vector<swarm::msg::RobotPose> poll(std::int64_t now_ns) override;
   std::string name() const override { return "vicon"; }
-  Cadence cadence() const override { return Cadence::EventDriven; }
+  Cadence cadence() const override { return Cadence::kEventDriven; }
   void wait_for_input(std::chrono::nanoseconds max_wait) override;
   SourceStatus status(std::int64_t now_ns) override;
   std::string describe() const override;

@@ -50,15 +50,15 @@ CoreOptions core_options(const OptimizerConfig& config, const std::string& run_i
 
 /// What happened to one input.
 enum class Verdict {
-  accepted,
-  unknown_robot,    ///< robot id not in the world
-  wrong_iteration,  ///< not the iteration whose targets are out
-  not_finite,       ///< NaN or infinite position or RSSI
-  duplicate,        ///< a second sample of the same robot in this iteration
-  robot_lost,       ///< the robot was marked lost
-  outside_arena,    ///< position farther than arena_slack_mm outside the arena
-  other_run,        ///< header.run_id names another run
-  run_finished,     ///< the run is over
+  kAccepted,
+  kUnknownRobot,    ///< robot id not in the world
+  kWrongIteration,  ///< not the iteration whose targets are out
+  kNotFinite,       ///< NaN or infinite position or RSSI
+  kDuplicate,       ///< a second sample of the same robot in this iteration
+  kRobotLost,       ///< the robot was marked lost
+  kOutsideArena,    ///< position farther than arena_slack_mm outside the arena
+  kOtherRun,        ///< header.run_id names another run
+  kRunFinished,     ///< the run is over
 };
 std::string_view to_string(Verdict v);
 /// Rejections are counted in health; accepted and run_finished are not rejections.
