@@ -55,7 +55,7 @@ struct Rig {
       for (auto& u : executor.take_updates()) {
         if (u.robot_id == 1) last = u;
       }
-      if (last.state == RobotState::Sampling || last.state == RobotState::Arrived) break;
+      if (last.state == RobotState::kSampling || last.state == RobotState::kArrived) break;
     }
     return last;
   }
@@ -72,11 +72,11 @@ TEST(WalkExecutor, StopsAtEverySamplePointAndLeavesAtTheStrongestReading) {
   Rig rig;
   rig.executor.accept(walk_plan());
   auto s = rig.settle();
-  ASSERT_EQ(s.state, RobotState::Sampling);
+  ASSERT_EQ(s.state, RobotState::kSampling);
   EXPECT_EQ(s.walk_point, 1);
   EXPECT_EQ(s.position, V(1000, 1000));
   s = rig.reading(1, -50);
-  ASSERT_EQ(s.state, RobotState::Sampling);
+  ASSERT_EQ(s.state, RobotState::kSampling);
   EXPECT_EQ(s.walk_point, 2);
   EXPECT_EQ(s.position, V(2000, 1000));
   s = rig.reading(2, -55);
@@ -86,7 +86,7 @@ TEST(WalkExecutor, StopsAtEverySamplePointAndLeavesAtTheStrongestReading) {
   EXPECT_EQ(s.walk_point, 4);
   EXPECT_EQ(s.position, V(1000, 2000));
   s = rig.reading(4, -60);
-  ASSERT_EQ(s.state, RobotState::Arrived);
+  ASSERT_EQ(s.state, RobotState::kArrived);
   EXPECT_EQ(s.position, V(2000, 2000));
   EXPECT_NE(s.detail.find("sample point 3 of 4"), std::string::npos) << s.detail;
   // Approach 707 mm + loop 4000 mm + leave 2000 mm.
@@ -120,14 +120,14 @@ TEST(WalkExecutor, WithoutReadingsTheRobotGoesOnAfterTheTimeoutAndLeavesWhereItM
   StatusUpdate s = rig.settle();
   std::int64_t now = 0;
   for (int point = 1; point <= 4; ++point) {
-    ASSERT_EQ(s.state, RobotState::Sampling);
+    ASSERT_EQ(s.state, RobotState::kSampling);
     EXPECT_TRUE(rig.executor.expire_readings(now).empty());  // starts the point's clock
     EXPECT_TRUE(rig.executor.expire_readings(now + 999'000'000).empty());
     EXPECT_EQ(rig.executor.expire_readings(now + 1'000'000'000), std::vector<std::uint32_t>{1});
     now += 2'000'000'000;
     s = rig.settle();
   }
-  ASSERT_EQ(s.state, RobotState::Arrived);
+  ASSERT_EQ(s.state, RobotState::kArrived);
   EXPECT_EQ(s.position, V(1000, 1000));
   EXPECT_NE(s.detail.find("no reading"), std::string::npos) << s.detail;
 }

@@ -7,19 +7,19 @@ namespace swarm::gateway {
 
 const char* to_string(RobotState s) {
   switch (s) {
-    case RobotState::Idle:
+    case RobotState::kIdle:
       return "IDLE";
-    case RobotState::Waiting:
+    case RobotState::kWaiting:
       return "WAITING";
-    case RobotState::Moving:
+    case RobotState::kMoving:
       return "MOVING";
-    case RobotState::Arrived:
+    case RobotState::kArrived:
       return "ARRIVED";
-    case RobotState::Stopped:
+    case RobotState::kStopped:
       return "STOPPED";
-    case RobotState::Fault:
+    case RobotState::kFault:
       return "FAULT";
-    case RobotState::Sampling:
+    case RobotState::kSampling:
       return "SAMPLING";
   }
   return "?";
@@ -85,7 +85,7 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
       continue;
     }
     Robot& robot = it->second;
-    if (robot.phase == Phase::Dead || robot.phase == Phase::Fault) continue;
+    if (robot.phase == Phase::kDead || robot.phase == Phase::kFault) continue;
     const RobotReport report = backend_.report(p.robot_id);
     backend_.cancel(p.robot_id);  // whatever it still drove belongs to an older iteration
     robot.iteration = plan.iteration;
@@ -96,7 +96,7 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
     if (auto why = invalid_reason(p)) {
       // Stays where it is and reports that as its executed position: the search goes on.
       outcome.rejected.push_back({p.robot_id, *why});
-      robot.phase = Phase::Arrived;
+      robot.phase = Phase::kArrived;
       robot.executed = report.pose.position();
       robot.detail = "plan rejected: " + *why;
       robot.path.clear();
@@ -117,11 +117,11 @@ AcceptOutcome PlanExecutor::accept(const PlanInput& plan) {
       robot.path = walk.legs[0];  // what release_slots_started drives first
       robot.walk = std::move(walk);
     }
-    robot.phase = Phase::Waiting;
+    robot.phase = Phase::kWaiting;
   }
   const auto started = release_slots_started();
   for (const auto& [id, robot] : robots_) {
-    if (robot.in_plan && robot.phase == Phase::Waiting && started.count(id) == 0) emit(id);
+    if (robot.in_plan && robot.phase == Phase::kWaiting && started.count(id) == 0) emit(id);
   }
   return outcome;
 }
@@ -134,7 +134,8 @@ void PlanExecutor::set_halted(bool halted, const std::string& reason) {
   std::set<std::uint32_t> started;
   if (!halted_) started = release_slots_started();
   for (const auto& [id, robot] : robots_) {
-    if ((robot.phase == Phase::Waiting || robot.phase == Phase::Moving) && started.count(id) == 0) {
+    if ((robot.phase == Phase::kWaiting || robot.phase == Phase::kMoving) &&
+        started.count(id) == 0) {
       emit(id);
     }
   }
@@ -143,14 +144,14 @@ void PlanExecutor::set_halted(bool halted, const std::string& reason) {
 void PlanExecutor::update() {
   watch_health();
   for (auto& [id, robot] : robots_) {
-    if (robot.phase != Phase::Moving) continue;
+    if (robot.phase != Phase::kMoving) continue;
     const RobotReport report = backend_.report(id);
     if (report.has_path) continue;
     if (robot.walk && !robot.walk->leaving) {
       end_leg(id, robot);
       continue;
     }
-    robot.phase = Phase::Arrived;
+    robot.phase = Phase::kArrived;
     robot.executed = report.pose.position();
     emit(id);
   }
@@ -161,7 +162,7 @@ void PlanExecutor::end_leg(std::uint32_t id, Robot& robot) {
   Walk& walk = *robot.walk;
   const std::size_t points = walk.loop.sample_points.size();
   if (walk.leg < points) {  // at sample point walk.leg: stand for its reading
-    robot.phase = Phase::Sampling;
+    robot.phase = Phase::kSampling;
     walk.sampling_since_ns = -1;
     robot.detail = "sample point " + std::to_string(walk.leg + 1) + " of " + std::to_string(points);
     emit(id);
@@ -185,7 +186,7 @@ void PlanExecutor::next_leg(std::uint32_t id, Robot& robot, std::optional<double
   Walk& walk = *robot.walk;
   walk.readings[walk.leg] = reading;
   ++walk.leg;
-  robot.phase = Phase::Moving;
+  robot.phase = Phase::kMoving;
   robot.detail.clear();
   backend_.drive(id, walk.legs[walk.leg]);  // a halted backend holds it until released
   emit(id);
@@ -195,7 +196,7 @@ bool PlanExecutor::on_reading(const WalkReading& reading) {
   const auto it = robots_.find(reading.robot_id);
   if (it == robots_.end()) return false;
   Robot& robot = it->second;
-  if (robot.phase != Phase::Sampling || !robot.walk || robot.iteration != reading.iteration ||
+  if (robot.phase != Phase::kSampling || !robot.walk || robot.iteration != reading.iteration ||
       reading.walk_point != robot.walk->leg + 1 || !std::isfinite(reading.rssi_dbm)) {
     return false;
   }
@@ -206,7 +207,7 @@ bool PlanExecutor::on_reading(const WalkReading& reading) {
 std::vector<std::uint32_t> PlanExecutor::expire_readings(std::int64_t now_ns) {
   std::vector<std::uint32_t> expired;
   for (auto& [id, robot] : robots_) {
-    if (robot.phase != Phase::Sampling) continue;
+    if (robot.phase != Phase::kSampling) continue;
     Walk& walk = *robot.walk;
     if (walk.sampling_since_ns < 0) {
       walk.sampling_since_ns = now_ns;
@@ -220,14 +221,14 @@ std::vector<std::uint32_t> PlanExecutor::expire_readings(std::int64_t now_ns) {
 
 void PlanExecutor::watch_health() {
   for (auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Dead) continue;
+    if (robot.phase == Phase::kDead) continue;
     const RobotReport report = backend_.report(id);
     if (!report.alive) {
-      robot.phase = Phase::Dead;  // silent from now on, as a dead robot is
+      robot.phase = Phase::kDead;  // silent from now on, as a dead robot is
       continue;
     }
-    if (report.fault && robot.phase != Phase::Fault) {
-      robot.phase = Phase::Fault;
+    if (report.fault && robot.phase != Phase::kFault) {
+      robot.phase = Phase::kFault;
       robot.detail = report.fault_detail.empty() ? std::string("robot fault") : report.fault_detail;
       backend_.cancel(id);
       emit(id);
@@ -242,14 +243,14 @@ std::set<std::uint32_t> PlanExecutor::release_slots_started() {
   std::optional<std::uint32_t> open_slot;
   for (const auto& [id, robot] : robots_) {
     if (!robot.in_plan) continue;
-    const bool done =
-        robot.phase == Phase::Arrived || robot.phase == Phase::Fault || robot.phase == Phase::Dead;
+    const bool done = robot.phase == Phase::kArrived || robot.phase == Phase::kFault ||
+                      robot.phase == Phase::kDead;
     if (!done && (!open_slot || robot.slot < *open_slot)) open_slot = robot.slot;
   }
   if (!open_slot) return started;
   for (auto& [id, robot] : robots_) {
-    if (robot.in_plan && robot.phase == Phase::Waiting && robot.slot == *open_slot) {
-      robot.phase = Phase::Moving;
+    if (robot.in_plan && robot.phase == Phase::kWaiting && robot.slot == *open_slot) {
+      robot.phase = Phase::kMoving;
       backend_.drive(id, robot.path);
       started.insert(id);
       emit(id);
@@ -263,34 +264,34 @@ StatusUpdate PlanExecutor::status_of(std::uint32_t id, const Robot& robot) const
   StatusUpdate s;
   s.robot_id = id;
   s.iteration = robot.iteration;
-  const bool held = halted_ && (robot.phase == Phase::Waiting || robot.phase == Phase::Moving);
+  const bool held = halted_ && (robot.phase == Phase::kWaiting || robot.phase == Phase::kMoving);
   switch (robot.phase) {
-    case Phase::Idle:
-      s.state = RobotState::Idle;
+    case Phase::kIdle:
+      s.state = RobotState::kIdle;
       break;
-    case Phase::Waiting:
-      s.state = RobotState::Waiting;
+    case Phase::kWaiting:
+      s.state = RobotState::kWaiting;
       break;
-    case Phase::Moving:
-      s.state = RobotState::Moving;
+    case Phase::kMoving:
+      s.state = RobotState::kMoving;
       break;
-    case Phase::Sampling:
-      s.state = RobotState::Sampling;
+    case Phase::kSampling:
+      s.state = RobotState::kSampling;
       s.walk_point = static_cast<std::uint16_t>(robot.walk->leg + 1);
       break;
-    case Phase::Arrived:
-      s.state = RobotState::Arrived;
+    case Phase::kArrived:
+      s.state = RobotState::kArrived;
       break;
-    case Phase::Fault:
-    case Phase::Dead:
-      s.state = RobotState::Fault;
+    case Phase::kFault:
+    case Phase::kDead:
+      s.state = RobotState::kFault;
       break;
   }
-  if (held) s.state = RobotState::Stopped;
-  s.position = robot.phase == Phase::Arrived ? robot.executed : report.pose.position();
+  if (held) s.state = RobotState::kStopped;
+  s.position = robot.phase == Phase::kArrived ? robot.executed : report.pose.position();
   s.heading_rad = report.pose.heading_rad;
   s.total_distance_mm = report.odometer_mm;
-  s.distance_mm = robot.phase == Phase::Idle ? 0.0 : report.odometer_mm - robot.odometer_at_start;
+  s.distance_mm = robot.phase == Phase::kIdle ? 0.0 : report.odometer_mm - robot.odometer_at_start;
   s.detail = held ? halt_reason_ : robot.detail;
   return s;
 }
@@ -306,8 +307,8 @@ std::vector<StatusUpdate> PlanExecutor::take_updates() {
 std::vector<StatusUpdate> PlanExecutor::snapshot(bool moving_only) const {
   std::vector<StatusUpdate> out;
   for (const auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Dead) continue;
-    if (moving_only && (halted_ || robot.phase != Phase::Moving)) continue;
+    if (robot.phase == Phase::kDead) continue;
+    if (moving_only && (halted_ || robot.phase != Phase::kMoving)) continue;
     out.push_back(status_of(id, robot));
   }
   return out;
@@ -316,7 +317,7 @@ std::vector<StatusUpdate> PlanExecutor::snapshot(bool moving_only) const {
 bool PlanExecutor::any_moving() const {
   if (halted_) return false;
   for (const auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Moving) return true;
+    if (robot.phase == Phase::kMoving) return true;
   }
   return false;
 }
@@ -324,7 +325,7 @@ bool PlanExecutor::any_moving() const {
 std::vector<std::uint32_t> PlanExecutor::lost_robots() const {
   std::vector<std::uint32_t> out;
   for (const auto& [id, robot] : robots_) {
-    if (robot.phase == Phase::Dead || robot.phase == Phase::Fault) out.push_back(id);
+    if (robot.phase == Phase::kDead || robot.phase == Phase::kFault) out.push_back(id);
   }
   return out;
 }

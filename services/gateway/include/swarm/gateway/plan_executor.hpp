@@ -72,7 +72,7 @@ class PlanExecutor {
   std::vector<std::uint32_t> lost_robots() const;
 
  private:
-  enum class Phase { Idle, Waiting, Moving, Sampling, Arrived, Fault, Dead };
+  enum class Phase { kIdle, kWaiting, kMoving, kSampling, kArrived, kFault, kDead };
   /// A measured walk in progress: legs[0] reaches the loop (sample 0), legs[k] sample k, the last
   /// leg the loop's end; then the leave path.
   struct Walk {
@@ -84,7 +84,7 @@ class PlanExecutor {
     bool leaving = false;
   };
   struct Robot {
-    Phase phase = Phase::Idle;
+    Phase phase = Phase::kIdle;
     std::uint32_t iteration = 0;
     std::uint32_t slot = 0;
     bool in_plan = false;  // part of the newest plan
