@@ -334,12 +334,13 @@ void GpModel::update_weights() const {
   if (alpha_size_ == size()) return;
   const int n = size();
   alpha_.assign(z_.begin(), z_.end());
-  // Back substitution with L^T, reading L by rows.
+  // Back substitution with L^T, reading L by rows; each row's update is one Eigen packet
+  // expression (alpha and L are both double*, so the plain loop stayed scalar).
   for (int j = n - 1; j >= 0; --j) {
     const double* lj = row(j);
     alpha_[j] /= lj[j];
     const double aj = alpha_[j];
-    for (int i = 0; i < j; ++i) alpha_[i] -= lj[i] * aj;
+    Eigen::Map<Eigen::ArrayXd>(alpha_.data(), j) -= Eigen::Map<const Eigen::ArrayXd>(lj, j) * aj;
   }
   alpha_size_ = n;
 }
@@ -356,6 +357,30 @@ double GpModel::mean_from_kernels(const double* k) const {
   double s = hyper_.mean;
   for (int j = 0; j < size(); ++j) s += k[j] * alpha_[j];
   return s;
+}
+
+void GpModel::means_from_kernels(const double* const* k, int count, double* out) const {
+  // Four points at a time: one sum alone waits on each addition, four interleave (each sum
+  // keeps mean_from_kernels()'s terms and order, so the values are the same to the bit).
+  update_weights();
+  const int n = size();
+  const double* w = alpha_.data();
+  int c = 0;
+  for (; c + 4 <= count; c += 4) {
+    const double *k0 = k[c], *k1 = k[c + 1], *k2 = k[c + 2], *k3 = k[c + 3];
+    double s0 = hyper_.mean, s1 = hyper_.mean, s2 = hyper_.mean, s3 = hyper_.mean;
+    for (int j = 0; j < n; ++j) {
+      s0 += k0[j] * w[j];
+      s1 += k1[j] * w[j];
+      s2 += k2[j] * w[j];
+      s3 += k3[j] * w[j];
+    }
+    out[c] = s0;
+    out[c + 1] = s1;
+    out[c + 2] = s2;
+    out[c + 3] = s3;
+  }
+  for (; c < count; ++c) out[c] = mean_from_kernels(k[c]);
 }
 
 double GpModel::var_at(const Eigen::Vector2d& p) const {

@@ -137,6 +137,11 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   const Eigen::MatrixXd l = llt.matrixL();
   const FinePatch& patch = fine_patch(best_pos);
   Eigen::VectorXd ks(m);
+  kernel_rows_.clear();
+  for (const auto& kernels : patch.kernels) kernel_rows_.push_back(kernels.data());
+  means_.resize(kernel_rows_.size());
+  model_.means_from_kernels(kernel_rows_.data(), static_cast<int>(kernel_rows_.size()),
+                            means_.data());
   double best_score = -std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < patch.points.size(); ++p) {
     const Eigen::Vector2d& c = patch.points[p];
@@ -144,8 +149,7 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
     for (int a = 0; a < m; ++a) ks[a] = kernels[static_cast<std::size_t>(idx[a])];
     const Eigen::VectorXd v = l.triangularView<Eigen::Lower>().solve(ks);
     const double var = std::max(model_.hyper().signal_var - v.squaredNorm(), 0.0);
-    const double score =
-        model_.mean_from_kernels(patch.kernels[p].data()) + params_.kappa * std::sqrt(var);
+    const double score = means_[p] + params_.kappa * std::sqrt(var);
     if (score > best_score) {
       best_score = score;
       out = c;

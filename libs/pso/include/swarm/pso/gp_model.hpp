@@ -64,6 +64,9 @@ class GpModel {
   /// mean_at(p) from k[j] = kernel(p, sample j) for every sample (kept by a caller that asks
   /// about the same points again and again): O(n) multiply-adds, no kernel evaluations.
   double mean_from_kernels(const double* k) const;
+  /// mean_from_kernels(k[c]) into out[c] for `count` points, the same values at a fraction of
+  /// the time (the sums of several points interleave).
+  void means_from_kernels(const double* const* k, int count, double* out) const;
   /// Incremented by every refit: kernel values computed before it are stale.
   int generation() const { return generation_; }
   /// Posterior variance at any point, O(n^2).

@@ -74,6 +74,8 @@ class SurrogatePlanner {
   std::vector<Eigen::Vector2d> chosen_;
   std::vector<FinePatch> patches_;  ///< a few, the least recently used one replaced
   long use_clock_ = 0;
+  std::vector<const double*> kernel_rows_;  ///< local_step(): the patch's kernel values
+  std::vector<double> means_;               ///< local_step(): the model's mean at its points
   std::vector<Eigen::Vector2d> batch_x_;
   std::vector<double> batch_rssi_;
 };
