@@ -4,6 +4,7 @@
 // set on the default map and the measured survey.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "swarm/experiment/runner.hpp"
@@ -14,9 +15,23 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Milliseconds per completed iteration while the model holds [from, from + 100) samples.
-double ms_per_iteration(const swarm::pso::Params& params, const swarm::field::Field& field,
-                        int from) {
+// This thread's CPU time in ms: on a loaded machine the wall time also counts the time the
+// thread waited for a core, the CPU time much less so.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+struct IterationCost {
+  double wall_ms;
+  double cpu_ms;
+};
+
+// Wall and CPU milliseconds per completed iteration while the model holds [from, from + 100)
+// samples.
+IterationCost ms_per_iteration(const swarm::pso::Params& params, const swarm::field::Field& field,
+                               int from) {
   swarm::pso::Engine e(params, swarm::experiment::search_box(field), 1);
   const auto step = [&] {
     for (int k = 0; k < e.size(); ++k) {
@@ -29,9 +44,11 @@ double ms_per_iteration(const swarm::pso::Params& params, const swarm::field::Fi
     samples += e.size();
   }
   const auto t0 = Clock::now();
+  const double cpu0 = thread_cpu_ms();
   int iterations = 0;
   for (; iterations < 100 / e.size(); ++iterations) step();
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / iterations;
+  return {std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / iterations,
+          (thread_cpu_ms() - cpu0) / iterations};
 }
 
 double timed_set(const swarm::pso::Params& p, const swarm::field::Field& field, int runs,
@@ -66,12 +83,14 @@ void bench_surrogate(bool quick, const std::string& shared_dir) {
   pso.stall_iterations = 1000000;
   pso.max_iterations = 1000000;
   const int at = quick ? 200 : 1000;
-  const double ms = ms_per_iteration(surrogate, *map, at);
-  const double pso_ms = ms_per_iteration(pso, *map, at);
+  const IterationCost ms = ms_per_iteration(surrogate, *map, at);
+  const IterationCost pso_ms = ms_per_iteration(pso, *map, at);
   std::printf(
       "surrogate  : %.3f ms per iteration at %d samples, 5 robots (target < 2 ms at "
       "1000); inertia PSO the same way: %.4f ms\n",
-      ms, at, pso_ms);
+      ms.wall_ms, at, pso_ms.wall_ms);
+  std::printf("surrogate  : the same iterations in CPU time: %.3f ms (inertia PSO %.4f ms)\n",
+              ms.cpu_ms, pso_ms.cpu_ms);
   const int runs = quick ? 20 : 1000;
   monte_carlo("the default map", *map, runs);
   const std::string a1 = shared_dir + "/data/surveys/flat-ble-a1.csv";
