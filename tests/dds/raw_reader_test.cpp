@@ -89,6 +89,8 @@ std::vector<std::pair<const swarm::dds::TopicSpec*, std::vector<std::uint8_t>>> 
   rssi.spread_db(f.real());
   rssi.source(f.text(16));
   out.emplace_back(&topics::kRssi, serialized(rssi));
+  rssi.walk_point(static_cast<std::uint16_t>(f.count(60000)));  // a Strategy 2 stop's reading
+  out.emplace_back(&topics::kBoundaryRssi, serialized(rssi));
   msg::IterationTargets targets;
   targets.header(f.header());
   targets.iteration(f.count(50));
@@ -109,8 +111,12 @@ std::vector<std::pair<const swarm::dds::TopicSpec*, std::vector<std::uint8_t>>> 
     p.requested(f.point());
     p.goal(f.point());
     for (std::uint32_t k = 0, w = f.count(5) - 1; k < w; ++k) p.waypoints().push_back(f.point());
-    for (std::uint32_t k = 0, w = f.count(3) - 1; k < w; ++k)
+    for (std::uint32_t k = 0, w = f.count(3) - 1; k < w; ++k) {
       p.sample_points().push_back(f.point());
+      p.sample_arcs_mm().push_back(f.real());
+    }
+    p.loop_start(f.count(4));
+    p.loop_length_mm(f.real());
     p.move_slot(i % 3);
     p.decision(static_cast<msg::PlanDecision>(i % 6));
     p.reason(f.text(200));
@@ -122,7 +128,8 @@ std::vector<std::pair<const swarm::dds::TopicSpec*, std::vector<std::uint8_t>>> 
   status.header(f.header());
   status.robot_id(12);
   status.iteration(9);
-  status.state(msg::ROBOT_FAULT);
+  status.state(msg::ROBOT_SAMPLING);
+  status.walk_point(static_cast<std::uint16_t>(f.count(200)));
   status.position(f.point());
   status.heading_rad(f.real());
   status.distance_mm(f.real());

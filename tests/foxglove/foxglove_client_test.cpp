@@ -74,7 +74,8 @@ nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo
   EXPECT_TRUE(wait_for_file(dir.file("subscribed"), std::chrono::seconds(30)))
       << node.out() << node.err();
 
-  const auto run = run_launch(dir, default_launch(), kDomainBase);
+  // Strategy 2 on the obstacle map: a search in which every topic carries messages.
+  const auto run = run_launch(dir, strategy2_launch(), kDomainBase);
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_EQ(run.result.value("termination", ""), "stalled") << run.result.dump();
   // Every service has stopped: nothing is published any more. Let the last samples arrive.

@@ -29,7 +29,8 @@ TEST(RssiProcess, TheExampleConfigurationRunsAndStopsCleanly) {
                dir.file("ok"), &err);
   EXPECT_EQ(rc, 0) << err;
   EXPECT_NE(err.find("sampling arrivals of 5 robot(s)"), std::string::npos) << err;
-  EXPECT_NE(err.find("stopping: 0 sample(s) published"), std::string::npos) << err;
+  EXPECT_NE(err.find("stopping: 0 sample(s) and 0 walk reading(s) published"), std::string::npos)
+      << err;
 }
 
 TEST(RssiProcess, BadConfigurationIsOneLineAndExitCode2) {

@@ -22,11 +22,8 @@ const std::string kObstacles =
 
 TEST(Strategy2, TheSimLoopLeavesEveryObstacleWhereInProcessBug1Does) {
   TempDir dir;
-  auto launch = nlohmann::json::parse(
-      read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim-strategy2.json"), nullptr, true,
-      /*ignore_comments=*/true);
+  auto launch = strategy2_launch();
   launch["world"]["seed"] = 4;
-  launch["world"]["obstacles"] = kObstacles;  // the launch file moves to the test's folder
   service(launch, "gateway")["config"]["sim"]["ideal"] = true;
   service(launch, "rssi")["config"] = {{"samples", 1}};  // the field's value, bit for bit
   // Point robots, as swarm-experiment plans them.

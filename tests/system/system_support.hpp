@@ -18,6 +18,18 @@ inline nlohmann::json default_launch() {
                                nullptr, true, /*ignore_comments=*/true);
 }
 
+/// deploy/launch/sim-strategy2.json (Strategy 2 measured on the walk, the default obstacle map),
+/// its obstacle map named by absolute path, since the launch file is written to a test's folder.
+/// Every topic carries messages in its run, rt/swarm/boundary_rssi included.
+inline nlohmann::json strategy2_launch() {
+  auto launch = nlohmann::json::parse(
+      read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim-strategy2.json"), nullptr, true,
+      /*ignore_comments=*/true);
+  launch["world"]["obstacles"] =
+      std::string(SWARM_SOURCE_DIR) + "/deploy/maps/default-obstacles.json";
+  return launch;
+}
+
 inline nlohmann::json& service(nlohmann::json& launch, const std::string& role) {
   for (auto& s : launch["services"]) {
     if (s["role"] == role) {
