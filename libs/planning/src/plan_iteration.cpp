@@ -110,6 +110,24 @@ bool ends_with_loop(const RobotMove& rp) {
          std::equal(loop.begin(), loop.end(), path.begin() + static_cast<std::ptrdiff_t>(start));
 }
 
+/// The figures of a robot's move once every stage is done with its path.
+void finish(RobotMove& rp) {
+  rp.final_target_mm = rp.waypoints_mm.back();
+  rp.driven_mm = detail::polyline_length(rp.waypoints_mm);
+  rp.target_changed = (rp.final_target_mm - rp.requested_target_mm).norm() > 1e-9;
+  // The PSO may only be told the sampled value if the robot really ends at that sample.
+  if (rp.final_value_dbm) {
+    bool at_sample = false;
+    for (const auto& s : rp.boundary_samples) {
+      at_sample = at_sample || (s.position_mm - rp.final_target_mm).norm() < 1e-6;
+    }
+    if (!at_sample) rp.final_value_dbm.reset();
+  }
+  // A measured walk needs the loop intact at the path's end; a repair that moved the end point
+  // leaves the robot there, unmeasured.
+  if (rp.leave_measured && !ends_with_loop(rp)) rp.leave_measured = false;
+}
+
 }  // namespace
 
 SwarmMoves plan_iteration(const PlanningProblem& problem, const std::vector<Vec2>& current_mm,
@@ -197,22 +215,7 @@ SwarmMoves plan_iteration(const PlanningProblem& problem, const std::vector<Vec2
     }
   }
 
-  for (auto& rp : plan.robots) {
-    rp.final_target_mm = rp.waypoints_mm.back();
-    rp.driven_mm = detail::polyline_length(rp.waypoints_mm);
-    rp.target_changed = (rp.final_target_mm - rp.requested_target_mm).norm() > 1e-9;
-    // The PSO may only be told the sampled value if the robot really ends at that sample.
-    if (rp.final_value_dbm) {
-      bool at_sample = false;
-      for (const auto& s : rp.boundary_samples) {
-        at_sample = at_sample || (s.position_mm - rp.final_target_mm).norm() < 1e-6;
-      }
-      if (!at_sample) rp.final_value_dbm.reset();
-    }
-    // A measured walk needs the loop intact at the path's end; a repair that moved the end point
-    // leaves the robot there, unmeasured.
-    if (rp.leave_measured && !ends_with_loop(rp)) rp.leave_measured = false;
-  }
+  for (auto& rp : plan.robots) finish(rp);
   return plan;
 }
 
