@@ -14,6 +14,9 @@
 #pragma GCC diagnostic pop
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <limits>
+#include <vector>
 
 #include "swarm/planning/obstacle_map.hpp"
 
@@ -52,6 +55,16 @@ inline Vec2 closest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 inline double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - closest_on_segment(p, a, b)).norm();
+}
+
+/// Distance from p to the polyline (a single point's distance for one point, infinity for none).
+inline double polyline_point_distance(const std::vector<Vec2>& line, const Vec2& p) {
+  if (line.size() == 1) return (line[0] - p).norm();
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    d = std::min(d, point_segment_distance(p, line[i - 1], line[i]));
+  }
+  return d;
 }
 
 }  // namespace swarm::planning::detail

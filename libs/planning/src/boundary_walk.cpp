@@ -1,8 +1,8 @@
 #include "swarm/planning/boundary_walk.hpp"
 
-#include <algorithm>
-#include <limits>
 #include <stdexcept>
+
+#include "bg.hpp"
 
 namespace swarm::planning {
 namespace {
@@ -40,17 +40,6 @@ void append_passed(const std::vector<Vec2>& loop, const std::vector<double>& arc
       if (arcs[i] < from - kArcEps && arcs[i] > to + kArcEps) out.push_back(loop[i]);
     }
   }
-}
-
-double distance_to_polyline(const Vec2& p, const std::vector<Vec2>& path) {
-  double best = path.empty() ? std::numeric_limits<double>::infinity() : (p - path[0]).norm();
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const Vec2 ab = path[i] - path[i - 1];
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - path[i - 1]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (p - (path[i - 1] + t * ab)).norm());
-  }
-  return best;
 }
 
 }  // namespace
@@ -104,7 +93,8 @@ LoopWalk leave_points_clear_of(const LoopWalk& walk,
   for (std::size_t k = 1; k < walk.sample_points.size(); ++k) {
     bool clear = true;
     for (const auto* path : paths) {
-      clear = clear && distance_to_polyline(walk.sample_points[k], *path) >= clearance_mm;
+      clear =
+          clear && detail::polyline_point_distance(*path, walk.sample_points[k]) >= clearance_mm;
     }
     if (!clear) continue;
     kept.sample_points.push_back(walk.sample_points[k]);

@@ -11,19 +11,11 @@ namespace swarm::planning {
 namespace {
 
 using detail::point_text;
+using detail::polyline_point_distance;
 using detail::Vec2;
 
 constexpr int kStandingPasses =
     3;  // plans of one iteration while pushing goals off standing robots
-
-double polyline_point_distance(const std::vector<Vec2>& line, const Vec2& p) {
-  if (line.size() == 1) return (line[0] - p).norm();
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    d = std::min(d, detail::point_segment_distance(p, line[i - 1], line[i]));
-  }
-  return d;
-}
 
 /// Whether one plan keeps the movers clear of the standing robots; pushes the goals that do not.
 struct StandingCheck {
