@@ -35,9 +35,9 @@ using Clock = std::chrono::steady_clock;
 std::string g_service_log_level = "warn";  // --service-log-level
 
 const swarm::dds::TopicSpec kPing{"rt/bench/ping", "swarm::msg::dds_::RobotPose_",
-                                  swarm::dds::QosKind::Command, "benchmark ping"};
+                                  swarm::dds::QosKind::kCommand, "benchmark ping"};
 const swarm::dds::TopicSpec kPong{"rt/bench/pong", "swarm::msg::dds_::RobotPose_",
-                                  swarm::dds::QosKind::Command, "benchmark pong"};
+                                  swarm::dds::QosKind::kCommand, "benchmark pong"};
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;

@@ -76,7 +76,7 @@ TEST(Advise, CandidatesHoldThePaperSetsTheSurrogateAndTheSweep) {
   int paper = 0, surrogate = 0, sizes = 0;
   for (const auto& a : c) {
     paper += a.name.rfind("set ", 0) == 0;
-    surrogate += a.params.variant == pso::Variant::surrogate;
+    surrogate += a.params.variant == pso::Variant::kSurrogate;
     sizes |= a.params.swarm_size == 3 ? 1 : a.params.swarm_size == 12 ? 2 : 0;
   }
   EXPECT_EQ(paper, 17);

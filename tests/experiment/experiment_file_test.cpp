@@ -46,7 +46,7 @@ TEST(ExperimentFile, PaperTablesHoldSets1To17) {
   const ExperimentFile t2 = load_experiment(kPaperDir / "paper-table2.json");
   EXPECT_EQ(t2.sets[0].params.c1 + t2.sets[0].params.c2, 4.5);
   const ExperimentFile t3 = load_experiment(kPaperDir / "paper-table3.json");
-  EXPECT_EQ(t3.sets[0].params.topology, pso::Topology::ring);
+  EXPECT_EQ(t3.sets[0].params.topology, pso::Topology::kRing);
   EXPECT_EQ(t3.sets[4].params.informants, 12);
   EXPECT_EQ(t3.sets[4].params.swarm_size, 12);
 }
@@ -68,7 +68,7 @@ TEST(ExperimentFile, SetsOverrideDefaultsAndFileSettings) {
   EXPECT_EQ(f.sets[1].id, 9);
   EXPECT_EQ(f.sets[1].runs, 3);
   EXPECT_EQ(f.sets[1].label, "mine");
-  EXPECT_EQ(f.sets[1].params.variant, pso::Variant::spso2011);
+  EXPECT_EQ(f.sets[1].params.variant, pso::Variant::kSpso2011);
 }
 
 TEST(ExperimentFile, BadInputNamesFileAndField) {

@@ -17,13 +17,13 @@ using testing::expect_same_run;
 std::vector<pso::Params> every_configuration() {
   std::vector<pso::Params> all;
   using pso::Variant;
-  for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
-                    Variant::spso2011}) {
+  for (Variant v : {Variant::kOriginal, Variant::kInertia, Variant::kConstriction,
+                    Variant::kSpso2006, Variant::kSpso2011}) {
     for (pso::Topology t :
-         {pso::Topology::full, pso::Topology::ring, pso::Topology::adaptive_random}) {
-      for (pso::Confinement c : {pso::Confinement::paper, pso::Confinement::spso}) {
-        const bool spso = v == Variant::spso2006 || v == Variant::spso2011;
-        if (c == pso::Confinement::spso && !spso) continue;  // the SPSO variants' own rule only
+         {pso::Topology::kFull, pso::Topology::kRing, pso::Topology::kAdaptiveRandom}) {
+      for (pso::Confinement c : {pso::Confinement::kPaper, pso::Confinement::kSpso}) {
+        const bool spso = v == Variant::kSpso2006 || v == Variant::kSpso2011;
+        if (c == pso::Confinement::kSpso && !spso) continue;  // the SPSO variants' own rule only
         all.push_back(testing::variant_params(v, t, c));
       }
     }

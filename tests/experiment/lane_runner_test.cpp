@@ -26,13 +26,13 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
   const field::FieldPtr grid = field::default_map();
   using pso::Variant;
   int compared = 0, in_lanes = 0;
-  for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
-                    Variant::spso2011}) {
+  for (Variant v : {Variant::kOriginal, Variant::kInertia, Variant::kConstriction,
+                    Variant::kSpso2006, Variant::kSpso2011}) {
     for (pso::Topology t :
-         {pso::Topology::full, pso::Topology::ring, pso::Topology::adaptive_random}) {
-      for (pso::Confinement c : {pso::Confinement::paper, pso::Confinement::spso}) {
-        const bool spso = v == Variant::spso2006 || v == Variant::spso2011;
-        if (c == pso::Confinement::spso && !spso) continue;
+         {pso::Topology::kFull, pso::Topology::kRing, pso::Topology::kAdaptiveRandom}) {
+      for (pso::Confinement c : {pso::Confinement::kPaper, pso::Confinement::kSpso}) {
+        const bool spso = v == Variant::kSpso2006 || v == Variant::kSpso2011;
+        if (c == pso::Confinement::kSpso && !spso) continue;
         for (int swarm : {1, 2, 5, 12}) {
           for (double resolution : {0.0, 1.0}) {
             pso::Params params = testing::variant_params(v, t, c);
@@ -41,7 +41,7 @@ TEST(LaneRunner, SameResultsAsOneRunAtATime) {
             params.stall_iterations = 6;
             params.max_iterations = 25;
             RunWorkspace ws(params, *grid, nullptr, resolution);
-            const bool lanes_expected = cpu_has_avx2() && t != pso::Topology::adaptive_random;
+            const bool lanes_expected = cpu_has_avx2() && t != pso::Topology::kAdaptiveRandom;
             EXPECT_EQ(ws.uses_lanes(), lanes_expected) << pso::describe(params);
             in_lanes += ws.uses_lanes() ? 1 : 0;
             // 11 runs from run 3 on: two full rounds of lanes and a last one with idle lanes.
@@ -83,8 +83,8 @@ TEST(LaneRunner, EndsByStallAndByCapInTheSameBatch) {
   for (int r = 0; r < 64; ++r) {
     const RunResult single = ws.run(pso::run_seed(3, static_cast<std::uint64_t>(r)));
     expect_same_run(batch[static_cast<std::size_t>(r)], single);
-    stalled += single.stop == pso::StopReason::stalled ? 1 : 0;
-    capped += single.stop == pso::StopReason::iteration_cap ? 1 : 0;
+    stalled += single.stop == pso::StopReason::kStalled ? 1 : 0;
+    capped += single.stop == pso::StopReason::kIterationCap ? 1 : 0;
     iterations.push_back(single.iterations);
   }
   EXPECT_GT(stalled, 0);

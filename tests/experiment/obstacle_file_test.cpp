@@ -90,12 +90,12 @@ TEST(ObstacleFile, Table4HoldsSets18To21WithBothStrategies) {
     EXPECT_TRUE(static_cast<bool>(movers_for(s)));
   }
   // Sets 18-19: set 2's parameters; 20-21: SPSO fully connected with 12 seekers.
-  EXPECT_EQ(f.sets[0].params.variant, pso::Variant::inertia);
+  EXPECT_EQ(f.sets[0].params.variant, pso::Variant::kInertia);
   EXPECT_EQ(f.sets[0].params.w, 3.0);
   EXPECT_EQ(f.sets[0].params.swarm_size, 5);
-  EXPECT_EQ(f.sets[2].params.variant, pso::Variant::spso2011);
+  EXPECT_EQ(f.sets[2].params.variant, pso::Variant::kSpso2011);
   EXPECT_EQ(f.sets[2].params.swarm_size, 12);
-  EXPECT_EQ(f.sets[2].params.topology, pso::Topology::full);
+  EXPECT_EQ(f.sets[2].params.topology, pso::Topology::kFull);
   EXPECT_DOUBLE_EQ(f.sets[1].paper->avg_gbest, 28.2634);
 }
 

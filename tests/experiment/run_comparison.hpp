@@ -20,14 +20,14 @@ inline void expect_same_run(const RunResult& a, const RunResult& b) {
 /// standard ones; original is inertia with w = 1), with topology t and confinement c.
 inline pso::Params variant_params(pso::Variant v, pso::Topology t, pso::Confinement c) {
   using pso::Variant;
-  pso::Params p = v == Variant::constriction ? pso::Params::constriction_factor(4.1, 500.0)
-                  : v == Variant::spso2006 || v == Variant::spso2011
+  pso::Params p = v == Variant::kConstriction ? pso::Params::constriction_factor(4.1, 500.0)
+                  : v == Variant::kSpso2006 || v == Variant::kSpso2011
                       ? pso::Params::spso(v, t)
                       : pso::Params::inertia_weight(4.0);
   p.variant = v;
   p.topology = t;
   p.confinement = c;
-  if (v == Variant::original) p.w = 1.0;
+  if (v == Variant::kOriginal) p.w = 1.0;
   return p;
 }
 

@@ -95,7 +95,7 @@ TEST(Runner, TraceRecordsGbestPerIteration) {
 TEST(Runner, ResultsDoNotDependOnThreadCount) {
   const field::FieldPtr f = map();
   const pso::Params params =
-      pso::Params::spso(pso::Variant::spso2011, pso::Topology::adaptive_random);
+      pso::Params::spso(pso::Variant::kSpso2011, pso::Topology::kAdaptiveRandom);
   RunOptions one, two, five;
   one.threads = 1;
   two.threads = 2;

@@ -18,10 +18,10 @@ struct Method {
 std::vector<Method> methods() {
   SurveyOptions kernel;  // the default
   SurveyOptions idw;
-  idw.method = Interpolation::idw;
+  idw.method = Interpolation::kIdw;
   idw.neighbours = 8;
   SurveyOptions nearest;
-  nearest.method = Interpolation::nearest;
+  nearest.method = Interpolation::kNearest;
   return {{"gaussian_kernel k=16 sigma=150mm", kernel}, {"idw k=8 p=2", idw}, {"nearest", nearest}};
 }
 
@@ -57,7 +57,7 @@ TEST(CrossValidation, LeavesTheSpotItselfOut) {
     }
   }
   SurveyOptions o;
-  o.method = Interpolation::nearest;
+  o.method = Interpolation::kNearest;
   EXPECT_DOUBLE_EQ(leave_one_out_error(spots, o).rmse_db, 0.0);
   // One outlier: left out, it is mispredicted by exactly its offset; the others barely notice.
   spots.mean_rssi_dbm[55] = -40.0;

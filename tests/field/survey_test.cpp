@@ -68,9 +68,9 @@ SurveySamples scattered() {
 TEST(Survey, InterpolatorsAreExactOrCloseAtSurveyPoints) {
   const auto spots = average_repeats(scattered());
   SurveyOptions idw;
-  idw.method = Interpolation::idw;
+  idw.method = Interpolation::kIdw;
   SurveyOptions nearest;
-  nearest.method = Interpolation::nearest;
+  nearest.method = Interpolation::kNearest;
   SurveyOptions kernel;  // default
   for (std::size_t i = 0; i < spots.size(); ++i) {
     EXPECT_DOUBLE_EQ(SpotInterpolator(spots, idw).estimate(spots.positions_mm[i]),
@@ -87,7 +87,7 @@ TEST(Survey, InterpolatorsAreExactOrCloseAtSurveyPoints) {
 
 TEST(Survey, InterpolationBetweenPointsStaysBetweenTheirValues) {
   const auto spots = average_repeats(scattered());
-  for (auto method : {Interpolation::gaussian_kernel, Interpolation::idw}) {
+  for (auto method : {Interpolation::kGaussianKernel, Interpolation::kIdw}) {
     SurveyOptions o;
     o.method = method;
     const SpotInterpolator interp(spots, o);

@@ -56,7 +56,7 @@ EchoMonitors start_echo_monitors(const TempDir& dir, int domain) {
 std::string best_effort_topics() {
   std::string list;
   for (const auto& t : swarm::dds::all_topics()) {
-    if (t.qos != swarm::dds::QosKind::Sensor) continue;
+    if (t.qos != swarm::dds::QosKind::kSensor) continue;
     list += (list.empty() ? "" : ",") + std::string(t.name);
   }
   return list;

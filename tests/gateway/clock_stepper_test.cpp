@@ -12,7 +12,7 @@ using swarm::world::ClockSettings;
 
 TEST(ClockStepper, AfapAdvancesByQuantaWhileIdleAndSleepsBriefly) {
   ClockTiming timing;
-  ClockStepper clock(ClockSettings{ClockMode::Afap, 1.0}, timing, 0);
+  ClockStepper clock(ClockSettings{ClockMode::kAfap, 1.0}, timing, 0);
   std::int64_t last = clock.now_ns();
   for (int k = 0; k < 50; ++k) {
     const auto a = clock.next(2'000'000, false);
@@ -28,7 +28,7 @@ TEST(ClockStepper, AfapAdvancesByQuantaWhileIdleAndSleepsBriefly) {
 
 TEST(ClockStepper, AfapIntegratesWithoutSleepingWhileRobotsMove) {
   ClockTiming timing;
-  ClockStepper clock(ClockSettings{ClockMode::Afap, 1.0}, timing, 0);
+  ClockStepper clock(ClockSettings{ClockMode::kAfap, 1.0}, timing, 0);
   const auto a = clock.next(0, true);
   EXPECT_EQ(a.sleep_ns, 0);
   EXPECT_EQ(a.advance_ns, timing.afap_moving_ns);
@@ -37,7 +37,7 @@ TEST(ClockStepper, AfapIntegratesWithoutSleepingWhileRobotsMove) {
 }
 
 TEST(ClockStepper, ScaledRunsScaleTimesTheWallWithoutDrift) {
-  ClockStepper clock(ClockSettings{ClockMode::Scaled, 2.5}, ClockTiming{}, 0);
+  ClockStepper clock(ClockSettings{ClockMode::kScaled, 2.5}, ClockTiming{}, 0);
   std::int64_t wall = 0;
   for (int k = 0; k < 1000; ++k) {
     const std::int64_t elapsed = 4'999'999 + (k % 3);  // uneven wall passes
@@ -50,7 +50,7 @@ TEST(ClockStepper, ScaledRunsScaleTimesTheWallWithoutDrift) {
 }
 
 TEST(ClockStepper, WallFollowsTheWallAndPublishesNoTicks) {
-  ClockStepper clock(ClockSettings{ClockMode::Wall, 1.0}, ClockTiming{}, 1'000'000'000);
+  ClockStepper clock(ClockSettings{ClockMode::kWall, 1.0}, ClockTiming{}, 1'000'000'000);
   const auto a = clock.next(7'000'000, true);
   EXPECT_FALSE(a.publish_tick);
   EXPECT_FALSE(clock.publishes_ticks());
@@ -58,7 +58,7 @@ TEST(ClockStepper, WallFollowsTheWallAndPublishesNoTicks) {
 }
 
 TEST(ClockStepper, NeverGoesBackwards) {
-  ClockStepper clock(ClockSettings{ClockMode::Scaled, 10.0}, ClockTiming{}, 0);
+  ClockStepper clock(ClockSettings{ClockMode::kScaled, 10.0}, ClockTiming{}, 0);
   clock.next(5'000'000, false);
   const std::int64_t before = clock.now_ns();
   const auto a = clock.next(-3'000'000, false);  // a wall clock jump backwards

@@ -27,7 +27,7 @@ TEST(GatewayConfig, TheExampleParses) {
   EXPECT_EQ(c.stale_pose_ms, 300);
   EXPECT_TRUE(c.require_poses);
   EXPECT_EQ(c.world.robots.size(), 5u);
-  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::Scaled);
+  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::kScaled);
   ASSERT_EQ(c.sim.faults.size(), 1u);
   EXPECT_EQ(c.sim.faults[0].robot_id, 3u);
   EXPECT_EQ(c.sim.faults[0].die_at_iteration, 5u);
@@ -43,7 +43,7 @@ TEST(GatewayConfig, DefaultsWithoutAFile) {
   EXPECT_EQ(c.sim.limits.max_turn_rate_rad_s, 3);
   EXPECT_FALSE(c.sim.limits.ideal);
   EXPECT_EQ(c.ground_truth_rate_hz, 100);
-  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::Wall);
+  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::kWall);
   EXPECT_FALSE(c.world.robots.empty());
 }
 
@@ -56,7 +56,7 @@ TEST(GatewayConfig, LauncherKeysAreAccepted) {
   EXPECT_EQ(c.domain, 7);
   EXPECT_FALSE(c.require_poses);
   EXPECT_TRUE(c.sim.limits.ideal);
-  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::Afap);
+  EXPECT_EQ(c.world.clock.mode, swarm::world::ClockMode::kAfap);
 }
 
 TEST(GatewayConfig, BadInputNamesTheField) {

@@ -169,7 +169,7 @@ swarm::msg::IterationPlan make_plan(std::uint32_t iteration, std::uint32_t robot
 TEST(GatewayDds, ExecutesAPlanAndIsTheClockMasterInAfap) {
   const int domain = test_domain(0);
   GatewayConfig config = swarm::gateway::default_config();
-  config.world.clock = {swarm::world::ClockMode::Afap, 1.0};
+  config.world.clock = {swarm::world::ClockMode::kAfap, 1.0};
   config.require_poses = false;
   config.sim.limits.ideal = true;
   const auto& robot = config.world.robots.at(0);

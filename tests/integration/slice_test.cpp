@@ -58,7 +58,7 @@ TEST(Slice, LocalizationPosesLandInTheRecordingPerRobotWithIncreasingStamps) {
   // A cleanly stopped recorder leaves one file, without -wal and -shm beside it.
   EXPECT_FALSE(std::filesystem::exists(db + "-wal"));
   EXPECT_FALSE(std::filesystem::exists(db + "-shm"));
-  swarm::recording::Recording rec(db, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(db, swarm::recording::Recording::Mode::kReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   std::map<std::int64_t, std::vector<std::pair<std::int64_t, std::int64_t>>>
       by_robot;  // frame, stamp

@@ -42,7 +42,7 @@ MessageRow rssi_row(int robot, int iteration, double x, double y, double dbm) {
 }
 
 void make_recording(const std::string& file, const std::vector<MessageRow>& rows) {
-  Recording rec(file, Recording::Mode::Create);
+  Recording rec(file, Recording::Mode::kCreate);
   swarm::recording::RunRow run;
   run.run_id = "run-7";
   run.started_ns = 1;

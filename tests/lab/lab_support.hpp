@@ -109,7 +109,7 @@ struct IterationTimes {
 /// Iteration times as the recorder received the swarm states (iteration 0, the start moves, left
 /// out).
 inline IterationTimes iteration_times(const std::string& recording, const std::string& run_id) {
-  swarm::recording::Recording rec(recording, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(recording, swarm::recording::Recording::Mode::kReadOnly);
   std::map<int, std::int64_t> first_seen;
   rec.for_each_message(
       run_id, {"rt/swarm/swarm_state"}, [&](const swarm::recording::MessageRow& r) {

@@ -25,7 +25,7 @@ TEST(LaunchFile, TheDefaultLaunchFileLoads) {
   EXPECT_EQ(launch.name, "sim");
   EXPECT_EQ(launch.services.size(), 6u);
   EXPECT_EQ(launch.world.robots.size(), 5u);
-  EXPECT_EQ(launch.world.clock.mode, swarm::world::ClockMode::Afap);
+  EXPECT_EQ(launch.world.clock.mode, swarm::world::ClockMode::kAfap);
   ASSERT_NE(launch.find("gateway"), nullptr);
   EXPECT_EQ(launch.find("gateway")->backend, "sim");
 }

@@ -173,9 +173,9 @@ TEST(LocalizationConfig, AMixedSwarmLeavesItsSimulatedRobotsUntracked) {
 TEST(LocalizationConfig, TheSimBackendStampsWithTheWorldsClock) {
   EXPECT_EQ(
       parse(R"({"world": {"robots": {"count": 3}, "clock": {"mode": "afap"}}})").sim.clock.mode,
-      swarm::world::ClockMode::Afap);
-  EXPECT_EQ(parse(std::string("{") + kWorld3 + "}").sim.clock.mode, swarm::world::ClockMode::Wall);
-  EXPECT_EQ(parse("{}").sim.clock.mode, swarm::world::ClockMode::Wall);  // no world: wall time
+      swarm::world::ClockMode::kAfap);
+  EXPECT_EQ(parse(std::string("{") + kWorld3 + "}").sim.clock.mode, swarm::world::ClockMode::kWall);
+  EXPECT_EQ(parse("{}").sim.clock.mode, swarm::world::ClockMode::kWall);  // no world: wall time
 }
 
 }  // namespace

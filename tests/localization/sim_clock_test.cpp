@@ -33,8 +33,8 @@ LocalizationConfig sim_config(swarm::world::ClockMode mode) {
 TEST(SimPoseStamps, FollowTheSimClockNotTheWall) {
   swarm::dds::Participant participant(options("sim-clock-test"));
   swarm::dds::Writer<swarm::msg::ClockTick> clock(participant, swarm::dds::topics::kClock);
-  auto source =
-      swarm::localization::make_pose_source(sim_config(swarm::world::ClockMode::Afap), participant);
+  auto source = swarm::localization::make_pose_source(sim_config(swarm::world::ClockMode::kAfap),
+                                                      participant);
   // Before the first tick the run's clock has no time: no poses (never wall-stamped ones).
   EXPECT_TRUE(source->poll(swarm::service::wall_ns()).empty());
   constexpr std::int64_t kSimNs = 7'250'000'000;  // 7.25 s into the run
@@ -58,8 +58,8 @@ TEST(SimPoseStamps, FollowTheSimClockNotTheWall) {
 
 TEST(SimPoseStamps, AreWallTimeWithTheWallClock) {
   swarm::dds::Participant participant(options("wall-clock-test"));
-  auto source =
-      swarm::localization::make_pose_source(sim_config(swarm::world::ClockMode::Wall), participant);
+  auto source = swarm::localization::make_pose_source(sim_config(swarm::world::ClockMode::kWall),
+                                                      participant);
   const std::int64_t before = swarm::service::wall_ns();
   const auto poses = source->poll(before);
   const std::int64_t after = swarm::service::wall_ns();

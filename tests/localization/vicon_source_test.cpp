@@ -77,13 +77,13 @@ TEST(ViconHealth, WarnsUntilTheFirstDatagramThenOkWhenAllTrackedInBand) {
   std::vector<ViconRobotState> robots{{1, "robot1"}, {2, "robot2"}, {3, "robot3"}};
   dev::ViconStats stats;
   auto s = assess_vicon(stats, robots, config);
-  EXPECT_EQ(s.level, HealthLevel::Warn);
+  EXPECT_EQ(s.level, HealthLevel::kWarn);
   EXPECT_EQ(s.message, "no Vicon datagrams received yet");
   stats.datagrams = 10;
   stats.rate_hz = 100;
   for (auto& r : robots) r.seen = true, r.stale = false, r.reasons = dev::kFresh;
   s = assess_vicon(stats, robots, config);
-  EXPECT_EQ(s.level, HealthLevel::Ok);
+  EXPECT_EQ(s.level, HealthLevel::kOk);
   EXPECT_EQ(s.message, "tracking 3 robot(s)");
 }
 
@@ -100,7 +100,7 @@ TEST(ViconHealth, NamesEveryProblem) {
   robots[1].seen = true;
   robots[1].reasons = dev::kRepeated;
   const auto s = assess_vicon(stats, robots, config);
-  EXPECT_EQ(s.level, HealthLevel::Warn);
+  EXPECT_EQ(s.level, HealthLevel::kWarn);
   EXPECT_EQ(s.message,
             "datagram rate 12.0 Hz outside [50.0, 150.0] Hz; lost: 1 (robot1: too old); "
             "stale: 2 (robot2: repeated values); not seen yet: 3 (robot3)");
@@ -158,7 +158,7 @@ TEST_F(SourceFixture, EachDatagramsPosesComeOutAtOnceAsOk) {
     EXPECT_EQ(got[i].header().stamp_ns(), now.load());  // stamped by the injected clock
   }
   EXPECT_EQ(source.received(), 1u);
-  EXPECT_EQ(source.status(0).level, HealthLevel::Ok);
+  EXPECT_EQ(source.status(0).level, HealthLevel::kOk);
 }
 
 TEST_F(SourceFixture, GarbageIsCountedAndDroppedAndTrackingGoesOn) {
@@ -190,7 +190,7 @@ TEST_F(SourceFixture, SilenceMakesSeenRobotsLostWithTheirLastPoseThenFreshAgain)
     EXPECT_LT(p.source_stamp_ns(), p.header().stamp_ns());
   }
   const auto status = source.status(0);
-  EXPECT_EQ(status.level, HealthLevel::Warn);
+  EXPECT_EQ(status.level, HealthLevel::kWarn);
   EXPECT_NE(status.message.find("lost: 1 (robot1: "), std::string::npos) << status.message;
   send_frame(20);
   const auto fresh = collect(3);

@@ -35,7 +35,7 @@ TEST(OptimizerConfig, DefaultsAndSwarmSizeFromTheWorld) {
   EXPECT_EQ(c.box().lo.y(), c.world.arena.min_y_mm);
   const auto d = default_config();
   EXPECT_EQ(d.params.swarm_size, static_cast<int>(d.world.robots.size()));
-  EXPECT_EQ(d.params.variant, pso::Variant::inertia);
+  EXPECT_EQ(d.params.variant, pso::Variant::kInertia);
 }
 
 TEST(OptimizerConfig, SwarmSizeMustMatchTheRobots) {

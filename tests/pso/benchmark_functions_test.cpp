@@ -19,8 +19,8 @@ double rastrigin(const Eigen::Vector2d& p) {
 }
 
 std::vector<double> finals(const testing::Cost& f, double half_width, Confinement conf, int runs,
-                           Topology topology = Topology::adaptive_random) {
-  Params p = Params::spso(Variant::spso2011, topology);
+                           Topology topology = Topology::kAdaptiveRandom) {
+  Params p = Params::spso(Variant::kSpso2011, topology);
   p.v_max_mm = 2.0 * half_width;
   p.confinement = conf;
   p.stall_iterations = 200;
@@ -36,14 +36,14 @@ std::vector<double> finals(const testing::Cost& f, double half_width, Confinemen
 }
 
 TEST(Spso2011, SphereConvergesToTheOptimum) {
-  for (Confinement conf : {Confinement::spso, Confinement::paper}) {
+  for (Confinement conf : {Confinement::kSpso, Confinement::kPaper}) {
     const auto best = finals(sphere, 100.0, conf, 30);
     EXPECT_LT(*std::max_element(best.begin(), best.end()), 1e-20);
   }
 }
 
 TEST(Spso2011, RastriginFindsTheGlobalBasinMostOfTheTime) {
-  const auto best = finals(rastrigin, 5.12, Confinement::spso, 100);
+  const auto best = finals(rastrigin, 5.12, Confinement::kSpso, 100);
   const auto solved = std::count_if(best.begin(), best.end(), [](double b) { return b < 1e-6; });
   // 2-D Rastrigin has 120 local minima in the box; SPSO 2011 as Clerc publishes it (12
   // particles, adaptive random topology with K = 3) solves nearly every run.

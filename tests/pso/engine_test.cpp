@@ -28,7 +28,7 @@ void check_first_update(const Params& params, std::uint64_t seed) {
   std::vector<Eigen::Vector2d> x(n), v(n);
   for (int k = 0; k < n; ++k) {
     x[k] = {rng.uniform(0, 5000), rng.uniform(0, 5000)};
-    if (params.variant == Variant::spso2006) {
+    if (params.variant == Variant::kSpso2006) {
       v[k] = {(rng.uniform(0, 5000) - x[k].x()) / 2, (rng.uniform(0, 5000) - x[k].y()) / 2};
     } else {
       v[k] = {rng.uniform(-params.v_max_mm, params.v_max_mm),
@@ -49,14 +49,14 @@ void check_first_update(const Params& params, std::uint64_t seed) {
     r.r2 = {rng.u01(), rng.u01()};
     Eigen::Vector2d nv;
     switch (params.variant) {
-      case Variant::constriction:
+      case Variant::kConstriction:
         nv = velocity_constriction(v[k], x[k], x[k], x[best], constriction_k(params.c1 + params.c2),
                                    params.c1, params.c2, r);
         break;
-      case Variant::spso2006:
+      case Variant::kSpso2006:
         nv = velocity_spso2006(v[k], x[k], x[k], x[best], params.w, params.c, r);
         break;
-      case Variant::original:
+      case Variant::kOriginal:
         nv = velocity_inertia(v[k], x[k], x[k], x[best], 1.0, params.c1, params.c2, r);
         break;
       default:
@@ -75,7 +75,7 @@ TEST(Engine, InertiaFirstUpdateMatchesEquation5) {
 }
 TEST(Engine, OriginalFirstUpdateMatchesEquation3) {
   Params p;
-  p.variant = Variant::original;
+  p.variant = Variant::kOriginal;
   p.v_max_mm = 800.0;
   check_first_update(p, 7);
 }
@@ -83,12 +83,12 @@ TEST(Engine, ConstrictionFirstUpdateMatchesEquation7) {
   check_first_update(Params::constriction_factor(4.05, 1000.0), 11);
 }
 TEST(Engine, Spso2006FirstUpdateMatches) {
-  Params p = Params::spso(Variant::spso2006);
+  Params p = Params::spso(Variant::kSpso2006);
   check_first_update(p, 5);
 }
 
 TEST(Engine, Spso2011FirstUpdateMatches) {
-  const Params params = Params::spso(Variant::spso2011);
+  const Params params = Params::spso(Variant::kSpso2011);
   const std::uint64_t seed = 99;
   Engine e(params, kBox, seed);
   Rng rng(seed);
@@ -121,15 +121,15 @@ TEST(Engine, InertiaWeightDampsOncePerIteration) {
 }
 
 TEST(Engine, EveryStepObeysConstraints1And2) {
-  for (Variant variant : {Variant::original, Variant::inertia, Variant::constriction,
-                          Variant::spso2006, Variant::spso2011}) {
-    for (Confinement conf : {Confinement::paper, Confinement::spso}) {
-      Params p = variant == Variant::spso2006 || variant == Variant::spso2011
+  for (Variant variant : {Variant::kOriginal, Variant::kInertia, Variant::kConstriction,
+                          Variant::kSpso2006, Variant::kSpso2011}) {
+    for (Confinement conf : {Confinement::kPaper, Confinement::kSpso}) {
+      Params p = variant == Variant::kSpso2006 || variant == Variant::kSpso2011
                      ? Params::spso(variant)
                      : Params::inertia_weight(5.0, 700.0);
-      if (conf == Confinement::spso && p.variant == Variant::inertia) continue;
-      if (variant == Variant::original) p.variant = Variant::original;
-      if (variant == Variant::constriction) p = Params::constriction_factor(4.01, 700.0);
+      if (conf == Confinement::kSpso && p.variant == Variant::kInertia) continue;
+      if (variant == Variant::kOriginal) p.variant = Variant::kOriginal;
+      if (variant == Variant::kConstriction) p = Params::constriction_factor(4.01, 700.0);
       p.confinement = conf;
       p.max_iterations = 200;
       Engine e(p, kBox, 3);
@@ -165,7 +165,7 @@ TEST(Engine, StopsWhenGbestStallsForNIterations) {
   p.stall_iterations = 20;
   Engine e(p, kBox, 4);
   run_to_end(e, [](const Eigen::Vector2d&) { return 1.0; });  // nothing ever improves
-  EXPECT_EQ(e.stop_reason(), StopReason::stalled);
+  EXPECT_EQ(e.stop_reason(), StopReason::kStalled);
   EXPECT_EQ(e.completed_iterations(), 20);
   EXPECT_EQ(e.stall_count(), 20);
 }
@@ -176,20 +176,20 @@ TEST(Engine, StopsAtIterationCap) {
   Engine e(p, kBox, 4);
   int counter = 0;  // every sample better than the last: never stalls
   run_to_end(e, [&counter](const Eigen::Vector2d&) { return -static_cast<double>(++counter); });
-  EXPECT_EQ(e.stop_reason(), StopReason::iteration_cap);
+  EXPECT_EQ(e.stop_reason(), StopReason::kIterationCap);
   EXPECT_EQ(e.completed_iterations(), 7);
   EXPECT_EQ(e.gbest_cost(), -static_cast<double>(counter));
 }
 
 TEST(Engine, RefusesBadReportsWithoutThrowing) {
   Engine e(Params::inertia_weight(2.0), kBox, 4);
-  EXPECT_EQ(e.tell(-1, {0, 0}, 1.0), TellStatus::unknown_particle);
-  EXPECT_EQ(e.tell(5, {0, 0}, 1.0), TellStatus::unknown_particle);
-  EXPECT_EQ(e.tell(0, {0, 0}, std::nan("")), TellStatus::not_finite);
-  EXPECT_EQ(e.tell(0, e.target(0), 1.0), TellStatus::accepted);
-  EXPECT_EQ(e.tell(0, e.target(0), 1.0), TellStatus::already_reported);
+  EXPECT_EQ(e.tell(-1, {0, 0}, 1.0), TellStatus::kUnknownParticle);
+  EXPECT_EQ(e.tell(5, {0, 0}, 1.0), TellStatus::kUnknownParticle);
+  EXPECT_EQ(e.tell(0, {0, 0}, std::nan("")), TellStatus::kNotFinite);
+  EXPECT_EQ(e.tell(0, e.target(0), 1.0), TellStatus::kAccepted);
+  EXPECT_EQ(e.tell(0, e.target(0), 1.0), TellStatus::kAlreadyReported);
   e.mark_lost(1);
-  EXPECT_EQ(e.tell(1, e.target(1), 1.0), TellStatus::particle_lost);
+  EXPECT_EQ(e.tell(1, e.target(1), 1.0), TellStatus::kParticleLost);
   EXPECT_EQ(e.awaiting_count(), 3);
 }
 
@@ -206,7 +206,7 @@ TEST(Engine, LostRobotNoLongerBlocksOrIsAsked) {
   EXPECT_EQ(e.iteration(), 2);
   for (int k = 0; k < 4; ++k) e.mark_lost(k);
   EXPECT_TRUE(e.finished());
-  EXPECT_EQ(e.stop_reason(), StopReason::no_particles);
+  EXPECT_EQ(e.stop_reason(), StopReason::kNoParticles);
 }
 
 TEST(Engine, ShortMoveBecomesTheVelocity) {
@@ -227,7 +227,7 @@ TEST(Engine, ShortMoveBecomesTheVelocity) {
 }
 
 TEST(Engine, SameSeedSameRunDifferentSeedDifferentRun) {
-  const Params p = Params::spso(Variant::spso2011, Topology::adaptive_random);
+  const Params p = Params::spso(Variant::kSpso2011, Topology::kAdaptiveRandom);
   Engine a(p, kBox, 123), b(p, kBox, 123), c(p, kBox, 124);
   EXPECT_NE(a.target(0), c.target(0));  // another seed, another swarm
   const Eigen::Vector2d c_start = c.target(0);

@@ -24,21 +24,22 @@ double bumpy(const Eigen::Vector2d& p) {
 
 std::vector<Params> every_configuration() {
   std::vector<Params> all;
-  for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
-                    Variant::spso2011}) {
-    for (Topology t : {Topology::full, Topology::ring, Topology::adaptive_random}) {
-      for (Confinement c : {Confinement::paper, Confinement::spso}) {
-        const bool spso = v == Variant::spso2006 || v == Variant::spso2011;
-        if (c == Confinement::spso && !spso) continue;  // the SPSO variants' own rule only
-        Params p = v == Variant::constriction ? Params::constriction_factor(4.1, 400.0)
-                   : v == Variant::spso2006 || v == Variant::spso2011 ? Params::spso(v, t)
-                                                                      : Params::inertia_weight(3.0);
+  for (Variant v : {Variant::kOriginal, Variant::kInertia, Variant::kConstriction,
+                    Variant::kSpso2006, Variant::kSpso2011}) {
+    for (Topology t : {Topology::kFull, Topology::kRing, Topology::kAdaptiveRandom}) {
+      for (Confinement c : {Confinement::kPaper, Confinement::kSpso}) {
+        const bool spso = v == Variant::kSpso2006 || v == Variant::kSpso2011;
+        if (c == Confinement::kSpso && !spso) continue;  // the SPSO variants' own rule only
+        Params p = v == Variant::kConstriction ? Params::constriction_factor(4.1, 400.0)
+                   : v == Variant::kSpso2006 || v == Variant::kSpso2011
+                       ? Params::spso(v, t)
+                       : Params::inertia_weight(3.0);
         p.variant = v;
         p.topology = t;
         p.confinement = c;
-        p.swarm_size = t == Topology::adaptive_random ? 12 : 5;
+        p.swarm_size = t == Topology::kAdaptiveRandom ? 12 : 5;
         p.informants = 3;
-        if (v == Variant::original) p.w = 1.0;
+        if (v == Variant::kOriginal) p.w = 1.0;
         p.max_iterations = 200;
         all.push_back(p);
       }
@@ -63,7 +64,7 @@ TEST(FastPath, SameStateAsTellForEveryVariantAndTopology) {
           const Eigen::Vector2d t = by_tell.target(k);
           if (move) distance_tell += (t - by_tell.position(k)).norm();
           ++samples_tell;
-          ASSERT_EQ(by_tell.tell(k, t, bumpy(t)), TellStatus::accepted);
+          ASSERT_EQ(by_tell.tell(k, t, bumpy(t)), TellStatus::kAccepted);
         });
       }
       Engine fast(params, kBox, seed);
@@ -82,7 +83,7 @@ TEST(FastPath, SameStateAsTellForEveryVariantAndTopology) {
 }
 
 TEST(FastPath, RestartedEngineRunsLikeANewOne) {
-  const Params params = Params::spso(Variant::spso2011, Topology::adaptive_random);
+  const Params params = Params::spso(Variant::kSpso2011, Topology::kAdaptiveRandom);
   Engine reused(params, kBox, 5);
   double d = 0.0;
   int n = 0;

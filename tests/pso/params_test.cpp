@@ -24,7 +24,7 @@ std::string error_of(const std::string& text) {
 
 TEST(ParamsConfig, ReadsEachVariantWithPaperDefaults) {
   const Params inertia = from(R"({"variant": "inertia", "w": 3})");
-  EXPECT_EQ(inertia.variant, Variant::inertia);
+  EXPECT_EQ(inertia.variant, Variant::kInertia);
   EXPECT_EQ(inertia.swarm_size, 5);
   EXPECT_EQ(inertia.w, 3.0);
   EXPECT_EQ(inertia.w_damping, 0.95);
@@ -56,7 +56,7 @@ TEST(ParamsConfig, SurrogateKeysAndRanges) {
       R"({"variant": "surrogate", "kappa": 1.5, "distance_cost": 2, "noise_min": 0.2})",
       "exp.json");
   const Params p = params_from_config({ok}, kBox);
-  EXPECT_EQ(p.variant, Variant::surrogate);
+  EXPECT_EQ(p.variant, Variant::kSurrogate);
   EXPECT_EQ(p.kappa, 1.5);
   EXPECT_EQ(p.distance_cost, 2.0);
   EXPECT_EQ(p.noise_min, 0.2);
@@ -122,7 +122,7 @@ TEST(ParamsValidate, EachProblemNamesTheParameter) {
   p.w_damping = 1.5;
   cases.push_back({"w_damping", p});
   p = Params::spso();
-  p.topology = Topology::adaptive_random;
+  p.topology = Topology::kAdaptiveRandom;
   p.informants = 0;
   cases.push_back({"informants", p});
   p = Params::inertia_weight();

@@ -44,16 +44,16 @@ TEST(Snapshot, ConstrictionRoundTripContinuesIdentically) {
   expect_same_continuation(Params::constriction_factor(4.05));
 }
 TEST(Snapshot, AdaptiveRandomSpso2011RoundTripContinuesIdentically) {
-  Params p = Params::spso(Variant::spso2011, Topology::adaptive_random);
-  p.confinement = Confinement::spso;
+  Params p = Params::spso(Variant::kSpso2011, Topology::kAdaptiveRandom);
+  p.confinement = Confinement::kSpso;
   expect_same_continuation(p);
 }
 TEST(Snapshot, RingSpso2006RoundTripContinuesIdentically) {
-  expect_same_continuation(Params::spso(Variant::spso2006, Topology::ring));
+  expect_same_continuation(Params::spso(Variant::kSpso2006, Topology::kRing));
 }
 
 TEST(Snapshot, ALargeRingSwarmRoundTripsWithMasksOfSeveralWords) {
-  Params p = Params::spso(Variant::spso2006, Topology::ring);
+  Params p = Params::spso(Variant::kSpso2006, Topology::kRing);
   p.swarm_size = 300;  // informant masks of 5 words; the lost robot sits in the fourth
   Engine a(p, kBox, 11);
   testing::step(a, bumpy);

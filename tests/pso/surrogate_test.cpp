@@ -33,7 +33,7 @@ TEST(Surrogate, FindsTheMaximumWithinConstraints) {
                   e.target(k).y() <= 5000);
     }
   }
-  EXPECT_EQ(e.stop_reason(), StopReason::stalled);
+  EXPECT_EQ(e.stop_reason(), StopReason::kStalled);
   EXPECT_LT(e.gbest_cost(), 29.5);
   EXPECT_LT((e.source_estimate() - Eigen::Vector2d(3600, 1400)).norm(), 500.0);
   EXPECT_EQ(e.surrogate_model().size(), 5 * (e.completed_iterations() + 1));
@@ -53,7 +53,7 @@ TEST(Surrogate, ReportOrderDoesNotMatter) {
 }
 
 TEST(Surrogate, FastPathMatchesTell) {
-  const Params p = Params::surrogate_search(Acquisition::ei);
+  const Params p = Params::surrogate_search(Acquisition::kEi);
   Engine a(p, kBox, 3), b(p, kBox, 3);
   testing::run_to_end(a, bumpy);
   double distance = 0;
@@ -112,7 +112,7 @@ TEST(Surrogate, BadParametersNameTheField) {
   ASSERT_TRUE(find_problem(p, kBox).has_value());
   EXPECT_EQ(find_problem(p, kBox)->field, "length_scale_max");
   p = Params::surrogate_search();
-  p.topology = Topology::ring;
+  p.topology = Topology::kRing;
   EXPECT_EQ(find_problem(p, kBox)->field, "topology");
 }
 

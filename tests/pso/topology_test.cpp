@@ -74,7 +74,7 @@ TEST(Topology, AdaptiveRandomInformsItselfAndAtMostKOthers) {
 }
 
 TEST(Topology, AdaptiveRandomRedrawnOnlyAfterAnIterationWithoutImprovement) {
-  Params p = Params::spso(Variant::spso2011, Topology::adaptive_random);
+  Params p = Params::spso(Variant::kSpso2011, Topology::kAdaptiveRandom);
   Engine e(p, Box{{0, 0}, {5000, 5000}}, 17);
   auto links_of = [&e] {
     std::vector<Mask> m;

@@ -40,7 +40,7 @@ TEST(McapRecording, ARealSearchReadsBackThroughTheFieldsReadersAsInSqlite) {
                     {}, dir.file("export-mcap"));
   ASSERT_EQ(mcap.wait(std::chrono::seconds(60)), 0) << mcap.err();
 
-  swarm::recording::Recording rec(sqlite, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(sqlite, swarm::recording::Recording::Mode::kReadOnly);
   const auto counts = rec.counts_by_topic();
   for (const auto& file : {live_mcap, dir.file("exported.mcap")}) {
     const auto summary = check_with_field_readers(dir, file, dir.file("expected.jsonl"),

@@ -38,7 +38,7 @@ std::string make_version1(const swarm::test::TempDir& dir) {
 TEST(RecordingSchema, AVersion1FileIsReadWithEmptyIdl) {
   swarm::test::TempDir dir;
   const auto file = make_version1(dir);
-  Recording rec(file, Recording::Mode::ReadOnly);
+  Recording rec(file, Recording::Mode::kReadOnly);
   const auto topics = rec.topics();
   ASSERT_EQ(topics.size(), 1u);
   EXPECT_EQ(topics[0].name, "rt/swarm/clock");
@@ -55,11 +55,11 @@ TEST(RecordingSchema, AVersion1FileOpenedForAppendingGainsTheIdlColumn) {
   swarm::test::TempDir dir;
   const auto file = make_version1(dir);
   {
-    Recording rec(file, Recording::Mode::Append);
+    Recording rec(file, Recording::Mode::kAppend);
     rec.topic_id("rt/swarm/clock", "swarm::msg::dds_::ClockTick_", "struct ClockTick {};");
     rec.topic_id("rt/swarm/poses", "swarm::msg::dds_::RobotPose_", "struct RobotPose {};");
   }
-  Recording rec(file, Recording::Mode::ReadOnly);
+  Recording rec(file, Recording::Mode::kReadOnly);
   const auto topics = rec.topics();
   ASSERT_EQ(topics.size(), 2u);
   EXPECT_EQ(topics[0].idl, "struct ClockTick {};");
@@ -71,10 +71,10 @@ TEST(RecordingSchema, ANewFileStoresEachTopicsIdl) {
   swarm::test::TempDir dir;
   const auto file = dir.file("v2.sqlite");
   {
-    Recording rec(file, Recording::Mode::Create);
+    Recording rec(file, Recording::Mode::kCreate);
     rec.topic_id("rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", "struct RssiSample {};");
   }
-  Recording rec(file, Recording::Mode::ReadOnly);
+  Recording rec(file, Recording::Mode::kReadOnly);
   ASSERT_EQ(rec.topics().size(), 1u);
   EXPECT_EQ(rec.topics()[0].idl, "struct RssiSample {};");
 }

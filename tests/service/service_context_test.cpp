@@ -58,7 +58,7 @@ TEST(ServiceContext, HealthIsPublishedUnderTheRoleWithItsBackendAndRunId) {
           seen = true;
         }
       });
-  context.health.set(swarm::service::HealthLevel::Ok, "probing");  // transient local: kept
+  context.health.set(swarm::service::HealthLevel::kOk, "probing");  // transient local: kept
   EXPECT_TRUE(swarm::dds::wait_until([&] { return seen.load(); }, std::chrono::seconds(10)));
 }
 

@@ -44,7 +44,7 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
   const auto expected = workspace.run(swarm::pso::run_seed(seed, 0), &trace);
 
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   // Executed positions: the sample of robot k (k-th in the world) at iteration i.
   std::map<int, std::map<int, Eigen::Vector2d>> sampled;  // robot index -> iteration -> position
   rec.for_each_message("", {"rt/swarm/rssi"}, [&](const swarm::recording::MessageRow& r) {

@@ -63,7 +63,7 @@ TEST(Emulated, AShortSearchThroughTheRealDeviceBackendsIsRecorded) {
   EXPECT_NE(emulator.err().find("robot command(s) delivered"), std::string::npos) << emulator.err();
 
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   const std::string run_id = run.result["run_id"];
   // Iterations advanced.
   const auto states = swarm_states(rec);
@@ -134,7 +134,7 @@ TEST(Emulated, AMixedSwarmRecordsWhichRobotWasRealAndWhichSimulated) {
   EXPECT_EQ(run.result["iterations"].get<int>(), 3) << run.out;
 
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   const std::string run_id = run.result["run_id"];
   std::map<int, std::set<std::string>> status_backend, pose_source, rssi_source;
   auto collect = [&](const char* topic, const char* field,
@@ -249,7 +249,7 @@ TEST(Emulated, Strategy2RobotsMeasureTheirWalkAndLeaveAtTheirStrongestReading) {
   ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
 
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   using Key = std::pair<int, int>;  // (robot, iteration)
   std::map<Key, nlohmann::json> walks;
   std::map<Key, std::map<int, nlohmann::json>> readings;  // by walk point

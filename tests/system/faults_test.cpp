@@ -46,7 +46,7 @@ TEST(Faults, ARobotThatDiesIsMarkedLostAndTheSearchFinishesWithTheOthers) {
   EXPECT_TRUE(run.result["completed"].get<bool>());
   EXPECT_EQ(run.result["lost_robots"], nlohmann::json::array({3}));
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   const auto states = swarm_states(rec);
   ASSERT_FALSE(states.empty());
   const auto& last = states.rbegin()->second;
@@ -114,7 +114,7 @@ TEST(Faults, StoppedLocalizationStopsEveryRobotWithin500msAndTheyResume) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(run.result["completed"].get<bool>());
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   // The last pose before the freeze; from it the gateway has 500 ms to hold every robot. It
   // halts them all at once (its health turns ERROR "robots stopped: stale poses ..."); a robot
   // that was driving then reports STOPPED, one at rest keeps its state (ARRIVED carries the
@@ -184,7 +184,7 @@ TEST(Faults, KilledRecorderLeavesASoundFileWithEverythingUpToTheKill) {
     if (!wait_for_iteration(dir, 3, 60s)) return;
     {
       swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
-                                      swarm::recording::Recording::Mode::ReadOnly);
+                                      swarm::recording::Recording::Mode::kReadOnly);
       iteration_seen = swarm_states(rec).rbegin()->first;
     }
     const pid_t pid = find_process(run_dir(dir) + "/config/recorder.json");
@@ -194,7 +194,7 @@ TEST(Faults, KilledRecorderLeavesASoundFileWithEverythingUpToTheKill) {
   EXPECT_NE(run.exit_code, 0) << "the run stops when its recorder dies (restart is off)";
   EXPECT_NE(run.err.find("recorder exited with code -9"), std::string::npos) << run.err;
   swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   const auto states = swarm_states(rec);
   ASSERT_FALSE(states.empty());

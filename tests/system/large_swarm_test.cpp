@@ -26,7 +26,7 @@ TEST(LargeSwarm, AHundredRobotsOnALargerArenaFinishTheSearchWithNoneLost) {
   EXPECT_GT(run.result["iterations"].get<int>(), 0);
   // Every robot reported in every iteration: the final swarm state holds all 100, none lost.
   swarm::recording::Recording rec(run_dir(dir) + "/recording.sqlite",
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   const auto states = swarm_states(rec);
   ASSERT_FALSE(states.empty());
   const auto& last = states.rbegin()->second;

@@ -61,7 +61,7 @@ TEST_P(RecordingComplete, EveryAcceptedSampleAndEveryPlannedFromArrivalIsRecorde
   ASSERT_TRUE(run.result["completed"].get<bool>()) << run.out;
   const std::string run_id = run.result["run_id"];
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   const auto samples = positions_of(rec, run_id, "rt/swarm/rssi");
   const auto arrivals = positions_of(rec, run_id, "rt/swarm/robot_status", "ROBOT_ARRIVED");
 

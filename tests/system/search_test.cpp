@@ -31,7 +31,7 @@ TEST(Search, DefaultLaunchFileFindsTheSourceAndRecordsTheRun) {
   EXPECT_NE(run.out.find("source estimate:"), std::string::npos) << run.out;
 
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   const auto counts = rec.counts_by_topic();
   for (const char* topic :
@@ -79,7 +79,7 @@ TEST(Search, TheSameSeedGivesTheSameSearchAndPlansStartWhereTheRobotsStopped) {
   }
 
   swarm::recording::Recording rec(first.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   std::map<std::pair<std::int64_t, int>, std::pair<double, double>> arrived;  // (robot, iteration)
   rec.for_each_message(first.result["run_id"], {"rt/swarm/robot_status"},
                        [&](const swarm::recording::MessageRow& r) {

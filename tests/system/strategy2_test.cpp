@@ -32,7 +32,7 @@ TEST(Strategy2, TheSimLoopLeavesEveryObstacleWhereInProcessBug1Does) {
   auto run = run_launch(dir, launch, 40);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   swarm::recording::Recording rec(run.result["recording"].get<std::string>(),
-                                  swarm::recording::Recording::Mode::ReadOnly);
+                                  swarm::recording::Recording::Mode::kReadOnly);
   std::map<int, nlohmann::json> targets, plans;  // iteration -> message
   std::map<std::pair<int, int>, V> executed;     // (robot, iteration) -> sample position
   std::map<std::pair<int, int>, int> readings;   // (robot, iteration) -> walk readings

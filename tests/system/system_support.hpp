@@ -120,7 +120,7 @@ inline bool wait_for_iteration(const TempDir& dir, int iteration, std::chrono::s
     if (!rd.empty() && std::ifstream(rd + "/recording.sqlite").good()) {
       try {
         swarm::recording::Recording rec(rd + "/recording.sqlite",
-                                        swarm::recording::Recording::Mode::ReadOnly);
+                                        swarm::recording::Recording::Mode::kReadOnly);
         const auto states = swarm_states(rec);
         if (!states.empty() && states.rbegin()->first >= iteration) return true;
       } catch (const std::exception&) {
@@ -168,7 +168,7 @@ inline std::map<int, std::string> last_robot_states(const swarm::recording::Reco
 /// recorder closed it (no write-ahead log left, the run's end stamped) and its last iteration is
 /// whole. Non-fatal expectations.
 inline void expect_sound_recording(const std::string& file) {
-  swarm::recording::Recording rec(file, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(file, swarm::recording::Recording::Mode::kReadOnly);
   EXPECT_EQ(rec.integrity_check(), "ok");
   EXPECT_FALSE(std::filesystem::exists(file + "-wal")) << "the recorder closed its file cleanly";
   const auto runs = rec.runs();
@@ -185,7 +185,7 @@ inline void expect_sound_recording(const std::string& file) {
 /// to: the gateway halted them all before it went, and the recorder recorded that.
 inline void expect_sound_recording_of_stopped_robots(const std::string& file) {
   expect_sound_recording(file);
-  swarm::recording::Recording rec(file, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(file, swarm::recording::Recording::Mode::kReadOnly);
   const auto last = last_robot_states(rec);
   EXPECT_FALSE(last.empty());
   std::map<std::string, int> counts;

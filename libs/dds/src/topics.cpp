@@ -4,11 +4,11 @@ namespace swarm::dds {
 
 const char* writer_profile(QosKind kind) {
   switch (kind) {
-    case QosKind::Sensor:
+    case QosKind::kSensor:
       return "sensor_writer";
-    case QosKind::Command:
+    case QosKind::kCommand:
       return "command_writer";
-    case QosKind::State:
+    case QosKind::kState:
       return "state_writer";
   }
   return "command_writer";
@@ -16,11 +16,11 @@ const char* writer_profile(QosKind kind) {
 
 const char* reader_profile(QosKind kind) {
   switch (kind) {
-    case QosKind::Sensor:
+    case QosKind::kSensor:
       return "sensor_reader";
-    case QosKind::Command:
+    case QosKind::kCommand:
       return "command_reader";
-    case QosKind::State:
+    case QosKind::kState:
       return "state_reader";
   }
   return "command_reader";
@@ -28,42 +28,43 @@ const char* reader_profile(QosKind kind) {
 
 const char* observer_reader_profile(QosKind kind) {
   switch (kind) {
-    case QosKind::Sensor:
+    case QosKind::kSensor:
       return "observer_sensor_reader";
-    case QosKind::Command:
+    case QosKind::kCommand:
       return "observer_command_reader";
-    case QosKind::State:
+    case QosKind::kState:
       return "observer_state_reader";
   }
   return "observer_command_reader";
 }
 
 namespace topics {
-const TopicSpec kPoses{"rt/swarm/poses", "swarm::msg::dds_::RobotPose_", QosKind::Sensor,
+const TopicSpec kPoses{"rt/swarm/poses", "swarm::msg::dds_::RobotPose_", QosKind::kSensor,
                        "robot poses from localization (mm, rad), ~100 Hz per robot"};
 const TopicSpec kGroundTruth{"rt/swarm/sim/ground_truth", "swarm::msg::dds_::RobotPose_",
-                             QosKind::Sensor, "simulated robots' true poses (sim gateway)"};
+                             QosKind::kSensor, "simulated robots' true poses (sim gateway)"};
 // Targets, plans and samples are state, not commands: transient local with the latest per instance,
 // so a service restarted mid-run receives where the run is at once (docs/protocol.md, Restarts).
-const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::State,
+const TopicSpec kRssi{"rt/swarm/rssi", "swarm::msg::dds_::RssiSample_", QosKind::kState,
                       "RSSI samples (dBm) at executed positions, one per robot per iteration"};
 // Readings at the stops of Strategy 2's walks; the gateway decides the leave point from them.
 const TopicSpec kBoundaryRssi{
-    "rt/swarm/boundary_rssi", "swarm::msg::dds_::RssiSample_", QosKind::Command,
+    "rt/swarm/boundary_rssi", "swarm::msg::dds_::RssiSample_", QosKind::kCommand,
     "RSSI samples (dBm) at the stops of Strategy 2's walks round obstacles"};
-const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_", QosKind::State,
+const TopicSpec kTargets{"rt/swarm/targets", "swarm::msg::dds_::IterationTargets_", QosKind::kState,
                          "per-iteration PSO targets from the optimizer"};
-const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::State,
+const TopicSpec kPlans{"rt/swarm/plans", "swarm::msg::dds_::IterationPlan_", QosKind::kState,
                        "collision-free plans from the planner"};
 const TopicSpec kRobotStatus{"rt/swarm/robot_status", "swarm::msg::dds_::RobotStatus_",
-                             QosKind::State, "robot status from the gateway (arrived, faults)"};
-const TopicSpec kSwarmState{"rt/swarm/swarm_state", "swarm::msg::dds_::SwarmState_", QosKind::State,
+                             QosKind::kState, "robot status from the gateway (arrived, faults)"};
+const TopicSpec kSwarmState{"rt/swarm/swarm_state", "swarm::msg::dds_::SwarmState_",
+                            QosKind::kState,
                             "optimizer state: iteration, pbest, gbest, termination"};
-const TopicSpec kRunConfig{"rt/swarm/run_config", "swarm::msg::dds_::RunConfig_", QosKind::State,
+const TopicSpec kRunConfig{"rt/swarm/run_config", "swarm::msg::dds_::RunConfig_", QosKind::kState,
                            "the run's configuration, seed and software version"};
-const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", QosKind::State,
+const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", QosKind::kState,
                         "service health, one instance per service"};
-const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind::Sensor,
+const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind::kSensor,
                        "simulation clock"};
 }  // namespace topics
 

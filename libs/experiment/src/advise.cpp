@@ -83,7 +83,7 @@ std::vector<AdviceCandidate> advice_candidates(
   }
   out.push_back({"surrogate", "surrogate ucb n=5", pso::Params::surrogate_search()});
   out.push_back(
-      {"surrogate", "surrogate ei n=5", pso::Params::surrogate_search(pso::Acquisition::ei)});
+      {"surrogate", "surrogate ei n=5", pso::Params::surrogate_search(pso::Acquisition::kEi)});
   add_sweep(out);
   for (const auto& c : out) pso::validate(c.params, search_box(*field));
   return out;

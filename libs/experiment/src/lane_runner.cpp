@@ -367,11 +367,11 @@ SWARM_AVX2 void update_swarm(const SetConstants& s, LaneState& st, unsigned live
 bool LaneRunner::applies(const pso::Params& params) {
   using pso::Variant;
   const bool variant_ok =
-      params.variant == Variant::original || params.variant == Variant::inertia ||
-      params.variant == Variant::constriction || params.variant == Variant::spso2006 ||
-      params.variant == Variant::spso2011;
+      params.variant == Variant::kOriginal || params.variant == Variant::kInertia ||
+      params.variant == Variant::kConstriction || params.variant == Variant::kSpso2006 ||
+      params.variant == Variant::kSpso2011;
   return variant_ok && params.swarm_size <= kMaxN &&
-         params.topology != pso::Topology::adaptive_random && __builtin_cpu_supports("avx2");
+         params.topology != pso::Topology::kAdaptiveRandom && __builtin_cpu_supports("avx2");
 }
 
 LaneRunner::LaneRunner(const pso::Params& params, const field::GridField& grid,
@@ -379,14 +379,14 @@ LaneRunner::LaneRunner(const pso::Params& params, const field::GridField& grid,
     : seeder_(params, search_box(grid), 0), state_(std::make_unique<LaneState>()) {
   auto s = std::make_unique<SetConstants>();
   s->n = params.swarm_size;
-  s->full = params.topology == pso::Topology::full;
-  s->constriction = params.variant == pso::Variant::constriction;
-  s->spso2011 = params.variant == pso::Variant::spso2011;
+  s->full = params.topology == pso::Topology::kFull;
+  s->constriction = params.variant == pso::Variant::kConstriction;
+  s->spso2011 = params.variant == pso::Variant::kSpso2011;
   s->c = params.c;
-  s->damping = params.variant == pso::Variant::inertia;
-  s->clamp = params.confinement == pso::Confinement::spso;
-  s->clamp_factor = params.variant == pso::Variant::spso2006 ? 0.0 : -0.5;
-  const bool spso = params.variant == pso::Variant::spso2006;
+  s->damping = params.variant == pso::Variant::kInertia;
+  s->clamp = params.confinement == pso::Confinement::kSpso;
+  s->clamp_factor = params.variant == pso::Variant::kSpso2006 ? 0.0 : -0.5;
+  const bool spso = params.variant == pso::Variant::kSpso2006;
   s->c1 = spso ? params.c : params.c1;
   s->c2 = spso ? params.c : params.c2;
   s->k_factor = s->constriction ? pso::constriction_k(params.c1 + params.c2) : 1.0;
@@ -415,7 +415,7 @@ void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
     e.restart(seeds[i]);
     for (int k = 0; k < n; ++k) {
       const Eigen::Vector2d at = e.target(k);
-      if (e.tell(k, at, scalar_cost(s, at)) != pso::TellStatus::accepted) {
+      if (e.tell(k, at, scalar_cost(s, at)) != pso::TellStatus::kAccepted) {
         out[i].samples = -1;  // a non-finite reading: the scalar path handles it
         return false;
       }
@@ -477,9 +477,9 @@ void LaneRunner::run(const std::uint64_t* seeds, int count, RunResult* out) {
       st->completed[j] = st->iteration[j];
       st->stall[j] = (improved >> j & 1u) ? 0 : st->stall[j] + 1;
       if (st->stall[j] >= s.stall_iterations) {
-        stop[j] = pso::StopReason::stalled;
+        stop[j] = pso::StopReason::kStalled;
       } else if (st->iteration[j] >= s.max_iterations) {
-        stop[j] = pso::StopReason::iteration_cap;
+        stop[j] = pso::StopReason::kIterationCap;
       } else {
         ++st->iteration[j];
         continue;

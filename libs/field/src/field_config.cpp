@@ -19,9 +19,9 @@ FieldPtr survey_from(const ConfigNode& n, const std::filesystem::path& base_dir)
   o.grid_step_mm = n.number("grid_step_mm", o.grid_step_mm, 1.0, 1000.0);
   const std::string method =
       n.string("method", "gaussian_kernel", {"gaussian_kernel", "idw", "nearest"});
-  o.method = method == "idw"       ? Interpolation::idw
-             : method == "nearest" ? Interpolation::nearest
-                                   : Interpolation::gaussian_kernel;
+  o.method = method == "idw"       ? Interpolation::kIdw
+             : method == "nearest" ? Interpolation::kNearest
+                                   : Interpolation::kGaussianKernel;
   o.neighbours = static_cast<int>(n.integer("neighbours", o.neighbours, 1, 256));
   o.kernel_sigma_mm = n.number("kernel_sigma_mm", o.kernel_sigma_mm, 1.0, 1e5);
   o.idw_power = n.number("idw_power", o.idw_power, 0.1, 10.0);

@@ -64,15 +64,15 @@ double SpotInterpolator::estimate(const Eigen::Vector2d& p, const Eigen::Vector2
   const auto& values = impl_->spots.mean_rssi_dbm;
   // Only called while building grids and in cross-validation, never in a PSO loop.
   thread_local std::vector<std::pair<double, int>> near;
-  const int k = opt.method == Interpolation::nearest ? 1 : opt.neighbours;
+  const int k = opt.method == Interpolation::kNearest ? 1 : opt.neighbours;
   impl_->index.k_nearest(p, k, excluded_centre, exclusion_radius_mm, near);
   if (near.empty()) return std::nan("");
-  if (opt.method == Interpolation::nearest) return values[near.front().second];
+  if (opt.method == Interpolation::kNearest) return values[near.front().second];
   // IDW's weight is infinite on a spot: it passes through it exactly.
-  if (opt.method == Interpolation::idw && near.front().first < 1e-12)
+  if (opt.method == Interpolation::kIdw && near.front().first < 1e-12)
     return values[near.front().second];
   double weight_sum = 0.0, value_sum = 0.0;
-  if (opt.method == Interpolation::idw) {
+  if (opt.method == Interpolation::kIdw) {
     for (const auto& [d2, i] : near) {
       const double w = std::pow(d2, -0.5 * opt.idw_power);
       weight_sum += w;
@@ -159,11 +159,11 @@ FieldPtr grid_as_is(const SurveySpots& spots, const std::string& description) {
 
 std::string method_name(Interpolation m) {
   switch (m) {
-    case Interpolation::gaussian_kernel:
+    case Interpolation::kGaussianKernel:
       return "gaussian_kernel";
-    case Interpolation::idw:
+    case Interpolation::kIdw:
       return "idw";
-    case Interpolation::nearest:
+    case Interpolation::kNearest:
       return "nearest";
   }
   return "?";

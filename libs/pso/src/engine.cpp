@@ -13,13 +13,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string_view to_string(StopReason r) {
   switch (r) {
-    case StopReason::running:
+    case StopReason::kRunning:
       return "running";
-    case StopReason::stalled:
+    case StopReason::kStalled:
       return "stalled";
-    case StopReason::iteration_cap:
+    case StopReason::kIterationCap:
       return "iteration_cap";
-    case StopReason::no_particles:
+    case StopReason::kNoParticles:
       return "no_particles";
   }
   return "?";
@@ -27,17 +27,17 @@ std::string_view to_string(StopReason r) {
 
 std::string_view to_string(TellStatus s) {
   switch (s) {
-    case TellStatus::accepted:
+    case TellStatus::kAccepted:
       return "accepted";
-    case TellStatus::unknown_particle:
+    case TellStatus::kUnknownParticle:
       return "unknown particle";
-    case TellStatus::particle_lost:
+    case TellStatus::kParticleLost:
       return "particle lost";
-    case TellStatus::already_reported:
+    case TellStatus::kAlreadyReported:
       return "already reported in this iteration";
-    case TellStatus::not_finite:
+    case TellStatus::kNotFinite:
       return "position or cost not finite";
-    case TellStatus::run_finished:
+    case TellStatus::kRunFinished:
       return "run finished";
   }
   return "?";
@@ -47,7 +47,8 @@ Engine::Engine(const Params& params, const Box& box, std::uint64_t seed)
     : params_(params), box_(box) {
   validate(params_, box_);
   n_ = params_.swarm_size;
-  if (params_.variant == Variant::constriction) k_factor_ = constriction_k(params_.c1 + params_.c2);
+  if (params_.variant == Variant::kConstriction)
+    k_factor_ = constriction_k(params_.c1 + params_.c2);
   x_.resize(n_);
   v_.resize(n_);
   p_.resize(n_);
@@ -72,10 +73,10 @@ void Engine::initialise() {
     for (int d = 0; d < 2; ++d) x[d] = rng_.uniform(box_.lo[d], box_.hi[d]);
     Eigen::Vector2d v;
     switch (params_.variant) {
-      case Variant::spso2011:  // v_d ~ U(min_d - x_d, max_d - x_d)
+      case Variant::kSpso2011:  // v_d ~ U(min_d - x_d, max_d - x_d)
         for (int d = 0; d < 2; ++d) v[d] = rng_.uniform(box_.lo[d] - x[d], box_.hi[d] - x[d]);
         break;
-      case Variant::spso2006:  // v = (U(min, max) - x) / 2
+      case Variant::kSpso2006:  // v = (U(min, max) - x) / 2
         for (int d = 0; d < 2; ++d) v[d] = (rng_.uniform(box_.lo[d], box_.hi[d]) - x[d]) / 2.0;
         break;
       default:  // the paper: "within given bound"; we use v_d ~ U(-v_max, v_max)
@@ -88,31 +89,32 @@ void Engine::initialise() {
     pcost_[k] = kInf;
     target_[k] = x;
   }
-  if (params_.topology == Topology::adaptive_random) {
+  if (params_.topology == Topology::kAdaptiveRandom) {
     draw_random_links(n_, params_.informants, rng_, links_);
   } else {
     links_ = make_links(params_.topology, n_, params_.informants, rng_);
   }
-  if (params_.variant == Variant::surrogate) surrogate_.reset(params_, box_);
+  if (params_.variant == Variant::kSurrogate) surrogate_.reset(params_, box_);
   lost_mask_ = Mask{};
   awaiting_mask_ = all_mask_;
   started_mask_ = all_mask_;
   gbest_pos_ = box_.lo;
   gbest_cost_ = kInf;
   gbest_index_ = -1;
-  w_ = params_.variant == Variant::original || params_.variant == Variant::constriction ? 1.0
-                                                                                        : params_.w;
+  w_ = params_.variant == Variant::kOriginal || params_.variant == Variant::kConstriction
+           ? 1.0
+           : params_.w;
   stall_ = 0;
   iteration_ = 0;
   completed_ = -1;
-  stop_ = StopReason::running;
+  stop_ = StopReason::kRunning;
 }
 
 TellStatus Engine::refuse_tell(int k) const {
-  if (stop_ != StopReason::running) return TellStatus::run_finished;
-  if (k < 0 || k >= n_) return TellStatus::unknown_particle;
-  if (!live(k)) return TellStatus::particle_lost;
-  return TellStatus::already_reported;
+  if (stop_ != StopReason::kRunning) return TellStatus::kRunFinished;
+  if (k < 0 || k >= n_) return TellStatus::kUnknownParticle;
+  if (!live(k)) return TellStatus::kParticleLost;
+  return TellStatus::kAlreadyReported;
 }
 
 int Engine::awaiting_count() const { return awaiting_mask_.count(); }
@@ -123,9 +125,9 @@ void Engine::mark_lost(int k) {
   const bool was_awaited = awaiting(k);
   awaiting_mask_.reset(k);
   if (was_awaited) started_mask_.reset(k);
-  if (stop_ != StopReason::running) return;
+  if (stop_ != StopReason::kRunning) return;
   if (lost_mask_ == all_mask_) {
-    stop_ = StopReason::no_particles;
+    stop_ = StopReason::kNoParticles;
     if (completed_ < iteration_ - 1) completed_ = iteration_ - 1;
     return;
   }
@@ -133,7 +135,7 @@ void Engine::mark_lost(int k) {
 }
 
 void Engine::complete_iteration() {
-  if (params_.variant == Variant::surrogate) surrogate_.add(x_, cost_, started_mask_);
+  if (params_.variant == Variant::kSurrogate) surrogate_.add(x_, cost_, started_mask_);
   // Gbest from all Pbests at once (lost particles' memory included); ties go to the lower index.
   int best = -1;
   double best_cost = gbest_cost_;
@@ -152,14 +154,14 @@ void Engine::complete_iteration() {
   completed_ = iteration_;
   if (iteration_ > 0) stall_ = improved ? 0 : stall_ + 1;
   if (stall_ >= params_.stall_iterations) {
-    stop_ = StopReason::stalled;
+    stop_ = StopReason::kStalled;
     return;
   }
   if (iteration_ >= params_.max_iterations) {
-    stop_ = StopReason::iteration_cap;
+    stop_ = StopReason::kIterationCap;
     return;
   }
-  if (!improved && params_.topology == Topology::adaptive_random) {
+  if (!improved && params_.topology == Topology::kAdaptiveRandom) {
     draw_random_links(n_, params_.informants, rng_, links_);
   }
   ++iteration_;
@@ -169,14 +171,14 @@ void Engine::complete_iteration() {
 }
 
 Eigen::Vector2d Engine::source_estimate() const {
-  if (params_.variant == Variant::surrogate && surrogate_.model().size() > 0) {
+  if (params_.variant == Variant::kSurrogate && surrogate_.model().size() > 0) {
     return surrogate_.estimate();
   }
   return gbest_pos_;
 }
 
 int Engine::lbest_index(int k) const {
-  if (params_.topology == Topology::full) return gbest_index_;
+  if (params_.topology == Topology::kFull) return gbest_index_;
   int best = k;
   double best_cost = pcost_[k];
   links_.informants_of[static_cast<std::size_t>(k)].for_each([&](int i) {
@@ -190,29 +192,29 @@ int Engine::lbest_index(int k) const {
 
 void Engine::compute_targets() {
   // One loop per (variant, confinement), so the per-particle code has no branches on either.
-  const bool clamp = params_.confinement == Confinement::spso;
+  const bool clamp = params_.confinement == Confinement::kSpso;
   switch (params_.variant) {
-    case Variant::original:
-    case Variant::inertia:
-      update_swarm<Variant::inertia, Confinement::paper>();
+    case Variant::kOriginal:
+    case Variant::kInertia:
+      update_swarm<Variant::kInertia, Confinement::kPaper>();
       break;
-    case Variant::constriction:
-      update_swarm<Variant::constriction, Confinement::paper>();
+    case Variant::kConstriction:
+      update_swarm<Variant::kConstriction, Confinement::kPaper>();
       break;
-    case Variant::spso2006:
-      clamp ? update_swarm<Variant::spso2006, Confinement::spso>()
-            : update_swarm<Variant::spso2006, Confinement::paper>();
+    case Variant::kSpso2006:
+      clamp ? update_swarm<Variant::kSpso2006, Confinement::kSpso>()
+            : update_swarm<Variant::kSpso2006, Confinement::kPaper>();
       break;
-    case Variant::spso2011:
-      clamp ? update_swarm<Variant::spso2011, Confinement::spso>()
-            : update_swarm<Variant::spso2011, Confinement::paper>();
+    case Variant::kSpso2011:
+      clamp ? update_swarm<Variant::kSpso2011, Confinement::kSpso>()
+            : update_swarm<Variant::kSpso2011, Confinement::kPaper>();
       break;
-    case Variant::surrogate:
+    case Variant::kSurrogate:
       surrogate_.plan(x_, lost_mask_, gbest_cost_, gbest_pos_, target_);
       break;
   }
   // Eq. (6): the damping is applied once per iteration, after the velocity update.
-  if (params_.variant == Variant::inertia) w_ *= params_.w_damping;
+  if (params_.variant == Variant::kInertia) w_ *= params_.w_damping;
 }
 
 template <Variant V, Confinement C>
@@ -226,7 +228,7 @@ void Engine::update_swarm() {
   // and the coefficients are read once, before the loop.
   Rng rng = rng_;
   const double v_max = params_.v_max_mm;
-  const bool full = params_.topology == Topology::full;
+  const bool full = params_.topology == Topology::kFull;
   const double w = w_, k_factor = k_factor_, c1 = params_.c1, c2 = params_.c2, c = params_.c;
   const Box box = box_;
   const Mask lost = lost_mask_;
@@ -241,7 +243,7 @@ void Engine::update_swarm() {
     const Eigen::Vector2d& p = ps[k];
     const Eigen::Vector2d& lb = ps[l];
     Eigen::Vector2d v;
-    if constexpr (V == Variant::spso2011) {
+    if constexpr (V == Variant::kSpso2011) {
       const Eigen::Vector2d g = spso2011_centre(x, p, lb, c, l == k);
       v = velocity_spso2011(vs[k], x, g, w, rng.unit_disc());
     } else {
@@ -250,19 +252,19 @@ void Engine::update_swarm() {
       r.r1.y() = rng.u01();
       r.r2.x() = rng.u01();
       r.r2.y() = rng.u01();
-      if constexpr (V == Variant::constriction) {
+      if constexpr (V == Variant::kConstriction) {
         v = velocity_constriction(vs[k], x, p, lb, k_factor, c1, c2, r);
-      } else if constexpr (V == Variant::spso2006) {
+      } else if constexpr (V == Variant::kSpso2006) {
         v = velocity_spso2006(vs[k], x, p, lb, w, c, r);
       } else {
         v = velocity_inertia(vs[k], x, p, lb, w, c1, c2, r);
       }
     }
     v = limit_speed(v, v_max);
-    if constexpr (C == Confinement::paper) {
+    if constexpr (C == Confinement::kPaper) {
       targets[k] = confine_along_ray(x, v, box);
     } else {
-      targets[k] = confine_clamp(x, v, box, V == Variant::spso2006 ? 0.0 : -0.5);
+      targets[k] = confine_clamp(x, v, box, V == Variant::kSpso2006 ? 0.0 : -0.5);
     }
     vs[k] = v;
   }

@@ -33,7 +33,7 @@ std::optional<ParamProblem> find_surrogate_problem(const Params& p) {
   }
   if (auto bad = check_range("noise_min", p.noise_min, 0.001, 20.0)) return bad;
   if (auto bad = check_range("grid_step", p.grid_step, 10.0, 100000.0)) return bad;
-  if (p.topology != Topology::full) {
+  if (p.topology != Topology::kFull) {
     return ParamProblem{"topology", "the surrogate variant shares every sample; use \"full\"",
                         std::string(to_string(p.topology))};
   }
@@ -44,7 +44,7 @@ std::optional<ParamProblem> find_surrogate_problem(const Params& p) {
 
 Params Params::inertia_weight(double w1, double v_max_mm) {
   Params p;
-  p.variant = Variant::inertia;
+  p.variant = Variant::kInertia;
   p.w = w1;
   p.v_max_mm = v_max_mm;
   return p;
@@ -52,7 +52,7 @@ Params Params::inertia_weight(double w1, double v_max_mm) {
 
 Params Params::constriction_factor(double phi, double v_max_mm) {
   Params p;
-  p.variant = Variant::constriction;
+  p.variant = Variant::kConstriction;
   p.c1 = phi / 2.0;
   p.c2 = phi / 2.0;
   p.v_max_mm = v_max_mm;
@@ -71,7 +71,7 @@ Params Params::spso(Variant v, Topology t) {
 
 Params Params::surrogate_search(Acquisition a) {
   Params p;
-  p.variant = Variant::surrogate;
+  p.variant = Variant::kSurrogate;
   p.acquisition = a;
   // Sets 30-31: the compass search's small gains restart the stall count, so a shorter one keeps
   // the driving at or below set 2's on the measured surveys (docs/experiments.md).
@@ -106,39 +106,39 @@ std::optional<ParamProblem> find_problem(const Params& p, const Box& box) {
     return ParamProblem{"max_iterations", "must be in [1, 10000000]",
                         std::to_string(p.max_iterations)};
   }
-  if (p.topology == Topology::adaptive_random &&
+  if (p.topology == Topology::kAdaptiveRandom &&
       (p.informants < 1 || p.informants > kMaxSwarmSize)) {
     return ParamProblem{"informants", "must be in [1, " + std::to_string(kMaxSwarmSize) + "]",
                         std::to_string(p.informants)};
   }
   switch (p.variant) {
-    case Variant::original:
-    case Variant::inertia:
-    case Variant::constriction:
+    case Variant::kOriginal:
+    case Variant::kInertia:
+    case Variant::kConstriction:
       if (auto bad = check_range("c1", p.c1, 0.0, 10.0)) return bad;
       if (auto bad = check_range("c2", p.c2, 0.0, 10.0)) return bad;
       break;
-    case Variant::spso2006:
-    case Variant::spso2011:
+    case Variant::kSpso2006:
+    case Variant::kSpso2011:
       if (auto bad = check_range("c", p.c, 0.0, 10.0)) return bad;
       if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
       break;
-    case Variant::surrogate:
+    case Variant::kSurrogate:
       if (auto bad = find_surrogate_problem(p)) return bad;
       break;
   }
-  if (p.variant == Variant::inertia) {
+  if (p.variant == Variant::kInertia) {
     if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
     if (!std::isfinite(p.w_damping) || p.w_damping <= 0.0 || p.w_damping > 1.0) {
       return ParamProblem{"w_damping", "must be in (0, 1]", number_text(p.w_damping)};
     }
   }
-  if (p.confinement == Confinement::spso && p.variant != Variant::spso2006 &&
-      p.variant != Variant::spso2011) {
+  if (p.confinement == Confinement::kSpso && p.variant != Variant::kSpso2006 &&
+      p.variant != Variant::kSpso2011) {
     return ParamProblem{"confinement", "\"spso\" is the SPSO variants' own rule; use \"paper\"",
                         std::string(to_string(p.variant))};
   }
-  if (p.variant == Variant::constriction && !(p.c1 + p.c2 > 4.0)) {
+  if (p.variant == Variant::kConstriction && !(p.c1 + p.c2 > 4.0)) {
     return ParamProblem{"phi", "phi = c1 + c2 must be > 4 for the constriction factor",
                         number_text(p.c1 + p.c2)};
   }
@@ -153,17 +153,17 @@ void validate(const Params& p, const Box& box) {
 
 std::string_view to_string(Variant v) {
   switch (v) {
-    case Variant::original:
+    case Variant::kOriginal:
       return "original";
-    case Variant::inertia:
+    case Variant::kInertia:
       return "inertia";
-    case Variant::constriction:
+    case Variant::kConstriction:
       return "constriction";
-    case Variant::spso2006:
+    case Variant::kSpso2006:
       return "spso2006";
-    case Variant::spso2011:
+    case Variant::kSpso2011:
       return "spso2011";
-    case Variant::surrogate:
+    case Variant::kSurrogate:
       return "surrogate";
   }
   return "?";
@@ -171,11 +171,11 @@ std::string_view to_string(Variant v) {
 
 std::string_view to_string(Topology t) {
   switch (t) {
-    case Topology::full:
+    case Topology::kFull:
       return "full";
-    case Topology::ring:
+    case Topology::kRing:
       return "ring";
-    case Topology::adaptive_random:
+    case Topology::kAdaptiveRandom:
       return "adaptive_random";
   }
   return "?";
@@ -183,31 +183,31 @@ std::string_view to_string(Topology t) {
 
 std::string_view to_string(Confinement c) {
   switch (c) {
-    case Confinement::paper:
+    case Confinement::kPaper:
       return "paper";
-    case Confinement::spso:
+    case Confinement::kSpso:
       return "spso";
   }
   return "?";
 }
 
 std::optional<Variant> parse_variant(std::string_view name) {
-  for (Variant v : {Variant::original, Variant::inertia, Variant::constriction, Variant::spso2006,
-                    Variant::spso2011, Variant::surrogate}) {
+  for (Variant v : {Variant::kOriginal, Variant::kInertia, Variant::kConstriction,
+                    Variant::kSpso2006, Variant::kSpso2011, Variant::kSurrogate}) {
     if (to_string(v) == name) return v;
   }
   return std::nullopt;
 }
 
 std::optional<Topology> parse_topology(std::string_view name) {
-  for (Topology t : {Topology::full, Topology::ring, Topology::adaptive_random}) {
+  for (Topology t : {Topology::kFull, Topology::kRing, Topology::kAdaptiveRandom}) {
     if (to_string(t) == name) return t;
   }
   return std::nullopt;
 }
 
 std::optional<Confinement> parse_confinement(std::string_view name) {
-  for (Confinement c : {Confinement::paper, Confinement::spso}) {
+  for (Confinement c : {Confinement::kPaper, Confinement::kSpso}) {
     if (to_string(c) == name) return c;
   }
   return std::nullopt;
@@ -215,16 +215,16 @@ std::optional<Confinement> parse_confinement(std::string_view name) {
 
 std::string_view to_string(Acquisition a) {
   switch (a) {
-    case Acquisition::ucb:
+    case Acquisition::kUcb:
       return "ucb";
-    case Acquisition::ei:
+    case Acquisition::kEi:
       return "ei";
   }
   return "?";
 }
 
 std::optional<Acquisition> parse_acquisition(std::string_view name) {
-  for (Acquisition a : {Acquisition::ucb, Acquisition::ei}) {
+  for (Acquisition a : {Acquisition::kUcb, Acquisition::kEi}) {
     if (to_string(a) == name) return a;
   }
   return std::nullopt;
@@ -235,28 +235,28 @@ std::string describe(const Params& p) {
   out.precision(4);
   out << to_string(p.variant);
   switch (p.variant) {
-    case Variant::original:
+    case Variant::kOriginal:
       out << " c1=" << p.c1 << " c2=" << p.c2;
       break;
-    case Variant::inertia:
+    case Variant::kInertia:
       out << " w1=" << p.w << " lambda=" << p.w_damping;
       break;
-    case Variant::constriction:
+    case Variant::kConstriction:
       out << " phi=" << p.c1 + p.c2 << " K=" << constriction_k(p.c1 + p.c2);
       break;
-    case Variant::spso2006:
-    case Variant::spso2011:
+    case Variant::kSpso2006:
+    case Variant::kSpso2011:
       out << " w=" << p.w << " c=" << p.c;
       break;
-    case Variant::surrogate:
+    case Variant::kSurrogate:
       out << " " << to_string(p.acquisition);
-      if (p.acquisition == Acquisition::ucb) {
+      if (p.acquisition == Acquisition::kUcb) {
         out << " kappa=" << p.kappa << " dcost=" << p.distance_cost;
       }
       break;
   }
   out << " n=" << p.swarm_size << " vmax=" << p.v_max_mm << " " << to_string(p.topology);
-  if (p.topology == Topology::adaptive_random) out << " K=" << p.informants;
+  if (p.topology == Topology::kAdaptiveRandom) out << " K=" << p.informants;
   return out.str();
 }
 

@@ -47,7 +47,7 @@ class Layers {
   const std::vector<ConfigNode>& layers_;
 };
 
-bool is_spso(Variant v) { return v == Variant::spso2006 || v == Variant::spso2011; }
+bool is_spso(Variant v) { return v == Variant::kSpso2006 || v == Variant::kSpso2011; }
 
 constexpr std::string_view kSurrogateKeys[] = {
     "acquisition",      "kappa",     "distance_cost", "spread", "length_scale_min",
@@ -59,7 +59,7 @@ void read_surrogate(const Layers& cfg, const std::string& why, Params& p) {
     cfg.forbid(key, why);
   }
   p.acquisition = *parse_acquisition(cfg.string("acquisition", "ucb", {"ucb", "ei"}));
-  if (p.acquisition == Acquisition::ucb) {
+  if (p.acquisition == Acquisition::kUcb) {
     p.kappa = cfg.number("kappa", p.kappa, 0.0, 20.0);
     p.distance_cost = cfg.number("distance_cost", p.distance_cost, 0.0, 100.0);
   } else {
@@ -114,10 +114,10 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
 
   p.swarm_size = cfg.integer("swarm_size", is_spso(p.variant) ? 12 : 5, 1, kMaxSwarmSize);
 
-  if (p.variant != Variant::surrogate) {
+  if (p.variant != Variant::kSurrogate) {
     for (auto key : kSurrogateKeys) cfg.forbid(key, why);
   }
-  if (p.variant == Variant::surrogate) {
+  if (p.variant == Variant::kSurrogate) {
     read_surrogate(cfg, why, p);
   } else if (is_spso(p.variant)) {
     for (auto key : {"c1", "c2", "phi", "w_damping"}) cfg.forbid(key, why);
@@ -125,7 +125,7 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
     p.c = cfg.number("c", kSpsoAcceleration, 0.0, 10.0);
   } else {
     cfg.forbid("c", why + " (use c1 and c2)");
-    if (p.variant == Variant::constriction) {
+    if (p.variant == Variant::kConstriction) {
       for (auto key : {"w", "w_damping"}) cfg.forbid(key, why);
       if (const ConfigNode* node = cfg.with("phi")) {
         if (cfg.with("c1") || cfg.with("c2")) node->fail("phi", "give either phi or c1 and c2");
@@ -146,7 +146,7 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
       cfg.forbid("phi", why);
       p.c1 = cfg.number("c1", 2.0, 0.0, 10.0);
       p.c2 = cfg.number("c2", 2.0, 0.0, 10.0);
-      if (p.variant == Variant::inertia) {
+      if (p.variant == Variant::kInertia) {
         p.w = cfg.number("w", 2.0, 0.0, 10.0);
         p.w_damping = cfg.number("w_damping", 0.95, 0.0, 1.0);
         if (!(p.w_damping > 0.0)) cfg.with("w_damping")->fail("w_damping", "must be in (0, 1]");
@@ -159,10 +159,10 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
 
   p.topology = *parse_topology(
       cfg.string("topology", "full",
-                 p.variant == Variant::surrogate
+                 p.variant == Variant::kSurrogate
                      ? std::initializer_list<std::string_view>{"full"}
                      : std::initializer_list<std::string_view>{"full", "ring", "adaptive_random"}));
-  if (p.topology == Topology::adaptive_random) {
+  if (p.topology == Topology::kAdaptiveRandom) {
     p.informants = cfg.integer("informants", 3, 1, kMaxSwarmSize);
   } else {
     cfg.forbid("informants", "only applies to topology \"adaptive_random\"");
@@ -173,10 +173,10 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
     (cfg.with("v_max") ? *cfg.with("v_max") : cfg.first())
         .fail("v_max", "must be > 0 (mm per iteration)");
   }
-  if (p.variant != Variant::surrogate) {
+  if (p.variant != Variant::kSurrogate) {
     p.confinement = *parse_confinement(cfg.string("confinement", "paper", {"paper", "spso"}));
   }
-  if (p.confinement == Confinement::spso && !is_spso(p.variant)) {
+  if (p.confinement == Confinement::kSpso && !is_spso(p.variant)) {
     cfg.with("confinement")->fail("confinement", "\"spso\" " + why);
   }
   p.stall_iterations = cfg.integer("stall_iterations", 20, 1, 1000000);

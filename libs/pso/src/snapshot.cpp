@@ -77,7 +77,7 @@ nlohmann::json params_json(const Params& p) {
                       {"confinement", to_string(p.confinement)},
                       {"stall_iterations", p.stall_iterations},
                       {"max_iterations", p.max_iterations}};
-  if (p.variant == Variant::surrogate) {
+  if (p.variant == Variant::kSurrogate) {
     j["acquisition"] = to_string(p.acquisition);
     j["kappa"] = p.kappa;
     j["distance_cost"] = p.distance_cost;
@@ -125,13 +125,13 @@ Params params_from(const nlohmann::json& j) {
   p.confinement = *confinement;
   p.stall_iterations = static_cast<int>(read_int(j, "stall_iterations", path));
   p.max_iterations = static_cast<int>(read_int(j, "max_iterations", path));
-  if (p.variant == Variant::surrogate) read_surrogate_params(j, path, p);
+  if (p.variant == Variant::kSurrogate) read_surrogate_params(j, path, p);
   return p;
 }
 
 std::optional<StopReason> parse_stop(const std::string& s) {
-  for (StopReason r : {StopReason::running, StopReason::stalled, StopReason::iteration_cap,
-                       StopReason::no_particles}) {
+  for (StopReason r : {StopReason::kRunning, StopReason::kStalled, StopReason::kIterationCap,
+                       StopReason::kNoParticles}) {
     if (to_string(r) == s) return r;
   }
   return std::nullopt;
@@ -234,7 +234,7 @@ nlohmann::json Engine::snapshot() const {
        {{"cost", cost(gbest_cost_)}, {"position", vec(gbest_pos_)}, {"particle", gbest_index_}}},
       {"particles", std::move(particles)},
       {"rng", rng_.state()}};
-  if (params_.variant == Variant::surrogate) out["surrogate"] = SnapshotAccess::surrogate(*this);
+  if (params_.variant == Variant::kSurrogate) out["surrogate"] = SnapshotAccess::surrogate(*this);
   return out;
 }
 
@@ -250,7 +250,7 @@ Engine Engine::restore(const nlohmann::json& state) {
   e.box_.hi = read_vec(box, "hi", "box.");
   validate(e.params_, e.box_);
   e.n_ = e.params_.swarm_size;
-  if (e.params_.variant == Variant::constriction) {
+  if (e.params_.variant == Variant::kConstriction) {
     e.k_factor_ = constriction_k(e.params_.c1 + e.params_.c2);
   }
   e.all_mask_ = Mask::first(e.n_);
@@ -302,7 +302,7 @@ Engine Engine::restore(const nlohmann::json& state) {
     bad("particles", "a lost particle cannot be awaited");
   if (!e.rng_.set_state(read_string(state, "rng", ""))) bad("rng", "is not a generator state");
   e.started_mask_ = e.awaiting_mask_;
-  if (e.params_.variant == Variant::surrogate) SnapshotAccess::restore_surrogate(e, state);
+  if (e.params_.variant == Variant::kSurrogate) SnapshotAccess::restore_surrogate(e, state);
   return e;
 }
 

@@ -35,7 +35,7 @@ void SurrogatePlanner::add(const std::vector<Eigen::Vector2d>& x, const std::vec
 
 double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, double best) const {
   double upside;
-  if (params_.acquisition == Acquisition::ucb) {
+  if (params_.acquisition == Acquisition::kUcb) {
     upside = c.mean + params_.kappa * c.sd - best;
   } else {
     const double sd = std::max(c.sd, 1e-9);
@@ -50,7 +50,7 @@ double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, 
     for (const auto& t : chosen_) upside *= 1.0 - std::exp(-(c.p - t).squaredNorm() * inv);
   }
   const double metres = (c.p - from).norm() / 1000.0;
-  if (params_.acquisition == Acquisition::ucb) return upside - params_.distance_cost * metres;
+  if (params_.acquisition == Acquisition::kUcb) return upside - params_.distance_cost * metres;
   return upside / (1.0 + metres);
 }
 

@@ -36,11 +36,11 @@ void draw_random_links(int n, int k, Rng& rng, Links& links) {
 
 Links make_links(Topology t, int n, int k, Rng& rng) {
   switch (t) {
-    case Topology::full:
+    case Topology::kFull:
       return full_links(n);
-    case Topology::ring:
+    case Topology::kRing:
       return ring_links(n);
-    case Topology::adaptive_random:
+    case Topology::kAdaptiveRandom:
       return random_links(n, k, rng);
   }
   return full_links(n);

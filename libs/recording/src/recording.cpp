@@ -70,19 +70,19 @@ void bind_text(sqlite3_stmt* s, int i, const std::string& v) {
 }  // namespace
 
 Recording::Recording(const std::filesystem::path& file, Mode mode)
-    : path_(file), writable_(mode != Mode::ReadOnly) {
+    : path_(file), writable_(mode != Mode::kReadOnly) {
   std::error_code ec;
   const bool exists = std::filesystem::exists(file, ec);
-  if (mode == Mode::Create && exists) {
+  if (mode == Mode::kCreate && exists) {
     throw_input_error(file.string(), "", "recording already exists (choose another --output)");
   }
-  if (mode == Mode::ReadOnly && !exists) throw_input_error(file.string(), "", "no such recording");
-  if (mode != Mode::ReadOnly && file.has_parent_path() &&
+  if (mode == Mode::kReadOnly && !exists) throw_input_error(file.string(), "", "no such recording");
+  if (mode != Mode::kReadOnly && file.has_parent_path() &&
       !std::filesystem::is_directory(file.parent_path(), ec)) {
     throw_input_error(file.string(), "", "folder does not exist");
   }
   const int flags =
-      mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+      mode == Mode::kReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(file.c_str(), &db_, flags | SQLITE_OPEN_FULLMUTEX, nullptr) != SQLITE_OK) {
     std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
@@ -91,7 +91,7 @@ Recording::Recording(const std::filesystem::path& file, Mode mode)
   }
   sqlite3_busy_timeout(db_, 2000);
   try {
-    if (mode != Mode::ReadOnly) {
+    if (mode != Mode::kReadOnly) {
       // WAL: readers (export, a live sqlite3 shell) never block the recorder, and a killed
       // recorder leaves a consistent file holding every committed batch.
       exec("PRAGMA journal_mode=WAL;");

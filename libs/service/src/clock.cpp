@@ -20,7 +20,7 @@ SimClock::SimClock(swarm::dds::Participant& participant)
 
 std::unique_ptr<Clock> make_clock(const swarm::world::ClockSettings& settings,
                                   swarm::dds::Participant& participant) {
-  if (settings.mode == swarm::world::ClockMode::Wall) return std::make_unique<WallClock>();
+  if (settings.mode == swarm::world::ClockMode::kWall) return std::make_unique<WallClock>();
   return std::make_unique<SimClock>(participant);
 }
 

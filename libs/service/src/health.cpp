@@ -21,13 +21,13 @@ std::string host_name() {
 
 swarm::msg::HealthLevel to_msg(HealthLevel level) {
   switch (level) {
-    case HealthLevel::Ok:
+    case HealthLevel::kOk:
       return swarm::msg::HEALTH_OK;
-    case HealthLevel::Warn:
+    case HealthLevel::kWarn:
       return swarm::msg::HEALTH_WARN;
-    case HealthLevel::Error:
+    case HealthLevel::kError:
       return swarm::msg::HEALTH_ERROR;
-    case HealthLevel::Stopping:
+    case HealthLevel::kStopping:
       return swarm::msg::HEALTH_STOPPING;
   }
   return swarm::msg::HEALTH_ERROR;
@@ -46,7 +46,7 @@ HealthReporter::HealthReporter(swarm::dds::Participant& participant, std::string
 }
 
 HealthReporter::~HealthReporter() {
-  set(HealthLevel::Stopping, "stopping");
+  set(HealthLevel::kStopping, "stopping");
   stop_ = true;
   if (thread_.joinable()) thread_.join();
 }

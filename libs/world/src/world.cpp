@@ -14,11 +14,11 @@ namespace swarm::world {
 
 std::string to_string(ClockMode m) {
   switch (m) {
-    case ClockMode::Wall:
+    case ClockMode::kWall:
       return "wall";
-    case ClockMode::Scaled:
+    case ClockMode::kScaled:
       return "scaled";
-    case ClockMode::Afap:
+    case ClockMode::kAfap:
       return "afap";
   }
   return "wall";
@@ -159,9 +159,9 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
     const auto c = node.child("clock");
     c.reject_unknown_keys({"mode", "scale"});
     const std::string mode = c.string("mode", std::string("wall"), {"wall", "scaled", "afap"});
-    w.clock.mode = mode == "scaled" ? ClockMode::Scaled
-                   : mode == "afap" ? ClockMode::Afap
-                                    : ClockMode::Wall;
+    w.clock.mode = mode == "scaled" ? ClockMode::kScaled
+                   : mode == "afap" ? ClockMode::kAfap
+                                    : ClockMode::kWall;
     w.clock.scale = c.number("scale", 1.0, 0.01, 10000.0);
   }
 

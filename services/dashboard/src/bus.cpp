@@ -48,7 +48,7 @@ Bus::Bus(swarm::dds::Participant& participant, std::size_t max_pending)
   readers_->readers.resize(topics.size());
   readers_->reading.assign(topics.size(), Reading::kNone);
   readers_->best_effort_specs.assign(topics.begin(), topics.end());
-  for (auto& spec : readers_->best_effort_specs) spec.qos = swarm::dds::QosKind::Sensor;
+  for (auto& spec : readers_->best_effort_specs) spec.qos = swarm::dds::QosKind::kSensor;
   for (std::size_t i = 0; i < topics.size(); ++i) set_reading(i, page_reading(i, false));
 }
 

@@ -80,10 +80,10 @@ std::string cross_validation_report(const std::filesystem::path& survey_csv) {
   const auto spots = field::average_repeats(field::read_survey_csv(survey_csv));
   field::SurveyOptions kernel;
   field::SurveyOptions idw;
-  idw.method = field::Interpolation::idw;
+  idw.method = field::Interpolation::kIdw;
   idw.neighbours = 8;
   field::SurveyOptions nearest;
-  nearest.method = field::Interpolation::nearest;
+  nearest.method = field::Interpolation::kNearest;
   const std::pair<const char*, field::SurveyOptions> methods[] = {
       {"gaussian_kernel k=16 sigma=150mm", kernel}, {"idw k=8 p=2", idw}, {"nearest", nearest}};
   std::ostringstream out;

@@ -12,11 +12,11 @@ ClockStepper::ClockStepper(swarm::world::ClockSettings settings, ClockTiming tim
 
 double ClockStepper::time_scale() const {
   switch (settings_.mode) {
-    case ClockMode::Wall:
+    case ClockMode::kWall:
       return 1.0;
-    case ClockMode::Scaled:
+    case ClockMode::kScaled:
       return settings_.scale;
-    case ClockMode::Afap:
+    case ClockMode::kAfap:
       return 0.0;
   }
   return 1.0;
@@ -28,11 +28,11 @@ ClockAdvance ClockStepper::next(std::int64_t wall_elapsed_ns, bool robots_moving
   a.publish_tick = publishes_ticks();
   if (wall_elapsed_ns < 0) wall_elapsed_ns = 0;
   switch (settings_.mode) {
-    case ClockMode::Wall:
+    case ClockMode::kWall:
       a.advance_ns = wall_elapsed_ns;
       a.sleep_ns = timing_.tick_wall_ns;
       break;
-    case ClockMode::Scaled: {
+    case ClockMode::kScaled: {
       const double exact = static_cast<double>(wall_elapsed_ns) * settings_.scale + carry_ns_;
       const double whole = std::floor(exact);
       carry_ns_ = exact - whole;
@@ -40,7 +40,7 @@ ClockAdvance ClockStepper::next(std::int64_t wall_elapsed_ns, bool robots_moving
       a.sleep_ns = timing_.tick_wall_ns;
       break;
     }
-    case ClockMode::Afap:
+    case ClockMode::kAfap:
       if (robots_moving) {
         a.advance_ns = timing_.afap_moving_ns;
         a.sleep_ns = 0;

@@ -120,7 +120,7 @@ GatewayConfig parse_config(const swarm::ConfigNode& root) {
     if (!root.has("xbee"))
       root.fail("xbee", "required with backend xbee (serial and link.robots at least)");
     c.xbee = parse_xbee(root.child("xbee"), c.world);
-    if (c.world.clock.mode != swarm::world::ClockMode::Wall) {
+    if (c.world.clock.mode != swarm::world::ClockMode::kWall) {
       root.fail("world.clock.mode",
                 "must be \"wall\" with backend xbee: real robots run in real time");
     }

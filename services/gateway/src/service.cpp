@@ -113,7 +113,7 @@ class GatewayService::Impl {
                 config.require_poses),
         stepper_(backend_->simulated() ? config.world.clock : swarm::world::ClockSettings{},
                  config.timing,
-                 backend_->simulated() && config.world.clock.mode != swarm::world::ClockMode::Wall
+                 backend_->simulated() && config.world.clock.mode != swarm::world::ClockMode::kWall
                      ? 0
                      : swarm::service::wall_ns()),
         status_writer_(context_.participant, swarm::dds::topics::kRobotStatus) {
@@ -151,7 +151,7 @@ class GatewayService::Impl {
         "require_poses {}",
         backend_->robot_ids().size(), backend_->name(),
         swarm::world::to_string(config.world.clock.mode),
-        config.world.clock.mode == swarm::world::ClockMode::Scaled
+        config.world.clock.mode == swarm::world::ClockMode::kScaled
             ? fmt::format(" x{:g}", config.world.clock.scale)
             : std::string(),
         context_.participant.domain_id(), config.stale_pose_ms, config.require_poses);
@@ -335,15 +335,15 @@ class GatewayService::Impl {
       rejected_input_counted_ = dropped;
     }
     if (executor_.halted()) {
-      context_.health.set(halt_waiting_ ? HealthLevel::Warn : HealthLevel::Error,
+      context_.health.set(halt_waiting_ ? HealthLevel::kWarn : HealthLevel::kError,
                           (halt_waiting_ ? "robots held: " : "robots stopped: ") + halt_message_);
       return;
     }
     const auto it = executor_.newest_iteration();
     if (!it) {
-      context_.health.set(HealthLevel::Ok, "ready, no plan yet");
+      context_.health.set(HealthLevel::kOk, "ready, no plan yet");
     } else {
-      context_.health.set(HealthLevel::Ok,
+      context_.health.set(HealthLevel::kOk,
                           "iteration " + std::to_string(*it) +
                               (executor_.any_moving() ? ": moving" : ": robots at rest"));
     }

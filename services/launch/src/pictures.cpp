@@ -11,7 +11,7 @@ namespace swarm::launch {
 RunPictures draw_run_pictures(const swarm::world::World& world,
                               const std::filesystem::path& recording, const std::string& run_id,
                               const std::filesystem::path& out_dir) {
-  swarm::recording::Recording rec(recording, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(recording, swarm::recording::Recording::Mode::kReadOnly);
   const auto& a = world.arena;
 
   // Paths: the simulator's ground truth when there is one (it shows detours), else the poses.

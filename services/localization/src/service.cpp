@@ -24,9 +24,9 @@ constexpr std::chrono::seconds kMessageRefresh{1};
 
 const char* level_name(swarm::service::HealthLevel level) {
   switch (level) {
-    case swarm::service::HealthLevel::Ok:
+    case swarm::service::HealthLevel::kOk:
       return "OK";
-    case swarm::service::HealthLevel::Warn:
+    case swarm::service::HealthLevel::kWarn:
       return "WARN";
     default:
       return "ERROR";
@@ -64,7 +64,7 @@ class LocalizationService::Impl {
   const Steady::duration period_;
   LocalizationSummary summary_;
   std::uint64_t rejected_counted_ = 0, received_counted_ = 0;
-  swarm::service::HealthLevel last_level_ = swarm::service::HealthLevel::Stopping;
+  swarm::service::HealthLevel last_level_ = swarm::service::HealthLevel::kStopping;
   std::string last_message_;
   Steady::time_point last_set_{};
 };
@@ -110,8 +110,8 @@ void LocalizationService::Impl::report_health() {
     return;
   }
   context_.health.set(status.level, status.message);
-  if (status.level != last_level_ && last_level_ != swarm::service::HealthLevel::Stopping) {
-    const bool ok = status.level == swarm::service::HealthLevel::Ok;
+  if (status.level != last_level_ && last_level_ != swarm::service::HealthLevel::kStopping) {
+    const bool ok = status.level == swarm::service::HealthLevel::kOk;
     spdlog::log(ok ? spdlog::level::info : spdlog::level::warn, "health {}: {}",
                 level_name(status.level), status.message);
   }

@@ -86,12 +86,12 @@ SourceStatus assess_vicon(const dev::ViconStats& stats, const std::vector<ViconR
   }
   if (problems.empty()) {
     // No rate in it: the message is re-published whenever it changes (health.rate_hz has it).
-    return {swarm::service::HealthLevel::Ok,
+    return {swarm::service::HealthLevel::kOk,
             "tracking " + std::to_string(robots.size()) + " robot(s)"};
   }
   std::string message;
   for (const auto& p : problems) message += (message.empty() ? "" : "; ") + p;
-  return {swarm::service::HealthLevel::Warn, message};
+  return {swarm::service::HealthLevel::kWarn, message};
 }
 
 ViconPoseSource::ViconPoseSource(const dev::ViconConfig& config, dev::LogFn log, dev::ClockFn clock)

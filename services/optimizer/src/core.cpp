@@ -55,13 +55,13 @@ bool is_rejection(Verdict v) { return v != Verdict::kAccepted && v != Verdict::k
 
 swarm::msg::TerminationReason termination_of(pso::StopReason r) {
   switch (r) {
-    case pso::StopReason::running:
+    case pso::StopReason::kRunning:
       return swarm::msg::TERMINATION_RUNNING;
-    case pso::StopReason::stalled:
+    case pso::StopReason::kStalled:
       return swarm::msg::TERMINATION_STALLED;
-    case pso::StopReason::iteration_cap:
+    case pso::StopReason::kIterationCap:
       return swarm::msg::TERMINATION_MAX_ITERATIONS;
-    case pso::StopReason::no_particles:
+    case pso::StopReason::kNoParticles:
       return swarm::msg::TERMINATION_NO_ROBOTS;
   }
   return swarm::msg::TERMINATION_ABORTED;
@@ -300,7 +300,7 @@ void OptimizerCore::try_complete(ClockReading now, Output& out) {
     for (int k = 0; k < engine_.size(); ++k) {
       if (!pending_[k]) continue;
       const pso::TellStatus s = engine_.tell(k, pending_[k]->position, pending_[k]->cost);
-      if (s != pso::TellStatus::accepted) {
+      if (s != pso::TellStatus::kAccepted) {
         out.events.push_back(fmt::format("engine refused robot {}'s sample: {}",
                                          options_.robot_ids[k], pso::to_string(s)));
       }
@@ -320,26 +320,26 @@ void OptimizerCore::after_iteration(ClockReading now, Output& out) {
                             ? fmt::format("Gbest {:.2f} dBm at ({:.0f}, {:.0f}) mm",
                                           dbm_of(engine_.gbest_cost()), g.x(), g.y())
                             : std::string("no Gbest (no sample was ever told)");
-    if (engine_.params().variant == pso::Variant::surrogate && engine_.gbest_particle() >= 0) {
+    if (engine_.params().variant == pso::Variant::kSurrogate && engine_.gbest_particle() >= 0) {
       // The surrogate's own estimate of the source, beside the best reading.
       const Eigen::Vector2d m = engine_.source_estimate();
       gbest += fmt::format("; model maximum at ({:.0f}, {:.0f}) mm", m.x(), m.y());
     }
     switch (engine_.stop_reason()) {
-      case pso::StopReason::stalled:
+      case pso::StopReason::kStalled:
         termination_detail_ =
             fmt::format("Gbest unchanged for {} iterations, after {} iterations; {}",
                         engine_.params().stall_iterations, engine_.completed_iterations(), gbest);
         break;
-      case pso::StopReason::iteration_cap:
+      case pso::StopReason::kIterationCap:
         termination_detail_ =
             fmt::format("max_iterations ({}) reached; {}", engine_.params().max_iterations, gbest);
         break;
-      case pso::StopReason::no_particles:
+      case pso::StopReason::kNoParticles:
         termination_detail_ =
             fmt::format("every robot lost (at iteration {}); {}", engine_.iteration(), gbest);
         break;
-      case pso::StopReason::running:
+      case pso::StopReason::kRunning:
         break;
     }
     out.state = state(now);
@@ -359,7 +359,7 @@ swarm::msg::SwarmState OptimizerCore::state(ClockReading now) const {
   s.topology(std::string(pso::to_string(engine_.params().topology)));
   const nlohmann::json snapshot = engine_.snapshot();
   nlohmann::json params = snapshot.at("params");
-  if (engine_.params().variant == pso::Variant::constriction) {
+  if (engine_.params().variant == pso::Variant::kConstriction) {
     params["K"] = pso::constriction_k(engine_.params().c1 + engine_.params().c2);
   }
   s.parameters_json(params.dump());

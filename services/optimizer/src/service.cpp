@@ -129,7 +129,7 @@ class OptimizerService::Impl {
         rssi_reader_(context_.participant, swarm::dds::topics::kRssi, inbox_),
         status_reader_(context_.participant, swarm::dds::topics::kRobotStatus, inbox_),
         start_number_(swarm::service::launcher_start_number()) {
-    context_.health.set(swarm::service::HealthLevel::Ok,
+    context_.health.set(swarm::service::HealthLevel::kOk,
                         "starting: looking for a swarm state to resume");
   }
 
@@ -251,7 +251,8 @@ void OptimizerService::Impl::publish_targets(const swarm::msg::IterationTargets&
 void OptimizerService::Impl::update_health() {
   const int live = core_.live_count();
   const int n = static_cast<int>(core_.robot_ids().size());
-  const auto level = live < n ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok;
+  const auto level =
+      live < n ? swarm::service::HealthLevel::kWarn : swarm::service::HealthLevel::kOk;
   const double gbest = -core_.engine().gbest_cost();
   context_.health.set(level, core_.finished()
                                  ? fmt::format("run over after iteration {}: Gbest {:.2f} dBm",

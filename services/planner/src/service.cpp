@@ -165,7 +165,7 @@ void report_published(const swarm::msg::IterationPlan& message, bool fallback,
       message.iteration(), message.plans().size(),
       message.sequential() ? "sequential" : "simultaneous", moved, held);
   health.count_out();
-  health.set(fallback ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok,
+  health.set(fallback ? swarm::service::HealthLevel::kWarn : swarm::service::HealthLevel::kOk,
              "planned iteration " + std::to_string(message.iteration()) + held);
 }
 
@@ -200,7 +200,7 @@ class PlannerService::Impl {
         config_.options.collision_avoidance ? "on" : "off",
         planner_.pass_through() ? ": targets pass through unchanged" : "",
         context_.participant_options.domain_id);
-    context_.health.set(swarm::service::HealthLevel::Ok, "waiting for targets");
+    context_.health.set(swarm::service::HealthLevel::kOk, "waiting for targets");
     while (!context_.stop.requested()) {
       queue_.absorb(inbox_.take(kIdleWait));
       if (const auto job = queue_.next()) plan(job->first, job->second);
@@ -227,7 +227,7 @@ class PlannerService::Impl {
     summary_.rejected += outcome.rejected;
     if (!writer_.write(message)) {
       spdlog::error("iteration {}: the plan could not be published", targets.iteration());
-      context_.health.set(swarm::service::HealthLevel::Error, "cannot publish plans");
+      context_.health.set(swarm::service::HealthLevel::kError, "cannot publish plans");
       return;  // not marked planned: the next targets sample (or a restart) tries again
     }
     queue_.mark_planned(targets);

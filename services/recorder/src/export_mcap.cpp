@@ -14,7 +14,7 @@ namespace swarm::recorder {
 std::int64_t export_mcap(const ExportOptions& options) {
   if (options.out.empty()) throw_input_error("-o", "", "export --format mcap needs an output file");
   swarm::recording::Recording recording(options.recording,
-                                        swarm::recording::Recording::Mode::ReadOnly);
+                                        swarm::recording::Recording::Mode::kReadOnly);
   std::vector<std::string> topics;
   for (const auto& n : options.topics) {
     const auto* spec = swarm::dds::find_topic(n);

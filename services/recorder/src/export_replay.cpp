@@ -45,7 +45,7 @@ std::int64_t export_run(const ExportOptions& options) {
     throw_input_error("--format", "", "must be json, csv, mcap or survey", options.format);
   }
   swarm::recording::Recording recording(options.recording,
-                                        swarm::recording::Recording::Mode::ReadOnly);
+                                        swarm::recording::Recording::Mode::kReadOnly);
   const auto topics = full_topic_names(options.topics);
   std::ofstream file;
   if (!options.out.empty()) {
@@ -81,7 +81,7 @@ std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOp
   if (options.speed < 0)
     throw_input_error("--speed", "", "must be >= 0", std::to_string(options.speed));
   swarm::recording::Recording recording(options.recording,
-                                        swarm::recording::Recording::Mode::ReadOnly);
+                                        swarm::recording::Recording::Mode::kReadOnly);
   const auto topics = full_topic_names(options.topics);
   std::vector<swarm::recording::MessageRow> rows;
   recording.for_each_message(options.run_id, topics,

@@ -41,7 +41,7 @@ std::string choose_run(const swarm::recording::Recording& rec, const ExportOptio
 
 std::int64_t export_survey(const ExportOptions& options) {
   if (options.out.empty()) throw_input_error("-o", "", "--format survey needs an output file");
-  swarm::recording::Recording rec(options.recording, swarm::recording::Recording::Mode::ReadOnly);
+  swarm::recording::Recording rec(options.recording, swarm::recording::Recording::Mode::kReadOnly);
   const std::string run_id = choose_run(rec, options);
   const swarm::dds::TopicSpec* rssi = &swarm::dds::topics::kRssi;
   std::vector<Sample> samples;

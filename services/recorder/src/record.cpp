@@ -197,7 +197,7 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
 
   // The files are created only once DDS is up, so a bad start leaves nothing behind.
   std::optional<Recording> sqlite;
-  if (!files.sqlite.empty()) sqlite.emplace(files.sqlite, Recording::Mode::Create);
+  if (!files.sqlite.empty()) sqlite.emplace(files.sqlite, Recording::Mode::kCreate);
   std::unique_ptr<McapSink> mcap;
   if (!files.mcap.empty()) mcap = std::make_unique<McapSink>(files.mcap);
   BatchWriter writer(sqlite ? &*sqlite : nullptr, mcap.get(), log);
@@ -231,13 +231,13 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
                                 ? files.sqlite.string()
                                 : files.sqlite.string() + " and " + files.mcap.string();
   log->info("recording {} topic(s) on domain {} into {}", readers.size(), po.domain_id, where);
-  health.set(swarm::service::HealthLevel::Ok, "recording to " + where);
+  health.set(swarm::service::HealthLevel::kOk, "recording to " + where);
 
   auto drain = [&] {
     auto batch = queue.take();
     health.count_in(writer.write(batch));
     if (queue.dropped() > 0) {
-      health.set(swarm::service::HealthLevel::Warn,
+      health.set(swarm::service::HealthLevel::kWarn,
                  std::to_string(queue.dropped()) + " sample(s) dropped: queue full");
     }
   };

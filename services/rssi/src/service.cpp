@@ -122,7 +122,7 @@ void RssiService::Impl::report_source_status() {
   degraded_ = s.degraded;
   if (!s.text.empty()) {
     context_.health.set(
-        degraded_ ? swarm::service::HealthLevel::Warn : swarm::service::HealthLevel::Ok, s.text);
+        degraded_ ? swarm::service::HealthLevel::kWarn : swarm::service::HealthLevel::kOk, s.text);
   }
 }
 
@@ -203,7 +203,7 @@ void RssiService::Impl::on_measurement(const MeasureRequest& request, const Meas
 
 SamplingSummary RssiService::Impl::run() {
   log_start();
-  context_.health.set(swarm::service::HealthLevel::Ok, "waiting for arrivals");
+  context_.health.set(swarm::service::HealthLevel::kOk, "waiting for arrivals");
   const auto started = SteadyClock::now();
   auto last_status = started;
   while (!context_.stop.requested()) {

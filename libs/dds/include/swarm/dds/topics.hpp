@@ -9,9 +9,9 @@ namespace swarm::dds {
 
 /// QoS families; each maps to a writer and a reader profile in deploy/dds/*.xml.
 enum class QosKind {
-  Sensor,   ///< best effort, keep last: poses, ground truth, clock
-  Command,  ///< reliable, short heartbeat: targets, plans, samples
-  State,    ///< reliable, transient local, keep last per key: swarm state, status, health, config
+  kSensor,   ///< best effort, keep last: poses, ground truth, clock
+  kCommand,  ///< reliable, short heartbeat: the boundary walk's readings (rt/swarm/boundary_rssi)
+  kState,    ///< reliable, transient local, keep last per key: swarm state, status, health, config
 };
 
 struct TopicSpec {

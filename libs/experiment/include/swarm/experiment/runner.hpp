@@ -31,7 +31,7 @@ struct RunResult {
   int iterations = 0;              ///< the paper's I: move iterations until termination
   double total_distance_mm = 0.0;  ///< the paper's TotalD: all robots' paths added up
   int samples = 0;                 ///< RSSI readings (one per robot per iteration + extra)
-  pso::StopReason stop = pso::StopReason::running;
+  pso::StopReason stop = pso::StopReason::kRunning;
 };
 
 /// One run recorded for pictures: every robot's executed positions, and Gbest per iteration.

@@ -45,16 +45,16 @@ enum class Interpolation {
   /// docs/field.md):
   /// a weighted local mean, so the several-dB noise between neighbouring spots is averaged out
   /// instead of being reproduced as spurious peaks.
-  gaussian_kernel,
+  kGaussianKernel,
   /// Inverse-distance weighting over the k nearest spots, weight 1/d^power (exact at the spots).
-  idw,
+  kIdw,
   /// Value of the nearest spot (Voronoi cells); the baseline the others must beat.
-  nearest,
+  kNearest,
 };
 
 struct SurveyOptions {
   double grid_step_mm = 50.0;  ///< spacing of the precomputed grid
-  Interpolation method = Interpolation::gaussian_kernel;
+  Interpolation method = Interpolation::kGaussianKernel;
   int neighbours = 16;             ///< k for the kernel and IDW
   double kernel_sigma_mm = 150.0;  ///< Gaussian kernel width
   double idw_power = 2.0;

@@ -31,19 +31,19 @@
 namespace swarm::pso {
 
 enum class StopReason {
-  running,
-  stalled,        ///< Gbest unchanged for stall_iterations iterations
-  iteration_cap,  ///< max_iterations iterations done
-  no_particles,   ///< every particle was marked lost
+  kRunning,
+  kStalled,       ///< Gbest unchanged for stall_iterations iterations
+  kIterationCap,  ///< max_iterations iterations done
+  kNoParticles,   ///< every particle was marked lost
 };
 
 enum class TellStatus {
-  accepted,
-  unknown_particle,  ///< index out of range
-  particle_lost,     ///< the particle was marked lost
-  already_reported,  ///< a second report for this iteration
-  not_finite,        ///< NaN or infinite position or cost
-  run_finished,      ///< the run has terminated
+  kAccepted,
+  kUnknownParticle,  ///< index out of range
+  kParticleLost,     ///< the particle was marked lost
+  kAlreadyReported,  ///< a second report for this iteration
+  kNotFinite,        ///< NaN or infinite position or cost
+  kRunFinished,      ///< the run has terminated
 };
 
 std::string_view to_string(StopReason r);
@@ -60,7 +60,7 @@ class Engine {
   // --- ask -------------------------------------------------------------------------------
   /// The iteration whose targets are out: 0 is the initial placement, then one per move.
   int iteration() const { return iteration_; }
-  bool finished() const { return stop_ != StopReason::running; }
+  bool finished() const { return stop_ != StopReason::kRunning; }
   StopReason stop_reason() const { return stop_; }
   int size() const { return n_; }
   /// Target of particle k in this iteration (meaningful while awaiting(k)).
@@ -82,10 +82,10 @@ class Engine {
   TellStatus tell(int k, const Eigen::Vector2d& executed, double cost) {
     // The common case first, in two tests: the run goes on and k is awaited (which implies a
     // valid, live index); refuse_tell() sorts out which rule a refused report broke.
-    if (stop_ != StopReason::running || k < 0 || k >= n_ || !awaiting(k)) return refuse_tell(k);
+    if (stop_ != StopReason::kRunning || k < 0 || k >= n_ || !awaiting(k)) return refuse_tell(k);
     // x - x is 0 for every finite x and NaN for infinities and NaN: one test for all three.
     if (!((executed.x() - executed.x()) + (executed.y() - executed.y()) + (cost - cost) == 0.0)) {
-      return TellStatus::not_finite;
+      return TellStatus::kNotFinite;
     }
     // A robot that stopped short (or was diverted) took a different step: that step becomes its
     // velocity, as Constraint 1 does for a step cut at the boundary. Not on the placement.
@@ -102,7 +102,7 @@ class Engine {
     }
     awaiting_mask_.reset(k);
     if (awaiting_mask_.none()) complete_iteration();
-    return TellStatus::accepted;
+    return TellStatus::kAccepted;
   }
   /// The in-process fast path for ideal robots (each reaches its target and samples there):
   /// the same state, bit for bit, as calling, until finished(), for each awaited k in index
@@ -187,7 +187,7 @@ class Engine {
   int stall_ = 0;
   int iteration_ = 0;
   int completed_ = -1;
-  StopReason stop_ = StopReason::running;
+  StopReason stop_ = StopReason::kRunning;
 
   friend struct SnapshotAccess;
 };
@@ -198,7 +198,7 @@ bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
   // was given) and only Pbest and the awaited mask change; the iteration completes, as in
   // tell(), when the last awaited particle is in. The arrays are read through local pointers:
   // stores to x_ could alias the engine's members as far as the compiler knows.
-  while (stop_ == StopReason::running) {
+  while (stop_ == StopReason::kRunning) {
     const bool move = iteration_ > 0;
     const Eigen::Vector2d* const targets = target_.data();
     Eigen::Vector2d* const xs = x_.data();

@@ -12,30 +12,31 @@
 
 namespace swarm::pso {
 
-/// The update rule. Names as they appear in configuration files.
+/// The update rule. Configuration files spell it in lower case ("inertia", "spso2011"):
+/// see to_string and parse_variant.
 enum class Variant {
-  original,      ///< eq. (3): v <- v + U(0,c1)(P - x) + U(0,c2)(L - x)
-  inertia,       ///< eqs. (5)-(6): v <- w_i v + ...; w_{i+1} = lambda w_i
-  constriction,  ///< eqs. (7)-(8): v <- K [v + ...], K from phi = c1 + c2 > 4
-  spso2006,      ///< Clerc's SPSO 2006: per-dimension U(0,c) terms, fixed w
-  spso2011,      ///< Clerc's SPSO 2011: random point in the disc around G, fixed w
-  surrogate,     ///< not PSO: a Gaussian-process model of every sample picks the targets
+  kOriginal,      ///< eq. (3): v <- v + U(0,c1)(P - x) + U(0,c2)(L - x)
+  kInertia,       ///< eqs. (5)-(6): v <- w_i v + ...; w_{i+1} = lambda w_i
+  kConstriction,  ///< eqs. (7)-(8): v <- K [v + ...], K from phi = c1 + c2 > 4
+  kSpso2006,      ///< Clerc's SPSO 2006: per-dimension U(0,c) terms, fixed w
+  kSpso2011,      ///< Clerc's SPSO 2011: random point in the disc around G, fixed w
+  kSurrogate,     ///< not PSO: a Gaussian-process model of every sample picks the targets
 };
 
 /// How the surrogate variant scores a candidate target (see swarm/pso/surrogate.hpp).
 enum class Acquisition {
-  ucb,  ///< mean + kappa * sd above the best reading, minus distance_cost per metre driven
-  ei,   ///< expected improvement over the best reading per metre driven (plus one metre)
+  kUcb,  ///< mean + kappa * sd above the best reading, minus distance_cost per metre driven
+  kEi,   ///< expected improvement over the best reading per metre driven (plus one metre)
 };
 
 /// Who informs whom: the "L" in the velocity update is the best Pbest among a particle's
 /// informants. `full` makes it the swarm's Gbest (the paper's sets 1-12 and 14).
-enum class Topology { full, ring, adaptive_random };
+enum class Topology { kFull, kRing, kAdaptiveRandom };
 
 /// What happens when x + v leaves the search space.
 enum class Confinement {
-  paper,  ///< Constraint 1: the boundary point in the direction of v; v becomes the step taken
-  spso,   ///< Clerc: clamp each coordinate; 2011 sets v_d <- -0.5 v_d, 2006 sets v_d <- 0
+  kPaper,  ///< Constraint 1: the boundary point in the direction of v; v becomes the step taken
+  kSpso,   ///< Clerc: clamp each coordinate; 2011 sets v_d <- -0.5 v_d, 2006 sets v_d <- 0
 };
 
 /// Axis-aligned search space in mm.
@@ -52,7 +53,7 @@ inline const double kSpsoAcceleration = 0.5 + std::log(2.0);
 inline constexpr int kMaxSwarmSize = 1024;
 
 struct Params {
-  Variant variant = Variant::inertia;
+  Variant variant = Variant::kInertia;
   int swarm_size = 5;
 
   /// Acceleration coefficients of original, inertia and constriction (the paper: 2 and 2;
@@ -66,17 +67,17 @@ struct Params {
   /// SPSO's acceleration c (both terms).
   double c = kSpsoAcceleration;
 
-  Topology topology = Topology::full;
+  Topology topology = Topology::kFull;
   /// Adaptive random topology: each particle informs itself and `informants` random particles.
   int informants = 3;
 
   /// Constraint 2: |v| <= v_max (mm per iteration).
   double v_max_mm = 500.0;
-  Confinement confinement = Confinement::paper;
+  Confinement confinement = Confinement::kPaper;
 
   /// The surrogate variant: acquisition and its coefficients, and the ranges the Gaussian
   /// process's hyper-parameters are fitted in (see swarm/pso/surrogate.hpp).
-  Acquisition acquisition = Acquisition::ucb;
+  Acquisition acquisition = Acquisition::kUcb;
   double kappa = 2.0;                ///< UCB: standard deviations of optimism
   double distance_cost = 1.0;        ///< UCB: dB of upside one metre of driving must buy
   double spread = 1.0;               ///< batch spread: penalty radius in length scales
@@ -92,8 +93,8 @@ struct Params {
   /// Paper defaults of each variant (sets 1, 8 and 13-17).
   static Params inertia_weight(double w1 = 2.0, double v_max_mm = 500.0);
   static Params constriction_factor(double phi = 4.1, double v_max_mm = 500.0);
-  static Params spso(Variant v = Variant::spso2011, Topology t = Topology::full);
-  static Params surrogate_search(Acquisition a = Acquisition::ucb);
+  static Params spso(Variant v = Variant::kSpso2011, Topology t = Topology::kFull);
+  static Params surrogate_search(Acquisition a = Acquisition::kUcb);
 };
 
 /// K of eq. (8): 2 / |2 - phi - sqrt(phi^2 - 4 phi)|, defined for phi > 4.

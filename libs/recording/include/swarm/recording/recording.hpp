@@ -54,7 +54,7 @@ struct RunRow {
 
 class Recording {
  public:
-  enum class Mode { Create, Append, ReadOnly };
+  enum class Mode { kCreate, kAppend, kReadOnly };
   /// Create: a new file (an existing file is an InputError, nothing is overwritten);
   /// Append: open or create; ReadOnly: an existing file.
   Recording(const std::filesystem::path& file, Mode mode);

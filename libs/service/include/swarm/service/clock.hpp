@@ -41,7 +41,7 @@ class SimClock : public Clock {
   swarm::dds::Reader<swarm::msg::ClockTick> reader_;
 };
 
-/// Wall clock for ClockMode::Wall, else a SimClock following the clock master.
+/// Wall clock for ClockMode::kWall, else a SimClock following the clock master.
 std::unique_ptr<Clock> make_clock(const swarm::world::ClockSettings& settings,
                                   swarm::dds::Participant& participant);
 

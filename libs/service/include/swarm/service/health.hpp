@@ -12,7 +12,7 @@
 
 namespace swarm::service {
 
-enum class HealthLevel { Ok, Warn, Error, Stopping };
+enum class HealthLevel { kOk, kWarn, kError, kStopping };
 
 class HealthReporter {
  public:
@@ -37,7 +37,7 @@ class HealthReporter {
   swarm::dds::Writer<swarm::msg::ServiceHealth> writer_;
   std::string service_, backend_, run_id_, host_;
   std::mutex mutex_;
-  HealthLevel level_ = HealthLevel::Ok;
+  HealthLevel level_ = HealthLevel::kOk;
   std::string message_ = "starting";
   std::atomic<std::uint64_t> in_{0}, out_{0}, rejected_{0};
   std::uint64_t last_out_ = 0;

@@ -42,11 +42,11 @@ inline constexpr int kMaxRobots = 1024;
 /// The grid layout's default gap between robots' bodies (spacing 2R + gap).
 inline constexpr double kDefaultStartGapMm = 20.0;
 
-enum class ClockMode { Wall, Scaled, Afap };
+enum class ClockMode { kWall, kScaled, kAfap };
 std::string to_string(ClockMode m);
 
 struct ClockSettings {
-  ClockMode mode = ClockMode::Wall;
+  ClockMode mode = ClockMode::kWall;
   double scale = 1.0;  ///< sim seconds per wall second (Scaled)
 };
 

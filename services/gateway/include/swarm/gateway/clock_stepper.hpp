@@ -39,7 +39,7 @@ class ClockStepper {
   ClockAdvance next(std::int64_t wall_elapsed_ns, bool robots_moving);
 
   std::int64_t now_ns() const { return now_ns_; }
-  bool publishes_ticks() const { return settings_.mode != swarm::world::ClockMode::Wall; }
+  bool publishes_ticks() const { return settings_.mode != swarm::world::ClockMode::kWall; }
   /// ClockTick.time_scale: sim/wall ratio, 0 for afap.
   double time_scale() const;
   const ClockTiming& timing() const { return timing_; }

@@ -23,7 +23,7 @@ enum class Cadence { kPeriodic, kEventDriven };
 
 /// What the source thinks of its device, re-evaluated every 1/rate_hz.
 struct SourceStatus {
-  swarm::service::HealthLevel level = swarm::service::HealthLevel::Ok;
+  swarm::service::HealthLevel level = swarm::service::HealthLevel::kOk;
   std::string message = "publishing";
 };
 
