@@ -215,6 +215,32 @@ TEST(CorridorSwap, NarrowCorridorCannotPassButStaysSafe) {
   EXPECT_GE(unreachable, 1);
 }
 
+// Two robots that cannot pass in a corridor: the one that is blocked stops as close as its path
+// lets it, which is exactly 2R from the other. Robots stop only within a tolerance of their goals,
+// so with Algorithm 2's gap (the default launch's 12 mm) the stop keeps 2R + gap as well, and the
+// next iteration never starts from robots closer than 2R. Gap 0 (the paper) keeps exactly 2R.
+double blocked_stop_clearance(double gap_mm) {
+  PlanningOptions o = make(corridor(3 * kR), StaticStrategy::kNone).options();
+  o.arrangement_slack_mm = 20.0;
+  o.arrangement_gap_mm = gap_mm;
+  const PlanningProblem problem(ObstacleMap(rectangle(0, 0, 5000, 5000), corridor(3 * kR)), o);
+  Rng rng(1);
+  const double mid = 2400 + 1.5 * kR;
+  const std::vector<V> starts{{1500, mid}, {3500, mid}};
+  const auto plan = plan_iteration(problem, starts, {starts[1], starts[0]}, kTowardBelow, rng);
+  EXPECT_EQ(testing::check_plan(problem, starts, plan, 0, 5000), "");
+  EXPECT_EQ(plan.mode, MoveMode::kSequential);
+  return (plan.robots[0].waypoints_mm.back() - plan.robots[1].waypoints_mm.back()).norm();
+}
+
+TEST(CorridorSwap, ABlockedRobotStopsTheArrangementGapBeyondTwoRadii) {
+  const double paper = blocked_stop_clearance(0.0);
+  EXPECT_NEAR(paper, 2 * kR, 1.0);  // as far as the path goes: touching
+  const double with_gap = blocked_stop_clearance(12.0);
+  EXPECT_GE(with_gap, 2 * kR + 12.0 - 1e-6);
+  EXPECT_LT(with_gap, 2 * kR + 12.0 + 1.0);  // backed off no farther than it has to
+}
+
 TEST(Arrangement, CoincidentTargetsEndTwoRadiiApart) {
   const auto problem = make({}, StaticStrategy::kRandomStep);
   Rng rng(1);

@@ -1,5 +1,8 @@
 // A hundred simulated robots on a 10 m x 10 m arena (deploy/launch/sim-100.json), started on a
-// grid: the whole search over DDS ends with every robot still in it and a completed result.
+// grid: the whole search over DDS ends with every robot still in it and a completed result. And
+// the default launch with 25 robots instead of 5: none lost, and no plan starts from robots
+// closer than 2R (blocked robots used to stop exactly 2R from another, and a robot stops only
+// within a tolerance of its goal).
 #include <gtest/gtest.h>
 
 #include "system/system_support.hpp"
@@ -40,6 +43,22 @@ TEST(LargeSwarm, AHundredRobotsOnALargerArenaFinishTheSearchWithNoneLost) {
       run.result["termination"].get<std::string>().c_str(), run.result["iterations"].get<int>(),
       run.result["gbest_dbm"].get<double>(), run.result["field_max_dbm"].get<double>(),
       run.result["distance_mm"].get<double>() / 1000.0, wall_s);
+}
+
+TEST(LargeSwarm, TwentyFiveRobotsOnTheDefaultMapLoseNoneAndNeverStartOverlapping) {
+  TempDir dir;
+  auto launch = default_launch();
+  launch["world"]["robots"]["count"] = 25;
+  const auto run = run_launch(dir, launch, -1, 280s);
+  ASSERT_EQ(run.exit_code, 0) << run.err.substr(run.err.size() > 4000 ? run.err.size() - 4000 : 0);
+  ASSERT_TRUE(run.result.is_object()) << run.out;
+  EXPECT_TRUE(run.result["completed"].get<bool>()) << run.result.dump(2);
+  EXPECT_TRUE(run.result["lost_robots"].empty()) << run.result["lost_robots"].dump();
+  const std::string planner_log = read_file(run_dir(dir) + "/logs/planner.log");
+  ASSERT_NE(planner_log.find("iteration 1: plan for 25 robot(s)"), std::string::npos)
+      << planner_log;
+  EXPECT_EQ(planner_log.find("closer than 2R"), std::string::npos) << planner_log;
+  EXPECT_EQ(planner_log.find("warning"), std::string::npos) << planner_log;
 }
 
 }  // namespace

@@ -206,7 +206,7 @@ SwarmMoves plan_iteration(const PlanningProblem& problem, const std::vector<Vec2
                                              point_text(rp.waypoints_mm.back())});
       }
     }
-    detail::sequence_moves(ws, o.robot_radius_mm, escape, plan);
+    detail::sequence_moves(ws, o.robot_radius_mm, o.arrangement_gap_mm, escape, plan);
   } else {
     plan.mode = MoveMode::kSimultaneous;
     for (std::size_t i = 0; i < n; ++i) {

@@ -8,6 +8,7 @@
 // A robot whose target is still blocked by robots in its turn goes to the nearest reachable point
 // and gets a second turn after everyone else has moved (e.g. two robots swapping places).
 #include <algorithm>
+#include <cmath>
 #include <queue>
 
 #include "stages.hpp"
@@ -100,6 +101,62 @@ std::vector<std::size_t> move_order(const std::vector<std::vector<Vec2>>& paths,
   return order;
 }
 
+/// The largest t in [0, 1] at which a + t (b - a) keeps `clearance` from every disc centre, or a
+/// negative number when no point of the segment does.
+double last_clear_fraction(const Vec2& a, const Vec2& b, const std::vector<Vec2>& discs,
+                           double clearance) {
+  const Vec2 d = b - a;
+  const double dd = d.squaredNorm();
+  struct Span {
+    double lo, hi;
+  };
+  std::vector<Span> spans;  // the t at which the point is closer than clearance to a disc
+  for (const Vec2& c : discs) {
+    const Vec2 f = a - c;
+    const double bq = f.dot(d);
+    const double cq = f.squaredNorm() - clearance * clearance;
+    if (dd == 0.0) {
+      if (cq < 0.0) spans.push_back({-1e300, 1e300});
+      continue;
+    }
+    const double disc = bq * bq - dd * cq;
+    if (disc <= 0.0) continue;
+    const double root = std::sqrt(disc);
+    spans.push_back({(-bq - root) / dd, (-bq + root) / dd});
+  }
+  double t = 1.0;
+  for (bool moved = true; moved && t >= 0.0;) {
+    moved = false;
+    for (const Span& s : spans) {
+      if (t > s.lo && t < s.hi) {
+        t = s.lo;
+        moved = true;
+      }
+    }
+  }
+  return t;
+}
+
+/// A blocked turn ends where the robot could get no farther, exactly 2R from a standing robot.
+/// A robot stops only within its stop tolerance of a goal, so it may end a few mm closer, and the
+/// next iteration would start closer than 2R. Back the stop off along the path until it keeps
+/// 2R + gap (Algorithm 2's separation of end points) from every standing robot; gap 0 (the
+/// paper) changes nothing.
+void back_off_stop(std::vector<Vec2>& path, std::size_t turn_start, const std::vector<Vec2>& discs,
+                   double clearance) {
+  while (path.size() > turn_start + 1) {
+    const Vec2 a = path[path.size() - 2];
+    const Vec2 b = path.back();
+    const double t = last_clear_fraction(a, b, discs, clearance);
+    if (t >= 1.0) return;
+    if (t > 0.0) {
+      path.back() = a + t * (b - a);
+      return;
+    }
+    path.pop_back();  // no clear point on this leg: back to its start
+  }
+}
+
 /// One turn of robot p: drive its intended polyline from its current position, detouring around
 /// the stationary robots; returns true if it reached the polyline's end.
 bool drive_turn(const Workspace& ws, const Router& router, const std::vector<Vec2>& intended,
@@ -131,8 +188,8 @@ bool drive_turn(const Workspace& ws, const Router& router, const std::vector<Vec
 
 }  // namespace
 
-void sequence_moves(const Workspace& ws, double robot_radius, const std::vector<char>& escape,
-                    SwarmMoves& plan) {
+void sequence_moves(const Workspace& ws, double robot_radius, double stop_gap,
+                    const std::vector<char>& escape, SwarmMoves& plan) {
   const std::size_t n = plan.robots.size();
   const double two_r = 2.0 * robot_radius;
   const double limit = two_r - kTol;
@@ -173,7 +230,9 @@ void sequence_moves(const Workspace& ws, double robot_radius, const std::vector<
     }
     const Router router(ws, others, two_r);
     std::vector<Vec2>& path = plan.robots[p].waypoints_mm;
+    const std::size_t turn_start = path.size() - 1;
     const bool reached = drive_turn(ws, router, goal_path, escape_first, path);
+    if (!reached && stop_gap > 0.0) back_off_stop(path, turn_start, others, two_r + stop_gap);
     plan.robots[p].turn_ends.push_back(path.size() - 1);
     plan.turn_order.push_back(p);
     position[p] = path.back();

@@ -34,8 +34,9 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
 
 /// Decides simultaneous vs sequential and, for sequential, the order and the repaired paths.
 /// plans[i].waypoints_mm holds robot i's intended polyline (from its start); escape[i] marks a
-/// first leg that leaves the clearance zone (not statically free by definition).
-void sequence_moves(const Workspace& ws, double robot_radius, const std::vector<char>& escape,
-                    SwarmMoves& plan);
+/// first leg that leaves the clearance zone (not statically free by definition). A blocked turn
+/// stops 2R + stop_gap from the standing robots where its path allows (back_off_stop).
+void sequence_moves(const Workspace& ws, double robot_radius, double stop_gap,
+                    const std::vector<char>& escape, SwarmMoves& plan);
 
 }  // namespace swarm::planning::detail
