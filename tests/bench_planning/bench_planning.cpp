@@ -6,7 +6,9 @@
 // a random direction) from random collision-free starts; each sample is a fresh seeded scenario,
 // timed as the best of three identical runs. Prints mean / median / p95 / max per robot count and
 // how the cost grows; the targets (< 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000) are
-// printed, never enforced.
+// printed, never enforced. Also the makespan of each iteration's moves at 200 mm/s, one robot at
+// a time (the paper) against parallel slots (robots whose drives keep 2R apart move at once,
+// swarm/planning/repairs.hpp), and what the parallel slots cost to compute.
 // swarm-bench-planning [--robots 5,12,50,100,250,1000] [--samples N]
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "swarm/planning/plan.hpp"
+#include "swarm/planning/repairs.hpp"
 
 namespace {
 
@@ -67,7 +70,11 @@ std::vector<Polygon> ten_obstacles() {
 
 struct Figures {
   double mean_ms, median_ms, p95_ms, max_ms, sequential_share;
+  double one_by_one_s, parallel_s;  ///< mean makespan of the moves at kSpeedMmS
+  double slots_ms;                  ///< mean time to compute the parallel slots
 };
+
+constexpr double kSpeedMmS = 200.0;  // the sim gateway's default top speed
 
 /// Side of the arena for `robots`: 5 m up to 100 robots, then as dense as 100 in 5 m x 5 m.
 double arena_side_mm(int robots) { return 5000.0 * std::sqrt(std::max(1.0, robots / 100.0)); }
@@ -85,6 +92,7 @@ ObstacleMap scaled_map(double side) {
 Figures measure(const PlanningProblem& problem, int robots, int samples, double side) {
   std::vector<double> ms;
   int sequential = 0;
+  double one_by_one_s = 0.0, parallel_s = 0.0, slots_ms = 0.0;
   const V centre(side / 2, side / 2);
   const auto sample = [centre](const V& p) {
     return -30.0 - 20.0 * std::log10(1.0 + (p - centre).norm() / 1000.0);
@@ -115,7 +123,18 @@ Figures measure(const PlanningProblem& problem, int robots, int samples, double 
           swarm::planning::plan_iteration(problem, starts, targets, sample, rng);
       const auto t1 = std::chrono::steady_clock::now();
       best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-      if (repeat == 0) sequential += plan.mode == MoveMode::kSequential;
+      if (repeat > 0) continue;
+      sequential += plan.mode == MoveMode::kSequential;
+      const std::vector<char> moves(starts.size(), 1);
+      const double two_r = 2.0 * problem.options().robot_radius_mm;
+      const auto one = swarm::planning::one_turn_per_robot(plan, moves, two_r);
+      const auto t2 = std::chrono::steady_clock::now();
+      const auto par = swarm::planning::one_turn_per_robot(plan, moves, two_r,
+                                                           swarm::planning::SlotRule::kParallel);
+      slots_ms +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t2).count();
+      one_by_one_s += swarm::planning::slot_makespan_s(one, kSpeedMmS);
+      parallel_s += swarm::planning::slot_makespan_s(par, kSpeedMmS);
     }
     ms.push_back(best);
   }
@@ -125,8 +144,14 @@ Figures measure(const PlanningProblem& problem, int robots, int samples, double 
   const auto at = [&ms](double q) {
     return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))];
   };
-  return {sum / static_cast<double>(ms.size()), at(0.5), at(0.95), ms.back(),
-          static_cast<double>(sequential) / samples};
+  return {sum / static_cast<double>(ms.size()),
+          at(0.5),
+          at(0.95),
+          ms.back(),
+          static_cast<double>(sequential) / samples,
+          one_by_one_s / samples,
+          parallel_s / samples,
+          slots_ms / samples};
 }
 
 /// Samples per robot count unless --samples says: fewer for the large swarms, whose plans take
@@ -182,7 +207,7 @@ int main(int argc, char** argv) {
     std::printf("strategy %s\n", swarm::planning::to_string(strategy).c_str());
     std::printf(
         "  robots  arena m  samples   mean ms  median ms   p95 ms    max ms  sequential  "
-        "mean/mean(first)\n");
+        "mean/mean(first)  makespan s: one by one  parallel  (slots ms)\n");
     std::vector<std::pair<int, double>> means;
     for (int robots : robot_counts) {
       const double side = arena_side_mm(robots);
@@ -191,9 +216,11 @@ int main(int argc, char** argv) {
       const int n = samples > 0 ? samples : default_samples(robots);
       const Figures f = measure(problem, robots, n, side);
       means.emplace_back(robots, f.mean_ms);
-      std::printf("  %6d  %7.1f  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %16.1f\n", robots,
-                  side / 1000.0, n, f.mean_ms, f.median_ms, f.p95_ms, f.max_ms,
-                  100.0 * f.sequential_share, f.mean_ms / means.front().second);
+      std::printf(
+          "  %6d  %7.1f  %7d  %8.3f  %9.3f  %7.3f  %8.3f  %9.0f%%  %16.1f  %22.1f  %8.1f  %11.3f\n",
+          robots, side / 1000.0, n, f.mean_ms, f.median_ms, f.p95_ms, f.max_ms,
+          100.0 * f.sequential_share, f.mean_ms / means.front().second, f.one_by_one_s,
+          f.parallel_s, f.slots_ms);
     }
     print_growth(means, 12, 100);
     print_growth(means, 100, 1000);

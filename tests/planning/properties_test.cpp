@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "swarm/core/error.hpp"
+#include "swarm/planning/repairs.hpp"
 #include "test_support.hpp"
 
 namespace swarm::planning {
@@ -19,6 +20,48 @@ Sampler source_field() {
   return [](const V& p) {
     return -30.0 - 20.0 * std::log10(1.0 + (p - V(2500, 2500)).norm() / 1000.0);
   };
+}
+
+double polyline_distance(const std::vector<V>& a, const std::vector<V>& b) {
+  const auto seg = [](const std::vector<V>& l, std::size_t i) {
+    return std::make_pair(l[i], l[std::min(i + 1, l.size() - 1)]);
+  };
+  double d = 1e300;
+  for (std::size_t i = 0; i + 1 < std::max<std::size_t>(a.size(), 2); ++i) {
+    for (std::size_t j = 0; j + 1 < std::max<std::size_t>(b.size(), 2); ++j) {
+      const auto [p, q] = seg(a, i);
+      const auto [r, s] = seg(b, j);
+      d = std::min(d, testing::segment_segment(p, q, r, s));
+    }
+  }
+  return d;
+}
+
+/// Parallel move slots (repairs.hpp, SlotRule::kParallel) of a sequential plan: robots that share
+/// a slot keep 2R apart wherever each is on its drive, robots whose drives come closer move in
+/// turn order, and the iteration takes no longer than one robot at a time.
+std::string check_parallel_slots(const SwarmMoves& plan, double two_r) {
+  std::vector<char> moves(plan.robots.size(), 1);
+  const auto one = one_turn_per_robot(plan, moves, two_r);
+  const auto par = one_turn_per_robot(plan, moves, two_r, SlotRule::kParallel);
+  std::vector<std::size_t> rank(plan.robots.size());
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) rank[i] = one.slot[i];
+  for (std::size_t a = 0; a < par.drive.size(); ++a) {
+    for (std::size_t b = a + 1; b < par.drive.size(); ++b) {
+      const double d = polyline_distance(par.drive[a], par.drive[b]);
+      if (d >= two_r - 1e-6) continue;
+      if (par.slot[a] == par.slot[b]) {
+        return "robots " + std::to_string(a) + " and " + std::to_string(b) + " share slot " +
+               std::to_string(par.slot[a]) + " but come " + std::to_string(d) + " mm close";
+      }
+      if ((rank[a] < rank[b]) != (par.slot[a] < par.slot[b])) {
+        return "robots " + std::to_string(a) + " and " + std::to_string(b) +
+               " cross but move against their turn order";
+      }
+    }
+  }
+  if (slot_makespan_s(par, 1.0) > slot_makespan_s(one, 1.0) + 1e-9) return "parallel is slower";
+  return "";
 }
 
 struct Counts {
@@ -65,6 +108,10 @@ void run_properties(bool collision_avoidance, int maps, int per_map, int max_rob
         const std::string problem_text = testing::check_plan(problem, starts, plan, 0.0, kArena);
         ASSERT_EQ(problem_text, "")
             << "map " << m << " strategy " << to_string(strategy) << " scenario " << s;
+        if (plan.mode == MoveMode::kSequential) {
+          ASSERT_EQ(check_parallel_slots(plan, 2 * o.robot_radius_mm), "")
+              << "map " << m << " strategy " << to_string(strategy) << " scenario " << s;
+        }
         ++counts.scenarios;
         counts.sequential += plan.mode == MoveMode::kSequential;
         counts.arranged += plan.arrangement_sweeps > 0;

@@ -143,5 +143,38 @@ TEST(OneTurnPerRobot, SimultaneousPlansAreLeftWholeWithoutSlots) {
   EXPECT_FALSE(out.blocking.has_value());
 }
 
+/// Two pairs far apart: in each, the second robot starts where the first one's drive ends.
+SwarmMoves two_pairs_plan() {
+  SwarmMoves plan;
+  plan.mode = MoveMode::kSequential;
+  plan.turn_order = {0, 1, 2, 3};
+  plan.robots.resize(4);
+  plan.robots[0].waypoints_mm = {{0, 0}, {1000, 0}};
+  plan.robots[1].waypoints_mm = {{1000, 100}, {2000, 100}};  // 100 mm from robot 0's end
+  plan.robots[2].waypoints_mm = {{0, 3000}, {1000, 3000}};
+  plan.robots[3].waypoints_mm = {{1000, 3100}, {2000, 3100}};
+  for (auto& rp : plan.robots) rp.turn_ends = {1};
+  return plan;
+}
+
+TEST(OneTurnPerRobot, ParallelSlotsLetDrivesThatKeep2RApartMoveAtOnce) {
+  const auto plan = two_pairs_plan();
+  const auto one_by_one = one_turn_per_robot(plan, {1, 1, 1, 1}, 2 * kR);
+  EXPECT_EQ(one_by_one.slot, (std::vector<std::uint32_t>{1, 2, 3, 4}));
+  const auto parallel = one_turn_per_robot(plan, {1, 1, 1, 1}, 2 * kR, SlotRule::kParallel);
+  // Each pair's second robot waits for its first; the pairs do not wait for each other.
+  EXPECT_EQ(parallel.slot, (std::vector<std::uint32_t>{1, 2, 1, 2}));
+  EXPECT_EQ(parallel.drive, one_by_one.drive);  // the same drives, only the timing differs
+  EXPECT_DOUBLE_EQ(slot_makespan_s(one_by_one, 100.0), 40.0);
+  EXPECT_DOUBLE_EQ(slot_makespan_s(parallel, 100.0), 20.0);
+}
+
+TEST(OneTurnPerRobot, ParallelSlotsFollowTheTurnOrderOfCrossingDrivesAndSkipStandingRobots) {
+  auto plan = two_pairs_plan();
+  plan.turn_order = {3, 2, 1, 0};  // the later robots first: they must still go before
+  const auto parallel = one_turn_per_robot(plan, {1, 1, 0, 1}, 2 * kR, SlotRule::kParallel);
+  EXPECT_EQ(parallel.slot, (std::vector<std::uint32_t>{2, 1, 0, 1}));  // robot 2 stands
+}
+
 }  // namespace
 }  // namespace swarm::planning

@@ -57,6 +57,15 @@ inline double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b
   return (p - closest_on_segment(p, a, b)).norm();
 }
 
+/// A polyline as a Boost.Geometry linestring; a single point (a robot that stays) becomes a
+/// degenerate line of two equal points.
+inline BgLine to_bg_line(const std::vector<Vec2>& pts) {
+  BgLine line;
+  for (const auto& p : pts) line.push_back(to_bg(p));
+  if (line.size() == 1) line.push_back(line.front());
+  return line;
+}
+
 /// Distance from p to the polyline (a single point's distance for one point, infinity for none).
 inline double polyline_point_distance(const std::vector<Vec2>& line, const Vec2& p) {
   if (line.size() == 1) return (line[0] - p).norm();

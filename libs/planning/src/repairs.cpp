@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "bg.hpp"
 #include "stages.hpp"
@@ -10,8 +11,12 @@
 namespace swarm::planning {
 namespace {
 
+namespace bg = detail::bg;
+using detail::BgBox;
+using detail::BgLine;
 using detail::point_text;
 using detail::polyline_point_distance;
+using detail::to_bg_line;
 using detail::Vec2;
 
 constexpr int kStandingPasses =
@@ -47,6 +52,33 @@ StandingCheck check_standing(const SwarmMoves& plan, const std::vector<Vec2>& st
     }
   }
   return c;
+}
+
+/// SlotRule::kParallel (repairs.hpp): in turn order, each robot one slot after the latest robot
+/// before it whose drive comes within two_r of its own.
+void assign_parallel_slots(const std::vector<std::vector<Vec2>>& drive,
+                           const std::vector<std::size_t>& turn_order, double two_r,
+                           std::vector<std::uint32_t>& slot) {
+  std::vector<BgLine> lines;
+  std::vector<BgBox> boxes;  // each drive's bounding box grown by 2R: a quick reject
+  for (const std::size_t k : turn_order) {
+    lines.push_back(to_bg_line(drive[k]));
+    BgBox box = bg::return_envelope<BgBox>(lines.back());
+    box.min_corner().x(box.min_corner().x() - two_r);
+    box.min_corner().y(box.min_corner().y() - two_r);
+    box.max_corner().x(box.max_corner().x() + two_r);
+    box.max_corner().y(box.max_corner().y() + two_r);
+    boxes.push_back(box);
+  }
+  for (std::size_t b = 0; b < turn_order.size(); ++b) {
+    std::uint32_t after = 0;
+    for (std::size_t a = 0; a < b; ++a) {
+      const std::uint32_t sa = slot[turn_order[a]];
+      if (sa <= after || !bg::intersects(boxes[a], boxes[b])) continue;
+      if (bg::distance(lines[a], lines[b]) < two_r) after = sa;
+    }
+    slot[turn_order[b]] = after + 1;
+  }
 }
 
 }  // namespace
@@ -104,7 +136,7 @@ StandingClearPlan plan_clear_of_standing(const PlanningProblem& problem,
 }
 
 SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char>& moves,
-                                  double two_r_mm) {
+                                  double two_r_mm, SlotRule rule) {
   const std::size_t n = plan.robots.size();
   const bool sequential = plan.mode == MoveMode::kSequential;
   SingleTurnPlan out;
@@ -121,12 +153,18 @@ SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char
     }
   }
   if (!sequential) return out;
-  std::uint32_t next = 1;
   std::vector<std::size_t> first_turn;
+  std::vector<char> seen(n, 0);
   for (const std::size_t k : plan.turn_order) {
-    if (!moves[k] || out.slot[k] != 0) continue;
-    out.slot[k] = next++;
+    if (!moves[k] || seen[k]) continue;
+    seen[k] = 1;
     first_turn.push_back(k);
+  }
+  if (rule == SlotRule::kParallel) {
+    assign_parallel_slots(out.drive, first_turn, two_r_mm, out.slot);
+  } else {
+    std::uint32_t next = 1;
+    for (const std::size_t k : first_turn) out.slot[k] = next++;
   }
   // A dropped second turn leaves its robot where later movers were planned to pass.
   for (std::size_t a = 0; a < first_turn.size(); ++a) {
@@ -140,6 +178,20 @@ SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char
     }
   }
   return out;
+}
+
+double slot_makespan_s(const SingleTurnPlan& plan, double speed_mm_s) {
+  std::map<std::uint32_t, double> longest;  // by slot: its longest drive (mm)
+  for (std::size_t k = 0; k < plan.drive.size(); ++k) {
+    double length = 0.0;
+    const auto& d = plan.drive[k];
+    for (std::size_t i = 0; i + 1 < d.size(); ++i) length += (d[i + 1] - d[i]).norm();
+    double& l = longest[plan.slot[k]];
+    l = std::max(l, length);
+  }
+  double total = 0.0;
+  for (const auto& [slot, length] : longest) total += length;
+  return total / speed_mm_s;
 }
 
 }  // namespace swarm::planning

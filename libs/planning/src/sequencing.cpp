@@ -42,13 +42,6 @@ bool overlap(const Box& a, const Box& b) {
   return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
 }
 
-BgLine as_line(const std::vector<Vec2>& pts) {
-  BgLine line;
-  for (const auto& p : pts) line.push_back(to_bg(p));
-  if (line.size() == 1) line.push_back(line.front());  // a robot that stays: a degenerate line
-  return line;
-}
-
 bool near_point(const std::vector<Vec2>& path, const Vec2& c, double limit) {
   if (path.size() == 1) return (path.front() - c).norm() < limit;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
@@ -204,7 +197,7 @@ void sequence_moves(const Workspace& ws, double robot_radius, double stop_gap,
   for (std::size_t p = 0; p < n && !conflict; ++p) {
     for (std::size_t q = p + 1; q < n && !conflict; ++q) {
       if (!overlap(boxes[p], boxes[q])) continue;
-      conflict = bg::distance(as_line(intended[p]), as_line(intended[q])) < limit;
+      conflict = bg::distance(to_bg_line(intended[p]), to_bg_line(intended[q])) < limit;
     }
   }
   plan.turn_order.clear();

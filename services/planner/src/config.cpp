@@ -15,11 +15,11 @@ PlannerConfig default_config() {
 }
 
 PlannerConfig parse_config(const ConfigNode& root) {
-  root.reject_unknown_keys({"strategy", "collision_avoidance", "point_clearance_mm",
-                            "repulsion_scale", "arrangement_slack_mm", "arrangement_gap_mm",
-                            "arrangement_max_sweeps", "strategy1_max_tries",
-                            "boundary_sample_spacing_mm", "boundary_max_samples", "pose_wait_ms",
-                            "start_overlap_tolerance_mm", "seed", "world", "run_id", "domain"});
+  root.reject_unknown_keys(
+      {"strategy", "collision_avoidance", "point_clearance_mm", "repulsion_scale",
+       "arrangement_slack_mm", "arrangement_gap_mm", "arrangement_max_sweeps",
+       "strategy1_max_tries", "boundary_sample_spacing_mm", "boundary_max_samples", "pose_wait_ms",
+       "start_overlap_tolerance_mm", "moves", "seed", "world", "run_id", "domain"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   // The numbers' ranges are the planning library's own (swarm/planning/options_config.hpp).
@@ -32,6 +32,9 @@ PlannerConfig parse_config(const ConfigNode& root) {
       c.options);
   c.pose_wait_ms = static_cast<int>(root.integer("pose_wait_ms", 1000, 0, 600000));
   c.start_overlap_tolerance_mm = root.number("start_overlap_tolerance_mm", 20.0, 0.0, 1000.0);
+  c.moves = root.string("moves", std::string("parallel"), {"parallel", "sequential"}) == "parallel"
+                ? planning::SlotRule::kParallel
+                : planning::SlotRule::kOnePerTurn;
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());

@@ -371,7 +371,7 @@ PlanOutcome IterationPlanner::plan(const swarm::msg::IterationTargets& targets,
   std::vector<char> moves(in.standing.size());
   for (std::size_t k = 0; k < moves.size(); ++k) moves[k] = in.standing[k] ? 0 : 1;
   const double two_r = 2.0 * problem.options().robot_radius_mm - 1e-6;
-  const auto turns = planning::one_turn_per_robot(clear.plan, moves, two_r);
+  const auto turns = planning::one_turn_per_robot(clear.plan, moves, two_r, config_.moves);
   if (turns.blocking) {
     return fail(fmt::format("sequential plan needs a second turn of robot {} that a plan message "
                             "cannot express: every robot holds",

@@ -1,5 +1,8 @@
 #include "swarm/planner/service.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -155,15 +158,19 @@ void log_outcome(const PlanOutcome& outcome, std::uint32_t iteration) {
 void report_published(const swarm::msg::IterationPlan& message, bool fallback,
                       swarm::service::HealthReporter& health) {
   std::size_t moved = 0;
+  std::uint32_t slots = 0;
   for (const auto& p : message.plans()) {
     moved += p.decision() != swarm::msg::DECISION_DIRECT ? 1 : 0;
+    slots = std::max(slots, p.move_slot());
   }
   const std::string held = fallback ? " (fallback: every robot holds)" : "";
   spdlog::default_logger()->info(
       "iteration {}: plan for {} robot(s), {}, {} changed by the "
       "planner{}",
       message.iteration(), message.plans().size(),
-      message.sequential() ? "sequential" : "simultaneous", moved, held);
+      message.sequential() ? fmt::format("sequential in {} slot(s)", slots)
+                           : std::string("simultaneous"),
+      moved, held);
   health.count_out();
   health.set(fallback ? swarm::service::HealthLevel::kWarn : swarm::service::HealthLevel::kOk,
              "planned iteration " + std::to_string(message.iteration()) + held);

@@ -2,7 +2,8 @@
 // The stages a swarm of real robots needs around plan_iteration, each pure and deterministic:
 //   relax_overlapping_starts   robots that stopped a little closer than 2R can still be planned
 //   plan_clear_of_standing     robots that must not move (no target, a bad one) stay unmoved
-//   one_turn_per_robot         a plan with one move slot per robot cannot give a robot two turns
+//   one_turn_per_robot         a plan with one move slot per robot cannot give a robot two turns;
+//                              robots whose drives keep 2R apart may share a slot (parallel)
 // The planner service runs them in this order (services/planner/src/iteration_planner.cpp);
 // what they cannot repair is returned as a reason for every robot to hold this iteration.
 #include <Eigen/Core>
@@ -54,7 +55,19 @@ StandingClearPlan plan_clear_of_standing(const PlanningProblem& problem,
                                          const std::vector<char>& standing, const Sampler& sample,
                                          std::uint64_t seed);
 
-/// A sequential plan cut to one turn per robot, with the move slots in turn order.
+/// How the turns of a sequential plan become move slots (the gateway starts a slot's robots
+/// together once every robot of the slots before it has arrived).
+enum class SlotRule {
+  kOnePerTurn,  ///< the paper: one robot at a time, in turn order (slots 1..k)
+  /// A robot's slot is one after the highest slot of the robots before it in turn order whose
+  /// drives come within 2R of its drive (start and end included); robots whose drives keep 2R
+  /// apart share a slot and move at once. Safe whatever the robots' speeds: two robots that move
+  /// at the same time never come within 2R wherever each is on its drive, and every drive was
+  /// planned with the robots before it at their ends and the robots after it at their starts.
+  kParallel,
+};
+
+/// A sequential plan cut to one turn per robot, with its move slots.
 struct SingleTurnPlan {
   std::vector<std::vector<Eigen::Vector2d>> drive;  ///< per robot: the polyline of its turn
   std::vector<std::string> dropped;  ///< per robot: "second turn dropped ...", "" if not cut
@@ -66,8 +79,14 @@ struct SingleTurnPlan {
 
 /// When the library gives a robot a second turn (two robots swapping places in a corridor), the
 /// robot stops where its first turn ends. moves[i] != 0: robot i moves (standing robots get no
-/// slot); two_r_mm is the distance later movers must keep from a robot cut short.
+/// slot); two_r_mm is the distance later movers must keep from a robot cut short, and the
+/// distance apart of drives that share a slot (SlotRule::kParallel).
 SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char>& moves,
-                                  double two_r_mm);
+                                  double two_r_mm, SlotRule rule = SlotRule::kOnePerTurn);
+
+/// How long the slots of `plan` take at `speed_mm_s` (seconds): each slot its longest drive, one
+/// slot after another; slot 0 (standing robots, simultaneous plans) as one slot. The makespan of
+/// an iteration, for comparing the slot rules.
+double slot_makespan_s(const SingleTurnPlan& plan, double speed_mm_s);
 
 }  // namespace swarm::planning

@@ -5,6 +5,7 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/planning/problem.hpp"
+#include "swarm/planning/repairs.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::planner {
@@ -19,6 +20,11 @@ struct PlannerConfig {
   /// Starts closer than 2R by at most this much (robots stopped within their arrival tolerance)
   /// are planned with a radius just below half their distance; closer starts hold every robot.
   double start_overlap_tolerance_mm = 20.0;
+  /// "moves": how a sequential plan's turns become move slots. kParallel (the default): robots
+  /// whose drives keep 2R apart move at once, crossing ones still one after the other; an
+  /// iteration then takes about its longest chain of crossing moves. kOnePerTurn ("sequential"):
+  /// the paper's one robot at a time. Both drive the same paths to the same end points.
+  planning::SlotRule moves = planning::SlotRule::kParallel;
   std::uint64_t seed = 0;  ///< offset mixed into the per-iteration seed (with world.seed)
   int domain = 0;
   std::string run_id;
