@@ -35,7 +35,8 @@ void add_options(CLI::App& app, CommandLine& c) {
   app.add_option("--host", c.host, "this host's name in the --manifest")->needs(manifest_opt);
   app.add_option(
       "--run-id", c.run_id,
-      "the run id (with --manifest: the same on every host; default <manifest name>-s<seed>)");
+      "the run id (default: <date>-<time>-<name>-s<seed>-<random>; with --manifest of several "
+      "hosts: required, the same on every host and new for each run)");
   app.add_option(
       "--secure", c.secure_dir,
       "secure the whole run with this swarm-security folder (overrides the manifest's "

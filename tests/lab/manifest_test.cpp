@@ -34,7 +34,9 @@ struct ManifestFiles {
 std::string error_of(const std::string& file, const std::string& host = "") {
   try {
     const auto m = load_manifest(file, {});
-    if (!host.empty()) swarm::launch::lab_setup(m, host, {});
+    swarm::launch::RunOptions base;
+    base.run_id = "given";
+    if (!host.empty()) swarm::launch::lab_setup(m, host, base);
   } catch (const swarm::InputError& e) {
     return e.what();
   }
@@ -55,8 +57,10 @@ TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
   // The world stays the whole run's: every host simulates the same field and robots.
   EXPECT_EQ(pc2.launch.world.robots.size(), m.launch.world.robots.size());
 
-  const auto setup = swarm::launch::lab_setup(m, "pc1", {});
-  EXPECT_EQ(setup.options.run_id, "lab3-s1");
+  swarm::launch::RunOptions base;
+  base.run_id = "lab3-0612";
+  const auto setup = swarm::launch::lab_setup(m, "pc1", base);
+  EXPECT_EQ(setup.options.run_id, "lab3-0612");
   // Every host's launcher reads the swarm state: the optimizer waits for all three (and the
   // recorder).
   EXPECT_EQ(setup.options.launchers, 3);
@@ -137,6 +141,31 @@ TEST(Manifest, BadManifestsNameTheFileFieldAndValue) {
   EXPECT_NE(e.find("manifest.json"), std::string::npos) << e;
   EXPECT_NE(e.find("pc7"), std::string::npos) << e;
   EXPECT_NE(e.find("pc1, pc2, pc3"), std::string::npos) << e;
+}
+
+// Hosts start on their own: without one id given to all, they cannot agree on a fresh one, and a
+// default of the manifest and the seed would repeat from one run to the next.
+TEST(Manifest, SeveralHostsNeedTheRunIdAndOneHostAloneMakesAFreshOne) {
+  ManifestFiles f;
+  const auto m = load_manifest(f.write(f.good()), {});
+  try {
+    swarm::launch::lab_setup(m, "pc1", {});
+    ADD_FAILURE() << "a lab run of three hosts started without a run id";
+  } catch (const swarm::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("--run-id"), std::string::npos) << what;
+    EXPECT_NE(what.find("manifest.json"), std::string::npos) << what;
+  }
+  auto one = f.good();
+  one["hosts"] = {
+      {"pc1",
+       {{"address", "127.0.0.1"},
+        {"services", {"recorder", "optimizer", "planner", "localization", "gateway", "rssi"}}}}};
+  const auto alone = load_manifest(f.write(one), {});
+  const auto a = swarm::launch::lab_setup(alone, "pc1", {}).options.run_id;
+  const auto b = swarm::launch::lab_setup(alone, "pc1", {}).options.run_id;
+  EXPECT_NE(a, b);
+  EXPECT_NE(a.find("lab3-s1"), std::string::npos) << a;
 }
 
 TEST(Manifest, LauncherRefusesAnUnknownHostWithOneLineAndExitTwo) {

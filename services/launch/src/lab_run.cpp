@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "swarm/core/error.hpp"
+#include "swarm/service/cli.hpp"
 
 namespace swarm::launch {
 namespace {
@@ -38,16 +39,26 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-std::string default_lab_run_id(const Manifest& manifest) {
-  return manifest.name + "-s" + std::to_string(manifest.launch.world.seed);
-}
-
 LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base) {
   const HostPart part = host_part(manifest, host);
   LabSetup setup;
   setup.launch = part.launch;
   setup.options = std::move(base);
-  if (setup.options.run_id.empty()) setup.options.run_id = default_lab_run_id(manifest);
+  if (setup.options.run_id.empty()) {
+    // One host alone makes its own, as a launch file's run does. Hosts of a lab start on their
+    // own and must agree: a default of the manifest and the seed repeated from run to run (the
+    // second run's recording was refused), and an id of the time would differ between hosts.
+    if (manifest.hosts.size() > 1) {
+      throw_input_error("command line", "--run-id",
+                        "is required with a manifest of several hosts: give every host of " +
+                            manifest.path.string() +
+                            " the same id, a new one for each run (for example --run-id " +
+                            manifest.name + "-" + swarm::service::make_run_id("").substr(0, 15) +
+                            ")");
+    }
+    setup.options.run_id = swarm::service::make_run_id(manifest.name + "-s" +
+                                                       std::to_string(manifest.launch.world.seed));
+  }
   setup.options.remote_roles = part.remote_roles;
   setup.options.launchers = static_cast<int>(manifest.hosts.size());
   setup.options.host = host;

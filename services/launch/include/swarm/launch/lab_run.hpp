@@ -20,11 +20,9 @@ struct LabSetup {
 };
 
 /// The setup for `host` of `manifest`; `base` carries domain, log level, run id. InputError (naming
-/// the manifest) for an unknown host, a Discovery Server profile without a discovery_server.
+/// the manifest) for an unknown host, a Discovery Server profile without a discovery_server, and
+/// (naming --run-id) no run id for a manifest of several hosts; one host alone gets a fresh one.
 LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base);
-
-/// The run id every host of a manifest agrees on when none is given: "<name>-s<seed>".
-std::string default_lab_run_id(const Manifest& manifest);
 
 /// A manifest's run secured with `security_dir`: its profiles must be made over the manifest's DDS
 /// profile (else the hosts would not find each other), and a Discovery Server cannot be secured
