@@ -28,6 +28,7 @@ TEST(OptimizerConfig, DefaultsAndSwarmSizeFromTheWorld) {
   EXPECT_EQ(c.params.swarm_size, 7);
   EXPECT_EQ(c.params.w, 3.0);
   EXPECT_EQ(c.barrier_timeout_s, 30.0);
+  EXPECT_EQ(c.robot_speed_mm_s, 0.0);  // untimed unless the launcher (or the file) says
   EXPECT_TRUE(c.exit_when_done);
   EXPECT_TRUE(c.state_file.empty());
   EXPECT_EQ(c.engine_seed(), pso::run_seed(9, 4));
@@ -50,6 +51,10 @@ TEST(OptimizerConfig, BadValuesAreNamed) {
   EXPECT_NE(e.find("wx"), std::string::npos) << e;
   e = error_of(R"({"barrier_timeout_s": -1})");
   EXPECT_NE(e.find("barrier_timeout_s"), std::string::npos) << e;
+  e = error_of(R"({"robot_speed_mm_s": -5})");
+  EXPECT_NE(e.find("robot_speed_mm_s"), std::string::npos) << e;
+  e = error_of(R"({"plan_time_factor": 0.5})");
+  EXPECT_NE(e.find("plan_time_factor"), std::string::npos) << e;
   e = error_of(R"({"pso": {"variant": "inertia", "v_max": 0}})");
   EXPECT_NE(e.find("v_max"), std::string::npos) << e;
   e = error_of(R"({"extra": 1})");

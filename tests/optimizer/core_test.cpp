@@ -215,6 +215,78 @@ TEST(OptimizerCore, BarrierStaysOpenWhileTheSwarmMakesProgressAndClosesAMarginAf
   EXPECT_FALSE(out.state->particles()[4].alive());
 }
 
+swarm::msg::RobotPlan robot_plan(std::uint32_t robot, double length_mm, std::uint32_t slot,
+                                 int sample_points = 0) {
+  swarm::msg::RobotPlan rp;
+  rp.robot_id(robot);
+  rp.path_length_mm(length_mm);
+  rp.move_slot(slot);
+  for (int i = 0; i < sample_points; ++i) rp.sample_points().push_back(swarm::msg::Point2());
+  return rp;
+}
+
+TEST(OptimizerCore, PlanMovesTakeTheLongestOfEachSlotOneSlotAfterAnother) {
+  swarm::msg::IterationPlan plan;
+  plan.sequential(false);
+  plan.plans().push_back(robot_plan(1, 1000, 0));
+  plan.plans().push_back(robot_plan(2, 3000, 0));
+  EXPECT_EQ(plan_moves_ns(plan, 100.0), 30 * kSecond);  // all at once: the longest
+  plan.sequential(true);
+  plan.plans().push_back(robot_plan(3, 500, 1, 4));  // 5 s, then 4 readings of a second
+  plan.plans().push_back(robot_plan(4, 2000, 2));
+  EXPECT_EQ(plan_moves_ns(plan, 100.0), (30 + 9 + 20) * kSecond);
+}
+
+// The gateway reports robot 5 moving for ever (a stuck wheel, a controller that never arrives):
+// progress alone would keep the barrier open; the plan's timed moves close it.
+std::vector<std::string> losses_with_a_robot_that_never_arrives(double speed_mm_s, int until_s) {
+  auto config = test::set2_config();  // barrier 30 s
+  config.robot_speed_mm_s = speed_mm_s;
+  config.plan_time_factor = 2.0;
+  OptimizerCore core(test::core_options(config));
+  const auto t0 = core.issue_targets(100 * kSecond);
+  auto samples = ideal_samples(config.world, t0);
+  Output out;
+  for (int k = 0; k < 4; ++k) core.on_sample(samples[k], 101 * kSecond, out);
+  swarm::msg::IterationPlan plan;  // five sequential moves of 1 m: 50 s at 100 mm/s
+  plan.header().run_id("test-run");
+  plan.iteration(0);
+  plan.sequential(true);
+  for (std::uint32_t r = 1; r <= 5; ++r) plan.plans().push_back(robot_plan(r, 1000, r));
+  EXPECT_EQ(core.on_plan(plan), Verdict::kAccepted);
+  plan.iteration(3);
+  EXPECT_EQ(core.on_plan(plan), Verdict::kWrongIteration);
+  plan.iteration(0);
+  plan.header().run_id("other-run");
+  EXPECT_EQ(core.on_plan(plan), Verdict::kOtherRun);
+  swarm::msg::RobotStatus status;
+  status.header().run_id("test-run");
+  status.iteration(0);
+  status.robot_id(5);
+  status.state(swarm::msg::ROBOT_MOVING);
+  for (int t = 102; t <= until_s; ++t) {
+    core.on_status(status, t * kSecond, out);
+    core.on_time(t * kSecond, out);
+    if (!out.losses.empty()) {
+      out.losses.push_back("at t=" + std::to_string(t));
+      break;
+    }
+  }
+  return out.losses;
+}
+
+TEST(OptimizerCore, ATimedPlanClosesTheBarrierWhenItsMovesAreOverdueProgressOrNot) {
+  // Due by 100 s + 2 x 50 s + the 30 s margin.
+  const auto timed = losses_with_a_robot_that_never_arrives(100.0, 400);
+  ASSERT_EQ(timed.size(), 2u);
+  EXPECT_NE(timed[0].find("robot 5 lost at iteration 0"), std::string::npos) << timed[0];
+  EXPECT_NE(timed[0].find("the plan's moves were due by t=230.000 s"), std::string::npos)
+      << timed[0];
+  EXPECT_EQ(timed[1], "at t=230");
+  // Untimed (no robot speed), the same reports keep the barrier open.
+  EXPECT_TRUE(losses_with_a_robot_that_never_arrives(0.0, 400).empty());
+}
+
 TEST(OptimizerCore, BarrierCountsOnlyTimeTheClockHasShown) {
   const auto config = test::set2_config();
   OptimizerCore core(test::core_options(config));

@@ -5,6 +5,7 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/gateway/config.hpp"
 #include "swarm/optimizer/config.hpp"
 #include "swarm/planner/config.hpp"
 
@@ -52,6 +53,23 @@ void check_search_services(const LaunchFile& launch, const std::string& source) 
     } else {
       (void)swarm::planner::parse_config(config);
     }
+  }
+}
+
+/// The gateway's top driving speed, read by its own parser, for the optimizer to time the plan's
+/// moves with (OptimizerConfig::robot_speed_mm_s): of the sim robots, or of the real ones and any
+/// simulated ones beside them, whichever is slower. 0 (untimed) without a gateway, or when its
+/// configuration does not parse here; the gateway itself then says why when it starts.
+double gateway_speed_mm_s(const LaunchFile& launch, const std::string& run_id, int domain) {
+  const ServiceEntry* gateway = launch.find("gateway");
+  if (!gateway) return 0.0;
+  try {
+    const auto c = swarm::gateway::parse_config(ConfigNode::from_json(
+        service_config(launch, *gateway, run_id, domain), launch.path.string()));
+    const double sim = c.sim.limits.max_speed_mm_s;
+    return c.backend == "sim" ? sim : std::min(sim, c.xbee.limits.max_speed_mm_s);
+  } catch (const std::exception&) {
+    return 0.0;
   }
 }
 
@@ -141,6 +159,8 @@ nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& serv
   // (relative to its configuration file, which the launcher writes into <run>/config/).
   if (service.role == "optimizer" && !c.contains("state_file"))
     c["state_file"] = "../optimizer-state.json";
+  if (service.role == "optimizer" && !c.contains("robot_speed_mm_s"))
+    c["robot_speed_mm_s"] = gateway_speed_mm_s(launch, run_id, domain);
   return c;
 }
 

@@ -55,8 +55,9 @@ OptimizerConfig default_config() {
 }
 
 OptimizerConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"pso", "barrier_timeout_s", "run_index", "exit_when_done", "state_file",
-                            "world", "run_id", "domain"});
+  root.reject_unknown_keys({"pso", "barrier_timeout_s", "robot_speed_mm_s", "plan_time_factor",
+                            "run_index", "exit_when_done", "state_file", "world", "run_id",
+                            "domain"});
   OptimizerConfig c;
   const auto base = std::filesystem::path(root.source()).parent_path();
   c.world = world::world_of(root, base);
@@ -68,6 +69,8 @@ OptimizerConfig parse_config(const swarm::ConfigNode& root) {
     c.params = read_params(nullptr, c.world, c.box());
   }
   c.barrier_timeout_s = root.number("barrier_timeout_s", 30.0, 0.001, 86400.0);
+  c.robot_speed_mm_s = root.number("robot_speed_mm_s", 0.0, 0.0, 10000.0);
+  c.plan_time_factor = root.number("plan_time_factor", 3.0, 1.0, 100.0);
   c.run_index = static_cast<std::uint64_t>(root.integer("run_index", 0, 0, INT64_MAX));
   c.exit_when_done = root.boolean("exit_when_done", true);
   c.state_file = root.string("state_file", std::string());

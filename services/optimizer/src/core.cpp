@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -77,6 +79,8 @@ CoreOptions core_options(const OptimizerConfig& config, const std::string& run_i
     co.starts.push_back(r.start_mm);
   }
   co.barrier_timeout_ns = static_cast<std::int64_t>(config.barrier_timeout_s * 1e9);
+  co.robot_speed_mm_s = config.robot_speed_mm_s;
+  co.plan_time_factor = config.plan_time_factor;
   co.run_id = run_id;
   return co;
 }
@@ -180,6 +184,34 @@ void OptimizerCore::start_barrier(ClockReading now) {
   barrier_armed_ = !engine_.finished();
   barrier_start_ns_ = now;
   last_progress_ns_.reset();
+  plan_moves_ns_.reset();
+}
+
+std::int64_t plan_moves_ns(const swarm::msg::IterationPlan& plan, double speed_mm_s) {
+  constexpr double kSecondPerSamplePoint = 1.0;
+  std::map<std::uint32_t, double> slot_s;  // the longest move of each slot
+  for (const auto& rp : plan.plans()) {
+    const double s = rp.path_length_mm() / speed_mm_s +
+                     kSecondPerSamplePoint * static_cast<double>(rp.sample_points().size());
+    double& longest = slot_s[plan.sequential() ? rp.move_slot() : 0];
+    longest = std::max(longest, s);
+  }
+  double total_s = 0.0;
+  for (const auto& [slot, s] : slot_s) total_s += s;
+  return static_cast<std::int64_t>(total_s * 1e9);
+}
+
+Verdict OptimizerCore::on_plan(const swarm::msg::IterationPlan& plan) {
+  if (engine_.finished()) return Verdict::kRunFinished;
+  if (foreign_run(plan.header().run_id().to_string())) return Verdict::kOtherRun;
+  if (static_cast<std::int64_t>(plan.iteration()) != engine_.iteration()) {
+    return Verdict::kWrongIteration;
+  }
+  // The deadline counts from the barrier's start (on_time), not from when the plan came.
+  if (options_.robot_speed_mm_s > 0.0 && barrier_armed_) {
+    plan_moves_ns_ = plan_moves_ns(plan, options_.robot_speed_mm_s);
+  }
+  return Verdict::kAccepted;
 }
 
 swarm::msg::IterationTargets OptimizerCore::issue_targets(ClockReading now) {
@@ -265,11 +297,22 @@ void OptimizerCore::on_time(ClockReading now, Output& out) {
   }
   const std::int64_t since =
       std::max(*barrier_start_ns_, last_progress_ns_.value_or(*barrier_start_ns_));
-  if (*now - since < options_.barrier_timeout_ns) return;
-  const std::string progress =
+  std::optional<std::int64_t> plan_deadline;
+  if (plan_moves_ns_) {
+    plan_deadline = *barrier_start_ns_ +
+                    static_cast<std::int64_t>(options_.plan_time_factor *
+                                              static_cast<double>(*plan_moves_ns_)) +
+                    options_.barrier_timeout_ns;
+  }
+  const bool overdue = plan_deadline && *now >= *plan_deadline;
+  if (*now - since < options_.barrier_timeout_ns && !overdue) return;
+  std::string progress =
       last_progress_ns_
           ? fmt::format(", the swarm's last progress at t={:.3f} s", seconds(*last_progress_ns_))
           : std::string(", no progress reported");
+  if (overdue) {
+    progress += fmt::format("; the plan's moves were due by t={:.3f} s", seconds(*plan_deadline));
+  }
   for (int k = 0; k < engine_.size(); ++k) {
     if (!engine_.live(k) || pending_[k]) continue;
     lose(k,

@@ -26,6 +26,7 @@ namespace swarm::optimizer {
 namespace {
 
 using namespace std::chrono_literals;
+using swarm::msg::IterationPlan;
 using swarm::msg::RobotStatus;
 using swarm::msg::RssiSample;
 using swarm::msg::SwarmState;
@@ -47,7 +48,7 @@ constexpr auto kFinalAckWait = 10s;
 constexpr auto kIdleWait = 10ms;
 
 /// What the DDS threads hand to the loop thread.
-using Input = std::variant<RssiSample, RobotStatus>;
+using Input = std::variant<RssiSample, RobotStatus, IterationPlan>;
 
 /// Swarm states seen during the resume window.
 class StateCollector {
@@ -128,6 +129,7 @@ class OptimizerService::Impl {
         state_writer_(context_.participant, swarm::dds::topics::kSwarmState),
         rssi_reader_(context_.participant, swarm::dds::topics::kRssi, inbox_),
         status_reader_(context_.participant, swarm::dds::topics::kRobotStatus, inbox_),
+        plan_reader_(context_.participant, swarm::dds::topics::kPlans, inbox_),
         start_number_(swarm::service::launcher_start_number()) {
     context_.health.set(swarm::service::HealthLevel::kOk,
                         "starting: looking for a swarm state to resume");
@@ -166,6 +168,7 @@ class OptimizerService::Impl {
   swarm::service::Inbox<Input> inbox_;
   swarm::service::QueuedReader<RssiSample, Input> rssi_reader_;
   swarm::service::QueuedReader<RobotStatus, Input> status_reader_;
+  swarm::service::QueuedReader<IterationPlan, Input> plan_reader_;  // times the barrier
   const std::optional<int> start_number_;
   swarm::LogThrottle rejects_;  // one kind per verdict
   OptimizerSummary summary_;
@@ -214,10 +217,14 @@ void OptimizerService::Impl::wait_for_readers() {
   }
   spdlog::info(
       "optimizing with {} robot(s) on domain {}: {}, seed {} (world seed {}, run {}), "
-      "barrier {:g} s on the {} clock; {} reader(s) of the targets, {} of {} of the swarm state",
+      "barrier {:g} s on the {} clock{}; {} reader(s) of the targets, {} of {} of the swarm state",
       core_.robot_ids().size(), context_.participant_options.domain_id,
       pso::describe(config_.params), config_.engine_seed(), config_.world.seed, config_.run_index,
       config_.barrier_timeout_s, swarm::world::to_string(config_.world.clock.mode),
+      config_.robot_speed_mm_s > 0
+          ? fmt::format(", at most {:g} x the plan's moves at {:g} mm/s before it",
+                        config_.plan_time_factor, config_.robot_speed_mm_s)
+          : std::string(),
       targets_writer_.matched(), state_writer_.matched(), state_readers);
 }
 
@@ -283,10 +290,15 @@ void OptimizerService::Impl::handle(const Input& input, ClockReading t, Output& 
       what = fmt::format("sample of robot {} for iteration {} (current {}, rssi {} dBm)",
                          s->robot_id(), s->iteration(), core_.iteration(), s->rssi_dbm());
     }
+  } else if (const auto* st = std::get_if<RobotStatus>(&input)) {
+    v = core_.on_status(*st, t, out);
+    if (is_rejection(v)) what = fmt::format("status of robot {}", st->robot_id());
   } else {
-    const auto& st = std::get<RobotStatus>(input);
-    v = core_.on_status(st, t, out);
-    if (is_rejection(v)) what = fmt::format("status of robot {}", st.robot_id());
+    const auto& plan = std::get<IterationPlan>(input);
+    v = core_.on_plan(plan);
+    // A plan of an iteration already over (or not yet begun) is not the planner's fault.
+    if (v == Verdict::kWrongIteration) return;
+    if (is_rejection(v)) what = fmt::format("plan of iteration {}", plan.iteration());
   }
   if (!is_rejection(v)) return;
   ++summary_.rejected;

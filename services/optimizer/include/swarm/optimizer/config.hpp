@@ -18,6 +18,13 @@ struct OptimizerConfig {
   /// Robots that have not reported this long after the targets went out (on the run's clock)
   /// are marked lost.
   double barrier_timeout_s = 30.0;
+  /// The robots' nominal driving speed (mm/s on the run's clock), to time the moves of each
+  /// iteration's plan: the barrier closes at the latest plan_time_factor times what the plan's
+  /// moves take at this speed, plus barrier_timeout_s, after the targets went out, however much
+  /// progress is reported. 0: the moves are not timed and only progress keeps the barrier open.
+  /// The launcher sets it from the gateway's max_speed_mm_s.
+  double robot_speed_mm_s = 0.0;
+  double plan_time_factor = 3.0;
   /// Which run of world.seed this is: engine seed = pso::run_seed(world.seed, run_index), the
   /// seed swarm-experiment uses for its run `run_index`.
   std::uint64_t run_index = 0;

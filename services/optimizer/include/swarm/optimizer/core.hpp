@@ -38,6 +38,9 @@ struct CoreOptions {
   /// robot of this iteration waiting for its slot, moving or arriving, whichever is later). Long
   /// sequential moves of a large swarm keep the barrier open as long as robots still drive.
   std::int64_t barrier_timeout_ns = 30'000'000'000;
+  /// Timing the plan (OptimizerConfig::robot_speed_mm_s, plan_time_factor); speed 0: untimed.
+  double robot_speed_mm_s = 0.0;
+  double plan_time_factor = 3.0;
   std::string run_id;
   /// A sample this far outside the arena (mm) is rejected; closer ones (localization noise at a
   /// wall) are clamped onto the arena's edge.
@@ -93,8 +96,12 @@ class OptimizerCore {
   /// ROBOT_FAULT marks the robot lost at once; WAITING, MOVING and ARRIVED of a live robot for the
   /// current iteration are progress that keeps the barrier open; other states are ignored.
   Verdict on_status(const swarm::msg::RobotStatus& status, ClockReading now, Output& out);
+  /// The planner's plan of the current iteration: with a robot speed, its moves' duration sets
+  /// the latest the barrier may close (plan_moves_ns). Plans of other iterations or runs: ignored.
+  Verdict on_plan(const swarm::msg::IterationPlan& plan);
   /// Checks the barrier: robots not reported barrier_timeout_ns after the targets went out, and
-  /// after the swarm's last progress, are marked lost.
+  /// after the swarm's last progress, are marked lost; so are they, progress or not, once the
+  /// timed plan is overdue (its moves' duration times plan_time_factor, plus barrier_timeout_ns).
   void on_time(ClockReading now, Output& out);
 
   bool finished() const { return engine_.finished(); }
@@ -126,10 +133,16 @@ class OptimizerCore {
   std::vector<int> lost_at_;                     // iteration a particle was lost at, -1 if live
   std::optional<std::int64_t> barrier_start_ns_;
   std::optional<std::int64_t> last_progress_ns_;  // of any robot, this iteration
+  std::optional<std::int64_t> plan_moves_ns_;     // the timed plan's moves, this iteration
   bool barrier_armed_ = false;  // targets are out and the barrier waits for the clock
   bool resumed_ = false;
   std::string termination_detail_;
 };
+
+/// How long (ns) the moves of `plan` take at `speed_mm_s`: its paths at that speed, each sample
+/// point of a measured walk one second; robots with move_slot 0 move together, sequential slots
+/// one after another.
+std::int64_t plan_moves_ns(const swarm::msg::IterationPlan& plan, double speed_mm_s);
 
 /// The IDL enum of an engine stop reason.
 swarm::msg::TerminationReason termination_of(pso::StopReason r);
