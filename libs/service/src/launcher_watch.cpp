@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -47,7 +48,25 @@ void stop_with_launcher() {
   }).detach();
 }
 
-bool launcher_gone() { return started_by != 0 && getppid() != started_by; }
+namespace {
+
+/// The state letter of /proc/<pid>/stat ('R', 'S', 'Z', ...), or 0 when there is no such process.
+char process_state(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return 0;
+  const auto close = text.rfind(')');  // the command name may hold spaces and parentheses
+  return close != std::string::npos && close + 2 < text.size() ? text[close + 2] : 0;
+}
+
+}  // namespace
+
+bool launcher_gone() {
+  if (started_by == 0) return false;
+  if (getppid() != started_by) return true;
+  const char state = process_state(started_by);
+  return state == 0 || state == 'Z' || state == 'X';
+}
 
 std::optional<int> launcher_start_number() {
   const auto n = env_number(kStartNumberEnv);

@@ -25,10 +25,13 @@ void stop_with_launcher();
 inline constexpr std::chrono::milliseconds kOrderlyStopBound{1500};
 
 /// True when this process was started by swarm-launch (stop_with_launcher saw kLauncherPidEnv)
-/// and that launcher is no longer its parent: it died, and the SIGTERM came from the kernel, not
-/// from the launcher's ordered stop. Then nobody stops the services one after another, so each
-/// does its last duties itself (the gateway halts its robots and says so, the recorder waits a
-/// moment for those last messages before it closes its file).
+/// and that launcher is dying or gone: it is no longer our parent, or its main thread has exited
+/// (the kernel sends the parent-death signal when the forking thread ends, and until the
+/// launcher's last thread is gone we belong to another of its threads, so getppid() alone still
+/// names it). The SIGTERM then came from the kernel, not from the launcher's ordered stop. Then
+/// nobody stops the services one after another, so each does its last duties itself (the gateway
+/// halts its robots and says so, the recorder waits a moment for those last messages before it
+/// closes its file).
 bool launcher_gone();
 
 /// The variable swarm-launch also sets: how many times it has started this service before in
