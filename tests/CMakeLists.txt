@@ -40,6 +40,14 @@ function(swarm_add_unit_test name)
   endif()
 endfunction()
 
+# The test-only npm packages (tests/js/package-lock.json, pinned) are installed by one ctest
+# fixture into build/js, so a build needs no network; every test that runs node on them requires
+# it. One fixture for all: two installs into one folder at once (ctest -j) break each other.
+find_program(SWARM_NODE node REQUIRED)
+set(SWARM_JS_DIR ${CMAKE_BINARY_DIR}/js)
+add_test(NAME js_packages_setup COMMAND ${SWARM_SOURCE_DIR}/tests/js/setup.sh ${SWARM_JS_DIR})
+set_tests_properties(js_packages_setup PROPERTIES FIXTURES_SETUP js_packages TIMEOUT 600)
+
 # Every folder under tests/ with a CMakeLists.txt is a test layer (unit tests per library,
 # integration tests across processes, benchmarks).
 file(GLOB dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

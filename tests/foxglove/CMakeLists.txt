@@ -9,14 +9,7 @@ target_link_libraries(test_foxglove_server PRIVATE swarm_foxglove swarm_dds Boos
   Threads::Threads swarm_warnings)
 set_target_properties(test_foxglove_server PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
-# The test-only npm packages (tests/js/package-lock.json) are installed by a ctest fixture, so a
-# build needs no network; any test that runs node on them requires the fixture.
-find_program(SWARM_NODE node REQUIRED)
-set(SWARM_JS_DIR ${CMAKE_BINARY_DIR}/js)
-if(NOT TEST js_packages_setup)
-  add_test(NAME js_packages_setup COMMAND ${SWARM_SOURCE_DIR}/tests/js/setup.sh ${SWARM_JS_DIR})
-  set_tests_properties(js_packages_setup PROPERTIES FIXTURES_SETUP js_packages TIMEOUT 600)
-endif()
+# The npm packages come from the js_packages fixture (tests/CMakeLists.txt).
 
 add_executable(test_foxglove_client foxglove_client_test.cpp)
 target_link_libraries(test_foxglove_client PRIVATE swarm_dds swarm_recording nlohmann_json::nlohmann_json
