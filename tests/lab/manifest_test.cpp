@@ -61,6 +61,10 @@ TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
   base.run_id = "lab3-0612";
   const auto setup = swarm::launch::lab_setup(m, "pc1", base);
   EXPECT_EQ(setup.options.run_id, "lab3-0612");
+  // pc1 runs the optimizer, pc2 the gateway: the optimizer still times the plan at its speed.
+  const auto* optimizer = setup.launch.find("optimizer");
+  ASSERT_NE(optimizer, nullptr);
+  EXPECT_EQ(optimizer->config.value("robot_speed_mm_s", 0.0), 200.0);
   // Every host's launcher reads the swarm state: the optimizer waits for all three (and the
   // recorder).
   EXPECT_EQ(setup.options.launchers, 3);

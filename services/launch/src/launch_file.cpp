@@ -56,24 +56,20 @@ void check_search_services(const LaunchFile& launch, const std::string& source) 
   }
 }
 
-/// The gateway's top driving speed, read by its own parser, for the optimizer to time the plan's
-/// moves with (OptimizerConfig::robot_speed_mm_s): of the sim robots, or of the real ones and any
-/// simulated ones beside them, whichever is slower. 0 (untimed) without a gateway, or when its
-/// configuration does not parse here; the gateway itself then says why when it starts.
-double gateway_speed_mm_s(const LaunchFile& launch, const std::string& run_id, int domain) {
+}  // namespace
+
+double gateway_speed_mm_s(const LaunchFile& launch) {
   const ServiceEntry* gateway = launch.find("gateway");
   if (!gateway) return 0.0;
   try {
-    const auto c = swarm::gateway::parse_config(ConfigNode::from_json(
-        service_config(launch, *gateway, run_id, domain), launch.path.string()));
+    const auto c = swarm::gateway::parse_config(
+        ConfigNode::from_json(service_config(launch, *gateway, "speed", 0), launch.path.string()));
     const double sim = c.sim.limits.max_speed_mm_s;
     return c.backend == "sim" ? sim : std::min(sim, c.xbee.limits.max_speed_mm_s);
   } catch (const std::exception&) {
     return 0.0;
   }
 }
-
-}  // namespace
 
 LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverrides& overrides) {
   const ConfigNode root = ConfigNode::load_file(file);
@@ -160,7 +156,7 @@ nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& serv
   if (service.role == "optimizer" && !c.contains("state_file"))
     c["state_file"] = "../optimizer-state.json";
   if (service.role == "optimizer" && !c.contains("robot_speed_mm_s"))
-    c["robot_speed_mm_s"] = gateway_speed_mm_s(launch, run_id, domain);
+    c["robot_speed_mm_s"] = gateway_speed_mm_s(launch);
   return c;
 }
 

@@ -60,4 +60,10 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
 nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& service,
                               const std::string& run_id, int domain);
 
+/// The gateway's top driving speed (mm/s), read by its own parser, for the optimizer to time the
+/// plan's moves with (OptimizerConfig::robot_speed_mm_s): of the sim robots, or of the real ones
+/// and any simulated ones beside them, whichever is slower. 0 (untimed) without a gateway, or when
+/// its configuration does not parse here; the gateway itself then says why when it starts.
+double gateway_speed_mm_s(const LaunchFile& launch);
+
 }  // namespace swarm::launch
