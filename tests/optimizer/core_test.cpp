@@ -110,7 +110,9 @@ TEST(OptimizerCore, TargetsCarryWhereEachRobotStarts) {
   auto bare = test::core_options(config);
   bare.starts.clear();
   OptimizerCore without(bare);
-  for (const auto& t : without.issue_targets(0).targets()) EXPECT_FALSE(t.has_start());
+  // Kept in a local: a range-for over a member of the returned temporary reads it after its end.
+  const auto placement = without.issue_targets(0);
+  for (const auto& t : placement.targets()) EXPECT_FALSE(t.has_start());
   bare.starts.resize(2);
   EXPECT_THROW(OptimizerCore{bare}, InputError);
 }
