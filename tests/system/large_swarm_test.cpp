@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <map>
 
+#include "planning/test_support.hpp"
 #include "swarm/planning/scenario.hpp"
 #include "system/system_support.hpp"
 
@@ -60,22 +61,18 @@ struct GroundTruthCheck {
   std::string deepest_at;
 };
 
-/// Signed distance from p to the nearest obstacle of `map` (negative inside one).
+/// Signed distance from p to the nearest obstacle of `map` (negative inside one), with the
+/// planning tests' geometry.
 double obstacle_distance_mm(const swarm::planning::ObstacleMap& map, const Eigen::Vector2d& p) {
+  namespace geo = swarm::planning::testing;
   double nearest = 1e300;
   for (const auto& o : map.obstacles()) {
     const auto& v = o.vertices_mm;
-    bool inside = false;
     double d = 1e300;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-      if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-          p.x() < v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y()))
-        inside = !inside;
-      const Eigen::Vector2d e = v[i] - v[j];
-      const double s = std::clamp((p - v[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-      d = std::min(d, (p - (v[j] + s * e)).norm());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      d = std::min(d, geo::point_segment(p, v[i], v[(i + 1) % v.size()]));
     }
-    nearest = std::min(nearest, inside ? -d : d);
+    nearest = std::min(nearest, geo::inside(p, v) ? -d : d);
   }
   return nearest;
 }

@@ -57,6 +57,31 @@ inline double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b
   return (p - closest_on_segment(p, a, b)).norm();
 }
 
+/// A path's bounding box grown by a distance: two paths whose boxes do not overlap cannot come
+/// closer than it (the quick reject before an exact polyline distance).
+struct Box {
+  double lo_x, lo_y, hi_x, hi_y;
+};
+
+inline Box bounds(const std::vector<Vec2>& pts, double grow) {
+  Box b{1e300, 1e300, -1e300, -1e300};
+  for (const auto& p : pts) {
+    b.lo_x = std::min(b.lo_x, p.x());
+    b.lo_y = std::min(b.lo_y, p.y());
+    b.hi_x = std::max(b.hi_x, p.x());
+    b.hi_y = std::max(b.hi_y, p.y());
+  }
+  b.lo_x -= grow;
+  b.lo_y -= grow;
+  b.hi_x += grow;
+  b.hi_y += grow;
+  return b;
+}
+
+inline bool overlap(const Box& a, const Box& b) {
+  return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
+}
+
 /// A polyline as a Boost.Geometry linestring; a single point (a robot that stays) becomes a
 /// degenerate line of two equal points.
 inline BgLine to_bg_line(const std::vector<Vec2>& pts) {

@@ -12,7 +12,6 @@ namespace swarm::planning {
 namespace {
 
 namespace bg = detail::bg;
-using detail::BgBox;
 using detail::BgLine;
 using detail::point_text;
 using detail::polyline_point_distance;
@@ -60,21 +59,16 @@ void assign_parallel_slots(const std::vector<std::vector<Vec2>>& drive,
                            const std::vector<std::size_t>& turn_order, double two_r,
                            std::vector<std::uint32_t>& slot) {
   std::vector<BgLine> lines;
-  std::vector<BgBox> boxes;  // each drive's bounding box grown by 2R: a quick reject
+  std::vector<detail::Box> boxes;  // each drive's bounding box grown by 2R: a quick reject
   for (const std::size_t k : turn_order) {
     lines.push_back(to_bg_line(drive[k]));
-    BgBox box = bg::return_envelope<BgBox>(lines.back());
-    box.min_corner().x(box.min_corner().x() - two_r);
-    box.min_corner().y(box.min_corner().y() - two_r);
-    box.max_corner().x(box.max_corner().x() + two_r);
-    box.max_corner().y(box.max_corner().y() + two_r);
-    boxes.push_back(box);
+    boxes.push_back(detail::bounds(drive[k], two_r));
   }
   for (std::size_t b = 0; b < turn_order.size(); ++b) {
     std::uint32_t after = 0;
     for (std::size_t a = 0; a < b; ++a) {
       const std::uint32_t sa = slot[turn_order[a]];
-      if (sa <= after || !bg::intersects(boxes[a], boxes[b])) continue;
+      if (sa <= after || !detail::overlap(boxes[a], boxes[b])) continue;
       if (bg::distance(lines[a], lines[b]) < two_r) after = sa;
     }
     slot[turn_order[b]] = after + 1;
@@ -183,11 +177,8 @@ SingleTurnPlan one_turn_per_robot(const SwarmMoves& plan, const std::vector<char
 double slot_makespan_s(const SingleTurnPlan& plan, double speed_mm_s) {
   std::map<std::uint32_t, double> longest;  // by slot: its longest drive (mm)
   for (std::size_t k = 0; k < plan.drive.size(); ++k) {
-    double length = 0.0;
-    const auto& d = plan.drive[k];
-    for (std::size_t i = 0; i + 1 < d.size(); ++i) length += (d[i + 1] - d[i]).norm();
     double& l = longest[plan.slot[k]];
-    l = std::max(l, length);
+    l = std::max(l, detail::polyline_length(plan.drive[k]));
   }
   double total = 0.0;
   for (const auto& [slot, length] : longest) total += length;

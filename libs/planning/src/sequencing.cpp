@@ -19,29 +19,6 @@ namespace {
 
 constexpr double kTol = Workspace::kToleranceMm;
 
-struct Box {
-  double lo_x, lo_y, hi_x, hi_y;
-};
-
-Box bounds(const std::vector<Vec2>& pts, double grow) {
-  Box b{1e300, 1e300, -1e300, -1e300};
-  for (const auto& p : pts) {
-    b.lo_x = std::min(b.lo_x, p.x());
-    b.lo_y = std::min(b.lo_y, p.y());
-    b.hi_x = std::max(b.hi_x, p.x());
-    b.hi_y = std::max(b.hi_y, p.y());
-  }
-  b.lo_x -= grow;
-  b.lo_y -= grow;
-  b.hi_x += grow;
-  b.hi_y += grow;
-  return b;
-}
-
-bool overlap(const Box& a, const Box& b) {
-  return a.lo_x <= b.hi_x && b.lo_x <= a.hi_x && a.lo_y <= b.hi_y && b.lo_y <= a.hi_y;
-}
-
 bool near_point(const std::vector<Vec2>& path, const Vec2& c, double limit) {
   if (path.size() == 1) return (path.front() - c).norm() < limit;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
