@@ -64,7 +64,9 @@ TEST(Manifest, EachHostGetsItsServicesAndKnowsTheOthers) {
   // pc1 runs the optimizer, pc2 the gateway: the optimizer still times the plan at its speed.
   const auto* optimizer = setup.launch.find("optimizer");
   ASSERT_NE(optimizer, nullptr);
-  EXPECT_EQ(optimizer->config.value("robot_speed_mm_s", 0.0), 200.0);
+  EXPECT_EQ(swarm::launch::service_config(setup.launch, *optimizer, "lab3-0612", 0)
+                .value("robot_speed_mm_s", 0.0),
+            200.0);
   // Every host's launcher reads the swarm state: the optimizer waits for all three (and the
   // recorder).
   EXPECT_EQ(setup.options.launchers, 3);

@@ -56,9 +56,11 @@ void check_search_services(const LaunchFile& launch, const std::string& source) 
   }
 }
 
-}  // namespace
-
-double gateway_speed_mm_s(const LaunchFile& launch) {
+/// The gateway's top driving speed (mm/s), read by its own parser, for the optimizer to time the
+/// plan's moves with (OptimizerConfig::robot_speed_mm_s): of the sim robots, or of the real ones
+/// and any simulated ones beside them, whichever is slower. 0 (untimed) without a gateway, or when
+/// its configuration does not parse here; the gateway itself then says why when it starts.
+double read_gateway_speed_mm_s(const LaunchFile& launch) {
   const ServiceEntry* gateway = launch.find("gateway");
   if (!gateway) return 0.0;
   try {
@@ -70,6 +72,8 @@ double gateway_speed_mm_s(const LaunchFile& launch) {
     return 0.0;
   }
 }
+
+}  // namespace
 
 LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverrides& overrides) {
   const ConfigNode root = ConfigNode::load_file(file);
@@ -139,6 +143,7 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
     launch.services.push_back(std::move(e));
   }
   if (launch.services.empty()) root.fail("services", "must list at least one service");
+  launch.gateway_speed_mm_s = read_gateway_speed_mm_s(launch);
   check_search_services(launch, file.string());
   return launch;
 }
@@ -156,7 +161,7 @@ nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& serv
   if (service.role == "optimizer" && !c.contains("state_file"))
     c["state_file"] = "../optimizer-state.json";
   if (service.role == "optimizer" && !c.contains("robot_speed_mm_s"))
-    c["robot_speed_mm_s"] = gateway_speed_mm_s(launch);
+    c["robot_speed_mm_s"] = launch.gateway_speed_mm_s;
   return c;
 }
 

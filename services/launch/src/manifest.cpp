@@ -132,10 +132,6 @@ HostPart host_part(const Manifest& manifest, const std::string& host) {
   for (const auto& s : manifest.launch.services) {
     if (std::find(h->services.begin(), h->services.end(), s.role) != h->services.end()) {
       part.launch.services.push_back(s);
-      // The optimizer times the plan's moves at the gateway's speed, wherever the gateway runs.
-      auto& config = part.launch.services.back().config;
-      if (s.role == "optimizer" && !config.contains("robot_speed_mm_s"))
-        config["robot_speed_mm_s"] = gateway_speed_mm_s(manifest.launch);
     } else {
       part.remote_roles.push_back(s.role);
     }

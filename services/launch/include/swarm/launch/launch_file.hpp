@@ -40,6 +40,9 @@ struct LaunchFile {
   double timeout_s = 600;
   std::vector<ServiceEntry> services;
   nlohmann::json raw;  ///< the file as read, for the recording's provenance
+  /// The gateway's top speed, read by its own parser once with the whole file: the optimizer
+  /// times the plan's moves with it, also on a lab host whose part has no gateway. 0: untimed.
+  double gateway_speed_mm_s = 0.0;
 
   const ServiceEntry* find(const std::string& role) const;
 };
@@ -59,11 +62,5 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
 /// The configuration file content for one service of the run.
 nlohmann::json service_config(const LaunchFile& launch, const ServiceEntry& service,
                               const std::string& run_id, int domain);
-
-/// The gateway's top driving speed (mm/s), read by its own parser, for the optimizer to time the
-/// plan's moves with (OptimizerConfig::robot_speed_mm_s): of the sim robots, or of the real ones
-/// and any simulated ones beside them, whichever is slower. 0 (untimed) without a gateway, or when
-/// its configuration does not parse here; the gateway itself then says why when it starts.
-double gateway_speed_mm_s(const LaunchFile& launch);
 
 }  // namespace swarm::launch
