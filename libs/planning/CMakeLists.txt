@@ -9,6 +9,7 @@ add_library(swarm_planning STATIC
   src/visibility.cpp
   src/boundary_walk.cpp
   src/static_strategies.cpp
+  src/point_grid.cpp
   src/arrangement.cpp
   src/sequencing.cpp
   src/plan_iteration.cpp

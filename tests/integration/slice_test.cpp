@@ -117,12 +117,16 @@ TEST(Slice, RecordingExportsAsJsonLinesAndCsv) {
   swarm::test::TempDir dir;
   const std::string env = "SWARM_DOMAIN=" + std::to_string(swarm::test::test_domain());
   const auto db = dir.file("r.sqlite");
+  // Poses are best effort and discovery takes its time (over a second in a sanitizer build on a
+  // busy machine), so the poses publish all through the recording rather than for a fixed
+  // second after it starts.
+  ChildProcess localization({bin("swarm-localization"), "--duration", "20"}, {env},
+                            dir.file("loc"));
   ChildProcess recorder({bin("swarm-recorder"), "-o", db, "--duration", "3"}, {env},
                         dir.file("rec"));
-  for (int i = 0; i < 500 && !std::ifstream(db).good(); ++i) std::this_thread::sleep_for(10ms);
-  ChildProcess localization({bin("swarm-localization"), "--duration", "1"}, {env}, dir.file("loc"));
-  ASSERT_EQ(localization.wait(10s), 0);
   ASSERT_EQ(recorder.wait(10s), 0) << recorder.err();
+  localization.signal(SIGTERM);
+  ASSERT_EQ(localization.wait(10s), 0) << localization.err();
 
   ChildProcess json_export({bin("swarm-recorder"), "export", db, "--topic", "poses"}, {},
                            dir.file("export-json"));
@@ -136,7 +140,8 @@ TEST(Slice, RecordingExportsAsJsonLinesAndCsv) {
     EXPECT_TRUE(j["data"].contains("heading_rad"));
     ++n;
   }
-  EXPECT_GT(n, 100);
+  EXPECT_GT(n, 100) << "recorder: " << recorder.err() << "\nlocalization: " << localization.err()
+                    << "\nexport: " << json_export.err();
   ChildProcess csv_export({bin("swarm-recorder"), "export", db, "--format", "csv"}, {},
                           dir.file("export-csv"));
   ASSERT_EQ(csv_export.wait(10s), 0) << csv_export.err();

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "point_grid.hpp"
 #include "stages.hpp"
 
 namespace swarm::planning::detail {
@@ -20,11 +21,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool any_conflict(const std::vector<Vec2>& ends, double separation) {
+bool any_conflict(const PointGrid& grid, double separation) {
   const double limit2 = separation * separation;
-  for (std::size_t p = 0; p < ends.size(); ++p) {
-    for (std::size_t q = p + 1; q < ends.size(); ++q) {
-      if ((ends[p] - ends[q]).squaredNorm() < limit2) return true;
+  std::vector<std::size_t> near;
+  for (std::size_t p = 0; p < grid.size(); ++p) {
+    grid.candidates(grid.point(p), grid.point(p), separation, near);
+    for (std::size_t q : near) {
+      if (q > p && (grid.point(p) - grid.point(q)).squaredNorm() < limit2) return true;
     }
   }
   return false;
@@ -82,12 +85,16 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
   ArrangementResult result;
   const double separation = 2.0 * o.robot_radius_mm + o.arrangement_gap_mm;  // kept between ends
   const double reach = 2.0 * o.robot_radius_mm + o.arrangement_slack_mm;
-  while (any_conflict(ends, separation)) {
+  // Neighbours come from a grid, in index order, so the sums are those of the paper's full loop.
+  PointGrid grid(ends, std::max(reach, separation));
+  std::vector<std::size_t> near;
+  while (any_conflict(grid, separation)) {
     if (result.sweeps >= o.arrangement_max_sweeps) break;
     ++result.sweeps;
     for (std::size_t k = 0; k < ends.size(); ++k) {
       Vec2 force = Vec2::Zero();
-      for (std::size_t j = 0; j < ends.size(); ++j) {
+      grid.candidates(ends[k], ends[k], reach, near);
+      for (std::size_t j : near) {
         if (j == k) continue;
         const Vec2 d = ends[k] - ends[j];
         const double n = d.norm();
@@ -102,9 +109,10 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
       if (force.squaredNorm() == 0.0) continue;
       ends[k] += o.repulsion_scale * force;
       if (!ws.point_free(ends[k])) ends[k] = ws.project_to_free(ends[k]);
+      grid.move(k, ends[k]);
     }
   }
-  result.converged = !any_conflict(ends, separation);
+  result.converged = !any_conflict(grid, separation);
   if (result.converged) return result;
   result.fallback = true;
   if (greedy_placement(ws, ends, o.robot_radius_mm, reach)) return result;

@@ -176,8 +176,7 @@ SwarmMoves plan_iteration(const PlanningProblem& problem, const std::vector<Vec2
           std::to_string(o.arrangement_max_sweeps) + " sweeps: " +
           (arranged.held ? "every robot holds its position" : "greedy placement used"));
     }
-    const std::vector<Vec2> none;
-    const detail::Router static_router(ws, none, 0.0);
+    const detail::Router static_router(ws);
     for (std::size_t i = 0; i < n; ++i) {
       if ((ends[i] - before[i]).norm() <= 0.0) continue;
       RobotMove& rp = plan.robots[i];

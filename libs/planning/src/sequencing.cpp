@@ -11,6 +11,7 @@
 #include <cmath>
 #include <queue>
 
+#include "point_grid.hpp"
 #include "stages.hpp"
 #include "visibility.hpp"
 
@@ -31,14 +32,33 @@ std::vector<std::size_t> move_order(const std::vector<std::vector<Vec2>>& paths,
   const std::size_t n = paths.size();
   std::vector<std::vector<std::size_t>> after(n);  // after[q]: robots that must wait for q
   std::vector<int> waiting(n, 0);
+  // Only starts and ends near p's path can be in its way: the grids find those.
+  std::vector<Vec2> starts(n);
+  std::vector<Vec2> ends(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    starts[q] = paths[q].front();
+    ends[q] = paths[q].back();
+  }
+  const PointGrid start_grid(starts, limit);
+  const PointGrid end_grid(ends, limit);
+  std::vector<std::size_t> near;
   for (std::size_t p = 0; p < n; ++p) {
-    for (std::size_t q = 0; q < n; ++q) {
-      if (p == q) continue;
-      if (near_point(paths[p], paths[q].front(), limit)) {  // q's start is in p's way
+    Vec2 lo = paths[p].front();
+    Vec2 hi = lo;
+    for (const Vec2& v : paths[p]) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    start_grid.candidates(lo, hi, limit, near);
+    for (std::size_t q : near) {
+      if (q != p && near_point(paths[p], starts[q], limit)) {  // q's start is in p's way
         after[q].push_back(p);
         ++waiting[p];
       }
-      if (near_point(paths[p], paths[q].back(), limit)) {  // q's end would be in p's way
+    }
+    end_grid.candidates(lo, hi, limit, near);
+    for (std::size_t q : near) {
+      if (q != p && near_point(paths[p], ends[q], limit)) {  // q's end would be in p's way
         after[p].push_back(q);
         ++waiting[q];
       }
@@ -189,23 +209,26 @@ void sequence_moves(const Workspace& ws, double robot_radius, double stop_gap,
 
   plan.mode = MoveMode::kSequential;
   const std::vector<std::size_t> order = move_order(intended, limit);
-  std::vector<Vec2> position(n);
-  for (std::size_t i = 0; i < n; ++i) position[i] = intended[i].front();
+  std::vector<Vec2> start(n);
+  for (std::size_t i = 0; i < n; ++i) start[i] = intended[i].front();
+  PointGrid position(start, two_r);  // where every robot stands between turns
   std::vector<char> blocked(n, 0);
 
   auto take_turn = [&](std::size_t p, const std::vector<Vec2>& goal_path, bool escape_first) {
-    std::vector<Vec2> others;
-    for (std::size_t q = 0; q < n; ++q) {
-      if (q != p) others.push_back(position[q]);
-    }
-    const Router router(ws, others, two_r);
+    const Router router(ws, position, p, two_r);
     std::vector<Vec2>& path = plan.robots[p].waypoints_mm;
     const std::size_t turn_start = path.size() - 1;
     const bool reached = drive_turn(ws, router, goal_path, escape_first, path);
-    if (!reached && stop_gap > 0.0) back_off_stop(path, turn_start, others, two_r + stop_gap);
+    if (!reached && stop_gap > 0.0) {
+      std::vector<Vec2> others;
+      for (std::size_t q = 0; q < n; ++q) {
+        if (q != p) others.push_back(position.point(q));
+      }
+      back_off_stop(path, turn_start, others, two_r + stop_gap);
+    }
     plan.robots[p].turn_ends.push_back(path.size() - 1);
     plan.turn_order.push_back(p);
-    position[p] = path.back();
+    position.move(p, path.back());
     return reached;
   };
 
@@ -216,7 +239,7 @@ void sequence_moves(const Workspace& ws, double robot_radius, double stop_gap,
   }
   for (std::size_t p : order) {
     if (!blocked[p]) continue;
-    const std::vector<Vec2> rest = {position[p], intended[p].back()};
+    const std::vector<Vec2> rest = {position.point(p), intended[p].back()};
     blocked[p] = take_turn(p, rest, false) ? 0 : 1;
   }
   for (std::size_t p = 0; p < n; ++p) {
@@ -224,7 +247,7 @@ void sequence_moves(const Workspace& ws, double robot_radius, double stop_gap,
     plan.robots[p].changes.push_back(
         {ChangeReason::kUnreachable, "end point " + point_text(intended[p].back()) +
                                          " blocked by other robots in both turns: stopped at " +
-                                         point_text(position[p])});
+                                         point_text(position.point(p))});
   }
 }
 

@@ -135,8 +135,7 @@ void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, c
     }
   }
   plan.strategy1_tries = o.strategy1_max_tries;
-  const std::vector<Vec2> none;
-  const Vec2 e = Router(ws, none, 0.0).advance(s, t);
+  const Vec2 e = Router(ws).advance(s, t);
   append_path(plan.waypoints_mm, {e});
   plan.changes.push_back({ChangeReason::kStrategy1Fallback,
                           "no clear random step in " + std::to_string(o.strategy1_max_tries) +
@@ -157,8 +156,7 @@ void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Ve
   }
   const Exit exit = first_exit(ws, from, t);
   if (!exit.found) {  // numerically ambiguous grazing: stop where the straight step stays free
-    const std::vector<Vec2> none;
-    append_path(plan.waypoints_mm, {Router(ws, none, 0.0).advance(from, t)});
+    append_path(plan.waypoints_mm, {Router(ws).advance(from, t)});
     plan.decision = StaticDecision::kClear;
     return;
   }
@@ -265,8 +263,7 @@ void plan_static_stage(const Workspace& ws, const PlanningOptions& o, const Vec2
                                               point_text(moved)});
     target = moved;
   }
-  const std::vector<Vec2> none;
-  const Router router(ws, none, 0.0);
+  const Router router(ws);
   Router::Reach reach = router.path_or_nearest(start, target);
   append_path(plan.waypoints_mm, reach.path);
   if (!reach.reached) {

@@ -35,8 +35,11 @@ bool tangent_at(const Node& u, const Vec2& w) {
 
 }  // namespace
 
-Router::Router(const Workspace& workspace, const std::vector<Vec2>& discs, double disc_radius)
-    : ws_(workspace), discs_(discs), disc_radius_(disc_radius) {
+Router::Router(const Workspace& workspace) : ws_(workspace) {}
+
+Router::Router(const Workspace& workspace, const PointGrid& robots, std::size_t moving,
+               double disc_radius)
+    : ws_(workspace), robots_(&robots), moving_(moving), disc_radius_(disc_radius) {
   // A circumscribed octagon around the disc (plus the node margin): its edges never cut the disc.
   const double rho = (disc_radius + Workspace::kNodeMarginMm) / std::cos(kPi / kDiscCorners);
   std::vector<Vec2> corners;
@@ -53,9 +56,12 @@ Router::Router(const Workspace& workspace, const std::vector<Vec2>& discs, doubl
 }
 
 int Router::blocking_disc(const Vec2& a, const Vec2& b) const {
+  if (robots_ == nullptr) return -1;
   const double limit = disc_radius_ - Workspace::kToleranceMm;
-  for (std::size_t k = 0; k < discs_.size(); ++k) {
-    const Vec2& c = discs_[k];
+  robots_->candidates(a, b, limit, near_);
+  for (std::size_t k : near_) {
+    if (k == moving_) continue;
+    const Vec2& c = robots_->point(k);
     // Quick reject on the bounding box before the distance.
     if (c.x() < std::min(a.x(), b.x()) - limit || c.x() > std::max(a.x(), b.x()) + limit ||
         c.y() < std::min(a.y(), b.y()) - limit || c.y() > std::max(a.y(), b.y()) + limit) {
@@ -81,14 +87,15 @@ namespace {
 /// graph holds the few obstacles near the way, not all of a large map.
 class SearchScope {
  public:
-  SearchScope(const Workspace& ws, const std::vector<Vec2>& discs,
+  SearchScope(const Workspace& ws, const PointGrid* robots, std::size_t moving,
               const std::vector<GraphNode>& disc_template, double limit)
       : ws_(ws),
-        discs_(discs),
+        robots_(robots),
+        moving_(moving),
         disc_template_(disc_template),
         limit_(limit),
         use_obstacle_(ws.obstacle_count(), 0),
-        use_disc_(discs.size(), 0) {}
+        use_disc_(robots != nullptr ? robots->size() : 0, 0) {}
 
   /// Takes in what blocks p->q; true when that added something.
   bool include_blockers(const Vec2& p, const Vec2& q) {
@@ -99,17 +106,26 @@ class SearchScope {
         added = true;
       }
     }
-    for (std::size_t k = 0; k < discs_.size(); ++k) {
-      if (!use_disc_[k] && point_segment_distance(discs_[k], p, q) < limit_) {
+    if (robots_ == nullptr) return added;
+    robots_->candidates(p, q, limit_, near_);
+    for (std::size_t k : near_) {
+      if (k != moving_ && !use_disc_[k] &&
+          point_segment_distance(robots_->point(k), p, q) < limit_) {
         use_disc_[k] = 1;
+        discs_in_scope_.push_back(k);
         added = true;
       }
     }
     return added;
   }
 
+  /// The robots standing still: all but the moving one.
+  std::size_t standing_count() const {
+    return robots_ != nullptr && robots_->size() > 0 ? robots_->size() - 1 : 0;
+  }
+
   /// The graph's nodes: start (0), goal (1), then the corners of the obstacles and discs in scope
-  /// that no disc in scope covers.
+  /// that no disc in scope covers (discs in index order).
   std::vector<Node> nodes(const Vec2& a, const Vec2& b) const {
     std::vector<Node> nodes{Node{a, a, a, false}, Node{b, b, b, false}};
     for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
@@ -118,9 +134,9 @@ class SearchScope {
         if (free_of_discs(n.p)) nodes.push_back(Node{n.p, n.prev, n.next, true});
       }
     }
-    for (std::size_t k = 0; k < discs_.size(); ++k) {
-      if (use_disc_[k]) add_disc_nodes(k, a, b, nodes);
-    }
+    std::vector<std::size_t> discs = discs_in_scope_;
+    std::sort(discs.begin(), discs.end());
+    for (std::size_t k : discs) add_disc_nodes(k, a, b, nodes);
     return nodes;
   }
 
@@ -129,46 +145,50 @@ class SearchScope {
     for (std::size_t j = 0; j < ws_.obstacle_count(); ++j) {
       if (use_obstacle_[j] && !ws_.segment_clear_of(p, q, j)) return false;
     }
-    for (std::size_t k = 0; k < discs_.size(); ++k) {
-      if (use_disc_[k] && point_segment_distance(discs_[k], p, q) < limit_) return false;
+    for (std::size_t k : discs_in_scope_) {
+      if (point_segment_distance(robots_->point(k), p, q) < limit_) return false;
     }
     return true;
   }
 
  private:
   bool free_of_discs(const Vec2& p) const {
-    for (std::size_t k = 0; k < discs_.size(); ++k) {
-      if (use_disc_[k] && (discs_[k] - p).norm() < limit_) return false;
+    for (std::size_t k : discs_in_scope_) {
+      if ((robots_->point(k) - p).norm() < limit_) return false;
     }
     return true;
   }
 
   void add_disc_nodes(std::size_t k, const Vec2& a, const Vec2& b, std::vector<Node>& nodes) const {
     const double rho = disc_template_.front().p.norm();
+    const Vec2& centre = robots_->point(k);
     // A start or goal between the disc and its octagon (a robot parked exactly 2R away) would
     // see no octagon corner; the point pushed radially out onto the corner circle sees the two
     // nearest corners along chords that stay clear of the disc.
     for (const Vec2* end : {&a, &b}) {
-      const Vec2 off = *end - discs_[k];
+      const Vec2 off = *end - centre;
       const double r = off.norm();
       if (r >= limit_ && r < rho) {
-        const Vec2 p = discs_[k] + off * (rho * (1.0 + 1e-9) / r);
+        const Vec2 p = centre + off * (rho * (1.0 + 1e-9) / r);
         if (free_of_discs(p) && ws_.point_free(p)) nodes.push_back(Node{p, p, p, false});
       }
     }
     for (const auto& t : disc_template_) {
-      const Vec2 p = discs_[k] + t.p;
+      const Vec2 p = centre + t.p;
       if (!free_of_discs(p) || !ws_.point_free(p)) continue;
-      nodes.push_back(Node{p, discs_[k] + t.prev, discs_[k] + t.next, true});
+      nodes.push_back(Node{p, centre + t.prev, centre + t.next, true});
     }
   }
 
   const Workspace& ws_;
-  const std::vector<Vec2>& discs_;
+  const PointGrid* robots_;
+  std::size_t moving_;
   const std::vector<GraphNode>& disc_template_;
   const double limit_;
   std::vector<char> use_obstacle_;
   std::vector<char> use_disc_;
+  std::vector<std::size_t> discs_in_scope_;  ///< the k with use_disc_[k], in the order taken in
+  std::vector<std::size_t> near_;            ///< scratch for the grid's candidates
 };
 
 /// Dijkstra from node 0 over the visibility graph of `nodes` (tangent, free edges).
@@ -210,10 +230,10 @@ std::vector<Vec2> path_to_goal(const std::vector<Node>& nodes, const ShortestPat
 }  // namespace
 
 Router::Search Router::search(const Vec2& a, const Vec2& b) const {
-  SearchScope scope(ws_, discs_, disc_template_, disc_radius_ - Workspace::kToleranceMm);
+  SearchScope scope(ws_, robots_, moving_, disc_template_, disc_radius_ - Workspace::kToleranceMm);
   scope.include_blockers(a, b);
   Search result;
-  const std::size_t max_rounds = ws_.obstacle_count() + discs_.size() + 2;
+  const std::size_t max_rounds = ws_.obstacle_count() + scope.standing_count() + 2;
   for (std::size_t round = 0; round < max_rounds; ++round) {
     const auto nodes = scope.nodes(a, b);
     const auto sp = shortest_paths(nodes, scope);

@@ -11,18 +11,24 @@
 #include <optional>
 #include <vector>
 
+#include "point_grid.hpp"
 #include "workspace.hpp"
 
 namespace swarm::planning::detail {
 
 class Router {
  public:
-  /// discs: centres of stationary robots; a moving centre keeps disc_radius (2R) from each.
-  Router(const Workspace& workspace, const std::vector<Vec2>& discs, double disc_radius);
+  /// Among the static obstacles only.
+  explicit Router(const Workspace& workspace);
+  /// Also among stationary robots: every centre in `robots` but `moving` (the robot planned
+  /// for); a moving centre keeps disc_radius (2R) from each. `robots` must outlive the router.
+  Router(const Workspace& workspace, const PointGrid& robots, std::size_t moving,
+         double disc_radius);
 
   bool point_free(const Vec2& p) const;
   bool segment_free(const Vec2& a, const Vec2& b) const;
-  /// Index of a disc the segment comes closer to than disc_radius, or -1.
+  /// Index (in `robots`) of the lowest-numbered robot the segment comes closer to than
+  /// disc_radius, or -1.
   int blocking_disc(const Vec2& a, const Vec2& b) const;
 
   /// Shortest collision-free path a..b (both included), or nullopt when b is not reachable.
@@ -49,9 +55,12 @@ class Router {
   Search search(const Vec2& a, const Vec2& b) const;
 
   const Workspace& ws_;
-  const std::vector<Vec2>& discs_;
-  double disc_radius_;
+  const PointGrid* robots_ = nullptr;  ///< stationary robots (and the moving one), or none
+  std::size_t moving_ = 0;
+  double disc_radius_ = 0.0;
   std::vector<GraphNode> disc_template_;  ///< node offsets around a disc centre
+  /// Scratch for blocking_disc's candidates (a router serves one thread).
+  mutable std::vector<std::size_t> near_;
 };
 
 }  // namespace swarm::planning::detail
