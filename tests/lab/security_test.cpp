@@ -126,7 +126,7 @@ TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {
   ASSERT_EQ(code, 0) << launcher.out() << launcher.err();
   const auto result = nlohmann::json::parse(read_file(dir.file("result.json")));
   EXPECT_TRUE(result["completed"].get<bool>());
-  EXPECT_EQ(result["termination"], "stalled");
+  ASSERT_EQ(result["termination"], "stalled") << launcher.err();
   EXPECT_GE(result["gbest_dbm"].get<double>(), -31.0);
   EXPECT_NE(launcher.err().find("secured run: every participant with its role's certificate"),
             std::string::npos)

@@ -26,7 +26,9 @@ struct Record {
 struct Fields {
   const Buffer& b;
   std::size_t pos = 0;
+  /// An n-byte unsigned field (n <= 8).
   std::uint64_t uint(std::size_t n) {
+    EXPECT_LE(n, 8u);
     EXPECT_LE(pos + n, b.size());
     std::uint64_t v = 0;
     for (std::size_t i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(b.at(pos + i)) << (8 * i);
@@ -39,6 +41,7 @@ struct Fields {
     pos += n;
     return s;
   }
+  void skip(std::size_t n) { pos += n; }
   Buffer rest() { return Buffer(b.begin() + static_cast<long>(pos), b.end()); }
 };
 
@@ -223,7 +226,7 @@ TEST(McapWriter, ChunksCloseAtTheirSizeAndEveryMessageIsIndexedOnce) {
     if (r.opcode == 0x06) {
       ++chunks;
       Fields c{r.body};
-      c.uint(8 * 3 + 4);
+      c.skip(8 * 3 + 4);  // start and end time, uncompressed size and crc
       c.str();
       c.uint(8);
       const auto inner = c.rest();
