@@ -12,7 +12,10 @@
     net.core.rmem_max / wmem_max (a stock kernel's are 208 KiB; swarm-bench-recorder prints
     them): raise them with sysctl on a recorder's host for that rate;
   - discovery by unicast to 127.0.0.1 (maxInitialPeersRange 32: up to 32 participants per
-    domain on one host find each other; the default of 4 would leave the fifth service alone).
+    domain on one host find each other; the default of 4 would leave the fifth service alone);
+    a new participant announces itself 20 times 50 ms apart: with 5 announcements, the last
+    service to start (the optimizer) matched the others only after their next periodic
+    announcement (1 s) in about half of the default searches, a second added to each of those.
   Tests, demos and CI use this file. Lab networks opt into a profile of their own (deploy/dds/lab-*.xml).
   QoS families (see libs/dds/include/swarm/dds/topics.hpp):
     sensor_*  best effort, keep last: high-rate streams where the newest value is what counts
@@ -61,7 +64,7 @@
             <leaseDuration><sec>10</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
             <initialAnnouncements>
-              <count>5</count>
+              <count>20</count>
               <period><nanosec>50000000</nanosec></period>
             </initialAnnouncements>
           </discovery_config>

@@ -49,6 +49,7 @@ TEST(DashboardLab, SecuredRunShowsOnThePageThroughTheMonitorCertificate) {
             std::string::npos)
       << run.err();
   const auto result = nlohmann::json::parse(swarm::test::read_file(dir.file("result.json")));
+  ASSERT_TRUE(result["gbest_dbm"].is_number()) << result.dump() << "\n" << run.err();
   std::printf("secured: %d DOM dumps; result Gbest %.2f dBm after %d iterations\n", watch.dumps,
               result["gbest_dbm"].get<double>(), result["iterations"].get<int>());
   swarm::test::expect_page_showed_the_run(watch, result, robot_count(launch));

@@ -24,6 +24,16 @@ eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,
   return writer;
 }
 
+void delete_writer_delivered(Participant& participant, eprosima::fastdds::dds::DataWriter* writer) {
+  // A reader that died without saying so holds this up to the bound, never longer.
+  if (writer->get_qos().reliability().kind == eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS) {
+    const auto ms = kDeliveryOnDelete.count();
+    writer->wait_for_acknowledgments(
+        eprosima::fastrtps::Duration_t(0, static_cast<std::uint32_t>(ms * 1000000)));
+  }
+  participant.publisher()->delete_datawriter(writer);
+}
+
 eprosima::fastdds::dds::DataReader* create_reader(
     Participant& participant, eprosima::fastdds::dds::Topic* topic, const TopicSpec& spec,
     eprosima::fastdds::dds::DataReaderListener* listener, bool observer) {

@@ -498,13 +498,13 @@ class LaunchSession {
   }
 
   // The optimizer first (it has published the final state), then the others together (each
-  // stops on its own; the gateway halts its robots), the recorder last, after the final messages
-  // have reached it.
+  // stops on its own; the gateway halts its robots), the recorder last: a service's reliable
+  // writers wait, on the way out, until their last samples are acknowledged
+  // (dds::delete_writer_delivered), so once those have exited the recorder holds everything.
   void stop_services() {
     if (lease_) lease_->stopping();  // the other hosts' launchers: an orderly end, no loss
     supervisor_.stop("optimizer", 3s);
     supervisor_.stop_together({"planner", "rssi", "gateway", "localization"}, 3s);
-    std::this_thread::sleep_for(300ms);
     supervisor_.stop("recorder", 5s);
     if (options_.dashboard_port) supervisor_.stop("dashboard", 3s);  // last: the page saw the end
   }

@@ -41,6 +41,12 @@ SWARM_DDS_PUBSUB(ClockTick)
 eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,
                                                   eprosima::fastdds::dds::Topic* topic,
                                                   const TopicSpec& spec);
+/// Deletes a writer once its reliable samples are acknowledged by every matched reader (at most
+/// kDeliveryOnDelete): a service's last words (the gateway's halted robots, a final health) reach
+/// the recorder before the process ends, with no fixed sleep in whoever stops it.
+void delete_writer_delivered(Participant& participant, eprosima::fastdds::dds::DataWriter* writer);
+constexpr std::chrono::milliseconds kDeliveryOnDelete{100};
+
 eprosima::fastdds::dds::DataReader* create_reader(
     Participant& participant, eprosima::fastdds::dds::Topic* topic, const TopicSpec& spec,
     eprosima::fastdds::dds::DataReaderListener* listener, bool observer = false);
@@ -61,7 +67,7 @@ class Writer {
         spec, eprosima::fastdds::dds::TypeSupport(new typename PubSubTypeOf<Msg>::type()));
     writer_ = create_writer(participant, topic, spec);
   }
-  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  ~Writer() { delete_writer_delivered(participant_, writer_); }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 
