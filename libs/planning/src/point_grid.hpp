@@ -25,7 +25,6 @@ class PointGrid {
 
   std::size_t size() const { return points_.size(); }
   const Vec2& point(std::size_t i) const { return points_[i]; }
-  const std::vector<Vec2>& points() const { return points_; }
 
   void move(std::size_t i, const Vec2& to);
 

@@ -43,12 +43,9 @@ std::vector<std::size_t> move_order(const std::vector<std::vector<Vec2>>& paths,
   const PointGrid end_grid(ends, limit);
   std::vector<std::size_t> near;
   for (std::size_t p = 0; p < n; ++p) {
-    Vec2 lo = paths[p].front();
-    Vec2 hi = lo;
-    for (const Vec2& v : paths[p]) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
+    const Box box = bounds(paths[p], 0.0);
+    const Vec2 lo(box.lo_x, box.lo_y);
+    const Vec2 hi(box.hi_x, box.hi_y);
     start_grid.candidates(lo, hi, limit, near);
     for (std::size_t q : near) {
       if (q != p && near_point(paths[p], starts[q], limit)) {  // q's start is in p's way
