@@ -53,14 +53,25 @@ TEST(ParamsConfig, LaterLayersFillMissingKeys) {
 
 TEST(ParamsConfig, SurrogateKeysAndRanges) {
   const auto ok = ConfigNode::parse(
-      R"({"variant": "surrogate", "kappa": 1.5, "distance_cost": 2, "noise_min": 0.2})",
+      R"({"variant": "surrogate", "kappa": 1.5, "distance_cost": 2, "noise_min": 0.2,
+          "explore_within": 6, "cover_radius": 2000})",
       "exp.json");
   const Params p = params_from_config({ok}, kBox);
   EXPECT_EQ(p.variant, Variant::kSurrogate);
   EXPECT_EQ(p.kappa, 1.5);
   EXPECT_EQ(p.distance_cost, 2.0);
   EXPECT_EQ(p.noise_min, 0.2);
-  EXPECT_EQ(p.stall_iterations, 20);
+  EXPECT_EQ(p.explore_within, 6.0);
+  EXPECT_EQ(p.cover_radius, 2000.0);
+  // Not given: the variant's own stall count (the PSO variants' is 20).
+  EXPECT_EQ(p.stall_iterations, Params::surrogate_search().stall_iterations);
+  EXPECT_EQ(error_of(R"({"variant": "surrogate", "explore_within": -1})"),
+            "exp.json: explore_within: must be in [0, 1000] (got -1)");
+  EXPECT_EQ(error_of(R"({"variant": "surrogate", "cover_radius": 5})"),
+            "exp.json: cover_radius: must be in [10, 1e+06] (got 5)");
+  EXPECT_NE(error_of(R"({"variant": "inertia", "cover_radius": 2000})")
+                .find("cover_radius: does not apply to variant \"inertia\""),
+            std::string::npos);
   EXPECT_EQ(error_of(R"({"variant": "surrogate", "acquisition": "pi"})"),
             "exp.json: acquisition: must be one of: ucb, ei (got \"pi\")");
   EXPECT_EQ(error_of(R"({"variant": "surrogate", "noise_min": 0})"),

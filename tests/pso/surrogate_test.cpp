@@ -1,6 +1,8 @@
 // The surrogate variant through the Engine's ask/tell calls: it finds the maximum of a bumpy
 // function, obeys Constraints 1 and 2, is deterministic, does not depend on the order of the
 // reports, and a snapshot continues bit-identically.
+#include "swarm/pso/surrogate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -94,6 +96,63 @@ TEST(Surrogate, RestartGivesTheSameRunAsANewEngine) {
   EXPECT_EQ(a.snapshot(), b.snapshot());
 }
 
+// The explorers' candidates: only where the model's mean is within explore_within of the best
+// reading, or farther than cover_radius from every sample. The samples cover a 5 m square on a
+// 500 mm lattice, strongest at (1000, 1000), except a 2 m hole in the far corner that nobody
+// measured: UCB alone sends the explorers (the two robots left once three refine) into it.
+struct HolePlan {
+  std::vector<Eigen::Vector2d> explorer_targets;
+  double best = 0.0;  ///< best reading, dBm
+  GpModel model;
+};
+HolePlan plan_beside_the_hole(double explore_within, double cover_radius) {
+  Params p = Params::surrogate_search();
+  p.v_max_mm = 1e6;  // targets are then the chosen candidates themselves
+  // A short length scale: the smooth cone would otherwise fit a long one, under which the hole's
+  // centre, 1.5 m from the nearest sample, is no longer uncertain.
+  p.length_scale_min = p.length_scale_max = 500.0;
+  p.kappa = 6.0;  // optimism enough for the hole's sd to outweigh the strong readings' mean
+  p.explore_within = explore_within;
+  p.cover_radius = cover_radius;
+  SurrogatePlanner planner;
+  planner.reset(p, kBox);
+  const Eigen::Vector2d strongest(1000, 1000);
+  double best_cost = 1e9;
+  for (double x = 0; x <= 5000; x += 500) {
+    for (double y = 0; y <= 5000; y += 500) {
+      if (x >= 3000 && y >= 3000) continue;  // the hole
+      const double cost = 40.0 + (Eigen::Vector2d(x, y) - strongest).norm() / 200.0;
+      planner.add(Eigen::Vector2d(x, y), cost);
+      best_cost = std::min(best_cost, cost);
+    }
+  }
+  // Three robots at the strong readings refine them; two beside the hole explore.
+  const std::vector<Eigen::Vector2d> x = {
+      {1000, 1000}, {2500, 2500}, {2500, 3000}, {1000, 2000}, {2000, 1000}};
+  std::vector<Eigen::Vector2d> targets(x.size());
+  planner.plan(x, Mask{}, best_cost, strongest, targets);
+  HolePlan out{{}, -best_cost, planner.model()};
+  out.explorer_targets = {targets[1], targets[2]};
+  return out;
+}
+bool in_hole(const Eigen::Vector2d& t) { return t.x() > 3000 && t.y() > 3000; }
+
+TEST(Surrogate, ExplorersStayNearTheBestReadingsUnlessNobodyMeasuredThere) {
+  const HolePlan unlimited = plan_beside_the_hole(1000.0, 10.0);
+  EXPECT_TRUE(in_hole(unlimited.explorer_targets[0]) || in_hole(unlimited.explorer_targets[1]))
+      << "without the limit, UCB should send an explorer into the unmeasured corner";
+
+  const HolePlan limited = plan_beside_the_hole(3.0, 1e6);
+  for (const auto& t : limited.explorer_targets) {
+    EXPECT_FALSE(in_hole(t)) << t.transpose();
+    EXPECT_GE(limited.model.mean_at(t), limited.best - 3.0 - 1e-9) << t.transpose();
+  }
+
+  // The hole's centre is over 700 mm from every sample: with cover_radius 600 it stays open.
+  const HolePlan covered = plan_beside_the_hole(3.0, 600.0);
+  EXPECT_TRUE(in_hole(covered.explorer_targets[0]) || in_hole(covered.explorer_targets[1]));
+}
+
 TEST(Surrogate, BadParametersNameTheField) {
   Params p = Params::surrogate_search();
   p.noise_min = 0.0;
@@ -111,6 +170,12 @@ TEST(Surrogate, BadParametersNameTheField) {
   p.length_scale_max = p.length_scale_min / 2;
   ASSERT_TRUE(find_problem(p, kBox).has_value());
   EXPECT_EQ(find_problem(p, kBox)->field, "length_scale_max");
+  p = Params::surrogate_search();
+  p.explore_within = -1.0;
+  EXPECT_EQ(find_problem(p, kBox)->field, "explore_within");
+  p = Params::surrogate_search();
+  p.cover_radius = 0.0;
+  EXPECT_EQ(find_problem(p, kBox)->field, "cover_radius");
   p = Params::surrogate_search();
   p.topology = Topology::kRing;
   EXPECT_EQ(find_problem(p, kBox)->field, "topology");

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace swarm::pso {
 namespace {
@@ -22,10 +25,57 @@ double matern52(double r, double length, double signal_var) {
   return signal_var * (1.0 + s + s * s / 3.0) * std::exp(-s);
 }
 
+// R dot products a[r] . b over [0, n), each summed the same way: four partial sums (index mod
+// 4), combined as (s0 + s2) + (s1 + s3), then the last n mod 4 terms in order. A product has the
+// same bits whichever R it is computed with, which is what lets a block of samples give the same
+// factor as the samples one by one; four sums in flight (two SSE2 packets) instead of one
+// dependent chain.
+template <int R>
+void dots(const double* const* a, const double* b, int n, double* out) {
+  const int head = n & ~3;
+#if defined(__SSE2__)
+  __m128d lo[R], hi[R];
+  for (int r = 0; r < R; ++r) lo[r] = hi[r] = _mm_setzero_pd();
+  for (int m = 0; m < head; m += 4) {
+    const __m128d b0 = _mm_loadu_pd(b + m), b1 = _mm_loadu_pd(b + m + 2);
+    for (int r = 0; r < R; ++r) {
+      lo[r] = _mm_add_pd(lo[r], _mm_mul_pd(_mm_loadu_pd(a[r] + m), b0));
+      hi[r] = _mm_add_pd(hi[r], _mm_mul_pd(_mm_loadu_pd(a[r] + m + 2), b1));
+    }
+  }
+  for (int r = 0; r < R; ++r) {
+    const __m128d s = _mm_add_pd(lo[r], hi[r]);  // (s0 + s2, s1 + s3)
+    out[r] = _mm_cvtsd_f64(s) + _mm_cvtsd_f64(_mm_unpackhi_pd(s, s));
+  }
+#else
+  for (int r = 0; r < R; ++r) {
+    double s[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int m = 0; m < head; m += 4) {
+      for (int k = 0; k < 4; ++k) s[k] += a[r][m + k] * b[m + k];
+    }
+    out[r] = (s[0] + s[2]) + (s[1] + s[3]);
+  }
+#endif
+  for (int r = 0; r < R; ++r) {
+    for (int m = head; m < n; ++m) out[r] += a[r][m] * b[m];
+  }
+}
+
 double dot(const double* a, const double* b, int n) {
-  double s = 0.0;
-  for (int i = 0; i < n; ++i) s += a[i] * b[i];
+  double s;
+  dots<1>(&a, b, n, &s);
   return s;
+}
+
+/// dots() of B vectors, at most four at a time (more would not fit the SSE registers).
+template <int B>
+void dots_grouped(const double* const* a, const double* b, int n, double* out) {
+  if constexpr (B <= 4) {
+    dots<B>(a, b, n, out);
+  } else {
+    dots<4>(a, b, n, out);
+    dots<B - 4>(a + 4, b, n, out + 4);
+  }
 }
 
 }  // namespace
@@ -51,6 +101,12 @@ void GpModel::reset(const Box& box, const GpSettings& settings) {
   l_.clear();
   z_.clear();
   v_.clear();
+  // Room for kReservedSamples up front (address space only: a page is mapped when first
+  // written): growing L and V by reallocation copied several MB and faulted in fresh pages
+  // again and again as a search went on.
+  const auto reserved = static_cast<std::size_t>(kReservedSamples);
+  l_.reserve(reserved * (reserved + 1) / 2);
+  v_.reserve(reserved * grid_.size());
   mu_.assign(grid_.size(), 0.0);
   var_.assign(grid_.size(), hyper_.signal_var);
   alpha_size_ = -1;
@@ -124,14 +180,11 @@ void GpModel::append_block(int first) {
   double* li[B];
   for (int a = 0; a < B; ++a)
     li[a] = &l_[static_cast<std::size_t>(first + a) * (first + a + 1) / 2];
-  // Columns of the old rows: B independent dot products per column, interleaved.
+  // Columns of the old rows: the B dot products with each old row in one pass over it.
   for (int j = 0; j < first; ++j) {
     const double* rj = row(j);
-    double s[B] = {};
-    for (int m = 0; m < j; ++m) {
-      const double r = rj[m];
-      for (int a = 0; a < B; ++a) s[a] += li[a][m] * r;
-    }
+    double s[B];
+    dots_grouped<B>(li, rj, j, s);
     for (int a = 0; a < B; ++a) li[a][j] = (kernel(xs_[first + a], xs_[j]) - s[a]) / rj[j];
   }
   // The block's own columns, the diagonal and z, row by row.
@@ -140,8 +193,7 @@ void GpModel::append_block(int first) {
     for (int j = first; j < i; ++j) {
       li[a][j] = (kernel(xs_[i], xs_[j]) - dot(li[a], row(j), j)) / row(j)[j];
     }
-    double sum_sq = 0.0;
-    for (int j = 0; j < i; ++j) sum_sq += li[a][j] * li[a][j];
+    const double sum_sq = dot(li[a], li[a], i);
     const double pivot = hyper_.signal_var + hyper_.noise_var - sum_sq;
     li[a][i] = std::sqrt(std::max(pivot, kMinPivot));
     z_.push_back((ys_[i] - hyper_.mean - dot(li[a], z_.data(), i)) / li[a][i]);

@@ -26,6 +26,8 @@ std::optional<ParamProblem> find_surrogate_problem(const Params& p) {
   if (auto bad = check_range("kappa", p.kappa, 0.0, 20.0)) return bad;
   if (auto bad = check_range("distance_cost", p.distance_cost, 0.0, 100.0)) return bad;
   if (auto bad = check_range("spread", p.spread, 0.0, 10.0)) return bad;
+  if (auto bad = check_range("explore_within", p.explore_within, 0.0, 1000.0)) return bad;
+  if (auto bad = check_range("cover_radius", p.cover_radius, 10.0, 1000000.0)) return bad;
   if (auto bad = check_range("length_scale_min", p.length_scale_min, 10.0, 100000.0)) return bad;
   if (auto bad =
           check_range("length_scale_max", p.length_scale_max, p.length_scale_min, 100000.0)) {
@@ -73,9 +75,11 @@ Params Params::surrogate_search(Acquisition a) {
   Params p;
   p.variant = Variant::kSurrogate;
   p.acquisition = a;
-  // Sets 30-31: the compass search's small gains restart the stall count, so a shorter one keeps
-  // the driving at or below set 2's on the measured surveys (docs/experiments.md).
-  p.stall_iterations = 15;
+  // Sets 30-31 (docs/experiments.md): with the explorers kept near the strong readings
+  // (explore_within, cover_radius) and done regions left to them, 22 iterations without a better
+  // reading find the strongest spot of both measured surveys in over 95 % of the runs while
+  // driving less than set 2; 15 stopped too early, 25 drove more than set 2 on flat-ble-a1.
+  p.stall_iterations = 22;
   return p;
 }
 

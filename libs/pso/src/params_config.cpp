@@ -50,8 +50,9 @@ class Layers {
 bool is_spso(Variant v) { return v == Variant::kSpso2006 || v == Variant::kSpso2011; }
 
 constexpr std::string_view kSurrogateKeys[] = {
-    "acquisition",      "kappa",     "distance_cost", "spread", "length_scale_min",
-    "length_scale_max", "noise_min", "grid_step"};
+    "acquisition",    "kappa",        "distance_cost",    "spread",
+    "explore_within", "cover_radius", "length_scale_min", "length_scale_max",
+    "noise_min",      "grid_step"};
 
 // The surrogate's own keys, with their ranges (the same as find_problem()'s).
 void read_surrogate(const Layers& cfg, const std::string& why, Params& p) {
@@ -67,6 +68,8 @@ void read_surrogate(const Layers& cfg, const std::string& why, Params& p) {
       cfg.forbid(key, "only applies to acquisition \"ucb\"");
   }
   p.spread = cfg.number("spread", p.spread, 0.0, 10.0);
+  p.explore_within = cfg.number("explore_within", p.explore_within, 0.0, 1000.0);
+  p.cover_radius = cfg.number("cover_radius", p.cover_radius, 10.0, 1000000.0);
   p.length_scale_min = cfg.number("length_scale_min", p.length_scale_min, 10.0, 100000.0);
   p.length_scale_max =
       cfg.number("length_scale_max", p.length_scale_max, p.length_scale_min, 100000.0);
@@ -95,6 +98,8 @@ const std::vector<std::string_view>& param_keys() {
                                                      "kappa",
                                                      "distance_cost",
                                                      "spread",
+                                                     "explore_within",
+                                                     "cover_radius",
                                                      "length_scale_min",
                                                      "length_scale_max",
                                                      "noise_min",
@@ -179,7 +184,10 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
   if (p.confinement == Confinement::kSpso && !is_spso(p.variant)) {
     cfg.with("confinement")->fail("confinement", "\"spso\" " + why);
   }
-  p.stall_iterations = cfg.integer("stall_iterations", 20, 1, 1000000);
+  p.stall_iterations = cfg.integer(
+      "stall_iterations",
+      p.variant == Variant::kSurrogate ? Params::surrogate_search().stall_iterations : 20, 1,
+      1000000);
   p.max_iterations = cfg.integer("max_iterations", 1000, 1, 10000000);
 
   if (auto problem = find_problem(p, box)) {

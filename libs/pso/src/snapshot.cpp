@@ -82,6 +82,8 @@ nlohmann::json params_json(const Params& p) {
     j["kappa"] = p.kappa;
     j["distance_cost"] = p.distance_cost;
     j["spread"] = p.spread;
+    j["explore_within"] = p.explore_within;
+    j["cover_radius"] = p.cover_radius;
     j["length_scale_min"] = p.length_scale_min;
     j["length_scale_max"] = p.length_scale_max;
     j["noise_min"] = p.noise_min;
@@ -97,6 +99,9 @@ void read_surrogate_params(const nlohmann::json& j, const std::string& path, Par
   p.kappa = read_double(j, "kappa", path);
   p.distance_cost = read_double(j, "distance_cost", path);
   p.spread = read_double(j, "spread", path);
+  // Absent from the snapshots of versions before them: the values those versions behaved like.
+  p.explore_within = j.contains("explore_within") ? read_double(j, "explore_within", path) : 1000.0;
+  p.cover_radius = j.contains("cover_radius") ? read_double(j, "cover_radius", path) : 10.0;
   p.length_scale_min = read_double(j, "length_scale_min", path);
   p.length_scale_max = read_double(j, "length_scale_max", path);
   p.noise_min = read_double(j, "noise_min", path);

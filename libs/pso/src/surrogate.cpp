@@ -20,6 +20,21 @@ void SurrogatePlanner::reset(const Params& params, const Box& box) {
   model_.reset(box, s);
   patches_.assign(4, FinePatch{});
   use_clock_ = 0;
+  nearest_sample_sq_.clear();
+  nearest_known_ = 0;
+}
+
+void SurrogatePlanner::update_nearest_samples() {
+  const auto& xs = model_.sample_positions();
+  nearest_sample_sq_.resize(static_cast<std::size_t>(model_.grid_size()),
+                            std::numeric_limits<double>::infinity());
+  for (; nearest_known_ < model_.size(); ++nearest_known_) {
+    const Eigen::Vector2d& s = xs[static_cast<std::size_t>(nearest_known_)];
+    for (int g = 0; g < model_.grid_size(); ++g) {
+      double& d = nearest_sample_sq_[static_cast<std::size_t>(g)];
+      d = std::min(d, (model_.grid_point(g) - s).squaredNorm());
+    }
+  }
 }
 
 void SurrogatePlanner::add(const std::vector<Eigen::Vector2d>& x, const std::vector<double>& cost,
@@ -198,6 +213,8 @@ bool SurrogatePlanner::refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out)
   // flat-ble-a1): once UCB only offers a spot already sampled, a compass search on the readings
   // takes over: the unsampled one of the 8 neighbours kPatternStep[0] away with the best model
   // mean, else kPatternStep[1] away. A new best reading moves the seed and starts it again.
+  // Once all 16 are sampled the spot is done: the robot explores instead (false) rather than
+  // drive back to a spot it has measured.
   if (!sampled_near(out, kVisitedMm, false)) return true;
   const FinePatch& patch = fine_patch(seed);
   for (int s = 0; s < 2; ++s) {
@@ -214,7 +231,7 @@ bool SurrogatePlanner::refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out)
     }
     if (best > -std::numeric_limits<double>::infinity()) return true;
   }
-  return true;
+  return false;
 }
 
 void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& lost,
@@ -227,6 +244,8 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
         {model_.grid_point(g), model_.grid_mean(g), std::sqrt(model_.grid_var(g))});
   }
   chosen_.clear();
+  update_nearest_samples();
+  const double cover_sq = params_.cover_radius * params_.cover_radius;
   const int n = static_cast<int>(x.size());
   // The best reading and the best of other regions (more than 0.5 m away; two with 5 robots or
   // more, else one) are each refined by the live robot nearest them (refine()); the others
@@ -241,8 +260,8 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
         nearest = k;
       }
     }
-    const bool ok = nearest >= 0 && refine(seed, local);
-    if (!ok) break;
+    if (nearest < 0) break;
+    if (!refine(seed, local)) continue;  // nothing left to refine there: the robot explores
     busy.set(nearest);
     chosen_.push_back(local);
     targets[nearest] = head_for(x[nearest], local);
@@ -254,7 +273,15 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
     const Candidate here{x[k], model_.mean_at(x[k]), std::sqrt(model_.hyper().noise_var)};
     const Candidate* pick = &here;
     double pick_score = score(here, x[k], best);
-    for (const auto& c : candidates_) {
+    for (std::size_t g = 0; g < candidates_.size(); ++g) {
+      const Candidate& c = candidates_[g];
+      // Only where the model's mean is within explore_within of the best reading, or where no
+      // sample lies within cover_radius. With a constant prior mean, every unsampled corner has
+      // a large sd, and UCB sent the explorers there rather than to the gaps between the strong
+      // readings, where a measured floor hides its strongest spot; but a swarm that found only
+      // a weak local maximum must still go and look where nobody has measured
+      // (docs/experiments.md).
+      if (c.mean < best - params_.explore_within && nearest_sample_sq_[g] <= cover_sq) continue;
       const double s = score(c, x[k], best);
       if (s > pick_score) {
         pick_score = s;

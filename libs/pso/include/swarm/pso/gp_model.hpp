@@ -38,6 +38,8 @@ class GpModel {
   static constexpr int kLastRefit = 256;
   /// A refit considers at most this many samples (evenly spaced in sample order).
   static constexpr int kFitSamples = 128;
+  /// Samples the factor and V have room for from reset() on (more grow them as needed).
+  static constexpr int kReservedSamples = 2048;
 
   /// Forgets every sample and lays the candidate grid over `box`.
   void reset(const Box& box, const GpSettings& settings);

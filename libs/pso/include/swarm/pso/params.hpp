@@ -78,9 +78,15 @@ struct Params {
   /// The surrogate variant: acquisition and its coefficients, and the ranges the Gaussian
   /// process's hyper-parameters are fitted in (see swarm/pso/surrogate.hpp).
   Acquisition acquisition = Acquisition::kUcb;
-  double kappa = 2.0;                ///< UCB: standard deviations of optimism
-  double distance_cost = 1.0;        ///< UCB: dB of upside one metre of driving must buy
-  double spread = 1.0;               ///< batch spread: penalty radius in length scales
+  double kappa = 2.5;          ///< UCB: standard deviations of optimism
+  double distance_cost = 1.0;  ///< UCB: dB of upside one metre of driving must buy
+  double spread = 1.0;         ///< batch spread: penalty radius in length scales
+  /// dB: exploring robots only head for candidates whose mean is at most this far below the
+  /// best reading (the model's prior mean makes every unsampled corner look promising)
+  double explore_within = 4.5;
+  /// mm: ... except candidates farther than this from every sample, which stay open to them (a
+  /// swarm settled on a weak local maximum still goes to look where nobody has measured)
+  double cover_radius = 3000.0;
   double length_scale_min = 200.0;   ///< mm
   double length_scale_max = 3000.0;  ///< mm
   double noise_min = 0.1;            ///< dB: the fitted noise standard deviation is at least this

@@ -4,7 +4,9 @@
 // (a grid node or staying put) with the best acquisition score:
 //   ucb: upside = mean + kappa * sd - best reading; score = upside - distance_cost * metres;
 //   ei:  score = expected improvement over the best reading / (1 + metres);
-// where metres is the distance from the robot to the candidate. The batch is spread by scaling
+// where metres is the distance from the robot to the candidate, among the candidates whose mean
+// is at most explore_within dB below the best reading or that lie farther than cover_radius from
+// every sample. The batch is spread by scaling
 // each candidate's upside by 1 - exp(-d^2 / (2 r^2)) for every target already chosen in this
 // iteration (d: distance to it, r = spread * length scale). The robot then heads for the chosen
 // candidate, at most v_max per iteration (Constraint 2); candidates lie in the box (Constraint 1).
@@ -13,7 +15,8 @@
 // seed before), each by UCB on a fine grid (100 mm) around it, and once UCB only offers a spot
 // already sampled, by a compass search on the readings (8 neighbours 100 mm, then 50 mm away):
 // the strongest spot of a measured floor can be a 0.02 m^2 patch, with other regions a few
-// tenths of a dB below it.
+// tenths of a dB below it. A region whose 16 compass points are all sampled is done, and its
+// robot explores.
 // Deterministic: no random draws.
 #include <Eigen/Core>
 #include <vector>
@@ -62,15 +65,21 @@ class SurrogatePlanner {
   std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos, int count) const;
   /// A sample (or, with or_targeted, a target chosen in this iteration) within radius of p.
   bool sampled_near(const Eigen::Vector2d& p, double radius, bool or_targeted) const;
+  /// The next target refining the reading at `seed`; false: nothing left to refine there.
   bool refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out);
   const FinePatch& fine_patch(const Eigen::Vector2d& seed);
   bool local_step(const Eigen::Vector2d& best_pos, Eigen::Vector2d& out);
   Eigen::Vector2d head_for(const Eigen::Vector2d& from, const Eigen::Vector2d& goal) const;
+  /// Brings nearest_sample_sq_ up to the model's samples (each sample is looked at once).
+  void update_nearest_samples();
 
   Params params_;
   Box box_;
   GpModel model_;
   std::vector<Candidate> candidates_;
+  std::vector<double>
+      nearest_sample_sq_;  ///< per grid node: squared distance to the nearest sample
+  int nearest_known_ = 0;  ///< samples already taken into nearest_sample_sq_
   std::vector<Eigen::Vector2d> chosen_;
   std::vector<FinePatch> patches_;  ///< a few, the least recently used one replaced
   long use_clock_ = 0;
