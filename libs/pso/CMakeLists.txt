@@ -10,6 +10,7 @@ add_library(swarm_pso STATIC
   src/snapshot.cpp
   src/params_config.cpp
   src/gp_model.cpp
+  src/prefaulted_allocator.cpp
   src/surrogate.cpp)
 target_include_directories(swarm_pso PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_pso PUBLIC swarm_core Eigen3::Eigen PRIVATE swarm_warnings)

@@ -2,10 +2,12 @@
 // 1000 samples (the optimizer service's work per iteration: 5 samples into the model, 5 targets
 // out), beside a PSO iteration measured the same way, and 1000 Monte-Carlo runs of the surrogate
 // set on the default map and the measured survey.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/survey.hpp"
@@ -51,6 +53,18 @@ IterationCost ms_per_iteration(const swarm::pso::Params& params, const swarm::fi
           (thread_cpu_ms() - cpu0) / iterations};
 }
 
+// ms_per_iteration() of `rounds` new engines (the optimizer service builds one per search, so
+// each round pays for its own memory as a search does), sorted by CPU time.
+std::vector<IterationCost> rounds_per_iteration(const swarm::pso::Params& params,
+                                                const swarm::field::Field& field, int from,
+                                                int rounds) {
+  std::vector<IterationCost> out;
+  for (int r = 0; r < rounds; ++r) out.push_back(ms_per_iteration(params, field, from));
+  std::sort(out.begin(), out.end(),
+            [](const IterationCost& a, const IterationCost& b) { return a.cpu_ms < b.cpu_ms; });
+  return out;
+}
+
 double timed_set(const swarm::pso::Params& p, const swarm::field::Field& field, int runs,
                  swarm::experiment::SetSummary& sum) {
   const auto t0 = Clock::now();
@@ -83,14 +97,20 @@ void bench_surrogate(bool quick, const std::string& shared_dir) {
   pso.stall_iterations = 1000000;
   pso.max_iterations = 1000000;
   const int at = quick ? 200 : 1000;
-  const IterationCost ms = ms_per_iteration(surrogate, *map, at);
-  const IterationCost pso_ms = ms_per_iteration(pso, *map, at);
+  // Five rounds, the median printed: one round's figure moved by 30 % between runs on the
+  // shared CI machine.
+  const int rounds = quick ? 1 : 5;
+  const auto ms = rounds_per_iteration(surrogate, *map, at, rounds);
+  const auto pso_ms = rounds_per_iteration(pso, *map, at, rounds);
+  const IterationCost& median = ms[ms.size() / 2];
   std::printf(
       "surrogate  : %.3f ms per iteration at %d samples, 5 robots (target < 2 ms at "
-      "1000); inertia PSO the same way: %.4f ms\n",
-      ms.wall_ms, at, pso_ms.wall_ms);
-  std::printf("surrogate  : the same iterations in CPU time: %.3f ms (inertia PSO %.4f ms)\n",
-              ms.cpu_ms, pso_ms.cpu_ms);
+      "1000; CPU time, median of %d new engines, %.3f-%.3f); inertia PSO the same way: "
+      "%.4f ms\n",
+      median.cpu_ms, at, rounds, ms.front().cpu_ms, ms.back().cpu_ms,
+      pso_ms[pso_ms.size() / 2].cpu_ms);
+  std::printf("surrogate  : the same iterations in wall time: %.3f ms (inertia PSO %.4f ms)\n",
+              median.wall_ms, pso_ms[pso_ms.size() / 2].wall_ms);
   const int runs = quick ? 20 : 1000;
   monte_carlo("the default map", *map, runs);
   const std::string a1 = shared_dir + "/data/surveys/flat-ble-a1.csv";

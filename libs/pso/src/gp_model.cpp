@@ -101,12 +101,14 @@ void GpModel::reset(const Box& box, const GpSettings& settings) {
   l_.clear();
   z_.clear();
   v_.clear();
-  // Room for kReservedSamples up front (address space only: a page is mapped when first
-  // written): growing L and V by reallocation copied several MB and faulted in fresh pages
-  // again and again as a search went on.
+  // Room for kReservedSamples up front, its pages present (PrefaultedAllocator): growing L and V
+  // by reallocation copied several MB, and faulted fresh pages in, again and again as a search
+  // went on. An engine reused for many runs keeps the room.
   const auto reserved = static_cast<std::size_t>(kReservedSamples);
   l_.reserve(reserved * (reserved + 1) / 2);
   v_.reserve(reserved * grid_.size());
+  for (auto* per_sample : {&ys_, &z_, &alpha_}) per_sample->reserve(reserved);
+  xs_.reserve(reserved);
   mu_.assign(grid_.size(), 0.0);
   var_.assign(grid_.size(), hyper_.signal_var);
   alpha_size_ = -1;

@@ -114,7 +114,14 @@ const SurrogatePlanner::FinePatch& SurrogatePlanner::fine_patch(const Eigen::Vec
         patch->points.push_back((seed + step * d).cwiseMax(box_.lo).cwiseMin(box_.hi));
       }
     }
-    patch->kernels.assign(patch->points.size(), {});
+    // Emptied, not freed: each point's row keeps its room (kReservedSamples), so a new patch, or
+    // the samples passing a power of two, costs no reallocation (at 1024 samples the 324 rows'
+    // regrowth made one iteration 4 times as long).
+    patch->kernels.resize(patch->points.size());
+    for (auto& row : patch->kernels) {
+      row.clear();
+      row.reserve(GpModel::kReservedSamples);
+    }
   }
   patch->last_used = ++use_clock_;
   const auto& xs = model_.sample_positions();

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "swarm/pso/params.hpp"
+#include "swarm/pso/prefaulted_allocator.hpp"
 
 namespace swarm::pso {
 
@@ -102,9 +103,10 @@ class GpModel {
   std::vector<Eigen::Vector2d> grid_;
   std::vector<Eigen::Vector2d> xs_;
   std::vector<double> ys_;
-  std::vector<double> l_;  // L, lower triangle packed by rows
-  std::vector<double> z_;  // L^-1 (y - mean)
-  std::vector<double> v_;  // V, n rows of grid_size() values
+  // L and V: several MB, mapped with their pages present (see prefaulted_allocator.hpp)
+  std::vector<double, PrefaultedAllocator<double>> l_;  // L, lower triangle packed by rows
+  std::vector<double> z_;                               // L^-1 (y - mean)
+  std::vector<double, PrefaultedAllocator<double>> v_;  // V, n rows of grid_size() values
   std::vector<double> mu_, var_;
   mutable std::vector<double> alpha_;  // (K + noise)^-1 (y - mean), computed on demand
   mutable int alpha_size_ = -1;
