@@ -97,6 +97,33 @@ TEST(Advise, RanksBySuccessAndPrintsTheFront) {
   EXPECT_EQ(r.err, "");  // no progress bar when stderr is not a terminal
 }
 
+// The distance axis reaches past the farthest setting: with 210 m, nice ticks of 50 m stopped at
+// 200 m and the farthest points were drawn over the legend.
+TEST(Advise, EveryPointLiesInsideThePlot) {
+  std::vector<AdviceRow> rows(3);
+  const double metres[] = {10.0, 95.0, 210.0};
+  for (int i = 0; i < 3; ++i) {
+    rows[i].candidate = {"sweep", "row " + std::to_string(i), pso::Params::inertia_weight()};
+    rows[i].summary.avg_total_distance_mm = metres[i] * 1000.0;
+    rows[i].summary.success_rate = 0.3 * i + 0.2;
+    rows[i].ci_low = rows[i].summary.success_rate - 0.05;
+    rows[i].ci_high = rows[i].summary.success_rate + 0.05;
+  }
+  const auto file = temp_file("inside.svg");
+  save_advice_svg(rows, "inside", file);
+  const std::string svg = slurp(file);
+  // The plot spans x 70 .. 560 (760 wide, 200 on the right for the legend, its dots at 590).
+  int points = 0;
+  for (std::size_t at = svg.find("<circle cx=\""); at != std::string::npos;
+       at = svg.find("<circle cx=\"", at + 1)) {
+    const double cx = std::stod(svg.substr(at + 12));
+    if (cx == 590.0) continue;  // the legend
+    ++points;
+    EXPECT_LE(cx, 560.0 + 1e-9) << svg.substr(at, 60);
+  }
+  EXPECT_EQ(points, 3);
+}
+
 TEST(Advise, SurveyWithFewerThanThreePositionsIsRefused) {
   const auto f = temp_file("two.csv");
   std::ofstream(f) << "x_mm,y_mm,rssi_dbm\n0,0,-50\n100,100,-40\n100,100,-41\n";

@@ -57,6 +57,13 @@ void add_sweep(std::vector<AdviceCandidate>& out) {
     p.distance_cost = cost;
     out.push_back(sweep("surrogate ucb dcost=" + plot_number(cost) + " n=5", p));
   }
+  // How far below the best reading the explorers may look: the setting that mattered most on
+  // the measured surveys (docs/experiments.md).
+  for (double within : {3.0, 6.0}) {
+    pso::Params p = surrogate;
+    p.explore_within = within;
+    out.push_back(sweep("surrogate ucb within=" + plot_number(within) + "dB n=5", p));
+  }
 }
 
 }  // namespace
