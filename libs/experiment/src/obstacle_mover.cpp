@@ -117,7 +117,7 @@ void ObstacleMover::move(const MoveRequest& request, const field::Field& field, 
   // The whole swarm is planned at once (the paper's iteration); robots that do not move now
   // (lost ones) are asked to stay where they are.
   for (std::size_t k = 0; k < n; ++k) {
-    targets_[k] = request.active.test(k) ? targets[k] : from[k];
+    targets_[k] = request.active.test(static_cast<int>(k)) ? targets[k] : from[k];
   }
   field_ = &field;
   try {
