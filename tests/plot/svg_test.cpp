@@ -132,6 +132,18 @@ TEST(Svg, NiceTicksAreRoundAndCoverTheRange) {
   EXPECT_DOUBLE_EQ(t[1] - t[0], 5);
 }
 
+TEST(Svg, NiceRangeEndsOnTicksAtOrBeyondTheData) {
+  const AxisRange r = nice_range(0.0, 220.5, 6);  // ticks of 50 stop at 200
+  EXPECT_DOUBLE_EQ(r.lo, 0.0);
+  EXPECT_DOUBLE_EQ(r.hi, 250.0);
+  const AxisRange n = nice_range(-61.3, -28.0, 8);
+  EXPECT_DOUBLE_EQ(n.lo, -65.0);
+  EXPECT_DOUBLE_EQ(n.hi, -25.0);
+  const AxisRange exact = nice_range(0.0, 1.1, 11);  // 1.1 / 0.1 rounds to 11.000000000000002
+  EXPECT_DOUBLE_EQ(exact.hi, 1.1);
+  EXPECT_DOUBLE_EQ(nice_range(3.0, 3.0).hi, 3.0);
+}
+
 TEST(Svg, ColourScalesAreOrderedAndDistinct) {
   EXPECT_EQ(sequential_colour(0).hex(), "#440154");
   EXPECT_EQ(sequential_colour(1).hex(), "#fde725");

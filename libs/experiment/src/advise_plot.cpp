@@ -1,7 +1,6 @@
 // The picture of --advise: success rate against average distance driven, one point per setting
 // (colour by kind: paper set, surrogate, sweep), the Pareto front joined and labelled.
 #include <algorithm>
-#include <cmath>
 
 #include "swarm/experiment/advise.hpp"
 #include "swarm/plot/svg.hpp"
@@ -13,11 +12,9 @@ void save_advice_svg(const std::vector<AdviceRow>& rows, const std::string& titl
   constexpr double kW = 760, kH = 480, kLeft = 70, kRight = 200, kTop = 40, kBottom = 60;
   double max_m = 1.0;
   for (const auto& r : rows) max_m = std::max(max_m, r.summary.avg_total_distance_mm / 1000.0);
-  // The axis ends on the first tick at or beyond the farthest point (nice_ticks() stops at the
-  // last tick within the range, which left the farthest points drawn over the legend).
-  const auto ticks = plot::nice_ticks(0.0, max_m * 1.05, 6);
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : max_m * 1.05;
-  const double x_hi = std::ceil(max_m * 1.05 / step - 1e-9) * step;
+  // The axis ends on the first tick at or beyond the farthest point (a last tick inside the range
+  // left the farthest points drawn over the legend).
+  const double x_hi = plot::nice_range(0.0, max_m * 1.05, 6).hi;
   const auto px = [&](double metres) { return kLeft + metres / x_hi * (kW - kLeft - kRight); };
   const auto py = [&](double rate) { return kH - kBottom - rate * (kH - kTop - kBottom); };
   plot::SvgDocument doc(kW, kH);

@@ -27,6 +27,14 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
+AxisRange nice_range(double lo, double hi, int target) {
+  const auto ticks = nice_ticks(lo, hi, target);
+  if (ticks.size() < 2) return {lo, hi};
+  const double step = ticks[1] - ticks[0];
+  // The same tolerance as nice_ticks(): a bound a rounding error past a tick stays on it.
+  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
+}
+
 ScalarGrid sample_grid(const std::function<double(const Eigen::Vector2d&)>& f, double min_x_mm,
                        double min_y_mm, double max_x_mm, double max_y_mm, double step_mm) {
   if (!(step_mm > 0.0) || !(max_x_mm > min_x_mm) || !(max_y_mm > min_y_mm)) {

@@ -46,10 +46,9 @@ std::string LineChart::svg() const {
   if (x_hi == x_lo) x_hi = x_lo + 1;
   if (y_hi == y_lo) y_lo -= 0.5, y_hi += 0.5;
   // Extend the y range to whole ticks so lines never touch the frame.
-  const auto yt0 = nice_ticks(y_lo, y_hi, 6);
-  const double ystep = yt0.size() > 1 ? yt0[1] - yt0[0] : 1.0;
-  y_lo = std::floor(y_lo / ystep) * ystep;
-  y_hi = std::ceil(y_hi / ystep) * ystep;
+  const AxisRange y_range = nice_range(y_lo, y_hi, 6);
+  y_lo = y_range.lo;
+  y_hi = y_range.hi;
   auto px = [&](double x) { return left + (x - x_lo) / (x_hi - x_lo) * pw; };
   auto py = [&](double y) { return top + (y_hi - y) / (y_hi - y_lo) * ph; };
 

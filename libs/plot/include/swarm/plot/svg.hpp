@@ -145,4 +145,11 @@ class LineChart {
 /// About `target` round tick values ("1, 2, 5 x 10^k" steps) covering [lo, hi].
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 
+/// [lo, hi] widened to whole steps of nice_ticks(lo, hi, target), so an axis ends on a tick at or
+/// beyond its data (nice_ticks() itself stops at the last tick inside the range). lo == hi: as is.
+struct AxisRange {
+  double lo, hi;
+};
+AxisRange nice_range(double lo, double hi, int target = 6);
+
 }  // namespace swarm::plot
