@@ -62,3 +62,17 @@ foreach(dir ${dirs})
   endif()
 endforeach()
 
+# The docs' figures (tables, distances, positions, log lines) against what the commands print now:
+# deploy/scripts/docs-figures.sh --check runs them (about 60 s) and names every figure that differs.
+# It runs swarm-bench-table4, a benchmark, so it needs SWARM_BUILD_BENCHMARKS; jq comes from
+# install-deps.sh. Run alone, as the system tests are: it runs whole searches.
+if(SWARM_BUILD_BENCHMARKS)
+  add_test(NAME docs.figures
+           COMMAND ${SWARM_SOURCE_DIR}/deploy/scripts/docs-figures.sh --check --build ${CMAKE_BINARY_DIR})
+  set(docs_figures_env "SWARM_SHARED_DIR=${SWARM_SHARED_DIR}")
+  if(SWARM_TEST_ENVIRONMENT)
+    list(APPEND docs_figures_env "${SWARM_TEST_ENVIRONMENT}")
+  endif()
+  set_tests_properties(docs.figures PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+                       ENVIRONMENT "${docs_figures_env}")
+endif()

@@ -18,6 +18,7 @@ core=(
   libsqlite3-dev sqlite3 libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl iproute2 procps
+  jq                            # deploy/scripts/docs-figures.sh (ctest docs.figures) reads --json output
 )
 extras=(libpagmo-dev clang clang-format libclang-rt-14-dev socat docker-compose arduino-core-avr arduino-mk librsvg2-bin
         tcpdump nftables python3-yaml chromium)
