@@ -19,6 +19,8 @@ namespace {
 /// What the command line asks for.
 struct CommandLine {
   std::string file, manifest_file, host, run_id, secure_dir, survey, json_out;
+  std::string
+      check_profile;  ///< internal: only check that this profile makes a secured participant
   std::optional<std::uint64_t> seed;
   std::optional<int> domain, dashboard_port;
   std::string log_level = "info";
@@ -63,6 +65,8 @@ void add_options(CLI::App& app, CommandLine& c) {
       ->check(CLI::Range(1, 65535));
   app.add_option("--log-level", c.log_level, "log level of the launcher and the services")
       ->capture_default_str();
+  // Internal (no group: hidden from --help): verify_secure_profiles runs one of these per role.
+  app.add_option(swarm::launch::kCheckProfileOption, c.check_profile)->group("");
 }
 
 // A domain of its own: two searches on one host must never mix (see domain_claim.hpp).
@@ -79,18 +83,26 @@ swarm::launch::DomainClaim claim_domain(const CommandLine& c) {
 
 // This host's part of the manifest: its services, the environment every host shares, and the
 // security folder (the command line's, else the manifest's).
+// The hosts of a lab share one domain: --domain, else $SWARM_DOMAIN, else 0 (no claim or probe:
+// the other hosts' services are meant to be on it).
+int manifest_domain(const CommandLine& c) {
+  if (c.domain) return *c.domain;
+  return swarm::dds::domain_from_env(0);
+}
+
 void take_manifest_part(const CommandLine& c, const swarm::launch::LaunchOverrides& overrides,
                         swarm::launch::LaunchFile& launch, swarm::launch::RunOptions& options,
                         std::string& secure_dir) {
   const auto manifest = swarm::launch::load_manifest(c.manifest_file, overrides);
-  auto setup = swarm::launch::lab_setup(manifest, c.host, options);
+  if (secure_dir.empty()) secure_dir = manifest.security_dir.string();
+  options.domain = manifest_domain(c);
+  auto setup = swarm::launch::lab_setup(manifest, c.host, options, !secure_dir.empty());
   for (const auto& [name, value] : setup.env) setenv(name.c_str(), value.c_str(), 1);
   launch = std::move(setup.launch);
   options = std::move(setup.options);
-  if (secure_dir.empty()) secure_dir = manifest.security_dir.string();
   if (!secure_dir.empty()) {
-    options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
     swarm::launch::check_secure_manifest(manifest, secure_dir);
+    options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
   }
 }
 
@@ -105,6 +117,10 @@ void write_result(const swarm::launch::RunResult& result, const std::string& jso
 int launch(const CommandLine& c) {
   auto log = swarm::make_logger("launch", c.log_level);
   swarm::dds::forward_fastdds_log(log);
+  if (!c.check_profile.empty()) {
+    swarm::launch::check_secure_profile(c.check_profile, c.domain.value_or(0));
+    return 0;
+  }
   swarm::launch::LaunchOverrides overrides;
   if (!c.survey.empty()) overrides.survey = c.survey;
   overrides.seed = c.seed;
@@ -128,6 +144,9 @@ int launch(const CommandLine& c) {
   if (!secure_dir.empty()) {
     if (options.dds_profiles.empty())
       options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
+    options.secured = true;
+    // Fail closed before anything starts: each role's profile must make a secured participant.
+    swarm::launch::verify_secure_profiles(options.dds_profiles, options.domain);
     log->info("secured run: every participant with its role's certificate from {}", secure_dir);
   }
   options.dashboard_port = c.dashboard_port;

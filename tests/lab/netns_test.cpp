@@ -28,7 +28,7 @@ void expect_completed(const LabRun& run) {
     EXPECT_EQ(h.result["run_id"], run.run_id);
   }
   const auto& coordinator = run.hosts[0].result;
-  EXPECT_EQ(coordinator["termination"], "stalled");
+  ASSERT_EQ(coordinator["termination"], "stalled") << run.hosts[0].err;
   EXPECT_GE(coordinator["gbest_dbm"].get<double>(), -31.0);
   EXPECT_GT(coordinator["iterations"].get<int>(), 20);
   EXPECT_GT(coordinator["distance_mm"].get<double>(), 1000.0);

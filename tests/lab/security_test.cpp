@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "lab/capture.hpp"
 #include "lab/lab_support.hpp"
 
 namespace {
@@ -21,56 +22,6 @@ std::string make_security(const TempDir& dir, const std::string& name = "securit
   if (!base.empty()) cmd += " --base " + base;
   run_or_throw(cmd + " > /dev/null");
   return out;
-}
-
-bool contains_bytes(const std::string& file, const std::string& needle) {
-  return read_file(file).find(needle) != std::string::npos;
-}
-
-/// Starts tcpdump on every interface of a host namespace and waits until it listens.
-std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork& net,
-                                            const std::string& name) {
-  auto argv = net.in_host(0);
-  for (const auto& a : {std::string("/usr/bin/tcpdump"), std::string("-i"), std::string("any"),
-                        std::string("-U"), std::string("-w"), dir.file(name + ".pcap")}) {
-    argv.push_back(a);
-  }
-  auto p = std::make_unique<ChildProcess>(argv, std::vector<std::string>{}, dir.file(name));
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (p->err().find("listening on") == std::string::npos &&
-         std::chrono::steady_clock::now() < end) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return p;
-}
-
-/// Stops tcpdump and returns the capture file. tcpdump drops what it has not written yet when
-/// stopped, so first a marker datagram is sent inside the host until it is in the file: every
-/// packet before it has been written too.
-std::string stop_capture(const TempDir& dir, const LabNetwork& net, ChildProcess& p,
-                         const std::string& name) {
-  const std::string marker = "capture-end-" + std::to_string(getpid());
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!contains_bytes(dir.file(name + ".pcap"), marker) &&
-         std::chrono::steady_clock::now() < end) {
-    std::system(("ip netns exec " + net.ns(0) + " bash -c 'echo " + marker +
-                 " > /dev/udp/127.0.0.1/9' 2>/dev/null")
-                    .c_str());
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  EXPECT_TRUE(contains_bytes(dir.file(name + ".pcap"), marker)) << "the capture never caught up";
-  p.signal(SIGINT);
-  p.wait(std::chrono::seconds(10));
-  return dir.file(name + ".pcap");
-}
-
-bool wait_for_text(const ChildProcess& p, const std::string& text, std::chrono::seconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if ((p.out() + p.err()).find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return false;
 }
 
 TEST(LabSecurity, SecuredSearchCompletesAndOutsidersSeeNothing) {

@@ -2,6 +2,8 @@
 
 #include <fastdds/dds/log/Log.hpp>
 
+#include "swarm/dds/fastdds_errors.hpp"
+
 namespace swarm::dds {
 namespace {
 
@@ -49,6 +51,8 @@ void forward_fastdds_log(std::shared_ptr<spdlog::logger> logger) {
   using eprosima::fastdds::dds::Log;
   Log::ClearConsumers();
   Log::RegisterConsumer(std::make_unique<SpdlogConsumer>(std::move(logger)));
+  // Clearing the consumers removed the one that keeps errors for the profile checks.
+  detail::register_error_capture();
   Log::SetVerbosity(Log::Kind::Warning);
 }
 

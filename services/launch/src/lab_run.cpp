@@ -8,8 +8,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "swarm/core/error.hpp"
+#include "swarm/dds/participant.hpp"
 #include "swarm/service/cli.hpp"
 
 namespace swarm::launch {
@@ -39,7 +42,8 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base) {
+LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base,
+                   bool secured) {
   const HostPart part = host_part(manifest, host);
   LabSetup setup;
   setup.launch = part.launch;
@@ -62,7 +66,18 @@ LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions
   setup.options.remote_roles = part.remote_roles;
   setup.options.launchers = static_cast<int>(manifest.hosts.size());
   setup.options.host = host;
-  if (!manifest.dds_profiles.empty()) {
+  if (secured) {
+    // Fast DDS 2.9.1 with DDS Security leaves a pair of participants unauthenticated for good, now
+    // and then, when they find each other by multicast announcements: measured on three test
+    // hosts (network namespaces), 5 of 33 secured searches never started or lost every robot,
+    // against 0 of 24 when every participant announced itself by unicast to the hosts' addresses
+    // (and to 127.0.0.1, for the services of its own host). It still hears multicast, so a
+    // monitor elsewhere on the network is still found.
+    std::string peers = "127.0.0.1";
+    for (const auto& h : manifest.hosts) peers += "," + h.address;
+    setup.env.emplace_back(swarm::dds::kPeersEnv, peers);
+  }
+  if (!manifest.dds_profiles.empty() && !secured) {
     setup.env.emplace_back("FASTRTPS_DEFAULT_PROFILES_FILE",
                            std::filesystem::absolute(manifest.dds_profiles).string());
   }
@@ -151,6 +166,48 @@ std::map<std::string, std::filesystem::path> secure_profiles(const std::filesyst
       profiles[e.path().stem().string()] = std::filesystem::absolute(e.path());
   }
   return profiles;
+}
+
+void verify_secure_profiles(const std::map<std::string, std::filesystem::path>& profiles,
+                            int domain) {
+  // One process per profile, all at once: the roles' profiles share their profile and transport
+  // names, so one process could not load two of them (that clash is what this looks for).
+  const auto self = own_bin_dir() / "swarm-launch";
+  std::vector<std::pair<std::string, FILE*>> checks;
+  for (const auto& [role, file] : profiles) {
+    const std::string command = quoted(self.string()) + " " + kCheckProfileOption + " " +
+                                quoted(file.string()) + " --domain " + std::to_string(domain) +
+                                " 2>&1";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) throw_input_error(file.string(), "", "cannot run " + self.string());
+    checks.emplace_back(role, pipe);
+  }
+  std::string refused;
+  for (auto& [role, pipe] : checks) {
+    std::string output;
+    std::array<char, 512> buffer{};
+    while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+    const int status = ::pclose(pipe);
+    if (status != 0 && refused.empty()) {
+      while (!output.empty() && output.back() == '\n') output.pop_back();
+      const auto last = output.rfind('\n');
+      refused = last == std::string::npos ? output : output.substr(last + 1);
+      if (refused.empty()) refused = "the check of role " + role + "'s profile failed";
+    }
+  }
+  if (!refused.empty()) throw swarm::InputError("secured run refused: " + refused);
+}
+
+void check_secure_profile(const std::filesystem::path& file, int domain) {
+  swarm::dds::ParticipantOptions po;
+  po.domain_id = domain;
+  po.name = "swarm-launch-profile-check";
+  po.profiles_file = file;
+  po.require_security = true;
+  // Unseen by the run: a participant that announced itself and vanished again just before the
+  // services start would only give every other participant a handshake to abandon.
+  po.discovery = false;
+  swarm::dds::Participant participant(po);  // throws InputError naming the file, or is secured
 }
 
 }  // namespace swarm::launch

@@ -249,6 +249,7 @@ class LaunchSession {
     swarm::dds::ParticipantOptions po;
     po.domain_id = options.domain;
     po.name = "swarm-launch";
+    po.require_security = options.secured;
     if (const auto it = options.dds_profiles.find("launch"); it != options.dds_profiles.end()) {
       po.profiles_file = it->second;
     }
@@ -265,7 +266,8 @@ class LaunchSession {
     const int state_readers =
         options.launchers + (records ? 1 : 0) + (options.dashboard_port ? 1 : 0);
     return {"SWARM_DOMAIN=" + std::to_string(options.domain),
-            std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers)};
+            std::string(swarm::service::kStateReadersEnv) + "=" + std::to_string(state_readers),
+            std::string("SWARM_SECURE=") + (options.secured ? "1" : "0")};
   }
 
   bool ours(const swarm::msg::RunHeader& header) const {
@@ -377,9 +379,16 @@ class LaunchSession {
       if (r != "optimizer") remote.push_back(r);
     }
     if (!remote.empty()) {
-      spdlog::info("waiting up to {:.0f} s for the other hosts' services:{}",
-                   options_.remote_timeout_s, joined(remote));
-      if (!wait_ready(remote, options_.remote_timeout_s)) return false;
+      spdlog::info("waiting up to {:.0f} s for the other hosts' services on domain {}:{}",
+                   options_.remote_timeout_s, options_.domain, joined(remote));
+      if (!wait_ready(remote, options_.remote_timeout_s)) {
+        // Hosts on different domains, or secured and unsecured hosts, never see each other.
+        if (result_.termination.find("did not report healthy") != std::string::npos) {
+          result_.termination += " (every host must run the same --run-id on domain " +
+                                 std::to_string(options_.domain) + ", all with --secure or none)";
+        }
+        return false;
+      }
     }
     publish_run_config();
     if (const auto* opt = launch_.find("optimizer")) supervisor_.start(spec_for(*opt));

@@ -65,15 +65,22 @@ pid_t Supervisor::spawn(const ChildSpec& spec, int start_number) const {
   std::vector<char*> args;
   for (auto& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
-  std::vector<std::string> env_strings;
-  for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
-  env_strings.insert(env_strings.end(), extra_env_.begin(), extra_env_.end());
+  std::vector<std::string> ours = extra_env_;
   // The child stops when this process dies, however it dies (swarm::service::stop_with_launcher).
-  env_strings.push_back(std::string(swarm::service::kLauncherPidEnv) + "=" +
-                        std::to_string(getpid()));
+  ours.push_back(std::string(swarm::service::kLauncherPidEnv) + "=" + std::to_string(getpid()));
   // A first start knows there is nothing of this run to resume (the optimizer skips its look).
-  env_strings.push_back(std::string(swarm::service::kStartNumberEnv) + "=" +
-                        std::to_string(start_number));
+  ours.push_back(std::string(swarm::service::kStartNumberEnv) + "=" + std::to_string(start_number));
+  // The launcher's variables replace the inherited ones of the same name (getenv takes the first
+  // of two, so an inherited SWARM_SECURE=0 would otherwise win over a secured run's).
+  const auto name_of = [](const std::string& entry) { return entry.substr(0, entry.find('=')); };
+  std::vector<std::string> env_strings;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry(*e);
+    if (std::none_of(ours.begin(), ours.end(),
+                     [&](const std::string& o) { return name_of(o) == name_of(entry); }))
+      env_strings.push_back(entry);
+  }
+  env_strings.insert(env_strings.end(), ours.begin(), ours.end());
   std::vector<char*> env;
   for (auto& e : env_strings) env.push_back(e.data());
   env.push_back(nullptr);

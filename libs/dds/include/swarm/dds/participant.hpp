@@ -33,7 +33,30 @@ struct ParticipantOptions {
   std::string profile = "swarm_participant";  ///< participant profile in the XML file
   /// XML profiles file; empty: $FASTRTPS_DEFAULT_PROFILES_FILE, else deploy/dds/loopback.xml.
   std::filesystem::path profiles_file;
+  /// The participant must come up secured (see secure_participant_required): set by the launcher
+  /// for its own participant; services learn it from $SWARM_SECURE or from their profile.
+  bool require_security = false;
+  /// false: no discovery at all (the participant announces itself to nobody and finds nobody):
+  /// for checking that a profile makes a participant without joining the run on its domain.
+  bool discovery = true;
 };
+
+/// $SWARM_DDS_PEERS: comma-separated IPv4 addresses that a participant announces itself to by
+/// unicast instead of by multicast (its initial peers; it still hears multicast announcements).
+/// swarm-launch sets it for a secured run over a manifest (lab_run.hpp says why).
+inline constexpr const char* kPeersEnv = "SWARM_DDS_PEERS";
+
+/// The DDS Security plugins a secured participant must come up with, by property name.
+inline constexpr const char* kSecurityPluginProperties[] = {
+    "dds.sec.auth.plugin", "dds.sec.access.plugin", "dds.sec.crypto.plugin"};
+
+/// Whether a participant made with `options` from `profiles_file` must be secured: asked for in
+/// the options, by $SWARM_SECURE=1 (the launcher's secured runs set it for every program they
+/// start), or by the profile itself naming a DDS Security plugin. Such a participant fails closed:
+/// any error in its XML profiles, or a participant without all three plugins, is an InputError
+/// naming the profile file, never an unsecured participant.
+bool secure_participant_required(const ParticipantOptions& options,
+                                 const std::filesystem::path& profiles_file);
 
 /// A writer or reader seen through discovery.
 struct DiscoveredEndpoint {
@@ -48,8 +71,10 @@ struct DiscoveredEndpoint {
 std::filesystem::path resolve_profiles_file(const std::filesystem::path& requested);
 
 /// Loads an XML profiles file into the participant factory (once per file per process); a missing
-/// or malformed file is an InputError naming it.
-void load_profiles(const std::filesystem::path& file);
+/// or malformed file is an InputError naming it. `strict` (a secured participant): so is any error
+/// Fast DDS logs while loading it or the default profiles file (a transport or profile that could
+/// not be added because another file took its name), with the first such error in the message.
+void load_profiles(const std::filesystem::path& file, bool strict = false);
 
 /// Domain id from $SWARM_DOMAIN when set (tests give each run its own), else `fallback`.
 int domain_from_env(int fallback);
@@ -79,6 +104,9 @@ class Participant {
  private:
   class Listener;
   void record(DiscoveredEndpoint endpoint);
+  /// A secured participant has all three security plugins in its properties; else it is deleted
+  /// and an InputError names the profile.
+  void check_secured(const std::filesystem::path& profiles_file, const std::string& profile);
 
   int domain_id_;
   std::unique_ptr<Listener> listener_;

@@ -22,7 +22,11 @@ struct LabSetup {
 /// The setup for `host` of `manifest`; `base` carries domain, log level, run id. InputError (naming
 /// the manifest) for an unknown host, a Discovery Server profile without a discovery_server, and
 /// (naming --run-id) no run id for a manifest of several hosts; one host alone gets a fresh one.
-LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base);
+/// `secured`: the run's participants take their transport from their roles' secure profiles, so
+/// the manifest's profile is not made the default profiles file (Fast DDS would load both, and
+/// the second's transport and participant profile would clash with the first's).
+LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base,
+                   bool secured = false);
 
 /// A manifest's run secured with `security_dir`: its profiles must be made over the manifest's DDS
 /// profile (else the hosts would not find each other), and a Discovery Server cannot be secured
@@ -35,5 +39,21 @@ void check_secure_manifest(const Manifest& manifest, const std::filesystem::path
 /// checker's message, which names the file: a run is never silently started unsecured.
 std::map<std::string, std::filesystem::path> secure_profiles(const std::filesystem::path& dir,
                                                              int domain);
+
+/// swarm-launch's option (hidden from --help) that runs check_secure_profile in a process of its
+/// own.
+inline constexpr const char* kCheckProfileOption = "--check-dds-profile";
+
+/// Every profile of `profiles` makes a secured participant on `domain`: each is tried in a
+/// swarm-launch process of its own (kCheckProfileOption), before any service starts. The first
+/// refusal is an InputError carrying that process's one line (the profile file and Fast DDS's
+/// error).
+void verify_secure_profiles(const std::map<std::string, std::filesystem::path>& profiles,
+                            int domain);
+
+/// Creates and deletes a participant from `file` that must be secured (participant.hpp): an
+/// XML profile error, a security plugin that does not start, or a participant without the three
+/// plugins is an InputError naming the file.
+void check_secure_profile(const std::filesystem::path& file, int domain);
 
 }  // namespace swarm::launch

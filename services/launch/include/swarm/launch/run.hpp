@@ -28,6 +28,9 @@ struct RunOptions {
   std::vector<ChildSpec> helpers;  ///< started first, stopped last (fastdds discovery)
   /// DDS profiles file per role ("launch" for the launcher's own participant); empty: the default.
   std::map<std::string, std::filesystem::path> dds_profiles;
+  /// A secured run: every participant of it (the launcher's and every program it starts, through
+  /// $SWARM_SECURE) must come up with DDS Security or its program exits 2 (participant.hpp).
+  bool secured = false;
   /// Start swarm-dashboard on this port (127.0.0.1) before the services, stop it after them.
   std::optional<int> dashboard_port;
 };
