@@ -17,7 +17,7 @@ inline bool contains_bytes(const std::string& file, const std::string& needle) {
 
 /// Starts tcpdump on every interface of a host namespace and waits until it listens.
 inline std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const LabNetwork& net,
-                                            const std::string& name) {
+                                                   const std::string& name) {
   auto argv = net.in_host(0);
   for (const auto& a : {std::string("/usr/bin/tcpdump"), std::string("-i"), std::string("any"),
                         std::string("-U"), std::string("-w"), dir.file(name + ".pcap")}) {
@@ -36,7 +36,7 @@ inline std::unique_ptr<ChildProcess> start_capture(const TempDir& dir, const Lab
 /// stopped, so first a marker datagram is sent inside the host until it is in the file: every
 /// packet before it has been written too.
 inline std::string stop_capture(const TempDir& dir, const LabNetwork& net, ChildProcess& p,
-                         const std::string& name) {
+                                const std::string& name) {
   const std::string marker = "capture-end-" + std::to_string(getpid());
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!contains_bytes(dir.file(name + ".pcap"), marker) &&
@@ -52,7 +52,8 @@ inline std::string stop_capture(const TempDir& dir, const LabNetwork& net, Child
   return dir.file(name + ".pcap");
 }
 
-inline bool wait_for_text(const ChildProcess& p, const std::string& text, std::chrono::seconds timeout) {
+inline bool wait_for_text(const ChildProcess& p, const std::string& text,
+                          std::chrono::seconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     if ((p.out() + p.err()).find(text) != std::string::npos) return true;

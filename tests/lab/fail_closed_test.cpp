@@ -54,8 +54,8 @@ std::string last_line(std::string text) {
 }
 
 std::string without_security(const std::string& profile_text) {
-  return std::regex_replace(profile_text, std::regex("<propertiesPolicy>[\\s\\S]*</propertiesPolicy>"),
-                            "");
+  return std::regex_replace(profile_text,
+                            std::regex("<propertiesPolicy>[\\s\\S]*</propertiesPolicy>"), "");
 }
 
 TEST(FailClosed, AGoodSecureProfileMakesASecuredParticipant) {
@@ -84,7 +84,8 @@ TEST(FailClosed, AProfileThatClashesWithTheDefaultProfilesFileExitsTwoNamingBoth
 TEST(FailClosed, AProfileWithoutSecurityInASecuredRunExitsTwo) {
   TempDir dir;
   const auto security = make_security(dir, source("deploy/dds/loopback.xml"));
-  const auto plain = dir.write("plain.xml", without_security(read_file(security + "/profiles/rssi.xml")));
+  const auto plain =
+      dir.write("plain.xml", without_security(read_file(security + "/profiles/rssi.xml")));
   ASSERT_EQ(read_file(plain).find("dds.sec."), std::string::npos);
   // Unsecured it is a fine profile; the launcher's check (secure by definition) refuses it, and
   // so does any program started with $SWARM_SECURE=1 (what a secured run gives its services).
@@ -94,11 +95,12 @@ TEST(FailClosed, AProfileWithoutSecurityInASecuredRunExitsTwo) {
                                   "dds.sec.crypto.plugin"),
             std::string::npos)
       << r.err;
-  ChildProcess rssi({bin("swarm-rssi"), "--domain", std::to_string(test_domain()),
-                     "--dds-profiles", plain, "--duration", "5"},
+  ChildProcess rssi({bin("swarm-rssi"), "--domain", std::to_string(test_domain()), "--dds-profiles",
+                     plain, "--duration", "5"},
                     {"SWARM_SECURE=1"}, dir.file("rssi"));
   EXPECT_EQ(rssi.wait(std::chrono::seconds(30)), 2) << rssi.err();
-  EXPECT_NE(last_line(rssi.err()).find(plain + ": swarm_participant: secured participant refused"), std::string::npos)
+  EXPECT_NE(last_line(rssi.err()).find(plain + ": swarm_participant: secured participant refused"),
+            std::string::npos)
       << rssi.err();
 }
 
@@ -109,8 +111,9 @@ TEST(FailClosed, ASecurityThatDoesNotStartExitsTwoNamingTheProfile) {
   const auto profile = security + "/profiles/optimizer.xml";
   const auto r = check_profile(dir, profile);
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(last_line(r.err).find(profile + ": swarm_participant: secured participant refused: Fast DDS could not "
-                                            "start its security"),
+  EXPECT_NE(last_line(r.err).find(
+                profile + ": swarm_participant: secured participant refused: Fast DDS could not "
+                          "start its security"),
             std::string::npos)
       << r.err;
 }
@@ -126,14 +129,14 @@ TEST(FailClosed, ASecuredLaunchWithABrokenRoleProfileExitsTwoBeforeAnythingStart
   auto launch = default_launch();
   launch["output_dir"] = dir.file("out");
   const auto file = dir.write("launch.json", launch.dump(2));
-  ChildProcess p({bin("swarm-launch"), file, "--secure", security, "--domain",
-                  std::to_string(test_domain())},
-                 {}, dir.file("launch"));
+  ChildProcess p(
+      {bin("swarm-launch"), file, "--secure", security, "--domain", std::to_string(test_domain())},
+      {}, dir.file("launch"));
   EXPECT_EQ(p.wait(std::chrono::seconds(60)), 2) << p.err();
   const auto line = last_line(p.err());
-  EXPECT_EQ(line.rfind("swarm-launch: error: secured run refused: swarm-launch: error: " + planner,
-                       0),
-            0u)
+  EXPECT_EQ(
+      line.rfind("swarm-launch: error: secured run refused: swarm-launch: error: " + planner, 0),
+      0u)
       << p.err();
   EXPECT_FALSE(std::filesystem::exists(dir.file("out"))) << "a run folder: something started";
 }
@@ -158,8 +161,9 @@ TEST(FailClosed, DomainWithAManifestIsTheRunsDomain) {
   // Every service was given it too.
   const auto result = nlohmann::json::parse(read_file(dir.file("result.json")));
   const auto run_dir = dir.file("out") + "/" + result["run_id"].get<std::string>();
-  EXPECT_NE(read_file(run_dir + "/config/optimizer.json").find("\"domain\": " + std::to_string(domain)),
-            std::string::npos);
+  EXPECT_NE(
+      read_file(run_dir + "/config/optimizer.json").find("\"domain\": " + std::to_string(domain)),
+      std::string::npos);
 }
 
 }  // namespace

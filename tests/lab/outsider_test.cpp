@@ -78,9 +78,10 @@ TEST_P(LabOutsider, SeesNothingOfASecuredRunAndEverythingOfAnUnsecuredOne) {
   std::vector<std::unique_ptr<ChildProcess>> launchers(hosts.size());
   for (int i = static_cast<int>(hosts.size()) - 1; i >= 0; --i) {
     auto argv = net.in_host(three_namespaces ? i : 0);
-    for (const auto& a : std::vector<std::string>{
-             bin("swarm-launch"), "--manifest", manifest, "--host", hosts[i], "--run-id", run_id,
-             "--domain", std::to_string(domain), "--json", dir.file("result-" + hosts[i] + ".json")})
+    for (const auto& a :
+         std::vector<std::string>{bin("swarm-launch"), "--manifest", manifest, "--host", hosts[i],
+                                  "--run-id", run_id, "--domain", std::to_string(domain), "--json",
+                                  dir.file("result-" + hosts[i] + ".json")})
       argv.push_back(a);
     for (const auto& a : extra) argv.push_back(a);
     launchers[i] = std::make_unique<ChildProcess>(argv, std::vector<std::string>{},
@@ -107,8 +108,8 @@ TEST_P(LabOutsider, SeesNothingOfASecuredRunAndEverythingOfAnUnsecuredOne) {
     return std::make_unique<ChildProcess>(argv, std::vector<std::string>{}, dir.file(name));
   };
   auto list = outsider({"list", "--wait", "4"}, "outsider-list");
-  auto echo = outsider({"--duration", "5", "echo", "rt/swarm/swarm_state", "-n", "1"},
-                       "outsider-echo");
+  auto echo =
+      outsider({"--duration", "5", "echo", "rt/swarm/swarm_state", "-n", "1"}, "outsider-echo");
   list->wait(std::chrono::seconds(30));
   echo->wait(std::chrono::seconds(30));
 
@@ -128,7 +129,8 @@ TEST_P(LabOutsider, SeesNothingOfASecuredRunAndEverythingOfAnUnsecuredOne) {
   // No profile error anywhere: the launchers' own logs and every service's.
   std::string logs;
   for (auto& l : launchers) logs += l->err();
-  for (const auto& e : std::filesystem::directory_iterator(dir.file("out") + "/" + run_id + "/logs"))
+  for (const auto& e :
+       std::filesystem::directory_iterator(dir.file("out") + "/" + run_id + "/logs"))
     logs += read_file(e.path().string());
   EXPECT_EQ(logs.find("XMLPARSER"), std::string::npos) << "a Fast DDS profile error in the logs";
 

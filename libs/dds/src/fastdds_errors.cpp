@@ -13,8 +13,8 @@ constexpr std::size_t kKept = 32;
 
 struct Captured {
   std::mutex mutex;
-  std::size_t count = 0;            // errors seen in all
-  std::deque<std::string> recent;   // the last kKept of them
+  std::size_t count = 0;           // errors seen in all
+  std::deque<std::string> recent;  // the last kKept of them
   bool registered = false;
 };
 
