@@ -28,6 +28,11 @@ int main(int argc, char** argv) {
                  "also accept WebSockets from pages of this origin, e.g. https://app.foxglove.dev "
                  "(default: only the dashboard's own page and clients that send no Origin)")
       ->option_text("ORIGIN");
+  app.add_option("--token", overrides.token,
+                 "require this token (16-128 URL-safe characters) on the page, /stats and both "
+                 "WebSocket endpoints, as ?token=T or 'Authorization: Bearer T' (default: none on "
+                 "loopback; beyond loopback a generated one, printed in the URL)")
+      ->option_text("T");
 
   return swarm::service::guarded_main("swarm-dashboard", app, [&] {
     app.parse(argc, argv);

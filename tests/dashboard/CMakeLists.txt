@@ -2,13 +2,13 @@
 # real sockets), the page in headless Chromium during a sim search, and the CPU benchmark.
 swarm_add_unit_test(test_dashboard_core SOURCES run_model_test.cpp
   LIBS swarm_dashboard_service)
-swarm_add_unit_test(test_dashboard_server SOURCES server_test.cpp
+swarm_add_unit_test(test_dashboard_server SOURCES server_test.cpp access_test.cpp
   LIBS swarm_dashboard_service swarm_dds)
 target_include_directories(test_dashboard_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(test_dashboard_server swarm-dashboard)
 
 find_program(SWARM_CHROMIUM chromium)
-swarm_add_unit_test(test_dashboard_browser SERIAL SOURCES browser_test.cpp LIBS swarm_recording swarm_dds)
+swarm_add_unit_test(test_dashboard_browser SERIAL SOURCES browser_test.cpp hostile_test.cpp LIBS swarm_recording swarm_dds)
 target_include_directories(test_dashboard_browser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(test_dashboard_browser PRIVATE SWARM_CHROMIUM="${SWARM_CHROMIUM}")
 foreach(program swarm-dashboard swarm-launch swarm-recorder swarm-localization swarm-gateway

@@ -1,4 +1,6 @@
 // A minimal SVG picture of a map (and optionally a scenario and its plan), 1 px per 10 mm, y up.
+#include "swarm/plot/svg.hpp"
+
 #include <filesystem>
 #include <sstream>
 
@@ -43,7 +45,8 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
       << "\" viewBox=\"0 0 " << width << " " << height << "\">\n";
   // The file name only, so the picture does not depend on where the repository is checked out.
-  svg << "<title>" << std::filesystem::path(problem.map().source()).filename().string()
+  svg << "<title>"
+      << swarm::plot::escape_xml(std::filesystem::path(problem.map().source()).filename().string())
       << "</title>\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg << "<polygon points=\"" << points(f, arena)
@@ -70,7 +73,7 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
     c /= static_cast<double>(o.vertices_mm.size());
     svg << "<text x=\"" << f.x(c.x()) << "\" y=\"" << f.y(c.y())
         << "\" font-size=\"10\" text-anchor=\"middle\" font-family=\"sans-serif\">"
-        << (o.name.empty() ? std::to_string(j) : o.name) << "</text>\n";
+        << swarm::plot::escape_xml(o.name.empty() ? std::to_string(j) : o.name) << "</text>\n";
   }
   const Eigen::Vector2d source =
       scenario && scenario->field

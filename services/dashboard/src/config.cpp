@@ -2,6 +2,7 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/dashboard/access.hpp"
 
 namespace swarm::dashboard {
 
@@ -44,6 +45,13 @@ DashboardConfig load_dashboard_config(const std::string& file,
     s.port = static_cast<std::uint16_t>(*overrides.port);
   }
   for (const auto& o : overrides.allow_origins) s.allowed_origins.push_back(o);
+  if (overrides.token) {
+    check_token(*overrides.token);
+    s.token = *overrides.token;
+  } else if (!is_loopback_bind(s.bind)) {
+    // Reachable from the network: nobody watches without the URL this process prints.
+    s.token = generate_token();
+  }
   return c;
 }
 

@@ -2,6 +2,7 @@
 
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dashboard/decode.hpp"
+#include "swarm/dashboard/page_protocol.hpp"
 #include "swarm/dashboard/world_view.hpp"
 #include "swarm/service/health.hpp"
 
@@ -32,7 +33,7 @@ std::vector<Outgoing> Dashboard::greeting() {
     world = model_.world();
     snapshot = model_.snapshot(swarm::service::wall_ns());
   }
-  return {text_message(world.dump()), text_message(snapshot.dump())};
+  return {text_message(page_json(world)), text_message(page_json(snapshot))};
 }
 
 nlohmann::json Dashboard::stats() const {
@@ -117,7 +118,7 @@ void Dashboard::publish_frame() {
     std::lock_guard<std::mutex> lock(model_mutex_);
     new_world = model_.world_version() != world_sent_;
     world_sent_ = model_.world_version();
-    frame = model_.next_frame(now).dump();
+    frame = page_json(model_.next_frame(now));
   }
   // A new run: every page starts over from the new world and a snapshot.
   if (new_world) {
@@ -128,8 +129,11 @@ void Dashboard::publish_frame() {
 
 void Dashboard::run(std::optional<double> duration_s) {
   server_->start();
-  log_->info("serving {} on domain {} ({}reading every topic, writing none)", url(),
-             participant_->domain_id(), foxglove_enabled() ? "Foxglove WebSocket too; " : "");
+  // The token goes to stdout only (the URL to open), never into the log file.
+  const auto address = url().substr(0, url().find('?'));
+  log_->info("serving {}{} on domain {} ({}reading every topic, writing none)", address,
+             address.size() < url().size() ? " (token required)" : "", participant_->domain_id(),
+             foxglove_enabled() ? "Foxglove WebSocket too; " : "");
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(1.0 / config_.frame_rate_hz));
   swarm::Deadline deadline(duration_s);

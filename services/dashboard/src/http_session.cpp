@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "sessions.hpp"
+#include "swarm/dashboard/access.hpp"
 #include "swarm/dashboard/web_assets.hpp"
 
 namespace swarm::dashboard {
@@ -59,11 +60,16 @@ void HttpSession::read() {
 void HttpSession::on_request() {
   ++server_.stats->http_requests;
   auto req = parser_->release();
-  if (websocket::is_upgrade(req)) return upgrade(std::move(req));
+  if (websocket::is_upgrade(req)) {
+    if (!authorized(req)) return;
+    return upgrade(std::move(req));
+  }
   if (req.method() != http::verb::get && req.method() != http::verb::head) {
     return respond(http::status::method_not_allowed, "only GET\n", "text/plain");
   }
   const auto path = path_of(req.target());
+  // The page's script and style hold no data of the run: only the page and /stats need the token.
+  if ((path == "/" || path == "/index.html" || path == "/stats") && !authorized(req)) return;
   if (path == "/stats") {
     auto j = server_.stats->to_json();
     if (server_.factory.extra_stats) j.update(server_.factory.extra_stats());
@@ -105,12 +111,39 @@ void HttpSession::upgrade(http::request<http::string_body> req) {
       ->start(std::move(req));
 }
 
+bool HttpSession::authorized(const http::request<http::string_body>& req) {
+  const auto& token = server_.options.token;
+  if (token.empty()) return true;
+  const auto target = req.target();
+  const auto authorization = req[http::field::authorization];
+  const auto offered = token_of(std::string_view(target.data(), target.size()),
+                                std::string_view(authorization.data(), authorization.size()));
+  if (same_secret(offered, token)) return true;
+  ++server_.stats->unauthorized;
+  beast::error_code ec;
+  const auto peer = stream_.socket().remote_endpoint(ec);
+  const auto client = ec ? std::string("unknown") : peer.address().to_string();
+  if (server_.refused_clients.insert(client).second) {
+    server_.log->warn("refused {} from {}: wrong or missing token (logged once per client)",
+                      path_of(req.target()), client);
+  }
+  respond(http::status::unauthorized, "a token is required: open the URL swarm-dashboard printed\n",
+          "text/plain", true);
+  return false;
+}
+
 void HttpSession::respond(http::status status, std::string body, const std::string& content_type,
                           bool close) {
   auto res = std::make_shared<http::response<http::string_body>>(status, 11);
   res->set(http::field::server, "swarm-dashboard");
   res->set(http::field::content_type, content_type);
   res->set(http::field::cache_control, "no-store");
+  // The page runs only its own scripts, is never framed, and names nobody it came from.
+  res->set("Content-Security-Policy", kContentSecurityPolicy);
+  res->set("X-Content-Type-Options", "nosniff");
+  res->set("Referrer-Policy", "no-referrer");
+  res->set("X-Frame-Options", "DENY");
+  if (status == http::status::unauthorized) res->set(http::field::www_authenticate, "Bearer");
   res->keep_alive(!close);
   res->body() = std::move(body);
   res->prepare_payload();

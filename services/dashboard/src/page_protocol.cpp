@@ -4,6 +4,10 @@
 
 namespace swarm::dashboard {
 
+std::string page_json(const nlohmann::json& message) {
+  return message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 std::vector<Outgoing> PageProtocol::on_text(std::string_view text) {
   const auto j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("t") || !j["t"].is_string()) {

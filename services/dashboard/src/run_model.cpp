@@ -3,6 +3,13 @@
 #include <cmath>
 
 namespace swarm::dashboard {
+
+std::string shown_text(std::string_view text) {
+  constexpr std::size_t kLimit = 240;
+  if (text.size() <= kLimit) return std::string(text);
+  return std::string(text.substr(0, kLimit)) + "\u2026";
+}
+
 namespace {
 
 constexpr double kNsPerS = 1e9;
@@ -130,9 +137,9 @@ void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json
   run_id_ = id;
   run_ = {{"run_id", id},
           {"seed", config.seed()},
-          {"software_version", config.software_version().to_string()},
-          {"git_commit", config.git_commit().to_string()},
-          {"host", config.host().to_string()}};
+          {"software_version", shown_text(config.software_version().to_string())},
+          {"git_commit", shown_text(config.git_commit().to_string())},
+          {"host", shown_text(config.host().to_string())}};
   world_view_ = std::move(world_view);
   ++world_version_;
 }
@@ -171,7 +178,7 @@ bool RunModel::on_pose(const swarm::msg::RobotPose& pose, std::int64_t now_ns) {
   r->pose = p;
   r->heading = pose.heading_rad();
   r->quality = pose_quality_name(pose.quality());
-  r->source = pose.source().to_string();
+  r->source = shown_text(pose.source().to_string());
   r->pose_ns = now_ns;
   add_trail_point(*r, p);
   return true;
@@ -182,8 +189,8 @@ void RunModel::on_status(const swarm::msg::RobotStatus& status, std::int64_t now
   Robot* r = robot(status.robot_id());
   if (!r) return;
   r->state = robot_state_name(status.state());
-  r->backend = status.backend().to_string();
-  r->detail = status.detail().to_string();
+  r->backend = shown_text(status.backend().to_string());
+  r->detail = shown_text(status.detail().to_string());
   r->iteration = status.iteration();
   r->total_distance_mm = status.total_distance_mm();
   r->status_ns = now_ns;
@@ -249,7 +256,7 @@ void RunModel::on_swarm_state(const swarm::msg::SwarmState& state) {
 
 void RunModel::on_health(const swarm::msg::ServiceHealth& health, std::int64_t now_ns) {
   if (!accepts(health.header().run_id().to_string())) return;
-  const std::string name = health.service().to_string();
+  const std::string name = shown_text(health.service().to_string());
   if (!services_.count(name) && services_.size() >= limits_.max_services) {
     ++dropped_;
     return;

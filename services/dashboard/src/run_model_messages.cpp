@@ -56,10 +56,10 @@ nlohmann::json RunModel::services_json(std::int64_t now_ns) const {
     const double age = age_s(now_ns, s.received_ns);
     out.push_back({{"name", name},
                    {"level", health_level_name(h.level())},
-                   {"message", h.message().to_string()},
-                   {"backend", h.backend().to_string()},
+                   {"message", shown_text(h.message().to_string())},
+                   {"backend", shown_text(h.backend().to_string())},
                    {"pid", h.pid()},
-                   {"host", h.host().to_string()},
+                   {"host", shown_text(h.host().to_string())},
                    {"in", h.messages_in()},
                    {"out", h.messages_out()},
                    {"rejected", h.rejected()},
@@ -74,14 +74,14 @@ nlohmann::json RunModel::swarm_json() const {
   if (!swarm_) return nullptr;
   const auto& s = *swarm_;
   nlohmann::json j{{"iteration", s.iteration()},
-                   {"variant", s.variant().to_string()},
-                   {"topology", s.topology().to_string()},
+                   {"variant", shown_text(s.variant().to_string())},
+                   {"topology", shown_text(s.topology().to_string())},
                    {"parameters", parse_or_text(s.parameters_json().to_string())},
                    {"gbest", point(s.gbest().x_mm(), s.gbest().y_mm())},
                    {"gbest_dbm", hundredth(s.gbest_dbm())},
                    {"stall", s.stall_count()},
                    {"termination", termination_name(s.termination())},
-                   {"termination_detail", s.termination_detail().to_string()}};
+                   {"termination_detail", shown_text(s.termination_detail().to_string())}};
   if (strongest_) {
     j["strongest"] = {{"dbm", hundredth(strongest_->dbm)},
                       {"at", point(strongest_->position.x, strongest_->position.y)},

@@ -14,7 +14,8 @@ nlohmann::json ServerStats::to_json() const {
           {"refused_origin", refused_origin.load()},
           {"refused_full", refused_full.load()},
           {"rejected_frames", rejected_frames.load()},
-          {"dropped_messages", dropped_messages.load()}};
+          {"dropped_messages", dropped_messages.load()},
+          {"unauthorized", unauthorized.load()}};
 }
 
 void Server::Impl::accept() {
@@ -96,7 +97,9 @@ void Server::stop() {
 std::string Server::url() const {
   const auto& b = impl_->options.bind;
   const bool v6 = b.find(':') != std::string::npos;
-  return "http://" + (v6 ? "[" + b + "]" : b) + ":" + std::to_string(port_) + "/";
+  const auto& token = impl_->options.token;
+  return "http://" + (v6 ? "[" + b + "]" : b) + ":" + std::to_string(port_) + "/" +
+         (token.empty() ? "" : "?token=" + token);
 }
 
 void Server::broadcast(std::shared_ptr<const std::string> text) {

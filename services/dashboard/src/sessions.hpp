@@ -6,6 +6,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct Server::Impl {
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   std::vector<std::weak_ptr<WsSession>> sessions;
+  std::set<std::string> refused_clients;  ///< addresses already logged for a bad token
 
   void accept();
   /// Live sessions (expired ones are pruned).
@@ -48,6 +50,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void upgrade(http::request<http::string_body> request);
   void respond(http::status status, std::string body, const std::string& content_type,
                bool close = false);
+  /// False (after answering 401, counted, logged once per client address) when the server wants
+  /// a token and the request has not the right one.
+  bool authorized(const http::request<http::string_body>& request);
 
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;

@@ -1,5 +1,6 @@
 // A WebSocket client: its protocol, its bounded queue, one write in flight at a time.
 #include "sessions.hpp"
+#include "swarm/dashboard/page_protocol.hpp"
 
 namespace swarm::dashboard {
 namespace {
@@ -108,7 +109,7 @@ void WsSession::write() {
     // The page missed frames: start it again from a snapshot, and tell it how many it missed.
     queue_.clear();
     for (auto& m : protocol_->opening()) queue_.push(std::move(m));
-    queue_.push(text_message(nlohmann::json{{"t", "drops"}, {"dropped", queue_.dropped()}}.dump()));
+    queue_.push(text_message(page_json({{"t", "drops"}, {"dropped", queue_.dropped()}})));
     queue_.take_overflow();
   }
   current_ = *queue_.pop();

@@ -12,6 +12,29 @@ const view = { world: null, run: {}, robots: [], trails: {}, gbest: [], swarm: n
                targets: null, plans: null, services: [], clock: null, frames: 0, heat: null };
 const $ = (id) => document.getElementById(id);
 
+// Text stays text: every string from the bus, a recording or the URL reaches the page as a DOM text
+// node (textContent, el(), setCell()); no string is ever parsed as HTML, and the server's
+// Content-Security-Policy refuses any script or style the page did not bring itself.
+function el(tag, props, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(props || {})) {
+    if (k === "class") e.className = v;
+    else if (k === "style") Object.assign(e.style, v);  // CSSOM, not a style attribute
+    else e.setAttribute(k, v);
+  }
+  for (const c of children) e.append(c instanceof Node ? c : String(c));
+  return e;
+}
+// A cell's parts: strings (text) or [tag, props, ...texts]; rebuilt only when they change.
+const cellParts = new WeakMap();
+function setCell(tr, i, ...parts) {
+  const td = tr.cells[i], key = JSON.stringify(parts);
+  if (cellParts.get(td) === key) return;
+  cellParts.set(td, key);
+  td.replaceChildren(...parts.map((p) => Array.isArray(p) ? el(p[0], p[1], ...p.slice(2)) : String(p)));
+}
+const text = (v) => (v === undefined || v === null ? "" : String(v));
+
 function robotColour(id) { return `hsl(${(id * 137.508) % 360}, 75%, 62%)`; }
 function fmt(v, digits = 1) { return v === undefined || v === null ? "–" : Number(v).toFixed(digits); }
 function age(s) { return s < 0 ? "never" : s < 10 ? `${s.toFixed(1)} s` : `${Math.round(s)} s`; }
@@ -59,10 +82,15 @@ function onMessage(event) {
   scheduleRender();
 }
 
+// The page's token (a dashboard bound beyond loopback wants it) goes on to its WebSocket and to
+// the server-counters link.
+const pageToken = new URLSearchParams(location.search).get("token");
+const tokenQuery = pageToken ? `?token=${encodeURIComponent(pageToken)}` : "";
+
 let socket = null;
 function connect() {
   const c = $("connection");
-  socket = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`);
+  socket = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws${tokenQuery}`);
   socket.onopen = () => { c.dataset.state = "open"; c.textContent = "live"; socket.send('{"t":"hello"}'); };
   socket.onmessage = onMessage;
   socket.onclose = () => {
@@ -118,9 +146,16 @@ function renderSearch() {
   $("clock").hidden = $("clock").previousElementSibling.hidden = !view.clock;
 }
 
+function svgEl(tag, attrs, content) {
+  const e = document.createElementNS("http://www.w3.org/2000/svg", tag);
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  if (content !== undefined) e.textContent = content;
+  return e;
+}
+
 function renderChart() {
-  const svg = $("gbest-chart"), pts = view.gbest;
-  if (pts.length === 0) { svg.innerHTML = ""; return; }
+  const svg = $("gbest-chart"), pts = view.gbest.filter((p) => Number.isFinite(p[0]) && Number.isFinite(p[1]));
+  if (pts.length === 0) { svg.replaceChildren(); return; }
   const W = 400, H = 180, L = 38, B = 18, T = 8;
   const x0 = pts[0][0], x1 = Math.max(pts[pts.length - 1][0], x0 + 1);
   let y0 = Math.min(...pts.map((p) => p[1])), y1 = Math.max(...pts.map((p) => p[1]));
@@ -131,12 +166,12 @@ function renderChart() {
   pts.forEach((p, i) => {  // a step line: Gbest holds until it improves
     d += i === 0 ? `M${sx(p[0])},${sy(p[1])}` : `H${sx(p[0])}V${sy(p[1])}`;
   });
-  svg.innerHTML =
-    `<line class="axis" x1="${L}" y1="${H - B}" x2="${W}" y2="${H - B}"/>` +
-    `<line class="axis" x1="${L}" y1="${T}" x2="${L}" y2="${H - B}"/>` +
-    `<text x="2" y="${T + 10}">${fmt(y1, 1)}</text><text x="2" y="${H - B}">${fmt(y0, 1)}</text>` +
-    `<text x="${L}" y="${H - 3}">${x0}</text><text x="${W - 30}" y="${H - 3}">it ${x1}</text>` +
-    `<path class="line" d="${d}"/>`;
+  svg.replaceChildren(
+    svgEl("line", { class: "axis", x1: L, y1: H - B, x2: W, y2: H - B }),
+    svgEl("line", { class: "axis", x1: L, y1: T, x2: L, y2: H - B }),
+    svgEl("text", { x: 2, y: T + 10 }, fmt(y1, 1)), svgEl("text", { x: 2, y: H - B }, fmt(y0, 1)),
+    svgEl("text", { x: L, y: H - 3 }, String(x0)), svgEl("text", { x: W - 30, y: H - 3 }, `it ${x1}`),
+    svgEl("path", { class: "line", d }));
 }
 
 // Rows keyed by id, updated in place: the DOM stays small and tests can read data-* attributes.
@@ -151,7 +186,6 @@ function rowFor(tbody, key, cells, cls) {
   }
   return tr;
 }
-function setCell(tr, i, html) { if (tr.cells[i].innerHTML !== html) tr.cells[i].innerHTML = html; }
 
 function renderRobots() {
   const tbody = $("robots").tBodies[0];
@@ -160,14 +194,16 @@ function renderRobots() {
     seen.add(String(r.id));
     const tr = rowFor(tbody, r.id, ["id", "state", "backend", "age", "rssi", "dist", "lost", "detail"], "robot");
     tr.dataset.robot = r.id; tr.dataset.state = r.state; tr.dataset.stale = r.stale; tr.dataset.lost = r.lost;
-    setCell(tr, 0, `<span class="swatch" style="background:${robotColour(r.id)}"></span>${r.id}`);
-    setCell(tr, 1, `<span class="pill" style="background:${STATE_COLOURS[r.state] || "#888"}">${r.state.replace("ROBOT_", "").toLowerCase()}</span>`);
-    setCell(tr, 2, r.backend || "–");
-    setCell(tr, 3, age(r.pose_age_s) + (r.quality && r.quality !== "POSE_OK" ? ` (${r.quality.replace("POSE_", "").toLowerCase()})` : ""));
+    const state = text(r.state), quality = text(r.quality);
+    setCell(tr, 0, ["span", { class: "swatch", style: { background: robotColour(Number(r.id)) } }], text(r.id));
+    setCell(tr, 1, ["span", { class: "pill", style: { background: STATE_COLOURS[state] || "#888" } },
+                    state.replace("ROBOT_", "").toLowerCase()]);
+    setCell(tr, 2, text(r.backend) || "–");
+    setCell(tr, 3, age(r.pose_age_s) + (quality && quality !== "POSE_OK" ? ` (${quality.replace("POSE_", "").toLowerCase()})` : ""));
     setCell(tr, 4, r.rssi_dbm !== undefined ? `${fmt(r.rssi_dbm, 2)} dBm` : "–");
     setCell(tr, 5, `${fmt(r.distance_mm / 1000, 2)} m`);
     setCell(tr, 6, r.lost ? `lost at ${r.lost_at}` : "no");
-    setCell(tr, 7, r.detail || "");
+    setCell(tr, 7, text(r.detail));
   }
   for (const tr of [...tbody.rows]) if (!seen.has(tr.dataset.key)) tr.remove();
 }
@@ -179,9 +215,10 @@ function renderServices() {
     seen.add(s.name);
     const tr = rowFor(tbody, s.name, ["name", "level", "msg", "in", "out", "rej", "rate", "age"], "service");
     tr.dataset.service = s.name; tr.dataset.level = s.level; tr.dataset.stale = s.stale;
-    setCell(tr, 0, s.name + (s.backend ? ` <small>(${s.backend})</small>` : ""));
-    setCell(tr, 1, `<span class="pill l-${s.level}">${s.level.replace("HEALTH_", "").toLowerCase()}</span>`);
-    setCell(tr, 2, s.message);
+    const level = /^HEALTH_[A-Z]+$/.test(text(s.level)) ? s.level : "HEALTH_UNKNOWN";
+    setCell(tr, 0, text(s.name), ...(s.backend ? [" ", ["small", null, `(${text(s.backend)})`]] : []));
+    setCell(tr, 1, ["span", { class: `pill l-${level}` }, level.replace("HEALTH_", "").toLowerCase()]);
+    setCell(tr, 2, text(s.message));
     setCell(tr, 3, s.in); setCell(tr, 4, s.out); setCell(tr, 5, s.rejected);
     setCell(tr, 6, `${fmt(s.rate_hz, 1)} Hz`);
     setCell(tr, 7, `${age(s.age_s)} ago`);
@@ -343,5 +380,6 @@ function drawRobots(ctx, X, Y, r) {
   }
 }
 
+document.querySelector('footer a[href="stats"]').href = `stats${tokenQuery}`;
 connect();
 render();

@@ -24,9 +24,11 @@ struct DashboardOverrides {
   std::optional<std::string> bind;
   std::optional<int> port;
   std::vector<std::string> allow_origins;
+  std::optional<std::string> token;
 };
 
-/// Defaults when `file` is empty. InputError naming file, field and value on a bad one.
+/// Defaults when `file` is empty. InputError naming file, field and value on a bad one. A bind
+/// beyond loopback without --token gets a generated token (printed in the dashboard's URL).
 DashboardConfig load_dashboard_config(const std::string& file, const DashboardOverrides& overrides);
 
 }  // namespace swarm::dashboard

@@ -5,10 +5,16 @@
 // the page's queue overflowed (a snapshot precedes it). Page -> server: {"t":"hello"} or
 // {"t":"ping"} (answered with {"t":"pong"}); anything else is bad input and closes the connection.
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "swarm/dashboard/client_protocol.hpp"
 
 namespace swarm::dashboard {
+
+/// A message for the page as JSON text. Strings from the bus may hold any bytes: invalid UTF-8 is
+/// replaced (U+FFFD) instead of making the dump throw.
+std::string page_json(const nlohmann::json& message);
 
 class PageProtocol : public ClientProtocol {
  public:

@@ -13,11 +13,16 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "swarm/msg/types.hpp"
 
 namespace swarm::dashboard {
+
+/// A string from the bus as the page shows it: at most 240 bytes, then "…" (a health message of a
+/// megabyte must not travel in every frame).
+std::string shown_text(std::string_view text);
 
 struct ModelLimits {
   double pose_rate_hz = 30.0;       ///< poses kept per robot per second (the rest are skipped)

@@ -4,7 +4,9 @@
 //   GET /stats                            the server's counters as JSON
 //   WebSocket /ws                         the page's updates (JSON)
 //   WebSocket offering a Foxglove subprotocol (any path): a Foxglove session
-// Anything else is 404. A WebSocket upgrade whose Origin is neither this server nor one of
+// With a token (access.hpp) the page, /stats and the WebSockets need it: 401 otherwise. Every
+// response carries a strict Content-Security-Policy, nosniff and no-referrer. Anything else is 404.
+// A WebSocket upgrade whose Origin is neither this server nor one of
 // --allow-origin is refused with 403. Oversized or malformed client frames close that connection
 // and are counted. Each client has a bounded queue that drops its oldest messages.
 #include <spdlog/spdlog.h>
@@ -33,12 +35,15 @@ struct ServerOptions {
   std::size_t sample_queue_messages = 65536;
   std::size_t max_client_message_bytes = 4096;
   std::size_t max_clients = 32;
+  /// Not empty: the page, /stats and every WebSocket require it (access.hpp); a wrong or missing
+  /// one is answered 401.
+  std::string token;
 };
 
 /// Counters, readable from any thread.
 struct ServerStats {
   std::atomic<std::uint64_t> http_requests{0}, not_found{0}, refused_origin{0}, refused_full{0},
-      rejected_frames{0}, dropped_messages{0}, clients_total{0};
+      rejected_frames{0}, dropped_messages{0}, clients_total{0}, unauthorized{0};
   std::atomic<std::uint32_t> clients{0}, foxglove_clients{0};
   nlohmann::json to_json() const;
 };
