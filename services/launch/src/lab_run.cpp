@@ -40,6 +40,21 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+/// Everything a child process writes to `pipe` until it closes it.
+std::string read_all(FILE* pipe) {
+  std::string output;
+  std::array<char, 512> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  return output;
+}
+
+/// The last line of `output` (a checker's one-line refusal after whatever it logged before).
+std::string last_line(std::string output) {
+  while (!output.empty() && output.back() == '\n') output.pop_back();
+  const auto last = output.rfind('\n');
+  return last == std::string::npos ? output : output.substr(last + 1);
+}
+
 }  // namespace
 
 LabSetup lab_setup(const Manifest& manifest, const std::string& host, RunOptions base,
@@ -148,18 +163,10 @@ std::map<std::string, std::filesystem::path> secure_profiles(const std::filesyst
   const auto checker = own_bin_dir() / "swarm-security";
   const std::string command = quoted(checker.string()) + " check " + quoted(dir.string()) +
                               " --domain " + std::to_string(domain) + " 2>&1";
-  std::string output;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) throw_input_error(dir.string(), "", "cannot run " + checker.string());
-  std::array<char, 512> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  const int status = ::pclose(pipe);
-  if (status != 0) {
-    while (!output.empty() && output.back() == '\n') output.pop_back();
-    const auto last = output.rfind('\n');
-    throw swarm::InputError("secured run refused: " +
-                            (last == std::string::npos ? output : output.substr(last + 1)));
-  }
+  const std::string output = read_all(pipe);
+  if (::pclose(pipe) != 0) throw swarm::InputError("secured run refused: " + last_line(output));
   std::map<std::string, std::filesystem::path> profiles;
   for (const auto& e : std::filesystem::directory_iterator(dir / "profiles")) {
     if (e.path().extension() == ".xml")
@@ -184,14 +191,9 @@ void verify_secure_profiles(const std::map<std::string, std::filesystem::path>& 
   }
   std::string refused;
   for (auto& [role, pipe] : checks) {
-    std::string output;
-    std::array<char, 512> buffer{};
-    while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-    const int status = ::pclose(pipe);
-    if (status != 0 && refused.empty()) {
-      while (!output.empty() && output.back() == '\n') output.pop_back();
-      const auto last = output.rfind('\n');
-      refused = last == std::string::npos ? output : output.substr(last + 1);
+    const std::string output = read_all(pipe);
+    if (::pclose(pipe) != 0 && refused.empty()) {
+      refused = last_line(output);
       if (refused.empty()) refused = "the check of role " + role + "'s profile failed";
     }
   }
