@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -245,6 +246,9 @@ void Participant::check_secured(const std::filesystem::path& profiles_file,
   participant_->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
   participant_ = nullptr;
+  // Fast DDS prints its log on a thread of its own: drain it now, so the refusal is the last
+  // line a person (or a launcher reading the child's last line) sees.
+  eprosima::fastdds::dds::Log::Flush();
   throw_input_error(profiles_file.string(), profile,
                     "secured participant refused: it came up without " + missing +
                         default_file_hint(profiles_file));
