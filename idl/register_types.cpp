@@ -1,6 +1,8 @@
 #include <mutex>
 
+#include "swarm/msg/BeliefTypeObject.h"
 #include "swarm/msg/CommonTypeObject.h"
+#include "swarm/msg/FoxgloveTypeObject.h"
 #include "swarm/msg/IterationTypeObject.h"
 #include "swarm/msg/PoseTypeObject.h"
 #include "swarm/msg/RobotTypeObject.h"
@@ -21,19 +23,9 @@ void register_all_type_objects() {
     registerRobotTypes();
     registerSwarmTypes();
     registerRunTypes();
+    registerBeliefTypes();
+    registerFoxgloveTypes();
   });
-}
-
-const char* const* topic_type_names(std::size_t* count) {
-  static const char* const names[] = {
-      "swarm::msg::dds_::RobotPose_",        "swarm::msg::dds_::RssiSample_",
-      "swarm::msg::dds_::IterationTargets_", "swarm::msg::dds_::IterationPlan_",
-      "swarm::msg::dds_::RobotStatus_",      "swarm::msg::dds_::SwarmState_",
-      "swarm::msg::dds_::RunConfig_",        "swarm::msg::dds_::ServiceHealth_",
-      "swarm::msg::dds_::ClockTick_",
-  };
-  *count = sizeof(names) / sizeof(names[0]);
-  return names;
 }
 
 }  // namespace swarm::msg

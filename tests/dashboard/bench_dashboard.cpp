@@ -1,6 +1,7 @@
 // swarm-bench-dashboard: the dashboard's CPU (utime + stime from /proc) while a 12-robot sim
 // search streams (swarm-launch --dashboard, one page client reading every frame; stall limit 60
-// iterations so it streams long enough), beside the
+// iterations so it streams long enough), once with PSO (inertia) and once with the surrogate
+// (whose belief carries the model's grid every iteration), beside the
 // same dashboard idle on a quiet domain (the baseline of this run). Goal: under 5 % of one core.
 // Prints figures; asserts nothing about speed.
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -86,6 +88,75 @@ struct Reader {
   }
 };
 
+/// The dashboard's CPU while a 12-robot search of `variant` streams to one page client.
+struct Streaming {
+  double wall_s = 0, cpu_pct = 0, frames_per_s = 0, samples = 0, samples_per_s = 0;
+  int frames = 0;
+  long rss_kb = 0;
+};
+
+std::optional<Streaming> stream(const swarm::test::TempDir& dir, int domain,
+                                const std::string& variant) {
+  auto launch = nlohmann::json::parse(
+      swarm::test::read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"), nullptr,
+      true, true);
+  launch["output_dir"] = dir.file("out-" + variant);
+  launch["world"]["robots"]["count"] = 12;
+  // A longer search (stall limit 60 instead of 20) for a steadier figure.
+  for (auto& s : launch["services"]) {
+    if (s["role"] != "optimizer") continue;
+    s["config"]["pso"]["stall_iterations"] = 60;
+    // The surrogate's iterations are shorter (its robots refine within a few hundred mm): a
+    // stall limit of 150 streams about as long.
+    if (variant == "surrogate") {
+      s["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}, {"stall_iterations", 150}};
+    }
+  }
+  const auto file = dir.write("launch-" + variant + ".json", launch.dump(2));
+  const int port = swarm::test::free_port();
+  ChildProcess run({swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port),
+                    "--domain", std::to_string(domain)},
+                   {}, dir.file("launch-" + variant));
+  const pid_t pid = dashboard_pid(port);
+  if (pid < 0) return std::nullopt;
+  Reader reader;
+  reader.start(port);
+  // Measure from 2 s after the first frames (discovery of the services' endpoints is over) to
+  // the end of the search (the dashboard is stopped last).
+  while (reader.frames == 0 && run.wait(0ms) == ChildProcess::kTimedOut)
+    std::this_thread::sleep_for(10ms);
+  std::this_thread::sleep_for(2s);
+  const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds(pid);
+  const int f0 = reader.frames;
+  double received0 = -1, c1 = c0, received = 0;
+  Streaming out;
+  auto t1 = t0;
+  while (run.wait(0ms) == ChildProcess::kTimedOut) {
+    const double c = cpu_seconds(pid);
+    if (c >= 0) {
+      c1 = c;
+      t1 = std::chrono::steady_clock::now();
+      out.rss_kb = std::max(out.rss_kb, rss_kb(pid));
+      try {
+        received = swarm::test::stats(port)["bus_received"].get<double>();
+        if (received0 < 0) received0 = received;
+      } catch (const std::exception&) {
+      }
+    }
+    std::this_thread::sleep_for(200ms);
+  }
+  out.wall_s = std::chrono::duration<double>(t1 - t0).count();
+  out.frames = reader.frames - f0;
+  if (out.wall_s > 0) {
+    out.cpu_pct = (c1 - c0) / out.wall_s * 100.0;
+    out.frames_per_s = out.frames / out.wall_s;
+    out.samples = received - received0;
+    out.samples_per_s = out.samples / out.wall_s;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,7 +166,8 @@ int main(int argc, char** argv) {
       std::printf(
           "swarm-bench-dashboard: swarm-dashboard's CPU (from /proc) with one page client, "
           "idle on an empty domain (the baseline) and while a 12-robot sim search streams; "
-          "prints figures, asserts nothing.\nUsage: swarm-bench-dashboard\n");
+          "PSO and the surrogate (belief grid); prints figures, asserts nothing.\nUsage: "
+          "swarm-bench-dashboard\n");
       return 0;
     }
     std::fprintf(stderr, "swarm-bench-dashboard: error: unknown argument '%s' (see --help)\n",
@@ -116,60 +188,21 @@ int main(int argc, char** argv) {
     idle_pct = (cpu_seconds(idle.process().pid()) - c0) / 3.0 * 100.0;
   }
 
-  auto launch = nlohmann::json::parse(
-      swarm::test::read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json"), nullptr,
-      true, true);
-  launch["output_dir"] = dir.file("out");
-  launch["world"]["robots"]["count"] = 12;
-  // A longer search (stall limit 60 instead of 20) for a steadier figure.
-  for (auto& s : launch["services"]) {
-    if (s["role"] == "optimizer") s["config"]["pso"]["stall_iterations"] = 60;
-  }
-  const auto file = dir.write("launch.json", launch.dump(2));
-  const int port = swarm::test::free_port();
-  ChildProcess run({swarm::test::bin("swarm-launch"), file, "--dashboard", std::to_string(port),
-                    "--domain", std::to_string(domain)},
-                   {}, dir.file("launch"));
-  const pid_t pid = dashboard_pid(port);
-  if (pid < 0) {
-    std::fprintf(stderr, "swarm-bench-dashboard: the dashboard did not start\n");
-    return 1;
-  }
-  Reader reader;
-  reader.start(port);
-  // Measure from 2 s after the first frames (discovery of the services' endpoints is over) to
-  // the end of the search (the dashboard is stopped last).
-  while (reader.frames == 0 && run.wait(0ms) == ChildProcess::kTimedOut)
-    std::this_thread::sleep_for(10ms);
-  std::this_thread::sleep_for(2s);
-  const auto t0 = std::chrono::steady_clock::now();
-  const double c0 = cpu_seconds(pid);
-  const int f0 = reader.frames;
-  double received0 = -1, c1 = c0, received = 0;
-  long rss = 0;
-  auto t1 = t0;
-  while (run.wait(0ms) == ChildProcess::kTimedOut) {
-    const double c = cpu_seconds(pid);
-    if (c >= 0) {
-      c1 = c;
-      t1 = std::chrono::steady_clock::now();
-      rss = std::max(rss, rss_kb(pid));
-      try {
-        received = swarm::test::stats(port)["bus_received"].get<double>();
-        if (received0 < 0) received0 = received;
-      } catch (const std::exception&) {
-      }
+  std::printf("swarm-bench-dashboard: 12-robot sim searches, one page client\n");
+  // The PSO search (inertia) and the surrogate, whose belief carries the model's grid each
+  // iteration (the page's belief layer).
+  for (const std::string variant : {"inertia", "surrogate"}) {
+    const auto f = stream(dir, domain, variant);
+    if (!f) {
+      std::fprintf(stderr, "swarm-bench-dashboard: the dashboard did not start\n");
+      return 1;
     }
-    std::this_thread::sleep_for(200ms);
+    std::printf(
+        "  %-10s  %.1f s, dashboard CPU %.2f %% of one core, %d frames (%.1f per s), "
+        "%.0f bus samples read (%.0f per s), peak RSS %ld kB\n",
+        (variant + ":").c_str(), f->wall_s, f->cpu_pct, f->frames, f->frames_per_s, f->samples,
+        f->samples_per_s, f->rss_kb);
   }
-  const double wall = std::chrono::duration<double>(t1 - t0).count();
-  const int frames = reader.frames - f0;
-  std::printf("swarm-bench-dashboard: 12-robot sim search, one page client\n");
-  std::printf(
-      "  streaming:  %.1f s, dashboard CPU %.2f %% of one core, %d frames (%.1f per s), "
-      "%.0f bus samples read (%.0f per s), peak RSS %ld kB\n",
-      wall, wall > 0 ? (c1 - c0) / wall * 100.0 : 0.0, frames, wall > 0 ? frames / wall : 0.0,
-      received - received0, wall > 0 ? (received - received0) / wall : 0.0, rss);
   std::printf("  baseline:   idle dashboard (no topics, one page client) CPU %.2f %% of one core\n",
               idle_pct);
   std::printf("  goal:       under 5 %% of one core while streaming\n");

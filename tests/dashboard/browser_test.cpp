@@ -99,6 +99,38 @@ TEST(DashboardBrowser, MarksAKilledServiceWithinThreeSeconds) {
   EXPECT_EQ(state_of(dom, "localization")["stale"], "false");
 }
 
+namespace {
+
+/// A dashboard on this test's domain, its page loaded once, and a recording played on that domain
+/// at 20 x (swarm-recorder replay) until its end.
+struct ReplayedOnADashboard {
+  std::string url;
+  std::unique_ptr<ChildProcess> dashboard;
+  bool replayed = false;
+  std::string why;
+  ReplayedOnADashboard(swarm::test::TempDir& dir, swarm::test::Chromium& chromium,
+                       const std::string& recording) {
+    const int domain = swarm::test::test_domain();
+    const int port = swarm::test::free_port();
+    url = "http://127.0.0.1:" + std::to_string(port) + "/";
+    dashboard = std::make_unique<ChildProcess>(
+        std::vector<std::string>{swarm::test::bin("swarm-dashboard"), "--port",
+                                 std::to_string(port), "--domain", std::to_string(domain)},
+        std::vector<std::string>{}, dir.file("dashboard"));
+    if (chromium.dump_dom(url, 500).empty()) {
+      why = "the page did not load: " + dashboard->err();
+      return;
+    }
+    ChildProcess replay({swarm::test::bin("swarm-recorder"), "replay", recording, "--domain",
+                         std::to_string(domain), "--speed", "20"},
+                        {}, dir.file("replay"));
+    replayed = replay.wait(120s) == 0;
+    if (!replayed) why = "replay failed: " + replay.err();
+  }
+};
+
+}  // namespace
+
 // The page also shows a recorded run played back: swarm-recorder replay puts the recording on a
 // bus, the dashboard reads it like a live one, and the page ends with the recorded result.
 TEST(DashboardBrowser, ShowsARecordingReplayedOnTheBusWithItsResult) {
@@ -106,18 +138,9 @@ TEST(DashboardBrowser, ShowsARecordingReplayedOnTheBusWithItsResult) {
   const auto recorded = swarm::test::run_launch(dir, swarm::test::default_launch(), 95);
   ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
   swarm::test::Chromium chromium(dir.path());
-  const int domain = swarm::test::test_domain();
-  const int port = swarm::test::free_port();
-  const auto url = "http://127.0.0.1:" + std::to_string(port) + "/";
-  ChildProcess dashboard({swarm::test::bin("swarm-dashboard"), "--port", std::to_string(port),
-                          "--domain", std::to_string(domain)},
-                         {}, dir.file("dashboard"));
-  ASSERT_FALSE(chromium.dump_dom(url, 500).empty()) << dashboard.err();
-  ChildProcess replay({swarm::test::bin("swarm-recorder"), "replay",
-                       recorded.result["recording"].get<std::string>(), "--domain",
-                       std::to_string(domain), "--speed", "20"},
-                      {}, dir.file("replay"));
-  ASSERT_EQ(replay.wait(120s), 0) << replay.err();
+  ReplayedOnADashboard page(dir, chromium, recorded.result["recording"].get<std::string>());
+  ASSERT_TRUE(page.replayed) << page.why;
+  const auto& url = page.url;
   const auto dom = chromium.dump_dom(url, 1500);
   EXPECT_NE(swarm::test::text_of(dom, "run").find(recorded.result["run_id"].get<std::string>()),
             std::string::npos)
@@ -132,4 +155,32 @@ TEST(DashboardBrowser, ShowsARecordingReplayedOnTheBusWithItsResult) {
   const auto robots = swarm::test::rows(dom, "robot");
   ASSERT_EQ(robots.size(), 5u);
   for (const auto& r : robots) EXPECT_EQ(r.at("state"), "ROBOT_ARRIVED") << r.at("robot");
+}
+
+// What the surrogate believed, recorded and played back: the page draws the belief's mean and its
+// uncertainty as the arena's background (?layer=), of the recorded run's last iteration.
+TEST(DashboardBrowser, DrawsTheSurrogatesBeliefFromAReplayedRecording) {
+  swarm::test::TempDir dir;
+  auto launch = swarm::test::default_launch();
+  swarm::test::service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"},
+                                                                {"v_max", 500}};
+  const auto recorded = swarm::test::run_launch(dir, launch, 96);
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  swarm::test::Chromium chromium(dir.path());
+  ReplayedOnADashboard page(dir, chromium, recorded.result["recording"].get<std::string>());
+  ASSERT_TRUE(page.replayed) << page.why;
+  const auto& url = page.url;
+  const std::string last = "iteration " + std::to_string(recorded.result["iterations"].get<int>());
+  const auto mean = chromium.dump_dom(url + "?layer=mean", 1500);
+  const auto note = swarm::test::text_of(mean, "arena-note");
+  EXPECT_EQ(note.rfind("belief mean ", 0), 0u) << note;
+  EXPECT_NE(note.find(last), std::string::npos) << note;
+  const auto drawn = swarm::test::attribute(mean, "arena", "data-drawn");
+  EXPECT_TRUE(std::regex_match(drawn, std::regex(R"(mean \d+x\d+)"))) << drawn;
+  const auto sd = chromium.dump_dom(url + "?layer=sd", 1500);
+  EXPECT_EQ(swarm::test::text_of(sd, "arena-note").rfind("belief uncertainty 0 ", 0), 0u)
+      << swarm::test::text_of(sd, "arena-note");
+  EXPECT_EQ(swarm::test::attribute(sd, "arena", "data-drawn").rfind("sd ", 0), 0u);
+  const auto truth = chromium.dump_dom(url, 1500);
+  EXPECT_EQ(swarm::test::attribute(truth, "arena", "data-drawn"), "truth");
 }

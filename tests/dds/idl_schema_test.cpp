@@ -14,12 +14,15 @@ TEST(IdlSchema, EveryTopicHasASelfContainedSchemaDefiningItsType) {
   for (const auto& topic : swarm::dds::all_topics()) {
     const auto& schema = idl_schema(topic);
     const std::string short_name = schema.name.substr(schema.name.rfind("::") + 2);
-    EXPECT_EQ(schema.name.rfind("swarm::msg::", 0), 0u) << topic.name;
+    // The system's own types, and Foxglove's Grid under the name Foxglove recognises.
+    const bool foxglove = schema.name == "foxglove::Grid";
+    EXPECT_TRUE(schema.name.rfind("swarm::msg::", 0) == 0u || foxglove) << topic.name;
     EXPECT_EQ(schema.name.find("dds_"), std::string::npos) << topic.name;
     EXPECT_TRUE(std::regex_search(schema.text, std::regex("struct\\s+" + short_name + "\\s*\\{")))
         << topic.name;
-    // Common.idl's building blocks travel with every schema: no reader resolves #include.
-    EXPECT_NE(schema.text.find("struct RunHeader"), std::string::npos) << topic.name;
+    // Common.idl's building blocks travel with every schema that uses them: no reader resolves
+    // #include. Foxglove's Grid stands alone.
+    EXPECT_EQ(schema.text.find("struct RunHeader") != std::string::npos, !foxglove) << topic.name;
     EXPECT_FALSE(std::regex_search(schema.text, std::regex("(^|\\n)\\s*#"))) << topic.name;
   }
 }

@@ -161,6 +161,65 @@ std::vector<std::pair<const swarm::dds::TopicSpec*, std::vector<std::uint8_t>>> 
   state.termination_detail(f.text(100));
   state.engine_state_json(f.text(3000));
   out.emplace_back(&topics::kSwarmState, serialized(state));
+  msg::Belief belief;
+  belief.header(f.header());
+  belief.iteration(f.count(300));
+  belief.variant(f.text(32));
+  belief.estimate(f.point());
+  belief.estimate_dbm(f.real());
+  belief.gbest(f.point());
+  belief.gbest_dbm(f.real());
+  belief.samples(f.count(5000));
+  for (std::uint32_t i = 0, n = f.count(12) - 1; i < n; ++i) {
+    msg::ParticleBelief p;
+    p.robot_id(i + 1);
+    p.alive(i % 3 != 0);
+    p.pbest(f.point());
+    p.pbest_dbm(f.real());
+    belief.particles().push_back(p);
+  }
+  belief.grid().origin(f.point());
+  belief.grid().cell_x_mm(f.real());
+  belief.grid().cell_y_mm(f.real());
+  belief.grid().columns(f.count(9));
+  belief.grid().rows(f.count(7));
+  for (std::uint32_t i = 0, n = belief.grid().columns() * belief.grid().rows(); i < n; ++i) {
+    belief.grid().mean_dbm().push_back(static_cast<float>(f.real()));
+    belief.grid().sd_db().push_back(static_cast<float>(f.real()));
+    belief.grid().weighed().push_back(static_cast<std::uint8_t>(f.count(2) - 1));
+  }
+  for (std::uint32_t i = 0, n = f.count(5) - 1; i < n; ++i) {
+    msg::BeliefChoice c;
+    c.robot_id(i + 1);
+    c.goal(f.point());
+    c.mean_dbm(f.real());
+    c.sd_db(f.real());
+    c.refining(i % 2 == 0);
+    belief.choices().push_back(c);
+  }
+  out.emplace_back(&topics::kBelief, serialized(belief));
+  ::foxglove::Grid grid;
+  grid.timestamp().sec(f.count(2000000000));
+  grid.timestamp().nsec(f.count(999999999));
+  grid.frame_id(f.text(10));
+  grid.pose().position().x(f.real());
+  grid.pose().orientation().w(1.0);
+  grid.column_count(f.count(9));
+  grid.cell_size().x(f.real());
+  grid.cell_size().y(f.real());
+  grid.cell_stride(8);
+  grid.row_stride(8 * grid.column_count());
+  for (const char* name : {"mean_dbm", "sd_db"}) {
+    ::foxglove::PackedElementField field;
+    field.name(name);
+    field.offset(f.count(8) - 1);
+    field.type(::foxglove::FLOAT32);
+    grid.fields().push_back(field);
+  }
+  for (std::uint32_t i = 0, n = f.count(200) - 1; i < n; ++i) {
+    grid.data().push_back(static_cast<std::uint8_t>(f.count(256) - 1));
+  }
+  out.emplace_back(&topics::kBeliefGrid, serialized(grid));
   msg::RunConfig config;
   config.header(f.header());
   config.seed(0xfedcba9876543210ULL);

@@ -74,8 +74,11 @@ nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo
   EXPECT_TRUE(wait_for_file(dir.file("subscribed"), std::chrono::seconds(30)))
       << node.out() << node.err();
 
-  // Strategy 2 on the obstacle map: a search in which every topic carries messages.
-  const auto run = run_launch(dir, strategy2_launch(), kDomainBase);
+  // Strategy 2 on the obstacle map, searched by the surrogate (whose belief has a grid): a
+  // search in which every topic carries messages.
+  auto launch = strategy2_launch();
+  service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
+  const auto run = run_launch(dir, launch, kDomainBase);
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_EQ(run.result.value("termination", ""), "stalled") << run.result.dump();
   // Every service has stopped: nothing is published any more. Let the last samples arrive.

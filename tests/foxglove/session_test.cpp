@@ -229,7 +229,8 @@ TEST(FoxgloveSystemChannels, EveryTopicOnceWithItsIdlSchema) {
     EXPECT_EQ(c.schema_encoding, "omgidl");
     EXPECT_EQ(c.schema_name, swarm::dds::idl_schema(topics[i]).name);
     EXPECT_EQ(c.schema, swarm::dds::idl_schema(topics[i]).text);
-    EXPECT_EQ(c.schema_name.rfind("swarm::msg::", 0), 0u) << c.schema_name;
+    EXPECT_TRUE(c.schema_name.rfind("swarm::msg::", 0) == 0u || c.schema_name == "foxglove::Grid")
+        << c.schema_name;
   }
   // A session accepts them (unique ids) and advertises them all.
   fx::Session session("s", channels);

@@ -178,6 +178,38 @@ function compareTopic(entry, echo) {
   return { counts, firstDifferent };
 }
 
+// A channel under Foxglove's own Grid schema is drawn by Foxglove's 3D panel as it is: every
+// message must have the shape that panel reads (rows of column_count cells of cell_stride bytes,
+// float32 fields inside a cell, a frame and a positive cell size), and its mean_dbm values must be
+// signal strengths.
+const FLOAT32 = 7; // foxglove.NumericType
+function checkGrids(byTopic, failures) {
+  for (const [topic, entry] of byTopic) {
+    if (entry.channel.schemaName !== "foxglove::Grid") continue;
+    entry.decoded.forEach((g, i) => {
+      const where = `${topic} message ${i}`;
+      const rows = g.row_stride > 0 ? g.data.length / g.row_stride : 0;
+      if (!(g.column_count > 0) || g.row_stride !== g.column_count * g.cell_stride ||
+          !Number.isInteger(rows) || rows < 1) {
+        return failures.push(`${where}: ${g.column_count} columns, row_stride ${g.row_stride}, ` +
+          `cell_stride ${g.cell_stride}, ${g.data.length} bytes do not make whole rows`);
+      }
+      if (!g.frame_id || !(g.cell_size.x > 0) || !(g.cell_size.y > 0)) {
+        return failures.push(`${where}: frame '${g.frame_id}', cell size ${JSON.stringify(g.cell_size)}`);
+      }
+      const mean = g.fields.find((f) => f.name === "mean_dbm");
+      if (!mean || g.fields.some((f) => f.type !== FLOAT32 || f.offset + 4 > g.cell_stride)) {
+        return failures.push(`${where}: fields ${JSON.stringify(g.fields)}`);
+      }
+      const view = new DataView(g.data.buffer, g.data.byteOffset, g.data.byteLength);
+      for (let at = mean.offset; at < g.data.length; at += g.cell_stride) {
+        const v = view.getFloat32(at, true);
+        if (!(v > -150 && v < 20)) return failures.push(`${where}: mean_dbm ${v} at byte ${at}`);
+      }
+    });
+  }
+}
+
 function compare(args, byTopic, failures) {
   const topics = {};
   for (const [topic, file] of args.echo) {
@@ -228,6 +260,7 @@ async function main() {
   const info = session.serverInfo();
   if (!info) failures.push("no serverInfo");
   const topics = compare(args, session.byTopic, failures);
+  checkGrids(session.byTopic, failures);
   const summary = { ok: failures.length === 0, server: info && info.name,
     channels: session.byTopic.size, topics, failures: failures.slice(0, 20) };
   console.log(JSON.stringify(summary));

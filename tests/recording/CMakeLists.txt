@@ -7,7 +7,7 @@ target_include_directories(test_recording PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..
 # The npm packages of tests/js come from the js_packages fixture (tests/CMakeLists.txt).
 
 add_executable(test_recording_search mcap_search_test.cpp)
-target_link_libraries(test_recording_search PRIVATE swarm_recording swarm_core GTest::gtest
+target_link_libraries(test_recording_search PRIVATE swarm_recording swarm_dds swarm_core GTest::gtest
   GTest::gtest_main swarm_warnings)
 target_include_directories(test_recording_search PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(test_recording_search PRIVATE SWARM_SOURCE_DIR="${SWARM_SOURCE_DIR}"

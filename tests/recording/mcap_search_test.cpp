@@ -4,6 +4,7 @@
 // topic the counts and every decoded message of the SQLite recording.
 #include <gtest/gtest.h>
 
+#include "swarm/dds/idl_schema.hpp"
 #include "system/system_support.hpp"
 
 namespace {
@@ -66,8 +67,10 @@ TEST(McapRecording, ARealSearchReadsBackThroughTheFieldsReadersAsInSqlite) {
     EXPECT_TRUE(run_found) << summary["runs"].dump();
   }
   // Self-describing SQLite: every topic carries the IDL text its MCAP schema was made from.
-  for (const auto& t : rec.topics())
-    EXPECT_NE(t.idl.find("struct RunHeader"), std::string::npos) << t.name;
+  for (const auto& t : rec.topics()) {
+    EXPECT_EQ(t.idl, swarm::dds::idl_schema(t.type_name).text) << t.name;
+    EXPECT_FALSE(t.idl.empty()) << t.name;
+  }
 }
 
 }  // namespace

@@ -38,7 +38,13 @@ IdlSchema build_schema(const std::string& idl_name) {
     if (!std::regex_search(file.text, defines)) continue;
     IdlSchema schema{idl_name, ""};
     const std::string own = file.name;
-    if (own != files.front().name) schema.text = without_preprocessor_lines(files.front().text);
+    // Common.idl first when the file builds on it (Foxglove.idl stands alone).
+    const bool uses_common =
+        std::string(file.text).find("#include \"" + std::string(files.front().name) + "\"") !=
+        std::string::npos;
+    if (own != files.front().name && uses_common) {
+      schema.text = without_preprocessor_lines(files.front().text);
+    }
     schema.text += without_preprocessor_lines(file.text);
     return schema;
   }

@@ -32,16 +32,8 @@ struct RawBytes {
 /// for a type that is not one of idl/.
 std::unique_ptr<eprosima::fastdds::dds::TopicDataType> generated_support(const std::string& name) {
   std::vector<std::unique_ptr<eprosima::fastdds::dds::TopicDataType>> all;
-#define SWARM_RAW_GENERATED(Msg) all.push_back(std::make_unique<swarm::msg::Msg##PubSubType>());
-  SWARM_RAW_GENERATED(RobotPose)
-  SWARM_RAW_GENERATED(RssiSample)
-  SWARM_RAW_GENERATED(IterationTargets)
-  SWARM_RAW_GENERATED(IterationPlan)
-  SWARM_RAW_GENERATED(RobotStatus)
-  SWARM_RAW_GENERATED(SwarmState)
-  SWARM_RAW_GENERATED(RunConfig)
-  SWARM_RAW_GENERATED(ServiceHealth)
-  SWARM_RAW_GENERATED(ClockTick)
+#define SWARM_RAW_GENERATED(ns, Msg) all.push_back(std::make_unique<ns::Msg##PubSubType>());
+  SWARM_FOR_EACH_TOPIC_TYPE(SWARM_RAW_GENERATED)
 #undef SWARM_RAW_GENERATED
   for (auto& support : all) {
     if (name == support->getName()) return std::move(support);

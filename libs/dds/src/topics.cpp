@@ -60,6 +60,12 @@ const TopicSpec kRobotStatus{"rt/swarm/robot_status", "swarm::msg::dds_::RobotSt
 const TopicSpec kSwarmState{"rt/swarm/swarm_state", "swarm::msg::dds_::SwarmState_",
                             QosKind::kState,
                             "optimizer state: iteration, pbest, gbest, termination"};
+// What the search believes (the surrogate's model, every particle's memory), and the surrogate's
+// model again as Foxglove's Grid (metres), which Foxglove's 3D panel draws as it is.
+const TopicSpec kBelief{"rt/swarm/belief", "swarm::msg::dds_::Belief_", QosKind::kState,
+                        "the search's belief: model mean/sd grid, choices, pbests, estimate"};
+const TopicSpec kBeliefGrid{"rt/swarm/belief_grid", "foxglove::dds_::Grid_", QosKind::kState,
+                            "the surrogate's model mean and sd as a foxglove.Grid (m)"};
 const TopicSpec kRunConfig{"rt/swarm/run_config", "swarm::msg::dds_::RunConfig_", QosKind::kState,
                            "the run's configuration, seed and software version"};
 const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", QosKind::kState,
@@ -70,9 +76,10 @@ const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind
 
 const std::vector<TopicSpec>& all_topics() {
   static const std::vector<TopicSpec> all{
-      topics::kPoses,     topics::kGroundTruth, topics::kRssi,        topics::kBoundaryRssi,
-      topics::kTargets,   topics::kPlans,       topics::kRobotStatus, topics::kSwarmState,
-      topics::kRunConfig, topics::kHealth,      topics::kClock};
+      topics::kPoses,   topics::kGroundTruth, topics::kRssi,        topics::kBoundaryRssi,
+      topics::kTargets, topics::kPlans,       topics::kRobotStatus, topics::kSwarmState,
+      topics::kBelief,  topics::kBeliefGrid,  topics::kRunConfig,   topics::kHealth,
+      topics::kClock};
   return all;
 }
 

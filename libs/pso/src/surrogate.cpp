@@ -251,6 +251,8 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
         {model_.grid_point(g), model_.grid_mean(g), std::sqrt(model_.grid_var(g))});
   }
   chosen_.clear();
+  choices_.assign(x.size(), Choice{});
+  planned_best_ = best;
   update_nearest_samples();
   const double cover_sq = params_.cover_radius * params_.cover_radius;
   const int n = static_cast<int>(x.size());
@@ -271,6 +273,7 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
     if (!refine(seed, local)) continue;  // nothing left to refine there: the robot explores
     busy.set(nearest);
     chosen_.push_back(local);
+    choices_[static_cast<std::size_t>(nearest)] = {true, true, local};
     targets[nearest] = head_for(x[nearest], local);
   }
   for (int k = 0; k < n; ++k) {
@@ -296,8 +299,20 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
       }
     }
     chosen_.push_back(pick->p);
+    choices_[static_cast<std::size_t>(k)] = {true, false, pick->p};
     targets[k] = head_for(x[k], pick->p);
   }
+}
+
+bool SurrogatePlanner::weighed(int g) const {
+  // The rule of plan()'s candidate loop, on the means and sample distances that plan() used.
+  if (g < 0 || static_cast<std::size_t>(g) >= candidates_.size() ||
+      static_cast<std::size_t>(g) >= nearest_sample_sq_.size()) {
+    return false;
+  }
+  const auto i = static_cast<std::size_t>(g);
+  return !(candidates_[i].mean < planned_best_ - params_.explore_within &&
+           nearest_sample_sq_[i] <= params_.cover_radius * params_.cover_radius);
 }
 
 Eigen::Vector2d SurrogatePlanner::head_for(const Eigen::Vector2d& from,

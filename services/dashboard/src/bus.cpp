@@ -20,10 +20,12 @@ struct Bus::Readers {
 
 namespace {
 
-// Not on the page: the simulator's ground truth and the clock, the busiest topics.
+// Not on the page: the simulator's ground truth and the clock, the busiest topics, and the
+// belief's grid again as Foxglove's Grid (the page draws rt/swarm/belief's).
 bool page_needs(const swarm::dds::TopicSpec& spec) {
   const std::string_view name = spec.name;
-  return name != swarm::dds::topics::kGroundTruth.name && name != swarm::dds::topics::kClock.name;
+  return name != swarm::dds::topics::kGroundTruth.name && name != swarm::dds::topics::kClock.name &&
+         name != swarm::dds::topics::kBeliefGrid.name;
 }
 
 // Robot status, service health and RSSI samples come many times a second (robot status about

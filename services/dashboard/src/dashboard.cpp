@@ -81,6 +81,8 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
   } else if (t == topics::kSwarmState.name) {
     apply(decode_cdr<swarm::msg::SwarmState>(r.cdr),
           [&](const auto& m) { model_.on_swarm_state(m); });
+  } else if (t == topics::kBelief.name) {
+    apply(decode_cdr<swarm::msg::Belief>(r.cdr), [&](const auto& m) { model_.on_belief(m); });
   } else if (t == topics::kHealth.name) {
     apply(decode_cdr<swarm::msg::ServiceHealth>(r.cdr),
           [&](const auto& m) { model_.on_health(m, now); });
@@ -99,7 +101,7 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
       ok = false;
     }
   } else {
-    return;  // ground truth: for Foxglove only
+    return;  // ground truth and the belief grid: for Foxglove only
   }
   ++(ok ? decoded_ : undecodable_);
   if (!ok) {

@@ -107,6 +107,8 @@ void RunModel::reset() {
   targets_.reset();
   plan_.reset();
   strongest_.reset();
+  belief_ = nullptr;
+  belief_dirty_ = true;
   gbest_.clear();
   gbest_sent_ = 0;
   ++gbest_decimations_;  // makes the next frame resend the history
@@ -252,6 +254,19 @@ void RunModel::on_swarm_state(const swarm::msg::SwarmState& state) {
       r->lost_at = p.lost_at_iteration();
     }
   }
+}
+
+void RunModel::on_belief(const swarm::msg::Belief& belief) {
+  if (!accepts(belief.header().run_id().to_string())) return;
+  const auto& g = belief.grid();
+  const std::uint64_t cells = std::uint64_t{g.columns()} * g.rows();
+  const bool grid_ok = g.columns() <= kMaxBeliefSide && g.rows() <= kMaxBeliefSide &&
+                       g.mean_dbm().size() == cells && g.sd_db().size() == cells &&
+                       (g.weighed().empty() || g.weighed().size() == cells) &&
+                       std::isfinite(g.cell_x_mm()) && std::isfinite(g.cell_y_mm());
+  if (!grid_ok) ++bad_beliefs_;
+  belief_ = belief_json(belief, grid_ok && cells > 0);
+  belief_dirty_ = true;
 }
 
 void RunModel::on_health(const swarm::msg::ServiceHealth& health, std::int64_t now_ns) {

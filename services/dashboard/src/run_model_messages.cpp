@@ -115,6 +115,48 @@ nlohmann::json RunModel::plans_json() const {
   return {{"iteration", plan_->iteration()}, {"sequential", plan_->sequential()}, {"plans", list}};
 }
 
+// The page draws the grid as a layer (belief mean or uncertainty) and the rest as markers.
+nlohmann::json RunModel::belief_json(const swarm::msg::Belief& b, bool with_grid) {
+  nlohmann::json pbests = nlohmann::json::array();
+  for (const auto& p : b.particles()) {
+    pbests.push_back({{"id", p.robot_id()},
+                      {"at", point(p.pbest().x_mm(), p.pbest().y_mm())},
+                      {"dbm", hundredth(p.pbest_dbm())},
+                      {"alive", p.alive()}});
+  }
+  nlohmann::json choices = nlohmann::json::array();
+  for (const auto& c : b.choices()) {
+    choices.push_back({{"id", c.robot_id()},
+                       {"goal", point(c.goal().x_mm(), c.goal().y_mm())},
+                       {"mean_dbm", hundredth(c.mean_dbm())},
+                       {"sd_db", hundredth(c.sd_db())},
+                       {"refining", c.refining()}});
+  }
+  nlohmann::json j{{"iteration", b.iteration()},
+                   {"variant", shown_text(b.variant().to_string())},
+                   {"estimate", point(b.estimate().x_mm(), b.estimate().y_mm())},
+                   {"estimate_dbm", hundredth(b.estimate_dbm())},
+                   {"samples", b.samples()},
+                   {"pbests", pbests},
+                   {"choices", choices},
+                   {"grid", nullptr}};
+  if (!with_grid) return j;
+  const auto& g = b.grid();
+  nlohmann::json mean = nlohmann::json::array(), sd = nlohmann::json::array();
+  for (float v : g.mean_dbm()) mean.push_back(hundredth(v));
+  for (float v : g.sd_db()) sd.push_back(hundredth(v));
+  nlohmann::json weighed = nlohmann::json::array();
+  for (auto w : g.weighed()) weighed.push_back(w != 0 ? 1 : 0);
+  j["grid"] = {{"origin", point(g.origin().x_mm(), g.origin().y_mm())},
+               {"cell", {g.cell_x_mm(), g.cell_y_mm()}},
+               {"cols", g.columns()},
+               {"rows", g.rows()},
+               {"mean_dbm", mean},
+               {"sd_db", sd},
+               {"weighed", weighed}};
+  return j;
+}
+
 nlohmann::json RunModel::world() const {
   return {{"t", "world"}, {"version", world_version_}, {"world", world_view_}};
 }
@@ -129,10 +171,10 @@ nlohmann::json RunModel::snapshot(std::int64_t now_ns) const {
   }
   nlohmann::json gbest = nlohmann::json::array();
   for (const auto& [it, dbm] : gbest_) gbest.push_back({it, hundredth(dbm)});
-  return {{"t", "snapshot"},       {"seq", seq_},      {"run", run_},
-          {"robots", robots},      {"trails", trails}, {"services", services_json(now_ns)},
-          {"swarm", swarm_json()}, {"gbest", gbest},   {"targets", targets_json()},
-          {"plans", plans_json()}, {"clock", clock_}};
+  return {{"t", "snapshot"},       {"seq", seq_},       {"run", run_},
+          {"robots", robots},      {"trails", trails},  {"services", services_json(now_ns)},
+          {"swarm", swarm_json()}, {"gbest", gbest},    {"targets", targets_json()},
+          {"plans", plans_json()}, {"belief", belief_}, {"clock", clock_}};
 }
 
 nlohmann::json RunModel::next_frame(std::int64_t now_ns) {
@@ -171,7 +213,8 @@ nlohmann::json RunModel::next_frame(std::int64_t now_ns) {
   gbest_sent_ = gbest_.size();
   if (targets_dirty_) frame["targets"] = targets_json();
   if (plan_dirty_) frame["plans"] = plans_json();
-  targets_dirty_ = plan_dirty_ = false;
+  if (belief_dirty_) frame["belief"] = belief_;
+  targets_dirty_ = plan_dirty_ = belief_dirty_ = false;
   return frame;
 }
 

@@ -9,7 +9,8 @@ const STATE_COLOURS = {
   ROBOT_SAMPLING: "#a371f7",
 };
 const view = { world: null, run: {}, robots: [], trails: {}, gbest: [], swarm: null,
-               targets: null, plans: null, services: [], clock: null, frames: 0, heat: null };
+               targets: null, plans: null, services: [], clock: null, frames: 0, heat: null,
+               belief: null, beliefHeat: null };
 const $ = (id) => document.getElementById(id);
 
 // Text stays text: every string from the bus, a recording or the URL reaches the page as a DOM text
@@ -47,6 +48,7 @@ function applySnapshot(m) {
   view.gbest = m.gbest || [];
   view.swarm = m.swarm; view.targets = m.targets; view.plans = m.plans;
   view.services = m.services || []; view.clock = m.clock;
+  view.belief = m.belief || null; view.beliefHeat = null;
 }
 
 function applyFrame(m) {
@@ -66,11 +68,12 @@ function applyFrame(m) {
   }
   if ("targets" in m) view.targets = m.targets;
   if ("plans" in m) view.plans = m.plans;
+  if ("belief" in m) { view.belief = m.belief; view.beliefHeat = null; }
 }
 
 function onMessage(event) {
   const m = JSON.parse(event.data);
-  if (m.t === "world") { view.world = m.world; view.heat = null; }
+  if (m.t === "world") { view.world = m.world; view.heat = null; view.beliefHeat = null; }
   else if (m.t === "snapshot") applySnapshot(m);
   else if (m.t === "frame") applyFrame(m);
   else if (m.t === "drops") {
@@ -233,20 +236,73 @@ function heatColour(t) {  // dark blue -> teal -> yellow -> white-hot, for dBm l
   return stops[i].map((c, k) => Math.round(c + (stops[i + 1][k] - c) * f));
 }
 
-function heatmapCanvas(field) {
+// A grid of values (row 0 at the bottom, y up) as a small canvas the arena scales up; `dim`
+// (optional, per cell) darkens cells, e.g. the ones the surrogate passed over.
+function gridCanvas(cols, rows, values, lo, hi, dim) {
   const c = document.createElement("canvas");
-  c.width = field.cols; c.height = field.rows;
-  const ctx = c.getContext("2d"), img = ctx.createImageData(field.cols, field.rows);
-  const span = Math.max(field.max_dbm - field.min_dbm, 1e-6);
-  for (let r = 0; r < field.rows; r++) {
-    for (let col = 0; col < field.cols; col++) {
-      const v = field.dbm[r * field.cols + col], rgb = heatColour((v - field.min_dbm) / span);
-      const o = ((field.rows - 1 - r) * field.cols + col) * 4;  // row 0 is the bottom (y up)
-      img.data[o] = rgb[0]; img.data[o + 1] = rgb[1]; img.data[o + 2] = rgb[2]; img.data[o + 3] = 255;
+  c.width = cols; c.height = rows;
+  const ctx = c.getContext("2d"), img = ctx.createImageData(cols, rows);
+  const span = Math.max(hi - lo, 1e-6);
+  for (let r = 0; r < rows; r++) {
+    for (let col = 0; col < cols; col++) {
+      const i = r * cols + col, rgb = heatColour((values[i] - lo) / span);
+      const o = ((rows - 1 - r) * cols + col) * 4;
+      const k = dim && !dim[i] ? 0.45 : 1;
+      img.data[o] = rgb[0] * k; img.data[o + 1] = rgb[1] * k; img.data[o + 2] = rgb[2] * k; img.data[o + 3] = 255;
     }
   }
   ctx.putImageData(img, 0, 0);
   return c;
+}
+function heatmapCanvas(field) {
+  return gridCanvas(field.cols, field.rows, field.dbm, field.min_dbm, field.max_dbm, null);
+}
+
+const selectedLayer = () => (document.querySelector('input[name="layer"]:checked') || {}).value || "truth";
+// The belief's mean on the truth's colour scale (so the two compare at a glance), its standard
+// deviation from 0 to its largest; cells the surrogate did not weigh as candidates are darker.
+function beliefCanvas(layer) {
+  const g = view.belief && view.belief.grid;
+  if (!g) return null;
+  if (view.beliefHeat && view.beliefHeat.layer === layer) return view.beliefHeat.canvas;
+  const values = layer === "sd" ? g.sd_db : g.mean_dbm;
+  let lo = Infinity, hi = -Infinity;
+  for (const v of values) { if (v < lo) lo = v; if (v > hi) hi = v; }
+  if (layer === "sd") lo = 0;
+  else if (view.world && view.world.field) { lo = view.world.field.min_dbm; hi = view.world.field.max_dbm; }
+  const canvas = gridCanvas(g.cols, g.rows, values, lo, hi, layer === "mean" ? g.weighed : null);
+  view.beliefHeat = { layer, canvas, lo, hi };
+  return canvas;
+}
+
+function drawBackground(ctx, X, Y, scale) {
+  const w = view.world, layer = selectedLayer();
+  ctx.imageSmoothingEnabled = true;
+  ctx.globalAlpha = 0.85;
+  let note = "";
+  $("arena").dataset.drawn = "";
+  if (layer === "truth") {
+    if (w && w.field) {
+      $("arena").dataset.drawn = "truth";
+      if (!view.heat) view.heat = heatmapCanvas(w.field);
+      const f = w.field;
+      ctx.drawImage(view.heat, X(f.min_x), Y(f.min_y + f.rows * f.step_mm), f.cols * f.step_mm * scale, f.rows * f.step_mm * scale);
+      note = `field ${fmt(f.min_dbm, 0)} … ${fmt(f.max_dbm, 0)} dBm`;
+    }
+  } else if (beliefCanvas(layer)) {
+    const g = view.belief.grid, h = view.beliefHeat;
+    // Cells are centred on the model's nodes.
+    const x0 = g.origin[0] - g.cell[0] / 2, y1 = g.origin[1] + (g.rows - 0.5) * g.cell[1];
+    ctx.drawImage(h.canvas, X(x0), Y(y1), g.cols * g.cell[0] * scale, g.rows * g.cell[1] * scale);
+    $("arena").dataset.drawn = `${layer} ${g.cols}x${g.rows}`;
+    note = layer === "sd"
+      ? `belief uncertainty 0 … ${fmt(h.hi, 1)} dB (sd), iteration ${view.belief.iteration}, ${view.belief.samples} readings`
+      : `belief mean ${fmt(h.lo, 0)} … ${fmt(h.hi, 0)} dBm (darker: not weighed), iteration ${view.belief.iteration}`;
+  } else {
+    note = view.belief ? `no model to show: ${view.belief.variant} keeps pbests and Gbest only` : "no belief yet";
+  }
+  ctx.globalAlpha = 1;
+  $("arena-note").textContent = note;
 }
 
 function extent() {
@@ -266,22 +322,38 @@ function renderArena() {
   const X = (x) => pad + (x - e.min_x) * scale, Y = (y) => size - pad - (y - e.min_y) * scale;
   ctx.clearRect(0, 0, size, size);
   const w = view.world, radius = (w && w.robot_radius_mm) || 80;
-  if (w && w.field) {
-    if (!view.heat) view.heat = heatmapCanvas(w.field);
-    const f = w.field;
-    ctx.imageSmoothingEnabled = true;
-    ctx.globalAlpha = 0.85;
-    ctx.drawImage(view.heat, X(f.min_x), Y(f.min_y + f.rows * f.step_mm), f.cols * f.step_mm * scale, f.rows * f.step_mm * scale);
-    ctx.globalAlpha = 1;
-  }
+  drawBackground(ctx, X, Y, scale);
   ctx.strokeStyle = "#3a4652"; ctx.lineWidth = 1.5;
   ctx.strokeRect(X(e.min_x), Y(e.max_y), (e.max_x - e.min_x) * scale, (e.max_y - e.min_y) * scale);
   drawObstacles(ctx, X, Y, scale, radius);
   drawTrails(ctx, X, Y);
   drawPlans(ctx, X, Y);
+  drawBelief(ctx, X, Y);
   drawMarkers(ctx, X, Y);
   drawRobots(ctx, X, Y, Math.max(radius * scale, 5));
-  $("arena-note").textContent = w && w.field ? `field ${fmt(w.field.min_dbm, 0)} … ${fmt(w.field.max_dbm, 0)} dBm` : "";
+}
+
+// Each particle's pbest (a square in its colour), the surrogate's choice per robot (a ring, dashed
+// while exploring) and where the belief puts the source (a green ring with a cross).
+function drawBelief(ctx, X, Y) {
+  const b = view.belief;
+  if (!b) return;
+  ctx.lineWidth = 2;
+  for (const p of b.pbests) {
+    if (p.at[0] === null || p.at[1] === null) continue;
+    ctx.strokeStyle = robotColour(p.id); ctx.globalAlpha = p.alive ? 0.9 : 0.4;
+    ctx.strokeRect(X(p.at[0]) - 4, Y(p.at[1]) - 4, 8, 8);
+  }
+  for (const c of b.choices) {
+    ctx.strokeStyle = robotColour(c.id); ctx.globalAlpha = 0.9;
+    ctx.setLineDash(c.refining ? [] : [3, 3]);
+    ctx.beginPath(); ctx.arc(X(c.goal[0]), Y(c.goal[1]), 7, 0, 2 * Math.PI); ctx.stroke();
+  }
+  ctx.setLineDash([]); ctx.globalAlpha = 1;
+  const x = X(b.estimate[0]), y = Y(b.estimate[1]);
+  ctx.strokeStyle = "#7ee787"; ctx.lineWidth = 2;
+  ctx.beginPath(); ctx.arc(x, y, 10, 0, 2 * Math.PI); ctx.stroke();
+  ctx.beginPath(); ctx.moveTo(x - 14, y); ctx.lineTo(x + 14, y); ctx.moveTo(x, y - 14); ctx.lineTo(x, y + 14); ctx.stroke();
 }
 
 function polygonPath(ctx, points, X, Y) {
@@ -381,5 +453,11 @@ function drawRobots(ctx, X, Y, r) {
 }
 
 document.querySelector('footer a[href="stats"]').href = `stats${tokenQuery}`;
+// ?layer=truth|mean|sd picks the background on load (a link to the belief, or a test's look).
+const askedLayer = new URLSearchParams(location.search).get("layer");
+for (const input of document.querySelectorAll('input[name="layer"]')) {
+  if (input.value === askedLayer) input.checked = true;
+  input.addEventListener("change", () => scheduleRender());
+}
 connect();
 render();

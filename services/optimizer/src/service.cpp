@@ -13,6 +13,7 @@
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/optimizer/belief.hpp"
 #include "swarm/optimizer/core.hpp"
 #include "swarm/optimizer/state_file.hpp"
 #include "swarm/service/clock.hpp"
@@ -127,6 +128,8 @@ class OptimizerService::Impl {
         core_(swarm::optimizer::core_options(config, context_.run_id)),
         targets_writer_(context_.participant, swarm::dds::topics::kTargets),
         state_writer_(context_.participant, swarm::dds::topics::kSwarmState),
+        belief_writer_(context_.participant, swarm::dds::topics::kBelief),
+        belief_grid_writer_(context_.participant, swarm::dds::topics::kBeliefGrid),
         rssi_reader_(context_.participant, swarm::dds::topics::kRssi, inbox_),
         status_reader_(context_.participant, swarm::dds::topics::kRobotStatus, inbox_),
         plan_reader_(context_.participant, swarm::dds::topics::kPlans, inbox_),
@@ -154,6 +157,7 @@ class OptimizerService::Impl {
   void publish(const Output& out);
   void publish_state(const SwarmState& s);
   void publish_targets(const swarm::msg::IterationTargets& t);
+  void publish_belief(const swarm::msg::Belief& b);
   void update_health();
   void deliver_final_state(std::chrono::steady_clock::time_point finished_at);
   void idle_after_end();
@@ -165,6 +169,8 @@ class OptimizerService::Impl {
   OptimizerCore core_;
   swarm::dds::Writer<swarm::msg::IterationTargets> targets_writer_;
   swarm::dds::Writer<SwarmState> state_writer_;
+  swarm::dds::Writer<swarm::msg::Belief> belief_writer_;
+  swarm::dds::Writer<::foxglove::Grid> belief_grid_writer_;  // the belief's grid, for Foxglove
   swarm::service::Inbox<Input> inbox_;
   swarm::service::QueuedReader<RssiSample, Input> rssi_reader_;
   swarm::service::QueuedReader<RobotStatus, Input> status_reader_;
@@ -245,6 +251,21 @@ void OptimizerService::Impl::publish_state(const SwarmState& s) {
   summary_.gbest_dbm = s.gbest_dbm();
 }
 
+// What the search believes goes out after the state it belongs to; a failure costs a picture,
+// never the run.
+void OptimizerService::Impl::publish_belief(const swarm::msg::Belief& b) {
+  if (belief_writer_.write(b)) {
+    context_.health.count_out();
+  } else {
+    spdlog::error("could not publish the belief of iteration {}", b.iteration());
+  }
+  if (const auto grid = swarm::optimizer::belief_grid(b)) {
+    if (!belief_grid_writer_.write(*grid)) {
+      spdlog::error("could not publish the belief grid of iteration {}", b.iteration());
+    }
+  }
+}
+
 void OptimizerService::Impl::publish_targets(const swarm::msg::IterationTargets& t) {
   if (targets_writer_.write(t)) {
     ++summary_.targets_published;
@@ -270,7 +291,10 @@ void OptimizerService::Impl::update_health() {
 
 // A resumed run's state goes out again; an unfinished run's first targets.
 void OptimizerService::Impl::start_search() {
-  if (core_.resumed()) publish_state(core_.state(now()));
+  if (core_.resumed()) {
+    publish_state(core_.state(now()));
+    publish_belief(core_.belief(now()));
+  }
   if (!core_.finished()) {
     const auto t = core_.issue_targets(now());
     publish_targets(t);
@@ -312,6 +336,7 @@ void OptimizerService::Impl::publish(const Output& out) {
   for (const auto& e : out.losses) spdlog::warn("{}", e);
   for (const auto& e : out.events) spdlog::info("{}", e);
   if (out.state) publish_state(*out.state);
+  if (out.belief) publish_belief(*out.belief);
   if (out.targets) publish_targets(*out.targets);
   if (out.state && out.state->termination() == swarm::msg::TERMINATION_RUNNING) {
     spdlog::info("iteration {} done: Gbest {:.2f} dBm, stall {}, {} robot(s) live",

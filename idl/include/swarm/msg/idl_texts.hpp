@@ -1,6 +1,7 @@
 #pragma once
 // The text of every idl/*.idl file, embedded in the build (idl/embed_idl_texts.cmake), in the order
-// fastddsgen is given them (Common first: every other file includes it and nothing else).
+// fastddsgen is given them (Common first: every other file but Foxglove.idl includes it and nothing
+// else).
 #include <string>
 #include <vector>
 

@@ -22,20 +22,12 @@ namespace swarm::dds {
 /// Maps a generated message class to its generated PubSubType.
 template <typename Msg>
 struct PubSubTypeOf;
-#define SWARM_DDS_PUBSUB(Msg)                 \
-  template <>                                 \
-  struct PubSubTypeOf<swarm::msg::Msg> {      \
-    using type = swarm::msg::Msg##PubSubType; \
+#define SWARM_DDS_PUBSUB(ns, Msg)     \
+  template <>                         \
+  struct PubSubTypeOf<ns::Msg> {      \
+    using type = ns::Msg##PubSubType; \
   };
-SWARM_DDS_PUBSUB(RobotPose)
-SWARM_DDS_PUBSUB(RssiSample)
-SWARM_DDS_PUBSUB(IterationTargets)
-SWARM_DDS_PUBSUB(IterationPlan)
-SWARM_DDS_PUBSUB(RobotStatus)
-SWARM_DDS_PUBSUB(SwarmState)
-SWARM_DDS_PUBSUB(RunConfig)
-SWARM_DDS_PUBSUB(ServiceHealth)
-SWARM_DDS_PUBSUB(ClockTick)
+SWARM_FOR_EACH_TOPIC_TYPE(SWARM_DDS_PUBSUB)
 #undef SWARM_DDS_PUBSUB
 
 eprosima::fastdds::dds::DataWriter* create_writer(Participant& participant,

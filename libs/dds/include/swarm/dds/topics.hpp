@@ -36,6 +36,8 @@ extern const TopicSpec kTargets;
 extern const TopicSpec kPlans;
 extern const TopicSpec kRobotStatus;
 extern const TopicSpec kSwarmState;
+extern const TopicSpec kBelief;
+extern const TopicSpec kBeliefGrid;
 extern const TopicSpec kRunConfig;
 extern const TopicSpec kHealth;
 extern const TopicSpec kClock;

@@ -132,6 +132,8 @@ class Engine {
   Eigen::Vector2d source_estimate() const;
   /// The surrogate variant's model (meaningful for that variant only).
   const GpModel& surrogate_model() const { return surrogate_.model(); }
+  /// The surrogate variant's planner: its choices of the last iteration (that variant only).
+  const SurrogatePlanner& surrogate() const { return surrogate_; }
   int stall_count() const { return stall_; }
   /// The inertia weight the next velocity update uses (inertia; the fixed w of SPSO).
   double inertia() const { return w_; }

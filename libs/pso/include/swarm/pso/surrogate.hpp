@@ -44,6 +44,18 @@ class SurrogatePlanner {
   Eigen::Vector2d estimate() const { return model_.mean_argmax(); }
   const GpModel& model() const { return model_; }
 
+  /// What the last plan() chose for one particle (for the belief the optimizer publishes).
+  struct Choice {
+    bool chosen = false;             ///< false: the particle was lost, or no plan() yet
+    bool refining = false;           ///< refining a strong reading (else exploring)
+    Eigen::Vector2d goal{0.0, 0.0};  ///< the candidate it heads for (a v_max step at a time)
+  };
+  /// By particle, from the last plan().
+  const std::vector<Choice>& choices() const { return choices_; }
+  /// Whether grid node g of the model was a candidate in the last plan(): its mean within
+  /// explore_within of the best reading, or no sample within cover_radius (false before any plan).
+  bool weighed(int g) const;
+
  private:
   struct Candidate {
     Eigen::Vector2d p;
@@ -81,6 +93,8 @@ class SurrogatePlanner {
       nearest_sample_sq_;  ///< per grid node: squared distance to the nearest sample
   int nearest_known_ = 0;  ///< samples already taken into nearest_sample_sq_
   std::vector<Eigen::Vector2d> chosen_;
+  std::vector<Choice> choices_;
+  double planned_best_ = 0.0;       ///< the best reading the last plan() weighed candidates against
   std::vector<FinePatch> patches_;  ///< a few, the least recently used one replaced
   long use_clock_ = 0;
   std::vector<const double*> kernel_rows_;  ///< local_step(): the patch's kernel values

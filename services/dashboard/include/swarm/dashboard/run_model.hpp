@@ -51,6 +51,9 @@ class RunModel {
   void on_targets(const swarm::msg::IterationTargets& targets);
   void on_plan(const swarm::msg::IterationPlan& plan);
   void on_swarm_state(const swarm::msg::SwarmState& state);
+  /// What the search believes (rt/swarm/belief). A grid larger than kMaxBeliefSide a side or
+  /// whose cell arrays do not match its size is left out (counted in bad_beliefs()).
+  void on_belief(const swarm::msg::Belief& belief);
   void on_health(const swarm::msg::ServiceHealth& health, std::int64_t now_ns);
   void on_clock(const swarm::msg::ClockTick& tick, std::int64_t now_ns);
 
@@ -66,6 +69,8 @@ class RunModel {
   const std::string& run_id() const { return run_id_; }
   std::uint64_t skipped_poses() const { return skipped_poses_; }
   std::uint64_t dropped_samples() const { return dropped_; }  ///< over the robot/service caps
+  std::uint64_t bad_beliefs() const { return bad_beliefs_; }
+  static constexpr std::uint32_t kMaxBeliefSide = 256;
 
  private:
   struct Point {
@@ -105,6 +110,7 @@ class RunModel {
   nlohmann::json swarm_json() const;
   nlohmann::json targets_json() const;
   nlohmann::json plans_json() const;
+  static nlohmann::json belief_json(const swarm::msg::Belief& belief, bool with_grid);
   void reset();
 
   ModelLimits limits_;
@@ -125,8 +131,9 @@ class RunModel {
   std::uint64_t gbest_decimations_ = 0, gbest_decimations_sent_ = 0;
   nlohmann::json clock_;
   std::uint64_t seq_ = 0;
-  bool targets_dirty_ = false, plan_dirty_ = false;
-  std::uint64_t skipped_poses_ = 0, dropped_ = 0;
+  nlohmann::json belief_;  // the page's belief (null before one)
+  bool targets_dirty_ = false, plan_dirty_ = false, belief_dirty_ = false;
+  std::uint64_t skipped_poses_ = 0, dropped_ = 0, bad_beliefs_ = 0;
 };
 
 /// IDL enum names, as the page and the monitor show them.

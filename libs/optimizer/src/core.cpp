@@ -9,6 +9,7 @@
 #include <set>
 
 #include "swarm/core/error.hpp"
+#include "swarm/optimizer/belief.hpp"
 
 namespace swarm::optimizer {
 namespace {
@@ -386,11 +387,17 @@ void OptimizerCore::after_iteration(ClockReading now, Output& out) {
         break;
     }
     out.state = state(now);
+    out.belief = belief(now);
     out.events.push_back("run over: " + termination_detail_);
     return;
   }
   out.state = state(now);
+  out.belief = belief(now);
   out.targets = issue_targets(now);
+}
+
+swarm::msg::Belief OptimizerCore::belief(ClockReading now) const {
+  return make_belief(engine_, options_.robot_ids, options_.run_id, now.value_or(0));
 }
 
 swarm::msg::SwarmState OptimizerCore::state(ClockReading now) const {

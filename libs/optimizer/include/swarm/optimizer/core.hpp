@@ -70,10 +70,11 @@ bool is_rejection(Verdict v);
 /// Messages to publish, in this order (state before the targets it leads to), and what to log.
 struct Output {
   std::optional<swarm::msg::SwarmState> state;
+  std::optional<swarm::msg::Belief> belief;  ///< with every state: what the search believes now
   std::optional<swarm::msg::IterationTargets> targets;
   std::vector<std::string> losses;  ///< human-readable: which robot was lost, when and why (warn)
   std::vector<std::string> events;  ///< human-readable: run over, engine refusals (info)
-  bool empty() const { return !state && !targets && losses.empty() && events.empty(); }
+  bool empty() const { return !state && !belief && !targets && losses.empty() && events.empty(); }
 };
 
 class OptimizerCore {
@@ -112,6 +113,8 @@ class OptimizerCore {
   int reported_count() const;
   /// The state as it is now (termination filled in once finished), stamped `now`.
   swarm::msg::SwarmState state(ClockReading now) const;
+  /// The search's belief as it is now (swarm/optimizer/belief.hpp), stamped `now`.
+  swarm::msg::Belief belief(ClockReading now) const;
   const std::vector<std::uint32_t>& robot_ids() const { return options_.robot_ids; }
   int index_of(std::uint32_t robot_id) const;
 
