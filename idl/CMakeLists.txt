@@ -4,7 +4,7 @@
 # swarm-recorder) can build DynamicTypes and handle every type generically.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(idl_names Common Pose Rssi Iteration Robot Swarm Belief Run Foxglove)
+set(idl_names Common Pose Rssi Iteration Robot Swarm Belief Run Replay Foxglove)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen/swarm/msg)
 set(idl_files "")
 set(gen_sources "")

@@ -5,6 +5,7 @@
 #include "swarm/msg/FoxgloveTypeObject.h"
 #include "swarm/msg/IterationTypeObject.h"
 #include "swarm/msg/PoseTypeObject.h"
+#include "swarm/msg/ReplayTypeObject.h"
 #include "swarm/msg/RobotTypeObject.h"
 #include "swarm/msg/RssiTypeObject.h"
 #include "swarm/msg/RunTypeObject.h"
@@ -24,6 +25,7 @@ void register_all_type_objects() {
     registerSwarmTypes();
     registerRunTypes();
     registerBeliefTypes();
+    registerReplayTypes();
     registerFoxgloveTypes();
   });
 }

@@ -1,4 +1,5 @@
-// swarm-monitor: list topics, echo any of them as JSON lines, measure rates.
+// swarm-monitor: list topics, echo any of them as JSON lines, measure rates, bandwidth, delay
+// and lost samples.
 #include <iostream>
 
 #include "swarm/core/logging.hpp"
@@ -30,6 +31,24 @@ int main(int argc, char** argv) {
   rate_cmd->add_option("topic", topic, "topic name")->required();
   rate_cmd->add_option("--window", window_s, "seconds per measurement")->capture_default_str();
 
+  auto* bw_cmd = app.add_subcommand(
+      "bw", "print a topic's bandwidth (bytes/s, message sizes) as JSON lines, like ros2 topic bw");
+  bw_cmd->add_option("topic", topic, "topic name")->required();
+  bw_cmd->add_option("--window", window_s, "seconds per measurement")->capture_default_str();
+  auto* delay_cmd = app.add_subcommand(
+      "delay",
+      "print the delay of a topic's samples (receive time minus the writer's source timestamp, ms) "
+      "as JSON lines, like ros2 topic delay");
+  delay_cmd->add_option("topic", topic, "topic name")->required();
+  delay_cmd->add_option("--window", window_s, "seconds per measurement")->capture_default_str();
+  std::vector<std::string> drop_topics;
+  auto* drops_cmd = app.add_subcommand(
+      "drops",
+      "print, per topic and per writer, the samples received and lost (sequence gaps) and Fast "
+      "DDS's sample-lost count, as JSON lines");
+  drops_cmd->add_option("topics", drop_topics, "topic names (default: every topic)");
+  drops_cmd->add_option("--window", window_s, "seconds between reports")->capture_default_str();
+
   return swarm::service::guarded_main("swarm-monitor", app, [&] {
     app.parse(argc, argv);
     auto log = swarm::make_logger("monitor", options.log_level);
@@ -43,6 +62,12 @@ int main(int argc, char** argv) {
       swarm::monitor::echo(options, topic, count, std::cout);
     } else if (*rate_cmd) {
       swarm::monitor::rate(options, topic, window_s, std::cout);
+    } else if (*bw_cmd) {
+      swarm::monitor::bandwidth(options, topic, window_s, std::cout);
+    } else if (*delay_cmd) {
+      swarm::monitor::delay(options, topic, window_s, std::cout);
+    } else if (*drops_cmd) {
+      swarm::monitor::drops(options, drop_topics, window_s, std::cout);
     }
     return 0;
   });

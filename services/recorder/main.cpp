@@ -56,6 +56,18 @@ int main(int argc, char** argv) {
   replay_cmd
       ->add_option("--speed", rp.speed, "1 = recorded timing, 2 = twice as fast, 0 = no pauses")
       ->capture_default_str();
+  replay_cmd
+      ->add_option("--time-base", rp.time_base,
+                   "pace by the recorder's receive stamps or the writers' source stamps")
+      ->check(CLI::IsMember({"receive", "source"}))
+      ->capture_default_str();
+  replay_cmd->add_flag("--hold", rp.hold,
+                       "stay at the end until q or Ctrl-C, so the replay can still be steered");
+  replay_cmd->footer(
+      "Steering: in a terminal, space pauses and resumes, n / p go to the next / previous "
+      "iteration, + / - double / halve the rate, t switches the time base, digits then Enter go "
+      "to that iteration, q stops. The dashboard's replay bar sends the same commands over DDS "
+      "(rt/swarm/replay/command); where the replay is goes out on rt/swarm/replay/status.");
 
   return swarm::service::guarded_main("swarm-recorder", app, [&] {
     app.parse(argc, argv);
@@ -91,6 +103,9 @@ int main(int argc, char** argv) {
     if (!summary.file.empty()) std::cout << "recording\t" << summary.file.string() << '\n';
     if (!summary.mcap_file.empty()) std::cout << "mcap\t" << summary.mcap_file.string() << '\n';
     std::cout << "dropped\t" << summary.dropped << '\n';
+    std::uint64_t lost = 0;
+    for (const auto& [topic, n] : summary.lost) lost += n;
+    std::cout << "lost\t" << lost << '\n';
     return 0;
   });
 }

@@ -246,6 +246,26 @@ std::vector<std::pair<const swarm::dds::TopicSpec*, std::vector<std::uint8_t>>> 
   tick.sim_time_ns(123456789012345LL);
   tick.time_scale(0.0);
   out.emplace_back(&topics::kClock, serialized(tick));
+  msg::ReplayCommand command;
+  command.header(f.header());
+  command.command(msg::REPLAY_STEP_ITERATION);
+  command.value(f.real());
+  command.from(f.text(64));
+  out.emplace_back(&topics::kReplayCommand, serialized(command));
+  msg::ReplayStatus replay_status;
+  replay_status.header(f.header());
+  replay_status.recording(f.text(256));
+  replay_status.paused(true);
+  replay_status.finished(false);
+  replay_status.rate(f.real());
+  replay_status.time_base(f.text(16));
+  replay_status.iteration(f.count(100));
+  replay_status.iterations(f.count(100));
+  replay_status.position(1ULL << 35);
+  replay_status.messages(f.count(100000));
+  replay_status.media_s(f.real());
+  replay_status.length_s(f.real());
+  out.emplace_back(&topics::kReplayStatus, serialized(replay_status));
   return out;
 }
 

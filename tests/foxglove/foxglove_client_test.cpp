@@ -39,9 +39,18 @@ struct EchoMonitors {
   std::vector<std::string> node_args;  // --echo TOPIC=FILE ...
 };
 
+/// The replay's topics carry nothing during a search (only `swarm-recorder replay` and a page
+/// steering it write them): they are advertised, but not compared.
+bool carries_search_traffic(const swarm::dds::TopicSpec& t) {
+  const std::string name = t.name;
+  return name != swarm::dds::topics::kReplayCommand.name &&
+         name != swarm::dds::topics::kReplayStatus.name;
+}
+
 EchoMonitors start_echo_monitors(const TempDir& dir, int domain) {
   EchoMonitors m;
   for (const auto& t : swarm::dds::all_topics()) {
+    if (!carries_search_traffic(t)) continue;
     const auto prefix = dir.file("echo" + file_name_of(t.name));
     m.processes.push_back(std::make_unique<ChildProcess>(
         std::vector<std::string>{bin("swarm-monitor"), "echo", t.name, "--domain",
@@ -101,6 +110,7 @@ void expect_every_topic_delivered(const nlohmann::json& summary) {
   EXPECT_TRUE(summary.value("ok", false)) << summary.dump(2);
   EXPECT_EQ(summary.value("channels", 0u), swarm::dds::all_topics().size());
   for (const auto& t : swarm::dds::all_topics()) {
+    if (!carries_search_traffic(t)) continue;
     const auto& topic = summary["topics"][t.name];
     EXPECT_GT(topic.value("foxglove", 0), 0) << t.name;
     EXPECT_GT(topic.value("matched", 0), 0) << t.name;

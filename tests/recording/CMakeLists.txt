@@ -1,6 +1,7 @@
 # Recording formats: the MCAP writer against the specification, SQLite compatibility, and the
 # recordings of a real search read back by the field's own JavaScript readers (tests/js).
 swarm_add_unit_test(test_recording SOURCES mcap_writer_test.cpp recording_compat_test.cpp
+  player_test.cpp
   LIBS swarm_recording)
 target_include_directories(test_recording PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 

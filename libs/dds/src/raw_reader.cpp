@@ -119,6 +119,15 @@ struct RawReader::Impl : eprosima::fastdds::dds::DataReaderListener {
   std::atomic<std::uint64_t> received{0};
   eprosima::fastrtps::rtps::GUID_t last_guid;  // listener thread only
   std::string last_guid_text;
+  std::int64_t created_ns = now_ns();  // samples written before this are a late joiner's history
+  mutable std::mutex drops_mutex;
+  DropCounter drops;
+
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override {
+    std::lock_guard<std::mutex> lock(drops_mutex);
+    drops.on_sample_lost_status(static_cast<std::uint64_t>(status.total_count));
+  }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
     RawBytes data;
@@ -137,6 +146,11 @@ struct RawReader::Impl : eprosima::fastdds::dds::DataReaderListener {
         last_guid_text = guid_text(guid);
       }
       sample.writer_guid = last_guid_text;
+      {
+        std::lock_guard<std::mutex> lock(drops_mutex);
+        drops.on_sample(last_guid_text, info.sample_identity.sequence_number().to64long(),
+                        sample.source_stamp_ns < created_ns);
+      }
       sample.cdr = std::move(data.bytes);
       data.bytes = {};
       try {
@@ -165,6 +179,11 @@ RawReader::~RawReader() {
 }
 
 std::uint64_t RawReader::received() const { return impl_->received.load(); }
+
+DropCounter RawReader::drops() const {
+  std::lock_guard<std::mutex> lock(impl_->drops_mutex);
+  return impl_->drops;
+}
 
 std::size_t RawReader::matched() const {
   eprosima::fastdds::dds::SubscriptionMatchedStatus status;

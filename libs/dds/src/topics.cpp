@@ -72,14 +72,21 @@ const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", Q
                         "service health, one instance per service"};
 const TopicSpec kClock{"rt/swarm/clock", "swarm::msg::dds_::ClockTick_", QosKind::kSensor,
                        "simulation clock"};
+// Steering a replay: commands to swarm-recorder replay, and where the replay is.
+const TopicSpec kReplayCommand{"rt/swarm/replay/command", "swarm::msg::dds_::ReplayCommand_",
+                               QosKind::kCommand,
+                               "commands to a replay: pause, resume, rate, seek, time base"};
+const TopicSpec kReplayStatus{"rt/swarm/replay/status", "swarm::msg::dds_::ReplayStatus_",
+                              QosKind::kState,
+                              "where a replay is: iteration, rate, paused, time base"};
 }  // namespace topics
 
 const std::vector<TopicSpec>& all_topics() {
   static const std::vector<TopicSpec> all{
-      topics::kPoses,   topics::kGroundTruth, topics::kRssi,        topics::kBoundaryRssi,
-      topics::kTargets, topics::kPlans,       topics::kRobotStatus, topics::kSwarmState,
-      topics::kBelief,  topics::kBeliefGrid,  topics::kRunConfig,   topics::kHealth,
-      topics::kClock};
+      topics::kPoses,   topics::kGroundTruth,   topics::kRssi,        topics::kBoundaryRssi,
+      topics::kTargets, topics::kPlans,         topics::kRobotStatus, topics::kSwarmState,
+      topics::kBelief,  topics::kBeliefGrid,    topics::kRunConfig,   topics::kHealth,
+      topics::kClock,   topics::kReplayCommand, topics::kReplayStatus};
   return all;
 }
 

@@ -36,6 +36,20 @@ CREATE TABLE IF NOT EXISTS messages (
   payload_json TEXT NOT NULL,
   payload_cdr BLOB
 );
+-- Samples the recorder's readers never got, per run, topic and writer: sequence numbers a writer
+-- skipped (swarm/dds/drop_counter.hpp) and the reader's Fast DDS sample-lost count (the same on
+-- every writer row of a topic). Kept current while recording (once a second), so a crash loses
+-- at most a second of it.
+CREATE TABLE IF NOT EXISTS drops (
+  run_id TEXT NOT NULL,
+  topic TEXT NOT NULL,
+  writer_guid TEXT NOT NULL,
+  received INTEGER NOT NULL,
+  lost INTEGER NOT NULL,
+  reader_sample_lost INTEGER NOT NULL DEFAULT 0,
+  updated_ns INTEGER NOT NULL,
+  PRIMARY KEY (run_id, topic, writer_guid)
+);
 CREATE INDEX IF NOT EXISTS messages_by_topic ON messages(topic_id, receive_stamp_ns);
 CREATE INDEX IF NOT EXISTS messages_by_run ON messages(run_id, receive_stamp_ns);
 INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', '2');
@@ -322,6 +336,56 @@ std::string Recording::integrity_check() const {
     result += text(s.stmt, 0);
   }
   return result;
+}
+
+void Recording::upsert_drops(const std::string& run_id, const std::vector<DropRow>& rows,
+                             std::int64_t now_ns) {
+  if (rows.empty()) return;
+  exec("BEGIN");
+  try {
+    Statement s(
+        db_,
+        "INSERT INTO drops(run_id, topic, writer_guid, received, lost, reader_sample_lost, "
+        "updated_ns) VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT(run_id, topic, writer_guid) "
+        "DO UPDATE SET received = excluded.received, lost = excluded.lost, "
+        "reader_sample_lost = excluded.reader_sample_lost, updated_ns = excluded.updated_ns");
+    for (const auto& r : rows) {
+      sqlite3_reset(s.stmt);
+      bind_text(s.stmt, 1, run_id);
+      bind_text(s.stmt, 2, r.topic);
+      bind_text(s.stmt, 3, r.writer_guid);
+      sqlite3_bind_int64(s.stmt, 4, static_cast<sqlite3_int64>(r.received));
+      sqlite3_bind_int64(s.stmt, 5, static_cast<sqlite3_int64>(r.lost));
+      sqlite3_bind_int64(s.stmt, 6, static_cast<sqlite3_int64>(r.reader_sample_lost));
+      sqlite3_bind_int64(s.stmt, 7, now_ns);
+      if (sqlite3_step(s.stmt) != SQLITE_DONE) {
+        throw RecordingError(std::string("sqlite drops upsert failed: ") + sqlite3_errmsg(db_));
+      }
+    }
+  } catch (...) {
+    exec("ROLLBACK");
+    throw;
+  }
+  exec("COMMIT");
+}
+
+std::vector<DropRow> Recording::drops(const std::string& run_id) const {
+  std::vector<DropRow> out;
+  {
+    Statement has(db_, "SELECT COUNT(*) FROM sqlite_master WHERE type='table' AND name='drops'");
+    if (sqlite3_step(has.stmt) != SQLITE_ROW || sqlite3_column_int64(has.stmt, 0) == 0) return out;
+  }
+  Statement s(db_,
+              "SELECT topic, writer_guid, received, lost, reader_sample_lost FROM drops WHERE "
+              "?1 = '' OR run_id = ?1 ORDER BY topic, writer_guid");
+  bind_text(s.stmt, 1, run_id);
+  while (sqlite3_step(s.stmt) == SQLITE_ROW) {
+    out.push_back(DropRow{text(s.stmt, 0), text(s.stmt, 1),
+                          static_cast<std::uint64_t>(sqlite3_column_int64(s.stmt, 2)),
+                          static_cast<std::uint64_t>(sqlite3_column_int64(s.stmt, 3)),
+                          static_cast<std::uint64_t>(sqlite3_column_int64(s.stmt, 4))});
+  }
+  return out;
 }
 
 }  // namespace swarm::recording

@@ -20,12 +20,13 @@ struct Bus::Readers {
 
 namespace {
 
-// Not on the page: the simulator's ground truth and the clock, the busiest topics, and the
-// belief's grid again as Foxglove's Grid (the page draws rt/swarm/belief's).
+// Not on the page: the simulator's ground truth and the clock, the busiest topics, the belief's
+// grid again as Foxglove's Grid (the page draws rt/swarm/belief's), and commands to a replay.
 bool page_needs(const swarm::dds::TopicSpec& spec) {
   const std::string_view name = spec.name;
   return name != swarm::dds::topics::kGroundTruth.name && name != swarm::dds::topics::kClock.name &&
-         name != swarm::dds::topics::kBeliefGrid.name;
+         name != swarm::dds::topics::kBeliefGrid.name &&
+         name != swarm::dds::topics::kReplayCommand.name;
 }
 
 // Robot status, service health and RSSI samples come many times a second (robot status about
@@ -81,6 +82,25 @@ void Bus::read_all_topics(bool all) {
   for (std::size_t i = 0; i < swarm::dds::all_topics().size(); ++i) {
     set_reading(i, page_reading(i, all));
   }
+}
+
+nlohmann::json Bus::drops() const {
+  nlohmann::json topics = nlohmann::json::array();
+  for (std::size_t i = 0; i < readers_->readers.size(); ++i) {
+    if (!readers_->readers[i]) continue;
+    const auto counts = readers_->readers[i]->drops();
+    nlohmann::json writers = nlohmann::json::array();
+    for (const auto& w : counts.writers()) {
+      writers.push_back({{"guid", w.guid}, {"received", w.received}, {"lost", w.lost}});
+    }
+    topics.push_back({{"topic", swarm::dds::all_topics()[i].name},
+                      {"read", readers_->reading[i] == Reading::kNewest ? "newest" : "every"},
+                      {"received", counts.received()},
+                      {"lost", counts.lost()},
+                      {"sample_lost_status", counts.sample_lost_status()},
+                      {"writers", writers}});
+  }
+  return topics;
 }
 
 Bus::~Bus() { readers_.reset(); }

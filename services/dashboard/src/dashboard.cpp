@@ -15,7 +15,9 @@ Dashboard::Dashboard(DashboardConfig config, const swarm::service::CommonOptions
   if (!common.run_id.empty()) model_.follow_only(common.run_id);
   server_ = std::make_unique<Server>(
       config_.server,
-      make_protocol_factory([this] { return greeting(); }, [this] { return stats(); }), log_);
+      make_protocol_factory([this] { return greeting(); }, [this] { return stats(); },
+                            [this](const ReplayRequest& r) { send_replay_command(r); }),
+      log_);
   participant_ = std::make_unique<swarm::dds::Participant>(
       swarm::service::participant_options(common, 0, "swarm-dashboard"));
   bus_ = std::make_unique<Bus>(*participant_, config_.max_pending_samples);
@@ -24,6 +26,29 @@ Dashboard::Dashboard(DashboardConfig config, const swarm::service::CommonOptions
 Dashboard::~Dashboard() {
   bus_.reset();  // no more samples, then no more clients
   server_.reset();
+  replay_writer_.reset();
+}
+
+void Dashboard::send_replay_command(const ReplayRequest& request) {
+  std::lock_guard<std::mutex> lock(replay_mutex_);
+  if (!replay_writer_) {
+    replay_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::ReplayCommand>>(
+        *participant_, topics::kReplayCommand);
+    // The first command must not go out before the replay's reader has matched.
+    replay_writer_->wait_for_readers(1, std::chrono::milliseconds(500));
+  }
+  swarm::msg::ReplayCommand c;
+  c.header().stamp_ns(swarm::service::wall_ns());
+  {
+    std::lock_guard<std::mutex> model_lock(model_mutex_);
+    c.header().run_id(model_.run_id());
+  }
+  c.command(request.first);
+  c.value(request.second);
+  c.from(("dashboard " + url().substr(0, url().find('?'))).substr(0, 64));
+  if (replay_writer_->write(c)) ++replay_commands_;
+  log_->info("replay command {} {} sent for run {}", static_cast<int>(request.first),
+             request.second, c.header().run_id().to_string());
 }
 
 std::vector<Outgoing> Dashboard::greeting() {
@@ -36,6 +61,14 @@ std::vector<Outgoing> Dashboard::greeting() {
   return {text_message(page_json(world)), text_message(page_json(snapshot))};
 }
 
+namespace {
+std::uint64_t bus_lost(const nlohmann::json& topics) {
+  std::uint64_t n = 0;
+  for (const auto& t : topics) n += t.value("lost", std::uint64_t{0});
+  return n;
+}
+}  // namespace
+
 nlohmann::json Dashboard::stats() const {
   std::lock_guard<std::mutex> lock(model_mutex_);
   return {{"bus_received", bus_ ? bus_->received() : 0},
@@ -43,6 +76,9 @@ nlohmann::json Dashboard::stats() const {
           {"decoded", decoded_},
           {"undecodable", undecodable_},
           {"skipped_poses", model_.skipped_poses()},
+          {"bus_lost", bus_lost(bus_drops_)},
+          {"replay_commands", replay_commands_.load()},
+          {"topics", bus_drops_},
           {"run_id", model_.run_id()}};
 }
 
@@ -83,6 +119,9 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
           [&](const auto& m) { model_.on_swarm_state(m); });
   } else if (t == topics::kBelief.name) {
     apply(decode_cdr<swarm::msg::Belief>(r.cdr), [&](const auto& m) { model_.on_belief(m); });
+  } else if (t == topics::kReplayStatus.name) {
+    apply(decode_cdr<swarm::msg::ReplayStatus>(r.cdr),
+          [&](const auto& m) { model_.on_replay_status(m); });
   } else if (t == topics::kHealth.name) {
     apply(decode_cdr<swarm::msg::ServiceHealth>(r.cdr),
           [&](const auto& m) { model_.on_health(m, now); });
@@ -120,7 +159,12 @@ void Dashboard::publish_frame() {
     std::lock_guard<std::mutex> lock(model_mutex_);
     new_world = model_.world_version() != world_sent_;
     world_sent_ = model_.world_version();
-    frame = page_json(model_.next_frame(now));
+    auto next = model_.next_frame(now);
+    if (bus_drops_fresh_) {
+      next["bus"] = bus_drops_;
+      bus_drops_fresh_ = false;
+    }
+    frame = page_json(next);
   }
   // A new run: every page starts over from the new world and a snapshot.
   if (new_world) {
@@ -133,15 +177,25 @@ void Dashboard::run(std::optional<double> duration_s) {
   server_->start();
   // The token goes to stdout only (the URL to open), never into the log file.
   const auto address = url().substr(0, url().find('?'));
-  log_->info("serving {}{} on domain {} ({}reading every topic, writing none)", address,
-             address.size() < url().size() ? " (token required)" : "", participant_->domain_id(),
-             foxglove_enabled() ? "Foxglove WebSocket too; " : "");
+  log_->info(
+      "serving {}{} on domain {} ({}reading every topic, writing only the replay commands a page "
+      "gives)",
+      address, address.size() < url().size() ? " (token required)" : "", participant_->domain_id(),
+      foxglove_enabled() ? "Foxglove WebSocket too; " : "");
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(1.0 / config_.frame_rate_hz));
   swarm::Deadline deadline(duration_s);
   std::vector<BusRecord> batch;
   auto next = std::chrono::steady_clock::now() + period;
+  auto drops_due = std::chrono::steady_clock::now();
   while (!swarm::Shutdown::requested() && !deadline.expired()) {
+    if (std::chrono::steady_clock::now() >= drops_due) {
+      auto drops = bus_->drops();  // the readers belong to this thread
+      std::lock_guard<std::mutex> lock(model_mutex_);
+      bus_drops_ = std::move(drops);
+      bus_drops_fresh_ = true;
+      drops_due += std::chrono::seconds(1);
+    }
     batch.clear();
     bus_->read_all_topics(server_->forwarding());
     bus_->drain(batch, next);

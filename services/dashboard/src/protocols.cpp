@@ -56,9 +56,10 @@ bool foxglove_enabled() { return false; }
 #endif
 
 ProtocolFactory make_protocol_factory(std::function<std::vector<Outgoing>()> greeting,
-                                      std::function<nlohmann::json()> extra_stats) {
+                                      std::function<nlohmann::json()> extra_stats,
+                                      std::function<void(const ReplayRequest&)> replay) {
   ProtocolFactory f;
-  f.dashboard = [greeting] { return std::make_unique<PageProtocol>(greeting); };
+  f.dashboard = [greeting, replay] { return std::make_unique<PageProtocol>(greeting, replay); };
   f.extra_stats = std::move(extra_stats);
 #ifdef SWARM_DASHBOARD_FOXGLOVE
   f.choose_subprotocol = [](const std::string& offered) {

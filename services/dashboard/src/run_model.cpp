@@ -109,6 +109,8 @@ void RunModel::reset() {
   strongest_.reset();
   belief_ = nullptr;
   belief_dirty_ = true;
+  replay_ = nullptr;
+  replay_dirty_ = true;
   gbest_.clear();
   gbest_sent_ = 0;
   ++gbest_decimations_;  // makes the next frame resend the history
@@ -229,6 +231,13 @@ void RunModel::on_plan(const swarm::msg::IterationPlan& plan) {
 }
 
 void RunModel::record_gbest(std::uint32_t iteration, double dbm) {
+  // An earlier iteration than the last one (a replay gone back): the history from there is
+  // replaced, so the chart shows the run as it is replayed.
+  if (!gbest_.empty() && iteration < gbest_.back().first) {
+    while (!gbest_.empty() && gbest_.back().first > iteration) gbest_.pop_back();
+    gbest_sent_ = 0;
+    ++gbest_decimations_;  // the next frame sends the whole history
+  }
   if (!gbest_.empty() && gbest_.back().first == iteration) {
     gbest_.back().second = dbm;
     return;
@@ -267,6 +276,22 @@ void RunModel::on_belief(const swarm::msg::Belief& belief) {
   if (!grid_ok) ++bad_beliefs_;
   belief_ = belief_json(belief, grid_ok && cells > 0);
   belief_dirty_ = true;
+}
+
+void RunModel::on_replay_status(const swarm::msg::ReplayStatus& s) {
+  if (!accepts(s.header().run_id().to_string())) return;
+  replay_ = {{"recording", shown_text(s.recording().to_string())},
+             {"paused", s.paused()},
+             {"finished", s.finished()},
+             {"rate", s.rate()},
+             {"time_base", shown_text(s.time_base().to_string())},
+             {"iteration", s.iteration()},
+             {"iterations", s.iterations()},
+             {"position", s.position()},
+             {"messages", s.messages()},
+             {"media_s", std::round(s.media_s() * 10.0) / 10.0},
+             {"length_s", std::round(s.length_s() * 10.0) / 10.0}};
+  replay_dirty_ = true;
 }
 
 void RunModel::on_health(const swarm::msg::ServiceHealth& health, std::int64_t now_ns) {

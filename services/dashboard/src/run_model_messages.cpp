@@ -174,7 +174,8 @@ nlohmann::json RunModel::snapshot(std::int64_t now_ns) const {
   return {{"t", "snapshot"},       {"seq", seq_},       {"run", run_},
           {"robots", robots},      {"trails", trails},  {"services", services_json(now_ns)},
           {"swarm", swarm_json()}, {"gbest", gbest},    {"targets", targets_json()},
-          {"plans", plans_json()}, {"belief", belief_}, {"clock", clock_}};
+          {"plans", plans_json()}, {"belief", belief_}, {"replay", replay_},
+          {"clock", clock_}};
 }
 
 nlohmann::json RunModel::next_frame(std::int64_t now_ns) {
@@ -214,7 +215,8 @@ nlohmann::json RunModel::next_frame(std::int64_t now_ns) {
   if (targets_dirty_) frame["targets"] = targets_json();
   if (plan_dirty_) frame["plans"] = plans_json();
   if (belief_dirty_) frame["belief"] = belief_;
-  targets_dirty_ = plan_dirty_ = belief_dirty_ = false;
+  if (replay_dirty_) frame["replay"] = replay_;
+  targets_dirty_ = plan_dirty_ = belief_dirty_ = replay_dirty_ = false;
   return frame;
 }
 

@@ -10,7 +10,7 @@ const STATE_COLOURS = {
 };
 const view = { world: null, run: {}, robots: [], trails: {}, gbest: [], swarm: null,
                targets: null, plans: null, services: [], clock: null, frames: 0, heat: null,
-               belief: null, beliefHeat: null };
+               belief: null, beliefHeat: null, bus: [], replay: null };
 const $ = (id) => document.getElementById(id);
 
 // Text stays text: every string from the bus, a recording or the URL reaches the page as a DOM text
@@ -49,6 +49,7 @@ function applySnapshot(m) {
   view.swarm = m.swarm; view.targets = m.targets; view.plans = m.plans;
   view.services = m.services || []; view.clock = m.clock;
   view.belief = m.belief || null; view.beliefHeat = null;
+  view.replay = m.replay || null;
 }
 
 function applyFrame(m) {
@@ -69,6 +70,8 @@ function applyFrame(m) {
   if ("targets" in m) view.targets = m.targets;
   if ("plans" in m) view.plans = m.plans;
   if ("belief" in m) { view.belief = m.belief; view.beliefHeat = null; }
+  if (m.bus) view.bus = m.bus;
+  if ("replay" in m) view.replay = m.replay;
 }
 
 function onMessage(event) {
@@ -76,6 +79,7 @@ function onMessage(event) {
   if (m.t === "world") { view.world = m.world; view.heat = null; view.beliefHeat = null; }
   else if (m.t === "snapshot") applySnapshot(m);
   else if (m.t === "frame") applyFrame(m);
+  else if (m.t === "replay_sent" || m.t === "pong") return;
   else if (m.t === "drops") {
     const d = $("drops");
     d.hidden = false;
@@ -111,7 +115,7 @@ function scheduleRender() {
 }
 
 function render() {
-  renderHeader(); renderSearch(); renderChart(); renderRobots(); renderServices(); renderArena();
+  renderHeader(); renderReplay(); renderSearch(); renderChart(); renderRobots(); renderServices(); renderBus(); renderArena();
   $("frames").textContent = `${view.frames} updates`;
 }
 
@@ -228,6 +232,56 @@ function renderServices() {
   }
   for (const tr of [...tbody.rows]) if (!seen.has(tr.dataset.key)) tr.remove();
 }
+
+// Samples lost on the way to this dashboard (writers' sequence gaps), per topic and writer. Topics
+// read "newest" are read best effort on purpose: losses there cost the page nothing.
+function renderBus() {
+  const tbody = $("bus").tBodies[0], seen = new Set();
+  let lost = 0;
+  for (const t of view.bus) {
+    lost += t.lost;
+    seen.add(t.topic);
+    const writers = t.writers.map((w) => `${w.guid.slice(-11)}: ${w.lost}`).join(", ");
+    const tr = rowFor(tbody, t.topic, ["name", "read", "received", "lost", "writers"], "bus");
+    tr.dataset.lost = t.lost;
+    setCell(tr, 0, t.topic); setCell(tr, 1, t.read); setCell(tr, 2, String(t.received));
+    setCell(tr, 3, String(t.lost)); setCell(tr, 4, writers || "–");
+  }
+  for (const tr of [...tbody.rows]) if (!seen.has(tr.dataset.key)) tr.remove();
+  const badge = $("lost");
+  badge.hidden = lost === 0;
+  badge.textContent = `${lost} sample(s) lost on the bus`;
+  badge.dataset.lost = lost;
+}
+
+// A replay on the bus (swarm-recorder replay) shows its bar: where it is, and buttons that send
+// it commands through the dashboard (rt/swarm/replay/command).
+function renderReplay() {
+  const r = view.replay, bar = $("replay");
+  bar.hidden = !r;
+  if (!r) return;
+  const state = r.finished ? "at the end" : r.paused ? "paused" : "playing";
+  const rate = r.rate === 0 ? "no waiting" : `${r.rate}×`;
+  $("replay-status").textContent =
+    `${state} · iteration ${r.iteration}/${r.iterations} · ${rate} · ${r.time_base} time ` +
+    `${fmt(r.media_s, 1)} of ${fmt(r.length_s, 1)} s · message ${r.position}/${r.messages}`;
+  bar.dataset.paused = r.paused; bar.dataset.iteration = r.iteration;
+  bar.dataset.rate = r.rate; bar.dataset.timeBase = r.time_base;
+  if (document.activeElement !== $("replay-rate")) $("replay-rate").value = String(r.rate);
+  if (document.activeElement !== $("replay-base")) $("replay-base").value = r.time_base === "source" ? "1" : "0";
+}
+function sendReplay(command, value = 0) {
+  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ t: "replay", command, value }));
+}
+$("replay-toggle").addEventListener("click", () => sendReplay("toggle"));
+$("replay-prev").addEventListener("click", () => sendReplay("step", -1));
+$("replay-next").addEventListener("click", () => sendReplay("step", 1));
+$("replay-rate").addEventListener("change", (e) => sendReplay("rate", Number(e.target.value)));
+$("replay-base").addEventListener("change", (e) => sendReplay("time_base", Number(e.target.value)));
+$("replay-go").addEventListener("click", () => {
+  const k = Number($("replay-seek").value);
+  if (Number.isInteger(k) && k >= 0) sendReplay("seek", k);
+});
 
 // ---- arena ---------------------------------------------------------------------------------
 function heatColour(t) {  // dark blue -> teal -> yellow -> white-hot, for dBm low -> high

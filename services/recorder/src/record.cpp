@@ -211,8 +211,10 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
   SampleQueue queue(static_cast<std::size_t>(config.queue_mb) << 20);
   ClockThinner clock(config.clock_hz);
   std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;
+  std::vector<const swarm::dds::TopicSpec*> reader_topics;
   for (const auto& spec : swarm::dds::all_topics()) {
     if (!wanted(config, spec)) continue;
+    reader_topics.push_back(&spec);
     writer.add_topic(spec);
     const bool is_clock = same_topic(spec, swarm::dds::topics::kClock);
     readers.push_back(std::make_unique<swarm::dds::RawReader>(
@@ -233,9 +235,38 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
   log->info("recording {} topic(s) on domain {} into {}", readers.size(), po.domain_id, where);
   health.set(swarm::service::HealthLevel::kOk, "recording to " + where);
 
+  // Samples lost before they reached the queue, per topic and writer: into the recording once a
+  // second (and at the end), into health whenever there are any.
+  std::map<std::string, std::uint64_t> lost;
+  auto note_drops = [&] {
+    std::vector<swarm::recording::DropRow> rows;
+    std::uint64_t total = 0;
+    std::string worst;
+    for (std::size_t i = 0; i < readers.size(); ++i) {
+      const auto counts = readers[i]->drops();
+      const std::string topic = reader_topics[i]->name;
+      lost[topic] = counts.lost();
+      total += counts.lost();
+      if (counts.lost() > 0 && (worst.empty() || counts.lost() > lost[worst])) worst = topic;
+      for (const auto& w : counts.writers()) {
+        rows.push_back({topic, w.guid, w.received, w.lost, counts.sample_lost_status()});
+      }
+    }
+    if (sqlite) sqlite->upsert_drops(run_id, rows, swarm::service::wall_ns());
+    if (total > 0) {
+      health.set(swarm::service::HealthLevel::kWarn,
+                 std::to_string(total) + " sample(s) lost on the bus, most on " + worst + " (" +
+                     std::to_string(lost[worst]) + ")");
+    }
+  };
+  auto last_drops = std::chrono::steady_clock::now();
   auto drain = [&] {
     auto batch = queue.take();
     health.count_in(writer.write(batch));
+    if (std::chrono::steady_clock::now() - last_drops >= std::chrono::seconds(1)) {
+      note_drops();
+      last_drops = std::chrono::steady_clock::now();
+    }
     if (queue.dropped() > 0) {
       health.set(swarm::service::HealthLevel::kWarn,
                  std::to_string(queue.dropped()) + " sample(s) dropped: queue full");
@@ -258,6 +289,7 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
       drain();
     }
   }
+  note_drops();
   readers.clear();  // no more samples after this point
   drain();
   run.ended_ns = swarm::service::wall_ns();
@@ -267,15 +299,18 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
     mcap->close();
   }
 
-  RecordSummary summary{files.sqlite,    files.mcap,           writer.counts(),
-                        queue.dropped(), writer.undecodable(), clock.skipped()};
+  RecordSummary summary{
+      files.sqlite,    files.mcap, writer.counts(), queue.dropped(), writer.undecodable(),
+      clock.skipped(), lost};
+  std::uint64_t lost_total = 0;
+  for (const auto& [topic, n] : lost) lost_total += n;
   std::int64_t total = 0;
   for (const auto& [topic, n] : summary.counts) total += n;
   log->info(
-      "stopped: {} message(s) into {}; {} dropped (queue full), {} undecodable, {} clock "
-      "tick(s) left out (clock_hz {}); queue peak {} KiB",
-      total, where, summary.dropped, summary.undecodable, summary.clock_skipped, config.clock_hz,
-      queue.peak_bytes() / 1024);
+      "stopped: {} message(s) into {}; {} lost on the bus, {} dropped (queue full), {} "
+      "undecodable, {} clock tick(s) left out (clock_hz {}); queue peak {} KiB",
+      total, where, lost_total, summary.dropped, summary.undecodable, summary.clock_skipped,
+      config.clock_hz, queue.peak_bytes() / 1024);
   return summary;
 }
 

@@ -13,4 +13,6 @@
   X(swarm::msg, RunConfig)           \
   X(swarm::msg, ServiceHealth)       \
   X(swarm::msg, ClockTick)           \
+  X(swarm::msg, ReplayCommand)       \
+  X(swarm::msg, ReplayStatus)        \
   X(foxglove, Grid)

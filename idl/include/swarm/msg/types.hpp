@@ -5,6 +5,7 @@
 #include "swarm/msg/FoxglovePubSubTypes.h"
 #include "swarm/msg/IterationPubSubTypes.h"
 #include "swarm/msg/PosePubSubTypes.h"
+#include "swarm/msg/ReplayPubSubTypes.h"
 #include "swarm/msg/RobotPubSubTypes.h"
 #include "swarm/msg/RssiPubSubTypes.h"
 #include "swarm/msg/RunPubSubTypes.h"

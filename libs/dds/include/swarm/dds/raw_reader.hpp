@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/dds/drop_counter.hpp"
 #include "swarm/dds/participant.hpp"
 
 namespace swarm::dds {
@@ -34,6 +35,8 @@ class RawReader {
   RawReader& operator=(const RawReader&) = delete;
   std::uint64_t received() const;
   std::size_t matched() const;
+  /// Samples this reader never got, per writer (swarm/dds/drop_counter.hpp), as they stand now.
+  DropCounter drops() const;
 
  private:
   struct Impl;

@@ -41,6 +41,8 @@ extern const TopicSpec kBeliefGrid;
 extern const TopicSpec kRunConfig;
 extern const TopicSpec kHealth;
 extern const TopicSpec kClock;
+extern const TopicSpec kReplayCommand;
+extern const TopicSpec kReplayStatus;
 }  // namespace topics
 
 /// Every topic of the system, in a stable order.

@@ -52,6 +52,15 @@ struct RunRow {
   std::string config_json;
 };
 
+/// Samples a recorder's reader never got from one writer of a topic (table drops).
+struct DropRow {
+  std::string topic;
+  std::string writer_guid;
+  std::uint64_t received = 0;
+  std::uint64_t lost = 0;                ///< sequence numbers the writer skipped for this reader
+  std::uint64_t reader_sample_lost = 0;  ///< the topic reader's Fast DDS sample-lost count
+};
+
 class Recording {
  public:
   enum class Mode { kCreate, kAppend, kReadOnly };
@@ -72,6 +81,11 @@ class Recording {
   void end_run(const std::string& run_id, std::int64_t ended_ns);
   /// Writes messages in one transaction (the recorder batches: a crash loses at most one batch).
   void insert(const std::vector<MessageRow>& rows);
+  /// Sets the drop counts of a run (one transaction; rows of other writers are kept).
+  void upsert_drops(const std::string& run_id, const std::vector<DropRow>& rows,
+                    std::int64_t now_ns);
+  /// The drop counts of a run (every run when empty); none in a recording made before them.
+  std::vector<DropRow> drops(const std::string& run_id = "") const;
 
   std::vector<RunRow> runs() const;
   std::map<std::string, std::int64_t> counts_by_topic(const std::string& run_id = "") const;

@@ -14,6 +14,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "swarm/dds/participant.hpp"
@@ -41,6 +42,11 @@ class Bus {
   void drain(std::vector<BusRecord>& out, std::chrono::steady_clock::time_point until);
   std::uint64_t received() const { return received_.load(); }
   std::uint64_t dropped() const { return dropped_.load(); }
+  /// Per topic read now: what its reader got and never got, per writer, since it was made (a
+  /// reader is made anew when read_all_topics() changes how its topic is read). {"topic",
+  /// "read": "newest" | "every", "received", "lost", "sample_lost_status", "writers": [...]}.
+  /// Call from the thread that calls read_all_topics().
+  nlohmann::json drops() const;
 
  private:
   /// How a topic is read: not at all, its newest samples (best effort), or every sample

@@ -54,6 +54,8 @@ class RunModel {
   /// What the search believes (rt/swarm/belief). A grid larger than kMaxBeliefSide a side or
   /// whose cell arrays do not match its size is left out (counted in bad_beliefs()).
   void on_belief(const swarm::msg::Belief& belief);
+  /// Where a replay of this run is (rt/swarm/replay/status): the page shows its replay bar.
+  void on_replay_status(const swarm::msg::ReplayStatus& status);
   void on_health(const swarm::msg::ServiceHealth& health, std::int64_t now_ns);
   void on_clock(const swarm::msg::ClockTick& tick, std::int64_t now_ns);
 
@@ -132,7 +134,8 @@ class RunModel {
   nlohmann::json clock_;
   std::uint64_t seq_ = 0;
   nlohmann::json belief_;  // the page's belief (null before one)
-  bool targets_dirty_ = false, plan_dirty_ = false, belief_dirty_ = false;
+  nlohmann::json replay_;  // the replay's status (null: not a replay)
+  bool targets_dirty_ = false, plan_dirty_ = false, belief_dirty_ = false, replay_dirty_ = false;
   std::uint64_t skipped_poses_ = 0, dropped_ = 0, bad_beliefs_ = 0;
 };
 

@@ -35,6 +35,8 @@ struct RecordSummary {
   std::uint64_t dropped = 0;        ///< samples lost because the queue was full (should be 0)
   std::uint64_t undecodable = 0;    ///< samples whose bytes did not decode (not written)
   std::uint64_t clock_skipped = 0;  ///< clock ticks left out by clock_hz (by design)
+  /// Samples the readers never got, per topic (writers' sequence gaps: table drops).
+  std::map<std::string, std::uint64_t> lost;
 };
 
 /// Records until SIGINT/SIGTERM or --duration.
@@ -58,6 +60,8 @@ struct ReplayOptions {
   std::vector<std::string> topics;
   double speed = 1.0;  ///< 1 = recorded timing, 0 = as fast as possible
   double wait_for_subscribers_s = 2.0;
+  std::string time_base = "receive";  ///< pace by "receive" or "source" stamps
+  bool hold = false;  ///< stay at the end (steerable) until q or SIGINT instead of exiting
 };
 /// Returns the number of messages replayed.
 std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOptions& common);
