@@ -9,7 +9,7 @@ add_dependencies(test_dashboard_server swarm-dashboard)
 
 find_program(SWARM_CHROMIUM chromium)
 swarm_add_unit_test(test_dashboard_browser SERIAL SOURCES browser_test.cpp hostile_test.cpp
-  replay_steer_test.cpp LIBS swarm_recording swarm_dds util)
+  replay_steer_test.cpp server_fuzz_test.cpp LIBS swarm_recording swarm_dds util)
 target_include_directories(test_dashboard_browser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(test_dashboard_browser PRIVATE SWARM_CHROMIUM="${SWARM_CHROMIUM}")
 foreach(program swarm-dashboard swarm-launch swarm-recorder swarm-localization swarm-gateway

@@ -1,6 +1,7 @@
 // Text stays text: hostile strings (markup, script, javascript: URLs, invalid UTF-8, strings at
-// their IDL bound) in every string field that the page shows, of every topic it shows one from
-// (health, robot status, run configuration, swarm state), published while the page watches. The
+// their IDL bound, a megabyte in the unbounded ones) in the string fields of every topic type the
+// page reads (health, robot status, run configuration, swarm state, poses, RSSI, plans, belief,
+// replay status), published while the page watches. The
 // DOM headless Chromium ends with holds no element the page did not create itself, the hostile
 // text is there as text, the title is the page's own, and the page kept updating.
 #include <gtest/gtest.h>
@@ -44,6 +45,14 @@ TEST(DashboardBrowser, HostileStringsFromTheBusStayTextAndThePageKeepsUpdating) 
   swarm::dds::Writer<swarm::msg::RobotStatus> status(participant, swarm::dds::topics::kRobotStatus);
   swarm::dds::Writer<swarm::msg::RunConfig> config(participant, swarm::dds::topics::kRunConfig);
   swarm::dds::Writer<swarm::msg::SwarmState> state(participant, swarm::dds::topics::kSwarmState);
+  swarm::dds::Writer<swarm::msg::RobotPose> pose(participant, swarm::dds::topics::kPoses);
+  swarm::dds::Writer<swarm::msg::RssiSample> rssi(participant, swarm::dds::topics::kRssi);
+  swarm::dds::Writer<swarm::msg::IterationPlan> plan(participant, swarm::dds::topics::kPlans);
+  swarm::dds::Writer<swarm::msg::Belief> belief(participant, swarm::dds::topics::kBelief);
+  swarm::dds::Writer<swarm::msg::ReplayStatus> replay(participant,
+                                                      swarm::dds::topics::kReplayStatus);
+  // The unbounded strings at a megabyte of markup.
+  const std::string megabyte = at_bound(kScript + kImg + kLink, 1 << 20);
   const std::string run_id = "<b>run</b>" + kImg.substr(0, 40);
 
   std::atomic<bool> stop{false};
@@ -57,7 +66,7 @@ TEST(DashboardBrowser, HostileStringsFromTheBusStayTextAndThePageKeepsUpdating) 
       rc.header().run_id(run_id);
       rc.software_version(kImg);
       rc.host(kScript.substr(0, 64));
-      rc.config_json("{\"resolved_world\": \"" + kImg + "\", \"name\": " + kLink + "}");
+      rc.config_json("{\"resolved_world\": \"" + kImg + "\", \"name\": " + kLink + "}" + megabyte);
       config.write(rc);
       swarm::msg::ServiceHealth h;
       h.header().stamp_ns(now);
@@ -85,7 +94,45 @@ TEST(DashboardBrowser, HostileStringsFromTheBusStayTextAndThePageKeepsUpdating) 
       st.topology(kLink.substr(0, 32));
       st.parameters_json(kImg + kScript);
       st.termination_detail(at_bound(kLink + kBadUtf8, 256));
+      st.engine_state_json(megabyte);
       state.write(st);
+      swarm::msg::RobotPose p;
+      p.header().stamp_ns(now);
+      p.header().run_id(run_id);
+      p.robot_id(1);
+      p.x_mm(1000 + i);
+      p.source(at_bound(kImg, 16));
+      pose.write(p);
+      swarm::msg::RssiSample r;
+      r.header().stamp_ns(now);
+      r.header().run_id(run_id);
+      r.robot_id(1);
+      r.iteration(i);
+      r.rssi_dbm(-40);
+      r.source(at_bound(kBadUtf8 + kScript, 16));
+      rssi.write(r);
+      swarm::msg::IterationPlan ip;
+      ip.header().stamp_ns(now);
+      ip.header().run_id(run_id);
+      ip.iteration(i);
+      swarm::msg::RobotPlan rp;
+      rp.robot_id(1);
+      rp.reason(at_bound(kScript + kLink, 256));
+      ip.plans().push_back(rp);
+      plan.write(ip);
+      swarm::msg::Belief b;
+      b.header().stamp_ns(now);
+      b.header().run_id(run_id);
+      b.iteration(i);
+      b.variant(at_bound(kImg, 32));
+      belief.write(b);
+      swarm::msg::ReplayStatus rs;
+      rs.header().stamp_ns(now);
+      rs.header().run_id(run_id);
+      rs.recording(at_bound(kImg + kScript, 256));
+      rs.time_base("<b>t</b>" + kBadUtf8.substr(0, 8));
+      rs.iterations(3);
+      replay.write(rs);
       std::this_thread::sleep_for(100ms);
     }
   });
@@ -110,6 +157,7 @@ TEST(DashboardBrowser, HostileStringsFromTheBusStayTextAndThePageKeepsUpdating) 
   EXPECT_NE(dom.find("&lt;img src=x onerror="), std::string::npos);
   EXPECT_NE(dom.find("&lt;script&gt;document.title"), std::string::npos);
   EXPECT_NE(dom.find("&lt;svg onload=alert(1)&gt;"), std::string::npos);
+  EXPECT_NE(dom.find("&lt;b&gt;t&lt;/b&gt;"), std::string::npos);  // the replay bar's time base
   // No element of the bus's. In the dumped DOM a '<' of a text node is "&lt;", so every '<' left
   // opens an element: none with an event handler or a javascript: URL, none the page never makes.
   // Attribute values (data-key holds a service's name) are blanked first: their quotes are

@@ -40,17 +40,19 @@ struct EchoMonitors {
 };
 
 /// The replay's topics carry nothing during a search (only `swarm-recorder replay` and a page
-/// steering it write them): they are advertised, but not compared.
-bool carries_search_traffic(const swarm::dds::TopicSpec& t) {
+/// steering it write them), nor does the belief grid of a PSO search: they are advertised, but not
+/// compared.
+bool carries_search_traffic(const swarm::dds::TopicSpec& t, const std::string& variant) {
   const std::string name = t.name;
+  if (name == swarm::dds::topics::kBeliefGrid.name) return variant == "surrogate";
   return name != swarm::dds::topics::kReplayCommand.name &&
          name != swarm::dds::topics::kReplayStatus.name;
 }
 
-EchoMonitors start_echo_monitors(const TempDir& dir, int domain) {
+EchoMonitors start_echo_monitors(const TempDir& dir, int domain, const std::string& variant) {
   EchoMonitors m;
   for (const auto& t : swarm::dds::all_topics()) {
-    if (!carries_search_traffic(t)) continue;
+    if (!carries_search_traffic(t, variant)) continue;
     const auto prefix = dir.file("echo" + file_name_of(t.name));
     m.processes.push_back(std::make_unique<ChildProcess>(
         std::vector<std::string>{bin("swarm-monitor"), "echo", t.name, "--domain",
@@ -72,7 +74,10 @@ std::string best_effort_topics() {
 }
 
 /// Runs the whole check against a server listening on `port`; returns the node script's summary.
-nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo, int port) {
+/// The search the clients watch: Strategy 2 on the obstacle map, searched by `variant` (the
+/// surrogate's belief has a grid, on rt/swarm/belief_grid; a PSO variant publishes none).
+nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo, int port,
+                                          const std::string& variant) {
   std::vector<std::string> argv{
       SWARM_NODE,      std::string(SWARM_SOURCE_DIR) + "/tests/js/foxglove_client_check.js",
       "--url",         "ws://127.0.0.1:" + std::to_string(port) + "/",
@@ -83,10 +88,15 @@ nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo
   EXPECT_TRUE(wait_for_file(dir.file("subscribed"), std::chrono::seconds(30)))
       << node.out() << node.err();
 
-  // Strategy 2 on the obstacle map, searched by the surrogate (whose belief has a grid): a
-  // search in which every topic carries messages.
   auto launch = strategy2_launch();
-  service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
+  // A scaled clock instead of as fast as possible: with a reader per topic beside two servers on
+  // two cores, readers starved for CPU acknowledged late, and the keep-last-1 writers of targets
+  // and swarm state replaced samples before every reader had them (the drop counters of
+  // swarm-monitor showed it: 15 of 32 target sets never reached one echo).
+  launch["world"]["clock"] = {{"mode", "scaled"}, {"scale", 100}};
+  if (variant == "surrogate") {
+    service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
+  }
   const auto run = run_launch(dir, launch, kDomainBase);
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_EQ(run.result.value("termination", ""), "stalled") << run.result.dump();
@@ -105,12 +115,12 @@ nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo
                                false);
 }
 
-void expect_every_topic_delivered(const nlohmann::json& summary) {
+void expect_every_topic_delivered(const nlohmann::json& summary, const std::string& variant) {
   ASSERT_TRUE(summary.is_object()) << summary.dump();
   EXPECT_TRUE(summary.value("ok", false)) << summary.dump(2);
   EXPECT_EQ(summary.value("channels", 0u), swarm::dds::all_topics().size());
   for (const auto& t : swarm::dds::all_topics()) {
-    if (!carries_search_traffic(t)) continue;
+    if (!carries_search_traffic(t, variant)) continue;
     const auto& topic = summary["topics"][t.name];
     EXPECT_GT(topic.value("foxglove", 0), 0) << t.name;
     EXPECT_GT(topic.value("matched", 0), 0) << t.name;
@@ -118,11 +128,12 @@ void expect_every_topic_delivered(const nlohmann::json& summary) {
 }
 
 /// Starts the server (it prints its address), then runs the whole check against it.
-void check_server(std::vector<std::string> server_argv, const TempDir& dir, EchoMonitors& echo) {
+void check_server(std::vector<std::string> server_argv, const TempDir& dir, EchoMonitors& echo,
+                  const std::string& variant) {
   ChildProcess server(std::move(server_argv), {}, dir.file("server"));
   const int port = wait_for_port(server, std::chrono::seconds(30));
   ASSERT_GT(port, 0) << server.out() << server.err();
-  expect_every_topic_delivered(check_with_foxglove_client(dir, echo, port));
+  expect_every_topic_delivered(check_with_foxglove_client(dir, echo, port, variant), variant);
   server.signal(SIGTERM);
   EXPECT_EQ(server.wait(std::chrono::seconds(15)), 0) << server.err();
 }
@@ -131,12 +142,14 @@ void check_server(std::vector<std::string> server_argv, const TempDir& dir, Echo
 
 // The protocol end to end over a real socket: the Session of swarm_foxglove behind a minimal
 // Boost.Beast server of this folder (test_foxglove_server).
+// The search is the surrogate's, so Foxglove's own decoder also reads every foxglove::Grid of the
+// belief and checks its shape.
 TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
   TempDir dir;
   const int domain = test_domain();
-  auto echo = start_echo_monitors(dir, domain);
+  auto echo = start_echo_monitors(dir, domain, "surrogate");
   check_server({SWARM_FOXGLOVE_TEST_SERVER, "--domain", std::to_string(domain), "--port", "0"}, dir,
-               echo);
+               echo, "surrogate");
 }
 
 #ifdef SWARM_HAVE_DASHBOARD
@@ -144,8 +157,9 @@ TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
 TEST(FoxgloveClient, DashboardDecodesEveryTopicAsEchoPrintsIt) {
   TempDir dir;
   const int domain = test_domain();
-  auto echo = start_echo_monitors(dir, domain);
+  // A PSO search (inertia), so both kinds of belief are decoded by Foxglove's reader.
+  auto echo = start_echo_monitors(dir, domain, "inertia");
   check_server({bin("swarm-dashboard"), "--domain", std::to_string(domain), "--port", "0"}, dir,
-               echo);
+               echo, "inertia");
 }
 #endif
