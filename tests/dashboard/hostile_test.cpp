@@ -1,7 +1,7 @@
 // Text stays text: hostile strings (markup, script, javascript: URLs, invalid UTF-8, strings at
 // their IDL bound, a megabyte in the unbounded ones) in the string fields of every topic type the
 // page reads (health, robot status, run configuration, swarm state, poses, RSSI, plans, belief,
-// replay status), published while the page watches. The
+// replay status), published while the page watches and a sim search runs on the same domain. The
 // DOM headless Chromium ends with holds no element the page did not create itself, the hostile
 // text is there as text, the title is the page's own, and the page kept updating.
 #include <gtest/gtest.h>
@@ -15,6 +15,7 @@
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/msg/types.hpp"
+#include "system/system_support.hpp"
 
 namespace {
 
@@ -37,6 +38,15 @@ TEST(DashboardBrowser, HostileStringsFromTheBusStayTextAndThePageKeepsUpdating) 
   swarm::test::Chromium chromium(dir.path());
   const int domain = swarm::test::test_domain();
   swarm::test::DashboardProcess dashboard(domain, dir.file("dashboard"));
+  // A sim search on the same domain the whole time (its own run id): its traffic beside the
+  // hostile one, and it must end as any search does.
+  auto launch = swarm::test::default_launch();
+  launch["output_dir"] = dir.file("out");
+  launch["world"]["clock"] = {{"mode", "scaled"}, {"scale", 50}};
+  const auto launch_file = dir.write("launch.json", launch.dump(2));
+  swarm::test::ChildProcess search({swarm::test::bin("swarm-launch"), launch_file, "--json",
+                                    dir.file("result.json"), "--domain", std::to_string(domain)},
+                                   {}, dir.file("launch"));
   swarm::dds::ParticipantOptions po;
   po.domain_id = domain;
   po.name = "hostile";
@@ -178,6 +188,9 @@ TEST(DashboardBrowser, HostileStringsFromTheBusStayTextAndThePageKeepsUpdating) 
   EXPECT_EQ(count("<script"), 1) << later;  // the page's own
   EXPECT_NE(dom.find("<title>swarm-dashboard</title>"), std::string::npos);
   EXPECT_TRUE(dashboard.process().running()) << dashboard.process().err();
+  ASSERT_EQ(search.wait(std::chrono::seconds(240)), 0) << search.err();
+  const auto result = nlohmann::json::parse(swarm::test::read_file(dir.file("result.json")));
+  EXPECT_TRUE(result["completed"].get<bool>()) << result.dump();
 }
 
 }  // namespace

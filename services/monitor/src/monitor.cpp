@@ -124,7 +124,7 @@ std::uint64_t echo(const swarm::service::CommonOptions& common, const std::strin
     for (const auto& s : batch) {
       if (count && printed >= *count) break;
       try {
-        out << decoder.to_json(s.cdr).dump() << '\n';
+        out << swarm::dds::json_line(decoder.to_json(s.cdr)) << '\n';
         ++printed;
       } catch (const swarm::dds::DdsError& e) {
         spdlog::warn("{}", e.what());  // bytes that do not decode: reported, not printed

@@ -5,6 +5,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/dds/dynamic.hpp"
+#include "swarm/dds/raw_reader.hpp"
 #include "swarm/recorder/export_survey.hpp"
 #include "swarm/recorder/recorder.hpp"
 #include "swarm/recording/recording.hpp"
@@ -67,7 +68,7 @@ std::int64_t export_run(const ExportOptions& options) {
                        {"receive_stamp_ns", r.receive_stamp_ns},
                        {"data", nlohmann::json::parse(r.payload_json)}};
       if (r.robot_id) j["robot_id"] = *r.robot_id;
-      out << j.dump() << '\n';
+      out << swarm::dds::json_line(j) << '\n';
     }
   });
   return n;

@@ -138,7 +138,7 @@ class BatchWriter {
     row.source_stamp_ns = s.source_stamp_ns;
     row.receive_stamp_ns = s.receive_stamp_ns;
     row.writer_guid = std::move(s.writer_guid);
-    row.payload_json = j.dump();
+    row.payload_json = swarm::dds::json_line(j);
     row.payload_cdr = std::move(s.cdr);
     return row;
   }

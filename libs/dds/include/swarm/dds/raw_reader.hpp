@@ -24,6 +24,13 @@ struct RawSample {
   std::string writer_guid;
 };
 
+/// A sample's JSON as one line of text. Strings from the bus may hold any bytes: invalid UTF-8 is
+/// replaced (U+FFFD) instead of making the dump throw (a recorder or monitor that printed a
+/// hostile string would otherwise die on it).
+inline std::string json_line(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 /// Reads a topic of idl/ without deserializing it. Keep-all observer QoS like DynamicReader; the
 /// callback runs on the DDS listener thread and must be cheap (queue the sample, nothing more).
 class RawReader {
