@@ -11,6 +11,6 @@ add_library(swarm_devices STATIC
   src/shieldbot_fleet_emulator.cpp src/unicycle_robot.cpp
   src/robot_commander.cpp src/pose_stale_guard.cpp src/waypoint_controller.cpp)
 target_include_directories(swarm_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_devices PUBLIC swarm_codecs swarm_core Boost::headers Threads::Threads
+target_link_libraries(swarm_devices PUBLIC swarm_codecs swarm_sensor swarm_core Boost::headers Threads::Threads
   Eigen3::Eigen
   PRIVATE swarm_warnings)

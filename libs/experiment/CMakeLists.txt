@@ -12,7 +12,7 @@ add_library(swarm_experiment STATIC
   src/advise_plot.cpp
   src/cli.cpp)
 target_include_directories(swarm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_planning swarm_core
+target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_sensor swarm_planning swarm_core
   Threads::Threads
   PRIVATE swarm_plot CLI11::CLI11 swarm_warnings)
 # --paper finds the shipped experiment files here (a source checkout; installs pass their path).

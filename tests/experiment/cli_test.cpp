@@ -65,10 +65,17 @@ TEST(Cli, OneAndTwoThreadsWriteIdenticalJson) {
   ASSERT_EQ(a.size(), 11u);
   EXPECT_EQ(without_seconds(a), without_seconds(b));
   for (const char* key : {"set", "runs", "avg_gbest", "std_gbest", "avg_iterations",
-                          "avg_total_distance_mm", "success_rate", "seconds"}) {
+                          "avg_total_distance_mm", "success_rate", "gbest_success_rate",
+                          "avg_estimate_error_mm", "avg_readings", "avg_duration_s", "seconds"}) {
     EXPECT_TRUE(a[0].contains(key)) << key;
   }
-  EXPECT_EQ(a[0].size(), 8u);
+  EXPECT_EQ(a[0].size(), 12u);
+  // Without a sensor the paper's sets read the field exactly: nothing to count or time.
+  EXPECT_TRUE(a[0]["avg_readings"].is_null());
+  EXPECT_TRUE(a[0]["avg_duration_s"].is_null());
+  // Noise-free PSO: the estimate is Gbest's position and the field there is Gbest itself, so
+  // the truth and the paper's criterion agree.
+  for (const auto& set : a) EXPECT_EQ(set["success_rate"], set["gbest_success_rate"]) << set;
   EXPECT_EQ(a[0]["set"], 1);
   EXPECT_EQ(a[0]["runs"], 60);
   EXPECT_GT(a[0]["avg_gbest"].get<double>(), 27.9);  // positive dB, as the paper prints it
@@ -142,3 +149,41 @@ TEST(Cli, DrawsTrajectoriesAndGbestOfOneRun) {
 }
 
 }  // namespace
+
+TEST(Cli, WithNoiseTheTruthJudgesTheRunsAndReadingsAndDurationAreReported) {
+  const auto json = temp_dir() / "noise.json";
+  const Outcome o =
+      run(kPaper + "paper-table1.json --set 2 --runs 100 --noise 3.5 --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("sensor of set 2: 3.50 dB gaussian noise, 1 reading of 100 ms"),
+            std::string::npos)
+      << o.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(j.size(), 1u);
+  const auto& set = j[0];
+  EXPECT_EQ(set["noise_db"], 3.5);
+  // One reading per stop: readings = stops; the duration counts travel and 0.1 s a reading.
+  EXPECT_GT(set["avg_readings"].get<double>(), 5 * 10.0);
+  EXPECT_GT(set["avg_duration_s"].get<double>(), 0.1 * set["avg_iterations"].get<double>());
+  // A lucky reading makes Gbest look stronger than the field anywhere: the paper's criterion
+  // says success more often than the true field at the estimate does.
+  EXPECT_LT(set["avg_gbest"].get<double>(), 28.0 - 1.0);  // over 1 dB stronger than the max
+  EXPECT_GT(set["gbest_success_rate"].get<double>(), set["success_rate"].get<double>());
+}
+
+TEST(Cli, BadNoiseIsOneLineAndExitCode2) {
+  const Outcome o = run(kPaper + "paper-table1.json --noise -3");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.err,
+            "swarm-experiment: error: command line: --noise: must be a number of dB in [0, "
+            "100] or \"auto\" (got -3)\n");
+  const Outcome on_model = run(kPaper + "paper-table1.json --noise auto");
+  EXPECT_EQ(on_model.code, 2);
+  EXPECT_NE(on_model.err.find("--noise: \"auto\" needs a survey field"), std::string::npos)
+      << on_model.err;
+  const auto bad = write("bad-sensor.json", R"({"sensor": {"readings": 0}, "sets": [{}]})");
+  const Outcome in_file = run(bad.string());
+  EXPECT_EQ(in_file.code, 2);
+  EXPECT_EQ(in_file.err, "swarm-experiment: error: " + bad.string() +
+                             ": sensor.readings: must be in [1, 1000] (got 0)\n");
+}

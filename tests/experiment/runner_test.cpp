@@ -150,6 +150,15 @@ TEST(Summary, StatisticsByHand) {
   rs[0].total_distance_mm = 1000;
   rs[1].total_distance_mm = 2000;
   rs[2].total_distance_mm = 6000;
+  // Judged by the truth: the field at each estimate. Run 0's Gbest was a lucky reading (its
+  // estimate lies where the field is 1 dB below the max); run 2's estimate is right although its
+  // Gbest is not.
+  rs[0].field_at_estimate_dbm = -29.0;
+  rs[1].field_at_estimate_dbm = -28.4;
+  rs[2].field_at_estimate_dbm = -28.1;
+  rs[0].estimate_error_mm = 300;
+  rs[1].estimate_error_mm = 100;
+  rs[2].estimate_error_mm = 50;
   const SetSummary s = summarise(rs, *f, 0.5, 1.25);
   EXPECT_EQ(s.runs, 3);
   EXPECT_NEAR(s.avg_gbest_db, 28.666666666666667, 1e-12);
@@ -157,8 +166,13 @@ TEST(Summary, StatisticsByHand) {
   EXPECT_NEAR(s.std_gbest_db, std::sqrt(1.3866666666666667 / 2.0), 1e-12);
   EXPECT_DOUBLE_EQ(s.avg_iterations, 40.0);
   EXPECT_DOUBLE_EQ(s.avg_total_distance_mm, 3000.0);
-  EXPECT_DOUBLE_EQ(s.success_rate, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(s.gbest_success_rate, 2.0 / 3.0);  // runs 0 and 1
+  EXPECT_DOUBLE_EQ(s.success_rate, 2.0 / 3.0);        // runs 1 and 2
+  EXPECT_DOUBLE_EQ(s.avg_estimate_error_mm, 150.0);
+  EXPECT_EQ(s.avg_readings, -1.0);  // no sensor: not measured
   EXPECT_EQ(s.seconds, 1.25);
+  rs[1].field_at_estimate_dbm = -28.6;
+  EXPECT_DOUBLE_EQ(summarise(rs, *f, 0.5, 1.25).success_rate, 1.0 / 3.0);
 }
 
 }  // namespace

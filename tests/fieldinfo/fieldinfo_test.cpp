@@ -44,6 +44,16 @@ TEST(FieldInfo, SummaryCountsTheDefaultMapsMaxima) {
             std::string::npos);
 }
 
+TEST(FieldInfo, ASurveysSummaryTellsItsReadingNoiseAndAModelsDoesNot) {
+  const auto survey = open_field(std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv");
+  // flat-ble-a1: 1345 spots measured more than once (2735 readings), pooled spread 3.70 dB.
+  EXPECT_NE(summary(*survey, 50.0)
+                .find("reading noise: 3.70 dB (1345 spots with repeated readings, 2735 readings)"),
+            std::string::npos)
+      << summary(*survey, 50.0);
+  EXPECT_EQ(summary(*field::default_map(), 50.0).find("reading noise"), std::string::npos);
+}
+
 TEST(FieldInfo, ShippedPictureIsTheCurrentDefaultMap) {
   // docs/img/default-map.svg must be what the generator and the plotter produce now. Regenerate:
   //   swarm-fieldinfo default --mark-maxima --title "<kDefaultMapTitle>" --svg

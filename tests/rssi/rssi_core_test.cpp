@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "swarm/core/error.hpp"
+#include "swarm/pso/random.hpp"
 #include "swarm/rssi/arrival_tracker.hpp"
 #include "swarm/rssi/rssi_source.hpp"
 
@@ -28,15 +29,15 @@ swarm::msg::RobotStatus arrived(std::uint32_t robot, std::uint32_t iteration, do
 TEST(RssiConfig, DefaultsAndLauncherKeys) {
   const auto d = config_from("{}");
   EXPECT_EQ(d.backend, "sim");
-  EXPECT_EQ(d.noise_db, 0.0);
-  EXPECT_EQ(d.samples, 1);
-  EXPECT_FALSE(d.quantize_dbm);
+  EXPECT_EQ(d.sensor.noise_db, 0.0);
+  EXPECT_EQ(d.sensor.readings, 1);
+  EXPECT_FALSE(d.sensor.quantize_dbm);
   const auto c =
       config_from(R"({"backend": "sim", "noise_db": 2, "samples": 5, "quantize_dbm": true,
       "seed": 4, "run_id": "r", "domain": 3, "world": {"seed": 9, "robots": {"count": 2}}})");
-  EXPECT_EQ(c.noise_db, 2.0);
-  EXPECT_EQ(c.samples, 5);
-  EXPECT_TRUE(c.quantize_dbm);
+  EXPECT_EQ(c.sensor.noise_db, 2.0);
+  EXPECT_EQ(c.sensor.readings, 5);
+  EXPECT_TRUE(c.sensor.quantize_dbm);
   EXPECT_EQ(c.world.seed, 9u);
   EXPECT_EQ(c.world.robots.size(), 2u);
 }
@@ -85,6 +86,45 @@ TEST(SimRssi, NoiseIsDeterministicPerRobotAndIteration) {
   EXPECT_NE(
       simulate_measurement(config_from(R"({"noise_db": 3, "samples": 20, "seed": 1})"), r).rssi_dbm,
       a.rssi_dbm);
+}
+
+TEST(RssiConfig, TheSensorObjectOrItsAliasesButNotBoth) {
+  const auto c = config_from(
+      R"({"sensor": {"noise_db": 2.5, "readings": 3, "reading_interval_ms": 40}, "seed": 2})");
+  EXPECT_EQ(c.sensor.noise_db, 2.5);
+  EXPECT_EQ(c.sensor.readings, 3);
+  EXPECT_EQ(c.sensor_model->stop_seconds(), 0.12);
+  try {
+    config_from(R"({"sensor": {"noise_db": 1}, "samples": 4})");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("test-config.json: samples: is an alias"),
+              std::string::npos)
+        << e.what();
+  }
+  // "auto" needs a survey: the default map is a model.
+  try {
+    config_from(R"({"sensor": {"noise_db": "auto"}})");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor.noise_db: \"auto\" needs a survey field"),
+              std::string::npos)
+        << e.what();
+  }
+  const auto survey =
+      config_from(R"({"sensor": {"noise_db": "auto"}, "world": {"field":
+      {"type": "survey", "file": ")" +
+                  std::string(SWARM_SHARED_DIR) + R"(/data/surveys/flat-ble-a1.csv"}}})");
+  EXPECT_NEAR(survey.sensor_model->noise_db(), 3.70, 0.01);
+}
+
+TEST(SimRssi, ReadsThroughTheSensorModelWithSwarmExperimentsKeys) {
+  // World seed S and rssi seed r are swarm-experiment's run r of seed S: the same readings.
+  const auto c = config_from(R"({"noise_db": 3, "seed": 4, "world": {"seed": 9}})");
+  const MeasureRequest r{2, 7, {1200.0, 3300.0}};
+  const swarm::sensor::ReadingKey key{swarm::pso::run_seed(9, 4), 2, 7, 0};
+  EXPECT_EQ(simulate_measurement(c, r).rssi_dbm,
+            c.sensor_model->measure(c.world.field->rssi_dbm(r.position_mm), key).rssi_dbm);
 }
 
 TEST(SimRssi, QuantizedReadingsAreWholeDbm) {

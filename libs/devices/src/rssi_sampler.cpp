@@ -5,15 +5,10 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/sensor/sensor_config.hpp"
 
 namespace swarm::devices {
 namespace {
-
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
-}
 
 void validate(const RssiConfig& c) {
   if (c.samples_per_request < 1 || c.samples_per_request > 1000) {
@@ -50,39 +45,9 @@ RssiConfig parse_rssi_config(const ConfigNode& node) {
   c.db_timeout_s = node.number("db_timeout_s", c.db_timeout_s, 0.001, 10.0);
   c.request_timeout_s = node.number("request_timeout_s", c.request_timeout_s, 0.01, 600.0);
   if (node.has("outlier")) {
-    const ConfigNode o = node.child("outlier");
-    o.reject_unknown_keys({"mad_k", "min_db"});
-    c.outlier_mad_k = o.number("mad_k", c.outlier_mad_k, 0.1, 100.0);
-    c.outlier_min_db = o.number("min_db", c.outlier_min_db, 0.0, 100.0);
+    sensor::parse_outlier_config(node.child("outlier"), c.outlier_mad_k, c.outlier_min_db);
   }
   return c;
-}
-
-RssiSummary summarize_rssi(const std::vector<double>& readings, double mad_k, double min_db) {
-  RssiSummary s;
-  if (readings.empty()) return s;
-  s.median_dbm = median_of(readings);
-  std::vector<double> dev;
-  dev.reserve(readings.size());
-  for (double r : readings) dev.push_back(std::fabs(r - s.median_dbm));
-  const double mad = median_of(dev);
-  const double limit = std::max(mad_k * 1.4826 * mad, min_db);
-  double sum = 0.0;
-  for (double r : readings) {
-    if (std::fabs(r - s.median_dbm) <= limit) {
-      sum += r;
-      ++s.kept;
-    } else {
-      ++s.rejected;
-    }
-  }
-  s.mean_dbm = sum / s.kept;  // the median itself is always kept, so kept >= 1
-  double squares = 0.0;
-  for (double r : readings) {
-    if (std::fabs(r - s.median_dbm) <= limit) squares += (r - s.mean_dbm) * (r - s.mean_dbm);
-  }
-  s.spread_db = std::sqrt(squares / s.kept);
-  return s;
 }
 
 const char* rssi_status_name(RssiStatus s) {

@@ -48,6 +48,7 @@ struct Options {
   bool no_progress = false;
   std::string advise;
   std::string plot_svg;
+  std::string noise;
 };
 
 std::vector<std::string> paper_files() {
@@ -108,7 +109,8 @@ void draw_pictures(const Options& o, const std::vector<ExperimentFile>& files) {
   const field::Field& field = *in_file->field;
   // The same seed as run `picture_run` of the Monte Carlo: the picture shows one of the runs.
   const MoverFactory movers = movers_for(*chosen);
-  RunWorkspace ws(chosen->params, field, movers ? movers() : nullptr, chosen->rssi_resolution_db);
+  RunWorkspace ws(chosen->params, field, movers ? movers() : nullptr, chosen->rssi_resolution_db,
+                  chosen->sensor.get(), chosen->robot_speed_mm_s);
   RunTrace trace;
   const RunResult r =
       ws.run(pso::run_seed(chosen->seed, static_cast<std::uint64_t>(o.picture_run)), &trace);
@@ -161,7 +163,7 @@ int run(const Options& o) {
   const field::FieldPtr override_field = o.field.empty() ? nullptr : field_from_argument(o.field);
   std::vector<ExperimentFile> files;
   for (const auto& name : names) {
-    files.push_back(load_experiment(name, override_field));
+    files.push_back(load_experiment(name, {override_field, o.noise}));
     for (auto& s : files.back().sets) {
       if (o.runs) s.runs = *o.runs;
       if (o.seed) s.seed = *o.seed;
@@ -186,6 +188,8 @@ int run(const Options& o) {
       ro.progress = bar.for_set(s.id);
       ro.rssi_resolution_db = s.rssi_resolution_db;
       ro.movers = movers_for(s);
+      ro.sensor = s.sensor;
+      ro.robot_speed_mm_s = s.robot_speed_mm_s;
       const auto t0 = std::chrono::steady_clock::now();
       const auto results = run_many(s.params, *f.field, s.seed, s.runs, ro);
       const double seconds =
@@ -220,8 +224,11 @@ int run(const Options& o) {
 int run_cli(int argc, char** argv) {
   CLI::App app{
       "Runs PSO source-seeking experiments (the paper's Tables I-IV and your own, with or "
-      "without obstacles) in process on an RSSI field and prints avgGbest, stdGbest, avgI, "
-      "avgTotalD, success rate and wall time per set.",
+      "without obstacles and measurement noise) in process on an RSSI field and prints "
+      "avgGbest, stdGbest, avgI, avgTotalD, the success rate judged by the true field at each "
+      "run's estimate of the source (and the paper's, by Gbest), the estimate's distance from "
+      "the strongest spot and wall time per set; with a sensor, readings and simulated "
+      "duration too.",
       kName};
   Options o;
   app.add_option("files", o.files, "Experiment files (JSON) to run, in order");
@@ -262,6 +269,11 @@ int run_cli(int argc, char** argv) {
                  "200, same seeds), and prints them ranked by success rate with its 95 % "
                  "interval, avgI, distance and the Pareto front");
   app.add_option("--plot", o.plot_svg, "With --advise: write success against distance as SVG");
+  app.add_option("--noise", o.noise,
+                 "Read every stop through the sensor model with this noise per reading: dB "
+                 "(standard deviation) or \"auto\" (a survey's own within-spot figure); "
+                 "overrides the files' sensor.noise_db and gives sets without a sensor one "
+                 "(whose other keys keep their defaults: gaussian, 1 reading of 100 ms)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -98,6 +98,29 @@ std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& ro
   return map;
 }
 
+/// The set's sensor: the file's, with the set's own keys over it, and --noise over both; null
+/// when neither the file, the set nor the command line names one.
+std::shared_ptr<const sensor::SensorModel> read_sensor(
+    const ConfigNode& set, const std::optional<sensor::SensorConfig>& file_sensor,
+    const std::string& noise_override, const field::Field& field,
+    const std::filesystem::path& file) {
+  std::optional<sensor::SensorConfig> config = file_sensor;
+  if (set.has("sensor")) {
+    config =
+        sensor::parse_sensor_config(set.child("sensor"), config.value_or(sensor::SensorConfig{}));
+  }
+  if (!noise_override.empty()) {
+    if (!config) config = sensor::SensorConfig{};
+    sensor::apply_noise_override(*config, noise_override);
+  }
+  if (!config) return nullptr;
+  const std::string prefix = set.has("sensor") ? set.path() + ".sensor" : std::string("sensor");
+  const bool from_command_line = !noise_override.empty();
+  return std::make_shared<const sensor::SensorModel>(
+      *config, field, from_command_line ? std::string("command line") : file.string(),
+      from_command_line ? std::string("--noise") : prefix + ".noise_db", prefix + ".model");
+}
+
 }  // namespace
 
 MoverFactory movers_for(const ExperimentSet& set) {
@@ -116,14 +139,16 @@ field::FieldPtr field_from_argument(const std::string& argument) {
 }
 
 ExperimentFile load_experiment(const std::filesystem::path& file,
-                               const field::FieldPtr& field_override) {
-  return parse_experiment(ConfigNode::load_file(file), file, field_override);
+                               const ExperimentOverrides& overrides) {
+  return parse_experiment(ConfigNode::load_file(file), file, overrides);
 }
 
 ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::path& file,
-                                const field::FieldPtr& field_override) {
+                                const ExperimentOverrides& overrides) {
+  const field::FieldPtr& field_override = overrides.field;
   root.reject_unknown_keys({"title", "field", "runs", "seed", "success_tolerance_db",
-                            "rssi_resolution_db", "defaults", "obstacles", "planning", "sets"});
+                            "rssi_resolution_db", "sensor", "robot_speed_mm_s", "defaults",
+                            "obstacles", "planning", "sets"});
   ExperimentFile out;
   out.path = file;
   out.title = root.string("title", file.filename().string());
@@ -145,6 +170,9 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
   const auto seed = static_cast<std::uint64_t>(root.integer("seed", 1, 0, INT64_MAX));
   const double tolerance = root.number("success_tolerance_db", 0.5, 0.0, 1000.0);
   const double resolution = root.number("rssi_resolution_db", 0.0, 0.0, 100.0);
+  const double speed = root.number("robot_speed_mm_s", 200.0, 1.0, 10000.0);
+  std::optional<sensor::SensorConfig> file_sensor;
+  if (root.has("sensor")) file_sensor = sensor::parse_sensor_config(root.child("sensor"));
 
   std::vector<ConfigNode> layers_tail;
   if (root.has("defaults")) {
@@ -159,9 +187,9 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
   std::set<int> ids;
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const ConfigNode& node = sets[i];
-    reject_unknown(node,
-                   with_params({"set", "label", "runs", "seed", "success_tolerance_db",
-                                "rssi_resolution_db", "paper", "obstacle_strategy", "planning"}));
+    reject_unknown(node, with_params({"set", "label", "runs", "seed", "success_tolerance_db",
+                                      "rssi_resolution_db", "sensor", "robot_speed_mm_s", "paper",
+                                      "obstacle_strategy", "planning"}));
     ExperimentSet set;
     set.id = static_cast<int>(node.integer("set", static_cast<std::int64_t>(i + 1), 0, 1000000));
     if (!ids.insert(set.id).second) node.fail("set", "set number used twice in this file");
@@ -175,6 +203,8 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
     set.success_tolerance_db = node.number("success_tolerance_db", tolerance, 0.0, 1000.0);
     set.rssi_resolution_db = node.number("rssi_resolution_db", resolution, 0.0, 100.0);
     if (node.has("paper")) set.paper = read_paper(node.child("paper"));
+    set.robot_speed_mm_s = node.number("robot_speed_mm_s", speed, 1.0, 10000.0);
+    set.sensor = read_sensor(node, file_sensor, overrides.noise, *out.field, file);
     if (!out.obstacles) {
       for (const char* key : {"obstacle_strategy", "planning"}) {
         if (node.has(key)) node.fail(key, "needs obstacles: the file has no \"obstacles\"");

@@ -25,10 +25,13 @@ pso::Box search_box(const field::Field& f) {
 }
 
 RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
-                           std::unique_ptr<Mover> mover, double rssi_resolution_db)
+                           std::unique_ptr<Mover> mover, double rssi_resolution_db,
+                           const sensor::SensorModel* sensor, double robot_speed_mm_s)
     : field_(field),
       grid_(dynamic_cast<const field::GridField*>(&field)),
       resolution_db_(rssi_resolution_db),
+      sensor_(sensor),
+      speed_mm_s_(robot_speed_mm_s),
       engine_(params, search_box(field), 0),
       mover_(mover ? std::move(mover) : std::make_unique<IdealMover>()),
       ideal_(dynamic_cast<const IdealMover*>(mover_.get()) != nullptr) {
@@ -36,7 +39,7 @@ RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
   targets_.resize(n);
   outcome_.executed.resize(n);
   outcome_.distance_mm.resize(n);
-  if (ideal_ && grid_ != nullptr && LaneRunner::applies(params)) {
+  if (ideal_ && sensor_ == nullptr && grid_ != nullptr && LaneRunner::applies(params)) {
     lanes_ = std::make_unique<LaneRunner>(params, *grid_, resolution_db_);
   }
 }
@@ -57,7 +60,13 @@ void RunWorkspace::run_batch(std::uint64_t set_seed, int begin, int end, RunResu
   const int count = end - begin;
   lanes_->run(seeds_.data(), count, results);
   for (int i = 0; i < count; ++i) {
-    if (results[i].samples < 0) results[i] = run(seeds_[static_cast<std::size_t>(i)]);
+    if (results[i].samples < 0) {
+      results[i] = run(seeds_[static_cast<std::size_t>(i)]);
+    } else {
+      // The lanes run PSO variants only: their estimate of the source is Gbest's position.
+      results[i].estimate_mm = results[i].gbest_mm;
+      judge(results[i]);
+    }
   }
 }
 
@@ -66,14 +75,22 @@ double RunWorkspace::reading(const Eigen::Vector2d& p) const {
   return round_reading(grid_ ? grid_->interpolate(p) : field_.rssi_dbm(p), resolution_db_);
 }
 
+double RunWorkspace::stop_reading(int k, const Eigen::Vector2d& p) const {
+  if (sensor_ == nullptr) return reading(p);
+  const sensor::ReadingKey key{run_seed_, static_cast<std::uint32_t>(k + 1),
+                               static_cast<std::uint32_t>(engine_.iteration()), 0};
+  return round_reading(sensor_->measure(field_.rssi_dbm(p), key).rssi_dbm, resolution_db_);
+}
+
 RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
   engine_.restart(seed);
+  run_seed_ = seed;
   RunResult result;
   // Ideal robots and no pictures: the engine's fast path, the same numbers as the loop below
   // (tests/experiment/fast_path_test.cpp checks every variant and topology). It hands over
   // to the loop only on a non-finite reading, with the placement done.
   bool placed = false;
-  if (ideal_ && trace == nullptr) {
+  if (ideal_ && trace == nullptr && sensor_ == nullptr) {
     placed = true;
     if (run_ideal(result)) return finish(result);
   }
@@ -120,9 +137,10 @@ void RunWorkspace::run_with_mover(std::uint64_t seed, RunTrace* trace, bool plac
         trace->paths[k].push_back(targets_[k]);
         trace->routes[k].push_back(targets_[k]);
       }
-      engine_.tell(k, targets_[k], -reading(targets_[k]));
+      engine_.tell(k, targets_[k], -stop_reading(k, targets_[k]));
     }
     result.samples = n;
+    if (sensor_) result.duration_s = sensor_->stop_seconds();
     if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
   }
 
@@ -136,9 +154,11 @@ void RunWorkspace::run_with_mover(std::uint64_t seed, RunTrace* trace, bool plac
     mover_->move(MoveRequest{engine_.iteration(), &engine_.positions(), &engine_.targets(), active},
                  field_, outcome_);
     result.samples += outcome_.extra_samples;
+    double slowest_mm = 0.0;  // the robots drive at once: the iteration lasts the longest drive
     active.for_each([&](int k) {
       const Eigen::Vector2d& at = outcome_.executed[k];
       result.total_distance_mm += outcome_.distance_mm[k];
+      slowest_mm = std::max(slowest_mm, outcome_.distance_mm[k]);
       ++result.samples;
       if (trace) {
         trace->paths[k].push_back(at);
@@ -150,8 +170,13 @@ void RunWorkspace::run_with_mover(std::uint64_t seed, RunTrace* trace, bool plac
           route.push_back(at);
         }
       }
-      engine_.tell(k, at, -reading(at));
+      engine_.tell(k, at, -stop_reading(k, at));
     });
+    if (sensor_) {
+      // A walk's own stops (Bug 1) lie on its robot's way, taken one after another.
+      result.duration_s +=
+          slowest_mm / speed_mm_s_ + sensor_->stop_seconds() * (1 + outcome_.extra_samples);
+    }
     if (trace) trace->gbest_db.push_back(engine_.gbest_cost());
   }
 }
@@ -161,7 +186,15 @@ RunResult RunWorkspace::finish(RunResult& result) const {
   result.gbest_mm = engine_.gbest_position();
   result.iterations = engine_.completed_iterations();
   result.stop = engine_.stop_reason();
+  result.estimate_mm = engine_.source_estimate();
+  judge(result);
+  if (sensor_) result.readings = static_cast<long>(result.samples) * sensor_->config().readings;
   return result;
+}
+
+void RunWorkspace::judge(RunResult& result) const {
+  result.field_at_estimate_dbm = field_.rssi_dbm(result.estimate_mm);
+  result.estimate_error_mm = (result.estimate_mm - field_.argmax_mm()).norm();
 }
 
 MoverFactory ideal_movers() {
@@ -189,7 +222,8 @@ std::vector<RunResult> run_many(const pso::Params& params, const field::Field& f
   std::condition_variable finished;
   int workers_left = threads;
   const auto work = [&] {
-    RunWorkspace ws(params, field, movers(), options.rssi_resolution_db);
+    RunWorkspace ws(params, field, movers(), options.rssi_resolution_db, options.sensor.get(),
+                    options.robot_speed_mm_s);
     for (;;) {
       const int begin = next.fetch_add(kChunk);
       if (begin >= runs) break;
@@ -233,14 +267,27 @@ SetSummary summarise(const std::vector<RunResult>& results, const field::Field& 
   if (results.empty()) return s;
   const double n = static_cast<double>(results.size());
   const double reference_db = -field.max_dbm();
-  double gbest = 0.0, iterations = 0.0, distance = 0.0, samples = 0.0;
-  int successes = 0;
+  double gbest = 0.0, iterations = 0.0, distance = 0.0, samples = 0.0, error = 0.0;
+  double readings = 0.0, duration = 0.0;
+  int successes = 0, gbest_successes = 0;
+  bool measured = true;
   for (const auto& r : results) {
     gbest += r.gbest_db;
     iterations += r.iterations;
     distance += r.total_distance_mm;
     samples += r.samples;
-    if (r.gbest_db <= reference_db + tolerance_db) ++successes;
+    error += r.estimate_error_mm;
+    measured = measured && r.readings >= 0;
+    readings += static_cast<double>(r.readings);
+    duration += r.duration_s;
+    if (r.gbest_db <= reference_db + tolerance_db) ++gbest_successes;
+    if (r.field_at_estimate_dbm >= field.max_dbm() - tolerance_db) ++successes;
+  }
+  s.gbest_success_rate = gbest_successes / n;
+  s.avg_estimate_error_mm = error / n;
+  if (measured) {
+    s.avg_readings = readings / n;
+    s.avg_duration_s = duration / n;
   }
   s.avg_gbest_db = gbest / n;
   s.avg_iterations = iterations / n;

@@ -30,6 +30,33 @@ SurveySpots average_repeats(const SurveySamples& samples) {
   return spots;
 }
 
+ReadingNoise reading_noise_of(const SurveySamples& samples) {
+  std::map<std::pair<double, double>, std::vector<double>> by_spot;
+  for (std::size_t i = 0; i < samples.positions_mm.size(); ++i) {
+    by_spot[{samples.positions_mm[i].x(), samples.positions_mm[i].y()}].push_back(
+        samples.rssi_dbm[i]);
+  }
+  ReadingNoise noise;
+  double squares = 0.0;
+  int degrees = 0;
+  for (const auto& [spot, readings] : by_spot) {
+    const auto n = static_cast<int>(readings.size());
+    if (n < 2) continue;
+    const double mean = std::accumulate(readings.begin(), readings.end(), 0.0) / n;
+    // A residual from its own spot's mean is smaller than the reading's noise by sqrt((n-1)/n).
+    const double scale = std::sqrt(static_cast<double>(n) / (n - 1));
+    for (const double r : readings) {
+      squares += (r - mean) * (r - mean);
+      noise.residuals_db.push_back((r - mean) * scale);
+    }
+    degrees += n - 1;
+    ++noise.spots;
+    noise.readings += n;
+  }
+  if (degrees > 0) noise.sd_db = std::sqrt(squares / degrees);
+  return noise;
+}
+
 struct SpotInterpolator::Impl {
   SurveySpots spots;
   SurveyOptions options;
@@ -171,7 +198,19 @@ std::string method_name(Interpolation m) {
 
 }  // namespace
 
+namespace {
+FieldPtr survey_grid(const SurveySamples& samples, const SurveyOptions& options);
+}  // namespace
+
 FieldPtr survey_field(const SurveySamples& samples, const SurveyOptions& options) {
+  auto field = std::const_pointer_cast<Field>(survey_grid(samples, options));
+  auto noise = std::make_shared<ReadingNoise>(reading_noise_of(samples));
+  if (noise->spots > 0) static_cast<GridField&>(*field).set_reading_noise(std::move(noise));
+  return field;
+}
+
+namespace {
+FieldPtr survey_grid(const SurveySamples& samples, const SurveyOptions& options) {
   SurveySpots spots = average_repeats(samples);
   const std::string name = std::filesystem::path(samples.source).filename().string();
   const std::string counts = std::to_string(samples.rssi_dbm.size()) + " samples, " +
@@ -198,6 +237,7 @@ FieldPtr survey_field(const SurveySamples& samples, const SurveyOptions& options
                             " on a " + std::to_string(g.nx) + "x" + std::to_string(g.ny) + " grid)";
   return std::make_shared<GridField>(g, std::move(values), std::move(description));
 }
+}  // namespace
 
 FieldPtr load_survey(const std::filesystem::path& file, const SurveyOptions& options) {
   return survey_field(read_survey_csv(file), options);

@@ -406,6 +406,26 @@ double GpModel::mean_at(const Eigen::Vector2d& p) const {
   return s;
 }
 
+double GpModel::sample_mean(int i) const {
+  update_weights();
+  return ys_[static_cast<std::size_t>(i)] - hyper_.noise_var * alpha_[static_cast<std::size_t>(i)];
+}
+
+int GpModel::best_sample() const {
+  update_weights();
+  int best = -1;
+  double best_mean = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < size(); ++i) {
+    const double m =
+        ys_[static_cast<std::size_t>(i)] - hyper_.noise_var * alpha_[static_cast<std::size_t>(i)];
+    if (m > best_mean) {
+      best_mean = m;
+      best = i;
+    }
+  }
+  return best;
+}
+
 double GpModel::mean_from_kernels(const double* k) const {
   update_weights();  // the same sum as mean_at(), term by term
   double s = hyper_.mean;

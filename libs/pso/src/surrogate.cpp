@@ -180,6 +180,12 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
   return true;
 }
 
+SurrogatePlanner::ModelBest SurrogatePlanner::model_best() const {
+  const int i = model_.best_sample();
+  if (i < 0) return {};
+  return {model_.sample_positions()[static_cast<std::size_t>(i)], model_.sample_mean(i)};
+}
+
 std::vector<Eigen::Vector2d> SurrogatePlanner::refine_seeds(const Eigen::Vector2d& best_pos,
                                                             int count) const {
   // The best reading, then, while fewer than `count`, the best reading over kRegionMm from every

@@ -39,6 +39,11 @@ std::string summary(const field::Field& f, double step_mm) {
              b.max_y_mm);
   out << fmt("max: %.2f dBm at (%.1f, %.1f) mm\n", f.max_dbm(), f.argmax_mm().x(),
              f.argmax_mm().y());
+  // What sensor.noise_db "auto" takes: how much two readings at one spot differ.
+  if (const field::ReadingNoise* noise = f.reading_noise()) {
+    out << fmt("reading noise: %.2f dB (", noise->sd_db) << noise->spots
+        << " spots with repeated readings, " << noise->readings << " readings)\n";
+  }
   const auto maxima = field::find_local_maxima(f, step_mm);
   out << "local maxima (" << step_mm << " mm grid): " << maxima.size() << "; strongest:";
   for (std::size_t i = 0; i < maxima.size() && i < 8; ++i) {

@@ -54,21 +54,46 @@ XbeeRssiSettings parse_xbee(const ConfigNode& node, const world::World& world) {
 RssiServiceConfig default_config() {
   RssiServiceConfig c;
   c.world = world::default_world();
+  c.sensor_model =
+      std::make_shared<const sensor::SensorModel>(c.sensor, *c.world.field, "defaults");
   return c;
 }
 
+namespace {
+
+/// The "sensor" object, or the service's older top-level keys for the same things (one or the
+/// other: both would leave it unclear which one counts).
+sensor::SensorConfig parse_sensor(const ConfigNode& root) {
+  static constexpr std::string_view kAliases[] = {"noise_db", "samples", "quantize_dbm"};
+  sensor::SensorConfig s;
+  if (root.has("sensor")) {
+    for (const auto alias : kAliases) {
+      if (root.has(alias)) {
+        root.fail(alias, "is an alias of a key of \"sensor\"; give the sensor object or the alias");
+      }
+    }
+    return sensor::parse_sensor_config(root.child("sensor"));
+  }
+  sensor::parse_noise_value(root, "noise_db", s);
+  s.readings = static_cast<int>(root.integer("samples", 1, 1, 1000));
+  s.quantize_dbm = root.boolean("quantize_dbm", false);
+  return s;
+}
+
+}  // namespace
+
 RssiServiceConfig parse_config(const ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "noise_db", "samples", "quantize_dbm", "seed", "xbee",
-                            "world", "run_id", "domain"});
+  root.reject_unknown_keys({"backend", "sensor", "noise_db", "samples", "quantize_dbm", "seed",
+                            "xbee", "world", "run_id", "domain"});
   RssiServiceConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   c.backend = root.string("backend", std::string("sim"));
   bool known = false;
   for (const auto& b : known_backends()) known = known || b == c.backend;
   if (!known) root.fail("backend", "unknown backend (known: sim, xbee)");
-  c.noise_db = root.number("noise_db", 0.0, 0.0, 100.0);
-  c.samples = static_cast<int>(root.integer("samples", 1, 1, 1000));
-  c.quantize_dbm = root.boolean("quantize_dbm", false);
+  c.sensor = parse_sensor(root);
+  c.sensor_model =
+      std::make_shared<const sensor::SensorModel>(c.sensor, *c.world.field, root.source());
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
   c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
   c.run_id = root.string("run_id", std::string());

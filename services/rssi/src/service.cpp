@@ -104,10 +104,10 @@ void RssiService::Impl::log_start() const {
         context_.participant_options.domain_id);
   } else {
     log->info(
-        "sampling arrivals of {} robot(s) on {} ({} backend, {} reading(s) per sample, noise "
-        "{} dB{}) on domain {}",
+        "sampling arrivals of {} robot(s) on {} ({} backend, sensor: {}; {:.2f} dB a reading) "
+        "on domain {}",
         config_.world.robots.size(), config_.world.field->describe(), source_->name(),
-        config_.samples, config_.noise_db, config_.quantize_dbm ? ", whole dBm" : "",
+        sensor::describe(config_.sensor), config_.sensor_model->noise_db(),
         context_.participant_options.domain_id);
   }
 }

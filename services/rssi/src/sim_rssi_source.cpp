@@ -1,20 +1,18 @@
-// The sim backend: the world's field at the executed position, with optional Gaussian noise per
-// raw reading and XBee-like rounding to whole dBm. The noise rng is seeded per (robot, iteration,
-// walk point), so the sample does not depend on the order requests come in or on restarts.
+// The sim backend: the world's field at the executed position, read through the sensor model
+// (libs/sensor, the one swarm-experiment uses): noise per reading, readings averaged after outlier
+// rejection, whole dBm. Seeded per (run, robot, iteration, walk point), so the sample does not
+// depend on the order requests come in or on restarts.
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include "swarm/core/error.hpp"
-#include "swarm/core/random.hpp"
+#include "swarm/pso/random.hpp"
 #include "swarm/rssi/rssi_source.hpp"
 #include "swarm/rssi/xbee_rssi_source.hpp"
 
 namespace swarm::rssi {
 namespace {
-
-using swarm::core::splitmix64;
 
 class SimRssiSource : public RssiSource {
  public:
@@ -54,28 +52,16 @@ class MixedRssiSource : public RssiSource {
 }  // namespace
 
 Measurement simulate_measurement(const RssiServiceConfig& config, const MeasureRequest& request) {
-  std::uint64_t seed = splitmix64(
-      splitmix64(splitmix64(config.world.seed ^ splitmix64(config.seed)) ^ request.robot_id) ^
-      request.iteration);
-  if (request.walk_point > 0) seed = splitmix64(seed ^ request.walk_point);  // a walk's own stops
-  std::mt19937_64 rng(seed);
-  const double truth = config.world.field->rssi_dbm(request.position_mm);
-  std::vector<double> readings(static_cast<std::size_t>(config.samples));
-  double sum = 0.0;
-  for (auto& reading : readings) {
-    reading =
-        config.noise_db > 0 ? truth + config.noise_db * swarm::core::standard_normal(rng) : truth;
-    if (config.quantize_dbm) reading = std::round(reading);
-    sum += reading;
-  }
+  const sensor::ReadingKey key{swarm::pso::run_seed(config.world.seed, config.seed),
+                               request.robot_id, request.iteration, request.walk_point};
+  const auto stop =
+      config.sensor_model->measure(config.world.field->rssi_dbm(request.position_mm), key);
   Measurement m;
   m.ok = true;
-  m.rssi_dbm = sum / static_cast<double>(readings.size());
-  double squares = 0.0;
-  for (const double r : readings) squares += (r - m.rssi_dbm) * (r - m.rssi_dbm);
-  m.sample_count = static_cast<std::uint16_t>(readings.size());
-  m.rejected_count = 0;
-  m.spread_db = std::sqrt(squares / static_cast<double>(readings.size()));
+  m.rssi_dbm = stop.rssi_dbm;
+  m.sample_count = static_cast<std::uint16_t>(stop.kept);
+  m.rejected_count = static_cast<std::uint16_t>(stop.rejected);
+  m.spread_db = stop.spread_db;
   return m;
 }
 

@@ -16,6 +16,7 @@
 
 #include "swarm/devices/frame_port.hpp"
 #include "swarm/devices/log.hpp"
+#include "swarm/sensor/outliers.hpp"
 
 namespace swarm {
 class ConfigNode;
@@ -36,15 +37,9 @@ struct RssiConfig {
 ///  "request_timeout_s": 5, "outlier": {"mad_k": 3, "min_db": 3}}; throws InputError.
 RssiConfig parse_rssi_config(const ConfigNode& node);
 
-struct RssiSummary {
-  double mean_dbm = 0.0;    // mean of the kept readings
-  double median_dbm = 0.0;  // median of all readings
-  double spread_db = 0.0;   // standard deviation of the kept readings
-  int kept = 0;
-  int rejected = 0;
-};
-/// Outlier rejection; readings must not be empty.
-RssiSummary summarize_rssi(const std::vector<double>& readings_dbm, double mad_k, double min_db);
+// The outlier rejection is the sensor library's, shared with the simulated sensor.
+using swarm::sensor::RssiSummary;
+using swarm::sensor::summarize_rssi;
 
 enum class RssiStatus {
   kOk,         // all N readings collected

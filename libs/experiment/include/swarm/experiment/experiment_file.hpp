@@ -26,6 +26,11 @@
 //                                             step, Algorithm 1; 2: Bug 1), an error without
 //              "planning": { ... }            point_clearance_mm, strategy1_max_tries,
 //                                             boundary_sample_spacing_mm, boundary_max_samples
+// The sensor (libs/sensor; without one every reading is the field's value), optional:
+//     "sensor": {"noise_db": 3.5 | "auto", "model": "gaussian" | "empirical", "readings": 1,
+//                "reading_interval_ms": 100, "quantize_dbm": true}   for every set; a set's own
+//                                             "sensor" overrides the keys it names
+//     "robot_speed_mm_s": 200                 the robots' speed for the duration (sim gateway's)
 // Robots are points (PlanningOptions::collision_avoidance = false), as in the paper's
 // simulations. Every problem is an InputError naming the file, the JSON path and the value.
 #include <cstdint>
@@ -41,6 +46,7 @@
 #include "swarm/planning/obstacle_map.hpp"
 #include "swarm/planning/problem.hpp"
 #include "swarm/pso/params.hpp"
+#include "swarm/sensor/sensor_model.hpp"
 
 namespace swarm::experiment {
 
@@ -66,6 +72,10 @@ struct ExperimentSet {
   /// The file's obstacle map with this set's options, validated and pre-processed once;
   /// null without obstacles.
   std::shared_ptr<const planning::PlanningProblem> planning;
+  /// The sensor every stop is read through, resolved against the file's field; null: none (the
+  /// field's value, the paper's simulations).
+  std::shared_ptr<const sensor::SensorModel> sensor;
+  double robot_speed_mm_s = 200.0;
 };
 
 struct ExperimentFile {
@@ -79,12 +89,17 @@ struct ExperimentFile {
 /// The movers of a set's runs: empty (ideal robots) without obstacles, ObstacleMovers with.
 MoverFactory movers_for(const ExperimentSet& set);
 
-/// Reads and checks a file. `field_override`, when given, replaces the file's field (the
-/// command line's --field).
+/// What the command line changes in a file.
+struct ExperimentOverrides {
+  field::FieldPtr field;  ///< --field: replaces the file's field
+  std::string noise;      ///< --noise DB|auto: every set's sensor noise (a sensor even if none)
+};
+
+/// Reads and checks a file.
 ExperimentFile load_experiment(const std::filesystem::path& file,
-                               const field::FieldPtr& field_override = nullptr);
+                               const ExperimentOverrides& overrides = {});
 ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::path& file,
-                                const field::FieldPtr& field_override = nullptr);
+                                const ExperimentOverrides& overrides = {});
 
 /// A field named on the command line: "default", a survey CSV, or a JSON file holding a field
 /// configuration ({"type": ...}).

@@ -13,6 +13,7 @@
 #include "swarm/field/field.hpp"
 #include "swarm/field/grid_field.hpp"
 #include "swarm/pso/engine.hpp"
+#include "swarm/sensor/sensor_model.hpp"
 
 namespace swarm::experiment {
 
@@ -30,8 +31,18 @@ struct RunResult {
   Eigen::Vector2d gbest_mm = Eigen::Vector2d::Zero();
   int iterations = 0;              ///< the paper's I: move iterations until termination
   double total_distance_mm = 0.0;  ///< the paper's TotalD: all robots' paths added up
-  int samples = 0;                 ///< RSSI readings (one per robot per iteration + extra)
+  int samples = 0;                 ///< RSSI stops (one per robot per iteration + extra)
   pso::StopReason stop = pso::StopReason::kRunning;
+  // Judged by the truth: where the search believes the source is (Engine::source_estimate()),
+  // the noise-free field there, and how far that is from the field's strongest spot.
+  Eigen::Vector2d estimate_mm = Eigen::Vector2d::Zero();
+  double field_at_estimate_dbm = 0.0;
+  double estimate_error_mm = 0.0;
+  /// With a sensor model: the readings taken (stops x readings per stop) and the simulated
+  /// duration (per iteration the slowest robot's travel at the robots' speed, plus the readings'
+  /// time); -1 on the fast path without one (not measured).
+  long readings = -1;
+  double duration_s = -1.0;
 };
 
 /// One run recorded for pictures: every robot's executed positions, and Gbest per iteration.
@@ -50,9 +61,13 @@ class LaneRunner;
 class RunWorkspace {
  public:
   /// rssi_resolution_db > 0 rounds every reading to a multiple of it (an XBee reports whole
-  /// dBm: 1); 0 reads the field exactly. mover == nullptr: ideal robots.
+  /// dBm: 1); 0 reads the field exactly. mover == nullptr: ideal robots. With a sensor model
+  /// (which must outlive the workspace), every stop is read through it, keyed by (run seed,
+  /// robot k + 1, iteration), as the rssi service's sim backend reads; runs then take the general
+  /// loop (no fast path, no lanes) and report readings and duration at robot_speed_mm_s.
   RunWorkspace(const pso::Params& params, const field::Field& field, std::unique_ptr<Mover> mover,
-               double rssi_resolution_db = 0.0);
+               double rssi_resolution_db = 0.0, const sensor::SensorModel* sensor = nullptr,
+               double robot_speed_mm_s = 200.0);
   ~RunWorkspace();
   /// One complete run; fills `trace` when given.
   RunResult run(std::uint64_t seed, RunTrace* trace = nullptr);
@@ -71,11 +86,19 @@ class RunWorkspace {
   void run_with_mover(std::uint64_t seed, RunTrace* trace, bool placed, RunResult& result);
   /// The field's reading at p, rounded to the resolution.
   double reading(const Eigen::Vector2d& p) const;
+  /// The reading of robot k's stop at p in the engine's current iteration: through the sensor
+  /// model when there is one, else reading(p).
+  double stop_reading(int k, const Eigen::Vector2d& p) const;
   RunResult finish(RunResult& result) const;
+  /// The noise-free field at result.estimate_mm and the estimate's distance from the maximum.
+  void judge(RunResult& result) const;
 
   const field::Field& field_;
   const field::GridField* grid_;  // field_ when it is a grid (no virtual call), else nullptr
   double resolution_db_ = 0.0;
+  const sensor::SensorModel* sensor_ = nullptr;
+  double speed_mm_s_ = 200.0;
+  std::uint64_t run_seed_ = 0;  // the current run's, for the sensor's keys
   pso::Engine engine_;
   std::unique_ptr<Mover> mover_;
   bool ideal_;                            // mover_ is an IdealMover: the fast path applies
@@ -95,9 +118,16 @@ struct SetSummary {
   double std_gbest_db = 0.0;  ///< sample standard deviation (n - 1)
   double avg_iterations = 0.0;
   double avg_total_distance_mm = 0.0;
-  double success_rate = 0.0;  ///< fraction of runs whose Gbest is within the tolerance of the max
+  /// Judged by the truth: the fraction of runs whose estimate lies where the noise-free field is
+  /// within the tolerance of its maximum.
+  double success_rate = 0.0;
+  /// The paper's criterion, a statement about the best reading: Gbest within the tolerance.
+  double gbest_success_rate = 0.0;
+  double avg_estimate_error_mm = 0.0;
   double avg_samples = 0.0;
-  double seconds = 0.0;  ///< wall time of the set
+  double avg_readings = -1.0;    ///< -1: not measured (no sensor model)
+  double avg_duration_s = -1.0;  ///< -1: not measured (no sensor model)
+  double seconds = 0.0;          ///< wall time of the set
 };
 
 struct RunOptions {
@@ -106,6 +136,9 @@ struct RunOptions {
   std::function<void(int, int)> progress;
   MoverFactory movers;              ///< empty: ideal movers
   double rssi_resolution_db = 0.0;  ///< see RunWorkspace
+  /// Every stop read through this sensor model (see RunWorkspace); null: the field's value.
+  std::shared_ptr<const sensor::SensorModel> sensor;
+  double robot_speed_mm_s = 200.0;  ///< for the duration, with a sensor model
 };
 
 /// `runs` runs of `params` on `field`, run r seeded with pso::run_seed(seed, r). The per-run
@@ -113,7 +146,8 @@ struct RunOptions {
 std::vector<RunResult> run_many(const pso::Params& params, const field::Field& field,
                                 std::uint64_t seed, int runs, const RunOptions& options = {});
 
-/// Statistics over runs; success means gbest_db <= -field.max_dbm() + tolerance_db.
+/// Statistics over runs; success means field_at_estimate_dbm >= field.max_dbm() - tolerance_db
+/// (gbest_success_rate: gbest_db <= -field.max_dbm() + tolerance_db).
 SetSummary summarise(const std::vector<RunResult>& results, const field::Field& field,
                      double tolerance_db, double seconds);
 

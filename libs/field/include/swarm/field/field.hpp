@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace swarm::field {
 
@@ -23,6 +24,17 @@ struct Bounds {
   }
 };
 
+/// How much two readings taken at the same spot differ, measured from a survey's repeated spots:
+/// the pooled within-spot standard deviation and the residuals behind it (reading minus its
+/// spot's mean, scaled by sqrt(n / (n - 1)) so that their spread is that standard deviation), which
+/// the empirical sensor model draws from (heavier tails than a Gaussian).
+struct ReadingNoise {
+  double sd_db = 0.0;
+  int spots = 0;     ///< spots with two or more readings
+  int readings = 0;  ///< readings at those spots
+  std::vector<double> residuals_db;
+};
+
 class Field {
  public:
   virtual ~Field() = default;
@@ -37,6 +49,9 @@ class Field {
   virtual Eigen::Vector2d argmax_mm() const = 0;
   /// One line for logs and recordings, e.g. "survey flat-ble-a1.csv (3945 samples, 812 spots)".
   virtual std::string describe() const = 0;
+  /// The measured reading noise of a survey field; null for a field that is a model (the default
+  /// map, eq. (1), synthetic maps): it has no repeated readings to tell.
+  virtual const ReadingNoise* reading_noise() const { return nullptr; }
 };
 
 using FieldPtr = std::shared_ptr<const Field>;

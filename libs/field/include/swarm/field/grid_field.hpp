@@ -79,6 +79,9 @@ class GridField final : public Field {
   double max_dbm() const override { return max_dbm_; }
   Eigen::Vector2d argmax_mm() const override { return argmax_mm_; }
   std::string describe() const override { return description_; }
+  const ReadingNoise* reading_noise() const override { return noise_.get(); }
+  /// Attaches the reading noise measured where the grid came from (a survey).
+  void set_reading_noise(std::shared_ptr<const ReadingNoise> noise) { noise_ = std::move(noise); }
 
   /// The same as rssi_dbm() but not virtual, for callers that hold a GridField.
   double interpolate(const Eigen::Vector2d& p_mm) const { return lookup()(p_mm); }
@@ -105,6 +108,7 @@ class GridField final : public Field {
   double max_fy_ = 0.0;
   double max_dbm_ = 0.0;
   Eigen::Vector2d argmax_mm_ = Eigen::Vector2d::Zero();
+  std::shared_ptr<const ReadingNoise> noise_;
 };
 
 }  // namespace swarm::field

@@ -39,6 +39,10 @@ struct SurveySpots {
 /// Spots come out sorted by (x, y).
 SurveySpots average_repeats(const SurveySamples& samples);
 
+/// The within-spot noise of a survey's readings (see ReadingNoise); sd_db is 0 and spots 0 when no
+/// position was measured twice.
+ReadingNoise reading_noise_of(const SurveySamples& samples);
+
 /// How scattered spots fill the regular grid.
 enum class Interpolation {
   /// Nadaraya-Watson Gaussian-kernel smoothing over the k nearest spots (default, see
@@ -94,7 +98,8 @@ struct InterpolationError {
 InterpolationError leave_one_out_error(const SurveySpots& spots, const SurveyOptions& options,
                                        double exclusion_radius_mm = 0.0);
 
-/// A regular-grid field over the samples' bounding box, filled from the averaged spots.
+/// A regular-grid field over the samples' bounding box, filled from the averaged spots; it carries
+/// the samples' reading_noise_of().
 FieldPtr survey_field(const SurveySamples& samples, const SurveyOptions& options = {});
 /// read_survey_csv() + survey_field().
 FieldPtr load_survey(const std::filesystem::path& file, const SurveyOptions& options = {});

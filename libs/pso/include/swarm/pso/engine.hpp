@@ -127,8 +127,8 @@ class Engine {
   const Eigen::Vector2d& gbest_position() const { return gbest_pos_; }
   /// Particle whose Pbest is the Gbest (-1 before the initial samples).
   int gbest_particle() const { return gbest_index_; }
-  /// Where the search believes the source is: the surrogate's model maximum; Gbest's position
-  /// for the PSO variants.
+  /// Where the search believes the source is: the surrogate's best-mean sample (see
+  /// SurrogatePlanner::model_best()); Gbest's position for the PSO variants.
   Eigen::Vector2d source_estimate() const;
   /// The surrogate variant's model (meaningful for that variant only).
   const GpModel& surrogate_model() const { return surrogate_.model(); }

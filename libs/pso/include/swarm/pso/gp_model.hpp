@@ -77,6 +77,13 @@ class GpModel {
   /// The model's maximum: the best grid mean refined by a pattern search on the mean, within
   /// the box. Meaningful once size() > 0.
   Eigen::Vector2d mean_argmax() const;
+  /// Posterior mean at sample i: its reading with the noise the model sees in it taken out,
+  /// y_i - noise_var * alpha_i (the identity K alpha = y - noise_var alpha - mean), so O(1)
+  /// after the weights.
+  double sample_mean(int i) const;
+  /// The sample with the highest posterior mean (-1 without samples): where the model, not one
+  /// lucky reading, puts the strongest spot it has measured. O(n) after the weights.
+  int best_sample() const;
 
   double kernel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// Log marginal likelihood of the samples `idx` under `h` (for the fit and the tests).

@@ -40,8 +40,17 @@ class SurrogatePlanner {
   /// reading's cost (Gbest).
   void plan(const std::vector<Eigen::Vector2d>& x, const Mask& lost, double best_cost,
             const Eigen::Vector2d& best_pos, std::vector<Eigen::Vector2d>& targets);
-  /// The model's maximum: the search's estimate of the source.
-  Eigen::Vector2d estimate() const { return model_.mean_argmax(); }
+  /// Where the model puts the strongest spot measured so far: the sample with the highest
+  /// posterior mean, and that mean. With noisy readings this is not the best reading (a lucky
+  /// one): the mean weighs every reading around it with the noise the model has fitted.
+  struct ModelBest {
+    Eigen::Vector2d position{0.0, 0.0};
+    double mean_dbm = 0.0;
+  };
+  /// Meaningful once the model has a sample.
+  ModelBest model_best() const;
+  /// The search's estimate of the source: model_best()'s position.
+  Eigen::Vector2d estimate() const { return model_best().position; }
   const GpModel& model() const { return model_; }
 
   /// What the last plan() chose for one particle (for the belief the optimizer publishes).

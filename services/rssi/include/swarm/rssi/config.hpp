@@ -2,12 +2,14 @@
 // Configuration of swarm-rssi (documented in rssi.example.json beside this service).
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "swarm/core/config.hpp"
 #include "swarm/devices/rssi_sampler.hpp"
 #include "swarm/devices/xbee_serial.hpp"
+#include "swarm/sensor/sensor_model.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::rssi {
@@ -30,11 +32,16 @@ struct XbeeRssiSettings {
 
 struct RssiServiceConfig {
   std::string backend = "sim";  ///< "sim" or "xbee"
-  double noise_db = 0.0;        ///< sim: std dev of Gaussian noise on each raw reading, dB
-  int samples = 1;              ///< raw readings averaged into one sample
-  bool quantize_dbm = false;    ///< sim: round each raw reading to whole dBm, like an XBee's DB
-  std::uint64_t seed = 0;       ///< mixed with world.seed, robot and iteration into the noise seed
-  XbeeRssiSettings xbee;        ///< xbee backend (required section when backend is "xbee")
+  /// sim: the sensor model ("sensor" object; the aliases noise_db, samples and quantize_dbm set
+  /// its noise_db, readings and quantize_dbm), the same model swarm-experiment reads with.
+  sensor::SensorConfig sensor;
+  /// The run's seed for the noise: world.seed is the experiment's set seed and this its run
+  /// index, so world seed S and seed r read as swarm-experiment's run r of seed S.
+  std::uint64_t seed = 0;
+  /// sensor resolved against the world's field ("auto" taken from its survey); built by
+  /// parse_config() and default_config(), shared by the backends.
+  std::shared_ptr<const sensor::SensorModel> sensor_model;
+  XbeeRssiSettings xbee;  ///< xbee backend (required section when backend is "xbee")
   int domain = 0;
   std::string run_id;
   world::World world;
