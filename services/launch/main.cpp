@@ -18,7 +18,7 @@ namespace {
 
 /// What the command line asks for.
 struct CommandLine {
-  std::string file, manifest_file, host, run_id, secure_dir, survey, json_out;
+  std::string file, manifest_file, host, run_id, secure_dir, survey, json_out, noise;
   std::string
       check_profile;  ///< internal: only check that this profile makes a secured participant
   std::optional<std::uint64_t> seed;
@@ -49,6 +49,10 @@ void add_options(CLI::App& app, CommandLine& c) {
          "the survey's bounds")
       ->check(CLI::ExistingFile);
   app.add_option("--seed", c.seed, "the run's seed (overrides the launch file's world.seed)");
+  app.add_option("--noise", c.noise,
+                 "the sim rssi sensor's noise per reading for this run: dB (standard deviation) or "
+                 "\"auto\" (the survey's own within-spot figure); overrides the rssi service's "
+                 "sensor.noise_db");
   app.add_option("--json", c.json_out, "write the result as JSON to this file");
   app.add_option(
          "--domain", c.domain,
@@ -124,6 +128,7 @@ int launch(const CommandLine& c) {
   swarm::launch::LaunchOverrides overrides;
   if (!c.survey.empty()) overrides.survey = c.survey;
   overrides.seed = c.seed;
+  overrides.noise = c.noise;
   if (c.file.empty() && c.manifest_file.empty())
     swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
   if (!c.manifest_file.empty() && c.host.empty())

@@ -1,12 +1,14 @@
-// With ideal simulated robots (no noise, exact arrival, point robots) and the same seed and
-// configuration, the closed loop over DDS must produce exactly the positions and Gbest values that
-// swarm-experiment computes in process.
+// With ideal simulated robots (exact arrival, point robots) and the same seed and configuration,
+// the closed loop over DDS must produce exactly the positions and Gbest values that
+// swarm-experiment computes in process: without measurement noise, and with it (the rssi service's
+// sim backend and the experiment read through the same sensor model with the same keys).
 #include <gtest/gtest.h>
 
 #include "swarm/experiment/runner.hpp"
 #include "swarm/field/synthetic.hpp"
 #include "swarm/pso/params_config.hpp"
 #include "swarm/pso/random.hpp"
+#include "swarm/sensor/sensor_model.hpp"
 #include "system/system_support.hpp"
 
 namespace {
@@ -17,6 +19,7 @@ struct Variant {
   std::string name;
   nlohmann::json pso;
   int robots;
+  nlohmann::json sensor = nullptr;  ///< the rssi service's and the experiment's; null: none
 };
 
 class Consistency : public ::testing::TestWithParam<Variant> {};
@@ -31,6 +34,7 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
   service(launch, "gateway")["config"]["sim"]["ideal"] = true;
   service(launch, "planner")["config"] = {{"strategy", "none"}, {"collision_avoidance", false}};
   service(launch, "optimizer")["config"]["pso"] = v.pso;
+  if (!v.sensor.is_null()) service(launch, "rssi")["config"]["sensor"] = v.sensor;
   auto run = run_launch(dir, launch, 30);
   ASSERT_EQ(run.exit_code, 0) << run.err;
 
@@ -39,7 +43,14 @@ TEST_P(Consistency, DdsLoopReproducesTheInProcessRunBitForBit) {
   const auto pso_node = swarm::ConfigNode::from_json(v.pso, "test");
   auto params = swarm::pso::params_from_config({pso_node}, swarm::experiment::search_box(*field));
   params.swarm_size = v.robots;
-  swarm::experiment::RunWorkspace workspace(params, *field, nullptr);
+  std::optional<swarm::sensor::SensorModel> sensor;
+  if (!v.sensor.is_null()) {
+    sensor.emplace(
+        swarm::sensor::parse_sensor_config(swarm::ConfigNode::from_json(v.sensor, "test")), *field,
+        "test");
+  }
+  swarm::experiment::RunWorkspace workspace(params, *field, nullptr, 0.0,
+                                            sensor ? &*sensor : nullptr);
   swarm::experiment::RunTrace trace;
   const auto expected = workspace.run(swarm::pso::run_seed(seed, 0), &trace);
 
@@ -87,7 +98,16 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{
             "Spso2011Ring12", {{"variant", "spso2011"}, {"topology", "ring"}, {"v_max", 500}}, 12},
         // Not PSO: the Gaussian-process surrogate, through the same engine calls.
-        Variant{"Surrogate", {{"variant", "surrogate"}, {"v_max", 500}}, 5}),
+        Variant{"Surrogate", {{"variant", "surrogate"}, {"v_max", 500}}, 5},
+        // Noisy readings, three a stop averaged after outlier rejection, whole dBm.
+        Variant{"InertiaSet2Noisy",
+                {{"variant", "inertia"}, {"w", 3}, {"v_max", 500}},
+                5,
+                {{"noise_db", 3.5}, {"readings", 3}, {"quantize_dbm", true}}},
+        Variant{"SurrogateNoisy",
+                {{"variant", "surrogate"}, {"v_max", 500}},
+                5,
+                {{"noise_db", 3.5}, {"readings", 3}, {"quantize_dbm", true}}}),
     [](const ::testing::TestParamInfo<Variant>& param) { return param.param.name; });
 
 }  // namespace

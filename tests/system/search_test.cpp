@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "swarm/field/survey.hpp"
 #include "system/system_support.hpp"
 
 namespace {
@@ -178,7 +179,7 @@ namespace {
 using namespace swarm::test;
 
 // The surrogate variant in the closed loop over DDS (sim backends) on the measured survey: the
-// optimizer service runs it like any PSO variant and reports the model's maximum beside Gbest.
+// optimizer service runs it like any PSO variant and reports the model's estimate beside Gbest.
 TEST(Search, SurrogateClosedLoopOnTheMeasuredFlatSurvey) {
   const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
   TempDir dir;
@@ -197,11 +198,72 @@ TEST(Search, SurrogateClosedLoopOnTheMeasuredFlatSurvey) {
   EXPECT_LE(gbest, field_max + 1e-9);
   EXPECT_GT(r["iterations"].get<int>(), 0);
   const std::string detail = r["termination_detail"].get<std::string>();
-  EXPECT_NE(detail.find("model maximum at"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("model's estimate at"), std::string::npos) << detail;
   std::printf(
       "flat-ble-a1 surrogate closed loop: Gbest %.2f dBm (field maximum %.2f dBm), %d "
       "iterations; %s\n",
       gbest, field_max, r["iterations"].get<int>(), detail.c_str());
+}
+
+}  // namespace
+
+namespace {
+
+using namespace swarm::test;
+
+// With the survey's own reading noise ("auto": 3.70 dB a reading on flat-ble-a1) the closed loop
+// reports what the true field says of its result: the noise-free field at the search's estimate,
+// the estimate's distance from the strongest spot, the readings taken and the simulated duration.
+TEST(Search, NoisyClosedLoopOnTheFlatIsJudgedByTheTrueField) {
+  const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
+  TempDir dir;
+  auto launch = default_launch();
+  launch["output_dir"] = dir.file("out");
+  service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
+  service(launch, "rssi")["config"]["sensor"] = {{"readings", 3}, {"reading_interval_ms", 100}};
+  const auto file = dir.write("launch.json", launch.dump(2));
+  ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--noise", "auto", "--seed", "1",
+                  "--json", dir.file("r.json"), "--domain", std::to_string(test_domain())},
+                 {}, dir.file("launch"));
+  ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
+  const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
+  ASSERT_TRUE(r["completed"].get<bool>());
+  const auto field = swarm::field::load_survey(survey);
+  const Eigen::Vector2d estimate(r["source_estimate_mm"][0].get<double>(),
+                                 r["source_estimate_mm"][1].get<double>());
+  EXPECT_DOUBLE_EQ(r["field_at_estimate_dbm"].get<double>(), field->rssi_dbm(estimate));
+  EXPECT_DOUBLE_EQ(r["estimate_error_mm"].get<double>(), (estimate - field->argmax_mm()).norm());
+  EXPECT_LE(r["field_at_estimate_dbm"].get<double>(), r["field_max_dbm"].get<double>());
+  // Every sample is 3 readings (kept + rejected), one per robot per iteration and placement.
+  const int iterations = r["iterations"].get<int>();
+  EXPECT_EQ(r["readings"].get<long>(), 3L * 5 * (iterations + 1));
+  // The sim clock's span plus 0.3 s of reading per stop.
+  EXPECT_GT(r["sim_duration_s"].get<double>(), 0.3 * (iterations + 1));
+  // Gbest is one reading: with 3.7 dB of noise on each, the best of hundreds lies above the
+  // strongest level of the noise-free field, which is why runs are judged by the field instead.
+  std::printf(
+      "flat-ble-a1 surrogate with the survey's noise: field %.2f dBm at the estimate (max %.2f, "
+      "%.0f mm away), Gbest %.2f dBm, %ld readings, %.0f s simulated\n",
+      r["field_at_estimate_dbm"].get<double>(), r["field_max_dbm"].get<double>(),
+      r["estimate_error_mm"].get<double>(), r["gbest_dbm"].get<double>(), r["readings"].get<long>(),
+      r["sim_duration_s"].get<double>());
+}
+
+TEST(Search, ABadNoiseIsRefusedBeforeAnythingStarts) {
+  TempDir dir;
+  auto launch = default_launch();
+  launch["output_dir"] = dir.file("out");
+  const auto file = dir.write("launch.json", launch.dump(2));
+  for (const auto& [noise, message] :
+       {std::pair<std::string, std::string>{"-2", "--noise: must be a number of dB"},
+        {"auto", "sensor.noise_db: \"auto\" needs a survey field"}}) {
+    ChildProcess p(
+        {bin("swarm-launch"), file, "--noise", noise, "--domain", std::to_string(test_domain())},
+        {}, dir.file("launch-" + noise));
+    EXPECT_EQ(p.wait(std::chrono::seconds(20)), 2) << p.err();
+    EXPECT_NE(p.err().find(message), std::string::npos) << p.err();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
 }  // namespace

@@ -365,9 +365,9 @@ void OptimizerCore::after_iteration(ClockReading now, Output& out) {
                                           dbm_of(engine_.gbest_cost()), g.x(), g.y())
                             : std::string("no Gbest (no sample was ever told)");
     if (engine_.params().variant == pso::Variant::kSurrogate && engine_.gbest_particle() >= 0) {
-      // The surrogate's own estimate of the source, beside the best reading.
+      // The surrogate's own estimate of the source (its best-mean sample), beside the best reading.
       const Eigen::Vector2d m = engine_.source_estimate();
-      gbest += fmt::format("; model maximum at ({:.0f}, {:.0f}) mm", m.x(), m.y());
+      gbest += fmt::format("; model's estimate at ({:.0f}, {:.0f}) mm", m.x(), m.y());
     }
     switch (engine_.stop_reason()) {
       case pso::StopReason::kStalled:

@@ -8,6 +8,8 @@
 #include "swarm/gateway/config.hpp"
 #include "swarm/optimizer/config.hpp"
 #include "swarm/planner/config.hpp"
+#include "swarm/rssi/config.hpp"
+#include "swarm/sensor/sensor_config.hpp"
 
 namespace swarm::launch {
 
@@ -39,15 +41,21 @@ std::string join(const std::vector<std::string>& items) {
 /// their own parsers: a bad search parameter (a barrier margin that is not positive, PSO
 /// parameters the swarm cannot use, planning options) is refused before anything starts, naming
 /// the launch file's field. The other services check their devices when they start.
+/// Service i's configuration as the launcher will write it, as a node whose errors name the
+/// launch file's field ("services[2].config.pso.w").
+ConfigNode preflight_config(const LaunchFile& launch, std::size_t i, const std::string& source) {
+  nlohmann::json doc = {{"services", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < i; ++k) doc["services"].push_back(nlohmann::json::object());
+  doc["services"].push_back(
+      {{"config", service_config(launch, launch.services[i], "preflight", 0)}});
+  return ConfigNode::from_json(doc, source).child("services").at(i).child("config");
+}
+
 void check_search_services(const LaunchFile& launch, const std::string& source) {
   for (std::size_t i = 0; i < launch.services.size(); ++i) {
     const ServiceEntry& s = launch.services[i];
     if (s.role != "optimizer" && s.role != "planner") continue;
-    nlohmann::json doc = {{"services", nlohmann::json::array()}};
-    for (std::size_t k = 0; k < i; ++k) doc["services"].push_back(nlohmann::json::object());
-    doc["services"].push_back({{"config", service_config(launch, s, "preflight", 0)}});
-    const ConfigNode config =
-        ConfigNode::from_json(doc, source).child("services").at(i).child("config");
+    const ConfigNode config = preflight_config(launch, i, source);
     if (s.role == "optimizer") {
       (void)swarm::optimizer::parse_config(config);
     } else {
@@ -70,6 +78,43 @@ double read_gateway_speed_mm_s(const LaunchFile& launch) {
     return c.backend == "sim" ? sim : std::min(sim, c.xbee.limits.max_speed_mm_s);
   } catch (const std::exception&) {
     return 0.0;
+  }
+}
+
+/// --noise: the rssi service's sensor.noise_db. Its older top-level keys move into the sensor
+/// object first (the service takes one or the other).
+void apply_noise(LaunchFile& launch, const std::string& noise) {
+  swarm::sensor::SensorConfig checked;
+  swarm::sensor::apply_noise_override(checked, noise);  // "--noise: must be ..." on a bad value
+  auto it = std::find_if(launch.services.begin(), launch.services.end(),
+                         [](const ServiceEntry& s) { return s.role == "rssi"; });
+  if (it == launch.services.end()) {
+    throw_input_error("command line", "--noise", "the launch file has no rssi service", noise);
+  }
+  nlohmann::json& c = it->config;
+  nlohmann::json sensor = c.contains("sensor") ? c["sensor"] : nlohmann::json::object();
+  for (const auto& [alias, key] : {std::pair<const char*, const char*>{"noise_db", "noise_db"},
+                                   {"samples", "readings"},
+                                   {"quantize_dbm", "quantize_dbm"}}) {
+    if (!c.contains(alias)) continue;
+    if (!sensor.contains(key)) sensor[key] = c[alias];
+    c.erase(alias);
+  }
+  sensor["noise_db"] =
+      checked.noise_auto ? nlohmann::json("auto") : nlohmann::json(checked.noise_db);
+  c["sensor"] = sensor;
+}
+
+/// Whether the rssi service senses the world's field in simulation, and its time per stop; its
+/// configuration is refused here (naming the launch file's field) before anything starts, like
+/// the search services' ("auto" noise on a field that is no survey, say).
+void read_sensing(LaunchFile& launch, const std::string& source) {
+  for (std::size_t i = 0; i < launch.services.size(); ++i) {
+    const ServiceEntry& s = launch.services[i];
+    if (s.role != "rssi") continue;
+    const auto config = swarm::rssi::parse_config(preflight_config(launch, i, source));
+    launch.sim_sensing = config.backend == "sim";
+    launch.stop_seconds = config.sensor_model->stop_seconds();
   }
 }
 
@@ -143,8 +188,10 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
     launch.services.push_back(std::move(e));
   }
   if (launch.services.empty()) root.fail("services", "must list at least one service");
+  if (!overrides.noise.empty()) apply_noise(launch, overrides.noise);
   launch.gateway_speed_mm_s = read_gateway_speed_mm_s(launch);
   check_search_services(launch, file.string());
+  read_sensing(launch, file.string());
   return launch;
 }
 

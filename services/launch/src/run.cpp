@@ -30,6 +30,11 @@ struct Observed {
   std::map<std::string, swarm::msg::ServiceHealth> health;  // by service name
   std::optional<swarm::msg::SwarmState> state;
   std::map<std::uint32_t, swarm::msg::RobotStatus> robots;
+  std::optional<swarm::msg::Belief> belief;  // the newest iteration's
+  /// Raw readings per sample (kept + rejected), by (robot, iteration, walk point): a sample heard
+  /// twice counts once.
+  std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint16_t>, long> readings;
+  std::optional<std::int64_t> first_sim_ns, last_sim_ns;  // the sim clock's ticks
 };
 
 std::string level_name(swarm::msg::HealthLevel l) {
@@ -115,6 +120,10 @@ nlohmann::json RunResult::to_json() const {
       {"distance_mm", distance_mm},
       {"wall_s", wall_s},
       {"field_max_dbm", field_max_dbm},
+      {"field_at_estimate_dbm", or_null(field_at_estimate_dbm)},
+      {"estimate_error_mm", or_null(estimate_error_mm)},
+      {"readings", or_null(readings)},
+      {"sim_duration_s", or_null(sim_duration_s)},
       {"lost_robots", lost},
       {"recording", recording.string()},
       {"trajectories_svg", trajectories_svg.string()},
@@ -138,6 +147,15 @@ std::string RunResult::summary() const {
         << "Gbest:            " << *gbest_dbm << " dBm (field maximum " << field_max_dbm
         << " dBm)\n"
         << "iterations:       " << *iterations << "\n";
+    if (field_at_estimate_dbm && estimate_error_mm) {
+      out << "truth:            " << *field_at_estimate_dbm << " dBm at the estimate, "
+          << *estimate_error_mm << " mm from the strongest spot\n";
+    }
+    if (readings) {
+      out << "readings:         " << *readings;
+      if (sim_duration_s) out << " in " << *sim_duration_s << " s simulated";
+      out << "\n";
+    }
   } else {
     out << "source estimate:  none (" << no_result_reason << ")\n";
   }
@@ -208,6 +226,30 @@ class LaunchSession {
               if (!ours(s.header())) return;
               std::lock_guard<std::mutex> lock(seen_.mutex);
               seen_.robots[s.robot_id()] = s;
+            }),
+        belief_reader_(
+            participant_, swarm::dds::topics::kBelief,
+            [this](const swarm::msg::Belief& b, const eprosima::fastdds::dds::SampleInfo&) {
+              if (!ours(b.header())) return;
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              if (!seen_.belief || b.iteration() >= seen_.belief->iteration()) seen_.belief = b;
+            }),
+        rssi_reader_(
+            participant_, swarm::dds::topics::kRssi,
+            [this](const swarm::msg::RssiSample& r, const eprosima::fastdds::dds::SampleInfo&) {
+              if (!ours(r.header())) return;
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              seen_.readings[{r.robot_id(), r.iteration(), r.walk_point()}] =
+                  r.sample_count() + r.rejected_count();
+            }),
+        clock_reader_(
+            participant_, swarm::dds::topics::kClock,
+            [this](const swarm::msg::ClockTick& t, const eprosima::fastdds::dds::SampleInfo&) {
+              if (!ours(t.header())) return;
+              std::lock_guard<std::mutex> lock(seen_.mutex);
+              if (!seen_.first_sim_ns) seen_.first_sim_ns = t.sim_time_ns();
+              seen_.last_sim_ns =
+                  std::max(seen_.last_sim_ns.value_or(t.sim_time_ns()), t.sim_time_ns());
             }),
         run_config_writer_(participant_, swarm::dds::topics::kRunConfig),
         supervisor_(supervisor_env(launch, options)),
@@ -531,8 +573,33 @@ class LaunchSession {
       for (const auto& p : seen_.state->particles()) {
         if (!p.alive()) result_.lost_robots.push_back(p.robot_id());
       }
+      // The search's own estimate of the source (the surrogate's is its model's, not Gbest).
+      if (seen_.belief) {
+        result_.source_estimate_mm =
+            Eigen::Vector2d(seen_.belief->estimate().x_mm(), seen_.belief->estimate().y_mm());
+      }
+      judge_by_truth();
     }
     for (const auto& [id, s] : seen_.robots) result_.distance_mm += s.total_distance_mm();
+  }
+
+  /// With simulated sensing the world's field is the truth: the field at the estimate, the
+  /// estimate's distance from its strongest spot, the readings taken and the simulated duration
+  /// (the sim clock's span, plus the readings' time, which the sim sensor does not spend: one
+  /// stop per iteration, robots reading at once). Caller holds seen_.mutex.
+  void judge_by_truth() {
+    if (!launch_.sim_sensing || !result_.source_estimate_mm) return;
+    const auto& field = *launch_.world.field;
+    result_.field_at_estimate_dbm = field.rssi_dbm(*result_.source_estimate_mm);
+    result_.estimate_error_mm = (*result_.source_estimate_mm - field.argmax_mm()).norm();
+    long readings = 0;
+    for (const auto& [key, n] : seen_.readings) readings += n;
+    result_.readings = readings;
+    if (seen_.first_sim_ns && result_.iterations) {
+      result_.sim_duration_s =
+          static_cast<double>(*seen_.last_sim_ns - *seen_.first_sim_ns) * 1e-9 +
+          (*result_.iterations + 1) * launch_.stop_seconds;
+    }
   }
 
   void draw_pictures() {
@@ -556,6 +623,9 @@ class LaunchSession {
   swarm::dds::Reader<swarm::msg::ServiceHealth> health_reader_;
   swarm::dds::Reader<swarm::msg::SwarmState> state_reader_;
   swarm::dds::Reader<swarm::msg::RobotStatus> status_reader_;
+  swarm::dds::Reader<swarm::msg::Belief> belief_reader_;
+  swarm::dds::Reader<swarm::msg::RssiSample> rssi_reader_;
+  swarm::dds::Reader<swarm::msg::ClockTick> clock_reader_;
   swarm::dds::Writer<swarm::msg::RunConfig> run_config_writer_;
   Supervisor supervisor_;
   std::optional<LauncherLease> lease_;  // a lab run's: declared after the participant it uses

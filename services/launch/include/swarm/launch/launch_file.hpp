@@ -43,6 +43,11 @@ struct LaunchFile {
   /// The gateway's top speed, read by its own parser once with the whole file: the optimizer
   /// times the plan's moves with it, also on a lab host whose part has no gateway. 0: untimed.
   double gateway_speed_mm_s = 0.0;
+  /// The rssi service reads the world's field through the sim sensor: the field is the truth the
+  /// run is judged by (field_at_estimate_dbm and estimate_error_mm in the result).
+  bool sim_sensing = false;
+  /// Simulated seconds one stop's readings take (the rssi service's sensor), for sim_duration_s.
+  double stop_seconds = 0.0;
 
   const ServiceEntry* find(const std::string& role) const;
 };
@@ -50,6 +55,8 @@ struct LaunchFile {
 struct LaunchOverrides {
   std::optional<std::filesystem::path> survey;  ///< search this survey instead of the world's field
   std::optional<std::uint64_t> seed;
+  /// --noise DB|auto: the rssi service's sensor.noise_db for this run ("": the file's).
+  std::string noise;
 };
 
 /// The roles this build knows and the backends of each.

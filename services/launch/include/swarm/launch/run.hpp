@@ -52,6 +52,11 @@ struct RunResult {
   double distance_mm = 0.0;      ///< all robots, as reported by the gateway
   double wall_s = 0.0;
   double field_max_dbm = 0.0;  ///< the field's strongest reading (the score reference)
+  // Judged by the truth, when the world knows its field (the rssi service senses it in
+  // simulation): the noise-free field at the estimate and the estimate's distance from the
+  // field's strongest spot; the raw readings taken; the search's simulated duration.
+  std::optional<double> field_at_estimate_dbm, estimate_error_mm, sim_duration_s;
+  std::optional<long> readings;
   std::vector<std::uint32_t> lost_robots;
   std::filesystem::path run_dir, recording, trajectories_svg, gbest_svg;
 
