@@ -10,6 +10,7 @@ add_library(swarm_experiment STATIC
   src/pictures.cpp
   src/advise.cpp
   src/advise_plot.cpp
+  src/noise_sweep.cpp
   src/cli.cpp)
 target_include_directories(swarm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_sensor swarm_planning swarm_core

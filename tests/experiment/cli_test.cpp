@@ -187,3 +187,27 @@ TEST(Cli, BadNoiseIsOneLineAndExitCode2) {
   EXPECT_EQ(in_file.err, "swarm-experiment: error: " + bad.string() +
                              ": sensor.readings: must be in [1, 1000] (got 0)\n");
 }
+
+TEST(Cli, TheNoiseSweepRunsEverySetAtEveryLevelAndDrawsIt) {
+  const auto json = temp_dir() / "sweep.json";
+  const auto svg = temp_dir() / "sweep.svg";
+  const Outcome o = run(kPaper +
+                        "paper-table1.json --set 2 --set 3 --runs 60 --noise-sweep 0,8 "
+                        "--plot " +
+                        svg.string() + " --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("Noise sweep:"), std::string::npos) << o.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(j.size(), 4u);  // sets 2 and 3 at 0 dB, then at 8 dB
+  EXPECT_EQ(j[0]["noise_db"], 0.0);
+  EXPECT_EQ(j[2]["noise_db"], 8.0);
+  EXPECT_EQ(j[0]["set"], j[2]["set"]);
+  // 8 dB a reading: Gbest is a lucky reading far from the source, the truth says so.
+  EXPECT_GT(j[0]["success_rate"].get<double>(), j[2]["success_rate"].get<double>());
+  const std::string picture = slurp(svg);
+  EXPECT_NE(picture.find("set 2: inertia w1=3 vmax=500"), std::string::npos);
+  EXPECT_NE(picture.find("set 3: inertia w1=4 vmax=500"), std::string::npos);
+  const Outcome bad = run(kPaper + "paper-table1.json --noise-sweep 0,-1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("--noise-sweep: must be a number of dB"), std::string::npos) << bad.err;
+}

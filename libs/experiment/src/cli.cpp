@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <list>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "swarm/core/error.hpp"
 #include "swarm/experiment/advise.hpp"
 #include "swarm/experiment/experiment_file.hpp"
+#include "swarm/experiment/noise_sweep.hpp"
 #include "swarm/experiment/pictures.hpp"
 #include "swarm/experiment/report.hpp"
 #include "swarm/experiment/runner.hpp"
@@ -49,6 +51,7 @@ struct Options {
   std::string advise;
   std::string plot_svg;
   std::string noise;
+  std::vector<std::string> noise_sweep;
 };
 
 std::vector<std::string> paper_files() {
@@ -149,33 +152,10 @@ int advise_field(const Options& o) {
   return 0;
 }
 
-int run(const Options& o) {
-  if (!o.export_field.empty()) return export_field(o);
-  if (!o.advise.empty()) return advise_field(o);
-  std::vector<std::string> names = o.files;
-  if (o.paper) {
-    const auto paper = paper_files();
-    names.insert(names.end(), paper.begin(), paper.end());
-  }
-  if (names.empty()) {
-    throw_input_error("command line", "", "name an experiment file, --paper or --export-field");
-  }
-  const field::FieldPtr override_field = o.field.empty() ? nullptr : field_from_argument(o.field);
-  std::vector<ExperimentFile> files;
-  for (const auto& name : names) {
-    files.push_back(load_experiment(name, {override_field, o.noise}));
-    for (auto& s : files.back().sets) {
-      if (o.runs) s.runs = *o.runs;
-      if (o.seed) s.seed = *o.seed;
-    }
-  }
-  if (o.picture_run < 0) throw_input_error("--picture-run", "", "must be >= 0");
-  // Pictures first: cheap, and a bad --picture-set is reported before the long runs.
-  if (!o.trajectories_svg.empty() || !o.gbest_svg.empty()) draw_pictures(o, files);
-
-  ProgressBar bar(o.progress || (!o.no_progress && isatty(STDERR_FILENO)));
+/// Every set of `files` (those --set names), each file's table printed as it finishes.
+std::vector<FileOutcome> run_sets(const Options& o, const std::vector<ExperimentFile>& files,
+                                  ProgressBar& bar) {
   std::vector<FileOutcome> outcomes;
-  const auto started = std::chrono::steady_clock::now();
   for (const auto& f : files) {
     FileOutcome fo{&f, {}};
     for (const auto& s : f.sets) {
@@ -201,6 +181,85 @@ int run(const Options& o) {
       outcomes.push_back(std::move(fo));
     }
   }
+  return outcomes;
+}
+
+std::vector<ExperimentFile> load_files(const Options& o, const std::vector<std::string>& names,
+                                       const field::FieldPtr& field, const std::string& noise) {
+  std::vector<ExperimentFile> files;
+  for (const auto& name : names) {
+    files.push_back(load_experiment(name, {field, noise}));
+    for (auto& s : files.back().sets) {
+      if (o.runs) s.runs = *o.runs;
+      if (o.seed) s.seed = *o.seed;
+    }
+  }
+  return files;
+}
+
+/// --noise-sweep: the sets at each level, then the sweep's table and picture.
+std::vector<FileOutcome> sweep_noise(const Options& o, const std::vector<std::string>& names,
+                                     const field::FieldPtr& field, ProgressBar& bar,
+                                     std::list<std::vector<ExperimentFile>>& keep) {
+  std::vector<FileOutcome> all;
+  std::vector<SweepSeries> series;
+  double tolerance = 0.5;
+  for (const auto& level : o.noise_sweep) {
+    keep.push_back(load_files(o, names, field, level));
+    std::size_t k = 0;
+    for (auto& fo : run_sets(o, keep.back(), bar)) {
+      for (const auto& so : fo.sets) {
+        if (k == series.size()) series.push_back({so.set->id, so.set->label, {}, {}});
+        series[k].noise_db.push_back(so.set->sensor->noise_db());
+        series[k].summary.push_back(so.summary);
+        tolerance = so.set->success_tolerance_db;
+        ++k;
+      }
+      all.push_back(std::move(fo));
+    }
+  }
+  print_sweep_table(std::cout, series, tolerance);
+  if (!o.plot_svg.empty()) {
+    const auto& f = keep.front().front();
+    const std::string field_name = f.field->describe();
+    save_sweep_svg(series, "Success against noise: " + field_name.substr(0, field_name.find(" (")),
+                   o.plot_svg);
+    std::cout << "wrote " << o.plot_svg << "\n";
+  }
+  return all;
+}
+
+int run(const Options& o) {
+  if (!o.export_field.empty()) return export_field(o);
+  if (!o.advise.empty()) return advise_field(o);
+  std::vector<std::string> names = o.files;
+  if (o.paper) {
+    const auto paper = paper_files();
+    names.insert(names.end(), paper.begin(), paper.end());
+  }
+  if (names.empty()) {
+    throw_input_error("command line", "", "name an experiment file, --paper or --export-field");
+  }
+  if (!o.noise_sweep.empty() && !o.noise.empty()) {
+    throw_input_error("command line", "--noise-sweep", "give --noise or --noise-sweep, not both");
+  }
+  if (o.picture_run < 0) throw_input_error("--picture-run", "", "must be >= 0");
+  const field::FieldPtr override_field = o.field.empty() ? nullptr : field_from_argument(o.field);
+  // Every level is checked before the first runs: a bad one is refused at once.
+  for (const auto& level : o.noise_sweep) {
+    sensor::SensorConfig checked;
+    sensor::apply_noise_override(checked, level, "--noise-sweep");
+  }
+  std::list<std::vector<ExperimentFile>> files;  // FileOutcome points into them
+  files.push_back(load_files(o, names, override_field, o.noise));
+  // Pictures first: cheap, and a bad --picture-set is reported before the long runs.
+  if (!o.trajectories_svg.empty() || !o.gbest_svg.empty()) draw_pictures(o, files.front());
+
+  ProgressBar bar(o.progress || (!o.no_progress && isatty(STDERR_FILENO)));
+  const auto started = std::chrono::steady_clock::now();
+  const std::vector<FileOutcome> outcomes = o.noise_sweep.empty()
+                                                ? run_sets(o, files.front(), bar)
+                                                : sweep_noise(o, names, override_field, bar, files);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   int sets = 0, runs = 0;
@@ -268,12 +327,19 @@ int run_cli(int argc, char** argv) {
                  "sweep of swarm size and each variant's main parameter (--runs each, default "
                  "200, same seeds), and prints them ranked by success rate with its 95 % "
                  "interval, avgI, distance and the Pareto front");
-  app.add_option("--plot", o.plot_svg, "With --advise: write success against distance as SVG");
+  app.add_option("--plot", o.plot_svg,
+                 "With --advise: write success against distance as SVG; with --noise-sweep: "
+                 "success against noise");
   app.add_option("--noise", o.noise,
                  "Read every stop through the sensor model with this noise per reading: dB "
                  "(standard deviation) or \"auto\" (a survey's own within-spot figure); "
                  "overrides the files' sensor.noise_db and gives sets without a sensor one "
                  "(whose other keys keep their defaults: gaussian, 1 reading of 100 ms)");
+  app.add_option("--noise-sweep", o.noise_sweep,
+                 "Run the sets at each of these noise levels (dB or \"auto\", comma-separated, "
+                 "e.g. 0,2,4,6,8) as --noise does, and print the success judged by the truth per "
+                 "set and level (--plot OUT.svg draws it)")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -30,7 +30,11 @@ void LineChart::add_series(std::string name, std::vector<double> y) {
 }
 
 std::string LineChart::svg() const {
-  constexpr double left = 70, right = 150, top = 36, bottom = 52;
+  constexpr double left = 70, top = 36, bottom = 52;
+  // The legend's column is as wide as its longest name (about 6.5 px a character at 11 px).
+  std::size_t longest = 0;
+  for (const auto& s : series_) longest = std::max(longest, s.name.size());
+  const double right = std::max(150.0, 40.0 + 6.5 * static_cast<double>(longest));
   const double pw = width_ - left - right, ph = height_ - top - bottom;
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   for (const auto& s : series_) {
