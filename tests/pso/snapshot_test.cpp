@@ -52,6 +52,12 @@ TEST(Snapshot, RingSpso2006RoundTripContinuesIdentically) {
   expect_same_continuation(Params::spso(Variant::kSpso2006, Topology::kRing));
 }
 
+TEST(Snapshot, ReMeasuringInertiaRoundTripContinuesIdentically) {
+  Params p = Params::inertia_weight(3.0);
+  p.remeasure = true;  // candidates waiting for their second reading are part of the state
+  expect_same_continuation(p);
+}
+
 TEST(Snapshot, ALargeRingSwarmRoundTripsWithMasksOfSeveralWords) {
   Params p = Params::spso(Variant::kSpso2006, Topology::kRing);
   p.swarm_size = 300;  // informant masks of 5 words; the lost robot sits in the fourth

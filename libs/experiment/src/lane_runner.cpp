@@ -370,7 +370,8 @@ bool LaneRunner::applies(const pso::Params& params) {
       params.variant == Variant::kOriginal || params.variant == Variant::kInertia ||
       params.variant == Variant::kConstriction || params.variant == Variant::kSpso2006 ||
       params.variant == Variant::kSpso2011;
-  return variant_ok && params.swarm_size <= kMaxN &&
+  // Re-measurement holds particles back per particle: the scalar path takes it.
+  return variant_ok && !params.remeasure && params.swarm_size <= kMaxN &&
          params.topology != pso::Topology::kAdaptiveRandom && __builtin_cpu_supports("avx2");
 }
 

@@ -55,6 +55,10 @@ Engine::Engine(const Params& params, const Box& box, std::uint64_t seed)
   target_.resize(n_);
   pcost_.resize(n_);
   cost_.resize(n_);
+  pbest_sum_.resize(n_);
+  pbest_count_.resize(n_);
+  candidate_pos_.resize(n_);
+  candidate_cost_.resize(n_);
   all_mask_ = Mask::first(n_);
   restart(seed);
 }
@@ -88,7 +92,12 @@ void Engine::initialise() {
     p_[k] = x;
     pcost_[k] = kInf;
     target_[k] = x;
+    pbest_sum_[k] = 0.0;
+    pbest_count_[k] = 0;
+    candidate_pos_[k] = x;
+    candidate_cost_[k] = kInf;
   }
+  confirming_ = Mask{};
   if (params_.topology == Topology::kAdaptiveRandom) {
     draw_random_links(n_, params_.informants, rng_, links_);
   } else {
@@ -134,9 +143,7 @@ void Engine::mark_lost(int k) {
   if (was_awaited && awaiting_mask_.none()) complete_iteration();
 }
 
-void Engine::complete_iteration() {
-  if (params_.variant == Variant::kSurrogate) surrogate_.add(x_, cost_, started_mask_);
-  // Gbest from all Pbests at once (lost particles' memory included); ties go to the lower index.
+bool Engine::update_gbest() {
   int best = -1;
   double best_cost = gbest_cost_;
   for (int k = 0; k < n_; ++k) {
@@ -145,12 +152,61 @@ void Engine::complete_iteration() {
       best = k;
     }
   }
-  const bool improved = best >= 0;
-  if (improved) {
-    gbest_cost_ = best_cost;
-    gbest_pos_ = p_[best];
-    gbest_index_ = best;
+  if (best < 0) return false;
+  gbest_cost_ = best_cost;
+  gbest_pos_ = p_[best];
+  gbest_index_ = best;
+  return true;
+}
+
+bool Engine::update_gbest_from_all() {
+  int best = -1;
+  for (int k = 0; k < n_; ++k) {
+    if (pcost_[k] < kInf && (best < 0 || pcost_[k] < pcost_[best])) best = k;
   }
+  if (best < 0) return false;
+  const bool improved = pcost_[best] < gbest_cost_;
+  gbest_cost_ = pcost_[best];
+  gbest_pos_ = p_[best];
+  gbest_index_ = best;
+  return improved;
+}
+
+void Engine::remeasure_pbest(int k, const Eigen::Vector2d& at, double cost) {
+  const auto take = [&](const Eigen::Vector2d& spot, double sum, int count) {
+    p_[k] = spot;
+    pbest_sum_[k] = sum;
+    pbest_count_[k] = count;
+    pcost_[k] = sum / count;
+  };
+  if (confirming_.test(k)) {
+    // The second reading of a candidate: the mean of the two must still beat the Pbest (the
+    // placement's first reading is its own candidate: averaged in whatever it says).
+    confirming_.reset(k);
+    const double sum = candidate_cost_[k] + cost;
+    if (pbest_count_[k] == 0 || sum / 2.0 < pcost_[k]) take(candidate_pos_[k], sum, 2);
+    return;
+  }
+  if (pbest_count_[k] > 0 && at == p_[k]) {  // back on its Pbest's spot: one more reading of it
+    take(at, pbest_sum_[k] + cost, pbest_count_[k] + 1);
+    return;
+  }
+  if (cost < pcost_[k] || pbest_count_[k] == 0) {
+    // Better than the Pbest, or the first reading: read it again before believing it. The
+    // placement's reading stands as the Pbest meanwhile, so Gbest is defined from the start.
+    if (pbest_count_[k] == 0) {
+      p_[k] = at;
+      pcost_[k] = cost;
+    }
+    candidate_pos_[k] = at;
+    candidate_cost_[k] = cost;
+    confirming_.set(k);
+  }
+}
+
+void Engine::complete_iteration() {
+  if (params_.variant == Variant::kSurrogate) surrogate_.add(x_, cost_, started_mask_);
+  const bool improved = params_.remeasure ? update_gbest_from_all() : update_gbest();
   completed_ = iteration_;
   if (iteration_ > 0) stall_ = improved ? 0 : stall_ + 1;
   if (stall_ >= params_.stall_iterations) {
@@ -191,6 +247,23 @@ int Engine::lbest_index(int k) const {
 }
 
 void Engine::compute_targets() {
+  // Re-measurement: a confirming particle stays where it read (its candidate) and keeps the
+  // velocity it came with for the iteration after.
+  thread_local std::vector<Eigen::Vector2d> held_v;
+  if (params_.remeasure) {
+    held_v.resize(static_cast<std::size_t>(n_));
+    confirming_.for_each([&](int k) { held_v[static_cast<std::size_t>(k)] = v_[k]; });
+  }
+  compute_swarm_targets();
+  if (params_.remeasure) {
+    confirming_.without(lost_mask_).for_each([&](int k) {
+      v_[k] = held_v[static_cast<std::size_t>(k)];
+      target_[k] = candidate_pos_[k];
+    });
+  }
+}
+
+void Engine::compute_swarm_targets() {
   // One loop per (variant, confinement), so the per-particle code has no branches on either.
   const bool clamp = params_.confinement == Confinement::kSpso;
   switch (params_.variant) {

@@ -260,6 +260,7 @@ std::string describe(const Params& p) {
       break;
   }
   out << " n=" << p.swarm_size << " vmax=" << p.v_max_mm << " " << to_string(p.topology);
+  if (p.remeasure) out << " remeasure";
   if (p.topology == Topology::kAdaptiveRandom) out << " K=" << p.informants;
   return out.str();
 }

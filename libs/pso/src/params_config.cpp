@@ -27,6 +27,10 @@ class Layers {
     const ConfigNode* node = with(key);
     return node ? node->number(key, std::nullopt, lo, hi) : first().number(key, fallback, lo, hi);
   }
+  bool boolean(std::string_view key, bool fallback) const {
+    const ConfigNode* node = with(key);
+    return node ? node->boolean(key, std::nullopt) : fallback;
+  }
   int integer(std::string_view key, std::optional<int> fallback, int lo, int hi) const {
     const ConfigNode* node = with(key);
     const ConfigNode& n = node ? *node : first();
@@ -92,6 +96,7 @@ const std::vector<std::string_view>& param_keys() {
                                                      "informants",
                                                      "v_max",
                                                      "confinement",
+                                                     "remeasure",
                                                      "stall_iterations",
                                                      "max_iterations",
                                                      "acquisition",
@@ -183,6 +188,11 @@ Params params_from_config(const std::vector<ConfigNode>& layers, const Box& box)
   }
   if (p.confinement == Confinement::kSpso && !is_spso(p.variant)) {
     cfg.with("confinement")->fail("confinement", "\"spso\" " + why);
+  }
+  if (p.variant == Variant::kSurrogate) {
+    cfg.forbid("remeasure", why + " (its model averages noisy readings itself)");
+  } else {
+    p.remeasure = cfg.boolean("remeasure", false);
   }
   p.stall_iterations = cfg.integer(
       "stall_iterations",

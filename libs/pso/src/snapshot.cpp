@@ -77,6 +77,7 @@ nlohmann::json params_json(const Params& p) {
                       {"confinement", to_string(p.confinement)},
                       {"stall_iterations", p.stall_iterations},
                       {"max_iterations", p.max_iterations}};
+  if (p.remeasure) j["remeasure"] = true;  // absent: off (and state files from before it)
   if (p.variant == Variant::kSurrogate) {
     j["acquisition"] = to_string(p.acquisition);
     j["kappa"] = p.kappa;
@@ -130,6 +131,10 @@ Params params_from(const nlohmann::json& j) {
   p.confinement = *confinement;
   p.stall_iterations = static_cast<int>(read_int(j, "stall_iterations", path));
   p.max_iterations = static_cast<int>(read_int(j, "max_iterations", path));
+  if (j.contains("remeasure")) {
+    if (!j["remeasure"].is_boolean()) bad(path + "remeasure", "must be true or false");
+    p.remeasure = j["remeasure"].get<bool>();
+  }
   if (p.variant == Variant::kSurrogate) read_surrogate_params(j, path, p);
   return p;
 }
@@ -225,6 +230,14 @@ nlohmann::json Engine::snapshot() const {
          {"lost", !live(k)},
          {"awaiting", awaiting(k)},
          {"informants", mask_json(links_.informants_of[static_cast<std::size_t>(k)], n_)}});
+    if (params_.remeasure) {
+      auto& pj = particles.back();
+      pj["pbest_sum"] = pbest_sum_[k];
+      pj["pbest_count"] = pbest_count_[k];
+      pj["confirming"] = confirming_.test(k);
+      pj["candidate"] = vec(candidate_pos_[k]);
+      pj["candidate_cost"] = cost(candidate_cost_[k]);
+    }
   }
   nlohmann::json out = {
       {"format", kFormat},
@@ -271,6 +284,10 @@ Engine Engine::restore(const nlohmann::json& state) {
   e.target_.resize(e.n_);
   e.pcost_.resize(e.n_);
   e.cost_.resize(e.n_);
+  e.pbest_sum_.assign(e.n_, 0.0);
+  e.pbest_count_.assign(e.n_, 0);
+  e.candidate_pos_.assign(e.n_, Eigen::Vector2d::Zero());
+  e.candidate_cost_.assign(e.n_, std::numeric_limits<double>::infinity());
   for (int k = 0; k < e.n_; ++k) {
     const std::string path = "particles[" + std::to_string(k) + "].";
     const auto& pj = particles[static_cast<std::size_t>(k)];
@@ -287,6 +304,15 @@ Engine Engine::restore(const nlohmann::json& state) {
     if (awaiting.get<bool>()) e.awaiting_mask_.set(k);
     e.links_.informants_of[static_cast<std::size_t>(k)] =
         read_mask(member(pj, "informants", path), e.all_mask_, path + "informants");
+    if (e.params_.remeasure) {
+      e.pbest_sum_[k] = read_double(pj, "pbest_sum", path);
+      e.pbest_count_[k] = static_cast<int>(read_int(pj, "pbest_count", path));
+      const auto& confirming = member(pj, "confirming", path);
+      if (!confirming.is_boolean()) bad(path + "confirming", "must be true or false");
+      if (confirming.get<bool>()) e.confirming_.set(k);
+      e.candidate_pos_[k] = read_vec(pj, "candidate", path);
+      e.candidate_cost_[k] = read_cost(pj, "candidate_cost", path);
+    }
   }
   e.iteration_ = static_cast<int>(read_int(state, "iteration", ""));
   e.completed_ = static_cast<int>(read_int(state, "completed_iterations", ""));

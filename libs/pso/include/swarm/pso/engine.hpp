@@ -96,7 +96,9 @@ class Engine {
     cost_[k] = cost;
     // Pbest depends on the particle's own samples only, so updating it now is the same as at
     // the end of the iteration; Gbest waits for the whole iteration.
-    if (cost < pcost_[k]) {
+    if (params_.remeasure) {
+      remeasure_pbest(k, executed, cost);
+    } else if (cost < pcost_[k]) {
       pcost_[k] = cost;
       p_[k] = executed;
     }
@@ -118,6 +120,11 @@ class Engine {
   /// The robot of particle k is gone: it is no longer asked and no longer blocks an iteration;
   /// its Pbest stays in the swarm's memory. Completes the iteration if k was the last awaited.
   void mark_lost(int k);
+
+  /// With Params::remeasure: whether particle k stays this iteration to read its candidate
+  /// Pbest's spot again, and how many readings its Pbest's cost averages.
+  bool confirming(int k) const { return confirming_.test(k); }
+  int pbest_readings(int k) const { return pbest_count_[k]; }
 
   // --- state -----------------------------------------------------------------------------
   /// Number of move iterations whose samples are all in (the paper's I once finished); -1
@@ -160,8 +167,19 @@ class Engine {
   Engine() = default;
   void initialise();
   void complete_iteration();
+  /// Pbest with re-measurement (Params::remeasure): see tell().
+  void remeasure_pbest(int k, const Eigen::Vector2d& at, double cost);
+  /// Gbest from all Pbests at once (lost particles' memory included), ties to the lower index;
+  /// true when it improved.
+  bool update_gbest();
+  /// Gbest (and whether it improved) from every Pbest afresh: an averaged Pbest can get worse.
+  bool update_gbest_from_all();
+  /// run_ideal() with re-measurement: tell() for each awaited particle.
+  template <class CostAt>
+  bool run_ideal_by_tell(CostAt&& cost_at, double& distance_mm, int& samples);
   TellStatus refuse_tell(int k) const;
   void compute_targets();
+  void compute_swarm_targets();
   template <Variant V, Confinement C>
   void update_swarm();
   int lbest_index(int k) const;
@@ -175,6 +193,13 @@ class Engine {
   std::vector<Eigen::Vector2d> x_, v_, p_, target_;
   std::vector<double> pcost_;
   std::vector<double> cost_;  // each particle's latest reading (the surrogate takes them all)
+  // Re-measurement: each Pbest's readings (sum and count) and a better reading waiting for its
+  // second one.
+  std::vector<double> pbest_sum_;
+  std::vector<int> pbest_count_;
+  std::vector<Eigen::Vector2d> candidate_pos_;
+  std::vector<double> candidate_cost_;
+  Mask confirming_;
   Links links_;
   SurrogatePlanner surrogate_;
 
@@ -195,7 +220,25 @@ class Engine {
 };
 
 template <class CostAt>
+bool Engine::run_ideal_by_tell(CostAt&& cost_at, double& distance_mm, int& samples) {
+  while (stop_ == StopReason::kRunning) {
+    const bool move = iteration_ > 0;
+    bool refused = false;
+    const Mask awaited = awaiting_mask_;  // tell() of the last one starts the next iteration
+    awaited.for_each([&](int k) {
+      const Eigen::Vector2d at = target_[k];
+      if (move) distance_mm += (at - x_[k]).norm();
+      ++samples;
+      if (tell(k, at, cost_at(at)) == TellStatus::kNotFinite) refused = true;
+    });
+    if (refused) return false;
+  }
+  return true;
+}
+
+template <class CostAt>
 bool Engine::run_ideal(CostAt&& cost_at, double& distance_mm, int& samples) {
+  if (params_.remeasure) return run_ideal_by_tell(cost_at, distance_mm, samples);
   // tell() with executed == target(k): the velocity is left alone (the robot took the step it
   // was given) and only Pbest and the awaited mask change; the iteration completes, as in
   // tell(), when the last awaited particle is in. The arrays are read through local pointers:

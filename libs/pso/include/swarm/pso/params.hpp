@@ -92,6 +92,13 @@ struct Params {
   double noise_min = 0.1;            ///< dB: the fitted noise standard deviation is at least this
   double grid_step = 300.0;          ///< mm: spacing of the candidate targets
 
+  /// Noisy readings (the PSO variants): a particle whose reading beats its Pbest stays where it
+  /// is for one iteration and reads again; the mean of the two replaces its Pbest only if it is
+  /// still better, and a particle that comes back to its Pbest's spot averages that reading in.
+  /// So one lucky reading cannot hold a Pbest or the Gbest, and the Gbest (the estimate) is the
+  /// spot with the best averaged reading. Costs an iteration per improvement.
+  bool remeasure = false;
+
   /// Termination: Gbest unchanged for `stall_iterations` iterations, or `max_iterations` done.
   int stall_iterations = 20;
   int max_iterations = 1000;
