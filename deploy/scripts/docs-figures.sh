@@ -596,7 +596,7 @@ if want search; then
     grep -E 'info \[launch\] iteration ' "$work/sim.err" | tail -1 | untime
     cat "$work/sim.out"
     echo '```'
-  } | gen $readme "swarm-launch deploy/launch/sim.json" "$run_id_mask"'; s/^(wall time:\s+)\S+/$1<s>/'
+  } | gen $readme "swarm-launch deploy/launch/sim.json" "$run_id_mask"'; s/^(wall time:\s+)\S+/$1<s>/; s/ in \S+ s simulated$/ in <s> s simulated/'
 
   launch sim100 "$root/deploy/launch/sim-100.json"
   j=$work/sim100.json
