@@ -45,6 +45,10 @@ TEST(DashboardBrowser, ShowsTheRobotsTheirStatesSixHealthyServicesAndTheFinalGbe
   std::printf("%d DOM dumps during the run; result Gbest %.2f dBm after %d iterations\n",
               watch.dumps, result["gbest_dbm"].get<double>(), result["iterations"].get<int>());
   swarm::test::expect_page_showed_the_run(watch, result, 12);
+  // Simulated sensing: the page tells what the true field says at the search's estimate.
+  const auto truth = swarm::test::text_of(watch.last_live, "truth");
+  EXPECT_NE(truth.find(" dBm at ("), std::string::npos) << truth;
+  EXPECT_NE(truth.find("max -28.00 dBm"), std::string::npos) << truth;
   if (screenshot) {
     EXPECT_TRUE(shot) << "no screenshot taken";
   }

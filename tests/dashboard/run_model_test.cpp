@@ -166,6 +166,33 @@ TEST(WorldView, DefaultWorldGivesArenaAndACoarseField) {
   EXPECT_LE(v["field"]["min_dbm"].get<double>(), v["field"]["max_dbm"].get<double>());
 }
 
+TEST(RunModel, WithSimulatedSensingTheBeliefCarriesTheTrueFieldAtItsEstimate) {
+  swarm::field::FieldPtr truth;
+  const nlohmann::json config{{"resolved_world", {{"field", {{"type", "default"}}}}},
+                              {"sim_sensing", true}};
+  auto view = sd::world_view(config.dump(), 40, &truth);
+  ASSERT_NE(truth, nullptr);
+  sd::RunModel model;
+  msg::RunConfig rc;
+  rc.header().run_id("run-a");
+  model.on_run_config(rc, view, truth);
+  msg::Belief b;
+  b.header().run_id("run-a");
+  b.estimate().x_mm(2400);
+  b.estimate().y_mm(2500);
+  model.on_belief(b);
+  const auto belief = model.snapshot(0)["belief"];
+  ASSERT_TRUE(belief.contains("truth")) << belief.dump();
+  EXPECT_NEAR(belief["truth"]["field_dbm"].get<double>(), truth->rssi_dbm({2400, 2500}), 0.005);
+  EXPECT_EQ(belief["truth"]["max_dbm"], -28.0);
+  EXPECT_EQ(belief["truth"]["error_mm"], 100.0);  // the default map's source is at (2500, 2500)
+  // Real sensing (no "sim_sensing"): the world's field is a model, not the truth.
+  swarm::field::FieldPtr none;
+  sd::world_view(nlohmann::json{{"resolved_world", {{"field", {{"type", "default"}}}}}}.dump(), 40,
+                 &none);
+  EXPECT_EQ(none, nullptr);
+}
+
 TEST(WorldView, ABadConfigurationIsReportedNotThrown) {
   EXPECT_TRUE(sd::world_view("not json", 40).contains("error"));
   EXPECT_TRUE(

@@ -131,10 +131,11 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
   } else if (t == topics::kRunConfig.name) {
     if (auto rc = decode_cdr<swarm::msg::RunConfig>(r.cdr)) {
       // The field is built outside the lock: a survey-based field takes a moment.
-      auto view = world_view(rc->config_json(), config_.field_grid_cells);
+      swarm::field::FieldPtr truth;
+      auto view = world_view(rc->config_json(), config_.field_grid_cells, &truth);
       if (view.contains("error")) log_->warn("{}", view["error"].get<std::string>());
       std::lock_guard<std::mutex> lock(model_mutex_);
-      model_.on_run_config(*rc, std::move(view));
+      model_.on_run_config(*rc, std::move(view), std::move(truth));
       log_->info("run {}: following it", rc->header().run_id().to_string());
     } else {
       ok = false;

@@ -134,7 +134,8 @@ void RunModel::follow_only(const std::string& run_id) {
   pinned_ = true;
 }
 
-void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view) {
+void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view,
+                             swarm::field::FieldPtr truth) {
   const std::string id = config.header().run_id().to_string();
   if (pinned_ && id != run_id_) return;
   if (id != run_id_) reset();
@@ -145,6 +146,7 @@ void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json
           {"git_commit", shown_text(config.git_commit().to_string())},
           {"host", shown_text(config.host().to_string())}};
   world_view_ = std::move(world_view);
+  truth_ = std::move(truth);
   ++world_version_;
 }
 
@@ -275,6 +277,13 @@ void RunModel::on_belief(const swarm::msg::Belief& belief) {
                        std::isfinite(g.cell_x_mm()) && std::isfinite(g.cell_y_mm());
   if (!grid_ok) ++bad_beliefs_;
   belief_ = belief_json(belief, grid_ok && cells > 0);
+  const Eigen::Vector2d estimate(belief.estimate().x_mm(), belief.estimate().y_mm());
+  if (truth_ && std::isfinite(estimate.x()) && std::isfinite(estimate.y())) {
+    // Judged by the truth: the noise-free field where the search believes the source is.
+    belief_["truth"] = {{"field_dbm", std::round(truth_->rssi_dbm(estimate) * 100.0) / 100.0},
+                        {"max_dbm", std::round(truth_->max_dbm() * 100.0) / 100.0},
+                        {"error_mm", std::round((estimate - truth_->argmax_mm()).norm())}};
+  }
   belief_dirty_ = true;
 }
 

@@ -47,7 +47,8 @@ nlohmann::json field_grid(const swarm::field::Field& field, std::size_t max_cell
 
 }  // namespace
 
-nlohmann::json world_view(const std::string& config_json, std::size_t max_cells) {
+nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
+                          swarm::field::FieldPtr* truth) {
   try {
     const auto config = nlohmann::json::parse(config_json);
     if (!config.contains("resolved_world"))
@@ -60,6 +61,7 @@ nlohmann::json world_view(const std::string& config_json, std::size_t max_cells)
     }
     nlohmann::json ids = nlohmann::json::array();
     for (const auto& r : w.robots) ids.push_back(r.id);
+    if (truth && config.value("sim_sensing", false)) *truth = w.field;
     return {{"arena",
              {{"min_x", w.arena.min_x_mm},
               {"min_y", w.arena.min_y_mm},

@@ -145,6 +145,12 @@ function renderSearch() {
   $("parameters").textContent = typeof s.parameters === "string" ? s.parameters : JSON.stringify(s.parameters);
   $("strongest").textContent = s.strongest
     ? `${fmt(s.strongest.dbm, 2)} dBm by robot ${s.strongest.robot_id} at (${s.strongest.at[0]}, ${s.strongest.at[1]}) mm, iteration ${s.strongest.iteration}` : "–";
+  // With simulated sensing the world's field is the truth: what it says where the search believes
+  // the source is (the best reading, Gbest, is one lucky reading when readings are noisy).
+  const truth = view.belief && view.belief.truth;
+  $("truth").textContent = truth ? `${fmt(truth.field_dbm, 2)} dBm at (${view.belief.estimate[0]}, ` +
+    `${view.belief.estimate[1]}) mm · max ${fmt(truth.max_dbm, 2)} dBm, ${truth.error_mm} mm away` : "–";
+  $("truth").hidden = $("truth").previousElementSibling.hidden = !truth;
   const w = view.world;
   $("field").textContent = w && w.field ? `${w.field.describe} · max ${fmt(w.field.max_dbm, 1)} dBm` : (w && w.error) || "–";
   $("clock").textContent = view.clock ? `sim ${fmt(view.clock.sim_time_s, 1)} s` +

@@ -453,6 +453,12 @@ class LaunchSession {
     rc.host(host);
     nlohmann::json provenance = launch_.raw;
     provenance["resolved_world"] = launch_.world_json;
+    // The sensor as it reads in this run (--noise included), and whether the world's field is
+    // the truth the run is judged by (the dashboard shows the field at the estimate then).
+    provenance["sim_sensing"] = launch_.sim_sensing;
+    if (const ServiceEntry* rssi = launch_.find("rssi"); rssi && rssi->config.contains("sensor")) {
+      provenance["rssi_sensor"] = rssi->config["sensor"];
+    }
     rc.config_json(provenance.dump());
     run_config_writer_.write(rc);
   }

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarm/field/field.hpp"
 #include "swarm/msg/types.hpp"
 
 namespace swarm::dashboard {
@@ -43,7 +44,9 @@ class RunModel {
   void follow_only(const std::string& run_id);
   /// A new run configuration: a new run id resets everything of the old run. `world_view` is the
   /// page's picture of the world (arena, obstacles, field grid; see world_view.hpp).
-  void on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view);
+  /// `truth`: the field the run is judged by (see world_view()), or null.
+  void on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view,
+                     swarm::field::FieldPtr truth = nullptr);
   /// False when the pose was skipped by the per-robot rate limit (or belongs to another run).
   bool on_pose(const swarm::msg::RobotPose& pose, std::int64_t now_ns);
   void on_status(const swarm::msg::RobotStatus& status, std::int64_t now_ns);
@@ -121,6 +124,9 @@ class RunModel {
   bool pinned_ = false;        // follow_only() was called
   nlohmann::json run_;         // run id, seed, version, host (from RunConfig)
   nlohmann::json world_view_;  // null until a RunConfig
+  /// The field the run is judged by (simulated sensing), null otherwise: the belief then carries
+  /// the field at its estimate.
+  swarm::field::FieldPtr truth_;
   std::uint64_t world_version_ = 0;
   std::map<std::uint32_t, Robot> robots_;
   std::map<std::string, Service> services_;

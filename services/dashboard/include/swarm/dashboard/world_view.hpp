@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "swarm/field/field.hpp"
+
 namespace swarm::dashboard {
 
 /// From RunConfig.config_json: {"arena", "obstacles", "robot_radius_mm", "robot_ids", "field"}.
@@ -14,6 +16,9 @@ namespace swarm::dashboard {
 /// "describe", "dbm": [row-major, y up]} with at most `max_cells` cells on the longer side.
 /// A configuration without a usable world gives {"error": why} (the page then fits the view to
 /// the robots); it never throws.
-nlohmann::json world_view(const std::string& config_json, std::size_t max_cells);
+/// With `truth` given, it is set to the world's field when the run senses it in simulation
+/// ("sim_sensing" in the configuration): the field the run's estimate is judged by.
+nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
+                          swarm::field::FieldPtr* truth = nullptr);
 
 }  // namespace swarm::dashboard
