@@ -1,5 +1,7 @@
 #include "swarm/dds/drop_counter.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace swarm::dds {
 
 void DropCounter::on_sample(const std::string& writer, std::int64_t sequence, bool historical) {
@@ -32,6 +34,17 @@ std::uint64_t DropCounter::lost() const {
   std::uint64_t n = 0;
   for (const auto& w : writers_) n += w.lost;
   return n;
+}
+
+nlohmann::json to_json(const DropCounter& drops) {
+  nlohmann::json writers = nlohmann::json::array();
+  for (const auto& w : drops.writers()) {
+    writers.push_back({{"guid", w.guid}, {"received", w.received}, {"lost", w.lost}});
+  }
+  return {{"received", drops.received()},
+          {"lost", drops.lost()},
+          {"sample_lost_status", drops.sample_lost_status()},
+          {"writers", writers}};
 }
 
 }  // namespace swarm::dds

@@ -4,15 +4,12 @@
 #include <cmath>
 #include <cstring>
 
+#include "point.hpp"
+
 namespace swarm::optimizer {
 namespace {
 
-swarm::msg::Point2 point(const Eigen::Vector2d& p) {
-  swarm::msg::Point2 q;
-  q.x_mm(p.x());
-  q.y_mm(p.y());
-  return q;
-}
+using detail::point;
 
 /// The model's grid is x-major (node g = i * ny + j, i along x); the belief's is y-major, every
 /// stride-th node, so a large arena stays a coarse grid.

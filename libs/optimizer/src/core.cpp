@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "point.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/optimizer/belief.hpp"
 
@@ -19,12 +20,7 @@ constexpr const char* kWhere = "optimizer";
 /// -cost as dBm; a cost that was never measured (infinite) stays -inf.
 double dbm_of(double cost) { return -cost; }
 
-swarm::msg::Point2 point(const Eigen::Vector2d& p) {
-  swarm::msg::Point2 q;
-  q.x_mm(p.x());
-  q.y_mm(p.y());
-  return q;
-}
+using detail::point;
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 

@@ -88,17 +88,10 @@ nlohmann::json Bus::drops() const {
   nlohmann::json topics = nlohmann::json::array();
   for (std::size_t i = 0; i < readers_->readers.size(); ++i) {
     if (!readers_->readers[i]) continue;
-    const auto counts = readers_->readers[i]->drops();
-    nlohmann::json writers = nlohmann::json::array();
-    for (const auto& w : counts.writers()) {
-      writers.push_back({{"guid", w.guid}, {"received", w.received}, {"lost", w.lost}});
-    }
-    topics.push_back({{"topic", swarm::dds::all_topics()[i].name},
-                      {"read", readers_->reading[i] == Reading::kNewest ? "newest" : "every"},
-                      {"received", counts.received()},
-                      {"lost", counts.lost()},
-                      {"sample_lost_status", counts.sample_lost_status()},
-                      {"writers", writers}});
+    nlohmann::json topic = swarm::dds::to_json(readers_->readers[i]->drops());
+    topic["topic"] = swarm::dds::all_topics()[i].name;
+    topic["read"] = readers_->reading[i] == Reading::kNewest ? "newest" : "every";
+    topics.push_back(std::move(topic));
   }
   return topics;
 }

@@ -59,17 +59,6 @@ double per_second(double n, double secs) { return secs > 0 ? n / secs : 0.0; }
 
 }  // namespace
 
-nlohmann::json drops_json(const swarm::dds::DropCounter& drops) {
-  nlohmann::json writers = nlohmann::json::array();
-  for (const auto& w : drops.writers()) {
-    writers.push_back({{"guid", w.guid}, {"received", w.received}, {"lost", w.lost}});
-  }
-  return {{"received", drops.received()},
-          {"lost", drops.lost()},
-          {"sample_lost_status", drops.sample_lost_status()},
-          {"writers", writers}};
-}
-
 void print_topic_table(std::ostream& out) {
   for (const auto& t : swarm::dds::all_topics()) {
     out << std::left << std::setw(28) << t.name << std::setw(40) << t.type_name
@@ -272,7 +261,7 @@ std::uint64_t drops(const swarm::service::CommonOptions& common,
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const auto counts = readers[i]->drops();
       lost += counts.lost();
-      auto line = drops_json(counts);
+      auto line = swarm::dds::to_json(counts);
       line["topic"] = specs[i]->name;
       line["window_s"] = secs;
       out << line.dump() << '\n';

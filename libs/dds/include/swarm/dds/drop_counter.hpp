@@ -10,6 +10,7 @@
 // per instance, so those gaps are samples replaced before the reader existed, not lost).
 // Trailing losses (after the last sample that arrived) cannot be seen until a later one does.
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,9 @@ class DropCounter {
   std::size_t last_ = 0;
   std::uint64_t sample_lost_status_ = 0;
 };
+
+/// {"received", "lost", "sample_lost_status", "writers": [{"guid", "received", "lost"}]}: the
+/// counts as swarm-monitor drops prints them and the dashboard serves them.
+nlohmann::json to_json(const DropCounter& drops);
 
 }  // namespace swarm::dds

@@ -47,7 +47,4 @@ double delay(const swarm::service::CommonOptions& common, const std::string& top
 std::uint64_t drops(const swarm::service::CommonOptions& common,
                     const std::vector<std::string>& topics, double window_s, std::ostream& out);
 
-/// {"lost": n, "writers": [{"guid", "received", "lost"}, ...], "sample_lost_status": n}.
-nlohmann::json drops_json(const swarm::dds::DropCounter& drops);
-
 }  // namespace swarm::monitor
