@@ -15,6 +15,16 @@ RssiServiceConfig config_from(const std::string& json) {
   return parse_config(ConfigNode::parse(json, std::string(SWARM_SOURCE_DIR) + "/test-config.json"));
 }
 
+/// The InputError's message for a configuration, "no error" when it parses.
+std::string error_of(const std::string& json) {
+  try {
+    config_from(json);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 swarm::msg::RobotStatus arrived(std::uint32_t robot, std::uint32_t iteration, double x, double y,
                                 swarm::msg::RobotState state = swarm::msg::ROBOT_ARRIVED) {
   swarm::msg::RobotStatus s;
@@ -94,23 +104,12 @@ TEST(RssiConfig, TheSensorObjectOrItsAliasesButNotBoth) {
   EXPECT_EQ(c.sensor.noise_db, 2.5);
   EXPECT_EQ(c.sensor.readings, 3);
   EXPECT_EQ(c.sensor_model->stop_seconds(), 0.12);
-  try {
-    config_from(R"({"sensor": {"noise_db": 1}, "samples": 4})");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("test-config.json: samples: is an alias"),
-              std::string::npos)
-        << e.what();
-  }
+  const auto alias = error_of(R"({"sensor": {"noise_db": 1}, "samples": 4})");
+  EXPECT_NE(alias.find("test-config.json: samples: is an alias"), std::string::npos) << alias;
   // "auto" needs a survey: the default map is a model.
-  try {
-    config_from(R"({"sensor": {"noise_db": "auto"}})");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("sensor.noise_db: \"auto\" needs a survey field"),
-              std::string::npos)
-        << e.what();
-  }
+  const auto on_model = error_of(R"({"sensor": {"noise_db": "auto"}})");
+  EXPECT_NE(on_model.find("sensor.noise_db: \"auto\" needs a survey field"), std::string::npos)
+      << on_model;
   const auto survey =
       config_from(R"({"sensor": {"noise_db": "auto"}, "world": {"field":
       {"type": "survey", "file": ")" +

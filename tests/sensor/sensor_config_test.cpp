@@ -41,7 +41,8 @@ TEST(SensorConfig, ReadsEveryKey) {
   const auto d = parse("{}");
   EXPECT_EQ(d.noise_db, 0.0);
   EXPECT_EQ(d.readings, 1);
-  EXPECT_FALSE(d.perturbs());
+  EXPECT_FALSE(d.noise_auto);
+  EXPECT_FALSE(d.quantize_dbm);
 }
 
 TEST(SensorConfig, BadValuesNameTheFileTheKeyAndTheValue) {

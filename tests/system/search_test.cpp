@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -141,23 +142,52 @@ namespace {
 
 using namespace swarm::test;
 
+const std::string kFlatA1 = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
+
+struct SurveyRun {
+  int exit_code = ChildProcess::kTimedOut;
+  std::string err;
+  nlohmann::json result;  ///< swarm-launch --json (null when the run did not write it)
+};
+
+/// swarm-launch of `launch` (output in dir) on flat-ble-a1 (--survey) with `seed` and the extra
+/// arguments, on test domain `domain_offset`; waits at most 240 s.
+SurveyRun run_on_flat(const TempDir& dir, nlohmann::json launch, int seed,
+                      const std::vector<std::string>& extra = {}, int domain_offset = 0) {
+  launch["output_dir"] = dir.file("out");
+  const auto file = dir.write("launch.json", launch.dump(2));
+  std::vector<std::string> argv{bin("swarm-launch"),
+                                file,
+                                "--survey",
+                                kFlatA1,
+                                "--seed",
+                                std::to_string(seed),
+                                "--json",
+                                dir.file("r.json"),
+                                "--domain",
+                                std::to_string(test_domain(domain_offset))};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  ChildProcess p(argv, {}, dir.file("launch"));
+  SurveyRun run;
+  run.exit_code = p.wait(std::chrono::seconds(240));
+  run.err = p.err();
+  if (std::ifstream(dir.file("r.json")).good()) {
+    run.result = nlohmann::json::parse(read_file(dir.file("r.json")));
+  }
+  return run;
+}
+
 // Closed-loop searches on a measured survey (arena = the survey's bounds): how many end within 1 dB
 // of the survey field's strongest reading. The figure is printed (and quoted in the README).
 TEST(Search, ClosedLoopOnTheMeasuredFlatSurvey) {
-  const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
   const int runs = 4;
   int within_1db = 0, completed = 0;
   double field_max = 0;
   for (int seed = 1; seed <= runs; ++seed) {
     TempDir dir;
-    auto launch = default_launch();
-    launch["output_dir"] = dir.file("out");
-    const auto file = dir.write("launch.json", launch.dump(2));
-    ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", std::to_string(seed),
-                    "--json", dir.file("r.json"), "--domain", std::to_string(test_domain(seed))},
-                   {}, dir.file("launch"));
-    ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
-    const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
+    const auto run = run_on_flat(dir, default_launch(), seed, {}, seed);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto& r = run.result;
     completed += r["completed"].get<bool>() ? 1 : 0;
     field_max = r["field_max_dbm"].get<double>();
     const double gbest = r["gbest_dbm"].get<double>();
@@ -181,17 +211,12 @@ using namespace swarm::test;
 // The surrogate variant in the closed loop over DDS (sim backends) on the measured survey: the
 // optimizer service runs it like any PSO variant and reports the model's estimate beside Gbest.
 TEST(Search, SurrogateClosedLoopOnTheMeasuredFlatSurvey) {
-  const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
   TempDir dir;
   auto launch = default_launch();
-  launch["output_dir"] = dir.file("out");
   service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
-  const auto file = dir.write("launch.json", launch.dump(2));
-  ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--seed", "1", "--json",
-                  dir.file("r.json"), "--domain", std::to_string(test_domain())},
-                 {}, dir.file("launch"));
-  ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
-  const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
+  const auto run = run_on_flat(dir, launch, 1);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto& r = run.result;
   EXPECT_TRUE(r["completed"].get<bool>());
   const double field_max = r["field_max_dbm"].get<double>();
   const double gbest = r["gbest_dbm"].get<double>();
@@ -215,20 +240,15 @@ using namespace swarm::test;
 // reports what the true field says of its result: the noise-free field at the search's estimate,
 // the estimate's distance from the strongest spot, the readings taken and the simulated duration.
 TEST(Search, NoisyClosedLoopOnTheFlatIsJudgedByTheTrueField) {
-  const std::string survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a1.csv";
   TempDir dir;
   auto launch = default_launch();
-  launch["output_dir"] = dir.file("out");
   service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
   service(launch, "rssi")["config"]["sensor"] = {{"readings", 3}, {"reading_interval_ms", 100}};
-  const auto file = dir.write("launch.json", launch.dump(2));
-  ChildProcess p({bin("swarm-launch"), file, "--survey", survey, "--noise", "auto", "--seed", "1",
-                  "--json", dir.file("r.json"), "--domain", std::to_string(test_domain())},
-                 {}, dir.file("launch"));
-  ASSERT_EQ(p.wait(std::chrono::seconds(240)), 0) << p.err();
-  const auto r = nlohmann::json::parse(read_file(dir.file("r.json")));
+  const auto run = run_on_flat(dir, launch, 1, {"--noise", "auto"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto& r = run.result;
   ASSERT_TRUE(r["completed"].get<bool>());
-  const auto field = swarm::field::load_survey(survey);
+  const auto field = swarm::field::load_survey(kFlatA1);
   const Eigen::Vector2d estimate(r["source_estimate_mm"][0].get<double>(),
                                  r["source_estimate_mm"][1].get<double>());
   EXPECT_DOUBLE_EQ(r["field_at_estimate_dbm"].get<double>(), field->rssi_dbm(estimate));

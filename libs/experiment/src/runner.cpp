@@ -70,16 +70,20 @@ void RunWorkspace::run_batch(std::uint64_t set_seed, int begin, int end, RunResu
   }
 }
 
-double RunWorkspace::reading(const Eigen::Vector2d& p) const {
+double RunWorkspace::field_value(const Eigen::Vector2d& p) const {
   // Surveys and synthetic maps are grids: call their interpolation without the virtual hop.
-  return round_reading(grid_ ? grid_->interpolate(p) : field_.rssi_dbm(p), resolution_db_);
+  return grid_ ? grid_->interpolate(p) : field_.rssi_dbm(p);
+}
+
+double RunWorkspace::reading(const Eigen::Vector2d& p) const {
+  return round_reading(field_value(p), resolution_db_);
 }
 
 double RunWorkspace::stop_reading(int k, const Eigen::Vector2d& p) const {
   if (sensor_ == nullptr) return reading(p);
   const sensor::ReadingKey key{run_seed_, static_cast<std::uint32_t>(k + 1),
                                static_cast<std::uint32_t>(engine_.iteration()), 0};
-  return round_reading(sensor_->measure(field_.rssi_dbm(p), key).rssi_dbm, resolution_db_);
+  return round_reading(sensor_->measure(field_value(p), key).rssi_dbm, resolution_db_);
 }
 
 RunResult RunWorkspace::run(std::uint64_t seed, RunTrace* trace) {
@@ -193,8 +197,9 @@ RunResult RunWorkspace::finish(RunResult& result) const {
 }
 
 void RunWorkspace::judge(RunResult& result) const {
-  result.field_at_estimate_dbm = field_.rssi_dbm(result.estimate_mm);
-  result.estimate_error_mm = (result.estimate_mm - field_.argmax_mm()).norm();
+  const auto judged = field::judge_estimate(field_, result.estimate_mm);
+  result.field_at_estimate_dbm = judged.field_dbm;
+  result.estimate_error_mm = judged.error_mm;
 }
 
 MoverFactory ideal_movers() {

@@ -416,8 +416,7 @@ int GpModel::best_sample() const {
   int best = -1;
   double best_mean = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
-    const double m =
-        ys_[static_cast<std::size_t>(i)] - hyper_.noise_var * alpha_[static_cast<std::size_t>(i)];
+    const double m = sample_mean(i);
     if (m > best_mean) {
       best_mean = m;
       best = i;

@@ -43,11 +43,10 @@ SensorModel::SensorModel(const SensorConfig& config, const field::Field& field,
     residuals_.reserve(measured->residuals_db.size());
     for (const double r : measured->residuals_db) residuals_.push_back(r * scale);
   }
-  exact_ = !(config_.noise_db > 0.0) && !config_.quantize_dbm;
 }
 
 StopReading SensorModel::measure(double truth_dbm, const ReadingKey& key) const {
-  if (exact_ && config_.readings == 1) return {truth_dbm, 0.0, 1, 0};
+  if (exact() && config_.readings == 1) return {truth_dbm, 0.0, 1, 0};
   std::mt19937_64 rng(stop_seed(key));
   thread_local std::vector<double> readings;
   readings.resize(static_cast<std::size_t>(config_.readings));

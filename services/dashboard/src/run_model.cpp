@@ -280,9 +280,10 @@ void RunModel::on_belief(const swarm::msg::Belief& belief) {
   const Eigen::Vector2d estimate(belief.estimate().x_mm(), belief.estimate().y_mm());
   if (truth_ && std::isfinite(estimate.x()) && std::isfinite(estimate.y())) {
     // Judged by the truth: the noise-free field where the search believes the source is.
-    belief_["truth"] = {{"field_dbm", std::round(truth_->rssi_dbm(estimate) * 100.0) / 100.0},
+    const auto judged = swarm::field::judge_estimate(*truth_, estimate);
+    belief_["truth"] = {{"field_dbm", std::round(judged.field_dbm * 100.0) / 100.0},
                         {"max_dbm", std::round(truth_->max_dbm() * 100.0) / 100.0},
-                        {"error_mm", std::round((estimate - truth_->argmax_mm()).norm())}};
+                        {"error_mm", std::round(judged.error_mm)}};
   }
   belief_dirty_ = true;
 }

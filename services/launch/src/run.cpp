@@ -595,9 +595,9 @@ class LaunchSession {
   /// stop per iteration, robots reading at once). Caller holds seen_.mutex.
   void judge_by_truth() {
     if (!launch_.sim_sensing || !result_.source_estimate_mm) return;
-    const auto& field = *launch_.world.field;
-    result_.field_at_estimate_dbm = field.rssi_dbm(*result_.source_estimate_mm);
-    result_.estimate_error_mm = (*result_.source_estimate_mm - field.argmax_mm()).norm();
+    const auto judged = field::judge_estimate(*launch_.world.field, *result_.source_estimate_mm);
+    result_.field_at_estimate_dbm = judged.field_dbm;
+    result_.estimate_error_mm = judged.error_mm;
     long readings = 0;
     for (const auto& [key, n] : seen_.readings) readings += n;
     result_.readings = readings;

@@ -84,6 +84,8 @@ class RunWorkspace {
   bool run_ideal(RunResult& result);
   /// The general loop with the mover; `placed`: the placement (iteration 0) was already told.
   void run_with_mover(std::uint64_t seed, RunTrace* trace, bool placed, RunResult& result);
+  /// The field's value at p, exact.
+  double field_value(const Eigen::Vector2d& p) const;
   /// The field's reading at p, rounded to the resolution.
   double reading(const Eigen::Vector2d& p) const;
   /// The reading of robot k's stop at p in the engine's current iteration: through the sensor

@@ -56,4 +56,14 @@ class Field {
 
 using FieldPtr = std::shared_ptr<const Field>;
 
+/// A search's estimate of the source judged with the field as the truth: the field's value there
+/// and the estimate's distance from the field's strongest spot.
+struct EstimateJudgement {
+  double field_dbm = 0.0;
+  double error_mm = 0.0;
+};
+inline EstimateJudgement judge_estimate(const Field& truth, const Eigen::Vector2d& estimate) {
+  return {truth.rssi_dbm(estimate), (estimate - truth.argmax_mm()).norm()};
+}
+
 }  // namespace swarm::field

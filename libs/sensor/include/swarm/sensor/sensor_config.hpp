@@ -30,9 +30,6 @@ struct SensorConfig {
   bool quantize_dbm = false;
   double outlier_mad_k = 3.0;
   double outlier_min_db = 3.0;
-
-  /// True when a reading can differ from the field's value (noise on, or rounding).
-  bool perturbs() const { return noise_auto || noise_db > 0.0 || quantize_dbm; }
 };
 
 /// An "outlier" object {"mad_k": 3, "min_db": 3} over the given values (the sensor's and the

@@ -45,7 +45,7 @@ class SensorModel {
 
   /// True when measure() returns truth_dbm itself (no noise, no rounding): callers may then skip
   /// it.
-  bool exact() const { return exact_; }
+  bool exact() const { return !(config_.noise_db > 0.0) && !config_.quantize_dbm; }
   const SensorConfig& config() const { return config_; }
   /// The standard deviation of one reading, dB ("auto" resolved).
   double noise_db() const { return config_.noise_db; }
@@ -55,7 +55,6 @@ class SensorModel {
  private:
   SensorConfig config_;
   std::vector<double> residuals_;  // empirical: scaled to noise_db
-  bool exact_ = true;
 };
 
 /// The key's seed for the stop's random stream.
