@@ -17,11 +17,15 @@ option(SWARM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(SWARM_BUILD_TESTS "Build the tests" ON)
 option(SWARM_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; pagmo2 baseline if found)" ON)
 option(SWARM_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(SWARM_WERROR "Treat the project's own warnings as errors (CI turns it on)" OFF)
 
 # Warnings for the project's own code only (generated code is compiled with its own flags).
 add_library(swarm_warnings INTERFACE)
 target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
+if(SWARM_WERROR)
+  target_compile_options(swarm_warnings INTERFACE -Werror)
+endif()
 
 if(SWARM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -55,6 +59,11 @@ foreach(area libs services)
     endif()
   endforeach()
 endforeach()
+
+# What the main job needs (deploy/scripts/demo.sh builds only this): the launcher and the six
+# services the default launch file starts. Tests, benchmarks and tools build with `all`.
+add_custom_target(swarm-search DEPENDS swarm-launch swarm-recorder swarm-localization
+  swarm-gateway swarm-rssi swarm-planner swarm-optimizer)
 
 if(SWARM_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Configures and builds the whole project into build/ (or $SWARM_BUILD_DIR).
+# Configures and builds the project into build/ (or $SWARM_BUILD_DIR): everything, or only the
+# targets named in $SWARM_BUILD_TARGETS (demo.sh builds `swarm-search`, what the main job needs).
 # Usage: deploy/scripts/build.sh [extra cmake -D options]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -10,4 +11,6 @@ mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DSWARM_SHARED_DIR="$shared" "$@" > "$build/configure.log" 2>&1 || {
   cat "$build/configure.log"; exit 1; }
-cmake --build "$build" -j "$jobs"
+targets=()
+for target in ${SWARM_BUILD_TARGETS:-}; do targets+=(--target "$target"); done
+cmake --build "$build" -j "$jobs" "${targets[@]}"

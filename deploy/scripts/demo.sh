@@ -8,6 +8,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
 "$root/deploy/scripts/install-deps.sh"
-"$root/deploy/scripts/build.sh"
+# Only the launcher and the services it starts: the first result comes before tests and benchmarks
+# are built (test.sh builds everything).
+SWARM_BUILD_TARGETS=swarm-search "$root/deploy/scripts/build.sh"
 bin=${SWARM_BUILD_DIR:-$root/build}/bin
 exec "$bin/swarm-launch" "$root/deploy/launch/sim.json" --json "$root/out/last-result.json" "$@"

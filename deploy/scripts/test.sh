@@ -7,7 +7,8 @@ cd "$root"
 "$root/deploy/scripts/install-deps.sh" --with-extras
 # Style first: a file that differs from .clang-format fails the run before the long build.
 "$root/deploy/scripts/check-format.sh"
-"$root/deploy/scripts/build.sh"
+# Warnings are errors here (the build is kept warning-free; a local build only warns).
+"$root/deploy/scripts/build.sh" -DSWARM_WERROR=ON
 build=${SWARM_BUILD_DIR:-$root/build}
 # Parallel ctest is safe: every DDS test runs on a domain of its own (derived from its pid).
 ctest --test-dir "$build" --output-on-failure -j 2 --timeout 600
