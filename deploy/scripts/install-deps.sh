@@ -16,6 +16,7 @@ core=(
   libeigen3-dev libboost-dev    # Boost's headers: Asio, Beast, Geometry, Graph (all header-only here)
   nlohmann-json3-dev libspdlog-dev libfmt-dev
   libsqlite3-dev sqlite3 libcli11-dev
+  libyaml-cpp-dev               # floor maps: the ROS map_server YAML beside each PGM
   libgtest-dev libgmock-dev libbenchmark-dev
   openssl iproute2 procps
   jq                            # deploy/scripts/docs-figures.sh (ctest docs.figures) reads --json output

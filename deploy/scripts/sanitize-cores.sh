@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The pure cores' tests (pso, field, sensor, planning, codecs, experiment) built with AddressSanitizer and
+# The pure cores' tests (pso, field, sensor, map, planning, codecs, experiment) built with AddressSanitizer and
 # UBSan (-DSWARM_SANITIZE=ON) in a folder outside the source tree, and run. test.sh calls it after
 # the normal suite; any sanitizer report fails the run (UBSan does not recover, see CMakeLists.txt).
 # Usage: deploy/scripts/sanitize-cores.sh   (folder: $SWARM_SANITIZE_BUILD_DIR, else
@@ -7,7 +7,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${SWARM_SANITIZE_BUILD_DIR:-$(dirname "$root")/$(basename "$root")-asan-build}
-cores=(test_pso test_field test_sensor test_planning test_codecs test_experiment)
+cores=(test_pso test_field test_sensor test_map test_planning test_codecs test_experiment)
 start=$(date +%s)
 # Only what the cores' tests need: no benchmarks, no fuzzers.
 mkdir -p "$build"

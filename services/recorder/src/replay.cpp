@@ -235,7 +235,7 @@ std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOp
           changed = true;
           spdlog::info("{} (asked by {})", describe(player, now), c.from().to_string());
         } else {
-          spdlog::warn("replay command {} with value {} from {} not applied", int{c.command()},
+          spdlog::warn("replay command {} with value {} from {} not applied", c.command(),
                        c.value(), c.from().to_string());
         }
       }
