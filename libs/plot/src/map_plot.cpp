@@ -132,6 +132,22 @@ void MapPlot::polygon(const std::vector<Eigen::Vector2d>& vertices_mm, std::stri
   layers_ += "<g class=\"obstacle\">" + d.body() + "</g>\n";
 }
 
+void MapPlot::boxes(const std::vector<std::array<double, 4>>& boxes_mm, std::string_view fill,
+                    double opacity, std::string_view layer, std::string_view label) {
+  if (boxes_mm.empty()) return;
+  SvgDocument d(0, 0);
+  for (const auto& b : boxes_mm) {
+    const Eigen::Vector2d lo = to_pixels({b[0], b[3]});  // top-left in pixels (y flips)
+    const Eigen::Vector2d hi = to_pixels({b[2], b[1]});
+    // A third of a pixel of overlap: rows that meet exactly still leave a hairline seam in
+    // renderers that round each box on its own.
+    d.rect(lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y() + 0.35, fill);
+  }
+  layers_ += "<g class=\"" + escape_xml(layer) + "\" opacity=\"" + number_text(opacity) +
+             "\" shape-rendering=\"crispEdges\">" + d.body() + "</g>\n";
+  if (!label.empty()) legend_.emplace_back(std::string(fill), std::string(label));
+}
+
 void MapPlot::point(const Eigen::Vector2d& p_mm, Colour colour, double radius_px,
                     std::string_view label) {
   const Eigen::Vector2d p = to_pixels(p_mm);

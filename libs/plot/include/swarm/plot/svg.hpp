@@ -4,6 +4,7 @@
 // source as a star, and line charts (e.g. Gbest per iteration). Output is plain SVG 1.1 that
 // browsers and rsvg-convert render. Depends only on the standard library and Eigen.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -100,6 +101,10 @@ class MapPlot {
   /// An obstacle.
   void polygon(const std::vector<Eigen::Vector2d>& vertices_mm, std::string_view fill = "#444444",
                double opacity = 0.75);
+  /// Axis-aligned boxes {min_x, min_y, max_x, max_y} in mm, filled without outline, as one layer
+  /// of class `layer` (a floor map's cells, merged into runs); a legend entry if label is set.
+  void boxes(const std::vector<std::array<double, 4>>& boxes_mm, std::string_view fill,
+             double opacity, std::string_view layer, std::string_view label = {});
   void point(const Eigen::Vector2d& p_mm, Colour colour, double radius_px = 4.0,
              std::string_view label = {});
   /// The source (or any point of note) as a star.
