@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <queue>
 #include <random>
 
@@ -107,6 +108,37 @@ TEST(GridPath, StartOrGoalOnABlockedCellIsRefusedAndAVisibleGoalIsOneSegment) {
   const auto straight = planner.path({400, 300}, {900, 1300});
   ASSERT_TRUE(straight.has_value());
   EXPECT_EQ(straight->size(), 2u);
+}
+
+TEST(GridPath, StampedRobotsAreKeptAtTheirDistanceAndCanCloseADoorway) {
+  const InflatedGrid g(test::wall_with_door(60, 40, 40.0, 30, 12), {80.0, -1.0, false});
+  GridPlanner planner(g);
+  const Eigen::Vector2d a(400, 800), b(2000, 800);
+  // A robot standing in the open room on the straight line: the path bends around it by 2R.
+  std::vector<std::uint8_t> overlay;
+  const Eigen::Vector2d standing(800, 800);
+  g.stamp_discs({standing}, 160.0, overlay);
+  const auto around = planner.reach(a, b, &overlay);
+  ASSERT_TRUE(around.reached);
+  expect_free_path(g, around.points);
+  for (std::size_t k = 1; k < around.points.size(); ++k) {
+    const Eigen::Vector2d p = around.points[k - 1], q = around.points[k];
+    const double t = std::clamp((standing - p).dot(q - p) / (q - p).squaredNorm(), 0.0, 1.0);
+    EXPECT_GE((p + t * (q - p) - standing).norm(), 160.0 - 1e-9) << k;
+  }
+  // A robot in the doorway: b cannot be reached; the path ends at the reachable cell nearest to
+  // b, on a's side of the wall, and keeps 2R from the robot.
+  g.stamp_discs({Eigen::Vector2d(1220, 820)}, 160.0, overlay);
+  const auto stopped = planner.reach(a, b, &overlay);
+  EXPECT_FALSE(stopped.reached);
+  ASSERT_FALSE(stopped.points.empty());
+  EXPECT_EQ(stopped.points.front(), a);
+  EXPECT_LT(stopped.points.back().x(), 1220.0);
+  EXPECT_GE((stopped.points.back() - Eigen::Vector2d(1220, 820)).norm(), 160.0);
+  // Without the overlay the same search goes through.
+  EXPECT_TRUE(planner.reach(a, b).reached);
+  // A blocked start gives nothing.
+  EXPECT_TRUE(planner.reach({1220, 100}, b).points.empty());
 }
 
 TEST(GridPath, OnTheFlatPathsAreFreeAndNoLongerThanTheGridsShortest) {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <numeric>
 
+#include "traversal.hpp"
+
 namespace swarm::map {
 namespace {
 
@@ -77,44 +79,26 @@ bool InflatedGrid::point_free(const Eigen::Vector2d& p_mm) const {
 }
 
 bool InflatedGrid::segment_free(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm) const {
-  // Amanatides-Woo traversal of every cell the segment touches.
-  const Eigen::Vector2d u0 = grid_.to_cell_units(a_mm);
-  const Eigen::Vector2d u1 = grid_.to_cell_units(b_mm);
-  if (!u0.allFinite() || !u1.allFinite()) return false;
-  if (u0.x() < 0 || u0.y() < 0 || u1.x() < 0 || u1.y() < 0) return false;
-  CellIndex c{static_cast<int>(std::floor(u0.x())), static_cast<int>(std::floor(u0.y()))};
-  if (blocked(c)) return false;
-  const Eigen::Vector2d d = u1 - u0;
-  const int step_x = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
-  const int step_y = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const double delta_x = step_x != 0 ? 1.0 / std::abs(d.x()) : kInf;
-  const double delta_y = step_y != 0 ? 1.0 / std::abs(d.y()) : kInf;
-  double next_x = step_x > 0   ? (c.col + 1 - u0.x()) * delta_x
-                  : step_x < 0 ? (u0.x() - c.col) * delta_x
-                               : kInf;
-  double next_y = step_y > 0   ? (c.row + 1 - u0.y()) * delta_y
-                  : step_y < 0 ? (u0.y() - c.row) * delta_y
-                               : kInf;
-  constexpr double kCorner = 1e-9;
-  while (std::min(next_x, next_y) < 1.0) {
-    if (std::abs(next_x - next_y) < kCorner) {
-      // Through a corner: the two cells beside it are touched too.
-      if (blocked({c.col + step_x, c.row}) || blocked({c.col, c.row + step_y})) return false;
-      c.col += step_x;
-      c.row += step_y;
-      next_x += delta_x;
-      next_y += delta_y;
-    } else if (next_x < next_y) {
-      c.col += step_x;
-      next_x += delta_x;
-    } else {
-      c.row += step_y;
-      next_y += delta_y;
+  return detail::segment_cells_clear(grid_, a_mm, b_mm, [this](CellIndex c) { return blocked(c); });
+}
+
+void InflatedGrid::stamp_discs(const std::vector<Eigen::Vector2d>& centres_mm, double radius_mm,
+                               std::vector<std::uint8_t>& overlay) const {
+  overlay.assign(grid_.cells().size(), 0);
+  const double res = grid_.resolution_mm();
+  const double reach = radius_mm + res * std::sqrt(0.5);  // every point of a free cell keeps radius
+  for (const Eigen::Vector2d& centre : centres_mm) {
+    const Eigen::Vector2d u = grid_.to_cell_units(centre);
+    const int r = static_cast<int>(std::ceil(reach / res)) + 1;
+    const int c0 = static_cast<int>(std::floor(u.x()));
+    const int r0 = static_cast<int>(std::floor(u.y()));
+    for (int row = std::max(0, r0 - r); row <= std::min(grid_.height() - 1, r0 + r); ++row) {
+      for (int col = std::max(0, c0 - r); col <= std::min(grid_.width() - 1, c0 + r); ++col) {
+        if ((grid_.centre_of({col, row}) - centre).norm() < reach)
+          overlay[grid_.index({col, row})] = 1;
+      }
     }
-    if (blocked(c)) return false;
   }
-  return true;
 }
 
 void InflatedGrid::label_regions() {

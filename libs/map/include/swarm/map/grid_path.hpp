@@ -27,11 +27,26 @@ class GridPlanner {
   std::optional<std::vector<Eigen::Vector2d>> path(const Eigen::Vector2d& a_mm,
                                                    const Eigen::Vector2d& b_mm);
 
+  struct Reach {
+    std::vector<Eigen::Vector2d> points;  ///< from a; empty when a itself is blocked
+    bool reached = false;                 ///< points end at b
+  };
+  /// The path a..b; when b cannot be reached, the path to the reachable cell centre nearest to b.
+  /// `extra` (one byte per cell, nonzero: blocked as well, e.g. robots stamped in with
+  /// InflatedGrid::stamp_discs) narrows the free cells for this search; may be null.
+  Reach reach(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm,
+              const std::vector<std::uint8_t>* extra = nullptr);
+
   /// Cells expanded by the last search (for benchmarks).
   std::size_t last_expansions() const { return expansions_; }
 
  private:
   Eigen::Vector2d position(std::int32_t node) const;
+  bool blocked(CellIndex c) const {
+    return grid_.blocked(c) || (extra_ != nullptr && (*extra_)[grid_.grid().index(c)] != 0);
+  }
+  bool segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  std::vector<Eigen::Vector2d> shortcut(const std::vector<Eigen::Vector2d>& path) const;
   void reset_scratch();
   bool seen(std::size_t i) const { return stamp_[i] == generation_; }
 
@@ -42,6 +57,7 @@ class GridPlanner {
   std::vector<std::uint8_t> closed_;  ///< valid only where seen()
   std::uint32_t generation_ = 0;
   Eigen::Vector2d start_ = Eigen::Vector2d::Zero();
+  const std::vector<std::uint8_t>* extra_ = nullptr;  ///< this search's extra blocked cells
   std::size_t expansions_ = 0;
 };
 

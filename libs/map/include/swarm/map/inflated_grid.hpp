@@ -41,6 +41,12 @@ class InflatedGrid {
   bool segment_free(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm) const;
   std::size_t free_cell_count() const { return free_cells_; }
 
+  /// Marks (in `overlay`, one byte per cell, resized and cleared) the cells whose points may come
+  /// closer than radius_mm to one of the centres: other robots, for a search that must keep 2R
+  /// from them (GridPlanner::reach).
+  void stamp_discs(const std::vector<Eigen::Vector2d>& centres_mm, double radius_mm,
+                   std::vector<std::uint8_t>& overlay) const;
+
   /// Connected regions of free cells (4-neighbours, the moves a path can make without cutting a
   /// corner): the label of c, or -1 when c is blocked. Label 0 is the largest region.
   int region_of(CellIndex c) const { return blocked(c) ? -1 : region_[grid_.index(c)]; }
