@@ -20,5 +20,5 @@ add_library(swarm_planning STATIC
   src/plan_command.cpp)
 target_include_directories(swarm_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(swarm_planning PUBLIC swarm_core swarm_plot Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(swarm_planning PUBLIC swarm_core swarm_map swarm_plot Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE Boost::headers swarm_warnings)

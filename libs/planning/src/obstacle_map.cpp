@@ -5,6 +5,7 @@
 
 #include "bg.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/map/map_file.hpp"
 
 namespace swarm::planning {
 namespace detail {
@@ -115,6 +116,23 @@ ObstacleMap::ObstacleMap(Polygon arena, std::vector<Polygon> obstacles, std::str
     if (bg::disjoint(shape, arena_shape) || bg::touches(shape, arena_shape)) {
       throw_input_error(source_, label, "obstacle lies entirely outside the arena");
     }
+  }
+}
+
+ObstacleMap::ObstacleMap(Polygon arena, std::vector<Polygon> obstacles, std::string source,
+                         std::shared_ptr<const map::MapFile> floor)
+    : ObstacleMap(std::move(arena), std::move(obstacles), std::move(source)) {
+  floor_ = std::move(floor);
+  if (!floor_) return;
+  const map::OccupancyGrid& g = floor_->grid;
+  const detail::BgBox box(detail::to_bg(g.origin_mm()), detail::to_bg(g.max_mm()));
+  BgPolygon shape;
+  bg::convert(box, shape);
+  if (!bg::intersects(shape, detail::to_bg_polygon(arena_)) ||
+      bg::touches(shape, detail::to_bg_polygon(arena_))) {
+    throw_input_error(floor_->yaml_path.string(), "origin",
+                      "the map does not overlap the arena (map from " + point_text(g.origin_mm()) +
+                          " to " + point_text(g.max_mm()) + " mm)");
   }
 }
 

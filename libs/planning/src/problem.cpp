@@ -33,6 +33,13 @@ struct PlanningProblem::State {
 
 PlanningProblem::PlanningProblem(ObstacleMap map, PlanningOptions options) {
   validate(options);
+  if (map.floor() && options.strategy == StaticStrategy::kBug1) {
+    // Bug 1 walks the boundary rings of polygon obstacles; a map's walls have none yet.
+    throw_input_error("planning options", "strategy",
+                      "strategy2 (the Bug 1 boundary walk) works on polygon obstacles only; on a "
+                      "floor map use none or strategy1",
+                      "strategy2");
+  }
   const double clearance =
       options.collision_avoidance ? options.robot_radius_mm : options.point_clearance_mm;
   auto state = std::make_shared<const State>(std::move(map), options, clearance);

@@ -260,8 +260,46 @@ Router::Search Router::search(const Vec2& a, const Vec2& b) const {
   return result;
 }
 
+Router::Reach Router::floor_reach(const Vec2& a, const Vec2& b) const {
+  const std::vector<std::uint8_t>* extra = nullptr;
+  if (robots_ != nullptr) {
+    if (!robot_cells_built_) {
+      std::vector<Vec2> others;
+      for (std::size_t k = 0; k < robots_->size(); ++k) {
+        if (k != moving_) others.push_back(robots_->point(k));
+      }
+      ws_.floor()->stamp_discs(others, disc_radius_, robot_cells_);
+      robot_cells_built_ = true;
+    }
+    extra = &robot_cells_;
+  }
+  const auto planner = ws_.floor_planner();
+  map::GridPlanner::Reach found = planner->reach(a, b, extra);
+  Reach out;
+  out.path = {a};
+  if (found.points.size() < 2) return out;  // a itself is blocked on the grid: stay
+  for (std::size_t k = 1; k < found.points.size(); ++k) {
+    const Vec2& from = out.path.back();
+    const Vec2& to = found.points[k];
+    if (segment_free(from, to)) {
+      out.path.push_back(to);
+      continue;
+    }
+    const Vec2 end = advance(from, to);
+    if ((end - from).norm() > 0.0) out.path.push_back(end);
+    return out;
+  }
+  out.reached = found.reached;
+  return out;
+}
+
 std::optional<std::vector<Vec2>> Router::shortest_path(const Vec2& a, const Vec2& b) const {
   if (segment_free(a, b)) return std::vector<Vec2>{a, b};
+  if (ws_.floor() != nullptr) {
+    Reach r = floor_reach(a, b);
+    if (!r.reached) return std::nullopt;
+    return std::move(r.path);
+  }
   Search s = search(a, b);
   if (!s.reached) return std::nullopt;
   return s.path;
@@ -291,6 +329,7 @@ Router::Reach Router::path_or_nearest(const Vec2& a, const Vec2& b) const {
     out.reached = true;
     return out;
   }
+  if (ws_.floor() != nullptr) return floor_reach(a, b);
   Search s = search(a, b);
   if (s.reached) {
     out.path = std::move(s.path);

@@ -53,6 +53,10 @@ class Router {
     std::vector<Vec2> reachable;  ///< graph nodes reachable from a (last round)
   };
   Search search(const Vec2& a, const Vec2& b) const;
+  /// On a floor map: the grid search (Lazy Theta*) with the stationary robots stamped in, cut at
+  /// the first leg that the exact tests refuse (the start may stand closer to a robot than the
+  /// stamp's conservative margin).
+  Reach floor_reach(const Vec2& a, const Vec2& b) const;
 
   const Workspace& ws_;
   const PointGrid* robots_ = nullptr;  ///< stationary robots (and the moving one), or none
@@ -61,6 +65,9 @@ class Router {
   std::vector<GraphNode> disc_template_;  ///< node offsets around a disc centre
   /// Scratch for blocking_disc's candidates (a router serves one thread).
   mutable std::vector<std::size_t> near_;
+  /// The stationary robots stamped into the floor's cells (built at the first floor search).
+  mutable std::vector<std::uint8_t> robot_cells_;
+  mutable bool robot_cells_built_ = false;
 };
 
 }  // namespace swarm::planning::detail

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "swarm/core/error.hpp"
+#include "swarm/map/map_file.hpp"
 
 namespace swarm::planning::detail {
 namespace {
@@ -189,6 +190,7 @@ Workspace::Workspace(const ObstacleMap& map, double clearance_mm) : clearance_(c
     rings_.push_back(make_ring(poly.outer()));
     for (const auto& inner : poly.inners()) rings_.push_back(make_ring(inner));
   }
+  if (map.floor()) build_floor(map);
   for (auto& ob : obstacles_) {
     for (const auto& node : convex_nodes(ob.expanded)) {
       if (point_free(node.p)) ob.nodes.push_back(node);
@@ -196,9 +198,67 @@ Workspace::Workspace(const ObstacleMap& map, double clearance_mm) : clearance_(c
   }
 }
 
+void Workspace::build_floor(const ObstacleMap& map) {
+  const map::MapFile& file = *map.floor();
+  const map::OccupancyGrid& g = file.grid;
+  std::vector<map::Cell> cells = g.cells();
+  const double half = 0.5 * g.resolution_mm();
+  // A cell not wholly inside the arena is a wall: every free cell then keeps the clearance from
+  // the arena's edge as it does from the map's obstacles.
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Vec2 c = g.centre_of(g.cell_at_index(i));
+    for (const Vec2& corner :
+         {Vec2(-half, -half), Vec2(half, -half), Vec2(half, half), Vec2(-half, half)}) {
+      if (!inside_arena(c + corner)) {
+        cells[i] = map::Cell::kOccupied;
+        break;
+      }
+    }
+  }
+  for (const auto& ob : obstacles_) {
+    const BgBox box = envelope_of(ob.polygon);
+    const auto lo = g.to_cell_units(Vec2(box.min_corner().x(), box.min_corner().y()));
+    const auto hi = g.to_cell_units(Vec2(box.max_corner().x(), box.max_corner().y()));
+    for (int row = std::max(0, static_cast<int>(std::floor(lo.y())));
+         row <= std::min(g.height() - 1, static_cast<int>(std::floor(hi.y()))); ++row) {
+      for (int col = std::max(0, static_cast<int>(std::floor(lo.x())));
+           col <= std::min(g.width() - 1, static_cast<int>(std::floor(hi.x()))); ++col) {
+        const Vec2 c = g.centre_of({col, row});
+        const BgBox cell(to_bg(c - Vec2(half, half)), to_bg(c + Vec2(half, half)));
+        if (bg::intersects(cell, ob.polygon)) cells[g.index({col, row})] = map::Cell::kOccupied;
+      }
+    }
+  }
+  map::OccupancyGrid drawn(g.width(), g.height(), g.resolution_mm(), g.origin_mm(),
+                           std::move(cells));
+  floor_ = std::make_shared<const map::InflatedGrid>(
+      std::move(drawn), map::InflationOptions{clearance_, -1.0, file.unknown_is_free});
+  if (floor_->region_count() == 0) {
+    throw_input_error(file.yaml_path.string(), "",
+                      "the map leaves no free floor for a robot centre kept " +
+                          std::to_string(clearance_) + " mm from its obstacles");
+  }
+}
+
+void Workspace::PlannerReturn::operator()(map::GridPlanner* planner) const {
+  const std::lock_guard<std::mutex> lock(owner->planners_mutex_);
+  owner->planners_.emplace_back(planner);
+}
+
+std::unique_ptr<map::GridPlanner, Workspace::PlannerReturn> Workspace::floor_planner() const {
+  const std::lock_guard<std::mutex> lock(planners_mutex_);
+  if (planners_.empty()) {
+    return {new map::GridPlanner(*floor_), PlannerReturn{this}};
+  }
+  map::GridPlanner* planner = planners_.back().release();
+  planners_.pop_back();
+  return {planner, PlannerReturn{this}};
+}
+
 bool Workspace::inside_arena(const Vec2& p) const { return bg::covered_by(to_bg(p), arena_); }
 
 bool Workspace::point_in_arena_free(const Vec2& p) const {
+  if (!on_floor(p)) return false;
   if (arena_is_box_) {
     const double t = kToleranceMm;
     return p.x() >= arena_free_box_.min_corner().x() - t &&
@@ -210,6 +270,9 @@ bool Workspace::point_in_arena_free(const Vec2& p) const {
 }
 
 bool Workspace::segment_in_arena_free(const Vec2& a, const Vec2& b) const {
+  // Free cells along a segment are one connected run, so one end on the floor's region puts the
+  // whole segment there.
+  if (floor_ && (!on_floor(a) || !floor_->segment_free(a, b))) return false;
   if (arena_is_box_) return point_in_arena_free(a) && point_in_arena_free(b);  // convex
   // Never within the clearance of the boundary means never crossing it: one inside test decides.
   return bg::distance(BgSegment(to_bg(a), to_bg(b)), arena_boundary_) >=
@@ -274,6 +337,12 @@ int Workspace::obstacle_containing(const Vec2& p) const {
 }
 
 Vec2 Workspace::project_to_free(const Vec2& p) const {
+  // On a floor map: the nearest free cell of the robots' region (its centre), which the drawn-in
+  // arena and obstacles make free of everything static.
+  if (floor_) {
+    if (point_free(p)) return p;
+    return floor_->nearest_in_region(p, kFloorRegion).value_or(p);
+  }
   Vec2 best = p;
   double best_d = std::numeric_limits<double>::infinity();
   for (const auto& ring : rings_) {
@@ -291,7 +360,7 @@ Vec2 Workspace::project_to_free(const Vec2& p) const {
 }
 
 bool Workspace::in_free_region(const Vec2& p) const {
-  return bg::covered_by(to_bg(p), free_region_);
+  return on_floor(p) && bg::covered_by(to_bg(p), free_region_);
 }
 
 }  // namespace swarm::planning::detail

@@ -9,9 +9,12 @@
 //  - polygonal: the expanded polygons (offset by the clearance plus a small margin, with mitred
 //    corners) and the free region built from them are supersets resp. subsets of the exact sets,
 //    so their vertices and boundary edges are always exactly free.
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "bg.hpp"
+#include "swarm/map/grid_path.hpp"
 
 namespace swarm::planning::detail {
 
@@ -55,6 +58,21 @@ class Workspace {
   std::size_t obstacle_count() const { return obstacles_.size(); }
   const StaticObstacle& obstacle(std::size_t j) const { return obstacles_[j]; }
 
+  /// With a floor map: it inflated by the clearance, with the arena's outside and the polygon
+  /// obstacles drawn in as occupied cells, so that its free cells are free of everything static;
+  /// else null. Robots stay on its region kFloorRegion (the largest).
+  const map::InflatedGrid* floor() const { return floor_.get(); }
+  static constexpr int kFloorRegion = 0;
+  /// Without a floor map always; with one, p lies on a free cell of the robots' region.
+  bool on_floor(const Vec2& p) const { return !floor_ || floor_->region_of(p) == kFloorRegion; }
+  /// A path planner on the floor (scratch memory for one search at a time), returned to a pool
+  /// when the handle goes: routers on several threads each take their own.
+  struct PlannerReturn {
+    const Workspace* owner;
+    void operator()(map::GridPlanner* planner) const;
+  };
+  std::unique_ptr<map::GridPlanner, PlannerReturn> floor_planner() const;
+
   bool point_in_arena_free(const Vec2& p) const;
   bool segment_in_arena_free(const Vec2& a, const Vec2& b) const;
   bool point_clear_of(const Vec2& p, std::size_t j) const;
@@ -78,6 +96,8 @@ class Workspace {
   double free_area() const { return free_area_; }
 
  private:
+  void build_floor(const ObstacleMap& map);
+
   double clearance_;
   BgPolygon arena_;
   BgLine arena_boundary_;
@@ -87,6 +107,9 @@ class Workspace {
   BgMulti free_region_;
   std::vector<FreeRing> rings_;
   double free_area_ = 0.0;
+  std::shared_ptr<const map::InflatedGrid> floor_;
+  mutable std::mutex planners_mutex_;
+  mutable std::vector<std::unique_ptr<map::GridPlanner>> planners_;
 };
 
 /// Convex vertices of a polygonal set as graph nodes (interior on the right of each ring).

@@ -3,8 +3,13 @@
 // plain polygons in millimetres. Validated on construction: a bad polygon throws InputError naming
 // the obstacle by index and name, so nothing downstream ever sees an invalid shape.
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace swarm::map {
+struct MapFile;
+}
 
 namespace swarm::planning {
 
@@ -27,12 +32,19 @@ class ObstacleMap {
   /// vertices, non-finite coordinates, zero area, self-intersection, an obstacle entirely outside
   /// the arena. Normalisations (dropped duplicate or closing vertices) are listed in repairs().
   ObstacleMap(Polygon arena, std::vector<Polygon> obstacles, std::string source = "<code>");
+  /// The same on a floor map (swarm/map/map_file.hpp): its occupied cells (and unknown ones,
+  /// unless the map says they are free) are obstacles too, and robots stay on the map's largest
+  /// region of free floor. InputError if the map does not overlap the arena.
+  ObstacleMap(Polygon arena, std::vector<Polygon> obstacles, std::string source,
+              std::shared_ptr<const map::MapFile> floor);
 
   const Polygon& arena() const { return arena_; }
   const std::vector<Polygon>& obstacles() const { return obstacles_; }
   /// Human-readable notes about normalisations applied while validating (plans repeat them).
   const std::vector<std::string>& repairs() const { return repairs_; }
   const std::string& source() const { return source_; }
+  /// The floor map, or null.
+  const std::shared_ptr<const map::MapFile>& floor() const { return floor_; }
   /// "obstacles[3] \"pillar\"" (or "obstacles[3]" when unnamed): how errors and plans name it.
   std::string obstacle_label(std::size_t index) const;
   /// The arena is an axis-aligned rectangle (enables fast containment tests).
@@ -43,6 +55,7 @@ class ObstacleMap {
   std::vector<Polygon> obstacles_;
   std::vector<std::string> repairs_;
   std::string source_;
+  std::shared_ptr<const map::MapFile> floor_;
   bool arena_is_rectangle_ = false;
 };
 

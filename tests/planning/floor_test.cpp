@@ -1,0 +1,185 @@
+// Planning on floor maps: paths through a doorway and none through a wall, targets in walls moved
+// to the nearest reachable point, and over hundreds of random scenarios on the flat's own map
+// every segment keeps the clearance from every obstacle cell (checked here cell by cell, apart
+// from the planner's own tests) with the usual 2R between robots.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swarm/map/map_file.hpp"
+#include "test_support.hpp"
+
+namespace swarm::planning {
+namespace {
+
+using testing::V;
+const std::string kFlat = std::string(SWARM_SHARED_DIR) + "/data/maps/flat.yaml";
+
+Sampler flat_field() {
+  return [](const V& p) {
+    return -40.0 - 15.0 * std::log10(1.0 + (p - V(6000, 5500)).norm() / 1000.0);
+  };
+}
+
+std::shared_ptr<const map::MapFile> in_code(map::OccupancyGrid grid) {
+  return std::make_shared<const map::MapFile>(
+      map::MapFile{"<code>.yaml", "<code>.pgm", std::move(grid), false, "fnv1a64:0"});
+}
+
+/// Two rooms of 2.4 m x 1.6 m side by side (40 mm cells), the wall between them at x = 2400 mm
+/// with a door of `door` cells around y = 800 mm.
+std::shared_ptr<const map::MapFile> two_rooms(int door) {
+  const int w = 120, h = 40;
+  std::vector<map::Cell> cells(static_cast<std::size_t>(w * h), map::Cell::kFree);
+  for (int r = 0; r < h; ++r) {
+    const bool open = door > 0 && r >= h / 2 - door / 2 && r < h / 2 - door / 2 + door;
+    for (int c = 60; c < 62; ++c) {
+      if (!open) cells[static_cast<std::size_t>(r * w + c)] = map::Cell::kOccupied;
+    }
+  }
+  return in_code(map::OccupancyGrid(w, h, 40.0, V::Zero(), std::move(cells)));
+}
+
+/// The smallest distance from any point of the plan's segments (every 4 mm) to an obstacle cell
+/// of the map (occupied, or unknown unless free) or to the map's edge.
+double clearance_of_plan(const map::MapFile& file, const SwarmMoves& plan) {
+  const map::OccupancyGrid& g = file.grid;
+  const double res = g.resolution_mm();
+  double worst = std::numeric_limits<double>::infinity();
+  auto check = [&](const V& p) {
+    const V u = g.to_cell_units(p);
+    worst = std::min(worst, res * std::min({u.x(), u.y(), g.width() - u.x(), g.height() - u.y()}));
+    const int c0 = static_cast<int>(std::floor(u.x())), r0 = static_cast<int>(std::floor(u.y()));
+    for (int r = r0 - 5; r <= r0 + 5; ++r) {
+      for (int c = c0 - 5; c <= c0 + 5; ++c) {
+        if (!g.contains({c, r})) continue;
+        const map::Cell s = g.at({c, r});
+        if (s == map::Cell::kFree || (s == map::Cell::kUnknown && file.unknown_is_free)) continue;
+        const V centre = g.centre_of({c, r});
+        const double dx = std::max(0.0, std::abs(p.x() - centre.x()) - res / 2);
+        const double dy = std::max(0.0, std::abs(p.y() - centre.y()) - res / 2);
+        worst = std::min(worst, std::hypot(dx, dy));
+      }
+    }
+  };
+  for (const auto& rp : plan.robots) {
+    const auto& w = rp.waypoints_mm;
+    check(w.front());
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      const int steps = static_cast<int>((w[k] - w[k - 1]).norm() / 4.0) + 1;
+      for (int s = 1; s <= steps; ++s) check(w[k - 1] + (w[k] - w[k - 1]) * (double(s) / steps));
+    }
+  }
+  return worst;
+}
+
+PlanningProblem problem_on(std::shared_ptr<const map::MapFile> file, StaticStrategy strategy,
+                           bool collision_avoidance = true) {
+  const V max = file->grid.max_mm();
+  PlanningOptions o;
+  o.strategy = strategy;
+  o.collision_avoidance = collision_avoidance;
+  o.robot_radius_mm = 80.0;
+  return PlanningProblem(ObstacleMap(rectangle(0, 0, max.x(), max.y()), {}, "<code>", file), o);
+}
+
+TEST(FloorPlanning, ARobotGoesThroughTheDoorwayToTheOtherRoom) {
+  const auto file = two_rooms(10);
+  const PlanningProblem problem = problem_on(file, StaticStrategy::kNone);
+  Rng rng(1);
+  const V start(1000, 300), target(3800, 300);
+  const SwarmMoves plan = plan_iteration(problem, {start}, {target}, flat_field(), rng);
+  const auto& w = plan.robots[0].waypoints_mm;
+  EXPECT_EQ(w.back(), target);
+  EXPECT_GT(w.size(), 2u);  // it bends through the door
+  EXPECT_GT(plan.robots[0].driven_mm, (target - start).norm() + 100.0);
+  EXPECT_GE(clearance_of_plan(*file, plan), 80.0 - 1e-6);
+  bool through_door = false;
+  for (std::size_t k = 1; k < w.size(); ++k) {
+    if ((w[k - 1].x() - 2440) * (w[k].x() - 2440) < 0) {
+      const double y = w[k - 1].y() + (w[k].y() - w[k - 1].y()) * (2440 - w[k - 1].x()) /
+                                          (w[k].x() - w[k - 1].x());
+      through_door = y > 600 && y < 1000;
+    }
+  }
+  EXPECT_TRUE(through_door);
+}
+
+TEST(FloorPlanning, WithoutADoorwayTheRobotStopsOnItsSideNearestTheTarget) {
+  const auto file = two_rooms(0);
+  const PlanningProblem problem = problem_on(file, StaticStrategy::kNone);
+  Rng rng(1);
+  const SwarmMoves plan =
+      plan_iteration(problem, {V(1000, 300)}, {V(3800, 300)}, flat_field(), rng);
+  const auto& rp = plan.robots[0];
+  EXPECT_TRUE(rp.target_changed);
+  EXPECT_LT(rp.final_target_mm.x(), 2400.0);
+  EXPECT_GT(rp.final_target_mm.x(), 2200.0);  // at the wall, as near the target as it gets
+  EXPECT_GE(clearance_of_plan(*file, plan), 80.0 - 1e-6);
+}
+
+TEST(FloorPlanning, ATargetInAWallMovesToTheNearestReachableFreePoint) {
+  const auto file = two_rooms(10);
+  const PlanningProblem problem = problem_on(file, StaticStrategy::kNone);
+  Rng rng(1);
+  const V target(2440, 200);  // inside the wall
+  const SwarmMoves plan = plan_iteration(problem, {V(1000, 300)}, {target}, flat_field(), rng);
+  const auto& rp = plan.robots[0];
+  EXPECT_TRUE(rp.target_changed);
+  EXPECT_TRUE(problem.point_is_free(rp.final_target_mm));
+  EXPECT_LT((rp.final_target_mm - target).norm(), 200.0);
+  EXPECT_GE(clearance_of_plan(*file, plan), 80.0 - 1e-6);
+}
+
+TEST(FloorPlanning, Strategy2IsRefusedOnAFloorMapWithAClearMessage) {
+  const std::string message =
+      testing::error_of([] { problem_on(two_rooms(10), StaticStrategy::kBug1); });
+  EXPECT_NE(message.find("strategy: strategy2"), std::string::npos) << message;
+  EXPECT_NE(message.find("on a floor map use none or strategy1"), std::string::npos) << message;
+}
+
+TEST(FloorPlanning, RandomScenariosOnTheFlatKeepClearOfEveryWallAndOfEachOther) {
+  const auto file = std::make_shared<const map::MapFile>(map::load_map_file(kFlat));
+  const V max = file->grid.max_mm();
+  int scenarios = 0, bent = 0, sequential = 0, moved = 0;
+  for (StaticStrategy strategy : {StaticStrategy::kNone, StaticStrategy::kRandomStep}) {
+    for (bool avoid : {true, false}) {
+      const PlanningProblem problem = problem_on(file, strategy, avoid);
+      for (int s = 0; s < 40; ++s) {
+        std::mt19937_64 rng(100 * static_cast<std::uint64_t>(strategy) + 7 * s + avoid);
+        const int n = 1 + static_cast<int>(testing::u01(rng) * 6);
+        const auto starts = testing::random_starts(rng, problem, n, max.x(), 2 * 80.0 + 1e-3);
+        ASSERT_EQ(static_cast<int>(starts.size()), n);
+        std::vector<V> targets;
+        for (const auto& st : starts) {
+          if (testing::u01(rng) < 0.6) {
+            const double a = testing::uniform(rng, 0, 2 * testing::kPi);
+            targets.push_back(st + testing::uniform(rng, 0, 900) * V(std::cos(a), std::sin(a)));
+          } else {
+            targets.emplace_back(testing::uniform(rng, 0, max.x()),
+                                 testing::uniform(rng, 0, max.y()));
+          }
+        }
+        const SwarmMoves plan = plan_iteration(problem, starts, targets, flat_field(), rng);
+        SCOPED_TRACE("strategy " + to_string(strategy) + (avoid ? " robots" : " points") +
+                     " scenario " + std::to_string(s));
+        ASSERT_EQ(testing::check_plan(problem, starts, plan, 0.0, max.x()), "");
+        ASSERT_GE(clearance_of_plan(*file, plan), problem.clearance_mm() - 1e-6);
+        for (const auto& rp : plan.robots) {
+          ASSERT_TRUE(problem.point_is_free(rp.final_target_mm));
+          bent += rp.waypoints_mm.size() > 2;
+          moved += rp.target_changed;
+        }
+        sequential += plan.mode == MoveMode::kSequential;
+        ++scenarios;
+      }
+    }
+  }
+  EXPECT_EQ(scenarios, 160);
+  EXPECT_GT(bent, 20);       // walls bend paths
+  EXPECT_GT(moved, 20);      // targets in walls and furniture are moved
+  EXPECT_GT(sequential, 5);  // robots meet
+}
+
+}  // namespace
+}  // namespace swarm::planning
