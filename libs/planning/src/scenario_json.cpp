@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "swarm/core/error.hpp"
+#include "swarm/map/map_file.hpp"
 #include "swarm/planning/options_config.hpp"
 #include "swarm/planning/scenario.hpp"
 
@@ -93,6 +94,63 @@ nlohmann::json obstacle_map_to_json(const ObstacleMap& map) {
   out["obstacles"] = nlohmann::json::array();
   for (const auto& o : map.obstacles()) out["obstacles"].push_back(polygon_json(o));
   return out;
+}
+
+namespace {
+
+bool names_floor_map(const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  return ext == ".yaml" || ext == ".yml";
+}
+
+std::filesystem::path resolved(const std::string& file, const std::filesystem::path& base_dir) {
+  std::filesystem::path p = file;
+  if (p.is_relative()) p = base_dir / p;
+  return std::filesystem::absolute(p).lexically_normal();
+}
+
+}  // namespace
+
+ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
+                            const std::filesystem::path& base_dir, const Polygon& default_arena) {
+  const nlohmann::json& o = parent.json()[std::string(key)];
+  std::shared_ptr<const map::MapFile> floor;
+  std::optional<ObstacleMap> polygons;
+  auto polygon_file = [&](const std::string& file) {
+    return load_obstacle_map(resolved(file, base_dir));
+  };
+  if (o.is_string()) {
+    const std::string file = o.get<std::string>();
+    if (names_floor_map(file)) {
+      floor = std::make_shared<const map::MapFile>(map::load_map_file(resolved(file, base_dir)));
+    } else {
+      polygons = polygon_file(file);
+    }
+  } else if (o.is_object() && o.contains("map")) {
+    const ConfigNode node = parent.child(key);
+    node.reject_unknown_keys({"map", "polygons"});
+    const std::string file = node.string("map", std::nullopt);
+    if (!names_floor_map(file)) node.fail("map", "must name a map_server YAML file (.yaml)");
+    floor = std::make_shared<const map::MapFile>(map::load_map_file(resolved(file, base_dir)));
+    if (node.has("polygons") && !node.json()["polygons"].is_null()) {
+      if (node.json()["polygons"].is_string()) {
+        polygons = polygon_file(node.json()["polygons"].get<std::string>());
+      } else {
+        polygons = parse_obstacle_map(node.child("polygons"));
+      }
+    }
+  } else {
+    polygons = parse_obstacle_map(parent.child(key));
+  }
+  if (!floor) return std::move(*polygons);
+  if (!polygons) return ObstacleMap(default_arena, {}, parent.source(), std::move(floor));
+  return ObstacleMap(polygons->arena(), polygons->obstacles(), polygons->source(),
+                     std::move(floor));
+}
+
+nlohmann::json obstacles_to_json(const ObstacleMap& map) {
+  if (!map.floor()) return obstacle_map_to_json(map);
+  return {{"map", map.floor()->yaml_path.string()}, {"polygons", obstacle_map_to_json(map)}};
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {

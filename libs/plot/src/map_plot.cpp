@@ -136,7 +136,11 @@ void MapPlot::boxes(const std::vector<std::array<double, 4>>& boxes_mm, std::str
                     double opacity, std::string_view layer, std::string_view label) {
   if (boxes_mm.empty()) return;
   SvgDocument d(0, 0);
-  for (const auto& b : boxes_mm) {
+  for (const auto& box : boxes_mm) {
+    // Clipped to the map's extent (a floor map may reach beyond the arena drawn).
+    const std::array<double, 4> b = {std::max(box[0], min_x_), std::max(box[1], min_y_),
+                                     std::min(box[2], max_x_), std::min(box[3], max_y_)};
+    if (b[0] >= b[2] || b[1] >= b[3]) continue;
     const Eigen::Vector2d lo = to_pixels({b[0], b[3]});  // top-left in pixels (y flips)
     const Eigen::Vector2d hi = to_pixels({b[2], b[1]});
     // A third of a pixel of overlap: rows that meet exactly still leave a hairline seam in

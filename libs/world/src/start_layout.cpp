@@ -75,4 +75,30 @@ std::optional<std::vector<RobotSpec>> grid_layout(int count, const field::Bounds
   return robots;
 }
 
+std::optional<std::vector<RobotSpec>> floor_layout(
+    int count, const field::Bounds& area, double radius_mm, double spacing_mm,
+    const std::function<bool(const Eigen::Vector2d&)>& on_floor, std::string& why) {
+  std::vector<RobotSpec> robots;
+  for (double y = area.min_y_mm + radius_mm;
+       y <= area.max_y_mm - radius_mm && static_cast<int>(robots.size()) < count; y += spacing_mm) {
+    for (double x = area.min_x_mm + radius_mm;
+         x <= area.max_x_mm - radius_mm && static_cast<int>(robots.size()) < count;
+         x += spacing_mm) {
+      if (!on_floor({x, y})) continue;
+      RobotSpec r;
+      r.id = static_cast<std::uint32_t>(robots.size() + 1);
+      r.start_mm = {x, y};
+      r.heading_rad = kFacingIntoTheArena;
+      robots.push_back(r);
+    }
+  }
+  if (static_cast<int>(robots.size()) < count) {
+    why = fmt::format(
+        "the start area ({}) holds {} of the {} robots of radius {:g} mm on the free floor",
+        area_text(area), robots.size(), count, radius_mm);
+    return std::nullopt;
+  }
+  return robots;
+}
+
 }  // namespace swarm::world::detail

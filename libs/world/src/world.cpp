@@ -8,6 +8,8 @@
 #include "swarm/core/error.hpp"
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/synthetic.hpp"
+#include "swarm/map/map_file.hpp"
+#include "swarm/planning/problem.hpp"
 #include "swarm/planning/scenario.hpp"
 
 namespace swarm::world {
@@ -114,6 +116,42 @@ std::vector<RobotSpec> laid_out_robots(const ConfigNode& robots, const World& w)
   return *placed;
 }
 
+/// On a floor map every robot must start where the planner can move it: on the largest region of
+/// free floor for its radius. A listed start elsewhere is an error naming it; a generated layout
+/// is redone on the floor (the grid layout's spacing, from the start area's lower left, only the
+/// points on the floor).
+void keep_on_floor(const ConfigNode& robots, bool listed, World& w) {
+  planning::PlanningOptions options;
+  options.robot_radius_mm = w.robot_radius_mm;
+  const planning::PlanningProblem problem(*w.obstacles, options);
+  const std::string map_name = w.obstacles->floor()->yaml_path.filename().string();
+  bool all_free = true;
+  for (std::size_t i = 0; i < w.robots.size(); ++i) {
+    if (problem.point_is_free(w.robots[i].start_mm)) continue;
+    if (listed) {
+      robots.fail("start[" + std::to_string(i) + "]",
+                  fmt::format("robot {} at ({:g}, {:g}) mm is not on the free floor of {} (a wall, "
+                              "furniture or unknown cells within its radius plus the map's margin, "
+                              "or a part of the floor the others cannot reach)",
+                              w.robots[i].id, w.robots[i].start_mm.x(), w.robots[i].start_mm.y(),
+                              map_name));
+    }
+    all_free = false;
+  }
+  if (all_free) return;
+  field::Bounds area = w.arena;
+  if (robots.has("start_area")) area = parse_box(robots, "start_area");
+  const double gap = robots.has("gap_mm") ? robots.number("gap_mm", kDefaultStartGapMm, 0.0, 1e6)
+                                          : kDefaultStartGapMm;
+  std::string why;
+  auto placed = detail::floor_layout(
+      static_cast<int>(w.robots.size()), area, w.robot_radius_mm, 2.0 * w.robot_radius_mm + gap,
+      [&](const Eigen::Vector2d& p) { return problem.point_is_free(p); }, why);
+  if (!placed)
+    robots.fail(robots.has("start_area") ? "start_area" : "count", why + " of " + map_name);
+  w.robots = std::move(*placed);
+}
+
 std::shared_ptr<const planning::ObstacleMap> arena_only(const field::Bounds& a) {
   return std::make_shared<planning::ObstacleMap>(
       planning::rectangle(a.min_x_mm, a.min_y_mm, a.max_x_mm, a.max_y_mm, "arena"),
@@ -166,17 +204,11 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
   }
 
   if (node.has("obstacles") && !node.json()["obstacles"].is_null()) {
-    const auto& o = node.json()["obstacles"];
-    if (o.is_string()) {
-      std::filesystem::path p = o.get<std::string>();
-      if (p.is_relative()) p = base_dir / p;
-      auto map = planning::load_obstacle_map(p);
-      w.obstacles = std::make_shared<planning::ObstacleMap>(std::move(map));
-    } else {
-      w.obstacles = std::make_shared<planning::ObstacleMap>(
-          planning::parse_obstacle_map(node.child("obstacles")));
-    }
-    w.obstacles_config = planning::obstacle_map_to_json(*w.obstacles);
+    const field::Bounds& a = w.arena;
+    w.obstacles = std::make_shared<planning::ObstacleMap>(planning::parse_obstacles(
+        node, "obstacles", base_dir,
+        planning::rectangle(a.min_x_mm, a.min_y_mm, a.max_x_mm, a.max_y_mm, "arena")));
+    w.obstacles_config = planning::obstacles_to_json(*w.obstacles);
   } else {
     w.obstacles = arena_only(w.arena);
   }
@@ -195,6 +227,7 @@ World parse_world(const ConfigNode& node, const std::filesystem::path& base_dir)
   } else {
     w.robots = laid_out_robots(robots, w);
   }
+  if (w.obstacles->floor()) keep_on_floor(robots, listed, w);
   // Two robots cannot start on top of each other.
   for (std::size_t i = 0; i < w.robots.size(); ++i) {
     for (std::size_t j = i + 1; j < w.robots.size(); ++j) {

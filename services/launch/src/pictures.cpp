@@ -3,6 +3,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "swarm/map/map_report.hpp"
 #include "swarm/plot/svg.hpp"
 #include "swarm/recording/recording.hpp"
 
@@ -46,6 +47,11 @@ RunPictures draw_run_pictures(const swarm::world::World& world,
   map.heatmap(
       swarm::plot::sample_grid([&](const Eigen::Vector2d& p) { return world.field->rssi_dbm(p); },
                                a.min_x_mm, a.min_y_mm, a.max_x_mm, a.max_y_mm, step));
+  if (const auto& floor = world.obstacles->floor()) {
+    // The floor as the robots see it: its walls and furniture, and where their centres stay out.
+    swarm::map::draw_floor(map, swarm::map::InflatedGrid(floor->grid, {world.robot_radius_mm, -1.0,
+                                                                       floor->unknown_is_free}));
+  }
   for (const auto& obstacle : world.obstacles->obstacles()) map.polygon(obstacle.vertices_mm);
   std::size_t k = 0;
   for (const auto& [id, path] : paths) map.trajectory(path, k++, "robot " + std::to_string(id));
