@@ -18,7 +18,8 @@ TEST(StalePoseSafety, StopsEveryRobotWithin500msOfThePosesStoppingAndResumes) {
                      KinematicLimits{});
   PlanExecutor executor(backend, swarm::field::Bounds{0, 0, 5000, 5000});
   swarm::devices::PoseStaleGuard safety({1, 2}, 300 * kMs, true);
-  RobotPlanInput p1{1, {1000, 4500}, {{1000, 4500}}, 0}, p2{2, {2000, 4500}, {{2000, 4500}}, 0};
+  RobotPlanInput p1{1, {1000, 4500}, {{1000, 4500}}, 0, std::nullopt, 0},
+      p2{2, {2000, 4500}, {{2000, 4500}}, 0, std::nullopt, 0};
   executor.accept(PlanInput{0, {p1, p2}});
 
   const std::int64_t poses_stop = 2000 * kMs, poses_return = 4000 * kMs;

@@ -49,6 +49,22 @@ OccupancyGrid random_grid(int w, int h, double res, double occupied, std::uint32
   return OccupancyGrid(w, h, res, Eigen::Vector2d(-300, 150), std::move(cells));
 }
 
+TEST(OccupancyGrid, ClearanceIsTheDistanceToTheNearestObstacleSquareOrTheEdge) {
+  const OccupancyGrid grid = random_grid(30, 20, 40.0, 0.05, 5);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> ux(grid.origin_mm().x(), grid.max_mm().x());
+  std::uniform_real_distribution<double> uy(grid.origin_mm().y(), grid.max_mm().y());
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector2d p(ux(rng), uy(rng));
+    const Eigen::Vector2d u = grid.to_cell_units(p);
+    const double edge =
+        40.0 * std::min({u.x(), u.y(), grid.width() - u.x(), grid.height() - u.y()});
+    const double expected = std::min({clearance(grid, p), edge, 150.0});
+    EXPECT_NEAR(clearance_mm(grid, p, 150.0, false), expected, 1e-9) << p.transpose();
+  }
+  EXPECT_EQ(clearance_mm(grid, grid.origin_mm() - Eigen::Vector2d(1, 1), 150.0, false), 0.0);
+}
+
 TEST(InflatedGrid, OneOccupiedCellGrowsByTheRadiusAndTheBorderIsAWall) {
   // 10 mm cells, radius 15 mm, no margin: 1.5 cells from the occupied square.
   const InflatedGrid g(grid_from_picture({".............", ".............", ".............",

@@ -106,6 +106,13 @@ TEST(WorldOnAMap, BadMapsAndStartsInWallsAreOneLineNamingWhatIsWrong) {
             std::string::npos)
       << wall;
 
+  nlohmann::json changed = flat_world();
+  changed["obstacles"] = {{"map", kFlatMap}, {"digest", "fnv1a64:0000000000000000"}};
+  EXPECT_NE(error_of(changed).find(
+                "world.obstacles.digest: the map's files changed since this world was written"),
+            std::string::npos)
+      << error_of(changed);
+
   nlohmann::json missing = flat_world();
   missing["obstacles"] = "/nonexistent/floor.yaml";
   EXPECT_NE(error_of(missing).find("/nonexistent/floor.yaml"), std::string::npos);

@@ -42,4 +42,27 @@ std::size_t OccupancyGrid::count(Cell state) const {
   return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), state));
 }
 
+double clearance_mm(const OccupancyGrid& grid, const Eigen::Vector2d& p_mm, double up_to_mm,
+                    bool unknown_is_free) {
+  const double res = grid.resolution_mm();
+  const Eigen::Vector2d u = grid.to_cell_units(p_mm);
+  const double to_edge =
+      res * std::min({u.x(), u.y(), grid.width() - u.x(), grid.height() - u.y()});
+  if (!(to_edge > 0.0)) return 0.0;
+  double best = std::min(up_to_mm, to_edge);
+  const int reach = static_cast<int>(std::ceil(best / res)) + 1;
+  const int c0 = static_cast<int>(std::floor(u.x()));
+  const int r0 = static_cast<int>(std::floor(u.y()));
+  for (int row = std::max(0, r0 - reach); row <= std::min(grid.height() - 1, r0 + reach); ++row) {
+    for (int col = std::max(0, c0 - reach); col <= std::min(grid.width() - 1, c0 + reach); ++col) {
+      const Cell s = grid.at({col, row});
+      if (s == Cell::kFree || (s == Cell::kUnknown && unknown_is_free)) continue;
+      const double dx = std::max(0.0, std::abs(u.x() - (col + 0.5)) - 0.5);
+      const double dy = std::max(0.0, std::abs(u.y() - (row + 0.5)) - 0.5);
+      best = std::min(best, res * std::hypot(dx, dy));
+    }
+  }
+  return best;
+}
+
 }  // namespace swarm::map

@@ -128,10 +128,15 @@ ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
     }
   } else if (o.is_object() && o.contains("map")) {
     const ConfigNode node = parent.child(key);
-    node.reject_unknown_keys({"map", "polygons"});
+    node.reject_unknown_keys({"map", "digest", "polygons"});
     const std::string file = node.string("map", std::nullopt);
     if (!names_floor_map(file)) node.fail("map", "must name a map_server YAML file (.yaml)");
     floor = std::make_shared<const map::MapFile>(map::load_map_file(resolved(file, base_dir)));
+    // A world written by a run names the map's digest: the same file, or a clear refusal.
+    if (node.has("digest") && node.string("digest", std::nullopt) != floor->digest) {
+      node.fail("digest",
+                "the map's files changed since this world was written (now " + floor->digest + ")");
+    }
     if (node.has("polygons") && !node.json()["polygons"].is_null()) {
       if (node.json()["polygons"].is_string()) {
         polygons = polygon_file(node.json()["polygons"].get<std::string>());
@@ -150,7 +155,9 @@ ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
 
 nlohmann::json obstacles_to_json(const ObstacleMap& map) {
   if (!map.floor()) return obstacle_map_to_json(map);
-  return {{"map", map.floor()->yaml_path.string()}, {"polygons", obstacle_map_to_json(map)}};
+  return {{"map", map.floor()->yaml_path.string()},
+          {"digest", map.floor()->digest},
+          {"polygons", obstacle_map_to_json(map)}};
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {

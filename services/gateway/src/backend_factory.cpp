@@ -43,9 +43,11 @@ std::unique_ptr<RobotBackend> make_xbee(const GatewayConfig& config) {
                       config.xbee.serial.device);
   }
   if (simulated.empty()) return xbee;
-  return std::make_unique<MixedBackend>(
-      std::move(xbee),
-      std::make_unique<SimBackend>(simulated, config.sim.limits, config.sim.faults));
+  auto sim = std::make_unique<SimBackend>(simulated, config.sim.limits, config.sim.faults);
+  if (config.world.obstacles->floor()) {
+    sim->watch_floor(config.world.obstacles->floor(), config.world.robot_radius_mm);
+  }
+  return std::make_unique<MixedBackend>(std::move(xbee), std::move(sim));
 }
 
 }  // namespace
@@ -56,7 +58,11 @@ std::unique_ptr<RobotBackend> make_backend(const GatewayConfig& config) {
     for (const auto& r : config.world.robots) {
       starts.push_back({r.id, Pose2d{r.start_mm.x(), r.start_mm.y(), r.heading_rad}});
     }
-    return std::make_unique<SimBackend>(starts, config.sim.limits, config.sim.faults);
+    auto sim = std::make_unique<SimBackend>(starts, config.sim.limits, config.sim.faults);
+    if (config.world.obstacles->floor()) {
+      sim->watch_floor(config.world.obstacles->floor(), config.world.robot_radius_mm);
+    }
+    return sim;
   }
   if (config.backend == "xbee") return make_xbee(config);
   throw_input_error("backend", "", "unknown gateway backend (known: sim, xbee)", config.backend);

@@ -334,6 +334,12 @@ class GatewayService::Impl {
       context_.health.count_rejected(dropped - rejected_input_counted_);
       rejected_input_counted_ = dropped;
     }
+    if (const auto walls = backend_->floor_violations(); walls > 0) {
+      context_.health.set(HealthLevel::kError,
+                          "simulated robots entered the floor map's obstacles " +
+                              std::to_string(walls) + " time(s) (see the log)");
+      return;
+    }
     if (executor_.halted()) {
       context_.health.set(halt_waiting_ ? HealthLevel::kWarn : HealthLevel::kError,
                           (halt_waiting_ ? "robots held: " : "robots stopped: ") + halt_message_);

@@ -1,5 +1,7 @@
 #include "swarm/gateway/sim_backend.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "swarm/core/error.hpp"
 
 namespace swarm::gateway {
@@ -51,11 +53,35 @@ void SimBackend::cancel(std::uint32_t robot_id) {
   if (it != robots_.end()) it->second.body.cancel();
 }
 
+void SimBackend::watch_floor(std::shared_ptr<const swarm::map::MapFile> floor, double radius_mm) {
+  floor_ = std::move(floor);
+  radius_mm_ = radius_mm;
+}
+
+void SimBackend::check_floor(std::uint32_t id, Robot& robot) {
+  const auto& pose = robot.body.pose();
+  const Eigen::Vector2d p(pose.x_mm, pose.y_mm);
+  // A tenth of a millimetre of tolerance: a path that keeps exactly R is not a collision.
+  const double clearance =
+      swarm::map::clearance_mm(floor_->grid, p, radius_mm_, floor_->unknown_is_free);
+  const bool inside = clearance < radius_mm_ - 0.1;
+  if (inside && !robot.in_obstacle) {
+    ++floor_violations_;
+    spdlog::error(
+        "sim robot {} entered an obstacle of the floor map {} at ({:.0f}, {:.0f}) mm: its body "
+        "(radius {:g} mm) is {:.1f} mm from an occupied cell",
+        id, floor_->yaml_path.filename().string(), p.x(), p.y(), radius_mm_, clearance);
+  }
+  robot.in_obstacle = inside;
+}
+
 void SimBackend::step(std::int64_t now_ns, double dt_s) {
   (void)now_ns;
   if (halted_) return;
   for (auto& [id, robot] : robots_) {
-    if (robot.alive) robot.body.step(dt_s);
+    if (!robot.alive) continue;
+    robot.body.step(dt_s);
+    if (floor_) check_floor(id, robot);
   }
 }
 

@@ -64,4 +64,10 @@ class OccupancyGrid {
   std::vector<Cell> cells_;
 };
 
+/// Distance from p to the nearest obstacle cell's square (occupied, or unknown unless
+/// unknown_is_free) or to the grid's edge (off the grid: 0), looking no farther than up_to_mm
+/// (which it returns when nothing is nearer). What a robot body of radius R must keep >= R.
+double clearance_mm(const OccupancyGrid& grid, const Eigen::Vector2d& p_mm, double up_to_mm,
+                    bool unknown_is_free);
+
 }  // namespace swarm::map

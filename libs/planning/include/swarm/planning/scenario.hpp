@@ -46,11 +46,13 @@ nlohmann::json obstacle_map_to_json(const ObstacleMap& map);
 
 /// A world's "obstacles" (node[key]): a polygon file ("FILE.json"), a floor map ("FILE.yaml",
 /// ROS map_server), an inline {"arena", "obstacles"} object, or both kinds together as
-/// {"map": "FILE.yaml", "polygons": "FILE.json" | {inline}}. Relative paths resolve from
-/// base_dir; without polygons the arena is `default_arena`. InputError names file, key and value.
+/// {"map": "FILE.yaml", "polygons": "FILE.json" | {inline}, "digest": "fnv1a64:..." (optional)}.
+/// Relative paths resolve from base_dir; without polygons the arena is `default_arena`. InputError
+/// names file, key and value.
 ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
                             const std::filesystem::path& base_dir, const Polygon& default_arena);
-/// What parse_obstacles() reads back to the same obstacles (paths absolute, polygons inline).
+/// What parse_obstacles() reads back to the same obstacles (paths absolute, polygons inline, the
+/// map's digest, which parse_obstacles() then checks against the file).
 nlohmann::json obstacles_to_json(const ObstacleMap& map);
 
 /// A scenario file; "map_file" (instead of "arena"/"obstacles") is resolved relative to the file.

@@ -63,6 +63,8 @@ class RobotBackend {
   /// Input the backend dropped so far (garbage bytes and bad frames on a serial line): the
   /// gateway adds it to its health's rejected count.
   virtual std::uint64_t rejected_input() const { return 0; }
+  /// Times a simulated robot's body entered an obstacle of the floor map (the sim's own check).
+  virtual std::uint64_t floor_violations() const { return 0; }
 };
 
 /// The backends this build knows (for errors and --help).

@@ -25,6 +25,7 @@ class MixedBackend final : public RobotBackend {
   void set_halted(bool halted) override;
   void step(std::int64_t now_ns, double dt_s) override;
   RobotReport report(std::uint32_t id) const override;
+  std::uint64_t floor_violations() const override { return sim_->floor_violations(); }
   std::uint64_t rejected_input() const override {
     return real_->rejected_input() + sim_->rejected_input();
   }

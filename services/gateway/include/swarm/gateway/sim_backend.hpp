@@ -5,10 +5,12 @@
 // begins, as if its battery died.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "swarm/devices/unicycle_robot.hpp"
 #include "swarm/gateway/backend.hpp"
+#include "swarm/map/map_file.hpp"
 
 namespace swarm::gateway {
 
@@ -28,6 +30,12 @@ class SimBackend final : public RobotBackend {
   SimBackend(const std::vector<SimRobotStart>& robots, swarm::devices::KinematicLimits limits,
              std::vector<InjectedFault> faults = {});
 
+  /// The simulation's truth about walls: on a floor map, a robot whose body (radius_mm) comes
+  /// into an obstacle cell is a fault, logged once each time it happens and counted (the robots
+  /// are not stopped: the plan that sent them there is the bug to find).
+  void watch_floor(std::shared_ptr<const swarm::map::MapFile> floor, double radius_mm);
+  std::uint64_t floor_violations() const override { return floor_violations_; }
+
   std::string name() const override { return "sim"; }
   std::vector<std::uint32_t> robot_ids() const override;
   void begin_iteration(std::uint32_t iteration) override;
@@ -42,10 +50,15 @@ class SimBackend final : public RobotBackend {
   struct Robot {
     swarm::devices::UnicycleRobot body;
     bool alive = true;
+    bool in_obstacle = false;  ///< inside an obstacle of the floor map now (logged on entry)
   };
+  void check_floor(std::uint32_t id, Robot& robot);
   std::map<std::uint32_t, Robot> robots_;
   std::vector<InjectedFault> faults_;
   bool halted_ = false;
+  std::shared_ptr<const swarm::map::MapFile> floor_;
+  double radius_mm_ = 0.0;
+  std::uint64_t floor_violations_ = 0;
 };
 
 }  // namespace swarm::gateway
