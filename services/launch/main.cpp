@@ -18,7 +18,7 @@ namespace {
 
 /// What the command line asks for.
 struct CommandLine {
-  std::string file, manifest_file, host, run_id, secure_dir, survey, json_out, noise;
+  std::string file, manifest_file, host, run_id, secure_dir, survey, map, json_out, noise;
   std::string
       check_profile;  ///< internal: only check that this profile makes a secured participant
   std::optional<std::uint64_t> seed;
@@ -47,6 +47,11 @@ void add_options(CLI::App& app, CommandLine& c) {
          "--survey", c.survey,
          "search this measured survey (CSV) instead of the world's field; the arena becomes "
          "the survey's bounds")
+      ->check(CLI::ExistingFile);
+  app.add_option(
+         "--map", c.map,
+         "put the run on this floor map (ROS map_server YAML + PGM): its walls and furniture "
+         "are obstacles, robots start on its free floor; with --survey, the survey's floor")
       ->check(CLI::ExistingFile);
   app.add_option("--seed", c.seed, "the run's seed (overrides the launch file's world.seed)");
   app.add_option("--noise", c.noise,
@@ -127,6 +132,7 @@ int launch(const CommandLine& c) {
   }
   swarm::launch::LaunchOverrides overrides;
   if (!c.survey.empty()) overrides.survey = c.survey;
+  if (!c.map.empty()) overrides.map = c.map;
   overrides.seed = c.seed;
   overrides.noise = c.noise;
   if (c.file.empty() && c.manifest_file.empty())

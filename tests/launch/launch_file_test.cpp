@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "support/process.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/map/map_file.hpp"
 
 namespace {
 
@@ -176,6 +179,21 @@ TEST(LaunchFile, SurveyOverrideMakesTheSurveyTheArena) {
   EXPECT_EQ(launch.world.seed, 7u);
   EXPECT_GT(launch.world.arena.width_mm(), 8000.0);  // the flat is 8.3 m x 6.9 m
   for (const auto& r : launch.world.robots) EXPECT_TRUE(launch.world.arena.contains(r.start_mm));
+}
+
+TEST(LaunchFile, MapOverridePutsTheSurveyOnItsFloorAndTheServicesGetTheMap) {
+  swarm::launch::LaunchOverrides o;
+  o.survey = std::string(SWARM_SHARED_DIR) + "/data/surveys/flat-ble-a2.csv";
+  o.map = std::string(SWARM_SHARED_DIR) + "/data/maps/flat.yaml";
+  const auto launch =
+      swarm::launch::load_launch_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/sim.json", o);
+  ASSERT_NE(launch.world.obstacles->floor(), nullptr);
+  EXPECT_EQ(launch.world.obstacles->floor()->grid.width(), 212);
+  // Every service reads the same map, by absolute path and digest.
+  const auto c = swarm::launch::service_config(launch, *launch.find("planner"), "run-1", 42);
+  EXPECT_EQ(c["world"]["obstacles"]["map"],
+            std::filesystem::absolute(*o.map).lexically_normal().string());
+  EXPECT_EQ(c["world"]["obstacles"]["digest"], launch.world.obstacles->floor()->digest);
 }
 
 TEST(LaunchFile, ServiceConfigCarriesWorldRunIdDomainAndBackend) {

@@ -78,8 +78,8 @@ TEST(Belief, SurrogateGridIsTheModelsMeanAndSdOverTheArena) {
   EXPECT_NEAR(g.origin().y_mm() + g.cell_y_mm() * (g.rows() - 1), box.hi.y(), 1e-6);
   for (std::size_t c = 0; c < g.columns(); c += 3) {
     for (std::size_t r = 0; r < g.rows(); r += 3) {
-      const Eigen::Vector2d at(g.origin().x_mm() + g.cell_x_mm() * c,
-                               g.origin().y_mm() + g.cell_y_mm() * r);
+      const Eigen::Vector2d at(g.origin().x_mm() + g.cell_x_mm() * static_cast<double>(c),
+                               g.origin().y_mm() + g.cell_y_mm() * static_cast<double>(r));
       const std::size_t i = r * g.columns() + c;
       EXPECT_NEAR(g.mean_dbm()[i], model.mean_at(at), 1e-3) << c << "," << r;
       EXPECT_NEAR(g.sd_db()[i], std::sqrt(model.var_at(at)), 1e-3) << c << "," << r;

@@ -148,6 +148,20 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
       }
     }
   }
+  if (overrides.map) {
+    // The run's floor: the map replaces the world's map, and polygons the world names stay.
+    const std::string map = std::filesystem::absolute(*overrides.map).string();
+    nlohmann::json polygons = world.contains("obstacles") ? world["obstacles"] : nlohmann::json();
+    if (polygons.is_object() && polygons.contains("map")) {
+      polygons = polygons.value("polygons", nlohmann::json());
+    } else if (polygons.is_string()) {
+      const std::string ext =
+          std::filesystem::path(polygons.get<std::string>()).extension().string();
+      if (ext == ".yaml" || ext == ".yml") polygons = nullptr;
+    }
+    world["obstacles"] = polygons.is_null() ? nlohmann::json(map)
+                                            : nlohmann::json{{"map", map}, {"polygons", polygons}};
+  }
   if (overrides.seed) world["seed"] = *overrides.seed;
   // Wrapped so that errors name the path as it stands in the file ("world.robots.count").
   const ConfigNode world_node =

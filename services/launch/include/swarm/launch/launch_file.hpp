@@ -54,6 +54,8 @@ struct LaunchFile {
 
 struct LaunchOverrides {
   std::optional<std::filesystem::path> survey;  ///< search this survey instead of the world's field
+  /// --map FILE.yaml: the world's floor map for this run (with the file's polygons, if any).
+  std::optional<std::filesystem::path> map;
   std::optional<std::uint64_t> seed;
   /// --noise DB|auto: the rssi service's sensor.noise_db for this run ("": the file's).
   std::string noise;
