@@ -1,10 +1,4 @@
 cmake_minimum_required(VERSION 3.22)
-# Optimised with line tables (-g1): backtraces and profiles name every function and line, and the
-# heaviest file (libs/planning/src/workspace.cpp) compiles in 6 % less time than with full debug
-# information (farm-bench, median of 4 paired runs, ratio 0.81-1.05 on a noisy machine); -g
-# comes with -DCMAKE_BUILD_TYPE=Debug. Set before project(), which reads it.
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1 -DNDEBUG")
-set(CMAKE_C_FLAGS_RELWITHDEBINFO_INIT "-O2 -g1 -DNDEBUG")
 project(pso_swarm VERSION 0.1.0 LANGUAGES C CXX)
 
 # One build for the whole system. Every executable lands in <build>/bin and is named swarm-<name>.
