@@ -1,7 +1,8 @@
 // Planning on floor maps: paths through a doorway and none through a wall, targets in walls moved
 // to the nearest reachable point, and over hundreds of random scenarios on the flat's own map
-// every segment keeps the clearance from every obstacle cell (checked here cell by cell, apart
-// from the planner's own tests) with the usual 2R between robots.
+// every segment keeps the clearance from every obstacle cell (checked every 4 mm with
+// map::clearance_mm, the simulator's truth, not the planner's inflated grid) with the usual 2R
+// between robots.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,26 +42,11 @@ std::shared_ptr<const map::MapFile> two_rooms(int door) {
 }
 
 /// The smallest distance from any point of the plan's segments (every 4 mm) to an obstacle cell
-/// of the map (occupied, or unknown unless free) or to the map's edge.
+/// of the map (occupied, or unknown unless free) or to the map's edge, up to 200 mm.
 double clearance_of_plan(const map::MapFile& file, const SwarmMoves& plan) {
-  const map::OccupancyGrid& g = file.grid;
-  const double res = g.resolution_mm();
   double worst = std::numeric_limits<double>::infinity();
   auto check = [&](const V& p) {
-    const V u = g.to_cell_units(p);
-    worst = std::min(worst, res * std::min({u.x(), u.y(), g.width() - u.x(), g.height() - u.y()}));
-    const int c0 = static_cast<int>(std::floor(u.x())), r0 = static_cast<int>(std::floor(u.y()));
-    for (int r = r0 - 5; r <= r0 + 5; ++r) {
-      for (int c = c0 - 5; c <= c0 + 5; ++c) {
-        if (!g.contains({c, r})) continue;
-        const map::Cell s = g.at({c, r});
-        if (s == map::Cell::kFree || (s == map::Cell::kUnknown && file.unknown_is_free)) continue;
-        const V centre = g.centre_of({c, r});
-        const double dx = std::max(0.0, std::abs(p.x() - centre.x()) - res / 2);
-        const double dy = std::max(0.0, std::abs(p.y() - centre.y()) - res / 2);
-        worst = std::min(worst, std::hypot(dx, dy));
-      }
-    }
+    worst = std::min(worst, map::clearance_mm(file.grid, p, 200.0, file.unknown_is_free));
   };
   for (const auto& rp : plan.robots) {
     const auto& w = rp.waypoints_mm;

@@ -31,7 +31,7 @@ std::vector<CellIndex> stamp_offsets(double reach) {
 InflatedGrid::InflatedGrid(OccupancyGrid grid, InflationOptions options)
     : grid_(std::move(grid)), options_(options) {
   const double res = grid_.resolution_mm();
-  const double margin = options_.margin_mm < 0.0 ? res * std::sqrt(0.5) : options_.margin_mm;
+  const double margin = options_.margin_mm < 0.0 ? grid_.half_diagonal_mm() : options_.margin_mm;
   inflation_mm_ = options_.robot_radius_mm + margin;
   const double reach = inflation_mm_ / res;  // in cells
   const int w = grid_.width();
@@ -86,7 +86,8 @@ void InflatedGrid::stamp_discs(const std::vector<Eigen::Vector2d>& centres_mm, d
                                std::vector<std::uint8_t>& overlay) const {
   overlay.assign(grid_.cells().size(), 0);
   const double res = grid_.resolution_mm();
-  const double reach = radius_mm + res * std::sqrt(0.5);  // every point of a free cell keeps radius
+  const double reach =
+      radius_mm + grid_.half_diagonal_mm();  // every point of a free cell keeps radius
   for (const Eigen::Vector2d& centre : centres_mm) {
     const Eigen::Vector2d u = grid_.to_cell_units(centre);
     const int r = static_cast<int>(std::ceil(reach / res)) + 1;

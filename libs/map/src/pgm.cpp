@@ -1,7 +1,6 @@
 #include "pgm.hpp"
 
 #include <cctype>
-#include <fstream>
 #include <sstream>
 
 #include "swarm/core/error.hpp"
@@ -125,14 +124,6 @@ GreyImage parse_pgm(const std::string& bytes, const std::string& source) {
     }
   }
   return image;
-}
-
-GreyImage read_pgm(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path.string(), "", "cannot open the map image");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return parse_pgm(bytes.str(), path.string());
 }
 
 }  // namespace swarm::map::detail

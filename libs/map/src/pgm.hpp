@@ -2,7 +2,6 @@
 // Netpbm grey images (PGM): binary P5 (8 or 16 bits a sample) and ASCII P2, with comments in the
 // header. What map_server images are; nothing more of Netpbm is needed.
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -15,11 +14,8 @@ struct GreyImage {
   std::vector<std::uint16_t> samples;  ///< row by row from the top row, as stored
 };
 
-/// Reads a PGM file; throws swarm::InputError naming the file and what is wrong with it (missing,
-/// not P5/P2, a bad header value, fewer or more samples than the header says).
-GreyImage read_pgm(const std::filesystem::path& path);
-
-/// The same from bytes already read; `source` names them in errors.
+/// Parses a PGM file's bytes; throws swarm::InputError naming `source` and what is wrong (not
+/// P5/P2, a bad header value, fewer or more samples than the header says).
 GreyImage parse_pgm(const std::string& bytes, const std::string& source);
 
 }  // namespace swarm::map::detail

@@ -5,6 +5,7 @@
 
 #include "stages.hpp"
 #include "swarm/core/error.hpp"
+#include "swarm/map/grid_path.hpp"
 #include "visibility.hpp"
 
 namespace swarm::planning {
@@ -113,7 +114,7 @@ bool ends_with_loop(const RobotMove& rp) {
 /// The figures of a robot's move once every stage is done with its path.
 void finish(RobotMove& rp) {
   rp.final_target_mm = rp.waypoints_mm.back();
-  rp.driven_mm = detail::polyline_length(rp.waypoints_mm);
+  rp.driven_mm = map::path_length(rp.waypoints_mm);
   rp.target_changed = (rp.final_target_mm - rp.requested_target_mm).norm() > 1e-9;
   // The PSO may only be told the sampled value if the robot really ends at that sample.
   if (rp.final_value_dbm) {

@@ -7,6 +7,7 @@
 
 #include "bg.hpp"
 #include "stages.hpp"
+#include "swarm/map/grid_path.hpp"
 
 namespace swarm::planning {
 namespace {
@@ -178,7 +179,7 @@ double slot_makespan_s(const SingleTurnPlan& plan, double speed_mm_s) {
   std::map<std::uint32_t, double> longest;  // by slot: its longest drive (mm)
   for (std::size_t k = 0; k < plan.drive.size(); ++k) {
     double& l = longest[plan.slot[k]];
-    l = std::max(l, detail::polyline_length(plan.drive[k]));
+    l = std::max(l, map::path_length(plan.drive[k]));
   }
   double total = 0.0;
   for (const auto& [slot, length] : longest) total += length;

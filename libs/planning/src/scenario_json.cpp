@@ -96,12 +96,12 @@ nlohmann::json obstacle_map_to_json(const ObstacleMap& map) {
   return out;
 }
 
-namespace {
-
-bool names_floor_map(const std::string& file) {
-  const std::string ext = std::filesystem::path(file).extension().string();
+bool names_floor_map(const std::filesystem::path& file) {
+  const std::string ext = file.extension().string();
   return ext == ".yaml" || ext == ".yml";
 }
+
+namespace {
 
 std::filesystem::path resolved(const std::string& file, const std::filesystem::path& base_dir) {
   std::filesystem::path p = file;

@@ -12,7 +12,6 @@
 namespace swarm::planning::detail {
 
 std::string point_text(const Vec2& p);
-double polyline_length(const std::vector<Vec2>& pts);
 /// Appends pts to path, skipping a first point equal to path's last and zero-length steps.
 void append_path(std::vector<Vec2>& path, const std::vector<Vec2>& pts);
 

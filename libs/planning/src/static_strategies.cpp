@@ -216,12 +216,6 @@ void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Ve
 
 std::string point_text(const Vec2& p) { return "(" + mm(p.x()) + ", " + mm(p.y()) + ")"; }
 
-double polyline_length(const std::vector<Vec2>& pts) {
-  double length = 0.0;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) length += (pts[i + 1] - pts[i]).norm();
-  return length;
-}
-
 void append_path(std::vector<Vec2>& path, const std::vector<Vec2>& pts) {
   for (const auto& p : pts) {
     if (!path.empty() && (path.back() - p).norm() < 1e-9) continue;

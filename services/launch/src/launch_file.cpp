@@ -8,6 +8,7 @@
 #include "swarm/gateway/config.hpp"
 #include "swarm/optimizer/config.hpp"
 #include "swarm/planner/config.hpp"
+#include "swarm/planning/scenario.hpp"
 #include "swarm/rssi/config.hpp"
 #include "swarm/sensor/sensor_config.hpp"
 
@@ -154,10 +155,9 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
     nlohmann::json polygons = world.contains("obstacles") ? world["obstacles"] : nlohmann::json();
     if (polygons.is_object() && polygons.contains("map")) {
       polygons = polygons.value("polygons", nlohmann::json());
-    } else if (polygons.is_string()) {
-      const std::string ext =
-          std::filesystem::path(polygons.get<std::string>()).extension().string();
-      if (ext == ".yaml" || ext == ".yml") polygons = nullptr;
+    } else if (polygons.is_string() &&
+               swarm::planning::names_floor_map(polygons.get<std::string>())) {
+      polygons = nullptr;
     }
     world["obstacles"] = polygons.is_null() ? nlohmann::json(map)
                                             : nlohmann::json{{"map", map}, {"polygons", polygons}};

@@ -9,6 +9,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/core/random.hpp"
+#include "swarm/map/grid_path.hpp"
 #include "swarm/planning/repairs.hpp"
 
 namespace swarm::planner {
@@ -31,12 +32,6 @@ std::string fit_reason(std::string s) {
   constexpr std::size_t kMax = 255;  // string<256> in the IDL
   if (s.size() > kMax) s = s.substr(0, kMax - 3) + "...";
   return s;
-}
-
-double polyline_length(const std::vector<Vec2>& points) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
 }
 
 Vec2 clamp_to(const field::Bounds& b, const Vec2& p) {
@@ -94,7 +89,7 @@ swarm::msg::RobotPlan moving_plan(const Entry& e, const std::vector<Vec2>& waypo
   p.move_slot(0);
   p.decision(decision);
   p.reason(fit_reason(reason));
-  p.path_length_mm(polyline_length(waypoints));
+  p.path_length_mm(swarm::map::path_length(waypoints));
   return p;
 }
 

@@ -49,6 +49,8 @@ class OccupancyGrid {
   /// outside the grid.
   std::optional<CellIndex> cell_of(const Eigen::Vector2d& p_mm) const;
   Eigen::Vector2d centre_of(CellIndex c) const;
+  /// How far a point of a cell can be from the cell's centre (half its diagonal).
+  double half_diagonal_mm() const { return resolution_mm_ * 0.7071067811865476; }
   /// p in cell units from the origin (cell (i, j) spans [i, i + 1) x [j, j + 1)).
   Eigen::Vector2d to_cell_units(const Eigen::Vector2d& p_mm) const {
     return (p_mm - origin_mm_) / resolution_mm_;

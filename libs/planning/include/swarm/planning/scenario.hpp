@@ -51,6 +51,8 @@ nlohmann::json obstacle_map_to_json(const ObstacleMap& map);
 /// names file, key and value.
 ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
                             const std::filesystem::path& base_dir, const Polygon& default_arena);
+/// A file name parse_obstacles() reads as a floor map (.yaml or .yml) rather than polygons.
+bool names_floor_map(const std::filesystem::path& file);
 /// What parse_obstacles() reads back to the same obstacles (paths absolute, polygons inline, the
 /// map's digest, which parse_obstacles() then checks against the file).
 nlohmann::json obstacles_to_json(const ObstacleMap& map);
