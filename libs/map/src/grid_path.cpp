@@ -9,6 +9,9 @@
 namespace swarm::map {
 namespace {
 
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+
 struct OpenEntry {
   double f;
   double g;  ///< the g the entry was pushed with; a smaller g since makes it stale
@@ -55,6 +58,45 @@ Eigen::Vector2d GridPlanner::position(std::int32_t node) const {
   return grid_.grid().centre_of(grid_.grid().cell_at_index(static_cast<std::size_t>(node)));
 }
 
+bool GridPlanner::diagonal_blocked(CellIndex c, int k) const {
+  return k >= 4 && (blocked({c.col + kDx[k], c.row}) || blocked({c.col, c.row + kDy[k]}));
+}
+
+void GridPlanner::adopt_best_closed_neighbour(std::size_t s) {
+  const OccupancyGrid& grid = grid_.grid();
+  const CellIndex sc = grid.cell_at_index(s);
+  const Eigen::Vector2d sp = grid.centre_of(sc);
+  double best = std::numeric_limits<double>::infinity();
+  std::int32_t best_parent = parent_[s];
+  for (int k = 0; k < 8; ++k) {
+    const CellIndex n{sc.col + kDx[k], sc.row + kDy[k]};
+    if (blocked(n) || diagonal_blocked(sc, k)) continue;
+    const std::size_t ni = grid.index(n);
+    if (!seen(ni) || !closed_[ni]) continue;
+    const double cand = g_[ni] + (grid.centre_of(n) - sp).norm();
+    if (cand < best) {
+      best = cand;
+      best_parent = static_cast<std::int32_t>(ni);
+    }
+  }
+  parent_[s] = best_parent;
+  g_[s] = best;
+}
+
+std::vector<Eigen::Vector2d> GridPlanner::trace_back(std::int32_t end, bool reached,
+                                                     const Eigen::Vector2d& b_mm) const {
+  std::vector<Eigen::Vector2d> reversed;
+  if (reached) reversed.push_back(b_mm);
+  reversed.push_back(position(end));
+  // The start cell's parent is the start point itself, so the chain always ends there.
+  for (std::int32_t node = parent_[static_cast<std::size_t>(end)];;
+       node = parent_[static_cast<std::size_t>(node)]) {
+    reversed.push_back(position(node));
+    if (node == kStartPoint) break;
+  }
+  return {reversed.rbegin(), reversed.rend()};
+}
+
 void GridPlanner::reset_scratch() {
   if (++generation_ == 0) {  // wrapped: every stamp could look current
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -92,7 +134,6 @@ GridPlanner::Reach GridPlanner::reach(const Eigen::Vector2d& a_mm, const Eigen::
 
   reset_scratch();
   start_ = a_mm;
-  constexpr std::int32_t kStartPoint = -1;
   constexpr std::int32_t kNoGoal = -2;
   const auto start = static_cast<std::int32_t>(grid.index(*start_cell));
   const std::int32_t goal = goal_open ? static_cast<std::int32_t>(grid.index(*goal_cell)) : kNoGoal;
@@ -116,11 +157,6 @@ GridPlanner::Reach GridPlanner::reach(const Eigen::Vector2d& a_mm, const Eigen::
   parent_[si] = kStartPoint;
   open.push({g_[si] + h(grid.centre_of(*start_cell)), g_[si], start});
 
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  auto diagonal_blocked = [&](const CellIndex& c, int k) {
-    return k >= 4 && (blocked({c.col + kDx[k], c.row}) || blocked({c.col, c.row + kDy[k]}));
-  };
   bool reached = false;
   std::int32_t nearest = start;
   double nearest_d2 = (grid.centre_of(*start_cell) - b_mm).squaredNorm();
@@ -133,23 +169,7 @@ GridPlanner::Reach GridPlanner::reach(const Eigen::Vector2d& a_mm, const Eigen::
     const Eigen::Vector2d sp = grid.centre_of(sc);
     // Lazy Theta*: the parent was assumed visible when s was reached; check it now, and if it
     // is not, take the best closed neighbour instead (one always exists: the one s came from).
-    if (s != si && !segment_clear(position(parent_[s]), sp)) {
-      double best = std::numeric_limits<double>::infinity();
-      std::int32_t best_parent = parent_[s];
-      for (int k = 0; k < 8; ++k) {
-        const CellIndex n{sc.col + kDx[k], sc.row + kDy[k]};
-        if (blocked(n) || diagonal_blocked(sc, k)) continue;
-        const std::size_t ni = grid.index(n);
-        if (!seen(ni) || !closed_[ni]) continue;
-        const double cand = g_[ni] + (grid.centre_of(n) - sp).norm();
-        if (cand < best) {
-          best = cand;
-          best_parent = static_cast<std::int32_t>(ni);
-        }
-      }
-      parent_[s] = best_parent;
-      g_[s] = best;
-    }
+    if (s != si && !segment_clear(position(parent_[s]), sp)) adopt_best_closed_neighbour(s);
     closed_[s] = 1;
     ++expansions_;
     const double d2 = (sp - b_mm).squaredNorm();
@@ -180,21 +200,7 @@ GridPlanner::Reach GridPlanner::reach(const Eigen::Vector2d& a_mm, const Eigen::
     }
   }
 
-  const std::int32_t end = reached ? goal : nearest;
-  std::vector<Eigen::Vector2d> reversed;
-  if (reached) reversed.push_back(b_mm);
-  reversed.push_back(position(end));
-  if (end != start || reached) {
-    for (std::int32_t node = parent_[static_cast<std::size_t>(end)];;
-         node = parent_[static_cast<std::size_t>(node)]) {
-      reversed.push_back(position(node));
-      if (node == kStartPoint) break;
-    }
-  } else {
-    reversed.push_back(a_mm);
-  }
-  std::vector<Eigen::Vector2d> points(reversed.rbegin(), reversed.rend());
-  out.points = shortcut(points);
+  out.points = shortcut(trace_back(reached ? goal : nearest, reached, b_mm));
   out.reached = reached;
   return out;
 }

@@ -41,7 +41,19 @@ class GridPlanner {
   std::size_t last_expansions() const { return expansions_; }
 
  private:
+  /// The parent of the start cell: the exact start point.
+  static constexpr std::int32_t kStartPoint = -1;
+
   Eigen::Vector2d position(std::int32_t node) const;
+  /// Neighbour k (0-3 straight, 4-7 diagonal) of c may not be entered diagonally past a blocked
+  /// corner.
+  bool diagonal_blocked(CellIndex c, int k) const;
+  /// Lazy Theta*'s check on expansion: s's assumed parent is not visible from s, so s takes the
+  /// closed neighbour that gives it the shortest path.
+  void adopt_best_closed_neighbour(std::size_t s);
+  /// The path from the start to `end` (and on to b when the search reached it), start first.
+  std::vector<Eigen::Vector2d> trace_back(std::int32_t end, bool reached,
+                                          const Eigen::Vector2d& b_mm) const;
   bool blocked(CellIndex c) const {
     return grid_.blocked(c) || (extra_ != nullptr && (*extra_)[grid_.grid().index(c)] != 0);
   }
