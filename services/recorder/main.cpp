@@ -61,6 +61,12 @@ int main(int argc, char** argv) {
                    "pace by the recorder's receive stamps or the writers' source stamps")
       ->check(CLI::IsMember({"receive", "source"}))
       ->capture_default_str();
+  replay_cmd
+      ->add_option("--wait-for-subscribers", rp.wait_for_subscribers_s,
+                   "at most this many seconds, before the first message, for subscribers to match: "
+                   "it plays once every topic has one, or a second after the last new match, "
+                   "and names the topics nobody reads")
+      ->capture_default_str();
   replay_cmd->add_flag("--hold", rp.hold,
                        "stay at the end until q or Ctrl-C, so the replay can still be steered");
   replay_cmd->footer(

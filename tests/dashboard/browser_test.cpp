@@ -126,7 +126,9 @@ struct ReplayedOnADashboard {
       return;
     }
     ChildProcess replay({swarm::test::bin("swarm-recorder"), "replay", recording, "--domain",
-                         std::to_string(domain), "--speed", "20"},
+                         std::to_string(domain), "--speed", "20",
+                         // on a busy host discovery can take longer than the default wait
+                         "--wait-for-subscribers", "60"},
                         {}, dir.file("replay"));
     replayed = replay.wait(120s) == 0;
     if (!replayed) why = "replay failed: " + replay.err();

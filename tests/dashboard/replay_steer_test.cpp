@@ -165,4 +165,26 @@ TEST(ReplaySteering, KeysInTheTerminalPauseSeekAndQuit) {
   close(terminal);
 }
 
+// Options out of range are refused before the recording is opened: one line naming the option and
+// the value, exit 2.
+TEST(ReplaySteering, BadOptionsAreOneLineNamingTheOptionAndValue) {
+  swarm::test::TempDir dir;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"--speed", "-1"}, "--speed: must be >= 0 (got -1"},
+      {{"--wait-for-subscribers", "-2"},
+       "--wait-for-subscribers: must be 0 to 3600 seconds (got -2"},
+      {{"--wait-for-subscribers", "nan"}, "--wait-for-subscribers: must be 0 to 3600 seconds"},
+  };
+  for (const auto& [args, expected] : cases) {
+    std::vector<std::string> argv{swarm::test::bin("swarm-recorder"), "replay",
+                                  dir.file("none.sqlite")};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ChildProcess p(argv, {}, dir.file("bad"));
+    EXPECT_EQ(p.wait(10s), 2) << args.front() << ": " << p.err();
+    const std::string err = p.err();
+    EXPECT_NE(err.find(expected), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+}
+
 }  // namespace

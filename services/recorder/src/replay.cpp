@@ -131,11 +131,60 @@ std::string describe(const Player& p, std::int64_t now) {
                      static_cast<double>(p.length_ns()) / 1e9, p.position(), p.size());
 }
 
+/// Waits, before the first message, for the bus's readers to match: the first samples of volatile
+/// topics go to no one until discovery has matched their readers, and on a busy host that can
+/// take seconds. Done when every replayed topic has a subscriber, or a second after the last new
+/// match (a viewer's readers are matched in one burst; topics it does not read never will be), or
+/// at `timeout_s` with no subscriber at all. Which topics nobody reads is named in the log.
+void wait_for_subscribers(
+    const std::map<std::string, std::unique_ptr<swarm::dds::DynamicWriter>>& writers,
+    double timeout_s) {
+  constexpr auto kSettled = std::chrono::seconds(1);
+  const auto started = std::chrono::steady_clock::now();
+  const auto deadline =
+      started + std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
+  std::size_t matched = 0, topics_heard = 0;
+  auto last_change = started;
+  while (!swarm::Shutdown::requested()) {
+    std::size_t now_matched = 0, now_heard = 0;
+    for (const auto& [topic, w] : writers) {
+      const auto m = w->matched();
+      now_matched += m;
+      now_heard += m > 0 ? 1 : 0;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now_matched != matched) last_change = now;
+    matched = now_matched;
+    topics_heard = now_heard;
+    if (topics_heard == writers.size() || now >= deadline) break;
+    if (matched > 0 && now - last_change >= kSettled) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::vector<std::string> unheard;
+  for (const auto& [topic, w] : writers) {
+    if (w->matched() == 0) unheard.push_back(topic);
+  }
+  if (unheard.empty()) {
+    spdlog::info("every topic has a subscriber after {:.2f} s", waited);
+  } else if (topics_heard > 0) {
+    spdlog::info("{} of {} topics have a subscriber after {:.2f} s; nobody reads {}", topics_heard,
+                 writers.size(), waited, fmt::join(unheard, ", "));
+  } else {
+    spdlog::warn("no subscriber after {:.1f} s: replaying anyway (--wait-for-subscribers)", waited);
+  }
+}
+
 }  // namespace
 
 std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOptions& common) {
   if (options.speed < 0)
     throw_input_error("--speed", "", "must be >= 0", std::to_string(options.speed));
+  if (!(options.wait_for_subscribers_s >= 0) || options.wait_for_subscribers_s > 3600) {
+    throw_input_error("--wait-for-subscribers", "", "must be 0 to 3600 seconds",
+                      std::to_string(options.wait_for_subscribers_s));
+  }
   if (options.time_base != "receive" && options.time_base != "source") {
     throw_input_error("--time-base", "", "must be receive or source", options.time_base);
   }
@@ -176,15 +225,7 @@ std::int64_t replay(const ReplayOptions& options, const swarm::service::CommonOp
       });
   swarm::dds::Writer<swarm::msg::ReplayStatus> status_writer(participant,
                                                              swarm::dds::topics::kReplayStatus);
-  // Give subscribers a moment to match, or the first samples of volatile topics are lost.
-  swarm::dds::wait_until(
-      [&] {
-        for (const auto& [t, w] : writers) {
-          if (w->matched() == 0) return false;
-        }
-        return true;
-      },
-      std::chrono::milliseconds(static_cast<int>(options.wait_for_subscribers_s * 1000)));
+  wait_for_subscribers(writers, options.wait_for_subscribers_s);
 
   std::vector<std::int64_t> receive, source;
   for (const auto& r : rows) {

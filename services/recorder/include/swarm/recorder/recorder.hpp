@@ -58,9 +58,9 @@ struct ReplayOptions {
   std::filesystem::path recording;
   std::string run_id;
   std::vector<std::string> topics;
-  double speed = 1.0;  ///< 1 = recorded timing, 0 = as fast as possible
-  double wait_for_subscribers_s = 2.0;
-  std::string time_base = "receive";  ///< pace by "receive" or "source" stamps
+  double speed = 1.0;                   ///< 1 = recorded timing, 0 = as fast as possible
+  double wait_for_subscribers_s = 5.0;  ///< at most this long for every topic's first reader
+  std::string time_base = "receive";    ///< pace by "receive" or "source" stamps
   bool hold = false;  ///< stay at the end (steerable) until q or SIGINT instead of exiting
 };
 /// Returns the number of messages replayed.
