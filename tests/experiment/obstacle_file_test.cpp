@@ -12,6 +12,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/experiment/experiment_file.hpp"
+#include "swarm/experiment/runner.hpp"
 
 namespace swarm::experiment {
 namespace {
@@ -241,6 +242,107 @@ TEST(ObstacleCli, TrajectoriesShowObstaclesAndDetours) {
     EXPECT_EQ(obstacles, 7u);
     EXPECT_NE(text.find("class=\"trajectory\""), std::string::npos);
   }
+}
+
+// A floor map as an experiment's obstacles (issue 24): the flat's own map under its survey.
+const std::string kShared(SWARM_SHARED_DIR);
+const std::string kFlatMap = kShared + "/data/maps/flat.yaml";
+const std::string kFlatA1 = kShared + "/data/surveys/flat-ble-a1.csv";
+const std::string kFlatFloor = (kSource / "deploy/experiments/flat-floor.json").string();
+
+TEST(FloorFile, AMapAsObstaclesJudgesAtTheStrongestReachableSpot) {
+  const auto file = write("floor.json", R"({"field": {"type": "survey", "file": ")" + kFlatA1 +
+                                            R"("}, "obstacles": ")" + kFlatMap + R"(",
+      "defaults": {"variant": "surrogate"}, "sets": [{"set": 1}, {"set": 2, "obstacle_strategy": 1}]})");
+  const ExperimentFile f = load_experiment(file);
+  ASSERT_TRUE(f.obstacles && f.obstacles->floor());
+  ASSERT_EQ(f.sets.size(), 2u);
+  EXPECT_EQ(f.sets[0].obstacle_strategy, 0);  // nearest reachable point, the map's default
+  EXPECT_EQ(f.sets[1].obstacle_strategy, 1);
+  for (const auto& set : f.sets) {
+    ASSERT_TRUE(set.planning && set.strongest);
+    EXPECT_DOUBLE_EQ(set.planning->clearance_mm(), 80.0);  // the robots' radius from the walls
+    EXPECT_TRUE(set.planning->point_is_free(set.strongest->at_mm));
+    EXPECT_LE(set.strongest->dbm, f.field->max_dbm());
+    EXPECT_NEAR(f.field->rssi_dbm(set.strongest->at_mm), set.strongest->dbm, 1e-9);
+  }
+  // The same from the command line over a file without obstacles.
+  const auto open = write("open.json", R"({"defaults": {"variant": "surrogate"}, "sets": [{}]})");
+  ExperimentOverrides o;
+  o.field = field_from_argument(kFlatA1);
+  o.map = kFlatMap;
+  const ExperimentFile g = load_experiment(open, o);
+  ASSERT_TRUE(g.sets[0].strongest);
+  EXPECT_EQ(g.sets[0].strongest->at_mm, f.sets[0].strongest->at_mm);
+}
+
+TEST(FloorFile, BadFloorInputNamesFileFieldAndValue) {
+  std::string e = error_of("bug1.json", R"({"field": {"type": "survey", "file": ")" + kFlatA1 +
+                                            R"("}, "obstacles": ")" + kFlatMap + R"(",
+      "defaults": {"variant": "surrogate"}, "sets": [{"obstacle_strategy": 2}]})");
+  EXPECT_NE(e.find("bug1.json: sets[0].obstacle_strategy: 2 (Bug 1) walks polygon obstacles only"),
+            std::string::npos)
+      << e;
+  e = error_of("nomap.json", R"({"obstacles": "no/such-floor.yaml", "sets": [{}]})");
+  EXPECT_NE(e.find("nomap.json: obstacles: floor map file not found"), std::string::npos) << e;
+  EXPECT_NE(e.find("no/such-floor.yaml"), std::string::npos) << e;
+
+  const Outcome missing = run(kFlatFloor + " --runs 1 --map /no/such.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("--map: floor map file not found (got /no/such.yaml)"),
+            std::string::npos)
+      << missing.err;
+  const Outcome polygons = run(kFlatFloor + " --runs 1 --map " + kMap);
+  EXPECT_EQ(polygons.code, 2);
+  EXPECT_NE(polygons.err.find("--map: must name a map_server YAML file"), std::string::npos)
+      << polygons.err;
+}
+
+// The truth of a run on the floor: every point a robot drove through (its whole route, detours
+// included) is where a robot can stand, checked every 10 mm along each leg.
+TEST(FloorFile, RobotsDriveOnlyWhereARobotCanStand) {
+  const ExperimentFile f = load_experiment(kFlatFloor);
+  for (const auto& set : f.sets) {
+    RunWorkspace ws(set.params, *f.field, movers_for(set)(), set.rssi_resolution_db);
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      RunTrace trace;
+      ws.run(pso::run_seed(set.seed, seed), &trace);
+      int checked = 0;
+      for (const auto& route : trace.routes) {
+        for (std::size_t i = 1; i < route.size(); ++i) {
+          const int steps = static_cast<int>((route[i] - route[i - 1]).norm() / 10.0) + 1;
+          for (int k = 0; k <= steps; ++k) {
+            const Eigen::Vector2d p =
+                route[i - 1] + (route[i] - route[i - 1]) * (double(k) / steps);
+            ASSERT_TRUE(set.planning->point_is_free(p))
+                << "set " << set.id << " seed " << seed << ": " << p.transpose();
+            ++checked;
+          }
+        }
+      }
+      EXPECT_GT(checked, 100);
+    }
+  }
+}
+
+// The shipped floor file: set 32 ends at the strongest reachable spot in most runs, the JSON says
+// where that is, and the picture draws the map.
+TEST(FloorCli, TheFlatFloorFileRunsAndDrawsTheMap) {
+  const auto json = temp_dir() / "floor.json";
+  const auto svg = temp_dir() / "floor.svg";
+  const Outcome o = run(kFlatFloor + " --set 32 --runs 40 --no-progress --json " + json.string() +
+                        " --trajectories " + svg.string() + " --picture-set 32");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("judged at the strongest reachable spot"), std::string::npos) << o.out;
+  const auto j = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["obstacle_strategy"], 0);
+  EXPECT_TRUE(j[0].contains("strongest_reachable"));
+  EXPECT_GE(j[0]["success_rate"].get<double>(), 0.85) << o.out;  // 99 % over 1000 runs
+  const std::string picture = slurp(svg);
+  EXPECT_NE(picture.find("class=\"map-obstacles\""), std::string::npos);
+  EXPECT_NE(picture.find("class=\"inflation\""), std::string::npos);
+  EXPECT_NE(picture.find("class=\"trajectory\""), std::string::npos);
 }
 
 }  // namespace

@@ -167,5 +167,47 @@ TEST(FloorPlanning, RandomScenariosOnTheFlatKeepClearOfEveryWallAndOfEachOther) 
   EXPECT_GT(sequential, 5);  // robots meet
 }
 
+// A search stepping toward a goal in the other room (v_max per iteration) goes by the doorway: each
+// step ends on free floor no farther than asked, and every point of every step keeps the robot's
+// radius from the map's obstacle cells (map::clearance_mm, the simulator's truth); a step that
+// fits on a free straight line is the straight step.
+TEST(FloorPlanning, StepsTowardAGoalFollowThePathThroughTheDoorway) {
+  const auto file = two_rooms(10);
+  const PlanningProblem problem = problem_on(file, StaticStrategy::kNone);
+  const V start(1000, 1400), goal(3800, 1400);  // the door is at y 600-1000 mm
+  V at = start;
+  double driven = 0.0, closest = std::numeric_limits<double>::infinity();
+  bool through_door = false;
+  for (int i = 0; i < 40 && (at - goal).norm() > 1e-6; ++i) {
+    const V next = problem.step_along_path(at, goal, 500.0);
+    EXPECT_TRUE(problem.point_is_free(next)) << next.transpose();
+    EXPECT_LE((next - at).norm(), 500.0 + 1e-6);
+    for (int k = 0; k <= 100; ++k) {
+      closest = std::min(closest, map::clearance_mm(file->grid, at + (next - at) * (k / 100.0),
+                                                    200.0, file->unknown_is_free));
+    }
+    through_door = through_door || (next.x() > 2300 && next.x() < 2600 && next.y() < 1000);
+    driven += (next - at).norm();
+    at = next;
+  }
+  EXPECT_NEAR((at - goal).norm(), 0.0, 1e-6);
+  EXPECT_TRUE(through_door);
+  EXPECT_GE(closest, 80.0) << "closest approach to a wall";
+  EXPECT_GT(driven, (goal - start).norm() + 150.0);  // down to the door and back up: 2973 mm
+  EXPECT_EQ(problem.step_along_path(V(500, 500), V(1500, 500), 300.0), V(800, 500));
+}
+
+// On a floor map "free" means where the robots can get to: the other room of a wall without a
+// doorway is free floor in the map but not free for the planner.
+TEST(FloorPlanning, TheOtherRoomIsFreeFloorButOutOfReachWithoutADoorway) {
+  const auto file = two_rooms(0);
+  const PlanningProblem problem = problem_on(file, StaticStrategy::kNone);
+  const V mine(1000, 800), theirs(3800, 800);
+  EXPECT_EQ(file->grid.at(*file->grid.cell_of(theirs)), map::Cell::kFree);
+  EXPECT_TRUE(problem.point_is_free(mine));
+  EXPECT_FALSE(problem.point_is_free(theirs));
+  EXPECT_FALSE(problem.point_is_free(V(2420, 800)));  // in the wall
+}
+
 }  // namespace
 }  // namespace swarm::planning

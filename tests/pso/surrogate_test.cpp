@@ -153,6 +153,55 @@ TEST(Surrogate, ExplorersStayNearTheBestReadingsUnlessNobodyMeasuredThere) {
   EXPECT_TRUE(in_hole(covered.explorer_targets[0]) || in_hole(covered.explorer_targets[1]));
 }
 
+// On a floor with a wall (x 2400-2600 mm, a door at y 4000-4600 mm): every target from iteration 1
+// on is where a robot can stand, each step toward a goal on the far side goes by the door (the
+// floor's stepper), never through the wall, and the search still ends at the maximum beyond it.
+TEST(Surrogate, OnAFloorWithAWallTargetsStayReachableAndStepsGoByTheDoor) {
+  auto in_wall = [](const Eigen::Vector2d& p) {
+    return p.x() > 2400 && p.x() < 2600 && !(p.y() > 4000 && p.y() < 4600);
+  };
+  auto crosses_wall = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    for (int i = 0; i <= 100; ++i) {
+      if (in_wall(a + (b - a) * (i / 100.0))) return true;
+    }
+    return false;
+  };
+  int stepped = 0;
+  const Eigen::Vector2d door(2500, 4300);
+  auto step = [&](const Eigen::Vector2d& from, const Eigen::Vector2d& goal, double max_mm) {
+    ++stepped;
+    // Through the door when the straight line crosses the wall: to a point in front of the door
+    // on the robot's side, then to one on the far side, then on.
+    const double side = from.x() <= 2400 ? -1.0 : from.x() >= 2600 ? 1.0 : 0.0;
+    const Eigen::Vector2d front = door + Eigen::Vector2d(150.0 * side, 0.0);
+    Eigen::Vector2d via = goal;
+    if (crosses_wall(from, goal))
+      via = (from - front).norm() > 1e-6 ? front : door - (front - door);
+    const Eigen::Vector2d leg = via - from;
+    return leg.norm() <= max_mm ? via : Eigen::Vector2d(from + leg * (max_mm / leg.norm()));
+  };
+  Params p = Params::surrogate_search();
+  Engine e(p, kBox, 5);
+  e.set_floor([&](const Eigen::Vector2d& q) { return !in_wall(q); }, step);
+  // The robots start on the left of the wall; the maximum (3600, 1400) is on the right.
+  auto cost = [](const Eigen::Vector2d& q) { return bumpy(q); };
+  for (int k = 0; k < e.size(); ++k) {
+    const Eigen::Vector2d start(400 + 300 * k, 600 + 200 * k);
+    e.tell(k, start, cost(start));
+  }
+  while (!e.finished()) {
+    for (int k = 0; k < e.size(); ++k) {
+      EXPECT_FALSE(in_wall(e.target(k))) << e.target(k).transpose();
+      EXPECT_FALSE(crosses_wall(e.position(k), e.target(k)))
+          << e.position(k).transpose() << " -> " << e.target(k).transpose();
+      EXPECT_LE((e.target(k) - e.position(k)).norm(), p.v_max_mm + 1e-9);
+    }
+    testing::step(e, cost);
+  }
+  EXPECT_GT(stepped, 0);
+  EXPECT_LT((e.source_estimate() - Eigen::Vector2d(3600, 1400)).norm(), 500.0);
+}
+
 TEST(Surrogate, BadParametersNameTheField) {
   Params p = Params::surrogate_search();
   p.noise_min = 0.0;

@@ -85,7 +85,7 @@ std::vector<AdviceCandidate> advice_candidates(
     const std::vector<std::filesystem::path>& paper_files, const field::FieldPtr& field) {
   std::vector<AdviceCandidate> out;
   for (const auto& file : paper_files) {
-    const ExperimentFile f = load_experiment(file, {field, {}});
+    const ExperimentFile f = load_experiment(file, {field, {}, {}});
     for (const auto& s : f.sets) out.push_back({"set " + std::to_string(s.id), s.label, s.params});
   }
   out.push_back({"surrogate", "surrogate ucb n=5", pso::Params::surrogate_search()});

@@ -40,6 +40,7 @@ struct Options {
   int threads = 0;
   std::vector<int> only_sets;
   std::string field;
+  std::string map;
   std::string export_field;
   double step_mm = 50.0;
   std::string trajectories_svg;
@@ -114,6 +115,7 @@ void draw_pictures(const Options& o, const std::vector<ExperimentFile>& files) {
   const MoverFactory movers = movers_for(*chosen);
   RunWorkspace ws(chosen->params, field, movers ? movers() : nullptr, chosen->rssi_resolution_db,
                   chosen->sensor.get(), chosen->robot_speed_mm_s);
+  if (chosen->strongest) ws.judge_against(*chosen->strongest);
   RunTrace trace;
   const RunResult r =
       ws.run(pso::run_seed(chosen->seed, static_cast<std::uint64_t>(o.picture_run)), &trace);
@@ -121,7 +123,8 @@ void draw_pictures(const Options& o, const std::vector<ExperimentFile>& files) {
   std::snprintf(title, sizeof title, "Set %d run %d: %s (Gbest %.2f dB, I = %d)", chosen->id,
                 o.picture_run, chosen->label.c_str(), r.gbest_db, r.iterations);
   if (!o.trajectories_svg.empty()) {
-    save_trajectories_svg(field, trace, title, o.trajectories_svg, in_file->obstacles.get());
+    save_trajectories_svg(field, trace, title, o.trajectories_svg, in_file->obstacles.get(),
+                          chosen->planning.get(), chosen->strongest);
     std::cout << "wrote " << o.trajectories_svg << "\n";
   }
   if (!o.gbest_svg.empty()) {
@@ -170,11 +173,14 @@ std::vector<FileOutcome> run_sets(const Options& o, const std::vector<Experiment
       ro.movers = movers_for(s);
       ro.sensor = s.sensor;
       ro.robot_speed_mm_s = s.robot_speed_mm_s;
+      ro.strongest = s.strongest;
       const auto t0 = std::chrono::steady_clock::now();
       const auto results = run_many(s.params, *f.field, s.seed, s.runs, ro);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      fo.sets.push_back({&s, summarise(results, *f.field, s.success_tolerance_db, seconds)});
+      fo.sets.push_back(
+          {&s, summarise(results, s.strongest.value_or(field::strongest_spot(*f.field)),
+                         s.success_tolerance_db, seconds)});
     }
     if (!fo.sets.empty()) {
       print_table(std::cout, fo);
@@ -188,7 +194,7 @@ std::vector<ExperimentFile> load_files(const Options& o, const std::vector<std::
                                        const field::FieldPtr& field, const std::string& noise) {
   std::vector<ExperimentFile> files;
   for (const auto& name : names) {
-    files.push_back(load_experiment(name, {field, noise}));
+    files.push_back(load_experiment(name, {field, noise, o.map}));
     for (auto& s : files.back().sets) {
       if (o.runs) s.runs = *o.runs;
       if (o.seed) s.seed = *o.seed;
@@ -305,6 +311,12 @@ int run_cli(int argc, char** argv) {
   app.add_option("--field", o.field,
                  "Field to run on or export instead of the files' own: \"default\", a survey CSV, "
                  "or a JSON file with a field configuration");
+  app.add_option("--map", o.map,
+                 "Floor map (ROS map_server YAML + PGM) to run on instead of the files' obstacles: "
+                 "its walls and furniture are obstacles robots keep 80 mm from, paths go through "
+                 "its doorways, targets in walls go to the nearest reachable free point (sets may "
+                 "ask for obstacle_strategy 1), and success is judged at the strongest reachable "
+                 "spot; with --field, a survey on its floor");
   app.add_option("--export-field", o.export_field,
                  "Write the field (the default map unless --field names one) as a grid CSV and "
                  "exit");

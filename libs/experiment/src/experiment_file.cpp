@@ -5,15 +5,20 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/experiment/obstacle_mover.hpp"
+#include "swarm/experiment/strongest_spot.hpp"
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
+#include "swarm/map/map_file.hpp"
 #include "swarm/planning/options_config.hpp"
 #include "swarm/planning/scenario.hpp"
 #include "swarm/pso/params_config.hpp"
 
 namespace swarm::experiment {
 namespace {
+
+// Robots on a floor map keep the radius of the lab's robots (80 mm) from its walls and furniture.
+constexpr double kFloorClearanceMm = 80.0;
 
 std::vector<std::string_view> with_params(std::initializer_list<std::string_view> own) {
   std::vector<std::string_view> keys(own);
@@ -59,29 +64,10 @@ void read_planning(const ConfigNode& node, planning::PlanningOptions& o) {
                                   o);
 }
 
-std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& root,
-                                                            const std::filesystem::path& file,
-                                                            const field::Field& field) {
-  const nlohmann::json& j = root.json().at("obstacles");
-  std::shared_ptr<const planning::ObstacleMap> map;
-  if (j.is_string()) {
-    std::filesystem::path map_file = j.get<std::string>();
-    if (map_file.is_relative()) map_file = file.parent_path() / map_file;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(map_file, ec)) {
-      throw_input_error(root.source(), "obstacles", "obstacle map file not found",
-                        map_file.string());
-    }
-    map = std::make_shared<const planning::ObstacleMap>(planning::load_obstacle_map(map_file));
-  } else if (j.is_object()) {
-    const ConfigNode node = root.child("obstacles");
-    node.reject_unknown_keys({"description", "arena", "obstacles"});
-    map = std::make_shared<const planning::ObstacleMap>(planning::parse_obstacle_map(node));
-  } else {
-    throw_input_error(root.source(), "obstacles",
-                      "must be an obstacle map file name or an inline obstacle map object",
-                      j.dump());
-  }
+/// The map, refused when its arena reaches beyond the field the engine searches.
+std::shared_ptr<const planning::ObstacleMap> checked_against_field(
+    const ConfigNode& root, std::shared_ptr<const planning::ObstacleMap> map,
+    const field::Field& field) {
   // The engine searches the field's bounds; the planner keeps robots in the arena. An arena
   // beyond the field would send robots where the field is not defined.
   const field::Bounds b = field.bounds();
@@ -96,6 +82,35 @@ std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& ro
     }
   }
   return map;
+}
+
+std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& root,
+                                                            const std::filesystem::path& file,
+                                                            const field::Field& field) {
+  const nlohmann::json& j = root.json().at("obstacles");
+  if (!j.is_string() && !j.is_object()) {
+    throw_input_error(root.source(), "obstacles",
+                      "must be an obstacle map file name, a floor map (.yaml), {\"map\": ...} or "
+                      "an inline obstacle map object",
+                      j.dump());
+  }
+  if (j.is_string()) {
+    const std::filesystem::path named = j.get<std::string>();
+    const std::filesystem::path resolved = named.is_relative() ? file.parent_path() / named : named;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec)) {
+      throw_input_error(root.source(), "obstacles",
+                        planning::names_floor_map(named) ? "floor map file not found"
+                                                         : "obstacle map file not found",
+                        resolved.string());
+    }
+  }
+  // A floor map without polygons has the field's bounds as its arena.
+  const field::Bounds fb = field.bounds();
+  auto map = std::make_shared<const planning::ObstacleMap>(planning::parse_obstacles(
+      root, "obstacles", file.parent_path(),
+      planning::rectangle(fb.min_x_mm, fb.min_y_mm, fb.max_x_mm, fb.max_y_mm, "field bounds")));
+  return checked_against_field(root, std::move(map), field);
 }
 
 /// The set's sensor: the file's, with the set's own keys over it, and --noise over both; null
@@ -119,6 +134,23 @@ std::shared_ptr<const sensor::SensorModel> read_sensor(
   return std::make_shared<const sensor::SensorModel>(
       *config, field, from_command_line ? std::string("command line") : file.string(),
       from_command_line ? std::string("--noise") : prefix + ".noise_db", prefix + ".model");
+}
+
+/// --map FILE.yaml: the floor map alone, its arena the field's bounds.
+std::shared_ptr<const planning::ObstacleMap> floor_from_argument(const std::filesystem::path& map,
+                                                                 const field::Field& field) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(map, ec)) {
+    throw_input_error("--map", "", "floor map file not found", map.string());
+  }
+  if (!planning::names_floor_map(map)) {
+    throw_input_error("--map", "", "must name a map_server YAML file (.yaml)", map.string());
+  }
+  const field::Bounds b = field.bounds();
+  return std::make_shared<const planning::ObstacleMap>(
+      planning::rectangle(b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, "field bounds"),
+      std::vector<planning::Polygon>{}, map.string(),
+      std::make_shared<const map::MapFile>(map::load_map_file(map)));
 }
 
 }  // namespace
@@ -159,9 +191,16 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
   } else {
     out.field = field::default_map();
   }
-  if (root.has("obstacles")) out.obstacles = read_obstacles(root, file, *out.field);
+  if (!overrides.map.empty()) {
+    out.obstacles = floor_from_argument(overrides.map, *out.field);
+  } else if (root.has("obstacles")) {
+    out.obstacles = read_obstacles(root, file, *out.field);
+  }
+  const bool on_floor = out.obstacles && out.obstacles->floor();
   planning::PlanningOptions file_planning;
   file_planning.collision_avoidance = false;  // point robots, as in the paper's simulations
+  // A floor map's walls are real: robots keep their radius from them (still points to each other).
+  if (on_floor) file_planning.point_clearance_mm = kFloorClearanceMm;
   if (root.has("planning")) {
     if (!out.obstacles) root.fail("planning", "planning options need the file's \"obstacles\"");
     read_planning(root.child("planning"), file_planning);
@@ -210,16 +249,29 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
         if (node.has(key)) node.fail(key, "needs obstacles: the file has no \"obstacles\"");
       }
     } else {
-      if (!node.has("obstacle_strategy")) {
-        node.fail("obstacle_strategy", "required when the file has obstacles (1 or 2)");
+      if (on_floor) {
+        // On a floor map targets in walls go to the nearest reachable free point (0, the
+        // planner's "none") unless the set asks for Strategy 1; Bug 1 walks polygon rings only.
+        set.obstacle_strategy = static_cast<int>(node.integer("obstacle_strategy", 0, 0, 2));
+        if (set.obstacle_strategy == 2) {
+          node.fail("obstacle_strategy",
+                    "2 (Bug 1) walks polygon obstacles only; on a floor map use 0 (nearest "
+                    "reachable point) or 1 (random step) (got 2)");
+        }
+      } else {
+        if (!node.has("obstacle_strategy")) {
+          node.fail("obstacle_strategy", "required when the file has obstacles (1 or 2)");
+        }
+        set.obstacle_strategy =
+            static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
       }
-      set.obstacle_strategy =
-          static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
       planning::PlanningOptions options = file_planning;
       if (node.has("planning")) read_planning(node.child("planning"), options);
-      options.strategy = set.obstacle_strategy == 1 ? planning::StaticStrategy::kRandomStep
-                                                    : planning::StaticStrategy::kBug1;
+      options.strategy = set.obstacle_strategy == 0   ? planning::StaticStrategy::kNone
+                         : set.obstacle_strategy == 1 ? planning::StaticStrategy::kRandomStep
+                                                      : planning::StaticStrategy::kBug1;
       set.planning = std::make_shared<const planning::PlanningProblem>(*out.obstacles, options);
+      if (on_floor) set.strongest = strongest_reachable_spot(*out.field, *set.planning);
     }
     out.sets.push_back(std::move(set));
   }

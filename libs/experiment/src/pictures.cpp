@@ -1,12 +1,17 @@
 #include "swarm/experiment/pictures.hpp"
 
+#include "swarm/map/inflated_grid.hpp"
+#include "swarm/map/map_file.hpp"
+#include "swarm/map/map_report.hpp"
 #include "swarm/plot/svg.hpp"
 
 namespace swarm::experiment {
 
 void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
                            const std::string& title, const std::filesystem::path& file,
-                           const planning::ObstacleMap* obstacles) {
+                           const planning::ObstacleMap* obstacles,
+                           const planning::PlanningProblem* planning,
+                           const std::optional<field::StrongestSpot>& strongest) {
   const field::Bounds b = field.bounds();
   plot::MapOptions options;
   options.title = title;
@@ -18,6 +23,11 @@ void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
       map.trajectory(trace.paths[robot], robot, "robot " + std::to_string(robot + 1));
     }
   } else {
+    if (const auto& floor = obstacles->floor()) {
+      const double clearance = planning ? planning->clearance_mm() : 0.0;
+      map::draw_floor(map,
+                      map::InflatedGrid(floor->grid, {clearance, -1.0, floor->unknown_is_free}));
+    }
     for (const auto& o : obstacles->obstacles()) map.polygon(o.vertices_mm, "#505050", 0.85);
     for (std::size_t robot = 0; robot < trace.paths.size(); ++robot) {
       const bool has_route = robot < trace.routes.size() && !trace.routes[robot].empty();
@@ -29,6 +39,9 @@ void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
     }
   }
   map.star(field.argmax_mm(), "maximum");
+  if (strongest && (strongest->at_mm - field.argmax_mm()).norm() > 1.0) {
+    map.star(strongest->at_mm, "strongest reachable");
+  }
   map.save(file);
 }
 

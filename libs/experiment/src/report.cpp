@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "swarm/map/map_file.hpp"
+
 namespace swarm::experiment {
 namespace {
 
@@ -30,6 +32,18 @@ void print_table(std::ostream& out, const FileOutcome& outcome) {
   out << file.title << "  [" << file.path.string() << "]\n";
   out << "field: " << file.field->describe() << " (max " << format("%.2f", file.field->max_dbm())
       << " dBm)\n";
+  if (file.obstacles && file.obstacles->floor()) {
+    out << "floor: " << file.obstacles->floor()->yaml_path.string() << " ("
+        << file.obstacles->floor()->digest << ")\n";
+    for (const auto& s : outcome.sets) {
+      if (!s.set->strongest) continue;
+      // Every set of a file keeps the same clearance, so they share the spot: print it once.
+      out << format("judged at the strongest reachable spot: %.2f dBm at (%.0f, %.0f) mm\n",
+                    s.set->strongest->dbm, s.set->strongest->at_mm.x(),
+                    s.set->strongest->at_mm.y());
+      break;
+    }
+  }
   for (const auto& s : outcome.sets) {
     if (s.set->sensor == nullptr) continue;
     out << "sensor of set " << s.set->id << ": " << sensor::describe(s.set->sensor->config())
@@ -88,7 +102,11 @@ nlohmann::json to_json(const SetOutcome& outcome) {
       m.avg_duration_s >= 0 ? nlohmann::json(m.avg_duration_s) : nlohmann::json();
   if (outcome.set->sensor) out["noise_db"] = outcome.set->sensor->noise_db();
   // Only sets with obstacles carry it, so obstacle-free output is unchanged.
-  if (outcome.set->obstacle_strategy > 0) out["obstacle_strategy"] = outcome.set->obstacle_strategy;
+  if (outcome.set->planning) out["obstacle_strategy"] = outcome.set->obstacle_strategy;
+  if (const auto& best = outcome.set->strongest) {
+    out["strongest_reachable"] = {
+        {"dbm", best->dbm}, {"x_mm", best->at_mm.x()}, {"y_mm", best->at_mm.y()}};
+  }
   return out;
 }
 

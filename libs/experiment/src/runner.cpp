@@ -28,6 +28,7 @@ RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
                            std::unique_ptr<Mover> mover, double rssi_resolution_db,
                            const sensor::SensorModel* sensor, double robot_speed_mm_s)
     : field_(field),
+      strongest_(field::strongest_spot(field)),
       grid_(dynamic_cast<const field::GridField*>(&field)),
       resolution_db_(rssi_resolution_db),
       sensor_(sensor),
@@ -36,6 +37,9 @@ RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
       mover_(mover ? std::move(mover) : std::make_unique<IdealMover>()),
       ideal_(dynamic_cast<const IdealMover*>(mover_.get()) != nullptr) {
   const auto n = static_cast<std::size_t>(params.swarm_size);
+  if (auto floor = mover_->floor(); floor.reachable) {
+    engine_.set_floor(std::move(floor.reachable), std::move(floor.step));
+  }
   targets_.resize(n);
   outcome_.executed.resize(n);
   outcome_.distance_mm.resize(n);
@@ -197,7 +201,7 @@ RunResult RunWorkspace::finish(RunResult& result) const {
 }
 
 void RunWorkspace::judge(RunResult& result) const {
-  const auto judged = field::judge_estimate(field_, result.estimate_mm);
+  const auto judged = field::judge_estimate(field_, strongest_, result.estimate_mm);
   result.field_at_estimate_dbm = judged.field_dbm;
   result.estimate_error_mm = judged.error_mm;
 }
@@ -229,6 +233,7 @@ std::vector<RunResult> run_many(const pso::Params& params, const field::Field& f
   const auto work = [&] {
     RunWorkspace ws(params, field, movers(), options.rssi_resolution_db, options.sensor.get(),
                     options.robot_speed_mm_s);
+    if (options.strongest) ws.judge_against(*options.strongest);
     for (;;) {
       const int begin = next.fetch_add(kChunk);
       if (begin >= runs) break;
@@ -264,14 +269,14 @@ std::vector<RunResult> run_many(const pso::Params& params, const field::Field& f
   return results;
 }
 
-SetSummary summarise(const std::vector<RunResult>& results, const field::Field& field,
+SetSummary summarise(const std::vector<RunResult>& results, const field::StrongestSpot& strongest,
                      double tolerance_db, double seconds) {
   SetSummary s;
   s.runs = static_cast<int>(results.size());
   s.seconds = seconds;
   if (results.empty()) return s;
   const double n = static_cast<double>(results.size());
-  const double reference_db = -field.max_dbm();
+  const double reference_db = -strongest.dbm;
   double gbest = 0.0, iterations = 0.0, distance = 0.0, samples = 0.0, error = 0.0;
   double readings = 0.0, duration = 0.0;
   int successes = 0, gbest_successes = 0;
@@ -286,7 +291,7 @@ SetSummary summarise(const std::vector<RunResult>& results, const field::Field& 
     readings += static_cast<double>(r.readings);
     duration += r.duration_s;
     if (r.gbest_db <= reference_db + tolerance_db) ++gbest_successes;
-    if (r.field_at_estimate_dbm >= field.max_dbm() - tolerance_db) ++successes;
+    if (r.field_at_estimate_dbm >= strongest.dbm - tolerance_db) ++successes;
   }
   s.gbest_success_rate = gbest_successes / n;
   s.avg_estimate_error_mm = error / n;

@@ -2,6 +2,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/planning/options_config.hpp"
+#include "visibility.hpp"
 #include "workspace.hpp"
 
 namespace swarm::planning {
@@ -61,6 +62,26 @@ double PlanningProblem::expanded_diameter_mm(std::size_t obstacle) const {
 
 bool PlanningProblem::point_is_free(const Eigen::Vector2d& p_mm) const {
   return workspace_->point_free(p_mm);
+}
+
+Eigen::Vector2d PlanningProblem::step_along_path(const Eigen::Vector2d& a_mm,
+                                                 const Eigen::Vector2d& b_mm, double max_mm) const {
+  std::vector<detail::Vec2> path{a_mm, b_mm};
+  if (!workspace_->segment_free(a_mm, b_mm)) {
+    const detail::Vec2 goal =
+        workspace_->point_free(b_mm) ? b_mm : workspace_->project_to_free(b_mm);
+    path = detail::Router(*workspace_).path_or_nearest(a_mm, goal).path;
+    if (path.empty()) return a_mm;
+  }
+  double left = max_mm;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const detail::Vec2 leg = path[i] - path[i - 1];
+    const double length = leg.norm();
+    if (length >= left)
+      return length > 0 ? detail::Vec2(path[i - 1] + leg * (left / length)) : path[i];
+    left -= length;
+  }
+  return path.back();
 }
 
 bool PlanningProblem::segment_is_free(const Eigen::Vector2d& a_mm,

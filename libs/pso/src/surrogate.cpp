@@ -22,6 +22,14 @@ void SurrogatePlanner::reset(const Params& params, const Box& box) {
   use_clock_ = 0;
   nearest_sample_sq_.clear();
   nearest_known_ = 0;
+  grid_reachable_.clear();
+}
+
+void SurrogatePlanner::set_floor(Reachable reachable, Stepper stepper) {
+  reachable_ = std::move(reachable);
+  stepper_ = std::move(stepper);
+  grid_reachable_.clear();
+  for (auto& patch : patches_) patch.generation = -1;  // their points' reachability is stale
 }
 
 void SurrogatePlanner::update_nearest_samples() {
@@ -117,6 +125,10 @@ const SurrogatePlanner::FinePatch& SurrogatePlanner::fine_patch(const Eigen::Vec
     // Emptied, not freed: each point's row keeps its room (kReservedSamples), so a new patch, or
     // the samples passing a power of two, costs no reallocation (at 1024 samples the 324 rows'
     // regrowth made one iteration 4 times as long).
+    patch->reachable.resize(patch->points.size());
+    for (std::size_t c = 0; c < patch->points.size(); ++c) {
+      patch->reachable[c] = can_reach(patch->points[c]) ? 1 : 0;
+    }
     patch->kernels.resize(patch->points.size());
     for (auto& row : patch->kernels) {
       row.clear();
@@ -166,6 +178,7 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
                             means_.data());
   double best_score = -std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < patch.points.size(); ++p) {
+    if (!patch.reachable[p]) continue;
     const Eigen::Vector2d& c = patch.points[p];
     const std::vector<double>& kernels = patch.kernels[p];  // kernel(c, sample j), cached
     for (int a = 0; a < m; ++a) ks[a] = kernels[static_cast<std::size_t>(idx[a])];
@@ -177,7 +190,7 @@ bool SurrogatePlanner::local_step(const Eigen::Vector2d& best_pos, Eigen::Vector
       out = c;
     }
   }
-  return true;
+  return best_score > -std::numeric_limits<double>::infinity();  // false: no point reachable
 }
 
 SurrogatePlanner::ModelBest SurrogatePlanner::model_best() const {
@@ -235,7 +248,7 @@ bool SurrogatePlanner::refine(const Eigen::Vector2d& seed, Eigen::Vector2d& out)
     for (int d = 0; d < 8; ++d) {
       const std::size_t p = patch.points.size() - 16 + static_cast<std::size_t>(8 * s + d);
       const Eigen::Vector2d& c = patch.points[p];
-      if (sampled_near(c, kPatternVisited * kPatternStep[s], true)) continue;
+      if (!patch.reachable[p] || sampled_near(c, kPatternVisited * kPatternStep[s], true)) continue;
       const double m = model_.mean_from_kernels(patch.kernels[p].data());
       if (m > best) {
         best = m;
@@ -255,6 +268,12 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
   for (int g = 0; g < model_.grid_size(); ++g) {
     candidates_.push_back(
         {model_.grid_point(g), model_.grid_mean(g), std::sqrt(model_.grid_var(g))});
+  }
+  if (static_cast<int>(grid_reachable_.size()) != model_.grid_size()) {
+    grid_reachable_.resize(static_cast<std::size_t>(model_.grid_size()));
+    for (int g = 0; g < model_.grid_size(); ++g) {
+      grid_reachable_[static_cast<std::size_t>(g)] = can_reach(model_.grid_point(g)) ? 1 : 0;
+    }
   }
   chosen_.clear();
   choices_.assign(x.size(), Choice{});
@@ -290,6 +309,7 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
     const Candidate* pick = &here;
     double pick_score = score(here, x[k], best);
     for (std::size_t g = 0; g < candidates_.size(); ++g) {
+      if (!grid_reachable_[g]) continue;
       const Candidate& c = candidates_[g];
       // Only where the model's mean is within explore_within of the best reading, or where no
       // sample lies within cover_radius. With a constant prior mean, every unsampled corner has
@@ -325,6 +345,7 @@ Eigen::Vector2d SurrogatePlanner::head_for(const Eigen::Vector2d& from,
                                            const Eigen::Vector2d& goal) const {
   // Constraint 2 (at most v_max per iteration); the goal is in the box, so is every step to it
   // (Constraint 1), the clamp only guards against a robot that ended outside.
+  if (stepper_) return stepper_(from, goal, params_.v_max_mm).cwiseMax(box_.lo).cwiseMin(box_.hi);
   const Eigen::Vector2d step = limit_speed(Eigen::Vector2d(goal - from), params_.v_max_mm);
   return (from + step).cwiseMax(box_.lo).cwiseMin(box_.hi);
 }

@@ -67,7 +67,8 @@ struct ExperimentSet {
   double success_tolerance_db = 0.5;
   double rssi_resolution_db = 0.0;  ///< readings rounded to multiples of this (0: exact)
   std::optional<PaperRow> paper;
-  /// 0: no obstacles (ideal robots); 1 or 2: the paper's static obstacle strategy.
+  /// 0: no obstacles (ideal robots), or on a floor map targets moved to the nearest reachable
+  /// free point and routed; 1 or 2: the paper's static obstacle strategy.
   int obstacle_strategy = 0;
   /// The file's obstacle map with this set's options, validated and pre-processed once;
   /// null without obstacles.
@@ -76,6 +77,9 @@ struct ExperimentSet {
   /// field's value, the paper's simulations).
   std::shared_ptr<const sensor::SensorModel> sensor;
   double robot_speed_mm_s = 200.0;
+  /// On a floor map: where success is judged, the strongest spot a robot can reach (free after
+  /// the robots' clearance, on the floor the robots start on); unset: the field's maximum.
+  std::optional<field::StrongestSpot> strongest;
 };
 
 struct ExperimentFile {
@@ -91,8 +95,9 @@ MoverFactory movers_for(const ExperimentSet& set);
 
 /// What the command line changes in a file.
 struct ExperimentOverrides {
-  field::FieldPtr field;  ///< --field: replaces the file's field
-  std::string noise;      ///< --noise DB|auto: every set's sensor noise (a sensor even if none)
+  field::FieldPtr field;      ///< --field: replaces the file's field
+  std::string noise;          ///< --noise DB|auto: every set's sensor noise (a sensor even if none)
+  std::filesystem::path map;  ///< --map FILE.yaml: the floor map replaces the file's obstacles
 };
 
 /// Reads and checks a file.

@@ -6,6 +6,7 @@
 // engine receives whatever position was actually reached.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "swarm/field/field.hpp"
@@ -49,6 +50,13 @@ class Mover {
   /// adjusted positions. The placement is not a move: nothing is driven or counted. Default: as
   /// drawn.
   virtual void place(std::vector<Eigen::Vector2d>& initial) { (void)initial; }
+  /// A floor with walls, for a search that chooses among candidates (the surrogate): where a
+  /// robot can stand, and how it steps toward a goal. Both empty: an open box.
+  struct Floor {
+    std::function<bool(const Eigen::Vector2d&)> reachable;
+    std::function<Eigen::Vector2d(const Eigen::Vector2d&, const Eigen::Vector2d&, double)> step;
+  };
+  virtual Floor floor() const { return {}; }
   /// Moves the active robots. `field` is there for movers that sample on the way.
   virtual void move(const MoveRequest& request, const field::Field& field, MoveOutcome& out) = 0;
 };

@@ -32,6 +32,10 @@ class ObstacleMover final : public Mover {
   /// Robots drawn where a point robot may not stand (inside or within the clearance of an
   /// obstacle, or of the arena's wall) are put down at the nearest free point instead.
   void place(std::vector<Eigen::Vector2d>& initial) override;
+  /// On a floor map: PlanningProblem::point_is_free (free, on the robots' floor) and
+  /// step_along_path; empty with polygon obstacles only (the paper's strategies handle targets in
+  /// obstacles there).
+  Floor floor() const override;
   void begin_run(std::uint64_t seed, const std::vector<Eigen::Vector2d>& initial) override;
   void move(const MoveRequest& request, const field::Field& field, MoveOutcome& out) override;
 

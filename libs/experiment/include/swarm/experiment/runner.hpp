@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "swarm/experiment/mover.hpp"
@@ -75,6 +76,9 @@ class RunWorkspace {
   /// the same results as run() of each seed. Ideal robots on a grid field run four at a time in
   /// AVX2 lanes when the CPU has them and the variant allows (see src/lane_runner.hpp).
   void run_batch(std::uint64_t set_seed, int begin, int end, RunResult* results);
+  /// Judge the estimates against this spot instead of the field's strongest (a floor map's
+  /// strongest reachable spot).
+  void judge_against(const field::StrongestSpot& strongest) { strongest_ = strongest; }
   /// Whether run_batch() takes the lanes.
   bool uses_lanes() const { return lanes_ != nullptr; }
   const pso::Engine& engine() const { return engine_; }
@@ -96,6 +100,7 @@ class RunWorkspace {
   void judge(RunResult& result) const;
 
   const field::Field& field_;
+  field::StrongestSpot strongest_;
   const field::GridField* grid_;  // field_ when it is a grid (no virtual call), else nullptr
   double resolution_db_ = 0.0;
   const sensor::SensorModel* sensor_ = nullptr;
@@ -141,6 +146,9 @@ struct RunOptions {
   /// Every stop read through this sensor model (see RunWorkspace); null: the field's value.
   std::shared_ptr<const sensor::SensorModel> sensor;
   double robot_speed_mm_s = 200.0;  ///< for the duration, with a sensor model
+  /// What each run's estimate is judged against (RunResult::estimate_error_mm); unset: the
+  /// field's strongest spot. On a floor map: the strongest spot robots can reach.
+  std::optional<field::StrongestSpot> strongest;
 };
 
 /// `runs` runs of `params` on `field`, run r seeded with pso::run_seed(seed, r). The per-run
@@ -148,9 +156,14 @@ struct RunOptions {
 std::vector<RunResult> run_many(const pso::Params& params, const field::Field& field,
                                 std::uint64_t seed, int runs, const RunOptions& options = {});
 
-/// Statistics over runs; success means field_at_estimate_dbm >= field.max_dbm() - tolerance_db
-/// (gbest_success_rate: gbest_db <= -field.max_dbm() + tolerance_db).
-SetSummary summarise(const std::vector<RunResult>& results, const field::Field& field,
+/// Statistics over runs; success means field_at_estimate_dbm >= strongest.dbm - tolerance_db
+/// (gbest_success_rate: gbest_db <= -strongest.dbm + tolerance_db).
+SetSummary summarise(const std::vector<RunResult>& results, const field::StrongestSpot& strongest,
                      double tolerance_db, double seconds);
+/// The same judged against the field's own strongest spot.
+inline SetSummary summarise(const std::vector<RunResult>& results, const field::Field& field,
+                            double tolerance_db, double seconds) {
+  return summarise(results, field::strongest_spot(field), tolerance_db, seconds);
+}
 
 }  // namespace swarm::experiment

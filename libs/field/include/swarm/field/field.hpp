@@ -62,8 +62,20 @@ struct EstimateJudgement {
   double field_dbm = 0.0;
   double error_mm = 0.0;
 };
+/// Where a search should end: the field's strongest spot, or on a floor with walls the strongest
+/// spot robots can reach.
+struct StrongestSpot {
+  double dbm = 0.0;
+  Eigen::Vector2d at_mm = Eigen::Vector2d::Zero();
+};
+inline StrongestSpot strongest_spot(const Field& f) { return {f.max_dbm(), f.argmax_mm()}; }
+
+inline EstimateJudgement judge_estimate(const Field& truth, const StrongestSpot& strongest,
+                                        const Eigen::Vector2d& estimate) {
+  return {truth.rssi_dbm(estimate), (estimate - strongest.at_mm).norm()};
+}
 inline EstimateJudgement judge_estimate(const Field& truth, const Eigen::Vector2d& estimate) {
-  return {truth.rssi_dbm(estimate), (estimate - truth.argmax_mm()).norm()};
+  return judge_estimate(truth, strongest_spot(truth), estimate);
 }
 
 }  // namespace swarm::field

@@ -62,8 +62,16 @@ class PlanningProblem {
   double clearance_mm() const;
   /// D_j: diameter (largest vertex-to-vertex distance) of obstacle j expanded by clearance_mm().
   double expanded_diameter_mm(std::size_t obstacle) const;
-  /// True when p is at least clearance_mm() from every obstacle and from the arena's boundary.
+  /// True when p is at least clearance_mm() from every obstacle and from the arena's boundary; on
+  /// a floor map also on the floor region robots start on (a pocket of free cells walled off from
+  /// it is out of reach, so not free).
   bool point_is_free(const Eigen::Vector2d& p_mm) const;
+  /// The point max_mm along the shortest path among the static obstacles from a toward b: on
+  /// the straight segment when it is free, else along the route the planner would drive (to b's
+  /// nearest free point when b is not free, to the nearest reachable point when b is walled off);
+  /// the path's end when it is shorter. For a search stepping toward a goal (v_max per iteration).
+  Eigen::Vector2d step_along_path(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm,
+                                  double max_mm) const;
   /// True when every point of segment a-b is (the exact Minkowski test, not a polygon
   /// approximation).
   bool segment_is_free(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm) const;

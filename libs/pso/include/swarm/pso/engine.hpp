@@ -141,6 +141,12 @@ class Engine {
   const GpModel& surrogate_model() const { return surrogate_.model(); }
   /// The surrogate variant's planner: its choices of the last iteration (that variant only).
   const SurrogatePlanner& surrogate() const { return surrogate_; }
+  /// A floor with walls (SurrogatePlanner::set_floor): the surrogate variant's targets stay
+  /// where robots can stand and step along the paths. PSO's velocity update has no candidates to
+  /// choose from: the mover repairs its targets.
+  void set_floor(SurrogatePlanner::Reachable reachable, SurrogatePlanner::Stepper stepper) {
+    surrogate_.set_floor(std::move(reachable), std::move(stepper));
+  }
   int stall_count() const { return stall_; }
   /// The inertia weight the next velocity update uses (inertia; the fixed w of SPSO).
   double inertia() const { return w_; }

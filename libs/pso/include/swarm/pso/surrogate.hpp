@@ -19,6 +19,7 @@
 // robot explores.
 // Deterministic: no random draws.
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "swarm/pso/gp_model.hpp"
@@ -30,6 +31,16 @@ namespace swarm::pso {
 class SurrogatePlanner {
  public:
   void reset(const Params& params, const Box& box);
+  /// Where a robot can stand, on a floor with walls: grid candidates, refined points and compass
+  /// points elsewhere are never chosen (a target in a wall would only send the robot to the wall's
+  /// nearest free point, and its reading there would not be the spot the model weighed). Empty:
+  /// everywhere in the box. Kept across reset().
+  using Reachable = std::function<bool(const Eigen::Vector2d&)>;
+  /// How a robot steps toward its goal: the point at most a given length along its way (on a
+  /// floor with walls, the path through the doorways). Empty: the straight line.
+  using Stepper = std::function<Eigen::Vector2d(const Eigen::Vector2d& from,
+                                                const Eigen::Vector2d& goal, double max_mm)>;
+  void set_floor(Reachable reachable, Stepper stepper);
   /// One sample: a reading of cost (-RSSI) at p.
   void add(const Eigen::Vector2d& p, double cost) { model_.add(p, -cost); }
   /// An iteration's samples: those of the particles in `reported`, in index order (the same
@@ -80,6 +91,7 @@ class SurrogatePlanner {
     int samples = 0;      ///< kernel values held per point
     long last_used = 0;
     std::vector<Eigen::Vector2d> points;
+    std::vector<char> reachable;               ///< per point: where a robot can stand
     std::vector<std::vector<double>> kernels;  ///< per point, per sample
   };
   double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
@@ -94,9 +106,14 @@ class SurrogatePlanner {
   /// Brings nearest_sample_sq_ up to the model's samples (each sample is looked at once).
   void update_nearest_samples();
 
+  bool can_reach(const Eigen::Vector2d& p) const { return !reachable_ || reachable_(p); }
+
   Params params_;
   Box box_;
   GpModel model_;
+  Reachable reachable_;
+  Stepper stepper_;
+  std::vector<char> grid_reachable_;  ///< per grid node (filled by the first plan() after reset)
   std::vector<Candidate> candidates_;
   std::vector<double>
       nearest_sample_sq_;  ///< per grid node: squared distance to the nearest sample
