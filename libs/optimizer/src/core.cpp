@@ -66,6 +66,15 @@ swarm::msg::TerminationReason termination_of(pso::StopReason r) {
   return swarm::msg::TERMINATION_ABORTED;
 }
 
+void OptimizerCore::attach_floor() {
+  if (!options_.floor) return;
+  const auto floor = options_.floor;
+  engine_.set_floor([floor](const Eigen::Vector2d& p) { return floor->point_is_free(p); },
+                    [floor](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_mm) {
+                      return floor->step_along_path(a, b, max_mm);
+                    });
+}
+
 CoreOptions core_options(const OptimizerConfig& config, const std::string& run_id) {
   CoreOptions co;
   co.params = config.params;
@@ -79,11 +88,19 @@ CoreOptions core_options(const OptimizerConfig& config, const std::string& run_i
   co.robot_speed_mm_s = config.robot_speed_mm_s;
   co.plan_time_factor = config.plan_time_factor;
   co.run_id = run_id;
+  if (config.world.obstacles && config.world.obstacles->floor()) {
+    planning::PlanningOptions floor_options;
+    floor_options.strategy = planning::StaticStrategy::kNone;
+    floor_options.robot_radius_mm = config.world.robot_radius_mm;
+    co.floor =
+        std::make_shared<const planning::PlanningProblem>(*config.world.obstacles, floor_options);
+  }
   return co;
 }
 
 OptimizerCore::OptimizerCore(CoreOptions options)
     : options_(std::move(options)), engine_(options_.params, options_.box, options_.seed) {
+  attach_floor();
   const auto n = static_cast<std::size_t>(engine_.size());
   if (options_.robot_ids.size() != n) {
     throw_input_error(kWhere, "robots",
@@ -166,6 +183,7 @@ std::optional<std::string> OptimizerCore::resume(const swarm::msg::SwarmState& s
   if (says_running == restored->finished()) return "its termination and its engine disagree";
 
   engine_ = std::move(*restored);
+  attach_floor();
   for (std::size_t k = 0; k < particles.size(); ++k) {
     lost_at_[k] = particles[k].alive() ? -1 : static_cast<int>(particles[k].lost_at_iteration());
     pending_[k].reset();

@@ -9,6 +9,7 @@
 // cost = -rssi_dbm and the sample's position as the executed one.
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,6 +17,7 @@
 
 #include "swarm/msg/types.hpp"
 #include "swarm/optimizer/config.hpp"
+#include "swarm/planning/problem.hpp"
 #include "swarm/pso/engine.hpp"
 
 namespace swarm::optimizer {
@@ -42,6 +44,10 @@ struct CoreOptions {
   double robot_speed_mm_s = 0.0;
   double plan_time_factor = 3.0;
   std::string run_id;
+  /// The world's floor map with the robots' radius (null without one): the surrogate variant's
+  /// targets stay on reachable floor and step toward their goals along the paths
+  /// (pso::Engine::set_floor), as swarm-experiment --map runs them.
+  std::shared_ptr<const planning::PlanningProblem> floor;
   /// A sample this far outside the arena (mm) is rejected; closer ones (localization noise at a
   /// wall) are clamped onto the arena's edge.
   double arena_slack_mm = 100.0;
@@ -119,6 +125,8 @@ class OptimizerCore {
   int index_of(std::uint32_t robot_id) const;
 
  private:
+  /// Hands options_.floor to the engine (after construction and after a restore).
+  void attach_floor();
   struct Pending {
     Eigen::Vector2d position;
     double cost;
