@@ -148,6 +148,57 @@ TEST(OptimizerCore, IdealLoopEqualsTheExperimentRunnersRunZero) {
   }
 }
 
+// On the flat's floor map the surrogate's targets are where a robot can stand (free after its
+// radius, on the floor it starts on) in every iteration, and after a resume from the swarm state
+// too: the floor is attached to the restored engine.
+TEST(OptimizerCore, OnAFloorMapTheSurrogatesTargetsAreOnReachableFloor) {
+  const std::string shared(SWARM_SHARED_DIR);
+  const auto config = parse_config(ConfigNode::parse(
+      R"({"pso": {"variant": "surrogate", "v_max": 500},
+          "world": {"field": {"type": "survey", "file": ")" +
+          shared + R"(/data/surveys/flat-ble-a1.csv"},
+                    "obstacles": ")" +
+          shared + R"(/data/maps/flat.yaml", "seed": 3},
+          "run_id": "test-run"})",
+      "test config"));
+  const auto options = test::core_options(config);
+  ASSERT_TRUE(options.floor);
+  OptimizerCore core(options);
+  // Iteration 0's random placement is the planner's to repair: the robots sample where they start.
+  swarm::msg::IterationTargets targets = core.issue_targets(0);
+  Output out;
+  for (std::size_t k = 0; k < config.world.robots.size(); ++k) {
+    const auto& r = config.world.robots[k];
+    core.on_sample(sample_at(config.world, r.id, 0, r.start_mm.x(), r.start_mm.y()), 0, out);
+  }
+  ASSERT_TRUE(out.targets);
+  std::int64_t t = kSecond;
+  int checked = 0;
+  std::optional<swarm::msg::SwarmState> midway;
+  while (!core.finished() && out.targets) {
+    targets = *out.targets;
+    for (const auto& target : targets.targets()) {
+      const Eigen::Vector2d p(target.target().x_mm(), target.target().y_mm());
+      EXPECT_TRUE(options.floor->point_is_free(p))
+          << "iteration " << targets.iteration() << ": " << p.transpose();
+      ++checked;
+    }
+    out = Output{};
+    for (const auto& sample : ideal_samples(config.world, targets)) core.on_sample(sample, t, out);
+    t += kSecond;
+    if (out.state && out.state->iteration() == 10) midway = out.state;
+  }
+  EXPECT_GT(checked, 50);
+  ASSERT_TRUE(midway);
+  OptimizerCore resumed(options);
+  const auto refused = resumed.resume(*midway);
+  ASSERT_FALSE(refused) << *refused;
+  const auto next = resumed.issue_targets(0);
+  for (const auto& target : next.targets()) {
+    EXPECT_TRUE(options.floor->point_is_free({target.target().x_mm(), target.target().y_mm()}));
+  }
+}
+
 TEST(OptimizerCore, BarrierTimeoutMarksTheMissingRobotLostAndTheRunGoesOn) {
   const auto config = test::set2_config();  // barrier 30 s
   OptimizerCore core(test::core_options(config));
