@@ -40,7 +40,7 @@ void save_trajectories_svg(const field::Field& field, const RunTrace& trace,
   }
   map.star(field.argmax_mm(), "maximum");
   if (strongest && (strongest->at_mm - field.argmax_mm()).norm() > 1.0) {
-    map.star(strongest->at_mm, "strongest reachable");
+    map.star(strongest->at_mm, "strongest reachable", 9.0, "#ffffff");
   }
   map.save(file);
 }

@@ -161,12 +161,13 @@ void MapPlot::point(const Eigen::Vector2d& p_mm, Colour colour, double radius_px
   if (!label.empty()) legend_.emplace_back(colour.hex(), std::string(label));
 }
 
-void MapPlot::star(const Eigen::Vector2d& p_mm, std::string_view label, double radius_px) {
+void MapPlot::star(const Eigen::Vector2d& p_mm, std::string_view label, double radius_px,
+                   std::string_view fill) {
   const Eigen::Vector2d p = to_pixels(p_mm);
   SvgDocument d(0, 0);
-  d.star(p.x(), p.y(), radius_px, "#ff2020", "#000000");
+  d.star(p.x(), p.y(), radius_px, fill, "#000000");
   layers_ += d.body();
-  if (!label.empty()) legend_.emplace_back("#ff2020", std::string(label));
+  if (!label.empty()) legend_.emplace_back(std::string(fill), std::string(label));
 }
 
 std::string MapPlot::svg() const {

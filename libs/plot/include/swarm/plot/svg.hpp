@@ -108,7 +108,8 @@ class MapPlot {
   void point(const Eigen::Vector2d& p_mm, Colour colour, double radius_px = 4.0,
              std::string_view label = {});
   /// The source (or any point of note) as a star.
-  void star(const Eigen::Vector2d& p_mm, std::string_view label = "source", double radius_px = 9.0);
+  void star(const Eigen::Vector2d& p_mm, std::string_view label = "source", double radius_px = 9.0,
+            std::string_view fill = "#ff2020");
 
   Eigen::Vector2d to_pixels(const Eigen::Vector2d& p_mm) const;
   /// The finished picture (axes, ticks, labels and legend drawn on top).
