@@ -7,7 +7,9 @@
 
 #include <cmath>
 
+#include "swarm/core/error.hpp"
 #include "swarm/map/map_file.hpp"
+#include "swarm/planning/scenario.hpp"
 #include "test_support.hpp"
 
 namespace swarm::planning {
@@ -207,6 +209,49 @@ TEST(FloorPlanning, TheOtherRoomIsFreeFloorButOutOfReachWithoutADoorway) {
   EXPECT_TRUE(problem.point_is_free(mine));
   EXPECT_FALSE(problem.point_is_free(theirs));
   EXPECT_FALSE(problem.point_is_free(V(2420, 800)));  // in the wall
+}
+
+// A scenario names a floor map as its map_file (the arena is the map's extent): the plan goes round
+// the walls, the picture draws the map, and the scenario written back names the map by path and
+// digest and reads back to the same floor.
+TEST(FloorPlanning, AScenarioOnTheFlatsMapPlansWritesAndReadsBack) {
+  const std::string text = R"({"map_file": ")" + kFlat + R"(", "robot_radius_mm": 80,
+      "strategy": "none", "collision_avoidance": true, "seed": 3,
+      "robots": [{"id": 1, "position_mm": [1000, 1500], "target_mm": [6500, 6000]},
+                 {"id": 2, "position_mm": [1600, 1500], "target_mm": [1600, 2500]}]})";
+  const Scenario scenario = parse_scenario(ConfigNode::parse(text, "flat-scenario.json"), "/");
+  ASSERT_TRUE(scenario.map.floor());
+  EXPECT_EQ(scenario.map.arena().vertices_mm[2], scenario.map.floor()->grid.max_mm());
+  const SwarmMoves plan = plan_scenario(scenario);
+  ASSERT_EQ(plan.robots.size(), 2u);
+  EXPECT_GT(plan.robots[0].waypoints_mm.size(), 2u);  // round the walls
+  EXPECT_GT(clearance_of_plan(*scenario.map.floor(), plan), 80.0);
+  const PlanningProblem problem(scenario.map, scenario.options);
+  const std::string svg = render_svg(problem, &scenario, &plan);
+  EXPECT_NE(svg.find("class=\"map-obstacles\""), std::string::npos);
+  EXPECT_NE(svg.find("class=\"inflation\""), std::string::npos);
+
+  const nlohmann::json written = scenario_to_json(scenario);
+  ASSERT_TRUE(written.contains("map_file")) << written.dump();
+  EXPECT_EQ(written["map_file"]["digest"], scenario.map.floor()->digest);
+  const Scenario back = parse_scenario(ConfigNode::from_json(written, "copy"), "/");
+  ASSERT_TRUE(back.map.floor());
+  EXPECT_EQ(back.map.floor()->digest, scenario.map.floor()->digest);
+  EXPECT_EQ(plan_to_json(plan_scenario(back), {1, 2}), plan_to_json(plan, {1, 2}));
+
+  auto error = [](const std::string& json) {
+    try {
+      parse_scenario(ConfigNode::parse(json, "bad.json"), "/");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(error(R"({"map_file": 5, "robots": []})").find("bad.json: map_file: must name"),
+            std::string::npos);
+  EXPECT_NE(
+      error(R"({"map_file": "/no/such/floor.yaml", "robots": []})").find("/no/such/floor.yaml"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/planning/scenario.hpp"
 
@@ -23,7 +24,12 @@ void run_plan_command(const PlanCommand& command, std::ostream& stdout_stream) {
       throw_input_error("swarm-plan", "SCENARIO", "give a scenario file (or --map with --svg)");
     if (command.svg.empty())
       throw_input_error("swarm-plan", "--map", "needs --svg to say where the picture goes");
-    const PlanningProblem problem(load_obstacle_map(command.map), PlanningOptions{});
+    // A polygon file or a floor map (.yaml), read as a scenario's map_file is.
+    const ConfigNode named = ConfigNode::from_json(
+        {{"map_file", std::filesystem::absolute(command.map).string()}}, "--map");
+    PlanningOptions options;
+    options.strategy = StaticStrategy::kNone;  // Bug 1 has no rings to walk on a floor map
+    const PlanningProblem problem(parse_obstacles(named, "map_file", "/", std::nullopt), options);
     write_file(command.svg, render_svg(problem));
     return;
   }

@@ -112,7 +112,8 @@ std::filesystem::path resolved(const std::string& file, const std::filesystem::p
 }  // namespace
 
 ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
-                            const std::filesystem::path& base_dir, const Polygon& default_arena) {
+                            const std::filesystem::path& base_dir,
+                            const std::optional<Polygon>& default_arena) {
   const nlohmann::json& o = parent.json()[std::string(key)];
   std::shared_ptr<const map::MapFile> floor;
   std::optional<ObstacleMap> polygons;
@@ -148,7 +149,11 @@ ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
     polygons = parse_obstacle_map(parent.child(key));
   }
   if (!floor) return std::move(*polygons);
-  if (!polygons) return ObstacleMap(default_arena, {}, parent.source(), std::move(floor));
+  if (!polygons) {
+    const Eigen::Vector2d lo = floor->grid.origin_mm(), hi = floor->grid.max_mm();
+    Polygon arena = default_arena.value_or(rectangle(lo.x(), lo.y(), hi.x(), hi.y(), "map extent"));
+    return ObstacleMap(std::move(arena), {}, parent.source(), std::move(floor));
+  }
   return ObstacleMap(polygons->arena(), polygons->obstacles(), polygons->source(),
                      std::move(floor));
 }
@@ -176,9 +181,13 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
     if (root.has("arena") || root.has("obstacles")) {
       root.fail("map_file", "give either map_file or arena/obstacles, not both");
     }
-    std::filesystem::path file = root.string("map_file", std::nullopt);
-    if (file.is_relative()) file = base_dir / file;
-    map = load_obstacle_map(file);
+    const nlohmann::json& named = root.json()["map_file"];
+    if (!named.is_string() && !(named.is_object() && named.contains("map"))) {
+      root.fail(
+          "map_file",
+          "must name a polygon file, a floor map (.yaml) or {\"map\": ..., \"polygons\": ...}");
+    }
+    map = parse_obstacles(root, "map_file", base_dir, std::nullopt);
   } else {
     map = parse_obstacle_map(root);
   }
@@ -221,7 +230,9 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
 }
 
 nlohmann::json scenario_to_json(const Scenario& s) {
-  nlohmann::json out = obstacle_map_to_json(s.map);
+  // A floor map cannot be inlined: it is named (with its digest) as the scenario's map_file.
+  nlohmann::json out = s.map.floor() ? nlohmann::json{{"map_file", obstacles_to_json(s.map)}}
+                                     : obstacle_map_to_json(s.map);
   const PlanningOptions& o = s.options;
   out["robot_radius_mm"] = o.robot_radius_mm;
   out["strategy"] = to_string(o.strategy);

@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "swarm/map/map_report.hpp"
 #include "swarm/planning/scenario.hpp"
+#include "workspace.hpp"
 
 namespace swarm::planning {
 namespace {
@@ -59,6 +61,27 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
   for (double y = std::ceil(f.min_y / 1000) * 1000; y <= f.max_y; y += 1000) {
     svg << "<line x1=\"" << f.x(f.min_x) << "\" y1=\"" << f.y(y) << "\" x2=\"" << f.x(f.max_x)
         << "\" y2=\"" << f.y(y) << "\" stroke=\"#e0e0e0\"/>\n";
+  }
+  if (const map::InflatedGrid* floor = problem.workspace().floor()) {
+    // The floor map: its walls and furniture dark, where robot centres stay out light.
+    const map::OccupancyGrid& grid = floor->grid();
+    const bool unknown_free = floor->options().unknown_is_free;
+    auto obstacle = [&](map::CellIndex c) {
+      const map::Cell cell = grid.at(c);
+      return cell == map::Cell::kOccupied || (cell == map::Cell::kUnknown && !unknown_free);
+    };
+    auto rects = [&](const std::vector<std::array<double, 4>>& boxes, const char* fill,
+                     const char* cls) {
+      svg << "<g class=\"" << cls << "\" fill=\"" << fill << "\">\n";
+      for (const auto& b : boxes) {
+        svg << "<rect x=\"" << f.x(b[0]) << "\" y=\"" << f.y(b[3]) << "\" width=\""
+            << (b[2] - b[0]) * kScale << "\" height=\"" << (b[3] - b[1]) * kScale << "\"/>\n";
+      }
+      svg << "</g>\n";
+    };
+    rects(map::cell_runs(grid, [&](map::CellIndex c) { return floor->blocked(c) && !obstacle(c); }),
+          "#c9d1d9", "inflation");
+    rects(map::cell_runs(grid, obstacle), "#2b2b2b", "map-obstacles");
   }
   for (const auto& ring : problem.expanded_obstacle_rings()) {
     svg << "<polygon points=\"" << points(f, ring)

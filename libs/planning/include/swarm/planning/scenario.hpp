@@ -47,17 +47,20 @@ nlohmann::json obstacle_map_to_json(const ObstacleMap& map);
 /// A world's "obstacles" (node[key]): a polygon file ("FILE.json"), a floor map ("FILE.yaml",
 /// ROS map_server), an inline {"arena", "obstacles"} object, or both kinds together as
 /// {"map": "FILE.yaml", "polygons": "FILE.json" | {inline}, "digest": "fnv1a64:..." (optional)}.
-/// Relative paths resolve from base_dir; without polygons the arena is `default_arena`. InputError
-/// names file, key and value.
+/// Relative paths resolve from base_dir; without polygons the arena is `default_arena`, or without
+/// one the map's own extent. InputError names file, key and value.
 ObstacleMap parse_obstacles(const ConfigNode& parent, std::string_view key,
-                            const std::filesystem::path& base_dir, const Polygon& default_arena);
+                            const std::filesystem::path& base_dir,
+                            const std::optional<Polygon>& default_arena);
 /// A file name parse_obstacles() reads as a floor map (.yaml or .yml) rather than polygons.
 bool names_floor_map(const std::filesystem::path& file);
 /// What parse_obstacles() reads back to the same obstacles (paths absolute, polygons inline, the
 /// map's digest, which parse_obstacles() then checks against the file).
 nlohmann::json obstacles_to_json(const ObstacleMap& map);
 
-/// A scenario file; "map_file" (instead of "arena"/"obstacles") is resolved relative to the file.
+/// A scenario file; "map_file" (instead of "arena"/"obstacles") is resolved relative to the file:
+/// a polygon file, a floor map (.yaml; the arena is then the map's extent) or both as
+/// {"map": "FILE.yaml", "polygons": ...} (as a world's "obstacles", see parse_obstacles()).
 Scenario load_scenario(const std::filesystem::path& file);
 Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& base_dir);
 nlohmann::json scenario_to_json(const Scenario& scenario);
