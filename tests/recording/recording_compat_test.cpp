@@ -1,9 +1,13 @@
 // Schema version 2 of the SQLite recording (topics.idl): files of version 1, made before topics
-// carried their IDL, are still read, and a version-1 file opened for appending is upgraded.
+// carried their IDL, are still read, and a version-1 file opened for appending is upgraded. The
+// maps table (floor maps' files).
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <nlohmann/json.hpp>
+
 #include "support/process.hpp"
+#include "swarm/recording/floor_map_row.hpp"
 #include "swarm/recording/recording.hpp"
 
 namespace {
@@ -77,6 +81,51 @@ TEST(RecordingSchema, ANewFileStoresEachTopicsIdl) {
   Recording rec(file, Recording::Mode::kReadOnly);
   ASSERT_EQ(rec.topics().size(), 1u);
   EXPECT_EQ(rec.topics()[0].idl, "struct RssiSample {};");
+}
+
+// Floor maps: a recording keeps each map's files once per digest; a file made before maps were
+// kept reads as having none. floor_map_of_run() reads the map a run's configuration names, and
+// refuses files that are no longer the ones the run named.
+TEST(RecordingSchema, MapsAreKeptOncePerDigestAndOldFilesHaveNone) {
+  swarm::test::TempDir dir;
+  EXPECT_TRUE(Recording(make_version1(dir), Recording::Mode::kReadOnly).maps().empty());
+  const auto file = dir.file("maps.sqlite");
+  {
+    Recording rec(file, Recording::Mode::kCreate);
+    swarm::recording::MapRow m{"fnv1a64:1", "a.yaml", {'y', 0, 'z'}, "a.pgm", {1, 2, 3, 0, 255}};
+    rec.store_map(m);
+    m.yaml_name = "again.yaml";
+    rec.store_map(m);  // the same digest: kept once
+    rec.store_map({"fnv1a64:2", "b.yaml", {'b'}, "b.pgm", {9}});
+  }
+  const auto maps = Recording(file, Recording::Mode::kReadOnly).maps();
+  ASSERT_EQ(maps.size(), 2u);
+  EXPECT_EQ(maps[0].yaml_name, "a.yaml");
+  EXPECT_EQ(maps[0].yaml, (std::vector<std::uint8_t>{'y', 0, 'z'}));
+  EXPECT_EQ(maps[0].image, (std::vector<std::uint8_t>{1, 2, 3, 0, 255}));
+  EXPECT_EQ(maps[1].digest, "fnv1a64:2");
+}
+
+TEST(RecordingSchema, TheRunsFloorMapIsReadFromItsFilesWhenTheyAreStillTheSame) {
+  const std::string flat = std::string(SWARM_SHARED_DIR) + "/data/maps/flat.yaml";
+  auto config = [&](const std::string& digest) {
+    return nlohmann::json{{"resolved_world", {{"obstacles", {{"map", flat}, {"digest", digest}}}}}}
+        .dump();
+  };
+  std::string why;
+  EXPECT_FALSE(swarm::recording::floor_map_of_run("{}", why));
+  EXPECT_TRUE(why.empty());
+  EXPECT_FALSE(swarm::recording::floor_map_of_run(config("fnv1a64:0000000000000000"), why));
+  EXPECT_NE(why.find("is not the map the run named"), std::string::npos) << why;
+  const auto row = swarm::recording::floor_map_of_run(config(""), why);
+  ASSERT_TRUE(row) << why;
+  EXPECT_EQ(row->yaml_name, "flat.yaml");
+  EXPECT_EQ(row->image_name, "flat.pgm");
+  EXPECT_GT(row->image.size(), 37000u);  // 212 x 177 cells
+  EXPECT_TRUE(swarm::recording::floor_map_of_run(config(row->digest), why)) << why;
+  EXPECT_FALSE(swarm::recording::floor_map_of_run(
+      nlohmann::json{{"resolved_world", {{"obstacles", {{"map", "/no/such.yaml"}}}}}}.dump(), why));
+  EXPECT_NE(why.find("/no/such.yaml"), std::string::npos) << why;
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 // The furnished flat as a world with walls (issue 24): deploy/launch/flat.json over DDS, six
 // services as processes. On the simulator's recorded ground truth no robot's body ever comes into
 // an obstacle cell of the flat's map (checked here against the map file itself), the gateway's own
-// check logged nothing, and the search ends near the strongest spot of the survey.
+// check logged nothing, the search ends near the strongest spot of the survey, and the recording
+// keeps the map's files.
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "swarm/map/map_file.hpp"
 #include "system/system_support.hpp"
@@ -54,6 +57,23 @@ TEST(FloorMap, TheFlatLaunchFileSearchesWithoutEnteringAWallAndEndsNearTheStrong
   const double at_estimate = r["field_at_estimate_dbm"].get<double>();
   EXPECT_GE(at_estimate, field_max - 1.0);
   EXPECT_GT(r["distance_mm"].get<double>(), 0.0);
+
+  // The recording keeps the map's files: written out again they are the same map.
+  const auto maps = rec.maps();
+  ASSERT_EQ(maps.size(), 1u);
+  EXPECT_EQ(maps[0].digest, map.digest);
+  EXPECT_EQ(maps[0].yaml_name, "flat.yaml");
+  {
+    std::ofstream(dir.file(maps[0].yaml_name), std::ios::binary)
+        .write(reinterpret_cast<const char*>(maps[0].yaml.data()),
+               static_cast<std::streamsize>(maps[0].yaml.size()));
+    std::ofstream(dir.file(maps[0].image_name), std::ios::binary)
+        .write(reinterpret_cast<const char*>(maps[0].image.data()),
+               static_cast<std::streamsize>(maps[0].image.size()));
+  }
+  const auto again = swarm::map::load_map_file(dir.file(maps[0].yaml_name));
+  EXPECT_EQ(again.digest, map.digest);
+  EXPECT_EQ(again.grid.cells(), map.grid.cells());
   std::printf(
       "flat.json: %zu ground-truth poses, closest %.1f mm to an obstacle cell (radius 80); "
       "field at the estimate %.2f dBm (maximum %.2f), %.0f mm from the strongest spot\n",

@@ -50,6 +50,16 @@ CREATE TABLE IF NOT EXISTS drops (
   updated_ns INTEGER NOT NULL,
   PRIMARY KEY (run_id, topic, writer_guid)
 );
+-- The floor maps the runs named (world.obstacles.map), as their files: the map_server YAML and its
+-- image, byte for byte, keyed by the digest the run's world names (swarm/map/map_file.hpp). A
+-- recording then shows where the walls were even where the map's files are gone.
+CREATE TABLE IF NOT EXISTS maps (
+  digest TEXT PRIMARY KEY,
+  yaml_name TEXT NOT NULL,
+  yaml BLOB NOT NULL,
+  image_name TEXT NOT NULL,
+  image BLOB NOT NULL
+);
 CREATE INDEX IF NOT EXISTS messages_by_topic ON messages(topic_id, receive_stamp_ns);
 CREATE INDEX IF NOT EXISTS messages_by_run ON messages(run_id, receive_stamp_ns);
 INSERT OR IGNORE INTO meta(key, value) VALUES ('schema_version', '2');
@@ -175,6 +185,46 @@ std::int64_t Recording::topic_id(const std::string& name, const std::string& typ
   const std::int64_t id = sqlite3_column_int64(sel.stmt, 0);
   topic_ids_[name] = id;
   return id;
+}
+
+void Recording::store_map(const MapRow& map) {
+  Statement s(db_,
+              "INSERT OR IGNORE INTO maps(digest, yaml_name, yaml, image_name, image) "
+              "VALUES (?, ?, ?, ?, ?)");
+  bind_text(s.stmt, 1, map.digest);
+  bind_text(s.stmt, 2, map.yaml_name);
+  sqlite3_bind_blob(s.stmt, 3, map.yaml.data(), static_cast<int>(map.yaml.size()),
+                    SQLITE_TRANSIENT);
+  bind_text(s.stmt, 4, map.image_name);
+  sqlite3_bind_blob(s.stmt, 5, map.image.data(), static_cast<int>(map.image.size()),
+                    SQLITE_TRANSIENT);
+  if (sqlite3_step(s.stmt) != SQLITE_DONE) {
+    throw RecordingError(path_.string() + ": cannot store map " + map.digest + ": " +
+                         sqlite3_errmsg(db_));
+  }
+}
+
+std::vector<MapRow> Recording::maps() const {
+  std::vector<MapRow> out;
+  {  // a recording made before maps were kept has no table
+    Statement t(db_, "SELECT COUNT(*) FROM sqlite_master WHERE type = 'table' AND name = 'maps'");
+    if (sqlite3_step(t.stmt) != SQLITE_ROW || sqlite3_column_int64(t.stmt, 0) == 0) return out;
+  }
+  Statement s(db_, "SELECT digest, yaml_name, yaml, image_name, image FROM maps ORDER BY digest");
+  auto blob = [&](int col) {
+    const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(s.stmt, col));
+    return std::vector<std::uint8_t>(p, p + sqlite3_column_bytes(s.stmt, col));
+  };
+  while (sqlite3_step(s.stmt) == SQLITE_ROW) {
+    MapRow m;
+    m.digest = text(s.stmt, 0);
+    m.yaml_name = text(s.stmt, 1);
+    m.yaml = blob(2);
+    m.image_name = text(s.stmt, 3);
+    m.image = blob(4);
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 void Recording::upsert_run(const RunRow& run) {

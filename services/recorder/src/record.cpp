@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <thread>
 
@@ -17,6 +18,7 @@
 #include "swarm/dds/idl_schema.hpp"
 #include "swarm/dds/raw_reader.hpp"
 #include "swarm/recorder/recorder.hpp"
+#include "swarm/recording/floor_map_row.hpp"
 #include "swarm/recording/recording.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/launcher_watch.hpp"
@@ -116,8 +118,23 @@ class BatchWriter {
   }
 
   void note_run(const RunRow& run) {
-    if (sqlite_) sqlite_->upsert_run(run);
+    if (sqlite_) {
+      sqlite_->upsert_run(run);
+      keep_floor_map(run);
+    }
     if (mcap_) mcap_->note_run(run);
+  }
+  /// The floor map the run names, into the recording's maps table (once per digest); a map whose
+  /// files are not on this host is logged once, and the recording then only names it.
+  void keep_floor_map(const RunRow& run) {
+    std::string why;
+    const auto map = swarm::recording::floor_map_of_run(run.config_json, why);
+    if (map && kept_maps_.insert(map->digest).second) {
+      sqlite_->store_map(*map);
+      spdlog::info("kept the floor map {} ({}) in the recording", map->yaml_name, map->digest);
+    } else if (!why.empty() && unreadable_maps_.insert(why).second) {
+      spdlog::warn("the run's floor map is not kept in the recording: {}", why);
+    }
   }
   const std::map<std::string, std::int64_t>& counts() const { return counts_; }
   std::uint64_t undecodable() const { return undecodable_; }
@@ -148,6 +165,7 @@ class BatchWriter {
   std::shared_ptr<spdlog::logger> log_;
   std::map<const swarm::dds::TopicSpec*, swarm::dds::CdrDecoder> decoders_;
   std::map<const swarm::dds::TopicSpec*, std::uint16_t> channels_;
+  std::set<std::string> kept_maps_, unreadable_maps_;
   std::map<std::string, std::int64_t> counts_;
   std::uint64_t undecodable_ = 0;
   swarm::LogThrottle problems_;  // one kind per topic

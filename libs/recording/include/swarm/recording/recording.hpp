@@ -16,6 +16,15 @@ struct sqlite3_stmt;
 
 namespace swarm::recording {
 
+/// A floor map a run named, as its files (swarm/map/map_file.hpp reads them back).
+struct MapRow {
+  std::string digest;     ///< fnv1a64 over both files, as the run's world names it
+  std::string yaml_name;  ///< the YAML file's name (no folder)
+  std::vector<std::uint8_t> yaml;
+  std::string image_name;  ///< the image's name as the YAML names it
+  std::vector<std::uint8_t> image;
+};
+
 /// Thrown on SQLite failures (disk full, corrupt file); bad paths are InputErrors.
 class RecordingError : public std::runtime_error {
  public:
@@ -77,6 +86,10 @@ class Recording {
   std::int64_t topic_id(const std::string& name, const std::string& type_name,
                         const std::string& idl = "");
   /// Inserts or updates a run (fields that are empty/nullopt in `run` are kept as stored).
+  /// Keeps a floor map's files (once per digest).
+  void store_map(const MapRow& map);
+  /// The maps kept, by digest (none in recordings made before maps were kept).
+  std::vector<MapRow> maps() const;
   void upsert_run(const RunRow& run);
   void end_run(const std::string& run_id, std::int64_t ended_ns);
   /// Writes messages in one transaction (the recorder batches: a crash loses at most one batch).
