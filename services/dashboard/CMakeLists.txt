@@ -18,7 +18,7 @@ add_library(swarm_dashboard_service STATIC src/run_model.cpp src/run_model_messa
   src/world_view.cpp src/config.cpp src/server.cpp src/http_session.cpp src/ws_session.cpp
   src/page_protocol.cpp src/access.cpp src/protocols.cpp src/bus.cpp src/dashboard.cpp ${web_cpp})
 target_include_directories(swarm_dashboard_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_dashboard_service PUBLIC swarm_service swarm_world swarm_field swarm_dds
+target_link_libraries(swarm_dashboard_service PUBLIC swarm_service swarm_world swarm_field swarm_map swarm_dds
   Boost::boost PRIVATE swarm_warnings)
 if(TARGET swarm_foxglove)
   target_link_libraries(swarm_dashboard_service PRIVATE swarm_foxglove)

@@ -193,6 +193,32 @@ TEST(RunModel, WithSimulatedSensingTheBeliefCarriesTheTrueFieldAtItsEstimate) {
   EXPECT_EQ(none, nullptr);
 }
 
+// On a floor map the page gets the map's obstacle cells and where robot centres stay out, as boxes
+// that cover exactly the map's cells of each kind.
+TEST(WorldView, AFloorMapComesAsBoxesOfItsObstacleAndKeptOutCells) {
+  const std::string shared(SWARM_SHARED_DIR);
+  const nlohmann::json config{
+      {"resolved_world",
+       {{"field", {{"type", "survey"}, {"file", shared + "/data/surveys/flat-ble-a1.csv"}}},
+        {"obstacles", shared + "/data/maps/flat.yaml"}}}};
+  const auto v = sd::world_view(config.dump(), 40);
+  ASSERT_FALSE(v.contains("error")) << v.dump().substr(0, 300);
+  ASSERT_TRUE(v["floor"].is_object());
+  EXPECT_EQ(v["floor"]["name"], "flat.yaml");
+  double obstacle_mm2 = 0.0;
+  for (const auto& b : v["floor"]["obstacle"]) {
+    obstacle_mm2 +=
+        (b[2].get<double>() - b[0].get<double>()) * (b[3].get<double>() - b[1].get<double>());
+  }
+  // swarm-mapinfo: 5752 occupied and 12531 unknown cells (counted as occupied) of 40 mm.
+  EXPECT_NEAR(obstacle_mm2, (5752.0 + 12531.0) * 40.0 * 40.0, 1.0);
+  EXPECT_GT(v["floor"]["kept_out"].size(), 100u);
+  EXPECT_TRUE(
+      sd::world_view(nlohmann::json{{"resolved_world", {{"field", {{"type", "default"}}}}}}.dump(),
+                     40)["floor"]
+          .is_null());
+}
+
 TEST(WorldView, ABadConfigurationIsReportedNotThrown) {
   EXPECT_TRUE(sd::world_view("not json", 40).contains("error"));
   EXPECT_TRUE(

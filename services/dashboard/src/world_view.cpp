@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "swarm/core/config.hpp"
+#include "swarm/map/map_report.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::dashboard {
@@ -45,6 +46,29 @@ nlohmann::json field_grid(const swarm::field::Field& field, std::size_t max_cell
           {"dbm", values}};
 }
 
+/// A floor map for the page: its obstacle cells and the cells where robot centres stay out, as
+/// boxes [min_x, min_y, max_x, max_y] mm (cells merged along rows: about 1500 boxes for the flat).
+nlohmann::json floor_view(const swarm::map::MapFile& file, double robot_radius_mm) {
+  const swarm::map::InflatedGrid floor(file.grid, {robot_radius_mm, -1.0, file.unknown_is_free});
+  const auto& grid = file.grid;
+  auto obstacle = [&](swarm::map::CellIndex c) {
+    const auto cell = grid.at(c);
+    return cell == swarm::map::Cell::kOccupied ||
+           (cell == swarm::map::Cell::kUnknown && !file.unknown_is_free);
+  };
+  auto boxes = [](const std::vector<std::array<double, 4>>& runs) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& b : runs) out.push_back({b[0], b[1], b[2], b[3]});
+    return out;
+  };
+  return {{"name", file.yaml_path.filename().string()},
+          {"digest", file.digest},
+          {"obstacle", boxes(swarm::map::cell_runs(grid, obstacle))},
+          {"kept_out", boxes(swarm::map::cell_runs(grid, [&](swarm::map::CellIndex c) {
+             return floor.blocked(c) && !obstacle(c);
+           }))}};
+}
+
 }  // namespace
 
 nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
@@ -61,6 +85,8 @@ nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
     }
     nlohmann::json ids = nlohmann::json::array();
     for (const auto& r : w.robots) ids.push_back(r.id);
+    nlohmann::json floor;  // null without a floor map
+    if (const auto& file = w.obstacles->floor()) floor = floor_view(*file, w.robot_radius_mm);
     if (truth && config.value("sim_sensing", false)) *truth = w.field;
     return {{"arena",
              {{"min_x", w.arena.min_x_mm},
@@ -69,6 +95,7 @@ nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
               {"max_y", w.arena.max_y_mm}}},
             {"arena_ring", ring(w.obstacles->arena().vertices_mm)},
             {"obstacles", obstacles},
+            {"floor", floor},
             {"robot_radius_mm", w.robot_radius_mm},
             {"robot_ids", ids},
             {"field", field_grid(*w.field, max_cells)}};

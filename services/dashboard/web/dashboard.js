@@ -424,8 +424,25 @@ function polygonPath(ctx, points, X, Y) {
 
 // The expansion by R is the obstacle's outline stroked 2R wide with round joins: its outer half
 // is exactly the Minkowski sum of the polygon with a disc of radius R.
+// A floor map's cells (boxes in mm): where robot centres stay out, then the walls and furniture.
+function drawFloor(ctx, X, Y) {
+  const f = view.world && view.world.floor;
+  if (!f) return;
+  const fill = (boxes, style) => {
+    ctx.fillStyle = style;
+    // Whole pixels: fractional edges leave hairline gaps between the rows of cells.
+    for (const b of boxes) {
+      const x = Math.floor(X(b[0])), y = Math.floor(Y(b[3]));
+      ctx.fillRect(x, y, Math.ceil(X(b[2])) - x, Math.ceil(Y(b[1])) - y);
+    }
+  };
+  fill(f.kept_out, "rgba(240,136,62,0.28)");
+  fill(f.obstacle, "#30363d");
+}
+
 function drawObstacles(ctx, X, Y, scale, radius) {
   const w = view.world;
+  drawFloor(ctx, X, Y);
   if (!w || !w.obstacles) return;
   for (const o of w.obstacles) {
     polygonPath(ctx, o.points, X, Y);
