@@ -64,6 +64,12 @@ void read_planning(const ConfigNode& node, planning::PlanningOptions& o) {
                                   o);
 }
 
+/// The field's bounds as an arena: a floor map's when no polygons give one.
+planning::Polygon field_arena(const field::Field& field) {
+  const field::Bounds b = field.bounds();
+  return planning::rectangle(b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, "field bounds");
+}
+
 /// The map, refused when its arena reaches beyond the field the engine searches.
 std::shared_ptr<const planning::ObstacleMap> checked_against_field(
     const ConfigNode& root, std::shared_ptr<const planning::ObstacleMap> map,
@@ -105,11 +111,8 @@ std::shared_ptr<const planning::ObstacleMap> read_obstacles(const ConfigNode& ro
                         resolved.string());
     }
   }
-  // A floor map without polygons has the field's bounds as its arena.
-  const field::Bounds fb = field.bounds();
-  auto map = std::make_shared<const planning::ObstacleMap>(planning::parse_obstacles(
-      root, "obstacles", file.parent_path(),
-      planning::rectangle(fb.min_x_mm, fb.min_y_mm, fb.max_x_mm, fb.max_y_mm, "field bounds")));
+  auto map = std::make_shared<const planning::ObstacleMap>(
+      planning::parse_obstacles(root, "obstacles", file.parent_path(), field_arena(field)));
   return checked_against_field(root, std::move(map), field);
 }
 
@@ -146,10 +149,8 @@ std::shared_ptr<const planning::ObstacleMap> floor_from_argument(const std::file
   if (!planning::names_floor_map(map)) {
     throw_input_error("--map", "", "must name a map_server YAML file (.yaml)", map.string());
   }
-  const field::Bounds b = field.bounds();
   return std::make_shared<const planning::ObstacleMap>(
-      planning::rectangle(b.min_x_mm, b.min_y_mm, b.max_x_mm, b.max_y_mm, "field bounds"),
-      std::vector<planning::Polygon>{}, map.string(),
+      field_arena(field), std::vector<planning::Polygon>{}, map.string(),
       std::make_shared<const map::MapFile>(map::load_map_file(map)));
 }
 

@@ -37,11 +37,7 @@ InflatedGrid::InflatedGrid(OccupancyGrid grid, InflationOptions options)
   const int w = grid_.width();
   const int h = grid_.height();
   blocked_.assign(grid_.cells().size(), 0);
-  auto is_obstacle = [&](CellIndex c) {
-    if (!grid_.contains(c)) return false;
-    const Cell s = grid_.at(c);
-    return s == Cell::kOccupied || (s == Cell::kUnknown && !options_.unknown_is_free);
-  };
+  auto is_obstacle = [&](CellIndex c) { return grid_.contains(c) && obstacle(c); };
   // Only an obstacle cell with a non-obstacle neighbour can be the nearest obstacle of a free
   // point, so stamping those covers everything the interior ones would.
   const std::vector<CellIndex> offsets = stamp_offsets(reach);

@@ -4,17 +4,17 @@
 
 namespace swarm::map {
 
+FloorBoxes floor_boxes(const InflatedGrid& floor) {
+  return {
+      cell_runs(floor.grid(), [&](CellIndex c) { return floor.obstacle(c); }),
+      cell_runs(floor.grid(), [&](CellIndex c) { return floor.blocked(c) && !floor.obstacle(c); })};
+}
+
 void draw_floor(plot::MapPlot& plot, const InflatedGrid& floor) {
-  const OccupancyGrid& grid = floor.grid();
-  const bool unknown_free = floor.options().unknown_is_free;
-  auto obstacle = [&](CellIndex c) {
-    const Cell s = grid.at(c);
-    return s == Cell::kOccupied || (s == Cell::kUnknown && !unknown_free);
-  };
-  plot.boxes(cell_runs(grid, [&](CellIndex c) { return floor.blocked(c) && !obstacle(c); }),
-             "#9aa5b1", 0.45, "inflation", "robot centres kept out");
-  plot.boxes(cell_runs(grid, obstacle), "#2b2b2b", 0.85, "map-obstacles",
-             unknown_free ? "occupied" : "occupied or unknown");
+  const FloorBoxes boxes = floor_boxes(floor);
+  plot.boxes(boxes.kept_out, "#9aa5b1", 0.45, "inflation", "robot centres kept out");
+  plot.boxes(boxes.obstacle, "#2b2b2b", 0.85, "map-obstacles",
+             floor.options().unknown_is_free ? "occupied" : "occupied or unknown");
 }
 
 std::string describe(const MapFile& map, const InflatedGrid& floor) {

@@ -64,12 +64,6 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
   }
   if (const map::InflatedGrid* floor = problem.workspace().floor()) {
     // The floor map: its walls and furniture dark, where robot centres stay out light.
-    const map::OccupancyGrid& grid = floor->grid();
-    const bool unknown_free = floor->options().unknown_is_free;
-    auto obstacle = [&](map::CellIndex c) {
-      const map::Cell cell = grid.at(c);
-      return cell == map::Cell::kOccupied || (cell == map::Cell::kUnknown && !unknown_free);
-    };
     auto rects = [&](const std::vector<std::array<double, 4>>& boxes, const char* fill,
                      const char* cls) {
       svg << "<g class=\"" << cls << "\" fill=\"" << fill << "\">\n";
@@ -79,9 +73,9 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
       }
       svg << "</g>\n";
     };
-    rects(map::cell_runs(grid, [&](map::CellIndex c) { return floor->blocked(c) && !obstacle(c); }),
-          "#c9d1d9", "inflation");
-    rects(map::cell_runs(grid, obstacle), "#2b2b2b", "map-obstacles");
+    const map::FloorBoxes boxes = map::floor_boxes(*floor);
+    rects(boxes.kept_out, "#c9d1d9", "inflation");
+    rects(boxes.obstacle, "#2b2b2b", "map-obstacles");
   }
   for (const auto& ring : problem.expanded_obstacle_rings()) {
     svg << "<polygon points=\"" << points(f, ring)

@@ -49,13 +49,8 @@ nlohmann::json field_grid(const swarm::field::Field& field, std::size_t max_cell
 /// A floor map for the page: its obstacle cells and the cells where robot centres stay out, as
 /// boxes [min_x, min_y, max_x, max_y] mm (cells merged along rows: about 1500 boxes for the flat).
 nlohmann::json floor_view(const swarm::map::MapFile& file, double robot_radius_mm) {
-  const swarm::map::InflatedGrid floor(file.grid, {robot_radius_mm, -1.0, file.unknown_is_free});
-  const auto& grid = file.grid;
-  auto obstacle = [&](swarm::map::CellIndex c) {
-    const auto cell = grid.at(c);
-    return cell == swarm::map::Cell::kOccupied ||
-           (cell == swarm::map::Cell::kUnknown && !file.unknown_is_free);
-  };
+  const auto floor = swarm::map::floor_boxes(
+      swarm::map::InflatedGrid(file.grid, {robot_radius_mm, -1.0, file.unknown_is_free}));
   auto boxes = [](const std::vector<std::array<double, 4>>& runs) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& b : runs) out.push_back({b[0], b[1], b[2], b[3]});
@@ -63,10 +58,8 @@ nlohmann::json floor_view(const swarm::map::MapFile& file, double robot_radius_m
   };
   return {{"name", file.yaml_path.filename().string()},
           {"digest", file.digest},
-          {"obstacle", boxes(swarm::map::cell_runs(grid, obstacle))},
-          {"kept_out", boxes(swarm::map::cell_runs(grid, [&](swarm::map::CellIndex c) {
-             return floor.blocked(c) && !obstacle(c);
-           }))}};
+          {"obstacle", boxes(floor.obstacle)},
+          {"kept_out", boxes(floor.kept_out)}};
 }
 
 }  // namespace

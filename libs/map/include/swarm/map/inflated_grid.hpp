@@ -33,6 +33,11 @@ class InflatedGrid {
   /// radius + margin: how far a free cell's centre is from every occupied cell's square.
   double inflation_mm() const { return inflation_mm_; }
 
+  /// An obstacle cell of the map: occupied, or unknown unless the map lets robots through those.
+  bool obstacle(CellIndex c) const {
+    const Cell s = grid_.at(c);
+    return s == Cell::kOccupied || (s == Cell::kUnknown && !options_.unknown_is_free);
+  }
   /// Outside the grid counts as blocked.
   bool blocked(CellIndex c) const { return !grid_.contains(c) || blocked_[grid_.index(c)] != 0; }
   bool point_free(const Eigen::Vector2d& p_mm) const;

@@ -32,6 +32,14 @@ std::vector<std::array<double, 4>> cell_runs(const OccupancyGrid& grid, Pick pic
   return boxes;
 }
 
+/// A floor's cells as boxes {min_x, min_y, max_x, max_y} mm (cell_runs): the map's obstacle cells
+/// (InflatedGrid::obstacle), and the other cells where robot centres stay out (the inflation).
+struct FloorBoxes {
+  std::vector<std::array<double, 4>> obstacle;
+  std::vector<std::array<double, 4>> kept_out;
+};
+FloorBoxes floor_boxes(const InflatedGrid& floor);
+
 /// Obstacles dark (occupied, and unknown cells unless the map lets robots through them), the
 /// inflation around them light, with legend entries.
 void draw_floor(plot::MapPlot& plot, const InflatedGrid& floor);
