@@ -8,6 +8,57 @@
 #include "swarm/dds/log_bridge.hpp"
 #include "swarm/recorder/recorder.hpp"
 
+namespace {
+
+/// `swarm-recorder export`: its options into `ex`.
+CLI::App* add_export_command(CLI::App& app, swarm::recorder::ExportOptions& ex) {
+  auto* export_cmd = app.add_subcommand(
+      "export", "write a recording (or one run of it) as JSON lines, CSV or MCAP");
+  export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
+  export_cmd->add_option("--run", ex.run_id, "only this run id");
+  export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
+  export_cmd
+      ->add_option("--format", ex.format,
+                   "json (JSON lines), csv, mcap (needs -o), or survey (the run's RSSI samples "
+                   "as a survey CSV for swarm-experiment --field/--advise; needs -o)")
+      ->capture_default_str();
+  export_cmd->add_option("-o,--out", ex.out,
+                         "output file (default: stdout; required for mcap and survey)");
+  return export_cmd;
+}
+
+/// `swarm-recorder replay`: its options into `rp`.
+CLI::App* add_replay_command(CLI::App& app, swarm::recorder::ReplayOptions& rp) {
+  auto* replay_cmd = app.add_subcommand("replay", "play a recording back onto the topics");
+  replay_cmd->add_option("recording", rp.recording, "the SQLite recording")->required();
+  replay_cmd->add_option("--run", rp.run_id, "only this run id");
+  replay_cmd->add_option("--topic", rp.topics, "only these topics (repeatable)");
+  replay_cmd
+      ->add_option("--speed", rp.speed, "1 = recorded timing, 2 = twice as fast, 0 = no pauses")
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--time-base", rp.time_base,
+                   "pace by the recorder's receive stamps or the writers' source stamps")
+      ->check(CLI::IsMember({"receive", "source"}))
+      ->capture_default_str();
+  replay_cmd
+      ->add_option("--wait-for-subscribers", rp.wait_for_subscribers_s,
+                   "at most this many seconds, before the first message, for subscribers to match: "
+                   "it plays once every topic has one, or a second after the last new match, "
+                   "and names the topics nobody reads")
+      ->capture_default_str();
+  replay_cmd->add_flag("--hold", rp.hold,
+                       "stay at the end until q or Ctrl-C, so the replay can still be steered");
+  replay_cmd->footer(
+      "Steering: in a terminal, space pauses and resumes, n / p go to the next / previous "
+      "iteration, + / - double / halve the rate, t switches the time base, digits then Enter go "
+      "to that iteration, q stops. The dashboard's replay bar sends the same commands over DDS "
+      "(rt/swarm/replay/command); where the replay is goes out on rt/swarm/replay/status.");
+  return replay_cmd;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "swarm-recorder: records every topic of the system into a SQLite file (WAL mode: a killed "
@@ -35,45 +86,9 @@ int main(int argc, char** argv) {
       ->option_text("HZ");
 
   swarm::recorder::ExportOptions ex;
-  auto* export_cmd = app.add_subcommand(
-      "export", "write a recording (or one run of it) as JSON lines, CSV or MCAP");
-  export_cmd->add_option("recording", ex.recording, "the SQLite recording")->required();
-  export_cmd->add_option("--run", ex.run_id, "only this run id");
-  export_cmd->add_option("--topic", ex.topics, "only these topics (repeatable; short names work)");
-  export_cmd
-      ->add_option("--format", ex.format,
-                   "json (JSON lines), csv, mcap (needs -o), or survey (the run's RSSI samples "
-                   "as a survey CSV for swarm-experiment --field/--advise; needs -o)")
-      ->capture_default_str();
-  export_cmd->add_option("-o,--out", ex.out,
-                         "output file (default: stdout; required for mcap and survey)");
-
+  CLI::App* export_cmd = add_export_command(app, ex);
   swarm::recorder::ReplayOptions rp;
-  auto* replay_cmd = app.add_subcommand("replay", "play a recording back onto the topics");
-  replay_cmd->add_option("recording", rp.recording, "the SQLite recording")->required();
-  replay_cmd->add_option("--run", rp.run_id, "only this run id");
-  replay_cmd->add_option("--topic", rp.topics, "only these topics (repeatable)");
-  replay_cmd
-      ->add_option("--speed", rp.speed, "1 = recorded timing, 2 = twice as fast, 0 = no pauses")
-      ->capture_default_str();
-  replay_cmd
-      ->add_option("--time-base", rp.time_base,
-                   "pace by the recorder's receive stamps or the writers' source stamps")
-      ->check(CLI::IsMember({"receive", "source"}))
-      ->capture_default_str();
-  replay_cmd
-      ->add_option("--wait-for-subscribers", rp.wait_for_subscribers_s,
-                   "at most this many seconds, before the first message, for subscribers to match: "
-                   "it plays once every topic has one, or a second after the last new match, "
-                   "and names the topics nobody reads")
-      ->capture_default_str();
-  replay_cmd->add_flag("--hold", rp.hold,
-                       "stay at the end until q or Ctrl-C, so the replay can still be steered");
-  replay_cmd->footer(
-      "Steering: in a terminal, space pauses and resumes, n / p go to the next / previous "
-      "iteration, + / - double / halve the rate, t switches the time base, digits then Enter go "
-      "to that iteration, q stops. The dashboard's replay bar sends the same commands over DDS "
-      "(rt/swarm/replay/command); where the replay is goes out on rt/swarm/replay/status.");
+  CLI::App* replay_cmd = add_replay_command(app, rp);
 
   return swarm::service::guarded_main("swarm-recorder", app, [&] {
     app.parse(argc, argv);

@@ -154,6 +154,25 @@ std::shared_ptr<const planning::ObstacleMap> floor_from_argument(const std::file
       std::make_shared<const map::MapFile>(map::load_map_file(map)));
 }
 
+/// A set's obstacle_strategy. On a floor map targets in walls go to the nearest reachable free
+/// point (0, the planner's "none") unless the set asks for Strategy 1; Bug 1 walks polygon rings
+/// only. With polygon obstacles the set must choose 1 or 2.
+int read_obstacle_strategy(const ConfigNode& node, bool on_floor) {
+  if (on_floor) {
+    const auto strategy = static_cast<int>(node.integer("obstacle_strategy", 0, 0, 2));
+    if (strategy == 2) {
+      node.fail("obstacle_strategy",
+                "2 (Bug 1) walks polygon obstacles only; on a floor map use 0 (nearest "
+                "reachable point) or 1 (random step) (got 2)");
+    }
+    return strategy;
+  }
+  if (!node.has("obstacle_strategy")) {
+    node.fail("obstacle_strategy", "required when the file has obstacles (1 or 2)");
+  }
+  return static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
+}
+
 }  // namespace
 
 MoverFactory movers_for(const ExperimentSet& set) {
@@ -250,22 +269,7 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
         if (node.has(key)) node.fail(key, "needs obstacles: the file has no \"obstacles\"");
       }
     } else {
-      if (on_floor) {
-        // On a floor map targets in walls go to the nearest reachable free point (0, the
-        // planner's "none") unless the set asks for Strategy 1; Bug 1 walks polygon rings only.
-        set.obstacle_strategy = static_cast<int>(node.integer("obstacle_strategy", 0, 0, 2));
-        if (set.obstacle_strategy == 2) {
-          node.fail("obstacle_strategy",
-                    "2 (Bug 1) walks polygon obstacles only; on a floor map use 0 (nearest "
-                    "reachable point) or 1 (random step) (got 2)");
-        }
-      } else {
-        if (!node.has("obstacle_strategy")) {
-          node.fail("obstacle_strategy", "required when the file has obstacles (1 or 2)");
-        }
-        set.obstacle_strategy =
-            static_cast<int>(node.integer("obstacle_strategy", std::nullopt, 1, 2));
-      }
+      set.obstacle_strategy = read_obstacle_strategy(node, on_floor);
       planning::PlanningOptions options = file_planning;
       if (node.has("planning")) read_planning(node.child("planning"), options);
       options.strategy = set.obstacle_strategy == 0   ? planning::StaticStrategy::kNone

@@ -29,6 +29,22 @@ std::string points(const Frame& f, const std::vector<Eigen::Vector2d>& pts) {
 const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
+/// A floor map's cells: its walls and furniture dark, where robot centres stay out light.
+void floor_cells(std::ostream& svg, const Frame& f, const map::InflatedGrid& floor) {
+  auto rects = [&](const std::vector<std::array<double, 4>>& boxes, const char* fill,
+                   const char* cls) {
+    svg << "<g class=\"" << cls << "\" fill=\"" << fill << "\">\n";
+    for (const auto& b : boxes) {
+      svg << "<rect x=\"" << f.x(b[0]) << "\" y=\"" << f.y(b[3]) << "\" width=\""
+          << (b[2] - b[0]) * kScale << "\" height=\"" << (b[3] - b[1]) * kScale << "\"/>\n";
+    }
+    svg << "</g>\n";
+  };
+  const map::FloorBoxes boxes = map::floor_boxes(floor);
+  rects(boxes.kept_out, "#c9d1d9", "inflation");
+  rects(boxes.obstacle, "#2b2b2b", "map-obstacles");
+}
+
 }  // namespace
 
 std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
@@ -62,21 +78,7 @@ std::string render_svg(const PlanningProblem& problem, const Scenario* scenario,
     svg << "<line x1=\"" << f.x(f.min_x) << "\" y1=\"" << f.y(y) << "\" x2=\"" << f.x(f.max_x)
         << "\" y2=\"" << f.y(y) << "\" stroke=\"#e0e0e0\"/>\n";
   }
-  if (const map::InflatedGrid* floor = problem.workspace().floor()) {
-    // The floor map: its walls and furniture dark, where robot centres stay out light.
-    auto rects = [&](const std::vector<std::array<double, 4>>& boxes, const char* fill,
-                     const char* cls) {
-      svg << "<g class=\"" << cls << "\" fill=\"" << fill << "\">\n";
-      for (const auto& b : boxes) {
-        svg << "<rect x=\"" << f.x(b[0]) << "\" y=\"" << f.y(b[3]) << "\" width=\""
-            << (b[2] - b[0]) * kScale << "\" height=\"" << (b[3] - b[1]) * kScale << "\"/>\n";
-      }
-      svg << "</g>\n";
-    };
-    const map::FloorBoxes boxes = map::floor_boxes(*floor);
-    rects(boxes.kept_out, "#c9d1d9", "inflation");
-    rects(boxes.obstacle, "#2b2b2b", "map-obstacles");
-  }
+  if (const map::InflatedGrid* floor = problem.workspace().floor()) floor_cells(svg, f, *floor);
   for (const auto& ring : problem.expanded_obstacle_rings()) {
     svg << "<polygon points=\"" << points(f, ring)
         << "\" fill=\"none\" stroke=\"black\" stroke-dasharray=\"4,3\" stroke-width=\"1\"/>\n";
