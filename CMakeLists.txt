@@ -1,4 +1,15 @@
 cmake_minimum_required(VERSION 3.22)
+# RelWithDebInfo (the default build) with line tables only (-g1), not full debug info: backtraces,
+# sanitizer reports and perf still name file and line, and the build takes a third less time
+# (a Fast DDS or Boost.Geometry file: 35 s with -g, 22.5 s with -g1, 20.7 s with none). For a
+# debugger's view of locals, configure -DCMAKE_BUILD_TYPE=Debug or pass the flags yourself.
+# Set before project() so that a value given on the command line still wins.
+if(NOT DEFINED CMAKE_CXX_FLAGS_RELWITHDEBINFO)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "C++ flags of RelWithDebInfo")
+endif()
+if(NOT DEFINED CMAKE_C_FLAGS_RELWITHDEBINFO)
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "C flags of RelWithDebInfo")
+endif()
 project(pso_swarm VERSION 0.1.0 LANGUAGES C CXX)
 
 # One build for the whole system. Every executable lands in <build>/bin and is named swarm-<name>.
@@ -25,6 +36,17 @@ target_compile_options(swarm_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
   -Wno-sign-conversion)
 if(SWARM_WERROR)
   target_compile_options(swarm_warnings INTERFACE -Werror)
+endif()
+
+# LLVM's linker when it is there (install-deps.sh installs it): the tests link Fast DDS, Boost and
+# gtest into some 60 executables, and GNU ld spent 15 % of the build on them.
+include(CheckLinkerFlag)
+option(SWARM_USE_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(SWARM_USE_LLD)
+  check_linker_flag(CXX -fuse-ld=lld SWARM_HAVE_LLD)
+  if(SWARM_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
 endif()
 
 if(SWARM_SANITIZE)

@@ -23,9 +23,15 @@ function(swarm_test_environment)
   endif()
 endfunction()
 
-# swarm_add_unit_test(NAME SOURCES... LIBS ...): one gtest executable, each test case a ctest test.
+# swarm_add_unit_test(NAME [SERIAL] [COST N] SOURCES... LIBS ...): one gtest executable, each test
+# case a ctest test. COST: ctest starts costlier tests first; a fresh build folder has no timings
+# of its own yet, so a test that takes minutes says so here, or it may start last and run alone.
 function(swarm_add_unit_test name)
-  cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SERIAL" "COST" "SOURCES;LIBS" ${ARGN})
+  set(properties ${SWARM_TEST_PROPERTIES})
+  if(T_COST)
+    list(APPEND properties COST ${T_COST})
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main swarm_warnings)
   target_compile_definitions(${name} PRIVATE SWARM_SHARED_DIR="${SWARM_SHARED_DIR}"
@@ -33,10 +39,9 @@ function(swarm_add_unit_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(T_SERIAL)
     # Whole-system runs time robots and restarts: run them one at a time, not beside other tests.
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${SWARM_TEST_PROPERTIES}
-      RUN_SERIAL TRUE)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties} RUN_SERIAL TRUE)
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${SWARM_TEST_PROPERTIES})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   endif()
 endfunction()
 
@@ -65,7 +70,8 @@ endforeach()
 # The docs' figures (tables, distances, positions, log lines) against what the commands print now:
 # deploy/scripts/docs-figures.sh --check runs them (about 60 s) and names every figure that differs.
 # It runs swarm-bench-table4, a benchmark, so it needs SWARM_BUILD_BENCHMARKS; jq comes from
-# install-deps.sh. Run alone, as the system tests are: it runs whole searches.
+# install-deps.sh. Its figures come from fixed seeds and it masks whatever the wall clock sets, so
+# it runs beside other tests; COST starts it early (about a minute).
 if(SWARM_BUILD_BENCHMARKS)
   add_test(NAME docs.figures
            COMMAND ${SWARM_SOURCE_DIR}/deploy/scripts/docs-figures.sh --check --build ${CMAKE_BINARY_DIR})
@@ -73,6 +79,6 @@ if(SWARM_BUILD_BENCHMARKS)
   if(SWARM_TEST_ENVIRONMENT)
     list(APPEND docs_figures_env "${SWARM_TEST_ENVIRONMENT}")
   endif()
-  set_tests_properties(docs.figures PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+  set_tests_properties(docs.figures PROPERTIES TIMEOUT 600 COST 60
                        ENVIRONMENT "${docs_figures_env}")
 endif()

@@ -12,6 +12,7 @@ set -euo pipefail
 
 core=(
   build-essential cmake ninja-build pkg-config git
+  lld                           # the linker the build uses when it is there (CMakeLists.txt)
   libfastrtps-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev    # Boost's headers: Asio, Beast, Geometry, Graph (all header-only here)
   nlohmann-json3-dev libspdlog-dev libfmt-dev
