@@ -5,7 +5,6 @@ add_library(swarm_experiment STATIC
   src/runner.cpp
   src/lane_runner.cpp
   src/obstacle_mover.cpp
-  src/strongest_spot.cpp
   src/experiment_file.cpp
   src/report.cpp
   src/pictures.cpp
@@ -14,7 +13,7 @@ add_library(swarm_experiment STATIC
   src/noise_sweep.cpp
   src/cli.cpp)
 target_include_directories(swarm_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_sensor swarm_planning swarm_map swarm_core
+target_link_libraries(swarm_experiment PUBLIC swarm_pso swarm_field swarm_sensor swarm_planning swarm_map swarm_world swarm_core
   Threads::Threads
   PRIVATE swarm_plot CLI11::CLI11 swarm_warnings)
 # --paper finds the shipped experiment files here (a source checkout; installs pass their path).

@@ -7,6 +7,8 @@ add_library(swarm_map STATIC
   src/map_file.cpp
   src/inflated_grid.cpp
   src/grid_path.cpp
+  src/floor_distances.cpp
   src/map_report.cpp)
 target_include_directories(swarm_map PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_map PUBLIC swarm_core swarm_plot Eigen3::Eigen PRIVATE yaml-cpp swarm_warnings)
+target_link_libraries(swarm_map PUBLIC swarm_core swarm_plot Eigen3::Eigen
+  PRIVATE yaml-cpp Boost::headers swarm_warnings)

@@ -2,7 +2,7 @@ add_library(swarm_planner_service STATIC src/config.cpp src/iteration_planner.cp
   src/service.cpp)
 target_include_directories(swarm_planner_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_planner_service PUBLIC swarm_service swarm_world swarm_planning swarm_dds
-  swarm_core PRIVATE swarm_warnings)
+  swarm_core PRIVATE swarm_foxglove swarm_map swarm_warnings)
 
 add_executable(swarm-planner main.cpp)
 set_target_properties(swarm-planner PROPERTIES OUTPUT_NAME swarm-planner)

@@ -167,11 +167,12 @@ TEST(WorldView, DefaultWorldGivesArenaAndACoarseField) {
 }
 
 TEST(RunModel, WithSimulatedSensingTheBeliefCarriesTheTrueFieldAtItsEstimate) {
-  swarm::field::FieldPtr truth;
+  sd::Truth truth;
   const nlohmann::json config{{"resolved_world", {{"field", {{"type", "default"}}}}},
                               {"sim_sensing", true}};
   auto view = sd::world_view(config.dump(), 40, &truth);
-  ASSERT_NE(truth, nullptr);
+  ASSERT_NE(truth.field, nullptr);
+  EXPECT_FALSE(truth.reachable);  // no floor map: the field's own maximum
   sd::RunModel model;
   msg::RunConfig rc;
   rc.header().run_id("run-a");
@@ -183,14 +184,15 @@ TEST(RunModel, WithSimulatedSensingTheBeliefCarriesTheTrueFieldAtItsEstimate) {
   model.on_belief(b);
   const auto belief = model.snapshot(0)["belief"];
   ASSERT_TRUE(belief.contains("truth")) << belief.dump();
-  EXPECT_NEAR(belief["truth"]["field_dbm"].get<double>(), truth->rssi_dbm({2400, 2500}), 0.005);
+  EXPECT_NEAR(belief["truth"]["field_dbm"].get<double>(), truth.field->rssi_dbm({2400, 2500}),
+              0.005);
   EXPECT_EQ(belief["truth"]["max_dbm"], -28.0);
   EXPECT_EQ(belief["truth"]["error_mm"], 100.0);  // the default map's source is at (2500, 2500)
   // Real sensing (no "sim_sensing"): the world's field is a model, not the truth.
-  swarm::field::FieldPtr none;
+  sd::Truth none;
   sd::world_view(nlohmann::json{{"resolved_world", {{"field", {{"type", "default"}}}}}}.dump(), 40,
                  &none);
-  EXPECT_EQ(none, nullptr);
+  EXPECT_EQ(none.field, nullptr);
 }
 
 // On a floor map the page gets the map's obstacle cells and where robot centres stay out, as boxes
@@ -213,6 +215,16 @@ TEST(WorldView, AFloorMapComesAsBoxesOfItsObstacleAndKeptOutCells) {
   // swarm-mapinfo: 5752 occupied and 12531 unknown cells (counted as occupied) of 40 mm.
   EXPECT_NEAR(obstacle_mm2, (5752.0 + 12531.0) * 40.0 * 40.0, 1.0);
   EXPECT_GT(v["floor"]["kept_out"].size(), 100u);
+  // Sensed in simulation on the map, the run is judged at the strongest spot a robot can reach:
+  // the survey's maximum (-46.68 dBm) lies closer to furniture than a robot's radius.
+  auto sensed = config;
+  sensed["sim_sensing"] = true;
+  sd::Truth truth;
+  sd::world_view(sensed.dump(), 40, &truth);
+  ASSERT_NE(truth.field, nullptr);
+  EXPECT_TRUE(truth.reachable);
+  EXPECT_LT(truth.strongest.dbm, truth.field->max_dbm() - 0.1);
+  EXPECT_NEAR(truth.strongest.dbm, -47.02, 0.01);  // docs/experiments.md, "Floors with walls"
   EXPECT_TRUE(
       sd::world_view(nlohmann::json{{"resolved_world", {{"field", {{"type", "default"}}}}}}.dump(),
                      40)["floor"]

@@ -1,7 +1,8 @@
 # The Foxglove WebSocket protocol: unit tests of the session, and the end-to-end check with
 # Foxglove's own client and decoders (node, tests/js) during a sim search.
-swarm_add_unit_test(test_foxglove SOURCES session_test.cpp
-  LIBS swarm_foxglove nlohmann_json::nlohmann_json)
+swarm_add_unit_test(test_foxglove SOURCES session_test.cpp map_grid_test.cpp
+  LIBS swarm_foxglove swarm_map nlohmann_json::nlohmann_json)
+target_include_directories(test_foxglove PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # A minimal Boost.Beast server around the Session, for the end-to-end test (not installed).
 add_executable(test_foxglove_server test_server.cpp)
@@ -16,6 +17,7 @@ target_link_libraries(test_foxglove_client PRIVATE swarm_dds swarm_recording nlo
   GTest::gtest GTest::gtest_main swarm_warnings)
 target_include_directories(test_foxglove_client PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(test_foxglove_client PRIVATE SWARM_SOURCE_DIR="${SWARM_SOURCE_DIR}"
+  SWARM_SHARED_DIR="${SWARM_SHARED_DIR}"
   SWARM_BIN_DIR="${CMAKE_BINARY_DIR}/bin" SWARM_NODE="${SWARM_NODE}"
   SWARM_JS_MODULES="${SWARM_JS_DIR}/node_modules"
   SWARM_FOXGLOVE_TEST_SERVER="$<TARGET_FILE:test_foxglove_server>")

@@ -41,10 +41,15 @@ struct EchoMonitors {
 
 /// The replay's topics carry nothing during a search (only `swarm-recorder replay` and a page
 /// steering it write them), nor does the belief grid of a PSO search: they are advertised, but not
-/// compared.
+/// compared. The surrogate searches the flat's floor map (its map goes out on rt/swarm/map, and
+/// nobody walks round an obstacle), a PSO variant the obstacle map with Strategy 2 (its walks'
+/// readings on rt/swarm/boundary_rssi, and no floor map).
 bool carries_search_traffic(const swarm::dds::TopicSpec& t, const std::string& variant) {
   const std::string name = t.name;
-  if (name == swarm::dds::topics::kBeliefGrid.name) return variant == "surrogate";
+  const bool surrogate = variant == "surrogate";
+  if (name == swarm::dds::topics::kBeliefGrid.name) return surrogate;
+  if (name == swarm::dds::topics::kMap.name) return surrogate;
+  if (name == swarm::dds::topics::kBoundaryRssi.name) return !surrogate;
   return name != swarm::dds::topics::kReplayCommand.name &&
          name != swarm::dds::topics::kReplayStatus.name;
 }
@@ -74,8 +79,9 @@ std::string best_effort_topics() {
 }
 
 /// Runs the whole check against a server listening on `port`; returns the node script's summary.
-/// The search the clients watch: Strategy 2 on the obstacle map, searched by `variant` (the
-/// surrogate's belief has a grid, on rt/swarm/belief_grid; a PSO variant publishes none).
+/// The search the clients watch: Strategy 2 on the obstacle map searched by a PSO `variant`, or the
+/// surrogate on the flat's floor map (deploy/launch/flat.json; its belief has a grid, on
+/// rt/swarm/belief_grid, and its map goes out on rt/swarm/map).
 nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo, int port,
                                           const std::string& variant) {
   std::vector<std::string> argv{
@@ -88,18 +94,15 @@ nlohmann::json check_with_foxglove_client(const TempDir& dir, EchoMonitors& echo
   EXPECT_TRUE(wait_for_file(dir.file("subscribed"), std::chrono::seconds(30)))
       << node.out() << node.err();
 
-  auto launch = strategy2_launch();
+  auto launch = variant == "surrogate" ? flat_launch() : strategy2_launch();
   // A scaled clock instead of as fast as possible: with a reader per topic beside two servers on
   // two cores, readers starved for CPU acknowledged late, and the keep-last-1 writers of targets
   // and swarm state replaced samples before every reader had them (the drop counters of
   // swarm-monitor showed it: 15 of 32 target sets never reached one echo).
   launch["world"]["clock"] = {{"mode", "scaled"}, {"scale", 100}};
-  if (variant == "surrogate") {
-    service(launch, "optimizer")["config"]["pso"] = {{"variant", "surrogate"}, {"v_max", 500}};
-  }
   const auto run = run_launch(dir, launch, kDomainBase);
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
-  EXPECT_EQ(run.result.value("termination", ""), "stalled") << run.result.dump();
+  EXPECT_TRUE(run.result.value("completed", false)) << run.result.dump();
   // Every service has stopped: nothing is published any more. Let the last samples arrive.
   std::this_thread::sleep_for(std::chrono::seconds(1));
   for (auto& p : echo.processes) p->signal(SIGINT);
@@ -142,8 +145,8 @@ void check_server(std::vector<std::string> server_argv, const TempDir& dir, Echo
 
 // The protocol end to end over a real socket: the Session of swarm_foxglove behind a minimal
 // Boost.Beast server of this folder (test_foxglove_server).
-// The search is the surrogate's, so Foxglove's own decoder also reads every foxglove::Grid of the
-// belief and checks its shape.
+// The search is the surrogate's on the flat's floor map, so Foxglove's own decoder also reads every
+// foxglove::Grid of the belief and the map's, and checks their shapes.
 TEST(FoxgloveClient, TestServerDecodesEveryTopicAsEchoPrintsIt) {
   TempDir dir;
   const int domain = test_domain();

@@ -180,9 +180,27 @@ function compareTopic(entry, echo) {
 
 // A channel under Foxglove's own Grid schema is drawn by Foxglove's 3D panel as it is: every
 // message must have the shape that panel reads (rows of column_count cells of cell_stride bytes,
-// float32 fields inside a cell, a frame and a positive cell size), and its mean_dbm values must be
-// signal strengths.
-const FLOAT32 = 7; // foxglove.NumericType
+// fields inside a cell, a frame and a positive cell size). The belief's float32 mean_dbm values
+// must be signal strengths; the floor map's uint8 occupancy must be 0 (free), 50 (kept out by the
+// robots' radius) or 100 (obstacle), each of them somewhere on the flat.
+const UINT8 = 1; // foxglove.NumericType
+const FLOAT32 = 7;
+const SIZE = { [UINT8]: 1, [FLOAT32]: 4 };
+function checkBelief(g, mean, view, where, failures) {
+  for (let at = mean.offset; at < g.data.length; at += g.cell_stride) {
+    const v = view.getFloat32(at, true);
+    if (!(v > -150 && v < 20)) return failures.push(`${where}: mean_dbm ${v} at byte ${at}`);
+  }
+}
+function checkMap(g, occupancy, view, where, failures) {
+  const seen = new Set();
+  for (let at = occupancy.offset; at < g.data.length; at += g.cell_stride) {
+    const v = view.getUint8(at);
+    if (v !== 0 && v !== 50 && v !== 100) return failures.push(`${where}: occupancy ${v} at byte ${at}`);
+    seen.add(v);
+  }
+  if (seen.size !== 3) failures.push(`${where}: occupancy values ${[...seen]}, not 0, 50 and 100`);
+}
 function checkGrids(byTopic, failures) {
   for (const [topic, entry] of byTopic) {
     if (entry.channel.schemaName !== "foxglove::Grid") continue;
@@ -197,15 +215,15 @@ function checkGrids(byTopic, failures) {
       if (!g.frame_id || !(g.cell_size.x > 0) || !(g.cell_size.y > 0)) {
         return failures.push(`${where}: frame '${g.frame_id}', cell size ${JSON.stringify(g.cell_size)}`);
       }
-      const mean = g.fields.find((f) => f.name === "mean_dbm");
-      if (!mean || g.fields.some((f) => f.type !== FLOAT32 || f.offset + 4 > g.cell_stride)) {
+      if (g.fields.some((f) => !SIZE[f.type] || f.offset + SIZE[f.type] > g.cell_stride)) {
         return failures.push(`${where}: fields ${JSON.stringify(g.fields)}`);
       }
       const view = new DataView(g.data.buffer, g.data.byteOffset, g.data.byteLength);
-      for (let at = mean.offset; at < g.data.length; at += g.cell_stride) {
-        const v = view.getFloat32(at, true);
-        if (!(v > -150 && v < 20)) return failures.push(`${where}: mean_dbm ${v} at byte ${at}`);
-      }
+      const mean = g.fields.find((f) => f.name === "mean_dbm" && f.type === FLOAT32);
+      const occupancy = g.fields.find((f) => f.name === "occupancy" && f.type === UINT8);
+      if (mean) return checkBelief(g, mean, view, where, failures);
+      if (occupancy) return checkMap(g, occupancy, view, where, failures);
+      failures.push(`${where}: neither a belief (mean_dbm) nor a map (occupancy): ${JSON.stringify(g.fields)}`);
     });
   }
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "drive.hpp"
@@ -182,7 +183,7 @@ TEST(Surrogate, OnAFloorWithAWallTargetsStayReachableAndStepsGoByTheDoor) {
   };
   Params p = Params::surrogate_search();
   Engine e(p, kBox, 5);
-  e.set_floor([&](const Eigen::Vector2d& q) { return !in_wall(q); }, step);
+  e.set_floor({[&](const Eigen::Vector2d& q) { return !in_wall(q); }, step, {}});
   // The robots start on the left of the wall; the maximum (3600, 1400) is on the right.
   auto cost = [](const Eigen::Vector2d& q) { return bumpy(q); };
   for (int k = 0; k < e.size(); ++k) {
@@ -200,6 +201,73 @@ TEST(Surrogate, OnAFloorWithAWallTargetsStayReachableAndStepsGoByTheDoor) {
   }
   EXPECT_GT(stepped, 0);
   EXPECT_LT((e.source_estimate() - Eigen::Vector2d(3600, 1400)).norm(), 500.0);
+}
+
+// With the floor's distances, "no sample within cover_radius" is measured along the floor: the
+// room behind a wall (x 2400-2600 mm, its door at y 4000-4600 mm), whose near side lies within
+// cover_radius of the readings on the wall's other side, is no longer covered by them, and its
+// nodes are weighed as candidates; without the distances they are left out.
+TEST(Surrogate, AlongTheFloorARoomBehindAWallIsNotCoveredByTheReadingsBeyondIt) {
+  auto in_wall = [](const Eigen::Vector2d& p) {
+    return p.x() > 2400 && p.x() < 2600 && !(p.y() > 4000 && p.y() < 4600);
+  };
+  const Eigen::Vector2d door(2500, 4300);
+  auto way = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const bool crosses = (a.x() < 2500) != (b.x() < 2500);
+    return crosses ? (a - door).norm() + (door - b).norm() : (a - b).norm();
+  };
+  int distance_calls = 0;
+  auto distances = [&](const std::vector<Eigen::Vector2d>& sources,
+                       const std::vector<Eigen::Vector2d>& targets) {
+    ++distance_calls;
+    std::vector<double> out(targets.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      if (in_wall(targets[t])) continue;
+      for (const auto& s : sources) out[t] = std::min(out[t], way(s, targets[t]));
+    }
+    return out;
+  };
+  auto plan = [&](bool along_floor) {
+    Params p = Params::surrogate_search();
+    p.length_scale_min = p.length_scale_max = 500.0;
+    p.explore_within = 3.0;
+    p.cover_radius = 1500.0;
+    SurrogatePlanner planner;
+    planner.reset(p, kBox);
+    planner.set_floor({[&](const Eigen::Vector2d& q) { return !in_wall(q); },
+                       {},
+                       along_floor ? SurrogatePlanner::Distances(distances) : nullptr});
+    const Eigen::Vector2d strongest(1000, 1000);
+    double best_cost = 1e9;
+    for (double x = 0; x <= 2000; x += 500) {  // the left room only
+      for (double y = 0; y <= 5000; y += 500) {
+        const double cost = 40.0 + (Eigen::Vector2d(x, y) - strongest).norm() / 200.0;
+        planner.add(Eigen::Vector2d(x, y), cost);
+        best_cost = std::min(best_cost, cost);
+      }
+    }
+    const std::vector<Eigen::Vector2d> x = {
+        {1000, 1000}, {2000, 2000}, {2000, 3000}, {1000, 2000}, {2000, 1000}};
+    std::vector<Eigen::Vector2d> targets(x.size());
+    planner.plan(x, Mask{}, best_cost, strongest, targets);
+    // Nodes of the right room within cover_radius of a reading in a straight line, far from the
+    // door (the nodes by the door are within cover_radius of the readings along the floor too).
+    int near_behind = 0, weighed = 0;
+    for (int g = 0; g < planner.model().grid_size(); ++g) {
+      const Eigen::Vector2d q = planner.model().grid_point(g);
+      if (q.x() < 2600 || q.x() > 3400 || q.y() > 2500) continue;  // the door is 1.5 m on
+      ++near_behind;
+      if (planner.weighed(g)) ++weighed;
+    }
+    EXPECT_GT(near_behind, 10);
+    return std::pair<int, int>{weighed, near_behind};
+  };
+  const auto straight = plan(false);
+  EXPECT_EQ(distance_calls, 0);
+  EXPECT_EQ(straight.first, 0) << "in a straight line the readings beyond the wall cover them";
+  const auto along = plan(true);
+  EXPECT_GT(distance_calls, 1);  // the samples' distances, and each explorer's
+  EXPECT_EQ(along.first, along.second) << "along the floor every one of them is open";
 }
 
 TEST(Surrogate, BadParametersNameTheField) {

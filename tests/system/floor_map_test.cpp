@@ -16,16 +16,6 @@ using namespace swarm::test;
 
 const std::string kShared = SWARM_SHARED_DIR;
 
-/// deploy/launch/flat.json with its files named by absolute path (the test writes it elsewhere).
-nlohmann::json flat_launch() {
-  auto launch = nlohmann::json::parse(
-      read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/flat.json"), nullptr, true,
-      /*ignore_comments=*/true);
-  launch["world"]["field"]["file"] = kShared + "/data/surveys/flat-ble-a1.csv";
-  launch["world"]["obstacles"] = kShared + "/data/maps/flat.yaml";
-  return launch;
-}
-
 TEST(FloorMap, TheFlatLaunchFileSearchesWithoutEnteringAWallAndEndsNearTheStrongestSpot) {
   TempDir dir;
   const auto run = run_launch(dir, flat_launch(), 0);

@@ -30,6 +30,20 @@ inline nlohmann::json strategy2_launch() {
   return launch;
 }
 
+#ifdef SWARM_SHARED_DIR
+/// deploy/launch/flat.json (the surrogate on the flat's floor map) with its files named by absolute
+/// path. rt/swarm/map carries the map in its run; rt/swarm/boundary_rssi carries nothing.
+inline nlohmann::json flat_launch() {
+  auto launch = nlohmann::json::parse(
+      read_file(std::string(SWARM_SOURCE_DIR) + "/deploy/launch/flat.json"), nullptr, true,
+      /*ignore_comments=*/true);
+  const std::string shared = SWARM_SHARED_DIR;
+  launch["world"]["field"]["file"] = shared + "/data/surveys/flat-ble-a1.csv";
+  launch["world"]["obstacles"] = shared + "/data/maps/flat.yaml";
+  return launch;
+}
+#endif
+
 inline nlohmann::json& service(nlohmann::json& launch, const std::string& role) {
   for (auto& s : launch["services"]) {
     if (s["role"] == role) {

@@ -66,6 +66,9 @@ const TopicSpec kBelief{"rt/swarm/belief", "swarm::msg::dds_::Belief_", QosKind:
                         "the search's belief: model mean/sd grid, choices, pbests, estimate"};
 const TopicSpec kBeliefGrid{"rt/swarm/belief_grid", "foxglove::dds_::Grid_", QosKind::kState,
                             "the surrogate's model mean and sd as a foxglove.Grid (m)"};
+// The floor map, once a run (transient local: a viewer that joins later still gets it).
+const TopicSpec kMap{"rt/swarm/map", "foxglove::dds_::Grid_", QosKind::kState,
+                     "the floor map as a foxglove.Grid (m): 0 free, 50 kept out, 100 obstacle"};
 const TopicSpec kRunConfig{"rt/swarm/run_config", "swarm::msg::dds_::RunConfig_", QosKind::kState,
                            "the run's configuration, seed and software version"};
 const TopicSpec kHealth{"rt/swarm/health", "swarm::msg::dds_::ServiceHealth_", QosKind::kState,
@@ -83,10 +86,10 @@ const TopicSpec kReplayStatus{"rt/swarm/replay/status", "swarm::msg::dds_::Repla
 
 const std::vector<TopicSpec>& all_topics() {
   static const std::vector<TopicSpec> all{
-      topics::kPoses,   topics::kGroundTruth,   topics::kRssi,        topics::kBoundaryRssi,
-      topics::kTargets, topics::kPlans,         topics::kRobotStatus, topics::kSwarmState,
-      topics::kBelief,  topics::kBeliefGrid,    topics::kRunConfig,   topics::kHealth,
-      topics::kClock,   topics::kReplayCommand, topics::kReplayStatus};
+      topics::kPoses,   topics::kGroundTruth, topics::kRssi,          topics::kBoundaryRssi,
+      topics::kTargets, topics::kPlans,       topics::kRobotStatus,   topics::kSwarmState,
+      topics::kBelief,  topics::kBeliefGrid,  topics::kMap,           topics::kRunConfig,
+      topics::kHealth,  topics::kClock,       topics::kReplayCommand, topics::kReplayStatus};
   return all;
 }
 

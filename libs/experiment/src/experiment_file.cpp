@@ -5,7 +5,6 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/experiment/obstacle_mover.hpp"
-#include "swarm/experiment/strongest_spot.hpp"
 #include "swarm/field/field_config.hpp"
 #include "swarm/field/survey.hpp"
 #include "swarm/field/synthetic.hpp"
@@ -13,6 +12,7 @@
 #include "swarm/planning/options_config.hpp"
 #include "swarm/planning/scenario.hpp"
 #include "swarm/pso/params_config.hpp"
+#include "swarm/world/strongest_spot.hpp"
 
 namespace swarm::experiment {
 namespace {
@@ -276,7 +276,7 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
                          : set.obstacle_strategy == 1 ? planning::StaticStrategy::kRandomStep
                                                       : planning::StaticStrategy::kBug1;
       set.planning = std::make_shared<const planning::PlanningProblem>(*out.obstacles, options);
-      if (on_floor) set.strongest = strongest_reachable_spot(*out.field, *set.planning);
+      if (on_floor) set.strongest = world::strongest_reachable_spot(*out.field, *set.planning);
     }
     out.sets.push_back(std::move(set));
   }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "swarm/core/error.hpp"
+#include "swarm/pso/floor_of.hpp"
 
 namespace swarm::experiment {
 namespace {
@@ -153,11 +154,7 @@ MoverFactory obstacle_movers(std::shared_ptr<const planning::PlanningProblem> pr
 
 Mover::Floor ObstacleMover::floor() const {
   if (!problem_->map().floor()) return {};
-  const auto problem = problem_;
-  return {[problem](const Eigen::Vector2d& p) { return problem->point_is_free(p); },
-          [problem](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_mm) {
-            return problem->step_along_path(a, b, max_mm);
-          }};
+  return pso::floor_of(problem_);
 }
 
 }  // namespace swarm::experiment

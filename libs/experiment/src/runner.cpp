@@ -38,7 +38,7 @@ RunWorkspace::RunWorkspace(const pso::Params& params, const field::Field& field,
       ideal_(dynamic_cast<const IdealMover*>(mover_.get()) != nullptr) {
   const auto n = static_cast<std::size_t>(params.swarm_size);
   if (auto floor = mover_->floor(); floor.reachable) {
-    engine_.set_floor(std::move(floor.reachable), std::move(floor.step));
+    engine_.set_floor(std::move(floor));
   }
   targets_.resize(n);
   outcome_.executed.resize(n);

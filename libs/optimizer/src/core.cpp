@@ -11,6 +11,7 @@
 #include "point.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/optimizer/belief.hpp"
+#include "swarm/pso/floor_of.hpp"
 
 namespace swarm::optimizer {
 namespace {
@@ -68,11 +69,7 @@ swarm::msg::TerminationReason termination_of(pso::StopReason r) {
 
 void OptimizerCore::attach_floor() {
   if (!options_.floor) return;
-  const auto floor = options_.floor;
-  engine_.set_floor([floor](const Eigen::Vector2d& p) { return floor->point_is_free(p); },
-                    [floor](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double max_mm) {
-                      return floor->step_along_path(a, b, max_mm);
-                    });
+  engine_.set_floor(pso::floor_of(options_.floor));
 }
 
 CoreOptions core_options(const OptimizerConfig& config, const std::string& run_id) {

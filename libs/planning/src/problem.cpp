@@ -1,5 +1,8 @@
 #include "swarm/planning/problem.hpp"
 
+#include <algorithm>
+#include <limits>
+
 #include "swarm/core/error.hpp"
 #include "swarm/planning/options_config.hpp"
 #include "visibility.hpp"
@@ -82,6 +85,17 @@ Eigen::Vector2d PlanningProblem::step_along_path(const Eigen::Vector2d& a_mm,
     left -= length;
   }
   return path.back();
+}
+
+std::vector<double> PlanningProblem::path_distances(
+    const std::vector<Eigen::Vector2d>& sources,
+    const std::vector<Eigen::Vector2d>& targets) const {
+  if (const auto* floor = workspace_->floor_distances()) return floor->from(sources, targets);
+  std::vector<double> out(targets.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    for (const auto& s : sources) out[t] = std::min(out[t], (targets[t] - s).norm());
+  }
+  return out;
 }
 
 bool PlanningProblem::segment_is_free(const Eigen::Vector2d& a_mm,

@@ -238,6 +238,8 @@ void Workspace::build_floor(const ObstacleMap& map) {
                       "the map leaves no free floor for a robot centre kept " +
                           std::to_string(clearance_) + " mm from its obstacles");
   }
+  floor_distances_ =
+      std::make_shared<const map::FloorDistances>(*floor_, kFloorRegion, kFloorDistanceCellMm);
 }
 
 void Workspace::PlannerReturn::operator()(map::GridPlanner* planner) const {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bg.hpp"
+#include "swarm/map/floor_distances.hpp"
 #include "swarm/map/grid_path.hpp"
 
 namespace swarm::planning::detail {
@@ -63,6 +64,10 @@ class Workspace {
   /// else null. Robots stay on its region kFloorRegion (the largest).
   const map::InflatedGrid* floor() const { return floor_.get(); }
   static constexpr int kFloorRegion = 0;
+  /// With a floor map: distances through its free space on the robots' region (cells of
+  /// kFloorDistanceCellMm, three of a 40 mm map's); else null.
+  const map::FloorDistances* floor_distances() const { return floor_distances_.get(); }
+  static constexpr double kFloorDistanceCellMm = 120.0;
   /// Without a floor map always; with one, p lies on a free cell of the robots' region.
   bool on_floor(const Vec2& p) const { return !floor_ || floor_->region_of(p) == kFloorRegion; }
   /// A path planner on the floor (scratch memory for one search at a time), returned to a pool
@@ -108,6 +113,7 @@ class Workspace {
   std::vector<FreeRing> rings_;
   double free_area_ = 0.0;
   std::shared_ptr<const map::InflatedGrid> floor_;
+  std::shared_ptr<const map::FloorDistances> floor_distances_;
   mutable std::mutex planners_mutex_;
   mutable std::vector<std::unique_ptr<map::GridPlanner>> planners_;
 };

@@ -25,9 +25,8 @@ void SurrogatePlanner::reset(const Params& params, const Box& box) {
   grid_reachable_.clear();
 }
 
-void SurrogatePlanner::set_floor(Reachable reachable, Stepper stepper) {
-  reachable_ = std::move(reachable);
-  stepper_ = std::move(stepper);
+void SurrogatePlanner::set_floor(Floor floor) {
+  floor_ = std::move(floor);
   grid_reachable_.clear();
   for (auto& patch : patches_) patch.generation = -1;  // their points' reachability is stale
 }
@@ -56,7 +55,12 @@ void SurrogatePlanner::add(const std::vector<Eigen::Vector2d>& x, const std::vec
   model_.add(batch_x_.data(), batch_rssi_.data(), static_cast<int>(batch_x_.size()));
 }
 
-double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, double best) const {
+bool SurrogatePlanner::covered(std::size_t g) const {
+  if (floor_.distances) return sample_way_mm_[g] <= params_.cover_radius;
+  return nearest_sample_sq_[g] <= params_.cover_radius * params_.cover_radius;
+}
+
+double SurrogatePlanner::score(const Candidate& c, double metres, double best) const {
   double upside;
   if (params_.acquisition == Acquisition::kUcb) {
     upside = c.mean + params_.kappa * c.sd - best;
@@ -72,7 +76,6 @@ double SurrogatePlanner::score(const Candidate& c, const Eigen::Vector2d& from, 
     const double inv = 1.0 / (2.0 * r * r);
     for (const auto& t : chosen_) upside *= 1.0 - std::exp(-(c.p - t).squaredNorm() * inv);
   }
-  const double metres = (c.p - from).norm() / 1000.0;
   if (params_.acquisition == Acquisition::kUcb) return upside - params_.distance_cost * metres;
   return upside / (1.0 + metres);
 }
@@ -271,15 +274,17 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
   }
   if (static_cast<int>(grid_reachable_.size()) != model_.grid_size()) {
     grid_reachable_.resize(static_cast<std::size_t>(model_.grid_size()));
+    grid_points_.clear();
     for (int g = 0; g < model_.grid_size(); ++g) {
       grid_reachable_[static_cast<std::size_t>(g)] = can_reach(model_.grid_point(g)) ? 1 : 0;
+      grid_points_.push_back(model_.grid_point(g));
     }
   }
+  if (floor_.distances) sample_way_mm_ = floor_.distances(model_.sample_positions(), grid_points_);
   chosen_.clear();
   choices_.assign(x.size(), Choice{});
   planned_best_ = best;
   update_nearest_samples();
-  const double cover_sq = params_.cover_radius * params_.cover_radius;
   const int n = static_cast<int>(x.size());
   // The best reading and the best of other regions (more than 0.5 m away; two with 5 robots or
   // more, else one) are each refined by the live robot nearest them (refine()); the others
@@ -307,7 +312,16 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
     // (Its sd is taken as the noise's: the robot has sampled there, and var_at() costs O(n^2).)
     const Candidate here{x[k], model_.mean_at(x[k]), std::sqrt(model_.hyper().noise_var)};
     const Candidate* pick = &here;
-    double pick_score = score(here, x[k], best);
+    double pick_score = score(here, 0.0, best);
+    // How far each candidate is: along the floor when it has distances (a robot whose spot the
+    // floor does not know, reachable from nothing, falls back to straight lines).
+    bool along_floor = false;
+    if (floor_.distances) {
+      way_mm_ = floor_.distances({x[k]}, grid_points_);
+      along_floor = std::any_of(way_mm_.begin(), way_mm_.end(), [](double d) {
+        return d < std::numeric_limits<double>::infinity();
+      });
+    }
     for (std::size_t g = 0; g < candidates_.size(); ++g) {
       if (!grid_reachable_[g]) continue;
       const Candidate& c = candidates_[g];
@@ -317,8 +331,10 @@ void SurrogatePlanner::plan(const std::vector<Eigen::Vector2d>& x, const Mask& l
       // readings, where a measured floor hides its strongest spot; but a swarm that found only
       // a weak local maximum must still go and look where nobody has measured
       // (docs/experiments.md).
-      if (c.mean < best - params_.explore_within && nearest_sample_sq_[g] <= cover_sq) continue;
-      const double s = score(c, x[k], best);
+      if (c.mean < best - params_.explore_within && covered(g)) continue;
+      const double metres = (along_floor ? way_mm_[g] : (c.p - x[k]).norm()) / 1000.0;
+      if (!(metres < std::numeric_limits<double>::infinity())) continue;  // walled off
+      const double s = score(c, metres, best);
       if (s > pick_score) {
         pick_score = s;
         pick = &c;
@@ -337,15 +353,15 @@ bool SurrogatePlanner::weighed(int g) const {
     return false;
   }
   const auto i = static_cast<std::size_t>(g);
-  return !(candidates_[i].mean < planned_best_ - params_.explore_within &&
-           nearest_sample_sq_[i] <= params_.cover_radius * params_.cover_radius);
+  return !(candidates_[i].mean < planned_best_ - params_.explore_within && covered(i));
 }
 
 Eigen::Vector2d SurrogatePlanner::head_for(const Eigen::Vector2d& from,
                                            const Eigen::Vector2d& goal) const {
   // Constraint 2 (at most v_max per iteration); the goal is in the box, so is every step to it
   // (Constraint 1), the clamp only guards against a robot that ended outside.
-  if (stepper_) return stepper_(from, goal, params_.v_max_mm).cwiseMax(box_.lo).cwiseMin(box_.hi);
+  if (floor_.stepper)
+    return floor_.stepper(from, goal, params_.v_max_mm).cwiseMax(box_.lo).cwiseMin(box_.hi);
   const Eigen::Vector2d step = limit_speed(Eigen::Vector2d(goal - from), params_.v_max_mm);
   return (from + step).cwiseMax(box_.lo).cwiseMin(box_.hi);
 }

@@ -21,11 +21,12 @@ struct Bus::Readers {
 namespace {
 
 // Not on the page: the simulator's ground truth and the clock, the busiest topics, the belief's
-// grid again as Foxglove's Grid (the page draws rt/swarm/belief's), and commands to a replay.
+// grid again as Foxglove's Grid (the page draws rt/swarm/belief's), the floor map as one (the
+// page draws it from the run's world), and commands to a replay.
 bool page_needs(const swarm::dds::TopicSpec& spec) {
   const std::string_view name = spec.name;
   return name != swarm::dds::topics::kGroundTruth.name && name != swarm::dds::topics::kClock.name &&
-         name != swarm::dds::topics::kBeliefGrid.name &&
+         name != swarm::dds::topics::kBeliefGrid.name && name != swarm::dds::topics::kMap.name &&
          name != swarm::dds::topics::kReplayCommand.name;
 }
 

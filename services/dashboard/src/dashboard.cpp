@@ -131,7 +131,7 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
   } else if (t == topics::kRunConfig.name) {
     if (auto rc = decode_cdr<swarm::msg::RunConfig>(r.cdr)) {
       // The field is built outside the lock: a survey-based field takes a moment.
-      swarm::field::FieldPtr truth;
+      Truth truth;
       auto view = world_view(rc->config_json(), config_.field_grid_cells, &truth);
       if (view.contains("error")) log_->warn("{}", view["error"].get<std::string>());
       std::lock_guard<std::mutex> lock(model_mutex_);

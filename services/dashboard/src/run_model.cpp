@@ -135,7 +135,7 @@ void RunModel::follow_only(const std::string& run_id) {
 }
 
 void RunModel::on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view,
-                             swarm::field::FieldPtr truth) {
+                             Truth truth) {
   const std::string id = config.header().run_id().to_string();
   if (pinned_ && id != run_id_) return;
   if (id != run_id_) reset();
@@ -278,11 +278,13 @@ void RunModel::on_belief(const swarm::msg::Belief& belief) {
   if (!grid_ok) ++bad_beliefs_;
   belief_ = belief_json(belief, grid_ok && cells > 0);
   const Eigen::Vector2d estimate(belief.estimate().x_mm(), belief.estimate().y_mm());
-  if (truth_ && std::isfinite(estimate.x()) && std::isfinite(estimate.y())) {
-    // Judged by the truth: the noise-free field where the search believes the source is.
-    const auto judged = swarm::field::judge_estimate(*truth_, estimate);
+  if (truth_.field && std::isfinite(estimate.x()) && std::isfinite(estimate.y())) {
+    // Judged by the truth: the noise-free field where the search believes the source is, and
+    // its distance from the strongest spot (a robot can reach, on a floor map).
+    const auto judged = swarm::field::judge_estimate(*truth_.field, truth_.strongest, estimate);
     belief_["truth"] = {{"field_dbm", std::round(judged.field_dbm * 100.0) / 100.0},
-                        {"max_dbm", std::round(truth_->max_dbm() * 100.0) / 100.0},
+                        {"max_dbm", std::round(truth_.strongest.dbm * 100.0) / 100.0},
+                        {"reachable", truth_.reachable},
                         {"error_mm", std::round(judged.error_mm)}};
   }
   belief_dirty_ = true;

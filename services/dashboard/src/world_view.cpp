@@ -6,6 +6,7 @@
 
 #include "swarm/core/config.hpp"
 #include "swarm/map/map_report.hpp"
+#include "swarm/world/strongest_spot.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::dashboard {
@@ -64,8 +65,7 @@ nlohmann::json floor_view(const swarm::map::MapFile& file, double robot_radius_m
 
 }  // namespace
 
-nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
-                          swarm::field::FieldPtr* truth) {
+nlohmann::json world_view(const std::string& config_json, std::size_t max_cells, Truth* truth) {
   try {
     const auto config = nlohmann::json::parse(config_json);
     if (!config.contains("resolved_world"))
@@ -80,7 +80,9 @@ nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
     for (const auto& r : w.robots) ids.push_back(r.id);
     nlohmann::json floor;  // null without a floor map
     if (const auto& file = w.obstacles->floor()) floor = floor_view(*file, w.robot_radius_mm);
-    if (truth && config.value("sim_sensing", false)) *truth = w.field;
+    if (truth && config.value("sim_sensing", false)) {
+      *truth = {w.field, swarm::world::strongest_spot_of(w), w.obstacles->floor() != nullptr};
+    }
     return {{"arena",
              {{"min_x", w.arena.min_x_mm},
               {"min_y", w.arena.min_y_mm},

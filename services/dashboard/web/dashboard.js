@@ -149,7 +149,8 @@ function renderSearch() {
   // the source is (the best reading, Gbest, is one lucky reading when readings are noisy).
   const truth = view.belief && view.belief.truth;
   $("truth").textContent = truth ? `${fmt(truth.field_dbm, 2)} dBm at (${view.belief.estimate[0]}, ` +
-    `${view.belief.estimate[1]}) mm · max ${fmt(truth.max_dbm, 2)} dBm, ${truth.error_mm} mm away` : "–";
+    `${view.belief.estimate[1]}) mm · ${truth.reachable ? "strongest reachable" : "max"} ` +
+    `${fmt(truth.max_dbm, 2)} dBm, ${truth.error_mm} mm away` : "–";
   $("truth").hidden = $("truth").previousElementSibling.hidden = !truth;
   const w = view.world;
   $("field").textContent = w && w.field ? `${w.field.describe} · max ${fmt(w.field.max_dbm, 1)} dBm` : (w && w.error) || "–";

@@ -18,6 +18,7 @@
 #include "swarm/service/cli.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/launcher_watch.hpp"
+#include "swarm/world/strongest_spot.hpp"
 
 namespace swarm::launch {
 namespace {
@@ -120,6 +121,11 @@ nlohmann::json RunResult::to_json() const {
       {"distance_mm", distance_mm},
       {"wall_s", wall_s},
       {"field_max_dbm", field_max_dbm},
+      {"strongest_reachable", strongest_reachable
+                                  ? nlohmann::json{{"dbm", strongest_reachable->dbm},
+                                                   {"x_mm", strongest_reachable->at_mm.x()},
+                                                   {"y_mm", strongest_reachable->at_mm.y()}}
+                                  : nlohmann::json(nullptr)},
       {"field_at_estimate_dbm", or_null(field_at_estimate_dbm)},
       {"estimate_error_mm", or_null(estimate_error_mm)},
       {"readings", or_null(readings)},
@@ -149,7 +155,12 @@ std::string RunResult::summary() const {
         << "iterations:       " << *iterations << "\n";
     if (field_at_estimate_dbm && estimate_error_mm) {
       out << "truth:            " << *field_at_estimate_dbm << " dBm at the estimate, "
-          << *estimate_error_mm << " mm from the strongest spot\n";
+          << *estimate_error_mm << " mm from the strongest spot";
+      if (strongest_reachable) {
+        out << " a robot can reach (" << strongest_reachable->dbm << " dBm at ("
+            << strongest_reachable->at_mm.x() << ", " << strongest_reachable->at_mm.y() << ") mm)";
+      }
+      out << "\n";
     }
     if (readings) {
       out << "readings:         " << *readings;
@@ -280,6 +291,9 @@ class LaunchSession {
     RunResult result;
     claim_run_dir(launch, options, result);
     result.field_max_dbm = launch.world.field->max_dbm();
+    if (launch.world.obstacles->floor()) {
+      result.strongest_reachable = swarm::world::strongest_spot_of(launch.world);
+    }
     std::filesystem::create_directories(result.run_dir / "config");
     std::filesystem::create_directories(result.run_dir / "logs");
     result.recording = result.run_dir / "recording.sqlite";
@@ -595,7 +609,10 @@ class LaunchSession {
   /// stop per iteration, robots reading at once). Caller holds seen_.mutex.
   void judge_by_truth() {
     if (!launch_.sim_sensing || !result_.source_estimate_mm) return;
-    const auto judged = field::judge_estimate(*launch_.world.field, *result_.source_estimate_mm);
+    const auto judged = field::judge_estimate(
+        *launch_.world.field,
+        result_.strongest_reachable.value_or(field::strongest_spot(*launch_.world.field)),
+        *result_.source_estimate_mm);
     result_.field_at_estimate_dbm = judged.field_dbm;
     result_.estimate_error_mm = judged.error_mm;
     long readings = 0;

@@ -14,6 +14,8 @@
 #include "swarm/core/logging.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/endpoints.hpp"
+#include "swarm/foxglove/map_grid.hpp"
+#include "swarm/map/map_file.hpp"
 #include "swarm/planner/iteration_planner.hpp"
 #include "swarm/service/clock.hpp"
 #include "swarm/service/health.hpp"
@@ -185,6 +187,7 @@ class PlannerService::Impl {
         planner_(config_),  // before DDS: a bad map or option fails fast
         context_(options, config.domain, config.run_id, config.world.clock, "planner", ""),
         writer_(context_.participant, swarm::dds::topics::kPlans),
+        map_writer_(context_.participant, swarm::dds::topics::kMap),
         queue_(config_, context_.health, summary_),
         poses_(context_.participant, swarm::dds::topics::kPoses,
                [this](const swarm::msg::RobotPose& p, const eprosima::fastdds::dds::SampleInfo&) {
@@ -207,6 +210,7 @@ class PlannerService::Impl {
         config_.options.collision_avoidance ? "on" : "off",
         planner_.pass_through() ? ": targets pass through unchanged" : "",
         context_.participant_options.domain_id);
+    publish_map();
     context_.health.set(swarm::service::HealthLevel::kOk, "waiting for targets");
     while (!context_.stop.requested()) {
       queue_.absorb(inbox_.take(kIdleWait));
@@ -223,6 +227,20 @@ class PlannerService::Impl {
   }
 
  private:
+  /// A floor map goes out once, as Foxglove's Grid inflated by the clearance this planner keeps
+  /// (the writer is transient local: viewers that join later get it too).
+  void publish_map() {
+    const auto& file = config_.world.obstacles->floor();
+    if (!file) return;
+    const auto& o = config_.options;
+    const map::InflatedGrid floor(
+        file->grid, {o.collision_avoidance ? o.robot_radius_mm : o.point_clearance_mm, -1.0,
+                     file->unknown_is_free});
+    if (!map_writer_.write(swarm::foxglove::map_grid(floor, context_.clock->now_ns()))) {
+      spdlog::warn("the floor map could not be published on {}", swarm::dds::topics::kMap.name);
+    }
+  }
+
   void plan(const swarm::msg::IterationTargets& targets, const Positions& positions) {
     const PlanOutcome outcome = planner_.plan(targets, positions);
     auto message = outcome.message;
@@ -246,6 +264,7 @@ class PlannerService::Impl {
   const IterationPlanner planner_;
   swarm::service::ServiceContext context_;  // participant, run id, clock, health, stop
   swarm::dds::Writer<swarm::msg::IterationPlan> writer_;
+  swarm::dds::Writer<::foxglove::Grid> map_writer_;  // the floor map, for Foxglove
   PlannerSummary summary_;
   JobQueue queue_;
   swarm::service::Inbox<Input> inbox_;

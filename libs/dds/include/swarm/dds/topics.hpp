@@ -38,6 +38,7 @@ extern const TopicSpec kRobotStatus;
 extern const TopicSpec kSwarmState;
 extern const TopicSpec kBelief;
 extern const TopicSpec kBeliefGrid;
+extern const TopicSpec kMap;
 extern const TopicSpec kRunConfig;
 extern const TopicSpec kHealth;
 extern const TopicSpec kClock;

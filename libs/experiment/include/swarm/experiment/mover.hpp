@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarm/field/field.hpp"
+#include "swarm/pso/surrogate.hpp"
 #include "swarm/pso/topology.hpp"
 
 namespace swarm::experiment {
@@ -51,11 +52,8 @@ class Mover {
   /// drawn.
   virtual void place(std::vector<Eigen::Vector2d>& initial) { (void)initial; }
   /// A floor with walls, for a search that chooses among candidates (the surrogate): where a
-  /// robot can stand, and how it steps toward a goal. Both empty: an open box.
-  struct Floor {
-    std::function<bool(const Eigen::Vector2d&)> reachable;
-    std::function<Eigen::Vector2d(const Eigen::Vector2d&, const Eigen::Vector2d&, double)> step;
-  };
+  /// robot can stand, how it steps toward a goal, how far it drives. All empty: an open box.
+  using Floor = pso::SurrogatePlanner::Floor;
   virtual Floor floor() const { return {}; }
   /// Moves the active robots. `field` is there for movers that sample on the way.
   virtual void move(const MoveRequest& request, const field::Field& field, MoveOutcome& out) = 0;

@@ -5,6 +5,7 @@
 // safe to use from several threads at once).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "swarm/planning/obstacle_map.hpp"
 
@@ -72,6 +73,12 @@ class PlanningProblem {
   /// the path's end when it is shorter. For a search stepping toward a goal (v_max per iteration).
   Eigen::Vector2d step_along_path(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm,
                                   double max_mm) const;
+  /// For each target, how far a robot drives to it from the nearest source: on a floor map the
+  /// length of the way through the floor's free space (map::FloorDistances: within 5 % of the
+  /// planner's path; +inf for a target off the robots' floor or walled off from every source);
+  /// without a floor map the straight line (polygon obstacles are not routed round here).
+  std::vector<double> path_distances(const std::vector<Eigen::Vector2d>& sources,
+                                     const std::vector<Eigen::Vector2d>& targets) const;
   /// True when every point of segment a-b is (the exact Minkowski test, not a polygon
   /// approximation).
   bool segment_is_free(const Eigen::Vector2d& a_mm, const Eigen::Vector2d& b_mm) const;

@@ -144,9 +144,7 @@ class Engine {
   /// A floor with walls (SurrogatePlanner::set_floor): the surrogate variant's targets stay
   /// where robots can stand and step along the paths. PSO's velocity update has no candidates to
   /// choose from: the mover repairs its targets.
-  void set_floor(SurrogatePlanner::Reachable reachable, SurrogatePlanner::Stepper stepper) {
-    surrogate_.set_floor(std::move(reachable), std::move(stepper));
-  }
+  void set_floor(SurrogatePlanner::Floor floor) { surrogate_.set_floor(std::move(floor)); }
   int stall_count() const { return stall_; }
   /// The inertia weight the next velocity update uses (inertia; the fixed w of SPSO).
   double inertia() const { return w_; }

@@ -34,13 +34,26 @@ class SurrogatePlanner {
   /// Where a robot can stand, on a floor with walls: grid candidates, refined points and compass
   /// points elsewhere are never chosen (a target in a wall would only send the robot to the wall's
   /// nearest free point, and its reading there would not be the spot the model weighed). Empty:
-  /// everywhere in the box. Kept across reset().
+  /// everywhere in the box.
   using Reachable = std::function<bool(const Eigen::Vector2d&)>;
   /// How a robot steps toward its goal: the point at most a given length along its way (on a
   /// floor with walls, the path through the doorways). Empty: the straight line.
   using Stepper = std::function<Eigen::Vector2d(const Eigen::Vector2d& from,
                                                 const Eigen::Vector2d& goal, double max_mm)>;
-  void set_floor(Reachable reachable, Stepper stepper);
+  /// For each target, how far a robot drives to it from the nearest source (mm; +inf where it
+  /// cannot). Empty: straight lines.
+  using Distances = std::function<std::vector<double>(const std::vector<Eigen::Vector2d>& sources,
+                                                      const std::vector<Eigen::Vector2d>& targets)>;
+  /// A floor with walls. With `distances`, the explorers' distance cost is the way's length, and
+  /// "no sample within cover_radius" is measured along the floor too: a room behind a wall is not
+  /// covered by the readings on the wall's other side (the model, which knows no walls, would
+  /// extrapolate them into it). Kept across reset().
+  struct Floor {
+    Reachable reachable;
+    Stepper stepper;
+    Distances distances;
+  };
+  void set_floor(Floor floor);
   /// One sample: a reading of cost (-RSSI) at p.
   void add(const Eigen::Vector2d& p, double cost) { model_.add(p, -cost); }
   /// An iteration's samples: those of the particles in `reported`, in index order (the same
@@ -94,7 +107,10 @@ class SurrogatePlanner {
     std::vector<char> reachable;               ///< per point: where a robot can stand
     std::vector<std::vector<double>> kernels;  ///< per point, per sample
   };
-  double score(const Candidate& c, const Eigen::Vector2d& from, double best) const;
+  /// The acquisition score of c for a robot `metres` away from it.
+  double score(const Candidate& c, double metres, double best) const;
+  /// Grid node g has a sample within cover_radius (along the floor when it has distances).
+  bool covered(std::size_t g) const;
   std::vector<Eigen::Vector2d> refine_seeds(const Eigen::Vector2d& best_pos, int count) const;
   /// A sample (or, with or_targeted, a target chosen in this iteration) within radius of p.
   bool sampled_near(const Eigen::Vector2d& p, double radius, bool or_targeted) const;
@@ -106,14 +122,19 @@ class SurrogatePlanner {
   /// Brings nearest_sample_sq_ up to the model's samples (each sample is looked at once).
   void update_nearest_samples();
 
-  bool can_reach(const Eigen::Vector2d& p) const { return !reachable_ || reachable_(p); }
+  bool can_reach(const Eigen::Vector2d& p) const {
+    return !floor_.reachable || floor_.reachable(p);
+  }
 
   Params params_;
   Box box_;
   GpModel model_;
-  Reachable reachable_;
-  Stepper stepper_;
+  Floor floor_;
   std::vector<char> grid_reachable_;  ///< per grid node (filled by the first plan() after reset)
+  std::vector<Eigen::Vector2d> grid_points_;  ///< the model's grid nodes, for floor_.distances
+  std::vector<double>
+      sample_way_mm_;           ///< with floor distances: per grid node, to the nearest sample
+  std::vector<double> way_mm_;  ///< with floor distances: per grid node, from the robot
   std::vector<Candidate> candidates_;
   std::vector<double>
       nearest_sample_sq_;  ///< per grid node: squared distance to the nearest sample

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "swarm/dashboard/world_view.hpp"
 #include "swarm/field/field.hpp"
 #include "swarm/msg/types.hpp"
 
@@ -46,7 +47,7 @@ class RunModel {
   /// page's picture of the world (arena, obstacles, field grid; see world_view.hpp).
   /// `truth`: the field the run is judged by (see world_view()), or null.
   void on_run_config(const swarm::msg::RunConfig& config, nlohmann::json world_view,
-                     swarm::field::FieldPtr truth = nullptr);
+                     Truth truth = {});
   /// False when the pose was skipped by the per-robot rate limit (or belongs to another run).
   bool on_pose(const swarm::msg::RobotPose& pose, std::int64_t now_ns);
   void on_status(const swarm::msg::RobotStatus& status, std::int64_t now_ns);
@@ -126,7 +127,7 @@ class RunModel {
   nlohmann::json world_view_;  // null until a RunConfig
   /// The field the run is judged by (simulated sensing), null otherwise: the belief then carries
   /// the field at its estimate.
-  swarm::field::FieldPtr truth_;
+  Truth truth_;
   std::uint64_t world_version_ = 0;
   std::map<std::uint32_t, Robot> robots_;
   std::map<std::string, Service> services_;

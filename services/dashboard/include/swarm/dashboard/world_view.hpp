@@ -16,9 +16,16 @@ namespace swarm::dashboard {
 /// "describe", "dbm": [row-major, y up]} with at most `max_cells` cells on the longer side.
 /// A configuration without a usable world gives {"error": why} (the page then fits the view to
 /// the robots); it never throws.
-/// With `truth` given, it is set to the world's field when the run senses it in simulation
-/// ("sim_sensing" in the configuration): the field the run's estimate is judged by.
+/// What a run's estimate is judged by: the world's field when the run senses it in simulation,
+/// and the spot a search should end at (on a floor map the strongest one a robot can reach).
+struct Truth {
+  swarm::field::FieldPtr field;  ///< null: the run senses a real floor, nothing to judge by
+  swarm::field::StrongestSpot strongest;
+  bool reachable = false;  ///< strongest is the strongest reachable spot of a floor map
+};
+/// With `truth` given, it is filled when the run senses its field in simulation ("sim_sensing" in
+/// the configuration).
 nlohmann::json world_view(const std::string& config_json, std::size_t max_cells,
-                          swarm::field::FieldPtr* truth = nullptr);
+                          Truth* truth = nullptr);
 
 }  // namespace swarm::dashboard

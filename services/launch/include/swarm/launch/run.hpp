@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/field/field.hpp"
 #include "swarm/launch/launch_file.hpp"
 #include "swarm/launch/supervisor.hpp"
 
@@ -52,9 +53,13 @@ struct RunResult {
   double distance_mm = 0.0;      ///< all robots, as reported by the gateway
   double wall_s = 0.0;
   double field_max_dbm = 0.0;  ///< the field's strongest reading (the score reference)
+  /// On a floor map: the strongest spot a robot can reach (world::strongest_spot_of), which the
+  /// estimate is judged against; the field's maximum may lie closer to a wall than a robot goes.
+  std::optional<field::StrongestSpot> strongest_reachable;
   // Judged by the truth, when the world knows its field (the rssi service senses it in
   // simulation): the noise-free field at the estimate and the estimate's distance from the
-  // field's strongest spot; the raw readings taken; the search's simulated duration.
+  // field's strongest spot (the strongest reachable one on a floor map); the raw readings taken;
+  // the search's simulated duration.
   std::optional<double> field_at_estimate_dbm, estimate_error_mm, sim_duration_s;
   std::optional<long> readings;
   std::vector<std::uint32_t> lost_robots;

@@ -4,8 +4,9 @@
 // closer to a wall than a robot's radius).
 #include "swarm/field/field.hpp"
 #include "swarm/planning/problem.hpp"
+#include "swarm/world/world.hpp"
 
-namespace swarm::experiment {
+namespace swarm::world {
 
 /// The field's strongest point among those where a robot centre may stand in `problem` (free after
 /// its clearance, on the floor region robots start on). A grid field is searched at its nodes
@@ -14,4 +15,9 @@ namespace swarm::experiment {
 field::StrongestSpot strongest_reachable_spot(const field::Field& field,
                                               const planning::PlanningProblem& problem);
 
-}  // namespace swarm::experiment
+/// What a run in `world` is judged against: on a floor map, the strongest spot a robot of the
+/// world's radius can reach (robots keep their radius from walls and furniture); else the field's
+/// maximum.
+field::StrongestSpot strongest_spot_of(const World& world);
+
+}  // namespace swarm::world

@@ -1,4 +1,4 @@
-#include "swarm/experiment/strongest_spot.hpp"
+#include "swarm/world/strongest_spot.hpp"
 
 #include <cmath>
 #include <limits>
@@ -6,7 +6,7 @@
 #include "swarm/core/error.hpp"
 #include "swarm/field/grid_field.hpp"
 
-namespace swarm::experiment {
+namespace swarm::world {
 
 field::StrongestSpot strongest_reachable_spot(const field::Field& field,
                                               const planning::PlanningProblem& problem) {
@@ -38,4 +38,14 @@ field::StrongestSpot strongest_reachable_spot(const field::Field& field,
   return best;
 }
 
-}  // namespace swarm::experiment
+field::StrongestSpot strongest_spot_of(const World& world) {
+  if (!world.obstacles->floor()) return field::strongest_spot(*world.field);
+  planning::PlanningOptions options;
+  options.strategy = planning::StaticStrategy::kNone;
+  options.collision_avoidance = true;
+  options.robot_radius_mm = world.robot_radius_mm;
+  return strongest_reachable_spot(*world.field,
+                                  planning::PlanningProblem(*world.obstacles, options));
+}
+
+}  // namespace swarm::world
