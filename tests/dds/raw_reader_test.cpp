@@ -220,6 +220,12 @@ std::vector<std::pair<const swarm::dds::TopicSpec*, std::vector<std::uint8_t>>> 
     grid.data().push_back(static_cast<std::uint8_t>(f.count(256) - 1));
   }
   out.emplace_back(&topics::kBeliefGrid, serialized(grid));
+  grid.fields().resize(1);
+  grid.fields()[0].name("occupancy");
+  grid.fields()[0].type(::foxglove::UINT8);
+  grid.cell_stride(1);
+  grid.row_stride(grid.column_count());
+  out.emplace_back(&topics::kMap, serialized(grid));  // the floor map: one byte a cell
   msg::RunConfig config;
   config.header(f.header());
   config.seed(0xfedcba9876543210ULL);
