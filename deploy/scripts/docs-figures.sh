@@ -297,11 +297,11 @@ if want services; then
     --duration 2 > /dev/null 2> "$work/svc/gateway-afap.err" || true) &
   ("$bin/swarm-planner" --config "$root/services/planner/planner.example.json" --duration 2 \
     --domain "$(svc_domain 4)" > /dev/null 2> "$work/svc/planner.err" || true) &
-  (gtest_log test_rssi RssiDds.ArrivalInSampleOutWithTheFieldValueThere > "$work/svc/rssi-dds.log") &
+  (gtest_log test_rssi_dds RssiDds.ArrivalInSampleOutWithTheFieldValueThere > "$work/svc/rssi-dds.log") &
   (gtest_log test_gateway_dds '*' > "$work/svc/gateway-dds.log") &
-  (gtest_log test_planner PlannerDds.TargetInsideAnObstacleOfTheDefaultMapGetsAGoalOutsideIt > "$work/svc/planner-obstacle.log") &
-  (gtest_log test_planner PlannerDds.TargetsAndPosesInPlanOutWithTheExpectedGoals > "$work/svc/planner-empty.log") &
-  (gtest_log test_optimizer OptimizerService.IdealClosedLoopOverDdsEqualsExperimentRunZero > "$work/svc/optimizer-loop.log") &
+  (gtest_log test_planner_dds PlannerDds.TargetInsideAnObstacleOfTheDefaultMapGetsAGoalOutsideIt > "$work/svc/planner-obstacle.log") &
+  (gtest_log test_planner_dds PlannerDds.TargetsAndPosesInPlanOutWithTheExpectedGoals > "$work/svc/planner-empty.log") &
+  (gtest_log test_optimizer_dds OptimizerService.IdealClosedLoopOverDdsEqualsExperimentRunZero > "$work/svc/optimizer-loop.log") &
 fi
 
 exp=$root/deploy/experiments
@@ -695,7 +695,7 @@ if want services; then
   { echo '```'; untime < "$work/svc/rssi.err"; echo '```'; } |
     gen services/rssi/README.md "swarm-rssi --config services/rssi/rssi.example.json --duration 1" "$domain_mask"
   { echo '```'; grep -v ' on domain ' "$work/svc/rssi-dds.log"; echo '```'; } |
-    gen services/rssi/README.md "test_rssi --gtest_filter=RssiDds.ArrivalInSampleOutWithTheFieldValueThere"
+    gen services/rssi/README.md "test_rssi_dds --gtest_filter=RssiDds.ArrivalInSampleOutWithTheFieldValueThere"
   # The gateway's figures of sim time, statuses, clock ticks and stale-pose ages follow the wall clock.
   gw_mask="$domain_mask"'; s/sim time [\d.]+ s/sim time <t> s/; s/\d+ status\(es\), \d+ clock tick/<n> status(es), <n> clock tick/; s/for \d+ ms/for <t> ms/; s/SWARM_DOMAIN=\d+/SWARM_DOMAIN=<d>/'
   {
@@ -717,11 +717,11 @@ if want services; then
   { echo '```'; untime < "$work/svc/planner.err"; echo '```'; } |
     gen services/planner/README.md "swarm-planner --config services/planner/planner.example.json --duration 2" "$domain_mask"
   { echo '```'; cat "$work/svc/planner-obstacle.log"; echo '```'; } |
-    gen services/planner/README.md "test_planner --gtest_filter=PlannerDds.TargetInsideAnObstacleOfTheDefaultMapGetsAGoalOutsideIt" "$domain_mask"
+    gen services/planner/README.md "test_planner_dds --gtest_filter=PlannerDds.TargetInsideAnObstacleOfTheDefaultMapGetsAGoalOutsideIt" "$domain_mask"
   { echo '```'; cat "$work/svc/planner-empty.log"; echo '```'; } |
-    gen services/planner/README.md "test_planner --gtest_filter=PlannerDds.TargetsAndPosesInPlanOutWithTheExpectedGoals" "$domain_mask"
+    gen services/planner/README.md "test_planner_dds --gtest_filter=PlannerDds.TargetsAndPosesInPlanOutWithTheExpectedGoals" "$domain_mask"
   { echo '```'; tail -4 "$work/svc/optimizer-loop.log"; echo '```'; } |
-    gen services/optimizer/README.md "test_optimizer --gtest_filter=OptimizerService.IdealClosedLoopOverDdsEqualsExperimentRunZero (its last 4 lines)"
+    gen services/optimizer/README.md "test_optimizer_dds --gtest_filter=OptimizerService.IdealClosedLoopOverDdsEqualsExperimentRunZero (its last 4 lines)"
 fi
 
 # --- the result ------------------------------------------------------------------------------

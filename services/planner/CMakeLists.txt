@@ -1,7 +1,8 @@
-add_library(swarm_planner_service STATIC src/config.cpp src/iteration_planner.cpp
-  src/service.cpp)
+# swarm-planner: targets -> collision-free plans. Its logic is libs/planner; this folder is
+# main.cpp and the DDS shell (src/service.cpp).
+add_library(swarm_planner_service STATIC src/service.cpp)
 target_include_directories(swarm_planner_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_planner_service PUBLIC swarm_service swarm_world swarm_planning swarm_dds
+target_link_libraries(swarm_planner_service PUBLIC swarm_planner swarm_service swarm_dds
   swarm_core PRIVATE swarm_foxglove swarm_map swarm_warnings)
 
 add_executable(swarm-planner main.cpp)

@@ -2,13 +2,13 @@
 // then ARRIVED at the goal, ground truth and ClockTicks advancing), a re-sent plan is ignored, and
 // stale poses stop the robots within 500 ms until they return.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <mutex>
 #include <thread>
 
+#include "support/test_domain.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/gateway/service.hpp"
 
@@ -16,8 +16,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using swarm::gateway::GatewayConfig;
-
-int test_domain(int offset) { return 150 + offset + static_cast<int>(getpid() % 40) * 2; }
 
 swarm::dds::ParticipantOptions participant_options(int domain) {
   swarm::dds::ParticipantOptions o;
@@ -167,7 +165,7 @@ swarm::msg::IterationPlan make_plan(std::uint32_t iteration, std::uint32_t robot
 }
 
 TEST(GatewayDds, ExecutesAPlanAndIsTheClockMasterInAfap) {
-  const int domain = test_domain(0);
+  const int domain = swarm::test::test_domain(0);
   GatewayConfig config = swarm::gateway::default_config();
   config.world.clock = {swarm::world::ClockMode::kAfap, 1.0};
   config.require_poses = false;
@@ -227,7 +225,7 @@ TEST(GatewayDds, ExecutesAPlanAndIsTheClockMasterInAfap) {
 }
 
 TEST(GatewayDds, StalePosesStopEveryRobotWithin500msAndFreshPosesResume) {
-  const int domain = test_domain(1);
+  const int domain = swarm::test::test_domain(1);
   GatewayConfig config = swarm::gateway::default_config();  // wall clock
   config.require_poses = true;
   const auto& robot = config.world.robots.at(0);

@@ -3,7 +3,7 @@
 # iterations).
 swarm_add_unit_test(test_lab_manifest SOURCES manifest_test.cpp security_files_test.cpp
   fail_closed_test.cpp
-  LIBS swarm_launch_service swarm_core)
+  LIBS swarm_launch swarm_core)
 target_include_directories(test_lab_manifest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 add_executable(swarm_test_secure_probe secure_writer_probe.cpp)

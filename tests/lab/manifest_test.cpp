@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "support/process.hpp"
+#include "support/test_domain.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/launch/lab_run.hpp"
 
@@ -177,7 +178,8 @@ TEST(Manifest, SeveralHostsNeedTheRunIdAndOneHostAloneMakesAFreshOne) {
 TEST(Manifest, LauncherRefusesAnUnknownHostWithOneLineAndExitTwo) {
   ManifestFiles f;
   const auto file = f.write(f.good());
-  ChildProcess p({bin("swarm-launch"), "--manifest", file, "--host", "pc7", "--domain", "3"}, {},
+  ChildProcess p({bin("swarm-launch"), "--manifest", file, "--host", "pc7", "--domain",
+                  std::to_string(swarm::test::test_domain())}, {},
                  f.dir.file("launch"));
   EXPECT_EQ(p.wait(std::chrono::seconds(30)), 2);
   const auto err = p.err();

@@ -170,7 +170,8 @@ void expect_refused(const TempDir& dir, const std::string& security, const std::
   auto launch = default_launch();
   launch["output_dir"] = dir.file("out");
   const auto launch_file = dir.write("launch.json", launch.dump(2));
-  ChildProcess p({bin("swarm-launch"), launch_file, "--secure", security, "--domain", "7"}, {},
+  ChildProcess p({bin("swarm-launch"), launch_file, "--secure", security, "--domain",
+                  std::to_string(test_domain())}, {},
                  dir.file("refused"));
   EXPECT_EQ(p.wait(std::chrono::seconds(60)), 2) << p.err();
   const auto err = p.err();

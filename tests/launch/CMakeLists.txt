@@ -1,3 +1,6 @@
-swarm_add_unit_test(test_launch SOURCES launch_file_test.cpp domain_claim_test.cpp supervisor_test.cpp
-  LIBS swarm_launch_service)
+# libs/launch: launch files (unit), then the domain claim over DDS and the supervisor's processes.
+swarm_add_unit_test(test_launch SOURCES launch_file_test.cpp LIBS swarm_launch)
 target_include_directories(test_launch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+swarm_add_unit_test(test_launch_process SOURCES domain_claim_test.cpp supervisor_test.cpp
+  LIBS swarm_launch)
+target_include_directories(test_launch_process PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

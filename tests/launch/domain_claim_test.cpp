@@ -1,4 +1,4 @@
-// The launcher's own domain (services/launch/domain_claim.hpp) and unique run ids: two searches on
+// The launcher's own domain (libs/launch/include/swarm/launch/domain_claim.hpp) and unique run ids: two searches on
 // one host never share a bus, and never a run id.
 #include "swarm/launch/domain_claim.hpp"
 

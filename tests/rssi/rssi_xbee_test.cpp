@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "swarm/core/error.hpp"
+#include "support/test_domain.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/devices/xbee_emulators.hpp"
 #include "swarm/rssi/service.hpp"
@@ -200,7 +201,7 @@ TEST(RssiXbee, EachRobotIsMeasuredOnItsOwnRadioAndOneRadioQueuesRequests) {
 
 TEST(RssiXbee, TheServicePublishesTheSampleCountOverDds) {
   EmulatedRadio radio([](devices::RssiRadioEmulator&) { return -63.0; });
-  const int domain = 180 + static_cast<int>((getpid() + 17) % 40);
+  const int domain = swarm::test::test_domain();
   swarm::dds::ParticipantOptions po;
   po.domain_id = domain;
   po.name = "rssi-xbee-test";

@@ -4,7 +4,7 @@
 //   plan_clear_of_standing     robots that must not move (no target, a bad one) stay unmoved
 //   one_turn_per_robot         a plan with one move slot per robot cannot give a robot two turns;
 //                              robots whose drives keep 2R apart may share a slot (parallel)
-// The planner service runs them in this order (services/planner/src/iteration_planner.cpp);
+// The planner service runs them in this order (libs/planner/src/iteration_planner.cpp);
 // what they cannot repair is returned as a reason for every robot to hold this iteration.
 #include <Eigen/Core>
 #include <cstdint>
