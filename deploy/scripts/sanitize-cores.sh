@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
-# The pure cores' tests (pso, field, sensor, map, planning, codecs, experiment) built with AddressSanitizer and
-# UBSan (-DSWARM_SANITIZE=ON) in a folder outside the source tree, and run. test.sh calls it after
+# The tests of every library's pure code built with AddressSanitizer and UBSan (-DSWARM_SANITIZE=ON)
+# in a folder outside the source tree, and run: the algorithm cores (pso, field, sensor, map,
+# planning, codecs, experiment) and what the programs do without DDS (libs/optimizer, planner,
+# gateway, rssi, localization, launch, dashboard, fieldinfo, recorder). test.sh calls it after
 # the normal suite; any sanitizer report fails the run (UBSan does not recover, see CMakeLists.txt).
 # Usage: deploy/scripts/sanitize-cores.sh   (folder: $SWARM_SANITIZE_BUILD_DIR, else
 #        <tree>-asan-build beside the tree; jobs: $SWARM_JOBS, else all cores)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${SWARM_SANITIZE_BUILD_DIR:-$(dirname "$root")/$(basename "$root")-asan-build}
-cores=(test_pso test_field test_sensor test_map test_planning test_codecs test_experiment)
+cores=(test_pso test_field test_sensor test_map test_planning test_codecs test_experiment
+  test_optimizer test_planner test_gateway test_rssi test_localization test_launch
+  test_dashboard_core test_fieldinfo test_recorder)
 start=$(date +%s)
 # Only what the cores' tests need: no benchmarks, no fuzzers.
 mkdir -p "$build"
@@ -18,12 +22,13 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARM_
 cmake --build "$build" -j "${SWARM_JOBS:-$(nproc)}" --target "${cores[@]}" swarm_plan
 built=$(date +%s)
 # The same test environment ctest gives every test of a sanitizer build (tests/CMakeLists.txt
-# says why new_delete_type_mismatch is off); these cores do not use Fast DDS, so it changes nothing
-# for them today, and a core that starts to would not abort on Fast DDS's own report.
+# says why new_delete_type_mismatch is off: Fast DDS's own report, which libraries that link it
+# (launch, localization, dashboard) would otherwise abort on).
 export ASAN_OPTIONS=new_delete_type_mismatch=0
 for t in "${cores[@]}"; do
   echo "== sanitizer: $t"
   # From the folder ctest would run it in (gtest_discover_tests: the test directory's build folder).
-  (cd "$build/tests/${t#test_}" && "$build/tests/$t" --gtest_brief=1)
+  folder=${t#test_}
+  (cd "$build/tests/${folder%_core}" && "$build/tests/$t" --gtest_brief=1)
 done
 echo "sanitizer cores: built in $((built - start)) s, tests ran in $(($(date +%s) - built)) s ($build)"

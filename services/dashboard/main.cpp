@@ -1,10 +1,6 @@
 // swarm-dashboard: a live page of the run on this DDS domain, and Foxglove on the same port.
-#include <iostream>
-
-#include "swarm/core/logging.hpp"
-#include "swarm/core/shutdown.hpp"
 #include "swarm/dashboard/dashboard.hpp"
-#include "swarm/dds/log_bridge.hpp"
+#include "swarm/service/service_main.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -34,15 +30,15 @@ int main(int argc, char** argv) {
                  "loopback; beyond loopback a generated one, printed in the URL)")
       ->option_text("T");
 
+  const swarm::service::ServiceProgram<swarm::dashboard::DashboardConfig> program{
+      "swarm-dashboard", "dashboard", app.get_description(),
+      swarm::dashboard::default_dashboard_config, swarm::dashboard::parse_dashboard_config};
   return swarm::service::guarded_main("swarm-dashboard", app, [&] {
     app.parse(argc, argv);
-    auto log = swarm::make_logger("dashboard", common.log_level);
-    swarm::dds::forward_fastdds_log(log);
-    auto config = swarm::dashboard::load_dashboard_config(common.config_file, overrides);
-    swarm::Shutdown::install_signal_handlers();
-    swarm::dashboard::Dashboard dashboard(std::move(config), common, log);
-    std::cout << "swarm-dashboard: " << dashboard.url() << std::endl;
-    dashboard.run(common.duration_s);
+    swarm::service::run_service<swarm::dashboard::DashboardService>(
+        program, common, [&](swarm::dashboard::DashboardConfig& config) {
+          swarm::dashboard::apply_overrides(config, overrides);
+        });
     return 0;
   });
 }

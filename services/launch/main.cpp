@@ -1,176 +1,7 @@
-// swarm-launch: runs a search from a launch file and reports its result.
-#include <unistd.h>
-
-#include <fstream>
-#include <iostream>
-
-#include "swarm/core/error.hpp"
+// swarm-launch: runs a search from a launch file and reports its result (libs/launch/command.hpp).
 #include "swarm/core/logging.hpp"
-#include "swarm/core/shutdown.hpp"
 #include "swarm/dds/log_bridge.hpp"
-#include "swarm/dds/participant.hpp"
-#include "swarm/launch/domain_claim.hpp"
-#include "swarm/launch/lab_run.hpp"
-#include "swarm/launch/run.hpp"
-#include "swarm/service/cli.hpp"
-
-namespace {
-
-/// What the command line asks for.
-struct CommandLine {
-  std::string file, manifest_file, host, run_id, secure_dir, survey, map, json_out, noise;
-  std::string
-      check_profile;  ///< internal: only check that this profile makes a secured participant
-  std::optional<std::uint64_t> seed;
-  std::optional<int> domain, dashboard_port;
-  std::string log_level = "info";
-};
-
-void add_options(CLI::App& app, CommandLine& c) {
-  auto* file_opt =
-      app.add_option("launch_file", c.file, "launch file, e.g. deploy/launch/sim.json");
-  auto* manifest_opt = app.add_option(
-      "--manifest", c.manifest_file,
-      "lab manifest (deploy/lab/*.json): start only --host's part of its launch file; the "
-      "optimizer's host starts the search once every other host's services are up");
-  manifest_opt->check(CLI::ExistingFile)->excludes(file_opt);
-  app.add_option("--host", c.host, "this host's name in the --manifest")->needs(manifest_opt);
-  app.add_option(
-      "--run-id", c.run_id,
-      "the run id (default: <date>-<time>-<name>-s<seed>-<random>; with --manifest of several "
-      "hosts: required, the same on every host and new for each run)");
-  app.add_option(
-      "--secure", c.secure_dir,
-      "secure the whole run with this swarm-security folder (overrides the manifest's "
-      "\"security\"); refused, never run unsecured, when a certificate or policy is bad");
-  app.add_option(
-         "--survey", c.survey,
-         "search this measured survey (CSV) instead of the world's field; the arena becomes "
-         "the survey's bounds")
-      ->check(CLI::ExistingFile);
-  app.add_option(
-         "--map", c.map,
-         "put the run on this floor map (ROS map_server YAML + PGM): its walls and furniture "
-         "are obstacles, robots start on its free floor; with --survey, the survey's floor")
-      ->check(CLI::ExistingFile);
-  app.add_option("--seed", c.seed, "the run's seed (overrides the launch file's world.seed)");
-  app.add_option("--noise", c.noise,
-                 "the sim rssi sensor's noise per reading for this run: dB (standard deviation) or "
-                 "\"auto\" (the survey's own within-spot figure); overrides the rssi service's "
-                 "sensor.noise_db");
-  app.add_option("--json", c.json_out, "write the result as JSON to this file");
-  app.add_option(
-         "--domain", c.domain,
-         "DDS domain id (default: $SWARM_DOMAIN, else the first free one from 100 + pid % 100 "
-         "up: not locked by another swarm-launch on this host, no other run's participants "
-         "on it); a given domain that another run uses is refused")
-      ->check(CLI::Range(0, 232));
-  app.add_option("--dashboard", c.dashboard_port,
-                 "also start swarm-dashboard (a live page of the run) on 127.0.0.1:PORT and print "
-                 "its URL; PORT defaults to 8080")
-      ->option_text("[PORT]")
-      ->expected(0, 1)
-      ->default_str("8080")
-      ->check(CLI::Range(1, 65535));
-  app.add_option("--log-level", c.log_level, "log level of the launcher and the services")
-      ->capture_default_str();
-  // Internal (no group: hidden from --help): verify_secure_profiles runs one of these per role.
-  app.add_option(swarm::launch::kCheckProfileOption, c.check_profile)->group("");
-}
-
-// A domain of its own: two searches on one host must never mix (see domain_claim.hpp).
-swarm::launch::DomainClaim claim_domain(const CommandLine& c) {
-  swarm::launch::DomainRequest request;
-  request.requested = c.domain;
-  if (!request.requested && std::getenv("SWARM_DOMAIN"))
-    request.requested = swarm::dds::domain_from_env(0);
-  request.first_candidate = 100 + getpid() % 100;
-  // A secured domain's participants ignore an unsecured probe: the lock alone guards it.
-  request.probe = c.secure_dir.empty();
-  return swarm::launch::DomainClaim::claim(request);
-}
-
-// This host's part of the manifest: its services, the environment every host shares, and the
-// security folder (the command line's, else the manifest's).
-// The hosts of a lab share one domain: --domain, else $SWARM_DOMAIN, else 0 (no claim or probe:
-// the other hosts' services are meant to be on it).
-int manifest_domain(const CommandLine& c) {
-  if (c.domain) return *c.domain;
-  return swarm::dds::domain_from_env(0);
-}
-
-void take_manifest_part(const CommandLine& c, const swarm::launch::LaunchOverrides& overrides,
-                        swarm::launch::LaunchFile& launch, swarm::launch::RunOptions& options,
-                        std::string& secure_dir) {
-  const auto manifest = swarm::launch::load_manifest(c.manifest_file, overrides);
-  if (secure_dir.empty()) secure_dir = manifest.security_dir.string();
-  options.domain = manifest_domain(c);
-  auto setup = swarm::launch::lab_setup(manifest, c.host, options, !secure_dir.empty());
-  for (const auto& [name, value] : setup.env) setenv(name.c_str(), value.c_str(), 1);
-  launch = std::move(setup.launch);
-  options = std::move(setup.options);
-  if (!secure_dir.empty()) {
-    swarm::launch::check_secure_manifest(manifest, secure_dir);
-    options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
-  }
-}
-
-void write_result(const swarm::launch::RunResult& result, const std::string& json_out) {
-  std::cout << result.summary();
-  if (json_out.empty()) return;
-  std::ofstream out(json_out);
-  if (!out) swarm::throw_input_error(json_out, "", "cannot be written");
-  out << result.to_json().dump(2) << "\n";
-}
-
-int launch(const CommandLine& c) {
-  auto log = swarm::make_logger("launch", c.log_level);
-  swarm::dds::forward_fastdds_log(log);
-  if (!c.check_profile.empty()) {
-    swarm::launch::check_secure_profile(c.check_profile, c.domain.value_or(0));
-    return 0;
-  }
-  swarm::launch::LaunchOverrides overrides;
-  if (!c.survey.empty()) overrides.survey = c.survey;
-  if (!c.map.empty()) overrides.map = c.map;
-  overrides.seed = c.seed;
-  overrides.noise = c.noise;
-  if (c.file.empty() && c.manifest_file.empty())
-    swarm::throw_input_error("command line", "launch_file", "give a launch file or --manifest");
-  if (!c.manifest_file.empty() && c.host.empty())
-    swarm::throw_input_error("command line", "--host", "is required with --manifest");
-  swarm::launch::RunOptions options;
-  swarm::launch::LaunchFile launch;
-  std::string secure_dir = c.secure_dir;
-  // Bad input is refused before a domain is claimed or probed: nothing starts.
-  std::optional<swarm::launch::DomainClaim> claim;
-  if (c.manifest_file.empty()) {
-    launch = swarm::launch::load_launch_file(c.file, overrides);
-    claim.emplace(claim_domain(c));
-    options.domain = claim->domain();
-  }
-  options.log_level = c.log_level;
-  options.run_id = c.run_id;
-  if (!c.manifest_file.empty()) take_manifest_part(c, overrides, launch, options, secure_dir);
-  if (!secure_dir.empty()) {
-    if (options.dds_profiles.empty())
-      options.dds_profiles = swarm::launch::secure_profiles(secure_dir, options.domain);
-    options.secured = true;
-    // Fail closed before anything starts: each role's profile must make a secured participant.
-    swarm::launch::verify_secure_profiles(options.dds_profiles, options.domain);
-    log->info("secured run: every participant with its role's certificate from {}", secure_dir);
-  }
-  options.dashboard_port = c.dashboard_port;
-  if (c.dashboard_port) {
-    std::cout << "dashboard:        http://127.0.0.1:" << *c.dashboard_port << "/" << std::endl;
-  }
-  swarm::Shutdown::install_signal_handlers();
-  const auto result = swarm::launch::run_launch(launch, options);
-  write_result(result, c.json_out);
-  return result.completed ? 0 : swarm::kExitRuntime;
-}
-
-}  // namespace
+#include "swarm/launch/command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -178,10 +9,12 @@ int main(int argc, char** argv) {
       "health while the search runs, stops them all cleanly when it ends (or when one dies that "
       "may not be restarted), and prints the result: source estimate, Gbest, iterations, distance "
       "driven, wall time, and where the recording and pictures are."};
-  CommandLine c;
-  add_options(app, c);
+  swarm::launch::LaunchCommand command;
+  swarm::launch::add_launch_options(app, command);
   return swarm::service::guarded_main("swarm-launch", app, [&] {
     app.parse(argc, argv);
-    return launch(c);
+    auto log = swarm::make_logger("launch", command.log_level);
+    swarm::dds::forward_fastdds_log(log);
+    return swarm::launch::run_command(command);
   });
 }

@@ -1,12 +1,14 @@
 // swarm-recorder: record every topic into SQLite and/or MCAP; export or replay a recording.
+#include <spdlog/spdlog.h>
+
 #include <iostream>
 #include <optional>
 
 #include "swarm/core/error.hpp"
-#include "swarm/core/logging.hpp"
-#include "swarm/core/shutdown.hpp"
-#include "swarm/dds/log_bridge.hpp"
-#include "swarm/recorder/recorder.hpp"
+#include "swarm/recorder/export.hpp"
+#include "swarm/recorder/recorder_service.hpp"
+#include "swarm/recorder/replay.hpp"
+#include "swarm/service/service_main.hpp"
 
 namespace {
 
@@ -90,36 +92,31 @@ int main(int argc, char** argv) {
   swarm::recorder::ReplayOptions rp;
   CLI::App* replay_cmd = add_replay_command(app, rp);
 
+  const swarm::service::ServiceProgram<swarm::recorder::RecorderConfig> program{
+      "swarm-recorder", "recorder", app.get_description(),
+      [] { return swarm::recorder::RecorderConfig{}; }, swarm::recorder::parse_config};
   return swarm::service::guarded_main("swarm-recorder", app, [&] {
     app.parse(argc, argv);
-    auto log = swarm::make_logger("recorder", options.log_level);
-    swarm::dds::forward_fastdds_log(log);
-    swarm::Shutdown::install_signal_handlers();
-    if (*export_cmd) {
-      const auto n = swarm::recorder::export_run(ex);
-      log->info("exported {} message(s)", n);
+    if (*export_cmd || *replay_cmd) {
+      swarm::service::start_service_logging(program.logger, options.log_level);
+      const auto n =
+          *export_cmd ? swarm::recorder::export_run(ex) : swarm::recorder::replay(rp, options);
+      spdlog::info("{} {} message(s)", *export_cmd ? "exported" : "replayed", n);
       return 0;
     }
-    if (*replay_cmd) {
-      const auto n = swarm::recorder::replay(rp, options);
-      log->info("replayed {} message(s)", n);
-      return 0;
-    }
-    auto config =
-        options.config_file.empty()
-            ? swarm::recorder::RecorderConfig{}
-            : swarm::recorder::parse_config(swarm::ConfigNode::load_file(options.config_file));
-    if (!output.empty()) config.output = output;
-    if (!format.empty()) {
-      swarm::recorder::check_format(format, "--format");
-      config.format = format;
-    }
-    if (clock_hz) {
-      if (*clock_hz < 0)
-        swarm::throw_input_error("--clock-hz", "", "must be >= 0", std::to_string(*clock_hz));
-      config.clock_hz = *clock_hz;
-    }
-    const auto summary = swarm::recorder::record(config, options);
+    const auto summary = swarm::service::run_service<swarm::recorder::RecorderService>(
+        program, options, [&](swarm::recorder::RecorderConfig& config) {
+          if (!output.empty()) config.output = output;
+          if (!format.empty()) {
+            swarm::recorder::check_format(format, "--format");
+            config.format = format;
+          }
+          if (clock_hz) {
+            if (*clock_hz < 0)
+              swarm::throw_input_error("--clock-hz", "", "must be >= 0", std::to_string(*clock_hz));
+            config.clock_hz = *clock_hz;
+          }
+        });
     for (const auto& [topic, n] : summary.counts) std::cout << topic << '\t' << n << '\n';
     if (!summary.file.empty()) std::cout << "recording\t" << summary.file.string() << '\n';
     if (!summary.mcap_file.empty()) std::cout << "mcap\t" << summary.mcap_file.string() << '\n';

@@ -1,9 +1,9 @@
 # swarm-dashboard: the pure core (unit), the server's safety and bad input (the real program over
 # real sockets), the page in headless Chromium during a sim search, and the CPU benchmark.
 swarm_add_unit_test(test_dashboard_core SOURCES run_model_test.cpp
-  LIBS swarm_dashboard_service)
+  LIBS swarm_dashboard)
 swarm_add_unit_test(test_dashboard_server SOURCES server_test.cpp access_test.cpp
-  LIBS swarm_dashboard_service swarm_dds)
+  LIBS swarm_dashboard swarm_dds)
 target_include_directories(test_dashboard_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_dependencies(test_dashboard_server swarm-dashboard)
 

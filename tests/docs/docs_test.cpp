@@ -3,7 +3,8 @@
 // --option` in prose) must appear in that program's --help (its subcommands' included); every
 // program they name must be built; every file path they name (deploy/..., libs/..., services/...,
 // docs/..., tests/..., idl/..., ../shared/...) must exist. Placeholders (FILE, *, <...>, {...}) are
-// not paths.
+// not paths. Every configuration they show (a ```json block under a `<!-- config: KIND -->` line)
+// must parse with the parser of its kind, which refuses unknown keys: a renamed key fails.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -12,11 +13,21 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "support/process.hpp"
+#include "swarm/core/config.hpp"
+#include "swarm/core/error.hpp"
+#include "swarm/devices/rssi_sampler.hpp"
+#include "swarm/devices/vicon_tracker.hpp"
+#include "swarm/planning/scenario.hpp"
+#include "swarm/rssi/config.hpp"
+#include "swarm/sensor/sensor_config.hpp"
 
 namespace {
 
@@ -31,9 +42,8 @@ struct Line {
   bool code = false;  ///< inside a fenced code block
 };
 
-/// README.md and docs/*.md, line by line; in code blocks a line ending in '\' is joined with the
-/// next (one command).
-std::vector<Line> doc_lines() {
+/// The docs: README.md, docs/*.md and the services' READMEs, in name order.
+std::vector<fs::path> doc_files() {
   std::vector<fs::path> files{kSource / "README.md"};
   for (const auto& e : fs::directory_iterator(kSource / "docs")) {
     if (e.path().extension() == ".md") files.push_back(e.path());
@@ -42,6 +52,13 @@ std::vector<Line> doc_lines() {
     if (fs::exists(e.path() / "README.md")) files.push_back(e.path() / "README.md");
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// The docs line by line; in code blocks a line ending in '\' is joined with the next (one
+/// command).
+std::vector<Line> doc_lines() {
+  const auto files = doc_files();
   std::vector<Line> out;
   for (const auto& f : files) {
     std::ifstream in(f);
@@ -224,6 +241,107 @@ TEST(Docs, EveryPathTheyNameExists) {
   EXPECT_TRUE(wrong.empty()) << wrong.size() << " paths the docs name do not exist:\n" << report;
   EXPECT_GT(checked, 100);
   std::printf("%d paths checked\n", checked);
+}
+
+/// A configuration a doc shows: the ```json block right under a `<!-- config: KIND -->` line.
+struct ShownConfig {
+  std::string where;  ///< file:line of the marker
+  std::string kind;
+  std::string text;
+};
+
+std::vector<ShownConfig> shown_configs() {
+  static const std::regex marker(R"(^<!-- config: ([a-z0-9-]+) -->$)");
+  std::vector<ShownConfig> out;
+  for (const auto& f : doc_files()) {
+    std::ifstream in(f);
+    std::string text;
+    int number = 0;
+    std::optional<ShownConfig> open;  // a marker seen, its block not yet closed
+    bool in_block = false;
+    while (std::getline(in, text)) {
+      ++number;
+      std::smatch m;
+      if (!in_block && std::regex_match(text, m, marker)) {
+        open = ShownConfig{fs::relative(f, kSource).string() + ":" + std::to_string(number),
+                           m[1].str(), ""};
+      } else if (open && !in_block && text.rfind("```json", 0) == 0) {
+        in_block = true;
+      } else if (open && in_block && text.rfind("```", 0) == 0) {
+        out.push_back(*open);
+        open.reset();
+        in_block = false;
+      } else if (open && in_block) {
+        open->text += text + "\n";
+      } else if (open && !text.empty()) {
+        ADD_FAILURE() << open->where << ": the config marker is not right above a ```json block";
+        open.reset();
+      }
+    }
+  }
+  return out;
+}
+
+/// Parses `shown` with its kind's parser; "" when it parses, else why not.
+std::string parse_problem(const ShownConfig& shown) {
+  // A block of members ("key": {...}) is shown as part of its object.
+  std::string text = shown.text;
+  if (text.find_first_not_of(" \n") != std::string::npos &&
+      text[text.find_first_not_of(" \n")] == '"')
+    text =
+        "{" + std::string(shown.kind == "rssi-xbee" ? "\"backend\": \"xbee\", " : "") + text + "}";
+  swarm::test::TempDir dir;
+  const auto file = dir.write("shown.json", text);
+  try {
+    const auto root = swarm::ConfigNode::load_file(file);
+    const std::string& k = shown.kind;
+    if (k == "vicon") {
+      swarm::devices::parse_vicon_config(root);
+    } else if (k == "xbee-rssi") {
+      swarm::devices::parse_rssi_config(root);
+    } else if (k == "sensor") {
+      swarm::sensor::parse_sensor_config(root.child("sensor"));
+    } else if (k == "obstacle-map") {
+      swarm::planning::load_obstacle_map(file);  // a map file: its top level's keys checked too
+    } else if (k == "scenario") {
+      // Its map_file is written relative to the example scenarios' folder.
+      swarm::planning::parse_scenario(root, kSource / "deploy/maps/examples");
+    } else if (k == "rssi-xbee") {  // the rssi service's xbee section, with backend "xbee"
+      swarm::rssi::parse_config(root);
+    } else {
+      return "unknown kind " + k + " (see shown_configs() in tests/docs/docs_test.cpp)";
+    }
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Docs, EveryConfigurationTheyShowParses) {
+  std::vector<std::string> wrong;
+  const auto shown = shown_configs();
+  for (const auto& c : shown) {
+    const auto problem = parse_problem(c);
+    if (!problem.empty()) wrong.push_back(c.where + " (" + c.kind + "): " + problem);
+  }
+  std::string report;
+  for (const auto& w : wrong) report += w + "\n";
+  EXPECT_TRUE(wrong.empty()) << wrong.size() << " configurations the docs show do not parse:\n"
+                             << report;
+  EXPECT_GE(shown.size(), 6u) << "fewer configurations marked than the docs show";
+  std::printf("%zu configurations parsed\n", shown.size());
+}
+
+// The check above can fail: in each configuration shown, the first key inside its first object
+// renamed is refused, naming the new name.
+TEST(Docs, ARenamedKeyInAShownConfigurationIsCaught) {
+  for (auto renamed : shown_configs()) {
+    const auto at = renamed.text.find('"', renamed.text.find('{'));
+    ASSERT_NE(at, std::string::npos) << renamed.where;
+    renamed.text.insert(at + 1, "renamed_");
+    EXPECT_NE(parse_problem(renamed).find("renamed_"), std::string::npos) << renamed.where << ":\n"
+                                                                          << renamed.text;
+  }
 }
 
 }  // namespace

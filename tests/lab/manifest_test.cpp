@@ -179,8 +179,8 @@ TEST(Manifest, LauncherRefusesAnUnknownHostWithOneLineAndExitTwo) {
   ManifestFiles f;
   const auto file = f.write(f.good());
   ChildProcess p({bin("swarm-launch"), "--manifest", file, "--host", "pc7", "--domain",
-                  std::to_string(swarm::test::test_domain())}, {},
-                 f.dir.file("launch"));
+                  std::to_string(swarm::test::test_domain())},
+                 {}, f.dir.file("launch"));
   EXPECT_EQ(p.wait(std::chrono::seconds(30)), 2);
   const auto err = p.err();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;

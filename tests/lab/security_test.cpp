@@ -171,8 +171,8 @@ void expect_refused(const TempDir& dir, const std::string& security, const std::
   launch["output_dir"] = dir.file("out");
   const auto launch_file = dir.write("launch.json", launch.dump(2));
   ChildProcess p({bin("swarm-launch"), launch_file, "--secure", security, "--domain",
-                  std::to_string(test_domain())}, {},
-                 dir.file("refused"));
+                  std::to_string(test_domain())},
+                 {}, dir.file("refused"));
   EXPECT_EQ(p.wait(std::chrono::seconds(60)), 2) << p.err();
   const auto err = p.err();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
@@ -218,7 +218,8 @@ TEST(LabSecurity, PermissionsOutsideTheGovernanceDomainsAreRefusedNamingTheFile)
   run_or_throw("openssl smime -sign -in " + security + "/permissions/rssi.xml -text -out " +
                security + "/permissions/rssi.p7s -signer " + security + "/ca/ca.pem -inkey " +
                security + "/ca/ca.key");
-  expect_refused(dir, security, "permissions/rssi.p7s", "do not hold domain 7");
+  expect_refused(dir, security, "permissions/rssi.p7s",
+                 "do not hold domain " + std::to_string(test_domain()));
 }
 
 TEST(LabSecurity, PermissionsSignedByAnotherCaAreRefusedNamingTheFile) {

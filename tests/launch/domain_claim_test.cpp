@@ -1,5 +1,5 @@
-// The launcher's own domain (libs/launch/include/swarm/launch/domain_claim.hpp) and unique run ids: two searches on
-// one host never share a bus, and never a run id.
+// The launcher's own domain (libs/launch/include/swarm/launch/domain_claim.hpp) and unique run ids:
+// two searches on one host never share a bus, and never a run id.
 #include "swarm/launch/domain_claim.hpp"
 
 #include <gtest/gtest.h>

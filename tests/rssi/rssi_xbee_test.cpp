@@ -15,8 +15,8 @@
 #include <mutex>
 #include <thread>
 
-#include "swarm/core/error.hpp"
 #include "support/test_domain.hpp"
+#include "swarm/core/error.hpp"
 #include "swarm/dds/endpoints.hpp"
 #include "swarm/devices/xbee_emulators.hpp"
 #include "swarm/rssi/service.hpp"

@@ -196,6 +196,10 @@ std::vector<ConfigNode> ConfigNode::elements(std::string_view key) const {
 }
 
 void ConfigNode::reject_unknown_keys(std::initializer_list<std::string_view> known) const {
+  reject_unknown_keys(std::vector<std::string_view>(known));
+}
+
+void ConfigNode::reject_unknown_keys(const std::vector<std::string_view>& known) const {
   if (!node_->is_object()) {
     throw_input_error(doc_->source, path_.empty() ? "(top level)" : path_, "must be an object",
                       shown(*node_));

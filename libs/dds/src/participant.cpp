@@ -15,6 +15,7 @@
 #include <typeinfo>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/service_keys.hpp"
 #include "swarm/dds/fastdds_errors.hpp"
 #include "swarm/msg/types.hpp"
 
@@ -28,6 +29,10 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
+
+const std::string kDomainRange =
+    "must be a DDS domain id in [0, " + std::to_string(swarm::kMaxDomainId) + "]";
+
 std::string guid_text(const eprosima::fastrtps::rtps::GUID_t& guid) {
   std::ostringstream out;
   out << guid;
@@ -172,17 +177,16 @@ int domain_from_env(int fallback) {
   if (!env || !*env) return fallback;
   char* end = nullptr;
   const long v = std::strtol(env, &end, 10);
-  if (*end != '\0' || v < 0 || v > 232) {
-    throw_input_error("$SWARM_DOMAIN", "", "must be a DDS domain id in [0, 232]", env);
+  if (*end != '\0' || v < 0 || v > swarm::kMaxDomainId) {
+    throw_input_error("$SWARM_DOMAIN", "", kDomainRange, env);
   }
   return static_cast<int>(v);
 }
 
 Participant::Participant(const ParticipantOptions& options)
     : domain_id_(options.domain_id), listener_(std::make_unique<Listener>(*this)) {
-  if (options.domain_id < 0 || options.domain_id > 232) {
-    throw_input_error("domain", "", "must be a DDS domain id in [0, 232]",
-                      std::to_string(options.domain_id));
+  if (options.domain_id < 0 || options.domain_id > swarm::kMaxDomainId) {
+    throw_input_error("domain", "", kDomainRange, std::to_string(options.domain_id));
   }
   // TypeObjects before any type is registered: discovery announces them (generated constructors
   // no longer register them; see idl/strip_constructor_registration.cmake).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "swarm/core/service_keys.hpp"
 #include "swarm/gateway/backend.hpp"
 
 namespace swarm::gateway {
@@ -95,10 +96,9 @@ GatewayConfig default_config() {
 }
 
 GatewayConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "domain", "run_id", "world", "stale_pose_ms",
-                            "require_poses", "ground_truth_rate_hz", "status_rate_hz",
-                            "clock_master", "sim", "xbee", "sim_pose_rate_hz",
-                            "walk_reading_timeout_s"});
+  swarm::reject_unknown_service_keys(
+      root, {"backend", "stale_pose_ms", "require_poses", "ground_truth_rate_hz", "status_rate_hz",
+             "clock_master", "sim", "xbee", "sim_pose_rate_hz", "walk_reading_timeout_s"});
   GatewayConfig c;
   const auto base = std::filesystem::path(root.source()).parent_path();
   c.world = swarm::world::world_of(root, base);
@@ -106,8 +106,9 @@ GatewayConfig parse_config(const swarm::ConfigNode& root) {
   bool known = false;
   for (const auto& b : known_backends()) known = known || b == c.backend;
   if (!known) root.fail("backend", "unknown backend (known: sim, xbee)");
-  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
-  c.run_id = root.string("run_id", std::string());
+  const auto service = swarm::parse_service_keys(root);
+  c.domain = service.domain;
+  c.run_id = service.run_id;
   c.stale_pose_ms = root.number("stale_pose_ms", 300.0, 10.0, 60000.0);
   c.require_poses = root.boolean("require_poses", true);
   c.ground_truth_rate_hz = root.number("ground_truth_rate_hz", 100.0, 0.1, 1000.0);

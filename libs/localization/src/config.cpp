@@ -7,6 +7,7 @@
 #include <set>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/service_keys.hpp"
 #include "swarm/world/world.hpp"
 
 namespace swarm::localization {
@@ -127,8 +128,8 @@ LocalizationConfig default_config() {
 }
 
 LocalizationConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys(
-      {"backend", "rate_hz", "domain", "run_id", "sim", "vicon", "world", "untracked_robots"});
+  swarm::reject_unknown_service_keys(root,
+                                     {"backend", "rate_hz", "sim", "vicon", "untracked_robots"});
   LocalizationConfig c = default_config();
   std::optional<swarm::world::World> world;
   if (root.has("world")) {
@@ -150,8 +151,9 @@ LocalizationConfig parse_config(const swarm::ConfigNode& root) {
   if (!known) root.fail("backend", "unknown backend (known: " + backend_list() + ")");
   c.backend = backend;
   c.rate_hz = root.number("rate_hz", 100.0, 0.1, 1000.0);
-  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
-  c.run_id = root.string("run_id", std::string());
+  const auto service = swarm::parse_service_keys(root);
+  c.domain = service.domain;
+  c.run_id = service.run_id;
   if (root.has("sim")) {
     const auto world_robots = c.sim.robots;
     const auto world_arena = c.sim.arena;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "swarm/core/service_keys.hpp"
 #include "swarm/pso/params_config.hpp"
 #include "swarm/pso/random.hpp"
 
@@ -55,9 +56,9 @@ OptimizerConfig default_config() {
 }
 
 OptimizerConfig parse_config(const swarm::ConfigNode& root) {
-  root.reject_unknown_keys({"pso", "barrier_timeout_s", "robot_speed_mm_s", "plan_time_factor",
-                            "run_index", "exit_when_done", "state_file", "world", "run_id",
-                            "domain"});
+  swarm::reject_unknown_service_keys(
+      root, {"pso", "barrier_timeout_s", "robot_speed_mm_s", "plan_time_factor", "run_index",
+             "exit_when_done", "state_file"});
   OptimizerConfig c;
   const auto base = std::filesystem::path(root.source()).parent_path();
   c.world = world::world_of(root, base);
@@ -77,8 +78,9 @@ OptimizerConfig parse_config(const swarm::ConfigNode& root) {
   if (!c.state_file.empty() && std::filesystem::path(c.state_file).is_relative()) {
     c.state_file = (base / c.state_file).lexically_normal().string();
   }
-  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
-  c.run_id = root.string("run_id", std::string());
+  const auto service = swarm::parse_service_keys(root);
+  c.domain = service.domain;
+  c.run_id = service.run_id;
   return c;
 }
 

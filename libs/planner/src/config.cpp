@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/service_keys.hpp"
 #include "swarm/planning/options_config.hpp"
 
 namespace swarm::planner {
@@ -15,11 +16,11 @@ PlannerConfig default_config() {
 }
 
 PlannerConfig parse_config(const ConfigNode& root) {
-  root.reject_unknown_keys(
-      {"strategy", "collision_avoidance", "point_clearance_mm", "repulsion_scale",
-       "arrangement_slack_mm", "arrangement_gap_mm", "arrangement_max_sweeps",
-       "strategy1_max_tries", "boundary_sample_spacing_mm", "boundary_max_samples", "pose_wait_ms",
-       "start_overlap_tolerance_mm", "moves", "seed", "world", "run_id", "domain"});
+  swarm::reject_unknown_service_keys(
+      root, {"strategy", "collision_avoidance", "point_clearance_mm", "repulsion_scale",
+             "arrangement_slack_mm", "arrangement_gap_mm", "arrangement_max_sweeps",
+             "strategy1_max_tries", "boundary_sample_spacing_mm", "boundary_max_samples",
+             "pose_wait_ms", "start_overlap_tolerance_mm", "moves", "seed"});
   PlannerConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   // The numbers' ranges are the planning library's own (swarm/planning/options_config.hpp).
@@ -36,8 +37,9 @@ PlannerConfig parse_config(const ConfigNode& root) {
                 ? planning::SlotRule::kParallel
                 : planning::SlotRule::kOnePerTurn;
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
-  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
-  c.run_id = root.string("run_id", std::string());
+  const auto service = swarm::parse_service_keys(root);
+  c.domain = service.domain;
+  c.run_id = service.run_id;
   return c;
 }
 

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "swarm/core/service_keys.hpp"
+
 namespace swarm::rssi {
 
 const std::vector<std::string>& known_backends() {
@@ -83,8 +85,8 @@ sensor::SensorConfig parse_sensor(const ConfigNode& root) {
 }  // namespace
 
 RssiServiceConfig parse_config(const ConfigNode& root) {
-  root.reject_unknown_keys({"backend", "sensor", "noise_db", "samples", "quantize_dbm", "seed",
-                            "xbee", "world", "run_id", "domain"});
+  swarm::reject_unknown_service_keys(
+      root, {"backend", "sensor", "noise_db", "samples", "quantize_dbm", "seed", "xbee"});
   RssiServiceConfig c;
   c.world = world::world_of(root, std::filesystem::path(root.source()).parent_path());
   c.backend = root.string("backend", std::string("sim"));
@@ -95,8 +97,9 @@ RssiServiceConfig parse_config(const ConfigNode& root) {
   c.sensor_model =
       std::make_shared<const sensor::SensorModel>(c.sensor, *c.world.field, root.source());
   c.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 0, INT64_MAX));
-  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
-  c.run_id = root.string("run_id", std::string());
+  const auto service = swarm::parse_service_keys(root);
+  c.domain = service.domain;
+  c.run_id = service.run_id;
   if (c.backend == "xbee") {
     if (!root.has("xbee")) root.fail("xbee", "required with backend xbee (serial.device at least)");
     c.xbee = parse_xbee(root.child("xbee"), c.world);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "swarm/core/error.hpp"
+#include "swarm/core/service_keys.hpp"
 #include "swarm/dds/participant.hpp"
 #include "swarm/service/launcher_watch.hpp"
 
@@ -28,7 +29,7 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
   app.add_option("--domain", options.domain,
                  "DDS domain id (default: $SWARM_DOMAIN, else the configuration's, else 0)")
       ->option_text("ID")
-      ->check(CLI::Range(0, 232));
+      ->check(CLI::Range(0, swarm::kMaxDomainId));
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
       ->capture_default_str();
   app.add_option("--dds-profiles", options.dds_profiles,

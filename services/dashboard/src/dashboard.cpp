@@ -1,17 +1,70 @@
 #include "swarm/dashboard/dashboard.hpp"
 
-#include "swarm/core/shutdown.hpp"
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <iostream>
+#include <mutex>
+#include <vector>
+
+#include "swarm/core/log_throttle.hpp"
+#include "swarm/dashboard/bus.hpp"
 #include "swarm/dashboard/decode.hpp"
 #include "swarm/dashboard/page_protocol.hpp"
+#include "swarm/dashboard/protocols.hpp"
+#include "swarm/dashboard/run_model.hpp"
+#include "swarm/dashboard/server.hpp"
 #include "swarm/dashboard/world_view.hpp"
+#include "swarm/dds/endpoints.hpp"
 #include "swarm/service/health.hpp"
+#include "swarm/service/stop_signal.hpp"
 
 namespace swarm::dashboard {
 namespace topics = swarm::dds::topics;
 
-Dashboard::Dashboard(DashboardConfig config, const swarm::service::CommonOptions& common,
-                     std::shared_ptr<spdlog::logger> log)
-    : config_(std::move(config)), log_(std::move(log)), model_(config_.model) {
+struct DashboardService::Impl {
+  Impl(const DashboardConfig& config, const swarm::service::CommonOptions& common);
+  ~Impl();
+  void run();
+  std::string url() const { return server_->url(); }
+
+  void handle(BusRecord& record, BusBatch& forward);
+  void publish_frame();
+  std::vector<Outgoing> greeting();
+  nlohmann::json stats() const;
+  /// A page's replay command, onto rt/swarm/replay/command (the writer is made on the first one:
+  /// a dashboard nobody steers a replay from writes nothing).
+  void send_replay_command(const ReplayRequest& request);
+
+  DashboardConfig config_;
+  std::shared_ptr<spdlog::logger> log_ = spdlog::default_logger();
+  swarm::service::StopSignal stop_;
+  mutable std::mutex model_mutex_;
+  RunModel model_;
+  std::uint64_t world_sent_ = 0;
+  std::uint64_t decoded_ = 0, undecodable_ = 0;
+  nlohmann::json bus_drops_ = nlohmann::json::array();  // Bus::drops(), once a second
+  bool bus_drops_fresh_ = false;                        // not yet in a frame
+  swarm::LogThrottle problems_;                         // one kind per topic
+  std::unique_ptr<Server> server_;
+  std::unique_ptr<swarm::dds::Participant> participant_;
+  std::unique_ptr<Bus> bus_;
+  std::mutex replay_mutex_;
+  std::unique_ptr<swarm::dds::Writer<swarm::msg::ReplayCommand>> replay_writer_;
+  std::atomic<std::uint64_t> replay_commands_{0};
+};
+
+DashboardService::DashboardService(const DashboardConfig& config,
+                                   const swarm::service::CommonOptions& common)
+    : impl_(std::make_unique<Impl>(config, common)) {}
+DashboardService::~DashboardService() = default;
+void DashboardService::run() { impl_->run(); }
+void DashboardService::stop() { impl_->stop_.request(); }
+std::string DashboardService::url() const { return impl_->url(); }
+
+DashboardService::Impl::Impl(const DashboardConfig& config,
+                             const swarm::service::CommonOptions& common)
+    : config_(config), stop_(common.duration_s), model_(config_.model) {
   if (!common.run_id.empty()) model_.follow_only(common.run_id);
   server_ = std::make_unique<Server>(
       config_.server,
@@ -23,13 +76,13 @@ Dashboard::Dashboard(DashboardConfig config, const swarm::service::CommonOptions
   bus_ = std::make_unique<Bus>(*participant_, config_.max_pending_samples);
 }
 
-Dashboard::~Dashboard() {
+DashboardService::Impl::~Impl() {
   bus_.reset();  // no more samples, then no more clients
   server_.reset();
   replay_writer_.reset();
 }
 
-void Dashboard::send_replay_command(const ReplayRequest& request) {
+void DashboardService::Impl::send_replay_command(const ReplayRequest& request) {
   std::lock_guard<std::mutex> lock(replay_mutex_);
   if (!replay_writer_) {
     replay_writer_ = std::make_unique<swarm::dds::Writer<swarm::msg::ReplayCommand>>(
@@ -51,7 +104,7 @@ void Dashboard::send_replay_command(const ReplayRequest& request) {
              request.second, c.header().run_id().to_string());
 }
 
-std::vector<Outgoing> Dashboard::greeting() {
+std::vector<Outgoing> DashboardService::Impl::greeting() {
   nlohmann::json world, snapshot;
   {
     std::lock_guard<std::mutex> lock(model_mutex_);
@@ -69,7 +122,7 @@ std::uint64_t bus_lost(const nlohmann::json& topics) {
 }
 }  // namespace
 
-nlohmann::json Dashboard::stats() const {
+nlohmann::json DashboardService::Impl::stats() const {
   std::lock_guard<std::mutex> lock(model_mutex_);
   return {{"bus_received", bus_ ? bus_->received() : 0},
           {"bus_dropped", bus_ ? bus_->dropped() : 0},
@@ -82,7 +135,7 @@ nlohmann::json Dashboard::stats() const {
           {"run_id", model_.run_id()}};
 }
 
-void Dashboard::handle(BusRecord& r, BusBatch& forward) {
+void DashboardService::Impl::handle(BusRecord& r, BusBatch& forward) {
   if (server_->forwarding()) {
     auto s = std::make_shared<BusSample>();
     s->channel_id = static_cast<std::uint32_t>(r.topic_index + 1);
@@ -152,7 +205,7 @@ void Dashboard::handle(BusRecord& r, BusBatch& forward) {
   }
 }
 
-void Dashboard::publish_frame() {
+void DashboardService::Impl::publish_frame() {
   const auto now = swarm::service::wall_ns();
   std::string frame;
   bool new_world = false;
@@ -174,8 +227,9 @@ void Dashboard::publish_frame() {
   server_->broadcast(std::make_shared<const std::string>(std::move(frame)));
 }
 
-void Dashboard::run(std::optional<double> duration_s) {
+void DashboardService::Impl::run() {
   server_->start();
+  std::cout << "swarm-dashboard: " << url() << std::endl;
   // The token goes to stdout only (the URL to open), never into the log file.
   const auto address = url().substr(0, url().find('?'));
   log_->info(
@@ -185,11 +239,10 @@ void Dashboard::run(std::optional<double> duration_s) {
       foxglove_enabled() ? "Foxglove WebSocket too; " : "");
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(1.0 / config_.frame_rate_hz));
-  swarm::Deadline deadline(duration_s);
   std::vector<BusRecord> batch;
   auto next = std::chrono::steady_clock::now() + period;
   auto drops_due = std::chrono::steady_clock::now();
-  while (!swarm::Shutdown::requested() && !deadline.expired()) {
+  while (!stop_.requested()) {
     if (std::chrono::steady_clock::now() >= drops_due) {
       auto drops = bus_->drops();  // the readers belong to this thread
       std::lock_guard<std::mutex> lock(model_mutex_);

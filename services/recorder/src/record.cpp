@@ -11,17 +11,18 @@
 #include <string_view>
 #include <thread>
 
-#include "mcap_sink.hpp"
 #include "sample_queue.hpp"
 #include "swarm/core/log_throttle.hpp"
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/idl_schema.hpp"
 #include "swarm/dds/raw_reader.hpp"
-#include "swarm/recorder/recorder.hpp"
+#include "swarm/recorder/mcap_sink.hpp"
+#include "swarm/recorder/recorder_service.hpp"
 #include "swarm/recording/floor_map_row.hpp"
 #include "swarm/recording/recording.hpp"
 #include "swarm/service/health.hpp"
 #include "swarm/service/launcher_watch.hpp"
+#include "swarm/service/service_context.hpp"
 
 namespace swarm::recorder {
 namespace {
@@ -201,62 +202,70 @@ bool wanted(const RecorderConfig& config, const swarm::dds::TopicSpec& spec) {
   return false;
 }
 
+const RecorderConfig& checked(const RecorderConfig& config) {
+  check_format(config.format, "format");
+  return config;
+}
+
+/// The run id the recorder stamps: --run-id, the configuration's, else one of its own.
+std::string recorder_run_id(const RecorderConfig& config,
+                            const swarm::service::CommonOptions& options) {
+  std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
+  return run_id.empty() ? swarm::service::make_run_id("rec") : run_id;
+}
+
+std::string describe(const OutputFiles& files) {
+  if (files.sqlite.empty()) return files.mcap.string();
+  if (files.mcap.empty()) return files.sqlite.string();
+  return files.sqlite.string() + " and " + files.mcap.string();
+}
+
 }  // namespace
 
-RecordSummary record(const RecorderConfig& config, const swarm::service::CommonOptions& options) {
-  auto log = spdlog::default_logger();
-  check_format(config.format, "format");
-  std::string run_id = swarm::service::resolve_run_id(options, config.run_id);
-  if (run_id.empty()) run_id = swarm::service::make_run_id("rec");
-  const auto files = output_files(config, run_id);
-
-  auto po = swarm::service::participant_options(options, config.domain, "swarm-recorder");
-  swarm::dds::Participant participant(po);
-
-  // The files are created only once DDS is up, so a bad start leaves nothing behind.
-  std::optional<Recording> sqlite;
-  if (!files.sqlite.empty()) sqlite.emplace(files.sqlite, Recording::Mode::kCreate);
-  std::unique_ptr<McapSink> mcap;
-  if (!files.mcap.empty()) mcap = std::make_unique<McapSink>(files.mcap);
-  BatchWriter writer(sqlite ? &*sqlite : nullptr, mcap.get(), log);
-  RunRow run;
-  run.run_id = run_id;
-  run.started_ns = swarm::service::wall_ns();
-  run.software_version = swarm::service::software_version();
-  run.git_commit = swarm::service::git_revision();
-  writer.note_run(run);
-
-  SampleQueue queue(static_cast<std::size_t>(config.queue_mb) << 20);
-  ClockThinner clock(config.clock_hz);
-  std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;
-  std::vector<const swarm::dds::TopicSpec*> reader_topics;
-  for (const auto& spec : swarm::dds::all_topics()) {
-    if (!wanted(config, spec)) continue;
-    reader_topics.push_back(&spec);
-    writer.add_topic(spec);
-    const bool is_clock = same_topic(spec, swarm::dds::topics::kClock);
-    readers.push_back(std::make_unique<swarm::dds::RawReader>(
-        participant, spec, [&queue, &clock, is_clock](swarm::dds::RawSample&& s) {
-          if (is_clock && !clock.keep(s.receive_stamp_ns)) return;
-          queue.push(std::move(s));
-        }));
+struct RecorderService::Impl {
+  Impl(const RecorderConfig& c, const swarm::service::CommonOptions& options)
+      : config(checked(c)),
+        // The service's participant carries its health. The readers take one of their own: the
+        // recorder reads rt/swarm/health raw, and one participant holds one type support a topic.
+        context(options, config.domain, recorder_run_id(config, options), std::nullopt, "recorder",
+                ""),
+        files(output_files(config, context.run_id)),
+        where(describe(files)),
+        readers_participant([&] {
+          auto po = context.participant_options;
+          po.name = "swarm-recorder-readers";
+          return po;
+        }()),
+        queue(static_cast<std::size_t>(config.queue_mb) << 20),
+        clock(config.clock_hz) {
+    // The files are created only once DDS is up, so a bad start leaves nothing behind.
+    if (!files.sqlite.empty()) sqlite.emplace(files.sqlite, Recording::Mode::kCreate);
+    if (!files.mcap.empty()) mcap = std::make_unique<McapSink>(files.mcap);
+    writer = std::make_unique<BatchWriter>(sqlite ? &*sqlite : nullptr, mcap.get(), log);
+    run.run_id = context.run_id;
+    run.started_ns = swarm::service::wall_ns();
+    run.software_version = swarm::service::software_version();
+    run.git_commit = swarm::service::git_revision();
+    writer->note_run(run);
+    for (const auto& spec : swarm::dds::all_topics()) {
+      if (!wanted(config, spec)) continue;
+      reader_topics.push_back(&spec);
+      writer->add_topic(spec);
+      const bool is_clock = same_topic(spec, swarm::dds::topics::kClock);
+      readers.push_back(std::make_unique<swarm::dds::RawReader>(
+          readers_participant, spec, [this, is_clock](swarm::dds::RawSample&& s) {
+            if (is_clock && !clock.keep(s.receive_stamp_ns)) return;
+            queue.push(std::move(s));
+          }));
+    }
+    log->info("recording {} topic(s) on domain {} into {}", readers.size(),
+              context.participant_options.domain_id, where);
+    context.health.set(swarm::service::HealthLevel::kOk, "recording to " + where);
   }
-  // The recorder reads rt/swarm/health raw; its own health goes out through a participant of its
-  // own, since one participant holds one type support per topic.
-  po.name = "swarm-recorder-health";
-  swarm::dds::Participant health_participant(po);
-  swarm::service::HealthReporter health(health_participant, "recorder", "", run_id);
-  const std::string where = files.sqlite.empty() ? files.mcap.string()
-                            : files.mcap.empty()
-                                ? files.sqlite.string()
-                                : files.sqlite.string() + " and " + files.mcap.string();
-  log->info("recording {} topic(s) on domain {} into {}", readers.size(), po.domain_id, where);
-  health.set(swarm::service::HealthLevel::kOk, "recording to " + where);
 
-  // Samples lost before they reached the queue, per topic and writer: into the recording once a
-  // second (and at the end), into health whenever there are any.
-  std::map<std::string, std::uint64_t> lost;
-  auto note_drops = [&] {
+  /// Samples lost before they reached the queue, per topic and writer: into the recording, and
+  /// into health whenever there are any.
+  void note_drops() {
     std::vector<swarm::recording::DropRow> rows;
     std::uint64_t total = 0;
     std::string worst;
@@ -270,66 +279,99 @@ RecordSummary record(const RecorderConfig& config, const swarm::service::CommonO
         rows.push_back({topic, w.guid, w.received, w.lost, counts.sample_lost_status()});
       }
     }
-    if (sqlite) sqlite->upsert_drops(run_id, rows, swarm::service::wall_ns());
+    if (sqlite) sqlite->upsert_drops(context.run_id, rows, swarm::service::wall_ns());
     if (total > 0) {
-      health.set(swarm::service::HealthLevel::kWarn,
-                 std::to_string(total) + " sample(s) lost on the bus, most on " + worst + " (" +
-                     std::to_string(lost[worst]) + ")");
+      context.health.set(swarm::service::HealthLevel::kWarn,
+                         std::to_string(total) + " sample(s) lost on the bus, most on " + worst +
+                             " (" + std::to_string(lost[worst]) + ")");
     }
-  };
-  auto last_drops = std::chrono::steady_clock::now();
-  auto drain = [&] {
+  }
+
+  /// Writes what the queue holds (one transaction); the drops once a second.
+  void drain() {
     auto batch = queue.take();
-    health.count_in(writer.write(batch));
+    context.health.count_in(writer->write(batch));
     if (std::chrono::steady_clock::now() - last_drops >= std::chrono::seconds(1)) {
       note_drops();
       last_drops = std::chrono::steady_clock::now();
     }
     if (queue.dropped() > 0) {
-      health.set(swarm::service::HealthLevel::kWarn,
-                 std::to_string(queue.dropped()) + " sample(s) dropped: queue full");
+      context.health.set(swarm::service::HealthLevel::kWarn,
+                         std::to_string(queue.dropped()) + " sample(s) dropped: queue full");
     }
-  };
-  swarm::Deadline deadline(options.duration_s);
-  const auto batch = std::chrono::milliseconds(config.batch_ms);
-  while (!swarm::Shutdown::requested() && !deadline.expired()) {
-    swarm::Shutdown::wait_for(deadline.remaining(batch));  // one transaction per batch period
+  }
+
+  /// After the loop: the last samples, the run's end, the files closed.
+  RecordSummary finish() {
+    note_drops();
+    readers.clear();  // no more samples after this point
     drain();
+    run.ended_ns = swarm::service::wall_ns();
+    if (sqlite) sqlite->end_run(context.run_id, *run.ended_ns);
+    if (mcap) {
+      mcap->note_run(run);
+      mcap->close();
+    }
+    RecordSummary summary{
+        files.sqlite,    files.mcap, writer->counts(), queue.dropped(), writer->undecodable(),
+        clock.skipped(), lost};
+    std::uint64_t lost_total = 0;
+    for (const auto& [topic, n] : lost) lost_total += n;
+    std::int64_t total = 0;
+    for (const auto& [topic, n] : summary.counts) total += n;
+    log->info(
+        "stopped: {} message(s) into {}; {} lost on the bus, {} dropped (queue full), {} "
+        "undecodable, {} clock tick(s) left out (clock_hz {}); queue peak {} KiB",
+        total, where, lost_total, summary.dropped, summary.undecodable, summary.clock_skipped,
+        config.clock_hz, queue.peak_bytes() / 1024);
+    return summary;
+  }
+
+  const RecorderConfig config;
+  std::shared_ptr<spdlog::logger> log = spdlog::default_logger();
+  swarm::service::ServiceContext context;
+  const OutputFiles files;
+  const std::string where;
+  swarm::dds::Participant readers_participant;
+  std::optional<Recording> sqlite;
+  std::unique_ptr<McapSink> mcap;
+  std::unique_ptr<BatchWriter> writer;
+  RunRow run;
+  SampleQueue queue;
+  ClockThinner clock;
+  std::map<std::string, std::uint64_t> lost;
+  std::chrono::steady_clock::time_point last_drops = std::chrono::steady_clock::now();
+  std::vector<const swarm::dds::TopicSpec*> reader_topics;
+  std::vector<std::unique_ptr<swarm::dds::RawReader>> readers;  // last: gone first
+};
+
+RecorderService::RecorderService(const RecorderConfig& config,
+                                 const swarm::service::CommonOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+
+RecorderService::~RecorderService() = default;
+
+void RecorderService::stop() { impl_->context.stop.request(); }
+
+RecordSummary RecorderService::run() {
+  auto& stop = impl_->context.stop;
+  const auto batch = std::chrono::milliseconds(impl_->config.batch_ms);
+  while (!stop.requested()) {
+    swarm::Shutdown::wait_for(stop.remaining(batch));  // one transaction per batch period
+    impl_->drain();
   }
   if (swarm::service::launcher_gone()) {
     // Every service got its SIGTERM at once: the others' last messages (the gateway's halted
     // robots) are still on their way. The launcher's ordered stop would have waited for them.
-    log->warn("the launcher is gone: recording {} ms more before closing",
-              kLauncherGoneLinger.count());
+    impl_->log->warn("the launcher is gone: recording {} ms more before closing",
+                     kLauncherGoneLinger.count());
     const auto until = std::chrono::steady_clock::now() + kLauncherGoneLinger;
     while (std::chrono::steady_clock::now() < until) {
       std::this_thread::sleep_for(std::min(batch, kLauncherGoneLinger));
-      drain();
+      impl_->drain();
     }
   }
-  note_drops();
-  readers.clear();  // no more samples after this point
-  drain();
-  run.ended_ns = swarm::service::wall_ns();
-  if (sqlite) sqlite->end_run(run_id, *run.ended_ns);
-  if (mcap) {
-    mcap->note_run(run);
-    mcap->close();
-  }
-
-  RecordSummary summary{
-      files.sqlite,    files.mcap, writer.counts(), queue.dropped(), writer.undecodable(),
-      clock.skipped(), lost};
-  std::uint64_t lost_total = 0;
-  for (const auto& [topic, n] : lost) lost_total += n;
-  std::int64_t total = 0;
-  for (const auto& [topic, n] : summary.counts) total += n;
-  log->info(
-      "stopped: {} message(s) into {}; {} lost on the bus, {} dropped (queue full), {} "
-      "undecodable, {} clock tick(s) left out (clock_hz {}); queue peak {} KiB",
-      total, where, lost_total, summary.dropped, summary.undecodable, summary.clock_skipped,
-      config.clock_hz, queue.peak_bytes() / 1024);
-  return summary;
+  return impl_->finish();
 }
 
 }  // namespace swarm::recorder

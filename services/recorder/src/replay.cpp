@@ -1,6 +1,8 @@
 // swarm-recorder replay: a recording back onto its topics, paced by libs/recording's Player and
 // steered from the terminal it runs in (keys) and over DDS (rt/swarm/replay/command, what the
 // dashboard's replay bar sends); where it is goes out on rt/swarm/replay/status.
+#include "swarm/recorder/replay.hpp"
+
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
@@ -17,12 +19,11 @@
 #include "swarm/core/shutdown.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/endpoints.hpp"
-#include "swarm/recorder/recorder.hpp"
+#include "swarm/recorder/terminal_keys.hpp"
+#include "swarm/recorder/topic_names.hpp"
 #include "swarm/recording/player.hpp"
 #include "swarm/recording/recording.hpp"
 #include "swarm/service/health.hpp"
-#include "terminal_keys.hpp"
-#include "topic_names.hpp"
 
 namespace swarm::recorder {
 namespace {

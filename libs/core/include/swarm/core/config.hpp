@@ -43,6 +43,7 @@ class ConfigNode {
 
   /// Keys present in this object that are not in `known` are an error (typos must not pass).
   void reject_unknown_keys(std::initializer_list<std::string_view> known) const;
+  void reject_unknown_keys(const std::vector<std::string_view>& known) const;
 
   /// Throws InputError about `key` of this node.
   [[noreturn]] void fail(std::string_view key, std::string_view problem) const;

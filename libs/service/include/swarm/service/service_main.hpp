@@ -8,6 +8,9 @@
 // configuration (bad input: one line, exit 2), starts logging (Fast DDS's log forwarded into
 // ours), installs the signal handlers, constructs the Service and runs it to its end.
 //
+// A program with options or subcommands of its own builds its CLI::App itself and calls
+// run_service() from guarded_main (swarm-recorder, swarm-dashboard).
+//
 // A Service is a class with
 //   Service(const Config&, const CommonOptions&);  // takes its DDS endpoints; throws on bad setup
 //   Summary run();                                 // until its job is done or stop()
@@ -20,18 +23,35 @@
 
 namespace swarm::service {
 
-template <typename Config>
+template <typename C>
 struct ServiceProgram {
-  std::string name;         ///< "swarm-rssi": the error lines' prefix
-  std::string logger;       ///< "rssi": the log lines' name
+  using Config = C;    // (named so that run_service's `adjust` does not take part in deduction)
+  std::string name;    ///< "swarm-rssi": the error lines' prefix
+  std::string logger;  ///< "rssi": the log lines' name
   std::string description;  ///< the --help text
-  std::function<Config()> default_config;
-  std::function<Config(const swarm::ConfigNode&)> parse_config;
+  std::function<C()> default_config;
+  std::function<C(const swarm::ConfigNode&)> parse_config;
 };
 
 /// Makes the logger `name` the default, forwards Fast DDS's log into it and installs the
 /// SIGINT/SIGTERM handlers: what every service does once its command line is read.
 void start_service_logging(const std::string& name, const std::string& level);
+
+/// What service_main does once the command line is read, for a program whose command line holds
+/// more than the common options (the recorder's subcommands, the dashboard's --bind): reads the
+/// configuration (its defaults without --config), lays `adjust` over it (the program's own
+/// options), starts logging, constructs the Service and runs it. Returns what run() returns.
+template <typename Service, typename Config>
+auto run_service(const ServiceProgram<Config>& program, const CommonOptions& options,
+                 const std::function<void(typename ServiceProgram<Config>::Config&)>& adjust = {}) {
+  Config config = options.config_file.empty()
+                      ? program.default_config()
+                      : program.parse_config(swarm::ConfigNode::load_file(options.config_file));
+  if (adjust) adjust(config);
+  start_service_logging(program.logger, options.log_level);
+  Service service(config, options);
+  return service.run();
+}
 
 template <typename Config, typename Service>
 int service_main(int argc, char** argv, const ServiceProgram<Config>& program) {
@@ -40,13 +60,7 @@ int service_main(int argc, char** argv, const ServiceProgram<Config>& program) {
   add_common_options(app, options);
   return guarded_main(program.name, app, [&] {
     app.parse(argc, argv);
-    const Config config =
-        options.config_file.empty()
-            ? program.default_config()
-            : program.parse_config(swarm::ConfigNode::load_file(options.config_file));
-    start_service_logging(program.logger, options.log_level);
-    Service service(config, options);
-    service.run();
+    run_service<Service>(program, options);
     return 0;
   });
 }

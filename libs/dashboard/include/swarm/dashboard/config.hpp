@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/core/config.hpp"
 #include "swarm/dashboard/run_model.hpp"
 #include "swarm/dashboard/server.hpp"
 
@@ -27,8 +28,11 @@ struct DashboardOverrides {
   std::optional<std::string> token;
 };
 
-/// Defaults when `file` is empty. InputError naming file, field and value on a bad one. A bind
-/// beyond loopback without --token gets a generated token (printed in the dashboard's URL).
-DashboardConfig load_dashboard_config(const std::string& file, const DashboardOverrides& overrides);
+/// The file's settings; InputError naming file, field and value on a bad one.
+DashboardConfig parse_dashboard_config(const swarm::ConfigNode& root);
+DashboardConfig default_dashboard_config();
+/// The command line's values over the file's. A bind beyond loopback without --token gets a
+/// generated token (printed in the dashboard's URL), so this is applied with or without overrides.
+void apply_overrides(DashboardConfig& config, const DashboardOverrides& overrides);
 
 }  // namespace swarm::dashboard

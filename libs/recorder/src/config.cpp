@@ -1,13 +1,15 @@
+#include "swarm/recorder/config.hpp"
+
 #include "swarm/core/error.hpp"
+#include "swarm/core/service_keys.hpp"
 #include "swarm/dds/topics.hpp"
-#include "swarm/recorder/recorder.hpp"
 
 namespace swarm::recorder {
 
 RecorderConfig parse_config(const swarm::ConfigNode& root) {
   // "world" is accepted (the launcher gives every service the run's world) and not needed here.
-  root.reject_unknown_keys({"output", "format", "topics", "batch_ms", "clock_hz", "queue_mb",
-                            "domain", "run_id", "world"});
+  swarm::reject_unknown_service_keys(
+      root, {"output", "format", "topics", "batch_ms", "clock_hz", "queue_mb"});
   RecorderConfig c;
   c.output = root.string("output", std::string());
   c.format = root.string("format", std::string("sqlite"));
@@ -17,8 +19,9 @@ RecorderConfig parse_config(const swarm::ConfigNode& root) {
   c.clock_hz = root.number("clock_hz", 1.0, 0.0, 1e6);
   c.queue_mb = static_cast<int>(root.integer("queue_mb", 256, 1, 65536));
   c.batch_ms = static_cast<int>(root.integer("batch_ms", 50, 1, 10000));
-  c.domain = static_cast<int>(root.integer("domain", 0, 0, 232));
-  c.run_id = root.string("run_id", std::string());
+  const auto service = swarm::parse_service_keys(root);
+  c.domain = service.domain;
+  c.run_id = service.run_id;
   if (root.has("topics")) {
     const auto list = root.child("topics");
     if (!list.is_array()) root.fail("topics", "must be an array of topic names");

@@ -1,8 +1,7 @@
 // Which WebSocket protocols the server speaks: the page's always, Foxglove's when this build has
 // libs/foxglove (SWARM_DASHBOARD_FOXGLOVE). Every topic of the table is one Foxglove channel
 // (swarm::foxglove::system_channels(): id = its index + 1, the bus's BusSample::channel_id).
-#include "swarm/dashboard/dashboard.hpp"
-#include "swarm/dashboard/page_protocol.hpp"
+#include "swarm/dashboard/protocols.hpp"
 
 #ifdef SWARM_DASHBOARD_FOXGLOVE
 #include "swarm/foxglove/session.hpp"

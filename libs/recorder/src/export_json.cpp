@@ -6,10 +6,10 @@
 #include "swarm/core/error.hpp"
 #include "swarm/dds/dynamic.hpp"
 #include "swarm/dds/raw_reader.hpp"
+#include "swarm/recorder/export.hpp"
 #include "swarm/recorder/export_survey.hpp"
-#include "swarm/recorder/recorder.hpp"
+#include "swarm/recorder/topic_names.hpp"
 #include "swarm/recording/recording.hpp"
-#include "topic_names.hpp"
 
 namespace swarm::recorder {
 namespace {

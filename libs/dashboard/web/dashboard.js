@@ -1,6 +1,6 @@
 // swarm-dashboard's page: one WebSocket (/ws), the server's messages applied to `view`, and a
 // render of the arena (canvas), the Gbest chart (SVG) and the tables (DOM) after each message.
-// Messages: world, snapshot, frame, drops (see services/dashboard/include/swarm/dashboard/page_protocol.hpp).
+// Messages: world, snapshot, frame, drops (see libs/dashboard/include/swarm/dashboard/page_protocol.hpp).
 "use strict";
 
 const STATE_COLOURS = {

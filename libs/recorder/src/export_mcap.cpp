@@ -3,10 +3,10 @@
 // schemas.
 #include <spdlog/spdlog.h>
 
-#include "mcap_sink.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/dds/topics.hpp"
-#include "swarm/recorder/recorder.hpp"
+#include "swarm/recorder/export.hpp"
+#include "swarm/recorder/mcap_sink.hpp"
 #include "swarm/recording/recording.hpp"
 
 namespace swarm::recorder {

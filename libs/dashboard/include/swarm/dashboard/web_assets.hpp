@@ -1,5 +1,5 @@
 #pragma once
-// The page's files (services/dashboard/web/), embedded into the binary at build time so the
+// The page's files (libs/dashboard/web/), embedded into the binary at build time so the
 // dashboard works offline and from any folder.
 #include <string_view>
 

@@ -6,11 +6,8 @@
 
 namespace swarm::dashboard {
 
-DashboardConfig load_dashboard_config(const std::string& file,
-                                      const DashboardOverrides& overrides) {
+DashboardConfig parse_dashboard_config(const ConfigNode& root) {
   DashboardConfig c;
-  const auto root = file.empty() ? ConfigNode::from_json(nlohmann::json::object(), "<defaults>")
-                                 : ConfigNode::load_file(file);
   root.reject_unknown_keys({"bind", "port", "allow_origins", "frame_rate_hz", "pose_rate_hz",
                             "client_queue", "foxglove_queue", "max_clients",
                             "max_client_message_bytes", "trail_points", "gbest_points",
@@ -36,7 +33,15 @@ DashboardConfig load_dashboard_config(const std::string& file,
   m.stale_pose_s = root.number("stale_pose_s", 1.0, 0.05, 60.0);
   m.stale_health_s = root.number("stale_health_s", 2.0, 0.1, 60.0);
   c.field_grid_cells = static_cast<std::size_t>(root.integer("field_grid_cells", 96, 8, 400));
+  return c;
+}
 
+DashboardConfig default_dashboard_config() {
+  return parse_dashboard_config(ConfigNode::from_json(nlohmann::json::object(), "<defaults>"));
+}
+
+void apply_overrides(DashboardConfig& c, const DashboardOverrides& overrides) {
+  auto& s = c.server;
   if (overrides.bind) s.bind = *overrides.bind;
   if (overrides.port) {
     if (*overrides.port < 0 || *overrides.port > 65535) {
@@ -52,7 +57,6 @@ DashboardConfig load_dashboard_config(const std::string& file,
     // Reachable from the network: nobody watches without the URL this process prints.
     s.token = generate_token();
   }
-  return c;
 }
 
 }  // namespace swarm::dashboard

@@ -1,4 +1,4 @@
-#include "terminal_keys.hpp"
+#include "swarm/recorder/terminal_keys.hpp"
 
 #include <poll.h>
 #include <unistd.h>

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <iosfwd>
 
-#include "swarm/recorder/recorder.hpp"
+#include "swarm/recorder/export.hpp"
 
 namespace swarm::recorder {
 

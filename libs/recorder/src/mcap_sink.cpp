@@ -1,4 +1,4 @@
-#include "mcap_sink.hpp"
+#include "swarm/recorder/mcap_sink.hpp"
 
 #include <algorithm>
 
