@@ -1,17 +1,24 @@
 #!/usr/bin/env bash
-# The tests of every library's pure code built with AddressSanitizer and UBSan (-DSWARM_SANITIZE=ON)
-# in a folder outside the source tree, and run: the algorithm cores (pso, field, sensor, map,
-# planning, codecs, experiment) and what the programs do without DDS (libs/optimizer, planner,
-# gateway, rssi, localization, launch, dashboard, fieldinfo, recorder). test.sh calls it after
-# the normal suite; any sanitizer report fails the run (UBSan does not recover, see CMakeLists.txt).
-# Usage: deploy/scripts/sanitize-cores.sh   (folder: $SWARM_SANITIZE_BUILD_DIR, else
+# Library tests built with AddressSanitizer and UBSan (-DSWARM_SANITIZE=ON) in a folder outside the
+# source tree, and run; any sanitizer report fails the run (UBSan does not recover, see
+# CMakeLists.txt). test.sh calls it after the normal suite with the DDS-free cores: the algorithms
+# (pso, field, sensor, map, planning, codecs, experiment) and the programs' logic that needs no
+# generated types or DDS (libs/gateway, fieldinfo). --all adds the tests of every other library's
+# pure code (optimizer, planner, rssi, localization, launch, dashboard, recorder); they link the
+# generated IDL types, Fast DDS or Beast, and the build takes about 18 minutes on 2 cores against
+# about 6 for the cores, too long for every CI run (measured: README.md's Tests section).
+# Usage: deploy/scripts/sanitize-cores.sh [--all]  (folder: $SWARM_SANITIZE_BUILD_DIR, else
 #        <tree>-asan-build beside the tree; jobs: $SWARM_JOBS, else all cores)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${SWARM_SANITIZE_BUILD_DIR:-$(dirname "$root")/$(basename "$root")-asan-build}
 cores=(test_pso test_field test_sensor test_map test_planning test_codecs test_experiment
-  test_optimizer test_planner test_gateway test_rssi test_localization test_launch
-  test_dashboard_core test_fieldinfo test_recorder)
+  test_gateway test_fieldinfo)
+if [[ "${1:-}" == "--all" ]]; then
+  shift
+  cores+=(test_optimizer test_planner test_rssi test_localization test_launch test_dashboard_core
+    test_recorder)
+fi
 start=$(date +%s)
 # Only what the cores' tests need: no benchmarks, no fuzzers.
 mkdir -p "$build"

@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
       "targets: < 1 ms at 12 robots, < 20 ms at 100, < 50 ms at 1000 (strategy 1, collision "
       "avoidance on)\n\n");
   for (StaticStrategy strategy :
-       {StaticStrategy::kRandomStep, StaticStrategy::kBug1, StaticStrategy::kNone}) {
+       {StaticStrategy::kStrategy1, StaticStrategy::kStrategy2, StaticStrategy::kNone}) {
     PlanningOptions o;
     o.strategy = strategy;
     std::printf("strategy %s\n", swarm::planning::to_string(strategy).c_str());

@@ -85,8 +85,8 @@ TEST(ObstacleFile, Table4HoldsSets18To21WithBothStrategies) {
     ASSERT_NE(s.planning, nullptr);
     EXPECT_FALSE(s.planning->options().collision_avoidance);
     EXPECT_EQ(s.planning->options().strategy, strategies[i] == 1
-                                                  ? planning::StaticStrategy::kRandomStep
-                                                  : planning::StaticStrategy::kBug1);
+                                                  ? planning::StaticStrategy::kStrategy1
+                                                  : planning::StaticStrategy::kStrategy2);
     EXPECT_TRUE(s.paper.has_value());
     EXPECT_TRUE(static_cast<bool>(movers_for(s)));
   }

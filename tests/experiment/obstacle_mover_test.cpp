@@ -21,7 +21,7 @@ std::shared_ptr<const planning::PlanningProblem> default_problem(int strategy) {
   planning::PlanningOptions o;
   o.collision_avoidance = false;
   o.strategy =
-      strategy == 1 ? planning::StaticStrategy::kRandomStep : planning::StaticStrategy::kBug1;
+      strategy == 1 ? planning::StaticStrategy::kStrategy1 : planning::StaticStrategy::kStrategy2;
   return std::make_shared<const planning::PlanningProblem>(
       planning::load_obstacle_map(kSource / "deploy/maps/default-obstacles.json"), o);
 }
@@ -57,8 +57,8 @@ class CheckingMover final : public Mover {
     const auto& plan = inner_.last_plan();
     r.active.for_each([&](int k) {
       const auto& rp = plan.robots[static_cast<std::size_t>(k)];
-      if (rp.decision == planning::StaticDecision::kRandomStep) ++random_steps;
-      if (rp.decision != planning::StaticDecision::kBug1) return;
+      if (rp.decision == planning::StaticDecision::kStrategy1) ++random_steps;
+      if (rp.decision != planning::StaticDecision::kStrategy2) return;
       ++bug1;
       // The value the PSO gets (the runner samples the field at the executed position) is the
       // strongest reading on the boundary, taken at exactly that point.

@@ -11,7 +11,7 @@ using test::config_from;
 
 TEST(PlannerConfig, DefaultsAreStrategy1WithCollisionAvoidanceOnTheDefaultWorld) {
   const PlannerConfig c = config_from("{}");
-  EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kRandomStep);
+  EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kStrategy1);
   EXPECT_TRUE(c.options.collision_avoidance);
   EXPECT_EQ(c.pose_wait_ms, 1000);
   EXPECT_EQ(c.world.robots.size(), 5u);
@@ -23,7 +23,7 @@ TEST(PlannerConfig, AcceptsTheLauncherKeysAndTakesTheRadiusFromTheWorld) {
       "repulsion_scale": 0.25, "pose_wait_ms": 50, "seed": 3, "run_id": "r1", "domain": 7,
       "world": {"robots": {"count": 3, "radius_mm": 120},
                 "obstacles": "deploy/maps/default-obstacles.json"}})");
-  EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kBug1);
+  EXPECT_EQ(c.options.strategy, planning::StaticStrategy::kStrategy2);
   EXPECT_FALSE(c.options.collision_avoidance);
   EXPECT_DOUBLE_EQ(c.options.repulsion_scale, 0.25);
   EXPECT_DOUBLE_EQ(c.options.robot_radius_mm, 120.0);

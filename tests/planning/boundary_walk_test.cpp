@@ -111,7 +111,7 @@ TEST(LeavePointsClearOf, DropsPointsNearALaterMoverButKeepsWhereTheLoopBegins) {
 // hand_made_test's U trap, a robot inside, a target below.
 PlanningProblem u_trap_problem() {
   PlanningOptions o;
-  o.strategy = StaticStrategy::kBug1;
+  o.strategy = StaticStrategy::kStrategy2;
   o.collision_avoidance = false;
   o.robot_radius_mm = 80;
   return PlanningProblem(ObstacleMap(rectangle(0, 0, 5000, 5000), {testing::u_trap()}), o);
@@ -122,7 +122,7 @@ TEST(MeasuredWalk, WithoutAFieldThePlanEndsWithTheLoopForTheRobotToMeasure) {
   Rng rng(1);
   const auto plan = plan_iteration(problem, {{2500, 2500}}, {{2500, 1500}}, Sampler{}, rng);
   const auto& rp = plan.robots[0];
-  EXPECT_EQ(rp.decision, StaticDecision::kBug1);
+  EXPECT_EQ(rp.decision, StaticDecision::kStrategy2);
   EXPECT_TRUE(rp.leave_measured);
   ASSERT_TRUE(rp.walk.has_value());
   EXPECT_FALSE(rp.final_value_dbm.has_value());

@@ -121,7 +121,7 @@ TEST(FloorPlanning, ATargetInAWallMovesToTheNearestReachableFreePoint) {
 
 TEST(FloorPlanning, Strategy2IsRefusedOnAFloorMapWithAClearMessage) {
   const std::string message =
-      testing::error_of([] { problem_on(two_rooms(10), StaticStrategy::kBug1); });
+      testing::error_of([] { problem_on(two_rooms(10), StaticStrategy::kStrategy2); });
   EXPECT_NE(message.find("strategy: strategy2"), std::string::npos) << message;
   EXPECT_NE(message.find("on a floor map use none or strategy1"), std::string::npos) << message;
 }
@@ -130,7 +130,7 @@ TEST(FloorPlanning, RandomScenariosOnTheFlatKeepClearOfEveryWallAndOfEachOther) 
   const auto file = std::make_shared<const map::MapFile>(map::load_map_file(kFlat));
   const V max = file->grid.max_mm();
   int scenarios = 0, bent = 0, sequential = 0, moved = 0;
-  for (StaticStrategy strategy : {StaticStrategy::kNone, StaticStrategy::kRandomStep}) {
+  for (StaticStrategy strategy : {StaticStrategy::kNone, StaticStrategy::kStrategy1}) {
     for (bool avoid : {true, false}) {
       const PlanningProblem problem = problem_on(file, strategy, avoid);
       for (int s = 0; s < 40; ++s) {

@@ -48,13 +48,13 @@ TEST(UTrap, StrategyNoneLeavesThroughTheOpening) {
 }
 
 TEST(UTrap, Strategy1TakesARandomStepOfTheDiameter) {
-  const auto problem = make({u_trap()}, StaticStrategy::kRandomStep);
+  const auto problem = make({u_trap()}, StaticStrategy::kStrategy1);
   Rng rng(3);
   const std::vector<V> starts{{2500, 2500}};
   const auto plan = plan_iteration(problem, starts, {{2500, 1500}}, kTowardBelow, rng);
   ASSERT_EQ(testing::check_plan(problem, starts, plan, 0, 5000), "");
   const auto& rp = plan.robots[0];
-  EXPECT_EQ(rp.decision, StaticDecision::kRandomStep);
+  EXPECT_EQ(rp.decision, StaticDecision::kStrategy1);
   EXPECT_EQ(rp.hit_obstacle, 0);
   EXPECT_GE(rp.strategy1_tries, 1);
   ASSERT_EQ(rp.waypoints_mm.size(), 2u);
@@ -64,13 +64,13 @@ TEST(UTrap, Strategy1TakesARandomStepOfTheDiameter) {
 }
 
 TEST(UTrap, Strategy2CircumnavigatesAndTakesTheShorterWayToTheStrongestSample) {
-  const auto problem = make({u_trap()}, StaticStrategy::kBug1);
+  const auto problem = make({u_trap()}, StaticStrategy::kStrategy2);
   Rng rng(1);
   const std::vector<V> starts{{2500, 2500}};
   const auto plan = plan_iteration(problem, starts, {{2500, 1500}}, kTowardBelow, rng);
   ASSERT_EQ(testing::check_plan(problem, starts, plan, 0, 5000), "");
   const auto& rp = plan.robots[0];
-  EXPECT_EQ(rp.decision, StaticDecision::kBug1);
+  EXPECT_EQ(rp.decision, StaticDecision::kStrategy2);
   ASSERT_GT(rp.boundary_samples.size(), 20u);
   const auto best =
       std::max_element(rp.boundary_samples.begin(), rp.boundary_samples.end(),
@@ -94,7 +94,7 @@ TEST(UTrap, Strategy2CircumnavigatesAndTakesTheShorterWayToTheStrongestSample) {
 
 TEST(TargetInsideObstacle, EachStrategyEndsOutsideIt) {
   for (StaticStrategy s :
-       {StaticStrategy::kNone, StaticStrategy::kRandomStep, StaticStrategy::kBug1}) {
+       {StaticStrategy::kNone, StaticStrategy::kStrategy1, StaticStrategy::kStrategy2}) {
     const auto problem = make({rectangle(2000, 2000, 2600, 2600, "block")}, s);
     Rng rng(5);
     const std::vector<V> starts{{1000, 2300}};
@@ -130,7 +130,7 @@ TEST(Strategy1, CapReachedFallsBackToStoppingShort) {
   const auto problem =
       make({rectangle(2000, 2000, 3000, 2100, "s"), rectangle(2000, 2900, 3000, 3000, "n"),
             rectangle(2000, 2000, 2100, 3000, "w"), rectangle(2900, 2000, 3000, 3000, "e")},
-           StaticStrategy::kRandomStep, true, 25);
+           StaticStrategy::kStrategy1, true, 25);
   Rng rng(1);
   const std::vector<V> starts{{2500, 2500}};
   const auto plan = plan_iteration(problem, starts, {{2500, 1000}}, kTowardBelow, rng);
@@ -143,7 +143,7 @@ TEST(Strategy1, CapReachedFallsBackToStoppingShort) {
 
 TEST(StartTouchingObstacle, BodyTouchingPlansNormally) {
   const auto problem =
-      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kRandomStep);
+      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kStrategy1);
   Rng rng(1);
   const std::vector<V> starts{{2000 - kR, 2300}};  // body touches the west face
   const auto plan = plan_iteration(problem, starts, {{1500, 2300}}, kTowardBelow, rng);
@@ -154,7 +154,7 @@ TEST(StartTouchingObstacle, BodyTouchingPlansNormally) {
 
 TEST(StartTouchingObstacle, BodyOverlappingGetsAnEscapeLeg) {
   const auto problem =
-      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kRandomStep);
+      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kStrategy1);
   Rng rng(1);
   const std::vector<V> starts{{2000 - kR / 2, 2300}};
   const auto plan = plan_iteration(problem, starts, {{1500, 2300}}, kTowardBelow, rng);
@@ -168,13 +168,13 @@ TEST(StartTouchingObstacle, BodyOverlappingGetsAnEscapeLeg) {
 
 TEST(StartTouchingObstacle, PointRobotOnTheBoundary) {
   const auto problem =
-      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kBug1, false);
+      make({rectangle(2000, 2000, 2600, 2600, "block")}, StaticStrategy::kStrategy2, false);
   Rng rng(1);
   const std::vector<V> starts{{2000, 2300}};
   const auto plan = plan_iteration(problem, starts, {{3000, 2300}}, kTowardBelow, rng);
   const auto& rp = plan.robots[0];
   EXPECT_TRUE(has_reason(rp, ChangeReason::kStartRepaired));
-  EXPECT_EQ(rp.decision, StaticDecision::kBug1);
+  EXPECT_EQ(rp.decision, StaticDecision::kStrategy2);
   EXPECT_FALSE(rp.boundary_samples.empty());
   for (std::size_t k = 1; k + 1 < rp.waypoints_mm.size(); ++k) {
     EXPECT_TRUE(problem.segment_is_free(rp.waypoints_mm[k], rp.waypoints_mm[k + 1]));
@@ -242,7 +242,7 @@ TEST(CorridorSwap, ABlockedRobotStopsTheArrangementGapBeyondTwoRadii) {
 }
 
 TEST(Arrangement, CoincidentTargetsEndTwoRadiiApart) {
-  const auto problem = make({}, StaticStrategy::kRandomStep);
+  const auto problem = make({}, StaticStrategy::kStrategy1);
   Rng rng(1);
   const std::vector<V> starts{{1000, 1000}, {4000, 1000}, {2500, 4000}};
   const auto plan = plan_iteration(problem, starts, {{2500, 2500}, {2500, 2500}, {2500, 2500}},
@@ -295,7 +295,7 @@ TEST(Arrangement, AGapNotBelowTheSlackIsRefused) {
 }
 
 TEST(Arrangement, PointRobotsAreNotRearranged) {
-  const auto problem = make({}, StaticStrategy::kRandomStep, false);
+  const auto problem = make({}, StaticStrategy::kStrategy1, false);
   Rng rng(1);
   const std::vector<V> starts{{1000, 1000}, {4000, 1000}};
   const auto plan =

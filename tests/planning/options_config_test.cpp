@@ -94,7 +94,7 @@ TEST(PlanningOptionRanges, StrategyAndCollisionAvoidanceAreReadWhenListed) {
       ConfigNode::parse(R"({"strategy": "strategy2", "collision_avoidance": false})", "s.json");
   PlanningOptions o;
   read_planning_options(node, {"strategy", "collision_avoidance"}, o);
-  EXPECT_EQ(o.strategy, StaticStrategy::kBug1);
+  EXPECT_EQ(o.strategy, StaticStrategy::kStrategy2);
   EXPECT_FALSE(o.collision_avoidance);
   const auto bad = ConfigNode::parse(R"({"strategy": "bug2"})", "s.json");
   EXPECT_NE(error_of([&] { read_planning_options(bad, {"strategy"}, o); }).find("bug2"),

@@ -74,7 +74,7 @@ struct Counts {
 
 void run_properties(bool collision_avoidance, int maps, int per_map, int max_robots,
                     Counts& counts) {
-  const StaticStrategy strategies[] = {StaticStrategy::kRandomStep, StaticStrategy::kBug1,
+  const StaticStrategy strategies[] = {StaticStrategy::kStrategy1, StaticStrategy::kStrategy2,
                                        StaticStrategy::kNone};
   for (int m = 0; m < maps; ++m) {
     std::mt19937_64 map_rng(1000 + static_cast<std::uint64_t>(m));
@@ -152,7 +152,7 @@ TEST(PlanningProperties, CrowdedScenariosStaySeparated) {
     std::mt19937_64 rng(5000 + static_cast<std::uint64_t>(s));
     ObstacleMap map(rectangle(0, 0, kArena, kArena), testing::random_obstacles(rng, 6, kArena));
     PlanningOptions o;
-    o.strategy = s % 2 ? StaticStrategy::kRandomStep : StaticStrategy::kNone;
+    o.strategy = s % 2 ? StaticStrategy::kStrategy1 : StaticStrategy::kNone;
     const PlanningProblem problem(map, o);
     const auto starts = testing::random_starts(rng, problem, 40, kArena, 161.0);
     std::vector<V> targets;
@@ -170,7 +170,7 @@ TEST(PlanningProperties, CrowdedScenariosStaySeparated) {
 TEST(PlanningProperties, SameSeedSamePlanBitForBit) {
   std::mt19937_64 map_rng(4);
   ObstacleMap map(rectangle(0, 0, kArena, kArena), testing::random_obstacles(map_rng, 10, kArena));
-  for (StaticStrategy strategy : {StaticStrategy::kRandomStep, StaticStrategy::kBug1}) {
+  for (StaticStrategy strategy : {StaticStrategy::kStrategy1, StaticStrategy::kStrategy2}) {
     PlanningOptions o;
     o.strategy = strategy;
     const PlanningProblem problem(map, o);

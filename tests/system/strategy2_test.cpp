@@ -57,7 +57,7 @@ TEST(Strategy2, TheSimLoopLeavesEveryObstacleWhereInProcessBug1Does) {
   ASSERT_GT(targets.size(), 5u);
 
   swarm::planning::PlanningOptions options;
-  options.strategy = swarm::planning::StaticStrategy::kBug1;
+  options.strategy = swarm::planning::StaticStrategy::kStrategy2;
   options.collision_avoidance = false;
   options.robot_radius_mm = 80;
   const swarm::planning::PlanningProblem problem(swarm::planning::load_obstacle_map(kObstacles),
@@ -83,7 +83,7 @@ TEST(Strategy2, TheSimLoopLeavesEveryObstacleWhereInProcessBug1Does) {
       const auto& rp = expected.robots[k];
       EXPECT_EQ(executed[key], rp.final_target_mm)
           << "robot " << ids[k] << " iteration " << iteration;
-      if (rp.decision != swarm::planning::StaticDecision::kBug1) {
+      if (rp.decision != swarm::planning::StaticDecision::kStrategy2) {
         EXPECT_EQ(readings[key], 0) << "robot " << ids[k] << " iteration " << iteration;
         continue;
       }

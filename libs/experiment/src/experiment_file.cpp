@@ -273,8 +273,8 @@ ExperimentFile parse_experiment(const ConfigNode& root, const std::filesystem::p
       planning::PlanningOptions options = file_planning;
       if (node.has("planning")) read_planning(node.child("planning"), options);
       options.strategy = set.obstacle_strategy == 0   ? planning::StaticStrategy::kNone
-                         : set.obstacle_strategy == 1 ? planning::StaticStrategy::kRandomStep
-                                                      : planning::StaticStrategy::kBug1;
+                         : set.obstacle_strategy == 1 ? planning::StaticStrategy::kStrategy1
+                                                      : planning::StaticStrategy::kStrategy2;
       set.planning = std::make_shared<const planning::PlanningProblem>(*out.obstacles, options);
       if (on_floor) set.strongest = world::strongest_reachable_spot(*out.field, *set.planning);
     }

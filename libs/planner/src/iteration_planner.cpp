@@ -275,9 +275,10 @@ swarm::msg::PlanDecision decision_of(const planning::RobotMove& plan, bool seque
     return false;
   };
   if (has(ChangeReason::kUnreachable)) return swarm::msg::DECISION_UNREACHABLE;
-  if (plan.decision == planning::StaticDecision::kRandomStep)
+  if (plan.decision == planning::StaticDecision::kStrategy1)
     return swarm::msg::DECISION_RANDOM_STEP;
-  if (plan.decision == planning::StaticDecision::kBug1) return swarm::msg::DECISION_CIRCUMNAVIGATE;
+  if (plan.decision == planning::StaticDecision::kStrategy2)
+    return swarm::msg::DECISION_CIRCUMNAVIGATE;
   if (has(ChangeReason::kEndPointArranged) || has(ChangeReason::kArrangementFallback)) {
     return swarm::msg::DECISION_REPELLED;
   }

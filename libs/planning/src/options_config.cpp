@@ -46,8 +46,8 @@ bool listed(std::initializer_list<std::string_view> fields, std::string_view fie
 
 StaticStrategy strategy_named(const std::string& name) {
   if (name == "none") return StaticStrategy::kNone;
-  if (name == "strategy2") return StaticStrategy::kBug1;
-  return StaticStrategy::kRandomStep;
+  if (name == "strategy2") return StaticStrategy::kStrategy2;
+  return StaticStrategy::kStrategy1;
 }
 
 }  // namespace

@@ -38,9 +38,9 @@ std::string to_string(StaticDecision d) {
   switch (d) {
     case StaticDecision::kClear:
       return "clear";
-    case StaticDecision::kRandomStep:
+    case StaticDecision::kStrategy1:
       return "strategy1";
-    case StaticDecision::kBug1:
+    case StaticDecision::kStrategy2:
       return "strategy2";
     case StaticDecision::kRouted:
       return "routed";
@@ -193,7 +193,7 @@ SwarmMoves plan_iteration(const PlanningProblem& problem, const std::vector<Vec2
       // A straight step is re-aimed at the new end point; a longer path gets an extra leg.
       Vec2 from = rp.waypoints_mm.back();
       if (rp.waypoints_mm.size() == 2 + static_cast<std::size_t>(escape[i]) &&
-          rp.decision != StaticDecision::kBug1) {
+          rp.decision != StaticDecision::kStrategy2) {
         rp.waypoints_mm.pop_back();
         from = rp.waypoints_mm.back();
       }

@@ -31,8 +31,8 @@ const ChangeReason kReasons[] = {
     ChangeReason::kStrategy2BoundaryMax, ChangeReason::kEndPointArranged,
     ChangeReason::kArrangementFallback,  ChangeReason::kUnreachable,
     ChangeReason::kStartRepaired};
-const StaticDecision kDecisions[] = {StaticDecision::kClear, StaticDecision::kRandomStep,
-                                     StaticDecision::kBug1, StaticDecision::kRouted};
+const StaticDecision kDecisions[] = {StaticDecision::kClear, StaticDecision::kStrategy1,
+                                     StaticDecision::kStrategy2, StaticDecision::kRouted};
 const MoveMode kModes[] = {MoveMode::kSimultaneous, MoveMode::kSequential};
 
 }  // namespace

@@ -19,9 +19,9 @@ std::string to_string(StaticStrategy s) {
   switch (s) {
     case StaticStrategy::kNone:
       return "none";
-    case StaticStrategy::kRandomStep:
+    case StaticStrategy::kStrategy1:
       return "strategy1";
-    case StaticStrategy::kBug1:
+    case StaticStrategy::kStrategy2:
       return "strategy2";
   }
   return "?";
@@ -37,7 +37,7 @@ struct PlanningProblem::State {
 
 PlanningProblem::PlanningProblem(ObstacleMap map, PlanningOptions options) {
   validate(options);
-  if (map.floor() && options.strategy == StaticStrategy::kBug1) {
+  if (map.floor() && options.strategy == StaticStrategy::kStrategy2) {
     // Bug 1 walks the boundary rings of polygon obstacles; a map's walls have none yet.
     throw_input_error("planning options", "strategy",
                       "strategy2 (the Bug 1 boundary walk) works on polygon obstacles only; on a "

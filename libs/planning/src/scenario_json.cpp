@@ -211,7 +211,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
     model.exponent = f.number("exponent", model.exponent, 0.0, 10.0);
     scenario.field = model;
   }
-  if (o.strategy == StaticStrategy::kBug1 && !scenario.field) {
+  if (o.strategy == StaticStrategy::kStrategy2 && !scenario.field) {
     root.fail("field",
               "strategy2 samples the field along obstacle boundaries: a field is required");
   }

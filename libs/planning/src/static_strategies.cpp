@@ -115,7 +115,7 @@ Exit first_exit(const Workspace& ws, const Vec2& a, const Vec2& b) {
 
 void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Vec2& t,
                  Rng& rng, RobotMove& plan) {
-  plan.decision = StaticDecision::kRandomStep;
+  plan.decision = StaticDecision::kStrategy1;
   const int j = ws.first_blocker(s, t);
   plan.hit_obstacle = j;
   // D_j of the expanded obstacle, so the step clears it with the robot's body; when only the wall
@@ -145,7 +145,7 @@ void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, c
 
 void bug1(const Workspace& ws, const PlanningOptions& o, const Vec2& s, const Vec2& t,
           const Sampler& sample, RobotMove& plan) {
-  plan.decision = StaticDecision::kBug1;
+  plan.decision = StaticDecision::kStrategy2;
   plan.hit_obstacle = ws.first_blocker(s, t);
   // A start in the thin margin between the exact clearance and the polygonal free region first
   // steps onto the region's boundary.
@@ -238,10 +238,10 @@ void plan_static_stage(const Workspace& ws, const PlanningOptions& o, const Vec2
     return;
   }
   switch (o.strategy) {
-    case StaticStrategy::kRandomStep:
+    case StaticStrategy::kStrategy1:
       random_step(ws, o, start, target, rng, plan);
       return;
-    case StaticStrategy::kBug1:
+    case StaticStrategy::kStrategy2:
       bug1(ws, o, start, target, sample, plan);
       return;
     case StaticStrategy::kNone:

@@ -46,10 +46,10 @@ struct TargetChange {
 
 /// What the static stage decided for this robot's step.
 enum class StaticDecision {
-  kClear,       ///< the straight step was clear
-  kRandomStep,  ///< Strategy 1 applied
-  kBug1,        ///< Strategy 2 applied
-  kRouted,      ///< strategy "none": routed around obstacles over the visibility graph
+  kClear,      ///< the straight step was clear
+  kStrategy1,  ///< Strategy 1 applied (DECISION_RANDOM_STEP on the bus)
+  kStrategy2,  ///< Strategy 2 applied (DECISION_CIRCUMNAVIGATE on the bus)
+  kRouted,     ///< strategy "none": routed around obstacles over the visibility graph
 };
 std::string to_string(StaticDecision d);
 

@@ -17,14 +17,14 @@ class Workspace;
 
 /// What a robot does when the PSO's next step hits a static obstacle (paper section IV-A).
 enum class StaticStrategy {
-  kNone,        ///< no PSO strategy: targets in obstacles are moved out, paths routed around
-  kRandomStep,  ///< Strategy 1 (Algorithm 1): random direction, length D_j, until clear
-  kBug1,        ///< Strategy 2: circumnavigate sampling the field, go to the strongest point
+  kNone,       ///< no PSO strategy: targets in obstacles are moved out, paths routed around
+  kStrategy1,  ///< Strategy 1 (Algorithm 1): random direction, length D_j, until clear
+  kStrategy2,  ///< Strategy 2 (Bug 1): circumnavigate sampling the field, go to the strongest point
 };
 std::string to_string(StaticStrategy s);  ///< "none", "strategy1", "strategy2"
 
 struct PlanningOptions {
-  StaticStrategy strategy = StaticStrategy::kRandomStep;
+  StaticStrategy strategy = StaticStrategy::kStrategy1;
   /// true: real robots of radius robot_radius_mm (obstacles expanded by R, Algorithm 2, sequential
   /// moves). false: point robots as in the paper's simulations (Table IV): obstacles are kept at
   /// point_clearance_mm, robots never interact, moves are simultaneous.
