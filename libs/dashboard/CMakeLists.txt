@@ -23,7 +23,3 @@ add_library(swarm_dashboard STATIC src/run_model.cpp src/run_model_messages.cpp
 target_include_directories(swarm_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_dashboard PUBLIC swarm_world swarm_field swarm_map swarm_idl swarm_core
   Boost::boost PRIVATE swarm_foxglove swarm_service swarm_warnings)
-# libs/foxglove is always built (the planner's map grid uses it too); the macro keeps the page-only
-# server buildable without it. (A TARGET test would not do: libs/ are read in name order, so
-# swarm_foxglove does not exist yet when this file is read.)
-target_compile_definitions(swarm_dashboard PRIVATE SWARM_DASHBOARD_FOXGLOVE=1)

@@ -1,15 +1,11 @@
-// Which WebSocket protocols the server speaks: the page's always, Foxglove's when this build has
-// libs/foxglove (SWARM_DASHBOARD_FOXGLOVE). Every topic of the table is one Foxglove channel
-// (swarm::foxglove::system_channels(): id = its index + 1, the bus's BusSample::channel_id).
+// Which WebSocket protocols the server speaks: the page's and Foxglove's. Every topic of the table
+// is one Foxglove channel (swarm::foxglove::system_channels(): id = its index + 1, the bus's
+// BusSample::channel_id).
 #include "swarm/dashboard/protocols.hpp"
 
-#ifdef SWARM_DASHBOARD_FOXGLOVE
 #include "swarm/foxglove/session.hpp"
-#endif
 
 namespace swarm::dashboard {
-
-#ifdef SWARM_DASHBOARD_FOXGLOVE
 namespace {
 
 class FoxgloveProtocol : public ClientProtocol {
@@ -49,25 +45,18 @@ class FoxgloveProtocol : public ClientProtocol {
 
 }  // namespace
 
-bool foxglove_enabled() { return true; }
-#else
-bool foxglove_enabled() { return false; }
-#endif
-
 ProtocolFactory make_protocol_factory(std::function<std::vector<Outgoing>()> greeting,
                                       std::function<nlohmann::json()> extra_stats,
                                       std::function<void(const ReplayRequest&)> replay) {
   ProtocolFactory f;
   f.dashboard = [greeting, replay] { return std::make_unique<PageProtocol>(greeting, replay); };
   f.extra_stats = std::move(extra_stats);
-#ifdef SWARM_DASHBOARD_FOXGLOVE
   f.choose_subprotocol = [](const std::string& offered) {
     return swarm::foxglove::choose_subprotocol(offered);
   };
   f.make = [](const std::string& sub) -> std::unique_ptr<ClientProtocol> {
     return std::make_unique<FoxgloveProtocol>(sub);
   };
-#endif
   return f;
 }
 

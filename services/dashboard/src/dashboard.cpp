@@ -233,10 +233,9 @@ void DashboardService::Impl::run() {
   // The token goes to stdout only (the URL to open), never into the log file.
   const auto address = url().substr(0, url().find('?'));
   log_->info(
-      "serving {}{} on domain {} ({}reading every topic, writing only the replay commands a page "
-      "gives)",
-      address, address.size() < url().size() ? " (token required)" : "", participant_->domain_id(),
-      foxglove_enabled() ? "Foxglove WebSocket too; " : "");
+      "serving {}{} on domain {} (Foxglove WebSocket too; reading every topic, writing only the "
+      "replay commands a page gives)",
+      address, address.size() < url().size() ? " (token required)" : "", participant_->domain_id());
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(1.0 / config_.frame_rate_hz));
   std::vector<BusRecord> batch;

@@ -1,6 +1,5 @@
 #pragma once
-// The WebSocket protocols the dashboard's server speaks: the page's always, Foxglove's when this
-// build has libs/foxglove (SWARM_DASHBOARD_FOXGLOVE).
+// The WebSocket protocols the dashboard's server speaks: the page's and Foxglove's.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -11,12 +10,9 @@
 
 namespace swarm::dashboard {
 
-/// Makes the protocol factory of the server: the page's protocol, and Foxglove's when built with
-/// libs/foxglove.
+/// Makes the protocol factory of the server: the page's protocol and Foxglove's.
 ProtocolFactory make_protocol_factory(std::function<std::vector<Outgoing>()> greeting,
                                       std::function<nlohmann::json()> extra_stats,
                                       std::function<void(const ReplayRequest&)> replay = {});
-/// Whether this build speaks the Foxglove WebSocket protocol.
-bool foxglove_enabled();
 
 }  // namespace swarm::dashboard
