@@ -4,6 +4,7 @@
 # JSON snapshots. No DDS, no I/O: the experiment tool, the tests and the optimizer service use it.
 add_library(swarm_pso STATIC
   src/params.cpp
+  src/param_table.cpp
   src/random.cpp
   src/topology.cpp
   src/engine.cpp

@@ -1,4 +1,6 @@
 // swarm-dashboard: a live page of the run on this DDS domain, and Foxglove on the same port.
+#include <CLI/CLI.hpp>
+
 #include "swarm/dashboard/dashboard.hpp"
 #include "swarm/service/service_main.hpp"
 

@@ -1,4 +1,6 @@
 // swarm-launch: runs a search from a launch file and reports its result (libs/launch/command.hpp).
+#include <CLI/CLI.hpp>
+
 #include "swarm/core/logging.hpp"
 #include "swarm/dds/log_bridge.hpp"
 #include "swarm/launch/command.hpp"

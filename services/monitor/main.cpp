@@ -1,5 +1,6 @@
 // swarm-monitor: list topics, echo any of them as JSON lines, measure rates, bandwidth, delay
 // and lost samples.
+#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "swarm/core/logging.hpp"

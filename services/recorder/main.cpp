@@ -1,6 +1,7 @@
 // swarm-recorder: record every topic into SQLite and/or MCAP; export or replay a recording.
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <optional>
 

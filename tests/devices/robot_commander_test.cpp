@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fake_port.hpp"
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"

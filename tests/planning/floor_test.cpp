@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "swarm/core/error.hpp"
 #include "swarm/map/map_file.hpp"

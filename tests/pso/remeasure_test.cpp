@@ -3,6 +3,8 @@
 // Gbest follows the averaged Pbests, so a lucky reading cannot hold the swarm.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "drive.hpp"
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"

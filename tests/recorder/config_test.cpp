@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "swarm/core/error.hpp"
 #include "swarm/recorder/topic_names.hpp"
 

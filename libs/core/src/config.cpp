@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "swarm/core/error.hpp"
@@ -23,6 +24,13 @@ std::string range_text(T lo, T hi) {
 }
 
 }  // namespace
+
+struct ConfigNode::Document {
+  nlohmann::json root;
+  std::string source;
+};
+
+const std::string& ConfigNode::source() const { return doc_->source; }
 
 ConfigNode::ConfigNode(std::shared_ptr<const Document> doc, const nlohmann::json* node,
                        std::string path)

@@ -1,5 +1,6 @@
 // swarm-plan without its command line (services/plan/main.cpp parses that).
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <stdexcept>
 

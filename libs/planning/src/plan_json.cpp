@@ -1,5 +1,7 @@
 // The plan as JSON (docs/planning.md): written by swarm-plan and the planner service, read back by
 // whoever executes or inspects it.
+#include <nlohmann/json.hpp>
+
 #include "swarm/core/error.hpp"
 #include "swarm/planning/scenario.hpp"
 

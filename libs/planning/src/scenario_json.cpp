@@ -1,5 +1,6 @@
 // Reading and writing the obstacle map and scenario formats (docs/planning.md).
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "swarm/core/error.hpp"

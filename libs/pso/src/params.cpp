@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "swarm/core/error.hpp"
+#include "swarm/pso/param_table.hpp"
 
 namespace swarm::pso {
 namespace {
@@ -14,35 +15,33 @@ std::string number_text(double x) {
   return out.str();
 }
 
-std::optional<ParamProblem> check_range(std::string_view field, double value, double lo,
-                                        double hi) {
-  if (std::isfinite(value) && value >= lo && value <= hi) return std::nullopt;
-  return ParamProblem{std::string(field),
-                      "must be in [" + number_text(lo) + ", " + number_text(hi) + "]",
-                      number_text(value)};
-}
-
-std::optional<ParamProblem> find_surrogate_problem(const Params& p) {
-  if (auto bad = check_range("kappa", p.kappa, 0.0, 20.0)) return bad;
-  if (auto bad = check_range("distance_cost", p.distance_cost, 0.0, 100.0)) return bad;
-  if (auto bad = check_range("spread", p.spread, 0.0, 10.0)) return bad;
-  if (auto bad = check_range("explore_within", p.explore_within, 0.0, 1000.0)) return bad;
-  if (auto bad = check_range("cover_radius", p.cover_radius, 10.0, 1000000.0)) return bad;
-  if (auto bad = check_range("length_scale_min", p.length_scale_min, 10.0, 100000.0)) return bad;
-  if (auto bad =
-          check_range("length_scale_max", p.length_scale_max, p.length_scale_min, 100000.0)) {
-    return bad;
-  }
-  if (auto bad = check_range("noise_min", p.noise_min, 0.001, 20.0)) return bad;
-  if (auto bad = check_range("grid_step", p.grid_step, 10.0, 100000.0)) return bad;
-  if (p.topology != Topology::kFull) {
-    return ParamProblem{"topology", "the surrogate variant shares every sample; use \"full\"",
-                        std::string(to_string(p.topology))};
-  }
-  return std::nullopt;
+std::string value_text(const ParamKey& key, double value) {
+  return key.type == ParamType::kInteger ? std::to_string(static_cast<long long>(value))
+                                         : number_text(value);
 }
 
 }  // namespace
+
+Params Params::defaults(Variant v) {
+  switch (v) {
+    case Variant::kOriginal: {
+      Params p;
+      p.variant = v;
+      p.w = 1.0;
+      return p;
+    }
+    case Variant::kInertia:
+      return inertia_weight();
+    case Variant::kConstriction:
+      return constriction_factor();
+    case Variant::kSpso2006:
+    case Variant::kSpso2011:
+      return spso(v);
+    case Variant::kSurrogate:
+      return surrogate_search();
+  }
+  return Params{};
+}
 
 Params Params::inertia_weight(double w1, double v_max_mm) {
   Params p;
@@ -94,48 +93,17 @@ std::optional<ParamProblem> find_problem(const Params& p, const Box& box) {
                           "[" + number_text(box.lo[d]) + ", " + number_text(box.hi[d]) + "]"};
     }
   }
-  if (p.swarm_size < 1 || p.swarm_size > kMaxSwarmSize) {
-    return ParamProblem{"swarm_size", "must be in [1, " + std::to_string(kMaxSwarmSize) + "]",
-                        std::to_string(p.swarm_size)};
-  }
-  if (!std::isfinite(p.v_max_mm) || p.v_max_mm <= 0.0) {
-    return ParamProblem{"v_max", "must be a positive number of mm per iteration",
-                        number_text(p.v_max_mm)};
-  }
-  if (p.stall_iterations < 1 || p.stall_iterations > 1000000) {
-    return ParamProblem{"stall_iterations", "must be in [1, 1000000]",
-                        std::to_string(p.stall_iterations)};
-  }
-  if (p.max_iterations < 1 || p.max_iterations > 10000000) {
-    return ParamProblem{"max_iterations", "must be in [1, 10000000]",
-                        std::to_string(p.max_iterations)};
-  }
-  if (p.topology == Topology::kAdaptiveRandom &&
-      (p.informants < 1 || p.informants > kMaxSwarmSize)) {
-    return ParamProblem{"informants", "must be in [1, " + std::to_string(kMaxSwarmSize) + "]",
-                        std::to_string(p.informants)};
-  }
-  switch (p.variant) {
-    case Variant::kOriginal:
-    case Variant::kInertia:
-    case Variant::kConstriction:
-      if (auto bad = check_range("c1", p.c1, 0.0, 10.0)) return bad;
-      if (auto bad = check_range("c2", p.c2, 0.0, 10.0)) return bad;
-      break;
-    case Variant::kSpso2006:
-    case Variant::kSpso2011:
-      if (auto bad = check_range("c", p.c, 0.0, 10.0)) return bad;
-      if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
-      break;
-    case Variant::kSurrogate:
-      if (auto bad = find_surrogate_problem(p)) return bad;
-      break;
-  }
-  if (p.variant == Variant::kInertia) {
-    if (auto bad = check_range("w", p.w, 0.0, 10.0)) return bad;
-    if (!std::isfinite(p.w_damping) || p.w_damping <= 0.0 || p.w_damping > 1.0) {
-      return ParamProblem{"w_damping", "must be in (0, 1]", number_text(p.w_damping)};
+  // Each number the parameters take, in its range (the table's, as parsing checks it).
+  for (const ParamKey& key : param_table()) {
+    if ((!key.number && !key.integer) || !takes(key, p)) continue;
+    const double value = value_of(key, p);
+    if (!in_range(key, p, value)) {
+      return ParamProblem{std::string(key.key), range_text(key, p), value_text(key, value)};
     }
+  }
+  if (p.variant == Variant::kSurrogate && p.topology != Topology::kFull) {
+    return ParamProblem{"topology", "the surrogate variant shares every sample; use \"full\"",
+                        std::string(to_string(p.topology))};
   }
   if (p.confinement == Confinement::kSpso && p.variant != Variant::kSpso2006 &&
       p.variant != Variant::kSpso2011) {

@@ -8,6 +8,7 @@
 
 #include "swarm/core/error.hpp"
 #include "swarm/pso/engine.hpp"
+#include "swarm/pso/param_table.hpp"
 
 namespace swarm::pso {
 namespace {
@@ -63,79 +64,73 @@ std::string read_string(const nlohmann::json& obj, const std::string& key,
   return j.get<std::string>();
 }
 
+/// Whether a snapshot of `p` holds the key (the table's InSnapshot).
+bool kept(const ParamKey& key, const Params& p) {
+  switch (key.snapshot) {
+    case InSnapshot::kAlways:
+      return true;
+    case InSnapshot::kIfVariantTakesIt:
+      return key.variants.has(p.variant);
+    case InSnapshot::kIfSet:
+      return key.flag && p.*key.flag;
+    case InSnapshot::kNever:
+      return false;
+  }
+  return false;
+}
+
 nlohmann::json params_json(const Params& p) {
-  nlohmann::json j = {{"variant", to_string(p.variant)},
-                      {"swarm_size", p.swarm_size},
-                      {"c1", p.c1},
-                      {"c2", p.c2},
-                      {"w", p.w},
-                      {"w_damping", p.w_damping},
-                      {"c", p.c},
-                      {"topology", to_string(p.topology)},
-                      {"informants", p.informants},
-                      {"v_max", p.v_max_mm},
-                      {"confinement", to_string(p.confinement)},
-                      {"stall_iterations", p.stall_iterations},
-                      {"max_iterations", p.max_iterations}};
-  if (p.remeasure) j["remeasure"] = true;  // absent: off (and state files from before it)
-  if (p.variant == Variant::kSurrogate) {
-    j["acquisition"] = to_string(p.acquisition);
-    j["kappa"] = p.kappa;
-    j["distance_cost"] = p.distance_cost;
-    j["spread"] = p.spread;
-    j["explore_within"] = p.explore_within;
-    j["cover_radius"] = p.cover_radius;
-    j["length_scale_min"] = p.length_scale_min;
-    j["length_scale_max"] = p.length_scale_max;
-    j["noise_min"] = p.noise_min;
-    j["grid_step"] = p.grid_step;
+  nlohmann::json j = nlohmann::json::object();
+  for (const ParamKey& key : param_table()) {
+    if (!kept(key, p)) continue;
+    const std::string name(key.key);
+    switch (key.type) {
+      case ParamType::kChoice:
+        j[name] = key.choice_of(p);
+        break;
+      case ParamType::kNumber:
+        j[name] = p.*key.number;
+        break;
+      case ParamType::kInteger:
+        j[name] = p.*key.integer;
+        break;
+      case ParamType::kFlag:
+        j[name] = p.*key.flag;
+        break;
+    }
   }
   return j;
 }
 
-void read_surrogate_params(const nlohmann::json& j, const std::string& path, Params& p) {
-  const auto acquisition = parse_acquisition(read_string(j, "acquisition", path));
-  if (!acquisition) bad(path + "acquisition", "unknown acquisition");
-  p.acquisition = *acquisition;
-  p.kappa = read_double(j, "kappa", path);
-  p.distance_cost = read_double(j, "distance_cost", path);
-  p.spread = read_double(j, "spread", path);
-  // Absent from the snapshots of versions before them: the values those versions behaved like.
-  p.explore_within = j.contains("explore_within") ? read_double(j, "explore_within", path) : 1000.0;
-  p.cover_radius = j.contains("cover_radius") ? read_double(j, "cover_radius", path) : 10.0;
-  p.length_scale_min = read_double(j, "length_scale_min", path);
-  p.length_scale_max = read_double(j, "length_scale_max", path);
-  p.noise_min = read_double(j, "noise_min", path);
-  p.grid_step = read_double(j, "grid_step", path);
-}
-
+/// The parameters as params_json wrote them, the variant first (it decides which keys are there).
+/// A key a snapshot of an older version lacks takes the value that version behaved like.
 Params params_from(const nlohmann::json& j) {
   const std::string path = "params.";
   Params p;
-  const auto variant = parse_variant(read_string(j, "variant", path));
-  if (!variant) bad(path + "variant", "unknown variant");
-  p.variant = *variant;
-  p.swarm_size = static_cast<int>(read_int(j, "swarm_size", path));
-  p.c1 = read_double(j, "c1", path);
-  p.c2 = read_double(j, "c2", path);
-  p.w = read_double(j, "w", path);
-  p.w_damping = read_double(j, "w_damping", path);
-  p.c = read_double(j, "c", path);
-  const auto topology = parse_topology(read_string(j, "topology", path));
-  if (!topology) bad(path + "topology", "unknown topology");
-  p.topology = *topology;
-  p.informants = static_cast<int>(read_int(j, "informants", path));
-  p.v_max_mm = read_double(j, "v_max", path);
-  const auto confinement = parse_confinement(read_string(j, "confinement", path));
-  if (!confinement) bad(path + "confinement", "unknown confinement");
-  p.confinement = *confinement;
-  p.stall_iterations = static_cast<int>(read_int(j, "stall_iterations", path));
-  p.max_iterations = static_cast<int>(read_int(j, "max_iterations", path));
-  if (j.contains("remeasure")) {
-    if (!j["remeasure"].is_boolean()) bad(path + "remeasure", "must be true or false");
-    p.remeasure = j["remeasure"].get<bool>();
+  for (const ParamKey& key : param_table()) {
+    const std::string name(key.key);
+    if (key.snapshot == InSnapshot::kNever) continue;
+    if (key.snapshot == InSnapshot::kIfVariantTakesIt && !key.variants.has(p.variant)) continue;
+    if (!j.contains(name) && (key.snapshot == InSnapshot::kIfSet || key.before_key)) {
+      if (key.before_key) p.*key.number = *key.before_key;
+      continue;  // absent flags are off
+    }
+    switch (key.type) {
+      case ParamType::kChoice:
+        if (!key.set_choice(p, read_string(j, name, path))) bad(path + name, "unknown " + name);
+        break;
+      case ParamType::kNumber:
+        p.*key.number = read_double(j, name, path);
+        break;
+      case ParamType::kInteger:
+        p.*key.integer = static_cast<int>(read_int(j, name, path));
+        break;
+      case ParamType::kFlag:
+        if (!member(j, name, path).is_boolean()) bad(path + name, "must be true or false");
+        p.*key.flag = j.at(name).get<bool>();
+        break;
+    }
   }
-  if (p.variant == Variant::kSurrogate) read_surrogate_params(j, path, p);
   return p;
 }
 

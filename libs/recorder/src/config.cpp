@@ -1,5 +1,7 @@
 #include "swarm/recorder/config.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "swarm/core/error.hpp"
 #include "swarm/core/service_keys.hpp"
 #include "swarm/dds/topics.hpp"

@@ -1,5 +1,6 @@
 #include "swarm/service/cli.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <ctime>
 #include <iostream>

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,15 +49,12 @@ class ConfigNode {
   [[noreturn]] void fail(std::string_view key, std::string_view problem) const;
 
   const nlohmann::json& json() const { return *node_; }
-  const std::string& source() const { return doc_->source; }
+  const std::string& source() const;
   /// JSON path of this node ("" for the root, "sets[2].pso").
   const std::string& path() const { return path_; }
 
  private:
-  struct Document {
-    nlohmann::json root;
-    std::string source;
-  };
+  struct Document;  // the parsed document and its name (config.cpp)
   ConfigNode(std::shared_ptr<const Document> doc, const nlohmann::json* node, std::string path);
   std::string path_of(std::string_view key) const;
   const nlohmann::json* find(std::string_view key) const;

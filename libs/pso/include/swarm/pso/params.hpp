@@ -103,6 +103,10 @@ struct Params {
   int stall_iterations = 20;
   int max_iterations = 1000;
 
+  /// What a configuration that names only the variant gets: the defaults of params_from_config.
+  /// Original: the weight is 1 (eq. (3) has none); constriction: phi = 4.1; SPSO: 12 particles and
+  /// SPSO's coefficients; the surrogate: its own stall count.
+  static Params defaults(Variant v);
   /// Paper defaults of each variant (sets 1, 8 and 13-17).
   static Params inertia_weight(double w1 = 2.0, double v_max_mm = 500.0);
   static Params constriction_factor(double phi = 4.1, double v_max_mm = 500.0);

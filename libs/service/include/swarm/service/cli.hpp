@@ -1,12 +1,19 @@
 #pragma once
 // What every swarm-* program shares at its edge: the common options, and the first tier of the
 // error rules (bad input -> one line on stderr, exit 2; run-time failure -> exit 1).
-#include <CLI/CLI.hpp>
+//
+// CLI::App is only declared here: CLI11 costs about four seconds of every translation unit that
+// includes it, and most includers (every service's DDS shell) need CommonOptions, not a command
+// line. The few files that build a command line include <CLI/CLI.hpp> themselves.
 #include <functional>
 #include <optional>
 #include <string>
 
 #include "swarm/dds/participant.hpp"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace swarm::service {
 

@@ -53,16 +53,18 @@ auto run_service(const ServiceProgram<Config>& program, const CommonOptions& opt
   return service.run();
 }
 
+/// The command line of a program that takes the common options only: parses it (--help: its text,
+/// exit 0), then calls `run` under guarded_main's error rules. Kept out of the template so that a
+/// service's main.cpp does not compile CLI11.
+int run_common_program(int argc, char** argv, const std::string& name,
+                       const std::string& description,
+                       const std::function<void(const CommonOptions&)>& run);
+
 template <typename Config, typename Service>
 int service_main(int argc, char** argv, const ServiceProgram<Config>& program) {
-  CLI::App app{program.description};
-  CommonOptions options;
-  add_common_options(app, options);
-  return guarded_main(program.name, app, [&] {
-    app.parse(argc, argv);
-    run_service<Service>(program, options);
-    return 0;
-  });
+  return run_common_program(
+      argc, argv, program.name, program.description,
+      [&](const CommonOptions& options) { run_service<Service>(program, options); });
 }
 
 }  // namespace swarm::service
