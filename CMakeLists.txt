@@ -29,6 +29,17 @@ option(SWARM_BUILD_TESTS "Build the tests" ON)
 option(SWARM_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; pagmo2 baseline if found)" ON)
 option(SWARM_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(SWARM_WERROR "Treat the project's own warnings as errors (CI turns it on)" OFF)
+# Unity builds: the sources of each library compile in batches of eight, so the
+# headers of Fast DDS, Boost.Geometry, CLI11 and nlohmann-json are parsed and their templates
+# instantiated once a batch instead of once a file. Tests compile file by file (tests/ turns it
+# off: their helpers share names), and so does the sanitizer build of the cores
+# (deploy/scripts/sanitize-cores.sh), which keeps each file's own includes complete. Services
+# compile file by file too (see below).
+option(SWARM_UNITY_BUILD "Compile each library's sources in batches (faster builds)" ON)
+if(SWARM_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # Warnings for the project's own code only (generated code is compiled with its own flags).
 add_library(swarm_warnings INTERFACE)
@@ -73,6 +84,11 @@ add_subdirectory(idl)
 # Libraries, services and tests each live in a folder of their own with a CMakeLists.txt;
 # new folders are picked up without editing this file.
 foreach(area libs services)
+  if(area STREQUAL "services")
+    # A service is its main.cpp and one DDS shell: nothing to batch, and a shell's private types
+    # inside its Impl would read as a header's to the compiler (-Wsubobject-linkage).
+    set(CMAKE_UNITY_BUILD OFF)
+  endif()
   file(GLOB dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)
   list(SORT dirs)
   foreach(dir ${dirs})

@@ -1,3 +1,7 @@
+# Tests compile file by file: their files' helpers (error_of, from, ...) share names, which one
+# unity batch cannot hold, and a test is read best on its own.
+set(CMAKE_UNITY_BUILD OFF)
+
 # The sanitizer build's test environment (-DSWARM_SANITIZE=ON), on every test below: Debian's
 # Fast DDS 2.9.1 (libfastrtps, built without sanitizers) frees a StatisticsWriterImpl through a
 # base pointer whose size differs from the allocated one, and AddressSanitizer aborts every DDS

@@ -20,10 +20,12 @@ if [[ "${1:-}" == "--all" ]]; then
     test_recorder)
 fi
 start=$(date +%s)
-# Only what the cores' tests need: no benchmarks, no fuzzers.
+# Only what the cores' tests need: no benchmarks, no fuzzers; file by file (no unity batches),
+# so that a file that lacks an include of its own fails here.
 mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSWARM_SANITIZE=ON \
-  -DSWARM_BUILD_BENCHMARKS=OFF -DSWARM_SHARED_DIR="${SWARM_SHARED_DIR:-$root/../shared}" "$@" \
+  -DSWARM_BUILD_BENCHMARKS=OFF -DSWARM_UNITY_BUILD=OFF \
+  -DSWARM_SHARED_DIR="${SWARM_SHARED_DIR:-$root/../shared}" "$@" \
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 # swarm_plan: test_planning runs bin/swarm-plan (its CLI tests) but does not depend on it.
 cmake --build "$build" -j "${SWARM_JOBS:-$(nproc)}" --target "${cores[@]}" swarm_plan

@@ -7,11 +7,11 @@
 namespace swarm::dashboard {
 namespace {
 
-constexpr double kNsPerS = 1e9;
+constexpr double kNsPerSecond = 1e9;
 
 double age_s(std::int64_t now_ns, std::int64_t then_ns) {
   if (then_ns == 0) return -1.0;
-  return std::round(static_cast<double>(now_ns - then_ns) / kNsPerS * 100.0) / 100.0;
+  return std::round(static_cast<double>(now_ns - then_ns) / kNsPerSecond * 100.0) / 100.0;
 }
 
 // Coordinates go to the page in whole millimetres: plenty for a picture, a third of the bytes.

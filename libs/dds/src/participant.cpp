@@ -14,6 +14,7 @@
 #include <sstream>
 #include <typeinfo>
 
+#include "sample_stamps.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/core/service_keys.hpp"
 #include "swarm/dds/fastdds_errors.hpp"
@@ -32,12 +33,6 @@ namespace {
 
 const std::string kDomainRange =
     "must be a DDS domain id in [0, " + std::to_string(swarm::kMaxDomainId) + "]";
-
-std::string guid_text(const eprosima::fastrtps::rtps::GUID_t& guid) {
-  std::ostringstream out;
-  out << guid;
-  return out.str();
-}
 
 /// "; Fast DDS: <first error>" for the errors logged since `mark`, or "".
 std::string fastdds_said(std::size_t mark) {
@@ -109,7 +104,7 @@ class Participant::Listener : public eprosima::fastdds::dds::DomainParticipantLi
     e.type_name = info.info.typeName().to_string();
     e.is_writer = true;
     e.alive = info.status == S::DISCOVERED_WRITER || info.status == S::CHANGED_QOS_WRITER;
-    e.guid = guid_text(info.info.guid());
+    e.guid = detail::guid_text(info.info.guid());
     owner_.record(std::move(e));
   }
 
@@ -121,7 +116,7 @@ class Participant::Listener : public eprosima::fastdds::dds::DomainParticipantLi
     e.type_name = info.info.typeName().to_string();
     e.is_writer = false;
     e.alive = info.status == S::DISCOVERED_READER || info.status == S::CHANGED_QOS_READER;
-    e.guid = guid_text(info.info.guid());
+    e.guid = detail::guid_text(info.info.guid());
     owner_.record(std::move(e));
   }
 

@@ -1,6 +1,7 @@
 #pragma once
-// What DynamicReader and RawReader take from a SampleInfo: the writer's GUID as text and the
-// stamps in ns since the epoch. Internal to swarm_dds.
+// What DynamicReader and RawReader take from a SampleInfo: the writer's GUID as text (the
+// participant's discovery log prints GUIDs so too) and the stamps in ns since the epoch.
+// Internal to swarm_dds.
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/Time_t.h>
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "comma_list.hpp"
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/gateway/config.hpp"
@@ -31,12 +32,6 @@ const ServiceEntry* LaunchFile::find(const std::string& role) const {
 }
 
 namespace {
-
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
-  return out;
-}
 
 /// The optimizer's and the planner's configurations, as the launcher will write them, read by
 /// their own parsers: a bad search parameter (a barrier margin that is not positive, PSO
@@ -179,15 +174,15 @@ LaunchFile load_launch_file(const std::filesystem::path& file, const LaunchOverr
     const auto known = std::find_if(known_roles().begin(), known_roles().end(),
                                     [&](const auto& r) { return r.first == e.role; });
     if (known == known_roles().end())
-      s.fail("role", "unknown service (known: " + join(role_names) + ")");
+      s.fail("role", "unknown service (known: " + detail::comma_list(role_names) + ")");
     if (!roles_seen.insert(e.role).second) s.fail("role", "this role is claimed by two services");
     if (known->second.empty()) {
       if (s.has("backend")) s.fail("backend", "this service has no backends");
     } else {
       e.backend = s.string("backend", known->second.front());
       if (std::find(known->second.begin(), known->second.end(), e.backend) == known->second.end()) {
-        s.fail("backend",
-               "unknown backend for " + e.role + " (known: " + join(known->second) + ")");
+        s.fail("backend", "unknown backend for " + e.role +
+                              " (known: " + detail::comma_list(known->second) + ")");
       }
     }
     e.restart = s.boolean("restart", false);

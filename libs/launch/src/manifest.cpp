@@ -5,17 +5,12 @@
 #include <algorithm>
 #include <set>
 
+#include "comma_list.hpp"
 #include "swarm/core/config.hpp"
 #include "swarm/core/error.hpp"
 
 namespace swarm::launch {
 namespace {
-
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
-  return out;
-}
 
 std::vector<std::string> host_names(const Manifest& m) {
   std::vector<std::string> names;
@@ -90,7 +85,7 @@ Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides&
         for (const auto& e : m.launch.services) roles.push_back(e.role);
         throw_input_error(file.string(), where,
                           "is not a service of " + m.launch.path.string() +
-                              " (its services: " + join(roles) + ")",
+                              " (its services: " + detail::comma_list(roles) + ")",
                           role);
       }
       const auto [it, fresh] = host_of_role.emplace(role, name);
@@ -113,7 +108,8 @@ Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides&
     ds.reject_unknown_keys({"host", "port"});
     m.discovery_server_host = ds.string("host", std::nullopt);
     if (!m.find_host(*m.discovery_server_host)) {
-      ds.fail("host", "is not a host of this manifest (hosts: " + join(host_names(m)) + ")");
+      ds.fail("host",
+              "is not a host of this manifest (hosts: " + detail::comma_list(host_names(m)) + ")");
     }
     m.discovery_server_port = static_cast<int>(ds.integer("port", 11811, 1024, 65535));
   }
@@ -123,8 +119,9 @@ Manifest load_manifest(const std::filesystem::path& file, const LaunchOverrides&
 HostPart host_part(const Manifest& manifest, const std::string& host) {
   const auto* h = manifest.find_host(host);
   if (!h) {
-    throw_input_error(manifest.path.string(), "hosts",
-                      "has no host of this name (hosts: " + join(host_names(manifest)) + ")", host);
+    throw_input_error(
+        manifest.path.string(), "hosts",
+        "has no host of this name (hosts: " + detail::comma_list(host_names(manifest)) + ")", host);
   }
   HostPart part;
   part.launch = manifest.launch;

@@ -19,8 +19,6 @@
 namespace swarm::planning::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 bool any_conflict(const PointGrid& grid, double separation) {
   const double limit2 = separation * separation;
   std::vector<std::size_t> near;
@@ -61,7 +59,7 @@ bool greedy_placement(const Workspace& ws, std::vector<Vec2>& ends, double radiu
       for (int m = 1; m <= rings && !found; ++m) {
         const int angles = std::min(8 * m, 64);
         for (int a = 0; a < angles && !found; ++a) {
-          const double angle = 2.0 * kPi * a / angles;
+          const double angle = 2.0 * M_PI * a / angles;
           const Vec2 c = e + m * step * Vec2(std::cos(angle), std::sin(angle));
           if (!ws.point_free(c)) continue;
           if (clear_of(c, placed, reach)) {
@@ -100,7 +98,7 @@ ArrangementResult arrange_end_points(const Workspace& ws, const PlanningOptions&
         const double n = d.norm();
         if (n >= reach) continue;
         if (n < 1e-9) {  // coincident: the direction is undefined, draw one
-          const double angle = 2.0 * kPi * uniform01(rng);
+          const double angle = 2.0 * M_PI * uniform01(rng);
           force += reach * Vec2(std::cos(angle), std::sin(angle));
         } else {
           force += d * ((reach - n) / n);

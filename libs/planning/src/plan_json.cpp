@@ -2,20 +2,18 @@
 // whoever executes or inspects it.
 #include <nlohmann/json.hpp>
 
+#include "json_points.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/planning/scenario.hpp"
 
 namespace swarm::planning {
 namespace {
 
-nlohmann::json point_json(const Eigen::Vector2d& p) {
-  return nlohmann::json::array({p.x(), p.y()});
-}
+using detail::point_json;
 
-Eigen::Vector2d read_point(const ConfigNode& parent, std::string_view key) {
-  const std::vector<double> xy = parent.numbers(key, -1e12, 1e12);
-  if (xy.size() != 2) parent.fail(key, "must be [x, y] in mm");
-  return {xy[0], xy[1]};
+/// A plan's points: anything finite a planner could have written.
+Eigen::Vector2d read_plan_point(const ConfigNode& parent, std::string_view key) {
+  return detail::read_point(parent, key, 1e12);
 }
 
 template <typename Enum, std::size_t N>
@@ -103,8 +101,8 @@ SwarmMoves plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
     RobotMove p;
     ids.push_back(
         static_cast<int>(r.integer("id", std::nullopt, 0, std::numeric_limits<int>::max())));
-    p.requested_target_mm = read_point(r, "requested_target_mm");
-    p.final_target_mm = read_point(r, "final_target_mm");
+    p.requested_target_mm = read_plan_point(r, "requested_target_mm");
+    p.final_target_mm = read_plan_point(r, "final_target_mm");
     p.target_changed = r.boolean("target_changed", std::nullopt);
     p.decision = enum_from(r, "decision", kDecisions);
     p.hit_obstacle = static_cast<int>(r.integer("hit_obstacle", -1, -1, 1000000));
@@ -132,7 +130,7 @@ SwarmMoves plan_from_json(const ConfigNode& root, std::vector<int>& ids) {
     if (r.has("boundary_samples")) {
       for (const ConfigNode& s : r.elements("boundary_samples")) {
         s.reject_unknown_keys({"position_mm", "value_dbm", "arc_mm"});
-        p.boundary_samples.push_back({read_point(s, "position_mm"),
+        p.boundary_samples.push_back({read_plan_point(s, "position_mm"),
                                       s.number("value_dbm", std::nullopt, -1e6, 1e6),
                                       s.number("arc_mm", std::nullopt, 0.0, 1e12)});
       }

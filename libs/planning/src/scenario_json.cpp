@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "json_points.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/map/map_file.hpp"
 #include "swarm/planning/options_config.hpp"
@@ -11,10 +12,11 @@
 namespace swarm::planning {
 namespace {
 
-Eigen::Vector2d read_point(const ConfigNode& parent, std::string_view key) {
-  const std::vector<double> xy = parent.numbers(key, -1e9, 1e9);
-  if (xy.size() != 2) parent.fail(key, "must be [x, y] in mm");
-  return {xy[0], xy[1]};
+using detail::point_json;
+
+/// A scenario's points: within the 1e9 mm that its vertices are held to too.
+Eigen::Vector2d read_scenario_point(const ConfigNode& parent, std::string_view key) {
+  return detail::read_point(parent, key, 1e9);
 }
 
 std::vector<Eigen::Vector2d> read_vertices(const ConfigNode& parent, std::string_view key) {
@@ -32,10 +34,6 @@ std::vector<Eigen::Vector2d> read_vertices(const ConfigNode& parent, std::string
     out.push_back(p);
   }
   return out;
-}
-
-nlohmann::json point_json(const Eigen::Vector2d& p) {
-  return nlohmann::json::array({p.x(), p.y()});
 }
 
 nlohmann::json polygon_json(const Polygon& p) {
@@ -64,8 +62,8 @@ ObstacleMap parse_obstacle_map(const ConfigNode& node) {
     }
     arena.vertices_mm = read_vertices(arena_node, "vertices_mm");
   } else {
-    const Eigen::Vector2d lo = read_point(arena_node, "min_mm");
-    const Eigen::Vector2d hi = read_point(arena_node, "max_mm");
+    const Eigen::Vector2d lo = read_scenario_point(arena_node, "min_mm");
+    const Eigen::Vector2d hi = read_scenario_point(arena_node, "max_mm");
     if (!(hi.x() > lo.x() && hi.y() > lo.y()))
       arena_node.fail("max_mm", "must exceed min_mm in x and y");
     arena = rectangle(lo.x(), lo.y(), hi.x(), hi.y(), arena.name);
@@ -207,7 +205,7 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
     const ConfigNode f = root.child("field");
     f.reject_unknown_keys({"source_mm", "p0_dbm", "exponent"});
     FieldModel model;
-    model.source_mm = read_point(f, "source_mm");
+    model.source_mm = read_scenario_point(f, "source_mm");
     model.p0_dbm = f.number("p0_dbm", model.p0_dbm, -200.0, 100.0);
     model.exponent = f.number("exponent", model.exponent, 0.0, 10.0);
     scenario.field = model;
@@ -223,8 +221,8 @@ Scenario parse_scenario(const ConfigNode& root, const std::filesystem::path& bas
     for (const auto& other : scenario.robots) {
       if (other.id == robot.id) r.fail("id", "duplicate robot id");
     }
-    robot.position_mm = read_point(r, "position_mm");
-    robot.target_mm = read_point(r, "target_mm");
+    robot.position_mm = read_scenario_point(r, "position_mm");
+    robot.target_mm = read_scenario_point(r, "target_mm");
     scenario.robots.push_back(robot);
   }
   return scenario;

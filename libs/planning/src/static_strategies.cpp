@@ -14,7 +14,6 @@
 namespace swarm::planning::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kArcEps = 1e-9;
 
 std::string mm(double x) {
@@ -122,7 +121,7 @@ void random_step(const Workspace& ws, const PlanningOptions& o, const Vec2& s, c
   // of a non-convex arena blocks, the step keeps the PSO's length.
   const double length = j >= 0 ? ws.obstacle(static_cast<std::size_t>(j)).diameter : (t - s).norm();
   for (int attempt = 1; attempt <= o.strategy1_max_tries; ++attempt) {
-    const double angle = 2.0 * kPi * uniform01(rng);
+    const double angle = 2.0 * M_PI * uniform01(rng);
     const Vec2 e = s + length * Vec2(std::cos(angle), std::sin(angle));
     if (ws.segment_free(s, e)) {
       plan.strategy1_tries = attempt;

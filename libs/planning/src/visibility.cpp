@@ -10,7 +10,6 @@
 namespace swarm::planning::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kDiscCorners = 8;
 
 using Graph =
@@ -41,10 +40,10 @@ Router::Router(const Workspace& workspace, const PointGrid& robots, std::size_t 
                double disc_radius)
     : ws_(workspace), robots_(&robots), moving_(moving), disc_radius_(disc_radius) {
   // A circumscribed octagon around the disc (plus the node margin): its edges never cut the disc.
-  const double rho = (disc_radius + Workspace::kNodeMarginMm) / std::cos(kPi / kDiscCorners);
+  const double rho = (disc_radius + Workspace::kNodeMarginMm) / std::cos(M_PI / kDiscCorners);
   std::vector<Vec2> corners;
   for (int k = 0; k < kDiscCorners; ++k) {
-    const double angle = 2.0 * kPi * k / kDiscCorners;
+    const double angle = 2.0 * M_PI * k / kDiscCorners;
     corners.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
   }
   for (int k = 0; k < kDiscCorners; ++k) {

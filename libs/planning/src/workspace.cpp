@@ -10,7 +10,6 @@
 namespace swarm::planning::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kRoundPoints = 16;
 
 /// Polygonal offset by `distance` (negative: inwards). Mitred corners first: edges exactly
@@ -33,7 +32,7 @@ BgMulti offset(const BgPolygon& shape, double distance, const Clear& clear) {
   }
   if (ok) return mitred;
   BgMulti round;
-  const double circumscribed = distance / std::cos(kPi / kRoundPoints);
+  const double circumscribed = distance / std::cos(M_PI / kRoundPoints);
   bg::buffer(shape, round, sb::distance_symmetric<double>(circumscribed), sb::side_straight(),
              sb::join_round(kRoundPoints), sb::end_round(kRoundPoints),
              sb::point_circle(kRoundPoints));

@@ -7,7 +7,7 @@
 namespace swarm::recording {
 namespace {
 
-constexpr const char* kSchema = R"sql(
+constexpr const char* kSchemaSql = R"sql(
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS runs (
   run_id TEXT PRIMARY KEY,
@@ -120,7 +120,7 @@ Recording::Recording(const std::filesystem::path& file, Mode mode)
       // recorder leaves a consistent file holding every committed batch.
       exec("PRAGMA journal_mode=WAL;");
       exec("PRAGMA synchronous=NORMAL;");
-      exec(kSchema);
+      exec(kSchemaSql);
       if (!has_topic_idl()) exec(kUpgradeTo2);
     } else {
       Statement s(db_, "SELECT value FROM meta WHERE key='schema_version'");
