@@ -136,6 +136,11 @@ bool ConfigNode::boolean(std::string_view key, std::optional<bool> fallback) con
 
 std::string ConfigNode::string(std::string_view key, std::optional<std::string> fallback,
                                std::initializer_list<std::string_view> allowed) const {
+  return string(key, std::move(fallback), std::vector<std::string_view>(allowed));
+}
+
+std::string ConfigNode::string(std::string_view key, std::optional<std::string> fallback,
+                               const std::vector<std::string_view>& allowed) const {
   const nlohmann::json* v = find(key);
   std::string s;
   if (!v) {
@@ -145,7 +150,7 @@ std::string ConfigNode::string(std::string_view key, std::optional<std::string> 
     if (!v->is_string()) fail(key, "must be a string");
     s = v->get<std::string>();
   }
-  if (allowed.size() != 0) {
+  if (!allowed.empty()) {
     for (auto a : allowed) {
       if (s == a) return s;
     }

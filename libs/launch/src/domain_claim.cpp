@@ -12,6 +12,7 @@
 #include <mutex>
 #include <thread>
 
+#include "comma_list.hpp"
 #include "swarm/core/error.hpp"
 #include "swarm/dds/participant.hpp"
 
@@ -102,12 +103,6 @@ std::vector<std::string> run_participants_on(int domain, const DomainRequest& re
   return found;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 }  // namespace
 
 bool is_run_participant(const std::string& name) {
@@ -133,7 +128,8 @@ DomainClaim DomainClaim::claim(const DomainRequest& request) {
       const auto others = run_participants_on(domain, request);
       if (!others.empty()) {
         swarm::throw_input_error(
-            "--domain", "", "already carries another run's participants (" + joined(others) + ")",
+            "--domain", "",
+            "already carries another run's participants (" + detail::comma_list(others) + ")",
             std::to_string(domain));
       }
     }

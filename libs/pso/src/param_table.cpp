@@ -71,18 +71,17 @@ ParamKey choice(std::string_view key, std::initializer_list<Enum> values, Varian
 std::vector<ParamKey> make_table() {
   std::vector<ParamKey> rows;
 
-  ParamKey variant = choice<Variant, &Params::variant, parse_variant>(
+  rows.push_back(choice<Variant, &Params::variant, parse_variant>(
       "variant",
       {Variant::kOriginal, Variant::kInertia, Variant::kConstriction, Variant::kSpso2006,
        Variant::kSpso2011, Variant::kSurrogate},
-      VariantSet::all());
-  rows.push_back(variant);
+      VariantSet::all()));
 
   rows.push_back(ranged("swarm_size", &Params::swarm_size, VariantSet::all(), 1.0, kMaxSwarmSize));
 
-  ParamKey topology = choice<Topology, &Params::topology, parse_topology>(
-      "topology", {Topology::kFull, Topology::kRing, Topology::kAdaptiveRandom}, VariantSet::all());
-  rows.push_back(topology);
+  rows.push_back(choice<Topology, &Params::topology, parse_topology>(
+      "topology", {Topology::kFull, Topology::kRing, Topology::kAdaptiveRandom},
+      VariantSet::all()));
 
   ParamKey informants =
       ranged("informants", &Params::informants, VariantSet::pso(), 1.0, kMaxSwarmSize);
@@ -142,9 +141,8 @@ std::vector<ParamKey> make_table() {
   v_max.range_words = "must be > 0 (mm per iteration)";
   rows.push_back(v_max);
 
-  ParamKey confinement = choice<Confinement, &Params::confinement, parse_confinement>(
-      "confinement", {Confinement::kPaper, Confinement::kSpso}, VariantSet::pso());
-  rows.push_back(confinement);
+  rows.push_back(choice<Confinement, &Params::confinement, parse_confinement>(
+      "confinement", {Confinement::kPaper, Confinement::kSpso}, VariantSet::pso()));
 
   ParamKey remeasure;
   remeasure.key = "remeasure";

@@ -44,18 +44,10 @@ void read_choice(const Layers& cfg, const ParamKey& key, Params& p, bool require
     if (required) cfg.first().string(key.key, std::nullopt);  // "is required"
     return;
   }
-  const std::string name = node->string(key.key, std::nullopt);
-  std::vector<std::string_view> allowed = key.choices;
-  if (key.key == "topology" && p.variant == Variant::kSurrogate) allowed = {"full"};
-  std::string list;
-  for (auto choice : allowed) {
-    if (choice == name) {
-      key.set_choice(p, name);
-      return;
-    }
-    list += (list.empty() ? "" : ", ") + std::string(choice);
-  }
-  node->fail(key.key, "must be one of: " + list);
+  const bool surrogate_topology = key.key == "topology" && p.variant == Variant::kSurrogate;
+  key.set_choice(
+      p, node->string(key.key, std::nullopt,
+                      surrogate_topology ? std::vector<std::string_view>{"full"} : key.choices));
 }
 
 /// phi (constriction): c1 = c2 = phi / 2, instead of c1 and c2.

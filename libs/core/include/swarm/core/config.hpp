@@ -35,6 +35,8 @@ class ConfigNode {
   /// A string; when `allowed` is not empty the value must be one of them.
   std::string string(std::string_view key, std::optional<std::string> fallback,
                      std::initializer_list<std::string_view> allowed = {}) const;
+  std::string string(std::string_view key, std::optional<std::string> fallback,
+                     const std::vector<std::string_view>& allowed) const;
   std::vector<double> numbers(std::string_view key, double lo, double hi) const;
 
   ConfigNode child(std::string_view key) const;  ///< required object or array member

@@ -100,7 +100,7 @@ std::string refusal(const ParamKey& key, const Params& p);
 
 /// The number or whole number the key's member holds in `p`.
 double value_of(const ParamKey& key, const Params& p);
-/// The key's range for `p` in words ("must be in [1, 1024]"); `hi` of 0 and less is unbounded.
+/// The key's range for `p` in words ("must be in [1, 1024]", or the row's range_words).
 std::string range_text(const ParamKey& key, const Params& p);
 /// Whether `value` is in the key's range for `p`.
 bool in_range(const ParamKey& key, const Params& p, double value);
